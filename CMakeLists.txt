@@ -1,0 +1,69 @@
+cmake_minimum_required(VERSION 3.22)
+project(pbtune VERSION 0.1.0 LANGUAGES CXX)
+
+option(PBTUNE_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(PBTUNE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Ceres 2.1 REQUIRED)
+
+add_library(pbtune_warnings INTERFACE)
+target_compile_options(pbtune_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                                                 -Wno-sign-conversion)
+
+add_library(pbtune
+  src/plant.cpp
+  src/controller.cpp
+  src/simulator.cpp
+  src/metrics.cpp
+  src/yaml_reader.cpp
+  src/config.cpp
+  src/output.cpp
+)
+add_library(pbtune::pbtune ALIAS pbtune)
+target_include_directories(pbtune PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_features(pbtune PUBLIC cxx_std_17)
+target_compile_definitions(pbtune PUBLIC PBTUNE_VERSION="${PROJECT_VERSION}")
+target_link_libraries(pbtune PUBLIC Eigen3::Eigen PRIVATE yaml-cpp nlohmann_json::nlohmann_json
+                      pbtune_warnings)
+
+add_executable(pbtune_cli
+  src/cli/main.cpp
+  src/cli/simulate_command.cpp
+)
+set_target_properties(pbtune_cli PROPERTIES OUTPUT_NAME pbtune)
+target_link_libraries(pbtune_cli PRIVATE pbtune CLI11::CLI11 nlohmann_json::nlohmann_json
+                      pbtune_warnings)
+
+if(PBTUNE_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  set(PBTUNE_TESTS plant controller simulator metrics config cli)
+  foreach(name IN LISTS PBTUNE_TESTS)
+    add_executable(${name}_test tests/${name}_test.cpp)
+    target_link_libraries(${name}_test PRIVATE pbtune GTest::gtest_main Ceres::ceres
+                          nlohmann_json::nlohmann_json pbtune_warnings)
+    target_compile_definitions(${name}_test PRIVATE
+      PBTUNE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+      PBTUNE_CLI="$<TARGET_FILE:pbtune_cli>")
+    gtest_discover_tests(${name}_test DISCOVERY_TIMEOUT 60)
+  endforeach()
+  add_dependencies(cli_test pbtune_cli)
+endif()
+
+if(PBTUNE_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(pbtune_bench bench/simulate_bench.cpp)
+  target_link_libraries(pbtune_bench PRIVATE pbtune benchmark::benchmark pbtune_warnings)
+  target_compile_definitions(pbtune_bench PRIVATE PBTUNE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+endif()
