@@ -1,0 +1,43 @@
+// Dry friction of one coordinate (spec section 1b), on top of the viscous damping D.
+//
+//   sliding (v != 0):  f = offset + sgn(v) (F_c + (F_s - F_c) exp(-(v / v_s)^2))
+//   sticking (v = 0):  the coordinate stays at rest while |f_net - offset| <= F_s, and the
+//                      friction force then equals the net force f_net on it.
+//
+// f opposes motion: it enters the momentum balance as pdot = ... - f. Units: N m for a revolute
+// coordinate (N for a prismatic one), v_s in rad/s (m/s). Sticking itself is not a function of
+// the state; the simulator resolves it (see simulator.hpp).
+#pragma once
+
+#include <cmath>
+#include <limits>
+
+namespace pbtune {
+
+template <typename T>
+struct DryFriction {
+  T coulomb{0.0};            // F_c >= 0, N m (N): kinetic level
+  T breakaway{0.0};          // F_s >= F_c, N m (N): static level
+  T stribeck_velocity{0.0};  // v_s > 0, rad/s (m/s); 0 = no Stribeck dip (F_s acts at v = 0 only)
+  T offset{0.0};             // N m (N): constant bias acting always (position-independent)
+
+  // True when the coordinate has any dry friction (a band or a bias).
+  bool active() const { return breakaway > T(0.0) || coulomb > T(0.0) || offset != T(0.0); }
+
+  // Friction magnitude while sliding at speed |v| (without the offset).
+  T SlidingLevel(const T& v) const {
+    using std::exp;
+    if (stribeck_velocity > T(0.0)) {
+      const T r = v / stribeck_velocity;
+      return coulomb + (breakaway - coulomb) * exp(-r * r);
+    }
+    return coulomb;
+  }
+
+  template <typename U>
+  DryFriction<U> Cast() const {
+    return {U(coulomb), U(breakaway), U(stribeck_velocity), U(offset)};
+  }
+};
+
+}  // namespace pbtune

@@ -1,0 +1,30 @@
+// Files pbtune writes. Every file is written atomically: to a temporary file in the target's
+// folder, then renamed, so an interrupted run leaves nothing half-written.
+#pragma once
+
+#include <nlohmann/json_fwd.hpp>
+#include <string>
+
+#include "pbtune/config.hpp"
+#include "pbtune/metrics.hpp"
+#include "pbtune/simulator.hpp"
+
+namespace pbtune {
+
+// Writes `content` to `path` atomically (creates parent folders). Throws InputError.
+void WriteFileAtomic(const std::string& path, const std::string& content);
+
+// Trajectory CSV: header `t[s]`, `q_<name>[unit]` (n), `v_<name>[unit]` (n), `u_<name>[unit]` (m),
+// `xc<i>[unit]` (controller state), `H_d[J]` for the passive laws; %.9g numbers.
+std::string TrajectoryCsv(const Plant& plant, const Controller& controller, const Trajectory& traj);
+
+// Metrics of one scenario as JSON; keys carry their unit as a suffix (`_rad`, `_s`, `_percent`).
+nlohmann::json MetricsJson(const Plant& plant, const Metrics& metrics);
+// Controller gains in both forms, with units.
+nlohmann::json ControllerJson(const Controller& controller);
+
+// Fixed-width metrics table for the terminal.
+std::string MetricsTable(const Plant& plant, const Scenario& scenario, const Metrics& metrics);
+std::string ControllerSummary(const Plant& plant, const Controller& controller);
+
+}  // namespace pbtune

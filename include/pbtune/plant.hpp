@@ -1,0 +1,225 @@
+// Mechanical port-Hamiltonian plants (paper eq. (1)-(4); spec section 1).
+//
+//   qdot = M(q)^{-1} p,   pdot = -grad_q H - D qdot + G u + tau_ext - f_friction,
+//   H(q, p) = 1/2 p^T M(q)^{-1} p + V(q),   G = [0_{l x m}; I_m],  l = n - m.
+//
+// Coordinates are ordered unactuated first, actuated last. The simulator integrates the
+// equivalent Lagrangian form in (q, qdot):
+//
+//   M(q) qddot + h(q, qdot) = -grad V(q) - D qdot + G u + tau_ext - f_friction,
+//   h_i = sum_jk (dM_ij/dq_k - 1/2 dM_jk/dq_i) qdot_j qdot_k     (Coriolis/centrifugal),
+//
+// so p = M(q) qdot and the energy is the same function. Families:
+//
+// * Quanser 2-DoF serial flexible joint (Section IV, Table I), n = 4, m = 2,
+//   q = (link1, link2, motor1, motor2), horizontal plane:
+//     M = blkdiag([[a1 + a2 + 2 b cos q_u2, a2 + b cos q_u2], [a2 + b cos q_u2, a2]], I_1, I_2)
+//     V = 1/2 (q_u - q_a)^T K_s (q_u - q_a)
+// * Single axis, n = m = 1, revolute (rad, N m, kg m^2) or prismatic (m, N, kg):
+//     M = inertia,  V = -load_force q  (a constant load force, e.g. gravity on a vertical axis).
+//
+// The dynamics below are written once, templated on the scalar, so they run with double
+// (simulation, tuning) and with ceres::Jet (identification). Parameters that can be identified
+// are of type T; structure (family, sizes) is plain.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Cholesky>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "pbtune/friction.hpp"
+
+namespace pbtune {
+
+constexpr int kMaxDof = 4;
+template <typename T>
+using VecN = Eigen::Matrix<T, Eigen::Dynamic, 1, 0, kMaxDof, 1>;
+template <typename T>
+using MatN = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxDof, kMaxDof>;
+using Vec = VecN<double>;
+using Mat = MatN<double>;
+
+enum class PlantFamily { kQuanser2Dsfj, kSingleAxis };
+enum class JointKind { kRevolute, kPrismatic };
+
+// Physical parameters. Only the fields of `family` are used.
+template <typename T>
+struct PlantParams {
+  PlantFamily family{PlantFamily::kQuanser2Dsfj};
+  // Quanser 2DSFJ (Table I).
+  T a1{0.068};                          // kg m^2
+  T a2{0.013};                          // kg m^2
+  T b{0.018};                           // kg m^2
+  std::array<T, 2> motor_inertia{T(0.042), T(0.0070)};  // I_1, I_2, kg m^2
+  std::array<T, 2> spring{T(9.4), T(4.2)};              // K_s1, K_s2, N m/rad
+  // Single axis.
+  JointKind joint{JointKind::kRevolute};
+  T inertia{1.0};     // kg m^2 (revolute) or kg (prismatic)
+  T load_force{0.0};  // N m (revolute) or N (prismatic), constant, positive along +q
+  // Both: viscous damping D (n x n, symmetric), N m s/rad (N s/m), and dry friction per coordinate.
+  MatN<T> damping;
+  std::vector<DryFriction<T>> friction;
+
+  int n() const { return family == PlantFamily::kQuanser2Dsfj ? 4 : 1; }
+  int m() const { return family == PlantFamily::kQuanser2Dsfj ? 2 : 1; }
+
+  template <typename U>
+  PlantParams<U> Cast() const {
+    PlantParams<U> o;
+    o.family = family;
+    o.a1 = U(a1), o.a2 = U(a2), o.b = U(b);
+    for (int i = 0; i < 2; ++i) o.motor_inertia[i] = U(motor_inertia[i]), o.spring[i] = U(spring[i]);
+    o.joint = joint;
+    o.inertia = U(inertia), o.load_force = U(load_force);
+    o.damping = damping.template cast<U>();
+    for (const auto& f : friction) o.friction.push_back(f.template Cast<U>());
+    return o;
+  }
+};
+
+// ---- Templated dynamics -------------------------------------------------------------------
+
+template <typename T>
+MatN<T> MassMatrix(const PlantParams<T>& p, const VecN<T>& q) {
+  using std::cos;
+  MatN<T> M = MatN<T>::Zero(p.n(), p.n());
+  if (p.family == PlantFamily::kQuanser2Dsfj) {
+    const T c = cos(q[1]);
+    M(0, 0) = p.a1 + p.a2 + T(2.0) * p.b * c;
+    M(0, 1) = M(1, 0) = p.a2 + p.b * c;
+    M(1, 1) = p.a2;
+    M(2, 2) = p.motor_inertia[0];
+    M(3, 3) = p.motor_inertia[1];
+  } else {
+    M(0, 0) = p.inertia;
+  }
+  return M;
+}
+
+// h(q, qdot) of the Lagrangian form above (zero for the single axis).
+template <typename T>
+VecN<T> BiasForces(const PlantParams<T>& p, const VecN<T>& q, const VecN<T>& v) {
+  using std::sin;
+  VecN<T> h = VecN<T>::Zero(p.n());
+  if (p.family == PlantFamily::kQuanser2Dsfj) {
+    const T bs = p.b * sin(q[1]);
+    h[0] = -bs * (T(2.0) * v[0] * v[1] + v[1] * v[1]);
+    h[1] = bs * v[0] * v[0];
+  }
+  return h;
+}
+
+template <typename T>
+T PotentialEnergy(const PlantParams<T>& p, const VecN<T>& q) {
+  if (p.family == PlantFamily::kQuanser2Dsfj) {
+    const T d0 = q[0] - q[2], d1 = q[1] - q[3];
+    return T(0.5) * (p.spring[0] * d0 * d0 + p.spring[1] * d1 * d1);
+  }
+  return -p.load_force * q[0];
+}
+
+template <typename T>
+VecN<T> PotentialGradient(const PlantParams<T>& p, const VecN<T>& q) {
+  VecN<T> g(p.n());
+  if (p.family == PlantFamily::kQuanser2Dsfj) {
+    const T f0 = p.spring[0] * (q[0] - q[2]), f1 = p.spring[1] * (q[1] - q[3]);
+    g << f0, f1, -f0, -f1;
+  } else {
+    g[0] = -p.load_force;
+  }
+  return g;
+}
+
+// H(q, p) with p = M(q) qdot: 1/2 qdot^T M qdot + V(q). Units: J.
+template <typename T>
+T Energy(const PlantParams<T>& p, const VecN<T>& q, const VecN<T>& v) {
+  return T(0.5) * v.dot(MassMatrix(p, q) * v) + PotentialEnergy(p, q);
+}
+
+// Smooth forces of the right-hand side: -h - grad V - D qdot + tau, tau = G u + tau_ext - f.
+template <typename T>
+VecN<T> NetForce(const PlantParams<T>& p, const VecN<T>& q, const VecN<T>& v, const VecN<T>& tau) {
+  return tau - BiasForces(p, q, v) - PotentialGradient(p, q) - p.damping * v;
+}
+
+// qddot = M(q)^{-1} (NetForce), friction (if any) already inside tau.
+template <typename T>
+VecN<T> ForwardDynamics(const PlantParams<T>& p, const VecN<T>& q, const VecN<T>& v,
+                        const VecN<T>& tau) {
+  const VecN<T> f = NetForce(p, q, v, tau);
+  if (p.family == PlantFamily::kQuanser2Dsfj) {
+    // Block-diagonal M: closed-form inverse of the 2x2 link block.
+    using std::cos;
+    const T c = cos(q[1]);
+    const T m00 = p.a1 + p.a2 + T(2.0) * p.b * c, m01 = p.a2 + p.b * c, m11 = p.a2;
+    const T det = m00 * m11 - m01 * m01;
+    VecN<T> a(4);
+    a << (m11 * f[0] - m01 * f[1]) / det, (m00 * f[1] - m01 * f[0]) / det,
+        f[2] / p.motor_inertia[0], f[3] / p.motor_inertia[1];
+    return a;
+  }
+  VecN<T> a(1);
+  a[0] = f[0] / p.inertia;
+  return a;
+}
+
+// Inverse dynamics: the generalized force tau that produces qddot at (q, qdot).
+template <typename T>
+VecN<T> InverseDynamics(const PlantParams<T>& p, const VecN<T>& q, const VecN<T>& v,
+                        const VecN<T>& a) {
+  return MassMatrix(p, q) * a + BiasForces(p, q, v) + PotentialGradient(p, q) + p.damping * v;
+}
+
+// ---- Plant description (double) ------------------------------------------------------------
+
+// Actuator per input: |u_i| <= limit_i (hard clamp), SI force (N m or N) internally.
+struct Actuator {
+  Vec limit;          // N m (N); +inf = unlimited
+  Vec force_per_amp;  // N m/A (N/A); 1 when the plant file gives none
+};
+
+// Encoder per coordinate: measured = resolution * round(q / resolution); 0 = exact.
+struct Encoder {
+  Vec resolution;  // rad/count (m/count)
+};
+
+struct Plant {
+  std::string name;
+  PlantParams<double> params;
+  std::vector<std::string> coordinates;  // n names, unactuated first
+  Actuator actuator;
+  Encoder encoder;
+
+  int n() const { return params.n(); }
+  int m() const { return params.m(); }
+  int l() const { return n() - m(); }
+  // Unit of a position, a force and a velocity of coordinate i, for files and tables.
+  const char* PositionUnit() const;
+  const char* ForceUnit() const;
+  const char* VelocityUnit() const;
+  bool HasFriction() const;
+
+  // The desired configuration q* for an actuated target q_a*: the assignable equilibrium (5)
+  // with grad_{q_u} V(q*) = 0 (for the 2DSFJ q_u* = q_a*).
+  Vec Equilibrium(const Vec& qa_star) const;
+
+  // Throws InvalidParameter (key as in the plant file) when a parameter breaks a rule:
+  // positive inertias and stiffnesses, symmetric D with non-negative diagonal,
+  // 0 <= F_c <= F_s, v_s >= 0, positive limits and force-per-amp, resolution >= 0.
+  void Validate() const;
+
+  // The same plant without dry friction, actuator limits or quantisation: the model the
+  // theory covers.
+  Plant Ideal() const;
+};
+
+// Default Table I plant (no dry friction, no limits, exact encoders).
+Plant MakeQuanser2Dsfj();
+// Single axis with the given inertia (kg m^2 or kg) and viscous damping (N m s/rad or N s/m).
+Plant MakeSingleAxis(JointKind joint, double inertia, double damping);
+
+}  // namespace pbtune

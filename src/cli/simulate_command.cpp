@@ -1,0 +1,90 @@
+// pbtune simulate CONFIG [--scenario NAME] [-o TRAJ.csv] [--metrics-json FILE]
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "pbtune/config.hpp"
+#include "pbtune/output.hpp"
+
+namespace pbtune::cli {
+namespace {
+
+struct SimulateArgs {
+  std::string config;
+  std::string scenario;
+  std::string trajectory;
+  std::string metrics_json;
+};
+
+// TRAJ.csv for a single scenario; TRAJ_<name>.csv when several are written.
+std::string TrajectoryPath(const std::string& base, const std::string& name, bool several) {
+  if (!several) return base;
+  const std::filesystem::path p(base);
+  return (p.parent_path() / (p.stem().string() + "_" + name + p.extension().string())).string();
+}
+
+int RunSimulate(const SimulateArgs& args) {
+  const SimulateConfig cfg = LoadSimulateConfig(args.config);
+  std::vector<const Scenario*> chosen;
+  if (!args.scenario.empty()) {
+    chosen.push_back(&cfg.FindScenario(args.scenario));
+  } else {
+    for (const auto& s : cfg.scenarios) chosen.push_back(&s);
+  }
+  std::cout << "plant " << cfg.plant.name << " (" << cfg.plant_path << ")\n"
+            << ControllerSummary(cfg.plant, cfg.controller);
+  std::cout << "simulation "
+            << (cfg.options.mode == SimMode::kSampled
+                    ? "sampled at " + std::to_string(static_cast<int>(cfg.options.sample_rate)) + " Hz"
+                    : "continuous, RK4 step " + std::to_string(cfg.options.step) + " s")
+            << (cfg.plant.HasFriction() ? ", dry friction" : "")
+            << (cfg.options.quantise && cfg.plant.encoder.resolution.maxCoeff() > 0 ? ", quantised encoders" : "")
+            << "\n\n";
+
+  nlohmann::json metrics_json = {{"config", cfg.path},
+                                 {"plant", cfg.plant_path},
+                                 {"controller", ControllerJson(cfg.controller)},
+                                 {"scenarios", nlohmann::json::object()}};
+  std::vector<std::pair<std::string, std::string>> files;
+  bool failed = false;
+  for (const Scenario* sc : chosen) {
+    const SimResult r = Simulate(cfg.plant, cfg.controller, *sc, cfg.options);
+    if (!r.summary.usable()) {
+      std::cerr << "pbtune: numerical failure: " << cfg.path << ": scenario " << sc->name << ": "
+                << r.summary.message << "\n";
+      failed = true;
+      continue;
+    }
+    const Metrics m = ComputeMetrics(cfg.plant, *sc, r, cfg.metrics);
+    std::cout << MetricsTable(cfg.plant, *sc, m) << "\n";
+    metrics_json["scenarios"][sc->name] = MetricsJson(cfg.plant, m);
+    if (!args.trajectory.empty()) {
+      files.emplace_back(TrajectoryPath(args.trajectory, sc->name, chosen.size() > 1),
+                         TrajectoryCsv(cfg.plant, cfg.controller, r.trajectory));
+    }
+  }
+  // Nothing is written when any scenario failed: no partial or NaN results.
+  if (failed) return kExitNumerical;
+  if (!args.metrics_json.empty()) files.emplace_back(args.metrics_json, metrics_json.dump(2) + "\n");
+  for (const auto& [path, content] : files) {
+    WriteFileAtomic(path, content);
+    std::cout << "wrote " << path << "\n";
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void AddSimulateCommand(CLI::App& app, Action& action) {
+  auto args = std::make_shared<SimulateArgs>();
+  CLI::App* cmd = app.add_subcommand("simulate", "Simulate the closed loop of a config's scenarios");
+  cmd->add_option("CONFIG", args->config, "simulate config (YAML)")->required();
+  cmd->add_option("--scenario", args->scenario, "run only this named scenario");
+  cmd->add_option("-o,--output", args->trajectory,
+                  "trajectory CSV (TRAJ_<scenario>.csv when several scenarios run)");
+  cmd->add_option("--metrics-json", args->metrics_json, "metrics of every scenario as JSON");
+  cmd->callback([args, &action] { action = [args] { return RunSimulate(*args); }; });
+}
+
+}  // namespace pbtune::cli

@@ -1,0 +1,317 @@
+#include "pbtune/config.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+
+#include "pbtune/error.hpp"
+#include "yaml_reader.hpp"
+
+namespace pbtune {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string ResolvePath(const std::string& relative_to_file, const std::string& path) {
+  if (fs::path(path).is_absolute()) return path;
+  return (fs::path(relative_to_file).parent_path() / path).lexically_normal().string();
+}
+
+void ParseFriction(const YamlNode& node, Plant& plant) {
+  for (const auto& [name, entry] : node.Items()) {
+    int index = -1;
+    for (int i = 0; i < plant.n(); ++i) {
+      if (plant.coordinates[i] == name) index = i;
+    }
+    if (index < 0) {
+      std::string list;
+      for (const auto& c : plant.coordinates) list += (list.empty() ? "" : ", ") + c;
+      node.Locate(name, -1).Fail("unknown coordinate '" + name + "' (coordinates: " + list + ")");
+    }
+    entry.CheckKeys({"coulomb", "breakaway", "stribeck_velocity", "offset"});
+    DryFriction<double>& f = plant.params.friction[index];
+    f.coulomb = entry.NumberOr("coulomb", 0.0);
+    f.breakaway = entry.NumberOr("breakaway", f.coulomb);
+    f.stribeck_velocity = entry.NumberOr("stribeck_velocity", 0.0);
+    f.offset = entry.NumberOr("offset", 0.0);
+  }
+}
+
+Plant ParsePlant(const YamlNode& root) {
+  root.CheckKeys({"name", "family", "joint", "coordinates", "parameters", "damping", "friction",
+                  "actuator", "encoder"});
+  const YamlNode family = root.Child("family", "quanser_2dsfj or single_axis");
+  const std::string fam = family.String();
+  Plant plant;
+  const YamlNode params = root.Child("parameters");
+  if (fam == "quanser_2dsfj") {
+    plant = MakeQuanser2Dsfj();
+    if (root.Has("joint")) root.Child("joint").Fail("joint applies to the single_axis family only");
+    params.CheckKeys({"a1", "a2", "b", "motor_inertia", "spring_stiffness"});
+    PlantParams<double>& p = plant.params;
+    p.a1 = params.Child("a1", "kg m^2").Number();
+    p.a2 = params.Child("a2", "kg m^2").Number();
+    p.b = params.Child("b", "kg m^2").Number();
+    const Vec I = params.Child("motor_inertia", "kg m^2").Vector(2, "kg m^2");
+    const Vec Ks = params.Child("spring_stiffness", "N m/rad").Vector(2, "N m/rad");
+    for (int i = 0; i < 2; ++i) p.motor_inertia[i] = I[i], p.spring[i] = Ks[i];
+  } else if (fam == "single_axis") {
+    const std::string joint = root.Child("joint", "revolute or prismatic").String();
+    JointKind kind = JointKind::kRevolute;
+    if (joint == "prismatic") {
+      kind = JointKind::kPrismatic;
+    } else if (joint != "revolute") {
+      root.Child("joint").Fail("expected revolute or prismatic, got '" + joint + "'");
+    }
+    plant = MakeSingleAxis(kind, 1.0, 0.0);
+    if (kind == JointKind::kRevolute) {
+      params.CheckKeys({"inertia", "load_force"});
+      plant.params.inertia = params.Child("inertia", "kg m^2").Number();
+    } else {
+      params.CheckKeys({"mass", "load_force"});
+      plant.params.inertia = params.Child("mass", "kg").Number();
+    }
+    plant.params.load_force = params.NumberOr("load_force", 0.0);
+  } else {
+    family.Fail("unknown plant family '" + fam + "' (expected quanser_2dsfj or single_axis)");
+  }
+  if (auto name = root.Find("name")) plant.name = name->String();
+  const int n = plant.n(), m = plant.m();
+  if (auto coords = root.Find("coordinates")) {
+    if (!coords->IsSequence() || static_cast<int>(coords->size()) != n) {
+      coords->Fail("expected a list of " + std::to_string(n) + " names");
+    }
+    for (int i = 0; i < n; ++i) plant.coordinates[i] = coords->Element(i).String();
+  }
+  const YamlNode damping = root.Child("damping", "list of n coefficients or an n x n matrix");
+  if (damping.IsSequence() && damping.size() > 0 && damping.Element(0).IsSequence()) {
+    plant.params.damping = damping.Matrix(n);
+  } else {
+    const Vec d = damping.Vector(n, plant.ForceUnit() + std::string(" s/") + plant.PositionUnit());
+    plant.params.damping = d.asDiagonal();
+  }
+  if (auto friction = root.Find("friction")) ParseFriction(*friction, plant);
+  if (auto act = root.Find("actuator")) {
+    act->CheckKeys({"limit", "unit", "force_per_amp"});
+    std::string unit = plant.ForceUnit();
+    if (auto u = act->Find("unit")) unit = u->String();
+    if (auto k = act->Find("force_per_amp")) plant.actuator.force_per_amp = k->Vector(m);
+    if (auto lim = act->Find("limit")) {
+      Vec limit = lim->Vector(m);
+      if (unit == "A") {
+        if (!act->Has("force_per_amp")) act->Fail("unit A needs force_per_amp");
+        limit = (limit.array() * plant.actuator.force_per_amp.array()).matrix();
+      } else if (unit != plant.ForceUnit()) {
+        act->Child("unit").Fail("expected '" + std::string(plant.ForceUnit()) + "' or 'A', got '" +
+                                unit + "'");
+      }
+      plant.actuator.limit = limit;
+    }
+  }
+  if (auto enc = root.Find("encoder")) {
+    enc->CheckKeys({"counts_per_rev", "resolution"});
+    if (enc->Has("counts_per_rev") == enc->Has("resolution")) {
+      enc->Fail("give exactly one of counts_per_rev or resolution");
+    }
+    if (auto c = enc->Find("counts_per_rev")) {
+      const Vec counts = c->Vector(n);
+      for (int i = 0; i < n; ++i) {
+        if (!(counts[i] >= 0.0)) c->Element(i).Fail("counts_per_rev must be >= 0 (0 = exact)");
+        plant.encoder.resolution[i] = counts[i] > 0.0 ? 2.0 * M_PI / counts[i] : 0.0;
+      }
+    } else {
+      plant.encoder.resolution = enc->Child("resolution").Vector(n);
+    }
+  }
+  WithLocation(root, [&] { plant.Validate(); });
+  return plant;
+}
+
+// The plant entry of a simulate config: a path, or {file, ideal, actuator_limit}.
+Plant ParsePlantEntry(const YamlNode& entry, std::string& plant_path) {
+  if (entry.IsScalar()) {
+    plant_path = ResolvePath(entry.file(), entry.String());
+    return LoadPlantFile(plant_path);
+  }
+  entry.CheckKeys({"file", "ideal", "actuator_limit"});
+  plant_path = ResolvePath(entry.file(), entry.Child("file", "path of a plant file").String());
+  Plant plant = LoadPlantFile(plant_path);
+  if (auto ideal = entry.Find("ideal"); ideal && ideal->Bool()) plant = plant.Ideal();
+  if (auto lim = entry.Find("actuator_limit")) {
+    plant.actuator.limit = lim->Vector(plant.m(), plant.ForceUnit());
+    WithLocation(entry, [&] { plant.Validate(); });
+    for (int i = 0; i < plant.m(); ++i) {
+      if (!(plant.actuator.limit[i] > 0.0)) lim->Element(i).Fail("actuator limit must be positive");
+    }
+  }
+  return plant;
+}
+
+Controller ParseController(const YamlNode& node, const Plant& plant) {
+  const std::string type = node.Child("type", "lag, saturated_lag or pid").String();
+  const int m = plant.m();
+  std::string unit = plant.ForceUnit();
+  if (auto u = node.Find("units")) unit = u->String();
+  if (unit != plant.ForceUnit() && unit != "A") {
+    node.Child("units").Fail("expected '" + std::string(plant.ForceUnit()) + "' or 'A', got '" +
+                             unit + "'");
+  }
+  // Gains stated per amp become SI force gains through the actuator's force per amp.
+  const Vec scale = unit == "A" ? plant.actuator.force_per_amp : Vec::Ones(m);
+  auto gain = [&](const char* key, const char* what) {
+    return Vec((node.Child(key, what).Vector(m, what).array() * scale.array()).matrix());
+  };
+  Controller c;
+  if (type == "lag" || type == "saturated_lag") {
+    if (type == "lag") {
+      node.CheckKeys({"type", "units", "K", "T", "alpha", "K_P", "K_I", "R_c"});
+    } else {
+      node.CheckKeys({"type", "units", "K", "T", "alpha", "K_P", "K_I", "R_c", "alpha_1",
+                      "alpha_2", "beta_1", "beta_2"});
+    }
+    const bool shape = node.Has("K") || node.Has("T") || node.Has("alpha");
+    const bool gains = node.Has("K_P") || node.Has("K_I") || node.Has("R_c");
+    if (shape == gains) node.Fail("give the gains as (K, T, alpha) or as (K_P, K_I, R_c), not both");
+    LagGains g;
+    if (shape) {
+      LagShape s;
+      s.K = gain("K", "N m/rad");
+      s.T = node.Child("T", "s").Vector(m, "s");
+      s.alpha = node.Child("alpha", "dimensionless, > 1").Vector(m);
+      g = WithLocation(node, [&] { return GainsFromShape(s); });
+    } else {
+      g.K_P = gain("K_P", "N m/rad");
+      g.K_I = gain("K_I", "N m/rad");
+      // R_c K_I has units 1/s, so R_c scales inversely with the gains.
+      g.R_c = (node.Child("R_c", "rad/(N m s)").Vector(m).array() / scale.array()).matrix();
+    }
+    if (type == "lag") {
+      c = MakeLag(g);
+    } else {
+      c = MakeSaturatedLag(g, node.Child("alpha_1").Vector(m), node.Child("alpha_2").Vector(m),
+                           node.Child("beta_1", "1/rad").Vector(m),
+                           node.Child("beta_2", "1/rad").Vector(m));
+    }
+  } else if (type == "pid") {
+    node.CheckKeys({"type", "units", "G_P", "G_D", "G_I", "derivative_cutoff", "anti_windup",
+                    "tracking_time"});
+    Vec cutoff = Vec::Constant(m, 100.0);
+    if (auto cut = node.Find("derivative_cutoff")) cutoff = cut->Vector(m, "rad/s");
+    AntiWindup aw = AntiWindup::kNone;
+    if (auto a = node.Find("anti_windup")) {
+      const std::string s = a->String();
+      if (s == "clamping") {
+        aw = AntiWindup::kClamping;
+      } else if (s == "back_calculation") {
+        aw = AntiWindup::kBackCalculation;
+      } else if (s != "none") {
+        a->Fail("expected none, clamping or back_calculation, got '" + s + "'");
+      }
+    }
+    c = MakePid(gain("G_P", "N m/rad"), gain("G_D", "N m s/rad"), gain("G_I", "N m/(rad s)"),
+                cutoff, plant.actuator.limit, aw);
+    if (auto tt = node.Find("tracking_time")) c.tracking_time = tt->Vector(m, "s");
+  } else {
+    node.Child("type").Fail("unknown controller type '" + type +
+                            "' (expected lag, saturated_lag or pid)");
+  }
+  WithLocation(node, [&] { c.Validate(); });
+  return c;
+}
+
+SimOptions ParseOptions(const YamlNode& node) {
+  node.CheckKeys({"mode", "sample_rate", "substeps", "step", "quantisation", "record_interval",
+                  "runaway"});
+  SimOptions o;
+  if (auto mode = node.Find("mode")) {
+    const std::string s = mode->String();
+    if (s == "continuous") {
+      o.mode = SimMode::kContinuous;
+    } else if (s != "sampled") {
+      mode->Fail("expected sampled or continuous, got '" + s + "'");
+    }
+  }
+  o.sample_rate = node.NumberOr("sample_rate", o.sample_rate);
+  if (auto s = node.Find("substeps")) o.substeps = static_cast<int>(s->Integer());
+  o.step = node.NumberOr("step", o.step);
+  if (auto q = node.Find("quantisation")) o.quantise = q->Bool();
+  o.record_interval = node.NumberOr("record_interval", o.record_interval);
+  o.runaway = node.NumberOr("runaway", o.runaway);
+  WithLocation(node, [&] { o.Validate(); });
+  return o;
+}
+
+Scenario ParseScenario(const std::string& name, const YamlNode& node, const Plant& plant) {
+  Scenario s;
+  s.name = name;
+  const std::string type = node.Child("type", "step, clamp or force_step").String();
+  if (type == "step") {
+    node.CheckKeys({"type", "target", "initial_q", "initial_v", "duration"});
+  } else if (type == "clamp") {
+    s.type = ScenarioType::kClamp;
+    node.CheckKeys({"type", "target", "initial_q", "duration", "release_time"});
+    s.release_time = node.Child("release_time", "s").Number();
+  } else if (type == "force_step") {
+    s.type = ScenarioType::kForceStep;
+    node.CheckKeys({"type", "target", "initial_q", "initial_v", "duration", "coordinate", "force",
+                    "time"});
+    const YamlNode coord = node.Child("coordinate", "name of a plant coordinate");
+    s.force_coordinate = -1;
+    for (int i = 0; i < plant.n(); ++i) {
+      if (plant.coordinates[i] == coord.String()) s.force_coordinate = i;
+    }
+    if (s.force_coordinate < 0) coord.Fail("unknown coordinate '" + coord.String() + "'");
+    s.force = node.Child("force", plant.ForceUnit()).Number();
+    s.force_time = node.NumberOr("time", 0.0);
+  } else {
+    node.Child("type").Fail("unknown scenario type '" + type +
+                            "' (expected step, clamp or force_step)");
+  }
+  s.target = node.Child("target", "q_a*, one entry per actuated coordinate")
+                 .Vector(plant.m(), plant.PositionUnit());
+  if (auto q0 = node.Find("initial_q")) s.initial_q = q0->Vector(plant.n(), plant.PositionUnit());
+  if (auto v0 = node.Find("initial_v")) s.initial_v = v0->Vector(plant.n(), plant.VelocityUnit());
+  s.duration = node.NumberOr("duration", s.duration);
+  WithLocation(node, [&] { s.Validate(plant); });
+  return s;
+}
+
+}  // namespace
+
+Plant LoadPlantFile(const std::string& path) { return ParsePlant(YamlNode::LoadFile(path)); }
+
+const Scenario& SimulateConfig::FindScenario(const std::string& name) const {
+  for (const auto& s : scenarios) {
+    if (s.name == name) return s;
+  }
+  std::string list;
+  for (const auto& s : scenarios) list += (list.empty() ? "" : ", ") + s.name;
+  throw InputError(path + ": no scenario named '" + name + "' (scenarios: " + list + ")");
+}
+
+SimulateConfig LoadSimulateConfig(const std::string& path) {
+  const YamlNode root = YamlNode::LoadFile(path);
+  root.CheckKeys({"description", "plant", "controller", "simulation", "metrics", "scenarios"});
+  SimulateConfig cfg;
+  cfg.path = path;
+  cfg.plant = ParsePlantEntry(root.Child("plant", "a plant file path"), cfg.plant_path);
+  cfg.controller = ParseController(root.Child("controller"), cfg.plant);
+  if (auto sim = root.Find("simulation")) cfg.options = ParseOptions(*sim);
+  if (auto met = root.Find("metrics")) {
+    met->CheckKeys({"final_window", "settling_band"});
+    cfg.metrics.final_window = met->NumberOr("final_window", cfg.metrics.final_window);
+    cfg.metrics.settling_band = met->NumberOr("settling_band", cfg.metrics.settling_band);
+    WithLocation(*met, [&] { cfg.metrics.Validate(); });
+  }
+  const YamlNode scenarios = root.Child("scenarios", "a mapping of named scenarios");
+  if (!scenarios.IsMap() || scenarios.size() == 0) scenarios.Fail("expected named scenarios");
+  for (const auto& [name, node] : scenarios.Items()) {
+    cfg.scenarios.push_back(ParseScenario(name, node, cfg.plant));
+    if (cfg.metrics.final_window > cfg.scenarios.back().duration) {
+      node.Fail("duration is shorter than metrics.final_window");
+    }
+  }
+  return cfg;
+}
+
+}  // namespace pbtune
