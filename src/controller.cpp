@@ -178,6 +178,48 @@ void Controller::Derivative(const double* xc, const double* e, double* xc_dot) c
   }
 }
 
+void Controller::Advance(double* xc, const double* e, double dt, int substeps) const {
+  const int mm = m();
+  switch (type) {
+    case ControllerType::kLag:
+      for (int i = 0; i < mm; ++i) {
+        xc[i] = e[i] + (xc[i] - e[i]) * std::exp(-lag.R_c[i] * lag.K_I[i] * dt);
+      }
+      return;
+    case ControllerType::kSaturatedLag:
+      for (int i = 0; i < mm; ++i) {
+        const double b = beta_2[i];
+        const double w = std::sinh(b * (xc[i] - e[i])) *
+                         std::exp(-lag.R_c[i] * lag.K_I[i] * alpha_2[i] * b * dt);
+        xc[i] = e[i] + std::asinh(w) / b;
+      }
+      return;
+    case ControllerType::kPid:
+      if (anti_windup == AntiWindup::kNone) {
+        for (int i = 0; i < mm; ++i) {
+          xc[i] += e[i] * dt;
+          xc[mm + i] = e[i] + (xc[mm + i] - e[i]) * std::exp(-derivative_cutoff[i] * dt);
+        }
+        return;
+      }
+      break;
+  }
+  // RK4 on the controller alone (the error is held, so it does not couple to the plant).
+  const int ns = StateSize();
+  const double h = dt / substeps;
+  double k1[2 * kMaxDof], k2[2 * kMaxDof], k3[2 * kMaxDof], k4[2 * kMaxDof], x[2 * kMaxDof];
+  for (int s = 0; s < substeps; ++s) {
+    Derivative(xc, e, k1);
+    for (int i = 0; i < ns; ++i) x[i] = xc[i] + 0.5 * h * k1[i];
+    Derivative(x, e, k2);
+    for (int i = 0; i < ns; ++i) x[i] = xc[i] + 0.5 * h * k2[i];
+    Derivative(x, e, k3);
+    for (int i = 0; i < ns; ++i) x[i] = xc[i] + h * k3[i];
+    Derivative(x, e, k4);
+    for (int i = 0; i < ns; ++i) xc[i] += h / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+  }
+}
+
 double Controller::Storage(const double* xc, const double* e) const {
   double h = 0.0;
   const int mm = m();

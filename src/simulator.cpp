@@ -86,41 +86,57 @@ struct StepMode {
   std::array<int, kMaxDof> dir{};  // +1 / -1 sliding with friction, 0 frictionless or stuck
 };
 
-// Solves M_FF a_F = F_F for the coordinates not stuck (a dense Cholesky of at most 4 x 4) and
-// returns the forces that hold the stuck ones: f_S = F_S - M_SF a_F.
-void SolveFree(int n, const Mat& M, const double* F, const StepMode& mode, double* a,
-               double* stick) {
-  std::array<int, kMaxDof> idx{};
-  int nf = 0;
-  for (int i = 0; i < n; ++i) {
-    if (!mode.stuck[i]) idx[nf++] = i;
-  }
-  double L[kMaxDof][kMaxDof];
-  double y[kMaxDof];
-  for (int r = 0; r < nf; ++r) {
-    for (int c = 0; c <= r; ++c) {
-      double s = M(idx[r], idx[c]);
-      for (int k = 0; k < c; ++k) s -= L[r][k] * L[c][k];
-      L[r][c] = (r == c) ? std::sqrt(s) : s / L[c][c];
+// The mass matrix as blocks of one or two coordinates (InertialCouplings).
+struct MassBlocks {
+  int count{0};
+  std::array<std::array<int, 2>, kMaxDof> block{};  // second index -1 for a 1 x 1 block
+  std::array<int, kMaxDof> size{};
+
+  MassBlocks(PlantFamily family, int n) {
+    std::array<int, kMaxDof> partner;
+    partner.fill(-1);
+    for (const auto& [i, j] : InertialCouplings(family)) partner[i] = j, partner[j] = i;
+    std::array<bool, kMaxDof> done{};
+    for (int i = 0; i < n; ++i) {
+      if (done[i]) continue;
+      const int j = partner[i];
+      block[count] = {i, j};
+      size[count] = j < 0 ? 1 : 2;
+      done[i] = true;
+      if (j >= 0) done[j] = true;
+      ++count;
     }
   }
-  for (int r = 0; r < nf; ++r) {
-    double s = F[idx[r]];
-    for (int k = 0; k < r; ++k) s -= L[r][k] * y[k];
-    y[r] = s / L[r][r];
-  }
-  for (int r = nf - 1; r >= 0; --r) {
-    double s = y[r];
-    for (int k = r + 1; k < nf; ++k) s -= L[k][r] * y[k];
-    y[r] = s / L[r][r];
-  }
-  for (int i = 0; i < n; ++i) a[i] = 0.0;
-  for (int r = 0; r < nf; ++r) a[idx[r]] = y[r];
-  for (int i = 0; i < n; ++i) {
-    if (!mode.stuck[i]) continue;
-    double s = F[i];
-    for (int r = 0; r < nf; ++r) s -= M(i, idx[r]) * y[r];
-    stick[i] = s;
+};
+
+// Solves M a = F - f_stick with a_i = 0 for the stuck coordinates, block by block, and returns
+// the forces that hold the stuck ones: f_S = F_S - M_SF a_F.
+void SolveFree(int n, const MassBlocks& blocks, const double* M, const double* F,
+               const StepMode& mode, double* a, double* stick) {
+  for (int b = 0; b < blocks.count; ++b) {
+    const int i = blocks.block[b][0];
+    if (blocks.size[b] == 1) {
+      if (mode.stuck[i]) {
+        a[i] = 0.0, stick[i] = F[i];
+      } else {
+        a[i] = F[i] / M[i * n + i];
+      }
+      continue;
+    }
+    const int j = blocks.block[b][1];
+    const double mii = M[i * n + i], mjj = M[j * n + j], mij = M[i * n + j];
+    if (!mode.stuck[i] && !mode.stuck[j]) {
+      const double det = mii * mjj - mij * mij;
+      a[i] = (mjj * F[i] - mij * F[j]) / det;
+      a[j] = (mii * F[j] - mij * F[i]) / det;
+    } else if (mode.stuck[i] && mode.stuck[j]) {
+      a[i] = a[j] = 0.0, stick[i] = F[i], stick[j] = F[j];
+    } else {
+      const int s = mode.stuck[i] ? i : j, f = mode.stuck[i] ? j : i;
+      a[s] = 0.0;
+      a[f] = F[f] / M[f * n + f];
+      stick[s] = F[s] - mij * a[f];
+    }
   }
 }
 
@@ -129,7 +145,8 @@ class ClosedLoop {
  public:
   ClosedLoop(const Plant& plant, const Controller& ctrl, const Scenario& sc, const SimOptions& opt)
       : plant_(plant), p_(plant.params), ctrl_(ctrl), sc_(sc), opt_(opt),
-        n_(plant.n()), m_(plant.m()), l_(plant.l()), nc_(ctrl.StateSize()) {
+        n_(plant.n()), m_(plant.m()), l_(plant.l()), nc_(ctrl.StateSize()),
+        blocks_(plant.params.family, plant.n()) {
     qa_star_ = sc.target;
     q_star_ = plant.Equilibrium(qa_star_);
     for (int i = 0; i < n_; ++i) {
@@ -138,7 +155,7 @@ class ClosedLoop {
     }
   }
 
-  SimResult Run();
+  void Run(SimResult& result);
 
  private:
   // Measured actuated error e = quantise(q_a) - q_a*.
@@ -171,15 +188,17 @@ class ClosedLoop {
       MeasureError(q, e);
       ClampedOutput(xc, e, u);
     }
-    ctrl_.Derivative(xc, e, dx + 2 * n_);
+    if (opt_.mode == SimMode::kSampled) {
+      for (int i = 0; i < nc_; ++i) dx[2 * n_ + i] = 0.0;  // advanced per sample instead
+    } else {
+      ctrl_.Derivative(xc, e, dx + 2 * n_);
+    }
     if (clamped_) {
       for (int i = 0; i < 2 * n_; ++i) dx[i] = 0.0;
       return;
     }
-    Vec qv(n_), vv(n_), tau(n_);
+    double tau[kMaxDof], M[kMaxDof * kMaxDof], F[kMaxDof];
     for (int i = 0; i < n_; ++i) {
-      qv[i] = q[i];
-      vv[i] = v[i];
       tau[i] = tau_ext_[i];
       if (mode.dir[i] != 0) {
         const DryFriction<double>& f = p_.friction[i];
@@ -187,9 +206,8 @@ class ClosedLoop {
       }
     }
     for (int i = 0; i < m_; ++i) tau[l_ + i] += u[i];
-    const Vec F = NetForce(p_, qv, vv, tau);
-    const Mat M = MassMatrix(p_, qv);
-    SolveFree(n_, M, F.data(), mode, dx + n_, stick);
+    DynamicsInto(p_, q, v, tau, M, F);
+    SolveFree(n_, blocks_, M, F, mode, dx + n_, stick);
     for (int i = 0; i < n_; ++i) dx[i] = mode.stuck[i] ? 0.0 : v[i];
   }
 
@@ -228,7 +246,7 @@ class ClosedLoop {
   }
 
   void Rk4(const State& x, const double* k1, const StepMode& mode, double h, State& out) const {
-    const int ns = 2 * n_ + nc_;
+    const int ns = opt_.mode == SimMode::kSampled ? 2 * n_ : 2 * n_ + nc_;
     State k2, k3, k4, tmp;
     double stick[kMaxDof];
     for (int i = 0; i < ns; ++i) tmp[i] = x[i] + 0.5 * h * k1[i];
@@ -238,6 +256,7 @@ class ClosedLoop {
     for (int i = 0; i < ns; ++i) tmp[i] = x[i] + h * k3[i];
     Evaluate(tmp.data(), mode, k4.data(), stick);
     for (int i = 0; i < ns; ++i) out[i] = x[i] + h / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+    for (int i = ns; i < 2 * n_ + nc_; ++i) out[i] = x[i];
   }
 
   // Advances x by h, cutting the step where a sliding coordinate comes to rest.
@@ -291,49 +310,58 @@ class ClosedLoop {
     }
   }
 
-  void Record(Trajectory& tr, double t, const State& x) const {
+  // Writes sample k (the trajectory is sized in advance).
+  void Record(Trajectory& tr, std::size_t k, double t, const State& x) const {
     const double* q = x.data();
     const double* v = x.data() + n_;
     const double* xc = x.data() + 2 * n_;
-    tr.t.push_back(t);
-    tr.q.insert(tr.q.end(), q, q + n_);
-    tr.v.insert(tr.v.end(), v, v + n_);
-    double u[kMaxDof], e[kMaxDof];
+    tr.t[k] = t;
+    std::copy(q, q + n_, tr.q.begin() + static_cast<long>(k * n_));
+    std::copy(v, v + n_, tr.v.begin() + static_cast<long>(k * n_));
+    std::copy(xc, xc + nc_, tr.xc.begin() + static_cast<long>(k * nc_));
+    double* u = tr.u.data() + k * m_;
+    double e[kMaxDof];
     if (opt_.mode == SimMode::kSampled || clamped_) {
       for (int i = 0; i < m_; ++i) u[i] = u_hold_[i];
     } else {
       MeasureError(q, e);
       ClampedOutput(xc, e, u);
     }
-    tr.u.insert(tr.u.end(), u, u + m_);
-    tr.xc.insert(tr.xc.end(), xc, xc + nc_);
     if (tr.has_energy) {
-      Vec qv(n_), vv(n_);
-      for (int i = 0; i < n_; ++i) qv[i] = q[i], vv[i] = v[i];
-      double et[kMaxDof];
-      for (int i = 0; i < m_; ++i) et[i] = q[l_ + i] - qa_star_[i];
-      tr.Hd.push_back(Energy(p_, qv, vv) + ctrl_.Storage(xc, et));
+      for (int i = 0; i < m_; ++i) e[i] = q[l_ + i] - qa_star_[i];
+      tr.Hd[k] = EnergyOf(p_, q, v) + ctrl_.Storage(xc, e);
     }
   }
 
-  // Empty when finite and bounded; otherwise what diverged.
-  std::string CheckState(const State& x) const {
+  static void Resize(Trajectory& tr, std::size_t samples) {
+    tr.t.resize(samples);
+    tr.q.resize(samples * tr.n);
+    tr.v.resize(samples * tr.n);
+    tr.u.resize(samples * tr.m);
+    tr.xc.resize(samples * tr.nc);
+    if (tr.has_energy) tr.Hd.resize(samples);
+  }
+
+  // -1 when finite and bounded; otherwise the index of the first offending state entry.
+  int FirstBad(const State& x) const {
     const int ns = 2 * n_ + nc_;
     for (int i = 0; i < ns; ++i) {
-      const bool bad = !std::isfinite(x[i]) || (i < 2 * n_ && std::abs(x[i]) > opt_.runaway);
-      if (!bad) continue;
-      std::ostringstream s;
-      if (i < n_) {
-        s << "position of " << plant_.coordinates[i];
-      } else if (i < 2 * n_) {
-        s << "velocity of " << plant_.coordinates[i - n_];
-      } else {
-        s << "controller state " << (i - 2 * n_ + 1);
-      }
-      s << " is " << x[i] << " (runaway limit " << opt_.runaway << ")";
-      return s.str();
+      if (!std::isfinite(x[i]) || (i < 2 * n_ && std::abs(x[i]) > opt_.runaway)) return i;
     }
-    return {};
+    return -1;
+  }
+
+  std::string Describe(const State& x, int i) const {
+    std::ostringstream s;
+    if (i < n_) {
+      s << "position of " << plant_.coordinates[i];
+    } else if (i < 2 * n_) {
+      s << "velocity of " << plant_.coordinates[i - n_];
+    } else {
+      s << "controller state " << (i - 2 * n_ + 1);
+    }
+    s << " is " << x[i] << " (runaway limit " << opt_.runaway << ")";
+    return s.str();
   }
 
   const Plant& plant_;
@@ -342,6 +370,7 @@ class ClosedLoop {
   const Scenario& sc_;
   const SimOptions& opt_;
   const int n_, m_, l_, nc_;
+  const MassBlocks blocks_;
   Vec qa_star_, q_star_;
   std::array<bool, kMaxDof> has_friction_{};
   // Per-sample inputs of the loop (held over a controller period / a step).
@@ -353,8 +382,8 @@ class ClosedLoop {
   long events_{0};
 };
 
-SimResult ClosedLoop::Run() {
-  SimResult result;
+void ClosedLoop::Run(SimResult& result) {
+  result.summary = SimSummary{};
   result.q_star = q_star_;
   Trajectory& tr = result.trajectory;
   tr.n = n_, tr.m = m_, tr.nc = nc_;
@@ -378,48 +407,57 @@ SimResult ClosedLoop::Run() {
   const long per_sample = opt_.mode == SimMode::kSampled ? opt_.substeps : 1;
   const long record_every =
       std::max(per_sample, per_sample * std::lround(opt_.record_interval / (h * static_cast<double>(per_sample))));
-  const std::size_t expected = static_cast<std::size_t>(total / record_every + 2);
-  tr.t.reserve(expected);
-  tr.q.reserve(expected * n_);
-  tr.v.reserve(expected * n_);
-  tr.u.reserve(expected * m_);
-  tr.xc.reserve(expected * nc_);
-  if (tr.has_energy) tr.Hd.reserve(expected);
+  // Samples at k = 0, record_every, 2 record_every, ... and at the final step.
+  const std::size_t samples = static_cast<std::size_t>(total / record_every + 1 +
+                                                       (total % record_every != 0 ? 1 : 0));
+  Resize(tr, samples);
+  std::size_t recorded = 0;
 
   for (long k = 0; k <= total; ++k) {
     const double t = static_cast<double>(k) * h;
     if (k % per_sample == 0) SetSample(t, x);
-    if (k % record_every == 0 || k == total) Record(tr, t, x);
+    if (k % record_every == 0 || k == total) Record(tr, recorded++, t, x);
     if (k == total) break;
     Step(x, h);
-    const std::string bad = CheckState(x);
-    if (!bad.empty()) {
+    if (opt_.mode == SimMode::kSampled && (k + 1) % per_sample == 0) {
+      ctrl_.Advance(x.data() + 2 * n_, e_hold_, h * static_cast<double>(per_sample));
+    }
+    const int bad = FirstBad(x);
+    if (bad >= 0) {
       std::ostringstream s;
-      s << "simulation diverged at t = " << (static_cast<double>(k + 1) * h) << " s: " << bad;
+      s << "simulation diverged at t = " << (static_cast<double>(k + 1) * h)
+        << " s: " << Describe(x, bad);
       result.summary.status = SimStatus::kDiverged;
       result.summary.message = s.str();
       result.summary.t_end = static_cast<double>(k + 1) * h;
       result.summary.steps = steps_;
-      return result;
+      Resize(tr, recorded);
+      return;
     }
   }
   result.summary.t_end = static_cast<double>(total) * h;
   result.summary.steps = steps_;
   result.summary.friction_events = events_;
-  return result;
 }
 
 }  // namespace
 
 SimResult Simulate(const Plant& plant, const Controller& controller, const Scenario& scenario,
                    const SimOptions& options) {
+  SimResult result;
+  Simulate(plant, controller, scenario, options, result);
+  return result;
+}
+
+void Simulate(const Plant& plant, const Controller& controller, const Scenario& scenario,
+              const SimOptions& options, SimResult& result) {
   if (controller.m() != plant.m()) {
     throw InvalidParameter("controller", -1,
                            "the controller has " + std::to_string(controller.m()) +
                                " joints; the plant has " + std::to_string(plant.m()) + " inputs");
   }
   ClosedLoop loop(plant, controller, scenario, options);
-  return loop.Run();
+  loop.Run(result);
 }
 
 }  // namespace pbtune

@@ -16,8 +16,8 @@ parameters:
   spring_stiffness: [9.4, 4.2]    # N m/rad, K_s1, K_s2
 damping: [0.38, 0.30, 0.30, 0.14] # N m s/rad, diag(d_u1, d_u2, d_a1, d_a2)
 friction:                         # dry friction of the motors' drive trains (assumed)
-  motor1: {coulomb: 0.020, breakaway: 0.025, stribeck_velocity: 0.05}  # N m, N m, rad/s
-  motor2: {coulomb: 0.015, breakaway: 0.020, stribeck_velocity: 0.05}  # N m, N m, rad/s
+  motor1: {coulomb: 0.004, breakaway: 0.005, stribeck_velocity: 0.05}  # N m, N m, rad/s
+  motor2: {coulomb: 0.002, breakaway: 0.0025, stribeck_velocity: 0.05}  # N m, N m, rad/s
 actuator:
   limit: [1.0, 1.0]               # N m, |u_i| <= limit_i (assumed; Exp. 2 configs override)
 encoder:

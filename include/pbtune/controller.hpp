@@ -80,6 +80,12 @@ struct Controller {
   void Output(const double* xc, const double* e, double* u) const;
   // xdot_c for state xc and measured error e.
   void Derivative(const double* xc, const double* e, double* xc_dot) const;
+  // The state after dt seconds with the error held at e (zero-order hold on the measurement):
+  // the exact solution where one exists (lag: x_c - e decays as exp(-R_c K_I dt); saturated lag:
+  // sinh(b2 (x_c - e)) decays as exp(-R_c K_I a2 b2 dt); PID without anti-windup: integral + e dt,
+  // filter toward e as exp(-w_c dt)), otherwise RK4 over `substeps` pieces. This is the
+  // discretisation a sampled implementation of the law runs.
+  void Advance(double* xc, const double* e, double dt, int substeps = 4) const;
   // Hbar(e, x_c) of (22) / (30), J. Only for the passive laws.
   double Storage(const double* xc, const double* e) const;
 

@@ -28,8 +28,10 @@ struct DryFriction {
   T SlidingLevel(const T& v) const {
     using std::exp;
     if (stribeck_velocity > T(0.0)) {
-      const T r = v / stribeck_velocity;
-      return coulomb + (breakaway - coulomb) * exp(-r * r);
+      const T r2 = (v / stribeck_velocity) * (v / stribeck_velocity);
+      // exp(-40) < 5e-18: beyond that the dip is below double precision of the level.
+      if (r2 > T(40.0)) return coulomb;
+      return coulomb + (breakaway - coulomb) * exp(-r2);
     }
     return coulomb;
   }

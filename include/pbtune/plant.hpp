@@ -29,6 +29,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "pbtune/friction.hpp"
@@ -82,96 +83,131 @@ struct PlantParams {
 };
 
 // ---- Templated dynamics -------------------------------------------------------------------
+// Kernels write into caller-owned arrays (no allocation: they sit on the simulator's hot path);
+// the VecN versions below wrap them.
+
+// The one kernel of the dynamics: M(q) (row-major n x n) and
+//   F = tau - h(q, qdot) - grad V(q) - D qdot,
+// every force of the Lagrangian form but inertia. Everything else below is built on it.
+template <typename T>
+void DynamicsInto(const PlantParams<T>& p, const T* q, const T* v, const T* tau, T* M, T* F) {
+  using std::cos;
+  using std::sin;
+  const int n = p.n();
+  for (int i = 0; i < n; ++i) {
+    T dv(0.0);
+    for (int j = 0; j < n; ++j) dv += p.damping(i, j) * v[j];
+    F[i] = tau[i] - dv;
+  }
+  for (int i = 0; i < n * n; ++i) M[i] = T(0.0);
+  if (p.family == PlantFamily::kQuanser2Dsfj) {
+    const T c = cos(q[1]), s = sin(q[1]);
+    M[0] = p.a1 + p.a2 + T(2.0) * p.b * c;
+    M[1] = M[4] = p.a2 + p.b * c;
+    M[5] = p.a2;
+    M[10] = p.motor_inertia[0];
+    M[15] = p.motor_inertia[1];
+    const T bs = p.b * s;
+    const T f0 = p.spring[0] * (q[0] - q[2]), f1 = p.spring[1] * (q[1] - q[3]);
+    F[0] += bs * (T(2.0) * v[0] * v[1] + v[1] * v[1]) - f0;  // -h_0 - dV/dq_u1
+    F[1] += -bs * v[0] * v[0] - f1;                           // -h_1 - dV/dq_u2
+    F[2] += f0;
+    F[3] += f1;
+  } else {
+    M[0] = p.inertia;
+    F[0] += p.load_force;
+  }
+}
+
+template <typename T>
+void MassMatrixInto(const PlantParams<T>& p, const T* q, T* M) {
+  T zero[kMaxDof] = {T(0.0), T(0.0), T(0.0), T(0.0)}, F[kMaxDof];
+  DynamicsInto(p, q, zero, zero, M, F);
+}
+
+template <typename T>
+void NetForceInto(const PlantParams<T>& p, const T* q, const T* v, const T* tau, T* F) {
+  T M[kMaxDof * kMaxDof];
+  DynamicsInto(p, q, v, tau, M, F);
+}
+
+// H = 1/2 qdot^T M(q) qdot + V(q), J.
+template <typename T>
+T EnergyOf(const PlantParams<T>& p, const T* q, const T* v) {
+  T M[kMaxDof * kMaxDof];
+  MassMatrixInto(p, q, M);
+  const int n = p.n();
+  T kinetic(0.0);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) kinetic += T(0.5) * v[i] * M[i * n + j] * v[j];
+  if (p.family == PlantFamily::kQuanser2Dsfj) {
+    const T d0 = q[0] - q[2], d1 = q[1] - q[3];
+    return kinetic + T(0.5) * (p.spring[0] * d0 * d0 + p.spring[1] * d1 * d1);
+  }
+  return kinetic - p.load_force * q[0];
+}
 
 template <typename T>
 MatN<T> MassMatrix(const PlantParams<T>& p, const VecN<T>& q) {
-  using std::cos;
-  MatN<T> M = MatN<T>::Zero(p.n(), p.n());
-  if (p.family == PlantFamily::kQuanser2Dsfj) {
-    const T c = cos(q[1]);
-    M(0, 0) = p.a1 + p.a2 + T(2.0) * p.b * c;
-    M(0, 1) = M(1, 0) = p.a2 + p.b * c;
-    M(1, 1) = p.a2;
-    M(2, 2) = p.motor_inertia[0];
-    M(3, 3) = p.motor_inertia[1];
-  } else {
-    M(0, 0) = p.inertia;
-  }
+  MatN<T> M(p.n(), p.n());
+  T buf[kMaxDof * kMaxDof];
+  MassMatrixInto(p, q.data(), buf);
+  for (int i = 0; i < p.n(); ++i)
+    for (int j = 0; j < p.n(); ++j) M(i, j) = buf[i * p.n() + j];
   return M;
 }
 
-// h(q, qdot) of the Lagrangian form above (zero for the single axis).
 template <typename T>
-VecN<T> BiasForces(const PlantParams<T>& p, const VecN<T>& q, const VecN<T>& v) {
-  using std::sin;
-  VecN<T> h = VecN<T>::Zero(p.n());
-  if (p.family == PlantFamily::kQuanser2Dsfj) {
-    const T bs = p.b * sin(q[1]);
-    h[0] = -bs * (T(2.0) * v[0] * v[1] + v[1] * v[1]);
-    h[1] = bs * v[0] * v[0];
-  }
-  return h;
+VecN<T> NetForce(const PlantParams<T>& p, const VecN<T>& q, const VecN<T>& v, const VecN<T>& tau) {
+  VecN<T> F(p.n());
+  NetForceInto(p, q.data(), v.data(), tau.data(), F.data());
+  return F;
 }
 
 template <typename T>
 T PotentialEnergy(const PlantParams<T>& p, const VecN<T>& q) {
-  if (p.family == PlantFamily::kQuanser2Dsfj) {
-    const T d0 = q[0] - q[2], d1 = q[1] - q[3];
-    return T(0.5) * (p.spring[0] * d0 * d0 + p.spring[1] * d1 * d1);
-  }
-  return -p.load_force * q[0];
+  const VecN<T> zero = VecN<T>::Zero(p.n());
+  return EnergyOf(p, q.data(), zero.data());
 }
 
+// grad V(q) = NetForce at rest with no input, negated.
 template <typename T>
 VecN<T> PotentialGradient(const PlantParams<T>& p, const VecN<T>& q) {
-  VecN<T> g(p.n());
-  if (p.family == PlantFamily::kQuanser2Dsfj) {
-    const T f0 = p.spring[0] * (q[0] - q[2]), f1 = p.spring[1] * (q[1] - q[3]);
-    g << f0, f1, -f0, -f1;
-  } else {
-    g[0] = -p.load_force;
-  }
-  return g;
+  return -NetForce(p, q, VecN<T>::Zero(p.n()), VecN<T>::Zero(p.n()));
+}
+
+// h(q, qdot) of the Lagrangian form: what NetForce holds beyond -grad V - D qdot.
+template <typename T>
+VecN<T> BiasForces(const PlantParams<T>& p, const VecN<T>& q, const VecN<T>& v) {
+  const VecN<T> zero = VecN<T>::Zero(p.n());
+  return -NetForce(p, q, v, zero) - PotentialGradient(p, q) - p.damping * v;
 }
 
 // H(q, p) with p = M(q) qdot: 1/2 qdot^T M qdot + V(q). Units: J.
 template <typename T>
 T Energy(const PlantParams<T>& p, const VecN<T>& q, const VecN<T>& v) {
-  return T(0.5) * v.dot(MassMatrix(p, q) * v) + PotentialEnergy(p, q);
+  return EnergyOf(p, q.data(), v.data());
 }
 
-// Smooth forces of the right-hand side: -h - grad V - D qdot + tau, tau = G u + tau_ext - f.
-template <typename T>
-VecN<T> NetForce(const PlantParams<T>& p, const VecN<T>& q, const VecN<T>& v, const VecN<T>& tau) {
-  return tau - BiasForces(p, q, v) - PotentialGradient(p, q) - p.damping * v;
-}
-
-// qddot = M(q)^{-1} (NetForce), friction (if any) already inside tau.
+// qddot = M(q)^{-1} NetForce, friction (if any) already inside tau.
 template <typename T>
 VecN<T> ForwardDynamics(const PlantParams<T>& p, const VecN<T>& q, const VecN<T>& v,
                         const VecN<T>& tau) {
-  const VecN<T> f = NetForce(p, q, v, tau);
-  if (p.family == PlantFamily::kQuanser2Dsfj) {
-    // Block-diagonal M: closed-form inverse of the 2x2 link block.
-    using std::cos;
-    const T c = cos(q[1]);
-    const T m00 = p.a1 + p.a2 + T(2.0) * p.b * c, m01 = p.a2 + p.b * c, m11 = p.a2;
-    const T det = m00 * m11 - m01 * m01;
-    VecN<T> a(4);
-    a << (m11 * f[0] - m01 * f[1]) / det, (m00 * f[1] - m01 * f[0]) / det,
-        f[2] / p.motor_inertia[0], f[3] / p.motor_inertia[1];
-    return a;
-  }
-  VecN<T> a(1);
-  a[0] = f[0] / p.inertia;
-  return a;
+  return MassMatrix(p, q).ldlt().solve(NetForce(p, q, v, tau));
 }
 
 // Inverse dynamics: the generalized force tau that produces qddot at (q, qdot).
 template <typename T>
 VecN<T> InverseDynamics(const PlantParams<T>& p, const VecN<T>& q, const VecN<T>& v,
                         const VecN<T>& a) {
-  return MassMatrix(p, q) * a + BiasForces(p, q, v) + PotentialGradient(p, q) + p.damping * v;
+  return MassMatrix(p, q) * a - NetForce(p, q, v, VecN<T>::Zero(p.n()));
+}
+
+// Pairs (i, j), i < j, of coordinates whose mass-matrix entry M_ij can be nonzero: M is
+// block-diagonal with blocks of at most two coordinates in both families (the 2DSFJ's links).
+inline std::vector<std::pair<int, int>> InertialCouplings(PlantFamily family) {
+  if (family == PlantFamily::kQuanser2Dsfj) return {{0, 1}};
+  return {};
 }
 
 // ---- Plant description (double) ------------------------------------------------------------

@@ -4,9 +4,9 @@
 // * Continuous mode: the controller reads q(t) at every RK4 stage; step `step` (default 0.5 ms,
 //   position error about 1e-9 rad over Experiment 1's 10 s, see README).
 // * Sampled mode (the rig): at t_k = k / sample_rate the controller reads the measured angles
-//   (quantised to the encoder resolution), computes u_k (zero-order hold), and its state is
-//   integrated over the period with that measurement held; the plant takes `substeps` RK4
-//   steps per period.
+//   (quantised to the encoder resolution), computes u_k (zero-order hold), and its state
+//   advances over the period with that measurement held (Controller::Advance, exact where a
+//   closed form exists); the plant takes `substeps` RK4 steps per period.
 // Dry friction is resolved exactly as a hybrid system, not smoothed: a coordinate at rest stays
 // at rest (qdot_i = 0, qddot_i = 0) while its stick force is inside [offset - F_s, offset + F_s];
 // a sliding coordinate keeps its friction direction for a whole step, and when its velocity
@@ -102,5 +102,8 @@ struct SimResult {
 // (Validate them first; loaders do). Never throws on divergence: the summary says it.
 SimResult Simulate(const Plant& plant, const Controller& controller, const Scenario& scenario,
                    const SimOptions& options);
+// The same into `result`, reusing its buffers (a tuner's loop: no allocation after the first run).
+void Simulate(const Plant& plant, const Controller& controller, const Scenario& scenario,
+              const SimOptions& options, SimResult& result);
 
 }  // namespace pbtune
