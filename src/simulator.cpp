@@ -86,67 +86,12 @@ struct StepMode {
   std::array<int, kMaxDof> dir{};  // +1 / -1 sliding with friction, 0 frictionless or stuck
 };
 
-// The mass matrix as blocks of one or two coordinates (InertialCouplings).
-struct MassBlocks {
-  int count{0};
-  std::array<std::array<int, 2>, kMaxDof> block{};  // second index -1 for a 1 x 1 block
-  std::array<int, kMaxDof> size{};
-
-  MassBlocks(PlantFamily family, int n) {
-    std::array<int, kMaxDof> partner;
-    partner.fill(-1);
-    for (const auto& [i, j] : InertialCouplings(family)) partner[i] = j, partner[j] = i;
-    std::array<bool, kMaxDof> done{};
-    for (int i = 0; i < n; ++i) {
-      if (done[i]) continue;
-      const int j = partner[i];
-      block[count] = {i, j};
-      size[count] = j < 0 ? 1 : 2;
-      done[i] = true;
-      if (j >= 0) done[j] = true;
-      ++count;
-    }
-  }
-};
-
-// Solves M a = F - f_stick with a_i = 0 for the stuck coordinates, block by block, and returns
-// the forces that hold the stuck ones: f_S = F_S - M_SF a_F.
-void SolveFree(int n, const MassBlocks& blocks, const double* M, const double* F,
-               const StepMode& mode, double* a, double* stick) {
-  for (int b = 0; b < blocks.count; ++b) {
-    const int i = blocks.block[b][0];
-    if (blocks.size[b] == 1) {
-      if (mode.stuck[i]) {
-        a[i] = 0.0, stick[i] = F[i];
-      } else {
-        a[i] = F[i] / M[i * n + i];
-      }
-      continue;
-    }
-    const int j = blocks.block[b][1];
-    const double mii = M[i * n + i], mjj = M[j * n + j], mij = M[i * n + j];
-    if (!mode.stuck[i] && !mode.stuck[j]) {
-      const double det = mii * mjj - mij * mij;
-      a[i] = (mjj * F[i] - mij * F[j]) / det;
-      a[j] = (mii * F[j] - mij * F[i]) / det;
-    } else if (mode.stuck[i] && mode.stuck[j]) {
-      a[i] = a[j] = 0.0, stick[i] = F[i], stick[j] = F[j];
-    } else {
-      const int s = mode.stuck[i] ? i : j, f = mode.stuck[i] ? j : i;
-      a[s] = 0.0;
-      a[f] = F[f] / M[f * n + f];
-      stick[s] = F[s] - mij * a[f];
-    }
-  }
-}
-
 // The closed loop of one scenario: the immutable descriptions plus the run's workspace.
 class ClosedLoop {
  public:
   ClosedLoop(const Plant& plant, const Controller& ctrl, const Scenario& sc, const SimOptions& opt)
       : plant_(plant), p_(plant.params), ctrl_(ctrl), sc_(sc), opt_(opt),
-        n_(plant.n()), m_(plant.m()), l_(plant.l()), nc_(ctrl.StateSize()),
-        blocks_(plant.params.family, plant.n()) {
+        n_(plant.n()), m_(plant.m()), l_(plant.l()), nc_(ctrl.StateSize()) {
     qa_star_ = sc.target;
     q_star_ = plant.Equilibrium(qa_star_);
     for (int i = 0; i < n_; ++i) {
@@ -207,7 +152,7 @@ class ClosedLoop {
     }
     for (int i = 0; i < m_; ++i) tau[l_ + i] += u[i];
     DynamicsInto(p_, q, v, tau, M, F);
-    SolveFree(n_, blocks_, M, F, mode, dx + n_, stick);
+    SolveMass<double>(p_, M, F, mode.stuck.data(), dx + n_, stick);
     for (int i = 0; i < n_; ++i) dx[i] = mode.stuck[i] ? 0.0 : v[i];
   }
 
@@ -370,7 +315,6 @@ class ClosedLoop {
   const Scenario& sc_;
   const SimOptions& opt_;
   const int n_, m_, l_, nc_;
-  const MassBlocks blocks_;
   Vec qa_star_, q_star_;
   std::array<bool, kMaxDof> has_friction_{};
   // Per-sample inputs of the loop (held over a controller period / a step).

@@ -24,7 +24,6 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <Eigen/Cholesky>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -173,7 +172,8 @@ T PotentialEnergy(const PlantParams<T>& p, const VecN<T>& q) {
 // grad V(q) = NetForce at rest with no input, negated.
 template <typename T>
 VecN<T> PotentialGradient(const PlantParams<T>& p, const VecN<T>& q) {
-  return -NetForce(p, q, VecN<T>::Zero(p.n()), VecN<T>::Zero(p.n()));
+  const VecN<T> zero = VecN<T>::Zero(p.n());
+  return -NetForce(p, q, zero, zero);
 }
 
 // h(q, qdot) of the Lagrangian form: what NetForce holds beyond -grad V - D qdot.
@@ -189,25 +189,58 @@ T Energy(const PlantParams<T>& p, const VecN<T>& q, const VecN<T>& v) {
   return EnergyOf(p, q.data(), v.data());
 }
 
+// Solves M a = F - f for the block-diagonal M of both families (the 2DSFJ's links form the only
+// 2 x 2 block), where every coordinate with stuck[i] is held: a_i = 0, and its holding force
+// f_i = F_i - sum_j M_ij a_j is returned in stick[i]. stuck may be null (nothing held).
+// Closed form, no pivoting: exact derivatives with ceres::Jet.
+template <typename T>
+void SolveMass(const PlantParams<T>& p, const T* M, const T* F, const bool* stuck, T* a,
+               T* stick) {
+  const int n = p.n();
+  const int pi = p.family == PlantFamily::kQuanser2Dsfj ? 0 : -1, pj = pi + 1;
+  auto held = [&](int i) { return stuck != nullptr && stuck[i]; };
+  for (int i = 0; i < n; ++i) {
+    if (i == pi) {
+      const int j = pj;
+      const T mii = M[i * n + i], mjj = M[j * n + j], mij = M[i * n + j];
+      if (!held(i) && !held(j)) {
+        const T det = mii * mjj - mij * mij;
+        a[i] = (mjj * F[i] - mij * F[j]) / det;
+        a[j] = (mii * F[j] - mij * F[i]) / det;
+      } else if (held(i) && held(j)) {
+        a[i] = a[j] = T(0.0), stick[i] = F[i], stick[j] = F[j];
+      } else {
+        const int h = held(i) ? i : j, f = held(i) ? j : i;
+        a[h] = T(0.0);
+        a[f] = F[f] / M[f * n + f];
+        stick[h] = F[h] - mij * a[f];
+      }
+      ++i;  // j = i + 1 is done
+    } else if (held(i)) {
+      a[i] = T(0.0), stick[i] = F[i];
+    } else {
+      a[i] = F[i] / M[i * n + i];
+    }
+  }
+}
+
 // qddot = M(q)^{-1} NetForce, friction (if any) already inside tau.
 template <typename T>
 VecN<T> ForwardDynamics(const PlantParams<T>& p, const VecN<T>& q, const VecN<T>& v,
                         const VecN<T>& tau) {
-  return MassMatrix(p, q).ldlt().solve(NetForce(p, q, v, tau));
+  T M[kMaxDof * kMaxDof], F[kMaxDof];
+  DynamicsInto(p, q.data(), v.data(), tau.data(), M, F);
+  VecN<T> a(p.n());
+  SolveMass<T>(p, M, F, nullptr, a.data(), nullptr);
+  return a;
 }
 
 // Inverse dynamics: the generalized force tau that produces qddot at (q, qdot).
 template <typename T>
 VecN<T> InverseDynamics(const PlantParams<T>& p, const VecN<T>& q, const VecN<T>& v,
                         const VecN<T>& a) {
-  return MassMatrix(p, q) * a - NetForce(p, q, v, VecN<T>::Zero(p.n()));
-}
-
-// Pairs (i, j), i < j, of coordinates whose mass-matrix entry M_ij can be nonzero: M is
-// block-diagonal with blocks of at most two coordinates in both families (the 2DSFJ's links).
-inline std::vector<std::pair<int, int>> InertialCouplings(PlantFamily family) {
-  if (family == PlantFamily::kQuanser2Dsfj) return {{0, 1}};
-  return {};
+  const VecN<T> zero = VecN<T>::Zero(p.n());
+  return MassMatrix(p, q) * a - NetForce(p, q, v, zero);
 }
 
 // ---- Plant description (double) ------------------------------------------------------------

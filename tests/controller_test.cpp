@@ -1,0 +1,248 @@
+// Controllers: the maps (24) <-> (29), the frequency response (24), the storage function and
+// law (10)-(11), the bound (32), the linearisation (34), the exact sampled update, validation.
+#include "pbtune/controller.hpp"
+
+#include <gtest/gtest.h>
+
+#include <complex>
+#include <random>
+
+#include "test_util.hpp"
+
+namespace pbtune {
+namespace {
+
+using test::ErrorOf;
+using test::V2;
+
+TEST(LagMaps, ShapeAndGainsAreInverse) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> K(0.05, 5.0), T(0.05, 5.0), a(1.001, 10.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    const LagShape s{V2(K(rng), K(rng)), V2(T(rng), T(rng)), V2(a(rng), a(rng))};
+    const LagGains g = GainsFromShape(s);
+    const LagShape back = ShapeFromGains(g);
+    for (int i = 0; i < 2; ++i) {
+      EXPECT_NEAR(back.K[i], s.K[i], 1e-12 * s.K[i]);
+      EXPECT_NEAR(back.T[i], s.T[i], 1e-10 * s.T[i]);
+      EXPECT_NEAR(back.alpha[i], s.alpha[i], 1e-10 * s.alpha[i]);
+      // (29) in closed form.
+      EXPECT_DOUBLE_EQ(g.K_P[i], s.K[i]);
+      EXPECT_NEAR(g.K_I[i], (s.alpha[i] - 1) / s.alpha[i] * s.K[i], 1e-15);
+      EXPECT_NEAR(g.R_c[i], 1.0 / ((s.alpha[i] - 1) * s.T[i] * s.K[i]), 1e-9 * g.R_c[i]);
+    }
+  }
+}
+
+TEST(LagMaps, PaperExperimentOneRed) {
+  // K = (0.4, 0.6), T = (0.4, 0.2), alpha = (1.7, 1.01): K_I = 0.7/1.7 * 0.4, R_c = 1/(0.7*0.4*0.4).
+  const LagGains g = GainsFromShape({V2(0.4, 0.6), V2(0.4, 0.2), V2(1.7, 1.01)});
+  EXPECT_NEAR(g.K_I[0], 0.164705882352941, 1e-14);
+  EXPECT_NEAR(g.R_c[0], 8.928571428571429, 1e-12);
+  EXPECT_NEAR(g.K_I[1], 0.00594059405940594, 1e-15);
+  EXPECT_NEAR(g.R_c[1], 833.333333333333, 1e-8);
+}
+
+// Drives the controller with e(t) = sin(w t) (exact RK4 on its own state) and measures the
+// first harmonic of u over whole periods after the transient.
+std::complex<double> MeasuredResponse(const Controller& c, int joint, double w) {
+  const int m = c.m();
+  const double period = 2 * M_PI / w;
+  const double slowest = 1.0 / (c.lag.R_c[joint] * c.lag.K_I[joint]);  // pole time constant
+  const int settle_periods = static_cast<int>(std::ceil(30 * slowest / period)) + 2;
+  const int measure_periods = 4;
+  const int steps_per_period = 4000;
+  const double h = period / steps_per_period;
+  std::vector<double> xc(c.StateSize(), 0.0), k1(xc.size()), k2(xc.size()), k3(xc.size()),
+      k4(xc.size()), tmp(xc.size());
+  std::vector<double> e(m, 0.0), u(m, 0.0);
+  auto deriv = [&](const std::vector<double>& x, double t, std::vector<double>& out) {
+    std::fill(e.begin(), e.end(), 0.0);
+    e[joint] = std::sin(w * t);
+    c.Derivative(x.data(), e.data(), out.data());
+  };
+  std::complex<double> acc = 0;
+  const int total = (settle_periods + measure_periods) * steps_per_period;
+  for (int k = 0; k < total; ++k) {
+    const double t = k * h;
+    if (k >= settle_periods * steps_per_period) {
+      std::fill(e.begin(), e.end(), 0.0);
+      e[joint] = std::sin(w * t);
+      c.Output(xc.data(), e.data(), u.data());
+      acc += u[joint] * std::exp(std::complex<double>(0, -w * t)) * h;
+    }
+    deriv(xc, t, k1);
+    for (size_t i = 0; i < xc.size(); ++i) tmp[i] = xc[i] + 0.5 * h * k1[i];
+    deriv(tmp, t + 0.5 * h, k2);
+    for (size_t i = 0; i < xc.size(); ++i) tmp[i] = xc[i] + 0.5 * h * k2[i];
+    deriv(tmp, t + 0.5 * h, k3);
+    for (size_t i = 0; i < xc.size(); ++i) tmp[i] = xc[i] + h * k3[i];
+    deriv(tmp, t + h, k4);
+    for (size_t i = 0; i < xc.size(); ++i) xc[i] += h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+  }
+  // u = Re(U e^{jwt}) with e = sin(wt) = Re(-j e^{jwt}): U/E = acc * 2 / (T_meas) / (-j).
+  const std::complex<double> U = acc * 2.0 / (measure_periods * period);
+  return U / std::complex<double>(0, -1);
+}
+
+TEST(LagFrequencyResponse, SimulatedSineMatchesTransferFunction24) {
+  const LagShape shape{V2(0.4, 0.6), V2(0.4, 0.2), V2(1.7, 3.0)};
+  const Controller c = MakeLag(GainsFromShape(shape));
+  for (int joint = 0; joint < 2; ++joint) {
+    const double T = shape.T[joint], a = shape.alpha[joint], K = shape.K[joint];
+    // Below the pole, between pole and zero, above the zero.
+    for (double w : {0.1 / (a * T), 1.0 / (std::sqrt(a) * T), 10.0 / T}) {
+      const std::complex<double> s(0, w);
+      const std::complex<double> G = K * (T * s + 1.0) / (a * T * s + 1.0);
+      const std::complex<double> measured = -MeasuredResponse(c, joint, w);  // U = -G E
+      EXPECT_NEAR(std::abs(measured), std::abs(G), 1e-3 * std::abs(G)) << "w = " << w;
+      EXPECT_NEAR(std::arg(measured), std::arg(G), 1e-3) << "w = " << w;
+    }
+  }
+}
+
+TEST(Storage, LawIsMinusGradientOfHbarAsIn11) {
+  // u = -grad_{q_a} Hbar - 2 grad_{x_c} Hbar, xdot_c = -R_c grad_{x_c} Hbar (10)-(11).
+  const LagGains g = GainsFromShape({V2(0.15, 1.2), V2(2.0, 1.0), V2(1.7, 1.01)});
+  const std::vector<Controller> laws = {
+      MakeLag(g), MakeSaturatedLag(g, V2(1.7, 0.29), V2(4.0, 0.7), V2(0.8, 2.8), V2(0.8, 2.8))};
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> d(-2.0, 2.0);
+  for (const Controller& c : laws) {
+    for (int trial = 0; trial < 20; ++trial) {
+      double e[2] = {d(rng), d(rng)}, xc[2] = {d(rng), d(rng)}, u[2], xdot[2];
+      c.Output(xc, e, u);
+      c.Derivative(xc, e, xdot);
+      for (int i = 0; i < 2; ++i) {
+        const double h = 1e-6;
+        double ep[2] = {e[0], e[1]}, em[2] = {e[0], e[1]}, xp[2] = {xc[0], xc[1]},
+               xm[2] = {xc[0], xc[1]};
+        ep[i] += h, em[i] -= h, xp[i] += h, xm[i] -= h;
+        const double dHde = (c.Storage(xc, ep) - c.Storage(xc, em)) / (2 * h);
+        const double dHdx = (c.Storage(xp, e) - c.Storage(xm, e)) / (2 * h);
+        EXPECT_NEAR(u[i], -dHde - 2 * dHdx, 1e-7) << ToString(c.type);
+        EXPECT_NEAR(xdot[i], -c.lag.R_c[i] * dHdx, 1e-6 * (1 + std::abs(xdot[i])));
+      }
+    }
+  }
+}
+
+TEST(SaturatedLag, OutputNeverExceedsBound32) {
+  const LagGains g = GainsFromShape({V2(0.15, 1.2), V2(2.0, 1.0), V2(1.7, 1.01)});
+  const Controller c = MakeSaturatedLag(g, V2(1.7, 0.29), V2(4.0, 0.7), V2(0.8, 2.8), V2(0.8, 2.8));
+  const Vec bound = c.SaturationBound();
+  // The paper's Exp. 2 values: 0.15*1.7 + 0.0618*4 = 0.502 and 1.2*0.29 + 0.0119*0.7 = 0.356 N m.
+  EXPECT_NEAR(bound[0], 0.15 * 1.7 + 0.15 * 0.7 / 1.7 * 4.0, 1e-12);
+  EXPECT_NEAR(bound[1], 1.2 * 0.29 + 1.2 * 0.01 / 1.01 * 0.7, 1e-12);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> d(-1e3, 1e3);
+  for (int trial = 0; trial < 1000; ++trial) {
+    double e[2] = {d(rng), d(rng)}, xc[2] = {d(rng), d(rng)}, u[2];
+    c.Output(xc, e, u);
+    for (int i = 0; i < 2; ++i) EXPECT_LE(std::abs(u[i]), bound[i] * (1 + 1e-15));
+  }
+}
+
+TEST(SaturatedLag, SmallSignalsFollowTheLinearisation34) {
+  const LagGains g = GainsFromShape({V2(0.15, 1.2), V2(2.0, 1.0), V2(1.7, 1.01)});
+  const Controller sat =
+      MakeSaturatedLag(g, V2(1.7, 0.29), V2(4.0, 0.7), V2(0.8, 2.8), V2(0.8, 2.8));
+  const Controller lin = MakeLag(sat.Linearised());
+  EXPECT_NEAR(lin.lag.K_P[0], 0.15 * 1.7 * 0.8, 1e-15);
+  double e[2] = {1e-5, -2e-5}, xc[2] = {3e-5, 1e-5}, us[2], ul[2], xs[2], xl[2];
+  sat.Output(xc, e, us), lin.Output(xc, e, ul);
+  sat.Derivative(xc, e, xs), lin.Derivative(xc, e, xl);
+  // tanh(z) = z (1 - z^2/3 + ...): relative error (beta z)^2 / 3 <= (2.8 * 4e-5)^2 / 3 = 4e-9.
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_NEAR(us[i], ul[i], 5e-9 * std::abs(ul[i]));
+    EXPECT_NEAR(xs[i], xl[i], 5e-9 * std::abs(xl[i]));
+  }
+}
+
+// Advance (the sampled controller's update) against fine RK4 on the same held error.
+TEST(Advance, ExactUpdateMatchesFineIntegration) {
+  const LagGains g = GainsFromShape({V2(0.4, 0.6), V2(0.4, 0.2), V2(1.7, 1.01)});
+  std::vector<Controller> laws = {
+      MakeLag(g), MakeSaturatedLag(g, V2(1.7, 0.29), V2(4.0, 0.7), V2(0.8, 2.8), V2(0.8, 2.8)),
+      MakePid(V2(1.5, 4), V2(1, 2), V2(0.4, 1), V2(100, 100), V2(0.5, 0.35)),
+      MakePid(V2(1.5, 4), V2(1, 2), V2(0.4, 1), V2(100, 100), V2(0.5, 0.35),
+              AntiWindup::kBackCalculation)};
+  for (const Controller& c : laws) {
+    const double e[2] = {0.3, -0.7};
+    std::vector<double> exact = {0.1, -0.2, 0.05, 0.0}, fine = exact;
+    exact.resize(c.StateSize()), fine.resize(c.StateSize());
+    const double dt = 1e-3;  // one period of the 1 kHz loop
+    c.Advance(exact.data(), e, dt);
+    c.Advance(fine.data(), e, dt, 2000);  // 2000 RK4 substeps for the non-closed-form cases
+    // Reference: the explicit midpoint rule on Derivative with a tiny step.
+    std::vector<double> x = {0.1, -0.2, 0.05, 0.0}, k(4);
+    x.resize(c.StateSize());
+    const int steps = 20000;
+    for (int s = 0; s < steps; ++s) {
+      c.Derivative(x.data(), e, k.data());
+      std::vector<double> mid = x;
+      for (int i = 0; i < c.StateSize(); ++i) mid[i] += 0.5 * dt / steps * k[i];
+      c.Derivative(mid.data(), e, k.data());
+      for (int i = 0; i < c.StateSize(); ++i) x[i] += dt / steps * k[i];
+    }
+    for (int i = 0; i < c.StateSize(); ++i) {
+      EXPECT_NEAR(exact[i], x[i], 1e-9) << ToString(c.type) << " state " << i;
+      EXPECT_NEAR(fine[i], x[i], 1e-9) << ToString(c.type) << " state " << i;
+    }
+  }
+}
+
+TEST(Pid, ProportionalDerivativeIntegralTermsAndSaturationAwareness) {
+  const Controller c = MakePid(V2(1.5, 4), V2(1, 2), V2(0.4, 1), V2(100, 100), V2(0.5, 0.35));
+  // Filter at e (no derivative kick), integral 2: u = -G_P e - G_I * 2.
+  const double e[2] = {-1.0, 1.0};
+  const Vec x0 = c.InitialState(V2(-1.0, 1.0));
+  double xc[4] = {2.0, -2.0, x0[2], x0[3]}, u[2];
+  c.Output(xc, e, u);
+  EXPECT_DOUBLE_EQ(u[0], 1.5 - 0.8);
+  EXPECT_DOUBLE_EQ(u[1], -4.0 + 2.0);
+  // Clamping anti-windup stops integrating while saturated in the direction of the error.
+  Controller clamp = c;
+  clamp.anti_windup = AntiWindup::kClamping;
+  double big_e[2] = {-1.0, 1.0}, xdot[4];
+  double wound[4] = {-2.0, 2.0, -1.0, 1.0};  // u = 1.5 + 0.8 > 0.5, integrating e < 0 raises u
+  clamp.Derivative(wound, big_e, xdot);
+  EXPECT_EQ(xdot[0], 0.0);
+  c.Derivative(wound, big_e, xdot);
+  EXPECT_EQ(xdot[0], -1.0);
+}
+
+TEST(Validation, RulesNameJointAndRule) {
+  EXPECT_NE(ErrorOf<InvalidParameter>([] {
+              GainsFromShape({V2(0.4, 0.6), V2(0.4, 0.2), V2(1.7, 0.9)});
+            }).find("alpha of joint 2 is 0.9; a lag compensator needs alpha > 1"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf<InvalidParameter>([] {
+              GainsFromShape({V2(-0.4, 0.6), V2(0.4, 0.2), V2(1.7, 1.1)});
+            }).find("K of joint 1 is -0.4; it must be positive"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf<InvalidParameter>([] {
+              GainsFromShape({V2(0.4, 0.6), V2(0.0, 0.2), V2(1.7, 1.1)});
+            }).find("T of joint 1 is 0"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf<InvalidParameter>([] {
+              MakeLag({V2(0.4, 0.6), V2(0.5, 0.1), V2(1, 1)}).Validate();
+            }).find("K_I of joint 1 is 0.5; a lag compensator needs K_P > K_I"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf<InvalidParameter>([] {
+              const LagGains g{V2(0.4, 0.6), V2(0.1, 0.1), V2(1, 1)};
+              MakeSaturatedLag(g, V2(1, 1), V2(1, -1), V2(1, 1), V2(1, 1)).Validate();
+            }).find("alpha_2 of joint 2 is -1"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf<InvalidParameter>([] {
+              MakePid(V2(1, -1), V2(1, 1), V2(1, 1), V2(100, 100), V2(1, 1)).Validate();
+            }).find("G_P of joint 2 is -1; it must be >= 0"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf<InvalidParameter>([] {
+              MakePid(V2(1, 1), V2(1, 1), V2(1, 1), V2(0, 100), V2(1, 1)).Validate();
+            }).find("derivative_cutoff of joint 1 is 0"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace pbtune

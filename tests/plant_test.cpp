@@ -1,0 +1,160 @@
+// Plant dynamics: energy balance (the Coriolis term is consistent with M), equilibria (5),
+// and ceres::Jet derivatives of the templated dynamics against finite differences.
+#include "pbtune/plant.hpp"
+
+#include <ceres/jet.h>
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "test_util.hpp"
+
+namespace pbtune {
+namespace {
+
+Vec Random(std::mt19937& rng, int n, double scale) {
+  std::uniform_real_distribution<double> d(-scale, scale);
+  Vec v(n);
+  for (int i = 0; i < n; ++i) v[i] = d(rng);
+  return v;
+}
+
+std::vector<Plant> Plants() {
+  Plant single = MakeSingleAxis(JointKind::kRevolute, 0.02, 0.1);
+  single.params.load_force = 0.3;
+  return {MakeQuanser2Dsfj(), single};
+}
+
+TEST(Dynamics, PowerBalanceHoldsAlongTheFlow) {
+  // dH/dt along qddot = ForwardDynamics equals qdot^T (tau - D qdot): the work of the input minus
+  // the viscous loss. Checked with a dual number in the direction (qdot, qddot).
+  using J = ceres::Jet<double, 1>;
+  std::mt19937 rng(1);
+  for (const Plant& plant : Plants()) {
+    const PlantParams<J> pj = plant.params.Cast<J>();
+    for (int trial = 0; trial < 20; ++trial) {
+      const int n = plant.n();
+      const Vec q = Random(rng, n, 3.0), v = Random(rng, n, 2.0), tau = Random(rng, n, 1.0);
+      const Vec a = ForwardDynamics(plant.params, q, v, tau);
+      VecN<J> qj(n), vj(n);
+      for (int i = 0; i < n; ++i) {
+        qj[i] = J(q[i], 0), qj[i].v[0] = v[i];
+        vj[i] = J(v[i], 0), vj[i].v[0] = a[i];
+      }
+      const double Hdot = Energy(pj, qj, vj).v[0];
+      const double power = v.dot(tau - plant.params.damping * v);
+      EXPECT_NEAR(Hdot, power, 1e-12 * (1 + std::abs(power))) << plant.name;
+    }
+  }
+}
+
+TEST(Dynamics, InverseOfForward) {
+  std::mt19937 rng(2);
+  for (const Plant& plant : Plants()) {
+    const int n = plant.n();
+    const Vec q = Random(rng, n, 3.0), v = Random(rng, n, 2.0), tau = Random(rng, n, 1.0);
+    const Vec a = ForwardDynamics(plant.params, q, v, tau);
+    EXPECT_LT((InverseDynamics(plant.params, q, v, a) - tau).norm(), 1e-12);
+  }
+}
+
+TEST(Dynamics, QuanserMassMatrixAndEquilibria) {
+  const Plant p = MakeQuanser2Dsfj();
+  Vec q = Vec::Zero(4);
+  q[1] = M_PI / 3;  // cos = 1/2
+  const Mat M = MassMatrix(p.params, q);
+  EXPECT_NEAR(M(0, 0), 0.068 + 0.013 + 0.018, 1e-15);
+  EXPECT_NEAR(M(0, 1), 0.013 + 0.009, 1e-15);
+  EXPECT_DOUBLE_EQ(M(2, 2), 0.042);
+  EXPECT_DOUBLE_EQ(M(3, 3), 0.0070);
+  EXPECT_EQ(M(0, 2), 0.0);
+  // (5): q_u = q_a is assignable, grad_{q_u} V = 0 there; the configuration is at rest.
+  const Vec qs = p.Equilibrium(test::V2(1.0, -1.0));
+  EXPECT_EQ(qs, (Vec(4) << 1.0, -1.0, 1.0, -1.0).finished());
+  EXPECT_LT(PotentialGradient(p.params, qs).norm(), 1e-15);
+  const Vec zero = Vec::Zero(4);
+  EXPECT_LT(ForwardDynamics(p.params, qs, zero, zero).norm(), 1e-15);
+  // Spring torque on the motor opposes the link's: grad_{q_a} V = -K_s (q_u - q_a).
+  Vec qd = Vec::Zero(4);
+  qd[0] = 0.1;
+  const Vec g = PotentialGradient(p.params, qd);
+  EXPECT_NEAR(g[0], 0.94, 1e-15);
+  EXPECT_NEAR(g[2], -0.94, 1e-15);
+}
+
+// Derivatives of qddot with respect to q, qdot and the parameters, Jet against central
+// differences, at the equilibrium, near zero velocity and at random states.
+TEST(Dynamics, JetDerivativesMatchFiniteDifferences) {
+  constexpr int kN = 4, kParams = 6;  // q (4), then a1, a2, b, I_1, K_s2, d_a1
+  using J = ceres::Jet<double, kN + kN + kParams>;
+  const Plant plant = MakeQuanser2Dsfj();
+  std::mt19937 rng(5);
+  std::vector<std::pair<Vec, Vec>> states = {
+      {plant.Equilibrium(test::V2(1.0, -1.0)), Vec::Zero(4)},
+      {Random(rng, 4, 1.0), Random(rng, 4, 1e-6)},
+  };
+  for (int i = 0; i < 4; ++i) states.push_back({Random(rng, 4, 3.0), Random(rng, 4, 3.0)});
+  const Vec tau = (Vec(4) << 0.0, 0.0, 0.2, -0.1).finished();
+
+  auto accel = [&](const Vec& q, const Vec& v, const std::array<double, kParams>& th) {
+    PlantParams<double> p = plant.params;
+    p.a1 = th[0], p.a2 = th[1], p.b = th[2], p.motor_inertia[0] = th[3], p.spring[1] = th[4];
+    p.damping(2, 2) = th[5];
+    return ForwardDynamics(p, q, v, tau);
+  };
+  const std::array<double, kParams> th0 = {0.068, 0.013, 0.018, 0.042, 4.2, 0.30};
+  for (const auto& [q, v] : states) {
+    PlantParams<J> pj = plant.params.Cast<J>();
+    pj.a1 = J(th0[0], 8), pj.a2 = J(th0[1], 9), pj.b = J(th0[2], 10);
+    pj.motor_inertia[0] = J(th0[3], 11), pj.spring[1] = J(th0[4], 12);
+    pj.damping(2, 2) = J(th0[5], 13);
+    VecN<J> qj(4), vj(4), tj(4);
+    for (int i = 0; i < 4; ++i) qj[i] = J(q[i], i), vj[i] = J(v[i], 4 + i), tj[i] = J(tau[i]);
+    const VecN<J> aj = ForwardDynamics(pj, qj, vj, tj);
+    for (int k = 0; k < kN + kN + kParams; ++k) {
+      Vec qp = q, qm = q, vp = v, vm = v;
+      std::array<double, kParams> tp = th0, tm = th0;
+      double h;
+      if (k < 4) {
+        h = 1e-6, qp[k] += h, qm[k] -= h;
+      } else if (k < 8) {
+        h = 1e-6, vp[k - 4] += h, vm[k - 4] -= h;
+      } else {
+        h = 1e-7 * th0[k - 8], tp[k - 8] += h, tm[k - 8] -= h;
+      }
+      const Vec fd = (accel(qp, vp, tp) - accel(qm, vm, tm)) / (2 * h);
+      for (int i = 0; i < 4; ++i) {
+        EXPECT_NEAR(aj[i].v[k], fd[i], 1e-6 * (1 + std::abs(fd[i])))
+            << "d qddot_" << i << " / d x_" << k;
+      }
+    }
+  }
+}
+
+TEST(Validation, PlantRulesNameTheQuantity) {
+  using test::ErrorOf;
+  Plant p = MakeQuanser2Dsfj();
+  p.params.motor_inertia[1] = -1;
+  EXPECT_NE(ErrorOf<InvalidParameter>([&] { p.Validate(); }).find("motor inertia I_2 is -1"),
+            std::string::npos);
+  p = MakeQuanser2Dsfj();
+  p.params.b = 0.05;  // a1 a2 = 8.8e-4 < b^2
+  EXPECT_NE(ErrorOf<InvalidParameter>([&] { p.Validate(); }).find("a1 a2 > b^2"),
+            std::string::npos);
+  p = MakeQuanser2Dsfj();
+  p.params.friction[2].coulomb = 0.01, p.params.friction[2].breakaway = 0.005;
+  EXPECT_NE(ErrorOf<InvalidParameter>([&] { p.Validate(); })
+                .find("breakaway level of motor1 is 0.005; it must be >= the Coulomb level 0.01"),
+            std::string::npos);
+  p = MakeQuanser2Dsfj();
+  p.params.damping(3, 3) = -0.1;
+  EXPECT_NE(ErrorOf<InvalidParameter>([&] { p.Validate(); }).find("damping of motor2 is -0.1"),
+            std::string::npos);
+  p = MakeQuanser2Dsfj();
+  p.actuator.limit[0] = 0;
+  EXPECT_NE(ErrorOf<InvalidParameter>([&] { p.Validate(); }).find("actuator limit of motor1 is 0"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace pbtune
