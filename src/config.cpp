@@ -188,9 +188,11 @@ Controller ParseController(const YamlNode& node, const Plant& plant) {
     if (type == "lag") {
       c = MakeLag(g);
     } else {
-      c = MakeSaturatedLag(g, node.Child("alpha_1").Vector(m), node.Child("alpha_2").Vector(m),
-                           node.Child("beta_1", "1/rad").Vector(m),
-                           node.Child("beta_2", "1/rad").Vector(m));
+      const Vec a1 = node.Child("alpha_1", "dimensionless").Vector(m);
+      const Vec a2 = node.Child("alpha_2", "dimensionless").Vector(m);
+      const Vec b1 = node.Child("beta_1", "1/rad").Vector(m);
+      const Vec b2 = node.Child("beta_2", "1/rad").Vector(m);
+      c = MakeSaturatedLag(g, a1, a2, b1, b2);
     }
   } else if (type == "pid") {
     node.CheckKeys({"type", "units", "G_P", "G_D", "G_I", "derivative_cutoff", "anti_windup",
@@ -208,8 +210,9 @@ Controller ParseController(const YamlNode& node, const Plant& plant) {
         a->Fail("expected none, clamping or back_calculation, got '" + s + "'");
       }
     }
-    c = MakePid(gain("G_P", "N m/rad"), gain("G_D", "N m s/rad"), gain("G_I", "N m/(rad s)"),
-                cutoff, plant.actuator.limit, aw);
+    const Vec gp = gain("G_P", "N m/rad"), gd = gain("G_D", "N m s/rad");
+    const Vec gi = gain("G_I", "N m/(rad s)");
+    c = MakePid(gp, gd, gi, cutoff, plant.actuator.limit, aw);
     if (auto tt = node.Find("tracking_time")) c.tracking_time = tt->Vector(m, "s");
   } else {
     node.Child("type").Fail("unknown controller type '" + type +

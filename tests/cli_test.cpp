@@ -1,1 +1,137 @@
+// The pbtune command line: exit statuses, files written (atomically, never on failure), formats.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "test_util.hpp"
+
+namespace pbtune {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int status;
+  std::string out, err;
+};
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::path(::testing::TempDir()) /
+           ("pbtune_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  CliRun Pbtune(const std::string& args) {
+    const std::string out = (dir_ / "stdout").string(), err = (dir_ / "stderr").string();
+    const std::string cmd = std::string(PBTUNE_CLI) + " " + args + " >" + out + " 2>" + err;
+    const int raw = std::system(cmd.c_str());
+    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, Read(out), Read(err)};
+  }
+  static std::string Read(const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }
+  std::string Path(const std::string& name) const { return (dir_ / name).string(); }
+  std::string Paper(const std::string& name) const {
+    return test::SourcePath("configs/paper/" + name + ".yaml");
+  }
+  // A copy of a shipped config with textual replacements (from, to).
+  std::string WriteConfig(const std::string& name,
+                          const std::vector<std::pair<std::string, std::string>>& edits,
+                          const std::string& base = "exp1_red") {
+    std::string text = Read(Paper(base));
+    for (const auto& [from, to] : edits) text.replace(text.find(from), from.size(), to);
+    text.replace(text.find("../plants/"), 10, test::SourcePath("configs/plants/"));
+    std::ofstream(Path(name)) << text;
+    return Path(name);
+  }
+  fs::path dir_;
+};
+
+TEST_F(Cli, SimulateWritesTrajectoryAndMetrics) {
+  const CliRun r = Pbtune("simulate " + Paper("exp1_red") + " -o " + Path("t.csv") +
+                       " --metrics-json " + Path("m.json"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("K_P = (0.4, 0.6)"), std::string::npos) << "both gain forms reported";
+  EXPECT_NE(r.out.find("K = (0.4, 0.6) N m/rad, T = (0.4, 0.2) s, alpha = (1.7, 1.01)"),
+            std::string::npos)
+      << r.out;
+  std::ifstream csv(Path("t.csv"));
+  std::string header, line;
+  std::getline(csv, header);
+  EXPECT_EQ(header,
+            "t[s],q_link1[rad],q_link2[rad],q_motor1[rad],q_motor2[rad],v_link1[rad/s],"
+            "v_link2[rad/s],v_motor1[rad/s],v_motor2[rad/s],u_motor1[N m],u_motor2[N m],"
+            "xc1[rad],xc2[rad],H_d[J]");
+  int rows = 0;
+  while (std::getline(csv, line)) {
+    ++rows;
+    EXPECT_EQ(line.find("nan"), std::string::npos);
+  }
+  EXPECT_EQ(rows, 10001);  // 10 s at 1 kHz, both ends
+  const nlohmann::json m = nlohmann::json::parse(Read(Path("m.json")));
+  const auto& link1 = m["scenarios"]["step"]["coordinates"][0];
+  EXPECT_EQ(link1["name"], "link1");
+  EXPECT_GE(link1["steady_state_error_rad"].get<double>(), 0.0);
+  EXPECT_EQ(m["controller"]["type"], "lag");
+  EXPECT_NEAR(m["controller"]["R_c_rad_per_Nms"][0].get<double>(), 8.928571428571429, 1e-12);
+}
+
+TEST_F(Cli, SeveralScenariosGetOneTrajectoryEach) {
+  ASSERT_EQ(Pbtune("simulate " + Paper("exp2_pid") + " -o " + Path("t.csv")).status, 0);
+  EXPECT_TRUE(fs::exists(Path("t_step.csv")));
+  EXPECT_TRUE(fs::exists(Path("t_clamp.csv")));
+  ASSERT_EQ(Pbtune("simulate " + Paper("exp2_pid") + " --scenario clamp -o " + Path("c.csv")).status, 0);
+  EXPECT_TRUE(fs::exists(Path("c.csv")));
+}
+
+TEST_F(Cli, BadInputExitsTwoWithOneLineAndWritesNothing) {
+  const std::string bad = WriteConfig("bad.yaml", {{"alpha: [1.7, 1.01]", "alpha: [1.7, 0.9]"}});
+  CliRun r = Pbtune("simulate " + bad + " -o " + Path("t.csv") + " --metrics-json " + Path("m.json"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "pbtune: " + bad +
+                       ":10:16: controller.alpha[1]: alpha of joint 2 is 0.9; a lag compensator "
+                       "needs alpha > 1\n");
+  EXPECT_FALSE(fs::exists(Path("t.csv")));
+  EXPECT_FALSE(fs::exists(Path("m.json")));
+
+  r = Pbtune("simulate " + Path("missing.yaml"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "pbtune: " + Path("missing.yaml") + ": cannot open file\n");
+
+  r = Pbtune("simulate " + Paper("exp1_red") + " --scenario walk");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("no scenario named 'walk' (scenarios: step)"), std::string::npos);
+
+  EXPECT_EQ(Pbtune("").status, 2);
+  EXPECT_EQ(Pbtune("simulate").status, 2);
+  EXPECT_EQ(Pbtune("--help").status, 0);
+}
+
+TEST_F(Cli, DivergenceExitsThreeAndWritesNothing) {
+  // K = 1e4 N m/rad on the 0.007 kg m^2 motor, unclamped: w ~ 1.2e3 rad/s, beyond RK4 at 1 ms.
+  const std::string cfg = WriteConfig(
+      "stiff.yaml", {{"K: [0.4, 0.6]", "K: [0.4, 1.0e4]"},
+                     {"plant: ../plants/quanser_2dsfj.yaml",
+                      "plant: {file: ../plants/quanser_2dsfj.yaml, actuator_limit: [1e9, 1e9]}"}});
+  const CliRun r = Pbtune("simulate " + cfg + " -o " + Path("t.csv") + " --metrics-json " + Path("m.json"));
+  EXPECT_EQ(r.status, 3) << r.out << r.err;
+  EXPECT_NE(r.err.find("numerical failure"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("simulation diverged at t = "), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(Path("t.csv")));
+  EXPECT_FALSE(fs::exists(Path("m.json")));
+  for (const auto& e : fs::directory_iterator(dir_)) {
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << "no temporary left";
+  }
+}
+
+}  // namespace
+}  // namespace pbtune
