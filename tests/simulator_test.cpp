@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <sstream>
 
 #include "pbtune/config.hpp"
 #include "pbtune/metrics.hpp"
@@ -42,7 +43,9 @@ TEST(ContinuousMode, MatchesTightReferenceWithin1e6OverExperiment1) {
     ASSERT_TRUE(r.summary.usable() && ref.summary.usable());
     const double err = MaxPositionDifference(r.trajectory, ref.trajectory);
     EXPECT_LT(err, 1e-6) << name;
-    RecordProperty(std::string(name) + "_max_position_error_rad", std::to_string(err));
+    std::ostringstream value;
+    value << err;
+    RecordProperty(std::string(name) + "_max_position_error_rad", value.str());
   }
 }
 
