@@ -13,6 +13,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Ceres 2.1 REQUIRED)
+find_package(tinyxml2 REQUIRED)
 
 add_library(pbtune_warnings INTERFACE)
 target_compile_options(pbtune_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
@@ -26,6 +27,8 @@ add_library(pbtune
   src/yaml_reader.cpp
   src/config.cpp
   src/output.cpp
+  src/verify.cpp
+  src/verify_output.cpp
 )
 add_library(pbtune::pbtune ALIAS pbtune)
 target_include_directories(pbtune PUBLIC
@@ -34,11 +37,12 @@ target_include_directories(pbtune PUBLIC
 target_compile_features(pbtune PUBLIC cxx_std_17)
 target_compile_definitions(pbtune PUBLIC PBTUNE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(pbtune PUBLIC Eigen3::Eigen PRIVATE yaml-cpp nlohmann_json::nlohmann_json
-                      pbtune_warnings)
+                      tinyxml2::tinyxml2 pbtune_warnings)
 
 add_executable(pbtune_cli
   src/cli/main.cpp
   src/cli/simulate_command.cpp
+  src/cli/verify_command.cpp
 )
 set_target_properties(pbtune_cli PROPERTIES OUTPUT_NAME pbtune)
 target_link_libraries(pbtune_cli PRIVATE pbtune CLI11::CLI11 nlohmann_json::nlohmann_json
@@ -48,11 +52,11 @@ if(PBTUNE_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
-  set(PBTUNE_TESTS plant controller simulator metrics config cli)
+  set(PBTUNE_TESTS plant controller simulator metrics config verify cli)
   foreach(name IN LISTS PBTUNE_TESTS)
     add_executable(${name}_test tests/${name}_test.cpp)
     target_link_libraries(${name}_test PRIVATE pbtune GTest::gtest_main Ceres::ceres
-                          nlohmann_json::nlohmann_json pbtune_warnings)
+                          nlohmann_json::nlohmann_json tinyxml2::tinyxml2 pbtune_warnings)
     target_compile_definitions(${name}_test PRIVATE
       PBTUNE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
       PBTUNE_CLI="$<TARGET_FILE:pbtune_cli>")

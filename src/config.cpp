@@ -147,7 +147,8 @@ Plant ParsePlantEntry(const YamlNode& entry, std::string& plant_path) {
   return plant;
 }
 
-Controller ParseController(const YamlNode& node, const Plant& plant) {
+Controller ParseController(const YamlNode& node, const Plant& plant, GainRules rules) {
+  const bool enforce = rules == GainRules::kEnforce;
   const std::string type = node.Child("type", "lag, saturated_lag or pid").String();
   const int m = plant.m();
   std::string unit = plant.ForceUnit();
@@ -178,7 +179,8 @@ Controller ParseController(const YamlNode& node, const Plant& plant) {
       s.K = gain("K", "N m/rad");
       s.T = node.Child("T", "s").Vector(m, "s");
       s.alpha = node.Child("alpha", "dimensionless, > 1").Vector(m);
-      g = WithLocation(node, [&] { return GainsFromShape(s); });
+      g = enforce ? WithLocation(node, [&] { return GainsFromShape(s); })
+                  : GainsFromShapeUnchecked(s);
     } else {
       g.K_P = gain("K_P", "N m/rad");
       g.K_I = gain("K_I", "N m/rad");
@@ -218,8 +220,22 @@ Controller ParseController(const YamlNode& node, const Plant& plant) {
     node.Child("type").Fail("unknown controller type '" + type +
                             "' (expected lag, saturated_lag or pid)");
   }
-  WithLocation(node, [&] { c.Validate(); });
+  if (enforce) WithLocation(node, [&] { c.Validate(); });
   return c;
+}
+
+ExpectedFailures ParseExpectedFailures(const YamlNode& node) {
+  ExpectedFailures out;
+  for (const auto& [check, reason] : node.Items()) out.emplace_back(check, reason.String());
+  return out;
+}
+
+// The controller entry of a simulate config: inline, or the path of a gain file.
+Controller ParseControllerEntry(const YamlNode& node, const Plant& plant, GainRules rules) {
+  if (node.IsScalar()) {
+    return LoadGainFile(ResolvePath(node.file(), node.String()), plant, rules).controller;
+  }
+  return ParseController(node, plant, rules);
 }
 
 SimOptions ParseOptions(const YamlNode& node) {
@@ -283,6 +299,28 @@ Scenario ParseScenario(const std::string& name, const YamlNode& node, const Plan
 
 Plant LoadPlantFile(const std::string& path) { return ParsePlant(YamlNode::LoadFile(path)); }
 
+std::string GainFilePlantPath(const std::string& path) {
+  const YamlNode root = YamlNode::LoadFile(path);
+  auto plant = root.Find("plant");
+  return plant ? ResolvePath(path, plant->String()) : std::string();
+}
+
+GainFile LoadGainFile(const std::string& path, const Plant& plant, GainRules rules) {
+  const YamlNode root = YamlNode::LoadFile(path);
+  // derived, margins, cost and provenance are what a tuner reports; they are read back as text.
+  root.CheckKeys({"description", "plant", "controller", "target", "expected_failures", "derived",
+                  "margins", "cost", "provenance"});
+  GainFile g;
+  g.path = path;
+  if (auto p = root.Find("plant")) g.plant_path = ResolvePath(path, p->String());
+  g.controller = ParseController(root.Child("controller"), plant, rules);
+  if (auto t = root.Find("target")) g.target = t->Vector(plant.m(), plant.PositionUnit());
+  if (auto e = root.Find("expected_failures")) g.expected_failures = ParseExpectedFailures(*e);
+  return g;
+}
+
+bool IsSimulateConfig(const std::string& path) { return YamlNode::LoadFile(path).Has("scenarios"); }
+
 const Scenario& SimulateConfig::FindScenario(const std::string& name) const {
   for (const auto& s : scenarios) {
     if (s.name == name) return s;
@@ -292,13 +330,15 @@ const Scenario& SimulateConfig::FindScenario(const std::string& name) const {
   throw InputError(path + ": no scenario named '" + name + "' (scenarios: " + list + ")");
 }
 
-SimulateConfig LoadSimulateConfig(const std::string& path) {
+SimulateConfig LoadSimulateConfig(const std::string& path, GainRules rules) {
   const YamlNode root = YamlNode::LoadFile(path);
-  root.CheckKeys({"description", "plant", "controller", "simulation", "metrics", "scenarios"});
+  root.CheckKeys({"description", "plant", "controller", "simulation", "metrics", "scenarios",
+                  "expected_failures"});
   SimulateConfig cfg;
   cfg.path = path;
   cfg.plant = ParsePlantEntry(root.Child("plant", "a plant file path"), cfg.plant_path);
-  cfg.controller = ParseController(root.Child("controller"), cfg.plant);
+  cfg.controller = ParseControllerEntry(root.Child("controller"), cfg.plant, rules);
+  if (auto e = root.Find("expected_failures")) cfg.expected_failures = ParseExpectedFailures(*e);
   if (auto sim = root.Find("simulation")) cfg.options = ParseOptions(*sim);
   if (auto met = root.Find("metrics")) {
     met->CheckKeys({"final_window", "settling_band"});

@@ -86,6 +86,10 @@ LagGains GainsFromShape(const LagShape& s) {
                                  "; a lag compensator needs alpha > 1");
     }
   }
+  return GainsFromShapeUnchecked(s);
+}
+
+LagGains GainsFromShapeUnchecked(const LagShape& s) {
   LagGains g;
   g.K_P = s.K;
   g.K_I = ((s.alpha.array() - 1.0) / s.alpha.array() * s.K.array()).matrix();
@@ -106,6 +110,10 @@ LagShape ShapeFromGains(const LagGains& g) {
                                  ")");
     }
   }
+  return ShapeFromGainsUnchecked(g);
+}
+
+LagShape ShapeFromGainsUnchecked(const LagGains& g) {
   LagShape s;
   s.K = g.K_P;
   const auto diff = (g.K_P - g.K_I).array();

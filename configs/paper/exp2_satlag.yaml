@@ -14,6 +14,9 @@ controller:
   alpha_2: [4.0, 0.7]  # 1
   beta_1: [0.8, 2.8]   # 1/rad
   beta_2: [0.8, 2.8]   # 1/rad
+# The paper's values break their own bound (32) by 0.4 % and 1.8 %: pbtune verify reports it.
+expected_failures:
+  input_bound: "paper's Exp. 2 gains: K_P alpha_1 + K_I alpha_2 = (0.502, 0.356) N m > limits (0.5, 0.35) N m"
 simulation:
   mode: sampled
   sample_rate: 1000    # Hz, controller rate with zero-order hold

@@ -17,8 +17,31 @@ namespace pbtune {
 // A plant file (configs/plants/*.yaml).
 Plant LoadPlantFile(const std::string& path);
 
-// A simulate config (configs/paper/*.yaml): plant (file + overrides), controller, simulation
-// options, metric options and named scenarios.
+// Whether loading enforces the controller's rules (alpha > 1, positive gains). `verify` loads
+// without them, so that it can report a broken file check by check instead of refusing it.
+enum class GainRules { kEnforce, kReport };
+
+// Checks a file is meant to fail, with the reason (key `expected_failures: {check: reason}`).
+using ExpectedFailures = std::vector<std::pair<std::string, std::string>>;
+
+// A gain file (configs/gains/*.yaml; written by `tune`): a controller section in the schema of
+// a simulate config's, plus optional `plant` (path, relative to the file), `target` (q_a*, for
+// verify), `expected_failures`, and informational sections a tuner writes.
+struct GainFile {
+  std::string path;
+  std::string plant_path;  // empty when the file names none
+  Controller controller;
+  Vec target;              // empty when the file gives none
+  ExpectedFailures expected_failures;
+};
+// Loads a gain file for `plant`; `plant_override` (when not empty) replaces the file's plant.
+GainFile LoadGainFile(const std::string& path, const Plant& plant,
+                      GainRules rules = GainRules::kEnforce);
+// The plant path a gain file names (resolved), or "" when it names none.
+std::string GainFilePlantPath(const std::string& path);
+
+// A simulate config (configs/paper/*.yaml): plant (file + overrides), controller (inline or the
+// path of a gain file), simulation options, metric options and named scenarios.
 struct SimulateConfig {
   std::string path;
   std::string plant_path;
@@ -27,9 +50,14 @@ struct SimulateConfig {
   SimOptions options;
   MetricOptions metrics;
   std::vector<Scenario> scenarios;
+  ExpectedFailures expected_failures;
 
   const Scenario& FindScenario(const std::string& name) const;  // throws InputError
 };
-SimulateConfig LoadSimulateConfig(const std::string& path);
+SimulateConfig LoadSimulateConfig(const std::string& path, GainRules rules = GainRules::kEnforce);
+
+// True when the YAML file at `path` is a simulate config (it has `scenarios`), false for a gain
+// file. Throws InputError when it cannot be read.
+bool IsSimulateConfig(const std::string& path);
 
 }  // namespace pbtune

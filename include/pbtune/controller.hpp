@@ -56,6 +56,10 @@ struct LagGains {
 LagGains GainsFromShape(const LagShape& shape);
 // (24): gains -> shape. Throws InvalidParameter (keys K_P, K_I, R_c) unless all > 0, K_P > K_I.
 LagShape ShapeFromGains(const LagGains& gains);
+// The same maps without the checks, for reporting on gains that break them (`verify`): the
+// results may be negative or infinite (alpha = 1 gives R_c = inf).
+LagGains GainsFromShapeUnchecked(const LagShape& shape);
+LagShape ShapeFromGainsUnchecked(const LagGains& gains);
 
 struct Controller {
   ControllerType type{ControllerType::kLag};

@@ -8,6 +8,7 @@
 #include "pbtune/config.hpp"
 #include "pbtune/metrics.hpp"
 #include "pbtune/simulator.hpp"
+#include "pbtune/verify.hpp"
 
 namespace pbtune {
 
@@ -26,5 +27,15 @@ nlohmann::json ControllerJson(const Controller& controller);
 // Fixed-width metrics table for the terminal.
 std::string MetricsTable(const Plant& plant, const Scenario& scenario, const Metrics& metrics);
 std::string ControllerSummary(const Plant& plant, const Controller& controller);
+
+// ---- verify (src/verify_output.cpp) ----
+// One line per check: status, id, joint, quantity = value relation bound unit, margin; a failing
+// check listed in `expected` carries "(expected: reason)".
+std::string VerifyTable(const VerifyReport& report, const ExpectedFailures& expected);
+nlohmann::json VerifyJson(const VerifyReport& report, const std::string& file,
+                          const ExpectedFailures& expected);
+// JUnit XML: one <testcase> per check and joint (classname pbtune.verify.<id>), <failure> for
+// FAIL, <skipped> for SKIP.
+std::string VerifyJunit(const VerifyReport& report, const std::string& file);
 
 }  // namespace pbtune

@@ -16,5 +16,6 @@ constexpr int kExitBadInput = 2;
 constexpr int kExitNumerical = 3;
 
 void AddSimulateCommand(CLI::App& app, Action& action);
+void AddVerifyCommand(CLI::App& app, Action& action);
 
 }  // namespace pbtune::cli

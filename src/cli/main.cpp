@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("pbtune ") + PBTUNE_VERSION);
   Action action;
   AddSimulateCommand(app, action);
+  AddVerifyCommand(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,10 @@
+# Gain file: Experiment 2 PID baseline of Hamada et al. 2020 (no passivity certificate exists).
+# Units: G_P in N m/rad, G_D in N m s/rad, G_I in N m/(rad s), cut-off in rad/s.
+description: Exp. 2 PID baseline
+plant: ../plants/quanser_2dsfj.yaml
+controller:
+  type: pid
+  G_P: [1.5, 4.0]      # N m/rad
+  G_D: [1.0, 2.0]      # N m s/rad
+  G_I: [0.4, 1.0]      # N m/(rad s)
+  derivative_cutoff: [100.0, 100.0]  # rad/s
