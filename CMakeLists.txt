@@ -14,6 +14,9 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Ceres 2.1 REQUIRED)
 find_package(tinyxml2 REQUIRED)
+find_package(NLopt 2.7 REQUIRED)
+find_package(OpenSSL REQUIRED)
+find_package(Threads REQUIRED)
 
 add_library(pbtune_warnings INTERFACE)
 target_compile_options(pbtune_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
@@ -29,6 +32,10 @@ add_library(pbtune
   src/output.cpp
   src/verify.cpp
   src/verify_output.cpp
+  src/tune_spec.cpp
+  src/cost.cpp
+  src/tuner.cpp
+  src/tune_output.cpp
 )
 add_library(pbtune::pbtune ALIAS pbtune)
 target_include_directories(pbtune PUBLIC
@@ -37,12 +44,19 @@ target_include_directories(pbtune PUBLIC
 target_compile_features(pbtune PUBLIC cxx_std_17)
 target_compile_definitions(pbtune PUBLIC PBTUNE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(pbtune PUBLIC Eigen3::Eigen PRIVATE yaml-cpp nlohmann_json::nlohmann_json
-                      tinyxml2::tinyxml2 pbtune_warnings)
+                      tinyxml2::tinyxml2 OpenSSL::Crypto Threads::Threads pbtune_warnings)
+# Debian ships the C++ build of NLopt (nlopt_cxx) and the C one under the same package name.
+if(TARGET NLopt::nlopt_cxx)
+  target_link_libraries(pbtune PRIVATE NLopt::nlopt_cxx)
+else()
+  target_link_libraries(pbtune PRIVATE NLopt::nlopt)
+endif()
 
 add_executable(pbtune_cli
   src/cli/main.cpp
   src/cli/simulate_command.cpp
   src/cli/verify_command.cpp
+  src/cli/tune_command.cpp
 )
 set_target_properties(pbtune_cli PROPERTIES OUTPUT_NAME pbtune)
 target_link_libraries(pbtune_cli PRIVATE pbtune CLI11::CLI11 nlohmann_json::nlohmann_json

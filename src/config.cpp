@@ -5,10 +5,11 @@
 #include <limits>
 
 #include "pbtune/error.hpp"
+#include "config_internal.hpp"
 #include "yaml_reader.hpp"
 
 namespace pbtune {
-namespace {
+namespace detail {
 
 namespace fs = std::filesystem;
 
@@ -260,20 +261,24 @@ SimOptions ParseOptions(const YamlNode& node) {
   return o;
 }
 
-Scenario ParseScenario(const std::string& name, const YamlNode& node, const Plant& plant) {
+Scenario ParseScenario(const std::string& name, const YamlNode& node, const Plant& plant,
+                       const std::vector<std::string>& extra_keys) {
   Scenario s;
   s.name = name;
   const std::string type = node.Child("type", "step, clamp or force_step").String();
+  auto keys = [&](std::vector<std::string> allowed) {
+    allowed.insert(allowed.end(), extra_keys.begin(), extra_keys.end());
+    node.CheckKeys(allowed);
+  };
   if (type == "step") {
-    node.CheckKeys({"type", "target", "initial_q", "initial_v", "duration"});
+    keys({"type", "target", "initial_q", "initial_v", "duration"});
   } else if (type == "clamp") {
     s.type = ScenarioType::kClamp;
-    node.CheckKeys({"type", "target", "initial_q", "duration", "release_time"});
+    keys({"type", "target", "initial_q", "duration", "release_time"});
     s.release_time = node.Child("release_time", "s").Number();
   } else if (type == "force_step") {
     s.type = ScenarioType::kForceStep;
-    node.CheckKeys({"type", "target", "initial_q", "initial_v", "duration", "coordinate", "force",
-                    "time"});
+    keys({"type", "target", "initial_q", "initial_v", "duration", "coordinate", "force", "time"});
     const YamlNode coord = node.Child("coordinate", "name of a plant coordinate");
     s.force_coordinate = -1;
     for (int i = 0; i < plant.n(); ++i) {
@@ -295,14 +300,27 @@ Scenario ParseScenario(const std::string& name, const YamlNode& node, const Plan
   return s;
 }
 
-}  // namespace
+MetricOptions ParseMetricOptions(const YamlNode& node) {
+  node.CheckKeys({"final_window", "settling_band"});
+  MetricOptions m;
+  m.final_window = node.NumberOr("final_window", m.final_window);
+  m.settling_band = node.NumberOr("settling_band", m.settling_band);
+  WithLocation(node, [&] { m.Validate(); });
+  return m;
+}
+
+}  // namespace detail
+
+using namespace detail;
 
 Plant LoadPlantFile(const std::string& path) { return ParsePlant(YamlNode::LoadFile(path)); }
 
-std::string GainFilePlantPath(const std::string& path) {
+bool LoadGainFilePlant(const std::string& path, Plant& plant, std::string& plant_path) {
   const YamlNode root = YamlNode::LoadFile(path);
-  auto plant = root.Find("plant");
-  return plant ? ResolvePath(path, plant->String()) : std::string();
+  auto entry = root.Find("plant");
+  if (!entry) return false;
+  plant = ParsePlantEntry(*entry, plant_path);
+  return true;
 }
 
 GainFile LoadGainFile(const std::string& path, const Plant& plant, GainRules rules) {
@@ -312,7 +330,9 @@ GainFile LoadGainFile(const std::string& path, const Plant& plant, GainRules rul
                   "margins", "cost", "provenance"});
   GainFile g;
   g.path = path;
-  if (auto p = root.Find("plant")) g.plant_path = ResolvePath(path, p->String());
+  if (auto p = root.Find("plant")) {
+    g.plant_path = ResolvePath(path, p->IsScalar() ? p->String() : p->Child("file").String());
+  }
   g.controller = ParseController(root.Child("controller"), plant, rules);
   if (auto t = root.Find("target")) g.target = t->Vector(plant.m(), plant.PositionUnit());
   if (auto e = root.Find("expected_failures")) g.expected_failures = ParseExpectedFailures(*e);
@@ -340,12 +360,7 @@ SimulateConfig LoadSimulateConfig(const std::string& path, GainRules rules) {
   cfg.controller = ParseControllerEntry(root.Child("controller"), cfg.plant, rules);
   if (auto e = root.Find("expected_failures")) cfg.expected_failures = ParseExpectedFailures(*e);
   if (auto sim = root.Find("simulation")) cfg.options = ParseOptions(*sim);
-  if (auto met = root.Find("metrics")) {
-    met->CheckKeys({"final_window", "settling_band"});
-    cfg.metrics.final_window = met->NumberOr("final_window", cfg.metrics.final_window);
-    cfg.metrics.settling_band = met->NumberOr("settling_band", cfg.metrics.settling_band);
-    WithLocation(*met, [&] { cfg.metrics.Validate(); });
-  }
+  if (auto met = root.Find("metrics")) cfg.metrics = ParseMetricOptions(*met);
   const YamlNode scenarios = root.Child("scenarios", "a mapping of named scenarios");
   if (!scenarios.IsMap() || scenarios.size() == 0) scenarios.Fail("expected named scenarios");
   for (const auto& [name, node] : scenarios.Items()) {

@@ -45,7 +45,7 @@ Metrics ComputeMetrics(const Plant& plant, const Scenario& scenario, const SimRe
       if (k > 0) {
         const double dt = tr.t[k] - tr.t[k - 1];
         const double mid = 0.5 * (abs_err + std::abs(tr.Q(k - 1, i) - c.target));
-        c.iae += mid * dt;
+        if (k > k0) c.iae += mid * dt;
         if (tr.t[k - 1] >= t_window - 1e-12) window_sum += mid * dt, window_time += dt;
       }
       if (k < k0) continue;
@@ -76,6 +76,13 @@ Metrics ComputeMetrics(const Plant& plant, const Scenario& scenario, const SimRe
       if (std::isfinite(limit) && a >= limit * (1.0 - 1e-9)) ++at_limit;
     }
     in.saturation_fraction = static_cast<double>(at_limit) / static_cast<double>(ns);
+    double variation = 0.0, window = 0.0;
+    for (std::size_t k = 1; k < ns; ++k) {
+      if (tr.t[k - 1] < t_window - 1e-12) continue;
+      variation += std::abs(tr.U(k, j) - tr.U(k - 1, j));
+      window += tr.t[k] - tr.t[k - 1];
+    }
+    in.final_variation = window > 0.0 ? variation / window : 0.0;
     if (std::isfinite(limit)) in.peak_ratio = in.peak / limit;
     out.inputs.push_back(in);
   }

@@ -103,7 +103,8 @@ json MetricsJson(const Plant& plant, const Metrics& m) {
     inputs.push_back({{"name", in.name},
                       {rad ? "peak_Nm" : "peak_N", in.peak},
                       {"peak_over_limit", Optional(in.peak_ratio)},
-                      {"saturation_fraction", in.saturation_fraction}});
+                      {"saturation_fraction", in.saturation_fraction},
+                      {rad ? "final_variation_Nm_per_s" : "final_variation_N_per_s", in.final_variation}});
   }
   json out = {{"coordinates", coords}, {"inputs", inputs}, {"actuator_work_J", m.actuator_work}};
   if (m.has_energy) {

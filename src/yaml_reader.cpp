@@ -66,14 +66,18 @@ std::vector<std::pair<std::string, YamlNode>> YamlNode::Items() const {
 }
 
 void YamlNode::CheckKeys(std::initializer_list<const char*> allowed) const {
+  CheckKeys(std::vector<std::string>(allowed.begin(), allowed.end()));
+}
+
+void YamlNode::CheckKeys(const std::vector<std::string>& allowed) const {
   if (!node_.IsMap()) Fail("expected a mapping");
   for (const auto& kv : node_) {
     const std::string key = kv.first.as<std::string>();
     bool ok = false;
-    for (const char* a : allowed) ok = ok || key == a;
+    for (const std::string& a : allowed) ok = ok || key == a;
     if (ok) continue;
     std::string list;
-    for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
+    for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
     YamlNode(kv.first, file_, path_.empty() ? key : path_ + "." + key)
         .Fail("unknown key '" + key + "' (allowed: " + list + ")");
   }

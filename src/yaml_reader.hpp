@@ -37,6 +37,7 @@ class YamlNode {
   std::vector<std::pair<std::string, YamlNode>> Items() const;
   // Every key of this map must be one of `allowed`.
   void CheckKeys(std::initializer_list<const char*> allowed) const;
+  void CheckKeys(const std::vector<std::string>& allowed) const;
 
   double Number() const;  // a finite number
   long Integer() const;

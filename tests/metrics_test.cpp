@@ -96,6 +96,8 @@ TEST(Metrics, ClampCountsFromRelease) {
   sc.target = test::V1(1.0);
   const Metrics m = ComputeMetrics(Axis(1.0), sc, r, MetricOptions{});
   EXPECT_NEAR(*m.coordinates[0].settling_time, tau * std::log(50.0), 1e-4);
+  // IAE from the release: the 2 s hold at error 1 is not the controller's.
+  EXPECT_NEAR(m.coordinates[0].iae, tau * (1 - std::exp(-8.0 / tau)), 1e-6);
 }
 
 TEST(Metrics, NeverSettledHasNoSettlingTime) {

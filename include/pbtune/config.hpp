@@ -25,8 +25,8 @@ enum class GainRules { kEnforce, kReport };
 using ExpectedFailures = std::vector<std::pair<std::string, std::string>>;
 
 // A gain file (configs/gains/*.yaml; written by `tune`): a controller section in the schema of
-// a simulate config's, plus optional `plant` (path, relative to the file), `target` (q_a*, for
-// verify), `expected_failures`, and informational sections a tuner writes.
+// a simulate config's, plus optional `plant` (as in a simulate config, relative to the file),
+// `target` (q_a*, for verify), `expected_failures`, and informational sections a tuner writes.
 struct GainFile {
   std::string path;
   std::string plant_path;  // empty when the file names none
@@ -37,8 +37,9 @@ struct GainFile {
 // Loads a gain file for `plant`; `plant_override` (when not empty) replaces the file's plant.
 GainFile LoadGainFile(const std::string& path, const Plant& plant,
                       GainRules rules = GainRules::kEnforce);
-// The plant path a gain file names (resolved), or "" when it names none.
-std::string GainFilePlantPath(const std::string& path);
+// The plant a gain file names (a path, or {file, ideal, actuator_limit} as in a simulate config),
+// with its resolved path; false when the file names none.
+bool LoadGainFilePlant(const std::string& path, Plant& plant, std::string& plant_path);
 
 // A simulate config (configs/paper/*.yaml): plant (file + overrides), controller (inline or the
 // path of a gain file), simulation options, metric options and named scenarios.

@@ -8,6 +8,7 @@
 #include "pbtune/config.hpp"
 #include "pbtune/metrics.hpp"
 #include "pbtune/simulator.hpp"
+#include "pbtune/tuner.hpp"
 #include "pbtune/verify.hpp"
 
 namespace pbtune {
@@ -34,6 +35,19 @@ std::string ControllerSummary(const Plant& plant, const Controller& controller);
 std::string VerifyTable(const VerifyReport& report, const ExpectedFailures& expected);
 nlohmann::json VerifyJson(const VerifyReport& report, const std::string& file,
                           const ExpectedFailures& expected);
+// ---- tune and evaluate (src/tune_output.cpp) ----
+// The cost breakdown per scenario and variant, one row each, metric values in their units.
+std::string CostTable(const Evaluation& evaluation);
+nlohmann::json CostJson(const Evaluation& evaluation, const TuneSpec& spec);
+// SHA-256 of a file's bytes, lowercase hex. Throws InputError when unreadable.
+std::string Sha256OfFile(const std::string& path);
+// The tuned gain file (YAML, the schema LoadGainFile reads): design values, derived gains,
+// margins, cost breakdown and provenance, units in comments. `output_path` makes the plant
+// path relative to the file. The date is SOURCE_DATE_EPOCH's when set (reproducible files),
+// else today's (UTC).
+std::string TunedGainFile(const TuneSpec& spec, const TuneResult& result,
+                          const std::string& output_path);
+
 // JUnit XML: one <testcase> per check and joint (classname pbtune.verify.<id>), <failure> for
 // FAIL, <skipped> for SKIP.
 std::string VerifyJunit(const VerifyReport& report, const std::string& file);

@@ -17,5 +17,6 @@ constexpr int kExitNumerical = 3;
 
 void AddSimulateCommand(CLI::App& app, Action& action);
 void AddVerifyCommand(CLI::App& app, Action& action);
+void AddTuneCommand(CLI::App& app, Action& action);  // tune and evaluate
 
 }  // namespace pbtune::cli

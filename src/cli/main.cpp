@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   Action action;
   AddSimulateCommand(app, action);
   AddVerifyCommand(app, action);
+  AddTuneCommand(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -39,11 +39,12 @@ int RunVerify(const VerifyArgs& args) {
     expected = cfg.expected_failures;
     if (cfg.options.mode == SimMode::kSampled) options.sample_rate = cfg.options.sample_rate;
   } else {
-    plant_path = args.plant.empty() ? GainFilePlantPath(args.file) : args.plant;
-    if (plant_path.empty()) {
+    if (!args.plant.empty()) {
+      plant_path = args.plant;
+      plant = LoadPlantFile(plant_path);
+    } else if (!LoadGainFilePlant(args.file, plant, plant_path)) {
       throw InputError(args.file + ": a gain file that names no plant needs --plant PLANT");
     }
-    plant = LoadPlantFile(plant_path);
     const GainFile g = LoadGainFile(args.file, plant, GainRules::kReport);
     controller = g.controller;
     // Without a target in the file: 1 rad (or m) on every actuated joint.

@@ -1,0 +1,202 @@
+// pbtune tune SPEC [-o GAINS.yaml] [--log FILE.jsonl] [--seed N] [--max-evaluations N]
+//                  [--max-time S] [--threads N] [--quiet]
+// pbtune evaluate SPEC --gains FILE [--metrics-json OUT]
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "pbtune/config.hpp"
+#include "pbtune/error.hpp"
+#include "pbtune/output.hpp"
+#include "pbtune/tuner.hpp"
+
+namespace pbtune::cli {
+namespace {
+
+struct TuneArgs {
+  std::string spec;
+  std::string output;
+  std::string log;
+  long seed{-1};
+  int max_evaluations{0};
+  double max_time{-1.0};
+  int threads{0};
+  bool quiet{false};
+};
+
+std::string Fmt(double x, int prec = 5) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.*g", prec, x);
+  return buf;
+}
+
+// Live progress: a rewritten line on a terminal, a plain line every 5 s otherwise.
+class ProgressPrinter {
+ public:
+  explicit ProgressPrinter(bool quiet) : quiet_(quiet), tty_(::isatty(2) != 0) {}
+  void operator()(const TuneProgress& p) {
+    if (quiet_) return;
+    const bool last = p.evaluations >= p.budget;
+    if (!tty_ && p.elapsed < next_plain_ && !last) return;
+    if (tty_ && p.elapsed < next_tty_ && !last) return;
+    const double rate = p.elapsed > 0 ? p.evaluations / p.elapsed : 0.0;
+    const double remaining = rate > 0 ? (p.budget - p.evaluations) / rate : 0.0;
+    std::string line = "tune: " + std::to_string(p.evaluations) + "/" + std::to_string(p.budget) +
+                       " evaluations (" + p.stage + "), best feasible cost " +
+                       (p.feasible_found ? Fmt(p.best_cost) : std::string("none yet")) +
+                       ", last design " + (p.violation <= 0 ? "feasible" : "violates by " + Fmt(p.violation, 3)) +
+                       ", " + Fmt(p.elapsed, 3) + " s elapsed, ~" + Fmt(remaining, 3) + " s left";
+    if (tty_) {
+      std::cerr << "\r\033[K" << line << std::flush;
+      next_tty_ = p.elapsed + 0.1;
+      dirty_ = true;
+    } else {
+      std::cerr << line << "\n";
+      next_plain_ = p.elapsed + 5.0;
+    }
+  }
+  void Finish() {
+    if (dirty_) std::cerr << "\n";
+  }
+
+ private:
+  bool quiet_, tty_;
+  double next_plain_{0.0}, next_tty_{0.0};
+  bool dirty_{false};
+};
+
+int RunTune(const TuneArgs& args) {
+  TuneSpec spec = LoadTuneSpec(args.spec);
+  if (args.seed >= 0) spec.search.seed = static_cast<unsigned>(args.seed);
+  if (args.max_evaluations > 0) spec.search.max_evaluations = args.max_evaluations;
+  if (args.max_time >= 0) spec.search.max_time = args.max_time;
+  if (args.threads > 0) spec.search.threads = args.threads;
+  const std::string output = args.output.empty()
+                                 ? "out/" + std::filesystem::path(args.spec).stem().string() + "_gains.yaml"
+                                 : args.output;
+  std::ofstream log;
+  const std::string log_tmp = args.log + ".part";
+  if (!args.log.empty()) {
+    log.open(log_tmp, std::ios::trunc);
+    if (!log) throw InputError(args.log + ": cannot write file");
+  }
+  ProgressPrinter printer(args.quiet);
+  TuneCallbacks cb;
+  cb.progress = [&](const TuneProgress& p) { printer(p); };
+  if (log.is_open()) {
+    cb.record = [&](const EvaluationRecord& r) {
+      nlohmann::json cons = nlohmann::json::object();
+      for (const Constraint& k : r.constraints) {
+        cons[k.name] = std::isfinite(k.value) ? nlohmann::json(k.value) : nlohmann::json(nullptr);
+      }
+      nlohmann::json values = nlohmann::json::object();
+      for (std::size_t i = 0; i < r.values.size(); ++i) {
+        const DesignVariable& v = spec.variables[i];
+        values[v.name + "[" + std::to_string(v.joint + 1) + "]"] = r.values[i];
+      }
+      log << nlohmann::json{{"evaluation", r.index}, {"stage", r.stage}, {"design", values},
+                            {"ok", r.ok}, {"cost", r.ok ? nlohmann::json(r.cost) : nlohmann::json(nullptr)},
+                            {"constraints", cons}, {"feasible", r.feasible}}
+                 .dump()
+          << "\n";
+    };
+  }
+  std::cout << "tune " << args.spec << ": " << ToString(spec.family) << " on " << spec.plant.name << ", "
+            << spec.scenarios.size() << " scenario(s) x " << spec.variants.size() << " plant variant(s), "
+            << spec.search.max_evaluations << " evaluations, seed " << spec.search.seed << ", "
+            << spec.search.threads << " thread(s)\n";
+  const TuneResult r = Tune(spec, cb);
+  printer.Finish();
+  if (log.is_open()) {
+    log.close();
+    std::filesystem::rename(log_tmp, args.log);
+  }
+  std::cout << r.evaluations << " evaluations in " << Fmt(r.elapsed, 3) << " s ("
+            << Fmt(r.evaluations / std::max(r.elapsed, 1e-9), 4) << " designs/s, "
+            << Fmt(static_cast<double>(r.evaluations) * static_cast<double>(spec.scenarios.size() * spec.variants.size()) / std::max(r.elapsed, 1e-9), 4)
+            << " simulations/s), " << r.algorithm << "\n";
+  if (!r.usable()) {
+    std::cerr << "pbtune: numerical failure: " << args.spec << ": " << r.message << "\n";
+    return kExitNumerical;
+  }
+  std::cout << ControllerSummary(spec.plant, r.controller) << "constraints (g <= 0 holds):";
+  for (const Constraint& k : r.constraints) std::cout << " " << k.name << " " << Fmt(k.value, 3) << ";";
+  std::cout << "\n" << CostTable(r.evaluation);
+  WriteFileAtomic(output, TunedGainFile(spec, r, output));
+  std::cout << "wrote " << output << "\n";
+  return kExitOk;
+}
+
+struct EvaluateArgs {
+  std::string spec;
+  std::string gains;
+  std::string metrics_json;
+};
+
+int RunEvaluate(const EvaluateArgs& args) {
+  const TuneSpec spec = LoadTuneSpec(args.spec);
+  const Controller controller = IsSimulateConfig(args.gains)
+                                    ? LoadSimulateConfig(args.gains).controller
+                                    : LoadGainFile(args.gains, spec.plant).controller;
+  if (controller.type != spec.family) {
+    std::cout << "note: " << args.gains << " holds a " << ToString(controller.type)
+              << " controller; the spec tunes " << ToString(spec.family) << "\n";
+  }
+  Evaluator evaluator(spec, spec.search.threads);
+  const Evaluation e = evaluator.Evaluate(controller);
+  std::cout << "evaluate " << args.gains << " under " << args.spec << "\n"
+            << ControllerSummary(spec.plant, controller);
+  if (!e.ok) {
+    std::cerr << "pbtune: numerical failure: " << e.message << "\n";
+    return kExitNumerical;
+  }
+  std::cout << CostTable(e);
+  for (std::size_t i = 0; i < spec.requirements.size(); ++i) {
+    const Requirement& q = spec.requirements[i];
+    std::cout << "requirement " << ToString(q.metric) << " <= " << q.bound << " " << UnitOf(q.metric)
+              << " in " << spec.scenarios[q.scenario].scenario.name << ": "
+              << (e.requirement_values[i] <= 0 ? "holds" : "broken") << "\n";
+  }
+  if (!args.metrics_json.empty()) {
+    nlohmann::json j = CostJson(e, spec);
+    j["spec"] = args.spec;
+    j["gains"] = args.gains;
+    j["controller"] = ControllerJson(controller);
+    WriteFileAtomic(args.metrics_json, j.dump(2) + "\n");
+    std::cout << "wrote " << args.metrics_json << "\n";
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void AddTuneCommand(CLI::App& app, Action& action) {
+  auto args = std::make_shared<TuneArgs>();
+  CLI::App* cmd = app.add_subcommand("tune", "Search gains that satisfy the theory and minimise the closed-loop cost");
+  cmd->add_option("SPEC", args->spec, "tune spec (YAML)")->required();
+  cmd->add_option("-o,--output", args->output, "gain file to write (default out/<spec>_gains.yaml)");
+  cmd->add_option("--log", args->log, "record every evaluation as JSON lines");
+  cmd->add_option("--seed", args->seed, "random seed (overrides the spec)")->check(CLI::Range(0L, 4294967295L));
+  cmd->add_option("--max-evaluations", args->max_evaluations, "evaluation budget (overrides the spec)")
+      ->check(CLI::Range(10, 100000000));
+  cmd->add_option("--max-time", args->max_time, "time limit in s, 0 = none (overrides the spec)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--threads", args->threads, "parallel scenario evaluations")->check(CLI::Range(1, 256));
+  cmd->add_flag("--quiet", args->quiet, "no progress lines");
+  cmd->callback([args, &action] { action = [args] { return RunTune(*args); }; });
+
+  auto eargs = std::make_shared<EvaluateArgs>();
+  CLI::App* ev = app.add_subcommand("evaluate", "Cost and breakdown of a gain file (or simulate config) under a tune spec");
+  ev->add_option("SPEC", eargs->spec, "tune spec (YAML)")->required();
+  ev->add_option("--gains", eargs->gains, "gain file or simulate config")->required();
+  ev->add_option("--metrics-json", eargs->metrics_json, "write the cost and breakdown as JSON");
+  ev->callback([eargs, &action] { action = [eargs] { return RunEvaluate(*eargs); }; });
+}
+
+}  // namespace pbtune::cli
