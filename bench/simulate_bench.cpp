@@ -36,4 +36,3 @@ BENCHMARK_CAPTURE(SimulateConfigScenario, exp2_satlag_clamp, "exp2_satlag.yaml",
 BENCHMARK_CAPTURE(SimulateConfigScenario, exp2_pid_clamp, "exp2_pid.yaml", "clamp")
     ->Unit(benchmark::kMicrosecond);
 
-BENCHMARK_MAIN();

@@ -4,8 +4,10 @@
 
 #include <Eigen/Eigenvalues>
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "pbtune/error.hpp"
 
@@ -163,6 +165,7 @@ class Search {
     }
     ++evaluations_;
     if (e.feasible && (!best_ || e.eval.cost < best_->eval.cost)) best_ = e;
+    if (e.feasible && std::string(stage_) == "global") KeepElite(e);
     if (!e.feasible && e.eval.ok && (!least_violating_ || e.violation < least_violating_->violation)) {
       least_violating_ = e;
     }
@@ -234,6 +237,26 @@ class Search {
     }
   }
 
+  // The best distinct feasible designs of the global stage: the local stage's starts. Two designs
+  // are the same basin when every coordinate is within 5 % of its range.
+  void KeepElite(const Entry& e) {
+    const auto lo = space_.Lower(), hi = space_.Upper();
+    for (Entry& x : elite_) {
+      bool near = true;
+      for (std::size_t i = 0; i < e.y.size() && near; ++i) {
+        near = std::abs(e.y[i] - x.y[i]) <= 0.05 * (hi[i] - lo[i]);
+      }
+      if (near) {
+        if (e.eval.cost < x.eval.cost) x = e;
+        return;
+      }
+    }
+    elite_.push_back(e);
+    std::sort(elite_.begin(), elite_.end(),
+              [](const Entry& a, const Entry& b) { return a.eval.cost < b.eval.cost; });
+    if (elite_.size() > 8) elite_.pop_back();
+  }
+
   int ConstraintCount() {
     return static_cast<int>(space_.Constraints(space_.ToController(space_.Initial())).size() +
                             spec_.requirements.size());
@@ -251,6 +274,7 @@ class Search {
   const char* stage_{"global"};
   std::optional<Entry> best_;
   std::optional<Entry> least_violating_;
+  std::vector<Entry> elite_;
 };
 
 }  // namespace
@@ -270,14 +294,18 @@ TuneResult Tune(const TuneSpec& spec, const TuneCallbacks& callbacks) {
   auto time_left = [&] { return o.max_time > 0 ? std::max(1e-3, o.max_time - search.Elapsed()) : 0.0; };
   search.RunStage(nlopt::GN_ISRES, "global", global_budget - search.evaluations_, y, time_left());
   result.global_evaluations = search.evaluations_;
-  // Local refinement from the best feasible design (or the least violating one).
-  if (search.best_) {
-    y = search.best_->y;
-  } else if (search.least_violating_) {
-    y = search.least_violating_->y;
-  }
-  if (o.max_time <= 0 || search.Elapsed() < o.max_time) {
-    search.RunStage(nlopt::LN_COBYLA, "local", o.max_evaluations - search.evaluations_, y, time_left());
+  // Local refinement: COBYLA from the best distinct feasible designs in turn (the least
+  // violating one when none is feasible yet), while evaluations remain.
+  std::vector<std::vector<double>> starts;
+  for (const auto& e : search.elite_) starts.push_back(e.y);
+  if (starts.empty()) starts.push_back(search.best_ ? search.best_->y
+                                       : search.least_violating_ ? search.least_violating_->y
+                                                                 : y);
+  for (std::vector<double>& start : starts) {
+    const int left = o.max_evaluations - search.evaluations_;
+    if (left < 2 * (search.space_.size() + 1)) break;  // too few for a simplex
+    if (o.max_time > 0 && search.Elapsed() >= o.max_time) break;
+    search.RunStage(nlopt::LN_COBYLA, "local", left, start, time_left());
   }
   result.evaluations = search.evaluations_;
   result.elapsed = search.Elapsed();

@@ -32,7 +32,7 @@ cost:
 constraints:
   corollary1_margin: 0.1   # R_c >= 1.1 / D_a
 search:
-  max_evaluations: 2000
+  max_evaluations: 4000
   seed: 1
   threads: 2
   global_fraction: 0.5

@@ -6,7 +6,8 @@
 //   linearised_lag log(K_I a2 b2 / (K_P a1 b1)) < 0           per joint, saturated law
 //   requirements   metric / bound - 1                         per requirement
 // Stage 1 (global): NLopt GN_ISRES over the bounds for global_fraction of the evaluations.
-// Stage 2 (local): NLopt LN_COBYLA from the best feasible point of stage 1 for the rest.
+// Stage 2 (local): NLopt LN_COBYLA from the best distinct feasible points of stage 1 in turn
+// (up to 8, best first), while evaluations remain.
 // Only designs that satisfy every constraint (checked by pbtune, not trusted to NLopt) can be
 // returned.
 #pragma once

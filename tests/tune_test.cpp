@@ -1,0 +1,283 @@
+// Tuning: the search against a dense grid on a reduced problem, reproducibility across thread
+// counts, feasibility of what is returned, infeasible specs, requirements, spec validation,
+// and the shipped specs against the paper's designs.
+#include "pbtune/tuner.hpp"
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "pbtune/config.hpp"
+#include "pbtune/output.hpp"
+#include "pbtune/verify.hpp"
+#include "test_util.hpp"
+
+namespace pbtune {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A single axis with dry friction and a quantised encoder, lag with K and T free.
+const char* kAxisPlant = R"(family: single_axis
+joint: revolute
+parameters: {inertia: 0.01}
+damping: [0.05]
+friction:
+  axis: {coulomb: 0.004, breakaway: 0.005, stribeck_velocity: 0.05}
+actuator: {limit: [0.5]}
+encoder: {counts_per_rev: [4096]}
+)";
+
+const char* kAxisSpec = R"(plant: plant.yaml
+controller: {type: lag}
+design:
+  K: {min: [0.05], max: [5.0]}
+  T: {min: [0.05], max: [5.0]}
+  alpha: {fixed: [1.5]}
+scenarios:
+  step: {type: step, target: [0.5], duration: 4.0}
+  back: {type: step, target: [-0.2], duration: 4.0, weight: 0.5}
+cost:
+  steady_state_error: {weight: 1.0, scale: 0.01}
+  overshoot: {weight: 1.0, scale: 5.0}
+  iae: {weight: 1.0, scale: 0.1}
+constraints: {corollary1_margin: 0.1}
+search: {max_evaluations: 300, seed: 7, threads: 2}
+)";
+
+class TuneFiles : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::path(::testing::TempDir()) /
+           ("pbtune_tune_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    Write("plant.yaml", kAxisPlant);
+  }
+  std::string Write(const std::string& name, const std::string& text) {
+    const std::string path = (dir_ / name).string();
+    std::ofstream(path) << text;
+    return path;
+  }
+  std::string Spec(const std::string& from = "", const std::string& to = "") {
+    std::string text = kAxisSpec;
+    if (!from.empty()) text.replace(text.find(from), from.size(), to);
+    return Write("spec.yaml", text);
+  }
+  fs::path dir_;
+};
+
+TEST_F(TuneFiles, WithinTwoPercentOfADenseGrid) {
+  const TuneSpec spec = LoadTuneSpec(Spec());
+  const TuneResult r = Tune(spec);
+  ASSERT_TRUE(r.usable()) << r.message;
+  // Dense grid over the same log box (the search's coordinates), 40 x 40, feasible points only.
+  DesignSpace space(spec);
+  Evaluator ev(spec, 2);
+  const auto lo = space.Lower(), hi = space.Upper();
+  double grid_best = std::numeric_limits<double>::infinity();
+  const int N = 40;
+  for (int i = 0; i < N; ++i) {
+    for (int j = 0; j < N; ++j) {
+      const std::vector<double> y = {lo[0] + (hi[0] - lo[0]) * i / (N - 1),
+                                     lo[1] + (hi[1] - lo[1]) * j / (N - 1)};
+      const Controller c = space.ToController(y);
+      bool feasible = true;
+      for (const Constraint& k : space.Constraints(c)) feasible = feasible && k.holds();
+      if (!feasible) continue;
+      const Evaluation e = ev.Evaluate(c);
+      if (e.ok) grid_best = std::min(grid_best, e.cost);
+    }
+  }
+  ASSERT_TRUE(std::isfinite(grid_best));
+  EXPECT_LE(r.evaluation.cost, 1.02 * grid_best)
+      << "tuned " << r.evaluation.cost << " after " << r.evaluations << " evaluations, grid " << grid_best;
+  RecordProperty("tuned_cost", std::to_string(r.evaluation.cost));
+  RecordProperty("grid_cost", std::to_string(grid_best));
+}
+
+TEST_F(TuneFiles, ReturnedDesignSatisfiesEveryConstraintAndVerifies) {
+  const TuneSpec spec = LoadTuneSpec(Spec());
+  const TuneResult r = Tune(spec);
+  ASSERT_TRUE(r.usable());
+  for (const Constraint& k : r.constraints) EXPECT_TRUE(k.holds()) << k.name << " " << k.value;
+  // Corollary 1 with the spec's 10 % margin, in physical terms.
+  EXPECT_GE(r.controller.lag.R_c[0] * 0.05, 1.1 * (1 - 1e-12));
+  const VerifyReport v = Verify(spec.plant, r.controller, {spec.scenarios[0].scenario.target}, VerifyOptions{});
+  EXPECT_TRUE(v.passed()) << VerifyTable(v, {});
+}
+
+TEST_F(TuneFiles, SameSeedGivesByteIdenticalGainFilesWithOneOrTwoThreads) {
+  ::setenv("SOURCE_DATE_EPOCH", "1700000000", 1);
+  TuneSpec spec = LoadTuneSpec(Spec("max_evaluations: 300", "max_evaluations: 120"));
+  std::vector<std::string> files;
+  for (int threads : {1, 2, 2}) {
+    spec.search.threads = threads;
+    const TuneResult r = Tune(spec);
+    ASSERT_TRUE(r.usable());
+    files.push_back(TunedGainFile(spec, r, (dir_ / "gains.yaml").string()));
+  }
+  EXPECT_EQ(files[0], files[1]);
+  EXPECT_EQ(files[1], files[2]);
+  EXPECT_NE(files[0].find("date: 2023-11-14"), std::string::npos);
+  // And a different seed searches differently.
+  spec.search.seed = 8;
+  EXPECT_NE(TunedGainFile(spec, Tune(spec), (dir_ / "gains.yaml").string()), files[0]);
+  ::unsetenv("SOURCE_DATE_EPOCH");
+}
+
+TEST_F(TuneFiles, GainFileReadsBackToTheSameController) {
+  const TuneSpec spec = LoadTuneSpec(Spec());
+  const TuneResult r = Tune(spec);
+  const std::string path = Write("gains.yaml", TunedGainFile(spec, r, (dir_ / "gains.yaml").string()));
+  const GainFile g = LoadGainFile(path, spec.plant);
+  EXPECT_EQ(g.controller.lag.K_P, r.controller.lag.K_P);
+  EXPECT_EQ(g.controller.lag.R_c, r.controller.lag.R_c);
+  Evaluator ev(spec, 1);
+  EXPECT_EQ(ev.Evaluate(g.controller).cost, r.evaluation.cost);
+  Plant plant;
+  std::string plant_path;
+  ASSERT_TRUE(LoadGainFilePlant(path, plant, plant_path));
+  EXPECT_EQ(fs::path(plant_path).lexically_normal(), (dir_ / "plant.yaml").lexically_normal());
+}
+
+TEST_F(TuneFiles, InfeasibleBoundsAreReportedNotReturned) {
+  // (alpha - 1) T K >= 0.5 * 1 * 1 = 0.5 > D / 1.1 = 0.045 everywhere in the box.
+  const TuneSpec spec = LoadTuneSpec(Spec("K: {min: [0.05], max: [5.0]}\n  T: {min: [0.05], max: [5.0]}",
+                                          "K: {min: [1.0], max: [5.0]}\n  T: {min: [1.0], max: [5.0]}"));
+  const TuneResult r = Tune(spec);
+  EXPECT_FALSE(r.usable());
+  EXPECT_TRUE(std::regex_search(r.message, std::regex("^no feasible design found in [0-9]+ evaluations")))
+      << r.message;
+  EXPECT_NE(r.message.find("corollary1 axis"), std::string::npos) << r.message;
+}
+
+TEST_F(TuneFiles, RequirementsAreConstraints) {
+  // Without a requirement the best design overshoots a little; require at most 0.5 %.
+  const TuneSpec free = LoadTuneSpec(Spec("overshoot: {weight: 1.0, scale: 5.0}", "overshoot: {weight: 0.0, scale: 5.0}"));
+  const TuneResult rf = Tune(free);
+  ASSERT_TRUE(rf.usable());
+  const double free_overshoot = rf.evaluation.parts[0].values[static_cast<int>(CostMetric::kOvershoot)];
+  EXPECT_GT(free_overshoot, 0.5);
+  const TuneSpec req = LoadTuneSpec(Write("spec2.yaml", [&] {
+    std::string t = kAxisSpec;
+    t.replace(t.find("overshoot: {weight: 1.0, scale: 5.0}"), 36, "overshoot: {weight: 0.0, scale: 5.0}");
+    t.replace(t.find("duration: 4.0}"), 14, "duration: 4.0, requirements: {overshoot: 0.5}}");
+    return t;
+  }()));
+  const TuneResult rr = Tune(req);
+  ASSERT_TRUE(rr.usable()) << rr.message;
+  EXPECT_LE(rr.evaluation.parts[0].values[static_cast<int>(CostMetric::kOvershoot)], 0.5);
+}
+
+TEST_F(TuneFiles, SpecRulesFireWithFileKeyAndLine) {
+  struct Case {
+    std::string from, to, key, message;
+  };
+  const std::vector<Case> cases = {
+      {"  alpha: {fixed: [1.5]}\n", "", "design", "missing key 'alpha'"},
+      {"alpha: {fixed: [1.5]}", "alpha: {fixed: [1.5]}\n  gamma: {fixed: [1]}", "design.gamma", "unknown key 'gamma'"},
+      {"K: {min: [0.05]", "K: {min: [0.0]", "design.K.min[0]", "min of K must be > 0 (searched on a log scale)"},
+      {"T: {min: [0.05], max: [5.0]}", "T: {min: [0.05], max: [0.01]}", "design.T.max[0]", "max of T is below its min"},
+      {"alpha: {fixed: [1.5]}", "alpha: {fixed: [1.0]}", "design.alpha.fixed[0]", "alpha must be > 1 (a lag)"},
+      {"K: {min: [0.05], max: [5.0]}", "K: {min: [0.05], max: [5.0], initial: [9]}", "design.K.initial[0]",
+       "initial K must lie within [min, max]"},
+      {"duration: 4.0}\n  back", "duration: 4.0, requirements: {speed: 1}}\n  back", "scenarios.step.requirements.speed",
+       "unknown metric 'speed'"},
+      {"weight: 0.5}", "weight: -1}", "scenarios.back.weight", "weight must be positive"},
+      {"iae: {weight: 1.0, scale: 0.1}", "iae: {weight: 1.0, scale: 0}", "cost.iae.scale", "scale must be positive (rad s)"},
+      {"cost:\n", "cost:\n  coordinates: [elbow]\n", "cost.coordinates[0]", "unknown coordinate 'elbow'"},
+      {"max_evaluations: 300", "max_evaluations: 3", "search.max_evaluations", "max_evaluations must be >= 10"},
+      {"threads: 2", "threads: 0", "search.threads", "threads must be >= 1"},
+      {"controller: {type: lag}", "controller: {type: lead}", "controller.type", "unknown controller type 'lead'"},
+      {"constraints: {corollary1_margin: 0.1}", "constraints: {corollary1_margin: -1}", "constraints.corollary1_margin",
+       "corollary1_margin must be >= 0"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.key);
+    const std::string path = Spec(c.from, c.to);
+    const std::string msg = test::ErrorOf([&] { LoadTuneSpec(path); });
+    EXPECT_TRUE(std::regex_search(msg, std::regex("^" + path + ":[0-9]+:[0-9]+: ")) ) << msg;
+    EXPECT_NE(msg.find(c.key + ": "), std::string::npos) << msg;
+    EXPECT_NE(msg.find(c.message), std::string::npos) << msg;
+  }
+}
+
+int RunCli(const std::string& args, const fs::path& dir) {
+  const std::string cmd = std::string(PBTUNE_CLI) + " " + args + " > " + (dir / "out.txt").string() +
+                          " 2> " + (dir / "err.txt").string();
+  const int raw = std::system(cmd.c_str());
+  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+}
+
+std::string ReadText(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST_F(TuneFiles, CliTuneWritesGainsAndLogEvaluateReadsThem) {
+  const std::string spec = Spec("max_evaluations: 300", "max_evaluations: 60");
+  const fs::path gains = dir_ / "gains.yaml", log = dir_ / "log.jsonl", json = dir_ / "cost.json";
+  ASSERT_EQ(RunCli("tune " + spec + " -o " + gains.string() + " --log " + log.string(), dir_), 0)
+      << ReadText(dir_ / "err.txt");
+  EXPECT_TRUE(fs::exists(gains));
+  // One JSON line per evaluation, each with its design, cost, constraints and feasibility.
+  std::ifstream in(log);
+  std::string line;
+  int lines = 0;
+  while (std::getline(in, line)) {
+    const nlohmann::json j = nlohmann::json::parse(line);
+    EXPECT_TRUE(j.contains("design") && j.contains("constraints") && j.contains("feasible"));
+    ++lines;
+  }
+  EXPECT_EQ(lines, 60);
+  EXPECT_NE(ReadText(dir_ / "err.txt").find("tune: 60/60 evaluations"), std::string::npos);
+  ASSERT_EQ(RunCli("evaluate " + spec + " --gains " + gains.string() + " --metrics-json " + json.string(), dir_), 0);
+  const nlohmann::json cost = nlohmann::json::parse(ReadText(json));
+  EXPECT_GT(cost["cost"].get<double>(), 0.0);
+  EXPECT_EQ(cost["parts"].size(), 2u);
+  EXPECT_EQ(RunCli("verify " + gains.string(), dir_), 0) << ReadText(dir_ / "out.txt");
+}
+
+TEST_F(TuneFiles, CliInfeasibleExitsThreeAndWritesNoGains) {
+  const std::string spec = Spec("K: {min: [0.05], max: [5.0]}\n  T: {min: [0.05], max: [5.0]}",
+                                "K: {min: [1.0], max: [5.0]}\n  T: {min: [1.0], max: [5.0]}");
+  const fs::path gains = dir_ / "gains.yaml";
+  EXPECT_EQ(RunCli("tune " + spec + " --max-evaluations 40 -o " + gains.string(), dir_), 3);
+  EXPECT_NE(ReadText(dir_ / "err.txt").find("no feasible design found"), std::string::npos);
+  EXPECT_FALSE(fs::exists(gains));
+  EXPECT_EQ(RunCli("tune " + Spec("type: lag", "type: lead") + " -o " + gains.string(), dir_), 2);
+}
+
+// The acceptance of the shipped specs, on a reduced budget: the tuned design beats the paper's.
+TEST(ShippedSpecs, TunedDesignsCostLessThanThePapers) {
+  const std::vector<std::pair<std::string, std::string>> pairs = {
+      {"configs/tune/quanser_2dsfj_lag.yaml", "configs/paper/exp1_red.yaml"},
+      {"configs/tune/quanser_2dsfj_satlag.yaml", "configs/paper/exp2_satlag.yaml"},
+      {"configs/tune/quanser_2dsfj_pid.yaml", "configs/paper/exp2_pid.yaml"},
+  };
+  for (const auto& [spec_file, paper_file] : pairs) {
+    SCOPED_TRACE(spec_file);
+    TuneSpec spec = LoadTuneSpec(test::SourcePath(spec_file));
+    spec.search.max_evaluations = 400;
+    const TuneResult r = Tune(spec);
+    ASSERT_TRUE(r.usable()) << r.message;
+    Evaluator ev(spec, 2);
+    const double paper = ev.Evaluate(LoadSimulateConfig(test::SourcePath(paper_file)).controller).cost;
+    EXPECT_LT(r.evaluation.cost, paper);
+    if (spec.family != ControllerType::kPid) {
+      const VerifyReport v = Verify(spec.plant, r.controller, {test::V2(1.0, -1.0)}, VerifyOptions{});
+      EXPECT_TRUE(v.passed()) << VerifyTable(v, {});
+    }
+  }
+}
+
+}  // namespace
+}  // namespace pbtune
