@@ -265,7 +265,7 @@ Scenario ParseScenario(const std::string& name, const YamlNode& node, const Plan
                        const std::vector<std::string>& extra_keys) {
   Scenario s;
   s.name = name;
-  const std::string type = node.Child("type", "step, clamp or force_step").String();
+  const std::string type = node.Child("type", "step, clamp, force_step or set_points").String();
   auto keys = [&](std::vector<std::string> allowed) {
     allowed.insert(allowed.end(), extra_keys.begin(), extra_keys.end());
     node.CheckKeys(allowed);
@@ -287,12 +287,27 @@ Scenario ParseScenario(const std::string& name, const YamlNode& node, const Plan
     if (s.force_coordinate < 0) coord.Fail("unknown coordinate '" + coord.String() + "'");
     s.force = node.Child("force", plant.ForceUnit()).Number();
     s.force_time = node.NumberOr("time", 0.0);
+  } else if (type == "set_points") {
+    s.type = ScenarioType::kSetPoints;
+    keys({"type", "set_points", "initial_q", "initial_v", "duration"});
+    const YamlNode list = node.Child("set_points", "list of {time: s, target: [q_a*]}");
+    if (!list.IsSequence() || list.size() == 0) list.Fail("expected a non-empty list of {time, target}");
+    for (std::size_t j = 0; j < list.size(); ++j) {
+      const YamlNode point = list.Element(j);
+      point.CheckKeys({"time", "target"});
+      s.set_points.emplace_back(point.Child("time", "s").Number(),
+                                point.Child("target", "q_a*").Vector(plant.m(), plant.PositionUnit()));
+    }
   } else {
     node.Child("type").Fail("unknown scenario type '" + type +
-                            "' (expected step, clamp or force_step)");
+                            "' (expected step, clamp, force_step or set_points)");
   }
-  s.target = node.Child("target", "q_a*, one entry per actuated coordinate")
-                 .Vector(plant.m(), plant.PositionUnit());
+  if (s.type == ScenarioType::kSetPoints) {
+    s.target = s.set_points.back().second;
+  } else {
+    s.target = node.Child("target", "q_a*, one entry per actuated coordinate")
+                   .Vector(plant.m(), plant.PositionUnit());
+  }
   if (auto q0 = node.Find("initial_q")) s.initial_q = q0->Vector(plant.n(), plant.PositionUnit());
   if (auto v0 = node.Find("initial_v")) s.initial_v = v0->Vector(plant.n(), plant.VelocityUnit());
   s.duration = node.NumberOr("duration", s.duration);

@@ -14,6 +14,7 @@ const char* ToString(ScenarioType type) {
     case ScenarioType::kStep: return "step";
     case ScenarioType::kClamp: return "clamp";
     case ScenarioType::kForceStep: return "force_step";
+    case ScenarioType::kSetPoints: return "set_points";
   }
   return "?";
 }
@@ -45,6 +46,26 @@ void Scenario::Validate(const Plant& plant) const {
     throw InvalidParameter("release_time", -1,
                            "release_time must lie inside (0, duration) s, got " +
                                std::to_string(release_time));
+  }
+  if (type == ScenarioType::kSetPoints) {
+    if (set_points.empty()) throw InvalidParameter("set_points", -1, "set_points is empty");
+    for (std::size_t j = 0; j < set_points.size(); ++j) {
+      const auto& [time, qa] = set_points[j];
+      const int idx = static_cast<int>(j);
+      const double before = j == 0 ? -1.0 : set_points[j - 1].first;
+      if (!(j == 0 ? time == 0.0 : time > before) || !(time < duration)) {
+        throw InvalidParameter("set_points", idx,
+                               "set point times must start at 0 s, increase strictly and stay "
+                               "below the duration; got " + std::to_string(time) + " s");
+      }
+      if (qa.size() != m) {
+        throw InvalidParameter("set_points", idx,
+                               "set point has " + std::to_string(qa.size()) +
+                                   " target entries; the plant has " + std::to_string(m) +
+                                   " actuated coordinates");
+      }
+      if (!qa.allFinite()) throw InvalidParameter("set_points", idx, "set point target must be finite");
+    }
   }
   if (type == ScenarioType::kForceStep) {
     if (force_coordinate < 0 || force_coordinate >= n) {
@@ -92,8 +113,8 @@ class ClosedLoop {
   ClosedLoop(const Plant& plant, const Controller& ctrl, const Scenario& sc, const SimOptions& opt)
       : plant_(plant), p_(plant.params), ctrl_(ctrl), sc_(sc), opt_(opt),
         n_(plant.n()), m_(plant.m()), l_(plant.l()), nc_(ctrl.StateSize()) {
-    qa_star_ = sc.target;
-    q_star_ = plant.Equilibrium(qa_star_);
+    qa_star_ = sc.type == ScenarioType::kSetPoints ? sc.set_points.front().second : sc.target;
+    q_star_ = plant.Equilibrium(sc.target);
     for (int i = 0; i < n_; ++i) {
       const DryFriction<double>& f = p_.friction[i];
       has_friction_[i] = f.active();
@@ -249,6 +270,12 @@ class ClosedLoop {
     if (sc_.type == ScenarioType::kForceStep && t >= sc_.force_time - 1e-12) {
       tau_ext_[sc_.force_coordinate] = sc_.force;
     }
+    if (sc_.type == ScenarioType::kSetPoints) {
+      while (next_set_point_ < sc_.set_points.size() &&
+             t >= sc_.set_points[next_set_point_].first - 1e-12) {
+        qa_star_ = sc_.set_points[next_set_point_++].second;
+      }
+    }
     if (opt_.mode == SimMode::kSampled || clamped_) {
       MeasureError(x.data(), e_hold_);
       ClampedOutput(x.data() + 2 * n_, e_hold_, u_hold_);
@@ -324,6 +351,7 @@ class ClosedLoop {
   double tau_ext_[kMaxDof] = {0, 0, 0, 0};
   long steps_{0};
   long events_{0};
+  std::size_t next_set_point_{0};
 };
 
 void ClosedLoop::Run(SimResult& result) {

@@ -244,6 +244,29 @@ TEST(ForceStep, LagHoldsAConstantLoadWithDcGainK) {
   EXPECT_EQ(r.trajectory.Q(999, 0), 0.0);  // t < 1 s: nothing acts yet
 }
 
+TEST(SetPoints, TheTargetChangesAtEachSetPointTime) {
+  // Ideal axis under a lag: before 3 s the axis settles at the first set point (to 1e-6 rad,
+  // after 2.5 s of transient), after it at the second; the metrics' target is the last one.
+  const Plant plant = MakeSingleAxis(JointKind::kRevolute, 0.01, 0.3);
+  const Controller c = MakeLag(GainsFromShape({V1(2.0), V1(0.05), V1(2.0)}));
+  Scenario sc;
+  sc.type = ScenarioType::kSetPoints;
+  sc.set_points = {{0.0, V1(0.5)}, {3.0, V1(-0.2)}};
+  sc.target = V1(-0.2);
+  sc.duration = 6.0;
+  SimOptions opt;
+  opt.mode = SimMode::kContinuous;
+  ASSERT_NO_THROW(sc.Validate(plant));
+  const SimResult r = Simulate(plant, c, sc, opt);
+  ASSERT_TRUE(r.summary.usable());
+  EXPECT_NEAR(r.trajectory.Q(2999, 0), 0.5, 1e-6);               // t = 2.999 s
+  EXPECT_NEAR(r.trajectory.Q(r.trajectory.size() - 1, 0), -0.2, 1e-6);
+  EXPECT_NEAR(r.q_star[0], -0.2, 0.0);
+  sc.set_points[1].first = 6.0;
+  EXPECT_NE(test::ErrorOf<InvalidParameter>([&] { sc.Validate(plant); }).find("set point times"),
+            std::string::npos);
+}
+
 TEST(SampledMode, ControllerSeesQuantisedMeasurement) {
   Plant plant = MakeSingleAxis(JointKind::kRevolute, 0.01, 0.05);
   plant.encoder.resolution = V1(0.1);

@@ -24,7 +24,7 @@
 
 namespace pbtune {
 
-enum class ScenarioType { kStep, kClamp, kForceStep };
+enum class ScenarioType { kStep, kClamp, kForceStep, kSetPoints };
 const char* ToString(ScenarioType type);
 
 struct Scenario {
@@ -41,6 +41,9 @@ struct Scenario {
   int force_coordinate{0};
   double force{0.0};       // N m (N)
   double force_time{0.0};  // s
+  // Set-point schedule (an excitation run for identification): q_a* = set_points[j].second from
+  // t = set_points[j].first s on; times strictly increasing from 0; `target` is the last one.
+  std::vector<std::pair<double, Vec>> set_points;
 
   // Throws InvalidParameter (keys as in the config) for sizes, signs and times.
   void Validate(const Plant& plant) const;
