@@ -36,6 +36,11 @@ add_library(pbtune
   src/cost.cpp
   src/tuner.cpp
   src/tune_output.cpp
+  src/filter.cpp
+  src/log_reader.cpp
+  src/identify.cpp
+  src/identify_config.cpp
+  src/identify_output.cpp
 )
 add_library(pbtune::pbtune ALIAS pbtune)
 target_include_directories(pbtune PUBLIC
@@ -44,7 +49,8 @@ target_include_directories(pbtune PUBLIC
 target_compile_features(pbtune PUBLIC cxx_std_17)
 target_compile_definitions(pbtune PUBLIC PBTUNE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(pbtune PUBLIC Eigen3::Eigen PRIVATE yaml-cpp nlohmann_json::nlohmann_json
-                      tinyxml2::tinyxml2 OpenSSL::Crypto Threads::Threads pbtune_warnings)
+                      tinyxml2::tinyxml2 OpenSSL::Crypto Threads::Threads Ceres::ceres
+                      pbtune_warnings)
 # Debian ships the C++ build of NLopt (nlopt_cxx) and the C one under the same package name.
 if(TARGET NLopt::nlopt_cxx)
   target_link_libraries(pbtune PRIVATE NLopt::nlopt_cxx)
@@ -57,6 +63,7 @@ add_executable(pbtune_cli
   src/cli/simulate_command.cpp
   src/cli/verify_command.cpp
   src/cli/tune_command.cpp
+  src/cli/identify_command.cpp
 )
 set_target_properties(pbtune_cli PROPERTIES OUTPUT_NAME pbtune)
 target_link_libraries(pbtune_cli PRIVATE pbtune CLI11::CLI11 nlohmann_json::nlohmann_json
@@ -66,7 +73,7 @@ if(PBTUNE_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
-  set(PBTUNE_TESTS plant controller simulator metrics config verify tune cli)
+  set(PBTUNE_TESTS plant controller simulator metrics config verify tune filter identify cli)
   foreach(name IN LISTS PBTUNE_TESTS)
     add_executable(${name}_test tests/${name}_test.cpp)
     target_link_libraries(${name}_test PRIVATE pbtune GTest::gtest_main Ceres::ceres

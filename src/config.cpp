@@ -38,9 +38,45 @@ void ParseFriction(const YamlNode& node, Plant& plant) {
   }
 }
 
+int CoordinateIndex(const YamlNode& node, const std::string& name, const Plant& plant) {
+  for (int i = 0; i < plant.n(); ++i) {
+    if (plant.coordinates[i] == name) return i;
+  }
+  std::string list;
+  for (const auto& c : plant.coordinates) list += (list.empty() ? "" : ", ") + c;
+  node.Fail("unknown coordinate '" + name + "' (coordinates: " + list + ")");
+}
+
+ParameterId ParseParameterId(const YamlNode& node, int coordinate, const std::string& kind,
+                             const Plant& plant) {
+  ParameterId id{coordinate, ParamKind::kCoulomb};
+  if (!ParseParamKind(kind, id.kind)) {
+    node.Fail("unknown parameter '" + kind +
+              "' (expected coulomb, breakaway, stribeck_velocity, offset, viscous, inertia or "
+              "spring_stiffness)");
+  }
+  if (!ParameterExists(plant.params.family, id)) {
+    node.Fail(kind + " is not a parameter of " + plant.coordinates[coordinate] + " in this plant family");
+  }
+  return id;
+}
+
+// standard_deviation: {coordinate: {parameter: value}} (written by `pbtune identify`).
+void ParseUncertainty(const YamlNode& node, Plant& plant) {
+  for (const auto& [name, entry] : node.Items()) {
+    const int c = CoordinateIndex(node.Locate(name, -1), name, plant);
+    for (const auto& [kind, value] : entry.Items()) {
+      const ParameterId id = ParseParameterId(entry.Locate(kind, -1), c, kind, plant);
+      const double sd = value.Number();
+      if (!(sd >= 0.0)) value.Fail("a standard deviation must be >= 0");
+      plant.uncertainty.push_back({id, sd});
+    }
+  }
+}
+
 Plant ParsePlant(const YamlNode& root) {
   root.CheckKeys({"name", "family", "joint", "coordinates", "parameters", "damping", "friction",
-                  "actuator", "encoder"});
+                  "actuator", "encoder", "standard_deviation"});
   const YamlNode family = root.Child("family", "quanser_2dsfj or single_axis");
   const std::string fam = family.String();
   Plant plant;
@@ -92,6 +128,7 @@ Plant ParsePlant(const YamlNode& root) {
     plant.params.damping = d.asDiagonal();
   }
   if (auto friction = root.Find("friction")) ParseFriction(*friction, plant);
+  if (auto sd = root.Find("standard_deviation")) ParseUncertainty(*sd, plant);
   if (auto act = root.Find("actuator")) {
     act->CheckKeys({"limit", "unit", "force_per_amp"});
     std::string unit = plant.ForceUnit();

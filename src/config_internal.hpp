@@ -14,6 +14,11 @@ namespace pbtune::detail {
 std::string ResolvePath(const std::string& relative_to_file, const std::string& path);
 // A plant entry: a path, or {file, ideal, actuator_limit}. Sets plant_path.
 Plant ParsePlantEntry(const YamlNode& entry, std::string& plant_path);
+// The index of a coordinate by name (fails naming the plant's coordinates).
+int CoordinateIndex(const YamlNode& node, const std::string& name, const Plant& plant);
+// A parameter `kind` ("coulomb", ...) of coordinate `coordinate`; fails when the family lacks it.
+ParameterId ParseParameterId(const YamlNode& node, int coordinate, const std::string& kind,
+                             const Plant& plant);
 Controller ParseController(const YamlNode& node, const Plant& plant, GainRules rules);
 SimOptions ParseOptions(const YamlNode& node);
 MetricOptions ParseMetricOptions(const YamlNode& node);

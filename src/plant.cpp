@@ -36,6 +36,62 @@ const char* Plant::VelocityUnit() const {
              : "rad/s";
 }
 
+namespace {
+constexpr std::pair<ParamKind, const char*> kParamNames[] = {
+    {ParamKind::kCoulomb, "coulomb"},
+    {ParamKind::kBreakaway, "breakaway"},
+    {ParamKind::kStribeckVelocity, "stribeck_velocity"},
+    {ParamKind::kOffset, "offset"},
+    {ParamKind::kViscous, "viscous"},
+    {ParamKind::kInertia, "inertia"},
+    {ParamKind::kSpringStiffness, "spring_stiffness"},
+};
+}  // namespace
+
+const char* ToString(ParamKind kind) {
+  for (const auto& [k, name] : kParamNames) {
+    if (k == kind) return name;
+  }
+  return "?";
+}
+
+bool ParseParamKind(const std::string& name, ParamKind& kind) {
+  for (const auto& [k, text] : kParamNames) {
+    if (name == text) {
+      kind = k;
+      return true;
+    }
+  }
+  return false;
+}
+
+bool ParameterExists(PlantFamily family, const ParameterId& id) {
+  const bool quanser = family == PlantFamily::kQuanser2Dsfj;
+  const int n = quanser ? 4 : 1;
+  if (id.coordinate < 0 || id.coordinate >= n) return false;
+  if (id.kind == ParamKind::kInertia) return !quanser || id.coordinate >= 2;
+  if (id.kind == ParamKind::kSpringStiffness) return quanser && id.coordinate >= 2;
+  return true;
+}
+
+std::string Plant::ParameterName(const ParameterId& id) const {
+  return coordinates[id.coordinate] + "." + ToString(id.kind);
+}
+
+std::string Plant::ParameterUnit(const ParameterId& id) const {
+  const std::string f = ForceUnit(), x = PositionUnit();
+  switch (id.kind) {
+    case ParamKind::kCoulomb:
+    case ParamKind::kBreakaway:
+    case ParamKind::kOffset: return f;
+    case ParamKind::kStribeckVelocity: return VelocityUnit();
+    case ParamKind::kViscous: return f + " s/" + x;
+    case ParamKind::kInertia: return x == "m" ? "kg" : "kg m^2";
+    case ParamKind::kSpringStiffness: return f + "/" + x;
+  }
+  return "";
+}
+
 bool Plant::HasFriction() const {
   for (const auto& f : params.friction) {
     if (f.active()) return true;
@@ -144,6 +200,14 @@ void Plant::Validate() const {
       throw InvalidParameter("encoder", i,
                              "encoder resolution of " + coordinates[i] + " is " +
                                  Num(encoder.resolution[i]) + "; it must be >= 0");
+    }
+  }
+  for (const ParameterUncertainty& u : uncertainty) {
+    const std::string key = "standard_deviation." + ParameterName(u.id);
+    if (!(u.std_dev >= 0.0) || !std::isfinite(u.std_dev)) {
+      throw InvalidParameter(key, -1,
+                             "standard deviation of " + ParameterName(u.id) + " is " +
+                                 Num(u.std_dev) + "; it must be finite and >= 0");
     }
   }
 }

@@ -11,19 +11,15 @@
 #include <sstream>
 
 #include "pbtune/error.hpp"
+#include "format_internal.hpp"
 #include "pbtune/output.hpp"
 
 namespace pbtune {
 namespace {
 
 namespace fs = std::filesystem;
-
-// Shortest text that reads back as the same double.
-std::string Exact(double x) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, x);
-  return std::string(buf, r.ptr);
-}
+using detail::Exact;
+using detail::Today;
 
 std::string Short(double x, int prec = 4) {
   std::ostringstream s;
@@ -36,16 +32,6 @@ void EmitVec(YAML::Emitter& out, const std::string& key, const Vec& v, const std
   for (int i = 0; i < v.size(); ++i) out << Exact(v[i]);
   out << YAML::EndSeq;
   if (!unit.empty()) out << YAML::Comment(unit);
-}
-
-std::string Today() {
-  std::time_t t = std::time(nullptr);
-  if (const char* epoch = std::getenv("SOURCE_DATE_EPOCH")) t = static_cast<std::time_t>(std::atoll(epoch));
-  char buf[16];
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  std::strftime(buf, sizeof buf, "%Y-%m-%d", &tm);
-  return buf;
 }
 
 const char* MetricHeader(CostMetric m) {

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "pbtune/config.hpp"
+#include "pbtune/identify.hpp"
 #include "pbtune/metrics.hpp"
 #include "pbtune/simulator.hpp"
 #include "pbtune/tuner.hpp"
@@ -47,6 +48,17 @@ std::string Sha256OfFile(const std::string& path);
 // else today's (UTC).
 std::string TunedGainFile(const TuneSpec& spec, const TuneResult& result,
                           const std::string& output_path);
+
+// ---- identify (src/identify_output.cpp) ----
+// Estimates with standard deviations, the fit of every log, condition number, notes.
+std::string IdentifyReport(const IdentifyConfig& config, const IdentifyResult& result);
+nlohmann::json IdentifyJson(const IdentifyConfig& config, const IdentifyResult& result);
+// A plant file (the schema LoadPlantFile reads) after `header` (comment lines), units in comments.
+std::string PlantFile(const Plant& plant, const std::string& header);
+// The identified plant's file: provenance, estimates and fits as comments, then PlantFile with
+// the standard deviations. `output_path` makes the paths in the comments relative to the file.
+std::string IdentifiedPlantFile(const IdentifyConfig& config, const IdentifyResult& result,
+                                const std::string& output_path);
 
 // JUnit XML: one <testcase> per check and joint (classname pbtune.verify.<id>), <failure> for
 // FAIL, <skipped> for SKIP.

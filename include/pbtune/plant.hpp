@@ -243,6 +243,49 @@ VecN<T> InverseDynamics(const PlantParams<T>& p, const VecN<T>& q, const VecN<T>
   return MassMatrix(p, q) * a - NetForce(p, q, v, zero);
 }
 
+// ---- Named parameters (identification, uncertainty) ------------------------------------------
+// One physical parameter of one coordinate, as the plant file and an identify config name it
+// ("motor1.coulomb"). Units: the coordinate's force (N m or N) for coulomb, breakaway, offset;
+// its velocity (rad/s or m/s) for stribeck_velocity; N m s/rad (N s/m) for viscous (the diagonal
+// of D); kg m^2 (kg) for inertia (a 2DSFJ motor's I_i, a single axis' inertia or mass); N m/rad
+// for spring_stiffness (the 2DSFJ spring K_s,i between link i and motor i, named on the motor).
+enum class ParamKind { kCoulomb, kBreakaway, kStribeckVelocity, kOffset, kViscous, kInertia, kSpringStiffness };
+const char* ToString(ParamKind kind);
+bool ParseParamKind(const std::string& name, ParamKind& kind);
+
+struct ParameterId {
+  int coordinate{0};
+  ParamKind kind{ParamKind::kCoulomb};
+  bool operator==(const ParameterId& o) const { return coordinate == o.coordinate && kind == o.kind; }
+};
+
+// Whether the family has this parameter on this coordinate (inertia and spring stiffness only
+// on a 2DSFJ motor or the single axis; no spring on a single axis).
+bool ParameterExists(PlantFamily family, const ParameterId& id);
+
+// The parameter inside PlantParams (precondition: ParameterExists).
+template <typename T>
+T& ParameterOf(PlantParams<T>& p, const ParameterId& id) {
+  const int c = id.coordinate;
+  switch (id.kind) {
+    case ParamKind::kCoulomb: return p.friction[c].coulomb;
+    case ParamKind::kBreakaway: return p.friction[c].breakaway;
+    case ParamKind::kStribeckVelocity: return p.friction[c].stribeck_velocity;
+    case ParamKind::kOffset: return p.friction[c].offset;
+    case ParamKind::kViscous: return p.damping(c, c);
+    case ParamKind::kInertia:
+      return p.family == PlantFamily::kQuanser2Dsfj ? p.motor_inertia[c - 2] : p.inertia;
+    case ParamKind::kSpringStiffness: return p.spring[c - 2];
+  }
+  return p.inertia;  // unreachable
+}
+
+// A parameter's standard deviation (a plant file's `standard_deviation`, from identify).
+struct ParameterUncertainty {
+  ParameterId id;
+  double std_dev{0.0};  // the parameter's unit
+};
+
 // ---- Plant description (double) ------------------------------------------------------------
 
 // Actuator per input: |u_i| <= limit_i (hard clamp), SI force (N m or N) internally.
@@ -262,6 +305,7 @@ struct Plant {
   std::vector<std::string> coordinates;  // n names, unactuated first
   Actuator actuator;
   Encoder encoder;
+  std::vector<ParameterUncertainty> uncertainty;  // empty unless identified
 
   int n() const { return params.n(); }
   int m() const { return params.m(); }
@@ -270,6 +314,9 @@ struct Plant {
   const char* PositionUnit() const;
   const char* ForceUnit() const;
   const char* VelocityUnit() const;
+  // "motor1.coulomb" and the parameter's unit ("N m").
+  std::string ParameterName(const ParameterId& id) const;
+  std::string ParameterUnit(const ParameterId& id) const;
   bool HasFriction() const;
 
   // The desired configuration q* for an actuated target q_a*: the assignable equilibrium (5)

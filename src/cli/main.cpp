@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   AddSimulateCommand(app, action);
   AddVerifyCommand(app, action);
   AddTuneCommand(app, action);
+  AddIdentifyCommand(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,60 @@
+// pbtune identify CONFIG [-o PLANT.yaml] [--report-json FILE] [--method M]
+#include <chrono>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "pbtune/identify.hpp"
+#include "pbtune/output.hpp"
+
+namespace pbtune::cli {
+namespace {
+
+struct IdentifyArgs {
+  std::string config;
+  std::string output;
+  std::string report_json;
+  std::string method;
+};
+
+int RunIdentify(const IdentifyArgs& args) {
+  IdentifyConfig cfg = LoadIdentifyConfig(args.config);
+  if (args.method == "output_error") cfg.method = IdMethod::kOutputError;
+  if (args.method == "inverse_dynamics") cfg.method = IdMethod::kInverseDynamics;
+  std::vector<LogData> estimation, validation;
+  for (const LogSpec& s : cfg.estimation) estimation.push_back(ReadLog(s, cfg.plant));
+  for (const LogSpec& s : cfg.validation) validation.push_back(ReadLog(s, cfg.plant));
+  std::size_t samples = 0;
+  for (const LogData& l : estimation) samples += l.size();
+  std::cout << "identify " << args.config << ": " << ToString(cfg.method) << ", " << cfg.free.size()
+            << " free parameter(s), " << estimation.size() << " estimation log(s) (" << samples << " samples), "
+            << validation.size() << " validation log(s)\n";
+  const auto start = std::chrono::steady_clock::now();
+  const IdentifyResult r = Identify(cfg, estimation, validation);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::cout << IdentifyReport(cfg, r) << "solved in " << seconds << " s: " << r.termination << "\n";
+  if (!args.report_json.empty()) {
+    WriteFileAtomic(args.report_json, IdentifyJson(cfg, r).dump(2) + "\n");
+    std::cout << "wrote " << args.report_json << "\n";
+  }
+  if (!args.output.empty()) {
+    WriteFileAtomic(args.output, IdentifiedPlantFile(cfg, r, args.output));
+    std::cout << "wrote " << args.output << "\n";
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void AddIdentifyCommand(CLI::App& app, Action& action) {
+  auto args = std::make_shared<IdentifyArgs>();
+  CLI::App* cmd = app.add_subcommand("identify", "Fit friction and plant parameters to logged data (Ceres)");
+  cmd->add_option("CONFIG", args->config, "identify config (YAML)")->required();
+  cmd->add_option("-o,--output", args->output, "plant file to write, with the estimates and their standard deviations");
+  cmd->add_option("--report-json", args->report_json, "write the report as JSON");
+  cmd->add_option("--method", args->method, "override the config's method")
+      ->check(CLI::IsMember({"inverse_dynamics", "output_error"}));
+  cmd->callback([args, &action] { action = [args] { return RunIdentify(*args); }; });
+}
+
+}  // namespace pbtune::cli

@@ -1,0 +1,29 @@
+// Number and date formatting shared by the file writers. Internal to the library.
+#pragma once
+
+#include <charconv>
+#include <cstdlib>
+#include <ctime>
+#include <string>
+
+namespace pbtune::detail {
+
+// Shortest text that reads back as the same double.
+inline std::string Exact(double x) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, r.ptr);
+}
+
+// Today's date (UTC), or SOURCE_DATE_EPOCH's when set (reproducible files), YYYY-MM-DD.
+inline std::string Today() {
+  std::time_t t = std::time(nullptr);
+  if (const char* epoch = std::getenv("SOURCE_DATE_EPOCH")) t = static_cast<std::time_t>(std::atoll(epoch));
+  char buf[16];
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  std::strftime(buf, sizeof buf, "%Y-%m-%d", &tm);
+  return buf;
+}
+
+}  // namespace pbtune::detail

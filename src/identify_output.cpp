@@ -1,0 +1,230 @@
+// What identify prints and writes: the report (table, JSON) and the identified plant file.
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "format_internal.hpp"
+#include "pbtune/identify.hpp"
+#include "pbtune/output.hpp"
+
+namespace pbtune {
+namespace {
+
+using detail::Exact;
+namespace fs = std::filesystem;
+
+std::string G(double x, int precision = 4) {
+  std::ostringstream s;
+  s << std::setprecision(precision) << x;
+  return s.str();
+}
+
+double Relative(double sd, double value) {
+  return value != 0.0 ? 100.0 * sd / std::abs(value) : std::numeric_limits<double>::infinity();
+}
+
+std::string List(const std::vector<double>& v) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + Exact(v[i]);
+  return s + "]";
+}
+
+std::string Relpath(const std::string& path, const std::string& from_file) {
+  const fs::path base = fs::absolute(fs::path(from_file)).parent_path();
+  return fs::absolute(fs::path(path)).lexically_normal().lexically_relative(base).string();
+}
+
+}  // namespace
+
+std::string IdentifyReport(const IdentifyConfig& cfg, const IdentifyResult& res) {
+  std::ostringstream s;
+  const Plant& plant = cfg.plant;
+  s << std::left << std::setw(28) << "parameter" << std::setw(12) << "unit" << std::right
+    << std::setw(12) << "initial" << std::setw(14) << "estimate" << std::setw(12) << "std dev"
+    << std::setw(10) << "rel[%]" << "  bounds\n";
+  for (std::size_t j = 0; j < res.free.size(); ++j) {
+    const FreeParameter& f = res.free[j];
+    s << std::left << std::setw(28) << plant.ParameterName(f.id) << std::setw(12)
+      << plant.ParameterUnit(f.id) << std::right << std::setw(12) << G(f.initial) << std::setw(14)
+      << G(res.estimate[j], 6) << std::setw(12) << G(res.std_dev[j], 3) << std::setw(10)
+      << G(Relative(res.std_dev[j], res.estimate[j]), 3) << "  [" << G(f.lower) << ", " << G(f.upper)
+      << "]\n";
+  }
+  s << "\n" << std::left << std::setw(44) << "log" << std::setw(12) << "use" << std::setw(10)
+    << "quantity" << std::right << std::setw(10) << "residuals" << std::setw(12) << "rel.err[%]"
+    << std::setw(14) << "rms" << "\n";
+  for (const LogFit& f : res.fits) {
+    s << std::left << std::setw(44) << f.file << std::setw(12) << (f.validation ? "validation" : "estimation")
+      << std::setw(10) << f.quantity << std::right << std::setw(10) << f.residuals << std::setw(12)
+      << G(f.relative_error, 4) << std::setw(14) << (G(f.rms, 4) + " " + f.unit) << "\n";
+  }
+  s << "\ncondition number " << G(res.condition, 3) << " (scaled information matrix, limit "
+    << G(cfg.identifiability.max_condition, 3) << "), weighted residual variance s^2 = " << G(res.sigma2, 4)
+    << " over " << res.residuals << " residuals, residual correlation time " << G(res.correlation_time, 3)
+    << " samples (standard deviations include it), " << res.iterations << " iterations\n";
+  for (const std::string& note : res.notes) s << "note: " << note << "\n";
+  return s.str();
+}
+
+nlohmann::json IdentifyJson(const IdentifyConfig& cfg, const IdentifyResult& res) {
+  const Plant& plant = cfg.plant;
+  nlohmann::json j;
+  j["config"] = cfg.path;
+  j["plant"] = cfg.plant_path;
+  j["method"] = ToString(cfg.method);
+  nlohmann::json opt;
+  if (cfg.method == IdMethod::kInverseDynamics) {
+    const InverseDynamicsOptions& o = cfg.inverse_dynamics;
+    opt = {{"cutoff_Hz", o.cutoff > 0.0 ? nlohmann::json(o.cutoff) : nlohmann::json("sample rate / 50")},
+           {"order", o.order},
+           {"decimation", o.decimation},
+           {"filter_inputs", o.filter_inputs},
+           {"min_speed", o.min_speed >= 0.0 ? nlohmann::json(o.min_speed) : nlohmann::json("2% of max |qdot|")},
+           {"loss", o.loss},
+           {"loss_scale", o.loss_scale}};
+  } else {
+    const OutputErrorOptions& o = cfg.output_error;
+    opt = {{"segment_duration_s", o.segment_duration},
+           {"smoothing_velocity", o.smoothing_velocity},
+           {"substeps", o.substeps}};
+  }
+  j["options"] = opt;
+  nlohmann::json params = nlohmann::json::array();
+  for (std::size_t k = 0; k < res.free.size(); ++k) {
+    const FreeParameter& f = res.free[k];
+    params.push_back({{"name", plant.ParameterName(f.id)},
+                      {"unit", plant.ParameterUnit(f.id)},
+                      {"initial", f.initial},
+                      {"lower", f.lower},
+                      {"upper", f.upper},
+                      {"estimate", res.estimate[k]},
+                      {"std_dev", res.std_dev[k]},
+                      {"relative_std_percent", res.estimate[k] != 0.0 ? nlohmann::json(Relative(res.std_dev[k], res.estimate[k]))
+                                                                       : nlohmann::json(nullptr)}});
+  }
+  j["parameters"] = params;
+  nlohmann::json corr = nlohmann::json::array();
+  for (int r = 0; r < res.correlation.rows(); ++r) {
+    nlohmann::json row = nlohmann::json::array();
+    for (int c = 0; c < res.correlation.cols(); ++c) row.push_back(res.correlation(r, c));
+    corr.push_back(row);
+  }
+  j["correlation"] = corr;
+  j["condition_number"] = res.condition;
+  j["residual_variance_weighted"] = res.sigma2;
+  j["residual_correlation_time_samples"] = res.correlation_time;
+  j["residuals"] = res.residuals;
+  j["iterations"] = res.iterations;
+  j["termination"] = res.termination;
+  nlohmann::json fits = nlohmann::json::array();
+  for (const LogFit& f : res.fits) {
+    fits.push_back({{"file", f.file},
+                    {"use", f.validation ? "validation" : "estimation"},
+                    {"quantity", f.quantity},
+                    {"residuals", f.residuals},
+                    {"relative_error_percent", f.relative_error},
+                    {"rms", f.rms},
+                    {"rms_unit", f.unit}});
+  }
+  j["fits"] = fits;
+  j["notes"] = res.notes;
+  return j;
+}
+
+std::string PlantFile(const Plant& plant, const std::string& header) {
+  const PlantParams<double>& p = plant.params;
+  const std::string pu = plant.PositionUnit(), fu = plant.ForceUnit(), vu = plant.VelocityUnit();
+  std::ostringstream s;
+  s << header;
+  s << "# Units: SI. Positions " << pu << ", forces " << fu << ", velocities " << vu << ".\n";
+  s << "name: " << nlohmann::json(plant.name).dump() << "\n";
+  const bool quanser = p.family == PlantFamily::kQuanser2Dsfj;
+  s << "family: " << (quanser ? "quanser_2dsfj" : "single_axis") << "\n";
+  if (!quanser) s << "joint: " << (p.joint == JointKind::kPrismatic ? "prismatic" : "revolute") << "\n";
+  s << "coordinates: [";
+  for (int i = 0; i < plant.n(); ++i) s << (i ? ", " : "") << plant.coordinates[i];
+  s << "]\n";
+  s << "parameters:\n";
+  if (quanser) {
+    s << "  a1: " << Exact(p.a1) << "  # kg m^2\n";
+    s << "  a2: " << Exact(p.a2) << "  # kg m^2\n";
+    s << "  b: " << Exact(p.b) << "  # kg m^2\n";
+    s << "  motor_inertia: " << List({p.motor_inertia[0], p.motor_inertia[1]}) << "  # kg m^2\n";
+    s << "  spring_stiffness: " << List({p.spring[0], p.spring[1]}) << "  # N m/rad\n";
+  } else {
+    s << "  " << (p.joint == JointKind::kPrismatic ? "mass: " : "inertia: ") << Exact(p.inertia)
+      << (p.joint == JointKind::kPrismatic ? "  # kg\n" : "  # kg m^2\n");
+    s << "  load_force: " << Exact(p.load_force) << "  # " << fu << "\n";
+  }
+  const Mat& D = p.damping;
+  const bool diagonal = (D - Mat(D.diagonal().asDiagonal())).cwiseAbs().maxCoeff() == 0.0;
+  if (diagonal) {
+    std::vector<double> d(D.diagonal().data(), D.diagonal().data() + D.rows());
+    s << "damping: " << List(d) << "  # " << fu << " s/" << pu << ", diagonal of D\n";
+  } else {
+    s << "damping:  # " << fu << " s/" << pu << "\n";
+    for (int i = 0; i < D.rows(); ++i) {
+      std::vector<double> row(static_cast<std::size_t>(D.cols()));
+      for (int j = 0; j < D.cols(); ++j) row[j] = D(i, j);
+      s << "  - " << List(row) << "\n";
+    }
+  }
+  bool any = false;
+  for (int i = 0; i < plant.n(); ++i) any |= p.friction[i].active();
+  if (any) {
+    s << "friction:  # " << fu << ", " << fu << ", " << vu << ", " << fu << "\n";
+    for (int i = 0; i < plant.n(); ++i) {
+      const DryFriction<double>& f = p.friction[i];
+      if (!f.active()) continue;
+      s << "  " << plant.coordinates[i] << ": {coulomb: " << Exact(f.coulomb) << ", breakaway: "
+        << Exact(f.breakaway) << ", stribeck_velocity: " << Exact(f.stribeck_velocity)
+        << ", offset: " << Exact(f.offset) << "}\n";
+    }
+  }
+  const Vec& lim = plant.actuator.limit;
+  if (lim.allFinite() || (lim.array() < std::numeric_limits<double>::infinity()).any()) {
+    std::vector<double> l(static_cast<std::size_t>(lim.size()));
+    for (int i = 0; i < lim.size(); ++i) l[i] = std::isfinite(lim[i]) ? lim[i] : 1e300;
+    std::vector<double> k(plant.actuator.force_per_amp.data(),
+                          plant.actuator.force_per_amp.data() + plant.actuator.force_per_amp.size());
+    s << "actuator:\n  limit: " << List(l) << "  # " << fu << ", |u_i| <= limit_i\n";
+    s << "  force_per_amp: " << List(k) << "  # " << fu << "/A\n";
+  }
+  std::vector<double> r(plant.encoder.resolution.data(), plant.encoder.resolution.data() + plant.n());
+  s << "encoder:\n  resolution: " << List(r) << "  # " << pu << "/count, 0 = exact\n";
+  if (!plant.uncertainty.empty()) {
+    s << "standard_deviation:  # 1 sigma, the unit of each parameter\n";
+    for (int i = 0; i < plant.n(); ++i) {
+      std::string line;
+      for (const ParameterUncertainty& u : plant.uncertainty) {
+        if (u.id.coordinate != i) continue;
+        line += (line.empty() ? "" : ", ") + std::string(ToString(u.id.kind)) + ": " + Exact(u.std_dev);
+      }
+      if (!line.empty()) s << "  " << plant.coordinates[i] << ": {" << line << "}\n";
+    }
+  }
+  return s.str();
+}
+
+std::string IdentifiedPlantFile(const IdentifyConfig& cfg, const IdentifyResult& res,
+                                const std::string& output_path) {
+  std::ostringstream h;
+  h << "# Identified by pbtune identify (" << ToString(cfg.method) << ") on " << detail::Today() << ".\n";
+  h << "# Config: " << Relpath(cfg.path, output_path) << "; nominal plant: "
+    << Relpath(cfg.plant_path, output_path) << ".\n";
+  h << "# Estimates (1 sigma):\n";
+  for (std::size_t j = 0; j < res.free.size(); ++j) {
+    h << "#   " << cfg.plant.ParameterName(res.free[j].id) << " = " << G(res.estimate[j], 6) << " +- "
+      << G(res.std_dev[j], 3) << " " << cfg.plant.ParameterUnit(res.free[j].id) << "\n";
+  }
+  h << "# Condition number " << G(res.condition, 3) << "; fits (relative error, RMS):\n";
+  for (const LogFit& f : res.fits) {
+    h << "#   " << (f.validation ? "validation " : "estimation ") << Relpath(f.file, output_path) << ": "
+      << G(f.relative_error, 3) << " %, " << G(f.rms, 3) << " " << f.unit << " (" << f.quantity << ")\n";
+  }
+  return PlantFile(res.plant, h.str());
+}
+
+}  // namespace pbtune
