@@ -40,8 +40,8 @@ LowPass::LowPass(int order, double cutoff, double sample_rate) : sample_rate_(sa
     q.b0 = g, q.b1 = g;
     sections_.push_back(q);
   }
-  // Long enough for the transient of the start-up to decay: three periods of the cut-off.
-  padding_ = static_cast<int>(std::ceil(3.0 * sample_rate / cutoff));
+  // Long enough for the transient of the start-up to decay: six periods of the cut-off.
+  padding_ = static_cast<int>(std::ceil(6.0 * sample_rate / cutoff));
 }
 
 double LowPass::Magnitude(double frequency) const {

@@ -4,7 +4,6 @@
 #include <ceres/covariance.h>
 
 #include <Eigen/Eigenvalues>
-#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -373,7 +372,7 @@ ceres::Solver::Summary Solve(Built& b, const IdentifyConfig& cfg) {
   o.function_tolerance = 1e-12;
   o.parameter_tolerance = 1e-12;
   o.gradient_tolerance = 1e-14;
-  o.num_threads = 2;
+  o.num_threads = 1;
   o.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;
   ceres::Solve(o, b.problem.get(), &summary);
@@ -461,14 +460,17 @@ Eigen::MatrixXd ThetaInformation(const Built& b, const ceres::CRSMatrix& J, cons
       Atx[block].noalias() += rt * rx.transpose();
     }
   }
+  // A_xx^+ (pseudo-inverse): a direction of a segment's state that no residual sees (J_x v = 0)
+  // has A_tx v = J_t^T J_x v = 0 too, so it carries no information about theta either way.
   for (std::size_t k = 0; k < nb; ++k) {
-    const Eigen::FullPivLU<Eigen::MatrixXd> lu(Axx[k]);
-    if (!lu.isInvertible()) {
-      throw NumericalError("identify: the initial state of multiple-shooting segment " + std::to_string(k + 1) +
-                           " is not determined by its samples (a segment too short, or a coordinate "
-                           "that does not move it)");
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(Axx[k]);
+    const Eigen::VectorXd& l = eig.eigenvalues();
+    Eigen::VectorXd inv = Eigen::VectorXd::Zero(w);
+    for (int i = 0; i < w; ++i) {
+      if (l[i] > 1e-14 * l.maxCoeff()) inv[i] = 1.0 / l[i];
     }
-    Att -= Atx[k] * lu.solve(Atx[k].transpose());
+    const Eigen::MatrixXd B = Atx[k] * eig.eigenvectors();
+    Att -= B * inv.asDiagonal() * B.transpose();
   }
   return 0.5 * (Att + Att.transpose());
 }
@@ -486,7 +488,7 @@ double CheckIdentifiable(const Eigen::MatrixXd& A, double s2, const Plant& plant
   const Eigen::VectorXd v = eig.eigenvectors().col(0);
   std::string names;
   for (int j = 0; j < v.size(); ++j) {
-    if (std::abs(v[j]) >= 0.2 * v.cwiseAbs().maxCoeff()) {
+    if (std::abs(v[j]) >= 0.05 * v.cwiseAbs().maxCoeff()) {
       names += (names.empty() ? "" : ", ") + plant.ParameterName(free[j].id) + " (" + Num(v[j], 2) + ")";
     }
   }
@@ -561,6 +563,17 @@ IdentifyResult Identify(const IdentifyConfig& cfg, const std::vector<LogData>& e
   if (estimation.empty()) throw InputError(cfg.path + ": estimation: no estimation logs");
   std::vector<double> theta(static_cast<std::size_t>(p));
   for (int j = 0; j < p; ++j) theta[j] = std::clamp(cfg.free[j].initial, cfg.free[j].lower, cfg.free[j].upper);
+  std::vector<std::string> notes;
+  if (cfg.method == IdMethod::kOutputError && cfg.output_error.start_from_inverse_dynamics) {
+    IdentifyConfig id = cfg;
+    id.method = IdMethod::kInverseDynamics;
+    try {
+      theta = Identify(id, estimation, {}).estimate;
+    } catch (const Error& e) {
+      notes.push_back(std::string("output error started from the config's values: the inverse dynamic "
+                                  "start failed: ") + e.what());
+    }
+  }
 
   std::vector<PreparedLog> prepared, prepared_val;
   for (const LogData& log : estimation) prepared.push_back(PrepareLog(log, cfg.inverse_dynamics, cfg.plant));
@@ -574,9 +587,15 @@ IdentifyResult Identify(const IdentifyConfig& cfg, const std::vector<LogData>& e
     return BuildOutputError(cfg, estimation, segs, theta, states, weight);
   };
   std::size_t nuisance = 0;
+  // Output error: every sample of the logs, and the segments' first states from the filtered data.
+  InverseDynamicsOptions every_sample = cfg.inverse_dynamics;
+  every_sample.decimation = 1;
+  std::vector<PreparedLog> smooth, smooth_val;
   if (cfg.method == IdMethod::kOutputError) {
+    for (const LogData& log : estimation) smooth.push_back(PrepareLog(log, every_sample, cfg.plant));
+    for (const LogData& log : validation) smooth_val.push_back(PrepareLog(log, every_sample, cfg.plant));
     segs = Segments(estimation, cfg.output_error.segment_duration);
-    for (const Segment& s : segs) states.push_back(SegmentStart(prepared[s.log], s.k0));
+    for (const Segment& s : segs) states.push_back(SegmentStart(smooth[s.log], s.k0));
     nuisance = segs.size() * static_cast<std::size_t>(2 * n);
   }
   Built b = build();
@@ -624,6 +643,7 @@ IdentifyResult Identify(const IdentifyConfig& cfg, const std::vector<LogData>& e
   res.iterations = static_cast<int>(summary.iterations.size());
   res.termination = summary.message;
   res.estimate = theta;
+  res.notes = notes;
 
   ceres::Covariance::Options co;
   co.num_threads = 2;
@@ -674,7 +694,7 @@ IdentifyResult Identify(const IdentifyConfig& cfg, const std::vector<LogData>& e
     // Validation: every segment started from the filtered data, not fitted.
     const std::vector<Segment> vsegs = Segments(validation, cfg.output_error.segment_duration);
     std::vector<std::vector<double>> vstates;
-    for (const Segment& s : vsegs) vstates.push_back(SegmentStart(prepared_val[s.log], s.k0));
+    for (const Segment& s : vsegs) vstates.push_back(SegmentStart(smooth_val[s.log], s.k0));
     for (std::size_t j = 0; j < validation.size(); ++j) res.fits.push_back(OeFit(cfg, validation[j], vsegs, j, theta, vstates, true));
   }
   try {

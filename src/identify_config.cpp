@@ -155,7 +155,7 @@ IdentifyConfig LoadIdentifyConfig(const std::string& path) {
     if (!(o.loss_scale > 0.0)) node->Child("loss_scale").Fail("loss_scale must be positive");
   }
   if (auto node = root.Find("output_error")) {
-    node->CheckKeys({"segment_duration", "smoothing_velocity", "substeps"});
+    node->CheckKeys({"segment_duration", "smoothing_velocity", "substeps", "start_from_inverse_dynamics"});
     OutputErrorOptions& o = cfg.output_error;
     o.segment_duration = node->NumberOr("segment_duration", o.segment_duration);
     if (!(o.segment_duration > 0.0)) node->Child("segment_duration").Fail("segment_duration must be positive (s)");
@@ -164,6 +164,7 @@ IdentifyConfig LoadIdentifyConfig(const std::string& path) {
       node->Child("smoothing_velocity").Fail("smoothing_velocity must be positive (" +
                                               std::string(cfg.plant.VelocityUnit()) + ")");
     }
+    if (auto x = node->Find("start_from_inverse_dynamics")) o.start_from_inverse_dynamics = x->Bool();
     if (auto x = node->Find("substeps")) {
       o.substeps = static_cast<int>(x->Integer());
       if (o.substeps < 0) x->Fail("substeps must be >= 0 (0 = automatic)");

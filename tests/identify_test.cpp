@@ -1,2 +1,479 @@
-// placeholder
+// Identification: known-truth recovery by both methods on logs made by the simulator (2DSFJ
+// motor friction under the lag compensator, a single axis under a PD loop) with encoder
+// quantisation and input noise; agreement with ordinary least squares; rank deficiency; every
+// validation rule of logs and configs; the plant file round trip.
+#include "pbtune/identify.hpp"
+
 #include <gtest/gtest.h>
+
+#include <Eigen/LU>
+#include <Eigen/QR>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <regex>
+
+#include "pbtune/config.hpp"
+#include "pbtune/error.hpp"
+#include "pbtune/output.hpp"
+#include "pbtune/simulator.hpp"
+#include "test_util.hpp"
+
+namespace pbtune {
+namespace {
+
+namespace fs = std::filesystem;
+using test::SourcePath;
+using test::V1;
+
+fs::path TempDir(const std::string& name) {
+  const fs::path dir = fs::path(::testing::TempDir()) / ("pbtune_identify_" + name);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// Writes a simulated run as a rig would log it: comment lines, columns in another order than
+// the plant's, positions in degrees quantised to the encoder, inputs with Gaussian noise
+// (sd `noise`), an extra column. Returns the log spec that maps it back to SI.
+LogSpec WriteRigLog(const Plant& plant, const Trajectory& tr, const std::string& path, double noise,
+                    unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  const double deg = M_PI / 180.0;
+  std::ofstream out(path);
+  out << "# rig log written by identify_test\n# positions in degrees, inputs in N m\n";
+  LogSpec spec;
+  spec.file = path;
+  spec.time = {"time_ms", 1e-3};
+  out << "temperature_C";
+  for (int j = plant.m() - 1; j >= 0; --j) {
+    out << ",u" << j;
+    spec.inputs.insert(spec.inputs.begin(), Column{"u" + std::to_string(j), 1.0});
+  }
+  out << ",time_ms";
+  for (int i = 0; i < plant.n(); ++i) {
+    out << ",pos_" << plant.coordinates[i];
+    spec.positions.push_back({"pos_" + plant.coordinates[i], deg});
+  }
+  out << "\n";
+  out.precision(17);
+  for (std::size_t k = 0; k < tr.size(); ++k) {
+    out << 21.5;
+    for (int j = plant.m() - 1; j >= 0; --j) out << "," << tr.U(k, j) + noise * gauss(rng);
+    out << "," << tr.t[k] * 1e3;
+    for (int i = 0; i < plant.n(); ++i) {
+      const double r = plant.encoder.resolution[i];
+      const double q = r > 0.0 ? r * std::round(tr.Q(k, i) / r) : tr.Q(k, i);
+      out << "," << q / deg;
+    }
+    out << "\n";
+  }
+  return spec;
+}
+
+FreeParameter Free(const Plant& plant, const std::string& coordinate, ParamKind kind, double initial,
+                   double lower, double upper) {
+  FreeParameter f;
+  for (int i = 0; i < plant.n(); ++i) {
+    if (plant.coordinates[i] == coordinate) f.id.coordinate = i;
+  }
+  f.id.kind = kind;
+  f.initial = initial, f.lower = lower, f.upper = upper;
+  return f;
+}
+
+double Truth(const Plant& plant, const ParameterId& id) {
+  PlantParams<double> p = plant.params;
+  return ParameterOf(p, id);
+}
+
+// ---- 2DSFJ motor friction under the lag compensator ----------------------------------------
+
+struct QuanserCase {
+  Plant truth;
+  IdentifyConfig cfg;
+  std::vector<LogData> logs, validation;
+};
+
+QuanserCase MakeQuanserCase(const std::string& dir_name) {
+  // The shipped excitation run: the tuned lag compensator between eight set points, 24 s.
+  const SimulateConfig sim = LoadSimulateConfig(SourcePath("configs/identify/quanser_2dsfj_excitation.yaml"));
+  QuanserCase c;
+  c.truth = sim.plant;
+  const fs::path dir = TempDir(dir_name);
+  const SimResult run = Simulate(sim.plant, sim.controller, sim.scenarios.front(), sim.options);
+  EXPECT_TRUE(run.summary.usable());
+  c.cfg.plant = sim.plant;
+  c.cfg.path = (dir / "identify.yaml").string();
+  // A nominal model that is wrong: friction 2.5x too high, viscous 1.5x.
+  for (const char* motor : {"motor1", "motor2"}) {
+    const int i = motor[5] == '1' ? 2 : 3;
+    DryFriction<double>& f = c.cfg.plant.params.friction[i];
+    f.coulomb *= 2.5, f.breakaway *= 2.5;
+    c.cfg.plant.params.damping(i, i) *= 1.5;
+    c.cfg.free.push_back(Free(c.cfg.plant, motor, ParamKind::kCoulomb, f.coulomb, 0.0, 0.1));
+    c.cfg.free.push_back(Free(c.cfg.plant, motor, ParamKind::kViscous, c.cfg.plant.params.damping(i, i), 0.0, 2.0));
+    c.cfg.free.push_back(Free(c.cfg.plant, motor, ParamKind::kOffset, 0.0, -0.05, 0.05));
+  }
+  const LogSpec spec = WriteRigLog(sim.plant, run.trajectory, (dir / "excite.csv").string(), 0.002, 7);
+  c.logs.push_back(ReadLog(spec, c.cfg.plant));
+  return c;
+}
+
+void ExpectRecovered(const QuanserCase& c, const IdentifyResult& r, double coulomb_tol, double viscous_tol,
+                     double sigmas) {
+  for (std::size_t j = 0; j < r.free.size(); ++j) {
+    const ParameterId& id = r.free[j].id;
+    const double truth = Truth(c.truth, id), est = r.estimate[j], sd = r.std_dev[j];
+    SCOPED_TRACE(c.truth.ParameterName(id) + ": truth " + std::to_string(truth) + ", estimate " +
+                 std::to_string(est) + " +- " + std::to_string(sd));
+    EXPECT_GT(sd, 0.0);
+    EXPECT_LE(std::abs(est - truth), sigmas * sd);
+    if (id.kind == ParamKind::kCoulomb) {
+      EXPECT_LE(std::abs(est - truth), coulomb_tol * truth);
+    } else if (id.kind == ParamKind::kViscous) {
+      EXPECT_LE(std::abs(est - truth), viscous_tol * truth);
+    } else if (id.kind == ParamKind::kOffset) {
+      EXPECT_LE(std::abs(est), 3e-4);  // N m; truth 0
+    }
+  }
+}
+
+TEST(KnownTruth, InverseDynamicsRecoversQuanserMotorFriction) {
+  // Tolerances: Coulomb levels within 10%, viscous within 1%, offsets within 0.3 mN m, and
+  // every truth within 3 standard deviations. (Measured: -4.6% and +2.1% on Coulomb.)
+  QuanserCase c = MakeQuanserCase("quanser_id");
+  const IdentifyResult r = Identify(c.cfg, c.logs, {});
+  ExpectRecovered(c, r, 0.10, 0.01, 3.0);
+  ASSERT_EQ(r.fits.size(), 1u);
+  EXPECT_EQ(r.fits[0].quantity, "force");
+  EXPECT_LT(r.fits[0].relative_error, 2.0);  // %
+  EXPECT_GT(r.condition, 1.0);
+  EXPECT_NEAR(r.sigma2, 1.0, 0.1);  // the weighting whitens the residuals
+}
+
+TEST(KnownTruth, OutputErrorRecoversQuanserMotorFriction) {
+  // Multiple shooting over 1 s segments. Tolerances: Coulomb within 5%, viscous within 1%,
+  // every truth within 3 standard deviations. (Measured: -1.7% and -0.8% on Coulomb.)
+  QuanserCase c = MakeQuanserCase("quanser_oe");
+  c.cfg.method = IdMethod::kOutputError;
+  const IdentifyResult r = Identify(c.cfg, c.logs, {});
+  ExpectRecovered(c, r, 0.05, 0.01, 3.0);
+  EXPECT_EQ(r.fits[0].quantity, "position");
+  EXPECT_LT(r.fits[0].rms, 1e-3);  // rad: the quantisation (1.5 mrad steps) dominates
+}
+
+// ---- single axis under a PD loop -------------------------------------------------------------
+
+Plant AxisTruth() {
+  Plant p = MakeSingleAxis(JointKind::kRevolute, 0.02, 0.05);  // kg m^2, N m s/rad
+  p.params.friction[0] = {0.03, 0.04, 0.1, 0.005};             // N m, N m, rad/s, N m
+  p.actuator.limit = V1(2.0);                                  // N m
+  p.encoder.resolution = V1(2.0 * M_PI / 4096.0);              // rad
+  return p;
+}
+
+// A PD loop (PID without integral) between set points, sampled at 1 kHz.
+LogData AxisLog(const Plant& truth, const std::string& dir_name, double noise, unsigned seed,
+                double duration = 20.0) {
+  const Controller pd = MakePid(V1(2.0), V1(0.08), V1(0.0), V1(300.0), truth.actuator.limit);
+  Scenario sc;
+  sc.type = ScenarioType::kSetPoints;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> target(-1.5, 1.5);
+  for (double t = 0.0; t < duration; t += 1.25) sc.set_points.push_back({t, V1(target(rng))});
+  sc.target = sc.set_points.back().second;
+  sc.duration = duration;
+  const SimResult run = Simulate(truth, pd, sc, SimOptions{});
+  EXPECT_TRUE(run.summary.usable());
+  const fs::path dir = TempDir(dir_name);
+  const LogSpec spec = WriteRigLog(truth, run.trajectory, (dir / "axis.csv").string(), noise, seed);
+  return ReadLog(spec, truth);
+}
+
+IdentifyConfig AxisConfig(const Plant& truth) {
+  IdentifyConfig cfg;
+  cfg.path = "axis.yaml";
+  cfg.plant = truth;
+  cfg.plant.params.inertia = 0.03;
+  cfg.plant.params.damping(0, 0) = 0.1;
+  cfg.plant.params.friction[0] = {0.01, 0.04 / 0.03 * 0.01, 0.1, 0.0};  // the true F_s / F_c ratio
+  cfg.free = {Free(cfg.plant, "axis", ParamKind::kInertia, 0.03, 1e-3, 1.0),
+              Free(cfg.plant, "axis", ParamKind::kViscous, 0.1, 0.0, 2.0),
+              Free(cfg.plant, "axis", ParamKind::kCoulomb, 0.01, 0.0, 1.0),
+              Free(cfg.plant, "axis", ParamKind::kOffset, 0.0, -0.5, 0.5)};
+  return cfg;
+}
+
+TEST(KnownTruth, BothMethodsRecoverASingleAxisUnderPd) {
+  // Tolerances: inertia and Coulomb within 5%, viscous within 10% (0.05 N m s/rad, small
+  // against the PD's 0.08), offset within 1 mN m; each truth within 3 standard deviations.
+  const Plant truth = AxisTruth();
+  const LogData log = AxisLog(truth, "axis_known", 0.005, 3);
+  for (IdMethod method : {IdMethod::kInverseDynamics, IdMethod::kOutputError}) {
+    SCOPED_TRACE(ToString(method));
+    IdentifyConfig cfg = AxisConfig(truth);
+    cfg.method = method;
+    const IdentifyResult r = Identify(cfg, {log}, {});
+    const double tol[] = {0.05, 0.10, 0.05};
+    for (std::size_t j = 0; j < r.free.size(); ++j) {
+      const double t = Truth(truth, r.free[j].id);
+      SCOPED_TRACE(truth.ParameterName(r.free[j].id) + ": truth " + std::to_string(t) + ", estimate " +
+                   std::to_string(r.estimate[j]) + " +- " + std::to_string(r.std_dev[j]));
+      EXPECT_LE(std::abs(r.estimate[j] - t), 3.0 * r.std_dev[j]);
+      EXPECT_LE(std::abs(r.estimate[j] - t), j < 3 ? tol[j] * t : 1e-3);
+    }
+  }
+}
+
+TEST(InverseDynamics, AgreesWithOrdinaryLeastSquaresForALinearModel) {
+  // Without a Stribeck term the model is linear in (J, d, F_c, offset):
+  //   u_f = J a + d v + F_c sgn_f + offset,
+  // so the Ceres estimate is the OLS solution on the same prepared samples, and its covariance
+  // is SSR / (N - p) tau (X^T X)^-1.
+  Plant truth = AxisTruth();
+  truth.params.friction[0].stribeck_velocity = 0.0;
+  truth.params.friction[0].breakaway = truth.params.friction[0].coulomb;
+  const LogData log = AxisLog(truth, "axis_ols", 0.005, 11);
+  IdentifyConfig cfg = AxisConfig(truth);
+  cfg.plant.params.friction[0] = {0.01, 0.01, 0.0, 0.0};
+  cfg.inverse_dynamics.min_speed = 0.05;  // rad/s, so that the test selects the same samples
+  const IdentifyResult r = Identify(cfg, {log}, {});
+
+  const PreparedLog p = PrepareLog(log, cfg.inverse_dynamics, cfg.plant);
+  std::vector<std::size_t> used;
+  for (std::size_t k = p.first; k <= p.last; ++k) {
+    if (std::abs(p.v[k]) >= 0.05) used.push_back(k);
+  }
+  ASSERT_EQ(used.size(), r.residuals);
+  Eigen::MatrixXd X(static_cast<long>(used.size()), 4);
+  Eigen::VectorXd y(static_cast<long>(used.size()));
+  for (std::size_t i = 0; i < used.size(); ++i) {
+    const std::size_t k = used[i];
+    X.row(static_cast<long>(i)) << p.a[k], p.v[k], p.sgn[k], 1.0;
+    y[static_cast<long>(i)] = p.u[k];
+  }
+  const Eigen::VectorXd theta = X.colPivHouseholderQr().solve(y);
+  const double ssr = (y - X * theta).squaredNorm();
+  const Eigen::MatrixXd cov = ssr / static_cast<double>(used.size() - 4) * r.correlation_time *
+                              (X.transpose() * X).inverse();
+  for (int j = 0; j < 4; ++j) {
+    EXPECT_NEAR(r.estimate[j], theta[j], 1e-7 * std::abs(theta[j]) + 1e-12) << j;
+    EXPECT_NEAR(r.std_dev[j], std::sqrt(cov(j, j)), 1e-5 * std::sqrt(cov(j, j))) << j;
+  }
+}
+
+// ---- rank deficiency ------------------------------------------------------------------------
+
+LogData ConstantVelocityLog() {
+  // An axis driven at exactly 0.5 rad/s by a constant 0.3 N m: a(t) = 0, sign(v) = +1.
+  LogData log;
+  log.file = "constant_velocity.csv";
+  log.n = log.m = 1;
+  log.dt = 1e-3;
+  for (int k = 0; k < 5000; ++k) {
+    log.t.push_back(k * 1e-3);
+    log.q.push_back(0.5 * k * 1e-3);
+    log.u.push_back(0.3 + 1e-4 * std::sin(0.37 * k));
+  }
+  return log;
+}
+
+TEST(Identifiability, ConstantVelocityWithInertiaFreeIsRefused) {
+  const Plant plant = MakeSingleAxis(JointKind::kRevolute, 0.02, 0.1);
+  IdentifyConfig cfg;
+  cfg.plant = plant;
+  cfg.free = {Free(plant, "axis", ParamKind::kInertia, 0.02, 1e-3, 1.0),
+              Free(plant, "axis", ParamKind::kViscous, 0.1, 0.0, 2.0)};
+  const std::string msg = test::ErrorOf<NumericalError>([&] { Identify(cfg, {ConstantVelocityLog()}, {}); });
+  EXPECT_NE(msg.find("rank-deficient"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("axis.inertia"), std::string::npos) << msg;
+  EXPECT_EQ(msg.find("axis.viscous"), std::string::npos) << msg;  // determined: v is known
+}
+
+TEST(Identifiability, CollinearFrictionTermsAreRefusedNamingThem) {
+  // At one constant velocity viscous, Coulomb and offset forces are the same constant.
+  const Plant plant = MakeSingleAxis(JointKind::kRevolute, 0.02, 0.1);
+  IdentifyConfig cfg;
+  cfg.plant = plant;
+  cfg.free = {Free(plant, "axis", ParamKind::kCoulomb, 0.05, 0.0, 1.0),
+              Free(plant, "axis", ParamKind::kOffset, 0.0, -0.5, 0.5)};
+  const std::string msg = test::ErrorOf<NumericalError>([&] { Identify(cfg, {ConstantVelocityLog()}, {}); });
+  EXPECT_NE(msg.find("rank-deficient"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("axis.coulomb"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("axis.offset"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("condition number"), std::string::npos) << msg;
+}
+
+// ---- logs: validation rules -----------------------------------------------------------------
+
+struct CsvCase {
+  std::string what, text, fragment;  // fragment: what the message must contain
+};
+
+TEST(ReadLog, EveryRuleFiresNamingFileRowAndColumn) {
+  const Plant plant = MakeSingleAxis(JointKind::kRevolute, 0.02, 0.1);
+  LogSpec spec;
+  spec.time = {"t", 1.0};
+  spec.positions = {{"q", 1.0}};
+  spec.inputs = {{"u", 1.0}};
+  const std::string head = "# comment\nt,q,u\n";
+  const std::vector<CsvCase> cases = {
+      {"missing column", "t,q,current\n0,0,0\n", "row 1: no column 'u' in the header (columns: t, q, current)"},
+      {"not a number", head + "0,0,0\n0.001,abc,0\n", "row 4: column 'q': expected a number, got 'abc'"},
+      {"not finite", head + "0,0,0\n0.001,0,nan\n", "row 4: column 'u': expected a finite number, got 'nan'"},
+      {"short row", head + "0,0,0\n0.001,0\n", "row 4: has 2 fields; the header has 3"},
+      {"duplicated time", head + "0,0,0\n0.001,0,0\n0.001,0,0\n", "row 5: column 't': time 0.001 s does not increase"},
+      {"time going back", head + "0,0,0\n0.002,0,0\n0.001,0,0\n", "row 5: column 't': time 0.001 s does not increase"},
+      {"irregular sampling", head + "0,0,0\n0.001,0,0\n0.002,0,0\n0.003,0,0\n0.0045,0,0\n",
+       "row 7: column 't': sample interval 0.0015 s is more than 25% away from the median 0.001 s"},
+      {"too few samples", head + "0,0,0\n0.001,0,0\n", "2 samples; a log needs at least 3"},
+      {"no header", "# only a comment\n", "no header row"},
+  };
+  const fs::path dir = TempDir("csv_rules");
+  for (const CsvCase& c : cases) {
+    SCOPED_TRACE(c.what);
+    spec.file = (dir / "log.csv").string();
+    std::ofstream(spec.file) << c.text;
+    const std::string msg = test::ErrorOf([&] { ReadLog(spec, plant); });
+    EXPECT_EQ(msg.rfind(spec.file + ": ", 0), 0u) << msg;
+    EXPECT_NE(msg.find(c.fragment), std::string::npos) << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+  }
+  spec.file = (dir / "absent.csv").string();
+  EXPECT_EQ(test::ErrorOf([&] { ReadLog(spec, plant); }), spec.file + ": cannot open file");
+}
+
+TEST(ReadLog, ScalesColumnsAndIgnoresOthers) {
+  const Plant plant = MakeSingleAxis(JointKind::kRevolute, 0.02, 0.1);
+  const fs::path dir = TempDir("csv_scale");
+  LogSpec spec;
+  spec.file = (dir / "log.csv").string();
+  spec.time = {"ms", 1e-3};
+  spec.positions = {{"deg", M_PI / 180.0}};
+  spec.inputs = {{"amps", 0.5}};
+  std::ofstream(spec.file) << "# header comment\n\nextra, amps ,ms,deg\r\n9,2,0,180\r\n9,4,1,90\r\n9,6,2,0\r\n";
+  const LogData log = ReadLog(spec, plant);
+  ASSERT_EQ(log.size(), 3u);
+  EXPECT_DOUBLE_EQ(log.t[1], 1e-3);
+  EXPECT_DOUBLE_EQ(log.q[0], M_PI);
+  EXPECT_DOUBLE_EQ(log.u[2], 3.0);
+  EXPECT_DOUBLE_EQ(log.dt, 1e-3);
+}
+
+TEST(Identify, TooFewSamplesForTheFreeParametersIsAnInputError) {
+  Plant truth = AxisTruth();
+  LogData log = AxisLog(truth, "axis_short", 0.005, 5, 0.3);  // 0.3 s: the filter edges take it all
+  const IdentifyConfig cfg = AxisConfig(truth);
+  const std::string msg = test::ErrorOf([&] { Identify(cfg, {log}, {}); });
+  EXPECT_NE(msg.find("usable residuals"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("4 free parameters"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("axis.csv"), std::string::npos) << msg;
+}
+
+// ---- identify configs: validation rules -----------------------------------------------------
+
+const char* kConfig = R"(plant: plant.yaml
+method: inverse_dynamics
+free:
+  axis: {coulomb: [0, 1], viscous: [0, 2]}
+estimation:
+  - file: log.csv
+    time: t
+    positions: {axis: {column: q, scale: 0.0174533}}
+    inputs: {axis: u}
+inverse_dynamics: {cutoff: 10, order: 4}
+)";
+
+const char* kAxisPlant = R"(family: single_axis
+joint: revolute
+coordinates: [axis]
+parameters: {inertia: 0.02}
+damping: [0.1]
+friction:
+  axis: {coulomb: 0.03, breakaway: 0.04, stribeck_velocity: 0.1}
+)";
+
+TEST(IdentifyConfig, EveryRuleFiresNamingFileKeyAndLine) {
+  struct Case {
+    std::string what, from, to, key, fragment;
+  };
+  const std::vector<Case> cases = {
+      {"unknown method", "method: inverse_dynamics", "method: guess", "method", "expected inverse_dynamics or output_error"},
+      {"unknown parameter", "coulomb: [0, 1]", "stiction: [0, 1]", "free.axis.stiction", "unknown parameter 'stiction'"},
+      {"spring on a single axis", "coulomb: [0, 1]", "spring_stiffness: [0, 1]", "free.axis.spring_stiffness",
+       "spring_stiffness is not a parameter of axis"},
+      {"unknown coordinate", "  axis: {coulomb", "  elbow: {coulomb", "free.elbow", "unknown coordinate 'elbow'"},
+      {"bounds reversed", "coulomb: [0, 1]", "coulomb: [1, 0]", "free.axis.coulomb", "bounds must satisfy lower < upper"},
+      {"initial outside", "coulomb: [0, 1]", "coulomb: {initial: 2, bounds: [0, 1]}", "free.axis.coulomb",
+       "initial value 2.000000 N m lies outside the bounds"},
+      {"missing position", "positions: {axis: {column: q, scale: 0.0174533}}", "positions: {}", "estimation[0].positions",
+       "missing column of coordinate 'axis'"},
+      {"input of a wrong coordinate", "inputs: {axis: u}", "inputs: {arm: u}", "estimation[0].inputs.arm",
+       "'arm' is not one of axis"},
+      {"zero scale", "scale: 0.0174533", "scale: 0", "estimation[0].positions.axis.scale", "scale must be non-zero"},
+      {"no logs", "estimation:\n  - file: log.csv", "estimation: []\nvalidation:\n  - file: log.csv", "estimation",
+       "expected a list of logs"},
+      {"negative cutoff", "cutoff: 10", "cutoff: -1", "inverse_dynamics.cutoff", "cutoff must be positive (Hz)"},
+      {"order", "order: 4", "order: 0", "inverse_dynamics.order", "order must be in 1..16"},
+      {"unknown loss", "order: 4", "order: 4, loss: l3", "inverse_dynamics.loss", "expected none, huber, cauchy or soft_l1"},
+      {"unknown option", "order: 4", "order: 4, colour: red", "inverse_dynamics.colour", "unknown key 'colour'"},
+      {"segment", "inverse_dynamics:", "output_error: {segment_duration: 0}\ninverse_dynamics:",
+       "output_error.segment_duration", "segment_duration must be positive (s)"},
+      {"smoothing", "inverse_dynamics:", "output_error: {smoothing_velocity: -1}\ninverse_dynamics:",
+       "output_error.smoothing_velocity", "smoothing_velocity must be positive (rad/s)"},
+      {"condition limit", "inverse_dynamics:", "identifiability: {max_condition: 0.5}\ninverse_dynamics:",
+       "identifiability.max_condition", "max_condition must be > 1"},
+  };
+  const fs::path dir = TempDir("config_rules");
+  std::ofstream(dir / "plant.yaml") << kAxisPlant;
+  const std::string path = (dir / "identify.yaml").string();
+  {
+    std::ofstream(path) << kConfig;
+    const IdentifyConfig cfg = LoadIdentifyConfig(path);
+    EXPECT_EQ(cfg.free.size(), 2u);
+    EXPECT_NEAR(cfg.estimation[0].positions[0].scale, 0.0174533, 0.0);
+    EXPECT_EQ(cfg.estimation[0].file, (dir / "log.csv").string());
+  }
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.what);
+    std::string text = kConfig;
+    const auto at = text.find(c.from);
+    ASSERT_NE(at, std::string::npos);
+    text.replace(at, c.from.size(), c.to);
+    std::ofstream(path) << text;
+    const std::string msg = test::ErrorOf([&] { LoadIdentifyConfig(path); });
+    EXPECT_TRUE(std::regex_search(msg, std::regex("^" + path + ":[0-9]+:[0-9]+: "))) << msg;
+    EXPECT_NE(msg.find(c.key + ": "), std::string::npos) << msg;
+    EXPECT_NE(msg.find(c.fragment), std::string::npos) << msg;
+  }
+}
+
+// ---- the plant file ---------------------------------------------------------------------------
+
+TEST(PlantFile, IdentifiedPlantReadsBackWithItsStandardDeviations) {
+  const Plant truth = AxisTruth();
+  const LogData log = AxisLog(truth, "axis_file", 0.005, 9);
+  IdentifyConfig cfg = AxisConfig(truth);
+  cfg.plant_path = SourcePath("configs/plants/quanser_2dsfj.yaml");  // only named in a comment
+  const IdentifyResult r = Identify(cfg, {log}, {});
+  const fs::path path = TempDir("plant_file") / "identified.yaml";
+  WriteFileAtomic(path.string(), IdentifiedPlantFile(cfg, r, path.string()));
+  const Plant back = LoadPlantFile(path.string());
+  for (std::size_t j = 0; j < r.free.size(); ++j) {
+    PlantParams<double> p = back.params;
+    EXPECT_EQ(ParameterOf(p, r.free[j].id), r.estimate[j]);  // exact: shortest round-trip text
+  }
+  ASSERT_EQ(back.uncertainty.size(), r.free.size());
+  for (std::size_t j = 0; j < r.free.size(); ++j) {
+    EXPECT_TRUE(back.uncertainty[j].id == r.free[j].id);
+    EXPECT_EQ(back.uncertainty[j].std_dev, r.std_dev[j]);
+  }
+  EXPECT_EQ(back.actuator.limit[0], truth.actuator.limit[0]);
+  EXPECT_EQ(back.encoder.resolution[0], truth.encoder.resolution[0]);
+  // The breakaway level (not free) kept its ratio to the identified Coulomb level.
+  EXPECT_NEAR(back.params.friction[0].breakaway / back.params.friction[0].coulomb, 0.04 / 0.03, 1e-12);
+}
+
+}  // namespace
+}  // namespace pbtune

@@ -113,6 +113,9 @@ struct OutputErrorOptions {
   // coordinate (the smooth friction's slope F_s / eps acts like a stiff damper; RK4 needs
   // h lambda < 2.78), F_s the larger of the nominal and initial breakaway and Coulomb levels.
   int substeps{0};
+  // Start from the inverse dynamic estimate (output error has local minima far from the truth);
+  // false, or when that estimate fails, from the config's initial values.
+  bool start_from_inverse_dynamics{true};
 };
 
 struct IdentifiabilityOptions {
