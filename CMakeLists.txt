@@ -90,7 +90,8 @@ endif()
 
 if(PBTUNE_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
-  add_executable(pbtune_bench bench/main.cpp bench/simulate_bench.cpp bench/tune_bench.cpp)
+  add_executable(pbtune_bench bench/main.cpp bench/simulate_bench.cpp bench/tune_bench.cpp
+               bench/identify_bench.cpp)
   target_link_libraries(pbtune_bench PRIVATE pbtune benchmark::benchmark pbtune_warnings)
   target_compile_definitions(pbtune_bench PRIVATE PBTUNE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 endif()

@@ -82,13 +82,16 @@ nlohmann::json IdentifyJson(const IdentifyConfig& cfg, const IdentifyResult& res
            {"decimation", o.decimation},
            {"filter_inputs", o.filter_inputs},
            {"min_speed", o.min_speed >= 0.0 ? nlohmann::json(o.min_speed) : nlohmann::json("2% of max |qdot|")},
+           {"speed_unit", plant.VelocityUnit()},
            {"loss", o.loss},
-           {"loss_scale", o.loss_scale}};
+           {"loss_scale_rms", o.loss_scale}};
   } else {
     const OutputErrorOptions& o = cfg.output_error;
     opt = {{"segment_duration_s", o.segment_duration},
            {"smoothing_velocity", o.smoothing_velocity},
-           {"substeps", o.substeps}};
+           {"speed_unit", plant.VelocityUnit()},
+           {"substeps", o.substeps > 0 ? nlohmann::json(o.substeps) : nlohmann::json("automatic")},
+           {"start_from_inverse_dynamics", o.start_from_inverse_dynamics}};
   }
   j["options"] = opt;
   nlohmann::json params = nlohmann::json::array();
@@ -112,6 +115,7 @@ nlohmann::json IdentifyJson(const IdentifyConfig& cfg, const IdentifyResult& res
     corr.push_back(row);
   }
   j["correlation"] = corr;
+  j["correlation_unit"] = "1";
   j["condition_number"] = res.condition;
   j["residual_variance_weighted"] = res.sigma2;
   j["residual_correlation_time_samples"] = res.correlation_time;

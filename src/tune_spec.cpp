@@ -120,7 +120,7 @@ void ParseDesign(const YamlNode& node, TuneSpec& spec) {
 }
 
 PlantVariant ParseVariant(const std::string& name, const YamlNode& node, const Plant& nominal) {
-  node.CheckKeys({"weight", "friction_scale", "offsets"});
+  node.CheckKeys({"weight", "friction_scale", "offsets", "sigma"});
   PlantVariant v;
   v.name = name;
   v.weight = node.NumberOr("weight", 1.0);
@@ -131,6 +131,33 @@ PlantVariant ParseVariant(const std::string& name, const YamlNode& node, const P
   if (!(scale >= 0.0)) node.Child("friction_scale").Fail("friction_scale must be >= 0");
   for (auto& f : v.plant.params.friction) {
     f.coulomb *= scale, f.breakaway *= scale, f.offset *= scale;
+  }
+  // sigma: k moves every parameter with a standard deviation (from identify) by k sigma.
+  if (auto sigma = node.Find("sigma")) {
+    const double k = sigma->Number();
+    if (nominal.uncertainty.empty()) {
+      sigma->Fail("sigma needs a plant file with standard deviations (standard_deviation, written by "
+                  "pbtune identify); " + nominal.name + " has none");
+    }
+    for (const ParameterUncertainty& u : nominal.uncertainty) {
+      ParameterOf(v.plant.params, u.id) += k * u.std_dev;
+    }
+    // A breakaway level without a sigma keeps its ratio to a moved Coulomb level (as identify's).
+    for (const ParameterUncertainty& u : nominal.uncertainty) {
+      if (u.id.kind != ParamKind::kCoulomb) continue;
+      bool own = false;
+      for (const ParameterUncertainty& w : nominal.uncertainty) {
+        own |= w.id == ParameterId{u.id.coordinate, ParamKind::kBreakaway};
+      }
+      const DryFriction<double>& f0 = nominal.params.friction[u.id.coordinate];
+      DryFriction<double>& f = v.plant.params.friction[u.id.coordinate];
+      if (!own && f0.coulomb > 0.0) f.breakaway = f0.breakaway / f0.coulomb * f.coulomb;
+    }
+    try {
+      v.plant.Validate();
+    } catch (const InvalidParameter& e) {
+      sigma->Fail(std::string("the plant moved by ") + std::to_string(k) + " sigma is invalid: " + e.what());
+    }
   }
   if (auto off = node.Find("offsets")) {
     PlantParams<double>& p = v.plant.params;

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "pbtune/config.hpp"
 #include "test_util.hpp"
 
 namespace pbtune {
@@ -69,7 +70,8 @@ TEST_F(Cli, SimulateWritesTrajectoryAndMetrics) {
   std::getline(csv, header);
   EXPECT_EQ(header,
             "t[s],q_link1[rad],q_link2[rad],q_motor1[rad],q_motor2[rad],v_link1[rad/s],"
-            "v_link2[rad/s],v_motor1[rad/s],v_motor2[rad/s],u_motor1[N m],u_motor2[N m],"
+            "v_link2[rad/s],v_motor1[rad/s],v_motor2[rad/s],y_link1[rad],y_link2[rad],"
+            "y_motor1[rad],y_motor2[rad],u_motor1[N m],u_motor2[N m],"
             "xc1[rad],xc2[rad],H_d[J]");
   int rows = 0;
   while (std::getline(csv, line)) {
@@ -131,6 +133,66 @@ TEST_F(Cli, DivergenceExitsThreeAndWritesNothing) {
   for (const auto& e : fs::directory_iterator(dir_)) {
     EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << "no temporary left";
   }
+}
+
+// An identify config for the rotary-axis example reading `log` (absolute paths).
+std::string IdentifyConfigFor(const std::string& dir, const std::string& log) {
+  std::ifstream in(test::SourcePath("configs/identify/rotary_axis_friction.yaml"));
+  std::stringstream s;
+  s << in.rdbuf();
+  std::string text = s.str();
+  auto replace = [&](const std::string& from, const std::string& to) {
+    text.replace(text.find(from), from.size(), to);
+  };
+  replace("../plants/rotary_axis.yaml", test::SourcePath("configs/plants/rotary_axis.yaml"));
+  replace("../../out/rotary_axis_excite.csv", log);
+  const std::string path = dir + "/identify.yaml";
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST_F(Cli, IdentifyWritesAPlantFileWithStandardDeviationsAndAReport) {
+  CliRun r = Pbtune("simulate " + test::SourcePath("configs/identify/rotary_axis_excitation.yaml") + " -o " +
+                    Path("log.csv"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string cfg = IdentifyConfigFor(dir_.string(), Path("log.csv"));
+  r = Pbtune("identify " + cfg + " -o " + Path("plant.yaml") + " --report-json " + Path("report.json"));
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("axis.coulomb"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("condition number"), std::string::npos) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(Read(Path("report.json")));
+  ASSERT_EQ(j["parameters"].size(), 4u);
+  for (const auto& p : j["parameters"]) EXPECT_GT(p["std_dev"].get<double>(), 0.0) << p.dump();
+  EXPECT_EQ(j["fits"][0]["quantity"], "force");
+  EXPECT_EQ(j["method"], "inverse_dynamics");
+  // The plant file is one every command reads, with the estimates and their sigmas.
+  const Plant plant = LoadPlantFile(Path("plant.yaml"));
+  ASSERT_EQ(plant.uncertainty.size(), 4u);
+  EXPECT_NEAR(plant.params.friction[0].coulomb, j["parameters"][2]["estimate"].get<double>(), 1e-15);
+  EXPECT_NEAR(plant.params.friction[0].coulomb, 0.03, 0.003);  // the truth of the example, N m
+  const std::string text = Read(Path("plant.yaml"));
+  EXPECT_NE(text.find("# Identified by pbtune identify (inverse_dynamics)"), std::string::npos);
+  EXPECT_NE(text.find("standard_deviation:"), std::string::npos);
+}
+
+TEST_F(Cli, IdentifyBadLogOrRankDeficiencyWritesNothing) {
+  std::ofstream(Path("bad.csv")) << "t[s],y_axis[rad],u_axis[N m]\n0,0,0\n0.001,0,0\n0.001,0,0\n";
+  CliRun r = Pbtune("identify " + IdentifyConfigFor(dir_.string(), Path("bad.csv")) + " -o " + Path("plant.yaml") +
+                    " --report-json " + Path("report.json"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "pbtune: " + Path("bad.csv") + ": row 4: column 't[s]': time 0.001 s does not increase "
+                   "(previous row: 0.001 s); logs need strictly increasing, unique times\n");
+  // Constant velocity: inertia, viscous, Coulomb and offset cannot be told apart.
+  std::ofstream ramp(Path("ramp.csv"));
+  ramp << "t[s],y_axis[rad],u_axis[N m]\n";
+  for (int k = 0; k < 4000; ++k) ramp << k * 1e-3 << "," << 0.5 * k * 1e-3 << ",0.1\n";
+  ramp.close();
+  r = Pbtune("identify " + IdentifyConfigFor(dir_.string(), Path("ramp.csv")) + " -o " + Path("plant.yaml") +
+             " --report-json " + Path("report.json"));
+  EXPECT_EQ(r.status, 3) << r.out << r.err;
+  EXPECT_NE(r.err.find("numerical failure: identify: rank-deficient problem"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(Path("plant.yaml")));
+  EXPECT_FALSE(fs::exists(Path("report.json")));
 }
 
 }  // namespace

@@ -161,6 +161,14 @@ TEST_F(ConfigFiles, PlantRulesFireWithFileKeyAndLine) {
        "expected a list of 4 names", "coordinates"},
       {"single axis joint", "family: quanser_2dsfj", "family: single_axis\njoint: screw", "joint",
        "expected revolute or prismatic, got 'screw'", "joint:"},
+      {"negative standard deviation", "", "standard_deviation:\n  motor1: {coulomb: -0.001}\n",
+       "standard_deviation.motor1.coulomb", "a standard deviation must be >= 0", "coulomb: -0.001"},
+      {"standard deviation of an unknown parameter", "", "standard_deviation:\n  motor1: {grip: 0.1}\n",
+       "standard_deviation.motor1.grip", "unknown parameter 'grip'", "grip"},
+      {"inertia of a link", "", "standard_deviation:\n  link1: {inertia: 0.1}\n",
+       "standard_deviation.link1.inertia", "inertia is not a parameter of link1 in this plant family", "inertia: 0.1"},
+      {"standard deviation of an unknown coordinate", "", "standard_deviation:\n  elbow: {coulomb: 0.1}\n",
+       "standard_deviation.elbow", "unknown coordinate 'elbow'", "elbow"},
   };
   for (const Case& c : cases) Expect(c, false);
 }

@@ -449,6 +449,15 @@ TEST(IdentifyConfig, EveryRuleFiresNamingFileKeyAndLine) {
   }
 }
 
+TEST(IdentifyConfig, ShippedConfigsLoad) {
+  for (const char* name : {"rotary_axis_friction.yaml", "quanser_2dsfj_motor_friction.yaml"}) {
+    SCOPED_TRACE(name);
+    const IdentifyConfig cfg = LoadIdentifyConfig(SourcePath(std::string("configs/identify/") + name));
+    EXPECT_FALSE(cfg.free.empty());
+    EXPECT_EQ(cfg.estimation.size(), 1u);
+  }
+}
+
 // ---- the plant file ---------------------------------------------------------------------------
 
 TEST(PlantFile, IdentifiedPlantReadsBackWithItsStandardDeviations) {

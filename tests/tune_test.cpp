@@ -197,6 +197,8 @@ TEST_F(TuneFiles, SpecRulesFireWithFileKeyAndLine) {
       {"controller: {type: lag}", "controller: {type: lead}", "controller.type", "unknown controller type 'lead'"},
       {"constraints: {corollary1_margin: 0.1}", "constraints: {corollary1_margin: -1}", "constraints.corollary1_margin",
        "corollary1_margin must be >= 0"},
+      {"cost:\n", "variants: {sticky: {sigma: 2}}\ncost:\n", "variants.sticky.sigma",
+       "sigma needs a plant file with standard deviations"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.key);
@@ -206,6 +208,28 @@ TEST_F(TuneFiles, SpecRulesFireWithFileKeyAndLine) {
     EXPECT_NE(msg.find(c.key + ": "), std::string::npos) << msg;
     EXPECT_NE(msg.find(c.message), std::string::npos) << msg;
   }
+}
+
+TEST_F(TuneFiles, SigmaVariantsMoveIdentifiedParametersByTheirStandardDeviations) {
+  // A plant file as identify writes it: Coulomb level 0.004 +- 0.0005 N m, viscous 0.05 +- 0.002.
+  Write("plant.yaml", std::string(kAxisPlant) +
+                          "standard_deviation:\n  axis: {coulomb: 0.0005, viscous: 0.002}\n");
+  const TuneSpec spec = LoadTuneSpec(
+      Spec("cost:\n", "variants:\n  nominal: {}\n  high: {sigma: 2}\n  low: {sigma: -2, weight: 0.5}\ncost:\n"));
+  ASSERT_EQ(spec.variants.size(), 3u);
+  const Plant& high = spec.variants[1].plant;
+  const Plant& low = spec.variants[2].plant;
+  EXPECT_NEAR(high.params.friction[0].coulomb, 0.005, 1e-15);
+  EXPECT_NEAR(high.params.damping(0, 0), 0.054, 1e-15);
+  EXPECT_NEAR(low.params.friction[0].coulomb, 0.003, 1e-15);
+  // The breakaway level keeps its ratio 5/4 to the moved Coulomb level.
+  EXPECT_NEAR(high.params.friction[0].breakaway, 0.00625, 1e-15);
+  EXPECT_NEAR(low.params.friction[0].breakaway, 0.00375, 1e-15);
+  // Moved too far, the plant breaks a rule: the message says so at the key.
+  const std::string path = Spec("cost:\n", "variants: {absurd: {sigma: -10}}\ncost:\n");
+  const std::string msg = test::ErrorOf([&] { LoadTuneSpec(path); });
+  EXPECT_NE(msg.find("variants.absurd.sigma: the plant moved by -10"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("Coulomb level of axis is -0.001"), std::string::npos) << msg;
 }
 
 int RunCli(const std::string& args, const fs::path& dir) {
