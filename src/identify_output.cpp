@@ -165,7 +165,8 @@ std::string PlantFile(const Plant& plant, const std::string& header) {
   const Mat& D = p.damping;
   const bool diagonal = (D - Mat(D.diagonal().asDiagonal())).cwiseAbs().maxCoeff() == 0.0;
   if (diagonal) {
-    std::vector<double> d(D.diagonal().data(), D.diagonal().data() + D.rows());
+    std::vector<double> d(static_cast<std::size_t>(D.rows()));
+    for (int i = 0; i < D.rows(); ++i) d[i] = D(i, i);
     s << "damping: " << List(d) << "  # " << fu << " s/" << pu << ", diagonal of D\n";
   } else {
     s << "damping:  # " << fu << " s/" << pu << "\n";

@@ -484,5 +484,35 @@ TEST(PlantFile, IdentifiedPlantReadsBackWithItsStandardDeviations) {
   EXPECT_NEAR(back.params.friction[0].breakaway / back.params.friction[0].coulomb, 0.04 / 0.03, 1e-12);
 }
 
+TEST(PlantFile, EveryFieldOfTheShippedPlantsRoundTrips) {
+  // Diagonal damping (written as a list) and coupled damping (a matrix) on the 2DSFJ, and the axis.
+  for (const auto& [name, coupled] : {std::pair{"quanser_2dsfj.yaml", false}, {"quanser_2dsfj.yaml", true},
+                                      {"rotary_axis.yaml", false}}) {
+    SCOPED_TRACE(std::string(name) + (coupled ? " coupled" : ""));
+    Plant plant = LoadPlantFile(SourcePath(std::string("configs/plants/") + name));
+    plant.params.damping(0, 0) = 0.123456789012345;  // digits beyond any shipped value
+    if (coupled) plant.params.damping(1, 2) = plant.params.damping(2, 1) = 0.01;
+    const fs::path path = TempDir("plant_round_trip") / name;
+    WriteFileAtomic(path.string(), PlantFile(plant, "# test\n"));
+    const Plant back = LoadPlantFile(path.string());
+    EXPECT_EQ(back.name, plant.name);
+    EXPECT_EQ(back.coordinates, plant.coordinates);
+    EXPECT_EQ(back.params.damping, plant.params.damping);
+    EXPECT_EQ(back.params.a1, plant.params.a1);
+    EXPECT_EQ(back.params.b, plant.params.b);
+    EXPECT_EQ(back.params.inertia, plant.params.inertia);
+    EXPECT_EQ(back.params.motor_inertia, plant.params.motor_inertia);
+    EXPECT_EQ(back.params.spring, plant.params.spring);
+    for (int i = 0; i < plant.n(); ++i) {
+      EXPECT_EQ(back.params.friction[i].coulomb, plant.params.friction[i].coulomb);
+      EXPECT_EQ(back.params.friction[i].breakaway, plant.params.friction[i].breakaway);
+      EXPECT_EQ(back.params.friction[i].stribeck_velocity, plant.params.friction[i].stribeck_velocity);
+      EXPECT_EQ(back.params.friction[i].offset, plant.params.friction[i].offset);
+    }
+    EXPECT_EQ(back.actuator.limit, plant.actuator.limit);
+    EXPECT_EQ(back.encoder.resolution, plant.encoder.resolution);
+  }
+}
+
 }  // namespace
 }  // namespace pbtune

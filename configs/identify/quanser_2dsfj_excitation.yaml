@@ -24,3 +24,10 @@ scenarios:
       - {time: 15.0, target: [0.6, 0.3]}
       - {time: 18.0, target: [-0.6, -0.4]}
       - {time: 21.0, target: [0.0, 0.0]}
+  check:                # another run, for validation: other set points, 10 s
+    type: set_points
+    duration: 10.0      # s
+    set_points:         # s, rad (motor1, motor2)
+      - {time: 0.0, target: [-0.5, 0.7]}
+      - {time: 3.0, target: [0.9, -0.3]}
+      - {time: 6.0, target: [-0.2, -0.9]}

@@ -1,6 +1,6 @@
 # An excitation run of the example rotary axis for identification: a PD loop (the PID
 # baseline without integral action) between 20 random set points in +-1.5 rad, 25 s at 1 kHz:
-# 25 001 samples, the size of the identify benchmark's log.
+# 25 001 samples, the size of the identify benchmark's log; a second run validates.
 # Units: gains N m/rad, N m s/rad, N m/(rad s); cut-off rad/s; targets rad; times s; rates Hz.
 description: rotary axis excitation under PD
 plant: ../plants/rotary_axis.yaml
@@ -38,3 +38,12 @@ scenarios:
       - {time: 21.25, target: [1.10]}
       - {time: 22.50, target: [0.07]}
       - {time: 23.75, target: [0.72]}
+  check:                  # another run, for validation: other set points, 10 s
+    type: set_points
+    duration: 10.0        # s
+    set_points:           # s, rad
+      - {time: 0.0, target: [0.7]}
+      - {time: 2.0, target: [-1.2]}
+      - {time: 4.0, target: [0.2]}
+      - {time: 6.0, target: [1.3]}
+      - {time: 8.0, target: [-0.4]}

@@ -1,5 +1,6 @@
 # Identify the example rotary axis' inertia, viscous damping, Coulomb level and bias from the
-# log of rotary_axis_excitation.yaml (written by pbtune simulate, see README.md, "identify").
+# logs of rotary_axis_excitation.yaml (pbtune simulate, see README.md, "identify"): scenario
+# excite for the estimate, scenario check to validate it.
 # The nominal values below are deliberately off; the bounds are physical.
 # Units: bounds in the parameter's unit (kg m^2, N m s/rad, N m); columns mapped to SI.
 description: rotary axis, inverse dynamic model
@@ -13,6 +14,11 @@ free:
     offset: {initial: 0.0, bounds: [-0.5, 0.5]}       # N m
 estimation:
   - file: ../../out/rotary_axis_excite.csv           # relative to this file
+    time: t[s]
+    positions: {axis: "y_axis[rad]"}                 # the encoder reading, not the true angle
+    inputs: {axis: "u_axis[N m]"}
+validation:
+  - file: ../../out/rotary_axis_check.csv
     time: t[s]
     positions: {axis: "y_axis[rad]"}                 # the encoder reading, not the true angle
     inputs: {axis: "u_axis[N m]"}
