@@ -28,7 +28,7 @@ int RunIdentify(const IdentifyArgs& args) {
   for (const LogData& l : estimation) samples += l.size();
   std::cout << "identify " << args.config << ": " << ToString(cfg.method) << ", " << cfg.free.size()
             << " free parameter(s), " << estimation.size() << " estimation log(s) (" << samples << " samples), "
-            << validation.size() << " validation log(s)\n";
+            << validation.size() << " validation log(s)" << std::endl;
   const auto start = std::chrono::steady_clock::now();
   const IdentifyResult r = Identify(cfg, estimation, validation);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
