@@ -135,7 +135,7 @@ TEST_F(Cli, DivergenceExitsThreeAndWritesNothing) {
   }
 }
 
-// An identify config for the rotary-axis example reading `log` (absolute paths).
+// The shipped identify config of the rotary-axis example, reading `log` (absolute paths).
 std::string IdentifyConfigFor(const std::string& dir, const std::string& log) {
   std::ifstream in(test::SourcePath("configs/identify/rotary_axis_friction.yaml"));
   std::stringstream s;
@@ -146,6 +146,7 @@ std::string IdentifyConfigFor(const std::string& dir, const std::string& log) {
   };
   replace("../plants/rotary_axis.yaml", test::SourcePath("configs/plants/rotary_axis.yaml"));
   replace("../../out/rotary_axis_excite.csv", log);
+  replace("../../out/rotary_axis_check.csv", log);  // the same log validates: enough here
   const std::string path = dir + "/identify.yaml";
   std::ofstream(path) << text;
   return path;
