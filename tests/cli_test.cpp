@@ -153,8 +153,8 @@ std::string IdentifyConfigFor(const std::string& dir, const std::string& log) {
 }
 
 TEST_F(Cli, IdentifyWritesAPlantFileWithStandardDeviationsAndAReport) {
-  CliRun r = Pbtune("simulate " + test::SourcePath("configs/identify/rotary_axis_excitation.yaml") + " -o " +
-                    Path("log.csv"));
+  CliRun r = Pbtune("simulate " + test::SourcePath("configs/identify/rotary_axis_excitation.yaml") +
+                    " --scenario excite -o " + Path("log.csv"));
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string cfg = IdentifyConfigFor(dir_.string(), Path("log.csv"));
   r = Pbtune("identify " + cfg + " -o " + Path("plant.yaml") + " --report-json " + Path("report.json"));
