@@ -5,15 +5,12 @@
 #include <sstream>
 
 #include "pbtune/error.hpp"
+#include "format_internal.hpp"
 
 namespace pbtune {
 namespace {
 
-std::string Num(double x) {
-  std::ostringstream s;
-  s << x;
-  return s.str();
-}
+using detail::Num;
 
 std::string Joint(int i) { return "joint " + std::to_string(i + 1); }
 

@@ -4,9 +4,18 @@
 #include <charconv>
 #include <cstdlib>
 #include <ctime>
+#include <sstream>
 #include <string>
 
 namespace pbtune::detail {
+
+// A number for a message or a table: `precision` significant digits (%g style).
+inline std::string Num(double x, int precision = 6) {
+  std::ostringstream s;
+  s.precision(precision);
+  s << x;
+  return s.str();
+}
 
 // Shortest text that reads back as the same double.
 inline std::string Exact(double x) {

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "pbtune/error.hpp"
+#include "format_internal.hpp"
 
 namespace pbtune {
 
@@ -25,14 +26,9 @@ double FreeParameter::Scale() const {
 
 namespace {
 
-constexpr int kStride = 8;  // Jet width of the dynamic autodiff cost functions
+using detail::Num;
 
-std::string Num(double x, int precision = 3) {
-  std::ostringstream s;
-  s.precision(precision);
-  s << x;
-  return s.str();
-}
+constexpr int kStride = 8;  // Jet width of the dynamic autodiff cost functions
 
 // A breakaway level that is not free keeps its nominal ratio to a free Coulomb level.
 template <typename T>
@@ -494,8 +490,8 @@ double CheckIdentifiable(const Eigen::MatrixXd& A, double s2, const Plant& plant
   }
   throw NumericalError(
       "identify: rank-deficient problem: the logs do not determine the combination of " + names +
-      " (condition number " + Num(condition) + ", limit " + Num(o.max_condition) +
-      "; relative standard deviation along it " + Num(worst_rel) + ", limit " + Num(o.max_relative_std) +
+      " (condition number " + Num(condition, 3) + ", limit " + Num(o.max_condition, 3) +
+      "; relative standard deviation along it " + Num(worst_rel, 3) + ", limit " + Num(o.max_relative_std, 3) +
       "); excite these parameters (motion in both directions, at several speeds and "
       "accelerations) or fix some of them");
 }
@@ -539,7 +535,7 @@ LogFit OeFit(const IdentifyConfig& cfg, const LogData& log, const std::vector<Se
     std::vector<double> r(f.size());
     if (!f.Simulate(theta.data(), states[s].data(), r.data())) {
       throw NumericalError("identify: the identified model diverges on " + log.file + " (segment from t = " +
-                           Num(log.t[segs[s].k0]) + " s)");
+                           Num(log.t[segs[s].k0], 6) + " s)");
     }
     e.insert(e.end(), r.begin(), r.end());
     for (std::size_t k = segs[s].k0; k <= segs[s].k1; ++k) {

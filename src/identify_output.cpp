@@ -15,11 +15,7 @@ namespace {
 using detail::Exact;
 namespace fs = std::filesystem;
 
-std::string G(double x, int precision = 4) {
-  std::ostringstream s;
-  s << std::setprecision(precision) << x;
-  return s.str();
-}
+std::string G(double x, int precision = 4) { return detail::Num(x, precision); }
 
 double Relative(double sd, double value) {
   return value != 0.0 ? 100.0 * sd / std::abs(value) : std::numeric_limits<double>::infinity();

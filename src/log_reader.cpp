@@ -5,12 +5,15 @@
 #include <fstream>
 #include <sstream>
 
+#include "format_internal.hpp"
 #include "pbtune/error.hpp"
 #include "pbtune/filter.hpp"
 #include "pbtune/identify.hpp"
 
 namespace pbtune {
 namespace {
+
+using detail::Num;
 
 std::string Trimmed(const std::string& s) {
   std::size_t b = 0, e = s.size();
@@ -28,12 +31,6 @@ std::vector<std::string> SplitFields(const std::string& line) {
   while (std::getline(s, field, ',')) fields.push_back(Trimmed(field));
   if (!line.empty() && line.back() == ',') fields.emplace_back();
   return fields;
-}
-
-std::string Num(double x) {
-  std::ostringstream s;
-  s << x;
-  return s.str();
 }
 
 }  // namespace

@@ -1,3 +1,4 @@
+#include "format_internal.hpp"
 #include "pbtune/output.hpp"
 
 #include <cmath>
@@ -150,11 +151,7 @@ json ControllerJson(const Controller& c) {
 }
 
 namespace {
-std::string Fmt(double x, int prec = 4) {
-  std::ostringstream s;
-  s << std::setprecision(prec) << x;
-  return s.str();
-}
+std::string Fmt(double x, int precision = 4) { return detail::Num(x, precision); }
 std::string Fmt(const std::optional<double>& x, int prec = 4) { return x ? Fmt(*x, prec) : "-"; }
 std::string Row(const Vec& v) {
   std::string s;

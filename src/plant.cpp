@@ -1,3 +1,4 @@
+#include "format_internal.hpp"
 #include "pbtune/plant.hpp"
 
 #include <cmath>
@@ -8,11 +9,7 @@
 namespace pbtune {
 namespace {
 
-std::string Num(double x) {
-  std::ostringstream s;
-  s << x;
-  return s.str();
-}
+using detail::Num;
 
 void RequirePositive(const std::string& key, int index, const std::string& what, double value) {
   if (!(value > 0.0) || !std::isfinite(value)) {

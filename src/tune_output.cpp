@@ -21,11 +21,7 @@ namespace fs = std::filesystem;
 using detail::Exact;
 using detail::Today;
 
-std::string Short(double x, int prec = 4) {
-  std::ostringstream s;
-  s << std::setprecision(prec) << x;
-  return s.str();
-}
+std::string Short(double x, int precision = 4) { return detail::Num(x, precision); }
 
 void EmitVec(YAML::Emitter& out, const std::string& key, const Vec& v, const std::string& unit) {
   out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;

@@ -4,16 +4,13 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "format_internal.hpp"
 #include "pbtune/output.hpp"
 
 namespace pbtune {
 namespace {
 
-std::string Num(double x) {
-  std::ostringstream s;
-  s << std::setprecision(6) << x;
-  return s.str();
-}
+using detail::Num;
 
 const std::string* Expectation(const ExpectedFailures& expected, const std::string& id) {
   for (const auto& [check, reason] : expected) {
