@@ -263,6 +263,26 @@ TEST(InverseDynamics, AgreesWithOrdinaryLeastSquaresForALinearModel) {
   }
 }
 
+TEST(InverseDynamics, ARobustLossResistsDisturbedStretchesOfTheLog) {
+  // Ten 50 ms stretches of the log where an unmodelled 0.3 N m acts (a cable snagging): the
+  // filter cannot smear them away, plain least squares moves the bias by about
+  // 0.3 N m x 0.5 s / 20 s; the Cauchy loss on the weighted residuals sees outliers instead.
+  const Plant truth = AxisTruth();
+  LogData log = AxisLog(truth, "axis_bursts", 0.005, 13);
+  for (int b = 0; b < 10; ++b) {
+    for (std::size_t k = 0; k < 50; ++k) log.u[1000 + 1900 * b + k] += 0.3;
+  }
+  double error[2];
+  for (int robust = 0; robust < 2; ++robust) {
+    IdentifyConfig cfg = AxisConfig(truth);
+    cfg.inverse_dynamics.loss = robust ? "cauchy" : "none";
+    const IdentifyResult r = Identify(cfg, {log}, {});
+    error[robust] = std::abs(r.estimate[3] - truth.params.friction[0].offset);
+  }
+  EXPECT_GT(error[0], 3e-3) << error[0];  // N m
+  EXPECT_LT(error[1], 0.3 * error[0]) << error[1];
+}
+
 // ---- rank deficiency ------------------------------------------------------------------------
 
 LogData ConstantVelocityLog() {
