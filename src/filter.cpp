@@ -84,7 +84,7 @@ std::vector<double> LowPass::FiltFilt(const std::vector<double>& x) const {
   if (n < 2) return x;
   const int pad = std::min(padding_, n - 1);
   std::vector<double> ext;
-  ext.reserve(static_cast<std::size_t>(n + 2 * pad));
+  ext.reserve(static_cast<std::size_t>(n) + 2 * static_cast<std::size_t>(pad));
   for (int k = pad; k >= 1; --k) ext.push_back(2.0 * x.front() - x[static_cast<std::size_t>(k)]);
   ext.insert(ext.end(), x.begin(), x.end());
   for (int k = 1; k <= pad; ++k) ext.push_back(2.0 * x.back() - x[static_cast<std::size_t>(n - 1 - k)]);

@@ -475,7 +475,7 @@ Eigen::MatrixXd ThetaInformation(const Built& b, const ceres::CRSMatrix& J, cons
 double CheckIdentifiable(const Eigen::MatrixXd& A, double s2, const Plant& plant,
                          const std::vector<FreeParameter>& free, const IdentifiabilityOptions& o) {
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(A);
-  const Eigen::VectorXd lambda = eig.eigenvalues();  // ascending
+  const Eigen::VectorXd& lambda = eig.eigenvalues();  // ascending
   const double lmax = lambda.maxCoeff();
   const double lmin = std::max(lambda.minCoeff(), 0.0);
   const double condition = lmin > 0.0 ? lmax / lmin : std::numeric_limits<double>::infinity();

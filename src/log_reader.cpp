@@ -89,7 +89,7 @@ LogData ReadLog(const LogSpec& spec, const Plant& plant) {
       fail(row, "", "has " + std::to_string(fields.size()) + " fields; the header has " +
                         std::to_string(header.size()));
     }
-    double values[1 + 2 * kMaxDof];
+    double values[1 + 2 * kMaxDof] = {};
     for (std::size_t j = 0; j < wanted.size(); ++j) {
       const std::string& text = fields[index[j]];
       char* end = nullptr;
