@@ -62,10 +62,10 @@ std::string TrajectoryCsv(const Plant& plant, const Controller& controller, cons
   s << "t[s]";
   for (const auto& c : plant.coordinates) s << ",q_" << c << "[" << pu << "]";
   for (const auto& c : plant.coordinates) s << ",v_" << c << "[" << vu << "]";
-  for (const auto& c : plant.coordinates) s << ",y_" << c << "[" << pu << "]";
   for (int j = 0; j < tr.m; ++j) s << ",u_" << plant.coordinates[plant.l() + j] << "[" << fu << "]";
   for (int j = 0; j < tr.nc; ++j) s << ",xc" << j + 1 << "[" << StateUnit(plant, controller, j) << "]";
   if (tr.has_energy) s << ",H_d[J]";
+  for (const auto& c : plant.coordinates) s << ",y_" << c << "[" << pu << "]";
   s << "\n";
   char buf[32];
   auto put = [&](double x) {
@@ -77,13 +77,13 @@ std::string TrajectoryCsv(const Plant& plant, const Controller& controller, cons
     s << buf;
     for (int i = 0; i < tr.n; ++i) put(tr.q[k * tr.n + i]);
     for (int i = 0; i < tr.n; ++i) put(tr.v[k * tr.n + i]);
+    for (int j = 0; j < tr.m; ++j) put(tr.u[k * tr.m + j]);
+    for (int j = 0; j < tr.nc; ++j) put(tr.xc[k * tr.nc + j]);
+    if (tr.has_energy) put(tr.Hd[k]);
     for (int i = 0; i < tr.n; ++i) {
       const double r = plant.encoder.resolution[i], q = tr.q[k * tr.n + i];
       put(r > 0.0 ? r * std::round(q / r) : q);
     }
-    for (int j = 0; j < tr.m; ++j) put(tr.u[k * tr.m + j]);
-    for (int j = 0; j < tr.nc; ++j) put(tr.xc[k * tr.nc + j]);
-    if (tr.has_energy) put(tr.Hd[k]);
     s << "\n";
   }
   return s.str();

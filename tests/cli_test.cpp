@@ -70,9 +70,8 @@ TEST_F(Cli, SimulateWritesTrajectoryAndMetrics) {
   std::getline(csv, header);
   EXPECT_EQ(header,
             "t[s],q_link1[rad],q_link2[rad],q_motor1[rad],q_motor2[rad],v_link1[rad/s],"
-            "v_link2[rad/s],v_motor1[rad/s],v_motor2[rad/s],y_link1[rad],y_link2[rad],"
-            "y_motor1[rad],y_motor2[rad],u_motor1[N m],u_motor2[N m],"
-            "xc1[rad],xc2[rad],H_d[J]");
+            "v_link2[rad/s],v_motor1[rad/s],v_motor2[rad/s],u_motor1[N m],u_motor2[N m],"
+            "xc1[rad],xc2[rad],H_d[J],y_link1[rad],y_link2[rad],y_motor1[rad],y_motor2[rad]");
   int rows = 0;
   while (std::getline(csv, line)) {
     ++rows;

@@ -218,8 +218,10 @@ TEST(ShippedFiles, VerifyOutcomeMatchesWhatEachFileStates) {
   namespace fs = std::filesystem;
   const fs::path out = fs::path(::testing::TempDir()) / "pbtune_verify_shipped.json";
   int files = 0;
-  for (const char* folder : {"configs/paper", "configs/gains"}) {
+  for (const char* folder : {"configs/paper", "configs/gains", "configs/identify"}) {
     for (const auto& entry : fs::directory_iterator(test::SourcePath(folder))) {
+      // configs/identify holds simulate configs (excitation runs) and identify configs.
+      if (std::string(folder) == "configs/identify" && !IsSimulateConfig(entry.path().string())) continue;
       SCOPED_TRACE(entry.path().string());
       ++files;
       const std::string cmd = std::string(PBTUNE_CLI) + " verify " + entry.path().string() +
@@ -238,7 +240,7 @@ TEST(ShippedFiles, VerifyOutcomeMatchesWhatEachFileStates) {
       fs::remove(out);
     }
   }
-  EXPECT_GE(files, 11);
+  EXPECT_EQ(files, 17);  // 8 paper configs, 7 gain files, 2 excitation runs
 }
 
 TEST(ShippedFiles, ASimulateConfigCanNameAGainFile) {

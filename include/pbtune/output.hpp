@@ -17,9 +17,9 @@ namespace pbtune {
 // Writes `content` to `path` atomically (creates parent folders). Throws InputError.
 void WriteFileAtomic(const std::string& path, const std::string& content);
 
-// Trajectory CSV: header `t[s]`, `q_<name>[unit]` (n), `v_<name>[unit]` (n), `y_<name>[unit]` (n,
-// the encoder reading: q quantised to the plant's resolution), `u_<name>[unit]` (m),
-// `xc<i>[unit]` (controller state), `H_d[J]` for the passive laws; %.9g numbers.
+// Trajectory CSV: header `t[s]`, `q_<name>[unit]` (n), `v_<name>[unit]` (n), `u_<name>[unit]` (m),
+// `xc<i>[unit]` (controller state), `H_d[J]` for the passive laws, `y_<name>[unit]` (n, the
+// encoder reading: q quantised to the plant's resolution); %.9g numbers.
 std::string TrajectoryCsv(const Plant& plant, const Controller& controller, const Trajectory& traj);
 
 // Metrics of one scenario as JSON; keys carry their unit as a suffix (`_rad`, `_s`, `_percent`).
