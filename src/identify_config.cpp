@@ -29,7 +29,7 @@ Column ParseColumn(const YamlNode& node, const std::string& unit) {
 
 // {coordinate: column} for every coordinate in `names` (all are required).
 std::vector<Column> ParseColumns(const YamlNode& node, const std::vector<std::string>& names,
-                                 const Plant& plant, const std::string& unit) {
+                                 const std::string& unit) {
   if (!node.IsMap()) node.Fail("expected {coordinate: column} for " + std::to_string(names.size()) + " coordinates");
   std::vector<Column> cols(names.size());
   std::vector<bool> seen(names.size(), false);
@@ -49,7 +49,6 @@ std::vector<Column> ParseColumns(const YamlNode& node, const std::vector<std::st
   for (std::size_t i = 0; i < names.size(); ++i) {
     if (!seen[i]) node.Fail("missing column of coordinate '" + names[i] + "' (every one is needed)");
   }
-  (void)plant;
   return cols;
 }
 
@@ -58,10 +57,10 @@ LogSpec ParseLog(const YamlNode& node, const Plant& plant) {
   LogSpec log;
   log.file = ResolvePath(node.file(), node.Child("file", "path of a CSV log").String());
   log.time = ParseColumn(node.Child("time", "column of the time"), "s");
-  log.positions = ParseColumns(node.Child("positions", "{coordinate: column}"), plant.coordinates, plant,
+  log.positions = ParseColumns(node.Child("positions", "{coordinate: column}"), plant.coordinates,
                                plant.PositionUnit());
   const std::vector<std::string> actuated(plant.coordinates.begin() + plant.l(), plant.coordinates.end());
-  log.inputs = ParseColumns(node.Child("inputs", "{actuated coordinate: column}"), actuated, plant,
+  log.inputs = ParseColumns(node.Child("inputs", "{actuated coordinate: column}"), actuated,
                             plant.ForceUnit());
   return log;
 }
