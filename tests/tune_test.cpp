@@ -248,7 +248,8 @@ std::string ReadText(const fs::path& p) {
 
 TEST_F(TuneFiles, CliTuneWritesGainsAndLogEvaluateReadsThem) {
   const std::string spec = Spec("max_evaluations: 300", "max_evaluations: 60");
-  const fs::path gains = dir_ / "gains.yaml", log = dir_ / "log.jsonl", json = dir_ / "cost.json";
+  // Output folders that do not exist yet are made (a fresh clone has no out/).
+  const fs::path gains = dir_ / "new" / "gains.yaml", log = dir_ / "logs" / "log.jsonl", json = dir_ / "cost.json";
   ASSERT_EQ(RunCli("tune " + spec + " -o " + gains.string() + " --log " + log.string(), dir_), 0)
       << ReadText(dir_ / "err.txt");
   EXPECT_TRUE(fs::exists(gains));

@@ -83,6 +83,9 @@ int RunTune(const TuneArgs& args) {
   std::ofstream log;
   const std::string log_tmp = args.log + ".part";
   if (!args.log.empty()) {
+    const std::filesystem::path parent = std::filesystem::path(args.log).parent_path();
+    std::error_code ec;
+    if (!parent.empty()) std::filesystem::create_directories(parent, ec);
     log.open(log_tmp, std::ios::trunc);
     if (!log) throw InputError(args.log + ": cannot write file");
   }
@@ -111,7 +114,16 @@ int RunTune(const TuneArgs& args) {
             << spec.scenarios.size() << " scenario(s) x " << spec.variants.size() << " plant variant(s), "
             << spec.search.max_evaluations << " evaluations, seed " << spec.search.seed << ", "
             << spec.search.threads << " thread(s)\n";
-  const TuneResult r = Tune(spec, cb);
+  TuneResult r;
+  try {
+    r = Tune(spec, cb);
+  } catch (...) {
+    if (log.is_open()) {
+      log.close();
+      std::filesystem::remove(log_tmp);  // nothing half-written stays behind
+    }
+    throw;
+  }
   printer.Finish();
   if (log.is_open()) {
     log.close();
