@@ -73,11 +73,13 @@ nlohmann::json IdentifyJson(const IdentifyConfig& cfg, const IdentifyResult& res
   nlohmann::json opt;
   if (cfg.method == IdMethod::kInverseDynamics) {
     const InverseDynamicsOptions& o = cfg.inverse_dynamics;
-    opt = {{"cutoff_Hz", o.cutoff > 0.0 ? nlohmann::json(o.cutoff) : nlohmann::json("sample rate / 50")},
+    opt = {{"cutoff_Hz", o.cutoff > 0.0 ? nlohmann::json(o.cutoff) : nlohmann::json("sample rate / 100")},
            {"order", o.order},
-           {"decimation", o.decimation},
+           {"decimation", o.decimation > 0 ? nlohmann::json(o.decimation)
+                                           : nlohmann::json("floor(sample rate / (4 cutoff))")},
+           {"zero_order_hold", o.zero_order_hold},
            {"filter_inputs", o.filter_inputs},
-           {"min_speed", o.min_speed >= 0.0 ? nlohmann::json(o.min_speed) : nlohmann::json("2% of max |qdot|")},
+           {"min_speed", o.min_speed >= 0.0 ? nlohmann::json(o.min_speed) : nlohmann::json("max(2% of max |qdot|, 2 pi cutoff x encoder resolution)")},
            {"speed_unit", plant.VelocityUnit()},
            {"loss", o.loss},
            {"loss_scale_rms", o.loss_scale}};

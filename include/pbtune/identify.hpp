@@ -8,8 +8,9 @@
 //   sample is kept. For every coordinate c with a free parameter and every sample with
 //   |qdot_c| >= min_speed (sticking samples obey no sliding law), the residual is
 //     r_c = [M(q) qddot + h(q, qdot) + grad V(q) + D qdot]_c + f_c(qdot_c) - [G u]_c,
-//     f_c = offset_c + sign(qdot_c) (F_c + (F_s - F_c) exp(-(qdot_c / v_s)^2)).
-//   Samples within Trim() of either end (filter edges) are left out. For a model linear in
+//     f_c = offset_c + sign(qdot_c) (F_c + (F_s - F_c) exp(-(qdot_c / v_s)^2)),
+//   its terms filtered like the inputs (PreparedLog), and u_k taken as held over [t_k, t_k+1)
+//   (InverseDynamicsOptions::zero_order_hold). Samples within Trim() of either end (filter edges) are left out. For a model linear in
 //   theta (inertia, viscous, Coulomb, offset) this is ordinary least squares.
 //
 // * Output error (kOutputError), multiple shooting. The log is cut into segments of
