@@ -18,26 +18,6 @@ std::string ResolvePath(const std::string& relative_to_file, const std::string& 
   return (fs::path(relative_to_file).parent_path() / path).lexically_normal().string();
 }
 
-void ParseFriction(const YamlNode& node, Plant& plant) {
-  for (const auto& [name, entry] : node.Items()) {
-    int index = -1;
-    for (int i = 0; i < plant.n(); ++i) {
-      if (plant.coordinates[i] == name) index = i;
-    }
-    if (index < 0) {
-      std::string list;
-      for (const auto& c : plant.coordinates) list += (list.empty() ? "" : ", ") + c;
-      node.Locate(name, -1).Fail("unknown coordinate '" + name + "' (coordinates: " + list + ")");
-    }
-    entry.CheckKeys({"coulomb", "breakaway", "stribeck_velocity", "offset"});
-    DryFriction<double>& f = plant.params.friction[index];
-    f.coulomb = entry.NumberOr("coulomb", 0.0);
-    f.breakaway = entry.NumberOr("breakaway", f.coulomb);
-    f.stribeck_velocity = entry.NumberOr("stribeck_velocity", 0.0);
-    f.offset = entry.NumberOr("offset", 0.0);
-  }
-}
-
 int CoordinateIndex(const YamlNode& node, const std::string& name, const Plant& plant) {
   for (int i = 0; i < plant.n(); ++i) {
     if (plant.coordinates[i] == name) return i;
@@ -45,6 +25,18 @@ int CoordinateIndex(const YamlNode& node, const std::string& name, const Plant& 
   std::string list;
   for (const auto& c : plant.coordinates) list += (list.empty() ? "" : ", ") + c;
   node.Fail("unknown coordinate '" + name + "' (coordinates: " + list + ")");
+}
+
+void ParseFriction(const YamlNode& node, Plant& plant) {
+  for (const auto& [name, entry] : node.Items()) {
+    const int index = CoordinateIndex(node.Locate(name, -1), name, plant);
+    entry.CheckKeys({"coulomb", "breakaway", "stribeck_velocity", "offset"});
+    DryFriction<double>& f = plant.params.friction[index];
+    f.coulomb = entry.NumberOr("coulomb", 0.0);
+    f.breakaway = entry.NumberOr("breakaway", f.coulomb);
+    f.stribeck_velocity = entry.NumberOr("stribeck_velocity", 0.0);
+    f.offset = entry.NumberOr("offset", 0.0);
+  }
 }
 
 ParameterId ParseParameterId(const YamlNode& node, int coordinate, const std::string& kind,
@@ -317,11 +309,7 @@ Scenario ParseScenario(const std::string& name, const YamlNode& node, const Plan
     s.type = ScenarioType::kForceStep;
     keys({"type", "target", "initial_q", "initial_v", "duration", "coordinate", "force", "time"});
     const YamlNode coord = node.Child("coordinate", "name of a plant coordinate");
-    s.force_coordinate = -1;
-    for (int i = 0; i < plant.n(); ++i) {
-      if (plant.coordinates[i] == coord.String()) s.force_coordinate = i;
-    }
-    if (s.force_coordinate < 0) coord.Fail("unknown coordinate '" + coord.String() + "'");
+    s.force_coordinate = CoordinateIndex(coord, coord.String(), plant);
     s.force = node.Child("force", plant.ForceUnit()).Number();
     s.force_time = node.NumberOr("time", 0.0);
   } else if (type == "set_points") {

@@ -4,6 +4,8 @@
 #include <charconv>
 #include <cstdlib>
 #include <ctime>
+#include <filesystem>
+#include <iterator>
 #include <sstream>
 #include <string>
 
@@ -22,6 +24,16 @@ inline std::string Exact(double x) {
   char buf[32];
   const auto r = std::to_chars(buf, buf + sizeof buf, x);
   return std::string(buf, r.ptr);
+}
+
+// `path` as a file at `file` should name it: relative to the file's folder when both sit in one
+// tree (the same first folder below the root, e.g. a repository), absolute otherwise.
+inline std::string PathFromFile(const std::string& path, const std::string& file) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::absolute(fs::path(file)).parent_path().lexically_normal();
+  const fs::path target = fs::absolute(fs::path(path)).lexically_normal();
+  const bool same_tree = *std::next(dir.begin()) == *std::next(target.begin());
+  return same_tree ? target.lexically_relative(dir).generic_string() : target.generic_string();
 }
 
 // Today's date (UTC), or SOURCE_DATE_EPOCH's when set (reproducible files), YYYY-MM-DD.

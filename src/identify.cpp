@@ -41,9 +41,7 @@ PlantParams<T> Model(const PlantParams<double>& nominal, const std::vector<FreeP
     bool breakaway_free = false;
     for (const auto& f : free) breakaway_free |= f.id == ParameterId{c, ParamKind::kBreakaway};
     if (breakaway_free) continue;
-    const DryFriction<double>& f0 = nominal.friction[c];
-    const double ratio = f0.coulomb > 0.0 ? f0.breakaway / f0.coulomb : 1.0;
-    p.friction[c].breakaway = theta[j] * ratio;
+    p.friction[c].breakaway = nominal.friction[c].BreakawayAt(theta[j]);
   }
   return p;
 }
@@ -141,8 +139,7 @@ class SegmentResidual {
       : nominal_(nominal), free_(free), log_(log), k0_(k0), k1_(k1), opt_(opt), weight_(weight),
         substeps_(substeps) {}
 
-  // params[0] = theta, params[1] = (q0, v0) (2n), or the initial state held fixed when
-  // `fixed_state` is given (validation).
+  // params[0] = theta, params[1] = the segment's initial state (q0, qdot0), 2n entries.
   template <typename T>
   bool operator()(T const* const* params, T* residuals) const {
     const T* x0 = params[1];
@@ -375,11 +372,12 @@ ceres::Solver::Summary Solve(Built& b, const IdentifyConfig& cfg) {
   return summary;
 }
 
-// Residuals (weighted, without the robust loss) and the Jacobian at the current parameters.
+// Residuals (weighted, without the robust loss) and, when asked, their Jacobian at the current
+// parameters.
 void Evaluate(Built& b, std::vector<double>& residuals, ceres::CRSMatrix* jacobian) {
   ceres::Problem::EvaluateOptions o;
   o.parameter_blocks = b.blocks;
-  o.apply_loss_function = jacobian != nullptr;
+  o.apply_loss_function = false;
   o.num_threads = 2;
   double cost = 0.0;
   b.problem->Evaluate(o, &cost, &residuals, nullptr, jacobian);
@@ -571,30 +569,26 @@ IdentifyResult Identify(const IdentifyConfig& cfg, const std::vector<LogData>& e
     }
   }
 
+  // Inverse dynamics fits the decimated filtered logs; output error fits every raw sample and
+  // takes only the segments' first states from the (undecimated) filtered data.
+  const bool id_method = cfg.method == IdMethod::kInverseDynamics;
+  InverseDynamicsOptions prep = cfg.inverse_dynamics;
+  if (!id_method) prep.decimation = 1;
   std::vector<PreparedLog> prepared, prepared_val;
-  for (const LogData& log : estimation) prepared.push_back(PrepareLog(log, cfg.inverse_dynamics, cfg.plant));
-  for (const LogData& log : validation) prepared_val.push_back(PrepareLog(log, cfg.inverse_dynamics, cfg.plant));
+  for (const LogData& log : estimation) prepared.push_back(PrepareLog(log, prep, cfg.plant));
+  for (const LogData& log : validation) prepared_val.push_back(PrepareLog(log, prep, cfg.plant));
 
   std::vector<double> weight(static_cast<std::size_t>(n), 1.0);
   std::vector<Segment> segs;
   std::vector<std::vector<double>> states;
-  auto build = [&]() {
-    if (cfg.method == IdMethod::kInverseDynamics) return BuildInverseDynamics(cfg, prepared, theta, weight);
-    return BuildOutputError(cfg, estimation, segs, theta, states, weight);
-  };
   std::size_t nuisance = 0;
-  // Output error: every sample of the logs, and the segments' first states from the filtered data.
-  InverseDynamicsOptions every_sample = cfg.inverse_dynamics;
-  every_sample.decimation = 1;
-  std::vector<PreparedLog> smooth, smooth_val;
-  if (cfg.method == IdMethod::kOutputError) {
-    for (const LogData& log : estimation) smooth.push_back(PrepareLog(log, every_sample, cfg.plant));
-    for (const LogData& log : validation) smooth_val.push_back(PrepareLog(log, every_sample, cfg.plant));
+  if (!id_method) {
     segs = Segments(estimation, cfg.output_error.segment_duration);
-    for (const Segment& s : segs) states.push_back(SegmentStart(smooth[s.log], s.k0));
+    for (const Segment& s : segs) states.push_back(SegmentStart(prepared[s.log], s.k0));
     nuisance = segs.size() * static_cast<std::size_t>(2 * n);
   }
-  Built b = build();
+  Built b = id_method ? BuildInverseDynamics(cfg, prepared, theta, weight)
+                      : BuildOutputError(cfg, estimation, segs, theta, states, weight);
   const std::size_t needed = static_cast<std::size_t>(2 * p) + nuisance;
   if (b.residuals < needed) {
     std::string files;
@@ -618,12 +612,10 @@ IdentifyResult Identify(const IdentifyConfig& cfg, const std::vector<LogData>& e
     throw NumericalError("identify: the least-squares solve failed: " + summary.message);
   }
 
-  Evaluate(b, r, nullptr);
+  ceres::CRSMatrix J;
+  Evaluate(b, r, &J);
   double ssr = 0.0;
   for (double x : r) ssr += x * x;
-  ceres::CRSMatrix J;
-  std::vector<double> robust;
-  Evaluate(b, robust, &J);
   const double dof = static_cast<double>(b.residuals) - static_cast<double>(p + nuisance);
   const double s2 = ssr / dof;
   std::vector<double> scale(static_cast<std::size_t>(p));
@@ -682,7 +674,7 @@ IdentifyResult Identify(const IdentifyConfig& cfg, const std::vector<LogData>& e
   for (int j = 0; j < p; ++j) res.plant.uncertainty.push_back({cfg.free[j].id, res.std_dev[j]});
 
   // Fits.
-  if (cfg.method == IdMethod::kInverseDynamics) {
+  if (id_method) {
     for (std::size_t j = 0; j < prepared.size(); ++j) res.fits.push_back(IdFit(cfg, prepared[j], theta, false, estimation[j].file));
     for (std::size_t j = 0; j < prepared_val.size(); ++j) res.fits.push_back(IdFit(cfg, prepared_val[j], theta, true, validation[j].file));
   } else {
@@ -690,7 +682,7 @@ IdentifyResult Identify(const IdentifyConfig& cfg, const std::vector<LogData>& e
     // Validation: every segment started from the filtered data, not fitted.
     const std::vector<Segment> vsegs = Segments(validation, cfg.output_error.segment_duration);
     std::vector<std::vector<double>> vstates;
-    for (const Segment& s : vsegs) vstates.push_back(SegmentStart(smooth_val[s.log], s.k0));
+    for (const Segment& s : vsegs) vstates.push_back(SegmentStart(prepared_val[s.log], s.k0));
     for (std::size_t j = 0; j < validation.size(); ++j) res.fits.push_back(OeFit(cfg, validation[j], vsegs, j, theta, vstates, true));
   }
   try {

@@ -1,6 +1,5 @@
 // What identify prints and writes: the report (table, JSON) and the identified plant file.
 #include <cmath>
-#include <filesystem>
 #include <iomanip>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -13,7 +12,6 @@ namespace pbtune {
 namespace {
 
 using detail::Exact;
-namespace fs = std::filesystem;
 
 std::string G(double x, int precision = 4) { return detail::Num(x, precision); }
 
@@ -25,11 +23,6 @@ std::string List(const std::vector<double>& v) {
   std::string s = "[";
   for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + Exact(v[i]);
   return s + "]";
-}
-
-std::string Relpath(const std::string& path, const std::string& from_file) {
-  const fs::path base = fs::absolute(fs::path(from_file)).parent_path();
-  return fs::absolute(fs::path(path)).lexically_normal().lexically_relative(base).string();
 }
 
 }  // namespace
@@ -215,8 +208,8 @@ std::string IdentifiedPlantFile(const IdentifyConfig& cfg, const IdentifyResult&
                                 const std::string& output_path) {
   std::ostringstream h;
   h << "# Identified by pbtune identify (" << ToString(cfg.method) << ") on " << detail::Today() << ".\n";
-  h << "# Config: " << Relpath(cfg.path, output_path) << "; nominal plant: "
-    << Relpath(cfg.plant_path, output_path) << ".\n";
+  h << "# Config: " << detail::PathFromFile(cfg.path, output_path) << "; nominal plant: "
+    << detail::PathFromFile(cfg.plant_path, output_path) << ".\n";
   h << "# Estimates (1 sigma):\n";
   for (std::size_t j = 0; j < res.free.size(); ++j) {
     h << "#   " << cfg.plant.ParameterName(res.free[j].id) << " = " << G(res.estimate[j], 6) << " +- "
@@ -224,7 +217,7 @@ std::string IdentifiedPlantFile(const IdentifyConfig& cfg, const IdentifyResult&
   }
   h << "# Condition number " << G(res.condition, 3) << "; fits (relative error, RMS):\n";
   for (const LogFit& f : res.fits) {
-    h << "#   " << (f.validation ? "validation " : "estimation ") << Relpath(f.file, output_path) << ": "
+    h << "#   " << (f.validation ? "validation " : "estimation ") << detail::PathFromFile(f.file, output_path) << ": "
       << G(f.relative_error, 3) << " %, " << G(f.rms, 3) << " " << f.unit << " (" << f.quantity << ")\n";
   }
   return PlantFile(res.plant, h.str());

@@ -4,7 +4,6 @@
 #include <charconv>
 #include <cstdlib>
 #include <ctime>
-#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <nlohmann/json.hpp>
@@ -17,7 +16,6 @@
 namespace pbtune {
 namespace {
 
-namespace fs = std::filesystem;
 using detail::Exact;
 using detail::Today;
 
@@ -110,12 +108,7 @@ std::string TunedGainFile(const TuneSpec& spec, const TuneResult& r, const std::
   out << YAML::BeginMap;
   out << YAML::Key << "description" << YAML::Value << "tuned by pbtune tune " + spec.path;
   // The plant as the spec uses it, the path relative to this file.
-  // Relative to the gain file when both sit in one tree (a repository), absolute otherwise.
-  const fs::path out_dir = fs::absolute(fs::path(output_path)).parent_path().lexically_normal();
-  const fs::path plant_abs = fs::absolute(spec.plant_path).lexically_normal();
-  const bool same_tree = *std::next(out_dir.begin()) == *std::next(plant_abs.begin());
-  const std::string plant_rel =
-      same_tree ? plant_abs.lexically_relative(out_dir).generic_string() : plant_abs.generic_string();
+  const std::string plant_rel = detail::PathFromFile(spec.plant_path, output_path);
   out << YAML::Key << "plant" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "file"
       << YAML::Value << plant_rel;
   bool finite_limits = true;

@@ -43,6 +43,7 @@ std::vector<std::string> DesignVariableNames(ControllerType family) {
 
 namespace {
 
+using detail::CoordinateIndex;
 using detail::ParseMetricOptions;
 using detail::ParseOptions;
 using detail::ParsePlantEntry;
@@ -149,9 +150,8 @@ PlantVariant ParseVariant(const std::string& name, const YamlNode& node, const P
       for (const ParameterUncertainty& w : nominal.uncertainty) {
         own |= w.id == ParameterId{u.id.coordinate, ParamKind::kBreakaway};
       }
-      const DryFriction<double>& f0 = nominal.params.friction[u.id.coordinate];
       DryFriction<double>& f = v.plant.params.friction[u.id.coordinate];
-      if (!own && f0.coulomb > 0.0) f.breakaway = f0.breakaway / f0.coulomb * f.coulomb;
+      if (!own) f.breakaway = nominal.params.friction[u.id.coordinate].BreakawayAt(f.coulomb);
     }
     try {
       v.plant.Validate();
@@ -195,13 +195,8 @@ void ParseCost(const YamlNode& node, TuneSpec& spec) {
     spec.cost_coordinates.clear();
     if (!coords->IsSequence() || coords->size() == 0) coords->Fail("expected a list of coordinate names");
     for (std::size_t k = 0; k < coords->size(); ++k) {
-      const std::string name = coords->Element(k).String();
-      int index = -1;
-      for (int i = 0; i < spec.plant.n(); ++i) {
-        if (spec.plant.coordinates[i] == name) index = i;
-      }
-      if (index < 0) coords->Element(k).Fail("unknown coordinate '" + name + "'");
-      spec.cost_coordinates.push_back(index);
+      const YamlNode name = coords->Element(k);
+      spec.cost_coordinates.push_back(CoordinateIndex(name, name.String(), spec.plant));
     }
   }
   for (int i = 0; i < kCostMetrics; ++i) {

@@ -21,6 +21,16 @@ class YamlNode {
   // Parses a file; throws InputError naming the file (and line for syntax errors).
   static YamlNode LoadFile(const std::string& path);
 
+  YamlNode(const YamlNode&) = default;
+  // Rebinds to `other`'s node. (YAML::Node's own assignment writes `other`'s content into the
+  // node this one refers to, that is into the parsed tree.)
+  YamlNode& operator=(const YamlNode& other) {
+    node_.reset(other.node_);
+    file_ = other.file_;
+    path_ = other.path_;
+    return *this;
+  }
+
   const std::string& file() const { return *file_; }
   const std::string& key_path() const { return path_; }
   bool IsMap() const { return node_.IsMap(); }

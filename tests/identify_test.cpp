@@ -475,7 +475,23 @@ TEST(IdentifyConfig, ShippedConfigsLoad) {
     const IdentifyConfig cfg = LoadIdentifyConfig(SourcePath(std::string("configs/identify/") + name));
     EXPECT_FALSE(cfg.free.empty());
     EXPECT_EQ(cfg.estimation.size(), 1u);
+    EXPECT_EQ(cfg.validation.size(), 1u);
   }
+  // Every entry of every coordinate is read, in file order, with its own bounds.
+  const IdentifyConfig q = LoadIdentifyConfig(SourcePath("configs/identify/quanser_2dsfj_motor_friction.yaml"));
+  ASSERT_EQ(q.free.size(), 6u);
+  const ParamKind kinds[] = {ParamKind::kCoulomb, ParamKind::kViscous, ParamKind::kOffset};
+  for (std::size_t j = 0; j < 6; ++j) {
+    EXPECT_EQ(q.free[j].id.coordinate, j < 3 ? 2 : 3) << j;
+    EXPECT_TRUE(q.free[j].id.kind == kinds[j % 3]) << j;
+  }
+  EXPECT_EQ(q.free[4].upper, 2.0);
+  EXPECT_EQ(q.free[5].lower, -0.05);
+  const IdentifyConfig a = LoadIdentifyConfig(SourcePath("configs/identify/rotary_axis_friction.yaml"));
+  ASSERT_EQ(a.free.size(), 4u);
+  EXPECT_EQ(a.free[0].initial, 0.03);  // {initial, bounds} form
+  EXPECT_EQ(a.free[0].lower, 0.001);
+  EXPECT_EQ(a.free[3].upper, 0.5);
 }
 
 // ---- the plant file ---------------------------------------------------------------------------

@@ -36,6 +36,14 @@ struct DryFriction {
     return coulomb;
   }
 
+  // The breakaway level that keeps this friction's ratio F_s / F_c at another Coulomb level
+  // (F_s = F_c when this one has no Coulomb level): how identify and tune move a Coulomb level
+  // whose breakaway level has no value of its own.
+  template <typename U>
+  U BreakawayAt(const U& other_coulomb) const {
+    return coulomb > T(0.0) ? other_coulomb * U(breakaway / coulomb) : other_coulomb;
+  }
+
   template <typename U>
   DryFriction<U> Cast() const {
     return {U(coulomb), U(breakaway), U(stribeck_velocity), U(offset)};
