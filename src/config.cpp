@@ -1,10 +1,12 @@
 #include "pbtune/config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <limits>
 
 #include "pbtune/error.hpp"
+#include "pbtune/verify.hpp"
 #include "config_internal.hpp"
 #include "yaml_reader.hpp"
 
@@ -256,7 +258,16 @@ Controller ParseController(const YamlNode& node, const Plant& plant, GainRules r
 
 ExpectedFailures ParseExpectedFailures(const YamlNode& node) {
   ExpectedFailures out;
-  for (const auto& [check, reason] : node.Items()) out.emplace_back(check, reason.String());
+  if (!node.IsMap()) node.Fail("expected a mapping {check: reason}");
+  const std::vector<std::string>& ids = CheckIds();
+  for (const auto& [check, reason] : node.Items()) {
+    if (std::find(ids.begin(), ids.end(), check) == ids.end()) {
+      std::string list;
+      for (const std::string& id : ids) list += (list.empty() ? "" : ", ") + id;
+      reason.Fail("'" + check + "' is not a check of pbtune verify (checks: " + list + ")");
+    }
+    out.emplace_back(check, reason.String());
+  }
   return out;
 }
 
@@ -374,7 +385,14 @@ GainFile LoadGainFile(const std::string& path, const Plant& plant, GainRules rul
     g.plant_path = ResolvePath(path, p->IsScalar() ? p->String() : p->Child("file").String());
   }
   g.controller = ParseController(root.Child("controller"), plant, rules);
-  if (auto t = root.Find("target")) g.target = t->Vector(plant.m(), plant.PositionUnit());
+  if (auto t = root.Find("target")) {
+    g.target = t->Vector(-1, plant.PositionUnit());
+    if (g.target.size() != plant.m() && g.target.size() != plant.n()) {
+      t->Fail("expected " + std::to_string(plant.m()) + " entries (q_a*) or " +
+              std::to_string(plant.n()) + " (the whole q*, unactuated first), got " +
+              std::to_string(g.target.size()));
+    }
+  }
   if (auto e = root.Find("expected_failures")) g.expected_failures = ParseExpectedFailures(*e);
   return g;
 }

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "config_internal.hpp"
+#include "format_internal.hpp"
 #include "pbtune/error.hpp"
 
 namespace pbtune {
@@ -312,7 +313,13 @@ TuneSpec LoadTuneSpec(const std::string& path) {
   if (auto c = root.Find("constraints")) {
     c->CheckKeys({"corollary1_margin"});
     spec.corollary1_margin = c->NumberOr("corollary1_margin", spec.corollary1_margin);
-    if (!(spec.corollary1_margin >= 0.0)) c->Child("corollary1_margin").Fail("corollary1_margin must be >= 0");
+    // Corollary 1 is strict (R_c > 1/D_a); the search's constraint R_c >= (1 + margin)/D_a is
+    // not, so the margin must be positive for a feasible design to satisfy the corollary.
+    if (!(spec.corollary1_margin > 0.0) || !std::isfinite(spec.corollary1_margin)) {
+      c->Child("corollary1_margin")
+          .Fail("corollary1_margin is " + detail::Num(spec.corollary1_margin) +
+                "; it must be > 0 (Corollary 1 is strict: R_c > 1/D_a)");
+    }
   }
   if (auto s = root.Find("search")) ParseSearch(*s, spec.search);
   return spec;

@@ -2,15 +2,20 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <unsupported/Eigen/MatrixFunctions>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <sstream>
 
+#include "format_internal.hpp"
 #include "pbtune/error.hpp"
-#include "pbtune/metrics.hpp"
 #include "pbtune/simulator.hpp"
 
 namespace pbtune {
+
+using detail::Num;
 
 const char* ToString(CheckStatus status) {
   switch (status) {
@@ -19,6 +24,32 @@ const char* ToString(CheckStatus status) {
     case CheckStatus::kSkipped: return "SKIP";
   }
   return "?";
+}
+
+const std::vector<std::string>& CheckIds() {
+  static const std::vector<std::string> ids = {
+      "positive", "lag",        "corollary1",  "input_bound",    "linearised_lag",
+      "C1",       "assignable", "C2",          "C3",             "input_regime",
+      "loop_stability",         "energy_decrease",               "derivative_filter"};
+  return ids;
+}
+
+void VerifyOptions::Validate() const {
+  if (random_states < 0) {
+    throw InvalidParameter("random_states", -1, "random_states is " + std::to_string(random_states) +
+                                                    "; it must be >= 0");
+  }
+  if (!(duration > 0.0) || !std::isfinite(duration)) {
+    throw InvalidParameter("duration", -1, "duration is " + Num(duration) + " s; it must be positive");
+  }
+  if (!(energy_rel_tolerance >= 0.0) || !std::isfinite(energy_rel_tolerance)) {
+    throw InvalidParameter("energy_rel_tolerance", -1,
+                           "energy_rel_tolerance is " + Num(energy_rel_tolerance) + "; it must be >= 0");
+  }
+  if (mode == SimMode::kSampled && (!(sample_rate > 0.0) || !std::isfinite(sample_rate))) {
+    throw InvalidParameter("sample_rate", -1,
+                           "sample_rate is " + Num(sample_rate) + " Hz; it must be positive");
+  }
 }
 
 bool VerifyReport::passed() const { return failures() == 0; }
@@ -31,11 +62,18 @@ int VerifyReport::failures() const {
 
 namespace {
 
-// A comparison check; non-finite values fail.
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kGradientTolerance = 1e-9;  // force unit: |grad| below this is zero
+constexpr double kOffsetTolerance = 1e-9;    // position unit
+
+// A comparison check; non-finite values fail. Strict relations stay strict at margin 0.
 Check Compare(std::string id, std::string joint, std::string quantity, double value,
-              const std::string& relation, double bound, std::string unit) {
-  Check c{std::move(id), std::move(joint), std::move(quantity), value, relation, bound, 0.0,
-          std::move(unit), CheckStatus::kPass, ""};
+              const std::string& relation, double bound, std::string unit,
+              std::string bound_name = "") {
+  Check c;
+  c.id = std::move(id), c.joint = std::move(joint), c.quantity = std::move(quantity);
+  c.value = value, c.relation = relation, c.bound = bound, c.bound_name = std::move(bound_name);
+  c.unit = std::move(unit);
   const bool upper = relation[0] == '<';
   c.margin = upper ? bound - value : value - bound;
   const bool holds = relation == ">"    ? value > bound
@@ -58,7 +96,7 @@ Check Skipped(std::string id, std::string joint, std::string quantity, std::stri
 std::string VecText(const Vec& v) {
   std::ostringstream s;
   s << "(";
-  for (int i = 0; i < v.size(); ++i) s << (i ? ", " : "") << v[i];
+  for (int i = 0; i < v.size(); ++i) s << (i ? ", " : "") << Num(v[i]);
   s << ")";
   return s.str();
 }
@@ -69,6 +107,110 @@ bool AllFinite(const Controller& c) {
     if (!v->allFinite()) return false;
   }
   return true;
+}
+
+bool AnyFailed(const std::vector<Check>& checks, const std::string& id) {
+  for (const Check& k : checks) {
+    if (k.id == id && k.status == CheckStatus::kFail) return true;
+  }
+  return false;
+}
+
+// ---- The closed loop's energy and its gradient ---------------------------------------------
+
+// The plant's constant forces as a potential's gradient: offset_i on every coordinate with a
+// dry-friction offset (f = offset + ... enters as -f). The single axis' load is inside V.
+Vec OffsetGradient(const Plant& plant) {
+  Vec g = Vec::Zero(plant.n());
+  for (int i = 0; i < plant.n() && i < static_cast<int>(plant.params.friction.size()); ++i) {
+    g[i] = plant.params.friction[i].offset;
+  }
+  return g;
+}
+
+// grad V_f(q) = grad V(q) + offsets.
+Vec PotentialGradientF(const Plant& plant, const Vec& q) {
+  return PotentialGradient(plant.params, q) + OffsetGradient(plant);
+}
+
+// What makes grad V_f non-zero on coordinate i, in words.
+std::string ForceCauses(const Plant& plant, const Vec& q, int i) {
+  std::vector<std::string> causes;
+  const std::string fu = plant.ForceUnit();
+  if (plant.params.family == PlantFamily::kSingleAxis && plant.params.load_force != 0.0) {
+    causes.push_back("load_force " + Num(plant.params.load_force) + " " + fu);
+  }
+  const double off = OffsetGradient(plant)[i];
+  if (off != 0.0) causes.push_back("friction offset " + Num(off) + " " + fu);
+  const double spring = PotentialGradient(plant.params, q)[i] +
+                        (plant.params.family == PlantFamily::kSingleAxis ? plant.params.load_force : 0.0);
+  if (std::abs(spring) > kGradientTolerance) {
+    causes.push_back("spring force " + Num(spring) + " " + fu + " at q*");
+  }
+  std::string s;
+  for (const std::string& c : causes) s += (s.empty() ? "" : ", ") + c;
+  return s.empty() ? "a potential" : s;
+}
+
+// dHbar/de and dHbar/dx_c of (22) / (30) per joint.
+void StorageGradient(const Controller& c, const double* xc, const double* e, double* ge,
+                     double* gx) {
+  for (int i = 0; i < c.m(); ++i) {
+    const double z = xc[i] - e[i];
+    if (c.type == ControllerType::kLag) {
+      gx[i] = c.lag.K_I[i] * z;
+      ge[i] = c.lag.K_P[i] * e[i] - gx[i];
+    } else {
+      gx[i] = c.lag.K_I[i] * c.alpha_2[i] * std::tanh(c.beta_2[i] * z);
+      ge[i] = c.lag.K_P[i] * c.alpha_1[i] * std::tanh(c.beta_1[i] * e[i]) - gx[i];
+    }
+  }
+}
+
+// The static part of grad H_d (p = 0): (grad_q H_d, grad_{x_c} H_d) at (q, x_c), n + m entries.
+Eigen::VectorXd StaticGradient(const Plant& plant, const Controller& c, const Vec& qa_star,
+                               const Eigen::VectorXd& z) {
+  const int n = plant.n(), m = plant.m(), l = plant.l();
+  const Vec q = z.head(n);
+  double e[kMaxDof], xc[kMaxDof], ge[kMaxDof], gx[kMaxDof];
+  for (int i = 0; i < m; ++i) e[i] = q[l + i] - qa_star[i], xc[i] = z[n + i];
+  StorageGradient(c, xc, e, ge, gx);
+  Eigen::VectorXd g(n + m);
+  g.head(n) = PotentialGradientF(plant, q);
+  for (int i = 0; i < m; ++i) g[l + i] += ge[i], g[n + i] = gx[i];
+  return g;
+}
+
+// The critical point of H_d (p = 0) nearest xi*, by damped Newton's method with a
+// central-difference Jacobian; false when none is found.
+bool CriticalPoint(const Plant& plant, const Controller& c, const Vec& q_star, const Vec& qa_star,
+                   Eigen::VectorXd& z) {
+  const int n = plant.n(), N = n + plant.m();
+  z = Eigen::VectorXd::Zero(N);
+  z.head(n) = q_star;
+  Eigen::VectorXd g = StaticGradient(plant, c, qa_star, z);
+  for (int it = 0; it < 100 && g.norm() > 1e-13; ++it) {
+    Eigen::MatrixXd J(N, N);
+    for (int j = 0; j < N; ++j) {
+      const double h = 1e-6 * std::max(1.0, std::abs(z[j]));
+      Eigen::VectorXd a = z, b = z;
+      a[j] += h, b[j] -= h;
+      J.col(j) = (StaticGradient(plant, c, qa_star, a) - StaticGradient(plant, c, qa_star, b)) / (2 * h);
+    }
+    const Eigen::FullPivLU<Eigen::MatrixXd> lu(J);
+    if (!lu.isInvertible()) return false;
+    const Eigen::VectorXd dz = lu.solve(-g);
+    double step = 1.0;
+    Eigen::VectorXd trial = z + dz, gt = StaticGradient(plant, c, qa_star, trial);
+    while (gt.norm() >= g.norm() && step > 1e-6) {
+      step *= 0.5;
+      trial = z + step * dz;
+      gt = StaticGradient(plant, c, qa_star, trial);
+    }
+    if (gt.norm() >= g.norm()) return false;
+    z = trial, g = gt;
+  }
+  return g.norm() <= 1e-10 && z.allFinite();
 }
 
 // H_d(q, p, x_c) = 1/2 p^T M(q)^{-1} p + V(q) + Hbar(q_a - q_a*, x_c).
@@ -83,7 +225,8 @@ double ClosedLoopEnergy(const Plant& plant, const Controller& c, const Vec& qa_s
   return 0.5 * p.dot(v) + Energy(plant.params, q, zero) + c.Storage(xc, e);
 }
 
-// Central second differences of H_d at xi* (step h in every coordinate).
+// Central second differences of H_d at xi* (step h in every coordinate). The constant forces
+// are linear in q and do not change it.
 Eigen::MatrixXd EnergyHessian(const Plant& plant, const Controller& c, const Vec& q_star,
                               const Vec& qa_star) {
   const int n = plant.n(), m = plant.m(), N = 2 * n + m;
@@ -106,6 +249,8 @@ Eigen::MatrixXd EnergyHessian(const Plant& plant, const Controller& c, const Vec
   return H;
 }
 
+// ---- Per-joint gain checks -------------------------------------------------------------------
+
 void CheckGains(const Plant& plant, const Controller& c, std::vector<Check>& out) {
   const int m = plant.m();
   const std::string fu = plant.ForceUnit(), pu = plant.PositionUnit();
@@ -126,7 +271,10 @@ void CheckGains(const Plant& plant, const Controller& c, std::vector<Check>& out
   for (int i = 0; i < m; ++i) {
     const std::string joint = plant.coordinates[plant.l() + i];
     Check lag = Compare("lag", joint, "alpha = K_P/(K_P - K_I)", shape.alpha[i], ">", 1.0, "1");
-    if (!(c.lag.K_P[i] > c.lag.K_I[i])) lag.status = CheckStatus::kFail;  // alpha < 0 or inf
+    if (!(c.lag.K_P[i] > c.lag.K_I[i])) {  // alpha < 0 or inf: K_P <= K_I is the failure
+      lag.status = CheckStatus::kFail;
+      lag.note = "K_P = " + Num(c.lag.K_P[i]) + " is not > K_I = " + Num(c.lag.K_I[i]);
+    }
     out.push_back(lag);
   }
   // Corollary 1 needs D diagonal.
@@ -136,10 +284,10 @@ void CheckGains(const Plant& plant, const Controller& c, std::vector<Check>& out
     const std::string joint = plant.coordinates[plant.l() + i];
     const double da = D(plant.l() + i, plant.l() + i);
     if (diagonal) {
-      out.push_back(Compare("corollary1", joint, "R_c vs 1/D_a", c.lag.R_c[i], ">",
-                            da > 0 ? 1.0 / da : std::numeric_limits<double>::infinity(), rc_unit));
+      out.push_back(Compare("corollary1", joint, "R_c", c.lag.R_c[i], ">", da > 0 ? 1.0 / da : kInf,
+                            rc_unit, "1/D_a"));
     } else {
-      out.push_back(Skipped("corollary1", joint, "R_c vs 1/D_a",
+      out.push_back(Skipped("corollary1", joint, "R_c",
                             "D is not diagonal: condition C1 below is the test"));
     }
   }
@@ -151,7 +299,7 @@ void CheckGains(const Plant& plant, const Controller& c, std::vector<Check>& out
       const double limit = plant.actuator.limit[i];
       if (std::isfinite(limit)) {
         out.push_back(Compare("input_bound", joint, "K_P alpha_1 + K_I alpha_2", bound[i], "<=",
-                              limit, fu));
+                              limit, fu, "U_max"));
       } else {
         out.push_back(Skipped("input_bound", joint, "K_P alpha_1 + K_I alpha_2",
                               "the plant has no actuator limit for " + joint));
@@ -160,57 +308,386 @@ void CheckGains(const Plant& plant, const Controller& c, std::vector<Check>& out
                             lin.K_P[i] - lin.K_I[i], ">", 0.0, gain_unit));
     }
   }
-  // C1 on the whole damping structure: [[D, G], [G^T, R_c]].
-  const int n = plant.n();
+}
+
+// C1 on the whole damping structure: [[D, G], [G^T, R_c]].
+void CheckC1(const Plant& plant, const Controller& c, std::vector<Check>& out) {
+  const int n = plant.n(), m = plant.m();
   Eigen::MatrixXd C1 = Eigen::MatrixXd::Zero(n + m, n + m);
-  C1.topLeftCorner(n, n) = D;
+  C1.topLeftCorner(n, n) = plant.params.damping;
   for (int i = 0; i < m; ++i) {
     C1(plant.l() + i, n + i) = C1(n + i, plant.l() + i) = 1.0;
     C1(n + i, n + i) = c.lag.R_c[i];
   }
-  if (C1.allFinite()) {
-    const double lmin = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(C1).eigenvalues().minCoeff();
-    Check c1 = Compare("C1", "all", "lambda_min([[D, G], [G^T, R_c]])", lmin, ">", 0.0, "mixed");
-    // The Cholesky factorisation is the test; the eigenvalue is the margin.
-    if (C1.llt().info() != Eigen::Success) c1.status = CheckStatus::kFail;
-    out.push_back(c1);
-  } else {
-    Check c1 = Compare("C1", "all", "lambda_min([[D, G], [G^T, R_c]])",
-                       std::numeric_limits<double>::quiet_NaN(), ">", 0.0, "mixed");
+  const std::string q = "lambda_min([[D, G], [G^T, R_c]])";
+  if (!C1.allFinite()) {
+    Check c1 = Compare("C1", "all", q, std::numeric_limits<double>::quiet_NaN(), ">", 0.0, "mixed");
     c1.note = "R_c is not finite";
     out.push_back(c1);
+    return;
+  }
+  const double lmin = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(C1).eigenvalues().minCoeff();
+  Check c1 = Compare("C1", "all", q, lmin, ">", 0.0, "mixed");
+  // The Cholesky factorisation is the test; the eigenvalue is the margin.
+  if (C1.llt().info() != Eigen::Success) c1.status = CheckStatus::kFail;
+  out.push_back(c1);
+}
+
+// ---- Targets: assignable, C2, C3 -------------------------------------------------------------
+
+Vec FullTarget(const Plant& plant, const VerifyTarget& t) {
+  return t.q.size() == plant.n() ? t.q : plant.Equilibrium(t.q_a);
+}
+
+void CheckAssignable(const Plant& plant, const VerifyTarget& t, const std::string& at,
+                     std::vector<Check>& out) {
+  const Vec q_star = FullTarget(plant, t);
+  const Vec grad = PotentialGradientF(plant, q_star);
+  const int l = plant.l();
+  const double r = l > 0 ? grad.head(l).cwiseAbs().maxCoeff() : 0.0;
+  Check a = Compare("assignable", at, "max |grad_{q_u} V(q*)|", r, "<=", kGradientTolerance,
+                    plant.ForceUnit());
+  a.note = t.q.size() == plant.n() ? "q* = " + VecText(q_star) + " as given"
+                                   : "q* = " + VecText(q_star) + " from (5) for the family";
+  if (l == 0) a.note += "; no unactuated coordinates";
+  for (int i = 0; i < l; ++i) {
+    if (std::abs(grad[i]) > kGradientTolerance) {
+      a.note += "; " + plant.coordinates[i] + " is not at rest there: " + ForceCauses(plant, q_star, i);
+    }
+  }
+  out.push_back(a);
+}
+
+bool StrictlyConvexPhi1(const Plant& plant, const Controller& c, std::string& why) {
+  for (int i = 0; i < plant.m(); ++i) {
+    double curvature = c.lag.K_P[i];
+    if (c.type == ControllerType::kSaturatedLag) curvature *= c.alpha_1[i] * c.beta_1[i];
+    if (!(curvature > 0.0) || !std::isfinite(curvature)) {
+      why = std::string(c.type == ControllerType::kSaturatedLag ? "K_P alpha_1 beta_1" : "K_P") +
+            " of " + plant.coordinates[plant.l() + i] + " is " + Num(curvature) + ", not > 0";
+      return false;
+    }
+  }
+  return true;
+}
+
+void CheckTarget(const Plant& plant, const Controller& c, const VerifyTarget& t,
+                 std::vector<Check>& out) {
+  const std::string at = "q_a*=" + VecText(t.q_a);
+  const Vec q_star = FullTarget(plant, t);
+  const int n = plant.n(), l = plant.l();
+  const std::string fu = plant.ForceUnit(), pu = plant.PositionUnit();
+  if (!AllFinite(c) || !(c.lag.R_c.minCoeff() > 0.0)) {
+    out.push_back(Skipped("C2", at, "|grad H_d(xi*)|", "gains are not positive and finite"));
+    out.push_back(Skipped("C3", at, "critical point of W", "gains are not positive and finite"));
+    return;
+  }
+  // C2 (a): the gradient. At xi* only grad_q V_f is left (Hbar's gradient vanishes at e = 0, x_c = 0).
+  Eigen::VectorXd z0 = Eigen::VectorXd::Zero(n + plant.m());
+  z0.head(n) = q_star;
+  const Eigen::VectorXd g = StaticGradient(plant, c, t.q_a, z0);
+  Check grad = Compare("C2", at, "|grad H_d(xi*)|", g.cwiseAbs().maxCoeff(), "<=", kGradientTolerance, fu);
+  Eigen::VectorXd crit;
+  const bool found = CriticalPoint(plant, c, q_star, t.q_a, crit);
+  if (grad.status == CheckStatus::kFail) {
+    std::string causes;
+    for (int i = 0; i < n; ++i) {
+      if (std::abs(g[i]) > kGradientTolerance) {
+        causes += (causes.empty() ? "" : "; ") + plant.coordinates[i] + ": " + ForceCauses(plant, q_star, i);
+      }
+    }
+    if (found) {
+      const Vec offset = crit.head(n) - q_star;
+      grad.note = "xi* is not an equilibrium (" + causes + "); the loop holds q - q* = " +
+                  VecText(offset) + " " + pu + " instead (uncompensated)";
+    } else {
+      grad.note = "xi* is not an equilibrium (" + causes + ") and H_d has no critical point near it: "
+                  "the law cannot hold the constant force";
+    }
+  }
+  out.push_back(grad);
+  // C2 (b): the Hessian.
+  const Eigen::MatrixXd H = EnergyHessian(plant, c, q_star, t.q_a);
+  const double lmin = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(H).eigenvalues().minCoeff();
+  Check hess = Compare("C2", at, "lambda_min(Hess H_d(xi*))", lmin, ">", 0.0, "mixed");
+  hess.note = "central differences";
+  out.push_back(hess);
+  // C3 by Corollary 1's argument: W strictly convex, its one critical point must be q*.
+  std::string why;
+  if (!StrictlyConvexPhi1(plant, c, why)) {
+    Check c3 = Compare("C3", at, "W strictly convex", 0.0, ">", 0.0, "1");
+    c3.note = "W = V + phi_1 is not strictly convex: " + why + "; (16) is not established";
+    out.push_back(c3);
+    return;
+  }
+  if (!found) {
+    Check c3 = Compare("C3", at, "|q_crit - q*| of W", kInf, "<=", kOffsetTolerance, pu);
+    c3.note = "W has no critical point: no state where H_d stays constant, the loop cannot settle";
+    out.push_back(c3);
+    return;
+  }
+  const double dist = (crit.head(n) - q_star).cwiseAbs().maxCoeff();
+  Check c3 = Compare("C3", at, "|q_crit - q*| of W", dist, "<=", kOffsetTolerance, pu);
+  c3.note = "W strictly convex, its one critical point by Newton";
+  if (c3.status == CheckStatus::kFail) c3.note += ": the largest invariant set with dH_d/dt = 0 is not xi*";
+  (void)l;
+  out.push_back(c3);
+}
+
+// ---- input_regime --------------------------------------------------------------------------
+
+// H_d at the start of a scenario on the ideal model, relative to V(q*).
+double InitialEnergy(const Plant& plant, const Controller& c, const Scenario& s) {
+  const int n = plant.n(), m = plant.m(), l = plant.l();
+  const Vec q0 = s.initial_q.size() ? s.initial_q : Vec(Vec::Zero(n));
+  const Vec v0 = s.initial_v.size() ? s.initial_v : Vec(Vec::Zero(n));
+  const Vec qa0 = s.type == ScenarioType::kSetPoints ? s.set_points.front().second : s.target;
+  const Vec q_star = plant.Equilibrium(qa0);
+  Vec e(m);
+  for (int i = 0; i < m; ++i) e[i] = q0[l + i] - qa0[i];
+  const Vec xc0 = c.InitialState(e);
+  const Vec zero = Vec::Zero(n);
+  return Energy(plant.params, q0, v0) - Energy(plant.params, q_star, zero) + c.Storage(xc0.data(), e.data());
+}
+
+void CheckLagRegime(const Plant& plant, const Controller& c, const std::vector<Scenario>& scenarios,
+                    const std::vector<Check>& so_far, std::vector<Check>& out) {
+  const int m = plant.m();
+  const std::string quantity = "bound on H_d along the run";
+  if (!plant.actuator.limit.allFinite()) {
+    out.push_back(Skipped("input_regime", "all", quantity, "the plant has no actuator limits"));
+    return;
+  }
+  if (AnyFailed(so_far, "positive") || AnyFailed(so_far, "C1")) {
+    out.push_back(Skipped("input_regime", "all", quantity,
+                          "needs positive gains and C1 (H_d must not rise along the loop)"));
+    return;
+  }
+  if (OffsetGradient(plant).cwiseAbs().maxCoeff() > 0.0 ||
+      (plant.params.family == PlantFamily::kSingleAxis && plant.params.load_force != 0.0)) {
+    out.push_back(Skipped("input_regime", "all", quantity,
+                          "the plant's constant forces make V unbounded below: no sublevel set of H_d "
+                          "bounds u (see C2)"));
+    return;
+  }
+  double c_max = kInf;
+  Vec KPI(m);
+  for (int i = 0; i < m; ++i) {
+    KPI[i] = c.lag.K_P[i] + c.lag.K_I[i];
+    const double U = plant.actuator.limit[i];
+    c_max = std::min(c_max, U * U / (2.0 * KPI[i]));
+  }
+  std::string largest = "largest step from rest on one joint alone:";
+  for (int i = 0; i < m; ++i) {
+    largest += " " + plant.coordinates[plant.l() + i] + " " + Num(std::sqrt(2.0 * c_max / KPI[i])) +
+               " " + plant.PositionUnit();
+  }
+  for (const Scenario& s : scenarios) {
+    if (s.type == ScenarioType::kForceStep) {
+      out.push_back(Skipped("input_regime", s.name, quantity,
+                            "an external force step is outside the theorem's model"));
+      continue;
+    }
+    double bound = InitialEnergy(plant, c, s);
+    if (s.type == ScenarioType::kSetPoints) {
+      for (std::size_t k = 1; k < s.set_points.size(); ++k) {
+        const Vec delta = s.set_points[k].second - s.set_points[k - 1].second;
+        double jump = 0.0;
+        for (int i = 0; i < m; ++i) jump += 0.5 * KPI[i] * delta[i] * delta[i];
+        bound = std::pow(std::sqrt(bound) + std::sqrt(jump), 2);
+      }
+    }
+    Check r = Compare("input_regime", s.name, quantity, bound, "<=", c_max, "J",
+                      "c_max = min U_max^2/(2 (K_P + K_I))");
+    r.note = r.status == CheckStatus::kPass
+                 ? "u stays exactly (11) on the ideal loop; " + largest
+                 : "the theorem's input (11) is not established: the clamp may act; " + largest;
+    out.push_back(r);
   }
 }
 
-void CheckEquilibria(const Plant& plant, const Controller& c, const std::vector<Vec>& targets,
-                     std::vector<Check>& out) {
-  for (const Vec& target : targets) {
-    const std::string at = "at q_a* = " + VecText(target);
-    const Vec q_star = plant.Equilibrium(target);
-    const Vec grad = PotentialGradient(plant.params, q_star);
-    out.push_back(Compare("assignable", "all", "|grad_{q_u} V(q*)| " + at,
-                          plant.l() > 0 ? grad.head(plant.l()).norm() : 0.0, "<=", 1e-9,
-                          plant.ForceUnit()));
-    if (!AllFinite(c)) {
-      out.push_back(Skipped("C2", "all", "lambda_min(Hess H_d) " + at, "gains are not finite"));
+void CheckPidRegime(const Plant& plant, const Controller& c, const std::vector<Scenario>& scenarios,
+                    const VerifyOptions& opt, std::vector<Check>& out) {
+  const std::string quantity = "peak commanded |u|/U_max without limits";
+  if (!plant.actuator.limit.allFinite()) {
+    out.push_back(Skipped("input_regime", "all", quantity, "the plant has no actuator limits"));
+    return;
+  }
+  const Plant free = plant.Ideal();
+  SimOptions sim;
+  sim.mode = opt.mode;
+  sim.sample_rate = opt.sample_rate;
+  SimResult r;
+  for (const Scenario& s : scenarios) {
+    Simulate(free, c, s, sim, r);
+    if (!r.summary.usable()) {
+      Check f = Compare("input_regime", s.name, quantity, kInf, "<=", 1.0, "1");
+      f.note = r.summary.message;
+      out.push_back(f);
       continue;
     }
-    const Eigen::MatrixXd H = EnergyHessian(plant, c, q_star, target);
-    const double lmin = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(H).eigenvalues().minCoeff();
-    out.push_back(Compare("C2", "all", "lambda_min(Hess H_d) " + at, lmin, ">", 0.0, "mixed"));
+    double peak = 0.0;
+    const Trajectory& tr = r.trajectory;
+    for (std::size_t k = 0; k < tr.size(); ++k) {
+      for (int i = 0; i < plant.m(); ++i) peak = std::max(peak, std::abs(tr.U(k, i)) / plant.actuator.limit[i]);
+    }
+    Check chk = Compare("input_regime", s.name, quantity, peak, "<=", 1.0, "1");
+    chk.note = chk.status == CheckStatus::kPass
+                   ? "no friction, no clamp: the loop stays linear in u"
+                   : "the clamp acts: loop_stability's linear analysis does not cover this run";
+    out.push_back(chk);
   }
 }
+
+// ---- loop_stability --------------------------------------------------------------------------
+
+// The closed loop linearised at xi* (plant without dry friction), sampled or continuous.
+// A linear state-space model x' = A x + B w, y = C x + D w (or x_{k+1} = ... when sampled).
+struct Linear {
+  Eigen::MatrixXd A, B, C, D;
+};
+
+// The plant without dry friction at (q*, 0): state (q, qdot), input u, output e = q_a - q_a*.
+// Jacobians by central differences.
+Linear LinearisePlant(const Plant& plant, const Vec& q_star) {
+  const int n = plant.n(), m = plant.m();
+  const Plant ideal = plant.Ideal();
+  auto accel = [&](const Vec& q, const Vec& v, const Vec& u) {
+    Vec tau = Vec::Zero(n);
+    tau.tail(m) = u;
+    return ForwardDynamics(ideal.params, q, v, tau);
+  };
+  Linear p{Eigen::MatrixXd::Zero(2 * n, 2 * n), Eigen::MatrixXd::Zero(2 * n, m),
+           Eigen::MatrixXd::Zero(m, 2 * n), Eigen::MatrixXd::Zero(m, m)};
+  p.A.topRightCorner(n, n).setIdentity();
+  const Vec zn = Vec::Zero(n), zm = Vec::Zero(m);
+  const double h = 1e-6;
+  for (int j = 0; j < n; ++j) {
+    Vec qp = q_star, qm = q_star, vp = zn, vm = zn;
+    qp[j] += h, qm[j] -= h, vp[j] += h, vm[j] -= h;
+    p.A.block(n, j, n, 1) = (accel(qp, zn, zm) - accel(qm, zn, zm)) / (2 * h);
+    p.A.block(n, n + j, n, 1) = (accel(q_star, vp, zm) - accel(q_star, vm, zm)) / (2 * h);
+  }
+  for (int j = 0; j < m; ++j) {
+    Vec up = zm, um = zm;
+    up[j] += h, um[j] -= h;
+    p.B.block(n, j, n, 1) = (accel(q_star, zn, up) - accel(q_star, zn, um)) / (2 * h);
+  }
+  for (int i = 0; i < m; ++i) p.C(i, plant.l() + i) = 1.0;
+  return p;
+}
+
+// The controller at x_c = 0, e = 0 as the simulator runs it: state update Advance over a period
+// T (sampled) or Derivative (continuous), output Output. A state that reaches neither u nor
+// another state (a PID's integral with G_I = 0) is dropped: its mode (1, or 0) is not the loop's.
+Linear LineariseController(const Controller& c, bool sampled, double T) {
+  const int m = c.m(), nc = c.StateSize();
+  auto update = [&](const Eigen::VectorXd& xc, const Eigen::VectorXd& e) {
+    Eigen::VectorXd x = xc;
+    if (sampled) {
+      c.Advance(x.data(), e.data(), T);
+    } else {
+      c.Derivative(xc.data(), e.data(), x.data());
+    }
+    return x;
+  };
+  auto output = [&](const Eigen::VectorXd& xc, const Eigen::VectorXd& e) {
+    Eigen::VectorXd u(m);
+    c.Output(xc.data(), e.data(), u.data());
+    return u;
+  };
+  Linear k{Eigen::MatrixXd(nc, nc), Eigen::MatrixXd(nc, m), Eigen::MatrixXd(m, nc), Eigen::MatrixXd(m, m)};
+  const Eigen::VectorXd x0 = Eigen::VectorXd::Zero(nc), e0 = Eigen::VectorXd::Zero(m);
+  const double h = 1e-7;
+  for (int j = 0; j < nc; ++j) {
+    Eigen::VectorXd p = x0, q = x0;
+    p[j] += h, q[j] -= h;
+    k.A.col(j) = (update(p, e0) - update(q, e0)) / (2 * h);
+    k.C.col(j) = (output(p, e0) - output(q, e0)) / (2 * h);
+  }
+  for (int j = 0; j < m; ++j) {
+    Eigen::VectorXd p = e0, q = e0;
+    p[j] += h, q[j] -= h;
+    k.B.col(j) = (update(x0, p) - update(x0, q)) / (2 * h);
+    k.D.col(j) = (output(x0, p) - output(x0, q)) / (2 * h);
+  }
+  std::vector<int> keep;
+  for (int j = 0; j < nc; ++j) {
+    bool used = k.C.col(j).cwiseAbs().maxCoeff() > 0.0;
+    for (int r = 0; r < nc; ++r) used = used || (r != j && k.A(r, j) != 0.0);
+    if (used) keep.push_back(j);
+  }
+  const int nk = static_cast<int>(keep.size());
+  Linear out{Eigen::MatrixXd(nk, nk), Eigen::MatrixXd(nk, m), Eigen::MatrixXd(m, nk), k.D};
+  for (int a = 0; a < nk; ++a) {
+    for (int b = 0; b < nk; ++b) out.A(a, b) = k.A(keep[a], keep[b]);
+    out.B.row(a) = k.B.row(keep[a]);
+    out.C.col(a) = k.C.col(keep[a]);
+  }
+  return out;
+}
+
+// The closed loop linearised at xi*, sampled with the zero-order hold or continuous.
+Check LoopStability(const Plant& plant, const Controller& c, const Vec& qa_star,
+                    const VerifyOptions& opt) {
+  const std::string at = "q_a*=" + VecText(qa_star);
+  const bool sampled = opt.mode == SimMode::kSampled;
+  const Linear p = LinearisePlant(plant, plant.Equilibrium(qa_star));
+  const Linear k = LineariseController(c, sampled, sampled ? 1.0 / opt.sample_rate : 0.0);
+  Eigen::MatrixXd A = p.A, B = p.B;
+  if (sampled) {
+    // Exact zero-order-hold discretisation of the plant: exp([[A, B], [0, 0]] T).
+    const int ns = static_cast<int>(A.rows()), m = static_cast<int>(B.cols());
+    Eigen::MatrixXd aug = Eigen::MatrixXd::Zero(ns + m, ns + m);
+    aug.topLeftCorner(ns, ns) = A / opt.sample_rate;
+    aug.topRightCorner(ns, m) = B / opt.sample_rate;
+    const Eigen::MatrixXd E = aug.exp();
+    A = E.topLeftCorner(ns, ns), B = E.topRightCorner(ns, m);
+  }
+  const int N = static_cast<int>(A.rows() + k.A.rows());
+  Eigen::MatrixXd L(N, N);
+  L << A + B * k.D * p.C, B * k.C, k.B * p.C, k.A;
+  const std::string quantity = sampled ? "spectral radius" : "max Re(eigenvalue)";
+  if (!L.allFinite()) {
+    Check f = Compare("loop_stability", at, quantity, kInf, "<", sampled ? 1.0 : 0.0, sampled ? "1" : "1/s");
+    f.note = "the linearisation is not finite";
+    return f;
+  }
+  const Eigen::VectorXcd ev = Eigen::EigenSolver<Eigen::MatrixXd>(L).eigenvalues();
+  if (sampled) {
+    const double rho = ev.cwiseAbs().maxCoeff();
+    Check s = Compare("loop_stability", at, quantity, rho, "<", 1.0, "1");
+    s.note = "sampled at " + Num(opt.sample_rate) + " Hz with zero-order hold, linearised at xi*; "
+             "slowest decay rate " + Num(-std::log(rho) * opt.sample_rate) + " 1/s";
+    return s;
+  }
+  Check s = Compare("loop_stability", at, quantity, ev.real().maxCoeff(), "<", 0.0, "1/s");
+  s.note = "continuous controller, linearised at xi*";
+  return s;
+}
+
+// loop_stability at every target; the line of the one with the least margin.
+void CheckLoopStability(const Plant& plant, const Controller& c, const std::vector<VerifyTarget>& targets,
+                        const VerifyOptions& opt, std::vector<Check>& out) {
+  Check worst;
+  for (std::size_t k = 0; k < targets.size(); ++k) {
+    Check s = LoopStability(plant, c, targets[k].q_a, opt);
+    if (k == 0 || s.status == CheckStatus::kSkipped || !(s.margin >= worst.margin)) worst = s;
+    if (s.status == CheckStatus::kSkipped) break;
+  }
+  if (targets.size() > 1) worst.note += "; the least margin of " + std::to_string(targets.size()) + " targets";
+  out.push_back(worst);
+}
+
+// ---- energy_decrease -------------------------------------------------------------------------
 
 void CheckEnergy(const Plant& plant, const Controller& c, const std::vector<Vec>& targets,
                  const VerifyOptions& opt, std::vector<Check>& out) {
   const std::string quantity = "max rise of H_d above its running minimum";
   // Theorem 1 needs positive gains (not alpha > 1, nor C1: violating C1 is what it may expose).
-  for (const Check& k : out) {
-    if (k.id == "positive" && k.status == CheckStatus::kFail) {
-      out.push_back(Skipped("energy_certificate", "all", quantity,
-                            "not simulated: a gain is not positive"));
-      return;
-    }
+  if (AnyFailed(out, "positive")) {
+    out.push_back(Skipped("energy_decrease", "all", quantity, "not simulated: a gain is not positive"));
+    return;
   }
   const Plant ideal = plant.Ideal();
   SimOptions sim;
@@ -234,34 +711,39 @@ void CheckEnergy(const Plant& plant, const Controller& c, const std::vector<Vec>
     runs.push_back(s);
   }
   // The run whose rise exceeds its own tolerance most.
-  double worst_excess = -std::numeric_limits<double>::infinity(), worst = 0.0, tol = 0.0;
+  double worst_excess = -kInf, worst = 0.0, tol = 0.0;
   std::string worst_run;
   SimResult r;
   for (const Scenario& s : runs) {
     Simulate(ideal, c, s, sim, r);
     if (!r.summary.usable()) {
-      Check fail = Compare("energy_certificate", "all", quantity,
-                           std::numeric_limits<double>::infinity(), "<=", 0.0, "J");
+      Check fail = Compare("energy_decrease", "all", quantity, kInf, "<=", 0.0, "J", "tol");
       fail.note = s.name + ": " + r.summary.message;
       out.push_back(fail);
       return;
     }
-    const Metrics m = ComputeMetrics(ideal, s, r, MetricOptions{std::min(1.0, opt.duration), 0.02});
-    const double t = opt.energy_rel_tolerance * m.energy_initial + 1e-12;
-    if (m.energy_max_increase - t > worst_excess) {
-      worst_excess = m.energy_max_increase - t;
-      worst = m.energy_max_increase, tol = t, worst_run = s.name;
+    const std::vector<double>& Hd = r.trajectory.Hd;
+    double rise = 0.0, running_min = kInf, scale = 0.0;
+    for (double h : Hd) {
+      running_min = std::min(running_min, h);
+      rise = std::max(rise, h - running_min);
+      scale = std::max(scale, std::abs(h));
     }
+    const double t = opt.energy_rel_tolerance * scale + 1e-12;
+    if (rise - t > worst_excess) worst_excess = rise - t, worst = rise, tol = t, worst_run = s.name;
   }
-  Check cert = Compare("energy_certificate", "all", quantity, worst, "<=", tol, "J");
+  Check cert = Compare("energy_decrease", "all", quantity, worst, "<=", tol, "J", "tol");
   std::ostringstream note;
-  note << runs.size() << " runs of " << opt.duration << " s on the ideal model; worst: " << worst_run;
+  note << "falsification test, not a proof: " << runs.size() << " runs of " << Num(opt.duration)
+       << " s on the ideal model (continuous RK4); worst: " << worst_run;
   cert.note = note.str();
   out.push_back(cert);
 }
 
-void CheckPid(const Plant& plant, const Controller& c, const VerifyOptions& opt,
-              std::vector<Check>& out) {
+// ---- PID -------------------------------------------------------------------------------------
+
+void CheckPidGains(const Plant& plant, const Controller& c, const VerifyOptions& opt,
+                   std::vector<Check>& out) {
   const std::string fu = plant.ForceUnit(), pu = plant.PositionUnit();
   for (int i = 0; i < plant.m(); ++i) {
     const std::string joint = plant.coordinates[plant.l() + i];
@@ -270,31 +752,76 @@ void CheckPid(const Plant& plant, const Controller& c, const VerifyOptions& opt,
     out.push_back(Compare("positive", joint, "G_I", c.G_I[i], ">=", 0.0, fu + "/(" + pu + " s)"));
     out.push_back(Compare("positive", joint, "derivative_cutoff", c.derivative_cutoff[i], ">", 0.0,
                           "rad/s"));
-    out.push_back(Compare("derivative_filter", joint, "cut-off vs Nyquist pi f_s",
-                          c.derivative_cutoff[i], "<", M_PI * opt.sample_rate, "rad/s"));
+    if (opt.mode == SimMode::kSampled) {
+      out.push_back(Compare("derivative_filter", joint, "cut-off", c.derivative_cutoff[i], "<",
+                            M_PI * opt.sample_rate, "rad/s", "Nyquist pi f_s"));
+    }
   }
-  out.push_back(Skipped("energy_certificate", "all", "H_d",
-                        "no passivity certificate exists for a PID (Theorem 1 does not apply)"));
+}
+
+std::vector<Vec> QaTargets(const std::vector<VerifyTarget>& targets) {
+  std::vector<Vec> out;
+  for (const VerifyTarget& t : targets) out.push_back(t.q_a);
+  return out;
 }
 
 }  // namespace
 
-VerifyReport Verify(const Plant& plant, const Controller& controller, const std::vector<Vec>& targets,
+VerifyReport Verify(const Plant& plant, const Controller& controller,
+                    const std::vector<VerifyTarget>& targets, const std::vector<Scenario>& scenarios,
                     const VerifyOptions& options) {
+  options.Validate();
   if (targets.empty()) throw InputError("verify needs at least one target");
   if (controller.m() != plant.m()) {
     throw InputError("the controller has " + std::to_string(controller.m()) +
                      " joints; the plant has " + std::to_string(plant.m()) + " inputs");
   }
+  for (const VerifyTarget& t : targets) {
+    if (t.q_a.size() != plant.m() || (t.q.size() != 0 && t.q.size() != plant.n())) {
+      throw InputError("a verify target needs " + std::to_string(plant.m()) + " entries (q_a*) or " +
+                       std::to_string(plant.n()) + " (q*)");
+    }
+  }
   VerifyReport report;
+  std::vector<Check>& out = report.checks;
   if (controller.type == ControllerType::kPid) {
-    CheckPid(plant, controller, options, report.checks);
+    CheckPidGains(plant, controller, options, out);
+    for (const VerifyTarget& t : targets) CheckAssignable(plant, t, "q_a*=" + VecText(t.q_a), out);
+    CheckPidRegime(plant, controller, scenarios, options, out);
+    CheckLoopStability(plant, controller, targets, options, out);
+    out.push_back(Skipped("energy_decrease", "all", "H_d",
+                          "a PID has no H_d: Theorem 1 does not apply"));
     return report;
   }
-  CheckGains(plant, controller, report.checks);
-  CheckEquilibria(plant, controller, targets, report.checks);
-  CheckEnergy(plant, controller, targets, options, report.checks);
+  CheckGains(plant, controller, out);
+  CheckC1(plant, controller, out);
+  for (const VerifyTarget& t : targets) {
+    CheckAssignable(plant, t, "q_a*=" + VecText(t.q_a), out);
+    CheckTarget(plant, controller, t, out);
+  }
+  if (controller.type == ControllerType::kLag) {
+    CheckLagRegime(plant, controller, scenarios, out, out);
+  } else {
+    out.push_back(Skipped("input_regime", "all", "|u|",
+                          "bounded by construction: (32), see input_bound"));
+  }
+  CheckLoopStability(plant, controller, targets, options, out);
+  CheckEnergy(plant, controller, QaTargets(targets), options, out);
   return report;
+}
+
+VerifyReport Verify(const Plant& plant, const Controller& controller, const std::vector<Vec>& targets,
+                    const VerifyOptions& options) {
+  std::vector<VerifyTarget> t;
+  std::vector<Scenario> steps;
+  for (const Vec& qa : targets) {
+    t.push_back({qa, Vec()});
+    Scenario s;
+    s.name = "step to " + VecText(qa);
+    s.target = qa;
+    steps.push_back(s);
+  }
+  return Verify(plant, controller, t, steps, options);
 }
 
 }  // namespace pbtune

@@ -1,5 +1,7 @@
 #include <tinyxml2.h>
 
+#include <algorithm>
+#include <cmath>
 #include <iomanip>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -19,13 +21,19 @@ const std::string* Expectation(const ExpectedFailures& expected, const std::stri
   return nullptr;
 }
 
-// "R_c vs 1/D_a = 8.92857 rad/(N m s) > 3.33333 rad/(N m s), margin 5.59524 rad/(N m s)"
+// "R_c = 8.92857 rad/(N m s) > 1/D_a = 3.33333 rad/(N m s), margin 5.59524 rad/(N m s)";
+// a failure reads "R_c = 1.25 rad/(N m s) is not > 1/D_a = 3.33333 rad/(N m s), margin ...".
 std::string Statement(const Check& c) {
   if (c.status == CheckStatus::kSkipped) return c.quantity + ": " + c.note;
   const std::string u =
       c.unit.empty() || c.unit == "1" || c.unit == "mixed" ? "" : " " + c.unit;
-  std::string s = c.quantity + " = " + Num(c.value) + u + " " + c.relation + " " + Num(c.bound) +
-                  u + ", margin " + Num(c.margin) + u;
+  const std::string relation = c.status == CheckStatus::kFail ? "is not " + c.relation : c.relation;
+  // Enough digits that a value just inside or outside its bound does not print as the bound.
+  int digits = 6;
+  while (digits < 17 && c.value != c.bound && Num(c.value, digits) == Num(c.bound, digits)) ++digits;
+  const std::string bound = c.bound_name.empty() ? Num(c.bound, digits) : c.bound_name + " = " + Num(c.bound, digits);
+  std::string s = c.quantity + " = " + Num(c.value, digits) + u + " " + relation + " " + bound + u;
+  if (std::isfinite(c.margin)) s += ", margin " + Num(c.margin) + u;
   if (!c.note.empty()) s += " (" + c.note + ")";
   return s;
 }
@@ -33,10 +41,15 @@ std::string Statement(const Check& c) {
 }  // namespace
 
 std::string VerifyTable(const VerifyReport& report, const ExpectedFailures& expected) {
+  std::size_t id_width = 0, joint_width = 0;
+  for (const Check& c : report.checks) {
+    id_width = std::max(id_width, c.id.size());
+    joint_width = std::max(joint_width, c.joint.size());
+  }
   std::ostringstream s;
   for (const Check& c : report.checks) {
-    s << ToString(c.status) << "  " << std::left << std::setw(19) << c.id << std::setw(8) << c.joint
-      << " " << Statement(c);
+    s << ToString(c.status) << "  " << std::left << std::setw(static_cast<int>(id_width + 1)) << c.id
+      << std::setw(static_cast<int>(joint_width + 1)) << c.joint << Statement(c);
     if (c.status == CheckStatus::kFail) {
       if (const std::string* why = Expectation(expected, c.id)) s << "  (expected: " << *why << ")";
     }
@@ -51,7 +64,8 @@ nlohmann::json VerifyJson(const VerifyReport& report, const std::string& file,
   for (const Check& c : report.checks) {
     nlohmann::json j = {{"id", c.id},          {"joint", c.joint},
                         {"quantity", c.quantity}, {"status", ToString(c.status)},
-                        {"relation", c.relation}, {"unit", c.unit},
+                        {"relation", c.relation}, {"bound_name", c.bound_name},
+                        {"unit", c.unit}, {"statement", Statement(c)},
                         {"note", c.note}};
     // Values only when finite: JSON has no NaN or infinity.
     for (const auto& [key, x] : {std::pair{"value", c.value}, {"bound", c.bound}, {"margin", c.margin}}) {

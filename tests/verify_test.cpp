@@ -50,10 +50,12 @@ VerifyOptions Quick() {
   return o;
 }
 
+// The check `id` of `joint` (a coordinate, "all", a scenario, or "q_a*=..." for per-target
+// checks: "*" matches any) whose quantity starts with `quantity`.
 const Check& Find(const VerifyReport& r, const std::string& id, const std::string& joint,
                   const std::string& quantity = "") {
   for (const Check& c : r.checks) {
-    if (c.id == id && c.joint == joint && c.quantity.rfind(quantity, 0) == 0) return c;
+    if (c.id == id && (joint == "*" || c.joint == joint) && c.quantity.rfind(quantity, 0) == 0) return c;
   }
   ADD_FAILURE() << "no check " << id << " " << joint << " " << quantity;
   static const Check none;
@@ -66,9 +68,12 @@ CheckStatus StatusOf(const Plant& p, const Controller& c, const std::string& id,
 }
 
 TEST(Verify, PaperExperimentOneRedPassesEverything) {
-  const VerifyReport r = Verify(Rig(), LagWithRc2(833.3333), {V2(1.0, -1.0)}, Quick());
+  Plant p = Rig();
+  p.actuator.limit = V2(1.0, 1.0);  // Experiment 1's limits (configs/plants/quanser_2dsfj.yaml)
+  const VerifyReport r = Verify(p, LagWithRc2(833.3333), {V2(1.0, -1.0)}, Quick());
   EXPECT_TRUE(r.passed()) << VerifyTable(r, {});
-  EXPECT_EQ(Find(r, "energy_certificate", "all").status, CheckStatus::kPass);
+  EXPECT_EQ(Find(r, "energy_decrease", "all").status, CheckStatus::kPass);
+  EXPECT_EQ(Find(r, "input_regime", "step to (1, -1)").status, CheckStatus::kPass);
 }
 
 TEST(Verify, Corollary1AndC1AtTheirBoundary) {
@@ -81,10 +86,19 @@ TEST(Verify, Corollary1AndC1AtTheirBoundary) {
   // The message names the check, the joint, the quantity, value and bound.
   const VerifyReport r = Verify(p, LagWithRc2(7.0), {V2(1.0, -1.0)}, Quick());
   const std::string table = VerifyTable(r, {{"corollary1", "on purpose"}});
-  EXPECT_NE(table.find("FAIL  corollary1         motor2   R_c vs 1/D_a = 7 rad/(N m s) > 7.14286 "
-                       "rad/(N m s), margin -0.142857 rad/(N m s)  (expected: on purpose)"),
+  EXPECT_NE(table.find("FAIL  corollary1 "), std::string::npos) << table;
+  EXPECT_NE(table.find(" motor2 "), std::string::npos) << table;
+  EXPECT_NE(table.find("R_c = 7 rad/(N m s) is not > 1/D_a = 7.14286 rad/(N m s), "
+                       "margin -0.142857 rad/(N m s)  (expected: on purpose)"),
             std::string::npos)
       << table;
+  // A strict inequality stays strict at margin 0: R_c = 1/D_a exactly fails, and says so.
+  Plant unit = MakeSingleAxis(JointKind::kRevolute, 0.02, 0.5);
+  const Controller at_edge = MakeLag({test::V1(2.0), test::V1(2.0 / 3.0), test::V1(2.0)});
+  const Check& edge = Find(Verify(unit, at_edge, {test::V1(1.0)}, Quick()), "corollary1", "axis");
+  EXPECT_EQ(edge.margin, 0.0);
+  EXPECT_EQ(edge.status, CheckStatus::kFail);
+  EXPECT_EQ(Find(Verify(unit, at_edge, {test::V1(1.0)}, Quick()), "C1", "all").status, CheckStatus::kFail);
 }
 
 TEST(Verify, C1ForANonDiagonalDamping) {
@@ -119,7 +133,7 @@ TEST(Verify, LagAndPositivityAtTheirBoundary) {
   g.K_I[1] = -kEps;
   const VerifyReport r = Verify(p, MakeLag(g), {V2(1.0, -1.0)}, Quick());
   EXPECT_EQ(Find(r, "positive", "motor2", "K_I").status, CheckStatus::kFail);
-  EXPECT_EQ(Find(r, "energy_certificate", "all").status, CheckStatus::kSkipped);
+  EXPECT_EQ(Find(r, "energy_decrease", "all").status, CheckStatus::kSkipped);
   // alpha = 1 exactly (K, T, alpha form): R_c is infinite; reported, not thrown.
   const Controller inf = MakeLag(GainsFromShapeUnchecked({V2(0.4, 0.6), V2(0.4, 0.2), V2(1.0, 1.01)}));
   const VerifyReport ri = Verify(p, inf, {V2(1.0, -1.0)}, Quick());
@@ -132,13 +146,14 @@ TEST(Verify, C2AtItsBoundary) {
   const Plant p = Rig();
   LagGains g = GainsFromShape({V2(0.4, 0.6), V2(0.4, 0.2), V2(1.7, 1.01)});
   g.K_P[0] = 1e-3;
-  EXPECT_EQ(StatusOf(p, MakeLag(g), "C2", "all"), CheckStatus::kPass);
+  EXPECT_EQ(StatusOf(p, MakeLag(g), "C2", "*", "lambda_min"), CheckStatus::kPass);
+  EXPECT_EQ(StatusOf(p, MakeLag(g), "C3", "*"), CheckStatus::kPass);
   g.K_P[0] = -1e-3;
-  EXPECT_EQ(StatusOf(p, MakeLag(g), "C2", "all"), CheckStatus::kFail);
-  // Every q_a* is an assignable equilibrium of both families (q_u* = q_a*): the residual is 0.
-  const Check& a = Find(Verify(p, MakeLag(g), {V2(0.3, 2.0)}, Quick()), "assignable", "all");
-  EXPECT_EQ(a.status, CheckStatus::kPass);
-  EXPECT_EQ(a.value, 0.0);
+  EXPECT_EQ(StatusOf(p, MakeLag(g), "C2", "*", "lambda_min"), CheckStatus::kFail);
+  // phi_1 is no longer strictly convex: C3's argument does not hold, and the line says why.
+  const VerifyReport r = Verify(p, MakeLag(g), {V2(1.0, -1.0)}, Quick());
+  EXPECT_EQ(Find(r, "C3", "*").status, CheckStatus::kFail);
+  EXPECT_NE(Find(r, "C3", "*").note.find("K_P of motor1 is -0.001"), std::string::npos);
 }
 
 TEST(Verify, SaturatedLawBoundsAtTheirBoundary) {
@@ -160,25 +175,27 @@ TEST(Verify, SaturatedLawBoundsAtTheirBoundary) {
   EXPECT_EQ(StatusOf(Rig(), s, "linearised_lag", "motor1"), CheckStatus::kFail);
 }
 
-TEST(Verify, EnergyCertificateExposesABrokenC1) {
+TEST(Verify, EnergyDecreaseExposesABrokenC1) {
   const Plant p = Rig();
-  EXPECT_EQ(StatusOf(p, LagWithRc2(2.0 / 0.14), "energy_certificate", "all"), CheckStatus::kPass);
+  EXPECT_EQ(StatusOf(p, LagWithRc2(2.0 / 0.14), "energy_decrease", "all"), CheckStatus::kPass);
   // Far outside Corollary 1 on both joints: H_d rises along the runs.
   LagGains g = GainsFromShape({V2(0.4, 0.6), V2(2.0, 1.0), V2(2.0, 2.0)});
   const VerifyReport r = Verify(p, MakeLag(g), {V2(1.0, -1.0)}, VerifyOptions{});
-  const Check& cert = Find(r, "energy_certificate", "all");
+  const Check& cert = Find(r, "energy_decrease", "all");
   EXPECT_EQ(cert.status, CheckStatus::kFail);
   EXPECT_GT(cert.value, 1e-6);
+  EXPECT_NE(cert.note.find("falsification test, not a proof"), std::string::npos);
 }
 
-TEST(Verify, PidHasNoCertificateButItsFilterIsChecked) {
-  const Plant p = Rig();
+TEST(Verify, PidHasNoEnergyTestButItsFilterIsChecked) {
+  Plant p = Rig();
+  p.actuator.limit = V2(10.0, 10.0);  // the paper's PID stays inside these at a 1 rad step
   Controller pid = MakePid(V2(1.5, 4), V2(1, 0), V2(0.4, 1), V2(100, M_PI * 1000 * (1 - kEps)),
                            p.actuator.limit);
   VerifyReport r = Verify(p, pid, {V2(1.0, -1.0)}, Quick());
   EXPECT_TRUE(r.passed()) << VerifyTable(r, {});
-  EXPECT_EQ(Find(r, "energy_certificate", "all").status, CheckStatus::kSkipped);
-  EXPECT_NE(Find(r, "energy_certificate", "all").note.find("no passivity certificate"), std::string::npos);
+  EXPECT_EQ(Find(r, "energy_decrease", "all").status, CheckStatus::kSkipped);
+  EXPECT_NE(Find(r, "energy_decrease", "all").note.find("a PID has no H_d"), std::string::npos);
   EXPECT_EQ(Find(r, "positive", "motor2", "G_D").status, CheckStatus::kPass);  // 0 is allowed
   pid.derivative_cutoff[1] = M_PI * 1000 * (1 + kEps);
   pid.G_D[1] = -kEps;
@@ -210,6 +227,234 @@ TEST(Verify, JunitParsesBackWithOneTestcasePerCheck) {
   EXPECT_EQ(cases, static_cast<int>(r.checks.size()));
   EXPECT_EQ(failures, 1);  // alpha_1 = 0.28: joint 2's bound 0.344 N m holds; joint 1's 0.502 does not
   EXPECT_EQ(failed.count("input_bound motor1: K_P alpha_1 + K_I alpha_2"), 1u);
+}
+
+// A single revolute axis with a constant load: V = -load q, so grad V(q*) = -load != 0.
+Plant LoadedAxis(double load) {
+  Plant p = MakeSingleAxis(JointKind::kRevolute, 0.02, 1.0);  // 1/D_a = 1 rad/(N m s)
+  p.params.load_force = load;
+  p.actuator.limit = test::V1(2.0);
+  return p;
+}
+
+// K = 2 N m/rad, T = 0.5 s, alpha = 1.5: K_P = 2, K_I = 2/3, R_c = 2 > 1/D_a.
+Controller AxisLag() { return MakeLag(GainsFromShape({test::V1(2.0), test::V1(0.5), test::V1(1.5)})); }
+
+TEST(Verify, C2AndC3FailOnALoadedAxisWithTheOffsetTheLagHolds) {
+  const double load = 0.5;
+  const VerifyReport r = Verify(LoadedAxis(load), AxisLag(), {test::V1(1.0)}, Quick());
+  const Check& grad = Find(r, "C2", "*", "|grad");
+  EXPECT_EQ(grad.status, CheckStatus::kFail);
+  EXPECT_DOUBLE_EQ(grad.value, load);  // |grad V(q*)| = load
+  // The loop settles where K_P e = load (x_c = e): the offset load / K.
+  EXPECT_NE(grad.note.find("load_force 0.5 N m"), std::string::npos) << grad.note;
+  EXPECT_NE(grad.note.find("holds q - q* = (0.25) rad"), std::string::npos) << grad.note;
+  const Check& c3 = Find(r, "C3", "*");
+  EXPECT_EQ(c3.status, CheckStatus::kFail);
+  EXPECT_NEAR(c3.value, load / 2.0, 1e-12);
+  // The Hessian alone is positive definite: the old check passed this design.
+  EXPECT_EQ(Find(r, "C2", "*", "lambda_min").status, CheckStatus::kPass);
+  // The simulated loop agrees: it settles at e = load / K.
+  Scenario s;
+  s.target = test::V1(1.0);
+  s.duration = 30.0;
+  SimOptions o;
+  o.mode = SimMode::kContinuous;
+  const SimResult sim = Simulate(LoadedAxis(load), AxisLag(), s, o);
+  EXPECT_NEAR(sim.trajectory.q.back() - 1.0, load / 2.0, 1e-6);
+  // Without the load every target check holds, with margins of exactly the tolerance.
+  const VerifyReport ok = Verify(LoadedAxis(0.0), AxisLag(), {test::V1(0.5)}, Quick());
+  EXPECT_EQ(Find(ok, "C2", "*", "|grad").value, 0.0);
+  EXPECT_EQ(Find(ok, "C3", "*").value, 0.0);
+  EXPECT_TRUE(ok.passed()) << VerifyTable(ok, {});
+}
+
+TEST(Verify, ASaturatedLawThatCannotHoldTheLoadHasNoEquilibrium) {
+  // K_P alpha_1 = 2 * 0.2 = 0.4 N m < load 0.5 N m: no state where the loop can rest.
+  const LagGains g = GainsFromShape({test::V1(2.0), test::V1(0.5), test::V1(1.5)});
+  const Controller sat = MakeSaturatedLag(g, test::V1(0.2), test::V1(0.2), test::V1(1.0), test::V1(1.0));
+  const VerifyReport r = Verify(LoadedAxis(0.5), sat, {test::V1(1.0)}, Quick());
+  EXPECT_NE(Find(r, "C2", "*", "|grad").note.find("cannot hold the constant force"), std::string::npos);
+  EXPECT_EQ(Find(r, "C3", "*").status, CheckStatus::kFail);
+  EXPECT_FALSE(std::isfinite(Find(r, "C3", "*").value));
+  // With alpha_1 = 0.3 (0.6 N m > 0.5) it rests at tanh(b1 e) = load / (K_P a1): e = atanh(5/6).
+  const Controller hold = MakeSaturatedLag(g, test::V1(0.3), test::V1(0.2), test::V1(1.0), test::V1(1.0));
+  const Check& c3 = Find(Verify(LoadedAxis(0.5), hold, {test::V1(1.0)}, Quick()), "C3", "*");
+  EXPECT_NEAR(c3.value, std::atanh(0.5 / 0.6), 1e-9);
+}
+
+TEST(Verify, AFrictionOffsetIsAConstantForceThatC2Names) {
+  Plant p = LoadedAxis(0.0);
+  p.params.friction[0] = {0.03, 0.04, 0.1, 0.005};
+  const Check& grad = Find(Verify(p, AxisLag(), {test::V1(1.0)}, Quick()), "C2", "*", "|grad");
+  EXPECT_EQ(grad.status, CheckStatus::kFail);
+  EXPECT_DOUBLE_EQ(grad.value, 0.005);
+  EXPECT_NE(grad.note.find("friction offset 0.005 N m"), std::string::npos) << grad.note;
+}
+
+TEST(Verify, AssignableChecksTheTargetAsGiven) {
+  const Plant p = Rig();
+  const Controller c = LagWithRc2(833.3333);
+  // q* = (links, motors) with link 1 half a radian off its motor: the spring pulls it,
+  // grad_{q_u1} V = K_s1 (q_u1 - q_a1) = 9.4 * 0.5 N m.
+  Vec q(4);
+  q << 0.5, -1.0, 1.0, -1.0;
+  const VerifyReport r = Verify(p, c, {{V2(1.0, -1.0), q}}, {}, Quick());
+  const Check& a = Find(r, "assignable", "*");
+  EXPECT_EQ(a.status, CheckStatus::kFail);
+  EXPECT_DOUBLE_EQ(a.value, 9.4 * 0.5);
+  EXPECT_NE(a.note.find("link1 is not at rest there"), std::string::npos) << a.note;
+  EXPECT_EQ(a.note.find("link2 is not"), std::string::npos) << a.note;
+  // The same q* with the link at its motor is on the set (5).
+  q[0] = 1.0;
+  EXPECT_EQ(Find(Verify(p, c, {{V2(1.0, -1.0), q}}, {}, Quick()), "assignable", "*").status, CheckStatus::kPass);
+  // A target given as q_a* gets q_u* from (5), which a link's constant force moves off the set.
+  Plant off = p;
+  off.params.friction[0].offset = 0.01;
+  const Check& b = Find(Verify(off, c, {V2(1.0, -1.0)}, Quick()), "assignable", "*");
+  EXPECT_EQ(b.status, CheckStatus::kFail);
+  EXPECT_NE(b.note.find("friction offset 0.01 N m"), std::string::npos) << b.note;
+}
+
+TEST(Verify, EnergyDecreaseToleranceScalesWithTheSizeOfHdNotItsSign) {
+  // With a load, V = -load q is negative at the target 1 rad: H_d(0) < 0. The old tolerance
+  // (relative to the signed H_d(0)) was negative there and failed a run that never rises.
+  Scenario s;
+  s.target = test::V1(1.0);
+  s.initial_q = test::V1(0.9);
+  s.duration = 5.0;
+  SimOptions o;
+  o.mode = SimMode::kContinuous;
+  const SimResult sim = Simulate(LoadedAxis(2.0).Ideal(), AxisLag(), s, o);
+  ASSERT_LT(sim.trajectory.Hd.front(), 0.0);
+  const Check& e = Find(Verify(LoadedAxis(2.0), AxisLag(), {test::V1(1.0)}, Quick()), "energy_decrease", "all");
+  EXPECT_EQ(e.status, CheckStatus::kPass) << e.note;
+  EXPECT_GT(e.bound, 1e-12);
+}
+
+TEST(Verify, LagInputRegimeIsTheSublevelSetOfHdWhereUStaysInsideTheLimits) {
+  const Plant p = Rig();  // limits (0.5, 0.35) N m
+  const Controller c = LagWithRc2(833.3333);
+  const Vec kpi = c.lag.K_P + c.lag.K_I;
+  const double c_max = std::min(0.25 / (2 * kpi[0]), 0.35 * 0.35 / (2 * kpi[1]));
+  // A step from rest along (1, -1) has H_d(0) = 1/2 sum (K_P + K_I) s^2: at the boundary
+  // s = sqrt(2 c_max / sum(K_P + K_I)).
+  const double edge = std::sqrt(2 * c_max / kpi.sum());
+  for (double f : {1 - kEps, 1 + kEps}) {
+    const Check& r = Find(Verify(p, c, {V2(edge * f, -edge * f)}, Quick()), "input_regime", "*");
+    EXPECT_NEAR(r.bound, c_max, 1e-15);
+    EXPECT_NEAR(r.value, 0.5 * kpi.sum() * edge * edge * f * f, 1e-15);
+    EXPECT_EQ(r.status, f < 1 ? CheckStatus::kPass : CheckStatus::kFail);
+  }
+  // The bound is sound: on the ideal loop at the boundary step the input never leaves the limits.
+  Scenario s;
+  s.target = V2(edge, -edge);
+  SimOptions o;
+  o.mode = SimMode::kContinuous;
+  const SimResult sim = Simulate(p.Ideal(), c, s, o);
+  for (std::size_t k = 0; k < sim.trajectory.size(); ++k) {
+    EXPECT_LE(std::abs(sim.trajectory.U(k, 0)), 0.5);
+    EXPECT_LE(std::abs(sim.trajectory.U(k, 1)), 0.35);
+  }
+  // Set points: at each change by delta the bound grows to (sqrt(c) + sqrt(1/2 sum (K_P+K_I) delta^2))^2.
+  Scenario sp;
+  sp.name = "sp";
+  sp.type = ScenarioType::kSetPoints;
+  sp.set_points = {{0.0, V2(0.1, 0.0)}, {1.0, V2(0.1, 0.1)}};
+  sp.target = V2(0.1, 0.1);
+  const Check& r = Find(Verify(p, c, {{V2(0.1, 0.1), Vec()}}, {sp}, Quick()), "input_regime", "sp");
+  const double c0 = 0.5 * kpi[0] * 0.01, jump = 0.5 * kpi[1] * 0.01;
+  EXPECT_NEAR(r.value, std::pow(std::sqrt(c0) + std::sqrt(jump), 2), 1e-15);
+  // Unlimited actuators: nothing to check.
+  Plant free = p;
+  free.actuator.limit.setConstant(std::numeric_limits<double>::infinity());
+  EXPECT_EQ(Find(Verify(free, c, {V2(1.0, -1.0)}, Quick()), "input_regime", "*").status, CheckStatus::kSkipped);
+}
+
+TEST(Verify, PidInputRegimeIsThePeakCommandedInput) {
+  const Plant p = Rig();
+  // No derivative kick (the filter starts at e0), no integral yet: u(0) = G_P |e0|; the paper's
+  // PID commands 1.5 and 4 N m at a 1 rad step, 3x and 11.4x the limits.
+  const Controller pid = MakePid(V2(1.5, 4), V2(1, 2), V2(0.4, 1), V2(100, 100), p.actuator.limit);
+  const Check& r = Find(Verify(p, pid, {V2(1.0, -1.0)}, Quick()), "input_regime", "*");
+  EXPECT_EQ(r.status, CheckStatus::kFail);
+  EXPECT_GE(r.value, 4.0 / 0.35);
+  // A step small enough for the limits passes.
+  const Check& small = Find(Verify(p, pid, {V2(0.01, -0.01)}, Quick()), "input_regime", "*");
+  EXPECT_EQ(small.status, CheckStatus::kPass);
+  EXPECT_NEAR(small.value * 0.35, 0.04, 0.01);
+}
+
+TEST(Verify, LoopStabilityAgreesWithTheClosedFormOfALagOnAnAxis) {
+  // J s^2 + d s + K (T s + 1)/(alpha T s + 1) = 0, i.e. the cubic
+  // alpha T J s^3 + (J + alpha T d) s^2 + (d + K T) s + K = 0.
+  const double J = 0.02, d = 1.0, K = 2.0, T = 0.5, alpha = 1.5;
+  Plant p = LoadedAxis(0.0);
+  p.actuator.limit.setConstant(std::numeric_limits<double>::infinity());
+  Eigen::Matrix3d companion = Eigen::Matrix3d::Zero();
+  const double a3 = alpha * T * J;
+  companion.row(0) << -(J + alpha * T * d) / a3, -(d + K * T) / a3, -K / a3;
+  companion(1, 0) = companion(2, 1) = 1.0;
+  const double expected = Eigen::EigenSolver<Eigen::Matrix3d>(companion).eigenvalues().real().maxCoeff();
+  VerifyOptions cont = Quick();
+  cont.mode = SimMode::kContinuous;
+  const Check& c = Find(Verify(p, AxisLag(), {test::V1(1.0)}, cont), "loop_stability", "*");
+  EXPECT_NEAR(c.value, expected, 1e-6 * std::abs(expected));
+  // Sampled at 1 kHz the slowest mode is the same to first order in the period: rho ~ exp(lambda T).
+  const Check& s = Find(Verify(p, AxisLag(), {test::V1(1.0)}, Quick()), "loop_stability", "*");
+  EXPECT_NEAR(std::log(s.value) * 1000.0, expected, 1e-2 * std::abs(expected));
+}
+
+TEST(Verify, LoopStabilityFailsASampledPidThatDiverges) {
+  // A derivative gain that the continuous loop tolerates but 1 kHz sampling does not: motor 2's
+  // inertia is 0.007 kg m^2, and G_D w_c T / I_2 >> 2.
+  const Plant p = Rig();
+  const Controller pid = MakePid(V2(1.5, 4), V2(1, 20), V2(0.4, 1), V2(100, 1000), V2(1e3, 1e3));
+  const Check& s = Find(Verify(p, pid, {V2(1.0, -1.0)}, Quick()), "loop_stability", "*");
+  EXPECT_EQ(s.status, CheckStatus::kFail);
+  EXPECT_GT(s.value, 1.0);
+  VerifyOptions cont = Quick();
+  cont.mode = SimMode::kContinuous;
+  EXPECT_EQ(Find(Verify(p, pid, {V2(1.0, -1.0)}, cont), "loop_stability", "*").status, CheckStatus::kPass);
+  // The simulator agrees: the sampled loop diverges.
+  Scenario sc;
+  sc.target = V2(1.0, -1.0);
+  SimOptions o;
+  Plant free = p.Ideal();
+  const SimResult sim = Simulate(free, pid, sc, o);
+  EXPECT_FALSE(sim.summary.usable());
+  // The paper's PID at 1 kHz is stable.
+  const Controller paper = MakePid(V2(1.5, 4), V2(1, 2), V2(0.4, 1), V2(100, 100), V2(1e3, 1e3));
+  const Check& ok = Find(Verify(p, paper, {V2(1.0, -1.0)}, Quick()), "loop_stability", "*");
+  EXPECT_EQ(ok.status, CheckStatus::kPass);
+  EXPECT_LT(ok.value, 1.0);
+}
+
+TEST(Verify, FailuresReadAsTrueStatements) {
+  const VerifyReport r = Verify(Rig(), LagWithRc2(7.0), {V2(1.0, -1.0)}, Quick());
+  const std::string table = VerifyTable(r, {});
+  for (const Check& c : r.checks) {
+    if (c.status != CheckStatus::kFail) continue;
+    EXPECT_NE(table.find(c.quantity + " = "), std::string::npos);
+  }
+  EXPECT_NE(table.find("R_c = 7 rad/(N m s) is not > 1/D_a"), std::string::npos) << table;
+  EXPECT_EQ(table.find("R_c = 7 rad/(N m s) > 1/D_a"), std::string::npos) << table;
+  // A value within 1e-7 of its bound is printed with the digits that tell them apart.
+  const VerifyReport close = Verify(Rig(), LagWithRc2((1.0 / 0.14) * (1 + 1e-8)), {V2(1.0, -1.0)}, Quick());
+  const std::string t2 = VerifyTable(close, {});
+  EXPECT_EQ(t2.find("R_c = 7.14286 rad/(N m s) > 1/D_a = 7.14286"), std::string::npos) << t2;
+}
+
+TEST(Verify, UnknownExpectedFailureIsAnInputErrorNamingIt) {
+  const std::string dir = ::testing::TempDir();
+  std::ofstream(dir + "/bad_expect.yaml")
+      << "plant: " << test::SourcePath("configs/plants/quanser_2dsfj.yaml")
+      << "\nexpected_failures:\n  corolary1: typo\ncontroller: {type: lag, K: [0.4, 0.6], T: [0.4, 0.2], "
+         "alpha: [1.7, 1.01]}\n";
+  const std::string msg = test::ErrorOf([&] { LoadGainFile(dir + "/bad_expect.yaml", Rig(), GainRules::kReport); });
+  EXPECT_NE(msg.find("bad_expect.yaml:3:"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("expected_failures.corolary1"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("'corolary1' is not a check of pbtune verify"), std::string::npos) << msg;
 }
 
 // CI's use: every shipped gain file and config is verified; a file that is meant to fail says

@@ -8,7 +8,7 @@ target: [1.0, -1.0]    # rad
 expected_failures:
   corollary1: "R_c = (1.25, 1.67) rad/(N m s) < 1/D_a = (3.33, 7.14)"
   C1: "with R_c < 1/D_a the damping block [[D, G], [G^T, R_c]] is indefinite"
-  energy_certificate: "and H_d does rise along closed-loop runs (Theorem 1 no longer holds)"
+  energy_decrease: "and H_d does rise along closed-loop runs (Theorem 1 no longer holds)"
 controller:
   type: lag
   K: [0.4, 0.6]        # N m/rad

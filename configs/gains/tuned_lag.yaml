@@ -3,6 +3,8 @@
 description: tuned by pbtune tune configs/tune/quanser_2dsfj_lag.yaml
 plant: {file: ../plants/quanser_2dsfj.yaml, actuator_limit: [0.5, 0.35]}  # actuator limits in N m
 target: [1, -1]  # rad, q_a* for verify
+expected_failures:  # checks this file is known to fail, and why (pbtune verify)
+  input_regime: "tuned with the clamp in the loop: a 1 rad step starts far above the sublevel set of H_d where u stays inside (0.5, 0.35) N m, so Theorem 2 does not cover the step; the simulated rig loop is what the tune measured"
 controller:
   type: lag
   K: [1.1493338901694594, 2.151344349889591]  # N m/rad

@@ -3,6 +3,8 @@
 description: tuned by pbtune tune configs/tune/quanser_2dsfj_pid.yaml
 plant: {file: ../plants/quanser_2dsfj.yaml, actuator_limit: [0.5, 0.35]}  # actuator limits in N m
 target: [1, -1]  # rad, q_a* for verify
+expected_failures:  # checks this file is known to fail, and why (pbtune verify)
+  input_regime: "tuned with the clamp in the loop: the PID commands up to 42x the limits at the step and saturates"
 controller:
   type: pid
   G_P: [3.2431284529756095, 14.674634252877105]  # N m/rad

@@ -3,6 +3,8 @@
 description: tuned by pbtune tune configs/tune/quanser_2dsfj_pid_antiwindup.yaml
 plant: {file: ../plants/quanser_2dsfj.yaml, actuator_limit: [0.5, 0.35]}  # actuator limits in N m
 target: [1, -1]  # rad, q_a* for verify
+expected_failures:  # checks this file is known to fail, and why (pbtune verify)
+  input_regime: "tuned with the clamp in the loop: the PID commands up to 9x the limits at the step and saturates (anti-windup acts)"
 controller:
   type: pid
   G_P: [4.236980888147547, 3.18947727467286]  # N m/rad

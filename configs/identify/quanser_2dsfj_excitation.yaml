@@ -5,6 +5,8 @@
 # Units: targets rad, times s, rates Hz.
 description: 2DSFJ excitation for motor friction identification
 plant: ../plants/quanser_2dsfj.yaml
+expected_failures:  # checks this file is known to fail, and why (pbtune verify)
+  input_regime: "the excitation drives the tuned lag into its limits on purpose (steps up to 1.9 rad)"
 controller: ../gains/tuned_lag.yaml
 simulation:
   mode: sampled

@@ -4,6 +4,8 @@
 # Units: gains N m/rad, N m s/rad, N m/(rad s); cut-off rad/s; targets rad; times s; rates Hz.
 description: rotary axis excitation under PD
 plant: ../plants/rotary_axis.yaml
+expected_failures:  # checks this file is known to fail, and why (pbtune verify)
+  input_regime: "the PD's derivative kicks at set-point changes exceed the 2 N m limit: the clamp acts, on purpose"
 controller:
   type: pid
   G_P: [2.0]              # N m/rad

@@ -5,6 +5,8 @@
 # Units: targets in rad; times in s; rates in Hz; gain units next to each gain.
 description: Exp. 2 PID baseline, ideal model
 plant: {file: ../plants/quanser_2dsfj.yaml, ideal: true, actuator_limit: [0.5, 0.35]}  # N m
+expected_failures:  # checks this file is known to fail, and why (pbtune verify)
+  input_regime: "the paper's PID commands G_P e = (1.5, 4) N m at the step, 3-11x the limits (0.5, 0.35) N m: it saturates, as in the paper"
 controller:
   type: pid
   G_P: [1.5, 4.0]      # N m/rad

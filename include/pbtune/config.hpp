@@ -26,12 +26,13 @@ using ExpectedFailures = std::vector<std::pair<std::string, std::string>>;
 
 // A gain file (configs/gains/*.yaml; written by `tune`): a controller section in the schema of
 // a simulate config's, plus optional `plant` (as in a simulate config, relative to the file),
-// `target` (q_a*, for verify), `expected_failures`, and informational sections a tuner writes.
+// `target` (q_a*, m entries, or the whole q*, n entries, for verify), `expected_failures` (names
+// from CheckIds()), and informational sections a tuner writes.
 struct GainFile {
   std::string path;
   std::string plant_path;  // empty when the file names none
   Controller controller;
-  Vec target;              // empty when the file gives none
+  Vec target;              // q_a* (m) or q* (n); empty when the file gives none
   ExpectedFailures expected_failures;
 };
 // Loads a gain file for `plant`; `plant_override` (when not empty) replaces the file's plant.

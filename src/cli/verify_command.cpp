@@ -1,4 +1,4 @@
-// pbtune verify FILE [--plant PLANT] [--junit OUT.xml] [--json OUT.json]
+// pbtune verify FILE [--plant PLANT] [--sample-rate HZ] [--junit OUT.xml] [--json OUT.json]
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -16,28 +16,40 @@ struct VerifyArgs {
   std::string plant;
   std::string junit;
   std::string json;
+  double sample_rate{1000.0};  // Hz, the loop rate of a gain file (a simulate config states its own)
   VerifyOptions options;
 };
+
+// Adds q_a* to `targets` unless it is there.
+void AddTarget(std::vector<VerifyTarget>& targets, const Vec& qa) {
+  for (const VerifyTarget& t : targets) {
+    if (t.q.size() == 0 && t.q_a == qa) return;
+  }
+  targets.push_back({qa, Vec()});
+}
 
 int RunVerify(const VerifyArgs& args) {
   Plant plant;
   Controller controller;
-  std::vector<Vec> targets;
+  std::vector<VerifyTarget> targets;
+  std::vector<Scenario> scenarios;
   ExpectedFailures expected;
-  std::string plant_path;
+  std::string plant_path, loop;
   VerifyOptions options = args.options;
   if (IsSimulateConfig(args.file)) {
     const SimulateConfig cfg = LoadSimulateConfig(args.file, GainRules::kReport);
     plant = args.plant.empty() ? cfg.plant : LoadPlantFile(args.plant);
     plant_path = args.plant.empty() ? cfg.plant_path : args.plant;
     controller = cfg.controller;
+    scenarios = cfg.scenarios;
     for (const Scenario& s : cfg.scenarios) {
-      bool seen = false;
-      for (const Vec& t : targets) seen = seen || t == s.target;
-      if (!seen) targets.push_back(s.target);
+      for (const auto& [time, qa] : s.set_points) AddTarget(targets, qa);
+      AddTarget(targets, s.target);
     }
     expected = cfg.expected_failures;
-    if (cfg.options.mode == SimMode::kSampled) options.sample_rate = cfg.options.sample_rate;
+    options.mode = cfg.options.mode;
+    options.sample_rate = cfg.options.sample_rate;
+    loop = "the config's";
   } else {
     if (!args.plant.empty()) {
       plant_path = args.plant;
@@ -47,13 +59,32 @@ int RunVerify(const VerifyArgs& args) {
     }
     const GainFile g = LoadGainFile(args.file, plant, GainRules::kReport);
     controller = g.controller;
-    // Without a target in the file: 1 rad (or m) on every actuated joint.
-    targets.push_back(g.target.size() ? g.target : Vec::Ones(plant.m()));
+    // Without a target in the file: 1 rad (or m) on every actuated joint. A whole q* (n entries)
+    // is checked as given.
+    VerifyTarget t{Vec::Ones(plant.m()), Vec()};
+    if (g.target.size() == plant.n() && plant.n() != plant.m()) {
+      t = {g.target.tail(plant.m()), g.target};
+    } else if (g.target.size()) {
+      t.q_a = g.target;
+    }
+    targets.push_back(t);
+    Scenario step;
+    step.name = "step";
+    step.target = t.q_a;
+    scenarios.push_back(step);
     expected = g.expected_failures;
+    options.sample_rate = args.sample_rate;
+    loop = "--sample-rate";
   }
   std::cout << "verify " << args.file << " on " << plant.name << " (" << plant_path << "), "
-            << ToString(controller.type) << "\n";
-  const VerifyReport report = Verify(plant, controller, targets, options);
+            << ToString(controller.type) << ", loop ";
+  if (options.mode == SimMode::kSampled) {
+    std::cout << "sampled at " << options.sample_rate << " Hz";
+  } else {
+    std::cout << "continuous";
+  }
+  std::cout << " (" << loop << ")\n";
+  const VerifyReport report = Verify(plant, controller, targets, scenarios, options);
   std::cout << VerifyTable(report, expected);
   std::cout << (report.passed() ? "all checks hold" : std::to_string(report.failures()) + " check(s) fail")
             << "\n";
@@ -74,9 +105,12 @@ void AddVerifyCommand(CLI::App& app, Action& action) {
   cmd->add_option("--plant", args->plant, "plant file (required for a gain file that names none)");
   cmd->add_option("--junit", args->junit, "write JUnit XML (one testcase per check and joint)");
   cmd->add_option("--json", args->json, "write the checks as JSON");
-  cmd->add_option("--seed", args->options.seed, "seed of the certificate's random initial states");
+  cmd->add_option("--sample-rate", args->sample_rate,
+                  "Hz, controller rate of a gain file's loop (default 1000; a simulate config states its own)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", args->options.seed, "seed of energy_decrease's random initial states");
   cmd->add_option("--random-states", args->options.random_states,
-                  "random initial states of the energy certificate")
+                  "random initial states of energy_decrease")
       ->check(CLI::NonNegativeNumber);
   cmd->callback([args, &action] { action = [args] { return RunVerify(*args); }; });
 }
