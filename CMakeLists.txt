@@ -86,6 +86,12 @@ if(PBTUNE_BUILD_TESTS)
   if(TARGET cli_test)
     add_dependencies(cli_test pbtune_cli)
   endif()
+  add_dependencies(verify_test pbtune_cli)
+  # Every number of the README's results and docs/results.md is what pbtune prints now.
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  add_test(NAME Docs.ResultsMatchWhatPbtunePrints
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/scripts/results.py --check
+                   --pbtune $<TARGET_FILE:pbtune_cli>)
 endif()
 
 if(PBTUNE_BUILD_BENCHMARKS)

@@ -252,8 +252,17 @@ TEST(Verify, C2AndC3FailOnALoadedAxisWithTheOffsetTheLagHolds) {
   const Check& c3 = Find(r, "C3", "*");
   EXPECT_EQ(c3.status, CheckStatus::kFail);
   EXPECT_NEAR(c3.value, load / 2.0, 1e-12);
-  // The Hessian alone is positive definite: the old check passed this design.
-  EXPECT_EQ(Find(r, "C2", "*", "lambda_min").status, CheckStatus::kPass);
+  // The Hessian alone is positive definite: the old check passed this design. In (q, p, x_c) it
+  // is [[K_P + K_I, 0, -K_I], [0, 1/J, 0], [-K_I, 0, K_I]], whatever the load.
+  const Check& hess = Find(r, "C2", "*", "lambda_min");
+  EXPECT_EQ(hess.status, CheckStatus::kPass);
+  Eigen::Matrix3d H;
+  const double kp = 2.0, ki = 2.0 / 3.0;
+  H << kp + ki, 0, -ki, 0, 1 / 0.02, 0, -ki, 0, ki;
+  const double lmin = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(H).eigenvalues().minCoeff();
+  EXPECT_NEAR(hess.margin, lmin, 1e-6 * lmin);
+  // C1's margin is lambda_min([[d, 1], [1, R_c]]) = (d + R_c - sqrt((d - R_c)^2 + 4)) / 2.
+  EXPECT_NEAR(Find(r, "C1", "all").margin, (1.0 + 2.0 - std::sqrt(1.0 + 4.0)) / 2, 1e-12);
   // The simulated loop agrees: it settles at e = load / K.
   Scenario s;
   s.target = test::V1(1.0);
