@@ -71,6 +71,12 @@ def inp(m, name):
     return next(c for c in m["inputs"] if c["name"] == name)
 
 
+def require(condition, claim):
+    """The prose states `claim`; stop when the numbers no longer support it."""
+    if not condition:
+        sys.exit("results.py: the text claims that %s, which no longer holds: rewrite it" % claim)
+
+
 def g(x, digits=2):
     """x with `digits` significant digits, as a table prints it."""
     if x == 0:
@@ -120,6 +126,8 @@ def experiment1_text():
     count = 2 * 3.141592653589793 / plant_number("counts_per_rev")
     fs = plant_number("breakaway", "motor1")  # N m
     kp = red["controller"]["K_P_Nm_per_rad"][0]
+    require(e(red40) < fs / kp, "red's 40 s error lies inside its friction band F_s/K_P")
+    require(e(blue) > e(blue40), "blue is still settling after 10 s")
     return "\n".join([
         "- **Experiment 1, red against blue.** After 10 s the rig model's link-1 error is %s rad (blue) "
         "against %s rad (red), %.1fx; but blue is still settling then: its ideal run (no friction) "
@@ -146,7 +154,8 @@ def experiment2_text():
     count = 2 * 3.141592653589793 / plant_number("counts_per_rev")
     cutoff = pid["controller"]["derivative_cutoff_rad_per_s"][1]
     spec = open(os.path.join(ROOT, "configs", "tune", "quanser_2dsfj_satlag.yaml")).read()
-    du_weight = float(re.search(r"input_variation: *\{weight: ([0-9.e+-]+)", spec).group(1))
+    du = re.search(r"input_variation: *\{weight: ([0-9.e+-]+), scale: ([0-9.e+-]+)\}", spec)
+    du_weight, du_scale = float(du.group(1)), float(du.group(2))
     q = "sample_rate: 1000    # Hz, controller rate with zero-order hold"
     pid_exact = metrics(variant("configs/paper/exp2_pid.yaml", [(q, "sample_rate: 1000\n  quantisation: false")],
                                 "pid_exact.yaml"), "step")
@@ -156,22 +165,29 @@ def experiment2_text():
     for line in ev.splitlines():
         cols = line.split()
         if cols and cols[0] in ("step", "clamp") and len(cols) == 10:
-            du_cost += du_weight * float(cols[8])  # the spec's input_variation scale is 1 N m/s
+            du_cost += du_weight * float(cols[8]) / du_scale
         if line.startswith("total cost"):
             total = float(line.split()[2])
     m1, m2 = inp(satc, "motor1"), inp(satc, "motor2")
+    kp_blue = metrics("configs/paper/exp1_blue.yaml", "step")["controller"]["K_P_Nm_per_rad"][0]
     long_edit = [("duration: 10.0       # s", "duration: 40.0       # s")]
     sat40 = metrics(variant("configs/paper/exp2_satlag.yaml", long_edit, "sat40.yaml"), "step")
     pid40 = metrics(variant("configs/paper/exp2_pid.yaml", long_edit, "pid40.yaml"), "step")
+    require(m2["saturation_fraction"] == 0 and m1["saturation_fraction"] == 0, "the clamp never acts in the sat. lag clamp run")
+    require(e(pid40, "link1") < 0.1 * e(pid, "link1"), "over 40 s the PID's integrator removes most of its error")
+    require(e(sat40, "link1") <= 1.01 * fs / kp_lin, "the sat. lag's 40 s error lies inside its friction band")
+    require(abs(kp_blue - kp_lin) < 0.1 * kp_lin, "Exp. 1 blue and Exp. 2's sat. lag have about the same band")
+    require(du_q > 100 * du_x, "quantisation multiplies the PID's input variation")
     return "\n".join([
         "- **Experiment 2's \"almost zero\" steady-state error is not reproduced.** After 10 s the rig "
         "model holds link 1 at %s rad (saturated lag) and %s rad (PID). The saturated lag's linearised "
         "gain on motor 1 is K_P alpha_1 beta_1 = %s N m/rad, so the assumed breakaway %s N m holds "
-        "up to %s rad: the friction pbtune assumes (chosen for Experiment 1) is larger than the rig's "
-        "seems to be. Over 40 s (`duration: 40`) the PID's integrator brings link 1 to %s rad, as the "
+        "up to %s rad, the same band as Exp. 1 blue's (K_P = %s N m/rad), whose error the paper shows "
+        "clearly: one friction level cannot give both figures, and the paper gives none to compare "
+        "with (pbtune's was chosen for Experiment 1). Over 40 s (`duration: 40`) the PID's integrator brings link 1 to %s rad, as the "
         "paper reports, while the saturated lag stays at %s rad, inside its friction band: without "
         "integral action only a larger low-frequency gain shrinks the band."
-        % (g(e(sat, "link1")), g(e(pid, "link1")), g(kp_lin, 3), g(fs), g(fs / kp_lin, 3),
+        % (g(e(sat, "link1")), g(e(pid, "link1")), g(kp_lin, 3), g(fs), g(fs / kp_lin, 3), g(kp_blue),
            g(e(pid40, "link1")), g(e(sat40, "link1"))),
         "- **The paper's Exp. 2 gains break their own bound (32) slightly**: K_P alpha_1 + K_I alpha_2 = "
         "(%s, %s) N m against the limits (%s, %s) N m (`pbtune verify` reports `input_bound` "
@@ -205,7 +221,39 @@ def verify_example():
     return "```\n$ ./build/pbtune verify configs/gains/example_violates_corollary1.yaml   # failing lines\n%s\n```" % "\n".join(lines)
 
 
+DESIGNS = [
+    ("paper Exp. 1 red lag", "configs/paper/exp1_red.yaml"),
+    ("tuned lag", "configs/gains/tuned_lag.yaml"),
+    ("paper Exp. 2 saturated lag", "configs/paper/exp2_satlag.yaml"),
+    ("tuned saturated lag", "configs/gains/tuned_satlag.yaml"),
+    ("paper Exp. 2 PID", "configs/paper/exp2_pid.yaml"),
+    ("tuned PID (paper's structure, no anti-windup)", "configs/gains/tuned_pid.yaml"),
+    ("tuned PID, back-calculation anti-windup", "configs/gains/tuned_pid_antiwindup.yaml"),
+]
+
+
+def designs_table():
+    """Every design priced by `pbtune evaluate` under the saturated-lag tune spec."""
+    rows = ["| design | cost | step: e_ss [mrad], overshoot [%], settling [s] | clamp: e_ss, overshoot, settling | time at limit (step, clamp) |",
+            "| --- | --- | --- | --- | --- |"]
+    for label, gains in DESIGNS:
+        out = run("evaluate", "configs/tune/quanser_2dsfj_satlag.yaml", "--gains", gains)
+        parts, total = {}, None
+        for line in out.splitlines():
+            cols = line.split()
+            if cols and cols[0] in ("step", "clamp") and len(cols) == 10:
+                parts[cols[0]] = cols
+            if line.startswith("total cost"):
+                total = float(line.split()[2])
+        cell = lambda c: "%s, %s, %.2f" % (g(1e3 * float(c[3])), pct(float(c[4])), float(c[5]))
+        rows.append("| %s | %.2f | %s | %s | %.0f %%, %.0f %% |" % (
+            label, total, cell(parts["step"]), cell(parts["clamp"]),
+            100 * float(parts["step"][7]), 100 * float(parts["clamp"][7])))
+    return "\n".join(rows)
+
+
 BLOCKS = {
+    "designs": designs_table,
     "table": results_table,
     "experiment1": experiment1_text,
     "experiment2": experiment2_text,

@@ -5,6 +5,7 @@
 #include <Eigen/LU>
 #include <unsupported/Eigen/MatrixFunctions>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <random>
 #include <sstream>
@@ -30,7 +31,8 @@ const std::vector<std::string>& CheckIds() {
   static const std::vector<std::string> ids = {
       "positive", "lag",        "corollary1",  "input_bound",    "linearised_lag",
       "C1",       "assignable", "C2",          "C3",             "input_regime",
-      "loop_stability",         "energy_decrease",               "derivative_filter"};
+      "loop_stability",         "energy_decrease",               "derivative_filter",
+      "equilibrium"};
   return ids;
 }
 
@@ -65,6 +67,7 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kGradientTolerance = 1e-9;  // force unit: |grad| below this is zero
 constexpr double kOffsetTolerance = 1e-9;    // position unit
+constexpr double kMarginal = 1e-10;          // loop_stability: closer to the boundary is marginal
 
 // A comparison check; non-finite values fail. Strict relations stay strict at margin 0.
 Check Compare(std::string id, std::string joint, std::string quantity, double value,
@@ -181,36 +184,41 @@ Eigen::VectorXd StaticGradient(const Plant& plant, const Controller& c, const Ve
   return g;
 }
 
-// The critical point of H_d (p = 0) nearest xi*, by damped Newton's method with a
-// central-difference Jacobian; false when none is found.
-bool CriticalPoint(const Plant& plant, const Controller& c, const Vec& q_star, const Vec& qa_star,
-                   Eigen::VectorXd& z) {
-  const int n = plant.n(), N = n + plant.m();
-  z = Eigen::VectorXd::Zero(N);
-  z.head(n) = q_star;
-  Eigen::VectorXd g = StaticGradient(plant, c, qa_star, z);
+// A root of f near z by damped Newton's method with a central-difference Jacobian; false when
+// none is found (which does not prove there is none).
+bool NewtonRoot(const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& f, Eigen::VectorXd& z) {
+  const int N = static_cast<int>(z.size());
+  Eigen::VectorXd g = f(z);
   for (int it = 0; it < 100 && g.norm() > 1e-13; ++it) {
     Eigen::MatrixXd J(N, N);
     for (int j = 0; j < N; ++j) {
       const double h = 1e-6 * std::max(1.0, std::abs(z[j]));
       Eigen::VectorXd a = z, b = z;
       a[j] += h, b[j] -= h;
-      J.col(j) = (StaticGradient(plant, c, qa_star, a) - StaticGradient(plant, c, qa_star, b)) / (2 * h);
+      J.col(j) = (f(a) - f(b)) / (2 * h);
     }
     const Eigen::FullPivLU<Eigen::MatrixXd> lu(J);
     if (!lu.isInvertible()) return false;
     const Eigen::VectorXd dz = lu.solve(-g);
     double step = 1.0;
-    Eigen::VectorXd trial = z + dz, gt = StaticGradient(plant, c, qa_star, trial);
-    while (gt.norm() >= g.norm() && step > 1e-6) {
+    Eigen::VectorXd trial = z + dz, gt = f(trial);
+    while (!(gt.norm() < g.norm()) && step > 1e-6) {
       step *= 0.5;
       trial = z + step * dz;
-      gt = StaticGradient(plant, c, qa_star, trial);
+      gt = f(trial);
     }
-    if (gt.norm() >= g.norm()) return false;
+    if (!(gt.norm() < g.norm())) return false;
     z = trial, g = gt;
   }
   return g.norm() <= 1e-10 && z.allFinite();
+}
+
+// The critical point (q, x_c) of H_d with p = 0 nearest xi*: the frictionless loop's equilibrium.
+bool CriticalPoint(const Plant& plant, const Controller& c, const Vec& q_star, const Vec& qa_star,
+                   Eigen::VectorXd& z) {
+  z = Eigen::VectorXd::Zero(plant.n() + plant.m());
+  z.head(plant.n()) = q_star;
+  return NewtonRoot([&](const Eigen::VectorXd& x) { return StaticGradient(plant, c, qa_star, x); }, z);
 }
 
 // H_d(q, p, x_c) = 1/2 p^T M(q)^{-1} p + V(q) + Hbar(q_a - q_a*, x_c).
@@ -345,7 +353,7 @@ void CheckAssignable(const Plant& plant, const VerifyTarget& t, const std::strin
   const Vec grad = PotentialGradientF(plant, q_star);
   const int l = plant.l();
   const double r = l > 0 ? grad.head(l).cwiseAbs().maxCoeff() : 0.0;
-  Check a = Compare("assignable", at, "max |grad_{q_u} V(q*)|", r, "<=", kGradientTolerance,
+  Check a = Compare("assignable", at, "max |grad_{q_u} V_f(q*)|", r, "<=", kGradientTolerance,
                     plant.ForceUnit());
   a.note = t.q.size() == plant.n() ? "q* = " + VecText(q_star) + " as given"
                                    : "q* = " + VecText(q_star) + " from (5) for the family";
@@ -358,26 +366,25 @@ void CheckAssignable(const Plant& plant, const VerifyTarget& t, const std::strin
   out.push_back(a);
 }
 
-bool StrictlyConvexPhi1(const Plant& plant, const Controller& c, std::string& why) {
+// The smallest curvature at e = 0 of phi_1's terms, K_P (22) or K_P alpha_1 beta_1 (30), and
+// the joint it belongs to. phi_1 is strictly convex iff it is > 0 (sech^2 > 0 everywhere).
+double Phi1Curvature(const Plant& plant, const Controller& c, std::string& joint) {
+  double least = kInf;
   for (int i = 0; i < plant.m(); ++i) {
     double curvature = c.lag.K_P[i];
     if (c.type == ControllerType::kSaturatedLag) curvature *= c.alpha_1[i] * c.beta_1[i];
-    if (!(curvature > 0.0) || !std::isfinite(curvature)) {
-      why = std::string(c.type == ControllerType::kSaturatedLag ? "K_P alpha_1 beta_1" : "K_P") +
-            " of " + plant.coordinates[plant.l() + i] + " is " + Num(curvature) + ", not > 0";
-      return false;
-    }
+    if (!(curvature >= least)) least = curvature, joint = plant.coordinates[plant.l() + i];
   }
-  return true;
+  return least;
 }
 
 void CheckTarget(const Plant& plant, const Controller& c, const VerifyTarget& t,
                  std::vector<Check>& out) {
   const std::string at = "q_a*=" + VecText(t.q_a);
   const Vec q_star = FullTarget(plant, t);
-  const int n = plant.n(), l = plant.l();
+  const int n = plant.n();
   const std::string fu = plant.ForceUnit(), pu = plant.PositionUnit();
-  if (!AllFinite(c) || !(c.lag.R_c.minCoeff() > 0.0)) {
+  if (!AllFinite(c) || !(c.lag.R_c.minCoeff() > 0.0) || !(c.lag.K_I.minCoeff() > 0.0)) {
     out.push_back(Skipped("C2", at, "|grad H_d(xi*)|", "gains are not positive and finite"));
     out.push_back(Skipped("C3", at, "critical point of W", "gains are not positive and finite"));
     return;
@@ -398,31 +405,41 @@ void CheckTarget(const Plant& plant, const Controller& c, const VerifyTarget& t,
     }
     if (found) {
       const Vec offset = crit.head(n) - q_star;
-      grad.note = "xi* is not an equilibrium (" + causes + "); the loop holds q - q* = " +
-                  VecText(offset) + " " + pu + " instead (uncompensated)";
+      grad.note = "xi* is not an equilibrium (" + causes + "); without dry friction the loop settles at "
+                  "q - q* = " + VecText(offset) + " " + pu + " instead (uncompensated; friction can hold it "
+                  "anywhere within about F_s/K_P of that)";
     } else {
-      grad.note = "xi* is not an equilibrium (" + causes + ") and H_d has no critical point near it: "
-                  "the law cannot hold the constant force";
+      grad.note = "xi* is not an equilibrium (" + causes + ") and Newton's method found no critical point "
+                  "of H_d near it: the law may not be able to hold the constant force";
     }
   }
   out.push_back(grad);
   // C2 (b): the Hessian.
+  // Central differences of H_d with step h err by about eps |H_d| / h^2 (1e-8 |H_d| at h = 1e-4):
+  // an eigenvalue below that bound is zero as far as this computation can tell.
   const Eigen::MatrixXd H = EnergyHessian(plant, c, q_star, t.q_a);
   const double lmin = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(H).eigenvalues().minCoeff();
-  Check hess = Compare("C2", at, "lambda_min(Hess H_d(xi*))", lmin, ">", 0.0, "mixed");
-  hess.note = "central differences";
+  Eigen::VectorXd xi_star = Eigen::VectorXd::Zero(2 * n + plant.m());
+  xi_star.head(n) = q_star;
+  const double fd_error =
+      1e-7 * (1.0 + std::abs(ClosedLoopEnergy(plant, c, t.q_a, xi_star))) + 1e-9 * H.cwiseAbs().maxCoeff();
+  Check hess = Compare("C2", at, "lambda_min(Hess H_d(xi*))", lmin, ">", fd_error, "mixed",
+                       "the finite-difference error");
+  hess.note = "central differences, step 1e-4";
   out.push_back(hess);
   // C3 by Corollary 1's argument: W strictly convex, its one critical point must be q*.
-  std::string why;
-  if (!StrictlyConvexPhi1(plant, c, why)) {
-    Check c3 = Compare("C3", at, "W strictly convex", 0.0, ">", 0.0, "1");
-    c3.note = "W = V + phi_1 is not strictly convex: " + why + "; (16) is not established";
+  std::string joint;
+  const double curvature = Phi1Curvature(plant, c, joint);
+  if (!(curvature > 0.0)) {
+    Check c3 = Compare("C3", at, "least curvature of phi_1 (" + joint + ")", curvature, ">", 0.0,
+                       fu + "/" + pu);
+    c3.note = "W = V + phi_1 is not strictly convex, so this argument does not establish (16)";
     out.push_back(c3);
     return;
   }
   if (!found) {
     Check c3 = Compare("C3", at, "|q_crit - q*| of W", kInf, "<=", kOffsetTolerance, pu);
-    c3.note = "W has no critical point: no state where H_d stays constant, the loop cannot settle";
+    c3.note = "Newton's method found no critical point of W: (16) is not established";
     out.push_back(c3);
     return;
   }
@@ -430,7 +447,6 @@ void CheckTarget(const Plant& plant, const Controller& c, const VerifyTarget& t,
   Check c3 = Compare("C3", at, "|q_crit - q*| of W", dist, "<=", kOffsetTolerance, pu);
   c3.note = "W strictly convex, its one critical point by Newton";
   if (c3.status == CheckStatus::kFail) c3.note += ": the largest invariant set with dH_d/dt = 0 is not xi*";
-  (void)l;
   out.push_back(c3);
 }
 
@@ -466,8 +482,8 @@ void CheckLagRegime(const Plant& plant, const Controller& c, const std::vector<S
   if (OffsetGradient(plant).cwiseAbs().maxCoeff() > 0.0 ||
       (plant.params.family == PlantFamily::kSingleAxis && plant.params.load_force != 0.0)) {
     out.push_back(Skipped("input_regime", "all", quantity,
-                          "the plant's constant forces make V unbounded below: no sublevel set of H_d "
-                          "bounds u (see C2)"));
+                          "with the plant's constant forces V(q) >= V(q*) fails, and with it the "
+                          "bound H_d >= Hbar this check rests on (see C2)"));
     return;
   }
   double c_max = kInf;
@@ -477,7 +493,7 @@ void CheckLagRegime(const Plant& plant, const Controller& c, const std::vector<S
     const double U = plant.actuator.limit[i];
     c_max = std::min(c_max, U * U / (2.0 * KPI[i]));
   }
-  std::string largest = "largest step from rest on one joint alone:";
+  std::string largest = "the largest step from rest on one joint alone that this bound certifies:";
   for (int i = 0; i < m; ++i) {
     largest += " " + plant.coordinates[plant.l() + i] + " " + Num(std::sqrt(2.0 * c_max / KPI[i])) +
                " " + plant.PositionUnit();
@@ -500,7 +516,7 @@ void CheckLagRegime(const Plant& plant, const Controller& c, const std::vector<S
     Check r = Compare("input_regime", s.name, quantity, bound, "<=", c_max, "J",
                       "c_max = min U_max^2/(2 (K_P + K_I))");
     r.note = r.status == CheckStatus::kPass
-                 ? "u stays exactly (11) on the ideal loop; " + largest
+                 ? "u stays exactly (11) on the continuous ideal loop; " + largest
                  : "the theorem's input (11) is not established: the clamp may act; " + largest;
     out.push_back(r);
   }
@@ -517,6 +533,7 @@ void CheckPidRegime(const Plant& plant, const Controller& c, const std::vector<S
   SimOptions sim;
   sim.mode = opt.mode;
   sim.sample_rate = opt.sample_rate;
+  sim.record_interval = sim.Step();  // every sample: a peak between records would be missed
   SimResult r;
   for (const Scenario& s : scenarios) {
     Simulate(free, c, s, sim, r);
@@ -534,7 +551,7 @@ void CheckPidRegime(const Plant& plant, const Controller& c, const std::vector<S
     Check chk = Compare("input_regime", s.name, quantity, peak, "<=", 1.0, "1");
     chk.note = chk.status == CheckStatus::kPass
                    ? "no friction, no clamp: the loop stays linear in u"
-                   : "the clamp acts: loop_stability's linear analysis does not cover this run";
+                   : "the actuator limit would act: loop_stability's linear analysis does not cover this run";
     out.push_back(chk);
   }
 }
@@ -647,36 +664,42 @@ Check LoopStability(const Plant& plant, const Controller& c, const Vec& qa_star,
   const int N = static_cast<int>(A.rows() + k.A.rows());
   Eigen::MatrixXd L(N, N);
   L << A + B * k.D * p.C, B * k.C, k.B * p.C, k.A;
-  const std::string quantity = sampled ? "spectral radius" : "max Re(eigenvalue)";
+  const std::string quantity = sampled ? "1 - spectral radius" : "-max Re(eigenvalue)";
   if (!L.allFinite()) {
-    Check f = Compare("loop_stability", at, quantity, kInf, "<", sampled ? 1.0 : 0.0, sampled ? "1" : "1/s");
+    Check f = Compare("loop_stability", at, quantity, -kInf, ">", kMarginal, sampled ? "1" : "1/s");
     f.note = "the linearisation is not finite";
     return f;
   }
+  // Jacobians by central differences carry errors of about 1e-10: a mode closer than that to
+  // the stability boundary (a PD without position gain, G_P = 0) is marginal, not stable.
   const Eigen::VectorXcd ev = Eigen::EigenSolver<Eigen::MatrixXd>(L).eigenvalues();
   if (sampled) {
-    const double rho = ev.cwiseAbs().maxCoeff();
-    Check s = Compare("loop_stability", at, quantity, rho, "<", 1.0, "1");
-    s.note = "sampled at " + Num(opt.sample_rate) + " Hz with zero-order hold, linearised at xi*; "
-             "slowest decay rate " + Num(-std::log(rho) * opt.sample_rate) + " 1/s";
+    const double rho = ev.cwiseAbs().maxCoeff(), rate = -std::log(rho) * opt.sample_rate;
+    Check s = Compare("loop_stability", at, "1 - spectral radius", 1.0 - rho, ">", kMarginal, "1");
+    s.note = "spectral radius " + Num(rho, 10) + ", sampled at " + Num(opt.sample_rate) +
+             " Hz with the zero-order hold (exact; the simulator's RK4 approximates it), linearised at "
+             "xi*; slowest mode " + (rate > 0 ? "decays at " + Num(rate) : "grows at " + Num(-rate)) + " 1/s";
+    if (s.status == CheckStatus::kFail && rho < 1.0) s.note += "; marginal within numerical precision";
     return s;
   }
-  Check s = Compare("loop_stability", at, quantity, ev.real().maxCoeff(), "<", 0.0, "1/s");
+  const double re = ev.real().maxCoeff();
+  Check s = Compare("loop_stability", at, "-max Re(eigenvalue)", -re, ">", kMarginal, "1/s");
   s.note = "continuous controller, linearised at xi*";
+  if (s.status == CheckStatus::kFail && re < 0.0) s.note += "; marginal within numerical precision";
   return s;
 }
 
-// loop_stability at every target; the line of the one with the least margin.
-void CheckLoopStability(const Plant& plant, const Controller& c, const std::vector<VerifyTarget>& targets,
-                        const VerifyOptions& opt, std::vector<Check>& out) {
+// A per-target check at every target: the line of the one with the least margin.
+Check LeastMargin(const std::vector<VerifyTarget>& targets,
+                  const std::function<Check(const VerifyTarget&)>& check) {
   Check worst;
   for (std::size_t k = 0; k < targets.size(); ++k) {
-    Check s = LoopStability(plant, c, targets[k].q_a, opt);
+    const Check s = check(targets[k]);
     if (k == 0 || s.status == CheckStatus::kSkipped || !(s.margin >= worst.margin)) worst = s;
     if (s.status == CheckStatus::kSkipped) break;
   }
   if (targets.size() > 1) worst.note += "; the least margin of " + std::to_string(targets.size()) + " targets";
-  out.push_back(worst);
+  return worst;
 }
 
 // ---- energy_decrease -------------------------------------------------------------------------
@@ -755,8 +778,49 @@ void CheckPidGains(const Plant& plant, const Controller& c, const VerifyOptions&
     if (opt.mode == SimMode::kSampled) {
       out.push_back(Compare("derivative_filter", joint, "cut-off", c.derivative_cutoff[i], "<",
                             M_PI * opt.sample_rate, "rad/s", "Nyquist pi f_s"));
+    } else {
+      out.push_back(Skipped("derivative_filter", joint, "cut-off", "a continuous controller has no Nyquist limit"));
     }
   }
+}
+
+// The PID's static balance without dry friction: links at rest (grad_{q_u} V_f = 0), and per
+// motor e_i = 0 where the integral acts (G_I > 0), else grad_{q_a,i} V_f = -G_P,i e_i.
+Check PidEquilibrium(const Plant& plant, const Controller& c, const VerifyTarget& t) {
+  const int n = plant.n(), l = plant.l();
+  const Vec q_star = FullTarget(plant, t);
+  const std::string at = "q_a*=" + VecText(t.q_a), pu = plant.PositionUnit();
+  auto balance = [&](const Eigen::VectorXd& x) {
+    const Vec q = x;
+    const Vec g = PotentialGradientF(plant, q);
+    Eigen::VectorXd r(n);
+    r.head(l) = g.head(l);
+    for (int i = 0; i < plant.m(); ++i) {
+      const double e = q[l + i] - t.q_a[i];
+      r[l + i] = c.G_I[i] > 0.0 ? e : g[l + i] + c.G_P[i] * e;
+    }
+    return r;
+  };
+  Eigen::VectorXd z = q_star;
+  const bool found = NewtonRoot(balance, z);
+  const double offset = found ? (z - Eigen::VectorXd(q_star)).cwiseAbs().maxCoeff() : kInf;
+  Check k = Compare("equilibrium", at, "|q_eq - q*| without dry friction", offset, "<=", kOffsetTolerance, pu);
+  if (!found) {
+    k.note = "Newton's method found no static balance near q*";
+  } else if (k.status == CheckStatus::kFail) {
+    std::string causes;
+    const Vec g = PotentialGradientF(plant, q_star);
+    for (int i = 0; i < n; ++i) {
+      if (std::abs(g[i]) > kGradientTolerance) {
+        causes += (causes.empty() ? "" : "; ") + plant.coordinates[i] + ": " + ForceCauses(plant, q_star, i);
+      }
+    }
+    k.note = "the loop settles at q - q* = " + VecText(Vec(z - Eigen::VectorXd(q_star))) + " " + pu + " (" +
+             causes + "; no integral action where G_I = 0)";
+  } else {
+    k.note = "integral action or no constant force";
+  }
+  return k;
 }
 
 std::vector<Vec> QaTargets(const std::vector<VerifyTarget>& targets) {
@@ -787,8 +851,9 @@ VerifyReport Verify(const Plant& plant, const Controller& controller,
   if (controller.type == ControllerType::kPid) {
     CheckPidGains(plant, controller, options, out);
     for (const VerifyTarget& t : targets) CheckAssignable(plant, t, "q_a*=" + VecText(t.q_a), out);
+    out.push_back(LeastMargin(targets, [&](const VerifyTarget& t) { return PidEquilibrium(plant, controller, t); }));
     CheckPidRegime(plant, controller, scenarios, options, out);
-    CheckLoopStability(plant, controller, targets, options, out);
+    out.push_back(LeastMargin(targets, [&](const VerifyTarget& t) { return LoopStability(plant, controller, t.q_a, options); }));
     out.push_back(Skipped("energy_decrease", "all", "H_d",
                           "a PID has no H_d: Theorem 1 does not apply"));
     return report;
@@ -805,7 +870,7 @@ VerifyReport Verify(const Plant& plant, const Controller& controller,
     out.push_back(Skipped("input_regime", "all", "|u|",
                           "bounded by construction: (32), see input_bound"));
   }
-  CheckLoopStability(plant, controller, targets, options, out);
+  out.push_back(LeastMargin(targets, [&](const VerifyTarget& t) { return LoopStability(plant, controller, t.q_a, options); }));
   CheckEnergy(plant, controller, QaTargets(targets), options, out);
   return report;
 }

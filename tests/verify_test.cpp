@@ -152,8 +152,17 @@ TEST(Verify, C2AtItsBoundary) {
   EXPECT_EQ(StatusOf(p, MakeLag(g), "C2", "*", "lambda_min"), CheckStatus::kFail);
   // phi_1 is no longer strictly convex: C3's argument does not hold, and the line says why.
   const VerifyReport r = Verify(p, MakeLag(g), {V2(1.0, -1.0)}, Quick());
-  EXPECT_EQ(Find(r, "C3", "*").status, CheckStatus::kFail);
-  EXPECT_NE(Find(r, "C3", "*").note.find("K_P of motor1 is -0.001"), std::string::npos);
+  const Check& c3 = Find(r, "C3", "*");
+  EXPECT_EQ(c3.status, CheckStatus::kFail);
+  EXPECT_EQ(c3.quantity, "least curvature of phi_1 (motor1)");
+  EXPECT_DOUBLE_EQ(c3.value, -1e-3);
+  EXPECT_NE(c3.note.find("does not establish (16)"), std::string::npos);
+  // K_P = 0 exactly: the Hessian's smallest eigenvalue is 0, which central differences give as a
+  // few 1e-16; it must not pass as positive.
+  g.K_P[0] = 0.0;
+  const Check& zero = Find(Verify(p, MakeLag(g), {V2(1.0, -1.0)}, Quick()), "C2", "*", "lambda_min");
+  EXPECT_LT(std::abs(zero.value), 1e-12);
+  EXPECT_EQ(zero.status, CheckStatus::kFail);
 }
 
 TEST(Verify, SaturatedLawBoundsAtTheirBoundary) {
@@ -248,7 +257,7 @@ TEST(Verify, C2AndC3FailOnALoadedAxisWithTheOffsetTheLagHolds) {
   EXPECT_DOUBLE_EQ(grad.value, load);  // |grad V(q*)| = load
   // The loop settles where K_P e = load (x_c = e): the offset load / K.
   EXPECT_NE(grad.note.find("load_force 0.5 N m"), std::string::npos) << grad.note;
-  EXPECT_NE(grad.note.find("holds q - q* = (0.25) rad"), std::string::npos) << grad.note;
+  EXPECT_NE(grad.note.find("settles at q - q* = (0.25) rad"), std::string::npos) << grad.note;
   const Check& c3 = Find(r, "C3", "*");
   EXPECT_EQ(c3.status, CheckStatus::kFail);
   EXPECT_NEAR(c3.value, load / 2.0, 1e-12);
@@ -283,7 +292,7 @@ TEST(Verify, ASaturatedLawThatCannotHoldTheLoadHasNoEquilibrium) {
   const LagGains g = GainsFromShape({test::V1(2.0), test::V1(0.5), test::V1(1.5)});
   const Controller sat = MakeSaturatedLag(g, test::V1(0.2), test::V1(0.2), test::V1(1.0), test::V1(1.0));
   const VerifyReport r = Verify(LoadedAxis(0.5), sat, {test::V1(1.0)}, Quick());
-  EXPECT_NE(Find(r, "C2", "*", "|grad").note.find("cannot hold the constant force"), std::string::npos);
+  EXPECT_NE(Find(r, "C2", "*", "|grad").note.find("may not be able to hold the constant force"), std::string::npos);
   EXPECT_EQ(Find(r, "C3", "*").status, CheckStatus::kFail);
   EXPECT_FALSE(std::isfinite(Find(r, "C3", "*").value));
   // With alpha_1 = 0.3 (0.6 N m > 0.5) it rests at tanh(b1 e) = load / (K_P a1): e = atanh(5/6).
@@ -391,7 +400,83 @@ TEST(Verify, PidInputRegimeIsThePeakCommandedInput) {
   // A step small enough for the limits passes.
   const Check& small = Find(Verify(p, pid, {V2(0.01, -0.01)}, Quick()), "input_regime", "*");
   EXPECT_EQ(small.status, CheckStatus::kPass);
-  EXPECT_NEAR(small.value * 0.35, 0.04, 0.01);
+  EXPECT_GE(small.value, 4.0 * 0.01 / 0.35);  // at least u(0) = G_P |e0| on motor 2
+  EXPECT_LE(small.value, 1.0);
+  // A derivative kick at a set-point change that falls between two recorded milliseconds is
+  // still seen: at 4 kHz every sample is recorded. u jumps by G_D w_c delta = 0.08 * 3000 * 0.01.
+  Plant axis = MakeSingleAxis(JointKind::kRevolute, 0.02, 0.05);
+  axis.actuator.limit = test::V1(2.0);
+  const Controller pd = MakePid(test::V1(2.0), test::V1(0.08), test::V1(0.0), test::V1(3000.0), axis.actuator.limit);
+  VerifyOptions fast = Quick();
+  fast.sample_rate = 4000.0;
+  Scenario kick;
+  kick.name = "kick";
+  kick.type = ScenarioType::kSetPoints;
+  kick.duration = 1.0;
+  kick.set_points = {{0.0, test::V1(0.0)}, {0.50025, test::V1(0.01)}};
+  kick.target = test::V1(0.01);
+  const Check& k = Find(Verify(axis, pd, {{test::V1(0.01), Vec()}}, {kick}, fast), "input_regime", "kick");
+  EXPECT_GT(k.value, 0.08 * 3000 * 0.01 / 2.0 * 0.9);
+  EXPECT_EQ(k.status, CheckStatus::kFail);
+}
+
+TEST(Verify, PidEquilibriumGivesTheOffsetAPdHoldsAgainstALoad) {
+  Plant axis = LoadedAxis(0.5);
+  const Controller pd = MakePid(test::V1(2.0), test::V1(0.1), test::V1(0.0), test::V1(300.0), axis.actuator.limit);
+  const Check& e = Find(Verify(axis, pd, {test::V1(0.1)}, Quick()), "equilibrium", "*");
+  EXPECT_EQ(e.status, CheckStatus::kFail);
+  EXPECT_NEAR(e.value, 0.5 / 2.0, 1e-12);  // load / G_P
+  // With integral action the offset is gone.
+  const Controller pid = MakePid(test::V1(2.0), test::V1(0.1), test::V1(0.5), test::V1(300.0), axis.actuator.limit);
+  const Check& i = Find(Verify(axis, pid, {test::V1(0.1)}, Quick()), "equilibrium", "*");
+  EXPECT_EQ(i.status, CheckStatus::kPass);
+  EXPECT_EQ(i.value, 0.0);
+}
+
+TEST(Verify, LagInputRegimeSkipsWhatItsArgumentDoesNotCover) {
+  // A clamp scenario keeps H_d(0): the clamp only lowers Hbar while the plant is held.
+  const Plant p = Rig();
+  const Controller c = LagWithRc2(833.3333);
+  Scenario clamp;
+  clamp.name = "clamp";
+  clamp.type = ScenarioType::kClamp;
+  clamp.release_time = 2.0;
+  clamp.target = V2(0.1, -0.1);
+  Scenario step = clamp;
+  step.name = "step";
+  step.type = ScenarioType::kStep;
+  step.release_time = 0.0;
+  const VerifyReport r = Verify(p, c, {{V2(0.1, -0.1), Vec()}}, {clamp, step}, Quick());
+  EXPECT_EQ(Find(r, "input_regime", "clamp").value, Find(r, "input_regime", "step").value);
+  EXPECT_EQ(Find(r, "input_regime", "clamp").status, CheckStatus::kPass);
+  // An external force step is outside the model.
+  Scenario force = step;
+  force.name = "push";
+  force.type = ScenarioType::kForceStep;
+  force.force_coordinate = 0;
+  force.force = 0.1;
+  force.force_time = 1.0;
+  EXPECT_EQ(Find(Verify(p, c, {{V2(0.1, -0.1), Vec()}}, {force}, Quick()), "input_regime", "push").status,
+            CheckStatus::kSkipped);
+  // Constant forces break V(q) >= V(q*), on which the bound rests.
+  const Check& loaded = Find(Verify(LoadedAxis(0.5), AxisLag(), {test::V1(0.1)}, Quick()), "input_regime", "*");
+  EXPECT_EQ(loaded.status, CheckStatus::kSkipped);
+  EXPECT_NE(loaded.note.find("constant forces"), std::string::npos);
+}
+
+TEST(Verify, GainChecksReportTheirMargins) {
+  Plant p = Rig();
+  const Controller s = SatLag();
+  const VerifyReport r = Verify(p, s, {V2(1.0, -1.0)}, Quick());
+  EXPECT_DOUBLE_EQ(Find(r, "positive", "motor1", "K_P").margin, 0.15);
+  EXPECT_NEAR(Find(r, "lag", "motor1").margin, 0.7, 1e-12);
+  const Vec bound = s.SaturationBound();
+  EXPECT_NEAR(Find(r, "input_bound", "motor2").margin, 0.35 - bound[1], 1e-15);
+  const LagGains lin = s.Linearised();
+  EXPECT_NEAR(Find(r, "linearised_lag", "motor1").margin, lin.K_P[0] - lin.K_I[0], 1e-15);
+  const Controller pid = MakePid(V2(1.5, 4), V2(1, 2), V2(0.4, 1), V2(100, 200), p.actuator.limit);
+  EXPECT_NEAR(Find(Verify(p, pid, {V2(1.0, -1.0)}, Quick()), "derivative_filter", "motor2").margin,
+              M_PI * 1000 - 200, 1e-9);
 }
 
 TEST(Verify, LoopStabilityAgreesWithTheClosedFormOfALagOnAnAxis) {
@@ -408,10 +493,41 @@ TEST(Verify, LoopStabilityAgreesWithTheClosedFormOfALagOnAnAxis) {
   VerifyOptions cont = Quick();
   cont.mode = SimMode::kContinuous;
   const Check& c = Find(Verify(p, AxisLag(), {test::V1(1.0)}, cont), "loop_stability", "*");
-  EXPECT_NEAR(c.value, expected, 1e-6 * std::abs(expected));
+  EXPECT_NEAR(c.value, -expected, 1e-6 * std::abs(expected));  // value -max Re(lambda)
+  EXPECT_NEAR(c.margin, -expected - 1e-10, 1e-6 * std::abs(expected));
   // Sampled at 1 kHz the slowest mode is the same to first order in the period: rho ~ exp(lambda T).
   const Check& s = Find(Verify(p, AxisLag(), {test::V1(1.0)}, Quick()), "loop_stability", "*");
-  EXPECT_NEAR(std::log(s.value) * 1000.0, expected, 1e-2 * std::abs(expected));
+  EXPECT_NEAR(std::log(1.0 - s.value) * 1000.0, expected, 1e-2 * std::abs(expected));
+}
+
+// Proportional control of J s^2 + d s sampled with the zero-order hold: the closed form of the
+// critical gain (Jury's test on the discrete characteristic polynomial), passed just below and
+// failed just above. A one-sample timing slip or a wrong hold would move it.
+TEST(Verify, LoopStabilityMeetsTheCriticalGainOfASampledProportionalLoop) {
+  const double J = 0.02, d = 0.05, T = 1e-3, a = d / J, beta = std::exp(-a * T);
+  // G(z) = (b1 z + b0) / (d (z - 1)(z - beta)), b1 = T - (1 - beta)/a, b0 = (1 - beta)/a - T beta.
+  const double b1 = T - (1 - beta) / a, b0 = (1 - beta) / a - T * beta;
+  // Boundaries: a root at z = -1, K = 2 d (1 + beta)/(b1 - b0); complex roots on |z| = 1,
+  // K = d (1 - beta)/b0.
+  const double k_crit = std::min(2 * d * (1 + beta) / (b1 - b0), d * (1 - beta) / b0);
+  Plant p = MakeSingleAxis(JointKind::kRevolute, J, d);
+  for (double f : {0.999, 1.001}) {
+    const Controller pid = MakePid(test::V1(f * k_crit), test::V1(0.0), test::V1(0.0), test::V1(100.0),
+                                   test::V1(std::numeric_limits<double>::infinity()));
+    const Check& s = Find(Verify(p, pid, {test::V1(1.0)}, Quick()), "loop_stability", "*");
+    EXPECT_EQ(s.status, f < 1 ? CheckStatus::kPass : CheckStatus::kFail) << s.note;
+    EXPECT_LT(std::abs(s.value), 1e-3);  // near the boundary either way
+  }
+}
+
+TEST(Verify, LoopStabilityCallsAMarginalLoopMarginal) {
+  // A PD without position gain leaves the position mode at exactly |z| = 1.
+  Plant p = MakeSingleAxis(JointKind::kRevolute, 0.02, 0.05);
+  const Controller pd0 = MakePid(test::V1(0.0), test::V1(0.5), test::V1(0.0), test::V1(300.0),
+                                 test::V1(std::numeric_limits<double>::infinity()));
+  const Check& s = Find(Verify(p, pd0, {test::V1(1.0)}, Quick()), "loop_stability", "*");
+  EXPECT_EQ(s.status, CheckStatus::kFail);
+  EXPECT_LT(std::abs(s.value), 1e-10);
 }
 
 TEST(Verify, LoopStabilityFailsASampledPidThatDiverges) {
@@ -421,7 +537,8 @@ TEST(Verify, LoopStabilityFailsASampledPidThatDiverges) {
   const Controller pid = MakePid(V2(1.5, 4), V2(1, 20), V2(0.4, 1), V2(100, 1000), V2(1e3, 1e3));
   const Check& s = Find(Verify(p, pid, {V2(1.0, -1.0)}, Quick()), "loop_stability", "*");
   EXPECT_EQ(s.status, CheckStatus::kFail);
-  EXPECT_GT(s.value, 1.0);
+  EXPECT_LT(s.value, -0.1);  // 1 - spectral radius: |z| > 1.1, growth in a few samples
+  EXPECT_NE(s.note.find("grows at"), std::string::npos) << s.note;
   VerifyOptions cont = Quick();
   cont.mode = SimMode::kContinuous;
   EXPECT_EQ(Find(Verify(p, pid, {V2(1.0, -1.0)}, cont), "loop_stability", "*").status, CheckStatus::kPass);
@@ -436,22 +553,23 @@ TEST(Verify, LoopStabilityFailsASampledPidThatDiverges) {
   const Controller paper = MakePid(V2(1.5, 4), V2(1, 2), V2(0.4, 1), V2(100, 100), V2(1e3, 1e3));
   const Check& ok = Find(Verify(p, paper, {V2(1.0, -1.0)}, Quick()), "loop_stability", "*");
   EXPECT_EQ(ok.status, CheckStatus::kPass);
-  EXPECT_LT(ok.value, 1.0);
+  EXPECT_GT(ok.value, 1e-4);
 }
 
 TEST(Verify, FailuresReadAsTrueStatements) {
   const VerifyReport r = Verify(Rig(), LagWithRc2(7.0), {V2(1.0, -1.0)}, Quick());
   const std::string table = VerifyTable(r, {});
-  for (const Check& c : r.checks) {
-    if (c.status != CheckStatus::kFail) continue;
-    EXPECT_NE(table.find(c.quantity + " = "), std::string::npos);
-  }
-  EXPECT_NE(table.find("R_c = 7 rad/(N m s) is not > 1/D_a"), std::string::npos) << table;
-  EXPECT_EQ(table.find("R_c = 7 rad/(N m s) > 1/D_a"), std::string::npos) << table;
-  // A value within 1e-7 of its bound is printed with the digits that tell them apart.
+  EXPECT_NE(table.find("R_c = 7 rad/(N m s) is not > 1/D_a = 7.14286 rad/(N m s), margin -0.142857"),
+            std::string::npos) << table;
+  EXPECT_NE(table.find("lambda_min([[D, G], [G^T, R_c]]) = -0.00280002 is not > 0, margin -0.00280002"),
+            std::string::npos) << table;
+  // A passing line states the relation plainly.
+  EXPECT_NE(table.find("R_c = 8.92857 rad/(N m s) > 1/D_a = 3.33333 rad/(N m s), margin 5.59524"),
+            std::string::npos) << table;
+  // A value within 1e-8 of its bound is printed with the digits that tell them apart.
   const VerifyReport close = Verify(Rig(), LagWithRc2((1.0 / 0.14) * (1 + 1e-8)), {V2(1.0, -1.0)}, Quick());
   const std::string t2 = VerifyTable(close, {});
-  EXPECT_EQ(t2.find("R_c = 7.14286 rad/(N m s) > 1/D_a = 7.14286"), std::string::npos) << t2;
+  EXPECT_NE(t2.find("R_c = 7.1428572 rad/(N m s) > 1/D_a = 7.1428571 rad/(N m s)"), std::string::npos) << t2;
 }
 
 TEST(Verify, UnknownExpectedFailureIsAnInputErrorNamingIt) {

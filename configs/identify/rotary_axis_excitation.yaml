@@ -6,6 +6,7 @@ description: rotary axis excitation under PD
 plant: ../plants/rotary_axis.yaml
 expected_failures:  # checks this file is known to fail, and why (pbtune verify)
   input_regime: "the PD's derivative kicks at set-point changes exceed the 2 N m limit: the clamp acts, on purpose"
+  equilibrium: "a PD (G_I = 0) holds the axis' friction bias 0.005 N m as an offset 0.005/G_P = 2.5 mrad"
 controller:
   type: pid
   G_P: [2.0]              # N m/rad

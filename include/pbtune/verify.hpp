@@ -21,7 +21,8 @@
 //                   (it is grad V_f(q*): Hbar has zero gradient at e = 0, x_c = 0); when it
 //                   fails, the line gives the offset the loop holds instead (the critical point
 //                   of H_d, by Newton's method) and its cause; (b) lambda_min(Hess H_d(xi*)) > 0
-//                   (central second differences, step 1e-4). (a) and (b) make xi* a strict,
+//                   (central second differences, step 1e-4; below their error bound, 1e-7 (1 +
+//                   |H_d(xi*)|) + 1e-9 max|Hess|, it counts as 0). (a) and (b) make xi* a strict,
 //                   hence isolated, local minimum.
 //   C3              per target, (16) by the argument of the paper's Corollary 1: where
 //                   Hdot_d = 0 under C1, p = 0 and grad_{x_c} H_d = 0 (x_c = e), and pdot = 0
@@ -29,28 +30,34 @@
 //                   ||e||^2_{K_P} for (22), the log cosh term of (30)). For pbtune's families
 //                   W is strictly convex (V_f quadratic with K_s > 0, or linear; phi_1 strictly
 //                   convex iff K_P > 0, and alpha_1 beta_1 > 0 for (30)), so it has at most one
-//                   critical point: C3 holds iff W is strictly convex and that point is q*.
-//                   The margin is the distance of the critical point from q*.
+//                   critical point: C3 holds if W is strictly convex and that point is q* (the
+//                   margin is its distance from q*); it fails when the point is elsewhere (the
+//                   invariant set is not xi*) and is not established when W is not convex.
 //   input_regime    per scenario, whether the input stays exactly (11) (no clamp acts), which
 //                   Theorems 1-2 assume. Lag: with C1 and V_f(q) >= V_f(q*), H_d(t) <= c along
 //                   the ideal loop and |u_i| <= sqrt(2 c (K_P,i + K_I,i)), so every state with
 //                   H_d <= c_max = min_i U_max,i^2 / (2 (K_P,i + K_I,i)) keeps u inside the
-//                   limits. c is H_d at the start (a clamp only lowers it); at a set-point change
-//                   by delta, c grows to (sqrt(c) + sqrt(1/2 sum (K_P + K_I) delta^2))^2. PID:
-//                   the peak commanded |u| / U_max of the scenario simulated without limits on
-//                   the model without friction. The saturated law is bounded by construction
-//                   ((32), input_bound). Skipped without actuator limits.
+//                   limits, on the continuous ideal loop (a sufficient condition). c is H_d at
+//                   the start (a clamp only lowers it); at a set-point change by delta, c grows
+//                   to (sqrt(c) + sqrt(1/2 sum (K_P + K_I) delta^2))^2. PID: the peak commanded
+//                   |u| / U_max of the scenario simulated (every sample recorded) without limits
+//                   and friction. The saturated law is bounded by construction ((32),
+//                   input_bound). Skipped without actuator limits.
 //   loop_stability  the closed loop linearised at xi* (without dry friction and quantisation,
 //                   which are not differentiable) as the simulator runs it: sampled at the
 //                   controller rate with the input held (zero-order hold: the plant's exact
-//                   discretisation, the controller's Advance), spectral radius < 1; in
-//                   continuous mode the largest real part of the eigenvalues < 0. Every family.
+//                   discretisation, the controller's Advance): 1 - spectral radius > 1e-10 (closer
+//                   is marginal within the precision of the central-difference Jacobians); in
+//                   continuous mode -max Re(eigenvalue) > 1e-10. Every family; a controller state
+//                   that reaches neither u nor another state (a PID's integral, G_I = 0) is left out.
+//   equilibrium     PID, per target: the static balance without dry friction (links at rest,
+//                   e_i = 0 where G_I,i > 0, else grad_{q_a,i} V_f = -G_P,i e_i) is q*.
 //   energy_decrease a falsification test, not a proof: on the ideal model (continuous RK4, no
 //                   dry friction, no clamp), a step to each target and seeded random initial
 //                   states; H_d never rises above its running minimum by more than
 //                   tol = energy_rel_tolerance * max_t |H_d| + 1e-12 J.
 // PID: positive (G >= 0, cut-off > 0), derivative_filter (cut-off below the Nyquist frequency
-// pi f_s), assignable, input_regime, loop_stability; energy_decrease is skipped (no H_d).
+// pi f_s), assignable, equilibrium, input_regime, loop_stability; energy_decrease is skipped.
 #pragma once
 
 #include <string>
