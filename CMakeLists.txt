@@ -41,6 +41,7 @@ add_library(pbtune
   src/identify.cpp
   src/identify_config.cpp
   src/identify_output.cpp
+  src/export.cpp
 )
 add_library(pbtune::pbtune ALIAS pbtune)
 target_include_directories(pbtune PUBLIC
@@ -64,6 +65,7 @@ add_executable(pbtune_cli
   src/cli/verify_command.cpp
   src/cli/tune_command.cpp
   src/cli/identify_command.cpp
+  src/cli/export_command.cpp
 )
 set_target_properties(pbtune_cli PROPERTIES OUTPUT_NAME pbtune)
 target_link_libraries(pbtune_cli PRIVATE pbtune CLI11::CLI11 nlohmann_json::nlohmann_json
@@ -86,12 +88,77 @@ if(PBTUNE_BUILD_TESTS)
   if(TARGET cli_test)
     add_dependencies(cli_test pbtune_cli)
   endif()
+
+  # The export (issue 13): every shipped design is exported as C by the CLI at build time and
+  # compiled as strict C99; export_test drives each with the simulator's measurements.
+  enable_language(C)
+  set(PBTUNE_EXPORT_DESIGNS
+    configs/gains/paper_exp1_red configs/gains/paper_exp2_pid configs/gains/tuned_lag
+    configs/gains/tuned_pid configs/gains/tuned_pid_antiwindup configs/gains/tuned_satlag
+    configs/paper/exp1_blue configs/paper/exp1_red configs/paper/exp2_pid configs/paper/exp2_satlag
+    configs/identify/quanser_2dsfj_excitation configs/identify/rotary_axis_excitation
+    tests/data/export_pid_clamping tests/data/export_substeps)
+  file(GLOB PBTUNE_EXPORT_INPUTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/configs/*/*.yaml
+       ${CMAKE_CURRENT_SOURCE_DIR}/tests/data/*.yaml)
+  set(PBTUNE_EXPORT_DIR ${CMAKE_CURRENT_BINARY_DIR}/export)
+  set(PBTUNE_EXPORT_C)
+  foreach(design IN LISTS PBTUNE_EXPORT_DESIGNS)
+    get_filename_component(stem ${design} NAME)
+    set(out ${PBTUNE_EXPORT_DIR}/${stem})
+    add_custom_command(OUTPUT ${out}.h ${out}.c
+      COMMAND pbtune_cli export ${CMAKE_CURRENT_SOURCE_DIR}/${design}.yaml --format c -o ${out}.h
+      DEPENDS pbtune_cli ${PBTUNE_EXPORT_INPUTS}
+      COMMENT "pbtune export ${design}.yaml --format c"
+      VERBATIM)
+    list(APPEND PBTUNE_EXPORT_C ${out}.c)
+  endforeach()
+  add_library(pbtune_exported_c STATIC ${PBTUNE_EXPORT_C})
+  set_target_properties(pbtune_exported_c PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
+                        C_EXTENSIONS OFF)
+  target_compile_options(pbtune_exported_c PRIVATE -std=c99 -Wall -Wextra -Werror -Wpedantic
+                         -Wshadow -Wconversion)
+  target_include_directories(pbtune_exported_c PUBLIC ${PBTUNE_EXPORT_DIR})
+  target_link_libraries(pbtune_exported_c PUBLIC m)
+  add_executable(export_test tests/export_test.cpp)
+  target_link_libraries(export_test PRIVATE pbtune pbtune_exported_c GTest::gtest_main yaml-cpp
+                        pbtune_warnings)
+  target_compile_definitions(export_test PRIVATE
+    PBTUNE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+    PBTUNE_CLI="$<TARGET_FILE:pbtune_cli>"
+    PBTUNE_C_COMPILER="${CMAKE_C_COMPILER}")
+  add_dependencies(export_test pbtune_cli)
+  gtest_discover_tests(export_test DISCOVERY_TIMEOUT 60)
 endif()
 
 if(PBTUNE_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
+  # The exported C step (issue 13) on synthetic 6-joint coefficients (no 6-DoF plant exists).
+  enable_language(C)
+  add_executable(pbtune_export_synth bench/export_synth.cpp)
+  target_link_libraries(pbtune_export_synth PRIVATE pbtune pbtune_warnings)
+  set(PBTUNE_SYNTH_DIR ${CMAKE_CURRENT_BINARY_DIR}/export_synth)
+  set(PBTUNE_SYNTH_C)
+  set(PBTUNE_SYNTH_OUT)
+  foreach(law synth6_lag synth6_satlag synth6_pid synth6_pid_backcalc)
+    list(APPEND PBTUNE_SYNTH_C ${PBTUNE_SYNTH_DIR}/${law}.c)
+    list(APPEND PBTUNE_SYNTH_OUT ${PBTUNE_SYNTH_DIR}/${law}.c ${PBTUNE_SYNTH_DIR}/${law}.h)
+  endforeach()
+  add_custom_command(OUTPUT ${PBTUNE_SYNTH_OUT}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${PBTUNE_SYNTH_DIR}
+    COMMAND pbtune_export_synth ${PBTUNE_SYNTH_DIR}
+    DEPENDS pbtune_export_synth
+    COMMENT "synthetic 6-joint C exports for the benchmark"
+    VERBATIM)
+  add_library(pbtune_synth_c STATIC ${PBTUNE_SYNTH_C})
+  set_target_properties(pbtune_synth_c PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
+                        C_EXTENSIONS OFF)
+  target_compile_options(pbtune_synth_c PRIVATE -Wall -Wextra -Werror -Wpedantic)
+  target_include_directories(pbtune_synth_c PUBLIC ${PBTUNE_SYNTH_DIR})
+  target_link_libraries(pbtune_synth_c PUBLIC m)
+
   add_executable(pbtune_bench bench/main.cpp bench/simulate_bench.cpp bench/tune_bench.cpp
-               bench/identify_bench.cpp)
-  target_link_libraries(pbtune_bench PRIVATE pbtune benchmark::benchmark pbtune_warnings)
+               bench/identify_bench.cpp bench/export_bench.cpp)
+  target_link_libraries(pbtune_bench PRIVATE pbtune pbtune_synth_c benchmark::benchmark
+                        pbtune_warnings)
   target_compile_definitions(pbtune_bench PRIVATE PBTUNE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 endif()

@@ -366,8 +366,8 @@ bool LoadGainFilePlant(const std::string& path, Plant& plant, std::string& plant
 GainFile LoadGainFile(const std::string& path, const Plant& plant, GainRules rules) {
   const YamlNode root = YamlNode::LoadFile(path);
   // derived, margins, cost and provenance are what a tuner reports; they are read back as text.
-  root.CheckKeys({"description", "plant", "controller", "target", "expected_failures", "derived",
-                  "margins", "cost", "provenance"});
+  root.CheckKeys({"description", "plant", "controller", "target", "sample_rate",
+                  "expected_failures", "derived", "margins", "cost", "provenance"});
   GainFile g;
   g.path = path;
   if (auto p = root.Find("plant")) {
@@ -375,6 +375,11 @@ GainFile LoadGainFile(const std::string& path, const Plant& plant, GainRules rul
   }
   g.controller = ParseController(root.Child("controller"), plant, rules);
   if (auto t = root.Find("target")) g.target = t->Vector(plant.m(), plant.PositionUnit());
+  if (auto r = root.Find("sample_rate")) {
+    g.sample_rate = r->Number();
+    if (!(g.sample_rate > 0.0)) r->Fail("sample_rate must be a positive number of Hz");
+  }
+  if (auto d = root.Find("description")) g.description = d->String();
   if (auto e = root.Find("expected_failures")) g.expected_failures = ParseExpectedFailures(*e);
   return g;
 }
@@ -397,7 +402,9 @@ SimulateConfig LoadSimulateConfig(const std::string& path, GainRules rules) {
   SimulateConfig cfg;
   cfg.path = path;
   cfg.plant = ParsePlantEntry(root.Child("plant", "a plant file path"), cfg.plant_path);
-  cfg.controller = ParseControllerEntry(root.Child("controller"), cfg.plant, rules);
+  const YamlNode controller = root.Child("controller");
+  if (controller.IsScalar()) cfg.controller_path = ResolvePath(path, controller.String());
+  cfg.controller = ParseControllerEntry(controller, cfg.plant, rules);
   if (auto e = root.Find("expected_failures")) cfg.expected_failures = ParseExpectedFailures(*e);
   if (auto sim = root.Find("simulation")) cfg.options = ParseOptions(*sim);
   if (auto met = root.Find("metrics")) cfg.metrics = ParseMetricOptions(*met);

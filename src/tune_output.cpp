@@ -120,6 +120,10 @@ std::string TunedGainFile(const TuneSpec& spec, const TuneResult& r, const std::
   }
   out << YAML::EndMap << YAML::Comment("actuator limits in " + fu);
   EmitVec(out, "target", spec.scenarios.front().scenario.target, pu + ", q_a* for verify");
+  if (spec.simulation.mode == SimMode::kSampled) {
+    out << YAML::Key << "sample_rate" << YAML::Value << Exact(spec.simulation.sample_rate)
+        << YAML::Comment("Hz, the controller rate the gains were tuned at");
+  }
 
   out << YAML::Key << "controller" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "type" << YAML::Value << ToString(c.type);

@@ -3,6 +3,7 @@
 description: Exp. 1 red, lag compensator (22)
 plant: ../plants/quanser_2dsfj.yaml
 target: [1.0, -1.0]    # rad, q_a* at which verify evaluates C2 and the energy certificate
+sample_rate: 1000      # Hz, the controller rate of the rig-like configs (1 kHz, zero-order hold)
 controller:
   type: lag
   K: [0.4, 0.6]        # N m/rad

@@ -2,6 +2,7 @@
 # Units: G_P in N m/rad, G_D in N m s/rad, G_I in N m/(rad s), cut-off in rad/s.
 description: Exp. 2 PID baseline
 plant: ../plants/quanser_2dsfj.yaml
+sample_rate: 1000      # Hz, the controller rate of the rig-like configs (1 kHz, zero-order hold)
 controller:
   type: pid
   G_P: [1.5, 4.0]      # N m/rad

@@ -3,6 +3,7 @@
 description: tuned by pbtune tune configs/tune/quanser_2dsfj_lag.yaml
 plant: {file: ../plants/quanser_2dsfj.yaml, actuator_limit: [0.5, 0.35]}  # actuator limits in N m
 target: [1, -1]  # rad, q_a* for verify
+sample_rate: 1000  # Hz, the controller rate the gains were tuned at
 controller:
   type: lag
   K: [1.1493338901694594, 2.151344349889591]  # N m/rad

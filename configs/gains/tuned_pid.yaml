@@ -3,6 +3,7 @@
 description: tuned by pbtune tune configs/tune/quanser_2dsfj_pid.yaml
 plant: {file: ../plants/quanser_2dsfj.yaml, actuator_limit: [0.5, 0.35]}  # actuator limits in N m
 target: [1, -1]  # rad, q_a* for verify
+sample_rate: 1000  # Hz, the controller rate the gains were tuned at
 controller:
   type: pid
   G_P: [3.2431284529756095, 14.674634252877105]  # N m/rad

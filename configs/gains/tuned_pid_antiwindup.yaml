@@ -3,6 +3,7 @@
 description: tuned by pbtune tune configs/tune/quanser_2dsfj_pid_antiwindup.yaml
 plant: {file: ../plants/quanser_2dsfj.yaml, actuator_limit: [0.5, 0.35]}  # actuator limits in N m
 target: [1, -1]  # rad, q_a* for verify
+sample_rate: 1000  # Hz, the controller rate the gains were tuned at
 controller:
   type: pid
   G_P: [4.236980888147547, 3.18947727467286]  # N m/rad

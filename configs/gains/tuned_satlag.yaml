@@ -3,6 +3,7 @@
 description: tuned by pbtune tune configs/tune/quanser_2dsfj_satlag.yaml
 plant: {file: ../plants/quanser_2dsfj.yaml, actuator_limit: [0.5, 0.35]}  # actuator limits in N m
 target: [1, -1]  # rad, q_a* for verify
+sample_rate: 1000  # Hz, the controller rate the gains were tuned at
 controller:
   type: saturated_lag
   K: [0.9216291846002065, 0.6081732059164116]  # N m/rad

@@ -26,12 +26,15 @@ using ExpectedFailures = std::vector<std::pair<std::string, std::string>>;
 
 // A gain file (configs/gains/*.yaml; written by `tune`): a controller section in the schema of
 // a simulate config's, plus optional `plant` (as in a simulate config, relative to the file),
-// `target` (q_a*, for verify), `expected_failures`, and informational sections a tuner writes.
+// `target` (q_a*, for verify), `sample_rate` (Hz, the controller rate the gains were designed
+// at; `export` needs it), `expected_failures`, and informational sections a tuner writes.
 struct GainFile {
   std::string path;
   std::string plant_path;  // empty when the file names none
   Controller controller;
   Vec target;              // empty when the file gives none
+  double sample_rate{0.0};  // Hz, `sample_rate`: the controller rate of the design; 0 when none
+  std::string description;
   ExpectedFailures expected_failures;
 };
 // Loads a gain file for `plant`; `plant_override` (when not empty) replaces the file's plant.
@@ -46,6 +49,7 @@ bool LoadGainFilePlant(const std::string& path, Plant& plant, std::string& plant
 struct SimulateConfig {
   std::string path;
   std::string plant_path;
+  std::string controller_path;  // the gain file `controller` names; empty when inline
   Plant plant;
   Controller controller;
   SimOptions options;

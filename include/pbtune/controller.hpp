@@ -62,6 +62,8 @@ LagGains GainsFromShapeUnchecked(const LagShape& shape);
 LagShape ShapeFromGainsUnchecked(const LagGains& gains);
 
 struct Controller {
+  // RK4 pieces of Advance where no closed form exists (PID with anti-windup).
+  static constexpr int kAdvanceSubsteps = 4;
   ControllerType type{ControllerType::kLag};
   // Lag and saturated lag.
   LagGains lag;
@@ -89,7 +91,7 @@ struct Controller {
   // sinh(b2 (x_c - e)) decays as exp(-R_c K_I a2 b2 dt); PID without anti-windup: integral + e dt,
   // filter toward e as exp(-w_c dt)), otherwise RK4 over `substeps` pieces. This is the
   // discretisation a sampled implementation of the law runs.
-  void Advance(double* xc, const double* e, double dt, int substeps = 4) const;
+  void Advance(double* xc, const double* e, double dt, int substeps = kAdvanceSubsteps) const;
   // Hbar(e, x_c) of (22) / (30), J. Only for the passive laws.
   double Storage(const double* xc, const double* e) const;
 

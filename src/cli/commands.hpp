@@ -19,5 +19,6 @@ void AddSimulateCommand(CLI::App& app, Action& action);
 void AddVerifyCommand(CLI::App& app, Action& action);
 void AddTuneCommand(CLI::App& app, Action& action);  // tune and evaluate
 void AddIdentifyCommand(CLI::App& app, Action& action);
+void AddExportCommand(CLI::App& app, Action& action);
 
 }  // namespace pbtune::cli

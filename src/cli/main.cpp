@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   AddVerifyCommand(app, action);
   AddTuneCommand(app, action);
   AddIdentifyCommand(app, action);
+  AddExportCommand(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
