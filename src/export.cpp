@@ -432,7 +432,8 @@ CExport ExportC(const DiscreteLaw& law, const std::string& id, const std::string
     // Controller::Derivative for the PID with anti-windup, statement for statement.
     s << "/* xdot of the PID's state with the error held (Controller::Derivative). */\n"
       << "static void " << id << "_derivative(const " << id
-      << "_coefficients *k, const double *x, const double *e, double *xd) {\n"
+      << "_coefficients *restrict k, const double *restrict x,\n"
+      << "    const double *restrict e, double *restrict xd) {\n"
       << "  for (int i = 0; i < " << U << "_JOINTS; ++i) {\n"
       << "    const double de = k->derivative_cutoff[i] * (e[i] - x[" << U << "_JOINTS + i]);\n"
       << "    const double v = -k->G_P[i] * e[i] - k->G_D[i] * de - k->G_I[i] * x[i];\n"
@@ -444,9 +445,12 @@ CExport ExportC(const DiscreteLaw& law, const std::string& id, const std::string
         << "        (v < -k->law_limit[i] && -k->G_I[i] * e[i] < 0.0)) {\n"
         << "      xd[i] = 0.0;\n    }\n";
     } else {
-      s << "    const double vs = v < -k->law_limit[i] ? -k->law_limit[i]\n"
-        << "                      : (k->law_limit[i] < v ? k->law_limit[i] : v);\n"
-        << "    if (k->G_I[i] > 0.0) xd[i] -= (vs - v) / (k->G_I[i] * k->tracking_time[i]);\n";
+      s << "    double vs = v < -k->law_limit[i] ? -k->law_limit[i] : v; /* std::clamp, as two selects */\n"
+        << "    vs = k->law_limit[i] < vs ? k->law_limit[i] : vs;\n"
+        << "    /* computed unconditionally (and discarded when G_I = 0), so that the loop has no\n"
+        << "     * branch and vectorises */\n"
+        << "    const double back = (vs - v) / (k->G_I[i] * k->tracking_time[i]);\n"
+        << "    xd[i] = k->G_I[i] > 0.0 ? xd[i] - back : xd[i];\n";
     }
     s << "  }\n}\n\n";
   }
