@@ -447,8 +447,8 @@ CExport ExportC(const DiscreteLaw& law, const std::string& id, const std::string
     } else {
       s << "    double vs = v < -k->law_limit[i] ? -k->law_limit[i] : v; /* std::clamp, as two selects */\n"
         << "    vs = k->law_limit[i] < vs ? k->law_limit[i] : vs;\n"
-        << "    /* computed unconditionally (and discarded when G_I = 0), so that the loop has no\n"
-        << "     * branch and vectorises */\n"
+        << "    /* computed unconditionally and discarded when G_I = 0: no branch in the loop (with\n"
+        << "     * -fno-trapping-math a compiler vectorises it) */\n"
         << "    const double back = (vs - v) / (k->G_I[i] * k->tracking_time[i]);\n"
         << "    xd[i] = k->G_I[i] > 0.0 ? xd[i] - back : xd[i];\n";
     }
