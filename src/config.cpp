@@ -377,7 +377,7 @@ GainFile LoadGainFile(const std::string& path, const Plant& plant, GainRules rul
   if (auto t = root.Find("target")) g.target = t->Vector(plant.m(), plant.PositionUnit());
   if (auto r = root.Find("sample_rate")) {
     g.sample_rate = r->Number();
-    if (!(g.sample_rate > 0.0)) r->Fail("sample_rate must be a positive number of Hz");
+    if (!(g.sample_rate > 0.0)) r->Fail("expected a positive number of Hz, got " + r->String());
   }
   if (auto d = root.Find("description")) g.description = d->String();
   if (auto e = root.Find("expected_failures")) g.expected_failures = ParseExpectedFailures(*e);

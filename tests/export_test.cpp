@@ -431,7 +431,8 @@ TEST_F(ExportCli, RefusesAGainFileWithoutRateAContinuousConfigAndAnUnknownFamily
   ExpectOneLine(Pbtune("export " + mpc + " --format c -o " + Path("x.h")), "controller.type");
   const std::string bad_rate =
       CopyGains("paper_exp1_red.yaml", "rate.yaml", {{"sample_rate: 1000", "sample_rate: -5"}});
-  ExpectOneLine(Pbtune("export " + bad_rate + " --format c -o " + Path("x.h")), "rate.yaml:");
+  ExpectOneLine(Pbtune("export " + bad_rate + " --format c -o " + Path("x.h")),
+                "rate.yaml:6:14: sample_rate: expected a positive number of Hz, got -5");
   const std::string odd_rate =
       CopyGains("paper_exp1_red.yaml", "odd.yaml", {{"sample_rate: 1000", "sample_rate: 333.5"}});
   ExpectOneLine(Pbtune("export " + odd_rate + " --format ros2-control -o " + Path("x.yaml")),

@@ -138,6 +138,8 @@ TEST_F(TuneFiles, GainFileReadsBackToTheSameController) {
   const GainFile g = LoadGainFile(path, spec.plant);
   EXPECT_EQ(g.controller.lag.K_P, r.controller.lag.K_P);
   EXPECT_EQ(g.controller.lag.R_c, r.controller.lag.R_c);
+  // The rate the gains were tuned at, which `export` needs.
+  EXPECT_EQ(g.sample_rate, spec.simulation.mode == SimMode::kSampled ? spec.simulation.sample_rate : 0.0);
   Evaluator ev(spec, 1);
   EXPECT_EQ(ev.Evaluate(g.controller).cost, r.evaluation.cost);
   Plant plant;
