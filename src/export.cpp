@@ -55,6 +55,16 @@ std::string MatlabNum(double x) {
   return Exact(x);
 }
 
+// Free text (paths, a description) made safe inside a comment of every format: one line, and
+// no "*/" that would end a C comment.
+std::string CommentSafe(std::string s) {
+  for (char& ch : s) {
+    if (ch == '\n' || ch == '\r' || ch == '\t') ch = ' ';
+  }
+  for (std::size_t at = s.find("*/"); at != std::string::npos; at = s.find("*/", at)) s.replace(at, 2, "* /");
+  return s;
+}
+
 std::string Quoted(const std::string& s) {
   std::string out = "\"";
   for (char ch : s) {
@@ -182,10 +192,12 @@ std::string JointsText(const DiscreteLaw& law, const std::string& p) {
 std::string ProvenanceText(const DiscreteLaw& law, const std::string& p) {
   const ExportProvenance& pr = law.provenance;
   std::ostringstream s;
-  s << p << "Exported by pbtune " << PBTUNE_VERSION << " from " << pr.source << "\n"
-    << p << "  SHA-256 " << pr.source_sha256 << "\n";
-  if (!pr.plant.empty()) s << p << "  plant " << pr.plant << ", SHA-256 " << pr.plant_sha256 << "\n";
-  if (!pr.description.empty()) s << p << "  description: " << pr.description << "\n";
+  s << p << "Exported by pbtune " << PBTUNE_VERSION << " from " << CommentSafe(pr.source) << "\n"
+    << p << "  SHA-256 " << CommentSafe(pr.source_sha256) << "\n";
+  if (!pr.plant.empty()) {
+    s << p << "  plant " << CommentSafe(pr.plant) << ", SHA-256 " << CommentSafe(pr.plant_sha256) << "\n";
+  }
+  if (!pr.description.empty()) s << p << "  description: " << CommentSafe(pr.description) << "\n";
   return s.str();
 }
 
@@ -295,6 +307,13 @@ DiscreteLaw MakeDiscreteLaw(const Controller& c, const Plant& plant, const SimOp
   law.resolution.assign(plant.m(), 0.0);
   if (options.quantise) {
     for (int i = 0; i < plant.m(); ++i) law.resolution[i] = plant.encoder.resolution[plant.l() + i];
+  }
+  for (const std::string& joint : law.joints) {
+    if (!IsIdentifier(joint)) {
+      throw InputError(provenance.plant + ": coordinates: joint name '" + joint +
+                       "' is not an identifier (letters, digits and '_'); an export writes it "
+                       "into ros2 parameter names and C and MATLAB code");
+    }
   }
   law.provenance = provenance;
   law.ComputeDecay();
@@ -580,10 +599,10 @@ std::string ExportRos2Control(const DiscreteLaw& law, const std::string& name) {
   const ExportProvenance& p = law.provenance;
   s << "    provenance:\n"
     << "      pbtune_version: " << Quoted(PBTUNE_VERSION) << "\n"
-    << "      source: " << Quoted(p.source) << "\n"
-    << "      source_sha256: " << Quoted(p.source_sha256) << "\n"
-    << "      plant: " << Quoted(p.plant) << "\n"
-    << "      plant_sha256: " << Quoted(p.plant_sha256) << "\n";
+    << "      source: " << Quoted(CommentSafe(p.source)) << "\n"
+    << "      source_sha256: " << Quoted(CommentSafe(p.source_sha256)) << "\n"
+    << "      plant: " << Quoted(CommentSafe(p.plant)) << "\n"
+    << "      plant_sha256: " << Quoted(CommentSafe(p.plant_sha256)) << "\n";
   return s.str();
 }
 

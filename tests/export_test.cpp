@@ -442,6 +442,13 @@ TEST_F(ExportCli, RefusesAGainFileWithoutRateAContinuousConfigAndAnUnknownFamily
   ExpectOneLine(Pbtune("export " + test::SourcePath("configs/gains/tuned_lag.yaml") +
                        " --format c -o " + Path("x.h") + " --name 9lives"),
                 "not an identifier");
+  // A joint name the formats cannot carry (ros2 parameter names, C comments).
+  std::string plant = Read(test::SourcePath("configs/plants/quanser_2dsfj.yaml"));
+  plant = std::regex_replace(plant, std::regex("motor1"), "motor-1");
+  std::ofstream(Path("plant.yaml")) << plant;
+  ExpectOneLine(Pbtune("export " + test::SourcePath("configs/gains/tuned_lag.yaml") + " --plant " +
+                       Path("plant.yaml") + " --format c -o " + Path("x.h")),
+                "plant.yaml: coordinates: joint name 'motor-1' is not an identifier");
   EXPECT_FALSE(fs::exists(Path("x.h")));
   EXPECT_FALSE(fs::exists(Path("x.m")));
   EXPECT_FALSE(fs::exists(Path("x.yaml")));
@@ -691,6 +698,23 @@ TEST(Export, DecayIsTheSimulatorsExactUpdate) {
     EXPECT_NEAR(law.decay[i], std::exp(-1e-3 / (shape.alpha[i] * shape.T[i])), 1e-15);
     EXPECT_LT(law.decay[i], 1.0);
   }
+}
+
+TEST_F(ExportCli, FreeTextCannotBreakTheGeneratedCode) {
+  // A description that would end a C comment and start a new line of YAML / MATLAB code.
+  const std::string gains = CopyGains("tuned_satlag.yaml", "odd description.yaml",
+                                      {{"description: tuned by pbtune tune configs/tune/quanser_2dsfj_satlag.yaml",
+                                        "description: \"end */ int x;\\nx = 1 by\""}});
+  const CliRun r = Pbtune("export '" + gains + "' --format c --format ros2-control --format matlab -o " +
+                          Path("odd.h"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(Read(Path("odd.h")).find("end * / int x; x = 1 by"), std::string::npos);
+  const CliRun cc = Run(std::string(PBTUNE_C_COMPILER) + " -std=c99 -Wall -Wextra -Werror -Wpedantic -c " +
+                        Path("odd.c") + " -o " + Path("odd.o"));
+  EXPECT_EQ(cc.status, 0) << cc.err;
+  EXPECT_NO_THROW(YAML::LoadFile(Path("odd.yaml")));
+  // Every line of the script is a comment or an assignment (ReadMatlab expects it).
+  EXPECT_TRUE(ReadMatlab(Path("odd.m"), "odd").count("Ad"));
 }
 
 }  // namespace
