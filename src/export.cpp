@@ -175,8 +175,8 @@ std::string LawText(const DiscreteLaw& law, const std::string& p) {
       break;
   }
   s << p << "  u_k   = clamp(u*_k + v_k, -limit, limit)    (the actuator clamp the simulator applies)\n"
-    << p << "u*: gravity compensation hook. No plant pbtune models needs it (u* = 0 in every\n"
-    << p << "simulation); pass NULL / zeros until a plant with gravity provides it.\n";
+    << p << "u*: gravity compensation hook. No shipped plant needs it and the simulator applies\n"
+    << p << "none (u* = 0); pass NULL / zeros until a plant with gravity provides it.\n";
   (void)m;
   return s.str();
 }
