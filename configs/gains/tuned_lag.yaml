@@ -5,6 +5,7 @@ plant: {file: ../plants/quanser_2dsfj.yaml, actuator_limit: [0.5, 0.35]}  # actu
 target: [1, -1]  # rad, q_a* for verify
 expected_failures:  # checks this file is known to fail, and why (pbtune verify)
   input_regime: "tuned with the clamp in the loop: a 1 rad step starts far above the sublevel set of H_d where u stays inside (0.5, 0.35) N m, so Theorem 2 does not cover the step; the simulated rig loop is what the tune measured"
+sample_rate: 1000  # Hz, the controller rate the gains were tuned at
 controller:
   type: lag
   K: [1.1493338901694594, 2.151344349889591]  # N m/rad

@@ -16,7 +16,7 @@ struct VerifyArgs {
   std::string plant;
   std::string junit;
   std::string json;
-  double sample_rate{1000.0};  // Hz, the loop rate of a gain file (a simulate config states its own)
+  double sample_rate{0.0};  // Hz, a gain file's loop rate; 0: the file's sample_rate, else 1000
   VerifyOptions options;
 };
 
@@ -73,8 +73,9 @@ int RunVerify(const VerifyArgs& args) {
     step.target = t.q_a;
     scenarios.push_back(step);
     expected = g.expected_failures;
-    options.sample_rate = args.sample_rate;
-    loop = "--sample-rate";
+    // The rate: --sample-rate, else the gain file's sample_rate, else the rig's usual 1 kHz.
+    options.sample_rate = args.sample_rate > 0.0 ? args.sample_rate : g.sample_rate > 0.0 ? g.sample_rate : 1000.0;
+    loop = args.sample_rate > 0.0 ? "--sample-rate" : g.sample_rate > 0.0 ? "the gain file's" : "default";
   }
   std::cout << "verify " << args.file << " on " << plant.name << " (" << plant_path << "), "
             << ToString(controller.type) << ", loop ";
@@ -106,7 +107,7 @@ void AddVerifyCommand(CLI::App& app, Action& action) {
   cmd->add_option("--junit", args->junit, "write JUnit XML (one testcase per check and joint)");
   cmd->add_option("--json", args->json, "write the checks as JSON");
   cmd->add_option("--sample-rate", args->sample_rate,
-                  "Hz, controller rate of a gain file's loop (default 1000; a simulate config states its own)")
+                  "Hz, controller rate of a gain file's loop (default: the file's sample_rate, else 1000; a simulate config states its own)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--seed", args->options.seed, "seed of energy_decrease's random initial states");
   cmd->add_option("--random-states", args->options.random_states,
