@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
+#include <optional>
 #include <sstream>
 
 #include "pbtune/error.hpp"
@@ -98,37 +100,64 @@ double SimOptions::Step() const {
 
 namespace {
 
-constexpr int kMaxState = 3 * kMaxDof;  // q, qdot, x_c (x_c of a PID with m = 2 is 4)
-using State = std::array<double, kMaxState>;
+// Why the loop is a template: with the number of coordinates N and the mode known at compile
+// time every per-coordinate loop unrolls and the mode tests leave the step; for the 2DSFJ the
+// fused kernel replaces the generic dynamics and mass solve, and cos/sin of the link angle is
+// computed once per distinct state (the stick test and the recorded H_d reuse the one of the
+// step's first stage). The arithmetic is the generic code's, in the same order: a run gives
+// the same numbers bit for bit (the simulator tests compare against the generic kernels).
+template <int N>
+struct Sizes {
+  static constexpr int kM = N == 4 ? 2 : 1;    // actuated coordinates of the family
+  static constexpr int kL = N - kM;            // unactuated
+  static constexpr int kState = 2 * N + 2 * kM;  // q, qdot, x_c (x_c of a PID is 2 m)
+};
 
-// Friction state of each coordinate over one step: stuck, or sliding with a fixed direction.
+template <int N>
 struct StepMode {
-  std::array<bool, kMaxDof> stuck{};
-  std::array<int, kMaxDof> dir{};  // +1 / -1 sliding with friction, 0 frictionless or stuck
+  std::array<bool, N> stuck{};
+  std::array<int, N> dir{};  // +1 / -1 sliding with friction, 0 frictionless or stuck
 };
 
 // The closed loop of one scenario: the immutable descriptions plus the run's workspace.
+// kSampled: the controller is sampled (its state is advanced per sample, not integrated).
+template <int N, bool kSampled>
 class ClosedLoop {
+  static constexpr int kM = Sizes<N>::kM, kL = Sizes<N>::kL, kS = Sizes<N>::kState;
+  static constexpr int kPlantStates = 2 * N;
+  using State = std::array<double, kS>;
+  using Mode = StepMode<N>;
+
  public:
   ClosedLoop(const Plant& plant, const Controller& ctrl, const Scenario& sc, const SimOptions& opt)
       : plant_(plant), p_(plant.params), ctrl_(ctrl), sc_(sc), opt_(opt),
-        n_(plant.n()), m_(plant.m()), l_(plant.l()), nc_(ctrl.StateSize()) {
+        nc_(ctrl.StateSize()), kernel_(KernelFor(plant.params)) {
     qa_star_ = sc.type == ScenarioType::kSetPoints ? sc.set_points.front().second : sc.target;
     q_star_ = plant.Equilibrium(sc.target);
-    for (int i = 0; i < n_; ++i) {
+    for (int i = 0; i < N; ++i) {
       const DryFriction<double>& f = p_.friction[i];
       has_friction_[i] = f.active();
+      any_friction_ = any_friction_ || has_friction_[i];
+    }
+    for (int i = 0; i < kM; ++i) {
+      limit_[i] = plant_.actuator.limit[i];
+      resolution_[i] = opt_.quantise ? plant_.encoder.resolution[kL + i] : 0.0;
     }
   }
 
   void Run(SimResult& result);
 
  private:
+  static std::optional<Quanser2DsfjKernel> KernelFor(const PlantParams<double>& p) {
+    if constexpr (N == 4) return Quanser2DsfjKernel(p);
+    return std::nullopt;
+  }
+
   // Measured actuated error e = quantise(q_a) - q_a*.
   void MeasureError(const double* q, double* e) const {
-    for (int i = 0; i < m_; ++i) {
-      double y = q[l_ + i];
-      const double r = opt_.quantise ? plant_.encoder.resolution[l_ + i] : 0.0;
+    for (int i = 0; i < kM; ++i) {
+      double y = q[kL + i];
+      const double r = resolution_[i];
       if (r > 0.0) y = r * std::round(y / r);
       e[i] = y - qa_star_[i];
     }
@@ -136,67 +165,74 @@ class ClosedLoop {
 
   void ClampedOutput(const double* xc, const double* e, double* u) const {
     ctrl_.Output(xc, e, u);
-    for (int i = 0; i < m_; ++i) {
-      u[i] = std::clamp(u[i], -plant_.actuator.limit[i], plant_.actuator.limit[i]);
-    }
+    for (int i = 0; i < kM; ++i) u[i] = std::clamp(u[i], -limit_[i], limit_[i]);
+  }
+
+  // cos and sin of the 2DSFJ's link angle q_u2, computed once per distinct value.
+  void LinkTrig(double q1) const {
+    if (q1 != trig_q_) trig_q_ = q1, trig_c_ = std::cos(q1), trig_s_ = std::sin(q1);
   }
 
   // dx = f(x) with the friction mode frozen; `stick` receives the holding force of every stuck
   // coordinate.
-  void Evaluate(const double* x, const StepMode& mode, double* dx, double* stick) const {
+  void Evaluate(const double* x, const Mode& mode, double* dx, double* stick) const {
     const double* q = x;
-    const double* v = x + n_;
-    const double* xc = x + 2 * n_;
-    double e[kMaxDof], u[kMaxDof];
-    if (opt_.mode == SimMode::kSampled || clamped_) {
-      for (int i = 0; i < m_; ++i) e[i] = e_hold_[i], u[i] = u_hold_[i];
+    const double* v = x + N;
+    const double* xc = x + 2 * N;
+    double e[kM], u[kM];
+    if (kSampled || clamped_) {
+      for (int i = 0; i < kM; ++i) e[i] = e_hold_[i], u[i] = u_hold_[i];
     } else {
       MeasureError(q, e);
       ClampedOutput(xc, e, u);
     }
-    if (opt_.mode == SimMode::kSampled) {
-      for (int i = 0; i < nc_; ++i) dx[2 * n_ + i] = 0.0;  // advanced per sample instead
-    } else {
-      ctrl_.Derivative(xc, e, dx + 2 * n_);
-    }
+    if constexpr (!kSampled) ctrl_.Derivative(xc, e, dx + 2 * N);
     if (clamped_) {
-      for (int i = 0; i < 2 * n_; ++i) dx[i] = 0.0;
+      for (int i = 0; i < 2 * N; ++i) dx[i] = 0.0;
       return;
     }
-    double tau[kMaxDof], M[kMaxDof * kMaxDof], F[kMaxDof];
-    for (int i = 0; i < n_; ++i) {
+    double tau[N];
+    for (int i = 0; i < N; ++i) {
       tau[i] = tau_ext_[i];
       if (mode.dir[i] != 0) {
         const DryFriction<double>& f = p_.friction[i];
         tau[i] -= f.offset + mode.dir[i] * f.SlidingLevel(v[i]);
       }
     }
-    for (int i = 0; i < m_; ++i) tau[l_ + i] += u[i];
-    DynamicsInto(p_, q, v, tau, M, F);
-    SolveMass<double>(p_, M, F, mode.stuck.data(), dx + n_, stick);
-    for (int i = 0; i < n_; ++i) dx[i] = mode.stuck[i] ? 0.0 : v[i];
+    for (int i = 0; i < kM; ++i) tau[kL + i] += u[i];
+    if constexpr (N == 4) {
+      LinkTrig(q[1]);
+      kernel_->Accelerations(trig_c_, trig_s_, q, v, tau, mode.stuck.data(), dx + N, stick);
+    } else {
+      double M[N * N], F[N];
+      DynamicsInto(p_, q, v, tau, M, F);
+      SolveMass<double>(p_, M, F, mode.stuck.data(), dx + N, stick);
+    }
+    for (int i = 0; i < N; ++i) dx[i] = mode.stuck[i] ? 0.0 : v[i];
   }
 
   // Decides which coordinates at rest stick at state x and fills k1 = f(x) for that mode.
-  StepMode DecideMode(State& x, double* k1) {
-    StepMode mode;
+  Mode DecideMode(const State& x, double* k1) {
+    Mode mode;
     bool any_rest = false;
-    for (int i = 0; i < n_; ++i) {
-      if (!has_friction_[i] || clamped_) continue;
-      if (x[n_ + i] == 0.0) {
-        mode.stuck[i] = true;
-        any_rest = true;
-      } else {
-        mode.dir[i] = x[n_ + i] > 0.0 ? 1 : -1;
+    if (any_friction_ && !clamped_) {
+      for (int i = 0; i < N; ++i) {
+        if (!has_friction_[i]) continue;
+        if (x[N + i] == 0.0) {
+          mode.stuck[i] = true;
+          any_rest = true;
+        } else {
+          mode.dir[i] = x[N + i] > 0.0 ? 1 : -1;
+        }
       }
     }
-    double stick[kMaxDof] = {0, 0, 0, 0};
+    double stick[N] = {};
     Evaluate(x.data(), mode, k1, stick);
     // Release, one at a time, the stuck coordinate whose holding force exceeds its band most.
     while (any_rest) {
       int worst = -1;
       double worst_excess = 0.0;
-      for (int i = 0; i < n_; ++i) {
+      for (int i = 0; i < N; ++i) {
         if (!mode.stuck[i]) continue;
         const DryFriction<double>& f = p_.friction[i];
         const double excess = std::abs(stick[i] - f.offset) - f.breakaway;
@@ -211,10 +247,13 @@ class ClosedLoop {
     return mode;
   }
 
-  void Rk4(const State& x, const double* k1, const StepMode& mode, double h, State& out) const {
-    const int ns = opt_.mode == SimMode::kSampled ? 2 * n_ : 2 * n_ + nc_;
+  // The entries RK4 integrates: the plant's, plus the controller's in continuous mode.
+  int Integrated() const { return kSampled ? kPlantStates : kPlantStates + nc_; }
+
+  void Rk4(const State& x, const double* k1, const Mode& mode, double h, State& out) const {
+    const int ns = Integrated();
     State k2, k3, k4, tmp;
-    double stick[kMaxDof];
+    double stick[N];
     for (int i = 0; i < ns; ++i) tmp[i] = x[i] + 0.5 * h * k1[i];
     Evaluate(tmp.data(), mode, k2.data(), stick);
     for (int i = 0; i < ns; ++i) tmp[i] = x[i] + 0.5 * h * k2[i];
@@ -222,7 +261,7 @@ class ClosedLoop {
     for (int i = 0; i < ns; ++i) tmp[i] = x[i] + h * k3[i];
     Evaluate(tmp.data(), mode, k4.data(), stick);
     for (int i = 0; i < ns; ++i) out[i] = x[i] + h / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
-    for (int i = ns; i < 2 * n_ + nc_; ++i) out[i] = x[i];
+    for (int i = ns; i < kS; ++i) out[i] = x[i];
   }
 
   // Advances x by h, cutting the step where a sliding coordinate comes to rest.
@@ -230,15 +269,15 @@ class ClosedLoop {
     double remaining = h;
     for (int cuts = 0; remaining > 0.0; ++cuts) {
       State k1, next;
-      const StepMode mode = DecideMode(x, k1.data());
+      const Mode mode = DecideMode(x, k1.data());
       Rk4(x, k1.data(), mode, remaining, next);
       ++steps_;
       // Earliest velocity reversal among the sliding coordinates with friction.
       double theta = 1.0;
       int first = -1;
-      for (int i = 0; i < n_; ++i) {
+      for (int i = 0; i < N; ++i) {
         if (mode.dir[i] == 0) continue;
-        const double v0 = x[n_ + i] * mode.dir[i], v1 = next[n_ + i] * mode.dir[i];
+        const double v0 = x[N + i] * mode.dir[i], v1 = next[N + i] * mode.dir[i];
         if (v1 > 0.0) continue;
         const double th = v0 > 0.0 ? v0 / (v0 - v1) : 0.0;
         if (th < theta || first < 0) theta = th, first = i;
@@ -253,12 +292,12 @@ class ClosedLoop {
       const bool cut = theta > 1e-6 && theta < 1.0 - 1e-6 && cuts < 8;
       const double hc = cut ? theta * remaining : remaining;
       if (cut) Rk4(x, k1.data(), mode, hc, next), ++steps_;
-      for (int i = 0; i < n_; ++i) {
-        if (mode.dir[i] != 0 && next[n_ + i] * mode.dir[i] <= 1e-9 * (1.0 + std::abs(x[n_ + i]))) {
-          next[n_ + i] = 0.0;  // at rest: the next DecideMode applies the stick test
+      for (int i = 0; i < N; ++i) {
+        if (mode.dir[i] != 0 && next[N + i] * mode.dir[i] <= 1e-9 * (1.0 + std::abs(x[N + i]))) {
+          next[N + i] = 0.0;  // at rest: the next DecideMode applies the stick test
         }
       }
-      next[n_ + first] = 0.0;
+      next[N + first] = 0.0;
       x = next;
       remaining -= hc;
     }
@@ -266,7 +305,7 @@ class ClosedLoop {
 
   void SetSample(double t, const State& x) {
     clamped_ = sc_.type == ScenarioType::kClamp && t < sc_.release_time - 1e-12;
-    for (int i = 0; i < n_; ++i) tau_ext_[i] = 0.0;
+    for (int i = 0; i < N; ++i) tau_ext_[i] = 0.0;
     if (sc_.type == ScenarioType::kForceStep && t >= sc_.force_time - 1e-12) {
       tau_ext_[sc_.force_coordinate] = sc_.force;
     }
@@ -276,32 +315,40 @@ class ClosedLoop {
         qa_star_ = sc_.set_points[next_set_point_++].second;
       }
     }
-    if (opt_.mode == SimMode::kSampled || clamped_) {
+    if (kSampled || clamped_) {
       MeasureError(x.data(), e_hold_);
-      ClampedOutput(x.data() + 2 * n_, e_hold_, u_hold_);
+      ClampedOutput(x.data() + 2 * N, e_hold_, u_hold_);
     }
+  }
+
+  double PlantEnergy(const double* q, const double* v) const {
+    if constexpr (N == 4) {
+      LinkTrig(q[1]);
+      return kernel_->Energy(trig_c_, q, v);
+    }
+    return EnergyOf(p_, q, v);
   }
 
   // Writes sample k (the trajectory is sized in advance).
   void Record(Trajectory& tr, std::size_t k, double t, const State& x) const {
     const double* q = x.data();
-    const double* v = x.data() + n_;
-    const double* xc = x.data() + 2 * n_;
+    const double* v = x.data() + N;
+    const double* xc = x.data() + 2 * N;
     tr.t[k] = t;
-    std::copy(q, q + n_, tr.q.begin() + static_cast<long>(k * n_));
-    std::copy(v, v + n_, tr.v.begin() + static_cast<long>(k * n_));
+    std::copy(q, q + N, tr.q.begin() + static_cast<long>(k * N));
+    std::copy(v, v + N, tr.v.begin() + static_cast<long>(k * N));
     std::copy(xc, xc + nc_, tr.xc.begin() + static_cast<long>(k * nc_));
-    double* u = tr.u.data() + k * m_;
-    double e[kMaxDof];
-    if (opt_.mode == SimMode::kSampled || clamped_) {
-      for (int i = 0; i < m_; ++i) u[i] = u_hold_[i];
+    double* u = tr.u.data() + k * kM;
+    double e[kM];
+    if (kSampled || clamped_) {
+      for (int i = 0; i < kM; ++i) u[i] = u_hold_[i];
     } else {
       MeasureError(q, e);
       ClampedOutput(xc, e, u);
     }
     if (tr.has_energy) {
-      for (int i = 0; i < m_; ++i) e[i] = q[l_ + i] - qa_star_[i];
-      tr.Hd[k] = EnergyOf(p_, q, v) + ctrl_.Storage(xc, e);
+      for (int i = 0; i < kM; ++i) e[i] = q[kL + i] - qa_star_[i];
+      tr.Hd[k] = PlantEnergy(q, v) + ctrl_.Storage(xc, e);
     }
   }
 
@@ -311,26 +358,26 @@ class ClosedLoop {
     tr.v.resize(samples * tr.n);
     tr.u.resize(samples * tr.m);
     tr.xc.resize(samples * tr.nc);
-    if (tr.has_energy) tr.Hd.resize(samples);
+    tr.Hd.resize(tr.has_energy ? samples : 0);
   }
 
   // -1 when finite and bounded; otherwise the index of the first offending state entry.
   int FirstBad(const State& x) const {
-    const int ns = 2 * n_ + nc_;
+    const int ns = 2 * N + nc_;
     for (int i = 0; i < ns; ++i) {
-      if (!std::isfinite(x[i]) || (i < 2 * n_ && std::abs(x[i]) > opt_.runaway)) return i;
+      if (!std::isfinite(x[i]) || (i < 2 * N && std::abs(x[i]) > opt_.runaway)) return i;
     }
     return -1;
   }
 
   std::string Describe(const State& x, int i) const {
     std::ostringstream s;
-    if (i < n_) {
+    if (i < N) {
       s << "position of " << plant_.coordinates[i];
-    } else if (i < 2 * n_) {
-      s << "velocity of " << plant_.coordinates[i - n_];
+    } else if (i < 2 * N) {
+      s << "velocity of " << plant_.coordinates[i - N];
     } else {
-      s << "controller state " << (i - 2 * n_ + 1);
+      s << "controller state " << (i - 2 * N + 1);
     }
     s << " is " << x[i] << " (runaway limit " << opt_.runaway << ")";
     return s.str();
@@ -341,42 +388,50 @@ class ClosedLoop {
   const Controller& ctrl_;
   const Scenario& sc_;
   const SimOptions& opt_;
-  const int n_, m_, l_, nc_;
+  const int nc_;
+  const std::optional<Quanser2DsfjKernel> kernel_;
   Vec qa_star_, q_star_;
-  std::array<bool, kMaxDof> has_friction_{};
+  std::array<bool, N> has_friction_{};
+  bool any_friction_{false};
+  double limit_[kM];       // actuator limits, N m (N)
+  double resolution_[kM];  // encoder resolution of the actuated coordinates (0 = exact)
+  // The last link angle whose cos/sin were computed (NaN: none yet).
+  mutable double trig_q_{std::numeric_limits<double>::quiet_NaN()};
+  mutable double trig_c_{1.0}, trig_s_{0.0};
   // Per-sample inputs of the loop (held over a controller period / a step).
   bool clamped_{false};
-  double e_hold_[kMaxDof] = {0, 0, 0, 0};
-  double u_hold_[kMaxDof] = {0, 0, 0, 0};
-  double tau_ext_[kMaxDof] = {0, 0, 0, 0};
+  double e_hold_[kM] = {};
+  double u_hold_[kM] = {};
+  double tau_ext_[N] = {};
   long steps_{0};
   long events_{0};
   std::size_t next_set_point_{0};
 };
 
-void ClosedLoop::Run(SimResult& result) {
+template <int N, bool kSampled>
+void ClosedLoop<N, kSampled>::Run(SimResult& result) {
   result.summary = SimSummary{};
   result.q_star = q_star_;
   Trajectory& tr = result.trajectory;
-  tr.n = n_, tr.m = m_, tr.nc = nc_;
-  tr.has_energy = ctrl_.IsPassive();
+  tr.n = N, tr.m = kM, tr.nc = nc_;
+  tr.has_energy = ctrl_.IsPassive() && opt_.record_energy;
 
   State x{};
-  for (int i = 0; i < n_; ++i) {
+  for (int i = 0; i < N; ++i) {
     x[i] = sc_.initial_q.size() ? sc_.initial_q[i] : 0.0;
-    x[n_ + i] = sc_.initial_v.size() ? sc_.initial_v[i] : 0.0;
+    x[N + i] = sc_.initial_v.size() ? sc_.initial_v[i] : 0.0;
   }
-  double e0[kMaxDof];
+  double e0[kM];
   MeasureError(x.data(), e0);
-  Vec e0v(m_);
-  for (int i = 0; i < m_; ++i) e0v[i] = e0[i];
+  Vec e0v(kM);
+  for (int i = 0; i < kM; ++i) e0v[i] = e0[i];
   const Vec xc0 = ctrl_.InitialState(e0v);
-  for (int i = 0; i < nc_; ++i) x[2 * n_ + i] = xc0[i];
+  for (int i = 0; i < nc_; ++i) x[2 * N + i] = xc0[i];
 
   const double h = opt_.Step();
   const long total = std::lround(sc_.duration / h);
   // In sampled mode the controller runs every `substeps` plant steps.
-  const long per_sample = opt_.mode == SimMode::kSampled ? opt_.substeps : 1;
+  const long per_sample = kSampled ? opt_.substeps : 1;
   const long record_every =
       std::max(per_sample, per_sample * std::lround(opt_.record_interval / (h * static_cast<double>(per_sample))));
   // Samples at k = 0, record_every, 2 record_every, ... and at the final step.
@@ -391,8 +446,8 @@ void ClosedLoop::Run(SimResult& result) {
     if (k % record_every == 0 || k == total) Record(tr, recorded++, t, x);
     if (k == total) break;
     Step(x, h);
-    if (opt_.mode == SimMode::kSampled && (k + 1) % per_sample == 0) {
-      ctrl_.Advance(x.data() + 2 * n_, e_hold_, h * static_cast<double>(per_sample));
+    if (kSampled && (k + 1) % per_sample == 0) {
+      ctrl_.Advance(x.data() + 2 * N, e_hold_, h * static_cast<double>(per_sample));
     }
     const int bad = FirstBad(x);
     if (bad >= 0) {
@@ -412,6 +467,23 @@ void ClosedLoop::Run(SimResult& result) {
   result.summary.friction_events = events_;
 }
 
+template <int N, bool kSampled>
+void RunLoop(const Plant& plant, const Controller& controller, const Scenario& scenario,
+             const SimOptions& options, SimResult& result) {
+  ClosedLoop<N, kSampled> loop(plant, controller, scenario, options);
+  loop.Run(result);
+}
+
+template <int N>
+void RunLoop(const Plant& plant, const Controller& controller, const Scenario& scenario,
+             const SimOptions& options, SimResult& result) {
+  if (options.mode == SimMode::kSampled) {
+    RunLoop<N, true>(plant, controller, scenario, options, result);
+  } else {
+    RunLoop<N, false>(plant, controller, scenario, options, result);
+  }
+}
+
 }  // namespace
 
 SimResult Simulate(const Plant& plant, const Controller& controller, const Scenario& scenario,
@@ -428,8 +500,11 @@ void Simulate(const Plant& plant, const Controller& controller, const Scenario& 
                            "the controller has " + std::to_string(controller.m()) +
                                " joints; the plant has " + std::to_string(plant.m()) + " inputs");
   }
-  ClosedLoop loop(plant, controller, scenario, options);
-  loop.Run(result);
+  if (plant.n() == 4) {
+    RunLoop<4>(plant, controller, scenario, options, result);
+  } else {
+    RunLoop<1>(plant, controller, scenario, options, result);
+  }
 }
 
 }  // namespace pbtune

@@ -224,6 +224,88 @@ void SolveMass(const PlantParams<T>& p, const T* M, const T* F, const bool* stuc
   }
 }
 
+// The 2DSFJ's DynamicsInto followed by SolveMass, fused and specialised for double: the
+// simulator's hot path. It performs the same floating-point operations in the same order as
+// the two generic kernels (only the products with the structural zeros of M and of a diagonal
+// D are left out, and x + (+-0) = x), so its results are bit for bit theirs (tested). cos q_u2
+// and sin q_u2 come from the caller, which computes them once per state.
+class Quanser2DsfjKernel {
+ public:
+  explicit Quanser2DsfjKernel(const PlantParams<double>& p)
+      : a12_(p.a1 + p.a2), a2_(p.a2), b_(p.b), two_b_(2.0 * p.b),
+        inertia_{p.motor_inertia[0], p.motor_inertia[1]}, spring_{p.spring[0], p.spring[1]} {
+    diagonal_ = true;
+    for (int i = 0; i < 4; ++i) {
+      for (int j = 0; j < 4; ++j) {
+        d_[i][j] = p.damping(i, j);
+        if (i != j && d_[i][j] != 0.0) diagonal_ = false;
+      }
+    }
+  }
+
+  // qddot for generalized force tau (input, friction and external forces), holding every
+  // coordinate with stuck[i] (a_i = 0, holding force in stick[i]); as SolveMass.
+  void Accelerations(double c, double s, const double* q, const double* v, const double* tau,
+                     const bool* stuck, double* a, double* stick) const {
+    double F[4];
+    if (diagonal_) {
+      for (int i = 0; i < 4; ++i) F[i] = tau[i] - d_[i][i] * v[i];
+    } else {
+      for (int i = 0; i < 4; ++i) {
+        double dv = 0.0;
+        for (int j = 0; j < 4; ++j) dv += d_[i][j] * v[j];
+        F[i] = tau[i] - dv;
+      }
+    }
+    const double m00 = a12_ + two_b_ * c, m01 = a2_ + b_ * c, m11 = a2_;
+    const double bs = b_ * s;
+    const double f0 = spring_[0] * (q[0] - q[2]), f1 = spring_[1] * (q[1] - q[3]);
+    F[0] += bs * (2.0 * v[0] * v[1] + v[1] * v[1]) - f0;
+    F[1] += -bs * v[0] * v[0] - f1;
+    F[2] += f0;
+    F[3] += f1;
+    if (!stuck[0] && !stuck[1]) {
+      const double det = m00 * m11 - m01 * m01;
+      a[0] = (m11 * F[0] - m01 * F[1]) / det;
+      a[1] = (m00 * F[1] - m01 * F[0]) / det;
+    } else if (stuck[0] && stuck[1]) {
+      a[0] = a[1] = 0.0, stick[0] = F[0], stick[1] = F[1];
+    } else {
+      const int h = stuck[0] ? 0 : 1, f = stuck[0] ? 1 : 0;
+      a[h] = 0.0;
+      a[f] = F[f] / (f == 0 ? m00 : m11);
+      stick[h] = F[h] - m01 * a[f];
+    }
+    for (int i = 2; i < 4; ++i) {
+      if (stuck[i]) {
+        a[i] = 0.0, stick[i] = F[i];
+      } else {
+        a[i] = F[i] / inertia_[i - 2];
+      }
+    }
+  }
+
+  // H = 1/2 qdot^T M qdot + V (as EnergyOf), with c = cos q_u2.
+  double Energy(double c, const double* q, const double* v) const {
+    const double m00 = a12_ + two_b_ * c, m01 = a2_ + b_ * c, m11 = a2_;
+    double kinetic = 0.0;
+    kinetic += 0.5 * v[0] * m00 * v[0];
+    kinetic += 0.5 * v[0] * m01 * v[1];
+    kinetic += 0.5 * v[1] * m01 * v[0];
+    kinetic += 0.5 * v[1] * m11 * v[1];
+    kinetic += 0.5 * v[2] * inertia_[0] * v[2];
+    kinetic += 0.5 * v[3] * inertia_[1] * v[3];
+    const double d0 = q[0] - q[2], d1 = q[1] - q[3];
+    return kinetic + 0.5 * (spring_[0] * d0 * d0 + spring_[1] * d1 * d1);
+  }
+
+ private:
+  double a12_, a2_, b_, two_b_;
+  double inertia_[2], spring_[2];
+  double d_[4][4];
+  bool diagonal_{true};
+};
+
 // qddot = M(q)^{-1} NetForce, friction (if any) already inside tau.
 template <typename T>
 VecN<T> ForwardDynamics(const PlantParams<T>& p, const VecN<T>& q, const VecN<T>& v,

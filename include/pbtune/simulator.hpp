@@ -13,7 +13,8 @@
 // reaches zero inside a step the step is cut at the crossing (located by linear interpolation
 // of qdot_i), qdot_i is set to exactly 0 and the stick test decides between sticking and
 // reversing. Breakaway is tested at every step start (resolution: one step).
-// The actuator clamps u to |u_i| <= limit_i. H_d = H + Hbar is recorded for the passive laws.
+// The actuator clamps u to |u_i| <= limit_i. H_d = H + Hbar is recorded for the passive laws
+// (unless SimOptions::record_energy is off).
 #pragma once
 
 #include <string>
@@ -61,6 +62,8 @@ struct SimOptions {
   bool quantise{true};              // apply the plant's encoder resolution (sampled mode)
   double record_interval{1e-3};     // s, spacing of recorded samples (rounded to steps)
   double runaway{1e3};              // rad (m), |q| or |qdot| beyond this is divergence
+  bool record_energy{true};         // record H_d (passive laws); the tuner, whose cost never
+                                    // reads it, turns it off
 
   // Throws InvalidParameter (keys as in the config's `simulation` section).
   void Validate() const;
