@@ -225,6 +225,67 @@ void Controller::Advance(double* xc, const double* e, double dt, int substeps) c
   }
 }
 
+SampledController::SampledController(const Controller& controller, double dt)
+    : c_(controller), dt_(dt) {
+  const Controller& c = controller;
+  const int mm = c.m();
+  // The same expressions as in Controller::Advance, so the same factors bit for bit.
+  switch (c.type) {
+    case ControllerType::kLag:
+      for (int i = 0; i < mm; ++i) decay_[i] = std::exp(-c.lag.R_c[i] * c.lag.K_I[i] * dt);
+      break;
+    case ControllerType::kSaturatedLag:
+      for (int i = 0; i < mm; ++i) {
+        decay_[i] = std::exp(-c.lag.R_c[i] * c.lag.K_I[i] * c.alpha_2[i] * c.beta_2[i] * dt);
+        gain_[i] = -c.lag.K_P[i] * c.alpha_1[i];
+        gain_i_[i] = c.lag.K_I[i] * c.alpha_2[i];
+      }
+      break;
+    case ControllerType::kPid:
+      exact_ = c.anti_windup == AntiWindup::kNone;
+      for (int i = 0; i < mm && exact_; ++i) decay_[i] = std::exp(-c.derivative_cutoff[i] * dt);
+      break;
+  }
+}
+
+void SampledController::Output(const double* xc, const double* e, double* u) {
+  if (c_.type != ControllerType::kSaturatedLag) {
+    c_.Output(xc, e, u);
+    return;
+  }
+  for (int i = 0; i < c_.m(); ++i) {
+    if (!cached_[i] || e[i] != e_seen_[i] || std::signbit(e[i]) != std::signbit(e_seen_[i])) {
+      cached_[i] = true, e_seen_[i] = e[i], tanh_e_[i] = std::tanh(c_.beta_1[i] * e[i]);
+    }
+    u[i] = gain_[i] * tanh_e_[i] - gain_i_[i] * std::tanh(c_.beta_2[i] * (xc[i] - e[i]));
+  }
+}
+
+void SampledController::Advance(double* xc, const double* e) const {
+  const int mm = c_.m();
+  if (!exact_) {
+    c_.Advance(xc, e, dt_);
+    return;
+  }
+  switch (c_.type) {
+    case ControllerType::kLag:
+      for (int i = 0; i < mm; ++i) xc[i] = e[i] + (xc[i] - e[i]) * decay_[i];
+      return;
+    case ControllerType::kSaturatedLag:
+      for (int i = 0; i < mm; ++i) {
+        const double b = c_.beta_2[i];
+        xc[i] = e[i] + std::asinh(std::sinh(b * (xc[i] - e[i])) * decay_[i]) / b;
+      }
+      return;
+    case ControllerType::kPid:
+      for (int i = 0; i < mm; ++i) {
+        xc[i] += e[i] * dt_;
+        xc[mm + i] = e[i] + (xc[mm + i] - e[i]) * decay_[i];
+      }
+      return;
+  }
+}
+
 double Controller::Storage(const double* xc, const double* e) const {
   double h = 0.0;
   const int mm = m();

@@ -106,16 +106,24 @@ std::array<double, kCostMetrics> CostValues(const TuneSpec& spec, const Scenario
 
 struct Evaluator::Impl {
   const TuneSpec& spec;
+  // The spec's simulation and metrics without what no cost term reads: H_d, the coordinates
+  // outside the cost, the actuator work.
+  SimOptions simulation;
+  MetricSelection selection;
   TaskPool pool;
   std::vector<SimResult> workspace;  // one per task, reused
   std::vector<ScenarioCost> parts;
   std::vector<std::string> failures;
 
   Impl(const TuneSpec& s, int threads)
-      : spec(s), pool(std::max(1, threads)),
+      : spec(s), simulation(s.simulation), pool(std::max(1, threads)),
         workspace(s.scenarios.size() * s.variants.size()),
         parts(workspace.size()),
-        failures(workspace.size()) {}
+        failures(workspace.size()) {
+    simulation.record_energy = false;
+    selection.coordinates = s.cost_coordinates;
+    selection.actuator_work = false;
+  }
 };
 
 Evaluator::Evaluator(const TuneSpec& spec, int threads)
@@ -132,7 +140,7 @@ Evaluation Evaluator::Evaluate(const Controller& controller) {
     const TuneScenario& ts = spec.scenarios[task / nv];
     const PlantVariant& pv = spec.variants[task % nv];
     SimResult& r = im.workspace[task];
-    Simulate(pv.plant, controller, ts.scenario, spec.simulation, r);
+    Simulate(pv.plant, controller, ts.scenario, im.simulation, r);
     ScenarioCost& part = im.parts[task];
     part.scenario = ts.scenario.name;
     part.variant = pv.name;
@@ -143,7 +151,8 @@ Evaluation Evaluator::Evaluate(const Controller& controller) {
       im.failures[task] = "scenario " + ts.scenario.name + " on " + pv.name + ": " + r.summary.message;
       return;
     }
-    part.values = CostValues(spec, ts.scenario, ComputeMetrics(pv.plant, ts.scenario, r, spec.metrics));
+    const Metrics m = ComputeMetrics(pv.plant, ts.scenario, r, spec.metrics, im.selection);
+    part.values = CostValues(spec, ts.scenario, m);
     part.total = 0.0;
     for (int k = 0; k < kCostMetrics; ++k) {
       part.terms[k] = spec.terms[k].weight * part.values[k] / spec.terms[k].scale;

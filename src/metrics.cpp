@@ -17,7 +17,7 @@ void MetricOptions::Validate() const {
 }
 
 Metrics ComputeMetrics(const Plant& plant, const Scenario& scenario, const SimResult& result,
-                       const MetricOptions& options) {
+                       const MetricOptions& options, const MetricSelection& selection) {
   const Trajectory& tr = result.trajectory;
   const std::size_t ns = tr.size();
   Metrics out;
@@ -32,6 +32,12 @@ Metrics ComputeMetrics(const Plant& plant, const Scenario& scenario, const SimRe
     CoordinateMetrics c;
     c.name = plant.coordinates[i];
     c.target = result.q_star[i];
+    if (!selection.coordinates.empty() &&
+        std::find(selection.coordinates.begin(), selection.coordinates.end(), i) ==
+            selection.coordinates.end()) {
+      out.coordinates.push_back(c);
+      continue;
+    }
     const double y0 = tr.Q(k0, i);
     c.step_size = std::abs(c.target - y0);
     const double sgn = c.target >= y0 ? 1.0 : -1.0;
@@ -88,7 +94,7 @@ Metrics ComputeMetrics(const Plant& plant, const Scenario& scenario, const SimRe
   }
 
   // Work of the actuators on the motors, trapezoidal in |u . qdot_a|.
-  for (std::size_t k = 1; k < ns; ++k) {
+  for (std::size_t k = 1; k < ns && selection.actuator_work; ++k) {
     double p0 = 0.0, p1 = 0.0;
     for (int j = 0; j < tr.m; ++j) {
       p0 += tr.U(k - 1, j) * tr.V(k - 1, plant.l() + j);

@@ -7,6 +7,7 @@
 #include <optional>
 #include <sstream>
 
+#include "fast_math_internal.hpp"
 #include "pbtune/error.hpp"
 
 namespace pbtune {
@@ -102,10 +103,12 @@ namespace {
 
 // Why the loop is a template: with the number of coordinates N and the mode known at compile
 // time every per-coordinate loop unrolls and the mode tests leave the step; for the 2DSFJ the
-// fused kernel replaces the generic dynamics and mass solve, and cos/sin of the link angle is
-// computed once per distinct state (the stick test and the recorded H_d reuse the one of the
-// step's first stage). The arithmetic is the generic code's, in the same order: a run gives
-// the same numbers bit for bit (the simulator tests compare against the generic kernels).
+// fused kernel (bit for bit the generic dynamics and mass solve) replaces them, and cos/sin of
+// the link angle is computed once per distinct state (the stick test and the recorded H_d reuse
+// the one of the step's first stage). In sampled mode the law runs as a SampledController (bit
+// for bit Controller::Output and Advance). sin/cos and the Stribeck exponential are the inlined
+// kernels of fast_math_internal.hpp (within 2 ulp of libm): runs differ from libm-based ones by
+// rounding only (docs/performance.md gives the measured difference: far below 1e-9 rad).
 template <int N>
 struct Sizes {
   static constexpr int kM = N == 4 ? 2 : 1;    // actuated coordinates of the family
@@ -121,7 +124,8 @@ struct StepMode {
 
 // The closed loop of one scenario: the immutable descriptions plus the run's workspace.
 // kSampled: the controller is sampled (its state is advanced per sample, not integrated).
-template <int N, bool kSampled>
+// kLibm: libm's sin, cos and exp (SimOptions::libm_math) instead of the inlined kernels.
+template <int N, bool kSampled, bool kLibm>
 class ClosedLoop {
   static constexpr int kM = Sizes<N>::kM, kL = Sizes<N>::kL, kS = Sizes<N>::kState;
   static constexpr int kPlantStates = 2 * N;
@@ -165,12 +169,26 @@ class ClosedLoop {
 
   void ClampedOutput(const double* xc, const double* e, double* u) const {
     ctrl_.Output(xc, e, u);
+    Clamp(u);
+  }
+  // The same through the sampled law (per sample in sampled mode).
+  void SampledOutput(const double* xc, const double* e, double* u) {
+    sampled_->Output(xc, e, u);
+    Clamp(u);
+  }
+  void Clamp(double* u) const {
     for (int i = 0; i < kM; ++i) u[i] = std::clamp(u[i], -limit_[i], limit_[i]);
   }
 
   // cos and sin of the 2DSFJ's link angle q_u2, computed once per distinct value.
   void LinkTrig(double q1) const {
-    if (q1 != trig_q_) trig_q_ = q1, trig_c_ = std::cos(q1), trig_s_ = std::sin(q1);
+    if (q1 == trig_q_) return;
+    trig_q_ = q1;
+    if constexpr (kLibm) {
+      trig_c_ = std::cos(q1), trig_s_ = std::sin(q1);
+    } else {
+      detail::SinCos(q1, trig_s_, trig_c_);
+    }
   }
 
   // dx = f(x) with the friction mode frozen; `stick` receives the holding force of every stuck
@@ -196,7 +214,8 @@ class ClosedLoop {
       tau[i] = tau_ext_[i];
       if (mode.dir[i] != 0) {
         const DryFriction<double>& f = p_.friction[i];
-        tau[i] -= f.offset + mode.dir[i] * f.SlidingLevel(v[i]);
+        const double level = kLibm ? f.SlidingLevel(v[i]) : f.SlidingLevel(v[i], detail::Exp);
+        tau[i] -= f.offset + mode.dir[i] * level;
       }
     }
     for (int i = 0; i < kM; ++i) tau[kL + i] += u[i];
@@ -315,7 +334,10 @@ class ClosedLoop {
         qa_star_ = sc_.set_points[next_set_point_++].second;
       }
     }
-    if (kSampled || clamped_) {
+    if (kSampled) {
+      MeasureError(x.data(), e_hold_);
+      SampledOutput(x.data() + 2 * N, e_hold_, u_hold_);
+    } else if (clamped_) {
       MeasureError(x.data(), e_hold_);
       ClampedOutput(x.data() + 2 * N, e_hold_, u_hold_);
     }
@@ -390,6 +412,7 @@ class ClosedLoop {
   const SimOptions& opt_;
   const int nc_;
   const std::optional<Quanser2DsfjKernel> kernel_;
+  std::optional<SampledController> sampled_;  // sampled mode: the law at the sample period
   Vec qa_star_, q_star_;
   std::array<bool, N> has_friction_{};
   bool any_friction_{false};
@@ -408,8 +431,8 @@ class ClosedLoop {
   std::size_t next_set_point_{0};
 };
 
-template <int N, bool kSampled>
-void ClosedLoop<N, kSampled>::Run(SimResult& result) {
+template <int N, bool kSampled, bool kLibm>
+void ClosedLoop<N, kSampled, kLibm>::Run(SimResult& result) {
   result.summary = SimSummary{};
   result.q_star = q_star_;
   Trajectory& tr = result.trajectory;
@@ -432,6 +455,7 @@ void ClosedLoop<N, kSampled>::Run(SimResult& result) {
   const long total = std::lround(sc_.duration / h);
   // In sampled mode the controller runs every `substeps` plant steps.
   const long per_sample = kSampled ? opt_.substeps : 1;
+  if (kSampled) sampled_.emplace(ctrl_, h * static_cast<double>(per_sample));
   const long record_every =
       std::max(per_sample, per_sample * std::lround(opt_.record_interval / (h * static_cast<double>(per_sample))));
   // Samples at k = 0, record_every, 2 record_every, ... and at the final step.
@@ -447,7 +471,7 @@ void ClosedLoop<N, kSampled>::Run(SimResult& result) {
     if (k == total) break;
     Step(x, h);
     if (kSampled && (k + 1) % per_sample == 0) {
-      ctrl_.Advance(x.data() + 2 * N, e_hold_, h * static_cast<double>(per_sample));
+      sampled_->Advance(x.data() + 2 * N, e_hold_);
     }
     const int bad = FirstBad(x);
     if (bad >= 0) {
@@ -467,20 +491,30 @@ void ClosedLoop<N, kSampled>::Run(SimResult& result) {
   result.summary.friction_events = events_;
 }
 
-template <int N, bool kSampled>
-void RunLoop(const Plant& plant, const Controller& controller, const Scenario& scenario,
+template <int N, bool kSampled, bool kLibm>
+void RunWith(const Plant& plant, const Controller& controller, const Scenario& scenario,
              const SimOptions& options, SimResult& result) {
-  ClosedLoop<N, kSampled> loop(plant, controller, scenario, options);
+  ClosedLoop<N, kSampled, kLibm> loop(plant, controller, scenario, options);
   loop.Run(result);
+}
+
+template <int N, bool kSampled>
+void RunMath(const Plant& plant, const Controller& controller, const Scenario& scenario,
+             const SimOptions& options, SimResult& result) {
+  if (options.libm_math) {
+    RunWith<N, kSampled, true>(plant, controller, scenario, options, result);
+  } else {
+    RunWith<N, kSampled, false>(plant, controller, scenario, options, result);
+  }
 }
 
 template <int N>
 void RunLoop(const Plant& plant, const Controller& controller, const Scenario& scenario,
              const SimOptions& options, SimResult& result) {
   if (options.mode == SimMode::kSampled) {
-    RunLoop<N, true>(plant, controller, scenario, options, result);
+    RunMath<N, true>(plant, controller, scenario, options, result);
   } else {
-    RunLoop<N, false>(plant, controller, scenario, options, result);
+    RunMath<N, false>(plant, controller, scenario, options, result);
   }
 }
 

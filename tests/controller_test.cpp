@@ -192,6 +192,34 @@ TEST(Advance, ExactUpdateMatchesFineIntegration) {
   }
 }
 
+// The sampled law (decay factors once per run, tanh(b1 e) reused) is Output and Advance bit for
+// bit, over a random sequence of quantised errors in which a joint's reading often repeats.
+TEST(SampledController, IsOutputAndAdvanceBitForBit) {
+  const LagGains g = GainsFromShape({V2(0.4, 0.6), V2(0.4, 0.2), V2(1.7, 1.01)});
+  const std::vector<Controller> laws = {
+      MakeLag(g), MakeSaturatedLag(g, V2(1.7, 0.29), V2(4.0, 0.7), V2(0.8, 2.8), V2(0.8, 2.8)),
+      MakePid(V2(1.5, 4), V2(1, 2), V2(0.4, 1), V2(100, 100), V2(0.5, 0.35)),
+      MakePid(V2(1.5, 4), V2(1, 2), V2(0.4, 1), V2(100, 100), V2(0.5, 0.35),
+              AntiWindup::kClamping)};
+  std::mt19937 rng(3);
+  std::uniform_int_distribution<int> counts(-3, 3);
+  const double dt = 1e-3, r = 2 * M_PI / 4096;
+  for (const Controller& c : laws) {
+    SampledController sampled(c, dt);
+    std::vector<double> x(c.StateSize(), 0.02), y = x;
+    for (int k = 0; k < 500; ++k) {
+      const double e[2] = {r * counts(rng), r * counts(rng) - 0.5};
+      double u_ref[2], u[2];
+      c.Output(x.data(), e, u_ref);
+      sampled.Output(y.data(), e, u);
+      for (int i = 0; i < 2; ++i) ASSERT_EQ(u[i], u_ref[i]) << ToString(c.type) << " k " << k;
+      c.Advance(x.data(), e, dt);
+      sampled.Advance(y.data(), e);
+      for (int i = 0; i < c.StateSize(); ++i) ASSERT_EQ(y[i], x[i]) << ToString(c.type) << " k " << k;
+    }
+  }
+}
+
 TEST(Pid, ProportionalDerivativeIntegralTermsAndSaturationAwareness) {
   const Controller c = MakePid(V2(1.5, 4), V2(1, 2), V2(0.4, 1), V2(100, 100), V2(0.5, 0.35));
   // Filter at e (no derivative kick), integral 2: u = -G_P e - G_I * 2.

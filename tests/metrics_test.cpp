@@ -85,6 +85,38 @@ TEST(Metrics, SaturationAndEnergyIncrease) {
   EXPECT_DOUBLE_EQ(m.energy_initial, 3.0);
 }
 
+// What a tuner skips (coordinates outside its cost, the actuator work) is skipped, and the rest
+// is unchanged to the bit.
+TEST(Metrics, SelectedCoordinatesAreTheFullMetricsBitForBit) {
+  const Plant plant = MakeQuanser2Dsfj();
+  Scenario sc;
+  sc.target = test::V2(1.0, -1.0);
+  sc.duration = 2.0;
+  const SimResult r =
+      Simulate(plant, MakeLag(GainsFromShape({test::V2(0.4, 0.6), test::V2(0.4, 0.2),
+                                              test::V2(1.7, 1.01)})),
+               sc, SimOptions{});
+  const Metrics all = ComputeMetrics(plant, sc, r, MetricOptions{});
+  MetricSelection some;
+  some.coordinates = {0, 1};
+  some.actuator_work = false;
+  const Metrics part = ComputeMetrics(plant, sc, r, MetricOptions{}, some);
+  ASSERT_EQ(part.coordinates.size(), 4u);
+  for (int i : {0, 1}) {
+    EXPECT_EQ(part.coordinates[i].iae, all.coordinates[i].iae);
+    EXPECT_EQ(part.coordinates[i].steady_state_error, all.coordinates[i].steady_state_error);
+    EXPECT_EQ(part.coordinates[i].overshoot, all.coordinates[i].overshoot);
+    EXPECT_EQ(part.coordinates[i].settling_time, all.coordinates[i].settling_time);
+  }
+  EXPECT_GT(all.coordinates[2].iae, 0.0);
+  EXPECT_EQ(part.coordinates[2].iae, 0.0);
+  EXPECT_EQ(part.coordinates[3].name, "motor2");
+  EXPECT_EQ(part.inputs[1].final_variation, all.inputs[1].final_variation);
+  EXPECT_EQ(part.inputs[0].saturation_fraction, all.inputs[0].saturation_fraction);
+  EXPECT_GT(all.actuator_work, 0.0);
+  EXPECT_EQ(part.actuator_work, 0.0);
+}
+
 TEST(Metrics, ClampCountsFromRelease) {
   // Held at 0 until 2 s, then a first-order rise: settling counted from the release.
   const double tau = 0.4;

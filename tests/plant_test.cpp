@@ -1,5 +1,6 @@
 // Plant dynamics: energy balance (the Coriolis term is consistent with M), equilibria (5),
-// and ceres::Jet derivatives of the templated dynamics against finite differences.
+// ceres::Jet derivatives of the templated dynamics against finite differences, the fused 2DSFJ
+// kernel against the generic one, the inlined sin/cos/exp against libm.
 #include "pbtune/plant.hpp"
 
 #include <ceres/jet.h>
@@ -7,6 +8,7 @@
 
 #include <random>
 
+#include "../src/fast_math_internal.hpp"
 #include "test_util.hpp"
 
 namespace pbtune {
@@ -129,6 +131,75 @@ TEST(Dynamics, JetDerivativesMatchFiniteDifferences) {
       }
     }
   }
+}
+
+// The simulator's fused 2DSFJ kernel must be the generic kernels bit for bit (it promises the
+// same trajectories): random states, every combination of held coordinates, diagonal and full D.
+TEST(Dynamics, FusedQuanserKernelIsTheGenericOneBitForBit) {
+  std::mt19937 rng(11);
+  for (bool full_damping : {false, true}) {
+    Plant plant = MakeQuanser2Dsfj();
+    if (full_damping) plant.params.damping(0, 2) = plant.params.damping(2, 0) = 0.07;
+    const PlantParams<double>& p = plant.params;
+    const Quanser2DsfjKernel kernel(p);
+    for (int trial = 0; trial < 200; ++trial) {
+      const Vec q = Random(rng, 4, 3.0), v = Random(rng, 4, 5.0), tau = Random(rng, 4, 2.0);
+      for (int held = 0; held < 16; ++held) {
+        bool stuck[4];
+        for (int i = 0; i < 4; ++i) stuck[i] = (held >> i) & 1;
+        double M[16], F[4], a_ref[4], stick_ref[4] = {}, a[4], stick[4] = {};
+        DynamicsInto(p, q.data(), v.data(), tau.data(), M, F);
+        SolveMass<double>(p, M, F, stuck, a_ref, stick_ref);
+        kernel.Accelerations(std::cos(q[1]), std::sin(q[1]), q.data(), v.data(), tau.data(),
+                             stuck, a, stick);
+        for (int i = 0; i < 4; ++i) {
+          EXPECT_EQ(a[i], a_ref[i]) << "trial " << trial << " held " << held << " i " << i;
+          if (stuck[i]) {
+            EXPECT_EQ(stick[i], stick_ref[i]) << "trial " << trial << " i " << i;
+          }
+        }
+      }
+      EXPECT_EQ(kernel.Energy(std::cos(q[1]), q.data(), v.data()), EnergyOf(p, q.data(), v.data()));
+    }
+  }
+}
+
+// The simulator's inlined sin/cos and exp against libm: within 2 ulp where the simulator uses
+// them (link angles within the runaway bound, Stribeck arguments in [-40, 0]) and beyond.
+TEST(FastMath, SinCosAndExpWithinTwoUlpOfLibm) {
+  auto ulps = [](double a, double b) {
+    if (a == b) return 0.0;
+    return std::abs(a - b) / (std::nextafter(std::abs(b), INFINITY) - std::abs(b));
+  };
+  std::mt19937_64 rng(5);
+  double worst_sin = 0, worst_cos = 0, worst_exp = 0;
+  for (double range : {1e-6, 1.0, 4.0, 30.0, 1e3, 5e5}) {
+    std::uniform_real_distribution<double> d(-range, range);
+    for (int i = 0; i < 100000; ++i) {
+      const double x = d(rng);
+      double s, c;
+      detail::SinCos(x, s, c);
+      worst_sin = std::max(worst_sin, ulps(s, std::sin(x)));
+      worst_cos = std::max(worst_cos, ulps(c, std::cos(x)));
+    }
+  }
+  for (double lo : {-40.0, -708.0}) {
+    std::uniform_real_distribution<double> d(lo, lo < -100 ? 709.0 : 0.0);
+    for (int i = 0; i < 200000; ++i) {
+      const double x = d(rng);
+      worst_exp = std::max(worst_exp, ulps(detail::Exp(x), std::exp(x)));
+    }
+  }
+  EXPECT_LE(worst_sin, 2.0);
+  EXPECT_LE(worst_cos, 2.0);
+  EXPECT_LE(worst_exp, 2.0);
+  // Outside their ranges they are libm's.
+  double s, c;
+  detail::SinCos(1e7, s, c);
+  EXPECT_EQ(s, std::sin(1e7));
+  EXPECT_TRUE(std::isnan(detail::Exp(NAN)));
+  EXPECT_EQ(detail::Exp(-800.0), std::exp(-800.0));
+  EXPECT_EQ(detail::Exp(0.0), 1.0);
 }
 
 TEST(Validation, PlantRulesNameTheQuantity) {

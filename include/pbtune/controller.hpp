@@ -102,6 +102,29 @@ struct Controller {
   void Validate() const;
 };
 
+// The law as a sampled implementation runs it at a fixed period dt (the simulator's sampled
+// mode, once per sample): Controller::Output and Controller::Advance(xc, e, dt), with what depends
+// on dt alone (the decay factors of the exact update) computed once, and the saturated law's
+// tanh(b1 e) reused while the quantised error of a joint is unchanged. The results are bit for
+// bit the Controller's (tested). Keeps a reference to the controller; not thread-safe (one per run).
+class SampledController {
+ public:
+  SampledController(const Controller& controller, double dt);
+  void Output(const double* xc, const double* e, double* u);
+  void Advance(double* xc, const double* e) const;
+
+ private:
+  const Controller& c_;
+  double dt_;
+  bool exact_{true};  // a closed-form update exists (all but the PID with anti-windup)
+  double decay_[2 * kMaxDof] = {};
+  double gain_[kMaxDof] = {};     // saturated law: -K_P a1, K_I a2
+  double gain_i_[kMaxDof] = {};
+  double e_seen_[kMaxDof] = {};   // the error of the cached tanh(b1 e)
+  double tanh_e_[kMaxDof] = {};
+  bool cached_[kMaxDof] = {};
+};
+
 Controller MakeLag(const LagGains& gains);
 Controller MakeSaturatedLag(const LagGains& gains, const Vec& alpha_1, const Vec& alpha_2,
                             const Vec& beta_1, const Vec& beta_2);

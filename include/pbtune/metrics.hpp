@@ -24,6 +24,12 @@ struct MetricOptions {
   void Validate() const;
 };
 
+// What to measure: a tuner skips what its cost never reads.
+struct MetricSelection {
+  std::vector<int> coordinates;  // indices (empty = all); the others keep only name and target
+  bool actuator_work{true};
+};
+
 struct CoordinateMetrics {
   std::string name;
   double target{0.0};                     // rad (m)
@@ -55,6 +61,6 @@ struct Metrics {
 };
 
 Metrics ComputeMetrics(const Plant& plant, const Scenario& scenario, const SimResult& result,
-                       const MetricOptions& options);
+                       const MetricOptions& options, const MetricSelection& selection = {});
 
 }  // namespace pbtune

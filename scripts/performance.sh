@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Regenerates the numbers of docs/performance.md: Google Benchmark wall-clock times (simulation,
+# evaluation scaling, the shipped tunes), callgrind instruction counts of single runs, and the
+# fast-vs-libm accuracy study (the simulator test prints it).
+# Usage: bash scripts/performance.sh [quick]   (quick: skip the whole tunes)
+# Needs valgrind for the instruction counts (skipped when it is missing).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build build -j "$(nproc)" --target pbtune_bench pbtune_simulate_repeat simulator_test >/dev/null
+
+echo "== accuracy: inlined sin/cos/exp against libm, every shipped paper run"
+./build/simulator_test --gtest_filter='FastMath.*' | grep -E "fast vs libm|OK|FAILED"
+
+echo "== one evaluation (simulation + metrics), median of 5"
+./build/pbtune_bench --benchmark_filter='SimulateConfigScenario' --benchmark_repetitions=5 \
+  --benchmark_report_aggregates_only=true 2>/dev/null | grep -E "median|Benchmark"
+
+echo "== evaluation scaling: threads x copies of the satlag spec's 2 scenarios, median of 3"
+./build/pbtune_bench --benchmark_filter='EvaluateDesign' --benchmark_repetitions=3 \
+  --benchmark_report_aggregates_only=true 2>/dev/null | grep -E "median|Benchmark"
+
+if command -v valgrind >/dev/null; then
+  echo "== callgrind instructions per run: (count of 11 runs - count of 1 run) / 10"
+  for run in "configs/paper/exp1_red.yaml step" "configs/paper/exp1_red.yaml step tuning" \
+             "configs/paper/exp1_red_ideal.yaml step" "configs/paper/exp2_satlag.yaml clamp"; do
+    # shellcheck disable=SC2086
+    set -- $run
+    count() {
+      valgrind --tool=callgrind --callgrind-out-file=/dev/null ./build/pbtune_simulate_repeat "$1" "$2" "$3" ${4:-} 2>&1 |
+        sed -n 's/.*Collected : \([0-9]*\).*/\1/p'
+    }
+    one=$(count "$1" "$2" 1 "${3:-}")
+    eleven=$(count "$1" "$2" 11 "${3:-}")
+    echo "$run: $(( (eleven - one) / 10 )) instructions per run"
+  done
+fi
+
+if [ "${1:-}" != quick ]; then
+  echo "== whole shipped tunes (one run each)"
+  ./build/pbtune_bench --benchmark_filter='TuneShippedSpec' 2>/dev/null | grep -E "Tune|Benchmark"
+fi
