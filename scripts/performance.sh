@@ -1,16 +1,14 @@
 #!/usr/bin/env bash
 # Regenerates the numbers of docs/performance.md: Google Benchmark wall-clock times (simulation,
-# evaluation scaling, the shipped tunes), callgrind instruction counts of single runs, and the
-# fast-vs-libm accuracy study (the simulator test prints it).
+# horizon, evaluation scaling in scenarios and threads, the shipped tunes), callgrind instruction
+# counts of single runs, and the check that the shipped saturated-lag tune still writes the
+# gains of configs/gains/tuned_satlag.yaml digit for digit.
 # Usage: bash scripts/performance.sh [quick]   (quick: skip the whole tunes)
 # Needs valgrind for the instruction counts (skipped when it is missing).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build build -j "$(nproc)" --target pbtune_bench pbtune_simulate_repeat simulator_test >/dev/null
-
-echo "== accuracy: inlined sin/cos/exp against libm, every shipped paper run"
-./build/simulator_test --gtest_filter='FastMath.*' | grep -E "fast vs libm|OK|FAILED"
+cmake --build build -j "$(nproc)" --target pbtune_cli pbtune_bench pbtune_simulate_repeat >/dev/null
 
 echo "== one evaluation (simulation + metrics), median of 5"
 ./build/pbtune_bench --benchmark_filter='SimulateConfigScenario' --benchmark_repetitions=5 \
@@ -39,4 +37,12 @@ fi
 if [ "${1:-}" != quick ]; then
   echo "== whole shipped tunes (one run each)"
   ./build/pbtune_bench --benchmark_filter='TuneShippedSpec' 2>/dev/null | grep -E "Tune|Benchmark"
+  echo "== the shipped saturated-lag tune against configs/gains/tuned_satlag.yaml (date, plant path aside)"
+  out=$(mktemp -d)
+  ./build/pbtune tune configs/tune/quanser_2dsfj_satlag.yaml -o "$out/gains.yaml" | tail -n 4
+  if diff <(grep -v -e 'date:' -e '^plant:' configs/gains/tuned_satlag.yaml) \
+          <(grep -v -e 'date:' -e '^plant:' "$out/gains.yaml"); then
+    echo "same gains, same cost, digit for digit"
+  fi
+  rm -rf "$out"
 fi

@@ -7,7 +7,6 @@
 #include <optional>
 #include <sstream>
 
-#include "fast_math_internal.hpp"
 #include "pbtune/error.hpp"
 
 namespace pbtune {
@@ -106,9 +105,9 @@ namespace {
 // fused kernel (bit for bit the generic dynamics and mass solve) replaces them, and cos/sin of
 // the link angle is computed once per distinct state (the stick test and the recorded H_d reuse
 // the one of the step's first stage). In sampled mode the law runs as a SampledController (bit
-// for bit Controller::Output and Advance). sin/cos and the Stribeck exponential are the inlined
-// kernels of fast_math_internal.hpp (within 2 ulp of libm): runs differ from libm-based ones by
-// rounding only (docs/performance.md gives the measured difference: far below 1e-9 rad).
+// for bit Controller::Output and Advance). So a run gives the numbers of the generic code bit
+// for bit. (Inlined polynomial sin/cos/exp were tried and measured slower than glibc's here:
+// docs/performance.md.)
 template <int N>
 struct Sizes {
   static constexpr int kM = N == 4 ? 2 : 1;    // actuated coordinates of the family
@@ -124,8 +123,7 @@ struct StepMode {
 
 // The closed loop of one scenario: the immutable descriptions plus the run's workspace.
 // kSampled: the controller is sampled (its state is advanced per sample, not integrated).
-// kLibm: libm's sin, cos and exp (SimOptions::libm_math) instead of the inlined kernels.
-template <int N, bool kSampled, bool kLibm>
+template <int N, bool kSampled>
 class ClosedLoop {
   static constexpr int kM = Sizes<N>::kM, kL = Sizes<N>::kL, kS = Sizes<N>::kState;
   static constexpr int kPlantStates = 2 * N;
@@ -182,13 +180,7 @@ class ClosedLoop {
 
   // cos and sin of the 2DSFJ's link angle q_u2, computed once per distinct value.
   void LinkTrig(double q1) const {
-    if (q1 == trig_q_) return;
-    trig_q_ = q1;
-    if constexpr (kLibm) {
-      trig_c_ = std::cos(q1), trig_s_ = std::sin(q1);
-    } else {
-      detail::SinCos(q1, trig_s_, trig_c_);
-    }
+    if (q1 != trig_q_) trig_q_ = q1, trig_c_ = std::cos(q1), trig_s_ = std::sin(q1);
   }
 
   // dx = f(x) with the friction mode frozen; `stick` receives the holding force of every stuck
@@ -214,8 +206,7 @@ class ClosedLoop {
       tau[i] = tau_ext_[i];
       if (mode.dir[i] != 0) {
         const DryFriction<double>& f = p_.friction[i];
-        const double level = kLibm ? f.SlidingLevel(v[i]) : f.SlidingLevel(v[i], detail::Exp);
-        tau[i] -= f.offset + mode.dir[i] * level;
+        tau[i] -= f.offset + mode.dir[i] * f.SlidingLevel(v[i]);
       }
     }
     for (int i = 0; i < kM; ++i) tau[kL + i] += u[i];
@@ -431,8 +422,8 @@ class ClosedLoop {
   std::size_t next_set_point_{0};
 };
 
-template <int N, bool kSampled, bool kLibm>
-void ClosedLoop<N, kSampled, kLibm>::Run(SimResult& result) {
+template <int N, bool kSampled>
+void ClosedLoop<N, kSampled>::Run(SimResult& result) {
   result.summary = SimSummary{};
   result.q_star = q_star_;
   Trajectory& tr = result.trajectory;
@@ -491,30 +482,20 @@ void ClosedLoop<N, kSampled, kLibm>::Run(SimResult& result) {
   result.summary.friction_events = events_;
 }
 
-template <int N, bool kSampled, bool kLibm>
+template <int N, bool kSampled>
 void RunWith(const Plant& plant, const Controller& controller, const Scenario& scenario,
              const SimOptions& options, SimResult& result) {
-  ClosedLoop<N, kSampled, kLibm> loop(plant, controller, scenario, options);
+  ClosedLoop<N, kSampled> loop(plant, controller, scenario, options);
   loop.Run(result);
-}
-
-template <int N, bool kSampled>
-void RunMath(const Plant& plant, const Controller& controller, const Scenario& scenario,
-             const SimOptions& options, SimResult& result) {
-  if (options.libm_math) {
-    RunWith<N, kSampled, true>(plant, controller, scenario, options, result);
-  } else {
-    RunWith<N, kSampled, false>(plant, controller, scenario, options, result);
-  }
 }
 
 template <int N>
 void RunLoop(const Plant& plant, const Controller& controller, const Scenario& scenario,
              const SimOptions& options, SimResult& result) {
   if (options.mode == SimMode::kSampled) {
-    RunMath<N, true>(plant, controller, scenario, options, result);
+    RunWith<N, true>(plant, controller, scenario, options, result);
   } else {
-    RunMath<N, false>(plant, controller, scenario, options, result);
+    RunWith<N, false>(plant, controller, scenario, options, result);
   }
 }
 

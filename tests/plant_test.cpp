@@ -1,6 +1,6 @@
 // Plant dynamics: energy balance (the Coriolis term is consistent with M), equilibria (5),
-// ceres::Jet derivatives of the templated dynamics against finite differences, the fused 2DSFJ
-// kernel against the generic one, the inlined sin/cos/exp against libm.
+// ceres::Jet derivatives of the templated dynamics against finite differences, and the fused 2DSFJ
+// kernel against the generic one.
 #include "pbtune/plant.hpp"
 
 #include <ceres/jet.h>
@@ -8,7 +8,6 @@
 
 #include <random>
 
-#include "../src/fast_math_internal.hpp"
 #include "test_util.hpp"
 
 namespace pbtune {
@@ -162,44 +161,6 @@ TEST(Dynamics, FusedQuanserKernelIsTheGenericOneBitForBit) {
       EXPECT_EQ(kernel.Energy(std::cos(q[1]), q.data(), v.data()), EnergyOf(p, q.data(), v.data()));
     }
   }
-}
-
-// The simulator's inlined sin/cos and exp against libm: within 2 ulp where the simulator uses
-// them (link angles within the runaway bound, Stribeck arguments in [-40, 0]) and beyond.
-TEST(FastMath, SinCosAndExpWithinTwoUlpOfLibm) {
-  auto ulps = [](double a, double b) {
-    if (a == b) return 0.0;
-    return std::abs(a - b) / (std::nextafter(std::abs(b), INFINITY) - std::abs(b));
-  };
-  std::mt19937_64 rng(5);
-  double worst_sin = 0, worst_cos = 0, worst_exp = 0;
-  for (double range : {1e-6, 1.0, 4.0, 30.0, 1e3, 5e5}) {
-    std::uniform_real_distribution<double> d(-range, range);
-    for (int i = 0; i < 100000; ++i) {
-      const double x = d(rng);
-      double s, c;
-      detail::SinCos(x, s, c);
-      worst_sin = std::max(worst_sin, ulps(s, std::sin(x)));
-      worst_cos = std::max(worst_cos, ulps(c, std::cos(x)));
-    }
-  }
-  for (double lo : {-40.0, -708.0}) {
-    std::uniform_real_distribution<double> d(lo, lo < -100 ? 709.0 : 0.0);
-    for (int i = 0; i < 200000; ++i) {
-      const double x = d(rng);
-      worst_exp = std::max(worst_exp, ulps(detail::Exp(x), std::exp(x)));
-    }
-  }
-  EXPECT_LE(worst_sin, 2.0);
-  EXPECT_LE(worst_cos, 2.0);
-  EXPECT_LE(worst_exp, 2.0);
-  // Outside their ranges they are libm's.
-  double s, c;
-  detail::SinCos(1e7, s, c);
-  EXPECT_EQ(s, std::sin(1e7));
-  EXPECT_TRUE(std::isnan(detail::Exp(NAN)));
-  EXPECT_EQ(detail::Exp(-800.0), std::exp(-800.0));
-  EXPECT_EQ(detail::Exp(0.0), 1.0);
 }
 
 TEST(Validation, PlantRulesNameTheQuantity) {

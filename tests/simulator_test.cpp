@@ -4,13 +4,11 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <random>
 #include <sstream>
 
 #include "pbtune/config.hpp"
 #include "pbtune/metrics.hpp"
-#include "pbtune/output.hpp"
 #include "test_util.hpp"
 
 namespace pbtune {
@@ -61,33 +59,6 @@ Scenario RandomStart(std::mt19937& rng, const Vec& target) {
   for (int i = 0; i < 4; ++i) s.initial_q[i] = dq(rng), s.initial_v[i] = dv(rng);
   s.duration = 6.0;
   return s;
-}
-
-// The inlined sin/cos/exp change a run by rounding only: every shipped paper run (rig-like and
-// ideal) stays within 1e-9 rad of the libm one and prints the same metrics table. The largest
-// difference is printed (docs/performance.md quotes it; scripts/performance.sh reruns this).
-TEST(FastMath, ShippedRunsMatchLibmRunsTo1e9RadAndPrintTheSameMetrics) {
-  double worst = 0.0;
-  for (const char* name : {"exp1_red", "exp1_red_ideal", "exp1_blue", "exp1_blue_ideal", "exp2_pid",
-                           "exp2_pid_ideal", "exp2_satlag", "exp2_satlag_ideal"}) {
-    const SimulateConfig cfg = Paper(name);
-    for (const Scenario& sc : cfg.scenarios) {
-      SimOptions libm = cfg.options;
-      libm.libm_math = true;
-      const SimResult fast = Simulate(cfg.plant, cfg.controller, sc, cfg.options);
-      const SimResult ref = Simulate(cfg.plant, cfg.controller, sc, libm);
-      ASSERT_TRUE(fast.summary.usable() && ref.summary.usable());
-      const double d = MaxPositionDifference(fast.trajectory, ref.trajectory);
-      EXPECT_LE(d, 1e-9) << name << " " << sc.name;
-      EXPECT_EQ(MetricsTable(cfg.plant, sc, ComputeMetrics(cfg.plant, sc, fast, cfg.metrics)),
-                MetricsTable(cfg.plant, sc, ComputeMetrics(cfg.plant, sc, ref, cfg.metrics)))
-          << name << " " << sc.name;
-      std::printf("fast vs libm math, %s %s: max |q difference| %.2e rad, friction events %ld / %ld\n",
-                  name, sc.name.c_str(), d, fast.summary.friction_events, ref.summary.friction_events);
-      worst = std::max(worst, d);
-    }
-  }
-  RecordProperty("max_position_difference_rad", std::to_string(worst));
 }
 
 TEST(Theorem1, EnergyNeverIncreasesOnTheIdealModel) {

@@ -27,16 +27,11 @@ struct DryFriction {
   // Friction magnitude while sliding at speed |v| (without the offset).
   T SlidingLevel(const T& v) const {
     using std::exp;
-    return SlidingLevel(v, [](const T& x) { return exp(x); });
-  }
-  // The same with the exponential function given (the simulator passes an inlined one).
-  template <typename Exp>
-  T SlidingLevel(const T& v, Exp exp_of) const {
     if (stribeck_velocity > T(0.0)) {
       const T r2 = (v / stribeck_velocity) * (v / stribeck_velocity);
       // exp(-40) < 5e-18: beyond that the dip is below double precision of the level.
       if (r2 > T(40.0)) return coulomb;
-      return coulomb + (breakaway - coulomb) * exp_of(-r2);
+      return coulomb + (breakaway - coulomb) * exp(-r2);
     }
     return coulomb;
   }

@@ -64,8 +64,6 @@ struct SimOptions {
   double runaway{1e3};              // rad (m), |q| or |qdot| beyond this is divergence
   bool record_energy{true};         // record H_d (passive laws); the tuner, whose cost never
                                     // reads it, turns it off
-  bool libm_math{false};            // reference runs: libm's sin, cos, exp instead of the
-                                    // inlined kernels (same up to rounding; docs/performance.md)
 
   // Throws InvalidParameter (keys as in the config's `simulation` section).
   void Validate() const;
