@@ -6,6 +6,7 @@
 # Usage: bash scripts/performance.sh [quick]   (quick: skip the whole tunes)
 # Needs valgrind for the instruction counts (skipped when it is missing).
 set -euo pipefail
+mode=${1:-}
 cd "$(dirname "$0")/.."
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j "$(nproc)" --target pbtune_cli pbtune_bench pbtune_simulate_repeat >/dev/null
@@ -34,12 +35,13 @@ if command -v valgrind >/dev/null; then
   done
 fi
 
-if [ "${1:-}" != quick ]; then
+if [ "$mode" != quick ]; then
   echo "== whole shipped tunes (one run each)"
   ./build/pbtune_bench --benchmark_filter='TuneShippedSpec' 2>/dev/null | grep -E "Tune|Benchmark"
   echo "== the shipped saturated-lag tune against configs/gains/tuned_satlag.yaml (date, plant path aside)"
   out=$(mktemp -d)
-  ./build/pbtune tune configs/tune/quanser_2dsfj_satlag.yaml -o "$out/gains.yaml" | tail -n 4
+  ./build/pbtune tune configs/tune/quanser_2dsfj_satlag.yaml -o "$out/gains.yaml" 2>/dev/null |
+    grep -E "evaluations in|total cost"
   if diff <(grep -v -e 'date:' -e '^plant:' configs/gains/tuned_satlag.yaml) \
           <(grep -v -e 'date:' -e '^plant:' "$out/gains.yaml"); then
     echo "same gains, same cost, digit for digit"
