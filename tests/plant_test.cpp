@@ -1,5 +1,6 @@
 // Plant dynamics: energy balance (the Coriolis term is consistent with M), equilibria (5),
-// and ceres::Jet derivatives of the templated dynamics against finite differences.
+// ceres::Jet derivatives of the templated dynamics against finite differences, and the fused 2DSFJ
+// kernel against the generic one.
 #include "pbtune/plant.hpp"
 
 #include <ceres/jet.h>
@@ -127,6 +128,37 @@ TEST(Dynamics, JetDerivativesMatchFiniteDifferences) {
         EXPECT_NEAR(aj[i].v[k], fd[i], 1e-6 * (1 + std::abs(fd[i])))
             << "d qddot_" << i << " / d x_" << k;
       }
+    }
+  }
+}
+
+// The simulator's fused 2DSFJ kernel must be the generic kernels bit for bit (it promises the
+// same trajectories): random states, every combination of held coordinates, diagonal and full D.
+TEST(Dynamics, FusedQuanserKernelIsTheGenericOneBitForBit) {
+  std::mt19937 rng(11);
+  for (bool full_damping : {false, true}) {
+    Plant plant = MakeQuanser2Dsfj();
+    if (full_damping) plant.params.damping(0, 2) = plant.params.damping(2, 0) = 0.07;
+    const PlantParams<double>& p = plant.params;
+    const Quanser2DsfjKernel kernel(p);
+    for (int trial = 0; trial < 200; ++trial) {
+      const Vec q = Random(rng, 4, 3.0), v = Random(rng, 4, 5.0), tau = Random(rng, 4, 2.0);
+      for (int held = 0; held < 16; ++held) {
+        bool stuck[4];
+        for (int i = 0; i < 4; ++i) stuck[i] = (held >> i) & 1;
+        double M[16], F[4], a_ref[4], stick_ref[4] = {}, a[4], stick[4] = {};
+        DynamicsInto(p, q.data(), v.data(), tau.data(), M, F);
+        SolveMass<double>(p, M, F, stuck, a_ref, stick_ref);
+        kernel.Accelerations(std::cos(q[1]), std::sin(q[1]), q.data(), v.data(), tau.data(),
+                             stuck, a, stick);
+        for (int i = 0; i < 4; ++i) {
+          EXPECT_EQ(a[i], a_ref[i]) << "trial " << trial << " held " << held << " i " << i;
+          if (stuck[i]) {
+            EXPECT_EQ(stick[i], stick_ref[i]) << "trial " << trial << " i " << i;
+          }
+        }
+      }
+      EXPECT_EQ(kernel.Energy(std::cos(q[1]), q.data(), v.data()), EnergyOf(p, q.data(), v.data()));
     }
   }
 }
