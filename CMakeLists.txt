@@ -3,9 +3,23 @@ project(pbtune VERSION 0.1.0 LANGUAGES CXX)
 
 option(PBTUNE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PBTUNE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(PBTUNE_SANITIZE "Build library, CLI and tests with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(PBTUNE_BUILD_FUZZERS "Build the libFuzzer targets of the loaders (needs clang; see scripts/fuzz.sh)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+if(PBTUNE_SANITIZE OR PBTUNE_BUILD_FUZZERS)
+  # Every target, the library included: a report anywhere ends the run (no recovery).
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(PBTUNE_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "PBTUNE_BUILD_FUZZERS needs clang (CXX=clang++; Debian: clang, libclang-rt-14-dev)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -41,6 +55,7 @@ add_library(pbtune
   src/identify.cpp
   src/identify_config.cpp
   src/identify_output.cpp
+  src/files.cpp
 )
 add_library(pbtune::pbtune ALIAS pbtune)
 target_include_directories(pbtune PUBLIC
@@ -73,7 +88,7 @@ if(PBTUNE_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
-  set(PBTUNE_TESTS plant controller simulator metrics config verify tune filter identify cli)
+  set(PBTUNE_TESTS plant controller simulator metrics config verify tune filter identify cli reliability)
   foreach(name IN LISTS PBTUNE_TESTS)
     add_executable(${name}_test tests/${name}_test.cpp)
     target_link_libraries(${name}_test PRIVATE pbtune GTest::gtest_main Ceres::ceres
@@ -83,9 +98,8 @@ if(PBTUNE_BUILD_TESTS)
       PBTUNE_CLI="$<TARGET_FILE:pbtune_cli>")
     gtest_discover_tests(${name}_test DISCOVERY_TIMEOUT 60)
   endforeach()
-  if(TARGET cli_test)
-    add_dependencies(cli_test pbtune_cli)
-  endif()
+  add_dependencies(cli_test pbtune_cli)
+  add_dependencies(reliability_test pbtune_cli)
 endif()
 
 if(PBTUNE_BUILD_BENCHMARKS)
@@ -94,4 +108,15 @@ if(PBTUNE_BUILD_BENCHMARKS)
                bench/identify_bench.cpp)
   target_link_libraries(pbtune_bench PRIVATE pbtune benchmark::benchmark pbtune_warnings)
   target_compile_definitions(pbtune_bench PRIVATE PBTUNE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+endif()
+
+if(PBTUNE_BUILD_FUZZERS)
+  # One libFuzzer program per loader (tests/fuzz/fuzz_common.hpp); scripts/fuzz.sh runs each for
+  # a bounded time on the committed corpus.
+  foreach(target simulate_config plant tune_spec identify_config gain_file csv_log)
+    add_executable(fuzz_${target} tests/fuzz/fuzz_loader.cpp)
+    target_compile_definitions(fuzz_${target} PRIVATE PBTUNE_FUZZ_TARGET="${target}")
+    target_link_libraries(fuzz_${target} PRIVATE pbtune)
+    target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+  endforeach()
 endif()

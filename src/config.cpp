@@ -110,7 +110,16 @@ Plant ParsePlant(const YamlNode& root) {
     if (!coords->IsSequence() || static_cast<int>(coords->size()) != n) {
       coords->Fail("expected a list of " + std::to_string(n) + " names");
     }
-    for (int i = 0; i < n; ++i) plant.coordinates[i] = coords->Element(i).String();
+    for (int i = 0; i < n; ++i) {
+      plant.coordinates[i] = coords->Element(i).String();
+      if (plant.coordinates[i].empty()) coords->Element(i).Fail("a coordinate name must not be empty");
+      for (int j = 0; j < i; ++j) {
+        if (plant.coordinates[j] == plant.coordinates[i]) {
+          coords->Element(i).Fail("duplicate coordinate name '" + plant.coordinates[i] +
+                                  "' (each coordinate needs its own name)");
+        }
+      }
+    }
   }
   const YamlNode damping = root.Child("damping", "list of n coefficients or an n x n matrix");
   if (damping.IsSequence() && damping.size() > 0 && damping.Element(0).IsSequence()) {
@@ -125,7 +134,10 @@ Plant ParsePlant(const YamlNode& root) {
     act->CheckKeys({"limit", "unit", "force_per_amp"});
     std::string unit = plant.ForceUnit();
     if (auto u = act->Find("unit")) unit = u->String();
-    if (auto k = act->Find("force_per_amp")) plant.actuator.force_per_amp = k->Vector(m);
+    if (auto k = act->Find("force_per_amp")) {
+      plant.actuator.force_per_amp = k->Vector(m);
+      plant.actuator.force_per_amp_given = true;
+    }
     if (auto lim = act->Find("limit")) {
       Vec limit = lim->Vector(m);
       if (unit == "A") {
@@ -186,6 +198,10 @@ Controller ParseController(const YamlNode& node, const Plant& plant, GainRules r
   if (unit != plant.ForceUnit() && unit != "A") {
     node.Child("units").Fail("expected '" + std::string(plant.ForceUnit()) + "' or 'A', got '" +
                              unit + "'");
+  }
+  if (unit == "A" && !plant.actuator.force_per_amp_given) {
+    node.Child("units").Fail("gains in A need the plant's actuator.force_per_amp (" +
+                             std::string(plant.ForceUnit()) + "/A); the plant file gives none");
   }
   // Gains stated per amp become SI force gains through the actuator's force per amp.
   const Vec scale = unit == "A" ? plant.actuator.force_per_amp : Vec::Ones(m);
@@ -281,7 +297,7 @@ SimOptions ParseOptions(const YamlNode& node) {
     }
   }
   o.sample_rate = node.NumberOr("sample_rate", o.sample_rate);
-  if (auto s = node.Find("substeps")) o.substeps = static_cast<int>(s->Integer());
+  if (auto s = node.Find("substeps")) o.substeps = s->Int();
   o.step = node.NumberOr("step", o.step);
   if (auto q = node.Find("quantisation")) o.quantise = q->Bool();
   o.record_interval = node.NumberOr("record_interval", o.record_interval);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <condition_variable>
+#include <exception>
 #include <functional>
 #include <limits>
 #include <mutex>
@@ -44,6 +45,12 @@ class TaskPool {
     std::unique_lock<std::mutex> lock(mutex_);
     finished_.wait(lock, [&] { return done_ == count_; });
     task_ = nullptr;
+    // A task's exception ends the call here, on the calling thread, once every task is done
+    // (an exception leaving a worker thread would call std::terminate).
+    std::exception_ptr error = std::move(error_);
+    error_ = nullptr;
+    lock.unlock();
+    if (error) std::rethrow_exception(error);
   }
 
  private:
@@ -51,8 +58,14 @@ class TaskPool {
     for (;;) {
       const int i = next_.fetch_add(1);
       if (i >= count_) return;
-      (*task_)(i);
+      std::exception_ptr error;
+      try {
+        (*task_)(i);
+      } catch (...) {
+        error = std::current_exception();
+      }
       std::lock_guard<std::mutex> lock(mutex_);
+      if (error && !error_) error_ = error;  // the first one is rethrown by Run
       if (++done_ == count_) finished_.notify_all();
     }
   }
@@ -78,6 +91,7 @@ class TaskPool {
   int done_{0};
   long generation_{0};
   bool stop_{false};
+  std::exception_ptr error_;
 };
 
 // The cost metrics of one run, reduced over the spec's coordinates and the inputs.

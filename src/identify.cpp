@@ -219,7 +219,43 @@ int Substeps(const IdentifyConfig& cfg, double dt) {
     }
     rate = std::max(rate, level / (cfg.output_error.smoothing_velocity * M(c, c)));
   }
-  return std::max(1, static_cast<int>(std::ceil(rate * dt)));
+  return static_cast<int>(std::clamp(std::ceil(rate * dt), 1.0, 1e9));
+}
+
+// Before any work: the filter must leave samples to fit, and output error's steps must stay
+// within cfg.max_steps (a stiff friction model or a huge substeps makes the work unbounded).
+void CheckWork(const IdentifyConfig& cfg, const std::vector<LogData>& estimation,
+               const std::vector<LogData>& validation) {
+  double steps = 0.0;
+  for (const std::vector<LogData>* logs : {&estimation, &validation}) {
+    for (const LogData& log : *logs) {
+      const double fs = 1.0 / log.dt, fc = cfg.inverse_dynamics.CutoffFor(fs);
+      const double n = static_cast<double>(log.size());
+      if (!(fc < 0.5 * fs)) {
+        throw InputError(cfg.path + ": inverse_dynamics.cutoff: " + detail::Num(fc) +
+                         " Hz is not below the Nyquist frequency " + detail::Num(0.5 * fs) +
+                         " Hz of " + log.file);
+      }
+      // Trim() leaves 2 fs / fc samples out at each end (the filter's edges). When that exceeds
+      // the whole log, the decimation and the buffers sized from it are absurd: refuse here.
+      // (Edges that merely leave too few samples are the usable-residuals rule's, later.)
+      const double trim = std::ceil(2.0 * fs / fc);
+      if (!(trim < n)) {
+        throw InputError(cfg.path + ": inverse_dynamics.cutoff: " + detail::Num(fc) + " Hz drops " +
+                         detail::Num(trim) + " samples at each end of " + log.file + ", which has " +
+                         detail::Num(n) + "; raise the cutoff above " +
+                         detail::Num(4.0 * fs / (n - 3.0)) + " Hz or use a longer log");
+      }
+      if (cfg.method == IdMethod::kOutputError) steps += n * Substeps(cfg, log.dt);
+    }
+  }
+  if (steps > cfg.max_steps) {
+    throw InputError(cfg.path + ": output_error.substeps: " + detail::Num(steps) +
+                     " RK4 steps per residual evaluation exceed the limit of " +
+                     detail::Num(cfg.max_steps) +
+                     "; lower substeps (or raise smoothing_velocity), shorten the logs, or raise "
+                     "the limit with --max-steps");
+  }
 }
 
 // ---- The problem ----------------------------------------------------------------------------
@@ -555,6 +591,7 @@ IdentifyResult Identify(const IdentifyConfig& cfg, const std::vector<LogData>& e
   const int n = cfg.plant.n();
   if (p == 0) throw InputError(cfg.path + ": free: no free parameters");
   if (estimation.empty()) throw InputError(cfg.path + ": estimation: no estimation logs");
+  CheckWork(cfg, estimation, validation);
   std::vector<double> theta(static_cast<std::size_t>(p));
   for (int j = 0; j < p; ++j) theta[j] = std::clamp(cfg.free[j].initial, cfg.free[j].lower, cfg.free[j].upper);
   std::vector<std::string> notes;

@@ -96,6 +96,17 @@ std::vector<FreeParameter> ParseFree(const YamlNode& node, const Plant& plant) {
       const Vec b = bounds.Vector(2, plant.ParameterUnit(f.id));
       f.lower = b[0], f.upper = b[1];
       if (!(f.lower < f.upper)) bounds.Fail("bounds must satisfy lower < upper");
+      // The plant's own sign rules (plant.hpp): a bound may not admit a value the plant rejects.
+      const bool positive = f.id.kind == ParamKind::kInertia || f.id.kind == ParamKind::kSpringStiffness;
+      const bool non_negative = f.id.kind != ParamKind::kOffset && !positive;
+      if (positive && !(f.lower > 0.0)) {
+        bounds.Fail(std::string(ToString(f.id.kind)) + " must be positive; the lower bound is " +
+                    std::to_string(f.lower) + " " + plant.ParameterUnit(f.id));
+      }
+      if (non_negative && !(f.lower >= 0.0)) {
+        bounds.Fail(std::string(ToString(f.id.kind)) + " must be >= 0; the lower bound is " +
+                    std::to_string(f.lower) + " " + plant.ParameterUnit(f.id));
+      }
       if (!(f.initial >= f.lower && f.initial <= f.upper)) {
         spec.Fail("initial value " + std::to_string(f.initial) + " " + plant.ParameterUnit(f.id) +
                   " lies outside the bounds");
@@ -131,11 +142,11 @@ IdentifyConfig LoadIdentifyConfig(const std::string& path) {
     o.cutoff = node->NumberOr("cutoff", 0.0);
     if (!(o.cutoff > 0.0) && node->Has("cutoff")) node->Child("cutoff").Fail("cutoff must be positive (Hz)");
     if (auto x = node->Find("order")) {
-      o.order = static_cast<int>(x->Integer());
+      o.order = x->Int();
       if (o.order < 1 || o.order > 16) x->Fail("order must be in 1..16");
     }
     if (auto x = node->Find("decimation")) {
-      o.decimation = static_cast<int>(x->Integer());
+      o.decimation = x->Int();
       if (o.decimation < 1) x->Fail("decimation must be >= 1");
     }
     if (auto x = node->Find("filter_inputs")) o.filter_inputs = x->Bool();
@@ -165,7 +176,7 @@ IdentifyConfig LoadIdentifyConfig(const std::string& path) {
     }
     if (auto x = node->Find("start_from_inverse_dynamics")) o.start_from_inverse_dynamics = x->Bool();
     if (auto x = node->Find("substeps")) {
-      o.substeps = static_cast<int>(x->Integer());
+      o.substeps = x->Int();
       if (o.substeps < 0) x->Fail("substeps must be >= 0 (0 = automatic)");
     }
   }
@@ -178,7 +189,7 @@ IdentifyConfig LoadIdentifyConfig(const std::string& path) {
     if (!(o.max_relative_std > 0.0)) node->Child("max_relative_std").Fail("max_relative_std must be positive");
   }
   if (auto x = root.Find("max_iterations")) {
-    cfg.max_iterations = static_cast<int>(x->Integer());
+    cfg.max_iterations = x->Int();
     if (cfg.max_iterations < 1) x->Fail("max_iterations must be >= 1");
   }
   return cfg;

@@ -186,7 +186,7 @@ std::string PlantFile(const Plant& plant, const std::string& header) {
     std::vector<double> k(plant.actuator.force_per_amp.data(),
                           plant.actuator.force_per_amp.data() + plant.actuator.force_per_amp.size());
     s << "actuator:\n  limit: " << List(l) << "  # " << fu << ", |u_i| <= limit_i\n";
-    s << "  force_per_amp: " << List(k) << "  # " << fu << "/A\n";
+    if (plant.actuator.force_per_amp_given) s << "  force_per_amp: " << List(k) << "  # " << fu << "/A\n";
   }
   std::vector<double> r(plant.encoder.resolution.data(), plant.encoder.resolution.data() + plant.n());
   s << "encoder:\n  resolution: " << List(r) << "  # " << pu << "/count, 0 = exact\n";

@@ -2,11 +2,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
 
 #include "format_internal.hpp"
 #include "pbtune/error.hpp"
+#include "pbtune/files.hpp"
 #include "pbtune/filter.hpp"
 #include "pbtune/identify.hpp"
 
@@ -36,9 +36,13 @@ std::vector<std::string> SplitFields(const std::string& line) {
 }  // namespace
 
 LogData ReadLog(const LogSpec& spec, const Plant& plant) {
+  return ReadLogText(ReadInputFile(spec.file), spec, plant);
+}
+
+LogData ReadLogText(std::string text, const LogSpec& spec, const Plant& plant) {
+  StripByteOrderMark(text);
   const std::string& file = spec.file;
-  std::ifstream in(file);
-  if (!in) throw InputError(file + ": cannot open file");
+  std::istringstream in(text);
   auto fail = [&](long row, const std::string& column, const std::string& what) {
     std::string msg = file + ": row " + std::to_string(row) + ": ";
     if (!column.empty()) msg += "column '" + column + "': ";

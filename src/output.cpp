@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "pbtune/error.hpp"
+#include "pbtune/files.hpp"
 
 namespace pbtune {
 namespace fs = std::filesystem;
@@ -21,7 +22,7 @@ void WriteFileAtomic(const std::string& path, const std::string& content) {
   std::error_code ec;
   if (target.has_parent_path()) fs::create_directories(target.parent_path(), ec);
   if (ec) throw InputError(path + ": cannot create folder: " + ec.message());
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  const std::string tmp = TemporaryPath(path);
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw InputError(path + ": cannot write file");
@@ -87,6 +88,29 @@ std::string TrajectoryCsv(const Plant& plant, const Controller& controller, cons
     s << "\n";
   }
   return s.str();
+}
+
+std::string FirstNonFinite(const Plant& plant, const Trajectory& tr) {
+  for (std::size_t k = 0; k < tr.size(); ++k) {
+    std::ostringstream at;
+    auto bad = [&](const std::string& what, double x) {
+      at << what << " at t = " << tr.t[k] << " s is " << x;
+      return at.str();
+    };
+    if (!std::isfinite(tr.t[k])) return bad("t", tr.t[k]);
+    for (int i = 0; i < tr.n; ++i) {
+      if (!std::isfinite(tr.q[k * tr.n + i])) return bad("q_" + plant.coordinates[i], tr.q[k * tr.n + i]);
+      if (!std::isfinite(tr.v[k * tr.n + i])) return bad("v_" + plant.coordinates[i], tr.v[k * tr.n + i]);
+    }
+    for (int j = 0; j < tr.m; ++j) {
+      if (!std::isfinite(tr.u[k * tr.m + j])) return bad("u_" + std::to_string(j + 1), tr.u[k * tr.m + j]);
+    }
+    for (int j = 0; j < tr.nc; ++j) {
+      if (!std::isfinite(tr.xc[k * tr.nc + j])) return bad("xc" + std::to_string(j + 1), tr.xc[k * tr.nc + j]);
+    }
+    if (tr.has_energy && !std::isfinite(tr.Hd[k])) return bad("H_d", tr.Hd[k]);
+  }
+  return "";
 }
 
 json MetricsJson(const Plant& plant, const Metrics& m) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 
 #include "pbtune/error.hpp"
@@ -430,6 +431,41 @@ void Simulate(const Plant& plant, const Controller& controller, const Scenario& 
   }
   ClosedLoop loop(plant, controller, scenario, options);
   loop.Run(result);
+}
+
+SimWork EstimateWork(const Scenario& scenario, const SimOptions& options) {
+  // The counts of ClosedLoop::Run, in doubles (no overflow for any finite input).
+  const double h = options.Step();
+  const double total = std::round(scenario.duration / h);
+  const double per_sample = options.mode == SimMode::kSampled ? options.substeps : 1.0;
+  const double record_every =
+      std::max(per_sample, per_sample * std::round(options.record_interval / (h * per_sample)));
+  return {total, std::floor(total / record_every) + 2.0};
+}
+
+void CheckWork(const Scenario& scenario, const SimOptions& options, const WorkLimits& limits,
+               const std::string& where) {
+  const SimWork w = EstimateWork(scenario, options);
+  auto num = [](double x) {
+    std::ostringstream s;
+    s << std::setprecision(4) << x;
+    return s.str();
+  };
+  const std::string at = where + ": scenario " + scenario.name + ": ";
+  if (!(w.samples <= limits.max_samples)) {
+    throw InputError(at + num(w.samples) + " recorded samples (duration " + num(scenario.duration) +
+                     " s / record_interval " + num(options.record_interval) +
+                     " s) exceed the limit of " + num(limits.max_samples) +
+                     "; shorten the duration, raise simulation.record_interval, or raise the "
+                     "limit with --max-samples");
+  }
+  if (!(w.steps <= limits.max_steps)) {
+    throw InputError(at + num(w.steps) + " RK4 steps (duration " + num(scenario.duration) +
+                     " s / step " + num(options.Step()) + " s) exceed the limit of " +
+                     num(limits.max_steps) +
+                     "; shorten the duration, lower sample_rate or substeps (or raise step), or "
+                     "raise the limit with --max-steps");
+  }
 }
 
 }  // namespace pbtune

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "pbtune/error.hpp"
+#include "pbtune/files.hpp"
 #include "format_internal.hpp"
 #include "pbtune/output.hpp"
 
@@ -43,11 +44,7 @@ const char* MetricHeader(CostMetric m) {
 }  // namespace
 
 std::string Sha256OfFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open file");
-  std::stringstream buf;
-  buf << in.rdbuf();
-  const std::string data = buf.str();
+  const std::string data = ReadInputFile(path);
   unsigned char md[EVP_MAX_MD_SIZE];
   unsigned int len = 0;
   EVP_Digest(data.data(), data.size(), md, &len, EVP_sha256(), nullptr);

@@ -213,7 +213,7 @@ void ParseCost(const YamlNode& node, TuneSpec& spec) {
 
 void ParseSearch(const YamlNode& node, SearchOptions& s) {
   node.CheckKeys({"max_evaluations", "max_time", "seed", "threads", "global_fraction", "xtol_rel"});
-  if (auto e = node.Find("max_evaluations")) s.max_evaluations = static_cast<int>(e->Integer());
+  if (auto e = node.Find("max_evaluations")) s.max_evaluations = e->Int();
   if (s.max_evaluations < 10) node.Child("max_evaluations").Fail("max_evaluations must be >= 10");
   s.max_time = node.NumberOr("max_time", s.max_time);
   if (!(s.max_time >= 0.0)) node.Child("max_time").Fail("max_time must be >= 0 s (0 = no limit)");
@@ -222,7 +222,7 @@ void ParseSearch(const YamlNode& node, SearchOptions& s) {
     if (seed < 0 || seed > 4294967295L) e->Fail("seed must be a whole number in [0, 2^32)");
     s.seed = static_cast<unsigned>(seed);
   }
-  if (auto e = node.Find("threads")) s.threads = static_cast<int>(e->Integer());
+  if (auto e = node.Find("threads")) s.threads = e->Int();
   if (s.threads < 1) node.Child("threads").Fail("threads must be >= 1");
   s.global_fraction = node.NumberOr("global_fraction", s.global_fraction);
   if (!(s.global_fraction >= 0.0 && s.global_fraction < 1.0)) {

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <optional>
 
@@ -194,17 +195,43 @@ class Search {
   // NLopt's objective: the cost, or a large finite penalty for a diverged design.
   static double Objective(unsigned n, const double* x, double* /*grad*/, void* data) {
     Search& s = *static_cast<Search*>(data);
-    const Entry& e = s.Evaluate(std::vector<double>(x, x + n));
-    return e.eval.ok ? e.eval.cost : 1e6;
+    double f = HUGE_VAL;
+    s.Guarded([&] {
+      const Entry& e = s.Evaluate(std::vector<double>(x, x + n));
+      f = e.eval.ok ? e.eval.cost : 1e6;
+    });
+    return f;
   }
   static void Constraints(unsigned m, double* result, unsigned n, const double* x,
                           double* /*grad*/, void* data) {
     Search& s = *static_cast<Search*>(data);
-    const Entry& e = s.Evaluate(std::vector<double>(x, x + n));
-    for (unsigned i = 0; i < m; ++i) {
-      const Constraint& k = e.constraints[i];
-      // A strict constraint must hold with room to spare: NLopt treats <= 0 as feasible.
-      result[i] = std::isfinite(k.value) ? k.value + (k.strict ? 1e-9 : 0.0) : 1e6;
+    for (unsigned i = 0; i < m; ++i) result[i] = HUGE_VAL;
+    s.Guarded([&] {
+      const Entry& e = s.Evaluate(std::vector<double>(x, x + n));
+      for (unsigned i = 0; i < m; ++i) {
+        const Constraint& k = e.constraints[i];
+        // A strict constraint must hold with room to spare: NLopt treats <= 0 as feasible.
+        result[i] = std::isfinite(k.value) ? k.value + (k.strict ? 1e-9 : 0.0) : 1e6;
+      }
+    });
+  }
+
+  // Runs fn inside NLopt's callbacks. NLopt's C++ wrapper would turn an exception into a
+  // generic failure code; instead the first one is kept, the search is forced to stop, and
+  // RunStage rethrows it. A raised stop flag stops the search the same way, without an error.
+  template <typename Fn>
+  void Guarded(Fn&& fn) {
+    if (error_ || interrupted_) return;
+    if (cb_.stop && cb_.stop->load()) {
+      interrupted_ = true;
+      if (opt_) opt_->force_stop();
+      return;
+    }
+    try {
+      fn();
+    } catch (...) {
+      error_ = std::current_exception();
+      if (opt_) opt_->force_stop();
     }
   }
 
@@ -228,13 +255,18 @@ class Search {
       opt.set_initial_step(step);
     }
     double f = 0.0;
+    opt_ = &opt;
     try {
       opt.optimize(y, f);
     } catch (const nlopt::roundoff_limited&) {
       // The best point so far stands.
+    } catch (const nlopt::forced_stop&) {
+      // Guarded() stopped it: an error (rethrown below) or the stop flag.
     } catch (const std::runtime_error&) {
       // NLopt's generic failure: the search keeps what it found.
     }
+    opt_ = nullptr;
+    if (error_) std::rethrow_exception(error_);
   }
 
   // The best distinct feasible designs of the global stage: the local stage's starts. Two designs
@@ -275,6 +307,9 @@ class Search {
   std::optional<Entry> best_;
   std::optional<Entry> least_violating_;
   std::vector<Entry> elite_;
+  nlopt::opt* opt_{nullptr};     // the stage running, for force_stop
+  std::exception_ptr error_;     // the first exception thrown inside NLopt's callbacks
+  bool interrupted_{false};      // cb_.stop was seen
 };
 
 }  // namespace
@@ -289,10 +324,11 @@ TuneResult Tune(const TuneSpec& spec, const TuneCallbacks& callbacks) {
                      std::to_string(bugfix) + " GN_ISRES + LN_COBYLA";
   std::vector<double> y = search.space_.Initial();
   search.Evaluate(y);  // the user's start is always considered
+  auto stopped = [&] { return search.interrupted_ || (callbacks.stop && callbacks.stop->load()); };
   const int global_budget = static_cast<int>(std::lround(o.global_fraction * o.max_evaluations));
   nlopt::srand(o.seed);
   auto time_left = [&] { return o.max_time > 0 ? std::max(1e-3, o.max_time - search.Elapsed()) : 0.0; };
-  search.RunStage(nlopt::GN_ISRES, "global", global_budget - search.evaluations_, y, time_left());
+  if (!stopped()) search.RunStage(nlopt::GN_ISRES, "global", global_budget - search.evaluations_, y, time_left());
   result.global_evaluations = search.evaluations_;
   // Local refinement: COBYLA from the best distinct feasible designs in turn (the least
   // violating one when none is feasible yet), while evaluations remain.
@@ -305,11 +341,17 @@ TuneResult Tune(const TuneSpec& spec, const TuneCallbacks& callbacks) {
     const int left = o.max_evaluations - search.evaluations_;
     if (left < 2 * (search.space_.size() + 1)) break;  // too few for a simplex
     if (o.max_time > 0 && search.Elapsed() >= o.max_time) break;
+    if (stopped()) break;
     search.RunStage(nlopt::LN_COBYLA, "local", left, start, time_left());
   }
   result.evaluations = search.evaluations_;
   result.elapsed = search.Elapsed();
-  if (!search.best_) {
+  if (stopped()) {
+    result.status = TuneStatus::kInterrupted;
+    result.message = "interrupted after " + std::to_string(result.evaluations) + " evaluations" +
+                     (search.best_ ? "" : "; no feasible design found yet");
+    if (!search.best_) return result;
+  } else if (!search.best_) {
     result.status = TuneStatus::kInfeasible;
     std::string worst;
     if (search.least_violating_) {
@@ -321,7 +363,8 @@ TuneResult Tune(const TuneSpec& spec, const TuneCallbacks& callbacks) {
                      " evaluations" + (worst.empty() ? "" : "; the closest one breaks " + worst);
     return result;
   }
-  result.status = TuneStatus::kOk;
+  if (result.status != TuneStatus::kInterrupted) result.status = TuneStatus::kOk;
+  result.feasible_found = true;
   result.controller = search.space_.ToController(search.best_->y);
   result.values = search.space_.Values(search.best_->y);
   result.evaluation = search.best_->eval;

@@ -1,22 +1,55 @@
 #include "yaml_reader.hpp"
 
 #include <cmath>
-#include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "pbtune/error.hpp"
+#include "pbtune/files.hpp"
 
 namespace pbtune {
 
-YamlNode YamlNode::LoadFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open file");
+YamlNode YamlNode::LoadFile(const std::string& path) { return LoadString(ReadInputFile(path), path); }
+
+namespace {
+
+// yaml-cpp keeps the first of two equal keys and accepts any node as a key; pbtune's files
+// allow neither. Visits at most `budget` nodes (aliases can make a small file a huge tree).
+void CheckTree(const YAML::Node& node, const std::string& file, long& budget) {
+  auto fail = [&](const YAML::Mark& mark, const std::string& what) {
+    std::ostringstream s;
+    s << file << ":" << mark.line + 1 << ":" << mark.column + 1 << ": " << what;
+    throw InputError(s.str());
+  };
+  if (--budget < 0) fail(node.Mark(), "too many YAML nodes (more than 1000000; aliases expanding?)");
+  if (node.IsSequence()) {
+    for (const auto& child : node) CheckTree(child, file, budget);
+  } else if (node.IsMap()) {
+    std::vector<std::string> keys;
+    for (const auto& kv : node) {
+      if (!kv.first.IsScalar()) fail(kv.first.Mark(), "a key must be a plain name, not a list or mapping");
+      const std::string& key = kv.first.Scalar();
+      for (const std::string& k : keys) {
+        if (k == key) fail(kv.first.Mark(), "duplicate key '" + key + "' (each key may appear once)");
+      }
+      keys.push_back(key);
+      CheckTree(kv.second, file, budget);
+    }
+  }
+}
+
+}  // namespace
+
+YamlNode YamlNode::LoadString(std::string text, const std::string& path) {
+  StripByteOrderMark(text);
   auto file = std::make_shared<const std::string>(path);
   try {
-    YAML::Node root = YAML::Load(in);
+    YAML::Node root = YAML::Load(text);
     if (!root.IsMap()) {
       throw InputError(path + ":1:1: expected a mapping of keys at the top level");
     }
+    long budget = 1000000;
+    CheckTree(root, path, budget);
     return YamlNode(root, file, "");
   } catch (const YAML::Exception& e) {
     std::ostringstream s;
@@ -99,6 +132,15 @@ long YamlNode::Integer() const {
   const double x = Number();
   if (x != std::floor(x) || std::abs(x) > 1e15) Fail("expected a whole number, got " + node_.Scalar());
   return static_cast<long>(x);
+}
+
+int YamlNode::Int() const {
+  const long x = Integer();
+  if (x < std::numeric_limits<int>::min() || x > std::numeric_limits<int>::max()) {
+    Fail("expected a whole number in [" + std::to_string(std::numeric_limits<int>::min()) + ", " +
+         std::to_string(std::numeric_limits<int>::max()) + "], got " + node_.Scalar());
+  }
+  return static_cast<int>(x);
 }
 
 bool YamlNode::Bool() const {

@@ -20,6 +20,9 @@ class YamlNode {
  public:
   // Parses a file; throws InputError naming the file (and line for syntax errors).
   static YamlNode LoadFile(const std::string& path);
+  // Parses `text` as the content of the file `path` (names in messages; the fuzz targets).
+  // Rejects duplicate keys and keys that are not plain scalars; drops a leading BOM.
+  static YamlNode LoadString(std::string text, const std::string& path);
 
   YamlNode(const YamlNode&) = default;
   // Rebinds to `other`'s node. (YAML::Node's own assignment writes `other`'s content into the
@@ -51,6 +54,7 @@ class YamlNode {
 
   double Number() const;  // a finite number
   long Integer() const;
+  int Int() const;  // a whole number that fits an int (no wrap-around)
   bool Bool() const;
   std::string String() const;
   // A list of `expected` finite numbers (any length when expected < 0).

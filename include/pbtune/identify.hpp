@@ -83,6 +83,9 @@ struct LogData {
 // missing column, a field that is not a finite number, a short row, a time that does not
 // increase, an interval more than 25% away from the median one, or fewer than 3 samples.
 LogData ReadLog(const LogSpec& spec, const Plant& plant);
+// The same from the file's content `text` (spec.file names it in messages); a leading UTF-8
+// byte-order mark is accepted.
+LogData ReadLogText(std::string text, const LogSpec& spec, const Plant& plant);
 
 struct InverseDynamicsOptions {
   double cutoff{0.0};      // Hz, 0 = default: sample rate / 100 (10 Hz at 1 kHz)
@@ -135,6 +138,9 @@ struct IdentifyConfig {
   OutputErrorOptions output_error;
   IdentifiabilityOptions identifiability;
   int max_iterations{100};
+  // Bound on the work of one residual evaluation: output error's RK4 steps over every log
+  // (samples x substeps); more is an InputError that names this limit (CLI: --max-steps).
+  double max_steps{2e8};
 };
 // Loads an identify config (schema in README.md); InputError naming file, line and key.
 IdentifyConfig LoadIdentifyConfig(const std::string& path);

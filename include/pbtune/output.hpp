@@ -14,13 +14,17 @@
 
 namespace pbtune {
 
-// Writes `content` to `path` atomically (creates parent folders). Throws InputError.
+// Writes `content` to `path` atomically (creates parent folders) through TemporaryPath(path)
+// (files.hpp), removed when the write fails. Throws InputError.
 void WriteFileAtomic(const std::string& path, const std::string& content);
 
 // Trajectory CSV: header `t[s]`, `q_<name>[unit]` (n), `v_<name>[unit]` (n), `u_<name>[unit]` (m),
 // `xc<i>[unit]` (controller state), `H_d[J]` for the passive laws, `y_<name>[unit]` (n, the
 // encoder reading: q quantised to the plant's resolution); %.9g numbers.
 std::string TrajectoryCsv(const Plant& plant, const Controller& controller, const Trajectory& traj);
+// "" when every recorded number is finite; else which one is not ("H_d at t = 0 s is inf"):
+// a result with inf or NaN is a numerical failure, never written.
+std::string FirstNonFinite(const Plant& plant, const Trajectory& traj);
 
 // Metrics of one scenario as JSON; keys carry their unit as a suffix (`_rad`, `_s`, `_percent`).
 nlohmann::json MetricsJson(const Plant& plant, const Metrics& metrics);

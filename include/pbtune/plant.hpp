@@ -292,6 +292,7 @@ struct ParameterUncertainty {
 struct Actuator {
   Vec limit;          // N m (N); +inf = unlimited
   Vec force_per_amp;  // N m/A (N/A); 1 when the plant file gives none
+  bool force_per_amp_given{false};  // the plant file states force_per_amp (gains in A need it)
 };
 
 // Encoder per coordinate: measured = resolution * round(q / resolution); 0 = exact.

@@ -109,4 +109,22 @@ SimResult Simulate(const Plant& plant, const Controller& controller, const Scena
 void Simulate(const Plant& plant, const Controller& controller, const Scenario& scenario,
               const SimOptions& options, SimResult& result);
 
+// The work of one run, known before it starts: RK4 steps and recorded samples (rows).
+struct SimWork {
+  double steps{0.0};
+  double samples{0.0};
+};
+SimWork EstimateWork(const Scenario& scenario, const SimOptions& options);
+
+// Bounds on one run's work, so that a typo in a duration or a rate is an error before the run,
+// not gigabytes of memory or hours later. The CLI's --max-samples / --max-steps set them.
+struct WorkLimits {
+  double max_samples{1e6};  // recorded rows per run (a row of the trajectory CSV each)
+  double max_steps{1e9};    // RK4 steps per run
+};
+// Throws InputError "<where>: scenario <name>: ... exceed the limit of ..." naming the option
+// that raises the limit and the settings that cause the work.
+void CheckWork(const Scenario& scenario, const SimOptions& options, const WorkLimits& limits,
+               const std::string& where);
+
 }  // namespace pbtune

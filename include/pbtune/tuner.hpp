@@ -12,6 +12,7 @@
 // returned.
 #pragma once
 
+#include <atomic>
 #include <functional>
 #include <string>
 #include <vector>
@@ -76,9 +77,14 @@ struct EvaluationRecord {
 struct TuneCallbacks {
   std::function<void(const TuneProgress&)> progress;     // after every evaluation
   std::function<void(const EvaluationRecord&)> record;   // every evaluation (the --log file)
+  // When set and it becomes true (a signal handler's flag), the search stops before its next
+  // evaluation and returns kInterrupted with the best feasible design so far.
+  const std::atomic<bool>* stop{nullptr};
 };
 
-enum class TuneStatus { kOk, kInfeasible };
+// kInterrupted: `stop` ended the search; `controller` etc. hold the best feasible design so far
+// when `feasible_found`.
+enum class TuneStatus { kOk, kInfeasible, kInterrupted };
 
 struct TuneResult {
   TuneStatus status{TuneStatus::kInfeasible};
@@ -91,9 +97,12 @@ struct TuneResult {
   int global_evaluations{0};
   double elapsed{0.0};                // s
   std::string algorithm;              // "GN_ISRES + LN_COBYLA"
+  bool feasible_found{false};         // controller ... constraints hold a feasible design
   bool usable() const { return status == TuneStatus::kOk; }
 };
 
+// An exception thrown inside the search (by an evaluation or a callback) stops NLopt at once
+// (force_stop) and is rethrown from Tune with its type and message; NLopt never swallows it.
 TuneResult Tune(const TuneSpec& spec, const TuneCallbacks& callbacks = {});
 
 }  // namespace pbtune

@@ -3,7 +3,9 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "cli_util.hpp"
 #include "commands.hpp"
+#include "pbtune/files.hpp"
 #include "pbtune/identify.hpp"
 #include "pbtune/output.hpp"
 
@@ -15,15 +17,21 @@ struct IdentifyArgs {
   std::string output;
   std::string report_json;
   std::string method;
+  double max_steps{0.0};
 };
 
 int RunIdentify(const IdentifyArgs& args) {
   IdentifyConfig cfg = LoadIdentifyConfig(args.config);
   if (args.method == "output_error") cfg.method = IdMethod::kOutputError;
   if (args.method == "inverse_dynamics") cfg.method = IdMethod::kInverseDynamics;
+  if (args.max_steps > 0) cfg.max_steps = args.max_steps;
   std::vector<LogData> estimation, validation;
   for (const LogSpec& s : cfg.estimation) estimation.push_back(ReadLog(s, cfg.plant));
   for (const LogSpec& s : cfg.validation) validation.push_back(ReadLog(s, cfg.plant));
+  std::vector<OutputPath> outputs;
+  if (!args.output.empty()) outputs.push_back({"-o", args.output});
+  if (!args.report_json.empty()) outputs.push_back({"--report-json", args.report_json});
+  CheckOutputPaths(outputs);
   std::size_t samples = 0;
   for (const LogData& l : estimation) samples += l.size();
   std::cout << "identify " << args.config << ": " << ToString(cfg.method) << ", " << cfg.free.size()
@@ -50,8 +58,12 @@ void AddIdentifyCommand(CLI::App& app, Action& action) {
   auto args = std::make_shared<IdentifyArgs>();
   CLI::App* cmd = app.add_subcommand("identify", "Fit friction and plant parameters to logged data (Ceres)");
   cmd->add_option("CONFIG", args->config, "identify config (YAML)")->required();
-  cmd->add_option("-o,--output", args->output, "plant file to write, with the estimates and their standard deviations");
-  cmd->add_option("--report-json", args->report_json, "write the report as JSON");
+  cmd->add_option("-o,--output", args->output, "plant file to write, with the estimates and their standard deviations")
+      ->check(NonEmptyPath());
+  cmd->add_option("--report-json", args->report_json, "write the report as JSON")->check(NonEmptyPath());
+  cmd->add_option("--max-steps", args->max_steps,
+                  "most output-error RK4 steps per residual evaluation (default 2e8)")
+      ->check(FiniteNumber() & CLI::PositiveNumber);
   cmd->add_option("--method", args->method, "override the config's method")
       ->check(CLI::IsMember({"inverse_dynamics", "output_error"}));
   cmd->callback([args, &action] { action = [args] { return RunIdentify(*args); }; });

@@ -1,6 +1,7 @@
 // pbtune: tune, check and deploy passivity-based lag compensators. Thin main: parses the
 // command line, runs one subcommand, maps library errors to one line and an exit status.
 #include <iostream>
+#include <new>
 
 #include "commands.hpp"
 #include "pbtune/error.hpp"
@@ -33,6 +34,11 @@ int main(int argc, char** argv) {
     return kExitNumerical;
   } catch (const pbtune::InputError& e) {
     std::cerr << "pbtune: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::bad_alloc&) {
+    // The work limits (--max-samples, --max-steps) are meant to stop this before the run.
+    std::cerr << "pbtune: out of memory; the inputs ask for more than this machine has (lower "
+                 "durations, rates or the --max-samples / --max-steps limits)\n";
     return kExitBadInput;
   } catch (const std::exception& e) {
     std::cerr << "pbtune: internal error: " << e.what() << "\n";

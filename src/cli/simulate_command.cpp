@@ -3,7 +3,9 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "cli_util.hpp"
 #include "commands.hpp"
+#include "pbtune/files.hpp"
 #include "pbtune/config.hpp"
 #include "pbtune/output.hpp"
 
@@ -15,6 +17,7 @@ struct SimulateArgs {
   std::string scenario;
   std::string trajectory;
   std::string metrics_json;
+  WorkLimits limits;
 };
 
 // TRAJ.csv for a single scenario; TRAJ_<name>.csv when several are written.
@@ -32,6 +35,16 @@ int RunSimulate(const SimulateArgs& args) {
   } else {
     for (const auto& s : cfg.scenarios) chosen.push_back(&s);
   }
+  // Before any work: bounded runs, and outputs that replace no input and no other output.
+  for (const Scenario* sc : chosen) CheckWork(*sc, cfg.options, args.limits, cfg.path);
+  std::vector<OutputPath> outputs;
+  if (!args.trajectory.empty()) {
+    for (const Scenario* sc : chosen) {
+      outputs.push_back({"-o", TrajectoryPath(args.trajectory, sc->name, chosen.size() > 1)});
+    }
+  }
+  if (!args.metrics_json.empty()) outputs.push_back({"--metrics-json", args.metrics_json});
+  CheckOutputPaths(outputs);
   std::cout << "plant " << cfg.plant.name << " (" << cfg.plant_path << ")\n"
             << ControllerSummary(cfg.plant, cfg.controller);
   std::cout << "simulation "
@@ -51,8 +64,19 @@ int RunSimulate(const SimulateArgs& args) {
   for (const Scenario* sc : chosen) {
     const SimResult r = Simulate(cfg.plant, cfg.controller, *sc, cfg.options);
     if (!r.summary.usable()) {
+      // Divergence of a stiff plant is often the integrator's, not the loop's: say what to try.
+      const std::string hint =
+          cfg.options.mode == SimMode::kSampled
+              ? "; if the plant is stiff, raise simulation.substeps (now " + std::to_string(cfg.options.substeps) + ")"
+              : "; if the plant is stiff, lower simulation.step (now " + std::to_string(cfg.options.step) + " s)";
       std::cerr << "pbtune: numerical failure: " << cfg.path << ": scenario " << sc->name << ": "
-                << r.summary.message << "\n";
+                << r.summary.message << hint << "\n";
+      failed = true;
+      continue;
+    }
+    if (const std::string bad = FirstNonFinite(cfg.plant, r.trajectory); !bad.empty()) {
+      std::cerr << "pbtune: numerical failure: " << cfg.path << ": scenario " << sc->name
+                << ": the trajectory is not finite: " << bad << "\n";
       failed = true;
       continue;
     }
@@ -82,8 +106,11 @@ void AddSimulateCommand(CLI::App& app, Action& action) {
   cmd->add_option("CONFIG", args->config, "simulate config (YAML)")->required();
   cmd->add_option("--scenario", args->scenario, "run only this named scenario");
   cmd->add_option("-o,--output", args->trajectory,
-                  "trajectory CSV (TRAJ_<scenario>.csv when several scenarios run)");
-  cmd->add_option("--metrics-json", args->metrics_json, "metrics of every scenario as JSON");
+                  "trajectory CSV (TRAJ_<scenario>.csv when several scenarios run)")
+      ->check(NonEmptyPath());
+  cmd->add_option("--metrics-json", args->metrics_json, "metrics of every scenario as JSON")
+      ->check(NonEmptyPath());
+  AddWorkLimitOptions(cmd, args->limits);
   cmd->callback([args, &action] { action = [args] { return RunSimulate(*args); }; });
 }
 

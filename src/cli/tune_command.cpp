@@ -1,16 +1,21 @@
 // pbtune tune SPEC [-o GAINS.yaml] [--log FILE.jsonl] [--seed N] [--max-evaluations N]
 //                  [--max-time S] [--threads N] [--quiet]
 // pbtune evaluate SPEC --gains FILE [--metrics-json OUT]
+#include <signal.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "cli_util.hpp"
 #include "commands.hpp"
+#include "pbtune/files.hpp"
 #include "pbtune/config.hpp"
 #include "pbtune/error.hpp"
 #include "pbtune/output.hpp"
@@ -28,6 +33,39 @@ struct TuneArgs {
   double max_time{-1.0};
   int threads{0};
   bool quiet{false};
+  bool save_on_interrupt{false};
+  WorkLimits limits;
+};
+
+// SIGINT / SIGTERM during a tune: the handler only raises a flag that the search checks before
+// each evaluation (well under a second apart); the tune then reports its best design. The
+// handler is installed once (SA_RESETHAND): a second signal ends the process at once.
+std::atomic<bool> g_stop{false};
+volatile std::sig_atomic_t g_signal = 0;
+extern "C" void OnStopSignal(int sig) {
+  g_signal = sig;
+  g_stop.store(true);
+}
+
+class StopSignals {
+ public:
+  StopSignals() {
+    struct sigaction sa {};
+    sa.sa_handler = OnStopSignal;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = SA_RESETHAND;
+    sigaction(SIGINT, &sa, &old_int_);
+    sigaction(SIGTERM, &sa, &old_term_);
+  }
+  ~StopSignals() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+
+ private:
+  struct sigaction old_int_ {}, old_term_ {};
 };
 
 std::string Fmt(double x, int prec = 5) {
@@ -71,6 +109,43 @@ class ProgressPrinter {
   bool dirty_{false};
 };
 
+// After SIGINT/SIGTERM: the best feasible design so far, and how to keep it. Exit 128 + signal.
+int ReportInterrupted(const TuneArgs& args, const TuneSpec& spec, const TuneResult& r,
+                      const std::string& output, std::ofstream& log, const std::string& log_tmp) {
+  const int sig = g_signal != 0 ? static_cast<int>(g_signal) : SIGINT;
+  std::cerr << "pbtune: tune " << args.spec << " interrupted by " << (sig == SIGTERM ? "SIGTERM" : "SIGINT")
+            << ": " << r.message << " in " << Fmt(r.elapsed, 3) << " s\n";
+  const bool keep = args.save_on_interrupt && r.feasible_found;
+  if (log.is_open()) {
+    log.close();
+    if (keep) {
+      std::filesystem::rename(log_tmp, args.log);
+      std::cout << "wrote " << args.log << " (the evaluations until the interruption)\n";
+    } else {
+      std::filesystem::remove(log_tmp);
+    }
+  }
+  if (!r.feasible_found) {
+    std::cout << "no feasible design found yet; nothing to save\n";
+    return 128 + sig;
+  }
+  std::cout << "best feasible design so far (cost " << Fmt(r.evaluation.cost) << "):";
+  for (std::size_t i = 0; i < r.values.size(); ++i) {
+    const DesignVariable& v = spec.variables[i];
+    std::cout << " " << v.name << "[" << v.joint + 1 << "] = " << Fmt(r.values[i], 9);
+  }
+  std::cout << "\n" << ControllerSummary(spec.plant, r.controller);
+  if (keep) {
+    WriteFileAtomic(output, TunedGainFile(spec, r, output));
+    std::cout << "wrote " << output << " (the best design when interrupted; verify it before use)\n";
+  } else {
+    std::cout << "not saved: run again with --save-on-interrupt to write the best design to " << output
+              << " when interrupted, or continue from it by making these values the spec's initial "
+                 "values\n";
+  }
+  return 128 + sig;
+}
+
 int RunTune(const TuneArgs& args) {
   TuneSpec spec = LoadTuneSpec(args.spec);
   if (args.seed >= 0) spec.search.seed = static_cast<unsigned>(args.seed);
@@ -80,8 +155,14 @@ int RunTune(const TuneArgs& args) {
   const std::string output = args.output.empty()
                                  ? "out/" + std::filesystem::path(args.spec).stem().string() + "_gains.yaml"
                                  : args.output;
+  // Before any work: bounded simulations, and outputs that replace no input and no other output
+  // and lie in folders we can write.
+  for (const TuneScenario& ts : spec.scenarios) CheckWork(ts.scenario, spec.simulation, args.limits, args.spec);
+  std::vector<OutputPath> outputs = {{args.output.empty() ? "-o (default)" : "-o", output}};
+  if (!args.log.empty()) outputs.push_back({"--log", args.log});
+  CheckOutputPaths(outputs);
   std::ofstream log;
-  const std::string log_tmp = args.log + ".part";
+  const std::string log_tmp = TemporaryPath(args.log);
   if (!args.log.empty()) {
     const std::filesystem::path parent = std::filesystem::path(args.log).parent_path();
     std::error_code ec;
@@ -92,6 +173,8 @@ int RunTune(const TuneArgs& args) {
   ProgressPrinter printer(args.quiet);
   TuneCallbacks cb;
   cb.progress = [&](const TuneProgress& p) { printer(p); };
+  StopSignals signals;
+  cb.stop = &g_stop;
   if (log.is_open()) {
     cb.record = [&](const EvaluationRecord& r) {
       nlohmann::json cons = nlohmann::json::object();
@@ -125,6 +208,7 @@ int RunTune(const TuneArgs& args) {
     throw;
   }
   printer.Finish();
+  if (r.status == TuneStatus::kInterrupted) return ReportInterrupted(args, spec, r, output, log, log_tmp);
   if (log.is_open()) {
     log.close();
     std::filesystem::rename(log_tmp, args.log);
@@ -149,6 +233,7 @@ struct EvaluateArgs {
   std::string spec;
   std::string gains;
   std::string metrics_json;
+  WorkLimits limits;
 };
 
 int RunEvaluate(const EvaluateArgs& args) {
@@ -156,6 +241,10 @@ int RunEvaluate(const EvaluateArgs& args) {
   const Controller controller = IsSimulateConfig(args.gains)
                                     ? LoadSimulateConfig(args.gains).controller
                                     : LoadGainFile(args.gains, spec.plant).controller;
+  for (const TuneScenario& ts : spec.scenarios) CheckWork(ts.scenario, spec.simulation, args.limits, args.spec);
+  std::vector<OutputPath> outputs;
+  if (!args.metrics_json.empty()) outputs.push_back({"--metrics-json", args.metrics_json});
+  CheckOutputPaths(outputs);
   if (controller.type != spec.family) {
     std::cout << "note: " << args.gains << " holds a " << ToString(controller.type)
               << " controller; the spec tunes " << ToString(spec.family) << "\n";
@@ -192,22 +281,28 @@ void AddTuneCommand(CLI::App& app, Action& action) {
   auto args = std::make_shared<TuneArgs>();
   CLI::App* cmd = app.add_subcommand("tune", "Search gains that satisfy the theory and minimise the closed-loop cost");
   cmd->add_option("SPEC", args->spec, "tune spec (YAML)")->required();
-  cmd->add_option("-o,--output", args->output, "gain file to write (default out/<spec>_gains.yaml)");
-  cmd->add_option("--log", args->log, "record every evaluation as JSON lines");
+  cmd->add_option("-o,--output", args->output, "gain file to write (default out/<spec>_gains.yaml)")
+      ->check(NonEmptyPath());
+  cmd->add_option("--log", args->log, "record every evaluation as JSON lines")->check(NonEmptyPath());
   cmd->add_option("--seed", args->seed, "random seed (overrides the spec)")->check(CLI::Range(0L, 4294967295L));
   cmd->add_option("--max-evaluations", args->max_evaluations, "evaluation budget (overrides the spec)")
       ->check(CLI::Range(10, 100000000));
   cmd->add_option("--max-time", args->max_time, "time limit in s, 0 = none (overrides the spec)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(FiniteNumber() & CLI::NonNegativeNumber);
   cmd->add_option("--threads", args->threads, "parallel scenario evaluations")->check(CLI::Range(1, 256));
   cmd->add_flag("--quiet", args->quiet, "no progress lines");
+  cmd->add_flag("--save-on-interrupt", args->save_on_interrupt,
+                "on SIGINT/SIGTERM write the best feasible design so far to -o (and the --log)");
+  AddWorkLimitOptions(cmd, args->limits);
   cmd->callback([args, &action] { action = [args] { return RunTune(*args); }; });
 
   auto eargs = std::make_shared<EvaluateArgs>();
   CLI::App* ev = app.add_subcommand("evaluate", "Cost and breakdown of a gain file (or simulate config) under a tune spec");
   ev->add_option("SPEC", eargs->spec, "tune spec (YAML)")->required();
-  ev->add_option("--gains", eargs->gains, "gain file or simulate config")->required();
-  ev->add_option("--metrics-json", eargs->metrics_json, "write the cost and breakdown as JSON");
+  ev->add_option("--gains", eargs->gains, "gain file or simulate config")->required()->check(NonEmptyPath());
+  ev->add_option("--metrics-json", eargs->metrics_json, "write the cost and breakdown as JSON")
+      ->check(NonEmptyPath());
+  AddWorkLimitOptions(ev, eargs->limits);
   ev->callback([eargs, &action] { action = [eargs] { return RunEvaluate(*eargs); }; });
 }
 

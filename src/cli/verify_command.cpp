@@ -2,7 +2,9 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "cli_util.hpp"
 #include "commands.hpp"
+#include "pbtune/files.hpp"
 #include "pbtune/config.hpp"
 #include "pbtune/error.hpp"
 #include "pbtune/output.hpp"
@@ -51,6 +53,10 @@ int RunVerify(const VerifyArgs& args) {
     targets.push_back(g.target.size() ? g.target : Vec::Ones(plant.m()));
     expected = g.expected_failures;
   }
+  std::vector<OutputPath> outputs;
+  if (!args.junit.empty()) outputs.push_back({"--junit", args.junit});
+  if (!args.json.empty()) outputs.push_back({"--json", args.json});
+  CheckOutputPaths(outputs);
   std::cout << "verify " << args.file << " on " << plant.name << " (" << plant_path << "), "
             << ToString(controller.type) << "\n";
   const VerifyReport report = Verify(plant, controller, targets, options);
@@ -71,13 +77,15 @@ void AddVerifyCommand(CLI::App& app, Action& action) {
   CLI::App* cmd = app.add_subcommand(
       "verify", "Check a gain file or simulate config against the theory's conditions (exit 1 if any fails)");
   cmd->add_option("FILE", args->file, "gain file or simulate config (YAML)")->required();
-  cmd->add_option("--plant", args->plant, "plant file (required for a gain file that names none)");
-  cmd->add_option("--junit", args->junit, "write JUnit XML (one testcase per check and joint)");
-  cmd->add_option("--json", args->json, "write the checks as JSON");
+  cmd->add_option("--plant", args->plant, "plant file (required for a gain file that names none)")
+      ->check(NonEmptyPath());
+  cmd->add_option("--junit", args->junit, "write JUnit XML (one testcase per check and joint)")
+      ->check(NonEmptyPath());
+  cmd->add_option("--json", args->json, "write the checks as JSON")->check(NonEmptyPath());
   cmd->add_option("--seed", args->options.seed, "seed of the certificate's random initial states");
   cmd->add_option("--random-states", args->options.random_states,
-                  "random initial states of the energy certificate")
-      ->check(CLI::NonNegativeNumber);
+                  "random initial states of the energy certificate (at most 10000; each is a simulation)")
+      ->check(CLI::Range(0, 10000));
   cmd->callback([args, &action] { action = [args] { return RunVerify(*args); }; });
 }
 
