@@ -2,7 +2,8 @@
 # Installs the Debian packages pbtune builds against (idempotent; run as root).
 set -euo pipefail
 packages=(cmake g++ make libeigen3-dev libnlopt-dev libnlopt-cxx-dev libceres-dev libyaml-cpp-dev libcli11-dev
-          nlohmann-json3-dev libtinyxml2-dev libssl-dev libgtest-dev libgmock-dev libbenchmark-dev)
+          nlohmann-json3-dev libtinyxml2-dev libssl-dev libgtest-dev libgmock-dev libbenchmark-dev
+          clang libclang-rt-14-dev)  # clang + its runtime: the libFuzzer targets (scripts/fuzz.sh)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

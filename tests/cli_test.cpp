@@ -127,6 +127,7 @@ TEST_F(Cli, DivergenceExitsThreeAndWritesNothing) {
   EXPECT_EQ(r.status, 3) << r.out << r.err;
   EXPECT_NE(r.err.find("numerical failure"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("simulation diverged at t = "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("; if the plant is stiff, raise simulation.substeps (now 1)"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(Path("t.csv")));
   EXPECT_FALSE(fs::exists(Path("m.json")));
   for (const auto& e : fs::directory_iterator(dir_)) {

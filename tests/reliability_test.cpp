@@ -159,6 +159,17 @@ TEST_F(Hostile, NonScalarKeysAndWrappingIntegersAreInputErrors) {
   EXPECT_NE(msg.find(id + ":8:27: "), std::string::npos) << msg;
   EXPECT_NE(msg.find("inverse_dynamics.order: expected a whole number in [-2147483648, 2147483647], got 4294967300"),
             std::string::npos) << msg;
+  // Ten levels of ten aliases: 1e10 nodes in a 300-byte file; the checks stop at 1e6.
+  std::string bomb = "l0: &l0 [0, 0, 0, 0, 0, 0, 0, 0, 0, 0]\n";
+  for (int i = 1; i <= 10; ++i) {
+    const std::string prev = "*l" + std::to_string(i - 1);
+    bomb += "l" + std::to_string(i) + ": &l" + std::to_string(i) + " [" + prev;
+    for (int j = 1; j < 10; ++j) bomb += ", " + prev;
+    bomb += "]\n";
+  }
+  const std::string bombed = Write("bomb.yaml", bomb);
+  EXPECT_NE(ErrorOf([&] { LoadPlantFile(bombed); }).find("too many YAML nodes (more than 1000000; aliases expanding?)"),
+            std::string::npos);
   const std::string spec = Write("evals.yaml", Edit(kAxisSpec, "max_evaluations: 300", "max_evaluations: 4294967596"));
   EXPECT_NE(ErrorOf([&] { LoadTuneSpec(spec); }).find("search.max_evaluations: expected a whole number in"),
             std::string::npos);

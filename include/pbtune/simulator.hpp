@@ -120,7 +120,7 @@ SimWork EstimateWork(const Scenario& scenario, const SimOptions& options);
 // not gigabytes of memory or hours later. The CLI's --max-samples / --max-steps set them.
 struct WorkLimits {
   double max_samples{1e6};  // recorded rows per run (a row of the trajectory CSV each)
-  double max_steps{1e9};    // RK4 steps per run
+  double max_steps{1e8};    // RK4 steps per run
 };
 // Throws InputError "<where>: scenario <name>: ... exceed the limit of ..." naming the option
 // that raises the limit and the settings that cause the work.

@@ -39,7 +39,7 @@ inline void AddWorkLimitOptions(CLI::App* cmd, WorkLimits& limits) {
                   "most recorded samples per simulation (default 1e6); more is an error before the run")
       ->check(FiniteNumber() & CLI::PositiveNumber);
   cmd->add_option("--max-steps", limits.max_steps,
-                  "most RK4 steps per simulation (default 1e9); more is an error before the run")
+                  "most RK4 steps per simulation (default 1e8); more is an error before the run")
       ->check(FiniteNumber() & CLI::PositiveNumber);
 }
 

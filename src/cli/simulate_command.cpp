@@ -62,6 +62,11 @@ int RunSimulate(const SimulateArgs& args) {
   std::vector<std::pair<std::string, std::string>> files;
   bool failed = false;
   for (const Scenario* sc : chosen) {
+    // A long run says so before it starts (the simulator reports nothing until it ends).
+    if (const SimWork w = EstimateWork(*sc, cfg.options); w.steps > 1e7) {
+      std::cerr << "simulate: scenario " << sc->name << ": " << w.steps << " RK4 steps, " << w.samples
+                << " samples to record; this takes a while" << std::endl;
+    }
     const SimResult r = Simulate(cfg.plant, cfg.controller, *sc, cfg.options);
     if (!r.summary.usable()) {
       // Divergence of a stiff plant is often the integrator's, not the loop's: say what to try.

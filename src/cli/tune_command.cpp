@@ -1,6 +1,7 @@
 // pbtune tune SPEC [-o GAINS.yaml] [--log FILE.jsonl] [--seed N] [--max-evaluations N]
-//                  [--max-time S] [--threads N] [--quiet]
-// pbtune evaluate SPEC --gains FILE [--metrics-json OUT]
+//                  [--max-time S] [--threads N] [--quiet] [--save-on-interrupt]
+//                  [--max-samples N] [--max-steps N]
+// pbtune evaluate SPEC --gains FILE [--metrics-json OUT] [--max-samples N] [--max-steps N]
 #include <signal.h>
 #include <unistd.h>
 
@@ -38,8 +39,9 @@ struct TuneArgs {
 };
 
 // SIGINT / SIGTERM during a tune: the handler only raises a flag that the search checks before
-// each evaluation (well under a second apart); the tune then reports its best design. The
-// handler is installed once (SA_RESETHAND): a second signal ends the process at once.
+// each evaluation; the tune then reports its best design. The handler is in place while a tune
+// runs; SA_RESETHAND restores the default after the first signal, so a second one ends the
+// process at once.
 std::atomic<bool> g_stop{false};
 volatile std::sig_atomic_t g_signal = 0;
 extern "C" void OnStopSignal(int sig) {
