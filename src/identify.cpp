@@ -722,6 +722,14 @@ IdentifyResult Identify(const IdentifyConfig& cfg, const std::vector<LogData>& e
     for (const Segment& s : vsegs) vstates.push_back(SegmentStart(prepared_val[s.log], s.k0));
     for (std::size_t j = 0; j < validation.size(); ++j) res.fits.push_back(OeFit(cfg, validation[j], vsegs, j, theta, vstates, true));
   }
+  for (const LogFit& fit : res.fits) {
+    if (fit.relative_error > kPoorFitPercent) {
+      res.notes.push_back("the fit of " + fit.file + (fit.validation ? " (validation)" : "") + " is poor: " +
+                          Num(fit.relative_error, 3) + " % relative error (above " + Num(kPoorFitPercent, 3) +
+                          " %); the model does not explain this log (a missing friction term, unmodelled "
+                          "dynamics, a wrong column or scale): treat the estimates with care");
+    }
+  }
   try {
     res.plant.Validate();
   } catch (const InvalidParameter& e) {

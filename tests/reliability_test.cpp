@@ -238,6 +238,33 @@ TEST_F(Hostile, IdentifyCutoffAndSubstepsAreCheckedAgainstTheLogs) {
   EXPECT_NE(msg.find("--max-steps"), std::string::npos);
 }
 
+TEST_F(Hostile, PoorFitsAreNotedAndGoodFitsAreNot) {
+  // u unrelated to q: no inertia explains it. A 2-million-row log that fit with 63 % relative
+  // error used to pass without a word.
+  Write("log.csv", AxisLog(3000));
+  const IdentifyConfig cfg = LoadIdentifyConfig(Write("id.yaml", kAxisIdentify));
+  const IdentifyResult bad = Identify(cfg, {ReadLog(cfg.estimation[0], cfg.plant)}, {});
+  ASSERT_EQ(bad.fits.size(), 1u);
+  EXPECT_GT(bad.fits[0].relative_error, kPoorFitPercent);
+  bool noted = false;
+  for (const std::string& n : bad.notes) noted = noted || n.find("the fit of " + Path("log.csv") + " is poor: ") == 0;
+  EXPECT_TRUE(noted);
+  // u from the plant's own inverse dynamics (inertia 0.01, damping 0.05, the Stribeck friction).
+  std::ostringstream log;
+  log << "t[s],q[rad],u[N m]\n";
+  for (int k = 0; k < 3000; ++k) {
+    const double t = k * 1e-3, q = 0.3 * std::sin(2.0 * t), v = 0.6 * std::cos(2.0 * t), a = -1.2 * std::sin(2.0 * t);
+    const double sign = v > 0 ? 1.0 : (v < 0 ? -1.0 : 0.0);
+    const double friction = sign * (0.004 + 0.001 * std::exp(-(v / 0.05) * (v / 0.05)));
+    log << t << "," << q << "," << 0.01 * a + 0.05 * v + friction << "\n";
+  }
+  Write("log.csv", log.str());
+  const IdentifyResult good = Identify(cfg, {ReadLog(cfg.estimation[0], cfg.plant)}, {});
+  EXPECT_LT(good.fits[0].relative_error, kPoorFitPercent);
+  EXPECT_NEAR(good.estimate[0], 0.01, 1e-3) << "kg m^2";
+  for (const std::string& n : good.notes) EXPECT_EQ(n.find("is poor"), std::string::npos) << n;
+}
+
 TEST_F(Hostile, SimulationWorkIsBoundedBeforeTheRun) {
   SimulateConfig cfg = LoadSimulateConfig(Write("sim.yaml", Edit(kAxisSimulate, "duration: 2.0", "duration: 100000")));
   const Scenario& sc = cfg.scenarios[0];

@@ -177,6 +177,9 @@ struct LogFit {
   double rms{0.0};             // the quantity's unit
 };
 
+// A fit whose relative error 100 ||e|| / ||y|| exceeds this (%) adds a note to the result.
+constexpr double kPoorFitPercent = 30.0;
+
 struct IdentifyResult {
   IdMethod method{IdMethod::kInverseDynamics};
   Plant plant;  // nominal with the estimates and their standard deviations (plant.uncertainty)
@@ -190,7 +193,7 @@ struct IdentifyResult {
   int iterations{0};
   std::string termination;  // Ceres' message
   std::vector<LogFit> fits;
-  std::vector<std::string> notes;  // e.g. an estimate at its bound
+  std::vector<std::string> notes;  // e.g. an estimate at its bound, a poor fit
 };
 
 // Runs the configured method. Throws InputError for logs that do not fit the config (too few

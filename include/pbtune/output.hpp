@@ -15,7 +15,8 @@
 namespace pbtune {
 
 // Writes `content` to `path` atomically (creates parent folders) through TemporaryPath(path)
-// (files.hpp), removed when the write fails. Throws InputError.
+// (files.hpp), removed when the write fails. Throws InputError. It does not compare `path`
+// with the files read: a command does that for all its outputs first (CheckOutputPaths).
 void WriteFileAtomic(const std::string& path, const std::string& content);
 
 // Trajectory CSV: header `t[s]`, `q_<name>[unit]` (n), `v_<name>[unit]` (n), `u_<name>[unit]` (m),
