@@ -3,9 +3,23 @@ project(pbtune VERSION 0.1.0 LANGUAGES CXX)
 
 option(PBTUNE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PBTUNE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(PBTUNE_SANITIZE "Build library, CLI and tests with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(PBTUNE_BUILD_FUZZERS "Build the libFuzzer targets of the loaders (needs clang; see scripts/fuzz.sh)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+if(PBTUNE_SANITIZE OR PBTUNE_BUILD_FUZZERS)
+  # Every target, the library included: a report anywhere ends the run (no recovery).
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(PBTUNE_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "PBTUNE_BUILD_FUZZERS needs clang (CXX=clang++; Debian: clang, libclang-rt-14-dev)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -42,6 +56,7 @@ add_library(pbtune
   src/identify_config.cpp
   src/identify_output.cpp
   src/export.cpp
+  src/files.cpp
 )
 add_library(pbtune::pbtune ALIAS pbtune)
 target_include_directories(pbtune PUBLIC
@@ -75,7 +90,7 @@ if(PBTUNE_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
-  set(PBTUNE_TESTS plant controller simulator metrics config verify tune filter identify cli)
+  set(PBTUNE_TESTS plant controller simulator metrics config verify tune filter identify cli reliability)
   foreach(name IN LISTS PBTUNE_TESTS)
     add_executable(${name}_test tests/${name}_test.cpp)
     target_link_libraries(${name}_test PRIVATE pbtune GTest::gtest_main Ceres::ceres
@@ -85,9 +100,8 @@ if(PBTUNE_BUILD_TESTS)
       PBTUNE_CLI="$<TARGET_FILE:pbtune_cli>")
     gtest_discover_tests(${name}_test DISCOVERY_TIMEOUT 60)
   endforeach()
-  if(TARGET cli_test)
-    add_dependencies(cli_test pbtune_cli)
-  endif()
+  add_dependencies(cli_test pbtune_cli)
+  add_dependencies(reliability_test pbtune_cli)
   add_dependencies(verify_test pbtune_cli)
   # Every number of the README's results and docs/results.md is what pbtune prints now.
   find_package(Python3 REQUIRED COMPONENTS Interpreter)
@@ -170,4 +184,15 @@ if(PBTUNE_BUILD_BENCHMARKS)
   # Repeated runs of one scenario, for callgrind instruction counts (scripts/performance.sh).
   add_executable(pbtune_simulate_repeat bench/simulate_repeat.cpp)
   target_link_libraries(pbtune_simulate_repeat PRIVATE pbtune pbtune_warnings)
+endif()
+
+if(PBTUNE_BUILD_FUZZERS)
+  # One libFuzzer program per loader (tests/fuzz/fuzz_common.hpp); scripts/fuzz.sh runs each for
+  # a bounded time on the committed corpus.
+  foreach(target simulate_config plant tune_spec identify_config gain_file csv_log)
+    add_executable(fuzz_${target} tests/fuzz/fuzz_loader.cpp)
+    target_compile_definitions(fuzz_${target} PRIVATE PBTUNE_FUZZ_TARGET="${target}")
+    target_link_libraries(fuzz_${target} PRIVATE pbtune)
+    target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+  endforeach()
 endif()

@@ -2,11 +2,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
 
 #include "format_internal.hpp"
 #include "pbtune/error.hpp"
+#include "pbtune/files.hpp"
 #include "pbtune/filter.hpp"
 #include "pbtune/identify.hpp"
 
@@ -36,9 +36,13 @@ std::vector<std::string> SplitFields(const std::string& line) {
 }  // namespace
 
 LogData ReadLog(const LogSpec& spec, const Plant& plant) {
+  return ReadLogText(ReadInputFile(spec.file), spec, plant);
+}
+
+LogData ReadLogText(std::string text, const LogSpec& spec, const Plant& plant) {
+  StripByteOrderMark(text);
   const std::string& file = spec.file;
-  std::ifstream in(file);
-  if (!in) throw InputError(file + ": cannot open file");
+  std::istringstream in(text);
   auto fail = [&](long row, const std::string& column, const std::string& what) {
     std::string msg = file + ": row " + std::to_string(row) + ": ";
     if (!column.empty()) msg += "column '" + column + "': ";
@@ -91,13 +95,13 @@ LogData ReadLog(const LogSpec& spec, const Plant& plant) {
     }
     double values[1 + 2 * kMaxDof] = {};
     for (std::size_t j = 0; j < wanted.size(); ++j) {
-      const std::string& text = fields[index[j]];
+      const std::string& field = fields[index[j]];
       char* end = nullptr;
-      const double x = std::strtod(text.c_str(), &end);
-      if (text.empty() || end != text.c_str() + text.size()) {
-        fail(row, wanted[j]->name, "expected a number, got '" + text + "'");
+      const double x = std::strtod(field.c_str(), &end);
+      if (field.empty() || end != field.c_str() + field.size()) {
+        fail(row, wanted[j]->name, "expected a number, got '" + field + "'");
       }
-      if (!std::isfinite(x)) fail(row, wanted[j]->name, "expected a finite number, got '" + text + "'");
+      if (!std::isfinite(x)) fail(row, wanted[j]->name, "expected a finite number, got '" + field + "'");
       values[j] = x * wanted[j]->scale;
     }
     if (!log.t.empty() && !(values[0] > log.t.back())) {

@@ -2,7 +2,9 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "cli_util.hpp"
 #include "commands.hpp"
+#include "pbtune/files.hpp"
 #include "pbtune/config.hpp"
 #include "pbtune/error.hpp"
 #include "pbtune/output.hpp"
@@ -77,6 +79,10 @@ int RunVerify(const VerifyArgs& args) {
     options.sample_rate = args.sample_rate > 0.0 ? args.sample_rate : g.sample_rate > 0.0 ? g.sample_rate : 1000.0;
     loop = args.sample_rate > 0.0 ? "--sample-rate" : g.sample_rate > 0.0 ? "the gain file's" : "default";
   }
+  std::vector<OutputPath> outputs;
+  if (!args.junit.empty()) outputs.push_back({"--junit", args.junit});
+  if (!args.json.empty()) outputs.push_back({"--json", args.json});
+  CheckOutputPaths(outputs);
   std::cout << "verify " << args.file << " on " << plant.name << " (" << plant_path << "), "
             << ToString(controller.type) << ", loop ";
   if (options.mode == SimMode::kSampled) {
@@ -103,16 +109,18 @@ void AddVerifyCommand(CLI::App& app, Action& action) {
   CLI::App* cmd = app.add_subcommand(
       "verify", "Check a gain file or simulate config against the theory's conditions (exit 1 if any fails)");
   cmd->add_option("FILE", args->file, "gain file or simulate config (YAML)")->required();
-  cmd->add_option("--plant", args->plant, "plant file (required for a gain file that names none)");
-  cmd->add_option("--junit", args->junit, "write JUnit XML (one testcase per check and joint)");
-  cmd->add_option("--json", args->json, "write the checks as JSON");
+  cmd->add_option("--plant", args->plant, "plant file (required for a gain file that names none)")
+      ->check(NonEmptyPath());
+  cmd->add_option("--junit", args->junit, "write JUnit XML (one testcase per check and joint)")
+      ->check(NonEmptyPath());
+  cmd->add_option("--json", args->json, "write the checks as JSON")->check(NonEmptyPath());
   cmd->add_option("--sample-rate", args->sample_rate,
                   "Hz, controller rate of a gain file's loop (default: the file's sample_rate, else 1000; a simulate config states its own)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--seed", args->options.seed, "seed of energy_decrease's random initial states");
   cmd->add_option("--random-states", args->options.random_states,
-                  "random initial states of energy_decrease")
-      ->check(CLI::NonNegativeNumber);
+                  "random initial states of energy_decrease (at most 10000; each is a simulation)")
+      ->check(CLI::Range(0, 10000));
   cmd->callback([args, &action] { action = [args] { return RunVerify(*args); }; });
 }
 
