@@ -1,7 +1,6 @@
 #include "pbtune/identify.hpp"
 
 #include <ceres/ceres.h>
-#include <ceres/covariance.h>
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -361,7 +360,15 @@ Built BuildOutputError(const IdentifyConfig& cfg, const std::vector<LogData>& lo
 ceres::Solver::Summary Solve(Built& b, const IdentifyConfig& cfg) {
   ceres::Solver::Options o;
   o.max_num_iterations = cfg.max_iterations;
+  // Output error: the Schur complement eliminates the segments' states (each touches its own
+  // residuals only), leaving the p x p system of theta: time and memory linear in the log.
   o.linear_solver_type = b.blocks.size() > 1 ? ceres::DENSE_SCHUR : ceres::DENSE_QR;
+  if (b.blocks.size() > 1) {
+    auto ordering = std::make_shared<ceres::ParameterBlockOrdering>();
+    for (std::size_t k = 1; k < b.blocks.size(); ++k) ordering->AddElementToGroup(b.blocks[k], 0);
+    ordering->AddElementToGroup(b.blocks[0], 1);
+    o.linear_solver_ordering = ordering;
+  }
   o.function_tolerance = 1e-12;
   o.parameter_tolerance = 1e-12;
   o.gradient_tolerance = 1e-14;
@@ -374,10 +381,10 @@ ceres::Solver::Summary Solve(Built& b, const IdentifyConfig& cfg) {
 
 // Residuals (weighted, without the robust loss) and, when asked, their Jacobian at the current
 // parameters.
-void Evaluate(Built& b, std::vector<double>& residuals, ceres::CRSMatrix* jacobian) {
+void Evaluate(Built& b, std::vector<double>& residuals, ceres::CRSMatrix* jacobian, bool loss = false) {
   ceres::Problem::EvaluateOptions o;
   o.parameter_blocks = b.blocks;
-  o.apply_loss_function = false;
+  o.apply_loss_function = loss;
   o.num_threads = 2;
   double cost = 0.0;
   b.problem->Evaluate(o, &cost, &residuals, nullptr, jacobian);
@@ -633,19 +640,27 @@ IdentifyResult Identify(const IdentifyConfig& cfg, const std::vector<LogData>& e
   res.estimate = theta;
   res.notes = notes;
 
-  ceres::Covariance::Options co;
-  co.num_threads = 2;
-  co.algorithm_type = ceres::DENSE_SVD;
-  co.null_space_rank = 0;
-  co.min_reciprocal_condition_number = 1e-14;
-  ceres::Covariance covariance(co);
-  const std::vector<std::pair<const double*, const double*>> pairs = {{theta.data(), theta.data()}};
-  if (!covariance.Compute(pairs, b.problem.get())) {
-    throw NumericalError("identify: ceres::Covariance failed: the Jacobian is rank-deficient at the estimate");
+  // The covariance from the reduced information matrix A already built (segment states
+  // eliminated, theta scaled): (J^T J)^-1 restricted to theta = S A^-1 S. Memory and time are
+  // linear in the log (no dense Jacobian). With a robust loss, the Jacobian is the one Ceres
+  // solves with (the loss's corrections applied), as ceres::Covariance did.
+  Eigen::MatrixXd Acov = A;
+  if (b.loss) {
+    std::vector<double> rl;
+    ceres::CRSMatrix JL;
+    Evaluate(b, rl, &JL, true);
+    Acov = ThetaInformation(b, JL, scale);
   }
-  Eigen::MatrixXd C(p, p);
-  covariance.GetCovarianceBlock(theta.data(), theta.data(), C.data());
-  // Ceres' (J^T J)^-1 is for unit-variance, uncorrelated residuals.
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(Acov);
+  const Eigen::VectorXd& lambda = eig.eigenvalues();
+  if (!(lambda.minCoeff() > 1e-14 * lambda.maxCoeff())) {
+    throw NumericalError("identify: the covariance failed: the Jacobian is rank-deficient at the estimate");
+  }
+  Eigen::MatrixXd C = eig.eigenvectors() * lambda.cwiseInverse().asDiagonal() * eig.eigenvectors().transpose();
+  for (int i = 0; i < p; ++i) {
+    for (int j = 0; j < p; ++j) C(i, j) *= scale[i] * scale[j];
+  }
+  // (J^T J)^-1 is for unit-variance, uncorrelated residuals.
   res.correlation_time = CorrelationTime(b, r, n);
   C *= s2 * res.correlation_time;
   res.std_dev.resize(static_cast<std::size_t>(p));
