@@ -5,6 +5,8 @@
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
 #include <string>
 
 #include "pbtune/config.hpp"
@@ -55,3 +57,45 @@ BENCHMARK_CAPTURE(IdentifyRotaryAxis, inverse_dynamics_every_sample, pbtune::IdM
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(IdentifyRotaryAxis, output_error, pbtune::IdMethod::kOutputError, 0)
     ->Unit(benchmark::kMillisecond)->Iterations(2);
+
+namespace {
+
+// Output error on long logs (issue 14: memory linear in the log). The logs are made by
+// scripts/identify_long_logs.py (default /tmp/pbtune_long_logs, or $PBTUNE_LONG_LOGS): the shipped
+// excitation schedules repeated to 1000 s (rotary axis) and 300 s (2DSFJ). One iteration reads
+// the CSV and identifies by output error with the shipped identify config (validation logs
+// left out). Peak memory: run this case alone under /usr/bin/time -v (docs/identify.md).
+void IdentifyLongLog(benchmark::State& state, const std::string& name, const std::string& config) {
+  const char* dir = std::getenv("PBTUNE_LONG_LOGS");
+  const std::string csv = std::string(dir ? dir : "/tmp/pbtune_long_logs") + "/" + name + "_long.csv";
+  if (!std::ifstream(csv)) {
+    state.SkipWithError(("no " + csv + ": run scripts/identify_long_logs.py first").c_str());
+    return;
+  }
+  pbtune::IdentifyConfig cfg = pbtune::LoadIdentifyConfig(kDir + config);
+  cfg.method = pbtune::IdMethod::kOutputError;
+  cfg.estimation.front().file = csv;
+  cfg.validation.clear();
+  std::size_t samples = 0;
+  double log_bytes = 0.0;
+  int iterations = 0;
+  for (auto _ : state) {
+    const pbtune::LogData log = pbtune::ReadLog(cfg.estimation.front(), cfg.plant);
+    const pbtune::IdentifyResult r = pbtune::Identify(cfg, {log}, {});
+    samples = log.size();
+    log_bytes = static_cast<double>(sizeof(double) * (log.t.size() + log.q.size() + log.u.size()));
+    iterations = r.iterations;
+  }
+  state.counters["samples"] = static_cast<double>(samples);
+  state.counters["log_MB"] = log_bytes / 1e6;  // the log in memory (t, q, u as doubles)
+  state.counters["solver_iterations"] = iterations;
+}
+
+}  // namespace
+
+BENCHMARK_CAPTURE(IdentifyLongLog, rotary_axis_1000s_output_error, std::string("rotary_axis"),
+                  std::string("rotary_axis_friction.yaml"))
+    ->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(IdentifyLongLog, quanser_2dsfj_300s_output_error, std::string("quanser_2dsfj"),
+                  std::string("quanser_2dsfj_motor_friction.yaml"))
+    ->Unit(benchmark::kSecond)->Iterations(1);

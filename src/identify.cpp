@@ -254,19 +254,27 @@ void Bound(ceres::Problem& problem, double* theta, const std::vector<FreeParamet
   }
 }
 
+}  // namespace
+
+double MinSpeed(const PreparedLog& log, int c, const InverseDynamicsOptions& o, const Plant& plant) {
+  if (o.min_speed >= 0.0) return o.min_speed;
+  double vmax = 0.0;
+  if (log.last >= log.first && log.size() > 0) {
+    for (std::size_t k = log.first; k <= log.last; ++k) vmax = std::max(vmax, std::abs(log.v[k * log.n + c]));
+  }
+  const double fc = o.CutoffFor(1.0 / log.raw_dt);
+  return std::max(0.02 * vmax, 2.0 * M_PI * fc * plant.encoder.resolution[c]);
+}
+
+namespace {
+
 // Samples of each inverse dynamic row: away from the edges, sliding (|qdot_c| >= min speed).
 std::vector<IdSample> IdSamples(const PreparedLog& log, const std::vector<int>& rows,
                                 const InverseDynamicsOptions& o, const Plant& plant) {
   std::vector<IdSample> samples;
   if (log.last < log.first) return samples;
   for (int c : rows) {
-    double min_speed = o.min_speed;
-    if (min_speed < 0.0) {
-      double vmax = 0.0;
-      for (std::size_t k = log.first; k <= log.last; ++k) vmax = std::max(vmax, std::abs(log.v[k * log.n + c]));
-      const double fc = o.CutoffFor(1.0 / log.raw_dt);
-      min_speed = std::max(0.02 * vmax, 2.0 * M_PI * fc * plant.encoder.resolution[c]);
-    }
+    const double min_speed = MinSpeed(log, c, o, plant);
     for (std::size_t k = log.first; k <= log.last; ++k) {
       const double v = log.v[k * log.n + c];
       if (std::abs(v) >= min_speed && v != 0.0) samples.push_back({k, c});
@@ -554,6 +562,58 @@ LogFit OeFit(const IdentifyConfig& cfg, const LogData& log, const std::vector<Se
   return fit;
 }
 
+// The settings resolved on one log (LogSettings).
+LogSettings SettingsOf(const IdentifyConfig& cfg, const InverseDynamicsOptions& prep, const LogData& log,
+                       const PreparedLog& prepared, bool validation, const std::vector<Segment>& segs,
+                       std::size_t index) {
+  LogSettings s;
+  s.file = log.file;
+  s.validation = validation;
+  s.samples = log.size();
+  s.sample_rate = 1.0 / log.dt;
+  s.cutoff = prep.CutoffFor(s.sample_rate);
+  s.order = prep.order;
+  if (cfg.method == IdMethod::kInverseDynamics) {
+    s.decimation = prep.DecimationFor(s.sample_rate);
+    s.edge_samples = Trim(log, prep);
+    s.rows = FreeRows(cfg.plant, cfg.free);
+    const std::vector<IdSample> samples = IdSamples(prepared, s.rows, prep, cfg.plant);
+    for (int c : s.rows) {
+      s.min_speed.push_back(MinSpeed(prepared, c, prep, cfg.plant));
+      s.sliding.push_back(static_cast<std::size_t>(
+          std::count_if(samples.begin(), samples.end(), [c](const IdSample& x) { return x.row == c; })));
+    }
+    s.residuals = samples.size();
+  } else {
+    s.decimation = 1;
+    s.substeps = Substeps(cfg, log.dt);
+    for (const Segment& g : segs) {
+      if (g.log != index) continue;
+      ++s.segments;
+      s.residuals += (g.k1 - g.k0 + 1) * static_cast<std::size_t>(log.n);
+    }
+  }
+  return s;
+}
+
+// Why a log gives few residuals, and which setting changes that.
+std::string Shortage(const IdentifyConfig& cfg, const LogSettings& s) {
+  std::string m = s.file + " (" + Num(s.sample_rate, 4) + " Hz, " + std::to_string(s.samples) + " samples): ";
+  if (cfg.method == IdMethod::kOutputError) {
+    return m + std::to_string(s.segments) + " segment(s) of output_error.segment_duration " +
+           Num(cfg.output_error.segment_duration, 4) + " s";
+  }
+  m += std::to_string(s.edge_samples) + " dropped at each edge by the filter (2 periods of the " + Num(s.cutoff, 4) +
+       " Hz cut-off: raise inverse_dynamics.cutoff to drop fewer), every " + std::to_string(s.decimation) +
+       "th of the rest kept (inverse_dynamics.decimation: lower it to keep more)";
+  for (std::size_t r = 0; r < s.rows.size(); ++r) {
+    m += ", " + std::to_string(s.sliding[r]) + " of " + cfg.plant.coordinates[static_cast<std::size_t>(s.rows[r])] +
+         " sliding at |qdot| >= " + Num(s.min_speed[r], 4) + " " + cfg.plant.VelocityUnit() +
+         " (inverse_dynamics.min_speed: lower it to keep slower samples)";
+  }
+  return m;
+}
+
 }  // namespace
 
 IdentifyResult Identify(const IdentifyConfig& cfg, const std::vector<LogData>& estimation,
@@ -565,11 +625,18 @@ IdentifyResult Identify(const IdentifyConfig& cfg, const std::vector<LogData>& e
   std::vector<double> theta(static_cast<std::size_t>(p));
   for (int j = 0; j < p; ++j) theta[j] = std::clamp(cfg.free[j].initial, cfg.free[j].lower, cfg.free[j].upper);
   std::vector<std::string> notes;
+  std::vector<SolveRecord> solves;
   if (cfg.method == IdMethod::kOutputError && cfg.output_error.start_from_inverse_dynamics) {
     IdentifyConfig id = cfg;
     id.method = IdMethod::kInverseDynamics;
+    id.require_convergence = false;  // judged below with the other solves
     try {
-      theta = Identify(id, estimation, {}).estimate;
+      const IdentifyResult start = Identify(id, estimation, {});
+      theta = start.estimate;
+      for (SolveRecord s : start.solves) {
+        s.stage = "inverse dynamic start, " + s.stage;
+        solves.push_back(s);
+      }
     } catch (const Error& e) {
       notes.push_back(std::string("output error started from the config's values: the inverse dynamic "
                                   "start failed: ") + e.what());
@@ -596,18 +663,32 @@ IdentifyResult Identify(const IdentifyConfig& cfg, const std::vector<LogData>& e
   }
   Built b = id_method ? BuildInverseDynamics(cfg, prepared, theta, weight)
                       : BuildOutputError(cfg, estimation, segs, theta, states, weight);
+  std::vector<LogSettings> settings;
+  for (std::size_t j = 0; j < estimation.size(); ++j) {
+    settings.push_back(SettingsOf(cfg, prep, estimation[j], prepared[j], false, segs, j));
+  }
   const std::size_t needed = static_cast<std::size_t>(2 * p) + nuisance;
   if (b.residuals < needed) {
-    std::string files;
+    std::string files, why;
     for (const auto& log : estimation) files += (files.empty() ? "" : ", ") + log.file;
+    for (const LogSettings& st : settings) why += "; " + Shortage(cfg, st);
     throw InputError(files + ": " + std::to_string(b.residuals) + " usable residuals (samples away from the filter "
                      "edges, sliding); " + std::to_string(needed) + " are needed for " + std::to_string(p) +
-                     " free parameters" + (nuisance ? " and the segments' initial states" : "") +
-                     " (longer logs, more motion, or fewer free parameters)");
+                     " free parameters" + (nuisance ? " and the segments' initial states" : "") + why +
+                     " (or longer logs, more motion, fewer free parameters)");
   }
 
   // First pass: equal weights; then each coordinate's residuals weighted by 1 / RMS.
+  const auto record = [&solves](const std::string& stage, const ceres::Solver::Summary& sm) {
+    solves.push_back({stage, sm.num_successful_steps + sm.num_unsuccessful_steps,
+                      sm.termination_type == ceres::CONVERGENCE || sm.termination_type == ceres::USER_SUCCESS,
+                      sm.message});
+  };
   ceres::Solver::Summary summary = Solve(b, cfg);
+  record("first pass (equal weights)", summary);
+  if (!summary.IsSolutionUsable()) {
+    throw NumericalError("identify: the least-squares solve (first pass) failed: " + summary.message);
+  }
   std::vector<double> r;
   Evaluate(b, r, nullptr);
   const std::vector<double> rms = GroupRms(b, r, weight);
@@ -615,8 +696,19 @@ IdentifyResult Identify(const IdentifyConfig& cfg, const std::vector<LogData>& e
   for (double x : rms) floor = std::max(floor, x);
   for (int i = 0; i < n; ++i) weight[i] = 1.0 / std::max(rms[i], 1e-9 * floor + 1e-300);
   summary = Solve(b, cfg);
+  record("final pass (weighted)", summary);
   if (!summary.IsSolutionUsable()) {
     throw NumericalError("identify: the least-squares solve failed: " + summary.message);
+  }
+  std::vector<std::string> warnings;
+  for (const SolveRecord& s : solves) {
+    if (s.converged) continue;
+    const std::string w = "the " + s.stage + " solve stopped without converging after " +
+                          std::to_string(s.iterations) + " iterations (max_iterations " +
+                          std::to_string(cfg.max_iterations) + "): " + s.termination +
+                          "; raise max_iterations, or start closer (initial values)";
+    if (cfg.require_convergence) throw NumericalError("identify: " + w + " (require_convergence is set)");
+    warnings.push_back(w);
   }
 
   ceres::CRSMatrix J;
@@ -635,8 +727,12 @@ IdentifyResult Identify(const IdentifyConfig& cfg, const std::vector<LogData>& e
   res.condition = CheckIdentifiable(A, s2, cfg.plant, cfg.free, cfg.identifiability);
   res.sigma2 = s2;
   res.residuals = b.residuals;
-  res.iterations = static_cast<int>(summary.iterations.size());
+  res.iterations = 0;
+  for (const SolveRecord& s : solves) res.iterations += s.iterations;
   res.termination = summary.message;
+  res.solves = solves;
+  res.warnings = warnings;
+  res.converged = warnings.empty();
   res.estimate = theta;
   res.notes = notes;
 
@@ -689,6 +785,13 @@ IdentifyResult Identify(const IdentifyConfig& cfg, const std::vector<LogData>& e
   for (int j = 0; j < p; ++j) res.plant.uncertainty.push_back({cfg.free[j].id, res.std_dev[j]});
 
   // Fits.
+  {
+    const std::vector<Segment> vsegs = id_method ? std::vector<Segment>{} : Segments(validation, cfg.output_error.segment_duration);
+    for (std::size_t j = 0; j < validation.size(); ++j) {
+      settings.push_back(SettingsOf(cfg, prep, validation[j], prepared_val[j], true, vsegs, j));
+    }
+  }
+  res.settings = settings;
   if (id_method) {
     for (std::size_t j = 0; j < prepared.size(); ++j) res.fits.push_back(IdFit(cfg, prepared[j], theta, false, estimation[j].file));
     for (std::size_t j = 0; j < prepared_val.size(); ++j) res.fits.push_back(IdFit(cfg, prepared_val[j], theta, true, validation[j].file));

@@ -111,7 +111,8 @@ std::vector<FreeParameter> ParseFree(const YamlNode& node, const Plant& plant) {
 IdentifyConfig LoadIdentifyConfig(const std::string& path) {
   const YamlNode root = YamlNode::LoadFile(path);
   root.CheckKeys({"description", "plant", "method", "free", "estimation", "validation",
-                  "inverse_dynamics", "output_error", "identifiability", "max_iterations"});
+                  "inverse_dynamics", "output_error", "identifiability", "max_iterations",
+                  "require_convergence"});
   IdentifyConfig cfg;
   cfg.path = path;
   cfg.plant = detail::ParsePlantEntry(root.Child("plant", "a plant file"), cfg.plant_path);
@@ -181,6 +182,7 @@ IdentifyConfig LoadIdentifyConfig(const std::string& path) {
     cfg.max_iterations = static_cast<int>(x->Integer());
     if (cfg.max_iterations < 1) x->Fail("max_iterations must be >= 1");
   }
+  if (auto x = root.Find("require_convergence")) cfg.require_convergence = x->Bool();
   return cfg;
 }
 

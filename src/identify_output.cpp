@@ -1,4 +1,5 @@
 // What identify prints and writes: the report (table, JSON) and the identified plant file.
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <nlohmann/json.hpp>
@@ -25,6 +26,53 @@ std::string List(const std::vector<double>& v) {
   return s + "]";
 }
 
+std::string SettingsLine(const IdentifyConfig& cfg, const LogSettings& st) {
+  const Plant& plant = cfg.plant;
+  std::ostringstream s;
+  s << st.file << " (" << (st.validation ? "validation" : "estimation") << "): " << G(st.sample_rate, 6) << " Hz, "
+    << st.samples << " samples; low-pass " << G(st.cutoff, 4) << " Hz (order " << st.order << ")";
+  if (cfg.method == IdMethod::kInverseDynamics) {
+    s << ", decimation " << st.decimation << ", " << st.edge_samples << " samples dropped at each edge";
+    for (std::size_t r = 0; r < st.rows.size(); ++r) {
+      s << ", " << plant.coordinates[static_cast<std::size_t>(st.rows[r])] << ": min speed " << G(st.min_speed[r], 4)
+        << " " << plant.VelocityUnit() << " (" << st.sliding[r] << " residuals)";
+    }
+    s << "; loss " << cfg.inverse_dynamics.loss;
+    if (cfg.inverse_dynamics.loss != "none") s << " (scale " << G(cfg.inverse_dynamics.loss_scale, 4) << " RMS)";
+  } else {
+    s << " for the segment starts, " << st.segments << " segments of " << G(cfg.output_error.segment_duration, 4)
+      << " s, RK4 " << st.substeps << " substeps per sample, smoothing velocity "
+      << G(cfg.output_error.smoothing_velocity, 4) << " " << plant.VelocityUnit() << "; loss none";
+  }
+  return s.str();
+}
+
+nlohmann::json SettingsJson(const IdentifyConfig& cfg, const LogSettings& st) {
+  nlohmann::json j = {{"file", st.file},
+                      {"use", st.validation ? "validation" : "estimation"},
+                      {"samples", st.samples},
+                      {"sample_rate_Hz", st.sample_rate},
+                      {"cutoff_Hz", st.cutoff},
+                      {"order", st.order},
+                      {"residuals", st.residuals}};
+  if (cfg.method == IdMethod::kInverseDynamics) {
+    j["decimation"] = st.decimation;
+    j["edge_samples_dropped_each_end"] = st.edge_samples;
+    nlohmann::json rows = nlohmann::json::array();
+    for (std::size_t r = 0; r < st.rows.size(); ++r) {
+      rows.push_back({{"coordinate", cfg.plant.coordinates[static_cast<std::size_t>(st.rows[r])]},
+                      {"min_speed", st.min_speed[r]},
+                      {"speed_unit", cfg.plant.VelocityUnit()},
+                      {"residuals", st.sliding[r]}});
+    }
+    j["rows"] = rows;
+  } else {
+    j["segments"] = st.segments;
+    j["substeps"] = st.substeps;
+  }
+  return j;
+}
+
 }  // namespace
 
 std::string IdentifyReport(const IdentifyConfig& cfg, const IdentifyResult& res) {
@@ -41,18 +89,28 @@ std::string IdentifyReport(const IdentifyConfig& cfg, const IdentifyResult& res)
       << G(Relative(res.std_dev[j], res.estimate[j]), 3) << "  [" << G(f.lower) << ", " << G(f.upper)
       << "]\n";
   }
-  s << "\n" << std::left << std::setw(44) << "log" << std::setw(12) << "use" << std::setw(10)
+  std::size_t width = 44;  // the log column: as wide as the longest path
+  for (const LogFit& f : res.fits) width = std::max(width, f.file.size() + 2);
+  s << "\n" << std::left << std::setw(static_cast<int>(width)) << "log" << std::setw(12) << "use" << std::setw(10)
     << "quantity" << std::right << std::setw(10) << "residuals" << std::setw(12) << "rel.err[%]"
     << std::setw(14) << "rms" << "\n";
   for (const LogFit& f : res.fits) {
-    s << std::left << std::setw(44) << f.file << std::setw(12) << (f.validation ? "validation" : "estimation")
+    s << std::left << std::setw(static_cast<int>(width)) << f.file << std::setw(12) << (f.validation ? "validation" : "estimation")
       << std::setw(10) << f.quantity << std::right << std::setw(10) << f.residuals << std::setw(12)
       << G(f.relative_error, 4) << std::setw(14) << (G(f.rms, 4) + " " + f.unit) << "\n";
   }
   s << "\ncondition number " << G(res.condition, 3) << " (scaled information matrix, limit "
     << G(cfg.identifiability.max_condition, 3) << "), weighted residual variance s^2 = " << G(res.sigma2, 4)
     << " over " << res.residuals << " residuals, residual correlation time " << G(res.correlation_time, 3)
-    << " samples (standard deviations include it), " << res.iterations << " iterations\n";
+    << " samples (standard deviations include it), " << res.iterations << " iterations over "
+    << res.solves.size() << " solves (";
+  for (std::size_t k = 0; k < res.solves.size(); ++k) {
+    s << (k ? ", " : "") << res.solves[k].stage << " " << res.solves[k].iterations;
+  }
+  s << ")\n";
+  s << "settings (resolved):\n";
+  for (const LogSettings& st : res.settings) s << "  " << SettingsLine(cfg, st) << "\n";
+  for (const std::string& w : res.warnings) s << "warning: " << w << "\n";
   for (const std::string& note : res.notes) s << "note: " << note << "\n";
   return s.str();
 }
@@ -63,16 +121,28 @@ nlohmann::json IdentifyJson(const IdentifyConfig& cfg, const IdentifyResult& res
   j["config"] = cfg.path;
   j["plant"] = cfg.plant_path;
   j["method"] = ToString(cfg.method);
+  // The options as resolved: a default becomes the value used (on the first estimation log;
+  // every log's values are in log_settings).
   nlohmann::json opt;
+  const LogSettings* first = res.settings.empty() ? nullptr : &res.settings.front();
+  const auto same = [&res](auto get) {
+    for (const LogSettings& st : res.settings) {
+      if (get(st) != get(res.settings.front())) return false;
+    }
+    return true;
+  };
+  const auto resolved = [&](auto get) {
+    return first && same(get) ? nlohmann::json(get(*first)) : nlohmann::json("per log, see log_settings");
+  };
   if (cfg.method == IdMethod::kInverseDynamics) {
     const InverseDynamicsOptions& o = cfg.inverse_dynamics;
-    opt = {{"cutoff_Hz", o.cutoff > 0.0 ? nlohmann::json(o.cutoff) : nlohmann::json("sample rate / 100")},
+    opt = {{"cutoff_Hz", resolved([](const LogSettings& x) { return x.cutoff; })},
            {"order", o.order},
-           {"decimation", o.decimation > 0 ? nlohmann::json(o.decimation)
-                                           : nlohmann::json("floor(sample rate / (4 cutoff))")},
+           {"decimation", resolved([](const LogSettings& x) { return x.decimation; })},
+           {"edge_samples_dropped_each_end", resolved([](const LogSettings& x) { return x.edge_samples; })},
            {"zero_order_hold", o.zero_order_hold},
            {"filter_inputs", o.filter_inputs},
-           {"min_speed", o.min_speed >= 0.0 ? nlohmann::json(o.min_speed) : nlohmann::json("max(2% of max |qdot|, 2 pi cutoff x encoder resolution)")},
+           {"min_speed", o.min_speed >= 0.0 ? nlohmann::json(o.min_speed) : nlohmann::json("per log and coordinate, see log_settings")},
            {"speed_unit", plant.VelocityUnit()},
            {"loss", o.loss},
            {"loss_scale_rms", o.loss_scale}};
@@ -81,9 +151,13 @@ nlohmann::json IdentifyJson(const IdentifyConfig& cfg, const IdentifyResult& res
     opt = {{"segment_duration_s", o.segment_duration},
            {"smoothing_velocity", o.smoothing_velocity},
            {"speed_unit", plant.VelocityUnit()},
-           {"substeps", o.substeps > 0 ? nlohmann::json(o.substeps) : nlohmann::json("automatic")},
+           {"substeps", resolved([](const LogSettings& x) { return x.substeps; })},
+           {"cutoff_Hz", resolved([](const LogSettings& x) { return x.cutoff; })},
+           {"loss", "none"},
            {"start_from_inverse_dynamics", o.start_from_inverse_dynamics}};
   }
+  opt["max_iterations"] = cfg.max_iterations;
+  opt["require_convergence"] = cfg.require_convergence;
   j["options"] = opt;
   nlohmann::json params = nlohmann::json::array();
   for (std::size_t k = 0; k < res.free.size(); ++k) {
@@ -113,6 +187,17 @@ nlohmann::json IdentifyJson(const IdentifyConfig& cfg, const IdentifyResult& res
   j["residuals"] = res.residuals;
   j["iterations"] = res.iterations;
   j["termination"] = res.termination;
+  j["status"] = res.converged ? "converged" : "not_converged";
+  j["warnings"] = res.warnings;
+  nlohmann::json solves = nlohmann::json::array();
+  for (const SolveRecord& sv : res.solves) {
+    solves.push_back({{"stage", sv.stage}, {"iterations", sv.iterations}, {"converged", sv.converged},
+                      {"termination", sv.termination}});
+  }
+  j["solves"] = solves;
+  nlohmann::json ls = nlohmann::json::array();
+  for (const LogSettings& st : res.settings) ls.push_back(SettingsJson(cfg, st));
+  j["log_settings"] = ls;
   nlohmann::json fits = nlohmann::json::array();
   for (const LogFit& f : res.fits) {
     fits.push_back({{"file", f.file},

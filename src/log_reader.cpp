@@ -131,7 +131,7 @@ LogData ReadLog(const LogSpec& spec, const Plant& plant) {
 
 std::size_t Trim(const LogData& log, const InverseDynamicsOptions& options) {
   const double fs = 1.0 / log.dt;
-  return static_cast<std::size_t>(std::ceil(2.0 * fs / options.CutoffFor(fs)));
+  return static_cast<std::size_t>(std::ceil(2.0 * fs / options.CutoffFor(fs) * (1.0 - 1e-9)));
 }
 
 PreparedLog PrepareLog(const LogData& log, const InverseDynamicsOptions& options, const Plant& plant) {

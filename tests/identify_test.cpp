@@ -389,6 +389,56 @@ TEST(Identify, TooFewSamplesForTheFreeParametersIsAnInputError) {
   EXPECT_NE(msg.find("usable residuals"), std::string::npos) << msg;
   EXPECT_NE(msg.find("4 free parameters"), std::string::npos) << msg;
   EXPECT_NE(msg.find("axis.csv"), std::string::npos) << msg;
+  // It says what the filter edges took and which setting to change: 2 periods of the default
+  // 10 Hz cut-off at 1 kHz are 200 samples at each end of the 301.
+  EXPECT_NE(msg.find("301 samples"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("200 dropped at each edge"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("raise inverse_dynamics.cutoff"), std::string::npos) << msg;
+}
+
+TEST(Identify, ReportsTheResolvedSettingsAsValues) {
+  // Defaults at 1 kHz: cut-off f_s / 100 = 10 Hz, decimation floor(f_s / (4 f_c)) = 25, edges
+  // ceil(2 f_s / f_c) = 200 samples; the minimum speed at least 2 pi f_c x encoder resolution.
+  const Plant truth = AxisTruth();
+  const LogData log = AxisLog(truth, "axis_settings", 0.005, 3);
+  IdentifyConfig cfg = AxisConfig(truth);
+  const IdentifyResult r = Identify(cfg, {log}, {log});
+  ASSERT_EQ(r.settings.size(), 2u);
+  for (const LogSettings& st : r.settings) {
+    EXPECT_NEAR(st.sample_rate, 1000.0, 1e-6);
+    EXPECT_NEAR(st.cutoff, 10.0, 1e-9);
+    EXPECT_EQ(st.decimation, 25);
+    EXPECT_EQ(st.edge_samples, 200u);
+    ASSERT_EQ(st.rows.size(), 1u);
+    EXPECT_GE(st.min_speed[0], 2.0 * M_PI * 10.0 * truth.encoder.resolution[0] * (1.0 - 1e-12));
+    EXPECT_EQ(st.sliding[0], st.residuals);
+  }
+  EXPECT_EQ(r.settings.front().residuals, r.residuals);
+  EXPECT_TRUE(r.settings.back().validation);
+  // The iteration count is the sum over every solve (first and final pass).
+  ASSERT_EQ(r.solves.size(), 2u);
+  EXPECT_EQ(r.iterations, r.solves[0].iterations + r.solves[1].iterations);
+  EXPECT_TRUE(r.converged);
+  EXPECT_TRUE(r.warnings.empty());
+}
+
+TEST(Identify, ASolveStoppedAtTheIterationLimitIsAWarningOrAnError) {
+  // Output error is nonlinear: one iteration from the config's values (inertia 1.5x, Coulomb
+  // 3x off) cannot converge.
+  const Plant truth = AxisTruth();
+  const LogData log = AxisLog(truth, "axis_limit", 0.005, 3, 5.0);
+  IdentifyConfig cfg = AxisConfig(truth);
+  cfg.method = IdMethod::kOutputError;
+  cfg.output_error.start_from_inverse_dynamics = false;
+  cfg.max_iterations = 1;
+  const IdentifyResult r = Identify(cfg, {log}, {});
+  EXPECT_FALSE(r.converged);
+  ASSERT_FALSE(r.warnings.empty());
+  EXPECT_NE(r.warnings.front().find("without converging"), std::string::npos) << r.warnings.front();
+  EXPECT_NE(r.warnings.front().find("max_iterations 1"), std::string::npos) << r.warnings.front();
+  cfg.require_convergence = true;
+  const std::string msg = test::ErrorOf<NumericalError>([&] { Identify(cfg, {log}, {}); });
+  EXPECT_NE(msg.find("require_convergence"), std::string::npos) << msg;
 }
 
 // ---- identify configs: validation rules -----------------------------------------------------

@@ -103,7 +103,8 @@ struct InverseDynamicsOptions {
   double CutoffFor(double sample_rate) const { return cutoff > 0.0 ? cutoff : sample_rate / 100.0; }
   int DecimationFor(double sample_rate) const {
     if (decimation > 0) return decimation;
-    return std::max(1, static_cast<int>(std::floor(sample_rate / (4.0 * CutoffFor(sample_rate)))));
+    // The relative 1e-9 keeps a rate computed as 1 / dt (999.99999999 Hz for 1 ms) on its integer.
+    return std::max(1, static_cast<int>(std::floor(sample_rate / (4.0 * CutoffFor(sample_rate)) * (1.0 + 1e-9))));
   }
 };
 
@@ -134,7 +135,10 @@ struct IdentifyConfig {
   InverseDynamicsOptions inverse_dynamics;
   OutputErrorOptions output_error;
   IdentifiabilityOptions identifiability;
-  int max_iterations{100};
+  int max_iterations{100};  // per solve
+  // A solve that stops without converging (max_iterations reached, Ceres' NO_CONVERGENCE) is a
+  // warning in the report; with this set it is a NumericalError (exit 3) instead.
+  bool require_convergence{false};
 };
 // Loads an identify config (schema in README.md); InputError naming file, line and key.
 IdentifyConfig LoadIdentifyConfig(const std::string& path);
@@ -160,6 +164,8 @@ struct PreparedLog {
 PreparedLog PrepareLog(const LogData& log, const InverseDynamicsOptions& options, const Plant& plant);
 // Samples dropped at each end: two periods of the cut-off, ceil(2 f_s / f_c).
 std::size_t Trim(const LogData& log, const InverseDynamicsOptions& options);
+// The minimum speed of coordinate c on a prepared log (InverseDynamicsOptions::min_speed resolved).
+double MinSpeed(const PreparedLog& log, int c, const InverseDynamicsOptions& options, const Plant& plant);
 
 struct LogFit {
   std::string file;
@@ -169,6 +175,33 @@ struct LogFit {
   std::size_t residuals{0};
   double relative_error{0.0};  // %, 100 ||e|| / ||y||
   double rms{0.0};             // the quantity's unit
+};
+
+// One Ceres solve of an identification: the inverse dynamic start of output error, the first
+// (equal weights) and the final (weighted) pass.
+struct SolveRecord {
+  std::string stage;
+  int iterations{0};        // Ceres' steps (successful and unsuccessful)
+  bool converged{false};    // Ceres' CONVERGENCE (a tolerance reached)
+  std::string termination;  // Ceres' message
+};
+
+// The settings resolved on one log (defaults turned into the values used).
+struct LogSettings {
+  std::string file;
+  bool validation{false};
+  std::size_t samples{0};
+  double sample_rate{0.0};      // Hz
+  double cutoff{0.0};           // Hz, the zero-phase low-pass (inverse dynamics; output error's segment starts)
+  int order{0};
+  int decimation{1};            // inverse dynamics; 1 for output error
+  std::size_t edge_samples{0};  // raw samples dropped at each end (inverse dynamics), 0 for output error
+  std::vector<int> rows;           // coordinates whose equations are fitted (inverse dynamics)
+  std::vector<double> min_speed;   // per row, the velocity unit
+  std::vector<std::size_t> sliding;  // per row: residuals kept (away from the edges, decimated, |qdot| >= min_speed)
+  std::size_t segments{0};         // output error
+  int substeps{0};                 // output error, RK4 steps per sample
+  std::size_t residuals{0};
 };
 
 struct IdentifyResult {
@@ -181,8 +214,12 @@ struct IdentifyResult {
   double sigma2{0.0};  // s^2 of the weighted residuals
   double correlation_time{1.0};  // tau, samples: the covariance is s^2 tau (J^T J)^-1
   std::size_t residuals{0};
-  int iterations{0};
-  std::string termination;  // Ceres' message
+  int iterations{0};        // over every solve
+  std::string termination;  // Ceres' message of the final solve
+  std::vector<SolveRecord> solves;
+  bool converged{true};               // every solve converged
+  std::vector<std::string> warnings;  // a solve that did not converge
+  std::vector<LogSettings> settings;  // per estimation log, then per validation log
   std::vector<LogFit> fits;
   std::vector<std::string> notes;  // e.g. an estimate at its bound
 };

@@ -15,12 +15,14 @@ struct IdentifyArgs {
   std::string output;
   std::string report_json;
   std::string method;
+  bool require_convergence{false};
 };
 
 int RunIdentify(const IdentifyArgs& args) {
   IdentifyConfig cfg = LoadIdentifyConfig(args.config);
   if (args.method == "output_error") cfg.method = IdMethod::kOutputError;
   if (args.method == "inverse_dynamics") cfg.method = IdMethod::kInverseDynamics;
+  if (args.require_convergence) cfg.require_convergence = true;
   std::vector<LogData> estimation, validation;
   for (const LogSpec& s : cfg.estimation) estimation.push_back(ReadLog(s, cfg.plant));
   for (const LogSpec& s : cfg.validation) validation.push_back(ReadLog(s, cfg.plant));
@@ -33,6 +35,7 @@ int RunIdentify(const IdentifyArgs& args) {
   const IdentifyResult r = Identify(cfg, estimation, validation);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << IdentifyReport(cfg, r) << "solved in " << seconds << " s: " << r.termination << "\n";
+  for (const std::string& w : r.warnings) std::cerr << "pbtune: warning: identify: " << w << "\n";
   if (!args.report_json.empty()) {
     WriteFileAtomic(args.report_json, IdentifyJson(cfg, r).dump(2) + "\n");
     std::cout << "wrote " << args.report_json << "\n";
@@ -54,6 +57,9 @@ void AddIdentifyCommand(CLI::App& app, Action& action) {
   cmd->add_option("--report-json", args->report_json, "write the report as JSON");
   cmd->add_option("--method", args->method, "override the config's method")
       ->check(CLI::IsMember({"inverse_dynamics", "output_error"}));
+  cmd->add_flag("--require-convergence", args->require_convergence,
+                "a solve that stops without converging (max_iterations) is a numerical failure (exit 3), "
+                "not a warning");
   cmd->callback([args, &action] { action = [args] { return RunIdentify(*args); }; });
 }
 
