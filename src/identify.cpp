@@ -614,7 +614,74 @@ std::string Shortage(const IdentifyConfig& cfg, const LogSettings& s) {
   return m;
 }
 
+// The fits of theta on every log (estimation logs first): force residuals (inverse dynamics) or
+// the simulation of every segment from `states` (estimation) and from its filtered initial state
+// (validation).
+std::vector<LogFit> Fits(const IdentifyConfig& cfg, const std::vector<double>& theta,
+                         const std::vector<LogData>& estimation, const std::vector<LogData>& validation,
+                         const std::vector<PreparedLog>& prepared, const std::vector<PreparedLog>& prepared_val,
+                         const std::vector<Segment>& segs, const std::vector<std::vector<double>>& states) {
+  std::vector<LogFit> fits;
+  if (cfg.method == IdMethod::kInverseDynamics) {
+    for (std::size_t j = 0; j < prepared.size(); ++j) fits.push_back(IdFit(cfg, prepared[j], theta, false, estimation[j].file));
+    for (std::size_t j = 0; j < prepared_val.size(); ++j) fits.push_back(IdFit(cfg, prepared_val[j], theta, true, validation[j].file));
+  } else {
+    for (std::size_t j = 0; j < estimation.size(); ++j) fits.push_back(OeFit(cfg, estimation[j], segs, j, theta, states, false));
+    // Validation: every segment started from the filtered data, not fitted.
+    const std::vector<Segment> vsegs = Segments(validation, cfg.output_error.segment_duration);
+    std::vector<std::vector<double>> vstates;
+    for (const Segment& s : vsegs) vstates.push_back(SegmentStart(prepared_val[s.log], s.k0));
+    for (std::size_t j = 0; j < validation.size(); ++j) fits.push_back(OeFit(cfg, validation[j], vsegs, j, theta, vstates, true));
+  }
+  return fits;
+}
+
 }  // namespace
+
+IdentifyResult Validate(const IdentifyConfig& config, const Plant& plant, const std::vector<LogData>& estimation,
+                        const std::vector<LogData>& validation) {
+  if (plant.params.family != config.plant.params.family || plant.coordinates != config.plant.coordinates) {
+    throw InputError(plant.name + ": the plant to validate must have the family and coordinates of " +
+                     config.plant_path + " (the config's plant)");
+  }
+  IdentifyConfig cfg = config;
+  cfg.plant = plant;
+  const std::size_t p = cfg.free.size();
+  std::vector<double> theta(p);
+  PlantParams<double> params = plant.params;
+  for (std::size_t j = 0; j < p; ++j) theta[j] = ParameterOf(params, cfg.free[j].id);
+  const bool id_method = cfg.method == IdMethod::kInverseDynamics;
+  InverseDynamicsOptions prep = cfg.inverse_dynamics;
+  if (!id_method) prep.decimation = 1;
+  std::vector<PreparedLog> prepared, prepared_val;
+  for (const LogData& log : estimation) prepared.push_back(PrepareLog(log, prep, cfg.plant));
+  for (const LogData& log : validation) prepared_val.push_back(PrepareLog(log, prep, cfg.plant));
+  // Output error: the estimation logs' segments start from the filtered data too (nothing is fitted).
+  const std::vector<Segment> segs = id_method ? std::vector<Segment>{} : Segments(estimation, cfg.output_error.segment_duration);
+  std::vector<std::vector<double>> states;
+  for (const Segment& s : segs) states.push_back(SegmentStart(prepared[s.log], s.k0));
+  IdentifyResult res;
+  res.method = cfg.method;
+  res.fitted = false;
+  res.free = cfg.free;
+  res.estimate = theta;
+  res.plant = plant;
+  for (std::size_t j = 0; j < p; ++j) {
+    double sd = 0.0;
+    for (const ParameterUncertainty& u : plant.uncertainty) {
+      if (u.id == cfg.free[j].id) sd = u.std_dev;
+    }
+    res.std_dev.push_back(sd);
+  }
+  res.correlation = Eigen::MatrixXd::Identity(static_cast<int>(p), static_cast<int>(p));
+  const std::vector<Segment> vsegs = id_method ? std::vector<Segment>{} : Segments(validation, cfg.output_error.segment_duration);
+  for (std::size_t j = 0; j < estimation.size(); ++j) res.settings.push_back(SettingsOf(cfg, prep, estimation[j], prepared[j], false, segs, j));
+  for (std::size_t j = 0; j < validation.size(); ++j) res.settings.push_back(SettingsOf(cfg, prep, validation[j], prepared_val[j], true, vsegs, j));
+  res.fits = Fits(cfg, theta, estimation, validation, prepared, prepared_val, segs, states);
+  for (const LogFit& f : res.fits) res.residuals += f.validation ? 0 : f.residuals;
+  if (plant.uncertainty.empty()) res.notes.push_back("the plant file has no standard_deviation section: std dev 0 = not stated");
+  return res;
+}
 
 IdentifyResult Identify(const IdentifyConfig& cfg, const std::vector<LogData>& estimation,
                         const std::vector<LogData>& validation) {
@@ -792,17 +859,7 @@ IdentifyResult Identify(const IdentifyConfig& cfg, const std::vector<LogData>& e
     }
   }
   res.settings = settings;
-  if (id_method) {
-    for (std::size_t j = 0; j < prepared.size(); ++j) res.fits.push_back(IdFit(cfg, prepared[j], theta, false, estimation[j].file));
-    for (std::size_t j = 0; j < prepared_val.size(); ++j) res.fits.push_back(IdFit(cfg, prepared_val[j], theta, true, validation[j].file));
-  } else {
-    for (std::size_t j = 0; j < estimation.size(); ++j) res.fits.push_back(OeFit(cfg, estimation[j], segs, j, theta, states, false));
-    // Validation: every segment started from the filtered data, not fitted.
-    const std::vector<Segment> vsegs = Segments(validation, cfg.output_error.segment_duration);
-    std::vector<std::vector<double>> vstates;
-    for (const Segment& s : vsegs) vstates.push_back(SegmentStart(prepared_val[s.log], s.k0));
-    for (std::size_t j = 0; j < validation.size(); ++j) res.fits.push_back(OeFit(cfg, validation[j], vsegs, j, theta, vstates, true));
-  }
+  res.fits = Fits(cfg, theta, estimation, validation, prepared, prepared_val, segs, states);
   try {
     res.plant.Validate();
   } catch (const InvalidParameter& e) {

@@ -99,6 +99,14 @@ std::string IdentifyReport(const IdentifyConfig& cfg, const IdentifyResult& res)
       << std::setw(10) << f.quantity << std::right << std::setw(10) << f.residuals << std::setw(12)
       << G(f.relative_error, 4) << std::setw(14) << (G(f.rms, 4) + " " + f.unit) << "\n";
   }
+  if (!res.fitted) {
+    s << "\nno fit: the given plant's values of the free parameters (estimate) and its standard deviations, "
+      << "on the config's logs" << (cfg.method == IdMethod::kOutputError ? " (every segment simulated from its filtered initial state)" : "")
+      << "\nsettings (resolved):\n";
+    for (const LogSettings& st : res.settings) s << "  " << SettingsLine(cfg, st) << "\n";
+    for (const std::string& note : res.notes) s << "note: " << note << "\n";
+    return s.str();
+  }
   s << "\ncondition number " << G(res.condition, 3) << " (scaled information matrix, limit "
     << G(cfg.identifiability.max_condition, 3) << "), weighted residual variance s^2 = " << G(res.sigma2, 4)
     << " over " << res.residuals << " residuals, residual correlation time " << G(res.correlation_time, 3)
@@ -121,6 +129,7 @@ nlohmann::json IdentifyJson(const IdentifyConfig& cfg, const IdentifyResult& res
   j["config"] = cfg.path;
   j["plant"] = cfg.plant_path;
   j["method"] = ToString(cfg.method);
+  j["fitted"] = res.fitted;  // false: pbtune identify --validate (no fit)
   // The options as resolved: a default becomes the value used (on the first estimation log;
   // every log's values are in log_settings).
   nlohmann::json opt;

@@ -422,6 +422,33 @@ TEST(Identify, ReportsTheResolvedSettingsAsValues) {
   EXPECT_TRUE(r.warnings.empty());
 }
 
+TEST(Validate, GivesTheFiguresOfAPlantWithoutFitting) {
+  // The identified plant validated on the same logs reproduces Identify's fits exactly (same
+  // parameters, same settings); the true plant fits the force better than the wrong nominal one.
+  const Plant truth = AxisTruth();
+  const LogData log = AxisLog(truth, "axis_validate", 0.005, 3);
+  const LogData check = AxisLog(truth, "axis_validate_check", 0.005, 4, 10.0);
+  const IdentifyConfig cfg = AxisConfig(truth);
+  const IdentifyResult fit = Identify(cfg, {log}, {check});
+  const IdentifyResult same = Validate(cfg, fit.plant, {log}, {check});
+  EXPECT_FALSE(same.fitted);
+  ASSERT_EQ(same.fits.size(), fit.fits.size());
+  for (std::size_t k = 0; k < fit.fits.size(); ++k) {
+    EXPECT_EQ(same.fits[k].residuals, fit.fits[k].residuals);
+    EXPECT_NEAR(same.fits[k].rms, fit.fits[k].rms, 1e-12 * fit.fits[k].rms);
+  }
+  for (std::size_t j = 0; j < fit.free.size(); ++j) {
+    EXPECT_DOUBLE_EQ(same.estimate[j], fit.estimate[j]);
+    EXPECT_DOUBLE_EQ(same.std_dev[j], fit.std_dev[j]);  // the plant's standard_deviation entries
+  }
+  const IdentifyResult nominal = Validate(cfg, cfg.plant, {log}, {check});
+  EXPECT_GT(nominal.fits[1].rms, 2.0 * fit.fits[1].rms);
+  Plant other = AxisTruth();
+  other.coordinates = {"x"};
+  const std::string msg = test::ErrorOf([&] { Validate(cfg, other, {log}, {}); });
+  EXPECT_NE(msg.find("coordinates"), std::string::npos) << msg;
+}
+
 TEST(Identify, ASolveStoppedAtTheIterationLimitIsAWarningOrAnError) {
   // Output error is nonlinear: one iteration from the config's values (inertia 1.5x, Coulomb
   // 3x off) cannot converge.

@@ -220,6 +220,7 @@ struct IdentifyResult {
   bool converged{true};               // every solve converged
   std::vector<std::string> warnings;  // a solve that did not converge
   std::vector<LogSettings> settings;  // per estimation log, then per validation log
+  bool fitted{true};  // false: Validate (a given plant's figures, no fit)
   std::vector<LogFit> fits;
   std::vector<std::string> notes;  // e.g. an estimate at its bound
 };
@@ -228,6 +229,14 @@ struct IdentifyResult {
 // samples for the free parameters) and NumericalError for a rank-deficient problem, a failed
 // solve or covariance, naming the parameters involved.
 IdentifyResult Identify(const IdentifyConfig& config, const std::vector<LogData>& estimation,
+                        const std::vector<LogData>& validation);
+
+// The figures of a given plant on the config's logs, without fitting: the input (force) error
+// for inverse dynamics, the position error of the simulation from each segment's filtered
+// initial state for output error; the same settings as Identify. The estimates are the plant's
+// values of the free parameters, the standard deviations its standard_deviation section's (0
+// where it has none). Throws InputError when the plant does not have the config's coordinates.
+IdentifyResult Validate(const IdentifyConfig& config, const Plant& plant, const std::vector<LogData>& estimation,
                         const std::vector<LogData>& validation);
 
 // The model with the free parameters set to theta (the plant's values elsewhere).

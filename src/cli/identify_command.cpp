@@ -4,6 +4,8 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "pbtune/config.hpp"
+#include "pbtune/error.hpp"
 #include "pbtune/identify.hpp"
 #include "pbtune/output.hpp"
 
@@ -16,6 +18,7 @@ struct IdentifyArgs {
   std::string report_json;
   std::string method;
   bool require_convergence{false};
+  std::string validate;
 };
 
 int RunIdentify(const IdentifyArgs& args) {
@@ -32,6 +35,23 @@ int RunIdentify(const IdentifyArgs& args) {
             << " free parameter(s), " << estimation.size() << " estimation log(s) (" << samples << " samples), "
             << validation.size() << " validation log(s)" << std::endl;
   const auto start = std::chrono::steady_clock::now();
+  if (!args.validate.empty()) {
+    if (!args.output.empty()) throw InputError("--validate " + args.validate + ": -o is not allowed (nothing is fitted)");
+    const Plant plant = LoadPlantFile(args.validate);
+    if (plant.params.family != cfg.plant.params.family || plant.coordinates != cfg.plant.coordinates) {
+      throw InputError(args.validate + ": coordinates: expected the family and coordinates of " + cfg.plant_path +
+                       " (the config's plant)");
+    }
+    const IdentifyResult r = Validate(cfg, plant, estimation, validation);
+    std::cout << "validate " << args.validate << " (no fit)\n" << IdentifyReport(cfg, r);
+    if (!args.report_json.empty()) {
+      nlohmann::json j = IdentifyJson(cfg, r);
+      j["validated_plant"] = args.validate;
+      WriteFileAtomic(args.report_json, j.dump(2) + "\n");
+      std::cout << "wrote " << args.report_json << "\n";
+    }
+    return kExitOk;
+  }
   const IdentifyResult r = Identify(cfg, estimation, validation);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << IdentifyReport(cfg, r) << "solved in " << seconds << " s: " << r.termination << "\n";
@@ -57,6 +77,9 @@ void AddIdentifyCommand(CLI::App& app, Action& action) {
   cmd->add_option("--report-json", args->report_json, "write the report as JSON");
   cmd->add_option("--method", args->method, "override the config's method")
       ->check(CLI::IsMember({"inverse_dynamics", "output_error"}));
+  cmd->add_option("--validate", args->validate,
+                  "no fit: the figures of this plant file on the config's logs (input error for inverse dynamics, "
+                  "simulated position error for output error)");
   cmd->add_flag("--require-convergence", args->require_convergence,
                 "a solve that stops without converging (max_iterations) is a numerical failure (exit 3), "
                 "not a warning");
