@@ -44,6 +44,15 @@ void ParseFriction(const YamlNode& node, Plant& plant) {
 ParameterId ParseParameterId(const YamlNode& node, int coordinate, const std::string& kind,
                              const Plant& plant) {
   ParameterId id{coordinate, ParamKind::kCoulomb};
+  const bool prismatic = plant.params.family == PlantFamily::kSingleAxis && plant.params.joint == JointKind::kPrismatic;
+  // One name per quantity (Plant::ParameterKey): mass on a prismatic axis, inertia elsewhere.
+  if (kind == "mass") {
+    if (!prismatic) node.Fail("mass is the parameter of a prismatic axis; here it is 'inertia' (kg m^2)");
+    return {coordinate, ParamKind::kInertia};
+  }
+  if (kind == "inertia" && prismatic) {
+    node.Fail("on a prismatic axis this parameter is 'mass' (kg), as in the plant file's parameters.mass");
+  }
   if (!ParseParamKind(kind, id.kind)) {
     node.Fail("unknown parameter '" + kind +
               "' (expected coulomb, breakaway, stribeck_velocity, offset, viscous, inertia or "
@@ -60,7 +69,9 @@ void ParseUncertainty(const YamlNode& node, Plant& plant) {
   for (const auto& [name, entry] : node.Items()) {
     const int c = CoordinateIndex(node.Locate(name, -1), name, plant);
     for (const auto& [kind, value] : entry.Items()) {
-      const ParameterId id = ParseParameterId(entry.Locate(kind, -1), c, kind, plant);
+      // Plant files identified before the one-name rule wrote a prismatic axis' mass as inertia.
+      const bool prismatic = plant.params.family == PlantFamily::kSingleAxis && plant.params.joint == JointKind::kPrismatic;
+      const ParameterId id = ParseParameterId(entry.Locate(kind, -1), c, prismatic && kind == "inertia" ? "mass" : kind, plant);
       const double sd = value.Number();
       if (!(sd >= 0.0)) value.Fail("a standard deviation must be >= 0");
       plant.uncertainty.push_back({id, sd});
@@ -146,6 +157,9 @@ Plant ParsePlant(const YamlNode& root) {
       enc->Fail("give exactly one of counts_per_rev or resolution");
     }
     if (auto c = enc->Find("counts_per_rev")) {
+      if (plant.params.family == PlantFamily::kSingleAxis && plant.params.joint == JointKind::kPrismatic) {
+        c->Fail("counts_per_rev applies to revolute joints; give a prismatic axis' encoder as resolution (m/count)");
+      }
       const Vec counts = c->Vector(n);
       for (int i = 0; i < n; ++i) {
         if (!(counts[i] >= 0.0)) c->Element(i).Fail("counts_per_rev must be >= 0 (0 = exact)");

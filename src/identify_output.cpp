@@ -290,7 +290,7 @@ std::string PlantFile(const Plant& plant, const std::string& header) {
       std::string line;
       for (const ParameterUncertainty& u : plant.uncertainty) {
         if (u.id.coordinate != i) continue;
-        line += (line.empty() ? "" : ", ") + std::string(ToString(u.id.kind)) + ": " + Exact(u.std_dev);
+        line += (line.empty() ? "" : ", ") + plant.ParameterKey(u.id.kind) + ": " + Exact(u.std_dev);
       }
       if (!line.empty()) s << "  " << plant.coordinates[i] << ": {" << line << "}\n";
     }

@@ -71,8 +71,16 @@ bool ParameterExists(PlantFamily family, const ParameterId& id) {
   return true;
 }
 
+std::string Plant::ParameterKey(ParamKind kind) const {
+  // One name per quantity, the plant file's: a prismatic axis has a mass (parameters.mass).
+  if (kind == ParamKind::kInertia && params.family == PlantFamily::kSingleAxis && params.joint == JointKind::kPrismatic) {
+    return "mass";
+  }
+  return ToString(kind);
+}
+
 std::string Plant::ParameterName(const ParameterId& id) const {
-  return coordinates[id.coordinate] + "." + ToString(id.kind);
+  return coordinates[id.coordinate] + "." + ParameterKey(id.kind);
 }
 
 std::string Plant::ParameterUnit(const ParameterId& id) const {

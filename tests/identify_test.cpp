@@ -546,6 +546,42 @@ TEST(IdentifyConfig, EveryRuleFiresNamingFileKeyAndLine) {
   }
 }
 
+TEST(IdentifyConfig, APrismaticAxisHasAMassUnderOneName) {
+  // The plant file's parameters.mass is the free parameter `mass`, reported as axis.mass and
+  // written back as such; `inertia` there, `mass` on a revolute axis and counts_per_rev on a
+  // prismatic encoder are input errors naming the key.
+  const fs::path dir = TempDir("prismatic");
+  std::string plant = kAxisPlant;
+  plant.replace(plant.find("joint: revolute"), 15, "joint: prismatic");
+  plant.replace(plant.find("{inertia: 0.02}"), 15, "{mass: 2.5}");
+  std::ofstream(dir / "plant.yaml") << plant << "encoder: {resolution: [1e-6]}\n";
+  const std::string path = (dir / "identify.yaml").string();
+  std::string text = kConfig;
+  text.replace(text.find("{coulomb: [0, 1]"), 16, "{mass: [0.1, 10], coulomb: [0, 1]");
+  std::ofstream(path) << text;
+  const IdentifyConfig cfg = LoadIdentifyConfig(path);
+  ASSERT_EQ(cfg.free.size(), 3u);
+  EXPECT_EQ(cfg.plant.ParameterName(cfg.free[0].id), "axis.mass");
+  EXPECT_EQ(cfg.plant.ParameterUnit(cfg.free[0].id), "kg");
+  EXPECT_DOUBLE_EQ(cfg.free[0].initial, 2.5);
+  Plant identified = cfg.plant;
+  identified.uncertainty = {{cfg.free[0].id, 0.01}};
+  const std::string file = PlantFile(identified, "# test\n");
+  EXPECT_NE(file.find("axis: {mass: 0.01"), std::string::npos) << file;
+  text.replace(text.find("{mass:"), 6, "{inertia:");
+  std::ofstream(path) << text;
+  std::string msg = test::ErrorOf([&] { LoadIdentifyConfig(path); });
+  EXPECT_NE(msg.find("free.axis.inertia: on a prismatic axis this parameter is 'mass'"), std::string::npos) << msg;
+  std::ofstream(dir / "plant.yaml") << plant << "encoder: {counts_per_rev: [4096]}\n";
+  msg = test::ErrorOf([&] { LoadPlantFile((dir / "plant.yaml").string()); });
+  EXPECT_NE(msg.find("encoder.counts_per_rev: counts_per_rev applies to revolute joints"), std::string::npos) << msg;
+  std::ofstream(dir / "plant.yaml") << kAxisPlant;
+  text.replace(text.find("{inertia:"), 9, "{mass:");
+  std::ofstream(path) << text;
+  msg = test::ErrorOf([&] { LoadIdentifyConfig(path); });
+  EXPECT_NE(msg.find("free.axis.mass: mass is the parameter of a prismatic axis"), std::string::npos) << msg;
+}
+
 TEST(IdentifyConfig, ShippedConfigsLoad) {
   for (const char* name : {"rotary_axis_friction.yaml", "quanser_2dsfj_motor_friction.yaml"}) {
     SCOPED_TRACE(name);

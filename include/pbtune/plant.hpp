@@ -314,7 +314,9 @@ struct Plant {
   const char* PositionUnit() const;
   const char* ForceUnit() const;
   const char* VelocityUnit() const;
-  // "motor1.coulomb" and the parameter's unit ("N m").
+  // "motor1.coulomb" and the parameter's unit ("N m"). The key is the plant file's name of the
+  // quantity: "mass" for the inertia of a prismatic single axis (kg), else ToString(kind).
+  std::string ParameterKey(ParamKind kind) const;
   std::string ParameterName(const ParameterId& id) const;
   std::string ParameterUnit(const ParameterId& id) const;
   bool HasFriction() const;
