@@ -173,6 +173,21 @@ TEST_F(Cli, IdentifyWritesAPlantFileWithStandardDeviationsAndAReport) {
   const std::string text = Read(Path("plant.yaml"));
   EXPECT_NE(text.find("# Identified by pbtune identify (inverse_dynamics)"), std::string::npos);
   EXPECT_NE(text.find("standard_deviation:"), std::string::npos);
+  EXPECT_EQ(j["status"], "converged");
+  EXPECT_EQ(j["options"]["decimation"], 25);  // floor(1000 Hz / (4 x 10 Hz)), a value, not a rule
+  EXPECT_EQ(j["options"]["edge_samples_dropped_each_end"], 200);
+  // --validate: the written plant's figures on the same log, no fit, nothing written but the report.
+  r = Pbtune("identify " + cfg + " --validate " + Path("plant.yaml") + " --report-json " + Path("validate.json"));
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("no fit"), std::string::npos) << r.out;
+  const nlohmann::json v = nlohmann::json::parse(Read(Path("validate.json")));
+  EXPECT_EQ(v["fitted"], false);
+  EXPECT_NEAR(v["fits"][0]["rms"].get<double>(), j["fits"][0]["rms"].get<double>(),
+              1e-9 * j["fits"][0]["rms"].get<double>());
+  r = Pbtune("identify " + cfg + " --validate " + Path("plant.yaml") + " -o " + Path("other.yaml"));
+  EXPECT_EQ(r.status, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("-o is not allowed"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(Path("other.yaml")));
 }
 
 TEST_F(Cli, IdentifyBadLogOrRankDeficiencyWritesNothing) {
