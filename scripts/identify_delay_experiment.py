@@ -5,7 +5,8 @@ Simulates the shipped rotary-axis excitation run (closed loop under PD, 4096-cou
 adds Gaussian noise (sd 0.005 N m, seed 1) to the logged input and shifts it so that the logged
 u_k is the force acting from sample k + DELAY on (DELAY = 0 and 1 samples), then identifies each
 log by inverse dynamics and by output error with configs/identify/rotary_axis_friction.yaml and
-prints the four estimates with their standard deviations. Work files go to DIR.
+prints the four estimates with their standard deviations; the one-sample log is identified once
+more with `input_delay: 0.001` (s, one sample) in the config. Work files go to DIR.
 Usage: scripts/identify_delay_experiment.py [--pbtune build/pbtune] [--dir /tmp/pbtune_delay]
 """
 import argparse
@@ -45,12 +46,20 @@ def main():
         text = open(os.path.join(cfgdir, "identify", "rotary_axis_friction.yaml")).read()
         text = text.replace("../../out/rotary_axis_excite.csv", log)
         text = text.replace("../../out/rotary_axis_check.csv", log)
-        cfg = os.path.join(cfgdir, "identify", f"delay{delay}.yaml")
-        open(cfg, "w").write(text)
+        runs = [(f"delay{delay}", text, "")]
+        if delay:
+            runs.append((f"delay{delay}_modelled", text + "input_delay: 0.001  # s\n", ", input_delay 0.001 s"))
+        for name, body, label in runs:
+            cfg = os.path.join(cfgdir, "identify", f"{name}.yaml")
+            open(cfg, "w").write(body)
+            run(a.pbtune, cfg, delay, label)
+
+
+def run(pbtune, cfg, delay, label):
         for method in ("inverse_dynamics", "output_error"):
-            out = subprocess.run([a.pbtune, "identify", cfg, "--method", method], check=True,
+            out = subprocess.run([pbtune, "identify", cfg, "--method", method], check=True,
                                  capture_output=True, text=True).stdout
-            print(f"delay {delay} sample(s), {method}:")
+            print(f"delay {delay} sample(s){label}, {method}:")
             for line in out.splitlines():
                 if line.startswith("axis."):
                     f = line.split()

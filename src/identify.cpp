@@ -638,8 +638,38 @@ std::vector<LogFit> Fits(const IdentifyConfig& cfg, const std::vector<double>& t
 
 }  // namespace
 
-IdentifyResult Validate(const IdentifyConfig& config, const Plant& plant, const std::vector<LogData>& estimation,
-                        const std::vector<LogData>& validation) {
+LogData DelayInputs(const LogData& log, double delay) {
+  if (!(delay > 0.0)) return log;
+  LogData out = log;
+  const std::size_t N = log.size();
+  const int m = log.m;
+  const double shift = delay / log.dt;  // samples
+  for (std::size_t k = 0; k < N; ++k) {
+    const double x = static_cast<double>(k) - shift;
+    if (x <= 0.0) {
+      for (int i = 0; i < m; ++i) out.u[k * m + i] = log.u[static_cast<std::size_t>(i)];
+      continue;
+    }
+    const auto k0 = static_cast<std::size_t>(std::floor(x + 1e-9));
+    const double w = std::max(0.0, x - static_cast<double>(k0));
+    const std::size_t k1 = std::min(N - 1, k0 + 1);
+    for (int i = 0; i < m; ++i) out.u[k * m + i] = (1.0 - w) * log.u[k0 * m + i] + w * log.u[k1 * m + i];
+  }
+  return out;
+}
+
+namespace {
+std::vector<LogData> Delayed(const std::vector<LogData>& logs, double delay) {
+  std::vector<LogData> out;
+  for (const LogData& l : logs) out.push_back(DelayInputs(l, delay));
+  return out;
+}
+}  // namespace
+
+IdentifyResult Validate(const IdentifyConfig& config, const Plant& plant, const std::vector<LogData>& estimation_logs,
+                        const std::vector<LogData>& validation_logs) {
+  const std::vector<LogData> estimation = Delayed(estimation_logs, config.input_delay);
+  const std::vector<LogData> validation = Delayed(validation_logs, config.input_delay);
   if (plant.params.family != config.plant.params.family || plant.coordinates != config.plant.coordinates) {
     throw InputError(plant.name + ": the plant to validate must have the family and coordinates of " +
                      config.plant_path + " (the config's plant)");
@@ -683,8 +713,13 @@ IdentifyResult Validate(const IdentifyConfig& config, const Plant& plant, const 
   return res;
 }
 
-IdentifyResult Identify(const IdentifyConfig& cfg, const std::vector<LogData>& estimation,
-                        const std::vector<LogData>& validation) {
+IdentifyResult Identify(const IdentifyConfig& config, const std::vector<LogData>& estimation_logs,
+                        const std::vector<LogData>& validation_logs) {
+  // The input delay is applied once, here; the inverse dynamic start below sees delayed logs.
+  IdentifyConfig cfg = config;
+  cfg.input_delay = 0.0;
+  const std::vector<LogData> estimation = Delayed(estimation_logs, config.input_delay);
+  const std::vector<LogData> validation = Delayed(validation_logs, config.input_delay);
   const int p = static_cast<int>(cfg.free.size());
   const int n = cfg.plant.n();
   if (p == 0) throw InputError(cfg.path + ": free: no free parameters");

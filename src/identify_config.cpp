@@ -112,7 +112,7 @@ IdentifyConfig LoadIdentifyConfig(const std::string& path) {
   const YamlNode root = YamlNode::LoadFile(path);
   root.CheckKeys({"description", "plant", "method", "free", "estimation", "validation",
                   "inverse_dynamics", "output_error", "identifiability", "max_iterations",
-                  "require_convergence"});
+                  "require_convergence", "input_delay"});
   IdentifyConfig cfg;
   cfg.path = path;
   cfg.plant = detail::ParsePlantEntry(root.Child("plant", "a plant file"), cfg.plant_path);
@@ -183,6 +183,10 @@ IdentifyConfig LoadIdentifyConfig(const std::string& path) {
     if (cfg.max_iterations < 1) x->Fail("max_iterations must be >= 1");
   }
   if (auto x = root.Find("require_convergence")) cfg.require_convergence = x->Bool();
+  if (auto x = root.Find("input_delay")) {
+    cfg.input_delay = x->Number();
+    if (!(cfg.input_delay >= 0.0) || !std::isfinite(cfg.input_delay)) x->Fail("input_delay must be >= 0 (s)");
+  }
   return cfg;
 }
 

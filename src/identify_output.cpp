@@ -116,7 +116,7 @@ std::string IdentifyReport(const IdentifyConfig& cfg, const IdentifyResult& res)
     s << (k ? ", " : "") << res.solves[k].stage << " " << res.solves[k].iterations;
   }
   s << ")\n";
-  s << "settings (resolved):\n";
+  s << "settings (resolved): input delay " << G(cfg.input_delay, 4) << " s\n";
   for (const LogSettings& st : res.settings) s << "  " << SettingsLine(cfg, st) << "\n";
   for (const std::string& w : res.warnings) s << "warning: " << w << "\n";
   for (const std::string& note : res.notes) s << "note: " << note << "\n";
@@ -167,6 +167,7 @@ nlohmann::json IdentifyJson(const IdentifyConfig& cfg, const IdentifyResult& res
   }
   opt["max_iterations"] = cfg.max_iterations;
   opt["require_convergence"] = cfg.require_convergence;
+  opt["input_delay_s"] = cfg.input_delay;
   j["options"] = opt;
   nlohmann::json params = nlohmann::json::array();
   for (std::size_t k = 0; k < res.free.size(); ++k) {

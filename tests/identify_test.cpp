@@ -449,6 +449,32 @@ TEST(Validate, GivesTheFiguresOfAPlantWithoutFitting) {
   EXPECT_NE(msg.find("coordinates"), std::string::npos) << msg;
 }
 
+TEST(Identify, AConfiguredInputDelayUndoesTheShiftOfTheLoggedInput) {
+  // The logged u_k is the force that acts from sample k + 1 on (a one-sample delay): unmodelled,
+  // inverse dynamics' viscous estimate moves by several standard deviations; with input_delay =
+  // one sample, both methods recover every truth within 3 standard deviations again.
+  const Plant truth = AxisTruth();
+  const LogData log = AxisLog(truth, "axis_delay", 0.005, 3);
+  LogData lead = log;
+  for (std::size_t k = 0; k + 1 < log.size(); ++k) lead.u[k] = log.u[k + 1];
+  EXPECT_EQ(DelayInputs(lead, log.dt).u[100], log.u[100]);
+  IdentifyConfig cfg = AxisConfig(truth);
+  const IdentifyResult off = Identify(cfg, {lead}, {});
+  EXPECT_GT(std::abs(off.estimate[1] - 0.05), 3.0 * off.std_dev[1]) << off.estimate[1] << " +- " << off.std_dev[1];
+  cfg.input_delay = log.dt;
+  for (IdMethod method : {IdMethod::kInverseDynamics, IdMethod::kOutputError}) {
+    SCOPED_TRACE(ToString(method));
+    cfg.method = method;
+    const IdentifyResult r = Identify(cfg, {lead}, {});
+    for (std::size_t j = 0; j < r.free.size(); ++j) {
+      const double t = Truth(truth, r.free[j].id);
+      SCOPED_TRACE(truth.ParameterName(r.free[j].id) + ": truth " + std::to_string(t) + ", estimate " +
+                   std::to_string(r.estimate[j]) + " +- " + std::to_string(r.std_dev[j]));
+      EXPECT_LE(std::abs(r.estimate[j] - t), 3.0 * r.std_dev[j]);
+    }
+  }
+}
+
 TEST(Identify, ASolveStoppedAtTheIterationLimitIsAWarningOrAnError) {
   // Output error is nonlinear: one iteration from the config's values (inertia 1.5x, Coulomb
   // 3x off) cannot converge.
@@ -521,6 +547,8 @@ TEST(IdentifyConfig, EveryRuleFiresNamingFileKeyAndLine) {
        "output_error.smoothing_velocity", "smoothing_velocity must be positive (rad/s)"},
       {"condition limit", "inverse_dynamics:", "identifiability: {max_condition: 0.5}\ninverse_dynamics:",
        "identifiability.max_condition", "max_condition must be > 1"},
+      {"negative input delay", "inverse_dynamics:", "input_delay: -0.001\ninverse_dynamics:", "input_delay",
+       "input_delay must be >= 0 (s)"},
   };
   const fs::path dir = TempDir("config_rules");
   std::ofstream(dir / "plant.yaml") << kAxisPlant;

@@ -139,6 +139,10 @@ struct IdentifyConfig {
   // A solve that stops without converging (max_iterations reached, Ceres' NO_CONVERGENCE) is a
   // warning in the report; with this set it is a NumericalError (exit 3) instead.
   bool require_convergence{false};
+  // s, >= 0: the force that acts at t is the logged input of t - input_delay (a controller's
+  // computation and transport delay); the logs' inputs are shifted by it before either method
+  // (linear interpolation between samples, the first logged value before the log starts).
+  double input_delay{0.0};
 };
 // Loads an identify config (schema in README.md); InputError naming file, line and key.
 IdentifyConfig LoadIdentifyConfig(const std::string& path);
@@ -224,6 +228,9 @@ struct IdentifyResult {
   std::vector<LogFit> fits;
   std::vector<std::string> notes;  // e.g. an estimate at its bound
 };
+
+// The log with its inputs shifted by `delay` s (IdentifyConfig::input_delay).
+LogData DelayInputs(const LogData& log, double delay);
 
 // Runs the configured method. Throws InputError for logs that do not fit the config (too few
 // samples for the free parameters) and NumericalError for a rank-deficient problem, a failed
