@@ -1,7 +1,6 @@
 #include "pbtune/identify.hpp"
 
 #include <ceres/ceres.h>
-#include <ceres/covariance.h>
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -291,19 +290,27 @@ void Bound(ceres::Problem& problem, double* theta, const std::vector<FreeParamet
   }
 }
 
+}  // namespace
+
+double MinSpeed(const PreparedLog& log, int c, const InverseDynamicsOptions& o, const Plant& plant) {
+  if (o.min_speed >= 0.0) return o.min_speed;
+  double vmax = 0.0;
+  if (log.last >= log.first && log.size() > 0) {
+    for (std::size_t k = log.first; k <= log.last; ++k) vmax = std::max(vmax, std::abs(log.v[k * log.n + c]));
+  }
+  const double fc = o.CutoffFor(1.0 / log.raw_dt);
+  return std::max(0.02 * vmax, 2.0 * M_PI * fc * plant.encoder.resolution[c]);
+}
+
+namespace {
+
 // Samples of each inverse dynamic row: away from the edges, sliding (|qdot_c| >= min speed).
 std::vector<IdSample> IdSamples(const PreparedLog& log, const std::vector<int>& rows,
                                 const InverseDynamicsOptions& o, const Plant& plant) {
   std::vector<IdSample> samples;
   if (log.last < log.first) return samples;
   for (int c : rows) {
-    double min_speed = o.min_speed;
-    if (min_speed < 0.0) {
-      double vmax = 0.0;
-      for (std::size_t k = log.first; k <= log.last; ++k) vmax = std::max(vmax, std::abs(log.v[k * log.n + c]));
-      const double fc = o.CutoffFor(1.0 / log.raw_dt);
-      min_speed = std::max(0.02 * vmax, 2.0 * M_PI * fc * plant.encoder.resolution[c]);
-    }
+    const double min_speed = MinSpeed(log, c, o, plant);
     for (std::size_t k = log.first; k <= log.last; ++k) {
       const double v = log.v[k * log.n + c];
       if (std::abs(v) >= min_speed && v != 0.0) samples.push_back({k, c});
@@ -397,7 +404,15 @@ Built BuildOutputError(const IdentifyConfig& cfg, const std::vector<LogData>& lo
 ceres::Solver::Summary Solve(Built& b, const IdentifyConfig& cfg) {
   ceres::Solver::Options o;
   o.max_num_iterations = cfg.max_iterations;
+  // Output error: the Schur complement eliminates the segments' states (each touches its own
+  // residuals only), leaving the p x p system of theta: time and memory linear in the log.
   o.linear_solver_type = b.blocks.size() > 1 ? ceres::DENSE_SCHUR : ceres::DENSE_QR;
+  if (b.blocks.size() > 1) {
+    auto ordering = std::make_shared<ceres::ParameterBlockOrdering>();
+    for (std::size_t k = 1; k < b.blocks.size(); ++k) ordering->AddElementToGroup(b.blocks[k], 0);
+    ordering->AddElementToGroup(b.blocks[0], 1);
+    o.linear_solver_ordering = ordering;
+  }
   o.function_tolerance = 1e-12;
   o.parameter_tolerance = 1e-12;
   o.gradient_tolerance = 1e-14;
@@ -410,10 +425,10 @@ ceres::Solver::Summary Solve(Built& b, const IdentifyConfig& cfg) {
 
 // Residuals (weighted, without the robust loss) and, when asked, their Jacobian at the current
 // parameters.
-void Evaluate(Built& b, std::vector<double>& residuals, ceres::CRSMatrix* jacobian) {
+void Evaluate(Built& b, std::vector<double>& residuals, ceres::CRSMatrix* jacobian, bool loss = false) {
   ceres::Problem::EvaluateOptions o;
   o.parameter_blocks = b.blocks;
-  o.apply_loss_function = false;
+  o.apply_loss_function = loss;
   o.num_threads = 2;
   double cost = 0.0;
   b.problem->Evaluate(o, &cost, &residuals, nullptr, jacobian);
@@ -583,10 +598,164 @@ LogFit OeFit(const IdentifyConfig& cfg, const LogData& log, const std::vector<Se
   return fit;
 }
 
+// The settings resolved on one log (LogSettings).
+LogSettings SettingsOf(const IdentifyConfig& cfg, const InverseDynamicsOptions& prep, const LogData& log,
+                       const PreparedLog& prepared, bool validation, const std::vector<Segment>& segs,
+                       std::size_t index) {
+  LogSettings s;
+  s.file = log.file;
+  s.validation = validation;
+  s.samples = log.size();
+  s.sample_rate = 1.0 / log.dt;
+  s.cutoff = prep.CutoffFor(s.sample_rate);
+  s.order = prep.order;
+  if (cfg.method == IdMethod::kInverseDynamics) {
+    s.decimation = prep.DecimationFor(s.sample_rate);
+    s.edge_samples = Trim(log, prep);
+    s.rows = FreeRows(cfg.plant, cfg.free);
+    const std::vector<IdSample> samples = IdSamples(prepared, s.rows, prep, cfg.plant);
+    for (int c : s.rows) {
+      s.min_speed.push_back(MinSpeed(prepared, c, prep, cfg.plant));
+      s.sliding.push_back(static_cast<std::size_t>(
+          std::count_if(samples.begin(), samples.end(), [c](const IdSample& x) { return x.row == c; })));
+    }
+    s.residuals = samples.size();
+  } else {
+    s.decimation = 1;
+    s.substeps = Substeps(cfg, log.dt);
+    for (const Segment& g : segs) {
+      if (g.log != index) continue;
+      ++s.segments;
+      s.residuals += (g.k1 - g.k0 + 1) * static_cast<std::size_t>(log.n);
+    }
+  }
+  return s;
+}
+
+// Why a log gives few residuals, and which setting changes that.
+std::string Shortage(const IdentifyConfig& cfg, const LogSettings& s) {
+  std::string m = s.file + " (" + Num(s.sample_rate, 4) + " Hz, " + std::to_string(s.samples) + " samples): ";
+  if (cfg.method == IdMethod::kOutputError) {
+    return m + std::to_string(s.segments) + " segment(s) of output_error.segment_duration " +
+           Num(cfg.output_error.segment_duration, 4) + " s";
+  }
+  m += std::to_string(s.edge_samples) + " dropped at each edge by the filter (2 periods of the " + Num(s.cutoff, 4) +
+       " Hz cut-off: raise inverse_dynamics.cutoff to drop fewer), every " + std::to_string(s.decimation) +
+       "th of the rest kept (inverse_dynamics.decimation: lower it to keep more)";
+  for (std::size_t r = 0; r < s.rows.size(); ++r) {
+    m += ", " + std::to_string(s.sliding[r]) + " of " + cfg.plant.coordinates[static_cast<std::size_t>(s.rows[r])] +
+         " sliding at |qdot| >= " + Num(s.min_speed[r], 4) + " " + cfg.plant.VelocityUnit() +
+         " (inverse_dynamics.min_speed: lower it to keep slower samples)";
+  }
+  return m;
+}
+
+// The fits of theta on every log (estimation logs first): force residuals (inverse dynamics) or
+// the simulation of every segment from `states` (estimation) and from its filtered initial state
+// (validation).
+std::vector<LogFit> Fits(const IdentifyConfig& cfg, const std::vector<double>& theta,
+                         const std::vector<LogData>& estimation, const std::vector<LogData>& validation,
+                         const std::vector<PreparedLog>& prepared, const std::vector<PreparedLog>& prepared_val,
+                         const std::vector<Segment>& segs, const std::vector<std::vector<double>>& states) {
+  std::vector<LogFit> fits;
+  if (cfg.method == IdMethod::kInverseDynamics) {
+    for (std::size_t j = 0; j < prepared.size(); ++j) fits.push_back(IdFit(cfg, prepared[j], theta, false, estimation[j].file));
+    for (std::size_t j = 0; j < prepared_val.size(); ++j) fits.push_back(IdFit(cfg, prepared_val[j], theta, true, validation[j].file));
+  } else {
+    for (std::size_t j = 0; j < estimation.size(); ++j) fits.push_back(OeFit(cfg, estimation[j], segs, j, theta, states, false));
+    // Validation: every segment started from the filtered data, not fitted.
+    const std::vector<Segment> vsegs = Segments(validation, cfg.output_error.segment_duration);
+    std::vector<std::vector<double>> vstates;
+    for (const Segment& s : vsegs) vstates.push_back(SegmentStart(prepared_val[s.log], s.k0));
+    for (std::size_t j = 0; j < validation.size(); ++j) fits.push_back(OeFit(cfg, validation[j], vsegs, j, theta, vstates, true));
+  }
+  return fits;
+}
+
 }  // namespace
 
-IdentifyResult Identify(const IdentifyConfig& cfg, const std::vector<LogData>& estimation,
-                        const std::vector<LogData>& validation) {
+LogData DelayInputs(const LogData& log, double delay) {
+  if (!(delay > 0.0)) return log;
+  LogData out = log;
+  const std::size_t N = log.size();
+  const int m = log.m;
+  const double shift = delay / log.dt;  // samples
+  for (std::size_t k = 0; k < N; ++k) {
+    const double x = static_cast<double>(k) - shift;
+    if (x <= 0.0) {
+      for (int i = 0; i < m; ++i) out.u[k * m + i] = log.u[static_cast<std::size_t>(i)];
+      continue;
+    }
+    const auto k0 = static_cast<std::size_t>(std::floor(x + 1e-9));
+    const double w = std::max(0.0, x - static_cast<double>(k0));
+    const std::size_t k1 = std::min(N - 1, k0 + 1);
+    for (int i = 0; i < m; ++i) out.u[k * m + i] = (1.0 - w) * log.u[k0 * m + i] + w * log.u[k1 * m + i];
+  }
+  return out;
+}
+
+namespace {
+std::vector<LogData> Delayed(const std::vector<LogData>& logs, double delay) {
+  std::vector<LogData> out;
+  for (const LogData& l : logs) out.push_back(DelayInputs(l, delay));
+  return out;
+}
+}  // namespace
+
+IdentifyResult Validate(const IdentifyConfig& config, const Plant& plant, const std::vector<LogData>& estimation_logs,
+                        const std::vector<LogData>& validation_logs) {
+  const std::vector<LogData> estimation = Delayed(estimation_logs, config.input_delay);
+  const std::vector<LogData> validation = Delayed(validation_logs, config.input_delay);
+  if (plant.params.family != config.plant.params.family || plant.coordinates != config.plant.coordinates) {
+    throw InputError(plant.name + ": the plant to validate must have the family and coordinates of " +
+                     config.plant_path + " (the config's plant)");
+  }
+  IdentifyConfig cfg = config;
+  cfg.plant = plant;
+  const std::size_t p = cfg.free.size();
+  std::vector<double> theta(p);
+  PlantParams<double> params = plant.params;
+  for (std::size_t j = 0; j < p; ++j) theta[j] = ParameterOf(params, cfg.free[j].id);
+  const bool id_method = cfg.method == IdMethod::kInverseDynamics;
+  InverseDynamicsOptions prep = cfg.inverse_dynamics;
+  if (!id_method) prep.decimation = 1;
+  std::vector<PreparedLog> prepared, prepared_val;
+  for (const LogData& log : estimation) prepared.push_back(PrepareLog(log, prep, cfg.plant));
+  for (const LogData& log : validation) prepared_val.push_back(PrepareLog(log, prep, cfg.plant));
+  // Output error: the estimation logs' segments start from the filtered data too (nothing is fitted).
+  const std::vector<Segment> segs = id_method ? std::vector<Segment>{} : Segments(estimation, cfg.output_error.segment_duration);
+  std::vector<std::vector<double>> states;
+  for (const Segment& s : segs) states.push_back(SegmentStart(prepared[s.log], s.k0));
+  IdentifyResult res;
+  res.method = cfg.method;
+  res.fitted = false;
+  res.free = cfg.free;
+  res.estimate = theta;
+  res.plant = plant;
+  for (std::size_t j = 0; j < p; ++j) {
+    double sd = 0.0;
+    for (const ParameterUncertainty& u : plant.uncertainty) {
+      if (u.id == cfg.free[j].id) sd = u.std_dev;
+    }
+    res.std_dev.push_back(sd);
+  }
+  res.correlation = Eigen::MatrixXd::Identity(static_cast<int>(p), static_cast<int>(p));
+  const std::vector<Segment> vsegs = id_method ? std::vector<Segment>{} : Segments(validation, cfg.output_error.segment_duration);
+  for (std::size_t j = 0; j < estimation.size(); ++j) res.settings.push_back(SettingsOf(cfg, prep, estimation[j], prepared[j], false, segs, j));
+  for (std::size_t j = 0; j < validation.size(); ++j) res.settings.push_back(SettingsOf(cfg, prep, validation[j], prepared_val[j], true, vsegs, j));
+  res.fits = Fits(cfg, theta, estimation, validation, prepared, prepared_val, segs, states);
+  for (const LogFit& f : res.fits) res.residuals += f.validation ? 0 : f.residuals;
+  if (plant.uncertainty.empty()) res.notes.push_back("the plant file has no standard_deviation section: std dev 0 = not stated");
+  return res;
+}
+
+IdentifyResult Identify(const IdentifyConfig& config, const std::vector<LogData>& estimation_logs,
+                        const std::vector<LogData>& validation_logs) {
+  // The input delay is applied once, here; the inverse dynamic start below sees delayed logs.
+  IdentifyConfig cfg = config;
+  cfg.input_delay = 0.0;
+  const std::vector<LogData> estimation = Delayed(estimation_logs, config.input_delay);
+  const std::vector<LogData> validation = Delayed(validation_logs, config.input_delay);
   const int p = static_cast<int>(cfg.free.size());
   const int n = cfg.plant.n();
   if (p == 0) throw InputError(cfg.path + ": free: no free parameters");
@@ -595,11 +764,18 @@ IdentifyResult Identify(const IdentifyConfig& cfg, const std::vector<LogData>& e
   std::vector<double> theta(static_cast<std::size_t>(p));
   for (int j = 0; j < p; ++j) theta[j] = std::clamp(cfg.free[j].initial, cfg.free[j].lower, cfg.free[j].upper);
   std::vector<std::string> notes;
+  std::vector<SolveRecord> solves;
   if (cfg.method == IdMethod::kOutputError && cfg.output_error.start_from_inverse_dynamics) {
     IdentifyConfig id = cfg;
     id.method = IdMethod::kInverseDynamics;
+    id.require_convergence = false;  // judged below with the other solves
     try {
-      theta = Identify(id, estimation, {}).estimate;
+      const IdentifyResult start = Identify(id, estimation, {});
+      theta = start.estimate;
+      for (SolveRecord s : start.solves) {
+        s.stage = "inverse dynamic start, " + s.stage;
+        solves.push_back(s);
+      }
     } catch (const Error& e) {
       notes.push_back(std::string("output error started from the config's values: the inverse dynamic "
                                   "start failed: ") + e.what());
@@ -626,18 +802,32 @@ IdentifyResult Identify(const IdentifyConfig& cfg, const std::vector<LogData>& e
   }
   Built b = id_method ? BuildInverseDynamics(cfg, prepared, theta, weight)
                       : BuildOutputError(cfg, estimation, segs, theta, states, weight);
+  std::vector<LogSettings> settings;
+  for (std::size_t j = 0; j < estimation.size(); ++j) {
+    settings.push_back(SettingsOf(cfg, prep, estimation[j], prepared[j], false, segs, j));
+  }
   const std::size_t needed = static_cast<std::size_t>(2 * p) + nuisance;
   if (b.residuals < needed) {
-    std::string files;
+    std::string files, why;
     for (const auto& log : estimation) files += (files.empty() ? "" : ", ") + log.file;
+    for (const LogSettings& st : settings) why += "; " + Shortage(cfg, st);
     throw InputError(files + ": " + std::to_string(b.residuals) + " usable residuals (samples away from the filter "
                      "edges, sliding); " + std::to_string(needed) + " are needed for " + std::to_string(p) +
-                     " free parameters" + (nuisance ? " and the segments' initial states" : "") +
-                     " (longer logs, more motion, or fewer free parameters)");
+                     " free parameters" + (nuisance ? " and the segments' initial states" : "") + why +
+                     " (or longer logs, more motion, fewer free parameters)");
   }
 
   // First pass: equal weights; then each coordinate's residuals weighted by 1 / RMS.
+  const auto record = [&solves](const std::string& stage, const ceres::Solver::Summary& sm) {
+    solves.push_back({stage, sm.num_successful_steps + sm.num_unsuccessful_steps,
+                      sm.termination_type == ceres::CONVERGENCE || sm.termination_type == ceres::USER_SUCCESS,
+                      sm.message});
+  };
   ceres::Solver::Summary summary = Solve(b, cfg);
+  record("first pass (equal weights)", summary);
+  if (!summary.IsSolutionUsable()) {
+    throw NumericalError("identify: the least-squares solve (first pass) failed: " + summary.message);
+  }
   std::vector<double> r;
   Evaluate(b, r, nullptr);
   const std::vector<double> rms = GroupRms(b, r, weight);
@@ -645,8 +835,19 @@ IdentifyResult Identify(const IdentifyConfig& cfg, const std::vector<LogData>& e
   for (double x : rms) floor = std::max(floor, x);
   for (int i = 0; i < n; ++i) weight[i] = 1.0 / std::max(rms[i], 1e-9 * floor + 1e-300);
   summary = Solve(b, cfg);
+  record("final pass (weighted)", summary);
   if (!summary.IsSolutionUsable()) {
     throw NumericalError("identify: the least-squares solve failed: " + summary.message);
+  }
+  std::vector<std::string> warnings;
+  for (const SolveRecord& s : solves) {
+    if (s.converged) continue;
+    const std::string w = "the " + s.stage + " solve stopped without converging after " +
+                          std::to_string(s.iterations) + " iterations (max_iterations " +
+                          std::to_string(cfg.max_iterations) + "): " + s.termination +
+                          "; raise max_iterations, or start closer (initial values)";
+    if (cfg.require_convergence) throw NumericalError("identify: " + w + " (require_convergence is set)");
+    warnings.push_back(w);
   }
 
   ceres::CRSMatrix J;
@@ -665,24 +866,36 @@ IdentifyResult Identify(const IdentifyConfig& cfg, const std::vector<LogData>& e
   res.condition = CheckIdentifiable(A, s2, cfg.plant, cfg.free, cfg.identifiability);
   res.sigma2 = s2;
   res.residuals = b.residuals;
-  res.iterations = static_cast<int>(summary.iterations.size());
+  res.iterations = 0;
+  for (const SolveRecord& s : solves) res.iterations += s.iterations;
   res.termination = summary.message;
+  res.solves = solves;
+  res.warnings = warnings;
+  res.converged = warnings.empty();
   res.estimate = theta;
   res.notes = notes;
 
-  ceres::Covariance::Options co;
-  co.num_threads = 2;
-  co.algorithm_type = ceres::DENSE_SVD;
-  co.null_space_rank = 0;
-  co.min_reciprocal_condition_number = 1e-14;
-  ceres::Covariance covariance(co);
-  const std::vector<std::pair<const double*, const double*>> pairs = {{theta.data(), theta.data()}};
-  if (!covariance.Compute(pairs, b.problem.get())) {
-    throw NumericalError("identify: ceres::Covariance failed: the Jacobian is rank-deficient at the estimate");
+  // The covariance from the reduced information matrix A already built (segment states
+  // eliminated, theta scaled): (J^T J)^-1 restricted to theta = S A^-1 S. Memory and time are
+  // linear in the log (no dense Jacobian). With a robust loss, the Jacobian is the one Ceres
+  // solves with (the loss's corrections applied), as ceres::Covariance did.
+  Eigen::MatrixXd Acov = A;
+  if (b.loss) {
+    std::vector<double> rl;
+    ceres::CRSMatrix JL;
+    Evaluate(b, rl, &JL, true);
+    Acov = ThetaInformation(b, JL, scale);
   }
-  Eigen::MatrixXd C(p, p);
-  covariance.GetCovarianceBlock(theta.data(), theta.data(), C.data());
-  // Ceres' (J^T J)^-1 is for unit-variance, uncorrelated residuals.
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(Acov);
+  const Eigen::VectorXd& lambda = eig.eigenvalues();
+  if (!(lambda.minCoeff() > 1e-14 * lambda.maxCoeff())) {
+    throw NumericalError("identify: the covariance failed: the Jacobian is rank-deficient at the estimate");
+  }
+  Eigen::MatrixXd C = eig.eigenvectors() * lambda.cwiseInverse().asDiagonal() * eig.eigenvectors().transpose();
+  for (int i = 0; i < p; ++i) {
+    for (int j = 0; j < p; ++j) C(i, j) *= scale[i] * scale[j];
+  }
+  // (J^T J)^-1 is for unit-variance, uncorrelated residuals.
   res.correlation_time = CorrelationTime(b, r, n);
   C *= s2 * res.correlation_time;
   res.std_dev.resize(static_cast<std::size_t>(p));
@@ -711,17 +924,14 @@ IdentifyResult Identify(const IdentifyConfig& cfg, const std::vector<LogData>& e
   for (int j = 0; j < p; ++j) res.plant.uncertainty.push_back({cfg.free[j].id, res.std_dev[j]});
 
   // Fits.
-  if (id_method) {
-    for (std::size_t j = 0; j < prepared.size(); ++j) res.fits.push_back(IdFit(cfg, prepared[j], theta, false, estimation[j].file));
-    for (std::size_t j = 0; j < prepared_val.size(); ++j) res.fits.push_back(IdFit(cfg, prepared_val[j], theta, true, validation[j].file));
-  } else {
-    for (std::size_t j = 0; j < estimation.size(); ++j) res.fits.push_back(OeFit(cfg, estimation[j], segs, j, theta, states, false));
-    // Validation: every segment started from the filtered data, not fitted.
-    const std::vector<Segment> vsegs = Segments(validation, cfg.output_error.segment_duration);
-    std::vector<std::vector<double>> vstates;
-    for (const Segment& s : vsegs) vstates.push_back(SegmentStart(prepared_val[s.log], s.k0));
-    for (std::size_t j = 0; j < validation.size(); ++j) res.fits.push_back(OeFit(cfg, validation[j], vsegs, j, theta, vstates, true));
+  {
+    const std::vector<Segment> vsegs = id_method ? std::vector<Segment>{} : Segments(validation, cfg.output_error.segment_duration);
+    for (std::size_t j = 0; j < validation.size(); ++j) {
+      settings.push_back(SettingsOf(cfg, prep, validation[j], prepared_val[j], true, vsegs, j));
+    }
   }
+  res.settings = settings;
+  res.fits = Fits(cfg, theta, estimation, validation, prepared, prepared_val, segs, states);
   for (const LogFit& fit : res.fits) {
     if (fit.relative_error > kPoorFitPercent) {
       res.notes.push_back("the fit of " + fit.file + (fit.validation ? " (validation)" : "") + " is poor: " +

@@ -389,6 +389,109 @@ TEST(Identify, TooFewSamplesForTheFreeParametersIsAnInputError) {
   EXPECT_NE(msg.find("usable residuals"), std::string::npos) << msg;
   EXPECT_NE(msg.find("4 free parameters"), std::string::npos) << msg;
   EXPECT_NE(msg.find("axis.csv"), std::string::npos) << msg;
+  // It says what the filter edges took and which setting to change: 2 periods of the default
+  // 10 Hz cut-off at 1 kHz are 200 samples at each end of the 301.
+  EXPECT_NE(msg.find("301 samples"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("200 dropped at each edge"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("raise inverse_dynamics.cutoff"), std::string::npos) << msg;
+}
+
+TEST(Identify, ReportsTheResolvedSettingsAsValues) {
+  // Defaults at 1 kHz: cut-off f_s / 100 = 10 Hz, decimation floor(f_s / (4 f_c)) = 25, edges
+  // ceil(2 f_s / f_c) = 200 samples; the minimum speed at least 2 pi f_c x encoder resolution.
+  const Plant truth = AxisTruth();
+  const LogData log = AxisLog(truth, "axis_settings", 0.005, 3);
+  IdentifyConfig cfg = AxisConfig(truth);
+  const IdentifyResult r = Identify(cfg, {log}, {log});
+  ASSERT_EQ(r.settings.size(), 2u);
+  for (const LogSettings& st : r.settings) {
+    EXPECT_NEAR(st.sample_rate, 1000.0, 1e-6);
+    EXPECT_NEAR(st.cutoff, 10.0, 1e-9);
+    EXPECT_EQ(st.decimation, 25);
+    EXPECT_EQ(st.edge_samples, 200u);
+    ASSERT_EQ(st.rows.size(), 1u);
+    EXPECT_GE(st.min_speed[0], 2.0 * M_PI * 10.0 * truth.encoder.resolution[0] * (1.0 - 1e-12));
+    EXPECT_EQ(st.sliding[0], st.residuals);
+  }
+  EXPECT_EQ(r.settings.front().residuals, r.residuals);
+  EXPECT_TRUE(r.settings.back().validation);
+  // The iteration count is the sum over every solve (first and final pass).
+  ASSERT_EQ(r.solves.size(), 2u);
+  EXPECT_EQ(r.iterations, r.solves[0].iterations + r.solves[1].iterations);
+  EXPECT_TRUE(r.converged);
+  EXPECT_TRUE(r.warnings.empty());
+}
+
+TEST(Validate, GivesTheFiguresOfAPlantWithoutFitting) {
+  // The identified plant validated on the same logs reproduces Identify's fits exactly (same
+  // parameters, same settings); the true plant fits the force better than the wrong nominal one.
+  const Plant truth = AxisTruth();
+  const LogData log = AxisLog(truth, "axis_validate", 0.005, 3);
+  const LogData check = AxisLog(truth, "axis_validate_check", 0.005, 4, 10.0);
+  const IdentifyConfig cfg = AxisConfig(truth);
+  const IdentifyResult fit = Identify(cfg, {log}, {check});
+  const IdentifyResult same = Validate(cfg, fit.plant, {log}, {check});
+  EXPECT_FALSE(same.fitted);
+  ASSERT_EQ(same.fits.size(), fit.fits.size());
+  for (std::size_t k = 0; k < fit.fits.size(); ++k) {
+    EXPECT_EQ(same.fits[k].residuals, fit.fits[k].residuals);
+    EXPECT_NEAR(same.fits[k].rms, fit.fits[k].rms, 1e-12 * fit.fits[k].rms);
+  }
+  for (std::size_t j = 0; j < fit.free.size(); ++j) {
+    EXPECT_DOUBLE_EQ(same.estimate[j], fit.estimate[j]);
+    EXPECT_DOUBLE_EQ(same.std_dev[j], fit.std_dev[j]);  // the plant's standard_deviation entries
+  }
+  const IdentifyResult nominal = Validate(cfg, cfg.plant, {log}, {check});
+  EXPECT_GT(nominal.fits[1].rms, 2.0 * fit.fits[1].rms);
+  Plant other = AxisTruth();
+  other.coordinates = {"x"};
+  const std::string msg = test::ErrorOf([&] { Validate(cfg, other, {log}, {}); });
+  EXPECT_NE(msg.find("coordinates"), std::string::npos) << msg;
+}
+
+TEST(Identify, AConfiguredInputDelayUndoesTheShiftOfTheLoggedInput) {
+  // The logged u_k is the force that acts from sample k + 1 on (a one-sample delay): unmodelled,
+  // inverse dynamics' viscous estimate moves by several standard deviations; with input_delay =
+  // one sample, both methods recover every truth within 3 standard deviations again.
+  const Plant truth = AxisTruth();
+  const LogData log = AxisLog(truth, "axis_delay", 0.005, 3);
+  LogData lead = log;
+  for (std::size_t k = 0; k + 1 < log.size(); ++k) lead.u[k] = log.u[k + 1];
+  EXPECT_EQ(DelayInputs(lead, log.dt).u[100], log.u[100]);
+  IdentifyConfig cfg = AxisConfig(truth);
+  const IdentifyResult off = Identify(cfg, {lead}, {});
+  EXPECT_GT(std::abs(off.estimate[1] - 0.05), 3.0 * off.std_dev[1]) << off.estimate[1] << " +- " << off.std_dev[1];
+  cfg.input_delay = log.dt;
+  for (IdMethod method : {IdMethod::kInverseDynamics, IdMethod::kOutputError}) {
+    SCOPED_TRACE(ToString(method));
+    cfg.method = method;
+    const IdentifyResult r = Identify(cfg, {lead}, {});
+    for (std::size_t j = 0; j < r.free.size(); ++j) {
+      const double t = Truth(truth, r.free[j].id);
+      SCOPED_TRACE(truth.ParameterName(r.free[j].id) + ": truth " + std::to_string(t) + ", estimate " +
+                   std::to_string(r.estimate[j]) + " +- " + std::to_string(r.std_dev[j]));
+      EXPECT_LE(std::abs(r.estimate[j] - t), 3.0 * r.std_dev[j]);
+    }
+  }
+}
+
+TEST(Identify, ASolveStoppedAtTheIterationLimitIsAWarningOrAnError) {
+  // Output error is nonlinear: one iteration from the config's values (inertia 1.5x, Coulomb
+  // 3x off) cannot converge.
+  const Plant truth = AxisTruth();
+  const LogData log = AxisLog(truth, "axis_limit", 0.005, 3, 5.0);
+  IdentifyConfig cfg = AxisConfig(truth);
+  cfg.method = IdMethod::kOutputError;
+  cfg.output_error.start_from_inverse_dynamics = false;
+  cfg.max_iterations = 1;
+  const IdentifyResult r = Identify(cfg, {log}, {});
+  EXPECT_FALSE(r.converged);
+  ASSERT_FALSE(r.warnings.empty());
+  EXPECT_NE(r.warnings.front().find("without converging"), std::string::npos) << r.warnings.front();
+  EXPECT_NE(r.warnings.front().find("max_iterations 1"), std::string::npos) << r.warnings.front();
+  cfg.require_convergence = true;
+  const std::string msg = test::ErrorOf<NumericalError>([&] { Identify(cfg, {log}, {}); });
+  EXPECT_NE(msg.find("require_convergence"), std::string::npos) << msg;
 }
 
 // ---- identify configs: validation rules -----------------------------------------------------
@@ -444,6 +547,8 @@ TEST(IdentifyConfig, EveryRuleFiresNamingFileKeyAndLine) {
        "output_error.smoothing_velocity", "smoothing_velocity must be positive (rad/s)"},
       {"condition limit", "inverse_dynamics:", "identifiability: {max_condition: 0.5}\ninverse_dynamics:",
        "identifiability.max_condition", "max_condition must be > 1"},
+      {"negative input delay", "inverse_dynamics:", "input_delay: -0.001\ninverse_dynamics:", "input_delay",
+       "input_delay must be >= 0 (s)"},
   };
   const fs::path dir = TempDir("config_rules");
   std::ofstream(dir / "plant.yaml") << kAxisPlant;
@@ -467,6 +572,42 @@ TEST(IdentifyConfig, EveryRuleFiresNamingFileKeyAndLine) {
     EXPECT_NE(msg.find(c.key + ": "), std::string::npos) << msg;
     EXPECT_NE(msg.find(c.fragment), std::string::npos) << msg;
   }
+}
+
+TEST(IdentifyConfig, APrismaticAxisHasAMassUnderOneName) {
+  // The plant file's parameters.mass is the free parameter `mass`, reported as axis.mass and
+  // written back as such; `inertia` there, `mass` on a revolute axis and counts_per_rev on a
+  // prismatic encoder are input errors naming the key.
+  const fs::path dir = TempDir("prismatic");
+  std::string plant = kAxisPlant;
+  plant.replace(plant.find("joint: revolute"), 15, "joint: prismatic");
+  plant.replace(plant.find("{inertia: 0.02}"), 15, "{mass: 2.5}");
+  std::ofstream(dir / "plant.yaml") << plant << "encoder: {resolution: [1e-6]}\n";
+  const std::string path = (dir / "identify.yaml").string();
+  std::string text = kConfig;
+  text.replace(text.find("{coulomb: [0, 1]"), 16, "{mass: [0.1, 10], coulomb: [0, 1]");
+  std::ofstream(path) << text;
+  const IdentifyConfig cfg = LoadIdentifyConfig(path);
+  ASSERT_EQ(cfg.free.size(), 3u);
+  EXPECT_EQ(cfg.plant.ParameterName(cfg.free[0].id), "axis.mass");
+  EXPECT_EQ(cfg.plant.ParameterUnit(cfg.free[0].id), "kg");
+  EXPECT_DOUBLE_EQ(cfg.free[0].initial, 2.5);
+  Plant identified = cfg.plant;
+  identified.uncertainty = {{cfg.free[0].id, 0.01}};
+  const std::string file = PlantFile(identified, "# test\n");
+  EXPECT_NE(file.find("axis: {mass: 0.01"), std::string::npos) << file;
+  text.replace(text.find("{mass:"), 6, "{inertia:");
+  std::ofstream(path) << text;
+  std::string msg = test::ErrorOf([&] { LoadIdentifyConfig(path); });
+  EXPECT_NE(msg.find("free.axis.inertia: on a prismatic axis this parameter is 'mass'"), std::string::npos) << msg;
+  std::ofstream(dir / "plant.yaml") << plant << "encoder: {counts_per_rev: [4096]}\n";
+  msg = test::ErrorOf([&] { LoadPlantFile((dir / "plant.yaml").string()); });
+  EXPECT_NE(msg.find("encoder.counts_per_rev: counts_per_rev applies to revolute joints"), std::string::npos) << msg;
+  std::ofstream(dir / "plant.yaml") << kAxisPlant;
+  text.replace(text.find("{inertia:"), 9, "{mass:");
+  std::ofstream(path) << text;
+  msg = test::ErrorOf([&] { LoadIdentifyConfig(path); });
+  EXPECT_NE(msg.find("free.axis.mass: mass is the parameter of a prismatic axis"), std::string::npos) << msg;
 }
 
 TEST(IdentifyConfig, ShippedConfigsLoad) {

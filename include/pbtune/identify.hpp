@@ -106,7 +106,8 @@ struct InverseDynamicsOptions {
   double CutoffFor(double sample_rate) const { return cutoff > 0.0 ? cutoff : sample_rate / 100.0; }
   int DecimationFor(double sample_rate) const {
     if (decimation > 0) return decimation;
-    return std::max(1, static_cast<int>(std::floor(sample_rate / (4.0 * CutoffFor(sample_rate)))));
+    // The relative 1e-9 keeps a rate computed as 1 / dt (999.99999999 Hz for 1 ms) on its integer.
+    return std::max(1, static_cast<int>(std::floor(sample_rate / (4.0 * CutoffFor(sample_rate)) * (1.0 + 1e-9))));
   }
 };
 
@@ -137,7 +138,14 @@ struct IdentifyConfig {
   InverseDynamicsOptions inverse_dynamics;
   OutputErrorOptions output_error;
   IdentifiabilityOptions identifiability;
-  int max_iterations{100};
+  int max_iterations{100};  // per solve
+  // A solve that stops without converging (max_iterations reached, Ceres' NO_CONVERGENCE) is a
+  // warning in the report; with this set it is a NumericalError (exit 3) instead.
+  bool require_convergence{false};
+  // s, >= 0: the force that acts at t is the logged input of t - input_delay (a controller's
+  // computation and transport delay); the logs' inputs are shifted by it before either method
+  // (linear interpolation between samples, the first logged value before the log starts).
+  double input_delay{0.0};
   // Bound on the work of one residual evaluation: output error's RK4 steps over every log
   // (samples x substeps); more is an InputError that names this limit (CLI: --max-steps).
   double max_steps{2e8};
@@ -166,6 +174,8 @@ struct PreparedLog {
 PreparedLog PrepareLog(const LogData& log, const InverseDynamicsOptions& options, const Plant& plant);
 // Samples dropped at each end: two periods of the cut-off, ceil(2 f_s / f_c).
 std::size_t Trim(const LogData& log, const InverseDynamicsOptions& options);
+// The minimum speed of coordinate c on a prepared log (InverseDynamicsOptions::min_speed resolved).
+double MinSpeed(const PreparedLog& log, int c, const InverseDynamicsOptions& options, const Plant& plant);
 
 struct LogFit {
   std::string file;
@@ -180,6 +190,33 @@ struct LogFit {
 // A fit whose relative error 100 ||e|| / ||y|| exceeds this (%) adds a note to the result.
 constexpr double kPoorFitPercent = 30.0;
 
+// One Ceres solve of an identification: the inverse dynamic start of output error, the first
+// (equal weights) and the final (weighted) pass.
+struct SolveRecord {
+  std::string stage;
+  int iterations{0};        // Ceres' steps (successful and unsuccessful)
+  bool converged{false};    // Ceres' CONVERGENCE (a tolerance reached)
+  std::string termination;  // Ceres' message
+};
+
+// The settings resolved on one log (defaults turned into the values used).
+struct LogSettings {
+  std::string file;
+  bool validation{false};
+  std::size_t samples{0};
+  double sample_rate{0.0};      // Hz
+  double cutoff{0.0};           // Hz, the zero-phase low-pass (inverse dynamics; output error's segment starts)
+  int order{0};
+  int decimation{1};            // inverse dynamics; 1 for output error
+  std::size_t edge_samples{0};  // raw samples dropped at each end (inverse dynamics), 0 for output error
+  std::vector<int> rows;           // coordinates whose equations are fitted (inverse dynamics)
+  std::vector<double> min_speed;   // per row, the velocity unit
+  std::vector<std::size_t> sliding;  // per row: residuals kept (away from the edges, decimated, |qdot| >= min_speed)
+  std::size_t segments{0};         // output error
+  int substeps{0};                 // output error, RK4 steps per sample
+  std::size_t residuals{0};
+};
+
 struct IdentifyResult {
   IdMethod method{IdMethod::kInverseDynamics};
   Plant plant;  // nominal with the estimates and their standard deviations (plant.uncertainty)
@@ -190,16 +227,32 @@ struct IdentifyResult {
   double sigma2{0.0};  // s^2 of the weighted residuals
   double correlation_time{1.0};  // tau, samples: the covariance is s^2 tau (J^T J)^-1
   std::size_t residuals{0};
-  int iterations{0};
-  std::string termination;  // Ceres' message
+  int iterations{0};        // over every solve
+  std::string termination;  // Ceres' message of the final solve
+  std::vector<SolveRecord> solves;
+  bool converged{true};               // every solve converged
+  std::vector<std::string> warnings;  // a solve that did not converge
+  std::vector<LogSettings> settings;  // per estimation log, then per validation log
+  bool fitted{true};  // false: Validate (a given plant's figures, no fit)
   std::vector<LogFit> fits;
   std::vector<std::string> notes;  // e.g. an estimate at its bound, a poor fit
 };
+
+// The log with its inputs shifted by `delay` s (IdentifyConfig::input_delay).
+LogData DelayInputs(const LogData& log, double delay);
 
 // Runs the configured method. Throws InputError for logs that do not fit the config (too few
 // samples for the free parameters) and NumericalError for a rank-deficient problem, a failed
 // solve or covariance, naming the parameters involved.
 IdentifyResult Identify(const IdentifyConfig& config, const std::vector<LogData>& estimation,
+                        const std::vector<LogData>& validation);
+
+// The figures of a given plant on the config's logs, without fitting: the input (force) error
+// for inverse dynamics, the position error of the simulation from each segment's filtered
+// initial state for output error; the same settings as Identify. The estimates are the plant's
+// values of the free parameters, the standard deviations its standard_deviation section's (0
+// where it has none). Throws InputError when the plant does not have the config's coordinates.
+IdentifyResult Validate(const IdentifyConfig& config, const Plant& plant, const std::vector<LogData>& estimation,
                         const std::vector<LogData>& validation);
 
 // The model with the free parameters set to theta (the plant's values elsewhere).

@@ -6,6 +6,8 @@
 #include "cli_util.hpp"
 #include "commands.hpp"
 #include "pbtune/files.hpp"
+#include "pbtune/config.hpp"
+#include "pbtune/error.hpp"
 #include "pbtune/identify.hpp"
 #include "pbtune/output.hpp"
 
@@ -18,6 +20,8 @@ struct IdentifyArgs {
   std::string report_json;
   std::string method;
   double max_steps{0.0};
+  bool require_convergence{false};
+  std::string validate;
 };
 
 int RunIdentify(const IdentifyArgs& args) {
@@ -25,6 +29,7 @@ int RunIdentify(const IdentifyArgs& args) {
   if (args.method == "output_error") cfg.method = IdMethod::kOutputError;
   if (args.method == "inverse_dynamics") cfg.method = IdMethod::kInverseDynamics;
   if (args.max_steps > 0) cfg.max_steps = args.max_steps;
+  if (args.require_convergence) cfg.require_convergence = true;
   std::vector<LogData> estimation, validation;
   for (const LogSpec& s : cfg.estimation) estimation.push_back(ReadLog(s, cfg.plant));
   for (const LogSpec& s : cfg.validation) validation.push_back(ReadLog(s, cfg.plant));
@@ -38,9 +43,27 @@ int RunIdentify(const IdentifyArgs& args) {
             << " free parameter(s), " << estimation.size() << " estimation log(s) (" << samples << " samples), "
             << validation.size() << " validation log(s)" << std::endl;
   const auto start = std::chrono::steady_clock::now();
+  if (!args.validate.empty()) {
+    if (!args.output.empty()) throw InputError("--validate " + args.validate + ": -o is not allowed (nothing is fitted)");
+    const Plant plant = LoadPlantFile(args.validate);
+    if (plant.params.family != cfg.plant.params.family || plant.coordinates != cfg.plant.coordinates) {
+      throw InputError(args.validate + ": coordinates: expected the family and coordinates of " + cfg.plant_path +
+                       " (the config's plant)");
+    }
+    const IdentifyResult r = Validate(cfg, plant, estimation, validation);
+    std::cout << "validate " << args.validate << " (no fit)\n" << IdentifyReport(cfg, r);
+    if (!args.report_json.empty()) {
+      nlohmann::json j = IdentifyJson(cfg, r);
+      j["validated_plant"] = args.validate;
+      WriteFileAtomic(args.report_json, j.dump(2) + "\n");
+      std::cout << "wrote " << args.report_json << "\n";
+    }
+    return kExitOk;
+  }
   const IdentifyResult r = Identify(cfg, estimation, validation);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << IdentifyReport(cfg, r) << "solved in " << seconds << " s: " << r.termination << "\n";
+  for (const std::string& w : r.warnings) std::cerr << "pbtune: warning: identify: " << w << "\n";
   if (!args.report_json.empty()) {
     WriteFileAtomic(args.report_json, IdentifyJson(cfg, r).dump(2) + "\n");
     std::cout << "wrote " << args.report_json << "\n";
@@ -66,6 +89,12 @@ void AddIdentifyCommand(CLI::App& app, Action& action) {
       ->check(FiniteNumber() & CLI::PositiveNumber);
   cmd->add_option("--method", args->method, "override the config's method")
       ->check(CLI::IsMember({"inverse_dynamics", "output_error"}));
+  cmd->add_option("--validate", args->validate,
+                  "no fit: the figures of this plant file on the config's logs (input error for inverse dynamics, "
+                  "simulated position error for output error)");
+  cmd->add_flag("--require-convergence", args->require_convergence,
+                "a solve that stops without converging (max_iterations) is a numerical failure (exit 3), "
+                "not a warning");
   cmd->callback([args, &action] { action = [args] { return RunIdentify(*args); }; });
 }
 
