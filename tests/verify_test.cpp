@@ -136,7 +136,8 @@ TEST(Verify, C2AtItsBoundary) {
   g.K_P[0] = -1e-3;
   EXPECT_EQ(StatusOf(p, MakeLag(g), "C2", "all"), CheckStatus::kFail);
   // Every q_a* is an assignable equilibrium of both families (q_u* = q_a*): the residual is 0.
-  const Check& a = Find(Verify(p, MakeLag(g), {V2(0.3, 2.0)}, Quick()), "assignable", "all");
+  const VerifyReport report = Verify(p, MakeLag(g), {V2(0.3, 2.0)}, Quick());  // outlives `a`
+  const Check& a = Find(report, "assignable", "all");
   EXPECT_EQ(a.status, CheckStatus::kPass);
   EXPECT_EQ(a.value, 0.0);
 }
