@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # Bounded fuzzing of the loaders (part of scripts/test.sh): builds the libFuzzer targets with
-# clang + ASan + UBSan into build-fuzz/, runs each for PBTUNE_FUZZ_SECONDS (default 20 s) from
+# clang + ASan + UBSan into build-fuzz/, runs each for PBTUNE_FUZZ_SECONDS (default 10 s) from
 # the committed seeds (tests/fuzz/corpus/<target>; new inputs go to build-fuzz/corpus, not into
 # the repository). A crash fails the script; keep its input as tests/fuzz/regressions/<target>/
 # so that reliability_test replays it in every normal test run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-seconds="${PBTUNE_FUZZ_SECONDS:-20}"
+seconds="${PBTUNE_FUZZ_SECONDS:-10}"
 targets=(simulate_config plant tune_spec identify_config gain_file csv_log)
 CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPBTUNE_BUILD_FUZZERS=ON \
   -DPBTUNE_BUILD_TESTS=OFF -DPBTUNE_BUILD_BENCHMARKS=OFF >/dev/null

@@ -52,14 +52,14 @@ VerifyOptions Quick() {
 
 // The check `id` of `joint` (a coordinate, "all", a scenario, or "q_a*=..." for per-target
 // checks: "*" matches any) whose quantity starts with `quantity`.
-const Check& Find(const VerifyReport& r, const std::string& id, const std::string& joint,
-                  const std::string& quantity = "") {
+// A copy, not a reference: callers pass temporary reports.
+Check Find(const VerifyReport& r, const std::string& id, const std::string& joint,
+           const std::string& quantity = "") {
   for (const Check& c : r.checks) {
     if (c.id == id && (joint == "*" || c.joint == joint) && c.quantity.rfind(quantity, 0) == 0) return c;
   }
   ADD_FAILURE() << "no check " << id << " " << joint << " " << quantity;
-  static const Check none;
-  return none;
+  return Check{};
 }
 
 CheckStatus StatusOf(const Plant& p, const Controller& c, const std::string& id,
