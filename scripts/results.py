@@ -252,7 +252,20 @@ def designs_table():
     return "\n".join(rows)
 
 
+def tune_example():
+    """The README's worked example: the main job's tune, as it prints (times vary run to run)."""
+    out_path = os.path.join(TMP, "gains.yaml")
+    text = run("tune", "configs/tune/quanser_2dsfj_satlag.yaml", "-o", out_path)
+    text = text.replace(out_path, "out/quanser_2dsfj_satlag_gains.yaml")
+    return ("```\n$ ./build/pbtune tune configs/tune/quanser_2dsfj_satlag.yaml -o out/quanser_2dsfj_satlag_gains.yaml\n%s\n```"
+            % text.rstrip("\n"))
+
+
+# Blocks whose text holds wall-clock times: regenerated with --with-tune only, never checked.
+TIMED = {"tune-example"}
+
 BLOCKS = {
+    "tune-example": tune_example,
     "designs": designs_table,
     "table": results_table,
     "experiment1": experiment1_text,
@@ -270,6 +283,8 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--check", action="store_true", help="exit 1 when a generated block is out of date")
     ap.add_argument("--pbtune", default=PBTUNE, help="the pbtune binary (default build/pbtune)")
+    ap.add_argument("--with-tune", action="store_true",
+                    help="also rerun the worked example's tune (about a minute; its times vary)")
     args = ap.parse_args()
     PBTUNE = args.pbtune
     cache = {}
@@ -281,6 +296,8 @@ def main():
         for name in re.findall(r"<!-- results:([\w-]+) -->", text):
             if name not in BLOCKS:
                 sys.exit("results.py: %s names an unknown block '%s'" % (rel, name))
+            if name in TIMED and (args.check or not args.with_tune):
+                continue
             if name not in cache:
                 cache[name] = BLOCKS[name]()
             pattern = re.compile(r"(<!-- results:%s -->\n).*?(<!-- /results:%s -->)" % (name, name), re.S)

@@ -2,7 +2,7 @@
 # next to the robot's code. Units: K in N m/rad, T in s, alpha dimensionless, target in rad.
 description: Exp. 1 red, lag compensator (22)
 plant: ../plants/quanser_2dsfj.yaml
-target: [1.0, -1.0]    # rad, q_a* at which verify evaluates C2 and the energy certificate
+target: [1.0, -1.0]    # rad, q_a* at which verify evaluates C2, C3 and its runs
 sample_rate: 1000      # Hz, the controller rate of the rig-like configs (1 kHz, zero-order hold)
 controller:
   type: lag
