@@ -599,6 +599,21 @@ LogFit OeFit(const IdentifyConfig& cfg, const LogData& log, const std::vector<Se
 }
 
 // The settings resolved on one log (LogSettings).
+// Inverse dynamics fits the decimated filtered logs; output error fits every raw sample and
+// takes only the segments' first states from the (undecimated) filtered data.
+InverseDynamicsOptions PreparationOf(const IdentifyConfig& cfg) {
+  InverseDynamicsOptions prep = cfg.inverse_dynamics;
+  if (cfg.method != IdMethod::kInverseDynamics) prep.decimation = 1;
+  return prep;
+}
+
+std::vector<PreparedLog> PrepareLogs(const std::vector<LogData>& logs, const InverseDynamicsOptions& prep,
+                                     const Plant& plant) {
+  std::vector<PreparedLog> out;
+  for (const LogData& log : logs) out.push_back(PrepareLog(log, prep, plant));
+  return out;
+}
+
 LogSettings SettingsOf(const IdentifyConfig& cfg, const InverseDynamicsOptions& prep, const LogData& log,
                        const PreparedLog& prepared, bool validation, const std::vector<Segment>& segs,
                        std::size_t index) {
@@ -717,11 +732,9 @@ IdentifyResult Validate(const IdentifyConfig& config, const Plant& plant, const 
   PlantParams<double> params = plant.params;
   for (std::size_t j = 0; j < p; ++j) theta[j] = ParameterOf(params, cfg.free[j].id);
   const bool id_method = cfg.method == IdMethod::kInverseDynamics;
-  InverseDynamicsOptions prep = cfg.inverse_dynamics;
-  if (!id_method) prep.decimation = 1;
-  std::vector<PreparedLog> prepared, prepared_val;
-  for (const LogData& log : estimation) prepared.push_back(PrepareLog(log, prep, cfg.plant));
-  for (const LogData& log : validation) prepared_val.push_back(PrepareLog(log, prep, cfg.plant));
+  const InverseDynamicsOptions prep = PreparationOf(cfg);
+  const std::vector<PreparedLog> prepared = PrepareLogs(estimation, prep, cfg.plant);
+  const std::vector<PreparedLog> prepared_val = PrepareLogs(validation, prep, cfg.plant);
   // Output error: the estimation logs' segments start from the filtered data too (nothing is fitted).
   const std::vector<Segment> segs = id_method ? std::vector<Segment>{} : Segments(estimation, cfg.output_error.segment_duration);
   std::vector<std::vector<double>> states;
@@ -782,14 +795,10 @@ IdentifyResult Identify(const IdentifyConfig& config, const std::vector<LogData>
     }
   }
 
-  // Inverse dynamics fits the decimated filtered logs; output error fits every raw sample and
-  // takes only the segments' first states from the (undecimated) filtered data.
   const bool id_method = cfg.method == IdMethod::kInverseDynamics;
-  InverseDynamicsOptions prep = cfg.inverse_dynamics;
-  if (!id_method) prep.decimation = 1;
-  std::vector<PreparedLog> prepared, prepared_val;
-  for (const LogData& log : estimation) prepared.push_back(PrepareLog(log, prep, cfg.plant));
-  for (const LogData& log : validation) prepared_val.push_back(PrepareLog(log, prep, cfg.plant));
+  const InverseDynamicsOptions prep = PreparationOf(cfg);
+  const std::vector<PreparedLog> prepared = PrepareLogs(estimation, prep, cfg.plant);
+  const std::vector<PreparedLog> prepared_val = PrepareLogs(validation, prep, cfg.plant);
 
   std::vector<double> weight(static_cast<std::size_t>(n), 1.0);
   std::vector<Segment> segs;

@@ -145,7 +145,8 @@ std::string ForceCauses(const Plant& plant, const Vec& q, int i) {
   }
   const double off = OffsetGradient(plant)[i];
   if (off != 0.0) causes.push_back("friction offset " + Num(off) + " " + fu);
-  const double spring = PotentialGradient(plant.params, q)[i] +
+  // The spring's force on the coordinate, -dV/dq_i without the load's part.
+  const double spring = -PotentialGradient(plant.params, q)[i] -
                         (plant.params.family == PlantFamily::kSingleAxis ? plant.params.load_force : 0.0);
   if (std::abs(spring) > kGradientTolerance) {
     causes.push_back("spring force " + Num(spring) + " " + fu + " at q*");
@@ -153,6 +154,19 @@ std::string ForceCauses(const Plant& plant, const Vec& q, int i) {
   std::string s;
   for (const std::string& c : causes) s += (s.empty() ? "" : ", ") + c;
   return s.empty() ? "a potential" : s;
+}
+
+// "link1: spring force 4.7 N m at q*; motor1: ..." for every one of the first `count`
+// coordinates on which grad V_f(q*) does not vanish.
+std::string UnbalancedForces(const Plant& plant, const Vec& q_star, int count) {
+  const Vec g = PotentialGradientF(plant, q_star);
+  std::string s;
+  for (int i = 0; i < count; ++i) {
+    if (std::abs(g[i]) > kGradientTolerance) {
+      s += (s.empty() ? "" : "; ") + plant.coordinates[i] + ": " + ForceCauses(plant, q_star, i);
+    }
+  }
+  return s;
 }
 
 // dHbar/de and dHbar/dx_c of (22) / (30) per joint.
@@ -358,11 +372,7 @@ void CheckAssignable(const Plant& plant, const VerifyTarget& t, const std::strin
   a.note = t.q.size() == plant.n() ? "q* = " + VecText(q_star) + " as given"
                                    : "q* = " + VecText(q_star) + " from (5) for the family";
   if (l == 0) a.note += "; no unactuated coordinates";
-  for (int i = 0; i < l; ++i) {
-    if (std::abs(grad[i]) > kGradientTolerance) {
-      a.note += "; " + plant.coordinates[i] + " is not at rest there: " + ForceCauses(plant, q_star, i);
-    }
-  }
+  if (a.status == CheckStatus::kFail) a.note += "; not at rest there: " + UnbalancedForces(plant, q_star, l);
   out.push_back(a);
 }
 
@@ -397,12 +407,7 @@ void CheckTarget(const Plant& plant, const Controller& c, const VerifyTarget& t,
   Eigen::VectorXd crit;
   const bool found = CriticalPoint(plant, c, q_star, t.q_a, crit);
   if (grad.status == CheckStatus::kFail) {
-    std::string causes;
-    for (int i = 0; i < n; ++i) {
-      if (std::abs(g[i]) > kGradientTolerance) {
-        causes += (causes.empty() ? "" : "; ") + plant.coordinates[i] + ": " + ForceCauses(plant, q_star, i);
-      }
-    }
+    const std::string causes = UnbalancedForces(plant, q_star, n);
     if (found) {
       const Vec offset = crit.head(n) - q_star;
       grad.note = "xi* is not an equilibrium (" + causes + "); without dry friction the loop settles at "
@@ -808,15 +813,8 @@ Check PidEquilibrium(const Plant& plant, const Controller& c, const VerifyTarget
   if (!found) {
     k.note = "Newton's method found no static balance near q*";
   } else if (k.status == CheckStatus::kFail) {
-    std::string causes;
-    const Vec g = PotentialGradientF(plant, q_star);
-    for (int i = 0; i < n; ++i) {
-      if (std::abs(g[i]) > kGradientTolerance) {
-        causes += (causes.empty() ? "" : "; ") + plant.coordinates[i] + ": " + ForceCauses(plant, q_star, i);
-      }
-    }
     k.note = "the loop settles at q - q* = " + VecText(Vec(z - Eigen::VectorXd(q_star))) + " " + pu + " (" +
-             causes + "; no integral action where G_I = 0)";
+             UnbalancedForces(plant, q_star, n) + "; no integral action where G_I = 0)";
   } else {
     k.note = "integral action or no constant force";
   }

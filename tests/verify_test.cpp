@@ -321,8 +321,8 @@ TEST(Verify, AssignableChecksTheTargetAsGiven) {
   const Check& a = Find(r, "assignable", "*");
   EXPECT_EQ(a.status, CheckStatus::kFail);
   EXPECT_DOUBLE_EQ(a.value, 9.4 * 0.5);
-  EXPECT_NE(a.note.find("link1 is not at rest there"), std::string::npos) << a.note;
-  EXPECT_EQ(a.note.find("link2 is not"), std::string::npos) << a.note;
+  EXPECT_NE(a.note.find("not at rest there: link1: spring force 4.7 N m at q*"), std::string::npos) << a.note;
+  EXPECT_EQ(a.note.find("link2:"), std::string::npos) << a.note;
   // The same q* with the link at its motor is on the set (5).
   q[0] = 1.0;
   EXPECT_EQ(Find(Verify(p, c, {{V2(1.0, -1.0), q}}, {}, Quick()), "assignable", "*").status, CheckStatus::kPass);
