@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates the numbers of docs/performance.md: Google Benchmark wall-clock times (simulation,
-# horizon, evaluation scaling in scenarios and threads, the shipped tunes), callgrind instruction
+# horizon, evaluation scaling in scenarios and threads, identify on the rotary-axis log, the
+# shipped tunes), callgrind instruction
 # counts of single runs, and the check that the shipped saturated-lag tune still writes the
 # gains of configs/gains/tuned_satlag.yaml digit for digit.
 # Usage: bash scripts/performance.sh [quick]   (quick: skip the whole tunes)
@@ -17,6 +18,10 @@ echo "== one evaluation (simulation + metrics), median of 5"
 
 echo "== evaluation scaling: threads x copies of the satlag spec's 2 scenarios, median of 3"
 ./build/pbtune_bench --benchmark_filter='EvaluateDesign' --benchmark_repetitions=3 \
+  --benchmark_report_aggregates_only=true 2>/dev/null | grep -E "median|Benchmark"
+
+echo "== identify the rotary-axis excitation log (25 001 samples, 4 parameters), median of 3"
+./build/pbtune_bench --benchmark_filter='IdentifyRotaryAxis' --benchmark_repetitions=3 \
   --benchmark_report_aggregates_only=true 2>/dev/null | grep -E "median|Benchmark"
 
 if command -v valgrind >/dev/null; then

@@ -90,20 +90,34 @@ def pct(x):
 
 # ---- blocks ------------------------------------------------------------------------------------
 
+def link(doc, target):
+    """A Markdown link target from the document `doc` (relative to the root) to `target` (relative
+    to the root, optionally with #anchor)."""
+    path, _, anchor = target.partition("#")
+    rel = os.path.relpath(os.path.join(ROOT, path), os.path.dirname(os.path.join(ROOT, doc)))
+    if rel == os.path.basename(doc) and anchor:
+        rel = ""
+    return rel + ("#" + anchor if anchor else "")
+
+
+EXP1 = "docs/results.md#experiment-1-the-lag-compensator-with-two-gains-blue-red"
+EXP2 = "docs/results.md#experiment-2-saturated-lag-against-pid-step-and-clamp"
+EXP2_CLAMP = "docs/results.md#experiment-2-in-full-the-clamp-scenario"
 CASES = [
-    ("Exp. 1 blue, K = (0.2, 0.4)", "visible steady-state error", "exp1_blue", "step"),
-    ("Exp. 1 red, K = (0.4, 0.6)", "steady-state error zero", "exp1_red", "step"),
-    ("Exp. 2 sat. lag, step (Fig. 5)", "no overshoot; error almost zero", "exp2_satlag", "step"),
-    ("Exp. 2 PID, step (Fig. 5)", "overshoot; error almost zero", "exp2_pid", "step"),
-    ("Exp. 2 sat. lag, clamp 2 s (Fig. 6)", "no overshoot after release", "exp2_satlag", "clamp"),
-    ("Exp. 2 PID, clamp 2 s (Fig. 6)", "overshoot after release (windup)", "exp2_pid", "clamp"),
+    ("Exp. 1 blue, K = (0.2, 0.4)", "visible steady-state error", "exp1_blue", "step", EXP1),
+    ("Exp. 1 red, K = (0.4, 0.6)", "steady-state error zero", "exp1_red", "step", EXP1),
+    ("Exp. 2 sat. lag, step (Fig. 5)", "no overshoot; error almost zero", "exp2_satlag", "step", EXP2),
+    ("Exp. 2 PID, step (Fig. 5)", "overshoot; error almost zero", "exp2_pid", "step", EXP2),
+    ("Exp. 2 sat. lag, clamp 2 s (Fig. 6)", "no overshoot after release", "exp2_satlag", "clamp", EXP2_CLAMP),
+    ("Exp. 2 PID, clamp 2 s (Fig. 6)", "overshoot after release (windup)", "exp2_pid", "clamp", EXP2_CLAMP),
 ]
 
 
-def results_table():
+def results_table(doc):
+    """The paper's experiments; each case links to its discussion in docs/results.md."""
     rows = ["| case | paper (Figs. 3-6) | rig: e_ss link1, link2 [rad] | overshoot [%] | ideal: e_ss [rad] | overshoot [%] |",
             "| --- | --- | --- | --- | --- | --- |"]
-    for label, paper, cfg, scen in CASES:
+    for label, paper, cfg, scen, detail in CASES:
         rig = metrics("configs/paper/%s.yaml" % cfg, scen)
         ideal = metrics("configs/paper/%s_ideal.yaml" % cfg, scen)
         cells = []
@@ -111,7 +125,7 @@ def results_table():
             l1, l2 = coord(m, "link1"), coord(m, "link2")
             cells.append("%s, %s" % (g(l1["steady_state_error_rad"]), g(l2["steady_state_error_rad"])))
             cells.append("%s, %s" % (pct(l1["overshoot_percent"]), pct(l2["overshoot_percent"])))
-        rows.append("| %s | %s | %s |" % (label, paper, " | ".join(cells)))
+        rows.append("| [%s](%s) | %s | %s |" % (label, link(doc, detail), paper, " | ".join(cells)))
     return "\n".join(rows)
 
 
@@ -136,8 +150,9 @@ def experiment1_text():
         % (g(e(blue)), g(e(red)), e(blue) / e(red), g(e(blue_ideal)), g(e(blue40)), g(e(red40)), e(blue40) / e(red40)),
         "- **Red keeps an error** in pbtune, where the paper's red reaches zero: %s rad on link 1, "
         "%.0f encoder counts (%.2f mrad each). A stuck motor holds up to F_s / K_P = %s / %s = %s rad "
-        "(spec section 1b); red's error sits inside that band. The rig's real dry friction is not in "
-        "the paper; the model's values (README, model assumptions) are pbtune's guess."
+        "(at rest, the motor sticks while the controller's static push K_P e stays below its breakaway "
+        "level F_s); red's error sits inside that band. The rig's real dry friction is not in "
+        "the paper; the model's values (docs/simulate.md, model assumptions) are pbtune's guess."
         % (g(e(red40), 3), e(red40) / count, count * 1e3, g(fs), g(kp), g(fs / kp, 3)),
     ])
 
@@ -232,8 +247,9 @@ DESIGNS = [
 ]
 
 
-def designs_table():
-    """Every design priced by `pbtune evaluate` under the saturated-lag tune spec."""
+def designs_table(doc):
+    """Every design priced by `pbtune evaluate` under the saturated-lag tune spec; each links to
+    its gain file."""
     rows = ["| design | cost | step: e_ss [mrad], overshoot [%], settling [s] | clamp: e_ss, overshoot, settling | time at limit (step, clamp) |",
             "| --- | --- | --- | --- | --- |"]
     for label, gains in DESIGNS:
@@ -246,8 +262,8 @@ def designs_table():
             if line.startswith("total cost"):
                 total = float(line.split()[2])
         cell = lambda c: "%s, %s, %.2f" % (g(1e3 * float(c[3])), pct(float(c[4])), float(c[5]))
-        rows.append("| %s | %.2f | %s | %s | %.0f %%, %.0f %% |" % (
-            label, total, cell(parts["step"]), cell(parts["clamp"]),
+        rows.append("| [%s](%s) | %.2f | %s | %s | %.0f %%, %.0f %% |" % (
+            label, link(doc, gains), total, cell(parts["step"]), cell(parts["clamp"]),
             100 * float(parts["step"][7]), 100 * float(parts["clamp"][7])))
     return "\n".join(rows)
 
@@ -256,26 +272,265 @@ def tune_example():
     """The README's worked example: the main job's tune, as it prints (times vary run to run)."""
     out_path = os.path.join(TMP, "gains.yaml")
     text = run("tune", "configs/tune/quanser_2dsfj_satlag.yaml", "-o", out_path)
+    half_count = 3.141592653589793 / plant_number("counts_per_rev")
+    e_ss = [float(l.split()[3]) for l in text.splitlines() if l.split()[:1] in (["step"], ["clamp"])]
+    require(e_ss and max(e_ss) < half_count, "the tuned design brings the links within half an encoder count")
+    run("verify", out_path)  # the README says it passes every check: exit 0
     text = text.replace(out_path, "out/quanser_2dsfj_satlag_gains.yaml")
     return ("```\n$ ./build/pbtune tune configs/tune/quanser_2dsfj_satlag.yaml -o out/quanser_2dsfj_satlag_gains.yaml\n%s\n```"
             % text.rstrip("\n"))
 
 
-# Blocks whose text holds wall-clock times: regenerated with --with-tune only, never checked.
-TIMED = {"tune-example"}
+def positions(config):
+    """The recorded positions of a config's step scenario: {t: [q of every coordinate]}."""
+    out = os.path.join(TMP, "traj.csv")
+    run("simulate", config, "--scenario", "step", "-o", out)
+    rows = open(out).read().splitlines()
+    os.remove(out)
+    header = rows[0].split(",")
+    cols = [i for i, h in enumerate(header) if h.startswith("q_")]
+    return {r.split(",")[0]: [float(r.split(",")[i]) for i in cols] for r in rows[1:]}
 
+
+def integration_accuracy():
+    """The continuous mode's RK4 step against a step ten times smaller, on the ideal configs."""
+    line = "step: 0.0005         # s, RK4 step"
+    cases = [("exp1_red_ideal", "exp1_red_ideal"), ("exp1_blue_ideal", "blue"), ("exp2_satlag_ideal", "Exp. 2 saturated lag")]
+    errors = []
+    for name, _ in cases:
+        cfg = "configs/paper/%s.yaml" % name
+        at = positions(variant(cfg, [(line, line + "\n  record_interval: 0.001")], name + "_h.yaml"))
+        ref = positions(variant(cfg, [(line, "step: 0.00005\n  record_interval: 0.001")], name + "_ref.yaml"))
+        require(at.keys() == ref.keys() and len(at) > 1000, "both runs record the same instants")
+        errors.append(max(abs(a - b) for t in at for a, b in zip(at[t], ref[t])))
+    duration = re.search(r"duration: ([0-9.]+)", open(os.path.join(ROOT, "configs/paper/exp1_red_ideal.yaml")).read()).group(1)
+    return ("- **Integration**: fixed-step RK4. Continuous mode uses a 0.5 ms step: over the ideal "
+            "configs' %s s step its positions differ from a 0.05 ms reference by at most %.1e rad (%s), "
+            "%.1e (%s), %.1e (%s)." % (g(float(duration)), errors[0], cases[0][1], errors[1], cases[1][1], errors[2], cases[2][1]))
+
+
+# ---- identify ----------------------------------------------------------------------------------
+
+def excitation_logs(name):
+    """The logs of configs/identify/<name>_excitation.yaml (pbtune simulate), in the temporary
+    folder; returns simulate's output with the folder shown as out/."""
+    out = run("simulate", "configs/identify/%s_excitation.yaml" % name, "-o", os.path.join(TMP, name + ".csv"))
+    return out.replace(TMP + "/", "out/")
+
+
+def identify_run(config, *extra):
+    """pbtune identify on a shipped identify config whose logs (../../out/...) are read from the
+    temporary folder; returns (printed text with the folder shown as out/, report JSON)."""
+    name = os.path.basename(config)
+    path = variant(config, [("../../out/", TMP + "/")], name)
+    report = os.path.join(TMP, name + ".report.json")
+    text = run("identify", path, "--report-json", report, *extra)
+    text = text.replace(path, config).replace(TMP + "/", "out/").replace(ROOT + "/", "")
+    j = json.load(open(report))
+    os.remove(report)
+    return text, j
+
+
+def estimate(report, name):
+    return next(p for p in report["parameters"] if p["name"] == name)
+
+
+def fit_rms(report, use):
+    return next(f for f in report["fits"] if f["use"] == use)["rms"]
+
+
+ROTARY = {}
+
+
+def rotary():
+    """The rotary-axis example: logs, the inverse dynamic fit (printed) and the output-error fit."""
+    if not ROTARY:
+        ROTARY["simulate"] = excitation_logs("rotary_axis")
+        written = os.path.join(TMP, "rotary_axis_identified.yaml")
+        ROTARY["text"], ROTARY["id"] = identify_run("configs/identify/rotary_axis_friction.yaml", "-o", written)
+        _, ROTARY["oe"] = identify_run("configs/identify/rotary_axis_friction.yaml", "--method", "output_error")
+    return ROTARY
+
+
+def identify_example():
+    r = rotary()
+    wrote = "\n".join(l for l in r["simulate"].splitlines() if l.startswith("wrote"))
+    return ("```\n$ ./build/pbtune simulate configs/identify/rotary_axis_excitation.yaml -o out/rotary_axis.csv\n...\n%s\n"
+            "$ ./build/pbtune identify configs/identify/rotary_axis_friction.yaml -o out/rotary_axis_identified.yaml\n%s\n```"
+            % (wrote, r["text"].rstrip("\n")))
+
+
+def identify_truth():
+    """How far the rotary axis' estimates lie from the plant the log was made with."""
+    r = rotary()
+    text = open(os.path.join(ROOT, "configs", "plants", "rotary_axis.yaml")).read()
+    truth = {
+        "axis.inertia": float(re.search(r"inertia: ([0-9.e+-]+)", text).group(1)),
+        "axis.viscous": float(re.search(r"damping: \[([0-9.e+-]+)\]", text).group(1)),
+        "axis.coulomb": float(re.search(r"coulomb: ([0-9.e+-]+)", text).group(1)),
+        "axis.offset": float(re.search(r"offset: ([0-9.e+-]+)", text).group(1)),
+    }
+    sigmas = {}
+    for name, t in truth.items():
+        p = estimate(r["id"], name)
+        sigmas[name] = abs(p["estimate"] - t) / p["std_dev"]
+    require(max(sigmas.values()) < 3, "every truth of the rotary axis lies within three standard deviations")
+    c, oe = estimate(r["id"], "axis.coulomb"), estimate(r["oe"], "axis.coulomb")
+    return ("Every truth lies within three standard deviations (inertia %.1f, Coulomb %.1f, viscous %.1f, "
+            "bias %.1f of them; Coulomb %s +- %s against %s N m); `--method output_error` gives "
+            "%s +- %s N m (its time: [performance.md](performance.md#identification))."
+            % (sigmas["axis.inertia"], sigmas["axis.coulomb"], sigmas["axis.viscous"], sigmas["axis.offset"],
+               g(c["estimate"], 3), g(c["std_dev"], 1), g(truth["axis.coulomb"]), g(oe["estimate"], 6), g(oe["std_dev"], 1)))
+
+
+def identify_2dsfj():
+    """The 2DSFJ's motor friction by both methods, against the shipped plant's values."""
+    excitation_logs("quanser_2dsfj")
+    cfg = "configs/identify/quanser_2dsfj_motor_friction.yaml"
+    written = os.path.join(TMP, "quanser_2dsfj_identified.yaml")
+    _, oe = identify_run(cfg, "-o", written)
+    _, ide = identify_run(cfg, "--method", "inverse_dynamics")
+    v = subprocess.run([PBTUNE, "verify", "configs/gains/tuned_lag.yaml", "--plant", written], cwd=ROOT,
+                       capture_output=True, text=True)
+    require(v.returncode == 0, "verify of the tuned lag on the identified 2DSFJ plant passes")
+    rows = ["| parameter | output error | inverse dynamics |", "| --- | --- | --- |"]
+    for name, unit, digits in (("motor1.coulomb", "N m", 5), ("motor2.coulomb", "N m", 5),
+                               ("motor1.viscous", "N m s/rad", 5), ("motor2.viscous", "N m s/rad", 5)):
+        cells = []
+        for rep in (oe, ide):
+            p = estimate(rep, name)
+            cells.append("%.*f +- %.*f" % (digits, p["estimate"], digits, p["std_dev"]))
+        rows.append("| %s, %s | %s |" % (name, unit, " | ".join(cells)))
+    rows.append("| fit, estimation / validation log | %.2g / %.2g mrad RMS | %.2g / %.2g mN m RMS |" % (
+        1e3 * fit_rms(oe, "estimation"), 1e3 * fit_rms(oe, "validation"),
+        1e3 * fit_rms(ide, "estimation"), 1e3 * fit_rms(ide, "validation")))
+    return "\n".join(rows)
+
+
+def search_study():
+    """The tuner's search settings compared on the shipped saturated-lag spec: ten whole tunes
+    (several minutes), so only with --with-tune."""
+    spec = "configs/tune/quanser_2dsfj_satlag.yaml"
+
+    def tune(fraction, evaluations, seed):
+        path = variant(spec, [("global_fraction: 0.5", "global_fraction: %s" % fraction)], "search.yaml")
+        out = run("tune", path, "--seed", str(seed), "--max-evaluations", str(evaluations), "--quiet",
+                  "-o", os.path.join(TMP, "search_gains.yaml"))
+        used = int(re.search(r"^(\d+) evaluations in", out, re.M).group(1))
+        cost = float(re.search(r"^total cost ([0-9.e+-]+)", out, re.M).group(1))
+        return cost, used
+
+    def cell(fraction, evaluations):
+        runs = [tune(fraction, evaluations, seed) for seed in (1, 2, 3)]
+        text = ", ".join("%.3f" % c for c, _ in runs)
+        short = [u for _, u in runs if u < evaluations]
+        if short:
+            text += " (stops after %s)" % ", ".join(str(u) for u in short)
+        return text
+
+    cobyla, used = tune(0, 2000, 1)
+    rows = ["| search | 2000 evaluations | 4000 evaluations |", "| --- | --- | --- |",
+            "| COBYLA alone from the spec's initial design (`global_fraction: 0`) | %.3f%s | - |"
+            % (cobyla, " (stops after %d)" % used if used < 2000 else ""),
+            "| ISRES 90 %% + COBYLA restarts | %s | - |" % cell(0.9, 2000),
+            "| ISRES 50 %% + COBYLA restarts (default) | %s | %s |" % (cell(0.5, 2000), cell(0.5, 4000))]
+    return "\n".join(rows)
+
+
+# Blocks whose text holds wall-clock times or that take minutes: regenerated with --with-tune
+# only, never checked.
+TIMED = {"tune-example", "search-study"}
+
+# Every block is a function of the document it is written into (the links it holds are relative to
+# that document); a block whose text is the same everywhere ignores the argument.
 BLOCKS = {
-    "tune-example": tune_example,
+    "tune-example": lambda doc: tune_example(),
     "designs": designs_table,
     "table": results_table,
-    "experiment1": experiment1_text,
-    "experiment2": experiment2_text,
-    "simulate-satlag-clamp": lambda: simulate_example("configs/paper/exp2_satlag.yaml", "clamp"),
-    "simulate-pid-clamp": lambda: clamp_table("configs/paper/exp2_pid.yaml"),
-    "verify-example": verify_example,
+    "experiment1": lambda doc: experiment1_text(),
+    "experiment2": lambda doc: experiment2_text(),
+    "simulate-satlag-clamp": lambda doc: simulate_example("configs/paper/exp2_satlag.yaml", "clamp"),
+    "simulate-pid-clamp": lambda doc: clamp_table("configs/paper/exp2_pid.yaml"),
+    "verify-example": lambda doc: verify_example(),
+    "integration-accuracy": lambda doc: integration_accuracy(),
+    "search-study": lambda doc: search_study(),
+    "identify-example": lambda doc: identify_example(),
+    "identify-truth": lambda doc: identify_truth(),
+    "identify-2dsfj": lambda doc: identify_2dsfj(),
 }
 
-FILES = ["README.md", "docs/results.md"]
+# Wall-clock times inside a checked block: --check compares the block with them masked, and a
+# rewrite keeps the old text when only they changed.
+MASKS = {"identify-example": re.compile(r"solved in [0-9.e+-]+ s")}
+
+# Blocks whose links depend on the document they are in.
+LINKED = {"table", "designs"}
+
+# README.md and every page of docs/: each generated block in any of them is rewritten (a block
+# may appear in several), and each is checked for its links.
+FILES = ["README.md"] + sorted(os.path.join("docs", f) for f in os.listdir(os.path.join(ROOT, "docs"))
+                               if f.endswith(".md"))
+
+
+README_MAX_LINES = 250
+LINK = re.compile(r"\[[^\]]*\]\(([^)\s]+)\)")
+# A repository file named in inline code (`src/verify.cpp`): it must exist. Folders and patterns
+# (`configs/paper`, `configs/gains/*.yaml`) are not checked.
+CODE_PATH = re.compile(r"`((?:include|src|tests|bench|scripts|configs|docs)/[A-Za-z0-9_./-]+\.[a-z]+)`")
+
+
+def prose(text):
+    """The lines of a Markdown text outside fenced code blocks, with their numbers."""
+    fenced = False
+    for number, line in enumerate(text.splitlines(), 1):
+        if line.lstrip().startswith("```"):
+            fenced = not fenced
+            continue
+        if not fenced:
+            yield number, line
+
+
+def anchors(text):
+    """GitHub's anchors of a Markdown text's headings: lower case, punctuation dropped, spaces
+    to hyphens, a repeated heading numbered -1, -2, ..."""
+    seen, out = {}, set()
+    for _, line in prose(text):
+        m = re.match(r"#{1,6} +(.*?) *#* *$", line)
+        if not m:
+            continue
+        slug = re.sub(r"[^\w\- ]", "", m.group(1).strip().lower()).replace(" ", "-")
+        n = seen.get(slug, 0)
+        seen[slug] = n + 1
+        out.add(slug if n == 0 else "%s-%d" % (slug, n))
+    return out
+
+
+def check_links():
+    """Every relative link of README.md and docs/*.md names an existing file (and, with #anchor,
+    a heading of it); every repository file named in inline code exists; README.md stays a
+    front door of at most README_MAX_LINES lines. Returns the problems, one line each."""
+    problems = []
+    for rel in FILES:
+        path = os.path.join(ROOT, rel)
+        text = open(path).read()
+        if rel == "README.md" and len(text.splitlines()) > README_MAX_LINES:
+            problems.append("README.md: %d lines, at most %d (move reference text to docs/)"
+                            % (len(text.splitlines()), README_MAX_LINES))
+        for number, line in prose(text):
+            for target in LINK.findall(line):
+                if re.match(r"[a-z]+:", target):
+                    continue  # http:, https:, mailto:
+                file_part, _, anchor = target.partition("#")
+                dest = os.path.normpath(os.path.join(os.path.dirname(path), file_part)) if file_part else path
+                if not os.path.exists(dest):
+                    problems.append("%s:%d: link to %s: no such file" % (rel, number, target))
+                elif anchor and dest.endswith(".md") and anchor not in anchors(open(dest).read()):
+                    problems.append("%s:%d: link to %s: no heading with anchor #%s in %s"
+                                    % (rel, number, target, anchor, os.path.relpath(dest, ROOT)))
+            for named in CODE_PATH.findall(line):
+                if "*" not in named and not os.path.exists(os.path.join(ROOT, named)):
+                    problems.append("%s:%d: `%s`: no such file in the repository" % (rel, number, named))
+    return problems
 
 
 def main():
@@ -284,7 +539,8 @@ def main():
     ap.add_argument("--check", action="store_true", help="exit 1 when a generated block is out of date")
     ap.add_argument("--pbtune", default=PBTUNE, help="the pbtune binary (default build/pbtune)")
     ap.add_argument("--with-tune", action="store_true",
-                    help="also rerun the worked example's tune (about a minute; its times vary)")
+                    help="also rerun the worked example's tune (about a minute; its times vary) and the "
+                         "search study of docs/tune.md (ten tunes, several minutes)")
     args = ap.parse_args()
     PBTUNE = args.pbtune
     cache = {}
@@ -298,19 +554,30 @@ def main():
                 sys.exit("results.py: %s names an unknown block '%s'" % (rel, name))
             if name in TIMED and (args.check or not args.with_tune):
                 continue
-            if name not in cache:
-                cache[name] = BLOCKS[name]()
-            pattern = re.compile(r"(<!-- results:%s -->\n).*?(<!-- /results:%s -->)" % (name, name), re.S)
-            new = pattern.sub(lambda m: m.group(1) + cache[name] + "\n" + m.group(2), new)
+            key = (name, rel) if name in LINKED else name
+            if key not in cache:
+                cache[key] = BLOCKS[name](rel)
+            pattern = re.compile(r"(<!-- results:%s -->\n)(.*?)(<!-- /results:%s -->)" % (name, name), re.S)
+            mask = MASKS.get(name)
+
+            def replace(m):
+                old, fresh = m.group(2), cache[key] + "\n"
+                if mask and mask.sub("", old) == mask.sub("", fresh):
+                    fresh = old  # only the wall-clock time differs
+                return m.group(1) + fresh + m.group(3)
+            new = pattern.sub(replace, new)
         if new != text:
             stale.append(rel)
             if not args.check:
                 with open(path + ".tmp", "w") as f:
                     f.write(new)
                 os.replace(path + ".tmp", path)
+    problems = check_links()
+    if problems:
+        sys.exit("results.py: %d problem(s) in the docs' links and paths:\n  %s" % (len(problems), "\n  ".join(problems)))
     if args.check and stale:
         sys.exit("results.py: out of date (run python3 scripts/results.py): " + ", ".join(stale))
-    print("results.py: %s %s" % ("checked" if args.check else "wrote", ", ".join(FILES)))
+    print("results.py: %s %s; links and paths checked" % ("checked" if args.check else "wrote", ", ".join(FILES)))
 
 
 if __name__ == "__main__":

@@ -1,5 +1,5 @@
 # Identify the Quanser 2DSFJ's motor friction (Coulomb level, viscous damping, bias per motor)
-# from the logs of quanser_2dsfj_excitation.yaml (pbtune simulate, see README.md, "identify"):
+# from the logs of quanser_2dsfj_excitation.yaml (pbtune simulate, see docs/identify.md):
 # scenario excite for the estimate, scenario check to validate it.
 # The nominal plant is the shipped one; its friction is what the log was made with, so the
 # estimates can be checked against it.

@@ -1,5 +1,5 @@
 # Identify the example rotary axis' inertia, viscous damping, Coulomb level and bias from the
-# logs of rotary_axis_excitation.yaml (pbtune simulate, see README.md, "identify"): scenario
+# logs of rotary_axis_excitation.yaml (pbtune simulate, see docs/identify.md): scenario
 # excite for the estimate, scenario check to validate it.
 # The nominal values below are deliberately off; the bounds are physical.
 # Units: bounds in the parameter's unit (kg m^2, N m s/rad, N m); columns mapped to SI.
