@@ -12,6 +12,7 @@ and says which key it changed. Standard library only.
 """
 import argparse
 import json
+import math
 import os
 import re
 import subprocess
@@ -304,6 +305,15 @@ def integration_accuracy():
         require(at.keys() == ref.keys() and len(at) > 1000, "both runs record the same instants")
         errors.append(max(abs(a - b) for t in at for a, b in zip(at[t], ref[t])))
     duration = re.search(r"duration: ([0-9.]+)", open(os.path.join(ROOT, "configs/paper/exp1_red_ideal.yaml")).read()).group(1)
+    # The trajectory CSV prints 9 significant digits: at |q| <= 2 rad a difference of up to 2e-9 rad
+    # can be rounding alone.
+    resolution = 2e-9
+    names = ", ".join(c[1] for c in cases)
+    if max(errors) <= resolution:
+        return ("- **Integration**: fixed-step RK4. Continuous mode uses a 0.5 ms step: over the ideal "
+                "configs' %s s step (%s) its positions differ from a 0.05 ms reference by at most %.1e rad, "
+                "which is the rounding of the trajectory CSV's 9 significant digits: the step's error is "
+                "below what the CSV resolves." % (g(float(duration)), names, max(errors)))
     return ("- **Integration**: fixed-step RK4. Continuous mode uses a 0.5 ms step: over the ideal "
             "configs' %s s step its positions differ from a 0.05 ms reference by at most %.1e rad (%s), "
             "%.1e (%s), %.1e (%s)." % (g(float(duration)), errors[0], cases[0][1], errors[1], cases[1][1], errors[2], cases[2][1]))
@@ -311,24 +321,40 @@ def integration_accuracy():
 
 # ---- identify ----------------------------------------------------------------------------------
 
+# identify reads its logs from the temporary folder laid out as the repository (TMP/out/ and
+# TMP/configs/identify/), and runs there, so that it prints the paths a user's run prints.
+TMP_OUT = os.path.join(TMP, "out")
+
+
 def excitation_logs(name):
-    """The logs of configs/identify/<name>_excitation.yaml (pbtune simulate), in the temporary
-    folder; returns simulate's output with the folder shown as out/."""
-    out = run("simulate", "configs/identify/%s_excitation.yaml" % name, "-o", os.path.join(TMP, name + ".csv"))
-    return out.replace(TMP + "/", "out/")
+    """The logs of configs/identify/<name>_excitation.yaml (pbtune simulate), in TMP/out/;
+    returns simulate's output with the folder shown as out/."""
+    os.makedirs(TMP_OUT, exist_ok=True)
+    out = run("simulate", "configs/identify/%s_excitation.yaml" % name, "-o", os.path.join(TMP_OUT, name + ".csv"))
+    return out.replace(TMP_OUT + "/", "out/")
 
 
-def identify_run(config, *extra):
-    """pbtune identify on a shipped identify config whose logs (../../out/...) are read from the
-    temporary folder; returns (printed text with the folder shown as out/, report JSON)."""
-    name = os.path.basename(config)
-    path = variant(config, [("../../out/", TMP + "/")], name)
-    report = os.path.join(TMP, name + ".report.json")
-    text = run("identify", path, "--report-json", report, *extra)
-    text = text.replace(path, config).replace(TMP + "/", "out/").replace(ROOT + "/", "")
+def identify_run(config, *extra, edits=()):
+    """pbtune identify on a shipped identify config (with textual edits), run in the temporary
+    folder on the logs of TMP/out/; returns (printed text, report JSON)."""
+    text = open(os.path.join(ROOT, config)).read()
+    for old, new in edits:
+        if old not in text:
+            sys.exit("results.py: %r not found in %s" % (old, config))
+        text = text.replace(old, new)
+    text = text.replace("../plants/", os.path.join(ROOT, "configs", "plants") + "/")
+    os.makedirs(os.path.join(TMP, os.path.dirname(config)), exist_ok=True)
+    with open(os.path.join(TMP, config), "w") as f:
+        f.write(text)
+    report = os.path.join(TMP, "report.json")
+    r = subprocess.run([PBTUNE, "identify", config, "--report-json", report, *extra], cwd=TMP,
+                       capture_output=True, text=True)
+    if r.returncode != 0:
+        sys.exit("results.py: pbtune identify %s exited %d: %s" % (config, r.returncode, r.stderr.strip()))
     j = json.load(open(report))
     os.remove(report)
-    return text, j
+    printed = "\n".join(l for l in r.stdout.splitlines() if l != "wrote " + report) + "\n"
+    return printed, j
 
 
 def estimate(report, name):
@@ -346,8 +372,8 @@ def rotary():
     """The rotary-axis example: logs, the inverse dynamic fit (printed) and the output-error fit."""
     if not ROTARY:
         ROTARY["simulate"] = excitation_logs("rotary_axis")
-        written = os.path.join(TMP, "rotary_axis_identified.yaml")
-        ROTARY["text"], ROTARY["id"] = identify_run("configs/identify/rotary_axis_friction.yaml", "-o", written)
+        ROTARY["text"], ROTARY["id"] = identify_run("configs/identify/rotary_axis_friction.yaml",
+                                                    "-o", "out/rotary_axis_identified.yaml")
         _, ROTARY["oe"] = identify_run("configs/identify/rotary_axis_friction.yaml", "--method", "output_error")
     return ROTARY
 
@@ -383,16 +409,38 @@ def identify_truth():
                g(c["estimate"], 3), g(c["std_dev"], 1), g(truth["axis.coulomb"]), g(oe["estimate"], 6), g(oe["std_dev"], 1)))
 
 
+QUANSER_ID_RESULT = {}
+
+
+def identify_2dsfj_verify():
+    """What verify says of the tuned lag on the plant identified by output error."""
+    if not QUANSER_ID_RESULT:
+        identify_2dsfj()
+    out, oe = QUANSER_ID_RESULT["verify"], QUANSER_ID_RESULT["oe"]
+    failing = [l.split()[1] for l in out.splitlines() if l.startswith("FAIL")]
+    offsets = [estimate(oe, "motor%d.offset" % i) for i in (1, 2)]
+    sigmas = [abs(o["estimate"]) / o["std_dev"] for o in offsets]
+    if not failing:
+        return ("`pbtune verify configs/gains/tuned_lag.yaml --plant out/quanser_2dsfj_identified.yaml` "
+                "(the output-error plant) passes every check.")
+    require(set(failing) <= {"C2", "C3"}, "verify on the identified plant fails only C2 and C3")
+    return ("`pbtune verify configs/gains/tuned_lag.yaml --plant out/quanser_2dsfj_identified.yaml` "
+            "(the output-error plant) fails %s: the fitted friction offsets (%s and %s N m, %.1f and %.1f "
+            "standard deviations from zero; the log was made without any) are constant forces, which "
+            "move the loop's equilibrium off `q*` (see [verify.md](verify.md#constant-forces))."
+            % (" and ".join("`%s`" % f for f in failing), g(offsets[0]["estimate"]), g(offsets[1]["estimate"]),
+               sigmas[0], sigmas[1]))
+
+
 def identify_2dsfj():
     """The 2DSFJ's motor friction by both methods, against the shipped plant's values."""
-    excitation_logs("quanser_2dsfj")
+    quanser_logs()
     cfg = "configs/identify/quanser_2dsfj_motor_friction.yaml"
-    written = os.path.join(TMP, "quanser_2dsfj_identified.yaml")
+    written = os.path.join(TMP_OUT, "quanser_2dsfj_identified.yaml")
     _, oe = identify_run(cfg, "-o", written)
     _, ide = identify_run(cfg, "--method", "inverse_dynamics")
-    v = subprocess.run([PBTUNE, "verify", "configs/gains/tuned_lag.yaml", "--plant", written], cwd=ROOT,
-                       capture_output=True, text=True)
-    require(v.returncode == 0, "verify of the tuned lag on the identified 2DSFJ plant passes")
+    QUANSER_ID_RESULT["verify"] = run("verify", "configs/gains/tuned_lag.yaml", "--plant", written, ok=(0, 1))
+    QUANSER_ID_RESULT["oe"] = oe
     rows = ["| parameter | output error | inverse dynamics |", "| --- | --- | --- |"]
     for name, unit, digits in (("motor1.coulomb", "N m", 5), ("motor2.coulomb", "N m", 5),
                                ("motor1.viscous", "N m s/rad", 5), ("motor2.viscous", "N m s/rad", 5)):
@@ -437,9 +485,105 @@ def search_study():
     return "\n".join(rows)
 
 
+QUANSER_ID = "configs/identify/quanser_2dsfj_motor_friction.yaml"
+QUANSER_LOGS = []
+
+
+def quanser_logs():
+    if not QUANSER_LOGS:
+        QUANSER_LOGS.append(excitation_logs("quanser_2dsfj"))
+
+
+def coulomb_bias(report, truth=(0.004, 0.002)):
+    """The two motors' Coulomb estimates relative to the shipped plant's levels, in percent."""
+    return [100 * (estimate(report, "motor%d.coulomb" % (i + 1))["estimate"] / t - 1) for i, t in enumerate(truth)]
+
+
+def parallel_filter_text():
+    """Inverse dynamics at a 5 Hz cut-off on the 2DSFJ log, with and without parallel filtering
+    (the identifiability limit on the relative standard deviation raised to 10, or the fit
+    without it is refused)."""
+    quanser_logs()
+    fits = []
+    for parallel in ("true", "false"):
+        fits.append(identify_run(QUANSER_ID, "--method", "inverse_dynamics", edits=[("output_error:\n",
+                    "inverse_dynamics: {cutoff: 5, filter_inputs: %s}\nidentifiability: {max_relative_std: 10}\noutput_error:\n" % parallel)])[1])
+    (w1, w2), (n1, n2) = [coulomb_bias(f) for f in fits]
+    require(abs(n1) > abs(w1) and abs(n2) > abs(w2), "parallel filtering reduces the Coulomb bias at 5 Hz")
+
+    def level(fit, motor, bias):
+        p = estimate(fit, "motor%d.coulomb" % motor)
+        at_bound = " (at its bound %s N m)" % g(p["lower"]) if p["estimate"] <= p["lower"] else ""
+        return "%.0f %% %s%s" % (abs(bias), "low" if bias < 0 else "high", at_bound)
+    return ("* *Parallel filtering.* The inputs pass through the same filter, and so do the friction terms:\n"
+            "  `f = offset + F_c filter(sign(qdot)) + (F_s - F_c) filter(sign(qdot) exp(-(qdot/v_s)^2))` with\n"
+            "  the nominal Stribeck velocity (when `stribeck_velocity` itself is free the unfiltered law is\n"
+            "  used). Without it (`filter_inputs: false`) a 5 Hz fit of the two Coulomb levels was %s and %s\n"
+            "  (with it, %s and %s)." % (level(fits[1], 1, n1), level(fits[1], 2, n2), level(fits[0], 1, w1), level(fits[0], 2, w2)))
+
+
+def zero_order_hold_text():
+    """Inverse dynamics on a log of the 2DSFJ without friction, with and without the hold."""
+    plant = open(os.path.join(ROOT, "configs", "plants", "quanser_2dsfj.yaml")).read()
+    plant = re.sub(r"\nfriction:[^\n]*(\n  motor[12]: \{coulomb[^\n]*)+", "\nfriction: {}", plant)
+    require("coulomb" not in plant, "the friction-free plant has no friction")
+    free = os.path.join(TMP, "quanser_2dsfj_frictionless.yaml")
+    open(free, "w").write(plant)
+    excite = variant("configs/identify/quanser_2dsfj_excitation.yaml", [("../plants/quanser_2dsfj.yaml", free)],
+                     "quanser_free_excitation.yaml")
+    os.makedirs(TMP_OUT, exist_ok=True)
+    run("simulate", excite, "-o", os.path.join(TMP_OUT, "free.csv"))
+    fits = []
+    for hold in ("true", "false"):
+        _, j = identify_run(QUANSER_ID, "--method", "inverse_dynamics", edits=[
+            ("../../out/quanser_2dsfj_", "../../out/free_"),
+            ("output_error:\n", "inverse_dynamics: {zero_order_hold: %s}\noutput_error:\n" % hold)])
+        fits.append([estimate(j, "motor%d.coulomb" % i) for i in (1, 2)])
+    held, ignored = fits
+    mn = lambda p: "%.2g +- %.2g" % (1e3 * p["estimate"], 1e3 * p["std_dev"])
+    significant = [abs(a["estimate"] - b["estimate"]) > a["std_dev"] + b["std_dev"] for a, b in zip(held, ignored)]
+    require(max(p["estimate"] for p in ignored) > max(p["estimate"] for p in held),
+            "ignoring the hold puts more Coulomb friction on the friction-free plant")
+    verdict = ("larger than the standard deviations" if all(significant) else
+               "within the standard deviations on this log" if not any(significant) else
+               "beyond the standard deviations on %s only" % " and ".join("motor %d" % (i + 1) for i, x in enumerate(significant) if x))
+    return ("* *The zero-order hold.* A logged `u_k` acts over `[t_k, t_k+1)`, so the central differences at\n"
+            "  `t_k` see `(u_k-1 + u_k) / 2`. On a log of the 2DSFJ without friction (the excitation run\n"
+            "  with `friction: {}`), ignoring this (`zero_order_hold: false`, meant for logs of continuous\n"
+            "  inputs) fitted Coulomb levels of %s and %s mN m to the motors, against %s and %s mN m\n"
+            "  with it: a difference %s." % (mn(ignored[0]), mn(ignored[1]), mn(held[0]), mn(held[1]), verdict))
+
+
+def output_error_studies():
+    """Output error on the 2DSFJ log: the smoothing velocity, and a start away from the inverse
+    dynamic estimate (three output-error fits, a minute or more: --with-tune only)."""
+    quanser_logs()
+    eps = "smoothing_velocity: 0.001"
+    lines = []
+    default = None
+    for value in ("0.01", "0.003", "0.001"):
+        _, j = identify_run(QUANSER_ID, edits=[(eps, "smoothing_velocity: " + value)])
+        b1, b2 = coulomb_bias(j)
+        lines.append("%s rad/s: %+.1f %% and %+.1f %%" % (value, b1, b2))
+        default = j
+    off = [("motor1: {coulomb: [0.0, 0.1], viscous: [0.0, 2.0],", "motor1: {coulomb: {initial: 0.01, bounds: [0.0, 0.1]}, viscous: {initial: 0.75, bounds: [0.0, 2.0]},"),
+           ("motor2: {coulomb: [0.0, 0.1], viscous: [0.0, 2.0],", "motor2: {coulomb: {initial: 0.005, bounds: [0.0, 0.1]}, viscous: {initial: 0.35, bounds: [0.0, 2.0]},"),
+           (eps, eps + "\n  start_from_inverse_dynamics: false")]
+    _, far = identify_run(QUANSER_ID, edits=off)
+    rel = max(abs(a["estimate"] - b["estimate"]) / max(abs(b["estimate"]), 1e-300)
+              for a, b in zip(far["parameters"], default["parameters"]) if b["estimate"] != 0)
+    digits = int(-math.log10(rel)) if rel > 0 else 15
+    return ("- Coulomb levels of the two motors against the plant the log was made with, by smoothing "
+            "velocity `eps`: %s (the smooth model creeps where the real one sticks).\n"
+            "- A start 2.5 times off (Coulomb levels and viscous damping at 2.5 times the plant's values, "
+            "`start_from_inverse_dynamics: false`) reaches the estimate of the inverse dynamic start to "
+            "%d digits, in %d iterations against %d (over every solve)."
+            % ("; ".join(lines), digits, far["iterations"], default["iterations"]))
+
+
 # Blocks whose text holds wall-clock times or that take minutes: regenerated with --with-tune
 # only, never checked.
-TIMED = {"tune-example", "search-study"}
+TIMED = {"tune-example", "search-study", "identify-output-error"}
 
 # Every block is a function of the document it is written into (the links it holds are relative to
 # that document); a block whose text is the same everywhere ignores the argument.
@@ -455,8 +599,12 @@ BLOCKS = {
     "integration-accuracy": lambda doc: integration_accuracy(),
     "search-study": lambda doc: search_study(),
     "identify-example": lambda doc: identify_example(),
+    "identify-output-error": lambda doc: output_error_studies(),
+    "identify-parallel-filter": lambda doc: parallel_filter_text(),
+    "identify-zero-order-hold": lambda doc: zero_order_hold_text(),
     "identify-truth": lambda doc: identify_truth(),
     "identify-2dsfj": lambda doc: identify_2dsfj(),
+    "identify-2dsfj-verify": lambda doc: identify_2dsfj_verify(),
 }
 
 # Wall-clock times inside a checked block: --check compares the block with them masked, and a
@@ -542,7 +690,7 @@ def main():
                     help="also rerun the worked example's tune (about a minute; its times vary) and the "
                          "search study of docs/tune.md (ten tunes, several minutes)")
     args = ap.parse_args()
-    PBTUNE = args.pbtune
+    PBTUNE = os.path.abspath(args.pbtune)
     cache = {}
     stale = []
     for rel in FILES:
