@@ -485,6 +485,36 @@ def search_study():
     return "\n".join(rows)
 
 
+def robust_loss_text():
+    """The rotary axis' excitation log with ten 50 ms stretches of an unmodelled 0.3 N m (added to
+    the logged input, 2.2 s apart from t = 2 s), identified by inverse dynamics without and with
+    the Cauchy loss."""
+    clean = estimate(rotary()["id"], "axis.offset")["estimate"]
+    rows = open(os.path.join(TMP_OUT, "rotary_axis_excite.csv")).read().splitlines()
+    header = rows[0].split(",")
+    ti, ui = header.index("t[s]"), header.index("u_axis[N m]")
+    starts = [2.0 + 2.2 * k for k in range(10)]
+    out = [rows[0]]
+    for row in rows[1:]:
+        f = row.split(",")
+        t = float(f[ti])
+        if any(s0 <= t < s0 + 0.05 for s0 in starts):
+            f[ui] = repr(float(f[ui]) + 0.3)
+        out.append(",".join(f))
+    with open(os.path.join(TMP_OUT, "rotary_axis_disturbed.csv"), "w") as f:
+        f.write("\n".join(out) + "\n")
+    cfg = "configs/identify/rotary_axis_friction.yaml"
+    log = [("out/rotary_axis_excite.csv", "out/rotary_axis_disturbed.csv")]
+    plain = estimate(identify_run(cfg, edits=log)[1], "axis.offset")["estimate"]
+    cauchy = estimate(identify_run(cfg, edits=log + [("inverse_dynamics:\n", "inverse_dynamics:\n  loss: cauchy\n")])[1],
+                      "axis.offset")["estimate"]
+    require(abs(cauchy - clean) < abs(plain - clean), "the Cauchy loss moves the bias less than plain least squares")
+    return ("A robust loss helps against stretches of a log that the model does not explain (ten 50 ms "
+            "stretches with an unmodelled 0.3 N m moved the rotary axis' bias by %.2g mN m in plain least "
+            "squares, by %.2g mN m with `cauchy`); isolated spikes of the input are smeared by the parallel "
+            "filter and no loss singles them out." % (1e3 * abs(plain - clean), 1e3 * abs(cauchy - clean)))
+
+
 QUANSER_ID = "configs/identify/quanser_2dsfj_motor_friction.yaml"
 QUANSER_LOGS = []
 
@@ -601,6 +631,7 @@ BLOCKS = {
     "identify-example": lambda doc: identify_example(),
     "identify-output-error": lambda doc: output_error_studies(),
     "identify-parallel-filter": lambda doc: parallel_filter_text(),
+    "identify-robust-loss": lambda doc: robust_loss_text(),
     "identify-zero-order-hold": lambda doc: zero_order_hold_text(),
     "identify-truth": lambda doc: identify_truth(),
     "identify-2dsfj": lambda doc: identify_2dsfj(),
