@@ -1,14 +1,18 @@
 #!/usr/bin/env python3
-"""Regenerates every result the README and docs/results.md print, from the shipped configs.
+"""Regenerates every result README.md and docs/*.md print, from the shipped configs.
 
-    python3 scripts/results.py           # rewrite the generated blocks
-    python3 scripts/results.py --check   # exit 1 if a block differs from what pbtune prints now
+    python3 scripts/results.py               # rewrite the generated blocks
+    python3 scripts/results.py --check       # exit 1 if a block differs from what pbtune prints now
+    python3 scripts/results.py --with-tune   # also the slow blocks (whole tunes, output-error studies)
 
 A generated block sits between `<!-- results:NAME -->` and `<!-- /results:NAME -->` in README.md
-and docs/results.md; nothing outside the markers is touched. Runs `build/pbtune` (or --pbtune
-PATH) on configs/paper, configs/gains and configs/tune; where a run needs a variant of a shipped
-config (a 40 s horizon, quantisation off) the script writes the variant to a temporary folder
-and says which key it changed. Standard library only.
+or any page of docs/ (a block may appear in several); nothing outside the markers is touched.
+Runs `build/pbtune` (or --pbtune PATH) on configs/paper, configs/gains, configs/tune and
+configs/identify; where a run needs a variant of a shipped config (a 40 s horizon, quantisation
+off, another identify option) the script writes the variant to a temporary folder and says which
+key it changed. Every run also checks the docs themselves: each relative link of README.md and
+docs/*.md names an existing file (and heading, for #anchor), each repository file named in
+inline code exists, and README.md has at most 250 lines. Standard library only.
 """
 import argparse
 import json
