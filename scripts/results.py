@@ -553,7 +553,8 @@ def parallel_filter_text():
             "  `f = offset + F_c filter(sign(qdot)) + (F_s - F_c) filter(sign(qdot) exp(-(qdot/v_s)^2))` with\n"
             "  the nominal Stribeck velocity (when `stribeck_velocity` itself is free the unfiltered law is\n"
             "  used). Without it (`filter_inputs: false`) a 5 Hz fit of the two Coulomb levels was %s and %s\n"
-            "  (with it, %s and %s)." % (level(fits[1], 1, n1), level(fits[1], 2, n2), level(fits[0], 1, w1), level(fits[0], 2, w2)))
+            "  (with it, %s and %s; both fits with `identifiability: {max_relative_std: 10}`, since at the\n"
+            "  default limit of 1 the fit without parallel filtering is refused as rank-deficient)." % (level(fits[1], 1, n1), level(fits[1], 2, n2), level(fits[0], 1, w1), level(fits[0], 2, w2)))
 
 
 def zero_order_hold_text():
