@@ -1,17 +1,22 @@
 #!/usr/bin/env python3
-"""Regenerates every result the README and docs/results.md print, from the shipped configs.
+"""Regenerates every result README.md and docs/*.md print, from the shipped configs.
 
-    python3 scripts/results.py           # rewrite the generated blocks
-    python3 scripts/results.py --check   # exit 1 if a block differs from what pbtune prints now
+    python3 scripts/results.py               # rewrite the generated blocks
+    python3 scripts/results.py --check       # exit 1 if a block differs from what pbtune prints now
+    python3 scripts/results.py --with-tune   # also the slow blocks (whole tunes, output-error studies)
 
 A generated block sits between `<!-- results:NAME -->` and `<!-- /results:NAME -->` in README.md
-and docs/results.md; nothing outside the markers is touched. Runs `build/pbtune` (or --pbtune
-PATH) on configs/paper, configs/gains and configs/tune; where a run needs a variant of a shipped
-config (a 40 s horizon, quantisation off) the script writes the variant to a temporary folder
-and says which key it changed. Standard library only.
+or any page of docs/ (a block may appear in several); nothing outside the markers is touched.
+Runs `build/pbtune` (or --pbtune PATH) on configs/paper, configs/gains, configs/tune and
+configs/identify; where a run needs a variant of a shipped config (a 40 s horizon, quantisation
+off, another identify option) the script writes the variant to a temporary folder and says which
+key it changed. Every run also checks the docs themselves: each relative link of README.md and
+docs/*.md names an existing file (and heading, for #anchor), each repository file named in
+inline code exists, and README.md has at most 250 lines. Standard library only.
 """
 import argparse
 import json
+import math
 import os
 import re
 import subprocess
@@ -90,20 +95,34 @@ def pct(x):
 
 # ---- blocks ------------------------------------------------------------------------------------
 
+def link(doc, target):
+    """A Markdown link target from the document `doc` (relative to the root) to `target` (relative
+    to the root, optionally with #anchor)."""
+    path, _, anchor = target.partition("#")
+    rel = os.path.relpath(os.path.join(ROOT, path), os.path.dirname(os.path.join(ROOT, doc)))
+    if rel == os.path.basename(doc) and anchor:
+        rel = ""
+    return rel + ("#" + anchor if anchor else "")
+
+
+EXP1 = "docs/results.md#experiment-1-the-lag-compensator-with-two-gains-blue-red"
+EXP2 = "docs/results.md#experiment-2-saturated-lag-against-pid-step-and-clamp"
+EXP2_CLAMP = "docs/results.md#experiment-2-in-full-the-clamp-scenario"
 CASES = [
-    ("Exp. 1 blue, K = (0.2, 0.4)", "visible steady-state error", "exp1_blue", "step"),
-    ("Exp. 1 red, K = (0.4, 0.6)", "steady-state error zero", "exp1_red", "step"),
-    ("Exp. 2 sat. lag, step (Fig. 5)", "no overshoot; error almost zero", "exp2_satlag", "step"),
-    ("Exp. 2 PID, step (Fig. 5)", "overshoot; error almost zero", "exp2_pid", "step"),
-    ("Exp. 2 sat. lag, clamp 2 s (Fig. 6)", "no overshoot after release", "exp2_satlag", "clamp"),
-    ("Exp. 2 PID, clamp 2 s (Fig. 6)", "overshoot after release (windup)", "exp2_pid", "clamp"),
+    ("Exp. 1 blue, K = (0.2, 0.4)", "visible steady-state error", "exp1_blue", "step", EXP1),
+    ("Exp. 1 red, K = (0.4, 0.6)", "steady-state error zero", "exp1_red", "step", EXP1),
+    ("Exp. 2 sat. lag, step (Fig. 5)", "no overshoot; error almost zero", "exp2_satlag", "step", EXP2),
+    ("Exp. 2 PID, step (Fig. 5)", "overshoot; error almost zero", "exp2_pid", "step", EXP2),
+    ("Exp. 2 sat. lag, clamp 2 s (Fig. 6)", "no overshoot after release", "exp2_satlag", "clamp", EXP2_CLAMP),
+    ("Exp. 2 PID, clamp 2 s (Fig. 6)", "overshoot after release (windup)", "exp2_pid", "clamp", EXP2_CLAMP),
 ]
 
 
-def results_table():
+def results_table(doc):
+    """The paper's experiments; each case links to its discussion in docs/results.md."""
     rows = ["| case | paper (Figs. 3-6) | rig: e_ss link1, link2 [rad] | overshoot [%] | ideal: e_ss [rad] | overshoot [%] |",
             "| --- | --- | --- | --- | --- | --- |"]
-    for label, paper, cfg, scen in CASES:
+    for label, paper, cfg, scen, detail in CASES:
         rig = metrics("configs/paper/%s.yaml" % cfg, scen)
         ideal = metrics("configs/paper/%s_ideal.yaml" % cfg, scen)
         cells = []
@@ -111,7 +130,7 @@ def results_table():
             l1, l2 = coord(m, "link1"), coord(m, "link2")
             cells.append("%s, %s" % (g(l1["steady_state_error_rad"]), g(l2["steady_state_error_rad"])))
             cells.append("%s, %s" % (pct(l1["overshoot_percent"]), pct(l2["overshoot_percent"])))
-        rows.append("| %s | %s | %s |" % (label, paper, " | ".join(cells)))
+        rows.append("| [%s](%s) | %s | %s |" % (label, link(doc, detail), paper, " | ".join(cells)))
     return "\n".join(rows)
 
 
@@ -136,8 +155,9 @@ def experiment1_text():
         % (g(e(blue)), g(e(red)), e(blue) / e(red), g(e(blue_ideal)), g(e(blue40)), g(e(red40)), e(blue40) / e(red40)),
         "- **Red keeps an error** in pbtune, where the paper's red reaches zero: %s rad on link 1, "
         "%.0f encoder counts (%.2f mrad each). A stuck motor holds up to F_s / K_P = %s / %s = %s rad "
-        "(spec section 1b); red's error sits inside that band. The rig's real dry friction is not in "
-        "the paper; the model's values (README, model assumptions) are pbtune's guess."
+        "(at rest, the motor sticks while the controller's static push K_P e stays below its breakaway "
+        "level F_s); red's error sits inside that band. The rig's real dry friction is not in "
+        "the paper; the model's values (docs/simulate.md, model assumptions) are pbtune's guess."
         % (g(e(red40), 3), e(red40) / count, count * 1e3, g(fs), g(kp), g(fs / kp, 3)),
     ])
 
@@ -232,8 +252,9 @@ DESIGNS = [
 ]
 
 
-def designs_table():
-    """Every design priced by `pbtune evaluate` under the saturated-lag tune spec."""
+def designs_table(doc):
+    """Every design priced by `pbtune evaluate` under the saturated-lag tune spec; each links to
+    its gain file."""
     rows = ["| design | cost | step: e_ss [mrad], overshoot [%], settling [s] | clamp: e_ss, overshoot, settling | time at limit (step, clamp) |",
             "| --- | --- | --- | --- | --- |"]
     for label, gains in DESIGNS:
@@ -246,8 +267,8 @@ def designs_table():
             if line.startswith("total cost"):
                 total = float(line.split()[2])
         cell = lambda c: "%s, %s, %.2f" % (g(1e3 * float(c[3])), pct(float(c[4])), float(c[5]))
-        rows.append("| %s | %.2f | %s | %s | %.0f %%, %.0f %% |" % (
-            label, total, cell(parts["step"]), cell(parts["clamp"]),
+        rows.append("| [%s](%s) | %.2f | %s | %s | %.0f %%, %.0f %% |" % (
+            label, link(doc, gains), total, cell(parts["step"]), cell(parts["clamp"]),
             100 * float(parts["step"][7]), 100 * float(parts["clamp"][7])))
     return "\n".join(rows)
 
@@ -256,26 +277,444 @@ def tune_example():
     """The README's worked example: the main job's tune, as it prints (times vary run to run)."""
     out_path = os.path.join(TMP, "gains.yaml")
     text = run("tune", "configs/tune/quanser_2dsfj_satlag.yaml", "-o", out_path)
+    half_count = 3.141592653589793 / plant_number("counts_per_rev")
+    e_ss = [float(l.split()[3]) for l in text.splitlines() if l.split()[:1] in (["step"], ["clamp"])]
+    require(e_ss and max(e_ss) < half_count, "the tuned design brings the links within half an encoder count")
+    run("verify", out_path)  # the README says it passes every check: exit 0
     text = text.replace(out_path, "out/quanser_2dsfj_satlag_gains.yaml")
     return ("```\n$ ./build/pbtune tune configs/tune/quanser_2dsfj_satlag.yaml -o out/quanser_2dsfj_satlag_gains.yaml\n%s\n```"
             % text.rstrip("\n"))
 
 
-# Blocks whose text holds wall-clock times: regenerated with --with-tune only, never checked.
-TIMED = {"tune-example"}
+def positions(config):
+    """The recorded positions of a config's step scenario: {t: [q of every coordinate]}."""
+    out = os.path.join(TMP, "traj.csv")
+    run("simulate", config, "--scenario", "step", "-o", out)
+    rows = open(out).read().splitlines()
+    os.remove(out)
+    header = rows[0].split(",")
+    cols = [i for i, h in enumerate(header) if h.startswith("q_")]
+    return {r.split(",")[0]: [float(r.split(",")[i]) for i in cols] for r in rows[1:]}
 
+
+def integration_accuracy():
+    """The continuous mode's RK4 step against a step ten times smaller, on the ideal configs."""
+    line = "step: 0.0005         # s, RK4 step"
+    cases = [("exp1_red_ideal", "exp1_red_ideal"), ("exp1_blue_ideal", "blue"), ("exp2_satlag_ideal", "Exp. 2 saturated lag")]
+    errors = []
+    for name, _ in cases:
+        cfg = "configs/paper/%s.yaml" % name
+        at = positions(variant(cfg, [(line, line + "\n  record_interval: 0.001")], name + "_h.yaml"))
+        ref = positions(variant(cfg, [(line, "step: 0.00005\n  record_interval: 0.001")], name + "_ref.yaml"))
+        require(at.keys() == ref.keys() and len(at) > 1000, "both runs record the same instants")
+        errors.append(max(abs(a - b) for t in at for a, b in zip(at[t], ref[t])))
+    duration = re.search(r"duration: ([0-9.]+)", open(os.path.join(ROOT, "configs/paper/exp1_red_ideal.yaml")).read()).group(1)
+    # The trajectory CSV prints 9 significant digits: at |q| <= 2 rad a difference of up to 2e-9 rad
+    # can be rounding alone.
+    resolution = 2e-9
+    names = ", ".join(c[1] for c in cases)
+    if max(errors) <= resolution:
+        return ("- **Integration**: fixed-step RK4. Continuous mode uses a 0.5 ms step: over the ideal "
+                "configs' %s s step (%s) its positions differ from a 0.05 ms reference by at most %.1e rad, "
+                "which is the rounding of the trajectory CSV's 9 significant digits: the step's error is "
+                "below what the CSV resolves." % (g(float(duration)), names, max(errors)))
+    return ("- **Integration**: fixed-step RK4. Continuous mode uses a 0.5 ms step: over the ideal "
+            "configs' %s s step its positions differ from a 0.05 ms reference by at most %.1e rad (%s), "
+            "%.1e (%s), %.1e (%s)." % (g(float(duration)), errors[0], cases[0][1], errors[1], cases[1][1], errors[2], cases[2][1]))
+
+
+# ---- identify ----------------------------------------------------------------------------------
+
+# identify reads its logs from the temporary folder laid out as the repository (TMP/out/ and
+# TMP/configs/identify/), and runs there, so that it prints the paths a user's run prints.
+TMP_OUT = os.path.join(TMP, "out")
+
+
+def excitation_logs(name):
+    """The logs of configs/identify/<name>_excitation.yaml (pbtune simulate), in TMP/out/;
+    returns simulate's output with the folder shown as out/."""
+    os.makedirs(TMP_OUT, exist_ok=True)
+    out = run("simulate", "configs/identify/%s_excitation.yaml" % name, "-o", os.path.join(TMP_OUT, name + ".csv"))
+    return out.replace(TMP_OUT + "/", "out/")
+
+
+def identify_run(config, *extra, edits=()):
+    """pbtune identify on a shipped identify config (with textual edits), run in the temporary
+    folder on the logs of TMP/out/; returns (printed text, report JSON)."""
+    text = open(os.path.join(ROOT, config)).read()
+    for old, new in edits:
+        if old not in text:
+            sys.exit("results.py: %r not found in %s" % (old, config))
+        text = text.replace(old, new)
+    text = text.replace("../plants/", os.path.join(ROOT, "configs", "plants") + "/")
+    os.makedirs(os.path.join(TMP, os.path.dirname(config)), exist_ok=True)
+    with open(os.path.join(TMP, config), "w") as f:
+        f.write(text)
+    report = os.path.join(TMP, "report.json")
+    r = subprocess.run([PBTUNE, "identify", config, "--report-json", report, *extra], cwd=TMP,
+                       capture_output=True, text=True)
+    if r.returncode != 0:
+        sys.exit("results.py: pbtune identify %s exited %d: %s" % (config, r.returncode, r.stderr.strip()))
+    j = json.load(open(report))
+    os.remove(report)
+    printed = "\n".join(l for l in r.stdout.splitlines() if l != "wrote " + report) + "\n"
+    return printed, j
+
+
+def estimate(report, name):
+    return next(p for p in report["parameters"] if p["name"] == name)
+
+
+def fit_rms(report, use):
+    return next(f for f in report["fits"] if f["use"] == use)["rms"]
+
+
+ROTARY = {}
+
+
+def rotary():
+    """The rotary-axis example: logs, the inverse dynamic fit (printed) and the output-error fit."""
+    if not ROTARY:
+        ROTARY["simulate"] = excitation_logs("rotary_axis")
+        ROTARY["text"], ROTARY["id"] = identify_run("configs/identify/rotary_axis_friction.yaml",
+                                                    "-o", "out/rotary_axis_identified.yaml")
+        _, ROTARY["oe"] = identify_run("configs/identify/rotary_axis_friction.yaml", "--method", "output_error")
+    return ROTARY
+
+
+def identify_example():
+    r = rotary()
+    wrote = "\n".join(l for l in r["simulate"].splitlines() if l.startswith("wrote"))
+    return ("```\n$ ./build/pbtune simulate configs/identify/rotary_axis_excitation.yaml -o out/rotary_axis.csv\n...\n%s\n"
+            "$ ./build/pbtune identify configs/identify/rotary_axis_friction.yaml -o out/rotary_axis_identified.yaml\n%s\n```"
+            % (wrote, r["text"].rstrip("\n")))
+
+
+def identify_truth():
+    """How far the rotary axis' estimates lie from the plant the log was made with."""
+    r = rotary()
+    text = open(os.path.join(ROOT, "configs", "plants", "rotary_axis.yaml")).read()
+    truth = {
+        "axis.inertia": float(re.search(r"inertia: ([0-9.e+-]+)", text).group(1)),
+        "axis.viscous": float(re.search(r"damping: \[([0-9.e+-]+)\]", text).group(1)),
+        "axis.coulomb": float(re.search(r"coulomb: ([0-9.e+-]+)", text).group(1)),
+        "axis.offset": float(re.search(r"offset: ([0-9.e+-]+)", text).group(1)),
+    }
+    sigmas = {}
+    for name, t in truth.items():
+        p = estimate(r["id"], name)
+        sigmas[name] = abs(p["estimate"] - t) / p["std_dev"]
+    require(max(sigmas.values()) < 3, "every truth of the rotary axis lies within three standard deviations")
+    c, oe = estimate(r["id"], "axis.coulomb"), estimate(r["oe"], "axis.coulomb")
+    return ("Every truth lies within three standard deviations (inertia %.1f, Coulomb %.1f, viscous %.1f, "
+            "bias %.1f of them; Coulomb %s +- %s against %s N m); `--method output_error` gives "
+            "%s +- %s N m (its time: [performance.md](performance.md#identification))."
+            % (sigmas["axis.inertia"], sigmas["axis.coulomb"], sigmas["axis.viscous"], sigmas["axis.offset"],
+               g(c["estimate"], 3), g(c["std_dev"], 1), g(truth["axis.coulomb"]), g(oe["estimate"], 6), g(oe["std_dev"], 1)))
+
+
+QUANSER_ID_RESULT = {}
+
+
+def identify_2dsfj_verify():
+    """What verify says of the tuned lag on the plant identified by output error."""
+    if not QUANSER_ID_RESULT:
+        identify_2dsfj()
+    out, oe = QUANSER_ID_RESULT["verify"], QUANSER_ID_RESULT["oe"]
+    failing = [l.split()[1] for l in out.splitlines() if l.startswith("FAIL")]
+    offsets = [estimate(oe, "motor%d.offset" % i) for i in (1, 2)]
+    sigmas = [abs(o["estimate"]) / o["std_dev"] for o in offsets]
+    if not failing:
+        return ("`pbtune verify configs/gains/tuned_lag.yaml --plant out/quanser_2dsfj_identified.yaml` "
+                "(the output-error plant) passes every check.")
+    require(set(failing) <= {"C2", "C3"}, "verify on the identified plant fails only C2 and C3")
+    return ("`pbtune verify configs/gains/tuned_lag.yaml --plant out/quanser_2dsfj_identified.yaml` "
+            "(the output-error plant) fails %s: the fitted friction offsets (%s and %s N m, %.1f and %.1f "
+            "standard deviations from zero; the log was made without any) are constant forces, which "
+            "move the loop's equilibrium off `q*` (see [verify.md](verify.md#constant-forces))."
+            % (" and ".join("`%s`" % f for f in failing), g(offsets[0]["estimate"]), g(offsets[1]["estimate"]),
+               sigmas[0], sigmas[1]))
+
+
+def identify_2dsfj():
+    """The 2DSFJ's motor friction by both methods, against the shipped plant's values."""
+    quanser_logs()
+    cfg = "configs/identify/quanser_2dsfj_motor_friction.yaml"
+    written = os.path.join(TMP_OUT, "quanser_2dsfj_identified.yaml")
+    _, oe = identify_run(cfg, "-o", written)
+    _, ide = identify_run(cfg, "--method", "inverse_dynamics")
+    QUANSER_ID_RESULT["verify"] = run("verify", "configs/gains/tuned_lag.yaml", "--plant", written, ok=(0, 1))
+    QUANSER_ID_RESULT["oe"] = oe
+    rows = ["| parameter | output error | inverse dynamics |", "| --- | --- | --- |"]
+    for name, unit, digits in (("motor1.coulomb", "N m", 5), ("motor2.coulomb", "N m", 5),
+                               ("motor1.viscous", "N m s/rad", 5), ("motor2.viscous", "N m s/rad", 5)):
+        cells = []
+        for rep in (oe, ide):
+            p = estimate(rep, name)
+            cells.append("%.*f +- %.*f" % (digits, p["estimate"], digits, p["std_dev"]))
+        rows.append("| %s, %s | %s |" % (name, unit, " | ".join(cells)))
+    rows.append("| fit, estimation / validation log | %.2g / %.2g mrad RMS | %.2g / %.2g mN m RMS |" % (
+        1e3 * fit_rms(oe, "estimation"), 1e3 * fit_rms(oe, "validation"),
+        1e3 * fit_rms(ide, "estimation"), 1e3 * fit_rms(ide, "validation")))
+    return "\n".join(rows)
+
+
+def search_study():
+    """The tuner's search settings compared on the shipped saturated-lag spec: ten whole tunes
+    (several minutes), so only with --with-tune."""
+    spec = "configs/tune/quanser_2dsfj_satlag.yaml"
+
+    def tune(fraction, evaluations, seed):
+        path = variant(spec, [("global_fraction: 0.5", "global_fraction: %s" % fraction)], "search.yaml")
+        out = run("tune", path, "--seed", str(seed), "--max-evaluations", str(evaluations), "--quiet",
+                  "-o", os.path.join(TMP, "search_gains.yaml"))
+        used = int(re.search(r"^(\d+) evaluations in", out, re.M).group(1))
+        cost = float(re.search(r"^total cost ([0-9.e+-]+)", out, re.M).group(1))
+        return cost, used
+
+    def cell(fraction, evaluations):
+        runs = [tune(fraction, evaluations, seed) for seed in (1, 2, 3)]
+        text = ", ".join("%.3f" % c for c, _ in runs)
+        short = [u for _, u in runs if u < evaluations]
+        if short:
+            text += " (stops after %s)" % ", ".join(str(u) for u in short)
+        return text
+
+    cobyla, used = tune(0, 2000, 1)
+    rows = ["| search | 2000 evaluations | 4000 evaluations |", "| --- | --- | --- |",
+            "| COBYLA alone from the spec's initial design (`global_fraction: 0`) | %.3f%s | - |"
+            % (cobyla, " (stops after %d)" % used if used < 2000 else ""),
+            "| ISRES 90 %% + COBYLA restarts | %s | - |" % cell(0.9, 2000),
+            "| ISRES 50 %% + COBYLA restarts (default) | %s | %s |" % (cell(0.5, 2000), cell(0.5, 4000))]
+    return "\n".join(rows)
+
+
+def robust_loss_text():
+    """The rotary axis' excitation log with ten 50 ms stretches of an unmodelled 0.3 N m (added to
+    the logged input, 2.2 s apart from t = 2 s), identified by inverse dynamics without and with
+    the Cauchy loss."""
+    clean = estimate(rotary()["id"], "axis.offset")["estimate"]
+    rows = open(os.path.join(TMP_OUT, "rotary_axis_excite.csv")).read().splitlines()
+    header = rows[0].split(",")
+    ti, ui = header.index("t[s]"), header.index("u_axis[N m]")
+    starts = [2.0 + 2.2 * k for k in range(10)]
+    out = [rows[0]]
+    for row in rows[1:]:
+        f = row.split(",")
+        t = float(f[ti])
+        if any(s0 <= t < s0 + 0.05 for s0 in starts):
+            f[ui] = repr(float(f[ui]) + 0.3)
+        out.append(",".join(f))
+    with open(os.path.join(TMP_OUT, "rotary_axis_disturbed.csv"), "w") as f:
+        f.write("\n".join(out) + "\n")
+    cfg = "configs/identify/rotary_axis_friction.yaml"
+    log = [("out/rotary_axis_excite.csv", "out/rotary_axis_disturbed.csv")]
+    plain = estimate(identify_run(cfg, edits=log)[1], "axis.offset")["estimate"]
+    cauchy = estimate(identify_run(cfg, edits=log + [("inverse_dynamics:\n", "inverse_dynamics:\n  loss: cauchy\n")])[1],
+                      "axis.offset")["estimate"]
+    require(abs(cauchy - clean) < abs(plain - clean), "the Cauchy loss moves the bias less than plain least squares")
+    return ("A robust loss helps against stretches of a log that the model does not explain (ten 50 ms "
+            "stretches with an unmodelled 0.3 N m moved the rotary axis' bias by %.2g mN m in plain least "
+            "squares, by %.2g mN m with `cauchy`); isolated spikes of the input are smeared by the parallel "
+            "filter and no loss singles them out." % (1e3 * abs(plain - clean), 1e3 * abs(cauchy - clean)))
+
+
+QUANSER_ID = "configs/identify/quanser_2dsfj_motor_friction.yaml"
+QUANSER_LOGS = []
+
+
+def quanser_logs():
+    if not QUANSER_LOGS:
+        QUANSER_LOGS.append(excitation_logs("quanser_2dsfj"))
+
+
+def coulomb_bias(report, truth=(0.004, 0.002)):
+    """The two motors' Coulomb estimates relative to the shipped plant's levels, in percent."""
+    return [100 * (estimate(report, "motor%d.coulomb" % (i + 1))["estimate"] / t - 1) for i, t in enumerate(truth)]
+
+
+def parallel_filter_text():
+    """Inverse dynamics at a 5 Hz cut-off on the 2DSFJ log, with and without parallel filtering
+    (the identifiability limit on the relative standard deviation raised to 10, or the fit
+    without it is refused)."""
+    quanser_logs()
+    fits = []
+    for parallel in ("true", "false"):
+        fits.append(identify_run(QUANSER_ID, "--method", "inverse_dynamics", edits=[("output_error:\n",
+                    "inverse_dynamics: {cutoff: 5, filter_inputs: %s}\nidentifiability: {max_relative_std: 10}\noutput_error:\n" % parallel)])[1])
+    (w1, w2), (n1, n2) = [coulomb_bias(f) for f in fits]
+    require(abs(n1) > abs(w1) and abs(n2) > abs(w2), "parallel filtering reduces the Coulomb bias at 5 Hz")
+
+    def level(fit, motor, bias):
+        p = estimate(fit, "motor%d.coulomb" % motor)
+        at_bound = " (at its bound %s N m)" % g(p["lower"]) if p["estimate"] <= p["lower"] else ""
+        return "%.0f %% %s%s" % (abs(bias), "low" if bias < 0 else "high", at_bound)
+    return ("* *Parallel filtering.* The inputs pass through the same filter, and so do the friction terms:\n"
+            "  `f = offset + F_c filter(sign(qdot)) + (F_s - F_c) filter(sign(qdot) exp(-(qdot/v_s)^2))` with\n"
+            "  the nominal Stribeck velocity (when `stribeck_velocity` itself is free the unfiltered law is\n"
+            "  used). Without it (`filter_inputs: false`) a 5 Hz fit of the two Coulomb levels was %s and %s\n"
+            "  (with it, %s and %s; both fits with `identifiability: {max_relative_std: 10}`, since at the\n"
+            "  default limit of 1 the fit without parallel filtering is refused as rank-deficient)." % (level(fits[1], 1, n1), level(fits[1], 2, n2), level(fits[0], 1, w1), level(fits[0], 2, w2)))
+
+
+def zero_order_hold_text():
+    """Inverse dynamics on a log of the 2DSFJ without friction, with and without the hold."""
+    plant = open(os.path.join(ROOT, "configs", "plants", "quanser_2dsfj.yaml")).read()
+    plant = re.sub(r"\nfriction:[^\n]*(\n  motor[12]: \{coulomb[^\n]*)+", "\nfriction: {}", plant)
+    require("coulomb" not in plant, "the friction-free plant has no friction")
+    free = os.path.join(TMP, "quanser_2dsfj_frictionless.yaml")
+    open(free, "w").write(plant)
+    excite = variant("configs/identify/quanser_2dsfj_excitation.yaml", [("../plants/quanser_2dsfj.yaml", free)],
+                     "quanser_free_excitation.yaml")
+    os.makedirs(TMP_OUT, exist_ok=True)
+    run("simulate", excite, "-o", os.path.join(TMP_OUT, "free.csv"))
+    fits = []
+    for hold in ("true", "false"):
+        _, j = identify_run(QUANSER_ID, "--method", "inverse_dynamics", edits=[
+            ("../../out/quanser_2dsfj_", "../../out/free_"),
+            ("output_error:\n", "inverse_dynamics: {zero_order_hold: %s}\noutput_error:\n" % hold)])
+        fits.append([estimate(j, "motor%d.coulomb" % i) for i in (1, 2)])
+    held, ignored = fits
+    mn = lambda p: "%.2g +- %.2g" % (1e3 * p["estimate"], 1e3 * p["std_dev"])
+    significant = [abs(a["estimate"] - b["estimate"]) > a["std_dev"] + b["std_dev"] for a, b in zip(held, ignored)]
+    require(max(p["estimate"] for p in ignored) > max(p["estimate"] for p in held),
+            "ignoring the hold puts more Coulomb friction on the friction-free plant")
+    verdict = ("larger than the standard deviations" if all(significant) else
+               "within the standard deviations on this log" if not any(significant) else
+               "beyond the standard deviations on %s only" % " and ".join("motor %d" % (i + 1) for i, x in enumerate(significant) if x))
+    return ("* *The zero-order hold.* A logged `u_k` acts over `[t_k, t_k+1)`, so the central differences at\n"
+            "  `t_k` see `(u_k-1 + u_k) / 2`. On a log of the 2DSFJ without friction (the excitation run\n"
+            "  with `friction: {}`), ignoring this (`zero_order_hold: false`, meant for logs of continuous\n"
+            "  inputs) fitted Coulomb levels of %s and %s mN m to the motors, against %s and %s mN m\n"
+            "  with it: a difference %s." % (mn(ignored[0]), mn(ignored[1]), mn(held[0]), mn(held[1]), verdict))
+
+
+def output_error_studies():
+    """Output error on the 2DSFJ log: the smoothing velocity, and a start away from the inverse
+    dynamic estimate (three output-error fits, a minute or more: --with-tune only)."""
+    quanser_logs()
+    eps = "smoothing_velocity: 0.001"
+    lines = []
+    default = None
+    for value in ("0.01", "0.003", "0.001"):
+        _, j = identify_run(QUANSER_ID, edits=[(eps, "smoothing_velocity: " + value)])
+        b1, b2 = coulomb_bias(j)
+        lines.append("%s rad/s: %+.1f %% and %+.1f %%" % (value, b1, b2))
+        default = j
+    off = [("motor1: {coulomb: [0.0, 0.1], viscous: [0.0, 2.0],", "motor1: {coulomb: {initial: 0.01, bounds: [0.0, 0.1]}, viscous: {initial: 0.75, bounds: [0.0, 2.0]},"),
+           ("motor2: {coulomb: [0.0, 0.1], viscous: [0.0, 2.0],", "motor2: {coulomb: {initial: 0.005, bounds: [0.0, 0.1]}, viscous: {initial: 0.35, bounds: [0.0, 2.0]},"),
+           (eps, eps + "\n  start_from_inverse_dynamics: false")]
+    _, far = identify_run(QUANSER_ID, edits=off)
+    rel = max(abs(a["estimate"] - b["estimate"]) / max(abs(b["estimate"]), 1e-300)
+              for a, b in zip(far["parameters"], default["parameters"]) if b["estimate"] != 0)
+    digits = int(-math.log10(rel)) if rel > 0 else 15
+    return ("- Coulomb levels of the two motors against the plant the log was made with, by smoothing "
+            "velocity `eps`: %s (the smooth model creeps where the real one sticks).\n"
+            "- A start 2.5 times off (Coulomb levels and viscous damping at 2.5 times the plant's values, "
+            "`start_from_inverse_dynamics: false`) reaches the estimate of the inverse dynamic start to "
+            "%d digits, in %d iterations against %d (over every solve)."
+            % ("; ".join(lines), digits, far["iterations"], default["iterations"]))
+
+
+# Blocks whose text holds wall-clock times or that take minutes: regenerated with --with-tune
+# only, never checked.
+TIMED = {"tune-example", "search-study", "identify-output-error"}
+
+# Every block is a function of the document it is written into (the links it holds are relative to
+# that document); a block whose text is the same everywhere ignores the argument.
 BLOCKS = {
-    "tune-example": tune_example,
+    "tune-example": lambda doc: tune_example(),
     "designs": designs_table,
     "table": results_table,
-    "experiment1": experiment1_text,
-    "experiment2": experiment2_text,
-    "simulate-satlag-clamp": lambda: simulate_example("configs/paper/exp2_satlag.yaml", "clamp"),
-    "simulate-pid-clamp": lambda: clamp_table("configs/paper/exp2_pid.yaml"),
-    "verify-example": verify_example,
+    "experiment1": lambda doc: experiment1_text(),
+    "experiment2": lambda doc: experiment2_text(),
+    "simulate-satlag-clamp": lambda doc: simulate_example("configs/paper/exp2_satlag.yaml", "clamp"),
+    "simulate-pid-clamp": lambda doc: clamp_table("configs/paper/exp2_pid.yaml"),
+    "verify-example": lambda doc: verify_example(),
+    "integration-accuracy": lambda doc: integration_accuracy(),
+    "search-study": lambda doc: search_study(),
+    "identify-example": lambda doc: identify_example(),
+    "identify-output-error": lambda doc: output_error_studies(),
+    "identify-parallel-filter": lambda doc: parallel_filter_text(),
+    "identify-robust-loss": lambda doc: robust_loss_text(),
+    "identify-zero-order-hold": lambda doc: zero_order_hold_text(),
+    "identify-truth": lambda doc: identify_truth(),
+    "identify-2dsfj": lambda doc: identify_2dsfj(),
+    "identify-2dsfj-verify": lambda doc: identify_2dsfj_verify(),
 }
 
-FILES = ["README.md", "docs/results.md"]
+# Wall-clock times inside a checked block: --check compares the block with them masked, and a
+# rewrite keeps the old text when only they changed.
+MASKS = {"identify-example": re.compile(r"solved in [0-9.e+-]+ s")}
+
+# Blocks whose links depend on the document they are in.
+LINKED = {"table", "designs"}
+
+# README.md and every page of docs/: each generated block in any of them is rewritten (a block
+# may appear in several), and each is checked for its links.
+FILES = ["README.md"] + sorted(os.path.join("docs", f) for f in os.listdir(os.path.join(ROOT, "docs"))
+                               if f.endswith(".md"))
+
+
+README_MAX_LINES = 250
+LINK = re.compile(r"\[[^\]]*\]\(([^)\s]+)\)")
+# A repository file named in inline code (`src/verify.cpp`): it must exist. Folders and patterns
+# (`configs/paper`, `configs/gains/*.yaml`) are not checked.
+CODE_PATH = re.compile(r"`((?:include|src|tests|bench|scripts|configs|docs)/[A-Za-z0-9_./-]+\.[a-z]+)`")
+
+
+def prose(text):
+    """The lines of a Markdown text outside fenced code blocks, with their numbers."""
+    fenced = False
+    for number, line in enumerate(text.splitlines(), 1):
+        if line.lstrip().startswith("```"):
+            fenced = not fenced
+            continue
+        if not fenced:
+            yield number, line
+
+
+def anchors(text):
+    """GitHub's anchors of a Markdown text's headings: lower case, punctuation dropped, spaces
+    to hyphens, a repeated heading numbered -1, -2, ..."""
+    seen, out = {}, set()
+    for _, line in prose(text):
+        m = re.match(r"#{1,6} +(.*?) *#* *$", line)
+        if not m:
+            continue
+        slug = re.sub(r"[^\w\- ]", "", m.group(1).strip().lower()).replace(" ", "-")
+        n = seen.get(slug, 0)
+        seen[slug] = n + 1
+        out.add(slug if n == 0 else "%s-%d" % (slug, n))
+    return out
+
+
+def check_links():
+    """Every relative link of README.md and docs/*.md names an existing file (and, with #anchor,
+    a heading of it); every repository file named in inline code exists; README.md stays a
+    front door of at most README_MAX_LINES lines. Returns the problems, one line each."""
+    problems = []
+    for rel in FILES:
+        path = os.path.join(ROOT, rel)
+        text = open(path).read()
+        if rel == "README.md" and len(text.splitlines()) > README_MAX_LINES:
+            problems.append("README.md: %d lines, at most %d (move reference text to docs/)"
+                            % (len(text.splitlines()), README_MAX_LINES))
+        for number, line in prose(text):
+            for target in LINK.findall(line):
+                if re.match(r"[a-z]+:", target):
+                    continue  # http:, https:, mailto:
+                file_part, _, anchor = target.partition("#")
+                dest = os.path.normpath(os.path.join(os.path.dirname(path), file_part)) if file_part else path
+                if not os.path.exists(dest):
+                    problems.append("%s:%d: link to %s: no such file" % (rel, number, target))
+                elif anchor and dest.endswith(".md") and anchor not in anchors(open(dest).read()):
+                    problems.append("%s:%d: link to %s: no heading with anchor #%s in %s"
+                                    % (rel, number, target, anchor, os.path.relpath(dest, ROOT)))
+            for named in CODE_PATH.findall(line):
+                if "*" not in named and not os.path.exists(os.path.join(ROOT, named)):
+                    problems.append("%s:%d: `%s`: no such file in the repository" % (rel, number, named))
+    return problems
 
 
 def main():
@@ -284,9 +723,10 @@ def main():
     ap.add_argument("--check", action="store_true", help="exit 1 when a generated block is out of date")
     ap.add_argument("--pbtune", default=PBTUNE, help="the pbtune binary (default build/pbtune)")
     ap.add_argument("--with-tune", action="store_true",
-                    help="also rerun the worked example's tune (about a minute; its times vary)")
+                    help="also rerun the worked example's tune (about a minute; its times vary) and the "
+                         "search study of docs/tune.md (ten tunes, several minutes)")
     args = ap.parse_args()
-    PBTUNE = args.pbtune
+    PBTUNE = os.path.abspath(args.pbtune)
     cache = {}
     stale = []
     for rel in FILES:
@@ -298,19 +738,30 @@ def main():
                 sys.exit("results.py: %s names an unknown block '%s'" % (rel, name))
             if name in TIMED and (args.check or not args.with_tune):
                 continue
-            if name not in cache:
-                cache[name] = BLOCKS[name]()
-            pattern = re.compile(r"(<!-- results:%s -->\n).*?(<!-- /results:%s -->)" % (name, name), re.S)
-            new = pattern.sub(lambda m: m.group(1) + cache[name] + "\n" + m.group(2), new)
+            key = (name, rel) if name in LINKED else name
+            if key not in cache:
+                cache[key] = BLOCKS[name](rel)
+            pattern = re.compile(r"(<!-- results:%s -->\n)(.*?)(<!-- /results:%s -->)" % (name, name), re.S)
+            mask = MASKS.get(name)
+
+            def replace(m):
+                old, fresh = m.group(2), cache[key] + "\n"
+                if mask and mask.sub("", old) == mask.sub("", fresh):
+                    fresh = old  # only the wall-clock time differs
+                return m.group(1) + fresh + m.group(3)
+            new = pattern.sub(replace, new)
         if new != text:
             stale.append(rel)
             if not args.check:
                 with open(path + ".tmp", "w") as f:
                     f.write(new)
                 os.replace(path + ".tmp", path)
+    problems = check_links()
+    if problems:
+        sys.exit("results.py: %d problem(s) in the docs' links and paths:\n  %s" % (len(problems), "\n  ".join(problems)))
     if args.check and stale:
         sys.exit("results.py: out of date (run python3 scripts/results.py): " + ", ".join(stale))
-    print("results.py: %s %s" % ("checked" if args.check else "wrote", ", ".join(FILES)))
+    print("results.py: %s %s; links and paths checked" % ("checked" if args.check else "wrote", ", ".join(FILES)))
 
 
 if __name__ == "__main__":
