@@ -37,26 +37,26 @@ target_compile_options(pbtune_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshad
                                                  -Wno-sign-conversion)
 
 add_library(pbtune
-  src/plant.cpp
-  src/controller.cpp
-  src/simulator.cpp
-  src/metrics.cpp
-  src/yaml_reader.cpp
-  src/config.cpp
-  src/output.cpp
-  src/verify.cpp
-  src/verify_output.cpp
-  src/tune_spec.cpp
-  src/cost.cpp
-  src/tuner.cpp
-  src/tune_output.cpp
-  src/filter.cpp
-  src/log_reader.cpp
-  src/identify.cpp
-  src/identify_config.cpp
-  src/identify_output.cpp
-  src/export.cpp
-  src/files.cpp
+  src/model/plant.cpp
+  src/control/controller.cpp
+  src/sim/simulator.cpp
+  src/sim/metrics.cpp
+  src/io/yaml_reader.cpp
+  src/io/config.cpp
+  src/io/output.cpp
+  src/verify/verify.cpp
+  src/io/verify_output.cpp
+  src/io/tune_spec_loader.cpp
+  src/tune/cost.cpp
+  src/tune/tuner.cpp
+  src/io/tune_output.cpp
+  src/identify/filter.cpp
+  src/io/log_reader.cpp
+  src/identify/identify.cpp
+  src/io/identify_config.cpp
+  src/io/identify_output.cpp
+  src/export/export.cpp
+  src/io/files.cpp
 )
 add_library(pbtune::pbtune ALIAS pbtune)
 target_include_directories(pbtune PUBLIC

@@ -5,7 +5,7 @@
 #include <iostream>
 #include <string>
 
-#include "pbtune/export.hpp"
+#include "pbtune/export/export.hpp"
 
 namespace {
 

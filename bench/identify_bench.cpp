@@ -9,10 +9,10 @@
 #include <fstream>
 #include <string>
 
-#include "pbtune/config.hpp"
-#include "pbtune/identify.hpp"
-#include "pbtune/output.hpp"
-#include "pbtune/simulator.hpp"
+#include "pbtune/io/config.hpp"
+#include "pbtune/identify/identify.hpp"
+#include "pbtune/io/output.hpp"
+#include "pbtune/sim/simulator.hpp"
 
 namespace {
 

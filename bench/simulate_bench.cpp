@@ -5,9 +5,9 @@
 // (no H_d, only the cost's metrics).
 #include <benchmark/benchmark.h>
 
-#include "pbtune/config.hpp"
-#include "pbtune/metrics.hpp"
-#include "pbtune/simulator.hpp"
+#include "pbtune/io/config.hpp"
+#include "pbtune/sim/metrics.hpp"
+#include "pbtune/sim/simulator.hpp"
 
 namespace {
 

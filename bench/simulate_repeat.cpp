@@ -6,9 +6,9 @@
 #include <cstdlib>
 #include <string>
 
-#include "pbtune/config.hpp"
-#include "pbtune/metrics.hpp"
-#include "pbtune/simulator.hpp"
+#include "pbtune/io/config.hpp"
+#include "pbtune/sim/metrics.hpp"
+#include "pbtune/sim/simulator.hpp"
 
 int main(int argc, char** argv) {
   if (argc < 4) {

@@ -5,7 +5,7 @@
 // (the spec's scenarios repeated `copies` times) and of threads.
 #include <benchmark/benchmark.h>
 
-#include "pbtune/tuner.hpp"
+#include "pbtune/tune/tuner.hpp"
 
 namespace {
 

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "pbtune/config.hpp"
+#include "pbtune/io/config.hpp"
 #include "test_util.hpp"
 
 namespace pbtune {

@@ -1,7 +1,7 @@
 // Loading of YAML files: every validation rule fires, and its one-line message names the file,
 // the line and column, the key path and what was expected. Shipped configs all load.
 // A rule about a whole mapping points at the mapping's first key (yaml-cpp's mark for it).
-#include "pbtune/config.hpp"
+#include "pbtune/io/config.hpp"
 
 #include <gtest/gtest.h>
 

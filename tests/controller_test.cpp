@@ -1,6 +1,6 @@
 // Controllers: the maps (24) <-> (29), the frequency response (24), the storage function and
 // law (10)-(11), the bound (32), the linearisation (34), the exact sampled update, validation.
-#include "pbtune/controller.hpp"
+#include "pbtune/control/controller.hpp"
 
 #include <gtest/gtest.h>
 

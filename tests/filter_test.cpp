@@ -1,5 +1,5 @@
 // The Butterworth design against its closed form, zero-phase filtering, central differences.
-#include "pbtune/filter.hpp"
+#include "pbtune/identify/filter.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 // motor friction under the lag compensator, a single axis under a PD loop) with encoder
 // quantisation and input noise; agreement with ordinary least squares; rank deficiency; every
 // validation rule of logs and configs; the plant file round trip.
-#include "pbtune/identify.hpp"
+#include "pbtune/identify/identify.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,10 +13,10 @@
 #include <random>
 #include <regex>
 
-#include "pbtune/config.hpp"
+#include "pbtune/io/config.hpp"
 #include "pbtune/error.hpp"
-#include "pbtune/output.hpp"
-#include "pbtune/simulator.hpp"
+#include "pbtune/io/output.hpp"
+#include "pbtune/sim/simulator.hpp"
 #include "test_util.hpp"
 
 namespace pbtune {

@@ -1,5 +1,5 @@
 // Metrics against closed forms on synthetic trajectories.
-#include "pbtune/metrics.hpp"
+#include "pbtune/sim/metrics.hpp"
 
 #include <gtest/gtest.h>
 

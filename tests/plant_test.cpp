@@ -1,7 +1,7 @@
 // Plant dynamics: energy balance (the Coriolis term is consistent with M), equilibria (5),
 // ceres::Jet derivatives of the templated dynamics against finite differences, and the fused 2DSFJ
 // kernel against the generic one.
-#include "pbtune/plant.hpp"
+#include "pbtune/model/plant.hpp"
 
 #include <ceres/jet.h>
 #include <gtest/gtest.h>

@@ -15,12 +15,12 @@
 #include <thread>
 
 #include "fuzz/fuzz_common.hpp"
-#include "pbtune/config.hpp"
-#include "pbtune/cost.hpp"
-#include "pbtune/files.hpp"
-#include "pbtune/identify.hpp"
-#include "pbtune/output.hpp"
-#include "pbtune/tuner.hpp"
+#include "pbtune/io/config.hpp"
+#include "pbtune/tune/cost.hpp"
+#include "pbtune/io/files.hpp"
+#include "pbtune/identify/identify.hpp"
+#include "pbtune/io/output.hpp"
+#include "pbtune/tune/tuner.hpp"
 #include "test_util.hpp"
 
 namespace pbtune {

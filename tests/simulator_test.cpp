@@ -1,14 +1,14 @@
 // Closed-loop simulation: accuracy against a tight-tolerance reference, Theorem 1's energy
 // decrease, the fixed point, the bound (32), sticking, Experiment 2, sampling and divergence.
-#include "pbtune/simulator.hpp"
+#include "pbtune/sim/simulator.hpp"
 
 #include <gtest/gtest.h>
 
 #include <random>
 #include <sstream>
 
-#include "pbtune/config.hpp"
-#include "pbtune/metrics.hpp"
+#include "pbtune/io/config.hpp"
+#include "pbtune/sim/metrics.hpp"
 #include "test_util.hpp"
 
 namespace pbtune {

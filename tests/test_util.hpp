@@ -9,7 +9,7 @@
 #include <string>
 
 #include "pbtune/error.hpp"
-#include "pbtune/plant.hpp"
+#include "pbtune/model/plant.hpp"
 
 namespace pbtune::test {
 

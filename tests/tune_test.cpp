@@ -1,7 +1,7 @@
 // Tuning: the search against a dense grid on a reduced problem, reproducibility across thread
 // counts, feasibility of what is returned, infeasible specs, requirements, spec validation,
 // and the shipped specs against the paper's designs.
-#include "pbtune/tuner.hpp"
+#include "pbtune/tune/tuner.hpp"
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -12,9 +12,9 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "pbtune/config.hpp"
-#include "pbtune/output.hpp"
-#include "pbtune/verify.hpp"
+#include "pbtune/io/config.hpp"
+#include "pbtune/io/output.hpp"
+#include "pbtune/verify/verify.hpp"
 #include "test_util.hpp"
 
 namespace pbtune {

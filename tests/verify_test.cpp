@@ -1,6 +1,6 @@
 // pbtune verify: every check just inside (passes) and just outside (fails) its boundary, the
 // messages, JUnit XML parsed back, and the shipped files' expected outcomes.
-#include "pbtune/verify.hpp"
+#include "pbtune/verify/verify.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,8 +14,8 @@
 #include <set>
 #include <sstream>
 
-#include "pbtune/config.hpp"
-#include "pbtune/output.hpp"
+#include "pbtune/io/config.hpp"
+#include "pbtune/io/output.hpp"
 #include "test_util.hpp"
 
 namespace pbtune {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <string>
 
-#include "pbtune/simulator.hpp"
+#include "pbtune/sim/simulator.hpp"
 
 namespace pbtune::cli {
 

@@ -4,10 +4,10 @@
 #include <set>
 
 #include "commands.hpp"
-#include "pbtune/config.hpp"
+#include "pbtune/io/config.hpp"
 #include "pbtune/error.hpp"
-#include "pbtune/export.hpp"
-#include "pbtune/output.hpp"
+#include "pbtune/export/export.hpp"
+#include "pbtune/io/output.hpp"
 
 namespace pbtune::cli {
 namespace {

@@ -5,11 +5,11 @@
 
 #include "cli_util.hpp"
 #include "commands.hpp"
-#include "pbtune/files.hpp"
-#include "pbtune/config.hpp"
+#include "pbtune/io/files.hpp"
+#include "pbtune/io/config.hpp"
 #include "pbtune/error.hpp"
-#include "pbtune/identify.hpp"
-#include "pbtune/output.hpp"
+#include "pbtune/identify/identify.hpp"
+#include "pbtune/io/output.hpp"
 
 namespace pbtune::cli {
 namespace {

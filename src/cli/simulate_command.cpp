@@ -5,9 +5,9 @@
 
 #include "cli_util.hpp"
 #include "commands.hpp"
-#include "pbtune/files.hpp"
-#include "pbtune/config.hpp"
-#include "pbtune/output.hpp"
+#include "pbtune/io/files.hpp"
+#include "pbtune/io/config.hpp"
+#include "pbtune/io/output.hpp"
 
 namespace pbtune::cli {
 namespace {

@@ -16,11 +16,11 @@
 
 #include "cli_util.hpp"
 #include "commands.hpp"
-#include "pbtune/files.hpp"
-#include "pbtune/config.hpp"
+#include "pbtune/io/files.hpp"
+#include "pbtune/io/config.hpp"
 #include "pbtune/error.hpp"
-#include "pbtune/output.hpp"
-#include "pbtune/tuner.hpp"
+#include "pbtune/io/output.hpp"
+#include "pbtune/tune/tuner.hpp"
 
 namespace pbtune::cli {
 namespace {

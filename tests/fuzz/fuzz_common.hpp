@@ -12,10 +12,10 @@
 #include <stdexcept>
 #include <string>
 
-#include "pbtune/config.hpp"
+#include "pbtune/io/config.hpp"
 #include "pbtune/error.hpp"
-#include "pbtune/identify.hpp"
-#include "pbtune/tune_spec.hpp"
+#include "pbtune/identify/identify.hpp"
+#include "pbtune/tune/tune_spec.hpp"
 
 namespace pbtune::fuzz {
 

@@ -1,0 +1,267 @@
+// Identification of plant parameters (friction first) from logged positions and inputs.
+//
+// Two methods, both Ceres least-squares problems in the free parameters theta:
+//
+// * Inverse dynamics (kInverseDynamics). Every position is low-pass filtered forward and
+//   backward (zero phase, LowPass), velocity and acceleration follow by central differences;
+//   the inputs pass through the same filter ("parallel filtering"), then every `decimation`-th
+//   sample is kept. For every coordinate c with a free parameter and every sample with
+//   |qdot_c| >= min_speed (sticking samples obey no sliding law), the residual is
+//     r_c = [M(q) qddot + h(q, qdot) + grad V(q) + D qdot]_c + f_c(qdot_c) - [G u]_c,
+//     f_c = offset_c + sign(qdot_c) (F_c + (F_s - F_c) exp(-(qdot_c / v_s)^2)),
+//   its terms filtered like the inputs (PreparedLog), and u_k taken as held over [t_k, t_k+1)
+//   (InverseDynamicsOptions::zero_order_hold). Samples within Trim() of either end (filter edges) are left out. For a model linear in
+//   theta (inertia, viscous, Coulomb, offset) this is ordinary least squares.
+//
+// * Output error (kOutputError), multiple shooting. The log is cut into segments of
+//   `segment_duration`; each segment has its own initial state (q, qdot) as extra unknowns,
+//   started from the filtered data. The plant is simulated over each segment (RK4, `substeps`
+//   per sample, the logged input held between samples) and the residual is
+//   q_measured - q_simulated at every sample. Dry friction is made smooth for the gradients:
+//     f = offset + tanh(qdot / smoothing_velocity) (F_c + (F_s - F_c) exp(-(qdot / v_s)^2)).
+//   Derivatives: ceres::Jet through the templated dynamics (plant.hpp).
+//
+// Both: a first solve gives every residual group (one per coordinate) its RMS; the final solve
+// weights each group by 1 / RMS, so the weighted residuals have unit variance. The parameter
+// covariance is ceres::Covariance of the final problem times s^2 = sum r_w^2 / (N - p) and times
+// the residuals' integrated autocorrelation time tau = 1 + 2 sum_k rho_k (summed while rho_k > 0;
+// the largest over the coordinates): N correlated residuals inform like N / tau independent ones.
+// Identifiability: on the Jacobian with every column scaled by its parameter's scale
+// (|initial value|, else half its bound width, else 1), the information matrix of theta (the
+// segments' initial states eliminated) is decomposed; the condition number is the ratio of its
+// extreme eigenvalues and the relative standard deviation of its weakest direction is
+// s / sqrt(lambda_min). Either above its limit is a rank-deficient problem: Identify throws
+// NumericalError naming the parameters of that direction.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "pbtune/model/plant.hpp"
+
+namespace pbtune {
+
+enum class IdMethod { kInverseDynamics, kOutputError };
+const char* ToString(IdMethod method);
+
+struct FreeParameter {
+  ParameterId id;
+  double initial{0.0};  // the parameter's unit (Plant::ParameterUnit)
+  double lower{-1e300}, upper{1e300};
+  double Scale() const;  // |initial|, else (upper - lower) / 2 when finite, else 1
+};
+
+// One column of a log: its header name and the factor that takes it to SI.
+struct Column {
+  std::string name;
+  double scale{1.0};
+};
+
+struct LogSpec {
+  std::string file;
+  Column time;                    // to s
+  std::vector<Column> positions;  // n, to rad (m)
+  std::vector<Column> inputs;     // m, to N m (N)
+};
+
+// A log in SI, uniformly sampled.
+struct LogData {
+  std::string file;
+  int n{0}, m{0};
+  std::vector<double> t;  // s
+  std::vector<double> q;  // n per sample
+  std::vector<double> u;  // m per sample
+  double dt{0.0};         // s, median sample interval
+  std::size_t size() const { return t.size(); }
+};
+
+// Reads a CSV log: '#' comment lines and blank lines before a header row of column names, then
+// one comma-separated row per sample, any column order, extra columns ignored. Rows are counted
+// as lines of the file from 1. Throws InputError ("<file>: row 12: column 'u1': ...") for a
+// missing column, a field that is not a finite number, a short row, a time that does not
+// increase, an interval more than 25% away from the median one, or fewer than 3 samples.
+LogData ReadLog(const LogSpec& spec, const Plant& plant);
+// The same from the file's content `text` (spec.file names it in messages); a leading UTF-8
+// byte-order mark is accepted.
+LogData ReadLogText(std::string text, const LogSpec& spec, const Plant& plant);
+
+struct InverseDynamicsOptions {
+  double cutoff{0.0};      // Hz, 0 = default: sample rate / 100 (10 Hz at 1 kHz)
+  int order{4};            // Butterworth order of each pass
+  // Keep every k-th filtered sample; 0 = default: floor(sample rate / (4 cut-off)), 25 at the
+  // defaults, so that the kept residuals are nearly uncorrelated and the covariance is honest.
+  int decimation{0};
+  bool filter_inputs{true};
+  // The logged u_k is held over [t_k, t_k+1) (a digital controller; pbtune simulate's logs): the
+  // central differences at t_k then see the input of t_k - dt/2, which is what is used.
+  bool zero_order_hold{true};
+  // rad/s (m/s); < 0 = default: the larger of 2% of the log's max |qdot_c| and 2 pi f_c times the
+  // encoder resolution (slower, the encoder moves less than a count per filter time constant).
+  double min_speed{-1.0};
+  std::string loss{"none"};  // none, huber, cauchy, soft_l1 (on the weighted residual)
+  double loss_scale{3.0};    // in units of the residual's RMS (the weighting makes it 1)
+
+  double CutoffFor(double sample_rate) const { return cutoff > 0.0 ? cutoff : sample_rate / 100.0; }
+  int DecimationFor(double sample_rate) const {
+    if (decimation > 0) return decimation;
+    // The relative 1e-9 keeps a rate computed as 1 / dt (999.99999999 Hz for 1 ms) on its integer.
+    return std::max(1, static_cast<int>(std::floor(sample_rate / (4.0 * CutoffFor(sample_rate)) * (1.0 + 1e-9))));
+  }
+};
+
+struct OutputErrorOptions {
+  double segment_duration{1.0};      // s
+  double smoothing_velocity{0.001};  // rad/s (m/s): tanh regularisation of sign(qdot)
+  // RK4 steps per sample interval; 0 = default: the fewest with h F_s / (eps M_ii) <= 1 on every
+  // coordinate (the smooth friction's slope F_s / eps acts like a stiff damper; RK4 needs
+  // h lambda < 2.78), F_s the larger of the nominal and initial breakaway and Coulomb levels.
+  int substeps{0};
+  // Start from the inverse dynamic estimate (output error has local minima far from the truth);
+  // false, or when that estimate fails, from the config's initial values.
+  bool start_from_inverse_dynamics{true};
+};
+
+struct IdentifiabilityOptions {
+  double max_condition{1e8};     // of the scaled information matrix
+  double max_relative_std{1.0};  // of its weakest direction
+};
+
+struct IdentifyConfig {
+  std::string path;
+  std::string plant_path;
+  Plant plant;  // nominal
+  IdMethod method{IdMethod::kInverseDynamics};
+  std::vector<FreeParameter> free;
+  std::vector<LogSpec> estimation, validation;
+  InverseDynamicsOptions inverse_dynamics;
+  OutputErrorOptions output_error;
+  IdentifiabilityOptions identifiability;
+  int max_iterations{100};  // per solve
+  // A solve that stops without converging (max_iterations reached, Ceres' NO_CONVERGENCE) is a
+  // warning in the report; with this set it is a NumericalError (exit 3) instead.
+  bool require_convergence{false};
+  // s, >= 0: the force that acts at t is the logged input of t - input_delay (a controller's
+  // computation and transport delay); the logs' inputs are shifted by it before either method
+  // (linear interpolation between samples, the first logged value before the log starts).
+  double input_delay{0.0};
+  // Bound on the work of one residual evaluation: output error's RK4 steps over every log
+  // (samples x substeps); more is an InputError that names this limit (CLI: --max-steps).
+  double max_steps{2e8};
+};
+// Loads an identify config (schema in README.md); InputError naming file, line and key.
+IdentifyConfig LoadIdentifyConfig(const std::string& path);
+
+// A log prepared for the inverse dynamic model: filtered positions, their derivatives and the
+// (filtered) inputs, decimated; `first`..`last` (inclusive) are the samples away from the edges.
+//
+// Parallel filtering of the friction (when the inputs are filtered): u_f = filter(... + f(qdot)),
+// so the friction terms are filtered too, with the filtered velocity's sign as the best estimate
+// of the true one: sgn_c = filter(sign(qdot_c)), dip_c = filter(sign(qdot_c) exp(-(qdot_c/v_s)^2))
+// with the nominal Stribeck velocity v_s, and f_c = offset + F_c sgn_c + (F_s - F_c) dip_c. Linear
+// in the friction levels; when v_s itself is free the unfiltered law is used instead.
+struct PreparedLog {
+  int n{0}, m{0};
+  double dt{0.0};      // s, after decimation
+  double raw_dt{0.0};  // s, the log's
+  std::vector<double> t, q, v, a, u;  // per sample: n, n, n, m entries
+  std::vector<double> sgn, dip;       // per sample: n entries (filtered friction regressors)
+  bool filtered_friction{false};
+  std::size_t first{0}, last{0};
+  std::size_t size() const { return t.size(); }
+};
+PreparedLog PrepareLog(const LogData& log, const InverseDynamicsOptions& options, const Plant& plant);
+// Samples dropped at each end: two periods of the cut-off, ceil(2 f_s / f_c).
+std::size_t Trim(const LogData& log, const InverseDynamicsOptions& options);
+// The minimum speed of coordinate c on a prepared log (InverseDynamicsOptions::min_speed resolved).
+double MinSpeed(const PreparedLog& log, int c, const InverseDynamicsOptions& options, const Plant& plant);
+
+struct LogFit {
+  std::string file;
+  bool validation{false};
+  std::string quantity;        // "force" (inverse dynamics) or "position" (output error)
+  std::string unit;
+  std::size_t residuals{0};
+  double relative_error{0.0};  // %, 100 ||e|| / ||y||
+  double rms{0.0};             // the quantity's unit
+};
+
+// A fit whose relative error 100 ||e|| / ||y|| exceeds this (%) adds a note to the result.
+constexpr double kPoorFitPercent = 30.0;
+
+// One Ceres solve of an identification: the inverse dynamic start of output error, the first
+// (equal weights) and the final (weighted) pass.
+struct SolveRecord {
+  std::string stage;
+  int iterations{0};        // Ceres' steps (successful and unsuccessful)
+  bool converged{false};    // Ceres' CONVERGENCE (a tolerance reached)
+  std::string termination;  // Ceres' message
+};
+
+// The settings resolved on one log (defaults turned into the values used).
+struct LogSettings {
+  std::string file;
+  bool validation{false};
+  std::size_t samples{0};
+  double sample_rate{0.0};      // Hz
+  double cutoff{0.0};           // Hz, the zero-phase low-pass (inverse dynamics; output error's segment starts)
+  int order{0};
+  int decimation{1};            // inverse dynamics; 1 for output error
+  std::size_t edge_samples{0};  // raw samples dropped at each end (inverse dynamics), 0 for output error
+  std::vector<int> rows;           // coordinates whose equations are fitted (inverse dynamics)
+  std::vector<double> min_speed;   // per row, the velocity unit
+  std::vector<std::size_t> sliding;  // per row: residuals kept (away from the edges, decimated, |qdot| >= min_speed)
+  std::size_t segments{0};         // output error
+  int substeps{0};                 // output error, RK4 steps per sample
+  std::size_t residuals{0};
+};
+
+struct IdentifyResult {
+  IdMethod method{IdMethod::kInverseDynamics};
+  Plant plant;  // nominal with the estimates and their standard deviations (plant.uncertainty)
+  std::vector<FreeParameter> free;
+  std::vector<double> estimate, std_dev;  // per free parameter, its unit
+  Eigen::MatrixXd correlation;             // p x p
+  double condition{0.0};
+  double sigma2{0.0};  // s^2 of the weighted residuals
+  double correlation_time{1.0};  // tau, samples: the covariance is s^2 tau (J^T J)^-1
+  std::size_t residuals{0};
+  int iterations{0};        // over every solve
+  std::string termination;  // Ceres' message of the final solve
+  std::vector<SolveRecord> solves;
+  bool converged{true};               // every solve converged
+  std::vector<std::string> warnings;  // a solve that did not converge
+  std::vector<LogSettings> settings;  // per estimation log, then per validation log
+  bool fitted{true};  // false: Validate (a given plant's figures, no fit)
+  std::vector<LogFit> fits;
+  std::vector<std::string> notes;  // e.g. an estimate at its bound, a poor fit
+};
+
+// The log with its inputs shifted by `delay` s (IdentifyConfig::input_delay).
+LogData DelayInputs(const LogData& log, double delay);
+
+// Runs the configured method. Throws InputError for logs that do not fit the config (too few
+// samples for the free parameters) and NumericalError for a rank-deficient problem, a failed
+// solve or covariance, naming the parameters involved.
+IdentifyResult Identify(const IdentifyConfig& config, const std::vector<LogData>& estimation,
+                        const std::vector<LogData>& validation);
+
+// The figures of a given plant on the config's logs, without fitting: the input (force) error
+// for inverse dynamics, the position error of the simulation from each segment's filtered
+// initial state for output error; the same settings as Identify. The estimates are the plant's
+// values of the free parameters, the standard deviations its standard_deviation section's (0
+// where it has none). Throws InputError when the plant does not have the config's coordinates.
+IdentifyResult Validate(const IdentifyConfig& config, const Plant& plant, const std::vector<LogData>& estimation,
+                        const std::vector<LogData>& validation);
+
+// The model with the free parameters set to theta (the plant's values elsewhere).
+template <typename T>
+PlantParams<T> WithParameters(const PlantParams<double>& nominal,
+                              const std::vector<FreeParameter>& free, const T* theta) {
+  PlantParams<T> p = nominal.template Cast<T>();
+  for (std::size_t j = 0; j < free.size(); ++j) ParameterOf(p, free[j].id) = theta[j];
+  return p;
+}
+
+}  // namespace pbtune

@@ -1,0 +1,426 @@
+// Mechanical port-Hamiltonian plants (paper eq. (1)-(4); spec section 1).
+//
+//   qdot = M(q)^{-1} p,   pdot = -grad_q H - D qdot + G u + tau_ext - f_friction,
+//   H(q, p) = 1/2 p^T M(q)^{-1} p + V(q),   G = [0_{l x m}; I_m],  l = n - m.
+//
+// Coordinates are ordered unactuated first, actuated last. The simulator integrates the
+// equivalent Lagrangian form in (q, qdot):
+//
+//   M(q) qddot + h(q, qdot) = -grad V(q) - D qdot + G u + tau_ext - f_friction,
+//   h_i = sum_jk (dM_ij/dq_k - 1/2 dM_jk/dq_i) qdot_j qdot_k     (Coriolis/centrifugal),
+//
+// so p = M(q) qdot and the energy is the same function. Families:
+//
+// * Quanser 2-DoF serial flexible joint (Section IV, Table I), n = 4, m = 2,
+//   q = (link1, link2, motor1, motor2), horizontal plane:
+//     M = blkdiag([[a1 + a2 + 2 b cos q_u2, a2 + b cos q_u2], [a2 + b cos q_u2, a2]], I_1, I_2)
+//     V = 1/2 (q_u - q_a)^T K_s (q_u - q_a)
+// * Single axis, n = m = 1, revolute (rad, N m, kg m^2) or prismatic (m, N, kg):
+//     M = inertia,  V = -load_force q  (a constant load force, e.g. gravity on a vertical axis).
+//
+// The dynamics below are written once, templated on the scalar, so they run with double
+// (simulation, tuning) and with ceres::Jet (identification). Parameters that can be identified
+// are of type T; structure (family, sizes) is plain.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "pbtune/model/friction.hpp"
+
+namespace pbtune {
+
+constexpr int kMaxDof = 4;
+template <typename T>
+using VecN = Eigen::Matrix<T, Eigen::Dynamic, 1, 0, kMaxDof, 1>;
+template <typename T>
+using MatN = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxDof, kMaxDof>;
+using Vec = VecN<double>;
+using Mat = MatN<double>;
+
+enum class PlantFamily { kQuanser2Dsfj, kSingleAxis };
+enum class JointKind { kRevolute, kPrismatic };
+
+// Physical parameters. Only the fields of `family` are used.
+template <typename T>
+struct PlantParams {
+  PlantFamily family{PlantFamily::kQuanser2Dsfj};
+  // Quanser 2DSFJ (Table I).
+  T a1{0.068};                          // kg m^2
+  T a2{0.013};                          // kg m^2
+  T b{0.018};                           // kg m^2
+  std::array<T, 2> motor_inertia{T(0.042), T(0.0070)};  // I_1, I_2, kg m^2
+  std::array<T, 2> spring{T(9.4), T(4.2)};              // K_s1, K_s2, N m/rad
+  // Single axis.
+  JointKind joint{JointKind::kRevolute};
+  T inertia{1.0};     // kg m^2 (revolute) or kg (prismatic)
+  T load_force{0.0};  // N m (revolute) or N (prismatic), constant, positive along +q
+  // Both: viscous damping D (n x n, symmetric), N m s/rad (N s/m), and dry friction per coordinate.
+  MatN<T> damping;
+  std::vector<DryFriction<T>> friction;
+
+  int n() const { return family == PlantFamily::kQuanser2Dsfj ? 4 : 1; }
+  int m() const { return family == PlantFamily::kQuanser2Dsfj ? 2 : 1; }
+
+  template <typename U>
+  PlantParams<U> Cast() const {
+    PlantParams<U> o;
+    o.family = family;
+    o.a1 = U(a1), o.a2 = U(a2), o.b = U(b);
+    for (int i = 0; i < 2; ++i) o.motor_inertia[i] = U(motor_inertia[i]), o.spring[i] = U(spring[i]);
+    o.joint = joint;
+    o.inertia = U(inertia), o.load_force = U(load_force);
+    o.damping = damping.template cast<U>();
+    for (const auto& f : friction) o.friction.push_back(f.template Cast<U>());
+    return o;
+  }
+};
+
+// ---- Templated dynamics -------------------------------------------------------------------
+// Kernels write into caller-owned arrays (no allocation: they sit on the simulator's hot path);
+// the VecN versions below wrap them.
+
+// The one kernel of the dynamics: M(q) (row-major n x n) and
+//   F = tau - h(q, qdot) - grad V(q) - D qdot,
+// every force of the Lagrangian form but inertia. Everything else below is built on it.
+template <typename T>
+void DynamicsInto(const PlantParams<T>& p, const T* q, const T* v, const T* tau, T* M, T* F) {
+  using std::cos;
+  using std::sin;
+  const int n = p.n();
+  for (int i = 0; i < n; ++i) {
+    T dv(0.0);
+    for (int j = 0; j < n; ++j) dv += p.damping(i, j) * v[j];
+    F[i] = tau[i] - dv;
+  }
+  for (int i = 0; i < n * n; ++i) M[i] = T(0.0);
+  if (p.family == PlantFamily::kQuanser2Dsfj) {
+    const T c = cos(q[1]), s = sin(q[1]);
+    M[0] = p.a1 + p.a2 + T(2.0) * p.b * c;
+    M[1] = M[4] = p.a2 + p.b * c;
+    M[5] = p.a2;
+    M[10] = p.motor_inertia[0];
+    M[15] = p.motor_inertia[1];
+    const T bs = p.b * s;
+    const T f0 = p.spring[0] * (q[0] - q[2]), f1 = p.spring[1] * (q[1] - q[3]);
+    F[0] += bs * (T(2.0) * v[0] * v[1] + v[1] * v[1]) - f0;  // -h_0 - dV/dq_u1
+    F[1] += -bs * v[0] * v[0] - f1;                           // -h_1 - dV/dq_u2
+    F[2] += f0;
+    F[3] += f1;
+  } else {
+    M[0] = p.inertia;
+    F[0] += p.load_force;
+  }
+}
+
+template <typename T>
+void MassMatrixInto(const PlantParams<T>& p, const T* q, T* M) {
+  T zero[kMaxDof] = {T(0.0), T(0.0), T(0.0), T(0.0)}, F[kMaxDof];
+  DynamicsInto(p, q, zero, zero, M, F);
+}
+
+template <typename T>
+void NetForceInto(const PlantParams<T>& p, const T* q, const T* v, const T* tau, T* F) {
+  T M[kMaxDof * kMaxDof];
+  DynamicsInto(p, q, v, tau, M, F);
+}
+
+// H = 1/2 qdot^T M(q) qdot + V(q), J.
+template <typename T>
+T EnergyOf(const PlantParams<T>& p, const T* q, const T* v) {
+  T M[kMaxDof * kMaxDof];
+  MassMatrixInto(p, q, M);
+  const int n = p.n();
+  T kinetic(0.0);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) kinetic += T(0.5) * v[i] * M[i * n + j] * v[j];
+  if (p.family == PlantFamily::kQuanser2Dsfj) {
+    const T d0 = q[0] - q[2], d1 = q[1] - q[3];
+    return kinetic + T(0.5) * (p.spring[0] * d0 * d0 + p.spring[1] * d1 * d1);
+  }
+  return kinetic - p.load_force * q[0];
+}
+
+template <typename T>
+MatN<T> MassMatrix(const PlantParams<T>& p, const VecN<T>& q) {
+  MatN<T> M(p.n(), p.n());
+  T buf[kMaxDof * kMaxDof];
+  MassMatrixInto(p, q.data(), buf);
+  for (int i = 0; i < p.n(); ++i)
+    for (int j = 0; j < p.n(); ++j) M(i, j) = buf[i * p.n() + j];
+  return M;
+}
+
+template <typename T>
+VecN<T> NetForce(const PlantParams<T>& p, const VecN<T>& q, const VecN<T>& v, const VecN<T>& tau) {
+  VecN<T> F(p.n());
+  NetForceInto(p, q.data(), v.data(), tau.data(), F.data());
+  return F;
+}
+
+template <typename T>
+T PotentialEnergy(const PlantParams<T>& p, const VecN<T>& q) {
+  const VecN<T> zero = VecN<T>::Zero(p.n());
+  return EnergyOf(p, q.data(), zero.data());
+}
+
+// grad V(q) = NetForce at rest with no input, negated.
+template <typename T>
+VecN<T> PotentialGradient(const PlantParams<T>& p, const VecN<T>& q) {
+  const VecN<T> zero = VecN<T>::Zero(p.n());
+  return -NetForce(p, q, zero, zero);
+}
+
+// h(q, qdot) of the Lagrangian form: what NetForce holds beyond -grad V - D qdot.
+template <typename T>
+VecN<T> BiasForces(const PlantParams<T>& p, const VecN<T>& q, const VecN<T>& v) {
+  const VecN<T> zero = VecN<T>::Zero(p.n());
+  return -NetForce(p, q, v, zero) - PotentialGradient(p, q) - p.damping * v;
+}
+
+// H(q, p) with p = M(q) qdot: 1/2 qdot^T M qdot + V(q). Units: J.
+template <typename T>
+T Energy(const PlantParams<T>& p, const VecN<T>& q, const VecN<T>& v) {
+  return EnergyOf(p, q.data(), v.data());
+}
+
+// Solves M a = F - f for the block-diagonal M of both families (the 2DSFJ's links form the only
+// 2 x 2 block), where every coordinate with stuck[i] is held: a_i = 0, and its holding force
+// f_i = F_i - sum_j M_ij a_j is returned in stick[i]. stuck may be null (nothing held).
+// Closed form, no pivoting: exact derivatives with ceres::Jet.
+template <typename T>
+void SolveMass(const PlantParams<T>& p, const T* M, const T* F, const bool* stuck, T* a,
+               T* stick) {
+  const int n = p.n();
+  const int pi = p.family == PlantFamily::kQuanser2Dsfj ? 0 : -1, pj = pi + 1;
+  auto held = [&](int i) { return stuck != nullptr && stuck[i]; };
+  for (int i = 0; i < n; ++i) {
+    if (i == pi) {
+      const int j = pj;
+      const T mii = M[i * n + i], mjj = M[j * n + j], mij = M[i * n + j];
+      if (!held(i) && !held(j)) {
+        const T det = mii * mjj - mij * mij;
+        a[i] = (mjj * F[i] - mij * F[j]) / det;
+        a[j] = (mii * F[j] - mij * F[i]) / det;
+      } else if (held(i) && held(j)) {
+        a[i] = a[j] = T(0.0), stick[i] = F[i], stick[j] = F[j];
+      } else {
+        const int h = held(i) ? i : j, f = held(i) ? j : i;
+        a[h] = T(0.0);
+        a[f] = F[f] / M[f * n + f];
+        stick[h] = F[h] - mij * a[f];
+      }
+      ++i;  // j = i + 1 is done
+    } else if (held(i)) {
+      a[i] = T(0.0), stick[i] = F[i];
+    } else {
+      a[i] = F[i] / M[i * n + i];
+    }
+  }
+}
+
+// The 2DSFJ's DynamicsInto followed by SolveMass, fused and specialised for double: the
+// simulator's hot path. It performs the same floating-point operations in the same order as
+// the two generic kernels (only the products with the structural zeros of M and of a diagonal
+// D are left out, and x + (+-0) = x), so its results are bit for bit theirs (tested). cos q_u2
+// and sin q_u2 come from the caller, which computes them once per state.
+class Quanser2DsfjKernel {
+ public:
+  explicit Quanser2DsfjKernel(const PlantParams<double>& p)
+      : a12_(p.a1 + p.a2), a2_(p.a2), b_(p.b), two_b_(2.0 * p.b),
+        inertia_{p.motor_inertia[0], p.motor_inertia[1]}, spring_{p.spring[0], p.spring[1]} {
+    diagonal_ = true;
+    for (int i = 0; i < 4; ++i) {
+      for (int j = 0; j < 4; ++j) {
+        d_[i][j] = p.damping(i, j);
+        if (i != j && d_[i][j] != 0.0) diagonal_ = false;
+      }
+    }
+  }
+
+  // qddot for generalized force tau (input, friction and external forces), holding every
+  // coordinate with stuck[i] (a_i = 0, holding force in stick[i]); as SolveMass.
+  void Accelerations(double c, double s, const double* q, const double* v, const double* tau,
+                     const bool* stuck, double* a, double* stick) const {
+    double F[4];
+    if (diagonal_) {
+      for (int i = 0; i < 4; ++i) F[i] = tau[i] - d_[i][i] * v[i];
+    } else {
+      for (int i = 0; i < 4; ++i) {
+        double dv = 0.0;
+        for (int j = 0; j < 4; ++j) dv += d_[i][j] * v[j];
+        F[i] = tau[i] - dv;
+      }
+    }
+    const double m00 = a12_ + two_b_ * c, m01 = a2_ + b_ * c, m11 = a2_;
+    const double bs = b_ * s;
+    const double f0 = spring_[0] * (q[0] - q[2]), f1 = spring_[1] * (q[1] - q[3]);
+    F[0] += bs * (2.0 * v[0] * v[1] + v[1] * v[1]) - f0;
+    F[1] += -bs * v[0] * v[0] - f1;
+    F[2] += f0;
+    F[3] += f1;
+    if (!stuck[0] && !stuck[1]) {
+      const double det = m00 * m11 - m01 * m01;
+      a[0] = (m11 * F[0] - m01 * F[1]) / det;
+      a[1] = (m00 * F[1] - m01 * F[0]) / det;
+    } else if (stuck[0] && stuck[1]) {
+      a[0] = a[1] = 0.0, stick[0] = F[0], stick[1] = F[1];
+    } else {
+      const int h = stuck[0] ? 0 : 1, f = stuck[0] ? 1 : 0;
+      a[h] = 0.0;
+      a[f] = F[f] / (f == 0 ? m00 : m11);
+      stick[h] = F[h] - m01 * a[f];
+    }
+    for (int i = 2; i < 4; ++i) {
+      if (stuck[i]) {
+        a[i] = 0.0, stick[i] = F[i];
+      } else {
+        a[i] = F[i] / inertia_[i - 2];
+      }
+    }
+  }
+
+  // H = 1/2 qdot^T M qdot + V (as EnergyOf), with c = cos q_u2.
+  double Energy(double c, const double* q, const double* v) const {
+    const double m00 = a12_ + two_b_ * c, m01 = a2_ + b_ * c, m11 = a2_;
+    double kinetic = 0.0;
+    kinetic += 0.5 * v[0] * m00 * v[0];
+    kinetic += 0.5 * v[0] * m01 * v[1];
+    kinetic += 0.5 * v[1] * m01 * v[0];
+    kinetic += 0.5 * v[1] * m11 * v[1];
+    kinetic += 0.5 * v[2] * inertia_[0] * v[2];
+    kinetic += 0.5 * v[3] * inertia_[1] * v[3];
+    const double d0 = q[0] - q[2], d1 = q[1] - q[3];
+    return kinetic + 0.5 * (spring_[0] * d0 * d0 + spring_[1] * d1 * d1);
+  }
+
+ private:
+  double a12_, a2_, b_, two_b_;
+  double inertia_[2], spring_[2];
+  double d_[4][4];
+  bool diagonal_{true};
+};
+
+// qddot = M(q)^{-1} NetForce, friction (if any) already inside tau.
+template <typename T>
+VecN<T> ForwardDynamics(const PlantParams<T>& p, const VecN<T>& q, const VecN<T>& v,
+                        const VecN<T>& tau) {
+  T M[kMaxDof * kMaxDof], F[kMaxDof];
+  DynamicsInto(p, q.data(), v.data(), tau.data(), M, F);
+  VecN<T> a(p.n());
+  SolveMass<T>(p, M, F, nullptr, a.data(), nullptr);
+  return a;
+}
+
+// Inverse dynamics: the generalized force tau that produces qddot at (q, qdot).
+template <typename T>
+VecN<T> InverseDynamics(const PlantParams<T>& p, const VecN<T>& q, const VecN<T>& v,
+                        const VecN<T>& a) {
+  const VecN<T> zero = VecN<T>::Zero(p.n());
+  return MassMatrix(p, q) * a - NetForce(p, q, v, zero);
+}
+
+// ---- Named parameters (identification, uncertainty) ------------------------------------------
+// One physical parameter of one coordinate, as the plant file and an identify config name it
+// ("motor1.coulomb"). Units: the coordinate's force (N m or N) for coulomb, breakaway, offset;
+// its velocity (rad/s or m/s) for stribeck_velocity; N m s/rad (N s/m) for viscous (the diagonal
+// of D); kg m^2 (kg) for inertia (a 2DSFJ motor's I_i, a single axis' inertia or mass); N m/rad
+// for spring_stiffness (the 2DSFJ spring K_s,i between link i and motor i, named on the motor).
+enum class ParamKind { kCoulomb, kBreakaway, kStribeckVelocity, kOffset, kViscous, kInertia, kSpringStiffness };
+const char* ToString(ParamKind kind);
+bool ParseParamKind(const std::string& name, ParamKind& kind);
+
+struct ParameterId {
+  int coordinate{0};
+  ParamKind kind{ParamKind::kCoulomb};
+  bool operator==(const ParameterId& o) const { return coordinate == o.coordinate && kind == o.kind; }
+};
+
+// Whether the family has this parameter on this coordinate (inertia and spring stiffness only
+// on a 2DSFJ motor or the single axis; no spring on a single axis).
+bool ParameterExists(PlantFamily family, const ParameterId& id);
+
+// The parameter inside PlantParams (precondition: ParameterExists).
+template <typename T>
+T& ParameterOf(PlantParams<T>& p, const ParameterId& id) {
+  const int c = id.coordinate;
+  switch (id.kind) {
+    case ParamKind::kCoulomb: return p.friction[c].coulomb;
+    case ParamKind::kBreakaway: return p.friction[c].breakaway;
+    case ParamKind::kStribeckVelocity: return p.friction[c].stribeck_velocity;
+    case ParamKind::kOffset: return p.friction[c].offset;
+    case ParamKind::kViscous: return p.damping(c, c);
+    case ParamKind::kInertia:
+      return p.family == PlantFamily::kQuanser2Dsfj ? p.motor_inertia[c - 2] : p.inertia;
+    case ParamKind::kSpringStiffness: return p.spring[c - 2];
+  }
+  return p.inertia;  // unreachable
+}
+
+// A parameter's standard deviation (a plant file's `standard_deviation`, from identify).
+struct ParameterUncertainty {
+  ParameterId id;
+  double std_dev{0.0};  // the parameter's unit
+};
+
+// ---- Plant description (double) ------------------------------------------------------------
+
+// Actuator per input: |u_i| <= limit_i (hard clamp), SI force (N m or N) internally.
+struct Actuator {
+  Vec limit;          // N m (N); +inf = unlimited
+  Vec force_per_amp;  // N m/A (N/A); 1 when the plant file gives none
+  bool force_per_amp_given{false};  // the plant file states force_per_amp (gains in A need it)
+};
+
+// Encoder per coordinate: measured = resolution * round(q / resolution); 0 = exact.
+struct Encoder {
+  Vec resolution;  // rad/count (m/count)
+};
+
+struct Plant {
+  std::string name;
+  PlantParams<double> params;
+  std::vector<std::string> coordinates;  // n names, unactuated first
+  Actuator actuator;
+  Encoder encoder;
+  std::vector<ParameterUncertainty> uncertainty;  // empty unless identified
+
+  int n() const { return params.n(); }
+  int m() const { return params.m(); }
+  int l() const { return n() - m(); }
+  // Unit of a position, a force and a velocity of coordinate i, for files and tables.
+  const char* PositionUnit() const;
+  const char* ForceUnit() const;
+  const char* VelocityUnit() const;
+  // "motor1.coulomb" and the parameter's unit ("N m"). The key is the plant file's name of the
+  // quantity: "mass" for the inertia of a prismatic single axis (kg), else ToString(kind).
+  std::string ParameterKey(ParamKind kind) const;
+  std::string ParameterName(const ParameterId& id) const;
+  std::string ParameterUnit(const ParameterId& id) const;
+  bool HasFriction() const;
+
+  // The desired configuration q* for an actuated target q_a*: the assignable equilibrium (5)
+  // with grad_{q_u} V(q*) = 0 (for the 2DSFJ q_u* = q_a*).
+  Vec Equilibrium(const Vec& qa_star) const;
+
+  // Throws InvalidParameter (key as in the plant file) when a parameter breaks a rule:
+  // positive inertias and stiffnesses, symmetric D with non-negative diagonal,
+  // 0 <= F_c <= F_s, v_s >= 0, positive limits and force-per-amp, resolution >= 0.
+  void Validate() const;
+
+  // The same plant without dry friction, actuator limits or quantisation: the model the
+  // theory covers.
+  Plant Ideal() const;
+};
+
+// Default Table I plant (no dry friction, no limits, exact encoders).
+Plant MakeQuanser2Dsfj();
+// Single axis with the given inertia (kg m^2 or kg) and viscous damping (N m s/rad or N s/m).
+Plant MakeSingleAxis(JointKind joint, double inertia, double damping);
+
+}  // namespace pbtune

@@ -1,0 +1,93 @@
+// What a user wants from a tune: plant, controller family, design variables with bounds,
+// weighted scenarios and plant variants, the cost, requirements and the search's options.
+// Schema in README.md ("Tune spec"); loaded with the same checks as every pbtune file.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "pbtune/control/controller.hpp"
+#include "pbtune/sim/metrics.hpp"
+#include "pbtune/model/plant.hpp"
+#include "pbtune/sim/simulator.hpp"
+
+namespace pbtune {
+
+// One design variable of one joint, in its physical unit. The search runs on
+// y = log(value) (alpha: y = log(alpha - 1), so that alpha > 1 always holds).
+struct DesignVariable {
+  std::string name;  // K, T, alpha, alpha_1, alpha_2, beta_1, beta_2, G_P, G_D, G_I, derivative_cutoff
+  int joint{0};
+  double lower{0.0}, upper{0.0};  // bounds (equal when fixed)
+  double initial{0.0};            // start of the search (the bounds' geometric middle by default)
+  bool fixed{false};
+};
+
+// The metrics a cost is built from, each reduced over the cost's coordinates (or inputs):
+//   steady_state_error  max e_ss (rad)          overshoot      max overshoot (%)
+//   settling_time       max settling, the rest of the run when never settled (s)
+//   iae                 sum of IAE (rad s)       saturation     max fraction of time at a limit (1)
+//   input_variation     sum of final-window input variation (N m/s)
+enum class CostMetric { kSteadyStateError, kOvershoot, kSettlingTime, kIae, kSaturation, kInputVariation };
+constexpr int kCostMetrics = 6;
+const char* ToString(CostMetric metric);
+const char* UnitOf(CostMetric metric);
+
+struct CostTerm {
+  double weight{0.0};  // 1
+  double scale{1.0};   // in the metric's unit: the term is weight * value / scale
+};
+
+// metric <= bound in one scenario (every plant variant): an inequality constraint of the search.
+struct Requirement {
+  int scenario{0};
+  CostMetric metric{CostMetric::kOvershoot};
+  double bound{0.0};
+};
+
+struct TuneScenario {
+  Scenario scenario;
+  double weight{1.0};
+};
+
+// A plant for robustness: the nominal one with friction levels scaled and parameters offset.
+struct PlantVariant {
+  std::string name{"nominal"};
+  double weight{1.0};
+  Plant plant;
+};
+
+struct SearchOptions {
+  int max_evaluations{3000};    // designs evaluated, both stages together
+  double max_time{0.0};         // s, 0 = no limit (a time limit makes a run machine-dependent)
+  unsigned seed{1};             // NLopt's random seed (ISRES) and the start points
+  int threads{2};               // scenario evaluations in parallel
+  double global_fraction{0.5};  // share of the evaluations for the global stage (ISRES)
+  double xtol_rel{1e-4};        // COBYLA's stopping tolerance on y
+};
+
+struct TuneSpec {
+  std::string path;
+  std::string plant_path;
+  Plant plant;
+  ControllerType family{ControllerType::kSaturatedLag};
+  // PID settings that are not design variables.
+  AntiWindup anti_windup{AntiWindup::kNone};
+  std::vector<DesignVariable> variables;  // every variable of the family, joint by joint
+  SimOptions simulation;
+  MetricOptions metrics;
+  std::vector<TuneScenario> scenarios;
+  std::vector<PlantVariant> variants;  // the nominal plant first
+  std::vector<int> cost_coordinates;   // indices into the plant's coordinates
+  CostTerm terms[kCostMetrics];
+  std::vector<Requirement> requirements;
+  double corollary1_margin{0.1};       // R_c >= (1 + margin) / D_a
+  SearchOptions search;
+};
+
+TuneSpec LoadTuneSpec(const std::string& path);
+
+// The design variables a family has, in file order.
+std::vector<std::string> DesignVariableNames(ControllerType family);
+
+}  // namespace pbtune

@@ -1,0 +1,108 @@
+// The gain search (NLopt). Design vector y: the free variables on a log scale (alpha as
+// log(alpha - 1)). Constraints, all as g(y) <= 0:
+//   corollary1  log((1 + margin) / (R_c,i D_a,i))            per joint, diagonal D (linear in y)
+//   C1          -lambda_min([[D, G], [G^T, R_c / (1 + margin)]])  when D is not diagonal
+//   input_bound log((K_P a1 + K_I a2) / U_max)                per joint, saturated law
+//   linearised_lag log(K_I a2 b2 / (K_P a1 b1)) < 0           per joint, saturated law
+//   requirements   metric / bound - 1                         per requirement
+// Stage 1 (global): NLopt GN_ISRES over the bounds for global_fraction of the evaluations.
+// Stage 2 (local): NLopt LN_COBYLA from the best distinct feasible points of stage 1 in turn
+// (up to 8, best first), while evaluations remain.
+// Only designs that satisfy every constraint (checked by pbtune, not trusted to NLopt) can be
+// returned.
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "pbtune/tune/cost.hpp"
+#include "pbtune/tune/tune_spec.hpp"
+
+namespace pbtune {
+
+struct Constraint {
+  std::string name;   // "corollary1 motor1", ...
+  double value{0.0};  // g, <= 0 holds (< 0 for the strict ones)
+  bool strict{false};
+  // The same condition in physical terms: quantity `relation` bound, in `unit`.
+  double quantity{0.0};
+  std::string relation;
+  double bound{0.0};
+  std::string unit;
+  bool holds() const { return strict ? value < 0.0 : value <= 0.0; }
+};
+
+// Maps design vectors to controllers and evaluates the analytic constraints.
+class DesignSpace {
+ public:
+  explicit DesignSpace(const TuneSpec& spec);
+  int size() const { return static_cast<int>(free_.size()); }
+  std::vector<double> Lower() const;
+  std::vector<double> Upper() const;
+  std::vector<double> Initial() const;
+  // Physical value of every variable (fixed ones included), in spec order.
+  std::vector<double> Values(const std::vector<double>& y) const;
+  Controller ToController(const std::vector<double>& y) const;
+  // The analytic constraints of a controller (requirements are the evaluator's).
+  std::vector<Constraint> Constraints(const Controller& c) const;
+  const std::vector<DesignVariable>& variables() const { return spec_.variables; }
+
+ private:
+  const TuneSpec& spec_;
+  std::vector<int> free_;  // indices into spec.variables
+};
+
+struct TuneProgress {
+  int evaluations{0};
+  int budget{0};
+  const char* stage{"global"};
+  bool feasible_found{false};
+  double best_cost{0.0};        // best feasible cost so far
+  double violation{0.0};        // largest constraint value of the last design (<= 0 feasible)
+  double elapsed{0.0};          // s
+};
+
+struct EvaluationRecord {
+  int index{0};
+  const char* stage{"global"};
+  std::vector<double> values;  // physical design values, spec order
+  bool ok{true};
+  double cost{0.0};
+  std::vector<Constraint> constraints;  // analytic ones, then requirements
+  bool feasible{false};
+};
+
+struct TuneCallbacks {
+  std::function<void(const TuneProgress&)> progress;     // after every evaluation
+  std::function<void(const EvaluationRecord&)> record;   // every evaluation (the --log file)
+  // When set and it becomes true (a signal handler's flag), the search stops before its next
+  // evaluation and returns kInterrupted with the best feasible design so far.
+  const std::atomic<bool>* stop{nullptr};
+};
+
+// kInterrupted: `stop` ended the search; `controller` etc. hold the best feasible design so far
+// when `feasible_found`.
+enum class TuneStatus { kOk, kInfeasible, kInterrupted };
+
+struct TuneResult {
+  TuneStatus status{TuneStatus::kInfeasible};
+  std::string message;
+  Controller controller;              // the best feasible design
+  std::vector<double> values;         // its physical design values, spec order
+  Evaluation evaluation;              // its cost and breakdown
+  std::vector<Constraint> constraints;
+  int evaluations{0};
+  int global_evaluations{0};
+  double elapsed{0.0};                // s
+  std::string algorithm;              // "GN_ISRES + LN_COBYLA"
+  bool feasible_found{false};         // controller ... constraints hold a feasible design
+  bool usable() const { return status == TuneStatus::kOk; }
+};
+
+// An exception thrown inside the search (by an evaluation or a callback) stops NLopt at once
+// (force_stop) and is rethrown from Tune with its type and message; NLopt never swallows it.
+TuneResult Tune(const TuneSpec& spec, const TuneCallbacks& callbacks = {});
+
+}  // namespace pbtune

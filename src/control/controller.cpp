@@ -1,0 +1,405 @@
+#include "pbtune/control/controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "pbtune/error.hpp"
+#include "format_internal.hpp"
+
+namespace pbtune {
+namespace {
+
+using detail::Num;
+
+std::string Joint(int i) { return "joint " + std::to_string(i + 1); }
+
+void RequireSize(const char* key, const Vec& v, int m) {
+  if (v.size() != m) {
+    throw InvalidParameter(key, -1,
+                           std::string(key) + " has " + std::to_string(v.size()) +
+                               " entries; the controller has " + std::to_string(m) + " joints");
+  }
+}
+
+void RequirePositive(const char* key, const Vec& v, int m) {
+  RequireSize(key, v, m);
+  for (int i = 0; i < m; ++i) {
+    if (!(v[i] > 0.0) || !std::isfinite(v[i])) {
+      throw InvalidParameter(key, i,
+                             std::string(key) + " of " + Joint(i) + " is " + Num(v[i]) +
+                                 "; it must be positive");
+    }
+  }
+}
+
+void RequireNonNegative(const char* key, const Vec& v, int m) {
+  RequireSize(key, v, m);
+  for (int i = 0; i < m; ++i) {
+    if (!(v[i] >= 0.0) || !std::isfinite(v[i])) {
+      throw InvalidParameter(key, i,
+                             std::string(key) + " of " + Joint(i) + " is " + Num(v[i]) +
+                                 "; it must be >= 0");
+    }
+  }
+}
+
+void ValidateLagGains(const LagGains& g) {
+  const int m = static_cast<int>(g.K_P.size());
+  RequirePositive("K_P", g.K_P, m);
+  RequirePositive("K_I", g.K_I, m);
+  RequirePositive("R_c", g.R_c, m);
+}
+
+}  // namespace
+
+const char* ToString(ControllerType type) {
+  switch (type) {
+    case ControllerType::kLag: return "lag";
+    case ControllerType::kSaturatedLag: return "saturated_lag";
+    case ControllerType::kPid: return "pid";
+  }
+  return "?";
+}
+
+const char* ToString(AntiWindup mode) {
+  switch (mode) {
+    case AntiWindup::kNone: return "none";
+    case AntiWindup::kClamping: return "clamping";
+    case AntiWindup::kBackCalculation: return "back_calculation";
+  }
+  return "?";
+}
+
+LagGains GainsFromShape(const LagShape& s) {
+  const int m = static_cast<int>(s.K.size());
+  RequirePositive("K", s.K, m);
+  RequirePositive("T", s.T, m);
+  RequireSize("alpha", s.alpha, m);
+  for (int i = 0; i < m; ++i) {
+    if (!(s.alpha[i] > 1.0) || !std::isfinite(s.alpha[i])) {
+      throw InvalidParameter("alpha", i,
+                             "alpha of " + Joint(i) + " is " + Num(s.alpha[i]) +
+                                 "; a lag compensator needs alpha > 1");
+    }
+  }
+  return GainsFromShapeUnchecked(s);
+}
+
+LagGains GainsFromShapeUnchecked(const LagShape& s) {
+  LagGains g;
+  g.K_P = s.K;
+  g.K_I = ((s.alpha.array() - 1.0) / s.alpha.array() * s.K.array()).matrix();
+  g.R_c = (1.0 / ((s.alpha.array() - 1.0) * s.T.array() * s.K.array())).matrix();
+  return g;
+}
+
+LagShape ShapeFromGains(const LagGains& g) {
+  ValidateLagGains(g);
+  const int m = static_cast<int>(g.K_P.size());
+  RequireSize("K_I", g.K_I, m);
+  RequireSize("R_c", g.R_c, m);
+  for (int i = 0; i < m; ++i) {
+    if (!(g.K_P[i] > g.K_I[i])) {
+      throw InvalidParameter("K_I", i,
+                             "K_I of " + Joint(i) + " is " + Num(g.K_I[i]) +
+                                 "; a lag compensator needs K_P > K_I (K_P = " + Num(g.K_P[i]) +
+                                 ")");
+    }
+  }
+  return ShapeFromGainsUnchecked(g);
+}
+
+LagShape ShapeFromGainsUnchecked(const LagGains& g) {
+  LagShape s;
+  s.K = g.K_P;
+  const auto diff = (g.K_P - g.K_I).array();
+  s.T = (diff / (g.K_P.array() * g.K_I.array() * g.R_c.array())).matrix();
+  s.alpha = (g.K_P.array() / diff).matrix();
+  return s;
+}
+
+int Controller::m() const {
+  return static_cast<int>(type == ControllerType::kPid ? G_P.size() : lag.K_P.size());
+}
+
+Vec Controller::InitialState(const Vec& e0) const {
+  Vec x = Vec::Zero(StateSize());
+  if (type == ControllerType::kPid) x.tail(m()) = e0;
+  return x;
+}
+
+void Controller::Output(const double* xc, const double* e, double* u) const {
+  const int mm = m();
+  switch (type) {
+    case ControllerType::kLag:
+      for (int i = 0; i < mm; ++i) u[i] = -lag.K_P[i] * e[i] - lag.K_I[i] * (xc[i] - e[i]);
+      return;
+    case ControllerType::kSaturatedLag:
+      for (int i = 0; i < mm; ++i) {
+        u[i] = -lag.K_P[i] * alpha_1[i] * std::tanh(beta_1[i] * e[i]) -
+               lag.K_I[i] * alpha_2[i] * std::tanh(beta_2[i] * (xc[i] - e[i]));
+      }
+      return;
+    case ControllerType::kPid:
+      for (int i = 0; i < mm; ++i) {
+        const double de = derivative_cutoff[i] * (e[i] - xc[mm + i]);
+        u[i] = -G_P[i] * e[i] - G_D[i] * de - G_I[i] * xc[i];
+      }
+      return;
+  }
+}
+
+void Controller::Derivative(const double* xc, const double* e, double* xc_dot) const {
+  const int mm = m();
+  switch (type) {
+    case ControllerType::kLag:
+      for (int i = 0; i < mm; ++i) xc_dot[i] = -lag.R_c[i] * lag.K_I[i] * (xc[i] - e[i]);
+      return;
+    case ControllerType::kSaturatedLag:
+      for (int i = 0; i < mm; ++i) {
+        xc_dot[i] =
+            -lag.R_c[i] * lag.K_I[i] * alpha_2[i] * std::tanh(beta_2[i] * (xc[i] - e[i]));
+      }
+      return;
+    case ControllerType::kPid:
+      for (int i = 0; i < mm; ++i) {
+        const double de = derivative_cutoff[i] * (e[i] - xc[mm + i]);
+        xc_dot[mm + i] = de;
+        xc_dot[i] = e[i];
+        if (anti_windup == AntiWindup::kNone) continue;
+        const double u = -G_P[i] * e[i] - G_D[i] * de - G_I[i] * xc[i];
+        const double us = std::clamp(u, -limit[i], limit[i]);
+        if (anti_windup == AntiWindup::kClamping) {
+          // Stop integrating while saturated and integration would push deeper (du/dt = -G_I e).
+          if ((u > limit[i] && -G_I[i] * e[i] > 0.0) || (u < -limit[i] && -G_I[i] * e[i] < 0.0)) {
+            xc_dot[i] = 0.0;
+          }
+        } else if (G_I[i] > 0.0) {
+          xc_dot[i] -= (us - u) / (G_I[i] * tracking_time[i]);
+        }
+      }
+      return;
+  }
+}
+
+void Controller::Advance(double* xc, const double* e, double dt, int substeps) const {
+  const int mm = m();
+  switch (type) {
+    case ControllerType::kLag:
+      for (int i = 0; i < mm; ++i) {
+        xc[i] = e[i] + (xc[i] - e[i]) * std::exp(-lag.R_c[i] * lag.K_I[i] * dt);
+      }
+      return;
+    case ControllerType::kSaturatedLag:
+      for (int i = 0; i < mm; ++i) {
+        const double b = beta_2[i];
+        const double w = std::sinh(b * (xc[i] - e[i])) *
+                         std::exp(-lag.R_c[i] * lag.K_I[i] * alpha_2[i] * b * dt);
+        xc[i] = e[i] + std::asinh(w) / b;
+      }
+      return;
+    case ControllerType::kPid:
+      if (anti_windup == AntiWindup::kNone) {
+        for (int i = 0; i < mm; ++i) {
+          xc[i] += e[i] * dt;
+          xc[mm + i] = e[i] + (xc[mm + i] - e[i]) * std::exp(-derivative_cutoff[i] * dt);
+        }
+        return;
+      }
+      break;
+  }
+  // RK4 on the controller alone (the error is held, so it does not couple to the plant).
+  const int ns = StateSize();
+  const double h = dt / substeps;
+  double k1[2 * kMaxDof], k2[2 * kMaxDof], k3[2 * kMaxDof], k4[2 * kMaxDof], x[2 * kMaxDof];
+  for (int s = 0; s < substeps; ++s) {
+    Derivative(xc, e, k1);
+    for (int i = 0; i < ns; ++i) x[i] = xc[i] + 0.5 * h * k1[i];
+    Derivative(x, e, k2);
+    for (int i = 0; i < ns; ++i) x[i] = xc[i] + 0.5 * h * k2[i];
+    Derivative(x, e, k3);
+    for (int i = 0; i < ns; ++i) x[i] = xc[i] + h * k3[i];
+    Derivative(x, e, k4);
+    for (int i = 0; i < ns; ++i) xc[i] += h / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+  }
+}
+
+SampledController::SampledController(const Controller& controller, double dt)
+    : c_(controller), dt_(dt) {
+  const Controller& c = controller;
+  const int mm = c.m();
+  // The same expressions as in Controller::Advance, so the same factors bit for bit.
+  switch (c.type) {
+    case ControllerType::kLag:
+      for (int i = 0; i < mm; ++i) decay_[i] = std::exp(-c.lag.R_c[i] * c.lag.K_I[i] * dt);
+      break;
+    case ControllerType::kSaturatedLag:
+      for (int i = 0; i < mm; ++i) {
+        decay_[i] = std::exp(-c.lag.R_c[i] * c.lag.K_I[i] * c.alpha_2[i] * c.beta_2[i] * dt);
+        gain_[i] = -c.lag.K_P[i] * c.alpha_1[i];
+        gain_i_[i] = c.lag.K_I[i] * c.alpha_2[i];
+      }
+      break;
+    case ControllerType::kPid:
+      exact_ = c.anti_windup == AntiWindup::kNone;
+      for (int i = 0; i < mm && exact_; ++i) decay_[i] = std::exp(-c.derivative_cutoff[i] * dt);
+      break;
+  }
+}
+
+void SampledController::Output(const double* xc, const double* e, double* u) {
+  if (c_.type != ControllerType::kSaturatedLag) {
+    c_.Output(xc, e, u);
+    return;
+  }
+  for (int i = 0; i < c_.m(); ++i) {
+    if (!cached_[i] || e[i] != e_seen_[i] || std::signbit(e[i]) != std::signbit(e_seen_[i])) {
+      cached_[i] = true, e_seen_[i] = e[i], tanh_e_[i] = std::tanh(c_.beta_1[i] * e[i]);
+    }
+    u[i] = gain_[i] * tanh_e_[i] - gain_i_[i] * std::tanh(c_.beta_2[i] * (xc[i] - e[i]));
+  }
+}
+
+void SampledController::Advance(double* xc, const double* e) const {
+  const int mm = c_.m();
+  if (!exact_) {
+    c_.Advance(xc, e, dt_);
+    return;
+  }
+  switch (c_.type) {
+    case ControllerType::kLag:
+      for (int i = 0; i < mm; ++i) xc[i] = e[i] + (xc[i] - e[i]) * decay_[i];
+      return;
+    case ControllerType::kSaturatedLag:
+      for (int i = 0; i < mm; ++i) {
+        const double b = c_.beta_2[i];
+        xc[i] = e[i] + std::asinh(std::sinh(b * (xc[i] - e[i])) * decay_[i]) / b;
+      }
+      return;
+    case ControllerType::kPid:
+      for (int i = 0; i < mm; ++i) {
+        xc[i] += e[i] * dt_;
+        xc[mm + i] = e[i] + (xc[mm + i] - e[i]) * decay_[i];
+      }
+      return;
+  }
+}
+
+double Controller::Storage(const double* xc, const double* e) const {
+  double h = 0.0;
+  const int mm = m();
+  if (type == ControllerType::kLag) {
+    for (int i = 0; i < mm; ++i) {
+      const double z = xc[i] - e[i];
+      h += 0.5 * (lag.K_P[i] * e[i] * e[i] + lag.K_I[i] * z * z);
+    }
+  } else if (type == ControllerType::kSaturatedLag) {
+    // log cosh(x) = |x| + log1p(exp(-2|x|)) - log 2, stable for large |x|.
+    auto logcosh = [](double x) {
+      const double a = std::abs(x);
+      return a + std::log1p(std::exp(-2.0 * a)) - std::log(2.0);
+    };
+    for (int i = 0; i < mm; ++i) {
+      const double z = xc[i] - e[i];
+      h += lag.K_P[i] * alpha_1[i] / beta_1[i] * logcosh(beta_1[i] * e[i]) +
+           lag.K_I[i] * alpha_2[i] / beta_2[i] * logcosh(beta_2[i] * z);
+    }
+  }
+  return h;
+}
+
+Vec Controller::SaturationBound() const {
+  if (type == ControllerType::kSaturatedLag) {
+    return (lag.K_P.array() * alpha_1.array() + lag.K_I.array() * alpha_2.array()).matrix();
+  }
+  return Vec::Constant(m(), std::numeric_limits<double>::infinity());
+}
+
+LagGains Controller::Linearised() const {
+  if (type != ControllerType::kSaturatedLag) return lag;
+  LagGains g;
+  g.K_P = (lag.K_P.array() * alpha_1.array() * beta_1.array()).matrix();
+  g.K_I = (lag.K_I.array() * alpha_2.array() * beta_2.array()).matrix();
+  g.R_c = lag.R_c;
+  return g;
+}
+
+void Controller::Validate() const {
+  const int mm = m();
+  if (mm < 1) throw InvalidParameter("type", -1, "the controller has no joints");
+  if (type == ControllerType::kPid) {
+    RequireNonNegative("G_P", G_P, mm);
+    RequireNonNegative("G_D", G_D, mm);
+    RequireNonNegative("G_I", G_I, mm);
+    RequirePositive("derivative_cutoff", derivative_cutoff, mm);
+    RequireSize("limit", limit, mm);
+    for (int i = 0; i < mm; ++i) {
+      if (!(limit[i] > 0.0)) {  // +inf (no actuator limit) is allowed
+        throw InvalidParameter("limit", i, "limit of " + Joint(i) + " must be positive");
+      }
+    }
+    if (anti_windup == AntiWindup::kBackCalculation) {
+      RequirePositive("tracking_time", tracking_time, mm);
+    }
+    return;
+  }
+  ValidateLagGains(lag);
+  RequireSize("K_I", lag.K_I, mm);
+  RequireSize("R_c", lag.R_c, mm);
+  for (int i = 0; i < mm; ++i) {
+    if (type == ControllerType::kLag && !(lag.K_P[i] > lag.K_I[i])) {
+      throw InvalidParameter("K_I", i,
+                             "K_I of " + Joint(i) + " is " + Num(lag.K_I[i]) +
+                                 "; a lag compensator needs K_P > K_I (K_P = " +
+                                 Num(lag.K_P[i]) + ", i.e. alpha > 1)");
+    }
+  }
+  if (type == ControllerType::kSaturatedLag) {
+    RequirePositive("alpha_1", alpha_1, mm);
+    RequirePositive("alpha_2", alpha_2, mm);
+    RequirePositive("beta_1", beta_1, mm);
+    RequirePositive("beta_2", beta_2, mm);
+  }
+}
+
+Controller MakeLag(const LagGains& gains) {
+  Controller c;
+  c.type = ControllerType::kLag;
+  c.lag = gains;
+  return c;
+}
+
+Controller MakeSaturatedLag(const LagGains& gains, const Vec& alpha_1, const Vec& alpha_2,
+                            const Vec& beta_1, const Vec& beta_2) {
+  Controller c;
+  c.type = ControllerType::kSaturatedLag;
+  c.lag = gains;
+  c.alpha_1 = alpha_1;
+  c.alpha_2 = alpha_2;
+  c.beta_1 = beta_1;
+  c.beta_2 = beta_2;
+  return c;
+}
+
+Controller MakePid(const Vec& G_P, const Vec& G_D, const Vec& G_I, const Vec& cutoff,
+                   const Vec& limit, AntiWindup mode) {
+  Controller c;
+  c.type = ControllerType::kPid;
+  c.G_P = G_P;
+  c.G_D = G_D;
+  c.G_I = G_I;
+  c.derivative_cutoff = cutoff;
+  c.limit = limit;
+  c.anti_windup = mode;
+  // Astrom-Hagglund's rule of thumb T_t = sqrt(T_i T_d), T_i = G_P/G_I, T_d = G_D/G_P.
+  c.tracking_time = Vec(G_P.size());
+  for (int i = 0; i < G_P.size(); ++i) {
+    const double ti = G_I[i] > 0 ? G_P[i] / G_I[i] : 1.0;
+    const double td = G_P[i] > 0 ? G_D[i] / G_P[i] : 0.0;
+    c.tracking_time[i] = td > 0 ? std::sqrt(ti * td) : ti;
+  }
+  return c;
+}
+
+}  // namespace pbtune

@@ -1,0 +1,756 @@
+#include "pbtune/export/export.hpp"
+
+#include <cctype>
+#include <cmath>
+#include <sstream>
+
+#include "format_internal.hpp"
+#include "pbtune/error.hpp"
+
+namespace pbtune {
+namespace {
+
+using detail::Exact;
+
+std::vector<double> ToStd(const Vec& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+
+bool IsIdentifier(const std::string& s) {
+  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
+  for (char ch : s) {
+    if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_')) return false;
+  }
+  return true;
+}
+
+void RequireIdentifier(const std::string& s, const char* what) {
+  if (!IsIdentifier(s)) {
+    throw InputError(std::string(what) + " '" + s +
+                     "' is not an identifier (letters, digits and '_', not starting with a digit)");
+  }
+}
+
+std::string Upper(std::string s) {
+  for (char& ch : s) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+  return s;
+}
+
+// A double as a C literal that reads back as the same value.
+std::string CNum(double x) {
+  if (std::isinf(x)) return x > 0 ? "HUGE_VAL" : "(-HUGE_VAL)";
+  std::string s = Exact(x);
+  if (s.find_first_of(".e") == std::string::npos) s += ".0";
+  return s;
+}
+
+// A double as a YAML scalar that ros2 reads as a double (never as an integer).
+std::string YamlNum(double x) {
+  if (std::isinf(x)) return x > 0 ? ".inf" : "-.inf";
+  std::string s = Exact(x);
+  if (s.find_first_of(".e") == std::string::npos) s += ".0";
+  return s;
+}
+
+std::string MatlabNum(double x) {
+  if (std::isinf(x)) return x > 0 ? "Inf" : "-Inf";
+  return Exact(x);
+}
+
+// Free text (paths, a description) made safe inside a comment of every format: one line, and
+// no "*/" that would end a C comment.
+std::string CommentSafe(std::string s) {
+  for (char& ch : s) {
+    if (ch == '\n' || ch == '\r' || ch == '\t') ch = ' ';
+  }
+  for (std::size_t at = s.find("*/"); at != std::string::npos; at = s.find("*/", at)) s.replace(at, 2, "* /");
+  return s;
+}
+
+std::string Quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char ch : s) {
+    if (ch == '"' || ch == '\\') out += '\\';
+    out += ch;
+  }
+  return out + "\"";
+}
+
+const char* FamilyTitle(const DiscreteLaw& law) {
+  switch (law.family) {
+    case ControllerType::kLag: return "lag compensator (22) of Hamada et al. 2020";
+    case ControllerType::kSaturatedLag: return "saturated lag compensator (30)-(33) of Hamada et al. 2020";
+    case ControllerType::kPid:
+      switch (law.anti_windup) {
+        case AntiWindup::kNone: return "PID with a filtered derivative, no anti-windup";
+        case AntiWindup::kClamping: return "PID with a filtered derivative, clamping anti-windup";
+        case AntiWindup::kBackCalculation:
+          return "PID with a filtered derivative, back-calculation anti-windup";
+      }
+  }
+  return "?";
+}
+
+// One per-joint coefficient of the export: its name in every format, unit and meaning.
+struct Field {
+  std::string name;
+  std::string unit;
+  std::string meaning;
+  const std::vector<double>* values;
+};
+
+std::vector<Field> Fields(const DiscreteLaw& law) {
+  const std::string pu = law.position_unit, fu = law.force_unit;
+  std::vector<Field> f;
+  if (law.family == ControllerType::kPid) {
+    f.push_back({"G_P", fu + "/" + pu, "proportional gain", &law.G_P});
+    f.push_back({"G_D", fu + " s/" + pu, "derivative gain", &law.G_D});
+    f.push_back({"G_I", fu + "/(" + pu + " s)", "integral gain", &law.G_I});
+    f.push_back({"derivative_cutoff", "rad/s", "cut-off w_c of the derivative filter", &law.derivative_cutoff});
+    if (law.anti_windup == AntiWindup::kNone) {
+      f.push_back({"decay", "1", "exp(-w_c dt), the filter's exact update", &law.decay});
+    } else {
+      f.push_back({"law_limit", fu, "the saturation the anti-windup models", &law.law_limit});
+    }
+    if (law.anti_windup == AntiWindup::kBackCalculation) {
+      f.push_back({"tracking_time", "s", "back-calculation tracking time T_t", &law.tracking_time});
+    }
+  } else {
+    f.push_back({"K_P", fu + "/" + pu, "K_P of (22)", &law.K_P});
+    f.push_back({"K_I", fu + "/" + pu, "K_I of (22)", &law.K_I});
+    f.push_back({"R_c", pu + "/(" + fu + " s)", "R_c of (22)", &law.R_c});
+    if (law.family == ControllerType::kSaturatedLag) {
+      f.push_back({"alpha_1", "1", "alpha_1 of (30)", &law.alpha_1});
+      f.push_back({"alpha_2", "1", "alpha_2 of (30)", &law.alpha_2});
+      f.push_back({"beta_1", "1/" + pu, "beta_1 of (30)", &law.beta_1});
+      f.push_back({"beta_2", "1/" + pu, "beta_2 of (30)", &law.beta_2});
+      f.push_back({"decay", "1", "exp(-R_c K_I alpha_2 beta_2 dt), the exact update", &law.decay});
+    } else {
+      f.push_back({"decay", "1", "exp(-R_c K_I dt), the exact update", &law.decay});
+    }
+  }
+  f.push_back({"limit", fu, "actuator clamp |u_i| <= limit_i", &law.limit});
+  f.push_back({"resolution", pu + "/count", "encoder resolution of the reading (0: exact)", &law.resolution});
+  return f;
+}
+
+// The law and its discretisation, as comment lines (prefix `p`), shared by every format.
+std::string LawText(const DiscreteLaw& law, const std::string& p) {
+  std::ostringstream s;
+  const std::string m = std::to_string(law.m());
+  s << p << "At every sample k (period dt), with e_k = y_k - target_k (y_k the encoder reading,\n"
+    << p << "target_k = q_a*), for each joint i:\n";
+  switch (law.family) {
+    case ControllerType::kLag:
+      s << p << "  v_k   = -K_P e_k - K_I (x_k - e_k)\n"
+        << p << "  x_k+1 = e_k + (x_k - e_k) decay,   decay = exp(-R_c K_I dt)\n"
+        << p << "Discretisation: exact (the solution of xdot = -R_c K_I (x - e) over dt with e held).\n"
+        << p << "State x (" << law.position_unit << ") starts at 0 (x = 0 at the equilibrium).\n";
+      break;
+    case ControllerType::kSaturatedLag:
+      s << p << "  v_k   = -K_P alpha_1 tanh(beta_1 e_k) - K_I alpha_2 tanh(beta_2 (x_k - e_k))\n"
+        << p << "  x_k+1 = e_k + asinh(sinh(beta_2 (x_k - e_k)) decay) / beta_2,\n"
+        << p << "          decay = exp(-R_c K_I alpha_2 beta_2 dt)\n"
+        << p << "Discretisation: exact (sinh(beta_2 (x - e)) decays as exp(-R_c K_I alpha_2 beta_2 t)\n"
+        << p << "along xdot = -R_c K_I alpha_2 tanh(beta_2 (x - e)) with e held). |v| <= K_P alpha_1 +\n"
+        << p << "K_I alpha_2, the bound (32). State x (" << law.position_unit << ") starts at 0.\n";
+      break;
+    case ControllerType::kPid:
+      s << p << "  d_k   = w_c (e_k - w_k)                  (filtered derivative)\n"
+        << p << "  v_k   = -G_P e_k - G_D d_k - G_I I_k\n";
+      if (law.anti_windup == AntiWindup::kNone) {
+        s << p << "  I_k+1 = I_k + e_k dt,   w_k+1 = e_k + (w_k - e_k) decay,   decay = exp(-w_c dt)\n"
+          << p << "Discretisation: exact (I' = e, w' = w_c (e - w) with e held); no anti-windup.\n";
+      } else {
+        s << p << "  (I, w) advance by " << law.rk4_substeps << " classical RK4 steps of dt/" << law.rk4_substeps
+          << " on I' = e + a(I, w, e), w' = w_c (e - w), e held,\n";
+        if (law.anti_windup == AntiWindup::kClamping) {
+          s << p << "  clamping: I' = 0 while v > law_limit and -G_I e > 0, or v < -law_limit and -G_I e < 0\n";
+        } else {
+          s << p << "  back-calculation: I' = e - (sat(v) - v) / (G_I T_t), sat = clamp to +-law_limit\n";
+        }
+        s << p << "Discretisation: RK4 (no closed form with the saturation); this is what the simulator runs.\n";
+      }
+      s << p << "State: I_0..I_" << law.m() - 1 << " (" << law.position_unit << " s), then w_0..w_"
+        << law.m() - 1 << " (" << law.position_unit << "); on the first step I = 0 and w = e\n"
+        << p << "(no derivative kick).\n";
+      break;
+  }
+  s << p << "  u_k   = clamp(u*_k + v_k, -limit, limit)    (the actuator clamp the simulator applies)\n"
+    << p << "u*: gravity compensation hook. No shipped plant needs it and the simulator applies\n"
+    << p << "none (u* = 0); pass NULL / zeros until a plant with gravity provides it.\n";
+  (void)m;
+  return s.str();
+}
+
+std::string JointsText(const DiscreteLaw& law, const std::string& p) {
+  std::ostringstream s;
+  s << p << "Joints (the order of every array):";
+  for (int i = 0; i < law.m(); ++i) s << "  [" << i << "] " << law.joints[i];
+  s << "\n";
+  return s.str();
+}
+
+std::string ProvenanceText(const DiscreteLaw& law, const std::string& p) {
+  const ExportProvenance& pr = law.provenance;
+  std::ostringstream s;
+  s << p << "Exported by pbtune " << PBTUNE_VERSION << " from " << CommentSafe(pr.source) << "\n"
+    << p << "  SHA-256 " << CommentSafe(pr.source_sha256) << "\n";
+  if (!pr.plant.empty()) {
+    s << p << "  plant " << CommentSafe(pr.plant) << ", SHA-256 " << CommentSafe(pr.plant_sha256) << "\n";
+  }
+  if (!pr.description.empty()) s << p << "  description: " << CommentSafe(pr.description) << "\n";
+  return s.str();
+}
+
+std::string RateText(const DiscreteLaw& law, const std::string& p) {
+  std::ostringstream s;
+  s << p << "Rate: derived for " << Exact(law.sample_rate) << " Hz (dt = " << Exact(law.dt)
+    << " s); every coefficient that depends on dt was computed for it.\n";
+  return s.str();
+}
+
+}  // namespace
+
+std::string IdentifierFromStem(const std::string& stem) {
+  std::string s = stem;
+  for (char& ch : s) {
+    if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_')) ch = '_';
+  }
+  if (s.empty() || std::isdigit(static_cast<unsigned char>(s[0]))) s = "pbtune_" + s;
+  return s;
+}
+
+void DiscreteLaw::ComputeDecay() {
+  const int mm = m();
+  decay.assign(mm, 1.0);
+  for (int i = 0; i < mm; ++i) {
+    // The expressions of Controller::Advance, so that the factors agree to the bit.
+    switch (family) {
+      case ControllerType::kLag: decay[i] = std::exp(-R_c[i] * K_I[i] * dt); break;
+      case ControllerType::kSaturatedLag: {
+        const double b = beta_2[i];
+        decay[i] = std::exp(-R_c[i] * K_I[i] * alpha_2[i] * b * dt);
+        break;
+      }
+      case ControllerType::kPid: decay[i] = std::exp(-derivative_cutoff[i] * dt); break;
+    }
+  }
+}
+
+void DiscreteLaw::Validate() const {
+  const int mm = m();
+  if (mm < 1) throw InvalidParameter("joints", -1, "the law has no joints");
+  if (!(sample_rate > 0.0) || !std::isfinite(sample_rate)) {
+    throw InvalidParameter("sample_rate", -1, "sample_rate must be a positive number of Hz");
+  }
+  if (!(dt > 0.0) || !std::isfinite(dt)) throw InvalidParameter("dt", -1, "dt must be positive (s)");
+  if (rk4_substeps < 1) throw InvalidParameter("rk4_substeps", -1, "rk4_substeps must be >= 1");
+  for (const Field& f : Fields(*this)) {
+    if (static_cast<int>(f.values->size()) != mm) {
+      throw InvalidParameter(f.name, -1,
+                             f.name + " has " + std::to_string(f.values->size()) +
+                                 " entries; the law has " + std::to_string(mm) + " joints");
+    }
+  }
+  for (int i = 0; i < mm; ++i) {
+    RequireIdentifier(joints[i], "joint name");
+    if (!(limit[i] > 0.0)) {
+      throw InvalidParameter("limit", i, "limit of " + joints[i] + " must be positive");
+    }
+    if (!(resolution[i] >= 0.0) || !std::isfinite(resolution[i])) {
+      throw InvalidParameter("resolution", i, "resolution of " + joints[i] + " must be >= 0");
+    }
+  }
+}
+
+DiscreteLaw MakeDiscreteLaw(const Controller& c, const Plant& plant, const SimOptions& options,
+                            const ExportProvenance& provenance) {
+  if (options.mode != SimMode::kSampled) {
+    throw InputError(provenance.source +
+                     ": simulation.mode: continuous; an export needs the sampled law "
+                     "(mode: sampled and its sample_rate in Hz)");
+  }
+  options.Validate();
+  c.Validate();
+  if (c.m() != plant.m()) {
+    throw InvalidParameter("controller", -1,
+                           "the controller has " + std::to_string(c.m()) + " joints; the plant has " +
+                               std::to_string(plant.m()) + " inputs");
+  }
+  DiscreteLaw law;
+  law.family = c.type;
+  law.anti_windup = c.type == ControllerType::kPid ? c.anti_windup : AntiWindup::kNone;
+  for (int i = 0; i < plant.m(); ++i) law.joints.push_back(plant.coordinates[plant.l() + i]);
+  law.position_unit = plant.PositionUnit();
+  law.force_unit = plant.ForceUnit();
+  law.sample_rate = options.sample_rate;
+  // The period ClosedLoop::Run advances the controller by: h * per_sample, h = Step().
+  law.dt = options.Step() * static_cast<double>(options.substeps);
+  if (c.type == ControllerType::kPid) {
+    law.G_P = ToStd(c.G_P);
+    law.G_D = ToStd(c.G_D);
+    law.G_I = ToStd(c.G_I);
+    law.derivative_cutoff = ToStd(c.derivative_cutoff);
+    law.tracking_time = ToStd(c.tracking_time);
+    law.law_limit = ToStd(c.limit);
+  } else {
+    law.K_P = ToStd(c.lag.K_P);
+    law.K_I = ToStd(c.lag.K_I);
+    law.R_c = ToStd(c.lag.R_c);
+    if (c.type == ControllerType::kSaturatedLag) {
+      law.alpha_1 = ToStd(c.alpha_1);
+      law.alpha_2 = ToStd(c.alpha_2);
+      law.beta_1 = ToStd(c.beta_1);
+      law.beta_2 = ToStd(c.beta_2);
+    }
+  }
+  law.limit = ToStd(plant.actuator.limit);
+  law.resolution.assign(plant.m(), 0.0);
+  if (options.quantise) {
+    for (int i = 0; i < plant.m(); ++i) law.resolution[i] = plant.encoder.resolution[plant.l() + i];
+  }
+  for (const std::string& joint : law.joints) {
+    if (!IsIdentifier(joint)) {
+      throw InputError(provenance.plant + ": coordinates: joint name '" + joint +
+                       "' is not an identifier (letters, digits and '_'); an export writes it "
+                       "into ros2 parameter names and C and MATLAB code");
+    }
+  }
+  law.provenance = provenance;
+  law.ComputeDecay();
+  law.Validate();
+  return law;
+}
+
+// ---------------------------------------------------------------------------------------------
+// C99
+
+CExport ExportC(const DiscreteLaw& law, const std::string& id, const std::string& header_name) {
+  law.Validate();
+  RequireIdentifier(id, "C name");
+  const std::string U = Upper(id);
+  const int m = law.m();
+  const std::vector<Field> fields = Fields(law);
+  const bool sat = law.family == ControllerType::kSaturatedLag;
+  const bool pid = law.family == ControllerType::kPid;
+  const bool rk4 = pid && law.anti_windup != AntiWindup::kNone;
+  bool infinite_limit = false;
+  for (double x : law.limit) infinite_limit = infinite_limit || std::isinf(x);
+  for (double x : law.law_limit) infinite_limit = infinite_limit || std::isinf(x);
+  const bool math_h = sat || infinite_limit;
+
+  std::ostringstream h;
+  h << "/* " << header_name << ": the discrete-time " << FamilyTitle(law) << ",\n"
+    << " * the controller pbtune's sampled simulator runs, sample for sample.\n *\n";
+  h << ProvenanceText(law, " * ") << " *\n" << JointsText(law, " * ");
+  h << " * Units: positions " << law.position_unit << ", efforts " << law.force_unit
+    << ", times s, rates Hz; each coefficient's unit is beside it.\n";
+  h << RateText(law, " * ") << " *   " << id << "_init rejects any other rate.\n *\n";
+  h << LawText(law, " * ") << " *\n";
+  h << " * C99, no dependencies, no allocation, no global state: everything lives in the\n"
+    << " * " << id << "_controller the caller owns. "
+    << (sat ? "<math.h>: tanh, sinh and asinh (the law and its exact\n * update); link with -lm.\n"
+            : "No libm call (the exponentials are coefficients).\n");
+  h << " *\n * Use:\n"
+    << " *   " << id << "_coefficients k;\n"
+    << " *   " << id << "_controller c;\n"
+    << " *   " << id << "_default_coefficients(&k);\n"
+    << " *   if (" << id << "_init(&c, &k, " << CNum(law.sample_rate) << ") != " << U
+    << "_OK) { ... }   (the loop's rate, Hz)\n"
+    << " *   each period: read y (" << law.position_unit << "), " << id
+    << "_step(&c, y, target, NULL, u), apply u (" << law.force_unit << ").\n"
+    << " * The first step after init or " << id << "_reset starts the state from that step's error.\n */\n";
+  h << "#ifndef " << U << "_H\n#define " << U << "_H\n\n#ifdef __cplusplus\nextern \"C\" {\n#endif\n\n";
+  h << "#define " << U << "_JOINTS " << m << "\n"
+    << "#define " << U << "_STATES " << law.StateSize() << "\n"
+    << "#define " << U << "_SAMPLE_RATE_HZ " << CNum(law.sample_rate) << "\n";
+  if (rk4) h << "#define " << U << "_RK4_SUBSTEPS " << law.rk4_substeps << "\n";
+  h << "#define " << U << "_OK 0\n"
+    << "#define " << U << "_ERROR_ARGUMENT (-1) /* a NULL pointer, or not initialised */\n"
+    << "#define " << U << "_ERROR_RATE (-2)     /* init at a rate the law was not derived for */\n\n";
+  h << "/* Coefficients (" << id << "_default_coefficients fills the exported values). */\n"
+    << "typedef struct {\n"
+    << "  double sample_rate_hz; /* Hz, the rate the coefficients were derived for */\n"
+    << "  double dt;             /* s, the sample period */\n";
+  for (const Field& f : fields) {
+    h << "  double " << f.name << "[" << U << "_JOINTS]; /* " << f.unit << ", " << f.meaning << " */\n";
+  }
+  h << "} " << id << "_coefficients;\n\n";
+  h << "/* One controller instance: coefficients and state. */\n"
+    << "typedef struct {\n"
+    << "  " << id << "_coefficients k;\n"
+    << "  double x[" << U << "_STATES]; /* "
+    << (pid ? "integrals I (" + law.position_unit + " s), then filter states w (" + law.position_unit + ")"
+            : "lag states x (" + law.position_unit + ")")
+    << " */\n"
+    << "  int started;     /* 0 until the first step after init / reset */\n"
+    << "  int initialised; /* set by init */\n"
+    << "} " << id << "_controller;\n\n";
+  h << "/* Fills k with the exported coefficients. */\n"
+    << "void " << id << "_default_coefficients(" << id << "_coefficients *k);\n"
+    << "/* Copies k into c and arms it. Returns " << U << "_ERROR_RATE unless sample_rate_hz and\n"
+    << " * k->sample_rate_hz are both " << U << "_SAMPLE_RATE_HZ (to 1e-9 relative), "
+    << U << "_ERROR_ARGUMENT for NULL. */\n"
+    << "int " << id << "_init(" << id << "_controller *c, const " << id
+    << "_coefficients *k, double sample_rate_hz);\n"
+    << "/* The next step restarts the state from its own error (as after init). */\n"
+    << "int " << id << "_reset(" << id << "_controller *c);\n"
+    << "/* One sample: y the encoder reading (" << law.position_unit << "), target q_a* ("
+    << law.position_unit << "), u_star the\n"
+    << " * gravity-compensation hook (" << law.force_unit << ", NULL for none), u the clamped input ("
+    << law.force_unit << "). */\n"
+    << "int " << id << "_step(" << id << "_controller *c, const double y[" << U
+    << "_JOINTS], const double target[" << U << "_JOINTS],\n"
+    << "    const double u_star[" << U << "_JOINTS], double u[" << U << "_JOINTS]);\n"
+    << "/* y = counts x resolution: the reading the simulator's quantised encoder gives. */\n"
+    << "void " << id << "_position_from_counts(const " << id << "_coefficients *k, const long counts["
+    << U << "_JOINTS],\n    double y[" << U << "_JOINTS]);\n\n";
+  h << "#ifdef __cplusplus\n}\n#endif\n\n#endif /* " << U << "_H */\n";
+
+  std::ostringstream s;
+  s << "/* " << id << ": the discrete-time " << FamilyTitle(law)
+    << ".\n * Generated by pbtune " << PBTUNE_VERSION << " (pbtune export); the law and its units: "
+    << header_name << ". */\n";
+  s << "#include \"" << header_name << "\"\n\n";
+  if (math_h) s << "#include <math.h>\n\n";
+  s << "#define " << U << "_MAGIC 0x70627475 /* \"pbtu\" */\n\n";
+  s << "void " << id << "_default_coefficients(" << id << "_coefficients *k) {\n"
+    << "  if (!k) return;\n"
+    << "  k->sample_rate_hz = " << CNum(law.sample_rate) << "; /* Hz */\n"
+    << "  k->dt = " << CNum(law.dt) << "; /* s */\n";
+  for (const Field& f : fields) {
+    for (int i = 0; i < m; ++i) {
+      s << "  k->" << f.name << "[" << i << "] = " << CNum((*f.values)[i]) << "; /* " << law.joints[i]
+        << ", " << f.unit << " */\n";
+    }
+  }
+  s << "}\n\n";
+  s << "static int " << id << "_rate_matches(double rate_hz) {\n"
+    << "  double d = rate_hz - " << U << "_SAMPLE_RATE_HZ;\n"
+    << "  if (d < 0.0) d = -d;\n"
+    << "  return d <= 1e-9 * " << U << "_SAMPLE_RATE_HZ; /* false for NaN */\n"
+    << "}\n\n";
+  s << "int " << id << "_init(" << id << "_controller *c, const " << id
+    << "_coefficients *k, double sample_rate_hz) {\n"
+    << "  if (!c || !k) return " << U << "_ERROR_ARGUMENT;\n"
+    << "  c->initialised = 0;\n"
+    << "  if (!" << id << "_rate_matches(sample_rate_hz) || !" << id << "_rate_matches(k->sample_rate_hz)) {\n"
+    << "    return " << U << "_ERROR_RATE;\n  }\n"
+    << "  c->k = *k;\n"
+    << "  for (int i = 0; i < " << U << "_STATES; ++i) c->x[i] = 0.0;\n"
+    << "  c->started = 0;\n"
+    << "  c->initialised = " << U << "_MAGIC;\n"
+    << "  return " << U << "_OK;\n}\n\n";
+  s << "int " << id << "_reset(" << id << "_controller *c) {\n"
+    << "  if (!c || c->initialised != " << U << "_MAGIC) return " << U << "_ERROR_ARGUMENT;\n"
+    << "  c->started = 0;\n"
+    << "  return " << U << "_OK;\n}\n\n";
+  s << "void " << id << "_position_from_counts(const " << id << "_coefficients *k, const long counts["
+    << U << "_JOINTS],\n    double y[" << U << "_JOINTS]) {\n"
+    << "  for (int i = 0; i < " << U << "_JOINTS; ++i) y[i] = (double)counts[i] * k->resolution[i];\n}\n\n";
+  if (rk4) {
+    // Controller::Derivative for the PID with anti-windup, statement for statement.
+    s << "/* xdot of the PID's state with the error held (Controller::Derivative). */\n"
+      << "static void " << id << "_derivative(const " << id
+      << "_coefficients *restrict k, const double *restrict x,\n"
+      << "    const double *restrict e, double *restrict xd) {\n"
+      << "  for (int i = 0; i < " << U << "_JOINTS; ++i) {\n"
+      << "    const double de = k->derivative_cutoff[i] * (e[i] - x[" << U << "_JOINTS + i]);\n"
+      << "    const double v = -k->G_P[i] * e[i] - k->G_D[i] * de - k->G_I[i] * x[i];\n"
+      << "    xd[" << U << "_JOINTS + i] = de;\n"
+      << "    xd[i] = e[i];\n";
+    if (law.anti_windup == AntiWindup::kClamping) {
+      s << "    /* stop integrating while saturated and integration would push deeper */\n"
+        << "    if ((v > k->law_limit[i] && -k->G_I[i] * e[i] > 0.0) ||\n"
+        << "        (v < -k->law_limit[i] && -k->G_I[i] * e[i] < 0.0)) {\n"
+        << "      xd[i] = 0.0;\n    }\n";
+    } else {
+      s << "    double vs = v < -k->law_limit[i] ? -k->law_limit[i] : v; /* std::clamp, as two selects */\n"
+        << "    vs = k->law_limit[i] < vs ? k->law_limit[i] : vs;\n"
+        << "    /* computed unconditionally and discarded when G_I = 0: no branch in the loop (with\n"
+        << "     * -fno-trapping-math a compiler vectorises it) */\n"
+        << "    const double back = (vs - v) / (k->G_I[i] * k->tracking_time[i]);\n"
+        << "    xd[i] = k->G_I[i] > 0.0 ? xd[i] - back : xd[i];\n";
+    }
+    s << "  }\n}\n\n";
+  }
+  s << "int " << id << "_step(" << id << "_controller *c, const double y[" << U
+    << "_JOINTS], const double target[" << U << "_JOINTS],\n"
+    << "    const double u_star[" << U << "_JOINTS], double u[" << U << "_JOINTS]) {\n"
+    << "  if (!c || !y || !target || !u || c->initialised != " << U << "_MAGIC) return " << U
+    << "_ERROR_ARGUMENT;\n"
+    << "  const " << id << "_coefficients *k = &c->k;\n"
+    << "  double *x = c->x;\n"
+    << "  double e[" << U << "_JOINTS];\n"
+    << "  for (int i = 0; i < " << U << "_JOINTS; ++i) e[i] = y[i] - target[i];\n"
+    << "  if (!c->started) { /* x_0 from the first error */\n";
+  if (pid) {
+    s << "    for (int i = 0; i < " << U << "_JOINTS; ++i) {\n"
+      << "      x[i] = 0.0;\n      x[" << U << "_JOINTS + i] = e[i];\n    }\n";
+  } else {
+    s << "    for (int i = 0; i < " << U << "_STATES; ++i) x[i] = 0.0;\n";
+  }
+  s << "    c->started = 1;\n  }\n";
+  s << "  for (int i = 0; i < " << U << "_JOINTS; ++i) {\n";
+  switch (law.family) {
+    case ControllerType::kLag:
+      s << "    double v = -k->K_P[i] * e[i] - k->K_I[i] * (x[i] - e[i]);\n";
+      break;
+    case ControllerType::kSaturatedLag:
+      s << "    double v = -k->K_P[i] * k->alpha_1[i] * tanh(k->beta_1[i] * e[i]) -\n"
+        << "               k->K_I[i] * k->alpha_2[i] * tanh(k->beta_2[i] * (x[i] - e[i]));\n";
+      break;
+    case ControllerType::kPid:
+      s << "    const double de = k->derivative_cutoff[i] * (e[i] - x[" << U << "_JOINTS + i]);\n"
+        << "    double v = -k->G_P[i] * e[i] - k->G_D[i] * de - k->G_I[i] * x[i];\n";
+      break;
+  }
+  s << "    if (u_star) v += u_star[i]; /* gravity-compensation hook */\n"
+    << "    u[i] = v < -k->limit[i] ? -k->limit[i] : (k->limit[i] < v ? k->limit[i] : v);\n  }\n";
+  s << "  /* the state over the period, e held */\n";
+  switch (law.family) {
+    case ControllerType::kLag:
+      s << "  for (int i = 0; i < " << U << "_JOINTS; ++i) x[i] = e[i] + (x[i] - e[i]) * k->decay[i];\n";
+      break;
+    case ControllerType::kSaturatedLag:
+      s << "  for (int i = 0; i < " << U << "_JOINTS; ++i) {\n"
+        << "    const double b = k->beta_2[i];\n"
+        << "    const double w = sinh(b * (x[i] - e[i])) * k->decay[i];\n"
+        << "    x[i] = e[i] + asinh(w) / b;\n  }\n";
+      break;
+    case ControllerType::kPid:
+      if (!rk4) {
+        s << "  for (int i = 0; i < " << U << "_JOINTS; ++i) {\n"
+          << "    x[i] += e[i] * k->dt;\n"
+          << "    x[" << U << "_JOINTS + i] = e[i] + (x[" << U << "_JOINTS + i] - e[i]) * k->decay[i];\n  }\n";
+      } else {
+        s << "  {\n"
+          << "    const double h = k->dt / " << U << "_RK4_SUBSTEPS;\n"
+          << "    double k1[" << U << "_STATES], k2[" << U << "_STATES], k3[" << U << "_STATES], k4["
+          << U << "_STATES], xs[" << U << "_STATES];\n"
+          << "    for (int s = 0; s < " << U << "_RK4_SUBSTEPS; ++s) {\n"
+          << "      " << id << "_derivative(k, x, e, k1);\n"
+          << "      for (int j = 0; j < " << U << "_STATES; ++j) xs[j] = x[j] + 0.5 * h * k1[j];\n"
+          << "      " << id << "_derivative(k, xs, e, k2);\n"
+          << "      for (int j = 0; j < " << U << "_STATES; ++j) xs[j] = x[j] + 0.5 * h * k2[j];\n"
+          << "      " << id << "_derivative(k, xs, e, k3);\n"
+          << "      for (int j = 0; j < " << U << "_STATES; ++j) xs[j] = x[j] + h * k3[j];\n"
+          << "      " << id << "_derivative(k, xs, e, k4);\n"
+          << "      for (int j = 0; j < " << U << "_STATES; ++j) {\n"
+          << "        x[j] += h / 6.0 * (k1[j] + 2.0 * (k2[j] + k3[j]) + k4[j]);\n      }\n"
+          << "    }\n  }\n";
+      }
+      break;
+  }
+  s << "  return " << U << "_OK;\n}\n";
+  return {h.str(), s.str()};
+}
+
+// ---------------------------------------------------------------------------------------------
+// ros2_control
+
+std::string ExportRos2Control(const DiscreteLaw& law, const std::string& name) {
+  law.Validate();
+  RequireIdentifier(name, "controller name");
+  const double rate = law.sample_rate;
+  if (rate != std::floor(rate) || rate > 1e9) {
+    throw InputError("sample_rate " + Exact(rate) +
+                     " Hz is not a whole number of Hz; ros2_control's update_rate is an integer");
+  }
+  const char* type = law.family == ControllerType::kLag        ? "LagCompensator"
+                     : law.family == ControllerType::kSaturatedLag ? "SaturatedLagCompensator"
+                                                                   : "Pid";
+  std::ostringstream s;
+  s << "# pbtune export: ros2_control parameters of the discrete-time " << FamilyTitle(law) << ".\n"
+    << ProvenanceText(law, "# ")
+    << "# Units: SI. Positions " << law.position_unit << ", efforts " << law.force_unit
+    << ", times s, rates Hz; each number's unit is beside it.\n"
+    << RateText(law, "# ")
+    << "# The controller type names the ros2_control plugin that wraps the exported C step\n"
+    << "# (pbtune export --format c); pbtune does not ship that plugin. See docs/export.md.\n"
+    << LawText(law, "# ");
+  s << "controller_manager:\n  ros__parameters:\n"
+    << "    update_rate: " << static_cast<long long>(rate)
+    << "  # Hz, the rate the law was derived for; the controller must refuse another\n"
+    << "    " << name << ":\n      type: pbtune_controllers/" << type << "\n\n";
+  s << name << ":\n  ros__parameters:\n";
+  s << "    joints: [";
+  for (int i = 0; i < law.m(); ++i) s << (i ? ", " : "") << law.joints[i];
+  s << "]  # the plant's actuated coordinates: the order of the law's arrays\n"
+    << "    command_interfaces: [effort]  # " << law.force_unit << "\n"
+    << "    state_interfaces: [position]  # " << law.position_unit << ", the encoder reading\n"
+    << "    family: " << ToString(law.family) << "\n";
+  if (law.family == ControllerType::kPid) {
+    s << "    anti_windup: " << ToString(law.anti_windup) << "\n";
+    if (law.anti_windup != AntiWindup::kNone) {
+      s << "    rk4_substeps: " << law.rk4_substeps << "  # RK4 steps of dt/rk4_substeps per sample\n";
+    }
+  }
+  s << "    sample_rate: " << YamlNum(law.sample_rate) << "  # Hz\n"
+    << "    dt: " << YamlNum(law.dt) << "  # s\n"
+    << "    gains:  # per joint\n";
+  const std::vector<Field> fields = Fields(law);
+  for (int i = 0; i < law.m(); ++i) {
+    s << "      " << law.joints[i] << ":\n";
+    for (const Field& f : fields) {
+      s << "        " << f.name << ": " << YamlNum((*f.values)[i]) << "  # " << f.unit << ", "
+        << f.meaning << "\n";
+    }
+  }
+  const ExportProvenance& p = law.provenance;
+  s << "    provenance:\n"
+    << "      pbtune_version: " << Quoted(PBTUNE_VERSION) << "\n"
+    << "      source: " << Quoted(CommentSafe(p.source)) << "\n"
+    << "      source_sha256: " << Quoted(CommentSafe(p.source_sha256)) << "\n"
+    << "      plant: " << Quoted(CommentSafe(p.plant)) << "\n"
+    << "      plant_sha256: " << Quoted(CommentSafe(p.plant_sha256)) << "\n";
+  return s.str();
+}
+
+// ---------------------------------------------------------------------------------------------
+// MATLAB
+
+namespace {
+
+std::string MatlabColumn(const std::vector<double>& v) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? "; " : "") + MatlabNum(v[i]);
+  return s + "]";
+}
+
+// A dense matrix, rows separated by ';'.
+std::string MatlabMatrix(const std::vector<std::vector<double>>& a) {
+  std::string s = "[";
+  for (std::size_t r = 0; r < a.size(); ++r) {
+    if (r) s += "; ";
+    for (std::size_t c = 0; c < a[r].size(); ++c) s += (c ? ", " : "") + MatlabNum(a[r][c]);
+  }
+  return s + "]";
+}
+
+std::vector<std::vector<double>> Zeros(int rows, int cols) {
+  return std::vector<std::vector<double>>(rows, std::vector<double>(cols, 0.0));
+}
+
+}  // namespace
+
+std::string ExportMatlab(const DiscreteLaw& law, const std::string& n) {
+  law.Validate();
+  RequireIdentifier(n, "MATLAB name");
+  const int m = law.m();
+  std::ostringstream s;
+  s << "% " << n << ".m: the discrete-time " << FamilyTitle(law) << ",\n"
+    << "% the controller pbtune's sampled simulator runs, for a Simulink / QUARC model.\n"
+    << ProvenanceText(law, "% ") << JointsText(law, "% ")
+    << "% Vectors are columns in that order. Units: positions " << law.position_unit << ", efforts "
+    << law.force_unit << ", times s, rates Hz.\n"
+    << RateText(law, "% ") << LawText(law, "% ");
+  s << n << " = struct();\n";
+  s << n << ".family = '" << ToString(law.family) << "';\n";
+  if (law.family == ControllerType::kPid) s << n << ".anti_windup = '" << ToString(law.anti_windup) << "';\n";
+  s << n << ".joints = {";
+  for (int i = 0; i < m; ++i) s << (i ? ", " : "") << "'" << law.joints[i] << "'";
+  s << "};\n";
+  s << n << ".sample_rate = " << MatlabNum(law.sample_rate) << "; % Hz\n";
+  s << n << ".Ts = " << MatlabNum(law.dt) << "; % s, the sample time of the discrete blocks\n";
+  if (law.family == ControllerType::kPid && law.anti_windup != AntiWindup::kNone) {
+    s << n << ".rk4_substeps = " << law.rk4_substeps << "; % RK4 steps of Ts/rk4_substeps per sample\n";
+  }
+  for (const Field& f : Fields(law)) {
+    s << n << "." << f.name << " = " << MatlabColumn(*f.values) << "; % " << f.unit << ", " << f.meaning
+      << "\n";
+  }
+  // Discrete-time matrices: x_k+1 = Ad x_k + Bd e_k, v_k = Cd x_k + Dd e_k (u = clamp(u* + v)).
+  const int ns = law.StateSize();
+  auto Ad = Zeros(ns, ns), Bd = Zeros(ns, m), Cd = Zeros(m, ns), Dd = Zeros(m, m);
+  std::string which;
+  if (law.family == ControllerType::kPid) {
+    // Unsaturated, the RK4 map of the filter is R(z)^substeps, R(z) = 1 + z + z^2/2 + z^3/6 +
+    // z^4/24, z = -w_c dt/substeps; the integral is exact either way.
+    for (int i = 0; i < m; ++i) {
+      double a = law.decay[i];
+      if (law.anti_windup != AntiWindup::kNone) {
+        const double z = -law.derivative_cutoff[i] * law.dt / law.rk4_substeps;
+        const double r = 1.0 + z + z * z / 2.0 + z * z * z / 6.0 + z * z * z * z / 24.0;
+        a = std::pow(r, law.rk4_substeps);
+      }
+      const double wc = law.derivative_cutoff[i];
+      Ad[i][i] = 1.0;
+      Ad[m + i][m + i] = a;
+      Bd[i][i] = law.dt;
+      Bd[m + i][i] = 1.0 - a;
+      Cd[i][i] = -law.G_I[i];
+      Cd[i][m + i] = law.G_D[i] * wc;
+      Dd[i][i] = -(law.G_P[i] + law.G_D[i] * wc);
+    }
+    which = law.anti_windup == AntiWindup::kNone
+                ? "the law itself (linear)"
+                : "the law while no joint saturates (the anti-windup term is then 0; the filter's "
+                  "entry is the RK4 map)";
+  } else {
+    // Lag: itself. Saturated lag: its linearisation (34) at e = x - e = 0, whose decay is the
+    // same exp(-R_c K_I alpha_2 beta_2 dt).
+    for (int i = 0; i < m; ++i) {
+      double kp = law.K_P[i], ki = law.K_I[i];
+      if (law.family == ControllerType::kSaturatedLag) {
+        kp *= law.alpha_1[i] * law.beta_1[i];
+        ki *= law.alpha_2[i] * law.beta_2[i];
+      }
+      Ad[i][i] = law.decay[i];
+      Bd[i][i] = 1.0 - law.decay[i];
+      Cd[i][i] = -ki;
+      Dd[i][i] = -(kp - ki);
+    }
+    which = law.family == ControllerType::kLag
+                ? "the law itself (linear)"
+                : "the linearisation (34) at the equilibrium, K_P alpha_1 beta_1 and K_I alpha_2 "
+                  "beta_2 in place of K_P and K_I (the law is nonlinear: use update/output)";
+  }
+  s << "% Discrete-time matrices, x_k+1 = Ad x_k + Bd e_k, v_k = Cd x_k + Dd e_k, u_k = clamp(u*_k + v_k):\n"
+    << "% " << which << ".\n";
+  const std::string pu = law.position_unit, fu = law.force_unit;
+  s << n << ".Ad = " << MatlabMatrix(Ad) << "; % 1\n";
+  const bool pid = law.family == ControllerType::kPid;
+  s << n << ".Bd = " << MatlabMatrix(Bd) << "; % " << (pid ? "s (integral rows), 1 (filter rows)" : "1") << "\n";
+  s << n << ".Cd = " << MatlabMatrix(Cd) << "; % "
+    << (pid ? fu + "/(" + pu + " s) (integral columns), " + fu + "/" + pu + " (filter columns)" : fu + "/" + pu)
+    << "\n";
+  s << n << ".Dd = " << MatlabMatrix(Dd) << "; % " << fu << "/" << pu << "\n";
+  s << n << ".u_star = zeros(" << m << ", 1); % " << fu
+    << ", gravity-compensation hook (no modelled plant needs it)\n";
+  // The exact nonlinear update as function handles (x, e, v columns).
+  s << "% The law as function handles (columns; x the state, e = y - target):\n";
+  if (law.family == ControllerType::kLag) {
+    s << n << ".output = @(x, e) -" << n << ".K_P .* e - " << n << ".K_I .* (x - e);\n"
+      << n << ".update = @(x, e) e + (x - e) .* " << n << ".decay;\n";
+  } else if (law.family == ControllerType::kSaturatedLag) {
+    s << n << ".output = @(x, e) -" << n << ".K_P .* " << n << ".alpha_1 .* tanh(" << n << ".beta_1 .* e) - "
+      << n << ".K_I .* " << n << ".alpha_2 .* tanh(" << n << ".beta_2 .* (x - e));\n"
+      << n << ".update = @(x, e) e + asinh(sinh(" << n << ".beta_2 .* (x - e)) .* " << n << ".decay) ./ "
+      << n << ".beta_2;\n";
+  } else {
+    const std::string M = std::to_string(m);
+    s << n << ".output = @(x, e) -" << n << ".G_P .* e - " << n << ".G_D .* " << n
+      << ".derivative_cutoff .* (e - x(" << M << "+1:end)) - " << n << ".G_I .* x(1:" << M << ");\n";
+    if (law.anti_windup == AntiWindup::kNone) {
+      s << n << ".update = @(x, e) [x(1:" << M << ") + e .* " << n << ".Ts; e + (x(" << M
+        << "+1:end) - e) .* " << n << ".decay];\n";
+    } else {
+      const std::string w = "x(" + M + "+1:end)";
+      const std::string v = n + ".output(x, e)";
+      if (law.anti_windup == AntiWindup::kClamping) {
+        s << n << ".xdot = @(x, e) [e .* ~((" << v << " > " << n << ".law_limit & -" << n
+          << ".G_I .* e > 0) | (" << v << " < -" << n << ".law_limit & -" << n << ".G_I .* e < 0)); "
+          << n << ".derivative_cutoff .* (e - " << w << ")];\n";
+      } else {
+        s << n << ".xdot = @(x, e) [e - (min(max(" << v << ", -" << n << ".law_limit), " << n
+          << ".law_limit) - " << v << ") ./ (" << n << ".G_I .* " << n << ".tracking_time); " << n
+          << ".derivative_cutoff .* (e - " << w << ")];  % G_I > 0\n";
+      }
+      s << "% update: rk4_substeps classical RK4 steps of Ts/rk4_substeps on xdot with e held (the C export's step).\n";
+    }
+  }
+  s << n << ".clamp = @(v) min(max(v, -" << n << ".limit), " << n << ".limit);\n";
+  return s.str();
+}
+
+}  // namespace pbtune

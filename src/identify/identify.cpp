@@ -1,0 +1,961 @@
+#include "pbtune/identify/identify.hpp"
+
+#include <ceres/ceres.h>
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <sstream>
+
+#include "pbtune/error.hpp"
+#include "format_internal.hpp"
+
+namespace pbtune {
+
+const char* ToString(IdMethod method) {
+  return method == IdMethod::kInverseDynamics ? "inverse_dynamics" : "output_error";
+}
+
+double FreeParameter::Scale() const {
+  if (initial != 0.0) return std::abs(initial);
+  if (std::isfinite(upper - lower) && upper > lower && upper - lower < 1e299) return 0.5 * (upper - lower);
+  return 1.0;
+}
+
+namespace {
+
+using detail::Num;
+
+constexpr int kStride = 8;  // Jet width of the dynamic autodiff cost functions
+
+// A breakaway level that is not free keeps its nominal ratio to a free Coulomb level.
+template <typename T>
+PlantParams<T> Model(const PlantParams<double>& nominal, const std::vector<FreeParameter>& free,
+                     const T* theta) {
+  PlantParams<T> p = WithParameters(nominal, free, theta);
+  for (std::size_t j = 0; j < free.size(); ++j) {
+    if (free[j].id.kind != ParamKind::kCoulomb) continue;
+    const int c = free[j].id.coordinate;
+    bool breakaway_free = false;
+    for (const auto& f : free) breakaway_free |= f.id == ParameterId{c, ParamKind::kBreakaway};
+    if (breakaway_free) continue;
+    p.friction[c].breakaway = nominal.friction[c].BreakawayAt(theta[j]);
+  }
+  return p;
+}
+
+// Which coordinates carry a free parameter (their equations are the inverse dynamic rows).
+std::vector<int> FreeRows(const Plant& plant, const std::vector<FreeParameter>& free) {
+  std::vector<int> rows;
+  for (int c = 0; c < plant.n(); ++c) {
+    for (const auto& f : free) {
+      if (f.id.coordinate == c) {
+        rows.push_back(c);
+        break;
+      }
+    }
+  }
+  return rows;
+}
+
+// ---- Inverse dynamics -------------------------------------------------------------------------
+
+struct IdSample {
+  std::size_t k;
+  int row;  // coordinate
+};
+
+class IdResidual {
+ public:
+  IdResidual(const PlantParams<double>& nominal, const std::vector<FreeParameter>& free,
+             const PreparedLog& log, std::vector<IdSample> samples, const std::vector<double>& weight)
+      : nominal_(nominal), free_(free), log_(log), samples_(std::move(samples)), weight_(weight),
+        stribeck_free_(static_cast<std::size_t>(log.n), false) {
+    for (const auto& f : free) {
+      if (f.id.kind == ParamKind::kStribeckVelocity) stribeck_free_[static_cast<std::size_t>(f.id.coordinate)] = true;
+    }
+  }
+
+  template <typename T>
+  bool operator()(T const* const* params, T* residuals) const {
+    const PlantParams<T> p = Model<T>(nominal_, free_, params[0]);
+    const int n = log_.n, l = log_.n - log_.m;
+    for (std::size_t s = 0; s < samples_.size(); ++s) {
+      residuals[s] = Residual(p, samples_[s], n, l) * T(weight_[static_cast<std::size_t>(samples_[s].row)]);
+    }
+    return true;
+  }
+
+  template <typename T>
+  T Residual(const PlantParams<T>& p, const IdSample& s, int n, int l) const {
+    T q[kMaxDof], v[kMaxDof], a[kMaxDof], tau[kMaxDof], M[kMaxDof * kMaxDof], F[kMaxDof];
+    for (int i = 0; i < n; ++i) {
+      q[i] = T(log_.q[s.k * n + i]), v[i] = T(log_.v[s.k * n + i]), a[i] = T(log_.a[s.k * n + i]);
+      tau[i] = T(0.0);  // the input is the measured side of the equation
+    }
+    DynamicsInto(p, q, v, tau, M, F);
+    const int c = s.row;
+    T r = -F[c];
+    for (int j = 0; j < n; ++j) r += M[c * n + j] * a[j];
+    const DryFriction<T>& f = p.friction[c];
+    const double vc = log_.v[s.k * n + c];
+    if (log_.filtered_friction && !stribeck_free_[static_cast<std::size_t>(c)]) {
+      r += f.offset + f.coulomb * T(log_.sgn[s.k * n + c]) + (f.breakaway - f.coulomb) * T(log_.dip[s.k * n + c]);
+    } else {
+      r += f.offset + (vc > 0.0 ? T(1.0) : T(-1.0)) * f.SlidingLevel(T(std::abs(vc)));
+    }
+    if (c >= l) r -= T(log_.u[s.k * log_.m + (c - l)]);
+    return r;
+  }
+
+  std::size_t size() const { return samples_.size(); }
+
+ private:
+  const PlantParams<double>& nominal_;
+  const std::vector<FreeParameter>& free_;
+  const PreparedLog& log_;
+  std::vector<IdSample> samples_;
+  const std::vector<double>& weight_;
+  std::vector<bool> stribeck_free_;
+};
+
+// ---- Output error ----------------------------------------------------------------------------
+
+// Smooth dry friction: offset + tanh(v / eps) * sliding level.
+template <typename T>
+T SmoothFriction(const DryFriction<T>& f, const T& v, double eps) {
+  using std::abs;
+  using std::tanh;
+  return f.offset + tanh(v / T(eps)) * f.SlidingLevel(abs(v));
+}
+
+class SegmentResidual {
+ public:
+  SegmentResidual(const PlantParams<double>& nominal, const std::vector<FreeParameter>& free,
+                  const LogData& log, std::size_t k0, std::size_t k1, const OutputErrorOptions& opt,
+                  const std::vector<double>& weight, int substeps)
+      : nominal_(nominal), free_(free), log_(log), k0_(k0), k1_(k1), opt_(opt), weight_(weight),
+        substeps_(substeps) {}
+
+  // params[0] = theta, params[1] = the segment's initial state (q0, qdot0), 2n entries.
+  template <typename T>
+  bool operator()(T const* const* params, T* residuals) const {
+    const T* x0 = params[1];
+    return Simulate(params[0], x0, residuals);
+  }
+
+  template <typename T>
+  bool Simulate(const T* theta, const T* x0, T* residuals) const {
+    const PlantParams<T> p = Model<T>(nominal_, free_, theta);
+    const int n = log_.n, m = log_.m, l = n - m;
+    T x[2 * kMaxDof];
+    for (int i = 0; i < 2 * n; ++i) x[i] = x0[i];
+    const double h = log_.dt / substeps_;
+    auto deriv = [&](const T* s, const double* u, T* ds) {
+      T tau[kMaxDof], M[kMaxDof * kMaxDof], F[kMaxDof], a[kMaxDof];
+      for (int i = 0; i < n; ++i) {
+        tau[i] = i >= l ? T(u[i - l]) : T(0.0);
+        tau[i] -= SmoothFriction(p.friction[i], s[n + i], opt_.smoothing_velocity);
+      }
+      DynamicsInto(p, s, s + n, tau, M, F);
+      SolveMass<T>(p, M, F, nullptr, a, nullptr);
+      for (int i = 0; i < n; ++i) ds[i] = s[n + i], ds[n + i] = a[i];
+    };
+    for (std::size_t k = k0_; k <= k1_; ++k) {
+      for (int i = 0; i < n; ++i) {
+        residuals[(k - k0_) * n + i] = (T(log_.q[k * n + i]) - x[i]) * T(weight_[i]);
+      }
+      if (k == k1_) break;
+      const double* u = log_.u.data() + k * m;
+      for (int s = 0; s < substeps_; ++s) {
+        T k1[2 * kMaxDof], k2[2 * kMaxDof], k3[2 * kMaxDof], k4[2 * kMaxDof], y[2 * kMaxDof];
+        deriv(x, u, k1);
+        for (int i = 0; i < 2 * n; ++i) y[i] = x[i] + T(0.5 * h) * k1[i];
+        deriv(y, u, k2);
+        for (int i = 0; i < 2 * n; ++i) y[i] = x[i] + T(0.5 * h) * k2[i];
+        deriv(y, u, k3);
+        for (int i = 0; i < 2 * n; ++i) y[i] = x[i] + T(h) * k3[i];
+        deriv(y, u, k4);
+        for (int i = 0; i < 2 * n; ++i) {
+          x[i] += T(h / 6.0) * (k1[i] + T(2.0) * k2[i] + T(2.0) * k3[i] + k4[i]);
+        }
+      }
+      using std::abs;
+      using std::isfinite;
+      for (int i = 0; i < 2 * n; ++i) {
+        if (!isfinite(x[i]) || abs(x[i]) > T(1e6)) return false;  // diverged: Ceres backs off
+      }
+    }
+    return true;
+  }
+
+  std::size_t size() const { return (k1_ - k0_ + 1) * static_cast<std::size_t>(log_.n); }
+
+ private:
+  const PlantParams<double>& nominal_;
+  const std::vector<FreeParameter>& free_;
+  const LogData& log_;
+  std::size_t k0_, k1_;
+  const OutputErrorOptions& opt_;
+  const std::vector<double>& weight_;
+  int substeps_;
+};
+
+// OutputErrorOptions::substeps, resolved (0 = the default rule of identify.hpp).
+int Substeps(const IdentifyConfig& cfg, double dt) {
+  if (cfg.output_error.substeps > 0) return cfg.output_error.substeps;
+  const PlantParams<double>& p = cfg.plant.params;
+  const Vec zero = Vec::Zero(p.n());
+  const Mat M = MassMatrix(p, zero);
+  double rate = 0.0;
+  for (int c = 0; c < p.n(); ++c) {
+    double level = std::max(p.friction[c].breakaway, p.friction[c].coulomb);
+    for (const auto& f : cfg.free) {
+      if (f.id.coordinate == c && (f.id.kind == ParamKind::kCoulomb || f.id.kind == ParamKind::kBreakaway)) {
+        level = std::max(level, f.initial);
+      }
+    }
+    rate = std::max(rate, level / (cfg.output_error.smoothing_velocity * M(c, c)));
+  }
+  return static_cast<int>(std::clamp(std::ceil(rate * dt), 1.0, 1e9));
+}
+
+// Before any work: the filter must leave samples to fit, and output error's steps must stay
+// within cfg.max_steps (a stiff friction model or a huge substeps makes the work unbounded).
+void CheckWork(const IdentifyConfig& cfg, const std::vector<LogData>& estimation,
+               const std::vector<LogData>& validation) {
+  double steps = 0.0;
+  for (const std::vector<LogData>* logs : {&estimation, &validation}) {
+    for (const LogData& log : *logs) {
+      const double fs = 1.0 / log.dt, fc = cfg.inverse_dynamics.CutoffFor(fs);
+      const double n = static_cast<double>(log.size());
+      if (!(fc < 0.5 * fs)) {
+        throw InputError(cfg.path + ": inverse_dynamics.cutoff: " + detail::Num(fc) +
+                         " Hz is not below the Nyquist frequency " + detail::Num(0.5 * fs) +
+                         " Hz of " + log.file);
+      }
+      // Trim() leaves 2 fs / fc samples out at each end (the filter's edges). When that exceeds
+      // the whole log, the decimation and the buffers sized from it are absurd: refuse here.
+      // (Edges that merely leave too few samples are the usable-residuals rule's, later.)
+      const double trim = std::ceil(2.0 * fs / fc);
+      if (!(trim < n)) {
+        throw InputError(cfg.path + ": inverse_dynamics.cutoff: " + detail::Num(fc) + " Hz drops " +
+                         detail::Num(trim) + " samples at each end of " + log.file + ", which has " +
+                         detail::Num(n) + "; raise the cutoff above " +
+                         detail::Num(4.0 * fs / (n - 3.0)) + " Hz or use a longer log");
+      }
+      if (cfg.method == IdMethod::kOutputError) steps += n * Substeps(cfg, log.dt);
+    }
+  }
+  if (steps > cfg.max_steps) {
+    throw InputError(cfg.path + ": output_error.substeps: " + detail::Num(steps) +
+                     " RK4 steps per residual evaluation exceed the limit of " +
+                     detail::Num(cfg.max_steps) +
+                     "; lower substeps (or raise smoothing_velocity), shorten the logs, or raise "
+                     "the limit with --max-steps");
+  }
+}
+
+// ---- The problem ----------------------------------------------------------------------------
+
+// One estimation problem: the residual blocks, their groups (one per coordinate) and the
+// parameter blocks (theta first, then the segments' initial states).
+struct Built {
+  std::unique_ptr<ceres::Problem> problem;
+  std::unique_ptr<ceres::LossFunction> loss;
+  std::vector<double*> blocks;  // theta, then segment states
+  std::vector<int> block_sizes;
+  std::vector<int> group;       // per residual (in Evaluate's order): coordinate
+  std::size_t residuals{0};
+};
+
+ceres::LossFunction* MakeLoss(const InverseDynamicsOptions& o) {
+  if (o.loss == "huber") return new ceres::HuberLoss(o.loss_scale);
+  if (o.loss == "cauchy") return new ceres::CauchyLoss(o.loss_scale);
+  if (o.loss == "soft_l1") return new ceres::SoftLOneLoss(o.loss_scale);
+  return nullptr;
+}
+
+ceres::Problem::Options ProblemOptions() {
+  ceres::Problem::Options o;
+  o.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  return o;
+}
+
+void Bound(ceres::Problem& problem, double* theta, const std::vector<FreeParameter>& free) {
+  for (std::size_t j = 0; j < free.size(); ++j) {
+    if (free[j].lower > -1e299) problem.SetParameterLowerBound(theta, static_cast<int>(j), free[j].lower);
+    if (free[j].upper < 1e299) problem.SetParameterUpperBound(theta, static_cast<int>(j), free[j].upper);
+  }
+}
+
+}  // namespace
+
+double MinSpeed(const PreparedLog& log, int c, const InverseDynamicsOptions& o, const Plant& plant) {
+  if (o.min_speed >= 0.0) return o.min_speed;
+  double vmax = 0.0;
+  if (log.last >= log.first && log.size() > 0) {
+    for (std::size_t k = log.first; k <= log.last; ++k) vmax = std::max(vmax, std::abs(log.v[k * log.n + c]));
+  }
+  const double fc = o.CutoffFor(1.0 / log.raw_dt);
+  return std::max(0.02 * vmax, 2.0 * M_PI * fc * plant.encoder.resolution[c]);
+}
+
+namespace {
+
+// Samples of each inverse dynamic row: away from the edges, sliding (|qdot_c| >= min speed).
+std::vector<IdSample> IdSamples(const PreparedLog& log, const std::vector<int>& rows,
+                                const InverseDynamicsOptions& o, const Plant& plant) {
+  std::vector<IdSample> samples;
+  if (log.last < log.first) return samples;
+  for (int c : rows) {
+    const double min_speed = MinSpeed(log, c, o, plant);
+    for (std::size_t k = log.first; k <= log.last; ++k) {
+      const double v = log.v[k * log.n + c];
+      if (std::abs(v) >= min_speed && v != 0.0) samples.push_back({k, c});
+    }
+  }
+  return samples;
+}
+
+Built BuildInverseDynamics(const IdentifyConfig& cfg, const std::vector<PreparedLog>& logs,
+                           std::vector<double>& theta, const std::vector<double>& weight) {
+  Built b;
+  b.problem = std::make_unique<ceres::Problem>(ProblemOptions());
+  b.loss.reset(MakeLoss(cfg.inverse_dynamics));
+  const std::vector<int> rows = FreeRows(cfg.plant, cfg.free);
+  const int p = static_cast<int>(theta.size());
+  const std::size_t chunk = b.loss ? 1 : 256;  // a robust loss acts per sample
+  for (const PreparedLog& log : logs) {
+    const std::vector<IdSample> all = IdSamples(log, rows, cfg.inverse_dynamics, cfg.plant);
+    for (std::size_t s0 = 0; s0 < all.size(); s0 += chunk) {
+      std::vector<IdSample> part(all.begin() + static_cast<long>(s0),
+                                 all.begin() + static_cast<long>(std::min(all.size(), s0 + chunk)));
+      for (const auto& s : part) b.group.push_back(s.row);
+      auto* functor = new IdResidual(cfg.plant.params, cfg.free, log, part, weight);
+      auto* cost = new ceres::DynamicAutoDiffCostFunction<IdResidual, kStride>(functor);
+      cost->AddParameterBlock(p);
+      cost->SetNumResiduals(static_cast<int>(part.size()));
+      b.problem->AddResidualBlock(cost, b.loss.get(), theta.data());
+      b.residuals += part.size();
+    }
+  }
+  b.blocks = {theta.data()};
+  b.block_sizes = {p};
+  if (b.residuals > 0) Bound(*b.problem, theta.data(), cfg.free);
+  return b;
+}
+
+struct Segment {
+  std::size_t log, k0, k1;
+};
+
+std::vector<Segment> Segments(const std::vector<LogData>& logs, double duration) {
+  std::vector<Segment> segs;
+  for (std::size_t j = 0; j < logs.size(); ++j) {
+    const std::size_t N = logs[j].size();
+    const std::size_t len = std::max<std::size_t>(2, static_cast<std::size_t>(std::lround(duration / logs[j].dt)));
+    for (std::size_t k0 = 0; k0 + 1 < N; k0 += len) {
+      std::size_t k1 = std::min(N - 1, k0 + len);
+      if (N - 1 - k1 < len / 2) k1 = N - 1;  // no short tail segment
+      segs.push_back({j, k0, k1});
+      if (k1 == N - 1) break;
+    }
+  }
+  return segs;
+}
+
+// Initial state of a segment from the filtered data.
+std::vector<double> SegmentStart(const PreparedLog& prep, std::size_t k) {
+  std::vector<double> x(static_cast<std::size_t>(2 * prep.n));
+  for (int i = 0; i < prep.n; ++i) x[i] = prep.q[k * prep.n + i], x[prep.n + i] = prep.v[k * prep.n + i];
+  return x;
+}
+
+Built BuildOutputError(const IdentifyConfig& cfg, const std::vector<LogData>& logs,
+                       const std::vector<Segment>& segs, std::vector<double>& theta,
+                       std::vector<std::vector<double>>& states, const std::vector<double>& weight) {
+  Built b;
+  b.problem = std::make_unique<ceres::Problem>(ProblemOptions());
+  const int p = static_cast<int>(theta.size()), n = cfg.plant.n();
+  b.blocks = {theta.data()};
+  b.block_sizes = {p};
+  for (std::size_t s = 0; s < segs.size(); ++s) {
+    const Segment& g = segs[s];
+    auto* functor = new SegmentResidual(cfg.plant.params, cfg.free, logs[g.log], g.k0, g.k1,
+                                        cfg.output_error, weight, Substeps(cfg, logs[g.log].dt));
+    auto* cost = new ceres::DynamicAutoDiffCostFunction<SegmentResidual, kStride>(functor);
+    cost->AddParameterBlock(p);
+    cost->AddParameterBlock(2 * n);
+    cost->SetNumResiduals(static_cast<int>(functor->size()));
+    b.problem->AddResidualBlock(cost, nullptr, theta.data(), states[s].data());
+    for (std::size_t k = g.k0; k <= g.k1; ++k) {
+      for (int i = 0; i < n; ++i) b.group.push_back(i);
+    }
+    b.residuals += functor->size();
+    b.blocks.push_back(states[s].data());
+    b.block_sizes.push_back(2 * n);
+  }
+  Bound(*b.problem, theta.data(), cfg.free);
+  return b;
+}
+
+ceres::Solver::Summary Solve(Built& b, const IdentifyConfig& cfg) {
+  ceres::Solver::Options o;
+  o.max_num_iterations = cfg.max_iterations;
+  // Output error: the Schur complement eliminates the segments' states (each touches its own
+  // residuals only), leaving the p x p system of theta: time and memory linear in the log.
+  o.linear_solver_type = b.blocks.size() > 1 ? ceres::DENSE_SCHUR : ceres::DENSE_QR;
+  if (b.blocks.size() > 1) {
+    auto ordering = std::make_shared<ceres::ParameterBlockOrdering>();
+    for (std::size_t k = 1; k < b.blocks.size(); ++k) ordering->AddElementToGroup(b.blocks[k], 0);
+    ordering->AddElementToGroup(b.blocks[0], 1);
+    o.linear_solver_ordering = ordering;
+  }
+  o.function_tolerance = 1e-12;
+  o.parameter_tolerance = 1e-12;
+  o.gradient_tolerance = 1e-14;
+  o.num_threads = 1;
+  o.logging_type = ceres::SILENT;
+  ceres::Solver::Summary summary;
+  ceres::Solve(o, b.problem.get(), &summary);
+  return summary;
+}
+
+// Residuals (weighted, without the robust loss) and, when asked, their Jacobian at the current
+// parameters.
+void Evaluate(Built& b, std::vector<double>& residuals, ceres::CRSMatrix* jacobian, bool loss = false) {
+  ceres::Problem::EvaluateOptions o;
+  o.parameter_blocks = b.blocks;
+  o.apply_loss_function = loss;
+  o.num_threads = 2;
+  double cost = 0.0;
+  b.problem->Evaluate(o, &cost, &residuals, nullptr, jacobian);
+}
+
+// RMS per group (coordinate) of the unweighted residuals.
+std::vector<double> GroupRms(const Built& b, const std::vector<double>& r, const std::vector<double>& weight) {
+  std::vector<double> sum(weight.size(), 0.0);
+  std::vector<std::size_t> count(weight.size(), 0);
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    const auto g = static_cast<std::size_t>(b.group[i]);
+    const double e = r[i] / weight[g];
+    sum[g] += e * e, ++count[g];
+  }
+  for (std::size_t g = 0; g < sum.size(); ++g) sum[g] = count[g] ? std::sqrt(sum[g] / static_cast<double>(count[g])) : 0.0;
+  return sum;
+}
+
+// Integrated autocorrelation time tau = 1 + 2 sum_k rho_k of each group's residual sequence
+// (in time order), the sum stopped at the first lag whose rho_k <= 0 (initial positive sequence);
+// the largest over the groups. Correlated residuals carry less information than their count:
+// the covariance is scaled by tau.
+double CorrelationTime(const Built& b, const std::vector<double>& r, int groups) {
+  double worst = 1.0;
+  for (int g = 0; g < groups; ++g) {
+    std::vector<double> x;
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      if (b.group[i] == g) x.push_back(r[i]);
+    }
+    if (x.size() < 8) continue;
+    double mean = 0.0;
+    for (double v : x) mean += v;
+    mean /= static_cast<double>(x.size());
+    double c0 = 0.0;
+    for (double& v : x) v -= mean, c0 += v * v;
+    if (!(c0 > 0.0)) continue;
+    double tau = 1.0;
+    const std::size_t max_lag = x.size() / 4;
+    for (std::size_t lag = 1; lag < max_lag; ++lag) {
+      double c = 0.0;
+      for (std::size_t i = lag; i < x.size(); ++i) c += x[i] * x[i - lag];
+      const double rho = c / c0;
+      if (rho <= 0.0) break;
+      tau += 2.0 * rho;
+    }
+    worst = std::max(worst, tau);
+  }
+  return worst;
+}
+
+// J^T J of theta with the other blocks (each touching its own residual rows) eliminated.
+Eigen::MatrixXd ThetaInformation(const Built& b, const ceres::CRSMatrix& J, const std::vector<double>& scale) {
+  const int p = b.block_sizes[0];
+  const std::size_t nb = b.blocks.size() - 1;
+  const int w = nb ? b.block_sizes[1] : 0;
+  Eigen::MatrixXd Att = Eigen::MatrixXd::Zero(p, p);
+  std::vector<Eigen::MatrixXd> Axx(nb, Eigen::MatrixXd::Zero(w, w)), Atx(nb, Eigen::MatrixXd::Zero(p, w));
+  Eigen::VectorXd rt(p), rx(w);
+  for (int r = 0; r < J.num_rows; ++r) {
+    rt.setZero(), rx.setZero();
+    long block = -1;
+    for (int e = J.rows[r]; e < J.rows[r + 1]; ++e) {
+      const int c = J.cols[e];
+      if (c < p) {
+        rt[c] = J.values[e] * scale[c];
+      } else {
+        block = (c - p) / w;
+        rx[(c - p) % w] = J.values[e];
+      }
+    }
+    Att.noalias() += rt * rt.transpose();
+    if (block >= 0) {
+      Axx[block].noalias() += rx * rx.transpose();
+      Atx[block].noalias() += rt * rx.transpose();
+    }
+  }
+  // A_xx^+ (pseudo-inverse): a direction of a segment's state that no residual sees (J_x v = 0)
+  // has A_tx v = J_t^T J_x v = 0 too, so it carries no information about theta either way.
+  for (std::size_t k = 0; k < nb; ++k) {
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(Axx[k]);
+    const Eigen::VectorXd& l = eig.eigenvalues();
+    Eigen::VectorXd inv = Eigen::VectorXd::Zero(w);
+    for (int i = 0; i < w; ++i) {
+      if (l[i] > 1e-14 * l.maxCoeff()) inv[i] = 1.0 / l[i];
+    }
+    const Eigen::MatrixXd B = Atx[k] * eig.eigenvectors();
+    Att -= B * inv.asDiagonal() * B.transpose();
+  }
+  return 0.5 * (Att + Att.transpose());
+}
+
+// Throws NumericalError when a direction of the scaled information is not determined.
+double CheckIdentifiable(const Eigen::MatrixXd& A, double s2, const Plant& plant,
+                         const std::vector<FreeParameter>& free, const IdentifiabilityOptions& o) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(A);
+  const Eigen::VectorXd& lambda = eig.eigenvalues();  // ascending
+  const double lmax = lambda.maxCoeff();
+  const double lmin = std::max(lambda.minCoeff(), 0.0);
+  const double condition = lmin > 0.0 ? lmax / lmin : std::numeric_limits<double>::infinity();
+  const double worst_rel = lmin > 0.0 ? std::sqrt(s2 / lmin) : std::numeric_limits<double>::infinity();
+  if (condition <= o.max_condition && worst_rel <= o.max_relative_std) return condition;
+  const Eigen::VectorXd v = eig.eigenvectors().col(0);
+  std::string names;
+  for (int j = 0; j < v.size(); ++j) {
+    if (std::abs(v[j]) >= 0.05 * v.cwiseAbs().maxCoeff()) {
+      names += (names.empty() ? "" : ", ") + plant.ParameterName(free[j].id) + " (" + Num(v[j], 2) + ")";
+    }
+  }
+  throw NumericalError(
+      "identify: rank-deficient problem: the logs do not determine the combination of " + names +
+      " (condition number " + Num(condition, 3) + ", limit " + Num(o.max_condition, 3) +
+      "; relative standard deviation along it " + Num(worst_rel, 3) + ", limit " + Num(o.max_relative_std, 3) +
+      "); excite these parameters (motion in both directions, at several speeds and "
+      "accelerations) or fix some of them");
+}
+
+double Norm(const std::vector<double>& x) {
+  double s = 0.0;
+  for (double v : x) s += v * v;
+  return std::sqrt(s);
+}
+
+// Fit of one inverse dynamic log: force residuals at theta.
+LogFit IdFit(const IdentifyConfig& cfg, const PreparedLog& log, const std::vector<double>& theta,
+             bool validation, const std::string& file) {
+  const std::vector<int> rows = FreeRows(cfg.plant, cfg.free);
+  const std::vector<IdSample> samples = IdSamples(log, rows, cfg.inverse_dynamics, cfg.plant);
+  const std::vector<double> unit(static_cast<std::size_t>(cfg.plant.n()), 1.0);
+  const IdResidual functor(cfg.plant.params, cfg.free, log, samples, unit);
+  const PlantParams<double> p = Model<double>(cfg.plant.params, cfg.free, theta.data());
+  const int l = cfg.plant.l();
+  std::vector<double> e, y;
+  for (const IdSample& s : samples) {
+    e.push_back(functor.Residual(p, s, log.n, l));
+    y.push_back(s.row >= l ? log.u[s.k * log.m + (s.row - l)] : 0.0);
+  }
+  LogFit fit{file, validation, "force", cfg.plant.ForceUnit(), e.size(), 0.0, 0.0};
+  const double ny = Norm(y);
+  fit.relative_error = ny > 0.0 ? 100.0 * Norm(e) / ny : 0.0;
+  fit.rms = e.empty() ? 0.0 : Norm(e) / std::sqrt(static_cast<double>(e.size()));
+  return fit;
+}
+
+LogFit OeFit(const IdentifyConfig& cfg, const LogData& log, const std::vector<Segment>& segs,
+             std::size_t index, const std::vector<double>& theta,
+             const std::vector<std::vector<double>>& states, bool validation) {
+  const std::vector<double> unit(static_cast<std::size_t>(cfg.plant.n()), 1.0);
+  std::vector<double> e, y;
+  for (std::size_t s = 0; s < segs.size(); ++s) {
+    if (segs[s].log != index) continue;
+    const SegmentResidual f(cfg.plant.params, cfg.free, log, segs[s].k0, segs[s].k1, cfg.output_error, unit,
+                            Substeps(cfg, log.dt));
+    std::vector<double> r(f.size());
+    if (!f.Simulate(theta.data(), states[s].data(), r.data())) {
+      throw NumericalError("identify: the identified model diverges on " + log.file + " (segment from t = " +
+                           Num(log.t[segs[s].k0], 6) + " s)");
+    }
+    e.insert(e.end(), r.begin(), r.end());
+    for (std::size_t k = segs[s].k0; k <= segs[s].k1; ++k) {
+      for (int i = 0; i < log.n; ++i) y.push_back(log.q[k * log.n + i]);
+    }
+  }
+  LogFit fit{log.file, validation, "position", cfg.plant.PositionUnit(), e.size(), 0.0, 0.0};
+  const double ny = Norm(y);
+  fit.relative_error = ny > 0.0 ? 100.0 * Norm(e) / ny : 0.0;
+  fit.rms = e.empty() ? 0.0 : Norm(e) / std::sqrt(static_cast<double>(e.size()));
+  return fit;
+}
+
+// The settings resolved on one log (LogSettings).
+// Inverse dynamics fits the decimated filtered logs; output error fits every raw sample and
+// takes only the segments' first states from the (undecimated) filtered data.
+InverseDynamicsOptions PreparationOf(const IdentifyConfig& cfg) {
+  InverseDynamicsOptions prep = cfg.inverse_dynamics;
+  if (cfg.method != IdMethod::kInverseDynamics) prep.decimation = 1;
+  return prep;
+}
+
+std::vector<PreparedLog> PrepareLogs(const std::vector<LogData>& logs, const InverseDynamicsOptions& prep,
+                                     const Plant& plant) {
+  std::vector<PreparedLog> out;
+  for (const LogData& log : logs) out.push_back(PrepareLog(log, prep, plant));
+  return out;
+}
+
+LogSettings SettingsOf(const IdentifyConfig& cfg, const InverseDynamicsOptions& prep, const LogData& log,
+                       const PreparedLog& prepared, bool validation, const std::vector<Segment>& segs,
+                       std::size_t index) {
+  LogSettings s;
+  s.file = log.file;
+  s.validation = validation;
+  s.samples = log.size();
+  s.sample_rate = 1.0 / log.dt;
+  s.cutoff = prep.CutoffFor(s.sample_rate);
+  s.order = prep.order;
+  if (cfg.method == IdMethod::kInverseDynamics) {
+    s.decimation = prep.DecimationFor(s.sample_rate);
+    s.edge_samples = Trim(log, prep);
+    s.rows = FreeRows(cfg.plant, cfg.free);
+    const std::vector<IdSample> samples = IdSamples(prepared, s.rows, prep, cfg.plant);
+    for (int c : s.rows) {
+      s.min_speed.push_back(MinSpeed(prepared, c, prep, cfg.plant));
+      s.sliding.push_back(static_cast<std::size_t>(
+          std::count_if(samples.begin(), samples.end(), [c](const IdSample& x) { return x.row == c; })));
+    }
+    s.residuals = samples.size();
+  } else {
+    s.decimation = 1;
+    s.substeps = Substeps(cfg, log.dt);
+    for (const Segment& g : segs) {
+      if (g.log != index) continue;
+      ++s.segments;
+      s.residuals += (g.k1 - g.k0 + 1) * static_cast<std::size_t>(log.n);
+    }
+  }
+  return s;
+}
+
+// Why a log gives few residuals, and which setting changes that.
+std::string Shortage(const IdentifyConfig& cfg, const LogSettings& s) {
+  std::string m = s.file + " (" + Num(s.sample_rate, 4) + " Hz, " + std::to_string(s.samples) + " samples): ";
+  if (cfg.method == IdMethod::kOutputError) {
+    return m + std::to_string(s.segments) + " segment(s) of output_error.segment_duration " +
+           Num(cfg.output_error.segment_duration, 4) + " s";
+  }
+  m += std::to_string(s.edge_samples) + " dropped at each edge by the filter (2 periods of the " + Num(s.cutoff, 4) +
+       " Hz cut-off: raise inverse_dynamics.cutoff to drop fewer), every " + std::to_string(s.decimation) +
+       "th of the rest kept (inverse_dynamics.decimation: lower it to keep more)";
+  for (std::size_t r = 0; r < s.rows.size(); ++r) {
+    m += ", " + std::to_string(s.sliding[r]) + " of " + cfg.plant.coordinates[static_cast<std::size_t>(s.rows[r])] +
+         " sliding at |qdot| >= " + Num(s.min_speed[r], 4) + " " + cfg.plant.VelocityUnit() +
+         " (inverse_dynamics.min_speed: lower it to keep slower samples)";
+  }
+  return m;
+}
+
+// The fits of theta on every log (estimation logs first): force residuals (inverse dynamics) or
+// the simulation of every segment from `states` (estimation) and from its filtered initial state
+// (validation).
+std::vector<LogFit> Fits(const IdentifyConfig& cfg, const std::vector<double>& theta,
+                         const std::vector<LogData>& estimation, const std::vector<LogData>& validation,
+                         const std::vector<PreparedLog>& prepared, const std::vector<PreparedLog>& prepared_val,
+                         const std::vector<Segment>& segs, const std::vector<std::vector<double>>& states) {
+  std::vector<LogFit> fits;
+  if (cfg.method == IdMethod::kInverseDynamics) {
+    for (std::size_t j = 0; j < prepared.size(); ++j) fits.push_back(IdFit(cfg, prepared[j], theta, false, estimation[j].file));
+    for (std::size_t j = 0; j < prepared_val.size(); ++j) fits.push_back(IdFit(cfg, prepared_val[j], theta, true, validation[j].file));
+  } else {
+    for (std::size_t j = 0; j < estimation.size(); ++j) fits.push_back(OeFit(cfg, estimation[j], segs, j, theta, states, false));
+    // Validation: every segment started from the filtered data, not fitted.
+    const std::vector<Segment> vsegs = Segments(validation, cfg.output_error.segment_duration);
+    std::vector<std::vector<double>> vstates;
+    for (const Segment& s : vsegs) vstates.push_back(SegmentStart(prepared_val[s.log], s.k0));
+    for (std::size_t j = 0; j < validation.size(); ++j) fits.push_back(OeFit(cfg, validation[j], vsegs, j, theta, vstates, true));
+  }
+  return fits;
+}
+
+}  // namespace
+
+LogData DelayInputs(const LogData& log, double delay) {
+  if (!(delay > 0.0)) return log;
+  LogData out = log;
+  const std::size_t N = log.size();
+  const int m = log.m;
+  const double shift = delay / log.dt;  // samples
+  for (std::size_t k = 0; k < N; ++k) {
+    const double x = static_cast<double>(k) - shift;
+    if (x <= 0.0) {
+      for (int i = 0; i < m; ++i) out.u[k * m + i] = log.u[static_cast<std::size_t>(i)];
+      continue;
+    }
+    const auto k0 = static_cast<std::size_t>(std::floor(x + 1e-9));
+    const double w = std::max(0.0, x - static_cast<double>(k0));
+    const std::size_t k1 = std::min(N - 1, k0 + 1);
+    for (int i = 0; i < m; ++i) out.u[k * m + i] = (1.0 - w) * log.u[k0 * m + i] + w * log.u[k1 * m + i];
+  }
+  return out;
+}
+
+namespace {
+std::vector<LogData> Delayed(const std::vector<LogData>& logs, double delay) {
+  std::vector<LogData> out;
+  for (const LogData& l : logs) out.push_back(DelayInputs(l, delay));
+  return out;
+}
+}  // namespace
+
+IdentifyResult Validate(const IdentifyConfig& config, const Plant& plant, const std::vector<LogData>& estimation_logs,
+                        const std::vector<LogData>& validation_logs) {
+  const std::vector<LogData> estimation = Delayed(estimation_logs, config.input_delay);
+  const std::vector<LogData> validation = Delayed(validation_logs, config.input_delay);
+  if (plant.params.family != config.plant.params.family || plant.coordinates != config.plant.coordinates) {
+    throw InputError(plant.name + ": the plant to validate must have the family and coordinates of " +
+                     config.plant_path + " (the config's plant)");
+  }
+  IdentifyConfig cfg = config;
+  cfg.plant = plant;
+  const std::size_t p = cfg.free.size();
+  std::vector<double> theta(p);
+  PlantParams<double> params = plant.params;
+  for (std::size_t j = 0; j < p; ++j) theta[j] = ParameterOf(params, cfg.free[j].id);
+  const bool id_method = cfg.method == IdMethod::kInverseDynamics;
+  const InverseDynamicsOptions prep = PreparationOf(cfg);
+  const std::vector<PreparedLog> prepared = PrepareLogs(estimation, prep, cfg.plant);
+  const std::vector<PreparedLog> prepared_val = PrepareLogs(validation, prep, cfg.plant);
+  // Output error: the estimation logs' segments start from the filtered data too (nothing is fitted).
+  const std::vector<Segment> segs = id_method ? std::vector<Segment>{} : Segments(estimation, cfg.output_error.segment_duration);
+  std::vector<std::vector<double>> states;
+  for (const Segment& s : segs) states.push_back(SegmentStart(prepared[s.log], s.k0));
+  IdentifyResult res;
+  res.method = cfg.method;
+  res.fitted = false;
+  res.free = cfg.free;
+  res.estimate = theta;
+  res.plant = plant;
+  for (std::size_t j = 0; j < p; ++j) {
+    double sd = 0.0;
+    for (const ParameterUncertainty& u : plant.uncertainty) {
+      if (u.id == cfg.free[j].id) sd = u.std_dev;
+    }
+    res.std_dev.push_back(sd);
+  }
+  res.correlation = Eigen::MatrixXd::Identity(static_cast<int>(p), static_cast<int>(p));
+  const std::vector<Segment> vsegs = id_method ? std::vector<Segment>{} : Segments(validation, cfg.output_error.segment_duration);
+  for (std::size_t j = 0; j < estimation.size(); ++j) res.settings.push_back(SettingsOf(cfg, prep, estimation[j], prepared[j], false, segs, j));
+  for (std::size_t j = 0; j < validation.size(); ++j) res.settings.push_back(SettingsOf(cfg, prep, validation[j], prepared_val[j], true, vsegs, j));
+  res.fits = Fits(cfg, theta, estimation, validation, prepared, prepared_val, segs, states);
+  for (const LogFit& f : res.fits) res.residuals += f.validation ? 0 : f.residuals;
+  if (plant.uncertainty.empty()) res.notes.push_back("the plant file has no standard_deviation section: std dev 0 = not stated");
+  return res;
+}
+
+IdentifyResult Identify(const IdentifyConfig& config, const std::vector<LogData>& estimation_logs,
+                        const std::vector<LogData>& validation_logs) {
+  // The input delay is applied once, here; the inverse dynamic start below sees delayed logs.
+  IdentifyConfig cfg = config;
+  cfg.input_delay = 0.0;
+  const std::vector<LogData> estimation = Delayed(estimation_logs, config.input_delay);
+  const std::vector<LogData> validation = Delayed(validation_logs, config.input_delay);
+  const int p = static_cast<int>(cfg.free.size());
+  const int n = cfg.plant.n();
+  if (p == 0) throw InputError(cfg.path + ": free: no free parameters");
+  if (estimation.empty()) throw InputError(cfg.path + ": estimation: no estimation logs");
+  CheckWork(cfg, estimation, validation);
+  std::vector<double> theta(static_cast<std::size_t>(p));
+  for (int j = 0; j < p; ++j) theta[j] = std::clamp(cfg.free[j].initial, cfg.free[j].lower, cfg.free[j].upper);
+  std::vector<std::string> notes;
+  std::vector<SolveRecord> solves;
+  if (cfg.method == IdMethod::kOutputError && cfg.output_error.start_from_inverse_dynamics) {
+    IdentifyConfig id = cfg;
+    id.method = IdMethod::kInverseDynamics;
+    id.require_convergence = false;  // judged below with the other solves
+    try {
+      const IdentifyResult start = Identify(id, estimation, {});
+      theta = start.estimate;
+      for (SolveRecord s : start.solves) {
+        s.stage = "inverse dynamic start, " + s.stage;
+        solves.push_back(s);
+      }
+    } catch (const Error& e) {
+      notes.push_back(std::string("output error started from the config's values: the inverse dynamic "
+                                  "start failed: ") + e.what());
+    }
+  }
+
+  const bool id_method = cfg.method == IdMethod::kInverseDynamics;
+  const InverseDynamicsOptions prep = PreparationOf(cfg);
+  const std::vector<PreparedLog> prepared = PrepareLogs(estimation, prep, cfg.plant);
+  const std::vector<PreparedLog> prepared_val = PrepareLogs(validation, prep, cfg.plant);
+
+  std::vector<double> weight(static_cast<std::size_t>(n), 1.0);
+  std::vector<Segment> segs;
+  std::vector<std::vector<double>> states;
+  std::size_t nuisance = 0;
+  if (!id_method) {
+    segs = Segments(estimation, cfg.output_error.segment_duration);
+    for (const Segment& s : segs) states.push_back(SegmentStart(prepared[s.log], s.k0));
+    nuisance = segs.size() * static_cast<std::size_t>(2 * n);
+  }
+  Built b = id_method ? BuildInverseDynamics(cfg, prepared, theta, weight)
+                      : BuildOutputError(cfg, estimation, segs, theta, states, weight);
+  std::vector<LogSettings> settings;
+  for (std::size_t j = 0; j < estimation.size(); ++j) {
+    settings.push_back(SettingsOf(cfg, prep, estimation[j], prepared[j], false, segs, j));
+  }
+  const std::size_t needed = static_cast<std::size_t>(2 * p) + nuisance;
+  if (b.residuals < needed) {
+    std::string files, why;
+    for (const auto& log : estimation) files += (files.empty() ? "" : ", ") + log.file;
+    for (const LogSettings& st : settings) why += "; " + Shortage(cfg, st);
+    throw InputError(files + ": " + std::to_string(b.residuals) + " usable residuals (samples away from the filter "
+                     "edges, sliding); " + std::to_string(needed) + " are needed for " + std::to_string(p) +
+                     " free parameters" + (nuisance ? " and the segments' initial states" : "") + why +
+                     " (or longer logs, more motion, fewer free parameters)");
+  }
+
+  // First pass: equal weights; then each coordinate's residuals weighted by 1 / RMS.
+  const auto record = [&solves](const std::string& stage, const ceres::Solver::Summary& sm) {
+    solves.push_back({stage, sm.num_successful_steps + sm.num_unsuccessful_steps,
+                      sm.termination_type == ceres::CONVERGENCE || sm.termination_type == ceres::USER_SUCCESS,
+                      sm.message});
+  };
+  ceres::Solver::Summary summary = Solve(b, cfg);
+  record("first pass (equal weights)", summary);
+  if (!summary.IsSolutionUsable()) {
+    throw NumericalError("identify: the least-squares solve (first pass) failed: " + summary.message);
+  }
+  std::vector<double> r;
+  Evaluate(b, r, nullptr);
+  const std::vector<double> rms = GroupRms(b, r, weight);
+  double floor = 0.0;
+  for (double x : rms) floor = std::max(floor, x);
+  for (int i = 0; i < n; ++i) weight[i] = 1.0 / std::max(rms[i], 1e-9 * floor + 1e-300);
+  summary = Solve(b, cfg);
+  record("final pass (weighted)", summary);
+  if (!summary.IsSolutionUsable()) {
+    throw NumericalError("identify: the least-squares solve failed: " + summary.message);
+  }
+  std::vector<std::string> warnings;
+  for (const SolveRecord& s : solves) {
+    if (s.converged) continue;
+    const std::string w = "the " + s.stage + " solve stopped without converging after " +
+                          std::to_string(s.iterations) + " iterations (max_iterations " +
+                          std::to_string(cfg.max_iterations) + "): " + s.termination +
+                          "; raise max_iterations, or start closer (initial values)";
+    if (cfg.require_convergence) throw NumericalError("identify: " + w + " (require_convergence is set)");
+    warnings.push_back(w);
+  }
+
+  ceres::CRSMatrix J;
+  Evaluate(b, r, &J);
+  double ssr = 0.0;
+  for (double x : r) ssr += x * x;
+  const double dof = static_cast<double>(b.residuals) - static_cast<double>(p + nuisance);
+  const double s2 = ssr / dof;
+  std::vector<double> scale(static_cast<std::size_t>(p));
+  for (int j = 0; j < p; ++j) scale[j] = cfg.free[j].Scale();
+  const Eigen::MatrixXd A = ThetaInformation(b, J, scale);
+
+  IdentifyResult res;
+  res.method = cfg.method;
+  res.free = cfg.free;
+  res.condition = CheckIdentifiable(A, s2, cfg.plant, cfg.free, cfg.identifiability);
+  res.sigma2 = s2;
+  res.residuals = b.residuals;
+  res.iterations = 0;
+  for (const SolveRecord& s : solves) res.iterations += s.iterations;
+  res.termination = summary.message;
+  res.solves = solves;
+  res.warnings = warnings;
+  res.converged = warnings.empty();
+  res.estimate = theta;
+  res.notes = notes;
+
+  // The covariance from the reduced information matrix A already built (segment states
+  // eliminated, theta scaled): (J^T J)^-1 restricted to theta = S A^-1 S. Memory and time are
+  // linear in the log (no dense Jacobian). With a robust loss, the Jacobian is the one Ceres
+  // solves with (the loss's corrections applied), as ceres::Covariance did.
+  Eigen::MatrixXd Acov = A;
+  if (b.loss) {
+    std::vector<double> rl;
+    ceres::CRSMatrix JL;
+    Evaluate(b, rl, &JL, true);
+    Acov = ThetaInformation(b, JL, scale);
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(Acov);
+  const Eigen::VectorXd& lambda = eig.eigenvalues();
+  if (!(lambda.minCoeff() > 1e-14 * lambda.maxCoeff())) {
+    throw NumericalError("identify: the covariance failed: the Jacobian is rank-deficient at the estimate");
+  }
+  Eigen::MatrixXd C = eig.eigenvectors() * lambda.cwiseInverse().asDiagonal() * eig.eigenvectors().transpose();
+  for (int i = 0; i < p; ++i) {
+    for (int j = 0; j < p; ++j) C(i, j) *= scale[i] * scale[j];
+  }
+  // (J^T J)^-1 is for unit-variance, uncorrelated residuals.
+  res.correlation_time = CorrelationTime(b, r, n);
+  C *= s2 * res.correlation_time;
+  res.std_dev.resize(static_cast<std::size_t>(p));
+  res.correlation = Eigen::MatrixXd(p, p);
+  for (int j = 0; j < p; ++j) res.std_dev[j] = std::sqrt(std::max(C(j, j), 0.0));
+  for (int i = 0; i < p; ++i) {
+    for (int j = 0; j < p; ++j) {
+      res.correlation(i, j) = C(i, j) / std::sqrt(std::max(C(i, i) * C(j, j), 1e-300));
+    }
+  }
+
+  for (int j = 0; j < p; ++j) {
+    const FreeParameter& f = cfg.free[j];
+    const double at = theta[j];
+    if (at <= f.lower + 1e-12 * f.Scale() || at >= f.upper - 1e-12 * f.Scale()) {
+      res.notes.push_back(cfg.plant.ParameterName(f.id) + " is at its " + (at <= f.lower + 1e-12 * f.Scale() ? "lower" : "upper") +
+                          " bound " + Num(at, 6) + " " + cfg.plant.ParameterUnit(f.id) +
+                          ": the optimum may lie beyond it and its standard deviation is not meaningful");
+    }
+  }
+
+  // The identified plant.
+  res.plant = cfg.plant;
+  res.plant.params = Model<double>(cfg.plant.params, cfg.free, theta.data());
+  res.plant.uncertainty.clear();
+  for (int j = 0; j < p; ++j) res.plant.uncertainty.push_back({cfg.free[j].id, res.std_dev[j]});
+
+  // Fits.
+  {
+    const std::vector<Segment> vsegs = id_method ? std::vector<Segment>{} : Segments(validation, cfg.output_error.segment_duration);
+    for (std::size_t j = 0; j < validation.size(); ++j) {
+      settings.push_back(SettingsOf(cfg, prep, validation[j], prepared_val[j], true, vsegs, j));
+    }
+  }
+  res.settings = settings;
+  res.fits = Fits(cfg, theta, estimation, validation, prepared, prepared_val, segs, states);
+  for (const LogFit& fit : res.fits) {
+    if (fit.relative_error > kPoorFitPercent) {
+      res.notes.push_back("the fit of " + fit.file + (fit.validation ? " (validation)" : "") + " is poor: " +
+                          Num(fit.relative_error, 3) + " % relative error (above " + Num(kPoorFitPercent, 3) +
+                          " %); the model does not explain this log (a missing friction term, unmodelled "
+                          "dynamics, a wrong column or scale): treat the estimates with care");
+    }
+  }
+  try {
+    res.plant.Validate();
+  } catch (const InvalidParameter& e) {
+    throw NumericalError(std::string("identify: the estimates make an invalid plant: ") + e.what() +
+                         " (tighten the bounds of the free parameters)");
+  }
+  return res;
+}
+
+}  // namespace pbtune

@@ -1,0 +1,470 @@
+#include "pbtune/io/config.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+
+#include "pbtune/error.hpp"
+#include "pbtune/verify/verify.hpp"
+#include "config_internal.hpp"
+#include "yaml_reader.hpp"
+
+namespace pbtune {
+namespace detail {
+
+namespace fs = std::filesystem;
+
+std::string ResolvePath(const std::string& relative_to_file, const std::string& path) {
+  if (fs::path(path).is_absolute()) return path;
+  return (fs::path(relative_to_file).parent_path() / path).lexically_normal().string();
+}
+
+int CoordinateIndex(const YamlNode& node, const std::string& name, const Plant& plant) {
+  for (int i = 0; i < plant.n(); ++i) {
+    if (plant.coordinates[i] == name) return i;
+  }
+  std::string list;
+  for (const auto& c : plant.coordinates) list += (list.empty() ? "" : ", ") + c;
+  node.Fail("unknown coordinate '" + name + "' (coordinates: " + list + ")");
+}
+
+void ParseFriction(const YamlNode& node, Plant& plant) {
+  for (const auto& [name, entry] : node.Items()) {
+    const int index = CoordinateIndex(node.Locate(name, -1), name, plant);
+    entry.CheckKeys({"coulomb", "breakaway", "stribeck_velocity", "offset"});
+    DryFriction<double>& f = plant.params.friction[index];
+    f.coulomb = entry.NumberOr("coulomb", 0.0);
+    f.breakaway = entry.NumberOr("breakaway", f.coulomb);
+    f.stribeck_velocity = entry.NumberOr("stribeck_velocity", 0.0);
+    f.offset = entry.NumberOr("offset", 0.0);
+  }
+}
+
+ParameterId ParseParameterId(const YamlNode& node, int coordinate, const std::string& kind,
+                             const Plant& plant) {
+  ParameterId id{coordinate, ParamKind::kCoulomb};
+  const bool prismatic = plant.params.family == PlantFamily::kSingleAxis && plant.params.joint == JointKind::kPrismatic;
+  // One name per quantity (Plant::ParameterKey): mass on a prismatic axis, inertia elsewhere.
+  if (kind == "mass") {
+    if (!prismatic) node.Fail("mass is the parameter of a prismatic axis; here it is 'inertia' (kg m^2)");
+    return {coordinate, ParamKind::kInertia};
+  }
+  if (kind == "inertia" && prismatic) {
+    node.Fail("on a prismatic axis this parameter is 'mass' (kg), as in the plant file's parameters.mass");
+  }
+  if (!ParseParamKind(kind, id.kind)) {
+    node.Fail("unknown parameter '" + kind +
+              "' (expected coulomb, breakaway, stribeck_velocity, offset, viscous, inertia or "
+              "spring_stiffness)");
+  }
+  if (!ParameterExists(plant.params.family, id)) {
+    node.Fail(kind + " is not a parameter of " + plant.coordinates[coordinate] + " in this plant family");
+  }
+  return id;
+}
+
+// standard_deviation: {coordinate: {parameter: value}} (written by `pbtune identify`).
+void ParseUncertainty(const YamlNode& node, Plant& plant) {
+  for (const auto& [name, entry] : node.Items()) {
+    const int c = CoordinateIndex(node.Locate(name, -1), name, plant);
+    for (const auto& [kind, value] : entry.Items()) {
+      // Plant files identified before the one-name rule wrote a prismatic axis' mass as inertia.
+      const bool prismatic = plant.params.family == PlantFamily::kSingleAxis && plant.params.joint == JointKind::kPrismatic;
+      const ParameterId id = ParseParameterId(entry.Locate(kind, -1), c, prismatic && kind == "inertia" ? "mass" : kind, plant);
+      const double sd = value.Number();
+      if (!(sd >= 0.0)) value.Fail("a standard deviation must be >= 0");
+      plant.uncertainty.push_back({id, sd});
+    }
+  }
+}
+
+Plant ParsePlant(const YamlNode& root) {
+  root.CheckKeys({"name", "family", "joint", "coordinates", "parameters", "damping", "friction",
+                  "actuator", "encoder", "standard_deviation"});
+  const YamlNode family = root.Child("family", "quanser_2dsfj or single_axis");
+  const std::string fam = family.String();
+  Plant plant;
+  const YamlNode params = root.Child("parameters");
+  if (fam == "quanser_2dsfj") {
+    plant = MakeQuanser2Dsfj();
+    if (root.Has("joint")) root.Child("joint").Fail("joint applies to the single_axis family only");
+    params.CheckKeys({"a1", "a2", "b", "motor_inertia", "spring_stiffness"});
+    PlantParams<double>& p = plant.params;
+    p.a1 = params.Child("a1", "kg m^2").Number();
+    p.a2 = params.Child("a2", "kg m^2").Number();
+    p.b = params.Child("b", "kg m^2").Number();
+    const Vec I = params.Child("motor_inertia", "kg m^2").Vector(2, "kg m^2");
+    const Vec Ks = params.Child("spring_stiffness", "N m/rad").Vector(2, "N m/rad");
+    for (int i = 0; i < 2; ++i) p.motor_inertia[i] = I[i], p.spring[i] = Ks[i];
+  } else if (fam == "single_axis") {
+    const std::string joint = root.Child("joint", "revolute or prismatic").String();
+    JointKind kind = JointKind::kRevolute;
+    if (joint == "prismatic") {
+      kind = JointKind::kPrismatic;
+    } else if (joint != "revolute") {
+      root.Child("joint").Fail("expected revolute or prismatic, got '" + joint + "'");
+    }
+    plant = MakeSingleAxis(kind, 1.0, 0.0);
+    if (kind == JointKind::kRevolute) {
+      params.CheckKeys({"inertia", "load_force"});
+      plant.params.inertia = params.Child("inertia", "kg m^2").Number();
+    } else {
+      params.CheckKeys({"mass", "load_force"});
+      plant.params.inertia = params.Child("mass", "kg").Number();
+    }
+    plant.params.load_force = params.NumberOr("load_force", 0.0);
+  } else {
+    family.Fail("unknown plant family '" + fam + "' (expected quanser_2dsfj or single_axis)");
+  }
+  if (auto name = root.Find("name")) plant.name = name->String();
+  const int n = plant.n(), m = plant.m();
+  if (auto coords = root.Find("coordinates")) {
+    if (!coords->IsSequence() || static_cast<int>(coords->size()) != n) {
+      coords->Fail("expected a list of " + std::to_string(n) + " names");
+    }
+    for (int i = 0; i < n; ++i) {
+      plant.coordinates[i] = coords->Element(i).String();
+      if (plant.coordinates[i].empty()) coords->Element(i).Fail("a coordinate name must not be empty");
+      for (int j = 0; j < i; ++j) {
+        if (plant.coordinates[j] == plant.coordinates[i]) {
+          coords->Element(i).Fail("duplicate coordinate name '" + plant.coordinates[i] +
+                                  "' (each coordinate needs its own name)");
+        }
+      }
+    }
+  }
+  const YamlNode damping = root.Child("damping", "list of n coefficients or an n x n matrix");
+  if (damping.IsSequence() && damping.size() > 0 && damping.Element(0).IsSequence()) {
+    plant.params.damping = damping.Matrix(n);
+  } else {
+    const Vec d = damping.Vector(n, plant.ForceUnit() + std::string(" s/") + plant.PositionUnit());
+    plant.params.damping = d.asDiagonal();
+  }
+  if (auto friction = root.Find("friction")) ParseFriction(*friction, plant);
+  if (auto sd = root.Find("standard_deviation")) ParseUncertainty(*sd, plant);
+  if (auto act = root.Find("actuator")) {
+    act->CheckKeys({"limit", "unit", "force_per_amp"});
+    std::string unit = plant.ForceUnit();
+    if (auto u = act->Find("unit")) unit = u->String();
+    if (auto k = act->Find("force_per_amp")) {
+      plant.actuator.force_per_amp = k->Vector(m);
+      plant.actuator.force_per_amp_given = true;
+    }
+    if (auto lim = act->Find("limit")) {
+      Vec limit = lim->Vector(m);
+      if (unit == "A") {
+        if (!act->Has("force_per_amp")) act->Fail("unit A needs force_per_amp");
+        limit = (limit.array() * plant.actuator.force_per_amp.array()).matrix();
+      } else if (unit != plant.ForceUnit()) {
+        act->Child("unit").Fail("expected '" + std::string(plant.ForceUnit()) + "' or 'A', got '" +
+                                unit + "'");
+      }
+      plant.actuator.limit = limit;
+    }
+  }
+  if (auto enc = root.Find("encoder")) {
+    enc->CheckKeys({"counts_per_rev", "resolution"});
+    if (enc->Has("counts_per_rev") == enc->Has("resolution")) {
+      enc->Fail("give exactly one of counts_per_rev or resolution");
+    }
+    if (auto c = enc->Find("counts_per_rev")) {
+      if (plant.params.family == PlantFamily::kSingleAxis && plant.params.joint == JointKind::kPrismatic) {
+        c->Fail("counts_per_rev applies to revolute joints; give a prismatic axis' encoder as resolution (m/count)");
+      }
+      const Vec counts = c->Vector(n);
+      for (int i = 0; i < n; ++i) {
+        if (!(counts[i] >= 0.0)) c->Element(i).Fail("counts_per_rev must be >= 0 (0 = exact)");
+        plant.encoder.resolution[i] = counts[i] > 0.0 ? 2.0 * M_PI / counts[i] : 0.0;
+      }
+    } else {
+      plant.encoder.resolution = enc->Child("resolution").Vector(n);
+    }
+  }
+  WithLocation(root, [&] { plant.Validate(); });
+  return plant;
+}
+
+// The plant entry of a simulate config: a path, or {file, ideal, actuator_limit}.
+Plant ParsePlantEntry(const YamlNode& entry, std::string& plant_path) {
+  if (entry.IsScalar()) {
+    plant_path = ResolvePath(entry.file(), entry.String());
+    return LoadPlantFile(plant_path);
+  }
+  entry.CheckKeys({"file", "ideal", "actuator_limit"});
+  plant_path = ResolvePath(entry.file(), entry.Child("file", "path of a plant file").String());
+  Plant plant = LoadPlantFile(plant_path);
+  if (auto ideal = entry.Find("ideal"); ideal && ideal->Bool()) plant = plant.Ideal();
+  if (auto lim = entry.Find("actuator_limit")) {
+    plant.actuator.limit = lim->Vector(plant.m(), plant.ForceUnit());
+    WithLocation(entry, [&] { plant.Validate(); });
+    for (int i = 0; i < plant.m(); ++i) {
+      if (!(plant.actuator.limit[i] > 0.0)) lim->Element(i).Fail("actuator limit must be positive");
+    }
+  }
+  return plant;
+}
+
+Controller ParseController(const YamlNode& node, const Plant& plant, GainRules rules) {
+  const bool enforce = rules == GainRules::kEnforce;
+  const std::string type = node.Child("type", "lag, saturated_lag or pid").String();
+  const int m = plant.m();
+  std::string unit = plant.ForceUnit();
+  if (auto u = node.Find("units")) unit = u->String();
+  if (unit != plant.ForceUnit() && unit != "A") {
+    node.Child("units").Fail("expected '" + std::string(plant.ForceUnit()) + "' or 'A', got '" +
+                             unit + "'");
+  }
+  if (unit == "A" && !plant.actuator.force_per_amp_given) {
+    node.Child("units").Fail("gains in A need the plant's actuator.force_per_amp (" +
+                             std::string(plant.ForceUnit()) + "/A); the plant file gives none");
+  }
+  // Gains stated per amp become SI force gains through the actuator's force per amp.
+  const Vec scale = unit == "A" ? plant.actuator.force_per_amp : Vec::Ones(m);
+  auto gain = [&](const char* key, const char* what) {
+    return Vec((node.Child(key, what).Vector(m, what).array() * scale.array()).matrix());
+  };
+  Controller c;
+  if (type == "lag" || type == "saturated_lag") {
+    if (type == "lag") {
+      node.CheckKeys({"type", "units", "K", "T", "alpha", "K_P", "K_I", "R_c"});
+    } else {
+      node.CheckKeys({"type", "units", "K", "T", "alpha", "K_P", "K_I", "R_c", "alpha_1",
+                      "alpha_2", "beta_1", "beta_2"});
+    }
+    const bool shape = node.Has("K") || node.Has("T") || node.Has("alpha");
+    const bool gains = node.Has("K_P") || node.Has("K_I") || node.Has("R_c");
+    if (shape == gains) node.Fail("give the gains as (K, T, alpha) or as (K_P, K_I, R_c), not both");
+    LagGains g;
+    if (shape) {
+      LagShape s;
+      s.K = gain("K", "N m/rad");
+      s.T = node.Child("T", "s").Vector(m, "s");
+      s.alpha = node.Child("alpha", "dimensionless, > 1").Vector(m);
+      g = enforce ? WithLocation(node, [&] { return GainsFromShape(s); })
+                  : GainsFromShapeUnchecked(s);
+    } else {
+      g.K_P = gain("K_P", "N m/rad");
+      g.K_I = gain("K_I", "N m/rad");
+      // R_c K_I has units 1/s, so R_c scales inversely with the gains.
+      g.R_c = (node.Child("R_c", "rad/(N m s)").Vector(m).array() / scale.array()).matrix();
+    }
+    if (type == "lag") {
+      c = MakeLag(g);
+    } else {
+      const Vec a1 = node.Child("alpha_1", "dimensionless").Vector(m);
+      const Vec a2 = node.Child("alpha_2", "dimensionless").Vector(m);
+      const Vec b1 = node.Child("beta_1", "1/rad").Vector(m);
+      const Vec b2 = node.Child("beta_2", "1/rad").Vector(m);
+      c = MakeSaturatedLag(g, a1, a2, b1, b2);
+    }
+  } else if (type == "pid") {
+    node.CheckKeys({"type", "units", "G_P", "G_D", "G_I", "derivative_cutoff", "anti_windup",
+                    "tracking_time"});
+    Vec cutoff = Vec::Constant(m, 100.0);
+    if (auto cut = node.Find("derivative_cutoff")) cutoff = cut->Vector(m, "rad/s");
+    AntiWindup aw = AntiWindup::kNone;
+    if (auto a = node.Find("anti_windup")) {
+      const std::string s = a->String();
+      if (s == "clamping") {
+        aw = AntiWindup::kClamping;
+      } else if (s == "back_calculation") {
+        aw = AntiWindup::kBackCalculation;
+      } else if (s != "none") {
+        a->Fail("expected none, clamping or back_calculation, got '" + s + "'");
+      }
+    }
+    const Vec gp = gain("G_P", "N m/rad"), gd = gain("G_D", "N m s/rad");
+    const Vec gi = gain("G_I", "N m/(rad s)");
+    c = MakePid(gp, gd, gi, cutoff, plant.actuator.limit, aw);
+    if (auto tt = node.Find("tracking_time")) c.tracking_time = tt->Vector(m, "s");
+  } else {
+    node.Child("type").Fail("unknown controller type '" + type +
+                            "' (expected lag, saturated_lag or pid)");
+  }
+  if (enforce) WithLocation(node, [&] { c.Validate(); });
+  return c;
+}
+
+ExpectedFailures ParseExpectedFailures(const YamlNode& node) {
+  ExpectedFailures out;
+  if (!node.IsMap()) node.Fail("expected a mapping {check: reason}");
+  const std::vector<std::string>& ids = CheckIds();
+  for (const auto& [check, reason] : node.Items()) {
+    if (std::find(ids.begin(), ids.end(), check) == ids.end()) {
+      std::string list;
+      for (const std::string& id : ids) list += (list.empty() ? "" : ", ") + id;
+      reason.Fail("'" + check + "' is not a check of pbtune verify (checks: " + list + ")");
+    }
+    out.emplace_back(check, reason.String());
+  }
+  return out;
+}
+
+// The controller entry of a simulate config: inline, or the path of a gain file.
+Controller ParseControllerEntry(const YamlNode& node, const Plant& plant, GainRules rules) {
+  if (node.IsScalar()) {
+    return LoadGainFile(ResolvePath(node.file(), node.String()), plant, rules).controller;
+  }
+  return ParseController(node, plant, rules);
+}
+
+SimOptions ParseOptions(const YamlNode& node) {
+  node.CheckKeys({"mode", "sample_rate", "substeps", "step", "quantisation", "record_interval",
+                  "runaway"});
+  SimOptions o;
+  if (auto mode = node.Find("mode")) {
+    const std::string s = mode->String();
+    if (s == "continuous") {
+      o.mode = SimMode::kContinuous;
+    } else if (s != "sampled") {
+      mode->Fail("expected sampled or continuous, got '" + s + "'");
+    }
+  }
+  o.sample_rate = node.NumberOr("sample_rate", o.sample_rate);
+  if (auto s = node.Find("substeps")) o.substeps = s->Int();
+  o.step = node.NumberOr("step", o.step);
+  if (auto q = node.Find("quantisation")) o.quantise = q->Bool();
+  o.record_interval = node.NumberOr("record_interval", o.record_interval);
+  o.runaway = node.NumberOr("runaway", o.runaway);
+  WithLocation(node, [&] { o.Validate(); });
+  return o;
+}
+
+Scenario ParseScenario(const std::string& name, const YamlNode& node, const Plant& plant,
+                       const std::vector<std::string>& extra_keys) {
+  Scenario s;
+  s.name = name;
+  const std::string type = node.Child("type", "step, clamp, force_step or set_points").String();
+  auto keys = [&](std::vector<std::string> allowed) {
+    allowed.insert(allowed.end(), extra_keys.begin(), extra_keys.end());
+    node.CheckKeys(allowed);
+  };
+  if (type == "step") {
+    keys({"type", "target", "initial_q", "initial_v", "duration"});
+  } else if (type == "clamp") {
+    s.type = ScenarioType::kClamp;
+    keys({"type", "target", "initial_q", "duration", "release_time"});
+    s.release_time = node.Child("release_time", "s").Number();
+  } else if (type == "force_step") {
+    s.type = ScenarioType::kForceStep;
+    keys({"type", "target", "initial_q", "initial_v", "duration", "coordinate", "force", "time"});
+    const YamlNode coord = node.Child("coordinate", "name of a plant coordinate");
+    s.force_coordinate = CoordinateIndex(coord, coord.String(), plant);
+    s.force = node.Child("force", plant.ForceUnit()).Number();
+    s.force_time = node.NumberOr("time", 0.0);
+  } else if (type == "set_points") {
+    s.type = ScenarioType::kSetPoints;
+    keys({"type", "set_points", "initial_q", "initial_v", "duration"});
+    const YamlNode list = node.Child("set_points", "list of {time: s, target: [q_a*]}");
+    if (!list.IsSequence() || list.size() == 0) list.Fail("expected a non-empty list of {time, target}");
+    for (std::size_t j = 0; j < list.size(); ++j) {
+      const YamlNode point = list.Element(j);
+      point.CheckKeys({"time", "target"});
+      s.set_points.emplace_back(point.Child("time", "s").Number(),
+                                point.Child("target", "q_a*").Vector(plant.m(), plant.PositionUnit()));
+    }
+  } else {
+    node.Child("type").Fail("unknown scenario type '" + type +
+                            "' (expected step, clamp, force_step or set_points)");
+  }
+  if (s.type == ScenarioType::kSetPoints) {
+    s.target = s.set_points.back().second;
+  } else {
+    s.target = node.Child("target", "q_a*, one entry per actuated coordinate")
+                   .Vector(plant.m(), plant.PositionUnit());
+  }
+  if (auto q0 = node.Find("initial_q")) s.initial_q = q0->Vector(plant.n(), plant.PositionUnit());
+  if (auto v0 = node.Find("initial_v")) s.initial_v = v0->Vector(plant.n(), plant.VelocityUnit());
+  s.duration = node.NumberOr("duration", s.duration);
+  WithLocation(node, [&] { s.Validate(plant); });
+  return s;
+}
+
+MetricOptions ParseMetricOptions(const YamlNode& node) {
+  node.CheckKeys({"final_window", "settling_band"});
+  MetricOptions m;
+  m.final_window = node.NumberOr("final_window", m.final_window);
+  m.settling_band = node.NumberOr("settling_band", m.settling_band);
+  WithLocation(node, [&] { m.Validate(); });
+  return m;
+}
+
+}  // namespace detail
+
+using namespace detail;
+
+Plant LoadPlantFile(const std::string& path) { return ParsePlant(YamlNode::LoadFile(path)); }
+
+bool LoadGainFilePlant(const std::string& path, Plant& plant, std::string& plant_path) {
+  const YamlNode root = YamlNode::LoadFile(path);
+  auto entry = root.Find("plant");
+  if (!entry) return false;
+  plant = ParsePlantEntry(*entry, plant_path);
+  return true;
+}
+
+GainFile LoadGainFile(const std::string& path, const Plant& plant, GainRules rules) {
+  const YamlNode root = YamlNode::LoadFile(path);
+  // derived, margins, cost and provenance are what a tuner reports; they are read back as text.
+  root.CheckKeys({"description", "plant", "controller", "target", "sample_rate",
+                  "expected_failures", "derived", "margins", "cost", "provenance"});
+  GainFile g;
+  g.path = path;
+  if (auto p = root.Find("plant")) {
+    g.plant_path = ResolvePath(path, p->IsScalar() ? p->String() : p->Child("file").String());
+  }
+  g.controller = ParseController(root.Child("controller"), plant, rules);
+  if (auto t = root.Find("target")) {
+    g.target = t->Vector(-1, plant.PositionUnit());
+    if (g.target.size() != plant.m() && g.target.size() != plant.n()) {
+      t->Fail("expected " + std::to_string(plant.m()) + " entries (q_a*) or " +
+              std::to_string(plant.n()) + " (the whole q*, unactuated first), got " +
+              std::to_string(g.target.size()));
+    }
+  }
+  if (auto r = root.Find("sample_rate")) {
+    g.sample_rate = r->Number();
+    if (!(g.sample_rate > 0.0)) r->Fail("expected a positive number of Hz, got " + r->String());
+  }
+  if (auto d = root.Find("description")) g.description = d->String();
+  if (auto e = root.Find("expected_failures")) g.expected_failures = ParseExpectedFailures(*e);
+  return g;
+}
+
+bool IsSimulateConfig(const std::string& path) { return YamlNode::LoadFile(path).Has("scenarios"); }
+
+const Scenario& SimulateConfig::FindScenario(const std::string& name) const {
+  for (const auto& s : scenarios) {
+    if (s.name == name) return s;
+  }
+  std::string list;
+  for (const auto& s : scenarios) list += (list.empty() ? "" : ", ") + s.name;
+  throw InputError(path + ": no scenario named '" + name + "' (scenarios: " + list + ")");
+}
+
+SimulateConfig LoadSimulateConfig(const std::string& path, GainRules rules) {
+  const YamlNode root = YamlNode::LoadFile(path);
+  root.CheckKeys({"description", "plant", "controller", "simulation", "metrics", "scenarios",
+                  "expected_failures"});
+  SimulateConfig cfg;
+  cfg.path = path;
+  cfg.plant = ParsePlantEntry(root.Child("plant", "a plant file path"), cfg.plant_path);
+  const YamlNode controller = root.Child("controller");
+  if (controller.IsScalar()) cfg.controller_path = ResolvePath(path, controller.String());
+  cfg.controller = ParseControllerEntry(controller, cfg.plant, rules);
+  if (auto e = root.Find("expected_failures")) cfg.expected_failures = ParseExpectedFailures(*e);
+  if (auto sim = root.Find("simulation")) cfg.options = ParseOptions(*sim);
+  if (auto met = root.Find("metrics")) cfg.metrics = ParseMetricOptions(*met);
+  const YamlNode scenarios = root.Child("scenarios", "a mapping of named scenarios");
+  if (!scenarios.IsMap() || scenarios.size() == 0) scenarios.Fail("expected named scenarios");
+  for (const auto& [name, node] : scenarios.Items()) {
+    cfg.scenarios.push_back(ParseScenario(name, node, cfg.plant));
+    if (cfg.metrics.final_window > cfg.scenarios.back().duration) {
+      node.Fail("duration is shorter than metrics.final_window");
+    }
+  }
+  return cfg;
+}
+
+}  // namespace pbtune

@@ -1,0 +1,29 @@
+// Parsers of the sections that several file kinds share (simulate configs, gain files, tune
+// specs). Internal to the library.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "pbtune/io/config.hpp"
+#include "yaml_reader.hpp"
+
+namespace pbtune::detail {
+
+// `path` relative to the folder of `relative_to_file` (absolute paths unchanged).
+std::string ResolvePath(const std::string& relative_to_file, const std::string& path);
+// A plant entry: a path, or {file, ideal, actuator_limit}. Sets plant_path.
+Plant ParsePlantEntry(const YamlNode& entry, std::string& plant_path);
+// The index of a coordinate by name (fails naming the plant's coordinates).
+int CoordinateIndex(const YamlNode& node, const std::string& name, const Plant& plant);
+// A parameter `kind` ("coulomb", ...) of coordinate `coordinate`; fails when the family lacks it.
+ParameterId ParseParameterId(const YamlNode& node, int coordinate, const std::string& kind,
+                             const Plant& plant);
+Controller ParseController(const YamlNode& node, const Plant& plant, GainRules rules);
+SimOptions ParseOptions(const YamlNode& node);
+MetricOptions ParseMetricOptions(const YamlNode& node);
+// A named scenario; `extra_keys` are allowed beside the scenario's own (a tune spec's weight).
+Scenario ParseScenario(const std::string& name, const YamlNode& node, const Plant& plant,
+                       const std::vector<std::string>& extra_keys = {});
+
+}  // namespace pbtune::detail

@@ -1,0 +1,204 @@
+// Loading of identify configs (schema in README.md, "Identify config").
+#include <cmath>
+
+#include "config_internal.hpp"
+#include "pbtune/error.hpp"
+#include "pbtune/identify/identify.hpp"
+#include "yaml_reader.hpp"
+
+namespace pbtune {
+namespace {
+
+using detail::CoordinateIndex;
+using detail::ParseParameterId;
+using detail::ResolvePath;
+
+// A column: its header name, or {column: name, scale: factor to SI}.
+Column ParseColumn(const YamlNode& node, const std::string& unit) {
+  Column c;
+  if (node.IsScalar()) {
+    c.name = node.String();
+    return c;
+  }
+  node.CheckKeys({"column", "scale"});
+  c.name = node.Child("column", "the column's header name").String();
+  c.scale = node.NumberOr("scale", 1.0);
+  if (!(c.scale != 0.0)) node.Child("scale").Fail("scale must be non-zero (factor to " + unit + ")");
+  return c;
+}
+
+// {coordinate: column} for every coordinate in `names` (all are required).
+std::vector<Column> ParseColumns(const YamlNode& node, const std::vector<std::string>& names,
+                                 const std::string& unit) {
+  if (!node.IsMap()) node.Fail("expected {coordinate: column} for " + std::to_string(names.size()) + " coordinates");
+  std::vector<Column> cols(names.size());
+  std::vector<bool> seen(names.size(), false);
+  for (const auto& [name, entry] : node.Items()) {
+    std::size_t index = names.size();
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      if (names[i] == name) index = i;
+    }
+    if (index == names.size()) {
+      std::string list;
+      for (const auto& c : names) list += (list.empty() ? "" : ", ") + c;
+      node.Locate(name, -1).Fail("'" + name + "' is not one of " + list);
+    }
+    cols[index] = ParseColumn(entry, unit);
+    seen[index] = true;
+  }
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (!seen[i]) node.Fail("missing column of coordinate '" + names[i] + "' (every one is needed)");
+  }
+  return cols;
+}
+
+LogSpec ParseLog(const YamlNode& node, const Plant& plant) {
+  node.CheckKeys({"file", "time", "positions", "inputs"});
+  LogSpec log;
+  log.file = ResolvePath(node.file(), node.Child("file", "path of a CSV log").String());
+  log.time = ParseColumn(node.Child("time", "column of the time"), "s");
+  log.positions = ParseColumns(node.Child("positions", "{coordinate: column}"), plant.coordinates,
+                               plant.PositionUnit());
+  const std::vector<std::string> actuated(plant.coordinates.begin() + plant.l(), plant.coordinates.end());
+  log.inputs = ParseColumns(node.Child("inputs", "{actuated coordinate: column}"), actuated,
+                            plant.ForceUnit());
+  return log;
+}
+
+std::vector<LogSpec> ParseLogs(const YamlNode& node, const Plant& plant) {
+  if (!node.IsSequence() || node.size() == 0) node.Fail("expected a list of logs ({file, time, positions, inputs})");
+  std::vector<LogSpec> logs;
+  for (std::size_t i = 0; i < node.size(); ++i) logs.push_back(ParseLog(node.Element(i), plant));
+  return logs;
+}
+
+// free: {coordinate: {parameter: [lower, upper] | {initial, bounds}}}.
+std::vector<FreeParameter> ParseFree(const YamlNode& node, const Plant& plant) {
+  if (!node.IsMap() || node.size() == 0) node.Fail("expected {coordinate: {parameter: [lower, upper]}}");
+  std::vector<FreeParameter> free;
+  for (const auto& [name, entry] : node.Items()) {
+    const int c = CoordinateIndex(node.Locate(name, -1), name, plant);
+    if (!entry.IsMap()) entry.Fail("expected {parameter: [lower, upper]}");
+    for (const auto& [kind, spec] : entry.Items()) {
+      FreeParameter f;
+      f.id = ParseParameterId(entry.Locate(kind, -1), c, kind, plant);
+      for (const auto& other : free) {
+        if (other.id == f.id) entry.Locate(kind, -1).Fail("parameter given twice");
+      }
+      PlantParams<double> nominal = plant.params;
+      f.initial = ParameterOf(nominal, f.id);
+      YamlNode bounds = spec;
+      if (spec.IsMap()) {
+        spec.CheckKeys({"initial", "bounds"});
+        f.initial = spec.NumberOr("initial", f.initial);
+        bounds = spec.Child("bounds", "[lower, upper] in " + plant.ParameterUnit(f.id));
+      }
+      const Vec b = bounds.Vector(2, plant.ParameterUnit(f.id));
+      f.lower = b[0], f.upper = b[1];
+      if (!(f.lower < f.upper)) bounds.Fail("bounds must satisfy lower < upper");
+      // The plant's own sign rules (plant.hpp): a bound may not admit a value the plant rejects.
+      const bool positive = f.id.kind == ParamKind::kInertia || f.id.kind == ParamKind::kSpringStiffness;
+      const bool non_negative = f.id.kind != ParamKind::kOffset && !positive;
+      if (positive && !(f.lower > 0.0)) {
+        bounds.Fail(std::string(ToString(f.id.kind)) + " must be positive; the lower bound is " +
+                    std::to_string(f.lower) + " " + plant.ParameterUnit(f.id));
+      }
+      if (non_negative && !(f.lower >= 0.0)) {
+        bounds.Fail(std::string(ToString(f.id.kind)) + " must be >= 0; the lower bound is " +
+                    std::to_string(f.lower) + " " + plant.ParameterUnit(f.id));
+      }
+      if (!(f.initial >= f.lower && f.initial <= f.upper)) {
+        spec.Fail("initial value " + std::to_string(f.initial) + " " + plant.ParameterUnit(f.id) +
+                  " lies outside the bounds");
+      }
+      free.push_back(f);
+    }
+  }
+  return free;
+}
+
+}  // namespace
+
+IdentifyConfig LoadIdentifyConfig(const std::string& path) {
+  const YamlNode root = YamlNode::LoadFile(path);
+  root.CheckKeys({"description", "plant", "method", "free", "estimation", "validation",
+                  "inverse_dynamics", "output_error", "identifiability", "max_iterations",
+                  "require_convergence", "input_delay"});
+  IdentifyConfig cfg;
+  cfg.path = path;
+  cfg.plant = detail::ParsePlantEntry(root.Child("plant", "a plant file"), cfg.plant_path);
+  const YamlNode method = root.Child("method", "inverse_dynamics or output_error");
+  if (method.String() == "output_error") {
+    cfg.method = IdMethod::kOutputError;
+  } else if (method.String() != "inverse_dynamics") {
+    method.Fail("expected inverse_dynamics or output_error, got '" + method.String() + "'");
+  }
+  cfg.free = ParseFree(root.Child("free", "the free parameters"), cfg.plant);
+  cfg.estimation = ParseLogs(root.Child("estimation", "a list of logs"), cfg.plant);
+  if (auto v = root.Find("validation")) cfg.validation = ParseLogs(*v, cfg.plant);
+  if (auto node = root.Find("inverse_dynamics")) {
+    node->CheckKeys({"cutoff", "order", "decimation", "filter_inputs", "zero_order_hold", "min_speed",
+                     "loss", "loss_scale"});
+    InverseDynamicsOptions& o = cfg.inverse_dynamics;
+    o.cutoff = node->NumberOr("cutoff", 0.0);
+    if (!(o.cutoff > 0.0) && node->Has("cutoff")) node->Child("cutoff").Fail("cutoff must be positive (Hz)");
+    if (auto x = node->Find("order")) {
+      o.order = x->Int();
+      if (o.order < 1 || o.order > 16) x->Fail("order must be in 1..16");
+    }
+    if (auto x = node->Find("decimation")) {
+      o.decimation = x->Int();
+      if (o.decimation < 1) x->Fail("decimation must be >= 1");
+    }
+    if (auto x = node->Find("filter_inputs")) o.filter_inputs = x->Bool();
+    if (auto x = node->Find("zero_order_hold")) o.zero_order_hold = x->Bool();
+    if (auto x = node->Find("min_speed")) {
+      o.min_speed = x->Number();
+      if (!(o.min_speed >= 0.0)) x->Fail("min_speed must be >= 0 (" + std::string(cfg.plant.VelocityUnit()) + ")");
+    }
+    if (auto x = node->Find("loss")) {
+      o.loss = x->String();
+      if (o.loss != "none" && o.loss != "huber" && o.loss != "cauchy" && o.loss != "soft_l1") {
+        x->Fail("expected none, huber, cauchy or soft_l1, got '" + o.loss + "'");
+      }
+    }
+    o.loss_scale = node->NumberOr("loss_scale", o.loss_scale);
+    if (!(o.loss_scale > 0.0)) node->Child("loss_scale").Fail("loss_scale must be positive");
+  }
+  if (auto node = root.Find("output_error")) {
+    node->CheckKeys({"segment_duration", "smoothing_velocity", "substeps", "start_from_inverse_dynamics"});
+    OutputErrorOptions& o = cfg.output_error;
+    o.segment_duration = node->NumberOr("segment_duration", o.segment_duration);
+    if (!(o.segment_duration > 0.0)) node->Child("segment_duration").Fail("segment_duration must be positive (s)");
+    o.smoothing_velocity = node->NumberOr("smoothing_velocity", o.smoothing_velocity);
+    if (!(o.smoothing_velocity > 0.0)) {
+      node->Child("smoothing_velocity").Fail("smoothing_velocity must be positive (" +
+                                              std::string(cfg.plant.VelocityUnit()) + ")");
+    }
+    if (auto x = node->Find("start_from_inverse_dynamics")) o.start_from_inverse_dynamics = x->Bool();
+    if (auto x = node->Find("substeps")) {
+      o.substeps = x->Int();
+      if (o.substeps < 0) x->Fail("substeps must be >= 0 (0 = automatic)");
+    }
+  }
+  if (auto node = root.Find("identifiability")) {
+    node->CheckKeys({"max_condition", "max_relative_std"});
+    IdentifiabilityOptions& o = cfg.identifiability;
+    o.max_condition = node->NumberOr("max_condition", o.max_condition);
+    if (!(o.max_condition > 1.0)) node->Child("max_condition").Fail("max_condition must be > 1");
+    o.max_relative_std = node->NumberOr("max_relative_std", o.max_relative_std);
+    if (!(o.max_relative_std > 0.0)) node->Child("max_relative_std").Fail("max_relative_std must be positive");
+  }
+  if (auto x = root.Find("max_iterations")) {
+    cfg.max_iterations = x->Int();
+    if (cfg.max_iterations < 1) x->Fail("max_iterations must be >= 1");
+  }
+  if (auto x = root.Find("require_convergence")) cfg.require_convergence = x->Bool();
+  if (auto x = root.Find("input_delay")) {
+    cfg.input_delay = x->Number();
+    if (!(cfg.input_delay >= 0.0) || !std::isfinite(cfg.input_delay)) x->Fail("input_delay must be >= 0 (s)");
+  }
+  return cfg;
+}
+
+}  // namespace pbtune

@@ -1,0 +1,321 @@
+// What identify prints and writes: the report (table, JSON) and the identified plant file.
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "format_internal.hpp"
+#include "pbtune/identify/identify.hpp"
+#include "pbtune/io/output.hpp"
+
+namespace pbtune {
+namespace {
+
+using detail::Exact;
+
+std::string G(double x, int precision = 4) { return detail::Num(x, precision); }
+
+double Relative(double sd, double value) {
+  return value != 0.0 ? 100.0 * sd / std::abs(value) : std::numeric_limits<double>::infinity();
+}
+
+std::string List(const std::vector<double>& v) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + Exact(v[i]);
+  return s + "]";
+}
+
+std::string SettingsLine(const IdentifyConfig& cfg, const LogSettings& st) {
+  const Plant& plant = cfg.plant;
+  std::ostringstream s;
+  s << st.file << " (" << (st.validation ? "validation" : "estimation") << "): " << G(st.sample_rate, 6) << " Hz, "
+    << st.samples << " samples; low-pass " << G(st.cutoff, 4) << " Hz (order " << st.order << ")";
+  if (cfg.method == IdMethod::kInverseDynamics) {
+    s << ", decimation " << st.decimation << ", " << st.edge_samples << " samples dropped at each edge";
+    for (std::size_t r = 0; r < st.rows.size(); ++r) {
+      s << ", " << plant.coordinates[static_cast<std::size_t>(st.rows[r])] << ": min speed " << G(st.min_speed[r], 4)
+        << " " << plant.VelocityUnit() << " (" << st.sliding[r] << " residuals)";
+    }
+    s << "; loss " << cfg.inverse_dynamics.loss;
+    if (cfg.inverse_dynamics.loss != "none") s << " (scale " << G(cfg.inverse_dynamics.loss_scale, 4) << " RMS)";
+  } else {
+    s << " for the segment starts, " << st.segments << " segments of " << G(cfg.output_error.segment_duration, 4)
+      << " s, RK4 " << st.substeps << " substeps per sample, smoothing velocity "
+      << G(cfg.output_error.smoothing_velocity, 4) << " " << plant.VelocityUnit() << "; loss none";
+  }
+  return s.str();
+}
+
+nlohmann::json SettingsJson(const IdentifyConfig& cfg, const LogSettings& st) {
+  nlohmann::json j = {{"file", st.file},
+                      {"use", st.validation ? "validation" : "estimation"},
+                      {"samples", st.samples},
+                      {"sample_rate_Hz", st.sample_rate},
+                      {"cutoff_Hz", st.cutoff},
+                      {"order", st.order},
+                      {"residuals", st.residuals}};
+  if (cfg.method == IdMethod::kInverseDynamics) {
+    j["decimation"] = st.decimation;
+    j["edge_samples_dropped_each_end"] = st.edge_samples;
+    nlohmann::json rows = nlohmann::json::array();
+    for (std::size_t r = 0; r < st.rows.size(); ++r) {
+      rows.push_back({{"coordinate", cfg.plant.coordinates[static_cast<std::size_t>(st.rows[r])]},
+                      {"min_speed", st.min_speed[r]},
+                      {"speed_unit", cfg.plant.VelocityUnit()},
+                      {"residuals", st.sliding[r]}});
+    }
+    j["rows"] = rows;
+  } else {
+    j["segments"] = st.segments;
+    j["substeps"] = st.substeps;
+  }
+  return j;
+}
+
+}  // namespace
+
+std::string IdentifyReport(const IdentifyConfig& cfg, const IdentifyResult& res) {
+  std::ostringstream s;
+  const Plant& plant = cfg.plant;
+  s << std::left << std::setw(28) << "parameter" << std::setw(12) << "unit" << std::right
+    << std::setw(12) << "initial" << std::setw(14) << "estimate" << std::setw(12) << "std dev"
+    << std::setw(10) << "rel[%]" << "  bounds\n";
+  for (std::size_t j = 0; j < res.free.size(); ++j) {
+    const FreeParameter& f = res.free[j];
+    s << std::left << std::setw(28) << plant.ParameterName(f.id) << std::setw(12)
+      << plant.ParameterUnit(f.id) << std::right << std::setw(12) << G(f.initial) << std::setw(14)
+      << G(res.estimate[j], 6) << std::setw(12) << G(res.std_dev[j], 3) << std::setw(10)
+      << G(Relative(res.std_dev[j], res.estimate[j]), 3) << "  [" << G(f.lower) << ", " << G(f.upper)
+      << "]\n";
+  }
+  std::size_t width = 44;  // the log column: as wide as the longest path
+  for (const LogFit& f : res.fits) width = std::max(width, f.file.size() + 2);
+  s << "\n" << std::left << std::setw(static_cast<int>(width)) << "log" << std::setw(12) << "use" << std::setw(10)
+    << "quantity" << std::right << std::setw(10) << "residuals" << std::setw(12) << "rel.err[%]"
+    << std::setw(14) << "rms" << "\n";
+  for (const LogFit& f : res.fits) {
+    s << std::left << std::setw(static_cast<int>(width)) << f.file << std::setw(12) << (f.validation ? "validation" : "estimation")
+      << std::setw(10) << f.quantity << std::right << std::setw(10) << f.residuals << std::setw(12)
+      << G(f.relative_error, 4) << std::setw(14) << (G(f.rms, 4) + " " + f.unit) << "\n";
+  }
+  if (!res.fitted) {
+    s << "\nno fit: the given plant's values of the free parameters (estimate) and its standard deviations, "
+      << "on the config's logs" << (cfg.method == IdMethod::kOutputError ? " (every segment simulated from its filtered initial state)" : "")
+      << "\nsettings (resolved):\n";
+    for (const LogSettings& st : res.settings) s << "  " << SettingsLine(cfg, st) << "\n";
+    for (const std::string& note : res.notes) s << "note: " << note << "\n";
+    return s.str();
+  }
+  s << "\ncondition number " << G(res.condition, 3) << " (scaled information matrix, limit "
+    << G(cfg.identifiability.max_condition, 3) << "), weighted residual variance s^2 = " << G(res.sigma2, 4)
+    << " over " << res.residuals << " residuals, residual correlation time " << G(res.correlation_time, 3)
+    << " samples (standard deviations include it), " << res.iterations << " iterations over "
+    << res.solves.size() << " solves (";
+  for (std::size_t k = 0; k < res.solves.size(); ++k) {
+    s << (k ? ", " : "") << res.solves[k].stage << " " << res.solves[k].iterations;
+  }
+  s << ")\n";
+  s << "settings (resolved): input delay " << G(cfg.input_delay, 4) << " s\n";
+  for (const LogSettings& st : res.settings) s << "  " << SettingsLine(cfg, st) << "\n";
+  for (const std::string& w : res.warnings) s << "warning: " << w << "\n";
+  for (const std::string& note : res.notes) s << "note: " << note << "\n";
+  return s.str();
+}
+
+nlohmann::json IdentifyJson(const IdentifyConfig& cfg, const IdentifyResult& res) {
+  const Plant& plant = cfg.plant;
+  nlohmann::json j;
+  j["config"] = cfg.path;
+  j["plant"] = cfg.plant_path;
+  j["method"] = ToString(cfg.method);
+  j["fitted"] = res.fitted;  // false: pbtune identify --validate (no fit)
+  // The options as resolved: a default becomes the value used (on the first estimation log;
+  // every log's values are in log_settings).
+  nlohmann::json opt;
+  const LogSettings* first = res.settings.empty() ? nullptr : &res.settings.front();
+  const auto same = [&res](auto get) {
+    for (const LogSettings& st : res.settings) {
+      if (get(st) != get(res.settings.front())) return false;
+    }
+    return true;
+  };
+  const auto resolved = [&](auto get) {
+    return first && same(get) ? nlohmann::json(get(*first)) : nlohmann::json("per log, see log_settings");
+  };
+  if (cfg.method == IdMethod::kInverseDynamics) {
+    const InverseDynamicsOptions& o = cfg.inverse_dynamics;
+    opt = {{"cutoff_Hz", resolved([](const LogSettings& x) { return x.cutoff; })},
+           {"order", o.order},
+           {"decimation", resolved([](const LogSettings& x) { return x.decimation; })},
+           {"edge_samples_dropped_each_end", resolved([](const LogSettings& x) { return x.edge_samples; })},
+           {"zero_order_hold", o.zero_order_hold},
+           {"filter_inputs", o.filter_inputs},
+           {"min_speed", o.min_speed >= 0.0 ? nlohmann::json(o.min_speed) : nlohmann::json("per log and coordinate, see log_settings")},
+           {"speed_unit", plant.VelocityUnit()},
+           {"loss", o.loss},
+           {"loss_scale_rms", o.loss_scale}};
+  } else {
+    const OutputErrorOptions& o = cfg.output_error;
+    opt = {{"segment_duration_s", o.segment_duration},
+           {"smoothing_velocity", o.smoothing_velocity},
+           {"speed_unit", plant.VelocityUnit()},
+           {"substeps", resolved([](const LogSettings& x) { return x.substeps; })},
+           {"cutoff_Hz", resolved([](const LogSettings& x) { return x.cutoff; })},
+           {"loss", "none"},
+           {"start_from_inverse_dynamics", o.start_from_inverse_dynamics}};
+  }
+  opt["max_iterations"] = cfg.max_iterations;
+  opt["require_convergence"] = cfg.require_convergence;
+  opt["input_delay_s"] = cfg.input_delay;
+  j["options"] = opt;
+  nlohmann::json params = nlohmann::json::array();
+  for (std::size_t k = 0; k < res.free.size(); ++k) {
+    const FreeParameter& f = res.free[k];
+    params.push_back({{"name", plant.ParameterName(f.id)},
+                      {"unit", plant.ParameterUnit(f.id)},
+                      {"initial", f.initial},
+                      {"lower", f.lower},
+                      {"upper", f.upper},
+                      {"estimate", res.estimate[k]},
+                      {"std_dev", res.std_dev[k]},
+                      {"relative_std_percent", res.estimate[k] != 0.0 ? nlohmann::json(Relative(res.std_dev[k], res.estimate[k]))
+                                                                       : nlohmann::json(nullptr)}});
+  }
+  j["parameters"] = params;
+  nlohmann::json corr = nlohmann::json::array();
+  for (int r = 0; r < res.correlation.rows(); ++r) {
+    nlohmann::json row = nlohmann::json::array();
+    for (int c = 0; c < res.correlation.cols(); ++c) row.push_back(res.correlation(r, c));
+    corr.push_back(row);
+  }
+  j["correlation"] = corr;
+  j["correlation_unit"] = "1";
+  j["condition_number"] = res.condition;
+  j["residual_variance_weighted"] = res.sigma2;
+  j["residual_correlation_time_samples"] = res.correlation_time;
+  j["residuals"] = res.residuals;
+  j["iterations"] = res.iterations;
+  j["termination"] = res.termination;
+  j["status"] = res.converged ? "converged" : "not_converged";
+  j["warnings"] = res.warnings;
+  nlohmann::json solves = nlohmann::json::array();
+  for (const SolveRecord& sv : res.solves) {
+    solves.push_back({{"stage", sv.stage}, {"iterations", sv.iterations}, {"converged", sv.converged},
+                      {"termination", sv.termination}});
+  }
+  j["solves"] = solves;
+  nlohmann::json ls = nlohmann::json::array();
+  for (const LogSettings& st : res.settings) ls.push_back(SettingsJson(cfg, st));
+  j["log_settings"] = ls;
+  nlohmann::json fits = nlohmann::json::array();
+  for (const LogFit& f : res.fits) {
+    fits.push_back({{"file", f.file},
+                    {"use", f.validation ? "validation" : "estimation"},
+                    {"quantity", f.quantity},
+                    {"residuals", f.residuals},
+                    {"relative_error_percent", f.relative_error},
+                    {"rms", f.rms},
+                    {"rms_unit", f.unit}});
+  }
+  j["fits"] = fits;
+  j["notes"] = res.notes;
+  return j;
+}
+
+std::string PlantFile(const Plant& plant, const std::string& header) {
+  const PlantParams<double>& p = plant.params;
+  const std::string pu = plant.PositionUnit(), fu = plant.ForceUnit(), vu = plant.VelocityUnit();
+  std::ostringstream s;
+  s << header;
+  s << "# Units: SI. Positions " << pu << ", forces " << fu << ", velocities " << vu << ".\n";
+  s << "name: " << nlohmann::json(plant.name).dump() << "\n";
+  const bool quanser = p.family == PlantFamily::kQuanser2Dsfj;
+  s << "family: " << (quanser ? "quanser_2dsfj" : "single_axis") << "\n";
+  if (!quanser) s << "joint: " << (p.joint == JointKind::kPrismatic ? "prismatic" : "revolute") << "\n";
+  s << "coordinates: [";
+  for (int i = 0; i < plant.n(); ++i) s << (i ? ", " : "") << plant.coordinates[i];
+  s << "]\n";
+  s << "parameters:\n";
+  if (quanser) {
+    s << "  a1: " << Exact(p.a1) << "  # kg m^2\n";
+    s << "  a2: " << Exact(p.a2) << "  # kg m^2\n";
+    s << "  b: " << Exact(p.b) << "  # kg m^2\n";
+    s << "  motor_inertia: " << List({p.motor_inertia[0], p.motor_inertia[1]}) << "  # kg m^2\n";
+    s << "  spring_stiffness: " << List({p.spring[0], p.spring[1]}) << "  # N m/rad\n";
+  } else {
+    s << "  " << (p.joint == JointKind::kPrismatic ? "mass: " : "inertia: ") << Exact(p.inertia)
+      << (p.joint == JointKind::kPrismatic ? "  # kg\n" : "  # kg m^2\n");
+    s << "  load_force: " << Exact(p.load_force) << "  # " << fu << "\n";
+  }
+  const Mat& D = p.damping;
+  const bool diagonal = (D - Mat(D.diagonal().asDiagonal())).cwiseAbs().maxCoeff() == 0.0;
+  if (diagonal) {
+    std::vector<double> d(static_cast<std::size_t>(D.rows()));
+    for (int i = 0; i < D.rows(); ++i) d[i] = D(i, i);
+    s << "damping: " << List(d) << "  # " << fu << " s/" << pu << ", diagonal of D\n";
+  } else {
+    s << "damping:  # " << fu << " s/" << pu << "\n";
+    for (int i = 0; i < D.rows(); ++i) {
+      std::vector<double> row(static_cast<std::size_t>(D.cols()));
+      for (int j = 0; j < D.cols(); ++j) row[j] = D(i, j);
+      s << "  - " << List(row) << "\n";
+    }
+  }
+  bool any = false;
+  for (int i = 0; i < plant.n(); ++i) any |= p.friction[i].active();
+  if (any) {
+    s << "friction:  # " << fu << ", " << fu << ", " << vu << ", " << fu << "\n";
+    for (int i = 0; i < plant.n(); ++i) {
+      const DryFriction<double>& f = p.friction[i];
+      if (!f.active()) continue;
+      s << "  " << plant.coordinates[i] << ": {coulomb: " << Exact(f.coulomb) << ", breakaway: "
+        << Exact(f.breakaway) << ", stribeck_velocity: " << Exact(f.stribeck_velocity)
+        << ", offset: " << Exact(f.offset) << "}\n";
+    }
+  }
+  const Vec& lim = plant.actuator.limit;
+  if (lim.allFinite() || (lim.array() < std::numeric_limits<double>::infinity()).any()) {
+    std::vector<double> l(static_cast<std::size_t>(lim.size()));
+    for (int i = 0; i < lim.size(); ++i) l[i] = std::isfinite(lim[i]) ? lim[i] : 1e300;
+    std::vector<double> k(plant.actuator.force_per_amp.data(),
+                          plant.actuator.force_per_amp.data() + plant.actuator.force_per_amp.size());
+    s << "actuator:\n  limit: " << List(l) << "  # " << fu << ", |u_i| <= limit_i\n";
+    if (plant.actuator.force_per_amp_given) s << "  force_per_amp: " << List(k) << "  # " << fu << "/A\n";
+  }
+  std::vector<double> r(plant.encoder.resolution.data(), plant.encoder.resolution.data() + plant.n());
+  s << "encoder:\n  resolution: " << List(r) << "  # " << pu << "/count, 0 = exact\n";
+  if (!plant.uncertainty.empty()) {
+    s << "standard_deviation:  # 1 sigma, the unit of each parameter\n";
+    for (int i = 0; i < plant.n(); ++i) {
+      std::string line;
+      for (const ParameterUncertainty& u : plant.uncertainty) {
+        if (u.id.coordinate != i) continue;
+        line += (line.empty() ? "" : ", ") + plant.ParameterKey(u.id.kind) + ": " + Exact(u.std_dev);
+      }
+      if (!line.empty()) s << "  " << plant.coordinates[i] << ": {" << line << "}\n";
+    }
+  }
+  return s.str();
+}
+
+std::string IdentifiedPlantFile(const IdentifyConfig& cfg, const IdentifyResult& res,
+                                const std::string& output_path) {
+  std::ostringstream h;
+  h << "# Identified by pbtune identify (" << ToString(cfg.method) << ") on " << detail::Today() << ".\n";
+  h << "# Config: " << detail::PathFromFile(cfg.path, output_path) << "; nominal plant: "
+    << detail::PathFromFile(cfg.plant_path, output_path) << ".\n";
+  h << "# Estimates (1 sigma):\n";
+  for (std::size_t j = 0; j < res.free.size(); ++j) {
+    h << "#   " << cfg.plant.ParameterName(res.free[j].id) << " = " << G(res.estimate[j], 6) << " +- "
+      << G(res.std_dev[j], 3) << " " << cfg.plant.ParameterUnit(res.free[j].id) << "\n";
+  }
+  h << "# Condition number " << G(res.condition, 3) << "; fits (relative error, RMS):\n";
+  for (const LogFit& f : res.fits) {
+    h << "#   " << (f.validation ? "validation " : "estimation ") << detail::PathFromFile(f.file, output_path) << ": "
+      << G(f.relative_error, 3) << " %, " << G(f.rms, 3) << " " << f.unit << " (" << f.quantity << ")\n";
+  }
+  return PlantFile(res.plant, h.str());
+}
+
+}  // namespace pbtune

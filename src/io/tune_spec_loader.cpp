@@ -1,0 +1,328 @@
+#include "pbtune/tune/tune_spec.hpp"
+
+#include <cmath>
+
+#include "config_internal.hpp"
+#include "format_internal.hpp"
+#include "pbtune/error.hpp"
+
+namespace pbtune {
+
+const char* ToString(CostMetric metric) {
+  switch (metric) {
+    case CostMetric::kSteadyStateError: return "steady_state_error";
+    case CostMetric::kOvershoot: return "overshoot";
+    case CostMetric::kSettlingTime: return "settling_time";
+    case CostMetric::kIae: return "iae";
+    case CostMetric::kSaturation: return "saturation";
+    case CostMetric::kInputVariation: return "input_variation";
+  }
+  return "?";
+}
+
+const char* UnitOf(CostMetric metric) {
+  switch (metric) {
+    case CostMetric::kSteadyStateError: return "rad";
+    case CostMetric::kOvershoot: return "%";
+    case CostMetric::kSettlingTime: return "s";
+    case CostMetric::kIae: return "rad s";
+    case CostMetric::kSaturation: return "1";
+    case CostMetric::kInputVariation: return "N m/s";
+  }
+  return "?";
+}
+
+std::vector<std::string> DesignVariableNames(ControllerType family) {
+  switch (family) {
+    case ControllerType::kLag: return {"K", "T", "alpha"};
+    case ControllerType::kSaturatedLag:
+      return {"K", "T", "alpha", "alpha_1", "alpha_2", "beta_1", "beta_2"};
+    case ControllerType::kPid: return {"G_P", "G_D", "G_I", "derivative_cutoff"};
+  }
+  return {};
+}
+
+namespace {
+
+using detail::CoordinateIndex;
+using detail::ParseMetricOptions;
+using detail::ParseOptions;
+using detail::ParsePlantEntry;
+using detail::ParseScenario;
+
+const char* VariableUnit(const std::string& name) {
+  if (name == "K" || name == "G_P") return "N m/rad";
+  if (name == "T") return "s";
+  if (name == "beta_1" || name == "beta_2") return "1/rad";
+  if (name == "G_D") return "N m s/rad";
+  if (name == "G_I") return "N m/(rad s)";
+  if (name == "derivative_cutoff") return "rad/s";
+  return "1";
+}
+
+bool ParseMetric(const std::string& name, CostMetric& out) {
+  for (int i = 0; i < kCostMetrics; ++i) {
+    if (name == ToString(static_cast<CostMetric>(i))) {
+      out = static_cast<CostMetric>(i);
+      return true;
+    }
+  }
+  return false;
+}
+
+std::string MetricList() {
+  std::string s;
+  for (int i = 0; i < kCostMetrics; ++i) s += std::string(i ? ", " : "") + ToString(static_cast<CostMetric>(i));
+  return s;
+}
+
+void ParseDesign(const YamlNode& node, TuneSpec& spec) {
+  const std::vector<std::string> names = DesignVariableNames(spec.family);
+  node.CheckKeys(names);
+  const int m = spec.plant.m();
+  for (const std::string& name : names) {
+    const YamlNode v = node.Child(name, std::string("{min, max} or {fixed} per joint, ") + VariableUnit(name));
+    v.CheckKeys({"min", "max", "initial", "fixed"});
+    const double floor = name == "alpha" ? 1.0 : 0.0;  // alpha > 1, everything else > 0
+    const std::string rule = name == "alpha" ? "> 1 (a lag)" : "> 0 (searched on a log scale)";
+    Vec lo, hi, init;
+    if (auto f = v.Find("fixed")) {
+      if (v.Has("min") || v.Has("max") || v.Has("initial")) v.Fail("give fixed, or min and max, not both");
+      lo = hi = init = f->Vector(m, VariableUnit(name));
+      for (int i = 0; i < m; ++i) {
+        if (!(lo[i] > floor)) f->Element(i).Fail(name + " must be " + rule);
+      }
+    } else {
+      const YamlNode ymin = v.Child("min", VariableUnit(name)), ymax = v.Child("max", VariableUnit(name));
+      lo = ymin.Vector(m, VariableUnit(name));
+      hi = ymax.Vector(m, VariableUnit(name));
+      for (int i = 0; i < m; ++i) {
+        if (!(lo[i] > floor)) ymin.Element(i).Fail("min of " + name + " must be " + rule);
+        if (!(hi[i] >= lo[i])) ymax.Element(i).Fail("max of " + name + " is below its min");
+      }
+      init = Vec(m);
+      for (int i = 0; i < m; ++i) {
+        // Geometric middle, on the scale the search uses.
+        init[i] = name == "alpha" ? 1.0 + std::sqrt((lo[i] - 1.0) * (hi[i] - 1.0))
+                                  : std::sqrt(lo[i] * hi[i]);
+      }
+      if (auto in = v.Find("initial")) {
+        init = in->Vector(m, VariableUnit(name));
+        for (int i = 0; i < m; ++i) {
+          if (!(init[i] >= lo[i] && init[i] <= hi[i])) {
+            in->Element(i).Fail("initial " + name + " must lie within [min, max]");
+          }
+        }
+      }
+    }
+    for (int i = 0; i < m; ++i) {
+      spec.variables.push_back({name, i, lo[i], hi[i], init[i], v.Has("fixed")});
+    }
+  }
+}
+
+PlantVariant ParseVariant(const std::string& name, const YamlNode& node, const Plant& nominal) {
+  node.CheckKeys({"weight", "friction_scale", "offsets", "sigma"});
+  PlantVariant v;
+  v.name = name;
+  v.weight = node.NumberOr("weight", 1.0);
+  if (!(v.weight > 0.0)) node.Child("weight").Fail("weight must be positive");
+  v.plant = nominal;
+  v.plant.name = nominal.name + " [" + name + "]";
+  const double scale = node.NumberOr("friction_scale", 1.0);
+  if (!(scale >= 0.0)) node.Child("friction_scale").Fail("friction_scale must be >= 0");
+  for (auto& f : v.plant.params.friction) {
+    f.coulomb *= scale, f.breakaway *= scale, f.offset *= scale;
+  }
+  // sigma: k moves every parameter with a standard deviation (from identify) by k sigma.
+  if (auto sigma = node.Find("sigma")) {
+    const double k = sigma->Number();
+    if (nominal.uncertainty.empty()) {
+      sigma->Fail("sigma needs a plant file with standard deviations (standard_deviation, written by "
+                  "pbtune identify); " + nominal.name + " has none");
+    }
+    for (const ParameterUncertainty& u : nominal.uncertainty) {
+      ParameterOf(v.plant.params, u.id) += k * u.std_dev;
+    }
+    // A breakaway level without a sigma keeps its ratio to a moved Coulomb level (as identify's).
+    for (const ParameterUncertainty& u : nominal.uncertainty) {
+      if (u.id.kind != ParamKind::kCoulomb) continue;
+      bool own = false;
+      for (const ParameterUncertainty& w : nominal.uncertainty) {
+        own |= w.id == ParameterId{u.id.coordinate, ParamKind::kBreakaway};
+      }
+      DryFriction<double>& f = v.plant.params.friction[u.id.coordinate];
+      if (!own) f.breakaway = nominal.params.friction[u.id.coordinate].BreakawayAt(f.coulomb);
+    }
+    try {
+      v.plant.Validate();
+    } catch (const InvalidParameter& e) {
+      sigma->Fail(std::string("the plant moved by ") + std::to_string(k) + " sigma is invalid: " + e.what());
+    }
+  }
+  if (auto off = node.Find("offsets")) {
+    PlantParams<double>& p = v.plant.params;
+    if (nominal.params.family == PlantFamily::kQuanser2Dsfj) {
+      off->CheckKeys({"a1", "a2", "b", "motor_inertia", "spring_stiffness", "damping"});
+      p.a1 += off->NumberOr("a1", 0.0);
+      p.a2 += off->NumberOr("a2", 0.0);
+      p.b += off->NumberOr("b", 0.0);
+      for (const char* key : {"motor_inertia", "spring_stiffness"}) {
+        if (auto d = off->Find(key)) {
+          const Vec dv = d->Vector(2);
+          auto& target = std::string(key) == "motor_inertia" ? p.motor_inertia : p.spring;
+          for (int i = 0; i < 2; ++i) target[i] += dv[i];
+        }
+      }
+    } else {
+      off->CheckKeys({"inertia", "load_force", "damping"});
+      p.inertia += off->NumberOr("inertia", 0.0);
+      p.load_force += off->NumberOr("load_force", 0.0);
+    }
+    if (auto d = off->Find("damping")) {
+      const Vec dv = d->Vector(nominal.n(), "N m s/rad, added to the diagonal");
+      for (int i = 0; i < nominal.n(); ++i) p.damping(i, i) += dv[i];
+    }
+    WithLocation(*off, [&] { v.plant.Validate(); });
+  }
+  return v;
+}
+
+void ParseCost(const YamlNode& node, TuneSpec& spec) {
+  std::vector<std::string> keys = {"coordinates"};
+  for (int i = 0; i < kCostMetrics; ++i) keys.push_back(ToString(static_cast<CostMetric>(i)));
+  node.CheckKeys(keys);
+  if (auto coords = node.Find("coordinates")) {
+    spec.cost_coordinates.clear();
+    if (!coords->IsSequence() || coords->size() == 0) coords->Fail("expected a list of coordinate names");
+    for (std::size_t k = 0; k < coords->size(); ++k) {
+      const YamlNode name = coords->Element(k);
+      spec.cost_coordinates.push_back(CoordinateIndex(name, name.String(), spec.plant));
+    }
+  }
+  for (int i = 0; i < kCostMetrics; ++i) {
+    auto t = node.Find(ToString(static_cast<CostMetric>(i)));
+    if (!t) continue;
+    t->CheckKeys({"weight", "scale"});
+    CostTerm& term = spec.terms[i];
+    term.weight = t->NumberOr("weight", term.weight);
+    term.scale = t->NumberOr("scale", term.scale);
+    if (!(term.weight >= 0.0)) t->Child("weight").Fail("weight must be >= 0");
+    if (!(term.scale > 0.0)) t->Child("scale").Fail(std::string("scale must be positive (") + UnitOf(static_cast<CostMetric>(i)) + ")");
+  }
+}
+
+void ParseSearch(const YamlNode& node, SearchOptions& s) {
+  node.CheckKeys({"max_evaluations", "max_time", "seed", "threads", "global_fraction", "xtol_rel"});
+  if (auto e = node.Find("max_evaluations")) s.max_evaluations = e->Int();
+  if (s.max_evaluations < 10) node.Child("max_evaluations").Fail("max_evaluations must be >= 10");
+  s.max_time = node.NumberOr("max_time", s.max_time);
+  if (!(s.max_time >= 0.0)) node.Child("max_time").Fail("max_time must be >= 0 s (0 = no limit)");
+  if (auto e = node.Find("seed")) {
+    const long seed = e->Integer();
+    if (seed < 0 || seed > 4294967295L) e->Fail("seed must be a whole number in [0, 2^32)");
+    s.seed = static_cast<unsigned>(seed);
+  }
+  if (auto e = node.Find("threads")) s.threads = e->Int();
+  if (s.threads < 1) node.Child("threads").Fail("threads must be >= 1");
+  s.global_fraction = node.NumberOr("global_fraction", s.global_fraction);
+  if (!(s.global_fraction >= 0.0 && s.global_fraction < 1.0)) {
+    node.Child("global_fraction").Fail("global_fraction must lie in [0, 1)");
+  }
+  s.xtol_rel = node.NumberOr("xtol_rel", s.xtol_rel);
+  if (!(s.xtol_rel > 0.0)) node.Child("xtol_rel").Fail("xtol_rel must be positive");
+}
+
+}  // namespace
+
+TuneSpec LoadTuneSpec(const std::string& path) {
+  const YamlNode root = YamlNode::LoadFile(path);
+  root.CheckKeys({"description", "plant", "controller", "design", "simulation", "metrics",
+                  "scenarios", "variants", "cost", "constraints", "search"});
+  TuneSpec spec;
+  spec.path = path;
+  spec.plant = ParsePlantEntry(root.Child("plant", "a plant file path"), spec.plant_path);
+  const YamlNode ctrl = root.Child("controller", "the family: {type: lag | saturated_lag | pid}");
+  ctrl.CheckKeys({"type", "anti_windup"});
+  const std::string type = ctrl.Child("type", "lag, saturated_lag or pid").String();
+  if (type == "lag") {
+    spec.family = ControllerType::kLag;
+  } else if (type == "saturated_lag") {
+    spec.family = ControllerType::kSaturatedLag;
+  } else if (type == "pid") {
+    spec.family = ControllerType::kPid;
+  } else {
+    ctrl.Child("type").Fail("unknown controller type '" + type + "' (expected lag, saturated_lag or pid)");
+  }
+  if (auto aw = ctrl.Find("anti_windup")) {
+    if (spec.family != ControllerType::kPid) aw->Fail("anti_windup applies to the pid family only");
+    const std::string s = aw->String();
+    if (s == "clamping") {
+      spec.anti_windup = AntiWindup::kClamping;
+    } else if (s == "back_calculation") {
+      spec.anti_windup = AntiWindup::kBackCalculation;
+    } else if (s != "none") {
+      aw->Fail("expected none, clamping or back_calculation, got '" + s + "'");
+    }
+  }
+  ParseDesign(root.Child("design", "bounds of every design variable"), spec);
+  if (auto sim = root.Find("simulation")) spec.simulation = ParseOptions(*sim);
+  if (auto met = root.Find("metrics")) spec.metrics = ParseMetricOptions(*met);
+
+  // Cost defaults (README): the paper's aims, steady-state error and no overshoot, first.
+  spec.terms[static_cast<int>(CostMetric::kSteadyStateError)] = {1.0, 0.01};
+  spec.terms[static_cast<int>(CostMetric::kOvershoot)] = {1.0, 5.0};
+  spec.terms[static_cast<int>(CostMetric::kSettlingTime)] = {0.1, 5.0};
+  spec.terms[static_cast<int>(CostMetric::kIae)] = {1.0, 1.0};
+  spec.terms[static_cast<int>(CostMetric::kSaturation)] = {0.0, 1.0};
+  spec.terms[static_cast<int>(CostMetric::kInputVariation)] = {0.0, 1.0};
+  for (int i = 0; i < spec.plant.n(); ++i) spec.cost_coordinates.push_back(i);
+  if (auto cost = root.Find("cost")) ParseCost(*cost, spec);
+
+  const YamlNode scenarios = root.Child("scenarios", "a mapping of named scenarios");
+  if (!scenarios.IsMap() || scenarios.size() == 0) scenarios.Fail("expected named scenarios");
+  for (const auto& [name, node] : scenarios.Items()) {
+    TuneScenario ts;
+    ts.scenario = ParseScenario(name, node, spec.plant, {"weight", "requirements"});
+    ts.weight = node.NumberOr("weight", 1.0);
+    if (!(ts.weight > 0.0)) node.Child("weight").Fail("weight must be positive");
+    if (spec.metrics.final_window > ts.scenario.duration) {
+      node.Fail("duration is shorter than metrics.final_window");
+    }
+    const int index = static_cast<int>(spec.scenarios.size());
+    if (auto req = node.Find("requirements")) {
+      for (const auto& [metric, bound] : req->Items()) {
+        Requirement r;
+        r.scenario = index;
+        if (!ParseMetric(metric, r.metric)) {
+          req->Locate(metric, -1).Fail("unknown metric '" + metric + "' (metrics: " + MetricList() + ")");
+        }
+        r.bound = bound.Number();
+        if (!(r.bound > 0.0)) bound.Fail(std::string("a requirement's bound must be positive (") + UnitOf(r.metric) + ")");
+        spec.requirements.push_back(r);
+      }
+    }
+    spec.scenarios.push_back(ts);
+  }
+  if (auto variants = root.Find("variants")) {
+    if (!variants->IsMap() || variants->size() == 0) variants->Fail("expected named plant variants");
+    for (const auto& [name, node] : variants->Items()) spec.variants.push_back(ParseVariant(name, node, spec.plant));
+  } else {
+    spec.variants.push_back({"nominal", 1.0, spec.plant});
+  }
+  if (auto c = root.Find("constraints")) {
+    c->CheckKeys({"corollary1_margin"});
+    spec.corollary1_margin = c->NumberOr("corollary1_margin", spec.corollary1_margin);
+    // Corollary 1 is strict (R_c > 1/D_a); the search's constraint R_c >= (1 + margin)/D_a is
+    // not, so the margin must be positive for a feasible design to satisfy the corollary.
+    if (!(spec.corollary1_margin > 0.0) || !std::isfinite(spec.corollary1_margin)) {
+      c->Child("corollary1_margin")
+          .Fail("corollary1_margin is " + detail::Num(spec.corollary1_margin) +
+                "; it must be > 0 (Corollary 1 is strict: R_c > 1/D_a)");
+    }
+  }
+  if (auto s = root.Find("search")) ParseSearch(*s, spec.search);
+  return spec;
+}
+
+}  // namespace pbtune

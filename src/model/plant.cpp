@@ -1,0 +1,258 @@
+#include "format_internal.hpp"
+#include "pbtune/model/plant.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "pbtune/error.hpp"
+
+namespace pbtune {
+namespace {
+
+using detail::Num;
+
+void RequirePositive(const std::string& key, int index, const std::string& what, double value) {
+  if (!(value > 0.0) || !std::isfinite(value)) {
+    throw InvalidParameter(key, index, what + " is " + Num(value) + "; it must be positive");
+  }
+}
+
+}  // namespace
+
+const char* Plant::PositionUnit() const {
+  return params.family == PlantFamily::kSingleAxis && params.joint == JointKind::kPrismatic ? "m"
+                                                                                          : "rad";
+}
+const char* Plant::ForceUnit() const {
+  return params.family == PlantFamily::kSingleAxis && params.joint == JointKind::kPrismatic ? "N"
+                                                                                          : "N m";
+}
+const char* Plant::VelocityUnit() const {
+  return params.family == PlantFamily::kSingleAxis && params.joint == JointKind::kPrismatic
+             ? "m/s"
+             : "rad/s";
+}
+
+namespace {
+constexpr std::pair<ParamKind, const char*> kParamNames[] = {
+    {ParamKind::kCoulomb, "coulomb"},
+    {ParamKind::kBreakaway, "breakaway"},
+    {ParamKind::kStribeckVelocity, "stribeck_velocity"},
+    {ParamKind::kOffset, "offset"},
+    {ParamKind::kViscous, "viscous"},
+    {ParamKind::kInertia, "inertia"},
+    {ParamKind::kSpringStiffness, "spring_stiffness"},
+};
+}  // namespace
+
+const char* ToString(ParamKind kind) {
+  for (const auto& [k, name] : kParamNames) {
+    if (k == kind) return name;
+  }
+  return "?";
+}
+
+bool ParseParamKind(const std::string& name, ParamKind& kind) {
+  for (const auto& [k, text] : kParamNames) {
+    if (name == text) {
+      kind = k;
+      return true;
+    }
+  }
+  return false;
+}
+
+bool ParameterExists(PlantFamily family, const ParameterId& id) {
+  const bool quanser = family == PlantFamily::kQuanser2Dsfj;
+  const int n = quanser ? 4 : 1;
+  if (id.coordinate < 0 || id.coordinate >= n) return false;
+  if (id.kind == ParamKind::kInertia) return !quanser || id.coordinate >= 2;
+  if (id.kind == ParamKind::kSpringStiffness) return quanser && id.coordinate >= 2;
+  return true;
+}
+
+std::string Plant::ParameterKey(ParamKind kind) const {
+  // One name per quantity, the plant file's: a prismatic axis has a mass (parameters.mass).
+  if (kind == ParamKind::kInertia && params.family == PlantFamily::kSingleAxis && params.joint == JointKind::kPrismatic) {
+    return "mass";
+  }
+  return ToString(kind);
+}
+
+std::string Plant::ParameterName(const ParameterId& id) const {
+  return coordinates[id.coordinate] + "." + ParameterKey(id.kind);
+}
+
+std::string Plant::ParameterUnit(const ParameterId& id) const {
+  const std::string f = ForceUnit(), x = PositionUnit();
+  switch (id.kind) {
+    case ParamKind::kCoulomb:
+    case ParamKind::kBreakaway:
+    case ParamKind::kOffset: return f;
+    case ParamKind::kStribeckVelocity: return VelocityUnit();
+    case ParamKind::kViscous: return f + " s/" + x;
+    case ParamKind::kInertia: return x == "m" ? "kg" : "kg m^2";
+    case ParamKind::kSpringStiffness: return f + "/" + x;
+  }
+  return "";
+}
+
+bool Plant::HasFriction() const {
+  for (const auto& f : params.friction) {
+    if (f.active()) return true;
+  }
+  return false;
+}
+
+Vec Plant::Equilibrium(const Vec& qa_star) const {
+  Vec q(n());
+  // Both families: grad_{q_u} V = K_s (q_u - q_a) = 0 gives q_u* = q_a* (2DSFJ); n = m otherwise.
+  q.head(l()) = qa_star.head(l());
+  q.tail(m()) = qa_star;
+  return q;
+}
+
+void Plant::Validate() const {
+  const PlantParams<double>& p = params;
+  const int nn = n();
+  if (static_cast<int>(coordinates.size()) != nn) {
+    throw InvalidParameter("coordinates", -1,
+                           "the plant has " + std::to_string(nn) + " coordinates, " +
+                               std::to_string(coordinates.size()) + " names were given");
+  }
+  if (p.family == PlantFamily::kQuanser2Dsfj) {
+    RequirePositive("parameters.a1", -1, "a1", p.a1);
+    RequirePositive("parameters.a2", -1, "a2", p.a2);
+    for (int i = 0; i < 2; ++i) {
+      RequirePositive("parameters.motor_inertia", i, "motor inertia I_" + std::to_string(i + 1),
+                      p.motor_inertia[i]);
+      RequirePositive("parameters.spring_stiffness", i,
+                      "spring stiffness K_s" + std::to_string(i + 1), p.spring[i]);
+    }
+    // M_u positive definite for every q_u2: a2 (a1 + a2 - 2|b|) > (a2 + |b|)^2 - ... reduces to
+    // a1 a2 - b^2 > 0 at cos = +-1.
+    if (!(p.a1 * p.a2 - p.b * p.b > 0.0) || !std::isfinite(p.b)) {
+      throw InvalidParameter("parameters.b", -1,
+                             "b is " + Num(p.b) + "; the link inertia matrix needs a1 a2 > b^2 (" +
+                                 Num(p.a1 * p.a2) + ")");
+    }
+  } else {
+    RequirePositive("parameters.inertia", -1, "inertia", p.inertia);
+    if (!std::isfinite(p.load_force)) {
+      throw InvalidParameter("parameters.load_force", -1, "load_force must be finite");
+    }
+  }
+  if (p.damping.rows() != nn || p.damping.cols() != nn) {
+    throw InvalidParameter("damping", -1, "damping must have " + std::to_string(nn) + " entries");
+  }
+  for (int i = 0; i < nn; ++i) {
+    if (!(p.damping(i, i) >= 0.0) || !std::isfinite(p.damping(i, i))) {
+      throw InvalidParameter("damping", i,
+                             "damping of " + coordinates[i] + " is " + Num(p.damping(i, i)) +
+                                 "; it must be >= 0");
+    }
+    for (int j = 0; j < nn; ++j) {
+      if (std::abs(p.damping(i, j) - p.damping(j, i)) > 1e-12 * (1 + std::abs(p.damping(i, j)))) {
+        throw InvalidParameter("damping", i, "damping matrix must be symmetric");
+      }
+    }
+  }
+  if (static_cast<int>(p.friction.size()) != nn) {
+    throw InvalidParameter("friction", -1, "friction must be given for all coordinates");
+  }
+  for (int i = 0; i < nn; ++i) {
+    const DryFriction<double>& f = p.friction[i];
+    const std::string where = "friction." + coordinates[i];
+    if (!(f.coulomb >= 0.0) || !std::isfinite(f.coulomb)) {
+      throw InvalidParameter(where + ".coulomb", i,
+                             "Coulomb level of " + coordinates[i] + " is " + Num(f.coulomb) +
+                                 "; it must be >= 0");
+    }
+    if (!(f.breakaway >= f.coulomb) || !std::isfinite(f.breakaway)) {
+      throw InvalidParameter(where + ".breakaway", i,
+                             "breakaway level of " + coordinates[i] + " is " + Num(f.breakaway) +
+                                 "; it must be >= the Coulomb level " + Num(f.coulomb));
+    }
+    if (!(f.stribeck_velocity >= 0.0) || !std::isfinite(f.stribeck_velocity)) {
+      throw InvalidParameter(where + ".stribeck_velocity", i,
+                             "Stribeck velocity of " + coordinates[i] + " is " +
+                                 Num(f.stribeck_velocity) + "; it must be >= 0");
+    }
+    if (!std::isfinite(f.offset)) {
+      throw InvalidParameter(where + ".offset", i, "offset must be finite");
+    }
+  }
+  const int mm = m();
+  if (actuator.limit.size() != mm || actuator.force_per_amp.size() != mm) {
+    throw InvalidParameter("actuator.limit", -1,
+                           "actuator limits must have " + std::to_string(mm) + " entries");
+  }
+  for (int i = 0; i < mm; ++i) {
+    const std::string& joint = coordinates[l() + i];
+    if (!(actuator.limit[i] > 0.0)) {
+      throw InvalidParameter("actuator.limit", i,
+                             "actuator limit of " + joint + " is " + Num(actuator.limit[i]) +
+                                 "; it must be positive");
+    }
+    RequirePositive("actuator.force_per_amp", i, "force per amp of " + joint,
+                    actuator.force_per_amp[i]);
+  }
+  if (encoder.resolution.size() != nn) {
+    throw InvalidParameter("encoder", -1, "encoder must have " + std::to_string(nn) + " entries");
+  }
+  for (int i = 0; i < nn; ++i) {
+    if (!(encoder.resolution[i] >= 0.0) || !std::isfinite(encoder.resolution[i])) {
+      throw InvalidParameter("encoder", i,
+                             "encoder resolution of " + coordinates[i] + " is " +
+                                 Num(encoder.resolution[i]) + "; it must be >= 0");
+    }
+  }
+  for (const ParameterUncertainty& u : uncertainty) {
+    const std::string key = "standard_deviation." + ParameterName(u.id);
+    if (!(u.std_dev >= 0.0) || !std::isfinite(u.std_dev)) {
+      throw InvalidParameter(key, -1,
+                             "standard deviation of " + ParameterName(u.id) + " is " +
+                                 Num(u.std_dev) + "; it must be finite and >= 0");
+    }
+  }
+}
+
+Plant Plant::Ideal() const {
+  Plant p = *this;
+  p.name = name + " (ideal)";
+  for (auto& f : p.params.friction) f = DryFriction<double>{};
+  p.actuator.limit.setConstant(std::numeric_limits<double>::infinity());
+  p.encoder.resolution.setZero();
+  return p;
+}
+
+Plant MakeQuanser2Dsfj() {
+  Plant p;
+  p.name = "Quanser 2-DoF serial flexible joint";
+  p.params.family = PlantFamily::kQuanser2Dsfj;
+  p.params.damping = Mat::Zero(4, 4);
+  p.params.damping.diagonal() << 0.38, 0.30, 0.30, 0.14;
+  p.params.friction.assign(4, DryFriction<double>{});
+  p.coordinates = {"link1", "link2", "motor1", "motor2"};
+  p.actuator.limit = Vec::Constant(2, std::numeric_limits<double>::infinity());
+  p.actuator.force_per_amp = Vec::Ones(2);
+  p.encoder.resolution = Vec::Zero(4);
+  return p;
+}
+
+Plant MakeSingleAxis(JointKind joint, double inertia, double damping) {
+  Plant p;
+  p.name = "single axis";
+  p.params.family = PlantFamily::kSingleAxis;
+  p.params.joint = joint;
+  p.params.inertia = inertia;
+  p.params.damping = Mat::Constant(1, 1, damping);
+  p.params.friction.assign(1, DryFriction<double>{});
+  p.coordinates = {"axis"};
+  p.actuator.limit = Vec::Constant(1, std::numeric_limits<double>::infinity());
+  p.actuator.force_per_amp = Vec::Ones(1);
+  p.encoder.resolution = Vec::Zero(1);
+  return p;
+}
+
+}  // namespace pbtune

@@ -1,0 +1,561 @@
+#include "pbtune/sim/simulator.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <iomanip>
+#include <limits>
+#include <optional>
+#include <sstream>
+
+#include "pbtune/error.hpp"
+
+namespace pbtune {
+
+const char* ToString(ScenarioType type) {
+  switch (type) {
+    case ScenarioType::kStep: return "step";
+    case ScenarioType::kClamp: return "clamp";
+    case ScenarioType::kForceStep: return "force_step";
+    case ScenarioType::kSetPoints: return "set_points";
+  }
+  return "?";
+}
+
+void Scenario::Validate(const Plant& plant) const {
+  const int n = plant.n(), m = plant.m();
+  if (target.size() != m) {
+    throw InvalidParameter("target", -1,
+                           "target has " + std::to_string(target.size()) + " entries; the plant has " +
+                               std::to_string(m) + " actuated coordinates");
+  }
+  for (int i = 0; i < m; ++i) {
+    if (!std::isfinite(target[i])) throw InvalidParameter("target", i, "target must be finite");
+  }
+  for (const auto& [key, vec] : {std::pair{"initial_q", &initial_q}, {"initial_v", &initial_v}}) {
+    if (vec->size() != 0 && vec->size() != n) {
+      throw InvalidParameter(key, -1,
+                             std::string(key) + " has " + std::to_string(vec->size()) +
+                                 " entries; the plant has " + std::to_string(n) + " coordinates");
+    }
+    for (int i = 0; i < vec->size(); ++i) {
+      if (!std::isfinite((*vec)[i])) throw InvalidParameter(key, i, std::string(key) + " must be finite");
+    }
+  }
+  if (!(duration > 0.0) || !std::isfinite(duration)) {
+    throw InvalidParameter("duration", -1, "duration must be positive (s)");
+  }
+  if (type == ScenarioType::kClamp && !(release_time > 0.0 && release_time < duration)) {
+    throw InvalidParameter("release_time", -1,
+                           "release_time must lie inside (0, duration) s, got " +
+                               std::to_string(release_time));
+  }
+  if (type == ScenarioType::kSetPoints) {
+    if (set_points.empty()) throw InvalidParameter("set_points", -1, "set_points is empty");
+    for (std::size_t j = 0; j < set_points.size(); ++j) {
+      const auto& [time, qa] = set_points[j];
+      const int idx = static_cast<int>(j);
+      const double before = j == 0 ? -1.0 : set_points[j - 1].first;
+      if (!(j == 0 ? time == 0.0 : time > before) || !(time < duration)) {
+        throw InvalidParameter("set_points", idx,
+                               "set point times must start at 0 s, increase strictly and stay "
+                               "below the duration; got " + std::to_string(time) + " s");
+      }
+      if (qa.size() != m) {
+        throw InvalidParameter("set_points", idx,
+                               "set point has " + std::to_string(qa.size()) +
+                                   " target entries; the plant has " + std::to_string(m) +
+                                   " actuated coordinates");
+      }
+      if (!qa.allFinite()) throw InvalidParameter("set_points", idx, "set point target must be finite");
+    }
+  }
+  if (type == ScenarioType::kForceStep) {
+    if (force_coordinate < 0 || force_coordinate >= n) {
+      throw InvalidParameter("coordinate", -1, "force coordinate out of range");
+    }
+    if (!std::isfinite(force)) throw InvalidParameter("force", -1, "force must be finite");
+    if (!(force_time >= 0.0 && force_time < duration)) {
+      throw InvalidParameter("time", -1, "force time must lie inside [0, duration) s");
+    }
+  }
+}
+
+void SimOptions::Validate() const {
+  if (!(sample_rate > 0.0) || !std::isfinite(sample_rate)) {
+    throw InvalidParameter("sample_rate", -1, "sample_rate must be positive (Hz)");
+  }
+  if (substeps < 1) throw InvalidParameter("substeps", -1, "substeps must be >= 1");
+  if (!(step > 0.0) || !(step <= 0.1)) {
+    throw InvalidParameter("step", -1, "step must be in (0, 0.1] s");
+  }
+  if (!(record_interval > 0.0) || !std::isfinite(record_interval)) {
+    throw InvalidParameter("record_interval", -1, "record_interval must be positive (s)");
+  }
+  if (!(runaway > 0.0)) throw InvalidParameter("runaway", -1, "runaway must be positive");
+}
+
+double SimOptions::Step() const {
+  return mode == SimMode::kSampled ? 1.0 / (sample_rate * substeps) : step;
+}
+
+namespace {
+
+// Why the loop is a template: with the number of coordinates N and the mode known at compile
+// time every per-coordinate loop unrolls and the mode tests leave the step; for the 2DSFJ the
+// fused kernel (bit for bit the generic dynamics and mass solve) replaces them, and cos/sin of
+// the link angle is computed once per distinct state (the stick test and the recorded H_d reuse
+// the one of the step's first stage). In sampled mode the law runs as a SampledController (bit
+// for bit Controller::Output and Advance). So a run gives the numbers of the generic code bit
+// for bit. (Inlined polynomial sin/cos/exp were tried and measured slower than glibc's here:
+// docs/performance.md.)
+template <int N>
+struct Sizes {
+  static constexpr int kM = N == 4 ? 2 : 1;    // actuated coordinates of the family
+  static constexpr int kL = N - kM;            // unactuated
+  static constexpr int kState = 2 * N + 2 * kM;  // q, qdot, x_c (x_c of a PID is 2 m)
+};
+
+template <int N>
+struct StepMode {
+  std::array<bool, N> stuck{};
+  std::array<int, N> dir{};  // +1 / -1 sliding with friction, 0 frictionless or stuck
+};
+
+// The closed loop of one scenario: the immutable descriptions plus the run's workspace.
+// kSampled: the controller is sampled (its state is advanced per sample, not integrated).
+template <int N, bool kSampled>
+class ClosedLoop {
+  static constexpr int kM = Sizes<N>::kM, kL = Sizes<N>::kL, kS = Sizes<N>::kState;
+  static constexpr int kPlantStates = 2 * N;
+  using State = std::array<double, kS>;
+  using Mode = StepMode<N>;
+
+ public:
+  ClosedLoop(const Plant& plant, const Controller& ctrl, const Scenario& sc, const SimOptions& opt)
+      : plant_(plant), p_(plant.params), ctrl_(ctrl), sc_(sc), opt_(opt),
+        nc_(ctrl.StateSize()), kernel_(KernelFor(plant.params)) {
+    qa_star_ = sc.type == ScenarioType::kSetPoints ? sc.set_points.front().second : sc.target;
+    q_star_ = plant.Equilibrium(sc.target);
+    for (int i = 0; i < N; ++i) {
+      const DryFriction<double>& f = p_.friction[i];
+      has_friction_[i] = f.active();
+      any_friction_ = any_friction_ || has_friction_[i];
+    }
+    for (int i = 0; i < kM; ++i) {
+      limit_[i] = plant_.actuator.limit[i];
+      resolution_[i] = opt_.quantise ? plant_.encoder.resolution[kL + i] : 0.0;
+    }
+  }
+
+  void Run(SimResult& result);
+
+ private:
+  static std::optional<Quanser2DsfjKernel> KernelFor(const PlantParams<double>& p) {
+    if constexpr (N == 4) return Quanser2DsfjKernel(p);
+    return std::nullopt;
+  }
+
+  // Measured actuated error e = quantise(q_a) - q_a*.
+  void MeasureError(const double* q, double* e) const {
+    for (int i = 0; i < kM; ++i) {
+      double y = q[kL + i];
+      const double r = resolution_[i];
+      if (r > 0.0) y = r * std::round(y / r);
+      e[i] = y - qa_star_[i];
+    }
+  }
+
+  void ClampedOutput(const double* xc, const double* e, double* u) const {
+    ctrl_.Output(xc, e, u);
+    Clamp(u);
+  }
+  // The same through the sampled law (per sample in sampled mode).
+  void SampledOutput(const double* xc, const double* e, double* u) {
+    sampled_->Output(xc, e, u);
+    Clamp(u);
+  }
+  void Clamp(double* u) const {
+    for (int i = 0; i < kM; ++i) u[i] = std::clamp(u[i], -limit_[i], limit_[i]);
+  }
+
+  // cos and sin of the 2DSFJ's link angle q_u2, computed once per distinct value.
+  void LinkTrig(double q1) const {
+    if (q1 != trig_q_) trig_q_ = q1, trig_c_ = std::cos(q1), trig_s_ = std::sin(q1);
+  }
+
+  // dx = f(x) with the friction mode frozen; `stick` receives the holding force of every stuck
+  // coordinate.
+  void Evaluate(const double* x, const Mode& mode, double* dx, double* stick) const {
+    const double* q = x;
+    const double* v = x + N;
+    const double* xc = x + 2 * N;
+    double e[kM], u[kM];
+    if (kSampled || clamped_) {
+      for (int i = 0; i < kM; ++i) e[i] = e_hold_[i], u[i] = u_hold_[i];
+    } else {
+      MeasureError(q, e);
+      ClampedOutput(xc, e, u);
+    }
+    if constexpr (!kSampled) ctrl_.Derivative(xc, e, dx + 2 * N);
+    if (clamped_) {
+      for (int i = 0; i < 2 * N; ++i) dx[i] = 0.0;
+      return;
+    }
+    double tau[N];
+    for (int i = 0; i < N; ++i) {
+      tau[i] = tau_ext_[i];
+      if (mode.dir[i] != 0) {
+        const DryFriction<double>& f = p_.friction[i];
+        tau[i] -= f.offset + mode.dir[i] * f.SlidingLevel(v[i]);
+      }
+    }
+    for (int i = 0; i < kM; ++i) tau[kL + i] += u[i];
+    if constexpr (N == 4) {
+      LinkTrig(q[1]);
+      kernel_->Accelerations(trig_c_, trig_s_, q, v, tau, mode.stuck.data(), dx + N, stick);
+    } else {
+      double M[N * N], F[N];
+      DynamicsInto(p_, q, v, tau, M, F);
+      SolveMass<double>(p_, M, F, mode.stuck.data(), dx + N, stick);
+    }
+    for (int i = 0; i < N; ++i) dx[i] = mode.stuck[i] ? 0.0 : v[i];
+  }
+
+  // Decides which coordinates at rest stick at state x and fills k1 = f(x) for that mode.
+  Mode DecideMode(const State& x, double* k1) {
+    Mode mode;
+    bool any_rest = false;
+    if (any_friction_ && !clamped_) {
+      for (int i = 0; i < N; ++i) {
+        if (!has_friction_[i]) continue;
+        if (x[N + i] == 0.0) {
+          mode.stuck[i] = true;
+          any_rest = true;
+        } else {
+          mode.dir[i] = x[N + i] > 0.0 ? 1 : -1;
+        }
+      }
+    }
+    double stick[N] = {};
+    Evaluate(x.data(), mode, k1, stick);
+    // Release, one at a time, the stuck coordinate whose holding force exceeds its band most.
+    while (any_rest) {
+      int worst = -1;
+      double worst_excess = 0.0;
+      for (int i = 0; i < N; ++i) {
+        if (!mode.stuck[i]) continue;
+        const DryFriction<double>& f = p_.friction[i];
+        const double excess = std::abs(stick[i] - f.offset) - f.breakaway;
+        if (excess > worst_excess) worst = i, worst_excess = excess;
+      }
+      if (worst < 0) break;
+      mode.stuck[worst] = false;
+      mode.dir[worst] = stick[worst] - p_.friction[worst].offset > 0.0 ? 1 : -1;
+      ++events_;
+      Evaluate(x.data(), mode, k1, stick);
+    }
+    return mode;
+  }
+
+  // The entries RK4 integrates: the plant's, plus the controller's in continuous mode.
+  int Integrated() const { return kSampled ? kPlantStates : kPlantStates + nc_; }
+
+  void Rk4(const State& x, const double* k1, const Mode& mode, double h, State& out) const {
+    const int ns = Integrated();
+    State k2, k3, k4, tmp;
+    double stick[N];
+    for (int i = 0; i < ns; ++i) tmp[i] = x[i] + 0.5 * h * k1[i];
+    Evaluate(tmp.data(), mode, k2.data(), stick);
+    for (int i = 0; i < ns; ++i) tmp[i] = x[i] + 0.5 * h * k2[i];
+    Evaluate(tmp.data(), mode, k3.data(), stick);
+    for (int i = 0; i < ns; ++i) tmp[i] = x[i] + h * k3[i];
+    Evaluate(tmp.data(), mode, k4.data(), stick);
+    for (int i = 0; i < ns; ++i) out[i] = x[i] + h / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+    for (int i = ns; i < kS; ++i) out[i] = x[i];
+  }
+
+  // Advances x by h, cutting the step where a sliding coordinate comes to rest.
+  void Step(State& x, double h) {
+    double remaining = h;
+    for (int cuts = 0; remaining > 0.0; ++cuts) {
+      State k1, next;
+      const Mode mode = DecideMode(x, k1.data());
+      Rk4(x, k1.data(), mode, remaining, next);
+      ++steps_;
+      // Earliest velocity reversal among the sliding coordinates with friction.
+      double theta = 1.0;
+      int first = -1;
+      for (int i = 0; i < N; ++i) {
+        if (mode.dir[i] == 0) continue;
+        const double v0 = x[N + i] * mode.dir[i], v1 = next[N + i] * mode.dir[i];
+        if (v1 > 0.0) continue;
+        const double th = v0 > 0.0 ? v0 / (v0 - v1) : 0.0;
+        if (th < theta || first < 0) theta = th, first = i;
+      }
+      if (first < 0) {
+        x = next;
+        return;
+      }
+      ++events_;
+      // Cut at the crossing unless it is (numerically) at either end of the step; at most a few
+      // cuts per step so that chatter cannot stall time.
+      const bool cut = theta > 1e-6 && theta < 1.0 - 1e-6 && cuts < 8;
+      const double hc = cut ? theta * remaining : remaining;
+      if (cut) Rk4(x, k1.data(), mode, hc, next), ++steps_;
+      for (int i = 0; i < N; ++i) {
+        if (mode.dir[i] != 0 && next[N + i] * mode.dir[i] <= 1e-9 * (1.0 + std::abs(x[N + i]))) {
+          next[N + i] = 0.0;  // at rest: the next DecideMode applies the stick test
+        }
+      }
+      next[N + first] = 0.0;
+      x = next;
+      remaining -= hc;
+    }
+  }
+
+  void SetSample(double t, const State& x) {
+    clamped_ = sc_.type == ScenarioType::kClamp && t < sc_.release_time - 1e-12;
+    for (int i = 0; i < N; ++i) tau_ext_[i] = 0.0;
+    if (sc_.type == ScenarioType::kForceStep && t >= sc_.force_time - 1e-12) {
+      tau_ext_[sc_.force_coordinate] = sc_.force;
+    }
+    if (sc_.type == ScenarioType::kSetPoints) {
+      while (next_set_point_ < sc_.set_points.size() &&
+             t >= sc_.set_points[next_set_point_].first - 1e-12) {
+        qa_star_ = sc_.set_points[next_set_point_++].second;
+      }
+    }
+    if (kSampled) {
+      MeasureError(x.data(), e_hold_);
+      SampledOutput(x.data() + 2 * N, e_hold_, u_hold_);
+    } else if (clamped_) {
+      MeasureError(x.data(), e_hold_);
+      ClampedOutput(x.data() + 2 * N, e_hold_, u_hold_);
+    }
+  }
+
+  double PlantEnergy(const double* q, const double* v) const {
+    if constexpr (N == 4) {
+      LinkTrig(q[1]);
+      return kernel_->Energy(trig_c_, q, v);
+    }
+    return EnergyOf(p_, q, v);
+  }
+
+  // Writes sample k (the trajectory is sized in advance).
+  void Record(Trajectory& tr, std::size_t k, double t, const State& x) const {
+    const double* q = x.data();
+    const double* v = x.data() + N;
+    const double* xc = x.data() + 2 * N;
+    tr.t[k] = t;
+    std::copy(q, q + N, tr.q.begin() + static_cast<long>(k * N));
+    std::copy(v, v + N, tr.v.begin() + static_cast<long>(k * N));
+    std::copy(xc, xc + nc_, tr.xc.begin() + static_cast<long>(k * nc_));
+    double* u = tr.u.data() + k * kM;
+    double e[kM];
+    if (kSampled || clamped_) {
+      for (int i = 0; i < kM; ++i) u[i] = u_hold_[i];
+    } else {
+      MeasureError(q, e);
+      ClampedOutput(xc, e, u);
+    }
+    if (tr.has_energy) {
+      for (int i = 0; i < kM; ++i) e[i] = q[kL + i] - qa_star_[i];
+      tr.Hd[k] = PlantEnergy(q, v) + ctrl_.Storage(xc, e);
+    }
+  }
+
+  static void Resize(Trajectory& tr, std::size_t samples) {
+    tr.t.resize(samples);
+    tr.q.resize(samples * tr.n);
+    tr.v.resize(samples * tr.n);
+    tr.u.resize(samples * tr.m);
+    tr.xc.resize(samples * tr.nc);
+    tr.Hd.resize(tr.has_energy ? samples : 0);
+  }
+
+  // -1 when finite and bounded; otherwise the index of the first offending state entry.
+  int FirstBad(const State& x) const {
+    const int ns = 2 * N + nc_;
+    for (int i = 0; i < ns; ++i) {
+      if (!std::isfinite(x[i]) || (i < 2 * N && std::abs(x[i]) > opt_.runaway)) return i;
+    }
+    return -1;
+  }
+
+  std::string Describe(const State& x, int i) const {
+    std::ostringstream s;
+    if (i < N) {
+      s << "position of " << plant_.coordinates[i];
+    } else if (i < 2 * N) {
+      s << "velocity of " << plant_.coordinates[i - N];
+    } else {
+      s << "controller state " << (i - 2 * N + 1);
+    }
+    s << " is " << x[i] << " (runaway limit " << opt_.runaway << ")";
+    return s.str();
+  }
+
+  const Plant& plant_;
+  const PlantParams<double>& p_;
+  const Controller& ctrl_;
+  const Scenario& sc_;
+  const SimOptions& opt_;
+  const int nc_;
+  const std::optional<Quanser2DsfjKernel> kernel_;
+  std::optional<SampledController> sampled_;  // sampled mode: the law at the sample period
+  Vec qa_star_, q_star_;
+  std::array<bool, N> has_friction_{};
+  bool any_friction_{false};
+  double limit_[kM];       // actuator limits, N m (N)
+  double resolution_[kM];  // encoder resolution of the actuated coordinates (0 = exact)
+  // The last link angle whose cos/sin were computed (NaN: none yet).
+  mutable double trig_q_{std::numeric_limits<double>::quiet_NaN()};
+  mutable double trig_c_{1.0}, trig_s_{0.0};
+  // Per-sample inputs of the loop (held over a controller period / a step).
+  bool clamped_{false};
+  double e_hold_[kM] = {};
+  double u_hold_[kM] = {};
+  double tau_ext_[N] = {};
+  long steps_{0};
+  long events_{0};
+  std::size_t next_set_point_{0};
+};
+
+template <int N, bool kSampled>
+void ClosedLoop<N, kSampled>::Run(SimResult& result) {
+  result.summary = SimSummary{};
+  result.q_star = q_star_;
+  Trajectory& tr = result.trajectory;
+  tr.n = N, tr.m = kM, tr.nc = nc_;
+  tr.has_energy = ctrl_.IsPassive() && opt_.record_energy;
+
+  State x{};
+  for (int i = 0; i < N; ++i) {
+    x[i] = sc_.initial_q.size() ? sc_.initial_q[i] : 0.0;
+    x[N + i] = sc_.initial_v.size() ? sc_.initial_v[i] : 0.0;
+  }
+  double e0[kM];
+  MeasureError(x.data(), e0);
+  Vec e0v(kM);
+  for (int i = 0; i < kM; ++i) e0v[i] = e0[i];
+  const Vec xc0 = ctrl_.InitialState(e0v);
+  for (int i = 0; i < nc_; ++i) x[2 * N + i] = xc0[i];
+
+  const double h = opt_.Step();
+  const long total = std::lround(sc_.duration / h);
+  // In sampled mode the controller runs every `substeps` plant steps.
+  const long per_sample = kSampled ? opt_.substeps : 1;
+  if (kSampled) sampled_.emplace(ctrl_, h * static_cast<double>(per_sample));
+  const long record_every =
+      std::max(per_sample, per_sample * std::lround(opt_.record_interval / (h * static_cast<double>(per_sample))));
+  // Samples at k = 0, record_every, 2 record_every, ... and at the final step.
+  const std::size_t samples = static_cast<std::size_t>(total / record_every + 1 +
+                                                       (total % record_every != 0 ? 1 : 0));
+  Resize(tr, samples);
+  std::size_t recorded = 0;
+
+  for (long k = 0; k <= total; ++k) {
+    const double t = static_cast<double>(k) * h;
+    if (k % per_sample == 0) SetSample(t, x);
+    if (k % record_every == 0 || k == total) Record(tr, recorded++, t, x);
+    if (k == total) break;
+    Step(x, h);
+    if (kSampled && (k + 1) % per_sample == 0) {
+      sampled_->Advance(x.data() + 2 * N, e_hold_);
+    }
+    const int bad = FirstBad(x);
+    if (bad >= 0) {
+      std::ostringstream s;
+      s << "simulation diverged at t = " << (static_cast<double>(k + 1) * h)
+        << " s: " << Describe(x, bad);
+      result.summary.status = SimStatus::kDiverged;
+      result.summary.message = s.str();
+      result.summary.t_end = static_cast<double>(k + 1) * h;
+      result.summary.steps = steps_;
+      Resize(tr, recorded);
+      return;
+    }
+  }
+  result.summary.t_end = static_cast<double>(total) * h;
+  result.summary.steps = steps_;
+  result.summary.friction_events = events_;
+}
+
+template <int N, bool kSampled>
+void RunWith(const Plant& plant, const Controller& controller, const Scenario& scenario,
+             const SimOptions& options, SimResult& result) {
+  ClosedLoop<N, kSampled> loop(plant, controller, scenario, options);
+  loop.Run(result);
+}
+
+template <int N>
+void RunLoop(const Plant& plant, const Controller& controller, const Scenario& scenario,
+             const SimOptions& options, SimResult& result) {
+  if (options.mode == SimMode::kSampled) {
+    RunWith<N, true>(plant, controller, scenario, options, result);
+  } else {
+    RunWith<N, false>(plant, controller, scenario, options, result);
+  }
+}
+
+}  // namespace
+
+SimResult Simulate(const Plant& plant, const Controller& controller, const Scenario& scenario,
+                   const SimOptions& options) {
+  SimResult result;
+  Simulate(plant, controller, scenario, options, result);
+  return result;
+}
+
+void Simulate(const Plant& plant, const Controller& controller, const Scenario& scenario,
+              const SimOptions& options, SimResult& result) {
+  if (controller.m() != plant.m()) {
+    throw InvalidParameter("controller", -1,
+                           "the controller has " + std::to_string(controller.m()) +
+                               " joints; the plant has " + std::to_string(plant.m()) + " inputs");
+  }
+  if (plant.n() == 4) {
+    RunLoop<4>(plant, controller, scenario, options, result);
+  } else {
+    RunLoop<1>(plant, controller, scenario, options, result);
+  }
+}
+
+SimWork EstimateWork(const Scenario& scenario, const SimOptions& options) {
+  // The counts of ClosedLoop::Run, in doubles (no overflow for any finite input).
+  const double h = options.Step();
+  const double total = std::round(scenario.duration / h);
+  const double per_sample = options.mode == SimMode::kSampled ? options.substeps : 1.0;
+  const double record_every =
+      std::max(per_sample, per_sample * std::round(options.record_interval / (h * per_sample)));
+  return {total, std::floor(total / record_every) + 2.0};
+}
+
+void CheckWork(const Scenario& scenario, const SimOptions& options, const WorkLimits& limits,
+               const std::string& where) {
+  const SimWork w = EstimateWork(scenario, options);
+  auto num = [](double x) {
+    std::ostringstream s;
+    s << std::setprecision(4) << x;
+    return s.str();
+  };
+  const std::string at = where + ": scenario " + scenario.name + ": ";
+  if (!(w.samples <= limits.max_samples)) {
+    throw InputError(at + num(w.samples) + " recorded samples (duration " + num(scenario.duration) +
+                     " s / record_interval " + num(options.record_interval) +
+                     " s) exceed the limit of " + num(limits.max_samples) +
+                     "; shorten the duration, raise simulation.record_interval, or raise the "
+                     "limit with --max-samples");
+  }
+  if (!(w.steps <= limits.max_steps)) {
+    throw InputError(at + num(w.steps) + " RK4 steps (duration " + num(scenario.duration) +
+                     " s / step " + num(options.Step()) + " s) exceed the limit of " +
+                     num(limits.max_steps) +
+                     "; shorten the duration, lower sample_rate or substeps (or raise step), or "
+                     "raise the limit with --max-steps");
+  }
+}
+
+}  // namespace pbtune
