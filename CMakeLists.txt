@@ -32,47 +32,88 @@ find_package(NLopt 2.7 REQUIRED)
 find_package(OpenSSL REQUIRED)
 find_package(Threads REQUIRED)
 
+# ---- Libraries, one per layer (include/pbtune/<layer>/, src/<layer>/) ----
+# pbtune_core      model (plant, friction), control, sim (simulator, metrics), verify: Eigen only
+# pbtune_tune      tune (cost, tuner, tune spec) on the core; NLopt private
+# pbtune_identify  identify (filter, log preparation, Ceres fits) on the core; Ceres private
+# pbtune_export    export (C, ros2_control, MATLAB) on the core
+# pbtune_io        files <-> plain structs (YAML, CSV, JSON, JUnit XML, SHA-256) for every layer;
+#                  yaml-cpp, nlohmann_json, tinyxml2 and OpenSSL private (no third-party type in
+#                  a public header)
+# pbtune           INTERFACE umbrella that links them all
+set(PBTUNE_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 add_library(pbtune_warnings INTERFACE)
-target_compile_options(pbtune_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
-                                                 -Wno-sign-conversion)
+target_compile_options(pbtune_warnings INTERFACE ${PBTUNE_WARNINGS})
 
-add_library(pbtune
+function(pbtune_add_layer name alias)
+  add_library(${name} ${ARGN})
+  add_library(pbtune::${alias} ALIAS ${name})
+  set_target_properties(${name} PROPERTIES EXPORT_NAME ${alias} POSITION_INDEPENDENT_CODE ON)
+  target_include_directories(${name} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+    PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_compile_features(${name} PUBLIC cxx_std_17)
+  # The warnings as flags, not through pbtune_warnings, so that the export names no build target.
+  target_compile_options(${name} PRIVATE ${PBTUNE_WARNINGS})
+endfunction()
+
+pbtune_add_layer(pbtune_core core
   src/model/plant.cpp
   src/control/controller.cpp
   src/sim/simulator.cpp
   src/sim/metrics.cpp
-  src/io/yaml_reader.cpp
-  src/io/config.cpp
-  src/io/output.cpp
   src/verify/verify.cpp
-  src/io/verify_output.cpp
-  src/io/tune_spec_loader.cpp
+)
+target_compile_definitions(pbtune_core PUBLIC PBTUNE_VERSION="${PROJECT_VERSION}")
+target_link_libraries(pbtune_core PUBLIC Eigen3::Eigen)
+
+pbtune_add_layer(pbtune_tune tune
+  src/tune/tune_spec.cpp
   src/tune/cost.cpp
   src/tune/tuner.cpp
-  src/io/tune_output.cpp
-  src/identify/filter.cpp
-  src/io/log_reader.cpp
-  src/identify/identify.cpp
-  src/io/identify_config.cpp
-  src/io/identify_output.cpp
-  src/export/export.cpp
-  src/io/files.cpp
 )
-add_library(pbtune::pbtune ALIAS pbtune)
-target_include_directories(pbtune PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_compile_features(pbtune PUBLIC cxx_std_17)
-target_compile_definitions(pbtune PUBLIC PBTUNE_VERSION="${PROJECT_VERSION}")
-target_link_libraries(pbtune PUBLIC Eigen3::Eigen PRIVATE yaml-cpp nlohmann_json::nlohmann_json
-                      tinyxml2::tinyxml2 OpenSSL::Crypto Threads::Threads Ceres::ceres
-                      pbtune_warnings)
+target_link_libraries(pbtune_tune PUBLIC pbtune_core PRIVATE Threads::Threads)
 # Debian ships the C++ build of NLopt (nlopt_cxx) and the C one under the same package name.
 if(TARGET NLopt::nlopt_cxx)
-  target_link_libraries(pbtune PRIVATE NLopt::nlopt_cxx)
+  target_link_libraries(pbtune_tune PRIVATE NLopt::nlopt_cxx)
+  set(PBTUNE_NLOPT_TARGET NLopt::nlopt_cxx)
 else()
-  target_link_libraries(pbtune PRIVATE NLopt::nlopt)
+  target_link_libraries(pbtune_tune PRIVATE NLopt::nlopt)
+  set(PBTUNE_NLOPT_TARGET NLopt::nlopt)
 endif()
+
+pbtune_add_layer(pbtune_identify identify
+  src/identify/filter.cpp
+  src/identify/prepare_log.cpp
+  src/identify/identify.cpp
+)
+target_link_libraries(pbtune_identify PUBLIC pbtune_core PRIVATE Ceres::ceres)
+
+pbtune_add_layer(pbtune_export export
+  src/export/export.cpp
+)
+target_link_libraries(pbtune_export PUBLIC pbtune_core)
+
+pbtune_add_layer(pbtune_io io
+  src/io/files.cpp
+  src/io/yaml_reader.cpp
+  src/io/config.cpp
+  src/io/tune_spec_loader.cpp
+  src/io/identify_config.cpp
+  src/io/log_reader.cpp
+  src/io/simulate_output.cpp
+  src/io/verify_output.cpp
+  src/io/tune_output.cpp
+  src/io/identify_output.cpp
+)
+target_link_libraries(pbtune_io PUBLIC pbtune_core pbtune_tune pbtune_identify
+                      PRIVATE yaml-cpp nlohmann_json::nlohmann_json tinyxml2::tinyxml2
+                      OpenSSL::Crypto)
+
+add_library(pbtune INTERFACE)
+add_library(pbtune::pbtune ALIAS pbtune)
+target_link_libraries(pbtune INTERFACE pbtune_core pbtune_tune pbtune_identify pbtune_export
+                      pbtune_io)
 
 add_executable(pbtune_cli
   src/cli/main.cpp
@@ -86,30 +127,73 @@ set_target_properties(pbtune_cli PROPERTIES OUTPUT_NAME pbtune)
 target_link_libraries(pbtune_cli PRIVATE pbtune CLI11::CLI11 nlohmann_json::nlohmann_json
                       pbtune_warnings)
 
+# ---- Install and export: find_package(pbtune) from a prefix gives pbtune::core, ... ----
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set(PBTUNE_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/pbtune)
+install(TARGETS pbtune_core pbtune_tune pbtune_identify pbtune_export pbtune_io pbtune
+        EXPORT pbtuneTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS pbtune_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/pbtune DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT pbtuneTargets NAMESPACE pbtune:: DESTINATION ${PBTUNE_CMAKE_DIR})
+export(EXPORT pbtuneTargets NAMESPACE pbtune:: FILE ${CMAKE_CURRENT_BINARY_DIR}/pbtuneTargets.cmake)
+configure_package_config_file(cmake/pbtuneConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/pbtuneConfig.cmake INSTALL_DESTINATION ${PBTUNE_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/pbtuneConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/pbtuneConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/pbtuneConfigVersion.cmake
+        DESTINATION ${PBTUNE_CMAKE_DIR})
+
 if(PBTUNE_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
-  set(PBTUNE_TESTS plant controller simulator metrics config verify tune filter identify cli reliability)
-  foreach(name IN LISTS PBTUNE_TESTS)
+  # pbtune_test(<name> LABEL <layer> LIBS <targets...> [CLI]): tests/<name>_test.cpp, linked to
+  # what it tests; CLI when it runs the pbtune program (then it is built first).
+  function(pbtune_test name)
+    cmake_parse_arguments(T "CLI" "LABEL" "LIBS" ${ARGN})
     add_executable(${name}_test tests/${name}_test.cpp)
-    target_link_libraries(${name}_test PRIVATE pbtune GTest::gtest_main Ceres::ceres
-                          nlohmann_json::nlohmann_json tinyxml2::tinyxml2 pbtune_warnings)
-    target_compile_definitions(${name}_test PRIVATE
-      PBTUNE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
-      PBTUNE_CLI="$<TARGET_FILE:pbtune_cli>")
-    gtest_discover_tests(${name}_test DISCOVERY_TIMEOUT 60)
-  endforeach()
-  add_dependencies(cli_test pbtune_cli)
-  add_dependencies(reliability_test pbtune_cli)
-  add_dependencies(verify_test pbtune_cli)
+    target_link_libraries(${name}_test PRIVATE ${T_LIBS} GTest::gtest_main pbtune_warnings)
+    target_compile_definitions(${name}_test PRIVATE PBTUNE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+    if(T_CLI)
+      target_compile_definitions(${name}_test PRIVATE PBTUNE_CLI="$<TARGET_FILE:pbtune_cli>")
+      add_dependencies(${name}_test pbtune_cli)
+    endif()
+    gtest_discover_tests(${name}_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABEL}")
+  endfunction()
+  pbtune_test(plant LABEL model LIBS pbtune_core Ceres::ceres)
+  pbtune_test(controller LABEL control LIBS pbtune_core)
+  pbtune_test(simulator LABEL sim LIBS pbtune_core pbtune_io)
+  pbtune_test(metrics LABEL sim LIBS pbtune_core)
+  pbtune_test(config LABEL io LIBS pbtune_io)
+  pbtune_test(verify LABEL verify LIBS pbtune_core pbtune_io tinyxml2::tinyxml2
+              nlohmann_json::nlohmann_json CLI)
+  pbtune_test(tune LABEL tune LIBS pbtune_tune pbtune_io nlohmann_json::nlohmann_json CLI)
+  pbtune_test(filter LABEL identify LIBS pbtune_identify)
+  pbtune_test(identify LABEL identify LIBS pbtune_identify pbtune_io)
+  pbtune_test(cli LABEL cli LIBS pbtune_io nlohmann_json::nlohmann_json CLI)
+  pbtune_test(reliability LABEL cli LIBS pbtune_io pbtune_tune pbtune_identify CLI)
   # Every number of the README's results and docs/results.md is what pbtune prints now.
   find_package(Python3 REQUIRED COMPONENTS Interpreter)
   add_test(NAME Docs.ResultsMatchWhatPbtunePrints
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/scripts/results.py --check
                    --pbtune $<TARGET_FILE:pbtune_cli>)
+  set_tests_properties(Docs.ResultsMatchWhatPbtunePrints PROPERTIES LABELS docs)
+  # The install tree works for a project outside this one (tests/install_test.cmake).
+  add_test(NAME Install.ConsumerBuildsAndRuns
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_CURRENT_BINARY_DIR}
+                   -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR} -DCLI=$<TARGET_FILE:pbtune_cli>
+                   -DCONFIG=${CMAKE_CURRENT_SOURCE_DIR}/configs/paper/exp1_red.yaml
+                   -DCXX_COMPILER=${CMAKE_CXX_COMPILER} -DPYTHON=${Python3_EXECUTABLE}
+                   "-DLINK_FLAGS=$<$<BOOL:${PBTUNE_SANITIZE}>:-fsanitize=address,undefined>"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/install_test.cmake)
+  set_tests_properties(Install.ConsumerBuildsAndRuns PROPERTIES LABELS "install;slow" TIMEOUT 300)
 
-  # The export (issue 13): every shipped design is exported as C by the CLI at build time and
+  # The export: every shipped design is exported as C by the CLI at build time and
   # compiled as strict C99; export_test drives each with the simulator's measurements.
   enable_language(C)
   set(PBTUNE_EXPORT_DESIGNS
@@ -140,19 +224,19 @@ if(PBTUNE_BUILD_TESTS)
   target_include_directories(pbtune_exported_c PUBLIC ${PBTUNE_EXPORT_DIR})
   target_link_libraries(pbtune_exported_c PUBLIC m)
   add_executable(export_test tests/export_test.cpp)
-  target_link_libraries(export_test PRIVATE pbtune pbtune_exported_c GTest::gtest_main yaml-cpp
-                        pbtune_warnings)
+  target_link_libraries(export_test PRIVATE pbtune_export pbtune_io pbtune_exported_c
+                        GTest::gtest_main yaml-cpp pbtune_warnings)
   target_compile_definitions(export_test PRIVATE
     PBTUNE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
     PBTUNE_CLI="$<TARGET_FILE:pbtune_cli>"
     PBTUNE_C_COMPILER="${CMAKE_C_COMPILER}")
   add_dependencies(export_test pbtune_cli)
-  gtest_discover_tests(export_test DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(export_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS export)
 endif()
 
 if(PBTUNE_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
-  # The exported C step (issue 13) on synthetic 6-joint coefficients (no 6-DoF plant exists).
+  # The exported C step on synthetic 6-joint coefficients (no 6-DoF plant exists).
   enable_language(C)
   add_executable(pbtune_export_synth bench/export_synth.cpp)
   target_link_libraries(pbtune_export_synth PRIVATE pbtune pbtune_warnings)

@@ -11,8 +11,11 @@
 
 #include "pbtune/io/config.hpp"
 #include "pbtune/identify/identify.hpp"
-#include "pbtune/io/output.hpp"
+#include "pbtune/io/simulate_output.hpp"
+#include "pbtune/io/files.hpp"
 #include "pbtune/sim/simulator.hpp"
+#include "pbtune/io/log_reader.hpp"
+#include "pbtune/io/identify_config.hpp"
 
 namespace {
 

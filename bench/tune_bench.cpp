@@ -6,6 +6,7 @@
 #include <benchmark/benchmark.h>
 
 #include "pbtune/tune/tuner.hpp"
+#include "pbtune/io/tune_spec_loader.hpp"
 
 namespace {
 

@@ -22,7 +22,7 @@
 
 #include "pbtune/io/config.hpp"
 #include "pbtune/export/export.hpp"
-#include "pbtune/io/output.hpp"
+#include "pbtune/io/files.hpp"
 #include "pbtune/sim/simulator.hpp"
 #include "test_util.hpp"
 

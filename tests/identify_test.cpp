@@ -15,8 +15,11 @@
 
 #include "pbtune/io/config.hpp"
 #include "pbtune/error.hpp"
-#include "pbtune/io/output.hpp"
+#include "pbtune/io/identify_output.hpp"
+#include "pbtune/io/files.hpp"
 #include "pbtune/sim/simulator.hpp"
+#include "pbtune/io/log_reader.hpp"
+#include "pbtune/io/identify_config.hpp"
 #include "test_util.hpp"
 
 namespace pbtune {

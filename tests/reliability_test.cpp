@@ -19,8 +19,11 @@
 #include "pbtune/tune/cost.hpp"
 #include "pbtune/io/files.hpp"
 #include "pbtune/identify/identify.hpp"
-#include "pbtune/io/output.hpp"
+#include "pbtune/io/simulate_output.hpp"
 #include "pbtune/tune/tuner.hpp"
+#include "pbtune/io/tune_spec_loader.hpp"
+#include "pbtune/io/log_reader.hpp"
+#include "pbtune/io/identify_config.hpp"
 #include "test_util.hpp"
 
 namespace pbtune {

@@ -13,8 +13,10 @@
 #include <sstream>
 
 #include "pbtune/io/config.hpp"
-#include "pbtune/io/output.hpp"
+#include "pbtune/io/verify_output.hpp"
+#include "pbtune/io/tune_output.hpp"
 #include "pbtune/verify/verify.hpp"
+#include "pbtune/io/tune_spec_loader.hpp"
 #include "test_util.hpp"
 
 namespace pbtune {

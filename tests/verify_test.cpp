@@ -15,7 +15,7 @@
 #include <sstream>
 
 #include "pbtune/io/config.hpp"
-#include "pbtune/io/output.hpp"
+#include "pbtune/io/verify_output.hpp"
 #include "test_util.hpp"
 
 namespace pbtune {

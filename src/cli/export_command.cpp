@@ -7,7 +7,7 @@
 #include "pbtune/io/config.hpp"
 #include "pbtune/error.hpp"
 #include "pbtune/export/export.hpp"
-#include "pbtune/io/output.hpp"
+#include "pbtune/io/files.hpp"
 
 namespace pbtune::cli {
 namespace {

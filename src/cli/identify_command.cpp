@@ -9,7 +9,9 @@
 #include "pbtune/io/config.hpp"
 #include "pbtune/error.hpp"
 #include "pbtune/identify/identify.hpp"
-#include "pbtune/io/output.hpp"
+#include "pbtune/io/identify_output.hpp"
+#include "pbtune/io/log_reader.hpp"
+#include "pbtune/io/identify_config.hpp"
 
 namespace pbtune::cli {
 namespace {

@@ -7,7 +7,7 @@
 #include "commands.hpp"
 #include "pbtune/io/files.hpp"
 #include "pbtune/io/config.hpp"
-#include "pbtune/io/output.hpp"
+#include "pbtune/io/simulate_output.hpp"
 
 namespace pbtune::cli {
 namespace {

@@ -19,8 +19,10 @@
 #include "pbtune/io/files.hpp"
 #include "pbtune/io/config.hpp"
 #include "pbtune/error.hpp"
-#include "pbtune/io/output.hpp"
+#include "pbtune/io/simulate_output.hpp"
+#include "pbtune/io/tune_output.hpp"
 #include "pbtune/tune/tuner.hpp"
+#include "pbtune/io/tune_spec_loader.hpp"
 
 namespace pbtune::cli {
 namespace {

@@ -7,7 +7,7 @@
 #include "pbtune/io/files.hpp"
 #include "pbtune/io/config.hpp"
 #include "pbtune/error.hpp"
-#include "pbtune/io/output.hpp"
+#include "pbtune/io/verify_output.hpp"
 #include "pbtune/verify/verify.hpp"
 
 namespace pbtune::cli {

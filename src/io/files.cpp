@@ -1,9 +1,12 @@
 #include "pbtune/io/files.hpp"
 
+#include <openssl/evp.h>
 #include <unistd.h>
 
 #include <filesystem>
+#include <cstdio>
 #include <fstream>
+#include <iomanip>
 #include <mutex>
 #include <sstream>
 
@@ -116,6 +119,39 @@ void CheckOutputPaths(const std::vector<OutputPath>& outputs) {
 
 std::string TemporaryPath(const std::string& path) {
   return path + ".tmp." + std::to_string(::getpid());
+}
+
+void WriteFileAtomic(const std::string& path, const std::string& content) {
+  const fs::path target(path);
+  std::error_code ec;
+  if (target.has_parent_path()) fs::create_directories(target.parent_path(), ec);
+  if (ec) throw InputError(path + ": cannot create folder: " + ec.message());
+  const std::string tmp = TemporaryPath(path);
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw InputError(path + ": cannot write file");
+    out << content;
+    out.flush();
+    if (!out) {
+      std::remove(tmp.c_str());
+      throw InputError(path + ": write failed");
+    }
+  }
+  fs::rename(tmp, target, ec);
+  if (ec) {
+    std::remove(tmp.c_str());
+    throw InputError(path + ": cannot rename temporary file: " + ec.message());
+  }
+}
+
+std::string Sha256OfFile(const std::string& path) {
+  const std::string data = ReadInputFile(path);
+  unsigned char md[EVP_MAX_MD_SIZE];
+  unsigned int len = 0;
+  EVP_Digest(data.data(), data.size(), md, &len, EVP_sha256(), nullptr);
+  std::ostringstream hex;
+  for (unsigned int i = 0; i < len; ++i) hex << std::hex << std::setw(2) << std::setfill('0') << int(md[i]);
+  return hex.str();
 }
 
 }  // namespace pbtune

@@ -4,6 +4,7 @@
 #include "config_internal.hpp"
 #include "pbtune/error.hpp"
 #include "pbtune/identify/identify.hpp"
+#include "pbtune/io/identify_config.hpp"
 #include "yaml_reader.hpp"
 
 namespace pbtune {

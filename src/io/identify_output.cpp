@@ -7,7 +7,7 @@
 
 #include "format_internal.hpp"
 #include "pbtune/identify/identify.hpp"
-#include "pbtune/io/output.hpp"
+#include "pbtune/io/identify_output.hpp"
 
 namespace pbtune {
 namespace {

@@ -1,4 +1,6 @@
-// CSV logs for identification (ReadLog) and their preparation for the inverse dynamic model.
+// CSV logs for identification (ReadLog).
+#include "pbtune/io/log_reader.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -7,7 +9,6 @@
 #include "format_internal.hpp"
 #include "pbtune/error.hpp"
 #include "pbtune/io/files.hpp"
-#include "pbtune/identify/filter.hpp"
 #include "pbtune/identify/identify.hpp"
 
 namespace pbtune {
@@ -131,64 +132,6 @@ LogData ReadLogText(std::string text, const LogSpec& spec, const Plant& plant) {
     }
   }
   return log;
-}
-
-std::size_t Trim(const LogData& log, const InverseDynamicsOptions& options) {
-  const double fs = 1.0 / log.dt;
-  return static_cast<std::size_t>(std::ceil(2.0 * fs / options.CutoffFor(fs) * (1.0 - 1e-9)));
-}
-
-PreparedLog PrepareLog(const LogData& log, const InverseDynamicsOptions& options, const Plant& plant) {
-  const double fs = 1.0 / log.dt;
-  const LowPass filter(options.order, options.CutoffFor(fs), fs);
-  const std::size_t N = log.size();
-  const int n = log.n, m = log.m;
-  const std::size_t D = static_cast<std::size_t>(options.DecimationFor(fs));
-  PreparedLog out;
-  out.n = n, out.m = m;
-  out.dt = log.dt * static_cast<double>(D);
-  out.raw_dt = log.dt;
-  const std::size_t kept = (N + D - 1) / D;
-  out.t.resize(kept);
-  out.q.resize(kept * n), out.v.resize(kept * n), out.a.resize(kept * n), out.u.resize(kept * m);
-  out.sgn.resize(kept * n), out.dip.resize(kept * n);
-  out.filtered_friction = options.filter_inputs;
-  for (std::size_t k = 0; k < kept; ++k) out.t[k] = log.t[k * D];
-  std::vector<double> x(N);
-  for (int i = 0; i < n; ++i) {
-    for (std::size_t k = 0; k < N; ++k) x[k] = log.q[k * n + i];
-    const std::vector<double> qf = filter.FiltFilt(x);
-    const std::vector<double> vf = FirstDerivative(qf, log.dt);
-    const std::vector<double> af = SecondDerivative(qf, log.dt);
-    // The friction regressors, filtered like the inputs (see PreparedLog).
-    const double vs = plant.params.friction[i].stribeck_velocity;
-    std::vector<double> sgn(N), dip(N);
-    for (std::size_t k = 0; k < N; ++k) {
-      const double sign = vf[k] > 0.0 ? 1.0 : (vf[k] < 0.0 ? -1.0 : 0.0);
-      const double r = vs > 0.0 ? vf[k] / vs : 0.0;
-      sgn[k] = sign;
-      dip[k] = vs > 0.0 && r * r <= 40.0 ? sign * std::exp(-r * r) : 0.0;
-    }
-    if (options.filter_inputs) sgn = filter.FiltFilt(sgn), dip = filter.FiltFilt(dip);
-    for (std::size_t k = 0; k < kept; ++k) {
-      out.q[k * n + i] = qf[k * D], out.v[k * n + i] = vf[k * D], out.a[k * n + i] = af[k * D];
-      out.sgn[k * n + i] = sgn[k * D], out.dip[k * n + i] = dip[k * D];
-    }
-  }
-  for (int i = 0; i < m; ++i) {
-    for (std::size_t k = 0; k < N; ++k) x[k] = log.u[k * m + i];
-    std::vector<double> uf = options.filter_inputs ? filter.FiltFilt(x) : x;
-    if (options.zero_order_hold) {
-      // u_k acts over [t_k, t_k+1): seen from the central differences at t_k it is the input
-      // half a sample earlier, (u_k-1 + u_k) / 2.
-      for (std::size_t k = N - 1; k >= 1; --k) uf[k] = 0.5 * (uf[k] + uf[k - 1]);
-    }
-    for (std::size_t k = 0; k < kept; ++k) out.u[k * m + i] = uf[k * D];
-  }
-  const std::size_t trim = (Trim(log, options) + D - 1) / D;
-  out.first = std::min(trim, kept);
-  out.last = kept > trim ? kept - 1 - trim : 0;
-  return out;
 }
 
 }  // namespace pbtune

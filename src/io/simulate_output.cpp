@@ -1,5 +1,6 @@
+#include "pbtune/io/simulate_output.hpp"
+
 #include "format_internal.hpp"
-#include "pbtune/io/output.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -16,29 +17,6 @@
 namespace pbtune {
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-void WriteFileAtomic(const std::string& path, const std::string& content) {
-  const fs::path target(path);
-  std::error_code ec;
-  if (target.has_parent_path()) fs::create_directories(target.parent_path(), ec);
-  if (ec) throw InputError(path + ": cannot create folder: " + ec.message());
-  const std::string tmp = TemporaryPath(path);
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path + ": cannot write file");
-    out << content;
-    out.flush();
-    if (!out) {
-      std::remove(tmp.c_str());
-      throw InputError(path + ": write failed");
-    }
-  }
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    throw InputError(path + ": cannot rename temporary file: " + ec.message());
-  }
-}
 
 namespace {
 

@@ -12,7 +12,7 @@
 #include "pbtune/error.hpp"
 #include "pbtune/io/files.hpp"
 #include "format_internal.hpp"
-#include "pbtune/io/output.hpp"
+#include "pbtune/io/tune_output.hpp"
 
 namespace pbtune {
 namespace {
@@ -42,16 +42,6 @@ const char* MetricHeader(CostMetric m) {
 }
 
 }  // namespace
-
-std::string Sha256OfFile(const std::string& path) {
-  const std::string data = ReadInputFile(path);
-  unsigned char md[EVP_MAX_MD_SIZE];
-  unsigned int len = 0;
-  EVP_Digest(data.data(), data.size(), md, &len, EVP_sha256(), nullptr);
-  std::ostringstream hex;
-  for (unsigned int i = 0; i < len; ++i) hex << std::hex << std::setw(2) << std::setfill('0') << int(md[i]);
-  return hex.str();
-}
 
 std::string CostTable(const Evaluation& e) {
   std::ostringstream s;

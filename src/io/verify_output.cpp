@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "format_internal.hpp"
-#include "pbtune/io/output.hpp"
+#include "pbtune/io/verify_output.hpp"
 
 namespace pbtune {
 namespace {

@@ -16,6 +16,9 @@
 #include "pbtune/error.hpp"
 #include "pbtune/identify/identify.hpp"
 #include "pbtune/tune/tune_spec.hpp"
+#include "pbtune/io/tune_spec_loader.hpp"
+#include "pbtune/io/log_reader.hpp"
+#include "pbtune/io/identify_config.hpp"
 
 namespace pbtune::fuzz {
 

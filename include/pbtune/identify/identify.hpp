@@ -77,16 +77,6 @@ struct LogData {
   std::size_t size() const { return t.size(); }
 };
 
-// Reads a CSV log: '#' comment lines and blank lines before a header row of column names, then
-// one comma-separated row per sample, any column order, extra columns ignored. Rows are counted
-// as lines of the file from 1. Throws InputError ("<file>: row 12: column 'u1': ...") for a
-// missing column, a field that is not a finite number, a short row, a time that does not
-// increase, an interval more than 25% away from the median one, or fewer than 3 samples.
-LogData ReadLog(const LogSpec& spec, const Plant& plant);
-// The same from the file's content `text` (spec.file names it in messages); a leading UTF-8
-// byte-order mark is accepted.
-LogData ReadLogText(std::string text, const LogSpec& spec, const Plant& plant);
-
 struct InverseDynamicsOptions {
   double cutoff{0.0};      // Hz, 0 = default: sample rate / 100 (10 Hz at 1 kHz)
   int order{4};            // Butterworth order of each pass
@@ -150,8 +140,6 @@ struct IdentifyConfig {
   // (samples x substeps); more is an InputError that names this limit (CLI: --max-steps).
   double max_steps{2e8};
 };
-// Loads an identify config (schema in README.md); InputError naming file, line and key.
-IdentifyConfig LoadIdentifyConfig(const std::string& path);
 
 // A log prepared for the inverse dynamic model: filtered positions, their derivatives and the
 // (filtered) inputs, decimated; `first`..`last` (inclusive) are the samples away from the edges.

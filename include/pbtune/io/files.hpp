@@ -38,4 +38,13 @@ void CheckOutputPaths(const std::vector<OutputPath>& outputs);
 // two runs never share one and a stale one from a killed run is never taken for the result.
 std::string TemporaryPath(const std::string& path);
 
+// Writes `content` to `path` atomically: to TemporaryPath(path) in the target's folder (created
+// when missing), then renamed, so that an interrupted run leaves nothing half-written; the
+// temporary file is removed when the write fails. Throws InputError. It does not compare `path`
+// with the files read: a command does that for all its outputs first (CheckOutputPaths).
+void WriteFileAtomic(const std::string& path, const std::string& content);
+
+// SHA-256 of a file's bytes, lowercase hex. Throws InputError when unreadable.
+std::string Sha256OfFile(const std::string& path);
+
 }  // namespace pbtune

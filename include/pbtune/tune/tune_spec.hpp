@@ -85,8 +85,6 @@ struct TuneSpec {
   SearchOptions search;
 };
 
-TuneSpec LoadTuneSpec(const std::string& path);
-
 // The design variables a family has, in file order.
 std::vector<std::string> DesignVariableNames(ControllerType family);
 
