@@ -15,32 +15,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int status;
-  std::string out, err;
-};
+using test::CliRun;
 
-class Cli : public ::testing::Test {
+class Cli : public test::TempFolderTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) /
-           ("pbtune_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  CliRun Pbtune(const std::string& args) {
-    const std::string out = (dir_ / "stdout").string(), err = (dir_ / "stderr").string();
-    const std::string cmd = std::string(PBTUNE_CLI) + " " + args + " >" + out + " 2>" + err;
-    const int raw = std::system(cmd.c_str());
-    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, Read(out), Read(err)};
-  }
-  static std::string Read(const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  }
-  std::string Path(const std::string& name) const { return (dir_ / name).string(); }
+  CliRun Pbtune(const std::string& args) { return test::RunPbtune(args, dir_); }
+  static std::string Read(const fs::path& p) { return test::ReadFile(p); }
   std::string Paper(const std::string& name) const {
     return test::SourcePath("configs/paper/" + name + ".yaml");
   }
@@ -54,7 +34,6 @@ class Cli : public ::testing::Test {
     std::ofstream(Path(name)) << text;
     return Path(name);
   }
-  fs::path dir_;
 };
 
 TEST_F(Cli, SimulateWritesTrajectoryAndMetrics) {

@@ -80,18 +80,8 @@ int LineOf(const std::string& text, const std::string& marker) {
   return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
 }
 
-class ConfigFiles : public ::testing::Test {
+class ConfigFiles : public test::TempFolderTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) /
-           ("pbtune_config_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::create_directories(dir_);
-  }
-  std::string Write(const std::string& name, const std::string& text) {
-    const std::string path = (dir_ / name).string();
-    std::ofstream(path) << text;
-    return path;
-  }
   // Loads the modified file, expects an InputError that points at the right place.
   void Expect(const Case& c, bool simulate) {
     SCOPED_TRACE(c.what);
@@ -114,7 +104,6 @@ class ConfigFiles : public ::testing::Test {
       EXPECT_EQ(std::stoi(match[1]), LineOf(text, c.marker)) << msg;
     }
   }
-  fs::path dir_;
 };
 
 TEST_F(ConfigFiles, PlantRulesFireWithFileKeyAndLine) {

@@ -352,32 +352,13 @@ TEST(ExportC, GravityCompensationHookAddsBeforeTheClamp) {
 
 // ---- the other formats, through the CLI ----
 
-struct CliRun {
-  int status;
-  std::string out, err;
-};
+using test::CliRun;
 
-class ExportCli : public ::testing::Test {
+class ExportCli : public test::TempFolderTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) /
-           ("pbtune_export_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  static std::string Read(const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  }
-  CliRun Run(const std::string& command) {
-    const std::string out = (dir_ / "stdout").string(), err = (dir_ / "stderr").string();
-    const int raw = std::system((command + " >" + out + " 2>" + err).c_str());
-    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, Read(out), Read(err)};
-  }
-  CliRun Pbtune(const std::string& args) { return Run(std::string(PBTUNE_CLI) + " " + args); }
-  std::string Path(const std::string& name) const { return (dir_ / name).string(); }
+  static std::string Read(const fs::path& p) { return test::ReadFile(p); }
+  CliRun Run(const std::string& command) { return test::RunCommand(command, dir_); }
+  CliRun Pbtune(const std::string& args) { return test::RunPbtune(args, dir_); }
   // A copy of a shipped gain file in the temporary folder, the plant path made absolute.
   std::string CopyGains(const std::string& shipped, const std::string& name,
                         const std::vector<std::pair<std::string, std::string>>& edits = {}) {
@@ -396,7 +377,6 @@ class ExportCli : public ::testing::Test {
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
   }
-  fs::path dir_;
 };
 
 TEST_F(ExportCli, SeveralFormatsAtOnceAndTheCCompilesStandalone) {

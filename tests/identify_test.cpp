@@ -29,8 +29,9 @@ namespace fs = std::filesystem;
 using test::SourcePath;
 using test::V1;
 
+// A folder of the test program's temporary folder (removed when the program ends).
 fs::path TempDir(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / ("pbtune_identify_" + name);
+  const fs::path dir = test::ProgramTempFolder().path() / name;
   fs::create_directories(dir);
   return dir;
 }

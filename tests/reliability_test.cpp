@@ -102,22 +102,12 @@ std::string ReadAll(const fs::path& p) {
   return s.str();
 }
 
-class Hostile : public ::testing::Test {
+class Hostile : public test::TempFolderTest {
  protected:
   void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) /
-           ("pbtune_rel_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
     Write("plant.yaml", kAxisPlant);
     ForgetInputFiles();
   }
-  std::string Write(const std::string& name, const std::string& text) {
-    const std::string path = Path(name);
-    std::ofstream(path, std::ios::binary) << text;
-    return path;
-  }
-  std::string Path(const std::string& name) const { return (dir_ / name).string(); }
   bool AnyTemporary() const {
     for (const auto& e : fs::directory_iterator(dir_)) {
       if (e.path().filename().string().find(".tmp.") != std::string::npos) return true;
@@ -403,19 +393,11 @@ TEST(FuzzInputs, SeedsLoadAndRegressionInputsAreAnsweredWithoutCrashing) {
 
 // ---- the command line -----------------------------------------------------------------------
 
-struct CliRun {
-  int status;
-  std::string out, err;
-};
+using test::CliRun;
 
 class HostileCli : public Hostile {
  protected:
-  CliRun Pbtune(const std::string& args) {
-    const std::string out = Path("stdout"), err = Path("stderr");
-    const std::string cmd = std::string(PBTUNE_CLI) + " " + args + " >" + out + " 2>" + err;
-    const int raw = std::system(cmd.c_str());
-    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, ReadAll(out), ReadAll(err)};
-  }
+  CliRun Pbtune(const std::string& args) { return test::RunPbtune(args, dir_); }
 };
 
 TEST_F(HostileCli, OutputNamingAnInputIsRefusedBeforeAnyWork) {

@@ -52,26 +52,14 @@ constraints: {corollary1_margin: 0.1}
 search: {max_evaluations: 300, seed: 7, threads: 2}
 )";
 
-class TuneFiles : public ::testing::Test {
+class TuneFiles : public test::TempFolderTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) /
-           ("pbtune_tune_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    Write("plant.yaml", kAxisPlant);
-  }
-  std::string Write(const std::string& name, const std::string& text) {
-    const std::string path = (dir_ / name).string();
-    std::ofstream(path) << text;
-    return path;
-  }
+  void SetUp() override { Write("plant.yaml", kAxisPlant); }
   std::string Spec(const std::string& from = "", const std::string& to = "") {
     std::string text = kAxisSpec;
     if (!from.empty()) text.replace(text.find(from), from.size(), to);
     return Write("spec.yaml", text);
   }
-  fs::path dir_;
 };
 
 // Every check the tuner constrains holds. The lag's input_regime (u inside the limits for the
@@ -249,26 +237,17 @@ TEST_F(TuneFiles, SigmaVariantsMoveIdentifiedParametersByTheirStandardDeviations
   EXPECT_NE(msg.find("Coulomb level of axis is -0.001"), std::string::npos) << msg;
 }
 
-int RunCli(const std::string& args, const fs::path& dir) {
-  const std::string cmd = std::string(PBTUNE_CLI) + " " + args + " > " + (dir / "out.txt").string() +
-                          " 2> " + (dir / "err.txt").string();
-  const int raw = std::system(cmd.c_str());
-  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-}
+// pbtune's exit status; what it printed is in dir/stdout and dir/stderr.
+int RunCli(const std::string& args, const fs::path& dir) { return test::RunPbtune(args, dir).status; }
 
-std::string ReadText(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string ReadText(const fs::path& p) { return test::ReadFile(p); }
 
 TEST_F(TuneFiles, CliTuneWritesGainsAndLogEvaluateReadsThem) {
   const std::string spec = Spec("max_evaluations: 300", "max_evaluations: 60");
   // Output folders that do not exist yet are made (a fresh clone has no out/).
   const fs::path gains = dir_ / "new" / "gains.yaml", log = dir_ / "logs" / "log.jsonl", json = dir_ / "cost.json";
   ASSERT_EQ(RunCli("tune " + spec + " -o " + gains.string() + " --log " + log.string(), dir_), 0)
-      << ReadText(dir_ / "err.txt");
+      << ReadText(dir_ / "stderr");
   EXPECT_TRUE(fs::exists(gains));
   // One JSON line per evaluation, each with its design, cost, constraints and feasibility.
   std::ifstream in(log);
@@ -280,12 +259,12 @@ TEST_F(TuneFiles, CliTuneWritesGainsAndLogEvaluateReadsThem) {
     ++lines;
   }
   EXPECT_EQ(lines, 60);
-  EXPECT_NE(ReadText(dir_ / "err.txt").find("tune: 60/60 evaluations"), std::string::npos);
+  EXPECT_NE(ReadText(dir_ / "stderr").find("tune: 60/60 evaluations"), std::string::npos);
   ASSERT_EQ(RunCli("evaluate " + spec + " --gains " + gains.string() + " --metrics-json " + json.string(), dir_), 0);
   const nlohmann::json cost = nlohmann::json::parse(ReadText(json));
   EXPECT_GT(cost["cost"].get<double>(), 0.0);
   EXPECT_EQ(cost["parts"].size(), 2u);
-  EXPECT_EQ(RunCli("verify " + gains.string(), dir_), 0) << ReadText(dir_ / "out.txt");
+  EXPECT_EQ(RunCli("verify " + gains.string(), dir_), 0) << ReadText(dir_ / "stdout");
 }
 
 TEST_F(TuneFiles, CliInfeasibleExitsThreeAndWritesNoGains) {
@@ -293,7 +272,7 @@ TEST_F(TuneFiles, CliInfeasibleExitsThreeAndWritesNoGains) {
                                 "K: {min: [1.0], max: [5.0]}\n  T: {min: [1.0], max: [5.0]}");
   const fs::path gains = dir_ / "gains.yaml";
   EXPECT_EQ(RunCli("tune " + spec + " --max-evaluations 40 -o " + gains.string(), dir_), 3);
-  EXPECT_NE(ReadText(dir_ / "err.txt").find("no feasible design found"), std::string::npos);
+  EXPECT_NE(ReadText(dir_ / "stderr").find("no feasible design found"), std::string::npos);
   EXPECT_FALSE(fs::exists(gains));
   EXPECT_EQ(RunCli("tune " + Spec("type: lag", "type: lead") + " -o " + gains.string(), dir_), 2);
 }

@@ -573,7 +573,8 @@ TEST(Verify, FailuresReadAsTrueStatements) {
 }
 
 TEST(Verify, UnknownExpectedFailureIsAnInputErrorNamingIt) {
-  const std::string dir = ::testing::TempDir();
+  const test::TempFolder folder;
+  const std::string dir = folder.path().string();
   std::ofstream(dir + "/bad_expect.yaml")
       << "plant: " << test::SourcePath("configs/plants/quanser_2dsfj.yaml")
       << "\nexpected_failures:\n  corolary1: typo\ncontroller: {type: lag, K: [0.4, 0.6], T: [0.4, 0.2], "
@@ -588,7 +589,8 @@ TEST(Verify, UnknownExpectedFailureIsAnInputErrorNamingIt) {
 // which checks in `expected_failures`, and exactly those must fail.
 TEST(ShippedFiles, VerifyOutcomeMatchesWhatEachFileStates) {
   namespace fs = std::filesystem;
-  const fs::path out = fs::path(::testing::TempDir()) / "pbtune_verify_shipped.json";
+  const test::TempFolder folder;
+  const fs::path out = folder.path() / "verify.json";
   int files = 0;
   for (const char* folder : {"configs/paper", "configs/gains", "configs/identify"}) {
     for (const auto& entry : fs::directory_iterator(test::SourcePath(folder))) {
@@ -616,7 +618,8 @@ TEST(ShippedFiles, VerifyOutcomeMatchesWhatEachFileStates) {
 }
 
 TEST(ShippedFiles, ASimulateConfigCanNameAGainFile) {
-  const std::string dir = ::testing::TempDir();
+  const test::TempFolder folder;
+  const std::string dir = folder.path().string();
   std::ofstream(dir + "/sim.yaml") << "plant: " << test::SourcePath("configs/plants/quanser_2dsfj.yaml")
                                    << "\ncontroller: " << test::SourcePath("configs/gains/paper_exp1_red.yaml")
                                    << "\nscenarios:\n  step: {type: step, target: [1.0, -1.0]}\n";
