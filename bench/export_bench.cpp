@@ -1,4 +1,4 @@
-// Google Benchmark of the exported C step (issue 13 target: <= 200 ns per call for 6 joints).
+// Google Benchmark of the exported C step (target: <= 200 ns per call for 6 joints).
 // The 6-joint coefficient sets are synthetic (bench/export_synth.cpp): pbtune has no 6-DoF plant
 // yet. Each call reads the next of 1024 precomputed readings, so nothing is constant-folded.
 #include <benchmark/benchmark.h>

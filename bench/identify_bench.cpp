@@ -1,4 +1,4 @@
-// Google Benchmark of identify (issue 5 target: a 25 000-sample single-axis log with four free
+// Google Benchmark of identify (target: a 25 000-sample single-axis log with four free
 // parameters by the inverse dynamic method in <= 1 s on this machine; the output-error time is
 // reported too). The log is the shipped rotary-axis excitation run, written once as CSV; one
 // iteration reads the CSV and identifies (configs/identify/rotary_axis_friction.yaml).
@@ -63,7 +63,7 @@ BENCHMARK_CAPTURE(IdentifyRotaryAxis, output_error, pbtune::IdMethod::kOutputErr
 
 namespace {
 
-// Output error on long logs (issue 14: memory linear in the log). The logs are made by
+// Output error on long logs (memory must grow linearly with the log). The logs are made by
 // scripts/identify_long_logs.py (default /tmp/pbtune_long_logs, or $PBTUNE_LONG_LOGS): the shipped
 // excitation schedules repeated to 1000 s (rotary axis) and 300 s (2DSFJ). One iteration reads
 // the CSV and identifies by output error with the shipped identify config (validation logs

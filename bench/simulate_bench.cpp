@@ -1,5 +1,5 @@
 // Google Benchmark of the closed-loop simulation: one evaluation (simulation + metrics) of a
-// shipped config. Targets (issue 15): exp1_red.yaml, rig-like (1 kHz, dry friction,
+// shipped config. Targets: exp1_red.yaml, rig-like (1 kHz, dry friction,
 // quantisation), 10 s, <= 1 ms; exp1_red_ideal.yaml (continuous) <= 1.5 ms. The horizon sweep
 // runs exp1_red.yaml for other durations (time against horizon); `tuning` runs as the tuner does
 // (no H_d, only the cost's metrics).

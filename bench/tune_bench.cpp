@@ -1,5 +1,5 @@
-// Google Benchmark of tuning. TuneShippedSpec: one whole shipped tune per iteration (issue 15
-// target: the saturated-lag tune <= 10 s on 2 threads); counters: designs and simulations per
+// Google Benchmark of tuning. TuneShippedSpec: one whole shipped tune per iteration
+// (target: the saturated-lag tune <= 10 s on 2 threads); counters: designs and simulations per
 // second, and simulations per second per core (per thread used). EvaluateDesign: the cost of one
 // design (the spec's initial one) again and again, for the scaling in the number of scenarios
 // (the spec's scenarios repeated `copies` times) and of threads.

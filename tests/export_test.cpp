@@ -1,4 +1,4 @@
-// The export (issue 13). Every shipped design is exported as C by the CLI at build time and
+// The export. Every shipped design is exported as C by the CLI at build time and
 // compiled as strict C99 (CMakeLists.txt: -std=c99 -Wall -Wextra -Werror -Wpedantic); here each
 // one is driven with the measurements the simulator's controller read, sample by sample through
 // whole scenarios, and its inputs and states must agree with the simulator's to 1e-12. The

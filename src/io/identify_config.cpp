@@ -1,4 +1,4 @@
-// Loading of identify configs (schema in README.md, "Identify config").
+// Loading of identify configs (schema in docs/formats.md, "Identify config").
 #include <cmath>
 
 #include "config_internal.hpp"

@@ -1,4 +1,4 @@
-// Export of the discrete-time law the sampled simulator runs (issue 13): as C99, as ros2_control
+// Export of the discrete-time law the sampled simulator runs: as C99, as ros2_control
 // parameters and as a MATLAB script. The exported law is, sample for sample, the controller of
 // `Simulate` in sampled mode (simulator.hpp): at t_k = k dt
 //
@@ -82,7 +82,7 @@ struct DiscreteLaw {
 DiscreteLaw MakeDiscreteLaw(const Controller& controller, const Plant& plant,
                             const SimOptions& options, const ExportProvenance& provenance);
 
-// ---- formats (src/export.cpp); all throw InputError for a name they cannot use ----
+// ---- formats (src/export/export.cpp); all throw InputError for a name they cannot use ----
 
 // C99: a header (struct of coefficients, init / reset / step) and a source. `identifier` is
 // the prefix of every symbol (a C identifier); `header_name` is what the source #includes.

@@ -1,7 +1,7 @@
 // Loading of pbtune's YAML files. Every error is an InputError whose one-line message names the
 // file, the key path, yaml-cpp's line and column, and what was expected:
 //   configs/x.yaml:12:10: controller.alpha[2]: alpha of joint motor2 is 0.9; a lag needs alpha > 1
-// Unknown (misspelled) keys are errors. Schemas are documented in README.md.
+// Unknown (misspelled) keys are errors. Schemas are in docs/formats.md.
 #pragma once
 
 #include <string>

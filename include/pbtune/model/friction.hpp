@@ -1,4 +1,5 @@
-// Dry friction of one coordinate (spec section 1b), on top of the viscous damping D.
+// Dry friction of one coordinate (Coulomb, breakaway, Stribeck, offset; beyond the paper's
+// Table I, which has viscous damping only), on top of the viscous damping D.
 //
 //   sliding (v != 0):  f = offset + sgn(v) (F_c + (F_s - F_c) exp(-(v / v_s)^2))
 //   sticking (v = 0):  the coordinate stays at rest while |f_net - offset| <= F_s, and the

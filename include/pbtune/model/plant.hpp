@@ -1,4 +1,4 @@
-// Mechanical port-Hamiltonian plants (paper eq. (1)-(4); spec section 1).
+// Mechanical port-Hamiltonian plants (paper eqs. (1)-(4)).
 //
 //   qdot = M(q)^{-1} p,   pdot = -grad_q H - D qdot + G u + tau_ext - f_friction,
 //   H(q, p) = 1/2 p^T M(q)^{-1} p + V(q),   G = [0_{l x m}; I_m],  l = n - m.

@@ -1,6 +1,7 @@
 // What a user wants from a tune: plant, controller family, design variables with bounds,
 // weighted scenarios and plant variants, the cost, requirements and the search's options.
-// Schema in README.md ("Tune spec"); loaded with the same checks as every pbtune file.
+// Schema in docs/formats.md ("Tune spec"); LoadTuneSpec (io/tune_spec_loader.hpp) loads it with
+// the same checks as every pbtune file.
 #pragma once
 
 #include <string>

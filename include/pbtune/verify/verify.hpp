@@ -1,6 +1,6 @@
 // The theory's conditions for a controller on a plant, check by check, each with a margin.
 //
-// Notation (spec sections 1-2): xi = (q, p, x_c), xi* = (q*, 0, 0), e = q_a - q_a*,
+// Notation (paper eqs. (1)-(11)): xi = (q, p, x_c), xi* = (q*, 0, 0), e = q_a - q_a*,
 // H_d = H + Hbar. "Constant forces" are the plant's load_force and dry-friction offsets: the
 // theory's model (1) has none, but each is the gradient of a linear potential, so they enter
 // V_f(q) = V(q) + sum_i offset_i q_i (the single axis' V already holds -load_force q).
