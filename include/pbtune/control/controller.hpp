@@ -1,7 +1,8 @@
 // Position-feedback controllers: the lag and saturated lag compensators (paper eqs. (10)-(11),
 // Theorems 2 and 3) and the PID baseline of the paper's Experiment 2. A controller maps the
 // measured actuated error e = q_a,measured - q_a* and its own state x_c to an input u (SI
-// force); it never sees velocities. The simulator owns time, sampling and integration; a controller owns its law.
+// force); it never sees velocities. The simulator owns time, sampling and integration; a
+// controller owns its law.
 //
 // Lag compensator, Theorem 2, eq. (22), (25), D~ = R_c:
 //   u      = -K_P e - K_I (x_c - e)
