@@ -83,17 +83,14 @@ nlohmann::json CostJson(const Evaluation& e, const TuneSpec& spec) {
   return {{"cost", e.cost}, {"parts", parts}, {"requirements", req}};
 }
 
-std::string TunedGainFile(const TuneSpec& spec, const TuneResult& r, const std::string& output_path) {
-  const Controller& c = r.controller;
+namespace {
+
+// The sections of a tuned gain file, in file order (TunedGainFile).
+
+// plant (the path relative to the output file), target and sample_rate.
+void EmitPlantAndTarget(YAML::Emitter& out, const TuneSpec& spec, const std::string& output_path) {
   const Plant& plant = spec.plant;
   const std::string fu = plant.ForceUnit(), pu = plant.PositionUnit();
-  YAML::Emitter out;
-  out << YAML::Comment("pbtune gain file: " + std::string(ToString(c.type)) + " tuned by pbtune " +
-                       PBTUNE_VERSION + " from " + spec.path + "\n" +
-                       "Units: SI. Each number's unit is in the comment beside it; cost terms are "
-                       "dimensionless (value / scale).");
-  out << YAML::BeginMap;
-  out << YAML::Key << "description" << YAML::Value << "tuned by pbtune tune " + spec.path;
   // The plant as the spec uses it, the path relative to this file.
   const std::string plant_rel = detail::PathFromFile(spec.plant_path, output_path);
   out << YAML::Key << "plant" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "file"
@@ -111,7 +108,12 @@ std::string TunedGainFile(const TuneSpec& spec, const TuneResult& r, const std::
     out << YAML::Key << "sample_rate" << YAML::Value << Exact(spec.simulation.sample_rate)
         << YAML::Comment("Hz, the controller rate the gains were tuned at");
   }
+}
 
+void EmitController(YAML::Emitter& out, const TuneSpec& spec, const TuneResult& r) {
+  const Controller& c = r.controller;
+  const Plant& plant = spec.plant;
+  const std::string fu = plant.ForceUnit(), pu = plant.PositionUnit();
   out << YAML::Key << "controller" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "type" << YAML::Value << ToString(c.type);
   if (c.type == ControllerType::kPid) {
@@ -142,7 +144,11 @@ std::string TunedGainFile(const TuneSpec& spec, const TuneResult& r, const std::
     (void)s;
   }
   out << YAML::EndMap;
+}
 
+// The gains the lag laws derive from the design values (eq. (29); saturated: (32), (34)).
+void EmitDerived(YAML::Emitter& out, const Plant& plant, const Controller& c) {
+  const std::string fu = plant.ForceUnit(), pu = plant.PositionUnit();
   if (c.type != ControllerType::kPid) {
     out << YAML::Key << "derived" << YAML::Value << YAML::BeginMap;
     EmitVec(out, "K_P", c.lag.K_P, fu + "/" + pu + ", (29)");
@@ -159,7 +165,9 @@ std::string TunedGainFile(const TuneSpec& spec, const TuneResult& r, const std::
     }
     out << YAML::EndMap;
   }
+}
 
+void EmitMargins(YAML::Emitter& out, const TuneSpec& spec, const TuneResult& r) {
   out << YAML::Key << "margins" << YAML::Value << YAML::Comment(
       "every constraint of the search: value, relation, bound, margin (positive holds), unit; "
       "corollary1 includes the spec's margin " + Short(spec.corollary1_margin));
@@ -173,7 +181,9 @@ std::string TunedGainFile(const TuneSpec& spec, const TuneResult& r, const std::
         << YAML::Comment(k.unit);
   }
   out << YAML::EndMap;
+}
 
+void EmitCost(YAML::Emitter& out, const TuneResult& r) {
   out << YAML::Key << "cost" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "total" << YAML::Value << Exact(r.evaluation.cost) << YAML::Comment("1");
   out << YAML::Key << "parts" << YAML::Value << YAML::BeginSeq;
@@ -192,7 +202,9 @@ std::string TunedGainFile(const TuneSpec& spec, const TuneResult& r, const std::
     out << YAML::EndMap;
   }
   out << YAML::EndSeq << YAML::EndMap;
+}
 
+void EmitProvenance(YAML::Emitter& out, const TuneSpec& spec, const TuneResult& r) {
   out << YAML::Key << "provenance" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "pbtune_version" << YAML::Value << PBTUNE_VERSION;
   out << YAML::Key << "spec" << YAML::Value << spec.path;
@@ -205,6 +217,25 @@ std::string TunedGainFile(const TuneSpec& spec, const TuneResult& r, const std::
   out << YAML::Key << "global_evaluations" << YAML::Value << std::to_string(r.global_evaluations);
   out << YAML::Key << "date" << YAML::Value << Today() << YAML::Comment("UTC");
   out << YAML::EndMap;
+}
+
+}  // namespace
+
+std::string TunedGainFile(const TuneSpec& spec, const TuneResult& r, const std::string& output_path) {
+  const Controller& c = r.controller;
+  YAML::Emitter out;
+  out << YAML::Comment("pbtune gain file: " + std::string(ToString(c.type)) + " tuned by pbtune " +
+                       PBTUNE_VERSION + " from " + spec.path + "\n" +
+                       "Units: SI. Each number's unit is in the comment beside it; cost terms are "
+                       "dimensionless (value / scale).");
+  out << YAML::BeginMap;
+  out << YAML::Key << "description" << YAML::Value << "tuned by pbtune tune " + spec.path;
+  EmitPlantAndTarget(out, spec, output_path);
+  EmitController(out, spec, r);
+  EmitDerived(out, spec.plant, c);
+  EmitMargins(out, spec, r);
+  EmitCost(out, r);
+  EmitProvenance(out, spec, r);
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }

@@ -112,14 +112,12 @@ Vec Plant::Equilibrium(const Vec& qa_star) const {
   return q;
 }
 
-void Plant::Validate() const {
-  const PlantParams<double>& p = params;
-  const int nn = n();
-  if (static_cast<int>(coordinates.size()) != nn) {
-    throw InvalidParameter("coordinates", -1,
-                           "the plant has " + std::to_string(nn) + " coordinates, " +
-                               std::to_string(coordinates.size()) + " names were given");
-  }
+namespace {
+
+// The rules of Plant::Validate, in the order it checks them.
+
+// Masses and stiffnesses of the family: positive, and a positive definite link inertia matrix.
+void ValidateFamilyParameters(const PlantParams<double>& p) {
   if (p.family == PlantFamily::kQuanser2Dsfj) {
     RequirePositive("parameters.a1", -1, "a1", p.a1);
     RequirePositive("parameters.a2", -1, "a2", p.a2);
@@ -142,13 +140,18 @@ void Plant::Validate() const {
       throw InvalidParameter("parameters.load_force", -1, "load_force must be finite");
     }
   }
+}
+
+void ValidateDamping(const Plant& plant) {
+  const PlantParams<double>& p = plant.params;
+  const int nn = plant.n();
   if (p.damping.rows() != nn || p.damping.cols() != nn) {
     throw InvalidParameter("damping", -1, "damping must have " + std::to_string(nn) + " entries");
   }
   for (int i = 0; i < nn; ++i) {
     if (!(p.damping(i, i) >= 0.0) || !std::isfinite(p.damping(i, i))) {
       throw InvalidParameter("damping", i,
-                             "damping of " + coordinates[i] + " is " + Num(p.damping(i, i)) +
+                             "damping of " + plant.coordinates[i] + " is " + Num(p.damping(i, i)) +
                                  "; it must be >= 0");
     }
     for (int j = 0; j < nn; ++j) {
@@ -157,64 +160,92 @@ void Plant::Validate() const {
       }
     }
   }
+}
+
+void ValidateFriction(const Plant& plant) {
+  const PlantParams<double>& p = plant.params;
+  const int nn = plant.n();
   if (static_cast<int>(p.friction.size()) != nn) {
     throw InvalidParameter("friction", -1, "friction must be given for all coordinates");
   }
   for (int i = 0; i < nn; ++i) {
     const DryFriction<double>& f = p.friction[i];
-    const std::string where = "friction." + coordinates[i];
+    const std::string where = "friction." + plant.coordinates[i];
     if (!(f.coulomb >= 0.0) || !std::isfinite(f.coulomb)) {
       throw InvalidParameter(where + ".coulomb", i,
-                             "Coulomb level of " + coordinates[i] + " is " + Num(f.coulomb) +
+                             "Coulomb level of " + plant.coordinates[i] + " is " + Num(f.coulomb) +
                                  "; it must be >= 0");
     }
     if (!(f.breakaway >= f.coulomb) || !std::isfinite(f.breakaway)) {
       throw InvalidParameter(where + ".breakaway", i,
-                             "breakaway level of " + coordinates[i] + " is " + Num(f.breakaway) +
+                             "breakaway level of " + plant.coordinates[i] + " is " + Num(f.breakaway) +
                                  "; it must be >= the Coulomb level " + Num(f.coulomb));
     }
     if (!(f.stribeck_velocity >= 0.0) || !std::isfinite(f.stribeck_velocity)) {
       throw InvalidParameter(where + ".stribeck_velocity", i,
-                             "Stribeck velocity of " + coordinates[i] + " is " +
+                             "Stribeck velocity of " + plant.coordinates[i] + " is " +
                                  Num(f.stribeck_velocity) + "; it must be >= 0");
     }
     if (!std::isfinite(f.offset)) {
       throw InvalidParameter(where + ".offset", i, "offset must be finite");
     }
   }
-  const int mm = m();
-  if (actuator.limit.size() != mm || actuator.force_per_amp.size() != mm) {
+}
+
+void ValidateActuatorAndEncoder(const Plant& plant) {
+  const int nn = plant.n();
+  const int mm = plant.m();
+  if (plant.actuator.limit.size() != mm || plant.actuator.force_per_amp.size() != mm) {
     throw InvalidParameter("actuator.limit", -1,
                            "actuator limits must have " + std::to_string(mm) + " entries");
   }
   for (int i = 0; i < mm; ++i) {
-    const std::string& joint = coordinates[l() + i];
-    if (!(actuator.limit[i] > 0.0)) {
+    const std::string& joint = plant.coordinates[plant.l() + i];
+    if (!(plant.actuator.limit[i] > 0.0)) {
       throw InvalidParameter("actuator.limit", i,
-                             "actuator limit of " + joint + " is " + Num(actuator.limit[i]) +
+                             "actuator limit of " + joint + " is " + Num(plant.actuator.limit[i]) +
                                  "; it must be positive");
     }
     RequirePositive("actuator.force_per_amp", i, "force per amp of " + joint,
-                    actuator.force_per_amp[i]);
+                    plant.actuator.force_per_amp[i]);
   }
-  if (encoder.resolution.size() != nn) {
+  if (plant.encoder.resolution.size() != nn) {
     throw InvalidParameter("encoder", -1, "encoder must have " + std::to_string(nn) + " entries");
   }
   for (int i = 0; i < nn; ++i) {
-    if (!(encoder.resolution[i] >= 0.0) || !std::isfinite(encoder.resolution[i])) {
+    if (!(plant.encoder.resolution[i] >= 0.0) || !std::isfinite(plant.encoder.resolution[i])) {
       throw InvalidParameter("encoder", i,
-                             "encoder resolution of " + coordinates[i] + " is " +
-                                 Num(encoder.resolution[i]) + "; it must be >= 0");
+                             "encoder resolution of " + plant.coordinates[i] + " is " +
+                                 Num(plant.encoder.resolution[i]) + "; it must be >= 0");
     }
   }
-  for (const ParameterUncertainty& u : uncertainty) {
-    const std::string key = "standard_deviation." + ParameterName(u.id);
+}
+
+void ValidateUncertainty(const Plant& plant) {
+  for (const ParameterUncertainty& u : plant.uncertainty) {
+    const std::string key = "standard_deviation." + plant.ParameterName(u.id);
     if (!(u.std_dev >= 0.0) || !std::isfinite(u.std_dev)) {
       throw InvalidParameter(key, -1,
-                             "standard deviation of " + ParameterName(u.id) + " is " +
+                             "standard deviation of " + plant.ParameterName(u.id) + " is " +
                                  Num(u.std_dev) + "; it must be finite and >= 0");
     }
   }
+}
+
+}  // namespace
+
+void Plant::Validate() const {
+  const int nn = n();
+  if (static_cast<int>(coordinates.size()) != nn) {
+    throw InvalidParameter("coordinates", -1,
+                           "the plant has " + std::to_string(nn) + " coordinates, " +
+                               std::to_string(coordinates.size()) + " names were given");
+  }
+  ValidateFamilyParameters(params);
+  ValidateDamping(*this);
+  ValidateFriction(*this);
+  ValidateActuatorAndEncoder(*this);
+  ValidateUncertainty(*this);
 }
 
 Plant Plant::Ideal() const {
