@@ -232,6 +232,9 @@ if(PBTUNE_BUILD_TESTS)
     PBTUNE_C_COMPILER="${CMAKE_C_COMPILER}")
   add_dependencies(export_test pbtune_cli)
   gtest_discover_tests(export_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS export)
+  # Labels of single tests (slow ones), applied after the discovered tests are defined.
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+               ${CMAKE_CURRENT_SOURCE_DIR}/tests/slow_tests.cmake)
 endif()
 
 if(PBTUNE_BUILD_BENCHMARKS)

@@ -114,7 +114,6 @@ class Hostile : public test::TempFolderTest {
     }
     return false;
   }
-  fs::path dir_;
 };
 
 // ---- strict YAML ----------------------------------------------------------------------------

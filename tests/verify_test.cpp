@@ -589,8 +589,8 @@ TEST(Verify, UnknownExpectedFailureIsAnInputErrorNamingIt) {
 // which checks in `expected_failures`, and exactly those must fail.
 TEST(ShippedFiles, VerifyOutcomeMatchesWhatEachFileStates) {
   namespace fs = std::filesystem;
-  const test::TempFolder folder;
-  const fs::path out = folder.path() / "verify.json";
+  const test::TempFolder temp;
+  const fs::path out = temp.path() / "verify.json";
   int files = 0;
   for (const char* folder : {"configs/paper", "configs/gains", "configs/identify"}) {
     for (const auto& entry : fs::directory_iterator(test::SourcePath(folder))) {

@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
       const pbtune::Metrics m = pbtune::ComputeMetrics(cfg.plant, sc, r, cfg.metrics);
       for (const pbtune::CoordinateMetrics& c : m.coordinates) {
         std::printf("%s %s e_ss %.17g %s\n", sc.name.c_str(), c.name.c_str(), c.steady_state_error,
-                    cfg.plant.PositionUnit().c_str());
+                    cfg.plant.PositionUnit());
       }
     }
   } catch (const pbtune::InputError& e) {
