@@ -182,7 +182,7 @@ if(PBTUNE_BUILD_TESTS)
   add_test(NAME Docs.ResultsMatchWhatPbtunePrints
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/scripts/results.py --check
                    --pbtune $<TARGET_FILE:pbtune_cli>)
-  set_tests_properties(Docs.ResultsMatchWhatPbtunePrints PROPERTIES LABELS docs)
+  set_tests_properties(Docs.ResultsMatchWhatPbtunePrints PROPERTIES LABELS "docs;slow")
   # The install tree works for a project outside this one (tests/install_test.cmake).
   add_test(NAME Install.ConsumerBuildsAndRuns
            COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_CURRENT_BINARY_DIR}
