@@ -2,7 +2,7 @@
 // motor friction under the lag compensator, a single axis under a PD loop) with encoder
 // quantisation and input noise; agreement with ordinary least squares; rank deficiency; every
 // validation rule of logs and configs; the plant file round trip.
-#include "pbtune/identify.hpp"
+#include "pbtune/identify/identify.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,10 +13,13 @@
 #include <random>
 #include <regex>
 
-#include "pbtune/config.hpp"
+#include "pbtune/io/config.hpp"
 #include "pbtune/error.hpp"
-#include "pbtune/output.hpp"
-#include "pbtune/simulator.hpp"
+#include "pbtune/io/identify_output.hpp"
+#include "pbtune/io/files.hpp"
+#include "pbtune/sim/simulator.hpp"
+#include "pbtune/io/log_reader.hpp"
+#include "pbtune/io/identify_config.hpp"
 #include "test_util.hpp"
 
 namespace pbtune {
@@ -26,8 +29,9 @@ namespace fs = std::filesystem;
 using test::SourcePath;
 using test::V1;
 
+// A folder of the test program's temporary folder (removed when the program ends).
 fs::path TempDir(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / ("pbtune_identify_" + name);
+  const fs::path dir = test::ProgramTempFolder().path() / name;
   fs::create_directories(dir);
   return dir;
 }

@@ -1,6 +1,6 @@
 // pbtune verify: every check just inside (passes) and just outside (fails) its boundary, the
 // messages, JUnit XML parsed back, and the shipped files' expected outcomes.
-#include "pbtune/verify.hpp"
+#include "pbtune/verify/verify.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,8 +14,8 @@
 #include <set>
 #include <sstream>
 
-#include "pbtune/config.hpp"
-#include "pbtune/output.hpp"
+#include "pbtune/io/config.hpp"
+#include "pbtune/io/verify_output.hpp"
 #include "test_util.hpp"
 
 namespace pbtune {
@@ -573,7 +573,8 @@ TEST(Verify, FailuresReadAsTrueStatements) {
 }
 
 TEST(Verify, UnknownExpectedFailureIsAnInputErrorNamingIt) {
-  const std::string dir = ::testing::TempDir();
+  const test::TempFolder folder;
+  const std::string dir = folder.path().string();
   std::ofstream(dir + "/bad_expect.yaml")
       << "plant: " << test::SourcePath("configs/plants/quanser_2dsfj.yaml")
       << "\nexpected_failures:\n  corolary1: typo\ncontroller: {type: lag, K: [0.4, 0.6], T: [0.4, 0.2], "
@@ -588,7 +589,8 @@ TEST(Verify, UnknownExpectedFailureIsAnInputErrorNamingIt) {
 // which checks in `expected_failures`, and exactly those must fail.
 TEST(ShippedFiles, VerifyOutcomeMatchesWhatEachFileStates) {
   namespace fs = std::filesystem;
-  const fs::path out = fs::path(::testing::TempDir()) / "pbtune_verify_shipped.json";
+  const test::TempFolder temp;
+  const fs::path out = temp.path() / "verify.json";
   int files = 0;
   for (const char* folder : {"configs/paper", "configs/gains", "configs/identify"}) {
     for (const auto& entry : fs::directory_iterator(test::SourcePath(folder))) {
@@ -616,7 +618,8 @@ TEST(ShippedFiles, VerifyOutcomeMatchesWhatEachFileStates) {
 }
 
 TEST(ShippedFiles, ASimulateConfigCanNameAGainFile) {
-  const std::string dir = ::testing::TempDir();
+  const test::TempFolder folder;
+  const std::string dir = folder.path().string();
   std::ofstream(dir + "/sim.yaml") << "plant: " << test::SourcePath("configs/plants/quanser_2dsfj.yaml")
                                    << "\ncontroller: " << test::SourcePath("configs/gains/paper_exp1_red.yaml")
                                    << "\nscenarios:\n  step: {type: step, target: [1.0, -1.0]}\n";

@@ -16,11 +16,13 @@
 
 #include "cli_util.hpp"
 #include "commands.hpp"
-#include "pbtune/files.hpp"
-#include "pbtune/config.hpp"
+#include "pbtune/io/files.hpp"
+#include "pbtune/io/config.hpp"
 #include "pbtune/error.hpp"
-#include "pbtune/output.hpp"
-#include "pbtune/tuner.hpp"
+#include "pbtune/io/simulate_output.hpp"
+#include "pbtune/io/tune_output.hpp"
+#include "pbtune/tune/tuner.hpp"
+#include "pbtune/io/tune_spec_loader.hpp"
 
 namespace pbtune::cli {
 namespace {

@@ -1,0 +1,137 @@
+// CSV logs for identification (ReadLog).
+#include "pbtune/io/log_reader.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+#include "format_internal.hpp"
+#include "pbtune/error.hpp"
+#include "pbtune/io/files.hpp"
+#include "pbtune/identify/identify.hpp"
+
+namespace pbtune {
+namespace {
+
+using detail::Num;
+
+std::string Trimmed(const std::string& s) {
+  std::size_t b = 0, e = s.size();
+  while (b < e && std::isspace(static_cast<unsigned char>(s[b]))) ++b;
+  while (e > b && std::isspace(static_cast<unsigned char>(s[e - 1]))) --e;
+  std::string out = s.substr(b, e - b);
+  if (out.size() >= 2 && out.front() == '"' && out.back() == '"') out = out.substr(1, out.size() - 2);
+  return out;
+}
+
+std::vector<std::string> SplitFields(const std::string& line) {
+  std::vector<std::string> fields;
+  std::string field;
+  std::istringstream s(line);
+  while (std::getline(s, field, ',')) fields.push_back(Trimmed(field));
+  if (!line.empty() && line.back() == ',') fields.emplace_back();
+  return fields;
+}
+
+}  // namespace
+
+LogData ReadLog(const LogSpec& spec, const Plant& plant) {
+  return ReadLogText(ReadInputFile(spec.file), spec, plant);
+}
+
+LogData ReadLogText(std::string text, const LogSpec& spec, const Plant& plant) {
+  StripByteOrderMark(text);
+  const std::string& file = spec.file;
+  std::istringstream in(text);
+  auto fail = [&](long row, const std::string& column, const std::string& what) {
+    std::string msg = file + ": row " + std::to_string(row) + ": ";
+    if (!column.empty()) msg += "column '" + column + "': ";
+    throw InputError(msg + what);
+  };
+
+  std::string line;
+  long row = 0;
+  std::vector<std::string> header;
+  while (std::getline(in, line)) {
+    ++row;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const std::string t = Trimmed(line);
+    if (t.empty() || t.front() == '#') continue;
+    header = SplitFields(line);
+    break;
+  }
+  if (header.empty()) throw InputError(file + ": no header row (expected the names of the columns)");
+
+  // Column index of every mapped column: time, positions, inputs.
+  std::vector<const Column*> wanted = {&spec.time};
+  for (const Column& c : spec.positions) wanted.push_back(&c);
+  for (const Column& c : spec.inputs) wanted.push_back(&c);
+  std::vector<std::size_t> index;
+  for (const Column* c : wanted) {
+    const auto at = std::find(header.begin(), header.end(), c->name);
+    if (at == header.end()) {
+      std::string list;
+      for (const auto& h : header) list += (list.empty() ? "" : ", ") + h;
+      throw InputError(file + ": row " + std::to_string(row) + ": no column '" + c->name +
+                       "' in the header (columns: " + list + ")");
+    }
+    index.push_back(static_cast<std::size_t>(at - header.begin()));
+  }
+
+  LogData log;
+  log.file = file;
+  log.n = plant.n(), log.m = plant.m();
+  const std::size_t n = spec.positions.size(), m = spec.inputs.size();
+  std::vector<long> rows;
+  while (std::getline(in, line)) {
+    ++row;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const std::string t = Trimmed(line);
+    if (t.empty() || t.front() == '#') continue;
+    const std::vector<std::string> fields = SplitFields(line);
+    if (fields.size() != header.size()) {
+      fail(row, "", "has " + std::to_string(fields.size()) + " fields; the header has " +
+                        std::to_string(header.size()));
+    }
+    double values[1 + 2 * kMaxDof] = {};
+    for (std::size_t j = 0; j < wanted.size(); ++j) {
+      const std::string& field = fields[index[j]];
+      char* end = nullptr;
+      const double x = std::strtod(field.c_str(), &end);
+      if (field.empty() || end != field.c_str() + field.size()) {
+        fail(row, wanted[j]->name, "expected a number, got '" + field + "'");
+      }
+      if (!std::isfinite(x)) fail(row, wanted[j]->name, "expected a finite number, got '" + field + "'");
+      values[j] = x * wanted[j]->scale;
+    }
+    if (!log.t.empty() && !(values[0] > log.t.back())) {
+      fail(row, spec.time.name,
+           "time " + Num(values[0]) + " s does not increase (previous row: " + Num(log.t.back()) +
+               " s); logs need strictly increasing, unique times");
+    }
+    log.t.push_back(values[0]);
+    for (std::size_t i = 0; i < n; ++i) log.q.push_back(values[1 + i]);
+    for (std::size_t i = 0; i < m; ++i) log.u.push_back(values[1 + n + i]);
+    rows.push_back(row);
+  }
+  if (log.size() < 3) {
+    throw InputError(file + ": " + std::to_string(log.size()) +
+                     " samples; a log needs at least 3 (and more for the free parameters)");
+  }
+  std::vector<double> intervals(log.size() - 1);
+  for (std::size_t k = 0; k + 1 < log.size(); ++k) intervals[k] = log.t[k + 1] - log.t[k];
+  std::vector<double> sorted = intervals;
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2), sorted.end());
+  log.dt = sorted[sorted.size() / 2];
+  for (std::size_t k = 0; k < intervals.size(); ++k) {
+    if (std::abs(intervals[k] - log.dt) > 0.25 * log.dt) {
+      fail(rows[k + 1], spec.time.name,
+           "sample interval " + Num(intervals[k]) + " s is more than 25% away from the median " +
+               Num(log.dt) + " s; identify needs uniformly sampled logs (resample, or split the log)");
+    }
+  }
+  return log;
+}
+
+}  // namespace pbtune
