@@ -48,7 +48,7 @@ target_compile_options(pbtune_warnings INTERFACE ${PBTUNE_WARNINGS})
 function(pbtune_add_layer name alias)
   add_library(${name} ${ARGN})
   add_library(pbtune::${alias} ALIAS ${name})
-  set_target_properties(${name} PROPERTIES EXPORT_NAME ${alias} POSITION_INDEPENDENT_CODE ON)
+  set_target_properties(${name} PROPERTIES EXPORT_NAME ${alias})
   target_include_directories(${name} PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
