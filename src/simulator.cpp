@@ -456,10 +456,12 @@ void ClosedLoop<N, kSampled>::Run(SimResult& result) {
   Resize(tr, samples);
   std::size_t recorded = 0;
 
+  const bool report = static_cast<bool>(opt_.progress);
   for (long k = 0; k <= total; ++k) {
     const double t = static_cast<double>(k) * h;
     if (k % per_sample == 0) SetSample(t, x);
     if (k % record_every == 0 || k == total) Record(tr, recorded++, t, x);
+    if (report && k % SimOptions::kProgressSteps == 0) opt_.progress(t);
     if (k == total) break;
     Step(x, h);
     if (kSampled && (k + 1) % per_sample == 0) {

@@ -469,6 +469,29 @@ TEST_F(HostileCli, EmptyPathsNonFiniteOptionsAndFoldersAreInputErrors) {
   EXPECT_EQ(bad.out, "") << "no evaluation ran";
 }
 
+TEST_F(HostileCli, CommandLineErrorsAreOneLineNamingTheFirstMistake) {
+  const std::string sim = Write("sim.yaml", kAxisSimulate);
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"frob", "pbtune: unknown command 'frob'; expected one of simulate, verify, tune, evaluate, identify, export "
+               "(see pbtune --help)\n"},
+      {"simulate --bogus", "pbtune simulate: unexpected argument '--bogus' (see pbtune simulate --help)\n"},
+      {"simulate " + sim + " --bogus", "pbtune simulate: unexpected argument '--bogus' (see pbtune simulate --help)\n"},
+      {"simulate", "pbtune simulate: CONFIG is required (see pbtune simulate --help)\n"},
+      {"verify", "pbtune verify: FILE is required (see pbtune verify --help)\n"},
+  };
+  for (const auto& [args, expected] : cases) {
+    SCOPED_TRACE(args);
+    const CliRun r = Pbtune(args);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.err, expected);
+    EXPECT_EQ(r.out, "");
+  }
+  // A run of under a second shows no progress line; --quiet is accepted.
+  const CliRun quiet = Pbtune("simulate " + sim + " --quiet");
+  EXPECT_EQ(quiet.status, 0) << quiet.err;
+  EXPECT_EQ(quiet.err, "");
+}
+
 TEST_F(HostileCli, NonFiniteResultsExitThreeAndHugeRunsAreRefused) {
   const std::string far = Write("far.yaml", Edit(kAxisSimulate, "target: [0.5]", "target: [1e300]"));
   const CliRun r = Pbtune("simulate " + far + " -o " + Path("t.csv") + " --metrics-json " + Path("m.json"));

@@ -297,6 +297,25 @@ TEST(SampledMode, OneKilohertzIsCloseToContinuousOnTheIdealModel) {
   EXPECT_GT(diff, 1e-7);  // and it is not the continuous loop in disguise
 }
 
+TEST(Progress, CalledEveryKProgressStepsAndChangesNothing) {
+  const SimulateConfig cfg = Paper("exp1_red");
+  Scenario sc = cfg.scenarios.front();
+  sc.duration = 200.0;  // 200 000 steps at 1 kHz: calls at steps 0, 65536, 131072, 196608
+  const SimResult plain = Simulate(cfg.plant, cfg.controller, sc, cfg.options);
+  SimOptions watched = cfg.options;
+  std::vector<double> seen;
+  watched.progress = [&seen](double t) { seen.push_back(t); };
+  const SimResult r = Simulate(cfg.plant, cfg.controller, sc, watched);
+  const double h = cfg.options.Step();
+  ASSERT_EQ(seen.size(), 4u);
+  for (std::size_t j = 0; j < seen.size(); ++j) {
+    EXPECT_EQ(seen[j], static_cast<double>(static_cast<long>(j) * SimOptions::kProgressSteps) * h);
+  }
+  ASSERT_EQ(r.trajectory.size(), plain.trajectory.size());
+  EXPECT_EQ(r.trajectory.q, plain.trajectory.q);  // bit-identical: watching is not steering
+  EXPECT_EQ(r.trajectory.u, plain.trajectory.u);
+}
+
 TEST(Divergence, UnstableIntegrationIsReportedNotReturnedAsNaN) {
   // A stiff loop (K_P = 1e6 N m/rad on 1e-3 kg m^2, w = 3e4 rad/s) is beyond RK4's stability at
   // 1 ms: the run stops with a message.

@@ -17,6 +17,7 @@
 // (unless SimOptions::record_energy is off).
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -64,6 +65,10 @@ struct SimOptions {
   double runaway{1e3};              // rad (m), |q| or |qdot| beyond this is divergence
   bool record_energy{true};         // record H_d (passive laws); the tuner, whose cost never
                                     // reads it, turns it off
+  // Called with the simulated time t (s) every kProgressSteps RK4 steps, from the simulating
+  // thread; empty (the default) costs nothing. The CLI draws its progress line with it.
+  std::function<void(double t)> progress;
+  static constexpr long kProgressSteps = 1L << 16;
 
   // Throws InvalidParameter (keys as in the config's `simulation` section).
   void Validate() const;

@@ -2,9 +2,38 @@
 // command line, runs one subcommand, maps library errors to one line and an exit status.
 #include <iostream>
 #include <new>
+#include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "pbtune/error.hpp"
+
+namespace {
+
+// A command-line error as one line: the command, what is wrong, and where to read on. CLI11
+// reports a missing positional before an unknown option, and "a subcommand is required" for a
+// misspelt one; the first thing the user typed wrong is named instead.
+std::string ParseErrorLine(const CLI::App& app, const CLI::ParseError& e, int argc, char** argv) {
+  std::string command = "pbtune";
+  std::vector<std::string> extra = app.remaining();
+  for (const CLI::App* sub : app.get_subcommands()) {
+    command += " " + sub->get_name();
+    for (const std::string& r : sub->remaining()) extra.push_back(r);
+  }
+  std::string what = e.what();
+  if (app.get_subcommands().empty() && argc > 1 && argv[1][0] != '-') {
+    std::string names;
+    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+    }
+    what = std::string("unknown command '") + argv[1] + "'; expected one of " + names;
+  } else if (!extra.empty()) {
+    what = "unexpected argument '" + extra.front() + "'";
+  }
+  return command + ": " + what + " (see " + command + " --help)";
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace pbtune::cli;
@@ -25,7 +54,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
+    std::cerr << ParseErrorLine(app, e, argc, argv) << "\n";
     return kExitBadInput;
   }
   try {

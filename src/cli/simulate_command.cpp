@@ -5,6 +5,7 @@
 
 #include "cli_util.hpp"
 #include "commands.hpp"
+#include "progress_line.hpp"
 #include "pbtune/files.hpp"
 #include "pbtune/config.hpp"
 #include "pbtune/output.hpp"
@@ -17,6 +18,7 @@ struct SimulateArgs {
   std::string scenario;
   std::string trajectory;
   std::string metrics_json;
+  bool quiet{false};
   WorkLimits limits;
 };
 
@@ -67,7 +69,22 @@ int RunSimulate(const SimulateArgs& args) {
       std::cerr << "simulate: scenario " << sc->name << ": " << w.steps << " RK4 steps, " << w.samples
                 << " samples to record; this takes a while" << std::endl;
     }
-    const SimResult r = Simulate(cfg.plant, cfg.controller, *sc, cfg.options);
+    // A run that takes over a second shows a progress line (simulated time, time left).
+    ProgressLine progress(args.quiet, 1.0);
+    SimOptions options = cfg.options;
+    double started = 0.0;  // s of wall time at the first step (after the buffers are allocated)
+    options.progress = [&progress, &started, sc](double t) {
+      const double elapsed = progress.Elapsed();
+      if (!(t > 0.0)) started = elapsed;
+      if (!progress.Due(elapsed) || !(t > 0.0)) return;
+      const double left = (elapsed - started) * (sc->duration - t) / t;
+      progress.Show("simulate: scenario " + sc->name + ": " + Fmt(t, 4) + " of " + Fmt(sc->duration, 4) +
+                        " s simulated (" + Fmt(100.0 * t / sc->duration, 3) + " %), " + Fmt(elapsed, 3) +
+                        " s elapsed, ~" + Fmt(left, 3) + " s left",
+                    elapsed);
+    };
+    const SimResult r = Simulate(cfg.plant, cfg.controller, *sc, options);
+    progress.Finish();
     if (!r.summary.usable()) {
       // Divergence of a stiff plant is often the integrator's, not the loop's: say what to try.
       const std::string hint =
@@ -115,6 +132,7 @@ void AddSimulateCommand(CLI::App& app, Action& action) {
       ->check(NonEmptyPath());
   cmd->add_option("--metrics-json", args->metrics_json, "metrics of every scenario as JSON")
       ->check(NonEmptyPath());
+  cmd->add_flag("--quiet", args->quiet, "no progress line (a run over 1 s shows one on stderr)");
   AddWorkLimitOptions(cmd, args->limits);
   cmd->callback([args, &action] { action = [args] { return RunSimulate(*args); }; });
 }

@@ -16,6 +16,7 @@
 
 #include "cli_util.hpp"
 #include "commands.hpp"
+#include "progress_line.hpp"
 #include "pbtune/files.hpp"
 #include "pbtune/config.hpp"
 #include "pbtune/error.hpp"
@@ -70,45 +71,26 @@ class StopSignals {
   struct sigaction old_int_ {}, old_term_ {};
 };
 
-std::string Fmt(double x, int prec = 5) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.*g", prec, x);
-  return buf;
-}
-
-// Live progress: a rewritten line on a terminal, a plain line every 5 s otherwise.
+// Live progress of the search (ProgressLine: rewritten on a terminal, every 5 s otherwise).
 class ProgressPrinter {
  public:
-  explicit ProgressPrinter(bool quiet) : quiet_(quiet), tty_(::isatty(2) != 0) {}
+  explicit ProgressPrinter(bool quiet) : line_(quiet) {}
   void operator()(const TuneProgress& p) {
-    if (quiet_) return;
     const bool last = p.evaluations >= p.budget;
-    if (!tty_ && p.elapsed < next_plain_ && !last) return;
-    if (tty_ && p.elapsed < next_tty_ && !last) return;
+    if (!line_.Due(p.elapsed, last)) return;
     const double rate = p.elapsed > 0 ? p.evaluations / p.elapsed : 0.0;
     const double remaining = rate > 0 ? (p.budget - p.evaluations) / rate : 0.0;
-    std::string line = "tune: " + std::to_string(p.evaluations) + "/" + std::to_string(p.budget) +
-                       " evaluations (" + p.stage + "), best feasible cost " +
-                       (p.feasible_found ? Fmt(p.best_cost) : std::string("none yet")) +
-                       ", last design " + (p.violation <= 0 ? "feasible" : "violates by " + Fmt(p.violation, 3)) +
-                       ", " + Fmt(p.elapsed, 3) + " s elapsed, ~" + Fmt(remaining, 3) + " s left";
-    if (tty_) {
-      std::cerr << "\r\033[K" << line << std::flush;
-      next_tty_ = p.elapsed + 0.1;
-      dirty_ = true;
-    } else {
-      std::cerr << line << "\n";
-      next_plain_ = p.elapsed + 5.0;
-    }
+    line_.Show("tune: " + std::to_string(p.evaluations) + "/" + std::to_string(p.budget) +
+                   " evaluations (" + p.stage + "), best feasible cost " +
+                   (p.feasible_found ? Fmt(p.best_cost) : std::string("none yet")) + ", last design " +
+                   (p.violation <= 0 ? "feasible" : "violates by " + Fmt(p.violation, 3)) + ", " +
+                   Fmt(p.elapsed, 3) + " s elapsed, ~" + Fmt(remaining, 3) + " s left",
+               p.elapsed, last);
   }
-  void Finish() {
-    if (dirty_) std::cerr << "\n";
-  }
+  void Finish() { line_.Finish(); }
 
  private:
-  bool quiet_, tty_;
-  double next_plain_{0.0}, next_tty_{0.0};
-  bool dirty_{false};
+  ProgressLine line_;
 };
 
 // After SIGINT/SIGTERM: the best feasible design so far, and how to keep it. Exit 128 + signal.
