@@ -259,6 +259,23 @@ void CheckWork(const IdentifyConfig& cfg, const std::vector<LogData>& estimation
 
 // ---- The problem ----------------------------------------------------------------------------
 
+// The segments' initial states, one block of 2n values each, in ONE buffer: Ceres orders the
+// parameter blocks it eliminates by address, so separately allocated blocks would make the
+// Schur complement's summation order (and the estimate's last digits) depend on the heap.
+class SegmentStates {
+ public:
+  void Add(const std::vector<double>& x0) {
+    width_ = x0.size();
+    values_.insert(values_.end(), x0.begin(), x0.end());
+  }
+  double* operator[](std::size_t s) { return values_.data() + s * width_; }
+  const double* operator[](std::size_t s) const { return values_.data() + s * width_; }
+
+ private:
+  std::vector<double> values_;
+  std::size_t width_{0};
+};
+
 // One estimation problem: the residual blocks, their groups (one per coordinate) and the
 // parameter blocks (theta first, then the segments' initial states).
 struct Built {
@@ -375,7 +392,7 @@ std::vector<double> SegmentStart(const PreparedLog& prep, std::size_t k) {
 
 Built BuildOutputError(const IdentifyConfig& cfg, const std::vector<LogData>& logs,
                        const std::vector<Segment>& segs, std::vector<double>& theta,
-                       std::vector<std::vector<double>>& states, const std::vector<double>& weight) {
+                       SegmentStates& states, const std::vector<double>& weight) {
   Built b;
   b.problem = std::make_unique<ceres::Problem>(ProblemOptions());
   const int p = static_cast<int>(theta.size()), n = cfg.plant.n();
@@ -389,20 +406,38 @@ Built BuildOutputError(const IdentifyConfig& cfg, const std::vector<LogData>& lo
     cost->AddParameterBlock(p);
     cost->AddParameterBlock(2 * n);
     cost->SetNumResiduals(static_cast<int>(functor->size()));
-    b.problem->AddResidualBlock(cost, nullptr, theta.data(), states[s].data());
+    b.problem->AddResidualBlock(cost, nullptr, theta.data(), states[s]);
     for (std::size_t k = g.k0; k <= g.k1; ++k) {
       for (int i = 0; i < n; ++i) b.group.push_back(i);
     }
     b.residuals += functor->size();
-    b.blocks.push_back(states[s].data());
+    b.blocks.push_back(states[s]);
     b.block_sizes.push_back(2 * n);
   }
   Bound(*b.problem, theta.data(), cfg.free);
   return b;
 }
 
-ceres::Solver::Summary Solve(Built& b, const IdentifyConfig& cfg) {
+// Hands each Ceres iteration to the caller's progress function.
+class ProgressCallback : public ceres::IterationCallback {
+ public:
+  ProgressCallback(const IdentifyProgress& progress, std::string stage)
+      : progress_(progress), stage_(std::move(stage)) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
+    progress_({stage_, s.iteration, s.cost, s.cumulative_time_in_seconds});
+    return ceres::SOLVER_CONTINUE;
+  }
+
+ private:
+  const IdentifyProgress& progress_;
+  std::string stage_;
+};
+
+ceres::Solver::Summary Solve(Built& b, const IdentifyConfig& cfg, const IdentifyProgress& progress,
+                             const std::string& stage) {
   ceres::Solver::Options o;
+  ProgressCallback callback(progress, stage);
+  if (progress) o.callbacks.push_back(&callback);
   o.max_num_iterations = cfg.max_iterations;
   // Output error: the Schur complement eliminates the segments' states (each touches its own
   // residuals only), leaving the p x p system of theta: time and memory linear in the log.
@@ -574,7 +609,7 @@ LogFit IdFit(const IdentifyConfig& cfg, const PreparedLog& log, const std::vecto
 
 LogFit OeFit(const IdentifyConfig& cfg, const LogData& log, const std::vector<Segment>& segs,
              std::size_t index, const std::vector<double>& theta,
-             const std::vector<std::vector<double>>& states, bool validation) {
+             const SegmentStates& states, bool validation) {
   const std::vector<double> unit(static_cast<std::size_t>(cfg.plant.n()), 1.0);
   std::vector<double> e, y;
   for (std::size_t s = 0; s < segs.size(); ++s) {
@@ -582,7 +617,7 @@ LogFit OeFit(const IdentifyConfig& cfg, const LogData& log, const std::vector<Se
     const SegmentResidual f(cfg.plant.params, cfg.free, log, segs[s].k0, segs[s].k1, cfg.output_error, unit,
                             Substeps(cfg, log.dt));
     std::vector<double> r(f.size());
-    if (!f.Simulate(theta.data(), states[s].data(), r.data())) {
+    if (!f.Simulate(theta.data(), states[s], r.data())) {
       throw NumericalError("identify: the identified model diverges on " + log.file + " (segment from t = " +
                            Num(log.t[segs[s].k0], 6) + " s)");
     }
@@ -671,7 +706,7 @@ std::string Shortage(const IdentifyConfig& cfg, const LogSettings& s) {
 std::vector<LogFit> Fits(const IdentifyConfig& cfg, const std::vector<double>& theta,
                          const std::vector<LogData>& estimation, const std::vector<LogData>& validation,
                          const std::vector<PreparedLog>& prepared, const std::vector<PreparedLog>& prepared_val,
-                         const std::vector<Segment>& segs, const std::vector<std::vector<double>>& states) {
+                         const std::vector<Segment>& segs, const SegmentStates& states) {
   std::vector<LogFit> fits;
   if (cfg.method == IdMethod::kInverseDynamics) {
     for (std::size_t j = 0; j < prepared.size(); ++j) fits.push_back(IdFit(cfg, prepared[j], theta, false, estimation[j].file));
@@ -680,8 +715,8 @@ std::vector<LogFit> Fits(const IdentifyConfig& cfg, const std::vector<double>& t
     for (std::size_t j = 0; j < estimation.size(); ++j) fits.push_back(OeFit(cfg, estimation[j], segs, j, theta, states, false));
     // Validation: every segment started from the filtered data, not fitted.
     const std::vector<Segment> vsegs = Segments(validation, cfg.output_error.segment_duration);
-    std::vector<std::vector<double>> vstates;
-    for (const Segment& s : vsegs) vstates.push_back(SegmentStart(prepared_val[s.log], s.k0));
+    SegmentStates vstates;
+    for (const Segment& s : vsegs) vstates.Add(SegmentStart(prepared_val[s.log], s.k0));
     for (std::size_t j = 0; j < validation.size(); ++j) fits.push_back(OeFit(cfg, validation[j], vsegs, j, theta, vstates, true));
   }
   return fits;
@@ -737,8 +772,8 @@ IdentifyResult Validate(const IdentifyConfig& config, const Plant& plant, const 
   const std::vector<PreparedLog> prepared_val = PrepareLogs(validation, prep, cfg.plant);
   // Output error: the estimation logs' segments start from the filtered data too (nothing is fitted).
   const std::vector<Segment> segs = id_method ? std::vector<Segment>{} : Segments(estimation, cfg.output_error.segment_duration);
-  std::vector<std::vector<double>> states;
-  for (const Segment& s : segs) states.push_back(SegmentStart(prepared[s.log], s.k0));
+  SegmentStates states;
+  for (const Segment& s : segs) states.Add(SegmentStart(prepared[s.log], s.k0));
   IdentifyResult res;
   res.method = cfg.method;
   res.fitted = false;
@@ -763,7 +798,7 @@ IdentifyResult Validate(const IdentifyConfig& config, const Plant& plant, const 
 }
 
 IdentifyResult Identify(const IdentifyConfig& config, const std::vector<LogData>& estimation_logs,
-                        const std::vector<LogData>& validation_logs) {
+                        const std::vector<LogData>& validation_logs, const IdentifyProgress& progress) {
   // The input delay is applied once, here; the inverse dynamic start below sees delayed logs.
   IdentifyConfig cfg = config;
   cfg.input_delay = 0.0;
@@ -783,7 +818,14 @@ IdentifyResult Identify(const IdentifyConfig& config, const std::vector<LogData>
     id.method = IdMethod::kInverseDynamics;
     id.require_convergence = false;  // judged below with the other solves
     try {
-      const IdentifyResult start = Identify(id, estimation, {});
+      IdentifyProgress inner;
+      if (progress) {
+        inner = [&progress](IdentifyIteration it) {
+          it.stage = "inverse dynamic start, " + it.stage;
+          progress(it);
+        };
+      }
+      const IdentifyResult start = Identify(id, estimation, {}, inner);
       theta = start.estimate;
       for (SolveRecord s : start.solves) {
         s.stage = "inverse dynamic start, " + s.stage;
@@ -802,11 +844,11 @@ IdentifyResult Identify(const IdentifyConfig& config, const std::vector<LogData>
 
   std::vector<double> weight(static_cast<std::size_t>(n), 1.0);
   std::vector<Segment> segs;
-  std::vector<std::vector<double>> states;
+  SegmentStates states;
   std::size_t nuisance = 0;
   if (!id_method) {
     segs = Segments(estimation, cfg.output_error.segment_duration);
-    for (const Segment& s : segs) states.push_back(SegmentStart(prepared[s.log], s.k0));
+    for (const Segment& s : segs) states.Add(SegmentStart(prepared[s.log], s.k0));
     nuisance = segs.size() * static_cast<std::size_t>(2 * n);
   }
   Built b = id_method ? BuildInverseDynamics(cfg, prepared, theta, weight)
@@ -832,7 +874,7 @@ IdentifyResult Identify(const IdentifyConfig& config, const std::vector<LogData>
                       sm.termination_type == ceres::CONVERGENCE || sm.termination_type == ceres::USER_SUCCESS,
                       sm.message});
   };
-  ceres::Solver::Summary summary = Solve(b, cfg);
+  ceres::Solver::Summary summary = Solve(b, cfg, progress, "first pass (equal weights)");
   record("first pass (equal weights)", summary);
   if (!summary.IsSolutionUsable()) {
     throw NumericalError("identify: the least-squares solve (first pass) failed: " + summary.message);
@@ -843,7 +885,7 @@ IdentifyResult Identify(const IdentifyConfig& config, const std::vector<LogData>
   double floor = 0.0;
   for (double x : rms) floor = std::max(floor, x);
   for (int i = 0; i < n; ++i) weight[i] = 1.0 / std::max(rms[i], 1e-9 * floor + 1e-300);
-  summary = Solve(b, cfg);
+  summary = Solve(b, cfg, progress, "final pass (weighted)");
   record("final pass (weighted)", summary);
   if (!summary.IsSolutionUsable()) {
     throw NumericalError("identify: the least-squares solve failed: " + summary.message);

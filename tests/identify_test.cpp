@@ -226,6 +226,39 @@ TEST(KnownTruth, BothMethodsRecoverASingleAxisUnderPd) {
   }
 }
 
+TEST(Identify, ProgressSeesEveryIterationOfEverySolveAndChangesNothing) {
+  const Plant truth = AxisTruth();
+  const LogData log = AxisLog(truth, "axis_progress", 0.005, 3, 8.0);
+  IdentifyConfig cfg = AxisConfig(truth);
+  cfg.method = IdMethod::kOutputError;  // starts from inverse dynamics: four solves in all
+  const IdentifyResult plain = Identify(cfg, {log}, {});
+  const IdentifyResult again = Identify(cfg, {log}, {});
+  EXPECT_EQ(again.estimate, plain.estimate);  // the same in one process (no heap-order effect)
+  std::vector<IdentifyIteration> seen;
+  const IdentifyResult watched =
+      Identify(cfg, {log}, {}, [&seen](const IdentifyIteration& it) { seen.push_back(it); });
+  EXPECT_EQ(watched.estimate, plain.estimate);  // bit-identical: watching is not steering
+  ASSERT_EQ(plain.solves.size(), 4u);
+  for (const SolveRecord& solve : plain.solves) {
+    SCOPED_TRACE(solve.stage);
+    std::vector<const IdentifyIteration*> of;
+    for (const IdentifyIteration& it : seen) {
+      if (it.stage == solve.stage) of.push_back(&it);
+    }
+    // Ceres reports iteration 0 (the start) and each step after it; the step that ends the
+    // solve on a tolerance is counted in the summary but not reported.
+    ASSERT_GE(of.size(), static_cast<std::size_t>(solve.iterations));
+    ASSERT_LE(of.size(), static_cast<std::size_t>(solve.iterations) + 1);
+    for (std::size_t k = 0; k < of.size(); ++k) {
+      EXPECT_EQ(of[k]->iteration, static_cast<int>(k));
+      if (k > 0) {
+        EXPECT_GE(of[k]->elapsed, of[k - 1]->elapsed);
+      }
+      EXPECT_TRUE(std::isfinite(of[k]->cost));
+    }
+  }
+}
+
 TEST(InverseDynamics, AgreesWithOrdinaryLeastSquaresForALinearModel) {
   // Without a Stribeck term the model is linear in (J, d, F_c, offset):
   //   u_f = J a + d v + F_c sgn_f + offset,

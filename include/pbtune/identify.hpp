@@ -36,6 +36,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -241,11 +242,21 @@ struct IdentifyResult {
 // The log with its inputs shifted by `delay` s (IdentifyConfig::input_delay).
 LogData DelayInputs(const LogData& log, double delay);
 
-// Runs the configured method. Throws InputError for logs that do not fit the config (too few
+// Runs the configured method; `progress`, when given, is called after every iteration of every
+// solve (on the calling thread). Throws InputError for logs that do not fit the config (too few
 // samples for the free parameters) and NumericalError for a rank-deficient problem, a failed
 // solve or covariance, naming the parameters involved.
+// One iteration of a least-squares solve, for a progress line.
+struct IdentifyIteration {
+  std::string stage;     // the solve, e.g. "first pass (equal weights)"
+  int iteration{0};      // Ceres' iteration number within the solve
+  double cost{0.0};      // 1/2 the sum of the squared weighted residuals
+  double elapsed{0.0};   // s since the solve began
+};
+using IdentifyProgress = std::function<void(const IdentifyIteration&)>;
+
 IdentifyResult Identify(const IdentifyConfig& config, const std::vector<LogData>& estimation,
-                        const std::vector<LogData>& validation);
+                        const std::vector<LogData>& validation, const IdentifyProgress& progress = {});
 
 // The figures of a given plant on the config's logs, without fitting: the input (force) error
 // for inverse dynamics, the position error of the simulation from each segment's filtered

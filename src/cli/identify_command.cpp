@@ -5,6 +5,7 @@
 
 #include "cli_util.hpp"
 #include "commands.hpp"
+#include "progress_line.hpp"
 #include "pbtune/files.hpp"
 #include "pbtune/config.hpp"
 #include "pbtune/error.hpp"
@@ -21,6 +22,7 @@ struct IdentifyArgs {
   std::string method;
   double max_steps{0.0};
   bool require_convergence{false};
+  bool quiet{false};
   std::string validate;
 };
 
@@ -60,7 +62,18 @@ int RunIdentify(const IdentifyArgs& args) {
     }
     return kExitOk;
   }
-  const IdentifyResult r = Identify(cfg, estimation, validation);
+  // Solves that take over a second show their iterations (the cost Ceres minimises).
+  IdentifyResult r;
+  {
+    ProgressLine line(args.quiet, 1.0);
+    r = Identify(cfg, estimation, validation, [&line](const IdentifyIteration& it) {
+      const double elapsed = line.Elapsed();
+      if (!line.Due(elapsed)) return;
+      line.Show("identify: " + it.stage + ": iteration " + std::to_string(it.iteration) + ", cost " +
+                    Fmt(it.cost) + ", " + Fmt(elapsed, 3) + " s elapsed",
+                elapsed);
+    });
+  }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << IdentifyReport(cfg, r) << "solved in " << seconds << " s: " << r.termination << "\n";
   for (const std::string& w : r.warnings) std::cerr << "pbtune: warning: identify: " << w << "\n";
@@ -95,6 +108,7 @@ void AddIdentifyCommand(CLI::App& app, Action& action) {
   cmd->add_flag("--require-convergence", args->require_convergence,
                 "a solve that stops without converging (max_iterations) is a numerical failure (exit 3), "
                 "not a warning");
+  cmd->add_flag("--quiet", args->quiet, "no progress line (a fit over 1 s shows one on stderr)");
   cmd->callback([args, &action] { action = [args] { return RunIdentify(*args); }; });
 }
 
