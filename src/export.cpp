@@ -324,20 +324,29 @@ DiscreteLaw MakeDiscreteLaw(const Controller& c, const Plant& plant, const SimOp
 // ---------------------------------------------------------------------------------------------
 // C99
 
-CExport ExportC(const DiscreteLaw& law, const std::string& id, const std::string& header_name) {
-  law.Validate();
-  RequireIdentifier(id, "C name");
-  const std::string U = Upper(id);
-  const int m = law.m();
-  const std::vector<Field> fields = Fields(law);
-  const bool sat = law.family == ControllerType::kSaturatedLag;
-  const bool pid = law.family == ControllerType::kPid;
-  const bool rk4 = pid && law.anti_windup != AntiWindup::kNone;
+namespace {
+
+// The names every piece of the C export shares: the symbol prefix and its upper-case form.
+struct CNames {
+  std::string id;  // prefix of every symbol
+  std::string U;   // prefix of every macro
+};
+
+bool NeedsMathH(const DiscreteLaw& law) {
   bool infinite_limit = false;
   for (double x : law.limit) infinite_limit = infinite_limit || std::isinf(x);
   for (double x : law.law_limit) infinite_limit = infinite_limit || std::isinf(x);
-  const bool math_h = sat || infinite_limit;
+  return law.family == ControllerType::kSaturatedLag || infinite_limit;
+}
 
+bool UsesRk4(const DiscreteLaw& law) {
+  return law.family == ControllerType::kPid && law.anti_windup != AntiWindup::kNone;
+}
+
+// The header's opening comment: provenance, joints, units, rate, the law, how to use it.
+std::string CHeaderComment(const DiscreteLaw& law, const CNames& n, const std::string& header_name) {
+  const std::string& id = n.id;
+  const bool sat = law.family == ControllerType::kSaturatedLag;
   std::ostringstream h;
   h << "/* " << header_name << ": the discrete-time " << FamilyTitle(law) << ",\n"
     << " * the controller pbtune's sampled simulator runs, sample for sample.\n *\n";
@@ -354,16 +363,23 @@ CExport ExportC(const DiscreteLaw& law, const std::string& id, const std::string
     << " *   " << id << "_coefficients k;\n"
     << " *   " << id << "_controller c;\n"
     << " *   " << id << "_default_coefficients(&k);\n"
-    << " *   if (" << id << "_init(&c, &k, " << CNum(law.sample_rate) << ") != " << U
+    << " *   if (" << id << "_init(&c, &k, " << CNum(law.sample_rate) << ") != " << n.U
     << "_OK) { ... }   (the loop's rate, Hz)\n"
     << " *   each period: read y (" << law.position_unit << "), " << id
     << "_step(&c, y, target, NULL, u), apply u (" << law.force_unit << ").\n"
     << " * The first step after init or " << id << "_reset starts the state from that step's error.\n */\n";
+  return h.str();
+}
+
+// The header's macros and the two structs.
+std::string CHeaderTypes(const DiscreteLaw& law, const CNames& n) {
+  const std::string &id = n.id, &U = n.U;
+  std::ostringstream h;
   h << "#ifndef " << U << "_H\n#define " << U << "_H\n\n#ifdef __cplusplus\nextern \"C\" {\n#endif\n\n";
-  h << "#define " << U << "_JOINTS " << m << "\n"
+  h << "#define " << U << "_JOINTS " << law.m() << "\n"
     << "#define " << U << "_STATES " << law.StateSize() << "\n"
     << "#define " << U << "_SAMPLE_RATE_HZ " << CNum(law.sample_rate) << "\n";
-  if (rk4) h << "#define " << U << "_RK4_SUBSTEPS " << law.rk4_substeps << "\n";
+  if (UsesRk4(law)) h << "#define " << U << "_RK4_SUBSTEPS " << law.rk4_substeps << "\n";
   h << "#define " << U << "_OK 0\n"
     << "#define " << U << "_ERROR_ARGUMENT (-1) /* a NULL pointer, or not initialised */\n"
     << "#define " << U << "_ERROR_RATE (-2)     /* init at a rate the law was not derived for */\n\n";
@@ -371,7 +387,7 @@ CExport ExportC(const DiscreteLaw& law, const std::string& id, const std::string
     << "typedef struct {\n"
     << "  double sample_rate_hz; /* Hz, the rate the coefficients were derived for */\n"
     << "  double dt;             /* s, the sample period */\n";
-  for (const Field& f : fields) {
+  for (const Field& f : Fields(law)) {
     h << "  double " << f.name << "[" << U << "_JOINTS]; /* " << f.unit << ", " << f.meaning << " */\n";
   }
   h << "} " << id << "_coefficients;\n\n";
@@ -379,12 +395,20 @@ CExport ExportC(const DiscreteLaw& law, const std::string& id, const std::string
     << "typedef struct {\n"
     << "  " << id << "_coefficients k;\n"
     << "  double x[" << U << "_STATES]; /* "
-    << (pid ? "integrals I (" + law.position_unit + " s), then filter states w (" + law.position_unit + ")"
+    << (law.family == ControllerType::kPid
+            ? "integrals I (" + law.position_unit + " s), then filter states w (" + law.position_unit + ")"
             : "lag states x (" + law.position_unit + ")")
     << " */\n"
     << "  int started;     /* 0 until the first step after init / reset */\n"
     << "  int initialised; /* set by init */\n"
     << "} " << id << "_controller;\n\n";
+  return h.str();
+}
+
+// The header's prototypes and its closing guard.
+std::string CHeaderFunctions(const DiscreteLaw& law, const CNames& n) {
+  const std::string &id = n.id, &U = n.U;
+  std::ostringstream h;
   h << "/* Fills k with the exported coefficients. */\n"
     << "void " << id << "_default_coefficients(" << id << "_coefficients *k);\n"
     << "/* Copies k into c and arms it. Returns " << U << "_ERROR_RATE unless sample_rate_hz and\n"
@@ -405,20 +429,25 @@ CExport ExportC(const DiscreteLaw& law, const std::string& id, const std::string
     << "void " << id << "_position_from_counts(const " << id << "_coefficients *k, const long counts["
     << U << "_JOINTS],\n    double y[" << U << "_JOINTS]);\n\n";
   h << "#ifdef __cplusplus\n}\n#endif\n\n#endif /* " << U << "_H */\n";
+  return h.str();
+}
 
+// The source up to the law: includes, default coefficients, init, reset, counts to positions.
+std::string CSourceSetup(const DiscreteLaw& law, const CNames& n, const std::string& header_name) {
+  const std::string &id = n.id, &U = n.U;
   std::ostringstream s;
   s << "/* " << id << ": the discrete-time " << FamilyTitle(law)
     << ".\n * Generated by pbtune " << PBTUNE_VERSION << " (pbtune export); the law and its units: "
     << header_name << ". */\n";
   s << "#include \"" << header_name << "\"\n\n";
-  if (math_h) s << "#include <math.h>\n\n";
+  if (NeedsMathH(law)) s << "#include <math.h>\n\n";
   s << "#define " << U << "_MAGIC 0x70627475 /* \"pbtu\" */\n\n";
   s << "void " << id << "_default_coefficients(" << id << "_coefficients *k) {\n"
     << "  if (!k) return;\n"
     << "  k->sample_rate_hz = " << CNum(law.sample_rate) << "; /* Hz */\n"
     << "  k->dt = " << CNum(law.dt) << "; /* s */\n";
-  for (const Field& f : fields) {
-    for (int i = 0; i < m; ++i) {
+  for (const Field& f : Fields(law)) {
+    for (int i = 0; i < law.m(); ++i) {
       s << "  k->" << f.name << "[" << i << "] = " << CNum((*f.values)[i]) << "; /* " << law.joints[i]
         << ", " << f.unit << " */\n";
     }
@@ -447,32 +476,43 @@ CExport ExportC(const DiscreteLaw& law, const std::string& id, const std::string
   s << "void " << id << "_position_from_counts(const " << id << "_coefficients *k, const long counts["
     << U << "_JOINTS],\n    double y[" << U << "_JOINTS]) {\n"
     << "  for (int i = 0; i < " << U << "_JOINTS; ++i) y[i] = (double)counts[i] * k->resolution[i];\n}\n\n";
-  if (rk4) {
-    // Controller::Derivative for the PID with anti-windup, statement for statement.
-    s << "/* xdot of the PID's state with the error held (Controller::Derivative). */\n"
-      << "static void " << id << "_derivative(const " << id
-      << "_coefficients *restrict k, const double *restrict x,\n"
-      << "    const double *restrict e, double *restrict xd) {\n"
-      << "  for (int i = 0; i < " << U << "_JOINTS; ++i) {\n"
-      << "    const double de = k->derivative_cutoff[i] * (e[i] - x[" << U << "_JOINTS + i]);\n"
-      << "    const double v = -k->G_P[i] * e[i] - k->G_D[i] * de - k->G_I[i] * x[i];\n"
-      << "    xd[" << U << "_JOINTS + i] = de;\n"
-      << "    xd[i] = e[i];\n";
-    if (law.anti_windup == AntiWindup::kClamping) {
-      s << "    /* stop integrating while saturated and integration would push deeper */\n"
-        << "    if ((v > k->law_limit[i] && -k->G_I[i] * e[i] > 0.0) ||\n"
-        << "        (v < -k->law_limit[i] && -k->G_I[i] * e[i] < 0.0)) {\n"
-        << "      xd[i] = 0.0;\n    }\n";
-    } else {
-      s << "    double vs = v < -k->law_limit[i] ? -k->law_limit[i] : v; /* std::clamp, as two selects */\n"
-        << "    vs = k->law_limit[i] < vs ? k->law_limit[i] : vs;\n"
-        << "    /* computed unconditionally and discarded when G_I = 0: no branch in the loop (with\n"
-        << "     * -fno-trapping-math a compiler vectorises it) */\n"
-        << "    const double back = (vs - v) / (k->G_I[i] * k->tracking_time[i]);\n"
-        << "    xd[i] = k->G_I[i] > 0.0 ? xd[i] - back : xd[i];\n";
-    }
-    s << "  }\n}\n\n";
+  return s.str();
+}
+
+// Controller::Derivative for the PID with anti-windup, statement for statement.
+std::string CDerivative(const DiscreteLaw& law, const CNames& n) {
+  const std::string &id = n.id, &U = n.U;
+  std::ostringstream s;
+  s << "/* xdot of the PID's state with the error held (Controller::Derivative). */\n"
+    << "static void " << id << "_derivative(const " << id
+    << "_coefficients *restrict k, const double *restrict x,\n"
+    << "    const double *restrict e, double *restrict xd) {\n"
+    << "  for (int i = 0; i < " << U << "_JOINTS; ++i) {\n"
+    << "    const double de = k->derivative_cutoff[i] * (e[i] - x[" << U << "_JOINTS + i]);\n"
+    << "    const double v = -k->G_P[i] * e[i] - k->G_D[i] * de - k->G_I[i] * x[i];\n"
+    << "    xd[" << U << "_JOINTS + i] = de;\n"
+    << "    xd[i] = e[i];\n";
+  if (law.anti_windup == AntiWindup::kClamping) {
+    s << "    /* stop integrating while saturated and integration would push deeper */\n"
+      << "    if ((v > k->law_limit[i] && -k->G_I[i] * e[i] > 0.0) ||\n"
+      << "        (v < -k->law_limit[i] && -k->G_I[i] * e[i] < 0.0)) {\n"
+      << "      xd[i] = 0.0;\n    }\n";
+  } else {
+    s << "    double vs = v < -k->law_limit[i] ? -k->law_limit[i] : v; /* std::clamp, as two selects */\n"
+      << "    vs = k->law_limit[i] < vs ? k->law_limit[i] : vs;\n"
+      << "    /* computed unconditionally and discarded when G_I = 0: no branch in the loop (with\n"
+      << "     * -fno-trapping-math a compiler vectorises it) */\n"
+      << "    const double back = (vs - v) / (k->G_I[i] * k->tracking_time[i]);\n"
+      << "    xd[i] = k->G_I[i] > 0.0 ? xd[i] - back : xd[i];\n";
   }
+  s << "  }\n}\n\n";
+  return s.str();
+}
+
+// step, up to the input: the error, the first step's state, u = clamp(u* + v).
+std::string CStepOutput(const DiscreteLaw& law, const CNames& n) {
+  const std::string &id = n.id, &U = n.U;
+  std::ostringstream s;
   s << "int " << id << "_step(" << id << "_controller *c, const double y[" << U
     << "_JOINTS], const double target[" << U << "_JOINTS],\n"
     << "    const double u_star[" << U << "_JOINTS], double u[" << U << "_JOINTS]) {\n"
@@ -483,7 +523,7 @@ CExport ExportC(const DiscreteLaw& law, const std::string& id, const std::string
     << "  double e[" << U << "_JOINTS];\n"
     << "  for (int i = 0; i < " << U << "_JOINTS; ++i) e[i] = y[i] - target[i];\n"
     << "  if (!c->started) { /* x_0 from the first error */\n";
-  if (pid) {
+  if (law.family == ControllerType::kPid) {
     s << "    for (int i = 0; i < " << U << "_JOINTS; ++i) {\n"
       << "      x[i] = 0.0;\n      x[" << U << "_JOINTS + i] = e[i];\n    }\n";
   } else {
@@ -506,6 +546,35 @@ CExport ExportC(const DiscreteLaw& law, const std::string& id, const std::string
   }
   s << "    if (u_star) v += u_star[i]; /* gravity-compensation hook */\n"
     << "    u[i] = v < -k->limit[i] ? -k->limit[i] : (k->limit[i] < v ? k->limit[i] : v);\n  }\n";
+  return s.str();
+}
+
+// The classical RK4 steps of the PID with anti-windup (Controller::Advance's loop).
+std::string CRk4Update(const CNames& n) {
+  const std::string &id = n.id, &U = n.U;
+  std::ostringstream s;
+  s << "  {\n"
+    << "    const double h = k->dt / " << U << "_RK4_SUBSTEPS;\n"
+    << "    double k1[" << U << "_STATES], k2[" << U << "_STATES], k3[" << U << "_STATES], k4["
+    << U << "_STATES], xs[" << U << "_STATES];\n"
+    << "    for (int s = 0; s < " << U << "_RK4_SUBSTEPS; ++s) {\n"
+    << "      " << id << "_derivative(k, x, e, k1);\n"
+    << "      for (int j = 0; j < " << U << "_STATES; ++j) xs[j] = x[j] + 0.5 * h * k1[j];\n"
+    << "      " << id << "_derivative(k, xs, e, k2);\n"
+    << "      for (int j = 0; j < " << U << "_STATES; ++j) xs[j] = x[j] + 0.5 * h * k2[j];\n"
+    << "      " << id << "_derivative(k, xs, e, k3);\n"
+    << "      for (int j = 0; j < " << U << "_STATES; ++j) xs[j] = x[j] + h * k3[j];\n"
+    << "      " << id << "_derivative(k, xs, e, k4);\n"
+    << "      for (int j = 0; j < " << U << "_STATES; ++j) {\n"
+    << "        x[j] += h / 6.0 * (k1[j] + 2.0 * (k2[j] + k3[j]) + k4[j]);\n      }\n"
+    << "    }\n  }\n";
+  return s.str();
+}
+
+// step, after the input: the state over the period with e held (Controller::Advance).
+std::string CStepUpdate(const DiscreteLaw& law, const CNames& n) {
+  const std::string& U = n.U;
+  std::ostringstream s;
   s << "  /* the state over the period, e held */\n";
   switch (law.family) {
     case ControllerType::kLag:
@@ -518,31 +587,31 @@ CExport ExportC(const DiscreteLaw& law, const std::string& id, const std::string
         << "    x[i] = e[i] + asinh(w) / b;\n  }\n";
       break;
     case ControllerType::kPid:
-      if (!rk4) {
+      if (!UsesRk4(law)) {
         s << "  for (int i = 0; i < " << U << "_JOINTS; ++i) {\n"
           << "    x[i] += e[i] * k->dt;\n"
           << "    x[" << U << "_JOINTS + i] = e[i] + (x[" << U << "_JOINTS + i] - e[i]) * k->decay[i];\n  }\n";
       } else {
-        s << "  {\n"
-          << "    const double h = k->dt / " << U << "_RK4_SUBSTEPS;\n"
-          << "    double k1[" << U << "_STATES], k2[" << U << "_STATES], k3[" << U << "_STATES], k4["
-          << U << "_STATES], xs[" << U << "_STATES];\n"
-          << "    for (int s = 0; s < " << U << "_RK4_SUBSTEPS; ++s) {\n"
-          << "      " << id << "_derivative(k, x, e, k1);\n"
-          << "      for (int j = 0; j < " << U << "_STATES; ++j) xs[j] = x[j] + 0.5 * h * k1[j];\n"
-          << "      " << id << "_derivative(k, xs, e, k2);\n"
-          << "      for (int j = 0; j < " << U << "_STATES; ++j) xs[j] = x[j] + 0.5 * h * k2[j];\n"
-          << "      " << id << "_derivative(k, xs, e, k3);\n"
-          << "      for (int j = 0; j < " << U << "_STATES; ++j) xs[j] = x[j] + h * k3[j];\n"
-          << "      " << id << "_derivative(k, xs, e, k4);\n"
-          << "      for (int j = 0; j < " << U << "_STATES; ++j) {\n"
-          << "        x[j] += h / 6.0 * (k1[j] + 2.0 * (k2[j] + k3[j]) + k4[j]);\n      }\n"
-          << "    }\n  }\n";
+        s << CRk4Update(n);
       }
       break;
   }
   s << "  return " << U << "_OK;\n}\n";
-  return {h.str(), s.str()};
+  return s.str();
+}
+
+}  // namespace
+
+CExport ExportC(const DiscreteLaw& law, const std::string& id, const std::string& header_name) {
+  law.Validate();
+  RequireIdentifier(id, "C name");
+  const CNames n{id, Upper(id)};
+  CExport out;
+  out.header = CHeaderComment(law, n, header_name) + CHeaderTypes(law, n) + CHeaderFunctions(law, n);
+  out.source = CSourceSetup(law, n, header_name);
+  if (UsesRk4(law)) out.source += CDerivative(law, n);
+  out.source += CStepOutput(law, n) + CStepUpdate(law, n);
+  return out;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -627,16 +696,69 @@ std::string MatlabMatrix(const std::vector<std::vector<double>>& a) {
   return s + "]";
 }
 
-std::vector<std::vector<double>> Zeros(int rows, int cols) {
-  return std::vector<std::vector<double>>(rows, std::vector<double>(cols, 0.0));
+using Matrix = std::vector<std::vector<double>>;
+
+Matrix Zeros(int rows, int cols) { return Matrix(rows, std::vector<double>(cols, 0.0)); }
+
+// x_k+1 = Ad x_k + Bd e_k, v_k = Cd x_k + Dd e_k (u = clamp(u* + v)), and what they are.
+struct StateSpace {
+  Matrix Ad, Bd, Cd, Dd;
+  std::string which;
+};
+
+StateSpace PidStateSpace(const DiscreteLaw& law) {
+  const int m = law.m();
+  StateSpace d{Zeros(2 * m, 2 * m), Zeros(2 * m, m), Zeros(m, 2 * m), Zeros(m, m), ""};
+  // Unsaturated, the RK4 map of the filter is R(z)^substeps, R(z) = 1 + z + z^2/2 + z^3/6 +
+  // z^4/24, z = -w_c dt/substeps; the integral is exact either way.
+  for (int i = 0; i < m; ++i) {
+    double a = law.decay[i];
+    if (law.anti_windup != AntiWindup::kNone) {
+      const double z = -law.derivative_cutoff[i] * law.dt / law.rk4_substeps;
+      const double r = 1.0 + z + z * z / 2.0 + z * z * z / 6.0 + z * z * z * z / 24.0;
+      a = std::pow(r, law.rk4_substeps);
+    }
+    const double wc = law.derivative_cutoff[i];
+    d.Ad[i][i] = 1.0;
+    d.Ad[m + i][m + i] = a;
+    d.Bd[i][i] = law.dt;
+    d.Bd[m + i][i] = 1.0 - a;
+    d.Cd[i][i] = -law.G_I[i];
+    d.Cd[i][m + i] = law.G_D[i] * wc;
+    d.Dd[i][i] = -(law.G_P[i] + law.G_D[i] * wc);
+  }
+  d.which = law.anti_windup == AntiWindup::kNone
+                ? "the law itself (linear)"
+                : "the law while no joint saturates (the anti-windup term is then 0; the filter's "
+                  "entry is the RK4 map)";
+  return d;
 }
 
-}  // namespace
-
-std::string ExportMatlab(const DiscreteLaw& law, const std::string& n) {
-  law.Validate();
-  RequireIdentifier(n, "MATLAB name");
+StateSpace LagStateSpace(const DiscreteLaw& law) {
   const int m = law.m();
+  StateSpace d{Zeros(m, m), Zeros(m, m), Zeros(m, m), Zeros(m, m), ""};
+  // Lag: itself. Saturated lag: its linearisation (34) at e = x - e = 0, whose decay is the
+  // same exp(-R_c K_I alpha_2 beta_2 dt).
+  for (int i = 0; i < m; ++i) {
+    double kp = law.K_P[i], ki = law.K_I[i];
+    if (law.family == ControllerType::kSaturatedLag) {
+      kp *= law.alpha_1[i] * law.beta_1[i];
+      ki *= law.alpha_2[i] * law.beta_2[i];
+    }
+    d.Ad[i][i] = law.decay[i];
+    d.Bd[i][i] = 1.0 - law.decay[i];
+    d.Cd[i][i] = -ki;
+    d.Dd[i][i] = -(kp - ki);
+  }
+  d.which = law.family == ControllerType::kLag
+                ? "the law itself (linear)"
+                : "the linearisation (34) at the equilibrium, K_P alpha_1 beta_1 and K_I alpha_2 "
+                  "beta_2 in place of K_P and K_I (the law is nonlinear: use update/output)";
+  return d;
+}
+
+// The script's comment, the struct and every parameter.
+std::string MatlabParameters(const DiscreteLaw& law, const std::string& n) {
   std::ostringstream s;
   s << "% " << n << ".m: the discrete-time " << FamilyTitle(law) << ",\n"
     << "% the controller pbtune's sampled simulator runs, for a Simulink / QUARC model.\n"
@@ -648,7 +770,7 @@ std::string ExportMatlab(const DiscreteLaw& law, const std::string& n) {
   s << n << ".family = '" << ToString(law.family) << "';\n";
   if (law.family == ControllerType::kPid) s << n << ".anti_windup = '" << ToString(law.anti_windup) << "';\n";
   s << n << ".joints = {";
-  for (int i = 0; i < m; ++i) s << (i ? ", " : "") << "'" << law.joints[i] << "'";
+  for (int i = 0; i < law.m(); ++i) s << (i ? ", " : "") << "'" << law.joints[i] << "'";
   s << "};\n";
   s << n << ".sample_rate = " << MatlabNum(law.sample_rate) << "; % Hz\n";
   s << n << ".Ts = " << MatlabNum(law.dt) << "; % s, the sample time of the discrete blocks\n";
@@ -659,65 +781,54 @@ std::string ExportMatlab(const DiscreteLaw& law, const std::string& n) {
     s << n << "." << f.name << " = " << MatlabColumn(*f.values) << "; % " << f.unit << ", " << f.meaning
       << "\n";
   }
-  // Discrete-time matrices: x_k+1 = Ad x_k + Bd e_k, v_k = Cd x_k + Dd e_k (u = clamp(u* + v)).
-  const int ns = law.StateSize();
-  auto Ad = Zeros(ns, ns), Bd = Zeros(ns, m), Cd = Zeros(m, ns), Dd = Zeros(m, m);
-  std::string which;
-  if (law.family == ControllerType::kPid) {
-    // Unsaturated, the RK4 map of the filter is R(z)^substeps, R(z) = 1 + z + z^2/2 + z^3/6 +
-    // z^4/24, z = -w_c dt/substeps; the integral is exact either way.
-    for (int i = 0; i < m; ++i) {
-      double a = law.decay[i];
-      if (law.anti_windup != AntiWindup::kNone) {
-        const double z = -law.derivative_cutoff[i] * law.dt / law.rk4_substeps;
-        const double r = 1.0 + z + z * z / 2.0 + z * z * z / 6.0 + z * z * z * z / 24.0;
-        a = std::pow(r, law.rk4_substeps);
-      }
-      const double wc = law.derivative_cutoff[i];
-      Ad[i][i] = 1.0;
-      Ad[m + i][m + i] = a;
-      Bd[i][i] = law.dt;
-      Bd[m + i][i] = 1.0 - a;
-      Cd[i][i] = -law.G_I[i];
-      Cd[i][m + i] = law.G_D[i] * wc;
-      Dd[i][i] = -(law.G_P[i] + law.G_D[i] * wc);
-    }
-    which = law.anti_windup == AntiWindup::kNone
-                ? "the law itself (linear)"
-                : "the law while no joint saturates (the anti-windup term is then 0; the filter's "
-                  "entry is the RK4 map)";
-  } else {
-    // Lag: itself. Saturated lag: its linearisation (34) at e = x - e = 0, whose decay is the
-    // same exp(-R_c K_I alpha_2 beta_2 dt).
-    for (int i = 0; i < m; ++i) {
-      double kp = law.K_P[i], ki = law.K_I[i];
-      if (law.family == ControllerType::kSaturatedLag) {
-        kp *= law.alpha_1[i] * law.beta_1[i];
-        ki *= law.alpha_2[i] * law.beta_2[i];
-      }
-      Ad[i][i] = law.decay[i];
-      Bd[i][i] = 1.0 - law.decay[i];
-      Cd[i][i] = -ki;
-      Dd[i][i] = -(kp - ki);
-    }
-    which = law.family == ControllerType::kLag
-                ? "the law itself (linear)"
-                : "the linearisation (34) at the equilibrium, K_P alpha_1 beta_1 and K_I alpha_2 "
-                  "beta_2 in place of K_P and K_I (the law is nonlinear: use update/output)";
-  }
-  s << "% Discrete-time matrices, x_k+1 = Ad x_k + Bd e_k, v_k = Cd x_k + Dd e_k, u_k = clamp(u*_k + v_k):\n"
-    << "% " << which << ".\n";
-  const std::string pu = law.position_unit, fu = law.force_unit;
-  s << n << ".Ad = " << MatlabMatrix(Ad) << "; % 1\n";
+  return s.str();
+}
+
+std::string MatlabMatrices(const DiscreteLaw& law, const std::string& n) {
   const bool pid = law.family == ControllerType::kPid;
-  s << n << ".Bd = " << MatlabMatrix(Bd) << "; % " << (pid ? "s (integral rows), 1 (filter rows)" : "1") << "\n";
-  s << n << ".Cd = " << MatlabMatrix(Cd) << "; % "
+  const StateSpace d = pid ? PidStateSpace(law) : LagStateSpace(law);
+  std::ostringstream s;
+  s << "% Discrete-time matrices, x_k+1 = Ad x_k + Bd e_k, v_k = Cd x_k + Dd e_k, u_k = clamp(u*_k + v_k):\n"
+    << "% " << d.which << ".\n";
+  const std::string pu = law.position_unit, fu = law.force_unit;
+  s << n << ".Ad = " << MatlabMatrix(d.Ad) << "; % 1\n";
+  s << n << ".Bd = " << MatlabMatrix(d.Bd) << "; % " << (pid ? "s (integral rows), 1 (filter rows)" : "1") << "\n";
+  s << n << ".Cd = " << MatlabMatrix(d.Cd) << "; % "
     << (pid ? fu + "/(" + pu + " s) (integral columns), " + fu + "/" + pu + " (filter columns)" : fu + "/" + pu)
     << "\n";
-  s << n << ".Dd = " << MatlabMatrix(Dd) << "; % " << fu << "/" << pu << "\n";
-  s << n << ".u_star = zeros(" << m << ", 1); % " << fu
+  s << n << ".Dd = " << MatlabMatrix(d.Dd) << "; % " << fu << "/" << pu << "\n";
+  s << n << ".u_star = zeros(" << law.m() << ", 1); % " << fu
     << ", gravity-compensation hook (no modelled plant needs it)\n";
-  // The exact nonlinear update as function handles (x, e, v columns).
+  return s.str();
+}
+
+// The PID's update (exact) or xdot (with anti-windup, for RK4) as a function handle.
+std::string MatlabPidUpdate(const DiscreteLaw& law, const std::string& n) {
+  std::ostringstream s;
+  const std::string M = std::to_string(law.m());
+  if (law.anti_windup == AntiWindup::kNone) {
+    s << n << ".update = @(x, e) [x(1:" << M << ") + e .* " << n << ".Ts; e + (x(" << M
+      << "+1:end) - e) .* " << n << ".decay];\n";
+    return s.str();
+  }
+  const std::string w = "x(" + M + "+1:end)";
+  const std::string v = n + ".output(x, e)";
+  if (law.anti_windup == AntiWindup::kClamping) {
+    s << n << ".xdot = @(x, e) [e .* ~((" << v << " > " << n << ".law_limit & -" << n
+      << ".G_I .* e > 0) | (" << v << " < -" << n << ".law_limit & -" << n << ".G_I .* e < 0)); "
+      << n << ".derivative_cutoff .* (e - " << w << ")];\n";
+  } else {
+    s << n << ".xdot = @(x, e) [e - (min(max(" << v << ", -" << n << ".law_limit), " << n
+      << ".law_limit) - " << v << ") ./ (" << n << ".G_I .* " << n << ".tracking_time); " << n
+      << ".derivative_cutoff .* (e - " << w << ")];  % G_I > 0\n";
+  }
+  s << "% update: rk4_substeps classical RK4 steps of Ts/rk4_substeps on xdot with e held (the C export's step).\n";
+  return s.str();
+}
+
+// The law itself as function handles (x, e, v columns).
+std::string MatlabHandles(const DiscreteLaw& law, const std::string& n) {
+  std::ostringstream s;
   s << "% The law as function handles (columns; x the state, e = y - target):\n";
   if (law.family == ControllerType::kLag) {
     s << n << ".output = @(x, e) -" << n << ".K_P .* e - " << n << ".K_I .* (x - e);\n"
@@ -728,29 +839,21 @@ std::string ExportMatlab(const DiscreteLaw& law, const std::string& n) {
       << n << ".update = @(x, e) e + asinh(sinh(" << n << ".beta_2 .* (x - e)) .* " << n << ".decay) ./ "
       << n << ".beta_2;\n";
   } else {
-    const std::string M = std::to_string(m);
+    const std::string M = std::to_string(law.m());
     s << n << ".output = @(x, e) -" << n << ".G_P .* e - " << n << ".G_D .* " << n
       << ".derivative_cutoff .* (e - x(" << M << "+1:end)) - " << n << ".G_I .* x(1:" << M << ");\n";
-    if (law.anti_windup == AntiWindup::kNone) {
-      s << n << ".update = @(x, e) [x(1:" << M << ") + e .* " << n << ".Ts; e + (x(" << M
-        << "+1:end) - e) .* " << n << ".decay];\n";
-    } else {
-      const std::string w = "x(" + M + "+1:end)";
-      const std::string v = n + ".output(x, e)";
-      if (law.anti_windup == AntiWindup::kClamping) {
-        s << n << ".xdot = @(x, e) [e .* ~((" << v << " > " << n << ".law_limit & -" << n
-          << ".G_I .* e > 0) | (" << v << " < -" << n << ".law_limit & -" << n << ".G_I .* e < 0)); "
-          << n << ".derivative_cutoff .* (e - " << w << ")];\n";
-      } else {
-        s << n << ".xdot = @(x, e) [e - (min(max(" << v << ", -" << n << ".law_limit), " << n
-          << ".law_limit) - " << v << ") ./ (" << n << ".G_I .* " << n << ".tracking_time); " << n
-          << ".derivative_cutoff .* (e - " << w << ")];  % G_I > 0\n";
-      }
-      s << "% update: rk4_substeps classical RK4 steps of Ts/rk4_substeps on xdot with e held (the C export's step).\n";
-    }
+    s << MatlabPidUpdate(law, n);
   }
   s << n << ".clamp = @(v) min(max(v, -" << n << ".limit), " << n << ".limit);\n";
   return s.str();
+}
+
+}  // namespace
+
+std::string ExportMatlab(const DiscreteLaw& law, const std::string& n) {
+  law.Validate();
+  RequireIdentifier(n, "MATLAB name");
+  return MatlabParameters(law, n) + MatlabMatrices(law, n) + MatlabHandles(law, n);
 }
 
 }  // namespace pbtune
