@@ -459,21 +459,41 @@ TEST_F(ExportCli, NeverWritesOverAFileItReads) {
   const std::string before = Read(gains);
   // The gain file itself, also through another spelling of its path; nothing else is written.
   ExpectOneLine(Pbtune("export " + gains + " --format c --format ros2-control -o " + Path("g.yaml")),
-                "refusing to write over");
+                Path("g.yaml") + ": -o (--format ros2-control) would overwrite " + gains +
+                    ", a file this command reads");
   ExpectOneLine(Pbtune("export " + gains + " --format ros2-control -o " + Path("sub/../g.yaml")),
-                "refusing to write over");
+                "would overwrite " + gains);
   EXPECT_EQ(Read(gains), before);
   EXPECT_FALSE(fs::exists(Path("g.h")));
+  EXPECT_FALSE(fs::exists(Path("g.c")));
   // The plant it reads.
   fs::copy_file(test::SourcePath("configs/plants/quanser_2dsfj.yaml"), Path("plant.yaml"));
   ExpectOneLine(Pbtune("export " + gains + " --plant " + Path("plant.yaml") +
                        " --format ros2-control -o " + Path("plant.yaml")),
-                "refusing to write over");
+                "would overwrite " + Path("plant.yaml"));
   // A simulate config's gain file (controller: ../gains/tuned_lag.yaml), through a symbolic link.
   fs::create_symlink(test::SourcePath("configs/gains/tuned_lag.yaml"), Path("link.yaml"));
   ExpectOneLine(Pbtune("export " + test::SourcePath("configs/identify/quanser_2dsfj_excitation.yaml") +
                        " --format ros2-control -o " + Path("link.yaml")),
-                "refusing to write over");
+                "tuned_lag.yaml, a file this command reads");
+}
+
+TEST_F(ExportCli, TwoOutputsNeverShareAFileAndAFolderIsNoOutput) {
+  const std::string gains = test::SourcePath("configs/gains/tuned_lag.yaml");
+  // OUT.c a link to OUT.h (an earlier export): the header and the source would be one file.
+  std::ofstream(Path("arm.h")) << "/* an earlier export */\n";
+  fs::create_symlink(Path("arm.h"), Path("arm.c"));
+  ExpectOneLine(Pbtune("export " + gains + " --format c --format matlab -o " + Path("arm")),
+                Path("arm.c") + ": -o (--format c source) and -o (--format c header) name the same file");
+  EXPECT_EQ(Read(Path("arm.h")), "/* an earlier export */\n");
+  EXPECT_FALSE(fs::exists(Path("arm.m")));  // checked before anything is written
+  // An output that is a folder.
+  fs::create_directories(Path("out.m"));
+  ExpectOneLine(Pbtune("export " + gains + " --format matlab -o " + Path("out")),
+                Path("out.m") + ": -o (--format matlab) names a folder");
+  // An output below a file (no folder can be created there).
+  ExpectOneLine(Pbtune("export " + gains + " --format matlab -o " + Path("arm.h/x")),
+                "is a file, not a folder");
 }
 
 // Per-joint values of a law as the export states them, keyed by field name.

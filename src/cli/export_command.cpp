@@ -7,6 +7,7 @@
 #include "pbtune/config.hpp"
 #include "pbtune/error.hpp"
 #include "pbtune/export.hpp"
+#include "pbtune/files.hpp"
 #include "pbtune/output.hpp"
 
 namespace pbtune::cli {
@@ -31,33 +32,50 @@ fs::path BaseOf(const fs::path& out) {
   return out;
 }
 
-// Throws when `out` is (a link to) one of the files the export read.
-void RefuseInputs(const std::string& out, const std::vector<std::string>& inputs) {
-  std::error_code ec;
-  for (const std::string& in : inputs) {
-    if (in.empty()) continue;
-    const bool same = fs::exists(out, ec) && fs::equivalent(out, in, ec);
-    if (same || fs::weakly_canonical(out, ec) == fs::weakly_canonical(in, ec)) {
-      throw InputError(out + ": refusing to write over " + in + ", a file this export reads");
+// One file the export writes: its path, the option and format that name it, and which part.
+struct ExportFile {
+  std::string format;  // c, ros2-control, matlab
+  std::string part;    // c: "header" or "source"
+  std::string path;
+};
+
+// Every file the formats write, from OUT alone (before anything is read or computed).
+std::vector<ExportFile> FilesOf(const ExportArgs& args) {
+  const fs::path out(args.output);
+  const fs::path base = BaseOf(out);
+  const bool single = args.formats.size() == 1;
+  std::vector<ExportFile> files;
+  std::set<std::string> seen;
+  for (const std::string& format : args.formats) {
+    if (!seen.insert(format).second) continue;
+    if (format == "c") {
+      files.push_back({format, "header", fs::path(base).concat(".h").string()});
+      files.push_back({format, "source", fs::path(base).concat(".c").string()});
+    } else if (format == "ros2-control") {
+      const std::string ext = out.extension().string();
+      const bool keep = single && (ext == ".yaml" || ext == ".yml");
+      files.push_back({format, "", keep ? out.string() : fs::path(base).concat(".yaml").string()});
+    } else {
+      files.push_back({format, "", fs::path(base).concat(".m").string()});
     }
   }
+  return files;
 }
 
-int RunExport(const ExportArgs& args) {
+// The law of FILE (a gain file or a simulate config) with its provenance. Every file read is
+// recorded (files.hpp), so that CheckOutputPaths can refuse to write over it.
+DiscreteLaw LoadLaw(const ExportArgs& args) {
   Plant plant;
   Controller controller;
   SimOptions options;
   ExportProvenance provenance;
   provenance.source = args.file;
-  std::vector<std::string> inputs{args.file, args.plant};
   if (IsSimulateConfig(args.file)) {
     const SimulateConfig cfg = LoadSimulateConfig(args.file);
     plant = args.plant.empty() ? cfg.plant : LoadPlantFile(args.plant);
     provenance.plant = args.plant.empty() ? cfg.plant_path : args.plant;
     controller = cfg.controller;
     options = cfg.options;
-    inputs.push_back(cfg.plant_path);
-    inputs.push_back(cfg.controller_path);
     if (!cfg.controller_path.empty()) {
       provenance.description = "controller from " + cfg.controller_path + " (SHA-256 " +
                                Sha256OfFile(cfg.controller_path) + ")";
@@ -69,7 +87,6 @@ int RunExport(const ExportArgs& args) {
     } else if (!LoadGainFilePlant(args.file, plant, provenance.plant)) {
       throw InputError(args.file + ": a gain file that names no plant needs --plant PLANT");
     }
-    inputs.push_back(provenance.plant);
     const GainFile g = LoadGainFile(args.file, plant);
     if (!(g.sample_rate > 0.0)) {
       throw InputError(args.file +
@@ -82,33 +99,37 @@ int RunExport(const ExportArgs& args) {
   }
   provenance.source_sha256 = Sha256OfFile(args.file);
   provenance.plant_sha256 = Sha256OfFile(provenance.plant);
-  const DiscreteLaw law = MakeDiscreteLaw(controller, plant, options, provenance);
+  return MakeDiscreteLaw(controller, plant, options, provenance);
+}
 
-  const fs::path out(args.output);
-  const bool single = args.formats.size() == 1;
-  const fs::path base = BaseOf(out);
-  const std::string name = args.name.empty() ? IdentifierFromStem(base.filename().string()) : args.name;
-  std::vector<std::pair<std::string, std::string>> files;
-  std::set<std::string> seen;
-  for (const std::string& format : args.formats) {
-    if (!seen.insert(format).second) continue;
-    if (format == "c") {
-      const fs::path header = fs::path(base).concat(".h"), source = fs::path(base).concat(".c");
-      const CExport c = ExportC(law, name, header.filename().string());
-      files.emplace_back(header.string(), c.header);
-      files.emplace_back(source.string(), c.source);
-    } else if (format == "ros2-control") {
-      const std::string ext = out.extension().string();
-      const fs::path path = single && (ext == ".yaml" || ext == ".yml") ? out : fs::path(base).concat(".yaml");
-      files.emplace_back(path.string(), ExportRos2Control(law, name));
+int RunExport(const ExportArgs& args) {
+  const std::vector<ExportFile> files = FilesOf(args);
+  const DiscreteLaw law = LoadLaw(args);
+  // Before anything is written: no output replaces a file read above or another output.
+  std::vector<OutputPath> outputs;
+  for (const ExportFile& f : files) {
+    outputs.push_back({"-o (--format " + f.format + (f.part.empty() ? "" : " " + f.part) + ")", f.path});
+  }
+  CheckOutputPaths(outputs);
+  const std::string name =
+      args.name.empty() ? IdentifierFromStem(BaseOf(args.output).filename().string()) : args.name;
+  std::vector<std::string> contents;
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    const ExportFile& f = files[i];
+    if (f.format == "c") {
+      const CExport c = ExportC(law, name, fs::path(files[i].path).filename().string());
+      contents.push_back(c.header);
+      contents.push_back(c.source);
+      ++i;  // the source follows its header
+    } else if (f.format == "ros2-control") {
+      contents.push_back(ExportRos2Control(law, name));
     } else {
-      files.emplace_back(fs::path(base).concat(".m").string(), ExportMatlab(law, name));
+      contents.push_back(ExportMatlab(law, name));
     }
   }
-  for (const auto& [path, content] : files) RefuseInputs(path, inputs);
-  for (const auto& [path, content] : files) {
-    WriteFileAtomic(path, content);
-    std::cout << "wrote " << path << "\n";
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    WriteFileAtomic(files[i].path, contents[i]);
+    std::cout << "wrote " << files[i].path << "\n";
   }
   return kExitOk;
 }
