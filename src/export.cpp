@@ -112,6 +112,8 @@ std::vector<Field> Fields(const DiscreteLaw& law) {
     }
     if (law.anti_windup == AntiWindup::kBackCalculation) {
       f.push_back({"tracking_time", "s", "back-calculation tracking time T_t", &law.tracking_time});
+      f.push_back({"back_gain", pu + "/" + fu, "1/(G_I T_t) (0 when G_I = 0), the back-calculation gain",
+                   &law.back_gain});
     }
   } else {
     f.push_back({"K_P", fu + "/" + pu, "K_P of (22)", &law.K_P});
@@ -151,7 +153,9 @@ std::string LawText(const DiscreteLaw& law, const std::string& p) {
         << p << "          decay = exp(-R_c K_I alpha_2 beta_2 dt)\n"
         << p << "Discretisation: exact (sinh(beta_2 (x - e)) decays as exp(-R_c K_I alpha_2 beta_2 t)\n"
         << p << "along xdot = -R_c K_I alpha_2 tanh(beta_2 (x - e)) with e held). |v| <= K_P alpha_1 +\n"
-        << p << "K_I alpha_2, the bound (32). State x (" << law.position_unit << ") starts at 0.\n";
+        << p << "K_I alpha_2, the bound (32). State x (" << law.position_unit << ") starts at 0.\n"
+        << p << "tanh, sinh and asinh are computed from expm1 and log1p, within a few ulp of libm's, as\n"
+        << p << "pbtune's simulator computes them (pbtune/control/saturated_lag_math.hpp).\n";
       break;
     case ControllerType::kPid:
       s << p << "  d_k   = w_c (e_k - w_k)                  (filtered derivative)\n"
@@ -165,7 +169,8 @@ std::string LawText(const DiscreteLaw& law, const std::string& p) {
         if (law.anti_windup == AntiWindup::kClamping) {
           s << p << "  clamping: I' = 0 while v > law_limit and -G_I e > 0, or v < -law_limit and -G_I e < 0\n";
         } else {
-          s << p << "  back-calculation: I' = e - (sat(v) - v) / (G_I T_t), sat = clamp to +-law_limit\n";
+          s << p << "  back-calculation: I' = e - (sat(v) - v) back_gain, back_gain = 1/(G_I T_t) (0 if G_I = 0),\n"
+            << p << "  sat = clamp to +-law_limit\n";
         }
         s << p << "Discretisation: RK4 (no closed form with the saturation); this is what the simulator runs.\n";
       }
@@ -175,8 +180,12 @@ std::string LawText(const DiscreteLaw& law, const std::string& p) {
       break;
   }
   s << p << "  u_k   = clamp(u*_k + v_k, -limit, limit)    (the actuator clamp the simulator applies)\n"
-    << p << "u*: gravity compensation hook. No shipped plant needs it and the simulator applies\n"
-    << p << "none (u* = 0); pass NULL / zeros until a plant with gravity provides it.\n";
+    << p << "u*: the static compensation of the paper's u = u* + v (the input that holds q* against\n"
+    << p << "gravity or springs). Exported: only the hook, u*_k added to v_k before the clamp, given\n"
+    << p << "by the caller (NULL / zeros: u* = 0). Not exported: any value of u*; pbtune's plants\n"
+    << p << "have no gravity yet and its simulator applies none (a single axis's load_force is a\n"
+    << p << "disturbance, not compensated). u* is not part of the state, and the PID's anti-windup\n"
+    << p << "tests v alone, not u* + v, against law_limit.\n";
   (void)m;
   return s.str();
 }
@@ -232,6 +241,13 @@ void DiscreteLaw::ComputeDecay() {
         break;
       }
       case ControllerType::kPid: decay[i] = std::exp(-derivative_cutoff[i] * dt); break;
+    }
+  }
+  // Controller::Derivative's back-calculation gain, the same expression.
+  back_gain.clear();
+  if (family == ControllerType::kPid && anti_windup == AntiWindup::kBackCalculation) {
+    for (int i = 0; i < mm; ++i) {
+      back_gain.push_back(G_I[i] > 0.0 ? 1.0 / (G_I[i] * tracking_time[i]) : 0.0);
     }
   }
 }
@@ -357,7 +373,9 @@ std::string CHeaderComment(const DiscreteLaw& law, const CNames& n, const std::s
   h << LawText(law, " * ") << " *\n";
   h << " * C99, no dependencies, no allocation, no global state: everything lives in the\n"
     << " * " << id << "_controller the caller owns. "
-    << (sat ? "<math.h>: tanh, sinh and asinh (the law and its exact\n * update); link with -lm.\n"
+    << (sat ? "<math.h>: expm1, log1p and sqrt (tanh, sinh and asinh of the law\n"
+                  " * and its exact update, as pbtune's simulator computes them); exp and log only past\n"
+                  " * |arguments| of 22 and 1e150. Link with -lm.\n"
             : "No libm call (the exponentials are coefficients).\n");
   h << " *\n * Use:\n"
     << " *   " << id << "_coefficients k;\n"
@@ -479,34 +497,103 @@ std::string CSourceSetup(const DiscreteLaw& law, const CNames& n, const std::str
   return s.str();
 }
 
-// Controller::Derivative for the PID with anti-windup, statement for statement.
-std::string CDerivative(const DiscreteLaw& law, const CNames& n) {
-  const std::string &id = n.id, &U = n.U;
+// Controller::Derivative of the PID with anti-windup for joint i at state xin, statement for
+// statement, as C statements setting kI (the integral's rate) and kw (the filter's); pe[i] is
+// -G_P e, the same in every stage of a sample.
+std::string CJointDerivative(const DiscreteLaw& law, const CNames& n) {
+  const std::string& U = n.U;
   std::ostringstream s;
-  s << "/* xdot of the PID's state with the error held (Controller::Derivative). */\n"
-    << "static void " << id << "_derivative(const " << id
-    << "_coefficients *restrict k, const double *restrict x,\n"
-    << "    const double *restrict e, double *restrict xd) {\n"
-    << "  for (int i = 0; i < " << U << "_JOINTS; ++i) {\n"
-    << "    const double de = k->derivative_cutoff[i] * (e[i] - x[" << U << "_JOINTS + i]);\n"
-    << "    const double v = -k->G_P[i] * e[i] - k->G_D[i] * de - k->G_I[i] * x[i];\n"
-    << "    xd[" << U << "_JOINTS + i] = de;\n"
-    << "    xd[i] = e[i];\n";
+  s << "    const double de = k->derivative_cutoff[i] * (e[i] - xin[" << U << "_JOINTS + i]);\n"
+    << "    const double v = pe[i] - k->G_D[i] * de - k->G_I[i] * xin[i];\n"
+    << "    const double kw = de;\n";
   if (law.anti_windup == AntiWindup::kClamping) {
     s << "    /* stop integrating while saturated and integration would push deeper */\n"
-      << "    if ((v > k->law_limit[i] && -k->G_I[i] * e[i] > 0.0) ||\n"
-      << "        (v < -k->law_limit[i] && -k->G_I[i] * e[i] < 0.0)) {\n"
-      << "      xd[i] = 0.0;\n    }\n";
+      << "    const double kI = (v > k->law_limit[i] && -k->G_I[i] * e[i] > 0.0) ||\n"
+      << "                      (v < -k->law_limit[i] && -k->G_I[i] * e[i] < 0.0) ? 0.0 : e[i];\n";
   } else {
     s << "    double vs = v < -k->law_limit[i] ? -k->law_limit[i] : v; /* std::clamp, as two selects */\n"
       << "    vs = k->law_limit[i] < vs ? k->law_limit[i] : vs;\n"
-      << "    /* computed unconditionally and discarded when G_I = 0: no branch in the loop (with\n"
-      << "     * -fno-trapping-math a compiler vectorises it) */\n"
-      << "    const double back = (vs - v) / (k->G_I[i] * k->tracking_time[i]);\n"
-      << "    xd[i] = k->G_I[i] > 0.0 ? xd[i] - back : xd[i];\n";
+      << "    /* back_gain = 1/(G_I T_t), 0 when G_I = 0: no branch and no division, so the loop\n"
+      << "     * vectorises */\n"
+      << "    const double kI = e[i] - (vs - v) * k->back_gain[i];\n";
   }
-  s << "  }\n}\n\n";
   return s.str();
+}
+
+// The RK4 stages of Controller::Advance for the PID with anti-windup: `stage` evaluates the
+// derivative at xin and forms the next stage's state x0 + c kd in the same loop; `last` forms
+// the fourth stage's derivative and the step x0 += h/6 (k1 + 2 (k2 + k3) + k4).
+std::string CRk4Stages(const DiscreteLaw& law, const CNames& n) {
+  const std::string &id = n.id, &U = n.U;
+  const std::string params = "(const " + id + "_coefficients *restrict k, const double *restrict pe,\n"
+                             "    const double *restrict e, const double *restrict xin";
+  std::ostringstream s;
+  s << "/* One RK4 stage of the PID's state with the error held (Controller::Advance and\n"
+    << " * Controller::Derivative): kd = xdot(xin), xn = x0 + c kd. */\n"
+    << "static void " << id << "_stage" << params
+    << ", const double *restrict x0,\n    double c, double *restrict kd, double *restrict xn) {\n"
+    << "  for (int i = 0; i < " << U << "_JOINTS; ++i) {\n"
+    << CJointDerivative(law, n)
+    << "    kd[i] = kI;\n    kd[" << U << "_JOINTS + i] = kw;\n"
+    << "    xn[i] = x0[i] + c * kI;\n    xn[" << U << "_JOINTS + i] = x0[" << U << "_JOINTS + i] + c * kw;\n"
+    << "  }\n}\n\n";
+  s << "/* The last stage: k4 = xdot(xin) and x += c6 (k1 + 2 (k2 + k3) + k4), c6 = h / 6. */\n"
+    << "static void " << id << "_last" << params
+    << ", double c6,\n    const double *restrict k1, const double *restrict k2, const double *restrict k3,\n"
+    << "    double *restrict x) {\n"
+    << "  for (int i = 0; i < " << U << "_JOINTS; ++i) {\n"
+    << CJointDerivative(law, n)
+    << "    x[i] += c6 * (k1[i] + 2.0 * (k2[i] + k3[i]) + kI);\n"
+    << "    x[" << U << "_JOINTS + i] += c6 * (k1[" << U << "_JOINTS + i] + 2.0 * (k2[" << U
+    << "_JOINTS + i] + k3[" << U << "_JOINTS + i]) + kw);\n"
+    << "  }\n}\n\n";
+  return s.str();
+}
+
+// The saturated law's step computes tanh(b1 e), sinh and tanh of s = b2 (x - e) and
+// asinh(sinh(s) decay) as satlag::Tanh, SinhTanh and Asinh do (saturated_lag_math.hpp), operation for
+// operation, but in loops over the joints: the libm calls of one loop are independent, so a
+// processor overlaps them. First the two expm1 of every joint.
+std::string CSatLagPrelude(const CNames& n) {
+  const std::string& U = n.U;
+  std::ostringstream s;
+  s << "  /* tanh(b1 e), sinh(s), tanh(s) and asinh(sinh(s) decay), s = b2 (x - e), from expm1 and\n"
+    << "   * log1p as pbtune's simulator computes them (pbtune/control/saturated_lag_math.hpp),\n"
+    << "   * each libm call in its own loop over the joints so that the calls overlap */\n"
+    << "  double a1[" << U << "_JOINTS], s2[" << U << "_JOINTS], t1[" << U << "_JOINTS], t2[" << U
+    << "_JOINTS], w[" << U << "_JOINTS], arg[" << U << "_JOINTS];\n"
+    << "  for (int i = 0; i < " << U << "_JOINTS; ++i) {\n"
+    << "    a1[i] = k->beta_1[i] * e[i];\n"
+    << "    s2[i] = k->beta_2[i] * (x[i] - e[i]);\n  }\n"
+    << "  for (int i = 0; i < " << U << "_JOINTS; ++i) {\n"
+    << "    const double as = fabs(s2[i]);\n"
+    << "    t2[i] = expm1(as < 22.0 ? as : 0.0);\n  }\n"
+    << "  for (int i = 0; i < " << U << "_JOINTS; ++i) {\n"
+    << "    const double aa = fabs(a1[i]);\n"
+    << "    t1[i] = expm1(2.0 * (aa < 22.0 ? aa : 0.0));\n  }\n";
+  return s.str();
+}
+
+// The body of the output loop: v from the expm1 values; w = sinh(s) decay and the argument of
+// log1p for the update.
+std::string CSatLagOutput() {
+  return "    const double aa = fabs(a1[i]), as = fabs(s2[i]);\n"
+         "    const double th1 = aa < 22.0 ? t1[i] / (t1[i] + 2.0) : (aa >= 22.0 ? 1.0 : aa);\n"
+         "    const double t = t2[i], p = t + 1.0, q = t * (t + 2.0);\n"
+         "    const double d = 1.0 / (p * (q + 2.0));\n"
+         "    double sh = 0.5 * (t + t * (q + 2.0) * d), th = q * p * d;\n"
+         "    if (!(as < 22.0)) {\n"
+         "      const double h = exp(0.5 * as);\n"
+         "      sh = 0.5 * h * h;\n"
+         "      th = as >= 22.0 ? 1.0 : as;\n"
+         "    }\n"
+         "    double v = -k->K_P[i] * k->alpha_1[i] * copysign(th1, a1[i]) -\n"
+         "               k->K_I[i] * k->alpha_2[i] * copysign(th, s2[i]);\n"
+         "    w[i] = copysign(sh, s2[i]) * k->decay[i];\n"
+         "    {\n"
+         "      const double aw = fabs(w[i]);\n"
+         "      arg[i] = aw < 1e150 ? aw + aw * aw / (1.0 + sqrt(1.0 + aw * aw)) : 0.0;\n"
+         "    }\n";
 }
 
 // step, up to the input: the error, the first step's state, u = clamp(u* + v).
@@ -530,15 +617,13 @@ std::string CStepOutput(const DiscreteLaw& law, const CNames& n) {
     s << "    for (int i = 0; i < " << U << "_STATES; ++i) x[i] = 0.0;\n";
   }
   s << "    c->started = 1;\n  }\n";
+  if (law.family == ControllerType::kSaturatedLag) s << CSatLagPrelude(n);
   s << "  for (int i = 0; i < " << U << "_JOINTS; ++i) {\n";
   switch (law.family) {
     case ControllerType::kLag:
       s << "    double v = -k->K_P[i] * e[i] - k->K_I[i] * (x[i] - e[i]);\n";
       break;
-    case ControllerType::kSaturatedLag:
-      s << "    double v = -k->K_P[i] * k->alpha_1[i] * tanh(k->beta_1[i] * e[i]) -\n"
-        << "               k->K_I[i] * k->alpha_2[i] * tanh(k->beta_2[i] * (x[i] - e[i]));\n";
-      break;
+    case ControllerType::kSaturatedLag: s << CSatLagOutput(); break;
     case ControllerType::kPid:
       s << "    const double de = k->derivative_cutoff[i] * (e[i] - x[" << U << "_JOINTS + i]);\n"
         << "    double v = -k->G_P[i] * e[i] - k->G_D[i] * de - k->G_I[i] * x[i];\n";
@@ -549,25 +634,26 @@ std::string CStepOutput(const DiscreteLaw& law, const CNames& n) {
   return s.str();
 }
 
-// The classical RK4 steps of the PID with anti-windup (Controller::Advance's loop).
+// The classical RK4 steps of the PID with anti-windup (Controller::Advance's loop), on a local
+// copy of the state (so that the compiler knows it aliases no coefficient).
 std::string CRk4Update(const CNames& n) {
   const std::string &id = n.id, &U = n.U;
+  const std::string S = U + "_STATES";
   std::ostringstream s;
   s << "  {\n"
     << "    const double h = k->dt / " << U << "_RK4_SUBSTEPS;\n"
-    << "    double k1[" << U << "_STATES], k2[" << U << "_STATES], k3[" << U << "_STATES], k4["
-    << U << "_STATES], xs[" << U << "_STATES];\n"
+    << "    double pe[" << U << "_JOINTS], xl[" << S << "], k1[" << S << "], k2[" << S << "], k3[" << S
+    << "], xa[" << S << "], xb[" << S << "];\n"
+    << "    for (int i = 0; i < " << U << "_JOINTS; ++i) pe[i] = -k->G_P[i] * e[i];\n"
+    << "    for (int j = 0; j < " << S << "; ++j) xl[j] = x[j];\n"
     << "    for (int s = 0; s < " << U << "_RK4_SUBSTEPS; ++s) {\n"
-    << "      " << id << "_derivative(k, x, e, k1);\n"
-    << "      for (int j = 0; j < " << U << "_STATES; ++j) xs[j] = x[j] + 0.5 * h * k1[j];\n"
-    << "      " << id << "_derivative(k, xs, e, k2);\n"
-    << "      for (int j = 0; j < " << U << "_STATES; ++j) xs[j] = x[j] + 0.5 * h * k2[j];\n"
-    << "      " << id << "_derivative(k, xs, e, k3);\n"
-    << "      for (int j = 0; j < " << U << "_STATES; ++j) xs[j] = x[j] + h * k3[j];\n"
-    << "      " << id << "_derivative(k, xs, e, k4);\n"
-    << "      for (int j = 0; j < " << U << "_STATES; ++j) {\n"
-    << "        x[j] += h / 6.0 * (k1[j] + 2.0 * (k2[j] + k3[j]) + k4[j]);\n      }\n"
-    << "    }\n  }\n";
+    << "      " << id << "_stage(k, pe, e, xl, xl, 0.5 * h, k1, xa);\n"
+    << "      " << id << "_stage(k, pe, e, xa, xl, 0.5 * h, k2, xb);\n"
+    << "      " << id << "_stage(k, pe, e, xb, xl, h, k3, xa);\n"
+    << "      " << id << "_last(k, pe, e, xa, h / 6.0, k1, k2, k3, xl);\n"
+    << "    }\n"
+    << "    for (int j = 0; j < " << S << "; ++j) x[j] = xl[j];\n"
+    << "  }\n";
   return s.str();
 }
 
@@ -581,10 +667,11 @@ std::string CStepUpdate(const DiscreteLaw& law, const CNames& n) {
       s << "  for (int i = 0; i < " << U << "_JOINTS; ++i) x[i] = e[i] + (x[i] - e[i]) * k->decay[i];\n";
       break;
     case ControllerType::kSaturatedLag:
-      s << "  for (int i = 0; i < " << U << "_JOINTS; ++i) {\n"
-        << "    const double b = k->beta_2[i];\n"
-        << "    const double w = sinh(b * (x[i] - e[i])) * k->decay[i];\n"
-        << "    x[i] = e[i] + asinh(w) / b;\n  }\n";
+      s << "  for (int i = 0; i < " << U << "_JOINTS; ++i) arg[i] = log1p(arg[i]);\n"
+        << "  for (int i = 0; i < " << U << "_JOINTS; ++i) {\n"
+        << "    const double aw = fabs(w[i]);\n"
+        << "    const double r = aw < 1e150 ? arg[i] : log(aw) + 0.69314718055994530942; /* asinh |w| */\n"
+        << "    x[i] = e[i] + copysign(r, w[i]) / k->beta_2[i];\n  }\n";
       break;
     case ControllerType::kPid:
       if (!UsesRk4(law)) {
@@ -609,7 +696,7 @@ CExport ExportC(const DiscreteLaw& law, const std::string& id, const std::string
   CExport out;
   out.header = CHeaderComment(law, n, header_name) + CHeaderTypes(law, n) + CHeaderFunctions(law, n);
   out.source = CSourceSetup(law, n, header_name);
-  if (UsesRk4(law)) out.source += CDerivative(law, n);
+  if (UsesRk4(law)) out.source += CRk4Stages(law, n);
   out.source += CStepOutput(law, n) + CStepUpdate(law, n);
   return out;
 }
@@ -819,8 +906,8 @@ std::string MatlabPidUpdate(const DiscreteLaw& law, const std::string& n) {
       << n << ".derivative_cutoff .* (e - " << w << ")];\n";
   } else {
     s << n << ".xdot = @(x, e) [e - (min(max(" << v << ", -" << n << ".law_limit), " << n
-      << ".law_limit) - " << v << ") ./ (" << n << ".G_I .* " << n << ".tracking_time); " << n
-      << ".derivative_cutoff .* (e - " << w << ")];  % G_I > 0\n";
+      << ".law_limit) - " << v << ") .* " << n << ".back_gain; " << n
+      << ".derivative_cutoff .* (e - " << w << ")];\n";
   }
   s << "% update: rk4_substeps classical RK4 steps of Ts/rk4_substeps on xdot with e held (the C export's step).\n";
   return s.str();

@@ -17,9 +17,14 @@
 // The exponentials are computed here, once, with the expressions Advance uses, so an export
 // and the simulator agree to the last bit on the same platform's libm.
 //
-// u* (gravity compensation, the paper's u = u* + ...) is a hook: no plant family has a
-// potential that needs it today, so pbtune computes none and the exported step takes it as an
-// optional input (NULL / zeros).
+// u* (the static compensation of the paper's u = u* + v: the input that holds q* against
+// gravity or springs). What is exported: only a hook. The C step takes u*_k from its caller
+// (NULL: none) and adds it to v_k before the actuator clamp; the MATLAB struct has
+// u_star = zeros(m, 1); the ros2 file has no u*. What is not exported: any value of u*. pbtune's
+// plants have no gravity yet (a single axis's load_force is simulated as an uncompensated
+// disturbance), its simulator applies u* = 0, and MakeDiscreteLaw computes none. u* is not in
+// the controller state, and the PID's anti-windup tests v alone (not u* + v) against law_limit;
+// a plant with gravity needs both (u*(q*) computed here, and the anti-windup on u* + v).
 //
 // Units: SI; positions in the plant's unit (rad or m), efforts N m (N), gains as in the gain
 // file (controller.hpp), times s, rates Hz.
@@ -61,6 +66,9 @@ struct DiscreteLaw {
   // derivative_cutoff [rad/s], tracking_time [s], law_limit [force] (the saturation its
   // anti-windup knows about).
   std::vector<double> G_P, G_D, G_I, derivative_cutoff, tracking_time, law_limit;
+  // PID with back-calculation: 1/(G_I T_t) per joint, 0 where G_I = 0 [position/force], the
+  // factor Controller::Derivative multiplies sat(v) - v by.
+  std::vector<double> back_gain;
   // Per-period factor of the exact update: lag exp(-R_c K_I dt); saturated lag
   // exp(-R_c K_I a2 b2 dt); PID without anti-windup exp(-w_c dt) (unused with anti-windup).
   std::vector<double> decay;
@@ -70,7 +78,8 @@ struct DiscreteLaw {
 
   int m() const { return static_cast<int>(joints.size()); }
   int StateSize() const { return family == ControllerType::kPid ? 2 * m() : m(); }
-  // Recomputes `decay` from the gains and dt, with Controller::Advance's expressions.
+  // Recomputes `decay` (and `back_gain`) from the gains and dt, with the expressions of
+  // Controller::Advance (and Controller::Derivative).
   void ComputeDecay();
   // Throws InvalidParameter: sizes, a positive finite rate and period, positive limits.
   void Validate() const;
