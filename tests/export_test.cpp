@@ -16,6 +16,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <random>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -624,16 +625,46 @@ TEST_F(ExportCli, MatlabScriptParsesBackAndItsMatricesAreTheSimulatorsLaw) {
     EXPECT_EQ(vars.at("Ts").rows[0][0], 1e-3);
     EXPECT_EQ(vars.at("family").text, "'" + std::string(ToString(c.type)) + "'");
     EXPECT_EQ(vars.at("joints").text, "{'motor1', 'motor2'}");
-    for (const char* handle : {"output", "clamp"}) {
+    const bool pid = c.type == ControllerType::kPid, rk4 = pid && c.anti_windup != AntiWindup::kNone;
+    // Every assignment of the script is one of these, and each is checked below.
+    std::set<std::string> checked_fields = {"family", "joints", "sample_rate", "Ts", "Ad", "Bd", "Cd",
+                                            "Dd", "u_star", "output", "clamp"};
+    for (const char* handle : {"output", "clamp", rk4 ? "xdot" : "update"}) {
       ASSERT_TRUE(vars.count(handle)) << stem << " " << handle;
       EXPECT_EQ(vars.at(handle).text.rfind("@(", 0), 0u) << vars.at(handle).text;
+      checked_fields.insert(handle);
     }
-    for (const auto& [name, values] : Expected(c, d.plant)) {
+    EXPECT_EQ(vars.at("u_star").text, "zeros(2, 1)");
+    if (pid) {
+      EXPECT_EQ(vars.at("anti_windup").text, "'" + std::string(ToString(c.anti_windup)) + "'");
+      checked_fields.insert("anti_windup");
+    }
+    if (rk4) {
+      EXPECT_EQ(vars.at("rk4_substeps").rows[0][0], Controller::kAdvanceSubsteps);
+      checked_fields.insert("rk4_substeps");
+    }
+    // The gain file's values, and the coefficients derived from them (Controller::Advance's
+    // and Derivative's expressions).
+    std::map<std::string, std::vector<double>> expected = Expected(c, d.plant);
+    for (int i = 0; i < 2; ++i) {
+      if (c.type == ControllerType::kLag) {
+        expected["decay"].push_back(std::exp(-c.lag.R_c[i] * c.lag.K_I[i] * 1e-3));
+      } else if (c.type == ControllerType::kSaturatedLag) {
+        expected["decay"].push_back(std::exp(-c.lag.R_c[i] * c.lag.K_I[i] * c.alpha_2[i] * c.beta_2[i] * 1e-3));
+      } else if (!rk4) {
+        expected["decay"].push_back(std::exp(-c.derivative_cutoff[i] * 1e-3));
+      } else if (c.anti_windup == AntiWindup::kBackCalculation) {
+        expected["back_gain"].push_back(1.0 / (c.G_I[i] * c.tracking_time[i]));
+      }
+    }
+    for (const auto& [name, values] : expected) {
       ASSERT_TRUE(vars.count(name)) << stem << " " << name;
       const auto& rows = vars.at(name).rows;
       ASSERT_EQ(rows.size(), 2u) << stem << " " << name;  // a column
       for (int i = 0; i < 2; ++i) EXPECT_EQ(rows[i][0], values[i]) << stem << " " << name;
+      checked_fields.insert(name);
     }
+    for (const auto& [name, value] : vars) EXPECT_TRUE(checked_fields.count(name)) << stem << ": " << name;
     // The matrices, against the simulator: for a linear law (lag, PID without anti-windup),
     // v_k = Cd x_k + Dd e_k and x_k+1 = Ad x_k + Bd e_k along a simulated step, wherever the
     // clamp is not active.
@@ -646,6 +677,33 @@ TEST_F(ExportCli, MatlabScriptParsesBackAndItsMatricesAreTheSimulatorsLaw) {
     ASSERT_EQ(static_cast<int>(Bd.size()), ns);
     ASSERT_EQ(static_cast<int>(Cd.size()), m);
     ASSERT_EQ(static_cast<int>(Dd.size()), m);
+    // At small errors and states (no joint saturates), against the law itself: exact for the
+    // linear laws and the anti-windup PID (whose anti-windup term is then 0), to second order in
+    // beta (x - e) and beta e for the saturated lag's linearisation (34).
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> tiny(-1e-6, 1e-6);
+    for (int trial = 0; trial < 20; ++trial) {
+      std::vector<double> x(ns), x1(ns);
+      double e[2], v[2];
+      for (double& xi : x) xi = tiny(rng);
+      for (double& ei : e) ei = tiny(rng);
+      c.Output(x.data(), e, v);
+      x1 = x;
+      c.Advance(x1.data(), e, 1e-3);
+      const double tol = c.type == ControllerType::kSaturatedLag ? 1e-9 : 1e-12;
+      for (int i = 0; i < m; ++i) {
+        double lin = 0.0, scale = 0.0;
+        for (int j = 0; j < ns; ++j) lin += Cd[i][j] * x[j], scale += std::abs(Cd[i][j] * x[j]);
+        for (int j = 0; j < m; ++j) lin += Dd[i][j] * e[j], scale += std::abs(Dd[i][j] * e[j]);
+        EXPECT_NEAR(lin, v[i], tol * scale) << stem << " output " << i;
+      }
+      for (int r2 = 0; r2 < ns; ++r2) {
+        double lin = 0.0, scale = 0.0;
+        for (int j = 0; j < ns; ++j) lin += Ad[r2][j] * x[j], scale += std::abs(Ad[r2][j] * x[j]);
+        for (int j = 0; j < m; ++j) lin += Bd[r2][j] * e[j], scale += std::abs(Bd[r2][j] * e[j]);
+        EXPECT_NEAR(lin, x1[r2], tol * scale) << stem << " state " << r2;
+      }
+    }
     const bool linear = c.type == ControllerType::kLag ||
                         (c.type == ControllerType::kPid && c.anti_windup == AntiWindup::kNone);
     if (!linear) continue;
