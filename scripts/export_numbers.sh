@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Regenerates every number docs/export.md prints: the example export of the tuned lag, the
 # agreement of the exported C with the simulator over every shipped design, and the benchmark
-# of the exported 6-joint step. Usage: bash scripts/export_numbers.sh (after scripts/build.sh).
+# of the exported 6-joint step. Usage: bash scripts/export_numbers.sh (after scripts/build.sh);
+# BEFORE=OTHER_BUILD_DIR bash scripts/export_numbers.sh also benchmarks another build.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cmake --build build -j2 --target pbtune_cli export_test pbtune_bench >/dev/null
@@ -16,6 +17,17 @@ echo "--- exported C against the simulator (tests/export_test.cpp)"
 echo "--- the exported step, synthetic 6-joint coefficients (bench/export_bench.cpp)"
 ./build/pbtune_bench --benchmark_filter='Step_' --benchmark_repetitions=5 \
   --benchmark_report_aggregates_only=true 2>/dev/null | grep -E 'median|Benchmark'
+# BEFORE=/path/to/another/build: that build's benchmark, interleaved with this one's twice, so
+# that both see the same load.
+if [ -n "${BEFORE:-}" ]; then
+  for round in 1 2; do
+    for b in "$BEFORE" build; do
+      echo "--- round $round: $b/pbtune_bench"
+      "$b"/pbtune_bench --benchmark_filter='Step_synth6_(satlag|pid_backcalc)' --benchmark_repetitions=5 \
+        --benchmark_report_aggregates_only=true 2>/dev/null | grep -E 'median'
+    done
+  done
+fi
 echo "--- instructions per call of the exported step (callgrind; independent of the machine's load)"
 if command -v valgrind >/dev/null; then
   synth=build/export_synth
