@@ -39,7 +39,6 @@ target_compile_options(pbtune_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshad
 add_library(pbtune
   src/plant.cpp
   src/controller.cpp
-  src/control/saturated_lag_math.cpp
   src/simulator.cpp
   src/metrics.cpp
   src/yaml_reader.cpp

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <sstream>
 
-#include "pbtune/control/saturated_lag_math.hpp"
 #include "pbtune/error.hpp"
 #include "format_internal.hpp"
 
@@ -138,9 +137,8 @@ void Controller::Output(const double* xc, const double* e, double* u) const {
       return;
     case ControllerType::kSaturatedLag:
       for (int i = 0; i < mm; ++i) {
-        double sh, th;
-        satlag::SinhTanh(beta_2[i] * (xc[i] - e[i]), &sh, &th);
-        u[i] = -lag.K_P[i] * alpha_1[i] * satlag::Tanh(beta_1[i] * e[i]) - lag.K_I[i] * alpha_2[i] * th;
+        u[i] = -lag.K_P[i] * alpha_1[i] * std::tanh(beta_1[i] * e[i]) -
+               lag.K_I[i] * alpha_2[i] * std::tanh(beta_2[i] * (xc[i] - e[i]));
       }
       return;
     case ControllerType::kPid:
@@ -160,9 +158,8 @@ void Controller::Derivative(const double* xc, const double* e, double* xc_dot) c
       return;
     case ControllerType::kSaturatedLag:
       for (int i = 0; i < mm; ++i) {
-        double sh, th;
-        satlag::SinhTanh(beta_2[i] * (xc[i] - e[i]), &sh, &th);
-        xc_dot[i] = -lag.R_c[i] * lag.K_I[i] * alpha_2[i] * th;
+        xc_dot[i] =
+            -lag.R_c[i] * lag.K_I[i] * alpha_2[i] * std::tanh(beta_2[i] * (xc[i] - e[i]));
       }
       return;
     case ControllerType::kPid:
@@ -178,11 +175,8 @@ void Controller::Derivative(const double* xc, const double* e, double* xc_dot) c
           if ((u > limit[i] && -G_I[i] * e[i] > 0.0) || (u < -limit[i] && -G_I[i] * e[i] < 0.0)) {
             xc_dot[i] = 0.0;
           }
-        } else {
-          // (sat(u) - u) / (G_I T_t) as a product with its reciprocal, 0 when G_I = 0 (no
-          // integral action to unwind): the exported C's back_gain, so that both agree to the bit.
-          const double back_gain = G_I[i] > 0.0 ? 1.0 / (G_I[i] * tracking_time[i]) : 0.0;
-          xc_dot[i] = e[i] - (us - u) * back_gain;
+        } else if (G_I[i] > 0.0) {
+          xc_dot[i] -= (us - u) / (G_I[i] * tracking_time[i]);
         }
       }
       return;
@@ -200,10 +194,9 @@ void Controller::Advance(double* xc, const double* e, double dt, int substeps) c
     case ControllerType::kSaturatedLag:
       for (int i = 0; i < mm; ++i) {
         const double b = beta_2[i];
-        double sh, th;
-        satlag::SinhTanh(b * (xc[i] - e[i]), &sh, &th);
-        const double w = sh * std::exp(-lag.R_c[i] * lag.K_I[i] * alpha_2[i] * b * dt);
-        xc[i] = e[i] + satlag::Asinh(w) / b;
+        const double w = std::sinh(b * (xc[i] - e[i])) *
+                         std::exp(-lag.R_c[i] * lag.K_I[i] * alpha_2[i] * b * dt);
+        xc[i] = e[i] + std::asinh(w) / b;
       }
       return;
     case ControllerType::kPid:
@@ -262,11 +255,9 @@ void SampledController::Output(const double* xc, const double* e, double* u) {
   }
   for (int i = 0; i < c_.m(); ++i) {
     if (!cached_[i] || e[i] != e_seen_[i] || std::signbit(e[i]) != std::signbit(e_seen_[i])) {
-      cached_[i] = true, e_seen_[i] = e[i], tanh_e_[i] = satlag::Tanh(c_.beta_1[i] * e[i]);
+      cached_[i] = true, e_seen_[i] = e[i], tanh_e_[i] = std::tanh(c_.beta_1[i] * e[i]);
     }
-    double sh, th;
-    satlag::SinhTanh(c_.beta_2[i] * (xc[i] - e[i]), &sh, &th);
-    u[i] = gain_[i] * tanh_e_[i] - gain_i_[i] * th;
+    u[i] = gain_[i] * tanh_e_[i] - gain_i_[i] * std::tanh(c_.beta_2[i] * (xc[i] - e[i]));
   }
 }
 
@@ -283,9 +274,7 @@ void SampledController::Advance(double* xc, const double* e) const {
     case ControllerType::kSaturatedLag:
       for (int i = 0; i < mm; ++i) {
         const double b = c_.beta_2[i];
-        double sh, th;
-        satlag::SinhTanh(b * (xc[i] - e[i]), &sh, &th);
-        xc[i] = e[i] + satlag::Asinh(sh * decay_[i]) / b;
+        xc[i] = e[i] + std::asinh(std::sinh(b * (xc[i] - e[i])) * decay_[i]) / b;
       }
       return;
     case ControllerType::kPid:

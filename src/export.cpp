@@ -112,8 +112,8 @@ std::vector<Field> Fields(const DiscreteLaw& law) {
     }
     if (law.anti_windup == AntiWindup::kBackCalculation) {
       f.push_back({"tracking_time", "s", "back-calculation tracking time T_t", &law.tracking_time});
-      f.push_back({"back_gain", pu + "/" + fu, "1/(G_I T_t) (0 when G_I = 0), the back-calculation gain",
-                   &law.back_gain});
+      f.push_back({"back_divisor", fu + "/" + pu, "G_I T_t (+inf when G_I = 0), the back-calculation divisor",
+                   &law.back_divisor});
     }
   } else {
     f.push_back({"K_P", fu + "/" + pu, "K_P of (22)", &law.K_P});
@@ -153,9 +153,7 @@ std::string LawText(const DiscreteLaw& law, const std::string& p) {
         << p << "          decay = exp(-R_c K_I alpha_2 beta_2 dt)\n"
         << p << "Discretisation: exact (sinh(beta_2 (x - e)) decays as exp(-R_c K_I alpha_2 beta_2 t)\n"
         << p << "along xdot = -R_c K_I alpha_2 tanh(beta_2 (x - e)) with e held). |v| <= K_P alpha_1 +\n"
-        << p << "K_I alpha_2, the bound (32). State x (" << law.position_unit << ") starts at 0.\n"
-        << p << "tanh, sinh and asinh are computed from expm1 and log1p, within a few ulp of libm's, as\n"
-        << p << "pbtune's simulator computes them (pbtune/control/saturated_lag_math.hpp).\n";
+        << p << "K_I alpha_2, the bound (32). State x (" << law.position_unit << ") starts at 0.\n";
       break;
     case ControllerType::kPid:
       s << p << "  d_k   = w_c (e_k - w_k)                  (filtered derivative)\n"
@@ -169,8 +167,8 @@ std::string LawText(const DiscreteLaw& law, const std::string& p) {
         if (law.anti_windup == AntiWindup::kClamping) {
           s << p << "  clamping: I' = 0 while v > law_limit and -G_I e > 0, or v < -law_limit and -G_I e < 0\n";
         } else {
-          s << p << "  back-calculation: I' = e - (sat(v) - v) back_gain, back_gain = 1/(G_I T_t) (0 if G_I = 0),\n"
-            << p << "  sat = clamp to +-law_limit\n";
+          s << p << "  back-calculation: I' = e - (sat(v) - v) / back_divisor, back_divisor = G_I T_t (+inf if\n"
+            << p << "  G_I = 0), sat = clamp to +-law_limit\n";
         }
         s << p << "Discretisation: RK4 (no closed form with the saturation); this is what the simulator runs.\n";
       }
@@ -243,11 +241,12 @@ void DiscreteLaw::ComputeDecay() {
       case ControllerType::kPid: decay[i] = std::exp(-derivative_cutoff[i] * dt); break;
     }
   }
-  // Controller::Derivative's back-calculation gain, the same expression.
-  back_gain.clear();
+  // Controller::Derivative's back-calculation divisor, the same expression; +inf where G_I = 0
+  // (no integral action to unwind) makes the term 0 without a branch.
+  back_divisor.clear();
   if (family == ControllerType::kPid && anti_windup == AntiWindup::kBackCalculation) {
     for (int i = 0; i < mm; ++i) {
-      back_gain.push_back(G_I[i] > 0.0 ? 1.0 / (G_I[i] * tracking_time[i]) : 0.0);
+      back_divisor.push_back(G_I[i] > 0.0 ? G_I[i] * tracking_time[i] : HUGE_VAL);
     }
   }
 }
@@ -352,6 +351,7 @@ bool NeedsMathH(const DiscreteLaw& law) {
   bool infinite_limit = false;
   for (double x : law.limit) infinite_limit = infinite_limit || std::isinf(x);
   for (double x : law.law_limit) infinite_limit = infinite_limit || std::isinf(x);
+  for (double x : law.back_divisor) infinite_limit = infinite_limit || std::isinf(x);  // HUGE_VAL
   return law.family == ControllerType::kSaturatedLag || infinite_limit;
 }
 
@@ -373,9 +373,7 @@ std::string CHeaderComment(const DiscreteLaw& law, const CNames& n, const std::s
   h << LawText(law, " * ") << " *\n";
   h << " * C99, no dependencies, no allocation, no global state: everything lives in the\n"
     << " * " << id << "_controller the caller owns. "
-    << (sat ? "<math.h>: expm1, log1p and sqrt (tanh, sinh and asinh of the law\n"
-                  " * and its exact update, as pbtune's simulator computes them); exp and log only past\n"
-                  " * |arguments| of 22 and 1e150. Link with -lm.\n"
+    << (sat ? "<math.h>: tanh, sinh and asinh (the law and its exact\n * update); link with -lm.\n"
             : "No libm call (the exponentials are coefficients).\n");
   h << " *\n * Use:\n"
     << " *   " << id << "_coefficients k;\n"
@@ -513,9 +511,9 @@ std::string CJointDerivative(const DiscreteLaw& law, const CNames& n) {
   } else {
     s << "    double vs = v < -k->law_limit[i] ? -k->law_limit[i] : v; /* std::clamp, as two selects */\n"
       << "    vs = k->law_limit[i] < vs ? k->law_limit[i] : vs;\n"
-      << "    /* back_gain = 1/(G_I T_t), 0 when G_I = 0: no branch and no division, so the loop\n"
-      << "     * vectorises */\n"
-      << "    const double kI = e[i] - (vs - v) * k->back_gain[i];\n";
+      << "    /* back_divisor = G_I T_t, +inf when G_I = 0 (the term is then 0): no branch, so the\n"
+      << "     * loop vectorises */\n"
+      << "    const double kI = e[i] - (vs - v) / k->back_divisor[i];\n";
   }
   return s.str();
 }
@@ -550,50 +548,21 @@ std::string CRk4Stages(const DiscreteLaw& law, const CNames& n) {
   return s.str();
 }
 
-// The saturated law's step computes tanh(b1 e), sinh and tanh of s = b2 (x - e) and
-// asinh(sinh(s) decay) as satlag::Tanh, SinhTanh and Asinh do (saturated_lag_math.hpp), operation for
-// operation, but in loops over the joints: the libm calls of one loop are independent, so a
-// processor overlaps them. First the two expm1 of every joint.
+// The saturated law's libm calls, each in its own loop over the joints: the calls of one loop
+// are independent, so a processor overlaps them. The values are those of Controller::Output and
+// Advance, operation for operation.
 std::string CSatLagPrelude(const CNames& n) {
   const std::string& U = n.U;
+  const std::string J = U + "_JOINTS";
   std::ostringstream s;
-  s << "  /* tanh(b1 e), sinh(s), tanh(s) and asinh(sinh(s) decay), s = b2 (x - e), from expm1 and\n"
-    << "   * log1p as pbtune's simulator computes them (pbtune/control/saturated_lag_math.hpp),\n"
-    << "   * each libm call in its own loop over the joints so that the calls overlap */\n"
-    << "  double a1[" << U << "_JOINTS], s2[" << U << "_JOINTS], t1[" << U << "_JOINTS], t2[" << U
-    << "_JOINTS], w[" << U << "_JOINTS], arg[" << U << "_JOINTS];\n"
-    << "  for (int i = 0; i < " << U << "_JOINTS; ++i) {\n"
-    << "    a1[i] = k->beta_1[i] * e[i];\n"
-    << "    s2[i] = k->beta_2[i] * (x[i] - e[i]);\n  }\n"
-    << "  for (int i = 0; i < " << U << "_JOINTS; ++i) {\n"
-    << "    const double as = fabs(s2[i]);\n"
-    << "    t2[i] = expm1(as < 22.0 ? as : 0.0);\n  }\n"
-    << "  for (int i = 0; i < " << U << "_JOINTS; ++i) {\n"
-    << "    const double aa = fabs(a1[i]);\n"
-    << "    t1[i] = expm1(2.0 * (aa < 22.0 ? aa : 0.0));\n  }\n";
+  s << "  /* tanh(beta_1 e), z = beta_2 (x - e), tanh(z), sinh(z): each libm call in its own loop\n"
+    << "   * over the joints so that the calls overlap */\n"
+    << "  double th1[" << J << "], z[" << J << "], th2[" << J << "], w[" << J << "];\n"
+    << "  for (int i = 0; i < " << J << "; ++i) th1[i] = tanh(k->beta_1[i] * e[i]);\n"
+    << "  for (int i = 0; i < " << J << "; ++i) z[i] = k->beta_2[i] * (x[i] - e[i]);\n"
+    << "  for (int i = 0; i < " << J << "; ++i) th2[i] = tanh(z[i]);\n"
+    << "  for (int i = 0; i < " << J << "; ++i) w[i] = sinh(z[i]);\n";
   return s.str();
-}
-
-// The body of the output loop: v from the expm1 values; w = sinh(s) decay and the argument of
-// log1p for the update.
-std::string CSatLagOutput() {
-  return "    const double aa = fabs(a1[i]), as = fabs(s2[i]);\n"
-         "    const double th1 = aa < 22.0 ? t1[i] / (t1[i] + 2.0) : (aa >= 22.0 ? 1.0 : aa);\n"
-         "    const double t = t2[i], p = t + 1.0, q = t * (t + 2.0);\n"
-         "    const double d = 1.0 / (p * (q + 2.0));\n"
-         "    double sh = 0.5 * (t + t * (q + 2.0) * d), th = q * p * d;\n"
-         "    if (!(as < 22.0)) {\n"
-         "      const double h = exp(0.5 * as);\n"
-         "      sh = 0.5 * h * h;\n"
-         "      th = as >= 22.0 ? 1.0 : as;\n"
-         "    }\n"
-         "    double v = -k->K_P[i] * k->alpha_1[i] * copysign(th1, a1[i]) -\n"
-         "               k->K_I[i] * k->alpha_2[i] * copysign(th, s2[i]);\n"
-         "    w[i] = copysign(sh, s2[i]) * k->decay[i];\n"
-         "    {\n"
-         "      const double aw = fabs(w[i]);\n"
-         "      arg[i] = aw < 1e150 ? aw + aw * aw / (1.0 + sqrt(1.0 + aw * aw)) : 0.0;\n"
-         "    }\n";
 }
 
 // step, up to the input: the error, the first step's state, u = clamp(u* + v).
@@ -623,7 +592,9 @@ std::string CStepOutput(const DiscreteLaw& law, const CNames& n) {
     case ControllerType::kLag:
       s << "    double v = -k->K_P[i] * e[i] - k->K_I[i] * (x[i] - e[i]);\n";
       break;
-    case ControllerType::kSaturatedLag: s << CSatLagOutput(); break;
+    case ControllerType::kSaturatedLag:
+      s << "    double v = -k->K_P[i] * k->alpha_1[i] * th1[i] - k->K_I[i] * k->alpha_2[i] * th2[i];\n";
+      break;
     case ControllerType::kPid:
       s << "    const double de = k->derivative_cutoff[i] * (e[i] - x[" << U << "_JOINTS + i]);\n"
         << "    double v = -k->G_P[i] * e[i] - k->G_D[i] * de - k->G_I[i] * x[i];\n";
@@ -667,11 +638,8 @@ std::string CStepUpdate(const DiscreteLaw& law, const CNames& n) {
       s << "  for (int i = 0; i < " << U << "_JOINTS; ++i) x[i] = e[i] + (x[i] - e[i]) * k->decay[i];\n";
       break;
     case ControllerType::kSaturatedLag:
-      s << "  for (int i = 0; i < " << U << "_JOINTS; ++i) arg[i] = log1p(arg[i]);\n"
-        << "  for (int i = 0; i < " << U << "_JOINTS; ++i) {\n"
-        << "    const double aw = fabs(w[i]);\n"
-        << "    const double r = aw < 1e150 ? arg[i] : log(aw) + 0.69314718055994530942; /* asinh |w| */\n"
-        << "    x[i] = e[i] + copysign(r, w[i]) / k->beta_2[i];\n  }\n";
+      s << "  for (int i = 0; i < " << U << "_JOINTS; ++i) w[i] = asinh(w[i] * k->decay[i]);\n"
+        << "  for (int i = 0; i < " << U << "_JOINTS; ++i) x[i] = e[i] + w[i] / k->beta_2[i];\n";
       break;
     case ControllerType::kPid:
       if (!UsesRk4(law)) {
@@ -906,7 +874,7 @@ std::string MatlabPidUpdate(const DiscreteLaw& law, const std::string& n) {
       << n << ".derivative_cutoff .* (e - " << w << ")];\n";
   } else {
     s << n << ".xdot = @(x, e) [e - (min(max(" << v << ", -" << n << ".law_limit), " << n
-      << ".law_limit) - " << v << ") .* " << n << ".back_gain; " << n
+      << ".law_limit) - " << v << ") ./ " << n << ".back_divisor; " << n
       << ".derivative_cutoff .* (e - " << w << ")];\n";
   }
   s << "% update: rk4_substeps classical RK4 steps of Ts/rk4_substeps on xdot with e held (the C export's step).\n";

@@ -4,14 +4,9 @@
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <complex>
-#include <cstdint>
-#include <cstring>
-#include <limits>
 #include <random>
 
-#include "pbtune/control/saturated_lag_math.hpp"
 #include "test_util.hpp"
 
 namespace pbtune {
@@ -275,71 +270,6 @@ TEST(Validation, RulesNameJointAndRule) {
               MakePid(V2(1, 1), V2(1, 1), V2(1, 1), V2(0, 100), V2(1, 1)).Validate();
             }).find("derivative_cutoff of joint 1 is 0"),
             std::string::npos);
-}
-
-// The saturated law's tanh, sinh and asinh from expm1 / log1p (the sampled law's and the exported
-// C's) against glibc's, in ulp, over every decade from 1e-300 to 1e300, random arguments of the
-// size errors and states take, and the branch points 22 and 1e150.
-long UlpsApart(double a, double b) {
-  if (a == b) return 0;
-  if (std::signbit(a) != std::signbit(b) || std::isnan(a) || std::isnan(b)) return 1L << 62;
-  std::int64_t x, y;
-  std::memcpy(&x, &a, sizeof x);
-  std::memcpy(&y, &b, sizeof y);
-  return std::labs(static_cast<long>(x - y));
-}
-
-TEST(SaturatedLagMath, WithinAFewUlpOfLibmAndAsLibmAtSpecialValues) {
-  long worst_tanh = 0, worst_sinh = 0, worst_tanh_s = 0, worst_asinh = 0;
-  auto check = [&](double v) {
-    double sh, th;
-    satlag::SinhTanh(v, &sh, &th);
-    worst_tanh = std::max(worst_tanh, UlpsApart(satlag::Tanh(v), std::tanh(v)));
-    worst_sinh = std::max(worst_sinh, UlpsApart(sh, std::sinh(v)));
-    worst_tanh_s = std::max(worst_tanh_s, UlpsApart(th, std::tanh(v)));
-    worst_asinh = std::max(worst_asinh, UlpsApart(satlag::Asinh(v), std::asinh(v)));
-    ASSERT_LE(std::max({worst_tanh, worst_sinh, worst_tanh_s, worst_asinh}), 8) << "at " << v;
-  };
-  for (int k = -3000; k <= 3000; ++k) {
-    const double v = std::pow(10.0, k / 10.0);
-    check(v);
-    check(-v);
-  }
-  std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> small(-30.0, 30.0), log_size(-700.0, 710.0);
-  for (int n = 0; n < 200000; ++n) {
-    check(small(rng));
-    check((n % 2 ? 1.0 : -1.0) * std::exp(log_size(rng)));
-  }
-  for (double b : {22.0, 1e150, 709.0, 710.4}) {
-    for (int d = -50; d <= 50; ++d) check(b + d * b * 1e-15);
-  }
-  // Measured worst cases: tanh 3, sinh 2, tanh(s) 5, asinh 1 ulp.
-  EXPECT_LE(worst_tanh, 4);
-  EXPECT_LE(worst_sinh, 4);
-  EXPECT_LE(worst_tanh_s, 6);
-  EXPECT_LE(worst_asinh, 2);
-  // Zeros keep their sign; infinities and NaN as the std functions.
-  double sh, th;
-  for (double z : {0.0, -0.0}) {
-    satlag::SinhTanh(z, &sh, &th);
-    EXPECT_EQ(std::signbit(sh), std::signbit(z));
-    EXPECT_EQ(std::signbit(th), std::signbit(z));
-    EXPECT_EQ(std::signbit(satlag::Tanh(z)), std::signbit(z));
-    EXPECT_EQ(std::signbit(satlag::Asinh(z)), std::signbit(z));
-    EXPECT_EQ(sh, 0.0);
-    EXPECT_EQ(satlag::Asinh(z), 0.0);
-  }
-  const double inf = std::numeric_limits<double>::infinity();
-  satlag::SinhTanh(-inf, &sh, &th);
-  EXPECT_EQ(sh, -inf);
-  EXPECT_EQ(th, -1.0);
-  EXPECT_EQ(satlag::Tanh(inf), 1.0);
-  EXPECT_EQ(satlag::Asinh(-inf), -inf);
-  satlag::SinhTanh(std::nan(""), &sh, &th);
-  EXPECT_TRUE(std::isnan(sh) && std::isnan(th));
-  EXPECT_TRUE(std::isnan(satlag::Tanh(std::nan(""))));
-  EXPECT_TRUE(std::isnan(satlag::Asinh(std::nan(""))));
 }
 
 }  // namespace

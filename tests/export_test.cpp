@@ -654,7 +654,7 @@ TEST_F(ExportCli, MatlabScriptParsesBackAndItsMatricesAreTheSimulatorsLaw) {
       } else if (!rk4) {
         expected["decay"].push_back(std::exp(-c.derivative_cutoff[i] * 1e-3));
       } else if (c.anti_windup == AntiWindup::kBackCalculation) {
-        expected["back_gain"].push_back(1.0 / (c.G_I[i] * c.tracking_time[i]));
+        expected["back_divisor"].push_back(c.G_I[i] > 0.0 ? c.G_I[i] * c.tracking_time[i] : INFINITY);
       }
     }
     for (const auto& [name, values] : expected) {

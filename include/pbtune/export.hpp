@@ -66,9 +66,9 @@ struct DiscreteLaw {
   // derivative_cutoff [rad/s], tracking_time [s], law_limit [force] (the saturation its
   // anti-windup knows about).
   std::vector<double> G_P, G_D, G_I, derivative_cutoff, tracking_time, law_limit;
-  // PID with back-calculation: 1/(G_I T_t) per joint, 0 where G_I = 0 [position/force], the
-  // factor Controller::Derivative multiplies sat(v) - v by.
-  std::vector<double> back_gain;
+  // PID with back-calculation: G_I T_t per joint [force/position], the divisor of sat(v) - v in
+  // Controller::Derivative; +inf where G_I = 0 (where Derivative adds no term).
+  std::vector<double> back_divisor;
   // Per-period factor of the exact update: lag exp(-R_c K_I dt); saturated lag
   // exp(-R_c K_I a2 b2 dt); PID without anti-windup exp(-w_c dt) (unused with anti-windup).
   std::vector<double> decay;
@@ -78,7 +78,7 @@ struct DiscreteLaw {
 
   int m() const { return static_cast<int>(joints.size()); }
   int StateSize() const { return family == ControllerType::kPid ? 2 * m() : m(); }
-  // Recomputes `decay` (and `back_gain`) from the gains and dt, with the expressions of
+  // Recomputes `decay` (and `back_divisor`) from the gains and dt, with the expressions of
   // Controller::Advance (and Controller::Derivative).
   void ComputeDecay();
   // Throws InvalidParameter: sizes, a positive finite rate and period, positive limits.
