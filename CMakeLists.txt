@@ -45,6 +45,7 @@ add_library(pbtune
   src/config.cpp
   src/output.cpp
   src/verify.cpp
+  src/linearise.cpp
   src/verify_output.cpp
   src/tune_spec.cpp
   src/cost.cpp

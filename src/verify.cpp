@@ -3,7 +3,6 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
-#include <unsupported/Eigen/MatrixFunctions>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -12,6 +11,7 @@
 
 #include "format_internal.hpp"
 #include "pbtune/error.hpp"
+#include "pbtune/linearise.hpp"
 #include "pbtune/simulator.hpp"
 
 namespace pbtune {
@@ -563,120 +563,25 @@ void CheckPidRegime(const Plant& plant, const Controller& c, const std::vector<S
 
 // ---- loop_stability --------------------------------------------------------------------------
 
-// The closed loop linearised at xi* (plant without dry friction), sampled or continuous.
-// A linear state-space model x' = A x + B w, y = C x + D w (or x_{k+1} = ... when sampled).
-struct Linear {
-  Eigen::MatrixXd A, B, C, D;
-};
-
-// The plant without dry friction at (q*, 0): state (q, qdot), input u, output e = q_a - q_a*.
-// Jacobians by central differences.
-Linear LinearisePlant(const Plant& plant, const Vec& q_star) {
-  const int n = plant.n(), m = plant.m();
-  const Plant ideal = plant.Ideal();
-  auto accel = [&](const Vec& q, const Vec& v, const Vec& u) {
-    Vec tau = Vec::Zero(n);
-    tau.tail(m) = u;
-    return ForwardDynamics(ideal.params, q, v, tau);
-  };
-  Linear p{Eigen::MatrixXd::Zero(2 * n, 2 * n), Eigen::MatrixXd::Zero(2 * n, m),
-           Eigen::MatrixXd::Zero(m, 2 * n), Eigen::MatrixXd::Zero(m, m)};
-  p.A.topRightCorner(n, n).setIdentity();
-  const Vec zn = Vec::Zero(n), zm = Vec::Zero(m);
-  const double h = 1e-6;
-  for (int j = 0; j < n; ++j) {
-    Vec qp = q_star, qm = q_star, vp = zn, vm = zn;
-    qp[j] += h, qm[j] -= h, vp[j] += h, vm[j] -= h;
-    p.A.block(n, j, n, 1) = (accel(qp, zn, zm) - accel(qm, zn, zm)) / (2 * h);
-    p.A.block(n, n + j, n, 1) = (accel(q_star, vp, zm) - accel(q_star, vm, zm)) / (2 * h);
-  }
-  for (int j = 0; j < m; ++j) {
-    Vec up = zm, um = zm;
-    up[j] += h, um[j] -= h;
-    p.B.block(n, j, n, 1) = (accel(q_star, zn, up) - accel(q_star, zn, um)) / (2 * h);
-  }
-  for (int i = 0; i < m; ++i) p.C(i, plant.l() + i) = 1.0;
-  return p;
-}
-
-// The controller at x_c = 0, e = 0 as the simulator runs it: state update Advance over a period
-// T (sampled) or Derivative (continuous), output Output. A state that reaches neither u nor
-// another state (a PID's integral with G_I = 0) is dropped: its mode (1, or 0) is not the loop's.
-Linear LineariseController(const Controller& c, bool sampled, double T) {
-  const int m = c.m(), nc = c.StateSize();
-  auto update = [&](const Eigen::VectorXd& xc, const Eigen::VectorXd& e) {
-    Eigen::VectorXd x = xc;
-    if (sampled) {
-      c.Advance(x.data(), e.data(), T);
-    } else {
-      c.Derivative(xc.data(), e.data(), x.data());
-    }
-    return x;
-  };
-  auto output = [&](const Eigen::VectorXd& xc, const Eigen::VectorXd& e) {
-    Eigen::VectorXd u(m);
-    c.Output(xc.data(), e.data(), u.data());
-    return u;
-  };
-  Linear k{Eigen::MatrixXd(nc, nc), Eigen::MatrixXd(nc, m), Eigen::MatrixXd(m, nc), Eigen::MatrixXd(m, m)};
-  const Eigen::VectorXd x0 = Eigen::VectorXd::Zero(nc), e0 = Eigen::VectorXd::Zero(m);
-  const double h = 1e-7;
-  for (int j = 0; j < nc; ++j) {
-    Eigen::VectorXd p = x0, q = x0;
-    p[j] += h, q[j] -= h;
-    k.A.col(j) = (update(p, e0) - update(q, e0)) / (2 * h);
-    k.C.col(j) = (output(p, e0) - output(q, e0)) / (2 * h);
-  }
-  for (int j = 0; j < m; ++j) {
-    Eigen::VectorXd p = e0, q = e0;
-    p[j] += h, q[j] -= h;
-    k.B.col(j) = (update(x0, p) - update(x0, q)) / (2 * h);
-    k.D.col(j) = (output(x0, p) - output(x0, q)) / (2 * h);
-  }
-  std::vector<int> keep;
-  for (int j = 0; j < nc; ++j) {
-    bool used = k.C.col(j).cwiseAbs().maxCoeff() > 0.0;
-    for (int r = 0; r < nc; ++r) used = used || (r != j && k.A(r, j) != 0.0);
-    if (used) keep.push_back(j);
-  }
-  const int nk = static_cast<int>(keep.size());
-  Linear out{Eigen::MatrixXd(nk, nk), Eigen::MatrixXd(nk, m), Eigen::MatrixXd(m, nk), k.D};
-  for (int a = 0; a < nk; ++a) {
-    for (int b = 0; b < nk; ++b) out.A(a, b) = k.A(keep[a], keep[b]);
-    out.B.row(a) = k.B.row(keep[a]);
-    out.C.col(a) = k.C.col(keep[a]);
-  }
-  return out;
-}
-
 // The closed loop linearised at xi*, sampled with the zero-order hold or continuous.
 Check LoopStability(const Plant& plant, const Controller& c, const Vec& qa_star,
                     const VerifyOptions& opt) {
   const std::string at = "q_a*=" + VecText(qa_star);
   const bool sampled = opt.mode == SimMode::kSampled;
-  const Linear p = LinearisePlant(plant, plant.Equilibrium(qa_star));
-  const Linear k = LineariseController(c, sampled, sampled ? 1.0 / opt.sample_rate : 0.0);
-  Eigen::MatrixXd A = p.A, B = p.B;
-  if (sampled) {
-    // Exact zero-order-hold discretisation of the plant: exp([[A, B], [0, 0]] T).
-    const int ns = static_cast<int>(A.rows()), m = static_cast<int>(B.cols());
-    Eigen::MatrixXd aug = Eigen::MatrixXd::Zero(ns + m, ns + m);
-    aug.topLeftCorner(ns, ns) = A / opt.sample_rate;
-    aug.topRightCorner(ns, m) = B / opt.sample_rate;
-    const Eigen::MatrixXd E = aug.exp();
-    A = E.topLeftCorner(ns, ns), B = E.topRightCorner(ns, m);
-  }
-  const int N = static_cast<int>(A.rows() + k.A.rows());
-  Eigen::MatrixXd L(N, N);
-  L << A + B * k.D * p.C, B * k.C, k.B * p.C, k.A;
+  const double period = sampled ? 1.0 / opt.sample_rate : 0.0;
+  StateSpace p = LinearisePlant(plant, plant.Equilibrium(qa_star));
+  if (sampled) p = DiscretiseZoh(p, period);  // exact; the simulator's RK4 approximates it
+  const StateSpace k = LineariseController(c, sampled, period);
+  const Eigen::MatrixXd L = ClosedLoopMatrix(p, k);
   const std::string quantity = sampled ? "1 - spectral radius" : "-max Re(eigenvalue)";
   if (!L.allFinite()) {
     Check f = Compare("loop_stability", at, quantity, -kInf, ">", kMarginal, sampled ? "1" : "1/s");
     f.note = "the linearisation is not finite";
     return f;
   }
-  // Jacobians by central differences carry errors of about 1e-10: a mode closer than that to
-  // the stability boundary (a PD without position gain, G_P = 0) is marginal, not stable.
+  // The controller's Jacobians are central differences with errors of about 1e-10 (the plant's
+  // are automatic derivatives, linearise.hpp): a mode closer than that to the stability
+  // boundary (a PD without position gain, G_P = 0) is marginal, not stable.
   const Eigen::VectorXcd ev = Eigen::EigenSolver<Eigen::MatrixXd>(L).eigenvalues();
   if (sampled) {
     const double rho = ev.cwiseAbs().maxCoeff(), rate = -std::log(rho) * opt.sample_rate;

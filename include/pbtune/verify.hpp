@@ -47,7 +47,8 @@
 //                   which are not differentiable) as the simulator runs it: sampled at the
 //                   controller rate with the input held (zero-order hold: the plant's exact
 //                   discretisation, the controller's Advance): 1 - spectral radius > 1e-10 (closer
-//                   is marginal within the precision of the central-difference Jacobians); in
+//                   is marginal within the precision of the controller's central-difference
+//                   Jacobians; the plant's are automatic derivatives, linearise.hpp); in
 //                   continuous mode -max Re(eigenvalue) > 1e-10. Every family; a controller state
 //                   that reaches neither u nor another state (a PID's integral, G_I = 0) is left out.
 //   equilibrium     PID, per target: the static balance without dry friction (links at rest,
