@@ -197,3 +197,46 @@ if(PBTUNE_BUILD_FUZZERS)
     target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
   endforeach()
 endif()
+
+# ---- issue 12: analyze (frequency analysis), plots, report ------------------------------------
+# pbtune_analyze: Eigen only (the compensator's Bode, modes, margins). pbtune_analyze_io: its
+# table and JSON writers (the io layer's part; nlohmann_json).
+add_library(pbtune_analyze src/analyze/analyze.cpp)
+add_library(pbtune::analyze ALIAS pbtune_analyze)
+target_link_libraries(pbtune_analyze PUBLIC pbtune PRIVATE pbtune_warnings)
+add_library(pbtune_analyze_io src/io/analyze_output.cpp)
+target_link_libraries(pbtune_analyze_io PUBLIC pbtune_analyze PRIVATE nlohmann_json::nlohmann_json
+                      pbtune_warnings)
+# pbtune_plot: figures as plain structs drawn by PLplot. PLplot's own CMake config is broken on
+# Debian 12 (it imports libtclmatrix): pkg-config. Its drivers load at run time from drvdir.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)
+pkg_get_variable(PBTUNE_PLPLOT_DRV_DIR plplot drvdir)
+add_library(pbtune_plot src/plot/plot.cpp src/plot/figures.cpp)
+add_library(pbtune::plot ALIAS pbtune_plot)
+target_link_libraries(pbtune_plot PUBLIC pbtune pbtune_analyze PRIVATE PkgConfig::PLPLOT ${CMAKE_DL_LIBS}
+                      pbtune_warnings)
+target_compile_definitions(pbtune_plot PRIVATE PBTUNE_PLPLOT_DRV_DIR="${PBTUNE_PLPLOT_DRV_DIR}")
+target_sources(pbtune_cli PRIVATE src/cli/analyze_command.cpp src/cli/report_command.cpp)
+target_link_libraries(pbtune_cli PRIVATE pbtune_analyze pbtune_analyze_io pbtune_plot)
+if(PBTUNE_BUILD_TESTS)
+  add_executable(analyze_test tests/analyze_test.cpp)
+  target_link_libraries(analyze_test PRIVATE pbtune_analyze GTest::gtest_main nlohmann_json::nlohmann_json
+                        pbtune_warnings)
+  add_executable(plot_test tests/plot_test.cpp)
+  target_link_libraries(plot_test PRIVATE pbtune_plot GTest::gtest_main tinyxml2::tinyxml2 pbtune_warnings)
+  target_compile_definitions(plot_test PRIVATE
+    PBTUNE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+    PBTUNE_CLI="$<TARGET_FILE:pbtune_cli>")
+  add_dependencies(plot_test pbtune_cli)
+  gtest_discover_tests(plot_test DISCOVERY_TIMEOUT 60)
+  target_compile_definitions(analyze_test PRIVATE
+    PBTUNE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+    PBTUNE_CLI="$<TARGET_FILE:pbtune_cli>")
+  add_dependencies(analyze_test pbtune_cli)
+  gtest_discover_tests(analyze_test DISCOVERY_TIMEOUT 60)
+endif()
+if(PBTUNE_BUILD_BENCHMARKS)
+  target_sources(pbtune_bench PRIVATE bench/analyze_bench.cpp)
+  target_link_libraries(pbtune_bench PRIVATE pbtune_analyze)
+endif()

@@ -4,7 +4,8 @@ set -euo pipefail
 packages=(cmake g++ make libeigen3-dev libnlopt-dev libnlopt-cxx-dev libceres-dev libyaml-cpp-dev libcli11-dev
           nlohmann-json3-dev libtinyxml2-dev libssl-dev libgtest-dev libgmock-dev libbenchmark-dev
           python3
-          clang libclang-rt-14-dev)  # clang + its runtime: the libFuzzer targets (scripts/fuzz.sh)
+          clang libclang-rt-14-dev   # clang + its runtime: the libFuzzer targets (scripts/fuzz.sh)
+          libplplot-dev plplot-driver-cairo)  # plots (--plot): PLplot, its svg/pngcairo drivers at run time
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -262,6 +262,39 @@ def tune_example():
 
 
 # Blocks whose text holds wall-clock times: regenerated with --with-tune only, never checked.
+ANALYZED = [
+    ("paper Exp. 1 red lag", "configs/gains/paper_exp1_red.yaml"),
+    ("tuned lag", "configs/gains/tuned_lag.yaml"),
+    ("tuned saturated lag (linearisation (34))", "configs/gains/tuned_satlag.yaml"),
+    ("paper Exp. 2 PID", "configs/gains/paper_exp2_pid.yaml"),
+    ("tuned PID", "configs/gains/tuned_pid.yaml"),
+]
+
+
+def analyze_table():
+    """docs/analyze.md: margins of the loop broken at each motor and the slowest mode, per design."""
+    rows = ["| design | input | gain crossover (rad/s) | phase margin (deg) | delay margin (s) | "
+            "gain margin (dB) | slowest mode (1/s) | least damping ratio, sampled (1) |",
+            "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+    for label, gains in ANALYZED:
+        out = os.path.join(TMP, "a.json")
+        run("analyze", gains, "--json", out)
+        d = json.load(open(out))["designs"][0]
+        os.remove(out)
+        slowest = max(m["s_real"] for m in d["modes"]["continuous"])
+        damping = min(m["damping_ratio"] for m in d["modes"]["sampled"])
+        for i, l in enumerate(d["loops"]):
+            gm = "inf" if l["gain_margin_dB"] is None else g(l["gain_margin_dB"], 3)
+            wc = "none" if l["gain_crossover"] is None else g(l["gain_crossover"], 3)
+            pm = "inf" if l["phase_margin"] is None else g(l["phase_margin"] * 180 / 3.141592653589793, 3)
+            dm = "inf" if l["delay_margin"] is None else g(l["delay_margin"], 3)
+            first = i == 0
+            rows.append("| %s | %s | %s | %s | %s | %s | %s | %s |" % (
+                label if first else "", l["input"], wc, pm, dm, gm,
+                g(slowest, 3) if first else "", g(damping, 3) if first else ""))
+    return "\n".join(rows)
+
+
 TIMED = {"tune-example"}
 
 BLOCKS = {
@@ -273,9 +306,10 @@ BLOCKS = {
     "simulate-satlag-clamp": lambda: simulate_example("configs/paper/exp2_satlag.yaml", "clamp"),
     "simulate-pid-clamp": lambda: clamp_table("configs/paper/exp2_pid.yaml"),
     "verify-example": verify_example,
+    "analyze-margins": analyze_table,
 }
 
-FILES = ["README.md", "docs/results.md"]
+FILES = ["README.md", "docs/results.md", "docs/analyze.md"]
 
 
 def main():

@@ -20,5 +20,7 @@ void AddVerifyCommand(CLI::App& app, Action& action);
 void AddTuneCommand(CLI::App& app, Action& action);  // tune and evaluate
 void AddIdentifyCommand(CLI::App& app, Action& action);
 void AddExportCommand(CLI::App& app, Action& action);
+void AddAnalyzeCommand(CLI::App& app, Action& action);
+void AddReportCommand(CLI::App& app, Action& action);
 
 }  // namespace pbtune::cli

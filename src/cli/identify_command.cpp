@@ -1,4 +1,4 @@
-// pbtune identify CONFIG [-o PLANT.yaml] [--report-json FILE] [--method M]
+// pbtune identify CONFIG [-o PLANT.yaml] [--report-json FILE] [--method M] [--plot FILE]
 #include <chrono>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -10,6 +10,7 @@
 #include "pbtune/error.hpp"
 #include "pbtune/identify.hpp"
 #include "pbtune/output.hpp"
+#include "pbtune/plot/figures.hpp"
 
 namespace pbtune::cli {
 namespace {
@@ -22,9 +23,17 @@ struct IdentifyArgs {
   double max_steps{0.0};
   bool require_convergence{false};
   std::string validate;
+  std::string plot;
 };
 
+void WriteIdentifyPlot(const IdentifyResult& r, const std::string& path) {
+  if (path.empty()) return;
+  plot::WritePlot(plot::IdentifyFigure(r), path);
+  std::cout << "wrote " << path << "\n";
+}
+
 int RunIdentify(const IdentifyArgs& args) {
+  if (!args.plot.empty()) plot::CheckPlotDevice("--plot", args.plot);
   IdentifyConfig cfg = LoadIdentifyConfig(args.config);
   if (args.method == "output_error") cfg.method = IdMethod::kOutputError;
   if (args.method == "inverse_dynamics") cfg.method = IdMethod::kInverseDynamics;
@@ -36,6 +45,7 @@ int RunIdentify(const IdentifyArgs& args) {
   std::vector<OutputPath> outputs;
   if (!args.output.empty()) outputs.push_back({"-o", args.output});
   if (!args.report_json.empty()) outputs.push_back({"--report-json", args.report_json});
+  if (!args.plot.empty()) outputs.push_back({"--plot", args.plot});
   CheckOutputPaths(outputs);
   std::size_t samples = 0;
   for (const LogData& l : estimation) samples += l.size();
@@ -58,6 +68,7 @@ int RunIdentify(const IdentifyArgs& args) {
       WriteFileAtomic(args.report_json, j.dump(2) + "\n");
       std::cout << "wrote " << args.report_json << "\n";
     }
+    WriteIdentifyPlot(r, args.plot);
     return kExitOk;
   }
   const IdentifyResult r = Identify(cfg, estimation, validation);
@@ -72,6 +83,7 @@ int RunIdentify(const IdentifyArgs& args) {
     WriteFileAtomic(args.output, IdentifiedPlantFile(cfg, r, args.output));
     std::cout << "wrote " << args.output << "\n";
   }
+  WriteIdentifyPlot(r, args.plot);
   return kExitOk;
 }
 
@@ -92,6 +104,9 @@ void AddIdentifyCommand(CLI::App& app, Action& action) {
   cmd->add_option("--validate", args->validate,
                   "no fit: the figures of this plant file on the config's logs (input error for inverse dynamics, "
                   "simulated position error for output error)");
+  cmd->add_option("--plot", args->plot,
+                  "draw the identified friction force against velocity with its +-2 sd band (.png or .svg)")
+      ->check(NonEmptyPath());
   cmd->add_flag("--require-convergence", args->require_convergence,
                 "a solve that stops without converging (max_iterations) is a numerical failure (exit 3), "
                 "not a warning");

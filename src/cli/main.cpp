@@ -18,6 +18,8 @@ int main(int argc, char** argv) {
   AddTuneCommand(app, action);
   AddIdentifyCommand(app, action);
   AddExportCommand(app, action);
+  AddAnalyzeCommand(app, action);
+  AddReportCommand(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

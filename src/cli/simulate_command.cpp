@@ -1,4 +1,5 @@
-// pbtune simulate CONFIG [--scenario NAME] [-o TRAJ.csv] [--metrics-json FILE]
+// pbtune simulate CONFIG [--scenario NAME] [-o TRAJ.csv] [--metrics-json FILE] [--plot FILE]
+//                 [--gains GAINS]...
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -8,6 +9,7 @@
 #include "pbtune/files.hpp"
 #include "pbtune/config.hpp"
 #include "pbtune/output.hpp"
+#include "pbtune/plot/figures.hpp"
 
 namespace pbtune::cli {
 namespace {
@@ -17,6 +19,8 @@ struct SimulateArgs {
   std::string scenario;
   std::string trajectory;
   std::string metrics_json;
+  std::string plot;
+  std::vector<std::string> gains;  // more designs, run on the config's plant and scenarios
   WorkLimits limits;
 };
 
@@ -27,8 +31,23 @@ std::string TrajectoryPath(const std::string& base, const std::string& name, boo
   return (p.parent_path() / (p.stem().string() + "_" + name + p.extension().string())).string();
 }
 
+// PLOT.png for a single scenario; PLOT_<name>.png when several are drawn.
+std::string PlotPath(const std::string& base, const std::string& name, bool several) {
+  return TrajectoryPath(base, name, several);
+}
+
 int RunSimulate(const SimulateArgs& args) {
+  // The plot's driver first: PLplot ends the process when it is missing, and no run should be
+  // wasted on an output that cannot be drawn.
+  if (!args.plot.empty()) plot::CheckPlotDevice("--plot", args.plot);
   const SimulateConfig cfg = LoadSimulateConfig(args.config);
+  // Further designs (--gains): their controllers on the config's plant, scenarios and options.
+  std::vector<std::pair<std::string, Controller>> designs = {
+      {std::filesystem::path(cfg.controller_path.empty() ? cfg.path : cfg.controller_path).stem().string(),
+       cfg.controller}};
+  for (const std::string& g : args.gains) {
+    designs.emplace_back(std::filesystem::path(g).stem().string(), LoadGainFile(g, cfg.plant).controller);
+  }
   std::vector<const Scenario*> chosen;
   if (!args.scenario.empty()) {
     chosen.push_back(&cfg.FindScenario(args.scenario));
@@ -44,6 +63,11 @@ int RunSimulate(const SimulateArgs& args) {
     }
   }
   if (!args.metrics_json.empty()) outputs.push_back({"--metrics-json", args.metrics_json});
+  if (!args.plot.empty()) {
+    for (const Scenario* sc : chosen) {
+      outputs.push_back({"--plot", PlotPath(args.plot, sc->name, chosen.size() > 1)});
+    }
+  }
   CheckOutputPaths(outputs);
   std::cout << "plant " << cfg.plant.name << " (" << cfg.plant_path << ")\n"
             << ControllerSummary(cfg.plant, cfg.controller);
@@ -60,14 +84,19 @@ int RunSimulate(const SimulateArgs& args) {
                                  {"controller", ControllerJson(cfg.controller)},
                                  {"scenarios", nlohmann::json::object()}};
   std::vector<std::pair<std::string, std::string>> files;
+  std::vector<std::pair<std::string, plot::Figure>> plots;
   bool failed = false;
   for (const Scenario* sc : chosen) {
+  std::vector<SimResult> results;  // per design, for the plot
+  for (std::size_t d = 0; d < designs.size(); ++d) {
+    const Controller& controller = designs[d].second;
+    if (d > 0) std::cout << "design " << designs[d].first << " (--gains)\n" << ControllerSummary(cfg.plant, controller);
     // A long run says so before it starts (the simulator reports nothing until it ends).
     if (const SimWork w = EstimateWork(*sc, cfg.options); w.steps > 1e7) {
       std::cerr << "simulate: scenario " << sc->name << ": " << w.steps << " RK4 steps, " << w.samples
                 << " samples to record; this takes a while" << std::endl;
     }
-    const SimResult r = Simulate(cfg.plant, cfg.controller, *sc, cfg.options);
+    SimResult r = Simulate(cfg.plant, controller, *sc, cfg.options);
     if (!r.summary.usable()) {
       // Divergence of a stiff plant is often the integrator's, not the loop's: say what to try.
       const std::string hint =
@@ -87,17 +116,33 @@ int RunSimulate(const SimulateArgs& args) {
     }
     const Metrics m = ComputeMetrics(cfg.plant, *sc, r, cfg.metrics);
     std::cout << MetricsTable(cfg.plant, *sc, m) << "\n";
-    metrics_json["scenarios"][sc->name] = MetricsJson(cfg.plant, m);
-    if (!args.trajectory.empty()) {
-      files.emplace_back(TrajectoryPath(args.trajectory, sc->name, chosen.size() > 1),
-                         TrajectoryCsv(cfg.plant, cfg.controller, r.trajectory));
+    if (d == 0) {
+      metrics_json["scenarios"][sc->name] = MetricsJson(cfg.plant, m);
+      if (!args.trajectory.empty()) {
+        files.emplace_back(TrajectoryPath(args.trajectory, sc->name, chosen.size() > 1),
+                           TrajectoryCsv(cfg.plant, cfg.controller, r.trajectory));
+      }
+    } else {
+      metrics_json["designs"][designs[d].first][sc->name] = MetricsJson(cfg.plant, m);
     }
+    results.push_back(std::move(r));
+  }
+  if (!args.plot.empty() && results.size() == designs.size()) {
+    std::vector<plot::SimulatedRun> runs;
+    for (std::size_t d = 0; d < designs.size(); ++d) runs.push_back({designs[d].first, &results[d].trajectory});
+    plots.emplace_back(PlotPath(args.plot, sc->name, chosen.size() > 1),
+                       plot::SimulateFigure(cfg.plant, *sc, runs));
+  }
   }
   // Nothing is written when any scenario failed: no partial or NaN results.
   if (failed) return kExitNumerical;
   if (!args.metrics_json.empty()) files.emplace_back(args.metrics_json, metrics_json.dump(2) + "\n");
   for (const auto& [path, content] : files) {
     WriteFileAtomic(path, content);
+    std::cout << "wrote " << path << "\n";
+  }
+  for (const auto& [path, figure] : plots) {
+    plot::WritePlot(figure, path);
     std::cout << "wrote " << path << "\n";
   }
   return kExitOk;
@@ -114,6 +159,14 @@ void AddSimulateCommand(CLI::App& app, Action& action) {
                   "trajectory CSV (TRAJ_<scenario>.csv when several scenarios run)")
       ->check(NonEmptyPath());
   cmd->add_option("--metrics-json", args->metrics_json, "metrics of every scenario as JSON")
+      ->check(NonEmptyPath());
+  cmd->add_option("--plot", args->plot,
+                  "draw positions with targets, inputs with limits and H_d (.png or .svg; PLOT_<scenario>.png "
+                  "when several scenarios run)")
+      ->check(NonEmptyPath());
+  cmd->add_option("--gains", args->gains,
+                  "another design (gain file) to run on the config's plant and scenarios and overlay in the plot "
+                  "(repeatable); its metrics are printed and go to --metrics-json under designs")
       ->check(NonEmptyPath());
   AddWorkLimitOptions(cmd, args->limits);
   cmd->callback([args, &action] { action = [args] { return RunSimulate(*args); }; });

@@ -20,6 +20,7 @@
 #include "pbtune/config.hpp"
 #include "pbtune/error.hpp"
 #include "pbtune/output.hpp"
+#include "pbtune/plot/figures.hpp"
 #include "pbtune/tuner.hpp"
 
 namespace pbtune::cli {
@@ -35,6 +36,7 @@ struct TuneArgs {
   int threads{0};
   bool quiet{false};
   bool save_on_interrupt{false};
+  std::string plot;
   WorkLimits limits;
 };
 
@@ -148,7 +150,34 @@ int ReportInterrupted(const TuneArgs& args, const TuneSpec& spec, const TuneResu
   return 128 + sig;
 }
 
+// tune --plot: the best feasible cost so far, the tuned design's constraint margins and the step
+// responses of the initial and the tuned design on the spec's first scenario (nominal plant).
+void WriteTunePlot(const TuneSpec& spec, const TuneResult& r, const std::vector<std::pair<int, double>>& best,
+                   const std::string& path) {
+  plot::Series curve;
+  for (const auto& [k, c] : best) curve.x.push_back(k), curve.y.push_back(c);
+  std::vector<plot::ConstraintMargin> margins;
+  for (const Constraint& k : r.constraints) {
+    const double m = k.relation[0] == '<' ? k.bound - k.quantity : k.quantity - k.bound;
+    margins.push_back({k.name, k.bound != 0.0 ? m / std::abs(k.bound) : m});
+  }
+  const DesignSpace space(spec);
+  const Controller initial = space.ToController(space.Initial());
+  const Scenario& sc = spec.scenarios.front().scenario;
+  SimOptions options = spec.simulation;
+  options.record_energy = true;
+  const SimResult a = Simulate(spec.plant, initial, sc, options), b = Simulate(spec.plant, r.controller, sc, options);
+  if (!a.summary.usable() || !b.summary.usable()) {
+    throw NumericalError(spec.path + ": --plot: the step response of the " + (a.summary.usable() ? "tuned" : "initial") +
+                         " design failed: " + (a.summary.usable() ? b : a).summary.message);
+  }
+  plot::WritePlot(plot::TuneFigure(spec.plant, sc, curve, margins, {{"initial", &a.trajectory}, {"tuned", &b.trajectory}}),
+                  path);
+  std::cout << "wrote " << path << "\n";
+}
+
 int RunTune(const TuneArgs& args) {
+  if (!args.plot.empty()) plot::CheckPlotDevice("--plot", args.plot);
   TuneSpec spec = LoadTuneSpec(args.spec);
   if (args.seed >= 0) spec.search.seed = static_cast<unsigned>(args.seed);
   if (args.max_evaluations > 0) spec.search.max_evaluations = args.max_evaluations;
@@ -162,6 +191,7 @@ int RunTune(const TuneArgs& args) {
   for (const TuneScenario& ts : spec.scenarios) CheckWork(ts.scenario, spec.simulation, args.limits, args.spec);
   std::vector<OutputPath> outputs = {{args.output.empty() ? "-o (default)" : "-o", output}};
   if (!args.log.empty()) outputs.push_back({"--log", args.log});
+  if (!args.plot.empty()) outputs.push_back({"--plot", args.plot});
   CheckOutputPaths(outputs);
   std::ofstream log;
   const std::string log_tmp = TemporaryPath(args.log);
@@ -177,8 +207,14 @@ int RunTune(const TuneArgs& args) {
   cb.progress = [&](const TuneProgress& p) { printer(p); };
   StopSignals signals;
   cb.stop = &g_stop;
-  if (log.is_open()) {
+  std::vector<std::pair<int, double>> best;  // (evaluation, best feasible cost so far), for --plot
+  if (log.is_open() || !args.plot.empty()) {
     cb.record = [&](const EvaluationRecord& r) {
+      if (r.ok && r.feasible && (best.empty() || r.cost < best.back().second)) {
+        if (!best.empty()) best.emplace_back(r.index, best.back().second);  // a step, not a ramp
+        best.emplace_back(r.index, r.cost);
+      }
+      if (!log.is_open()) return;
       nlohmann::json cons = nlohmann::json::object();
       for (const Constraint& k : r.constraints) {
         cons[k.name] = std::isfinite(k.value) ? nlohmann::json(k.value) : nlohmann::json(nullptr);
@@ -228,6 +264,10 @@ int RunTune(const TuneArgs& args) {
   std::cout << "\n" << CostTable(r.evaluation);
   WriteFileAtomic(output, TunedGainFile(spec, r, output));
   std::cout << "wrote " << output << "\n";
+  if (!args.plot.empty()) {
+    if (!best.empty()) best.emplace_back(r.evaluations, best.back().second);  // the curve runs to the end
+    WriteTunePlot(spec, r, best, args.plot);
+  }
   return kExitOk;
 }
 
@@ -293,6 +333,10 @@ void AddTuneCommand(CLI::App& app, Action& action) {
       ->check(FiniteNumber() & CLI::NonNegativeNumber);
   cmd->add_option("--threads", args->threads, "parallel scenario evaluations")->check(CLI::Range(1, 256));
   cmd->add_flag("--quiet", args->quiet, "no progress lines");
+  cmd->add_option("--plot", args->plot,
+                  "draw the best feasible cost against evaluations, the tuned design's constraint margins and the "
+                  "step responses of the initial and tuned design (.png or .svg)")
+      ->check(NonEmptyPath());
   cmd->add_flag("--save-on-interrupt", args->save_on_interrupt,
                 "on SIGINT/SIGTERM write the best feasible design so far to -o (and the --log)");
   AddWorkLimitOptions(cmd, args->limits);

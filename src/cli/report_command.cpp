@@ -1,0 +1,170 @@
+// pbtune report GAINS... -o REPORT.html [--plant PLANT]
+// One self-contained HTML page (inline SVG, no network, no other file) per set of designs: the
+// plant and its file, each gain file as written (its provenance), verify's table, the analysis
+// (compensator, modes, margins) with the Bode figure, and a step response from rest to the
+// target on the plant as given, overlaid for every design.
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "cli_util.hpp"
+#include "commands.hpp"
+#include "pbtune/analyze/analyze.hpp"
+#include "pbtune/config.hpp"
+#include "pbtune/error.hpp"
+#include "pbtune/files.hpp"
+#include "pbtune/io/analyze_output.hpp"
+#include "pbtune/output.hpp"
+#include "pbtune/plot/figures.hpp"
+#include "pbtune/verify.hpp"
+
+namespace pbtune::cli {
+namespace {
+
+struct ReportArgs {
+  std::vector<std::string> files;
+  std::string plant;
+  std::string output;
+  double duration{10.0};  // s, the step response
+};
+
+std::string Escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    switch (c) {
+      case '&': o += "&amp;"; break;
+      case '<': o += "&lt;"; break;
+      case '>': o += "&gt;"; break;
+      case '"': o += "&quot;"; break;
+      default: o += c;
+    }
+  }
+  return o;
+}
+
+std::string Pre(const std::string& s) { return "<pre>" + Escape(s) + "</pre>\n"; }
+
+struct Design {
+  std::string file, plant_path, name;
+  Plant plant;
+  GainFile gains;
+  Vec target;
+  double sample_rate{1000.0};
+  Analysis analysis;
+  VerifyReport verify;
+  SimResult step;
+};
+
+int RunReport(const ReportArgs& args) {
+  // The svg driver first: PLplot ends the process when it is missing.
+  plot::CheckPlotDevice("report", "figure.svg");
+  std::vector<Design> designs;
+  for (const std::string& f : args.files) {
+    Design d;
+    d.file = f;
+    d.name = std::filesystem::path(f).stem().string();
+    if (IsSimulateConfig(f)) throw InputError(f + ": is a simulate config; report takes gain files (configs/gains/*.yaml)");
+    if (!args.plant.empty()) {
+      d.plant_path = args.plant;
+      d.plant = LoadPlantFile(args.plant);
+    } else if (!LoadGainFilePlant(f, d.plant, d.plant_path)) {
+      throw InputError(f + ": a gain file that names no plant needs --plant PLANT");
+    }
+    d.gains = LoadGainFile(f, d.plant, GainRules::kReport);
+    d.target = Vec::Ones(d.plant.m());
+    if (d.gains.target.size() == d.plant.n() && d.plant.n() != d.plant.m()) {
+      d.target = d.gains.target.tail(d.plant.m());
+    } else if (d.gains.target.size()) {
+      d.target = d.gains.target;
+    }
+    d.sample_rate = d.gains.sample_rate > 0 ? d.gains.sample_rate : 1000.0;
+    if (!designs.empty() && (d.plant.m() != designs[0].plant.m() || d.target != designs[0].target)) {
+      throw InputError(f + ": target: a report's designs share the joints and the target q_a* of " + designs[0].file);
+    }
+    designs.push_back(std::move(d));
+  }
+  CheckOutputPaths({{"-o", args.output}});
+  Scenario step;
+  step.name = "step";
+  step.target = designs[0].target;
+  step.duration = args.duration;
+  for (Design& d : designs) {
+    VerifyOptions vo;
+    vo.sample_rate = d.sample_rate;
+    d.verify = Verify(d.plant, d.gains.controller, {VerifyTarget{d.target, Vec()}}, {step}, vo);
+    AnalyzeOptions ao;
+    ao.sample_rate = d.sample_rate;
+    d.analysis = Analyze(d.plant, d.gains.controller, d.target, ao);
+    SimOptions so;
+    so.sample_rate = d.sample_rate;
+    d.step = Simulate(d.plant, d.gains.controller, step, so);
+    if (!d.step.summary.usable()) {
+      throw NumericalError(d.file + ": the step response failed: " + d.step.summary.message);
+    }
+  }
+  std::vector<plot::AnalyzedDesign> analysed;
+  std::vector<plot::SimulatedRun> runs;
+  for (const Design& d : designs) {
+    analysed.push_back({d.name, &d.analysis});
+    runs.push_back({d.name, &d.step.trajectory});
+  }
+  const std::string bode = plot::RenderSvgElement(plot::AnalyzeFigure(designs[0].plant, analysed));
+  const std::string response = plot::RenderSvgElement(plot::SimulateFigure(designs[0].plant, step, runs));
+
+  std::ostringstream h;
+  h << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\"/>\n<title>pbtune report: "
+    << Escape(designs[0].name) << "</title>\n<style>body{font-family:sans-serif;max-width:1450px;margin:1em auto;}"
+       "pre{background:#f4f4f4;padding:0.5em;overflow-x:auto;font-size:85%;}svg{max-width:100%;height:auto;}"
+       "table{border-collapse:collapse;}td,th{border:1px solid #ccc;padding:2px 6px;font-size:85%;}"
+       ".FAIL{background:#fdd;}.SKIP{color:#777;}</style>\n</head>\n<body>\n";
+  h << "<h1>pbtune report</h1>\n<p>pbtune " << PBTUNE_VERSION << "; designs:";
+  for (const Design& d : designs) h << " <code>" << Escape(d.file) << "</code>";
+  h << "; target q_a* = (";
+  for (int i = 0; i < designs[0].target.size(); ++i) h << (i ? ", " : "") << designs[0].target[i];
+  h << ") " << designs[0].plant.PositionUnit() << ". SI units throughout: angles in rad, forces in "
+    << designs[0].plant.ForceUnit() << ", times in s, frequencies in rad/s unless stated.</p>\n";
+  h << "<h2>Step response</h2>\n<p>From rest at q = 0 to the target, " << args.duration
+    << " s, on each design's plant as its file gives it (friction, limits, encoders), sampled at its rate.</p>\n"
+    << response << "\n";
+  h << "<h2>Compensator and margins</h2>\n" << bode << "\n";
+  for (const Design& d : designs) {
+    h << "<h2>" << Escape(d.name) << "</h2>\n<h3>Plant: " << Escape(d.plant.name) << " (<code>"
+      << Escape(d.plant_path) << "</code>)</h3>\n";
+    const std::string plant_file = d.plant_path.substr(0, d.plant_path.find(" ("));
+    if (std::filesystem::is_regular_file(plant_file)) h << Pre(ReadInputFile(plant_file));
+    h << "<h3>Gains with provenance (<code>" << Escape(d.file) << "</code>, as written)</h3>\n"
+      << Pre(ReadInputFile(d.file)) << Pre(ControllerSummary(d.plant, d.gains.controller));
+    h << "<h3>Verify (sampled at " << d.sample_rate << " Hz)</h3>\n<table>\n<tr><th>status</th><th>check</th>"
+         "<th>joint</th><th>statement</th><th>margin</th><th>unit</th><th>note</th></tr>\n";
+    for (const Check& c : d.verify.checks) {
+      h << "<tr class=\"" << ToString(c.status) << "\"><td>" << ToString(c.status) << "</td><td>" << Escape(c.id)
+        << "</td><td>" << Escape(c.joint) << "</td><td>" << Escape(c.quantity + " " + c.relation + " " +
+                                                                    (c.bound_name.empty() ? std::to_string(c.bound) : c.bound_name))
+        << "</td><td>" << (c.status == CheckStatus::kSkipped || !std::isfinite(c.margin) ? "-" : std::to_string(c.margin))
+        << "</td><td>" << Escape(c.unit) << "</td><td>" << Escape(c.note) << "</td></tr>\n";
+    }
+    h << "</table>\n<p>" << (d.verify.passed() ? "all checks hold" : std::to_string(d.verify.failures()) + " check(s) fail")
+      << "</p>\n<h3>Analysis</h3>\n" << Pre(AnalysisTable(d.plant, d.gains.controller, d.analysis));
+  }
+  h << "</body>\n</html>\n";
+  WriteFileAtomic(args.output, h.str());
+  std::cout << "wrote " << args.output << "\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+void AddReportCommand(CLI::App& app, Action& action) {
+  auto args = std::make_shared<ReportArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "report", "One self-contained HTML page of gain files: plant, gains, verify, margins, Bode and step response");
+  cmd->add_option("GAINS", args->files, "gain file(s) (YAML)")->required();
+  cmd->add_option("-o,--output", args->output, "the HTML page to write")->required()->check(NonEmptyPath());
+  cmd->add_option("--plant", args->plant, "plant file (required for a gain file that names none)")
+      ->check(NonEmptyPath());
+  cmd->add_option("--duration", args->duration, "s, length of the step response (default 10)")
+      ->check(FiniteNumber() & CLI::Range(0.01, 1000.0));
+  cmd->callback([args, &action] { action = [args] { return RunReport(*args); }; });
+}
+
+}  // namespace pbtune::cli

@@ -1,0 +1,377 @@
+#include "pbtune/plot/plot.hpp"
+
+#include <dlfcn.h>
+#include <plstream.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <memory>
+#include <sstream>
+
+#include "pbtune/error.hpp"
+#include "pbtune/files.hpp"
+
+namespace pbtune::plot {
+
+namespace {
+
+// The tab10 palette: distinct, readable on white, and told apart by most colour-blind readers.
+constexpr int kPalette[10][3] = {{31, 119, 180}, {214, 39, 40},  {44, 160, 44},  {255, 127, 14},
+                                 {148, 103, 189}, {140, 86, 75}, {227, 119, 194}, {127, 127, 127},
+                                 {188, 189, 34},  {23, 190, 207}};
+// cmap0 slots: 0 page, 1 axes and text, 2 grid, 3..12 palette, 13..22 palette at 25 % (bands).
+constexpr int kPage = 0, kInk = 1, kGrid = 2, kFirst = 3, kFirstBand = 13;
+constexpr double kText = 0.62;  // character scale: readable at the figure sizes of figures.hpp
+
+std::string Extension(const std::string& path) {
+  std::string e = std::filesystem::path(path).extension().string();
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return e;
+}
+
+std::string DriverFolder() {
+  const char* env = std::getenv("PLPLOT_DRV_DIR");
+  return env && *env ? std::string(env) : std::string(PBTUNE_PLPLOT_DRV_DIR);
+}
+
+struct Range {
+  double lo{std::numeric_limits<double>::infinity()}, hi{-std::numeric_limits<double>::infinity()};
+  void Add(double v) {
+    if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
+  }
+  bool Valid() const { return lo <= hi; }
+};
+
+double Tx(double v, bool log) { return log ? (v > 0.0 ? std::log10(v) : std::nan("")) : v; }
+
+PLINT Style(LineStyle s) { return s == LineStyle::kSolid ? 1 : s == LineStyle::kDashed ? 2 : 3; }
+
+// A window [lo, hi] from the data (5 % padding; a decade rounded out on a log axis) unless given.
+void Window(double given_lo, double given_hi, Range data, bool log, double& lo, double& hi) {
+  if (given_lo < given_hi) {
+    lo = Tx(given_lo, log), hi = Tx(given_hi, log);
+    return;
+  }
+  if (!data.Valid()) data.lo = 0.0, data.hi = 1.0;
+  if (log) {
+    lo = std::floor(data.lo), hi = std::ceil(data.hi);
+    if (hi <= lo) hi = lo + 1.0;
+    return;
+  }
+  double span = data.hi - data.lo;
+  if (span <= 0.0) span = std::max(std::abs(data.hi), 1.0);
+  lo = data.lo - 0.05 * span, hi = data.hi + 0.05 * span;
+}
+
+// Legend entries: a line (series, reference lines) or a colour box (bands).
+struct Legend {
+  std::vector<PLINT> opt, line_colour, line_style, box_colour;
+  std::vector<PLFLT> line_width;
+  std::vector<std::string> text;
+};
+
+void DrawLegend(plstream& pls, Legend l, PLINT position, PLINT rows, PLINT options) {
+  const std::size_t n = l.text.size();
+  std::vector<const char*> t, sy(n, "#(728)");
+  for (const auto& s : l.text) t.push_back(s.c_str());
+  std::vector<PLINT> text_colour(n, kInk), box_pattern(n, 0), symbol_colour(n, kInk), symbol_number(n, 1);
+  std::vector<PLFLT> box_scale(n, 0.8), box_line_width(n, 1.0), symbol_scale(n, 1.0);
+  const PLINT columns = static_cast<PLINT>((n + static_cast<std::size_t>(rows) - 1) / static_cast<std::size_t>(rows));
+  PLFLT w = 0.0, h = 0.0;
+  pls.col0(kInk);
+  pls.legend(&w, &h, options, position, 0.01, 0.02, 0.05, kPage, kInk, 1, rows, columns, static_cast<PLINT>(n), l.opt.data(), 0.7, 0.75, 1.8, 0.0, text_colour.data(), t.data(), l.box_colour.data(),
+             box_pattern.data(), box_scale.data(), box_line_width.data(), l.line_colour.data(), l.line_style.data(),
+             l.line_width.data(), symbol_colour.data(), symbol_scale.data(), symbol_number.data(), sy.data());
+}
+
+// The shared legend: one row of entries centred in the strip [y0, y1] of the page. Text widths
+// are estimated from the character height (0.55 of it per character).
+void DrawStrip(plstream& pls, const Legend& l, double y0, double y1) {
+  pls.vpor(0.0, 1.0, y0, y1);
+  pls.wind(0.0, 1.0, 0.0, 1.0);
+  PLFLT xmin, xmax, ymin, ymax, def, height;
+  pls.gspa(xmin, xmax, ymin, ymax);  // mm
+  pls.gchr(def, height);             // mm
+  const double em = height / (xmax - xmin);  // a character height as a fraction of the width
+  const double sample = 3.0 * em, gap = 2.0 * em, space = 2.5 * em;
+  std::vector<double> width;
+  double total = 0.0;
+  for (const auto& t : l.text) {
+    width.push_back(sample + gap + 0.55 * em * static_cast<double>(t.size()));
+    total += width.back() + (width.size() > 1 ? space : 0.0);
+  }
+  double x = std::max(0.01, 0.5 - total / 2.0);
+  for (std::size_t k = 0; k < l.text.size(); ++k) {
+    if (l.opt[k] == PL_LEGEND_COLOR_BOX) {
+      pls.col0(l.box_colour[k]);
+      PLFLT bx[4] = {x, x + sample, x + sample, x}, by[4] = {0.3, 0.3, 0.7, 0.7};
+      pls.fill(4, bx, by);
+    } else {
+      pls.col0(l.line_colour[k]);
+      pls.lsty(l.line_style[k]);
+      pls.width(l.line_width[k]);
+      PLFLT lx[2] = {x, x + sample}, ly[2] = {0.5, 0.5};
+      pls.line(2, lx, ly);
+      pls.lsty(1);
+      pls.width(1.0);
+    }
+    pls.col0(kInk);
+    pls.ptex(x + sample + gap, 0.5, 1.0, 0.0, 0.0, l.text[k].c_str());
+    x += width[k] + space;
+  }
+}
+
+void DrawAxes(plstream& pls, const Axes& ax, double vx0, double vx1, double vy0, double vy1, Legend* shared) {
+  // Colours: each element with kAuto takes the next palette colour, in drawing order.
+  int next = 0;
+  auto colour = [&next](int c) { return c == kAuto ? (next++) % 10 : ((c % 10) + 10) % 10; };
+  Range xr, yr;
+  for (const Series& s : ax.series) {
+    if (s.x.size() != s.y.size()) {
+      throw InputError("plot: series '" + s.label + "' has " + std::to_string(s.x.size()) + " x and " +
+                       std::to_string(s.y.size()) + " y values");
+    }
+    for (std::size_t k = 0; k < s.x.size(); ++k) {
+      const double x = Tx(s.x[k], ax.log_x), y = Tx(s.y[k], ax.log_y);
+      if (std::isfinite(x) && std::isfinite(y)) xr.Add(x), yr.Add(y);
+    }
+  }
+  for (const Band& b : ax.bands) {
+    if (b.x.size() != b.lo.size() || b.x.size() != b.hi.size()) {
+      throw InputError("plot: band '" + b.label + "' has x, lo and hi of different sizes");
+    }
+    for (std::size_t k = 0; k < b.x.size(); ++k) {
+      xr.Add(Tx(b.x[k], ax.log_x)), yr.Add(Tx(b.lo[k], ax.log_y)), yr.Add(Tx(b.hi[k], ax.log_y));
+    }
+  }
+  for (const RefLine& l : ax.lines) (l.vertical ? xr : yr).Add(Tx(l.value, l.vertical ? ax.log_x : ax.log_y));
+  for (const Marker& m : ax.markers) xr.Add(Tx(m.x, ax.log_x)), yr.Add(Tx(m.y, ax.log_y));
+  double x0, x1, y0, y1;
+  Window(ax.x_min, ax.x_max, xr, ax.log_x, x0, x1);
+  Window(ax.y_min, ax.y_max, yr, ax.log_y, y0, y1);
+
+  pls.vpor(vx0, vx1, vy0, vy1);
+  pls.wind(x0, x1, y0, y1);
+  pls.width(1.0);
+  pls.lsty(1);
+  const std::string xo = std::string(ax.log_x ? "l" : "") , yo = std::string(ax.log_y ? "l" : "");
+  pls.col0(kGrid);
+  pls.box(("g" + xo).c_str(), 0.0, 0, ("g" + yo).c_str(), 0.0, 0);
+  pls.col0(kInk);
+  pls.box(("bcnst" + xo).c_str(), 0.0, 0, ("bcnstv" + yo).c_str(), 0.0, 0);
+  pls.lab(ax.x_label.c_str(), ax.y_label.c_str(), ax.title.c_str());
+
+  // Legend entries, in drawing order.
+  std::vector<PLINT> opt, line_colour, line_style, box_colour;
+  std::vector<PLFLT> line_width;
+  std::vector<std::string> text;
+  auto entry = [&](const std::string& label, PLINT kind, int c, LineStyle st, double w) {
+    if (label.empty()) return;
+    opt.push_back(kind), text.push_back(label);
+    line_colour.push_back(kFirst + c), line_style.push_back(Style(st)), line_width.push_back(w);
+    box_colour.push_back(kFirstBand + c);
+  };
+  pls.wind(x0, x1, y0, y1);
+  for (const Band& b : ax.bands) {
+    const int c = colour(b.colour);
+    std::vector<PLFLT> px, py;
+    for (std::size_t k = 0; k < b.x.size(); ++k) px.push_back(Tx(b.x[k], ax.log_x)), py.push_back(Tx(b.hi[k], ax.log_y));
+    for (std::size_t k = b.x.size(); k-- > 0;) px.push_back(Tx(b.x[k], ax.log_x)), py.push_back(Tx(b.lo[k], ax.log_y));
+    bool finite = px.size() >= 3;
+    for (std::size_t k = 0; k < px.size() && finite; ++k) finite = std::isfinite(px[k]) && std::isfinite(py[k]);
+    if (finite) {
+      pls.col0(kFirstBand + c);
+      pls.fill(static_cast<PLINT>(px.size()), px.data(), py.data());
+    }
+    entry(b.label, PL_LEGEND_COLOR_BOX, c, LineStyle::kSolid, 1.0);
+  }
+  for (const Series& s : ax.series) {
+    const int c = colour(s.colour);
+    pls.col0(kFirst + c);
+    pls.lsty(Style(s.style));
+    pls.width(s.width);
+    // Runs of finite points, drawn one polyline each.
+    std::vector<PLFLT> px, py;
+    auto flush = [&] {
+      if (px.size() >= 2) pls.line(static_cast<PLINT>(px.size()), px.data(), py.data());
+      px.clear(), py.clear();
+    };
+    for (std::size_t k = 0; k < s.x.size(); ++k) {
+      const double x = Tx(s.x[k], ax.log_x), y = Tx(s.y[k], ax.log_y);
+      if (std::isfinite(x) && std::isfinite(y)) {
+        px.push_back(x), py.push_back(y);
+      } else {
+        flush();
+      }
+    }
+    flush();
+    entry(s.label, PL_LEGEND_LINE, c, s.style, s.width);
+  }
+  for (const RefLine& l : ax.lines) {
+    const int c = colour(l.colour);
+    const double v = Tx(l.value, l.vertical ? ax.log_x : ax.log_y);
+    if (std::isfinite(v)) {
+      pls.col0(kFirst + c);
+      pls.lsty(Style(l.style));
+      pls.width(1.5);
+      PLFLT px[2] = {l.vertical ? v : x0, l.vertical ? v : x1}, py[2] = {l.vertical ? y0 : v, l.vertical ? y1 : v};
+      pls.line(2, px, py);
+    }
+    entry(l.label, PL_LEGEND_LINE, c, l.style, 1.5);
+  }
+  pls.lsty(1);
+  pls.width(1.0);
+  int shown = 0;  // markers' texts are staggered upwards, so that neighbours do not overlap
+  for (const Marker& m : ax.markers) {
+    const int c = colour(m.colour);
+    PLFLT px = Tx(m.x, ax.log_x), py = Tx(m.y, ax.log_y);
+    if (!std::isfinite(px) || !std::isfinite(py)) continue;
+    pls.col0(kFirst + c);
+    pls.string(1, &px, &py, "#(728)");
+    pls.col0(kInk);
+    pls.schr(0.0, 0.85 * kText);
+    const double up = (0.04 + 0.08 * (shown++ % 3)) * (y1 - y0);
+    const double ty = py + up < y1 - 0.06 * (y1 - y0) ? py + up : py - up - 0.04 * (y1 - y0);  // inside the axes
+    const bool right_half = px > x0 + 0.65 * (x1 - x0);  // the text then ends at the marker
+    pls.ptex(px + (right_half ? -0.012 : 0.012) * (x1 - x0), ty, 1.0, 0.0, right_half ? 1.0 : 0.0, m.text.c_str());
+    pls.schr(0.0, kText);
+  }
+  if (shared != nullptr) {
+    for (std::size_t k = 0; k < text.size(); ++k) {
+      bool seen = false;
+      for (const auto& e : shared->text) seen = seen || e == text[k];
+      if (seen) continue;
+      shared->opt.push_back(opt[k]), shared->text.push_back(text[k]), shared->line_colour.push_back(line_colour[k]);
+      shared->line_style.push_back(line_style[k]), shared->line_width.push_back(line_width[k]);
+      shared->box_colour.push_back(box_colour[k]);
+    }
+    return;
+  }
+  if (ax.legend != LegendPosition::kNone && !text.empty()) {
+    PLINT pos = PL_POSITION_INSIDE;
+    pos |= ax.legend == LegendPosition::kTopRight || ax.legend == LegendPosition::kTopLeft ? PL_POSITION_TOP : PL_POSITION_BOTTOM;
+    pos |= ax.legend == LegendPosition::kTopRight || ax.legend == LegendPosition::kBottomRight ? PL_POSITION_RIGHT : PL_POSITION_LEFT;
+    Legend l{opt, line_colour, line_style, box_colour, line_width, text};
+    DrawLegend(pls, l, pos, static_cast<PLINT>(text.size()), PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX);
+  }
+}
+
+}  // namespace
+
+std::string PaletteColour(int index) {
+  const int* c = kPalette[((index % 10) + 10) % 10];
+  char buf[8];
+  std::snprintf(buf, sizeof buf, "#%02X%02X%02X", c[0], c[1], c[2]);
+  return buf;
+}
+
+std::string DeviceFor(const std::string& option, const std::string& path) {
+  const std::string e = Extension(path);
+  if (e == ".png") return "pngcairo";
+  if (e == ".svg") return "svg";
+  throw InputError(option + ": " + path + ": a plot file name ends in .png or .svg, not '" + e + "'");
+}
+
+void CheckPlotDevice(const std::string& option, const std::string& path) {
+  const std::string device = DeviceFor(option, path);
+  const std::string driver = device == "svg" ? "svg" : "cairo";
+  const std::string package = device == "svg" ? "libplplot17 (with libplplot-dev)" : "plplot-driver-cairo";
+  const std::string folder = DriverFolder();
+  const std::string missing = option + ": plotting to " + path + " needs PLplot's " + device +
+                              " driver, which is not installed in " + folder + " (Debian package " +
+                              package + "; PLPLOT_DRV_DIR chooses the folder)";
+  // The description lists the devices a driver provides, one "name:..." per line.
+  std::ifstream info(folder + "/" + driver + ".driver_info");
+  bool listed = false;
+  for (std::string line; std::getline(info, line);) listed = listed || line.rfind(device + ":", 0) == 0;
+  if (!listed) throw InputError(missing);
+  void* handle = dlopen((folder + "/" + driver + ".so").c_str(), RTLD_LAZY | RTLD_LOCAL);
+  if (handle == nullptr) {
+    const char* why = dlerror();
+    throw InputError(missing.substr(0, missing.find(", which")) + ", whose library does not load: " +
+                     (why ? why : "unknown reason") + " (Debian package " + package + ")");
+  }
+  dlclose(handle);
+}
+
+void WritePlot(const Figure& figure, const std::string& path) {
+  const std::string device = DeviceFor("plot", path);
+  if (figure.axes.empty()) throw InputError("plot: " + path + ": the figure has no axes");
+  if (figure.rows < 1 || figure.cols < 1 || figure.rows * figure.cols < static_cast<int>(figure.axes.size())) {
+    throw InputError("plot: " + path + ": " + std::to_string(figure.axes.size()) + " axes do not fit a " +
+                     std::to_string(figure.rows) + " x " + std::to_string(figure.cols) + " grid");
+  }
+  const std::string tmp = TemporaryPath(path);
+  {
+    auto pls = std::make_unique<plstream>();
+    pls->sdev(device.c_str());
+    pls->sfnam(tmp.c_str());
+    pls->spage(0.0, 0.0, figure.width, figure.height, 0, 0);
+    pls->scmap0n(kFirstBand + 10);
+    pls->scol0(kPage, 255, 255, 255);
+    pls->scol0(kInk, 0, 0, 0);
+    pls->scol0(kGrid, 215, 215, 215);
+    for (int i = 0; i < 10; ++i) {
+      pls->scol0(kFirst + i, kPalette[i][0], kPalette[i][1], kPalette[i][2]);
+      pls->scol0a(kFirstBand + i, kPalette[i][0], kPalette[i][1], kPalette[i][2], 0.25);
+    }
+    pls->init();
+    pls->adv(0);
+    pls->schr(0.0, kText);
+    // Page-normalised margins of each cell: room for tick labels, axis labels and the title.
+    const double W = figure.width, H = figure.height;  // margins in pixels, as fractions of the page
+    const double title = figure.title.empty() ? 0.0 : 38.0 / H, strip = figure.shared_legend ? 40.0 / H : 0.0;
+    const double top = title + strip;
+    const double cw = 1.0 / figure.cols, ch = (1.0 - top) / figure.rows;
+    const double left = 112.0 / W, right = 22.0 / W, bottom = 72.0 / H, above = 42.0 / H;
+    if (!figure.title.empty()) {
+      pls->vpor(0.0, 1.0, 1.0 - title, 1.0);
+      pls->wind(0.0, 1.0, 0.0, 1.0);
+      pls->col0(kInk);
+      pls->schr(0.0, 1.3 * kText);
+      pls->ptex(0.5, 0.3, 1.0, 0.0, 0.5, figure.title.c_str());
+      pls->schr(0.0, kText);
+    }
+    Legend shared;
+    for (std::size_t k = 0; k < figure.axes.size(); ++k) {
+      const int r = static_cast<int>(k) / figure.cols, c = static_cast<int>(k) % figure.cols;
+      const double x0 = c * cw, y1 = 1.0 - top - r * ch;
+      DrawAxes(*pls, figure.axes[k], x0 + left, x0 + cw - right, y1 - ch + bottom, y1 - above,
+               figure.shared_legend ? &shared : nullptr);
+    }
+    if (figure.shared_legend && !shared.text.empty()) DrawStrip(*pls, shared, 1.0 - top, 1.0 - title);
+  }  // plend1: the file is complete
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw InputError(path + ": cannot write the plot (" + ec.message() + ")");
+  }
+}
+
+std::string RenderSvgElement(const Figure& figure) {
+  const std::string path = (std::filesystem::temp_directory_path() / "pbtune_figure.svg").string();
+  CheckPlotDevice("report", path);
+  const std::string tmp = TemporaryPath(path);  // unique per process
+  WritePlot(figure, tmp + ".svg");
+  std::ifstream in(tmp + ".svg");
+  std::stringstream buf;
+  buf << in.rdbuf();
+  std::error_code ec;
+  std::filesystem::remove(tmp + ".svg", ec);
+  std::string svg = buf.str();
+  const std::size_t start = svg.find("<svg");
+  if (start == std::string::npos) throw InputError("report: the svg driver wrote no <svg> element");
+  svg = svg.substr(start);
+  for (const char* attr : {"xmlns=\"http://www.w3.org/2000/svg\"", "xmlns:xlink=\"http://www.w3.org/1999/xlink\""}) {
+    const std::size_t at = svg.find(attr);
+    if (at != std::string::npos) svg.erase(at, std::string(attr).size());
+  }
+  return svg;
+}
+
+}  // namespace pbtune::plot
