@@ -240,7 +240,7 @@ TEST_F(Plot, IdentifyPlotDrawsTheFrictionCurve) {
   const std::string png = Read(Path("friction.png"));
   ASSERT_GT(png.size(), 24u);
   EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
-  EXPECT_EQ(BigEndian(png, 16), 700u) << "one coordinate, one column";
+  EXPECT_EQ(BigEndian(png, 16), 1000u) << "one coordinate, one column";
 }
 
 TEST_F(Plot, ReportIsOneSelfContainedPageThatParses) {

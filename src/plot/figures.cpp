@@ -227,7 +227,7 @@ Figure IdentifyFigure(const IdentifyResult& r) {
   f.title = "Identified friction (+-2 standard deviations, linearised)";
   f.cols = std::max<int>(1, std::min<int>(2, static_cast<int>(coords.size())));
   f.rows = std::max<int>(1, (static_cast<int>(coords.size()) + f.cols - 1) / f.cols);
-  f.width = 700 * f.cols, f.height = 420 * f.rows + 60;
+  f.width = 1000 * f.cols, f.height = 560 * f.rows + 60;
   const std::size_t p = r.free.size();
   auto force = [&](const PlantParams<double>& pp, int c, double v) {
     return pp.friction[c].offset + (v > 0 ? 1.0 : -1.0) * pp.friction[c].SlidingLevel(std::abs(v)) + pp.damping(c, c) * v;

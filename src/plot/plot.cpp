@@ -25,7 +25,10 @@ constexpr int kPalette[10][3] = {{31, 119, 180}, {214, 39, 40},  {44, 160, 44}, 
                                  {188, 189, 34},  {23, 190, 207}};
 // cmap0 slots: 0 page, 1 axes and text, 2 grid, 3..12 palette, 13..22 palette at 25 % (bands).
 constexpr int kPage = 0, kInk = 1, kGrid = 2, kFirst = 3, kFirstBand = 13;
-constexpr double kText = 0.62;  // character scale: readable at the figure sizes of figures.hpp
+// Character scale of the figure being drawn: PLplot's characters grow with the page, so the
+// scale is 0.62 at 1400 pixels (the larger side) and in proportion to 1/size elsewhere, which
+// keeps text the same size in pixels. Set by WritePlot; one figure per thread at a time.
+thread_local double kText = 0.62;
 
 std::string Extension(const std::string& path) {
   std::string e = std::filesystem::path(path).extension().string();
@@ -83,27 +86,39 @@ void DrawLegend(plstream& pls, Legend l, PLINT position, PLINT rows, PLINT optio
   const PLINT columns = static_cast<PLINT>((n + static_cast<std::size_t>(rows) - 1) / static_cast<std::size_t>(rows));
   PLFLT w = 0.0, h = 0.0;
   pls.col0(kInk);
-  pls.legend(&w, &h, options, position, 0.01, 0.02, 0.05, kPage, kInk, 1, rows, columns, static_cast<PLINT>(n), l.opt.data(), 0.7, 0.75, 1.8, 0.0, text_colour.data(), t.data(), l.box_colour.data(),
+  pls.legend(&w, &h, options, position, 0.01, 0.02, 0.05, kPage, kInk, 1, rows, columns, static_cast<PLINT>(n), l.opt.data(), 0.7, 0.9, 1.8, 0.0, text_colour.data(), t.data(), l.box_colour.data(),
              box_pattern.data(), box_scale.data(), box_line_width.data(), l.line_colour.data(), l.line_style.data(),
              l.line_width.data(), symbol_colour.data(), symbol_scale.data(), symbol_number.data(), sy.data());
 }
 
 // The shared legend: one row of entries centred in the strip [y0, y1] of the page. Text widths
-// are estimated from the character height (0.55 of it per character).
+// are estimated from the character height (0.7 of it per character); a row too long for the
+// page is drawn with smaller text.
 void DrawStrip(plstream& pls, const Legend& l, double y0, double y1) {
   pls.vpor(0.0, 1.0, y0, y1);
   pls.wind(0.0, 1.0, 0.0, 1.0);
   PLFLT xmin, xmax, ymin, ymax, def, height;
   pls.gspa(xmin, xmax, ymin, ymax);  // mm
   pls.gchr(def, height);             // mm
-  const double em = height / (xmax - xmin);  // a character height as a fraction of the width
-  const double sample = 3.0 * em, gap = 2.0 * em, space = 2.5 * em;
+  double em = height / (xmax - xmin);  // a character height as a fraction of the width
+  auto layout = [&](std::vector<double>& width) {
+    width.clear();
+    double total = 0.0;
+    for (const auto& t : l.text) {
+      width.push_back(3.0 * em + 1.5 * em + 0.7 * em * static_cast<double>(t.size()));
+      total += width.back() + (width.size() > 1 ? 2.0 * em : 0.0);
+    }
+    return total;
+  };
   std::vector<double> width;
-  double total = 0.0;
-  for (const auto& t : l.text) {
-    width.push_back(sample + gap + 0.55 * em * static_cast<double>(t.size()));
-    total += width.back() + (width.size() > 1 ? space : 0.0);
+  double total = layout(width);
+  if (total > 0.96) {  // too long for one row: smaller text
+    pls.schr(0.0, kText * 0.96 / total);
+    pls.gchr(def, height);
+    em = height / (xmax - xmin);
+    total = layout(width);
   }
+  const double sample = 3.0 * em, gap = 1.5 * em, space = 2.0 * em;
   double x = std::max(0.01, 0.5 - total / 2.0);
   for (std::size_t k = 0; k < l.text.size(); ++k) {
     if (l.opt[k] == PL_LEGEND_COLOR_BOX) {
@@ -123,6 +138,7 @@ void DrawStrip(plstream& pls, const Legend& l, double y0, double y1) {
     pls.ptex(x + sample + gap, 0.5, 1.0, 0.0, 0.0, l.text[k].c_str());
     x += width[k] + space;
   }
+  pls.schr(0.0, kText);
 }
 
 void DrawAxes(plstream& pls, const Axes& ax, double vx0, double vx1, double vy0, double vy1, Legend* shared) {
@@ -321,6 +337,7 @@ void WritePlot(const Figure& figure, const std::string& path) {
     }
     pls->init();
     pls->adv(0);
+    kText = 0.62 * 1400.0 / std::max(figure.width, figure.height);
     pls->schr(0.0, kText);
     // Page-normalised margins of each cell: room for tick labels, axis labels and the title.
     const double W = figure.width, H = figure.height;  // margins in pixels, as fractions of the page
