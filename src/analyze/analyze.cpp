@@ -177,9 +177,22 @@ std::vector<double> LogGrid(double lo, double hi, int points_per_decade) {
 
 std::complex<double> FrequencyResponse(const StateSpace& sys, double omega) {
   const Eigen::Index n = sys.A.rows();
-  Eigen::MatrixXcd M = -sys.A.cast<std::complex<double>>();
+  // Stack storage up to 16 states (2n + 2m <= 16 for every plant and law pbtune has): no
+  // allocation per frequency.
+  using Square = Eigen::Matrix<std::complex<double>, Eigen::Dynamic, Eigen::Dynamic, 0, 16, 16>;
+  using Column = Eigen::Matrix<std::complex<double>, Eigen::Dynamic, 1, 0, 16, 1>;
+  if (n > 16) {
+    Eigen::MatrixXcd M = -sys.A.cast<std::complex<double>>();
+    M.diagonal().array() += std::complex<double>(0.0, omega);
+    const Eigen::VectorXcd x = M.partialPivLu().solve(sys.B.col(0).cast<std::complex<double>>());
+    std::complex<double> y = sys.D(0, 0);
+    for (Eigen::Index i = 0; i < n; ++i) y += sys.C(0, i) * x[i];
+    return y;
+  }
+  Square M = -sys.A.cast<std::complex<double>>();
   M.diagonal().array() += std::complex<double>(0.0, omega);
-  const Eigen::VectorXcd x = M.partialPivLu().solve(sys.B.col(0).cast<std::complex<double>>());
+  const Column b = sys.B.col(0).cast<std::complex<double>>();
+  const Column x = Eigen::PartialPivLU<Square>(M).solve(b);
   std::complex<double> y = sys.D(0, 0);
   for (Eigen::Index i = 0; i < n; ++i) y += sys.C(0, i) * x[i];
   return y;
@@ -326,7 +339,7 @@ Analysis Analyze(const Plant& plant, const Controller& c, const Vec& qa_star,
   }
   SortModes(out.continuous);
   SortModes(out.sampled);
-  // Broken loops, on a grid three decades beyond the slowest and fastest mode and corner.
+  // Broken loops, on a grid two decades beyond the slowest and fastest mode and corner.
   double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
   for (const Mode& md : out.continuous) {
     if (md.natural_frequency > 1e-9) lo = std::min(lo, md.natural_frequency), hi = std::max(hi, md.natural_frequency);
@@ -336,7 +349,7 @@ Analysis Analyze(const Plant& plant, const Controller& c, const Vec& qa_star,
     Corners(c, i, a, b);
     lo = std::min(lo, a), hi = std::max(hi, b);
   }
-  const std::vector<double> grid = LogGrid(lo * 1e-3, hi * 1e3, 100);
+  const std::vector<double> grid = LogGrid(lo * 1e-2, hi * 1e2, 50);
   bool stable = true;
   for (const Mode& md : out.continuous) stable = stable && md.s.real() < 0.0;
   for (int j = 0; j < m; ++j) {

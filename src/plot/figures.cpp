@@ -75,7 +75,7 @@ Figure AnalyzeFigure(const Plant& plant, const std::vector<AnalyzedDesign>& desi
       double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
       for (double w : l.gain_crossovers) lo = std::min(lo, w), hi = std::max(hi, w);
       for (double w : l.phase_crossovers) lo = std::min(lo, w), hi = std::max(hi, w);
-      if (!(lo <= hi)) lo = l.omega.front() * 1e3, hi = l.omega.back() * 1e-3;
+      if (!(lo <= hi)) lo = l.omega.front() * 1e2, hi = l.omega.back() * 1e-2;  // the modes and corners
       Series sm{label, {}, {}, c}, sp{label, {}, {}, c};
       double phase = 0.0;
       for (std::size_t k = 0; k < l.omega.size(); ++k) {

@@ -37,8 +37,9 @@
 // With several crossings (a resonant loop crosses |L| = 1 several times): PM is the one of
 // smallest |PM|, DM the smallest, GM the one nearest 1 (smallest |log GM|). No crossing: the
 // margin is infinite (has_* false). The modes, not the margins, say whether the loop is stable.
-// Crossings are bracketed on a log grid (100 points per decade, three decades beyond the slowest
-// and the fastest mode and corner) and refined by bisection to machine precision.
+// Crossings are bracketed on a log grid (50 points per decade, two decades beyond the slowest
+// and the fastest mode and corner) and refined by bisection to machine precision; two crossings
+// closer than one grid step (a factor 1.047 in omega) are seen as none.
 #pragma once
 
 #include <complex>
