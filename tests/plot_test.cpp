@@ -268,6 +268,24 @@ TEST_F(Plot, ReportIsOneSelfContainedPageThatParses) {
   EXPECT_NE(html.find("tuned by pbtune tune configs/tune/quanser_2dsfj_satlag.yaml"), std::string::npos);
   EXPECT_NE(html.find("corollary1"), std::string::npos) << "verify's table";
   EXPECT_NE(html.find("phase margin [deg]"), std::string::npos) << "margins";
+  // With a tune log and an identify report: their summaries (a third figure), and a bad log is
+  // an exit-2 line naming its file and line.
+  std::ofstream(Path("tune.jsonl")) << "{\"evaluation\": 1, \"cost\": 5.0, \"feasible\": true}\n"
+                                    << "{\"evaluation\": 2, \"cost\": 4.0, \"feasible\": true}\n";
+  std::ofstream(Path("id.json")) << "{\"method\": \"inverse_dynamics\", \"parameters\": [{\"name\": \"axis.coulomb\", "
+                                    "\"estimate\": 0.03, \"std_dev\": 0.001, \"unit\": \"N m\"}]}\n";
+  Run with = Pbtune("report " + a + " --duration 2 --tune-log " + Path("tune.jsonl") + " --identify-report " +
+                    Path("id.json") + " -o " + Path("r3.html"));
+  ASSERT_EQ(with.status, 0) << with.err;
+  const std::string h3 = Read(Path("r3.html"));
+  EXPECT_NE(h3.find("2 evaluations, 2 feasible; best feasible cost 4"), std::string::npos);
+  EXPECT_NE(h3.find("<td>axis.coulomb</td><td>0.03</td><td>0.001</td><td>N m</td>"), std::string::npos);
+  tinyxml2::XMLDocument d3;
+  EXPECT_EQ(d3.Parse(h3.c_str(), h3.size()), tinyxml2::XML_SUCCESS) << d3.ErrorStr();
+  std::ofstream(Path("bad.jsonl")) << "{\"evaluation\": 1, \"cost\": 5.0, \"feasible\": true}\nnot json\n";
+  with = Pbtune("report " + a + " --tune-log " + Path("bad.jsonl") + " -o " + Path("r4.html"));
+  EXPECT_EQ(with.status, 2);
+  EXPECT_NE(with.err.find(Path("bad.jsonl") + ":2: expected a tune log record"), std::string::npos) << with.err;
   // A design whose target differs is refused with one line.
   const Run bad = Pbtune("report " + a + " " + test::SourcePath("configs/gains/paper_exp2_pid.yaml") + " -o " +
                          Path("r2.html"));

@@ -1,10 +1,12 @@
-// pbtune report GAINS... -o REPORT.html [--plant PLANT]
+// pbtune report GAINS... -o REPORT.html [--plant PLANT] [--tune-log LOG.jsonl] [--identify-report R.json]
 // One self-contained HTML page (inline SVG, no network, no other file) per set of designs: the
 // plant and its file, each gain file as written (its provenance), verify's table, the analysis
 // (compensator, modes, margins) with the Bode figure, and a step response from rest to the
 // target on the plant as given, overlaid for every design.
+#include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "cli_util.hpp"
@@ -26,7 +28,79 @@ struct ReportArgs {
   std::string plant;
   std::string output;
   double duration{10.0};  // s, the step response
+  std::string tune_log;         // tune --log JSONL: a convergence summary and figure
+  std::string identify_report;  // identify --report-json: the estimates table
 };
+
+std::string Escape(const std::string& s);
+
+// The tune log's summary and its best-feasible-cost curve. Throws InputError naming the file and
+// line of a line that is not a tune record.
+std::string TuneSection(const std::string& path) {
+  std::istringstream in(ReadInputFile(path));
+  int line_no = 0, evaluations = 0, feasible = 0;
+  plot::Series best{"best feasible", {}, {}, 4};
+  double best_cost = INFINITY;
+  for (std::string line; std::getline(in, line);) {
+    ++line_no;
+    if (line.empty()) continue;
+    nlohmann::json j;
+    try {
+      j = nlohmann::json::parse(line);
+      const int k = j.at("evaluation").get<int>();
+      const bool ok = j.at("feasible").get<bool>();
+      ++evaluations;
+      if (ok && !j.at("cost").is_null()) {
+        ++feasible;
+        const double c = j.at("cost").get<double>();
+        if (c < best_cost) {
+          if (std::isfinite(best_cost)) best.x.push_back(k), best.y.push_back(best_cost);
+          best_cost = c;
+          best.x.push_back(k), best.y.push_back(c);
+        }
+      }
+    } catch (const std::exception&) {
+      throw InputError(path + ":" + std::to_string(line_no) +
+                       ": expected a tune log record (JSON with evaluation, cost, feasible), as tune --log writes");
+    }
+  }
+  std::ostringstream h;
+  h << "<h2>Tune</h2>\n<p><code>" << Escape(path) << "</code>: " << evaluations << " evaluations, " << feasible
+    << " feasible; best feasible cost " << (std::isfinite(best_cost) ? std::to_string(best_cost) : std::string("none"))
+    << " (dimensionless).</p>\n";
+  if (!best.x.empty()) {
+    best.x.push_back(evaluations), best.y.push_back(best_cost);
+    plot::Figure f;
+    f.width = 1000, f.height = 420;
+    plot::Axes a{"best feasible cost", "evaluation [1]", "cost [1]"};
+    a.series.push_back(best);
+    f.axes.push_back(a);
+    h << plot::RenderSvgElement(f) << "\n";
+  }
+  return h.str();
+}
+
+// The identify report's estimates. Throws InputError naming the file when it is not one.
+std::string IdentifySection(const std::string& path) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(ReadInputFile(path));
+    std::ostringstream h;
+    h << "<h2>Identification</h2>\n<p><code>" << Escape(path) << "</code>: " << Escape(j.at("method").get<std::string>())
+      << "</p>\n<table>\n<tr><th>parameter</th><th>estimate</th><th>standard deviation</th><th>unit</th></tr>\n";
+    for (const auto& p : j.at("parameters")) {
+      h << "<tr><td>" << Escape(p.at("name").get<std::string>()) << "</td><td>" << p.at("estimate").get<double>()
+        << "</td><td>" << p.at("std_dev").get<double>() << "</td><td>" << Escape(p.at("unit").get<std::string>())
+        << "</td></tr>\n";
+    }
+    h << "</table>\n";
+    return h.str();
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception&) {
+    throw InputError(path + ": parameters: expected an identify report (identify --report-json)");
+  }
+}
 
 std::string Escape(const std::string& s) {
   std::string o;
@@ -83,6 +157,9 @@ int RunReport(const ReportArgs& args) {
     }
     designs.push_back(std::move(d));
   }
+  // The summaries first: a bad file is an input error before any work.
+  const std::string tune = args.tune_log.empty() ? "" : TuneSection(args.tune_log);
+  const std::string identify = args.identify_report.empty() ? "" : IdentifySection(args.identify_report);
   CheckOutputPaths({{"-o", args.output}});
   Scenario step;
   step.name = "step";
@@ -146,7 +223,7 @@ int RunReport(const ReportArgs& args) {
     h << "</table>\n<p>" << (d.verify.passed() ? "all checks hold" : std::to_string(d.verify.failures()) + " check(s) fail")
       << "</p>\n<h3>Analysis</h3>\n" << Pre(AnalysisTable(d.plant, d.gains.controller, d.analysis));
   }
-  h << "</body>\n</html>\n";
+  h << tune << identify << "</body>\n</html>\n";
   WriteFileAtomic(args.output, h.str());
   std::cout << "wrote " << args.output << "\n";
   return kExitOk;
@@ -161,6 +238,11 @@ void AddReportCommand(CLI::App& app, Action& action) {
   cmd->add_option("GAINS", args->files, "gain file(s) (YAML)")->required();
   cmd->add_option("-o,--output", args->output, "the HTML page to write")->required()->check(NonEmptyPath());
   cmd->add_option("--plant", args->plant, "plant file (required for a gain file that names none)")
+      ->check(NonEmptyPath());
+  cmd->add_option("--tune-log", args->tune_log, "a tune --log file: its convergence, summarised and drawn")
+      ->check(NonEmptyPath());
+  cmd->add_option("--identify-report", args->identify_report,
+                  "an identify --report-json file: its estimates with standard deviations")
       ->check(NonEmptyPath());
   cmd->add_option("--duration", args->duration, "s, length of the step response (default 10)")
       ->check(FiniteNumber() & CLI::Range(0.01, 1000.0));

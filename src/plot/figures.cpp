@@ -145,7 +145,7 @@ Figure SimulateFigure(const Plant& plant, const Scenario& scenario, const std::v
       link[i].legend = LegendPosition::kBottomRight;
       link[i].series.push_back(target_series(i));
     }
-    motor[i] = {"motor angle " + mn, "t [s]", "q_" + mn + " [" + pu + "]"};
+    motor[i] = {std::string(links ? "motor angle " : "position ") + mn, "t [s]", "q_" + mn + " [" + pu + "]"};
     motor[i].legend = LegendPosition::kBottomRight;
     motor[i].series.push_back(target_series(l + i));
     input[i] = {"input " + mn, "t [s]", "u_" + mn + " [" + fu + "]"};
