@@ -63,6 +63,7 @@ pbtune_add_layer(pbtune_core core
   src/sim/simulator.cpp
   src/sim/metrics.cpp
   src/verify/verify.cpp
+  src/sim/linearise.cpp
 )
 target_compile_definitions(pbtune_core PUBLIC PBTUNE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(pbtune_core PUBLIC Eigen3::Eigen)
@@ -94,6 +95,11 @@ pbtune_add_layer(pbtune_export export
 )
 target_link_libraries(pbtune_export PUBLIC pbtune_core)
 
+pbtune_add_layer(pbtune_analyze analyze
+  src/analyze/analyze.cpp
+)
+target_link_libraries(pbtune_analyze PUBLIC pbtune_core)
+
 pbtune_add_layer(pbtune_io io
   src/io/files.cpp
   src/io/yaml_reader.cpp
@@ -105,15 +111,30 @@ pbtune_add_layer(pbtune_io io
   src/io/verify_output.cpp
   src/io/tune_output.cpp
   src/io/identify_output.cpp
+  src/io/analyze_output.cpp
 )
-target_link_libraries(pbtune_io PUBLIC pbtune_core pbtune_tune pbtune_identify
+target_link_libraries(pbtune_io PUBLIC pbtune_core pbtune_tune pbtune_identify pbtune_analyze
                       PRIVATE yaml-cpp nlohmann_json::nlohmann_json tinyxml2::tinyxml2
                       OpenSSL::Crypto)
 
 add_library(pbtune INTERFACE)
 add_library(pbtune::pbtune ALIAS pbtune)
 target_link_libraries(pbtune INTERFACE pbtune_core pbtune_tune pbtune_identify pbtune_export
-                      pbtune_io)
+                      pbtune_analyze pbtune_io)
+
+# pbtune_plot: figures as plain structs, drawn by PLplot (not installed: the CLI's). PLplot's own
+# CMake config is broken on Debian 12 (it imports libtclmatrix): pkg-config. Its output drivers
+# load at run time from drvdir, checked before any work (src/plot/plot.cpp).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)
+pkg_get_variable(PBTUNE_PLPLOT_DRV_DIR plplot drvdir)
+pbtune_add_layer(pbtune_plot plot
+  src/plot/plot.cpp
+  src/plot/figures.cpp
+)
+target_link_libraries(pbtune_plot PUBLIC pbtune_core pbtune_analyze pbtune_identify pbtune_io
+                      PRIVATE PkgConfig::PLPLOT ${CMAKE_DL_LIBS})
+target_compile_definitions(pbtune_plot PRIVATE PBTUNE_PLPLOT_DRV_DIR="${PBTUNE_PLPLOT_DRV_DIR}")
 
 add_executable(pbtune_cli
   src/cli/main.cpp
@@ -122,16 +143,18 @@ add_executable(pbtune_cli
   src/cli/tune_command.cpp
   src/cli/identify_command.cpp
   src/cli/export_command.cpp
+  src/cli/analyze_command.cpp
+  src/cli/report_command.cpp
 )
 set_target_properties(pbtune_cli PROPERTIES OUTPUT_NAME pbtune)
-target_link_libraries(pbtune_cli PRIVATE pbtune CLI11::CLI11 nlohmann_json::nlohmann_json
+target_link_libraries(pbtune_cli PRIVATE pbtune pbtune_plot CLI11::CLI11 nlohmann_json::nlohmann_json
                       pbtune_warnings)
 
 # ---- Install and export: find_package(pbtune) from a prefix gives pbtune::core, ... ----
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 set(PBTUNE_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/pbtune)
-install(TARGETS pbtune_core pbtune_tune pbtune_identify pbtune_export pbtune_io pbtune
+install(TARGETS pbtune_core pbtune_tune pbtune_identify pbtune_export pbtune_analyze pbtune_io pbtune
         EXPORT pbtuneTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
@@ -177,6 +200,8 @@ if(PBTUNE_BUILD_TESTS)
   pbtune_test(identify LABEL identify LIBS pbtune_identify pbtune_io)
   pbtune_test(cli LABEL cli LIBS pbtune_io nlohmann_json::nlohmann_json CLI)
   pbtune_test(reliability LABEL cli LIBS pbtune_io pbtune_tune pbtune_identify CLI)
+  pbtune_test(analyze LABEL analyze LIBS pbtune_analyze pbtune_io nlohmann_json::nlohmann_json CLI)
+  pbtune_test(plot LABEL plot LIBS pbtune_plot pbtune_io tinyxml2::tinyxml2 CLI)
   # Every number of the README's results and docs/results.md is what pbtune prints now.
   find_package(Python3 REQUIRED COMPONENTS Interpreter)
   add_test(NAME Docs.ResultsMatchWhatPbtunePrints
@@ -264,7 +289,7 @@ if(PBTUNE_BUILD_BENCHMARKS)
   target_link_libraries(pbtune_synth_c PUBLIC m)
 
   add_executable(pbtune_bench bench/main.cpp bench/simulate_bench.cpp bench/tune_bench.cpp
-               bench/identify_bench.cpp bench/export_bench.cpp)
+               bench/identify_bench.cpp bench/export_bench.cpp bench/analyze_bench.cpp)
   target_link_libraries(pbtune_bench PRIVATE pbtune pbtune_synth_c benchmark::benchmark
                         pbtune_warnings)
   target_compile_definitions(pbtune_bench PRIVATE PBTUNE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
@@ -283,3 +308,4 @@ if(PBTUNE_BUILD_FUZZERS)
     target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
   endforeach()
 endif()
+

@@ -456,7 +456,7 @@ TEST_F(HostileCli, EmptyPathsNonFiniteOptionsAndFoldersAreInputErrors) {
 TEST_F(HostileCli, CommandLineErrorsAreOneLineNamingTheFirstMistake) {
   const std::string sim = Write("sim.yaml", kAxisSimulate);
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {"frob", "pbtune: unknown command 'frob'; expected one of simulate, verify, tune, evaluate, identify, export "
+      {"frob", "pbtune: unknown command 'frob'; expected one of simulate, verify, tune, evaluate, identify, export, analyze, report "
                "(see pbtune --help)\n"},
       {"simulate --bogus", "pbtune simulate: unexpected argument '--bogus' (see pbtune simulate --help)\n"},
       {"simulate " + sim + " --bogus", "pbtune simulate: unexpected argument '--bogus' (see pbtune simulate --help)\n"},

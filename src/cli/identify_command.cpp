@@ -1,4 +1,4 @@
-// pbtune identify CONFIG [-o PLANT.yaml] [--report-json FILE] [--method M]
+// pbtune identify CONFIG [-o PLANT.yaml] [--report-json FILE] [--method M] [--plot FILE]
 #include <chrono>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -13,6 +13,7 @@
 #include "pbtune/io/identify_output.hpp"
 #include "pbtune/io/log_reader.hpp"
 #include "pbtune/io/identify_config.hpp"
+#include "pbtune/plot/figures.hpp"
 
 namespace pbtune::cli {
 namespace {
@@ -26,9 +27,17 @@ struct IdentifyArgs {
   bool require_convergence{false};
   bool quiet{false};
   std::string validate;
+  std::string plot;
 };
 
+void WriteIdentifyPlot(const IdentifyResult& r, const std::string& path) {
+  if (path.empty()) return;
+  plot::WritePlot(plot::IdentifyFigure(r), path);
+  std::cout << "wrote " << path << "\n";
+}
+
 int RunIdentify(const IdentifyArgs& args) {
+  if (!args.plot.empty()) plot::CheckPlotDevice("--plot", args.plot);
   IdentifyConfig cfg = LoadIdentifyConfig(args.config);
   if (args.method == "output_error") cfg.method = IdMethod::kOutputError;
   if (args.method == "inverse_dynamics") cfg.method = IdMethod::kInverseDynamics;
@@ -40,6 +49,7 @@ int RunIdentify(const IdentifyArgs& args) {
   std::vector<OutputPath> outputs;
   if (!args.output.empty()) outputs.push_back({"-o", args.output});
   if (!args.report_json.empty()) outputs.push_back({"--report-json", args.report_json});
+  if (!args.plot.empty()) outputs.push_back({"--plot", args.plot});
   CheckOutputPaths(outputs);
   std::size_t samples = 0;
   for (const LogData& l : estimation) samples += l.size();
@@ -62,6 +72,7 @@ int RunIdentify(const IdentifyArgs& args) {
       WriteFileAtomic(args.report_json, j.dump(2) + "\n");
       std::cout << "wrote " << args.report_json << "\n";
     }
+    WriteIdentifyPlot(r, args.plot);
     return kExitOk;
   }
   // Solves that take over a second show their iterations (the cost Ceres minimises).
@@ -87,6 +98,7 @@ int RunIdentify(const IdentifyArgs& args) {
     WriteFileAtomic(args.output, IdentifiedPlantFile(cfg, r, args.output));
     std::cout << "wrote " << args.output << "\n";
   }
+  WriteIdentifyPlot(r, args.plot);
   return kExitOk;
 }
 
@@ -107,6 +119,9 @@ void AddIdentifyCommand(CLI::App& app, Action& action) {
   cmd->add_option("--validate", args->validate,
                   "no fit: the figures of this plant file on the config's logs (input error for inverse dynamics, "
                   "simulated position error for output error)");
+  cmd->add_option("--plot", args->plot,
+                  "draw the identified friction force against velocity with its +-2 sd band (.png or .svg)")
+      ->check(NonEmptyPath());
   cmd->add_flag("--require-convergence", args->require_convergence,
                 "a solve that stops without converging (max_iterations) is a numerical failure (exit 3), "
                 "not a warning");
