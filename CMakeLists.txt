@@ -196,3 +196,14 @@ if(PBTUNE_BUILD_FUZZERS)
     target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
   endforeach()
 endif()
+
+# ---- Issue 11: serial-chain (URDF) plants ------------------------------------------------------
+# model/serial_chain.hpp is header-only (Eigen). The URDF loader (io layer) links urdfdom; the
+# tests check the chain dynamics against orocos-kdl built from the same URDF with kdl_parser,
+# whose CMake package config is unusable on Debian 12 (it pulls in ROS 2's ament): find_library.
+if(PBTUNE_BUILD_TESTS)
+  add_executable(serial_chain_test tests/serial_chain_test.cpp)
+  target_link_libraries(serial_chain_test PRIVATE pbtune GTest::gtest_main Ceres::ceres
+                        pbtune_warnings)
+  gtest_discover_tests(serial_chain_test DISCOVERY_TIMEOUT 60)
+endif()
