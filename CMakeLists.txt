@@ -198,12 +198,41 @@ if(PBTUNE_BUILD_FUZZERS)
 endif()
 
 # ---- Issue 11: serial-chain (URDF) plants ------------------------------------------------------
-# model/serial_chain.hpp is header-only (Eigen). The URDF loader (io layer) links urdfdom; the
-# tests check the chain dynamics against orocos-kdl built from the same URDF with kdl_parser,
-# whose CMake package config is unusable on Debian 12 (it pulls in ROS 2's ament): find_library.
+# model/serial_chain.hpp and model/chain_plant.hpp are header-only (Eigen). The URDF loader (io
+# layer) links urdfdom (values) and tinyxml2 (structure with line numbers); console_bridge is
+# urdfdom's logger, silenced by the loader. The tests check the chain dynamics against orocos-kdl
+# built from the same URDF with kdl_parser, whose CMake package config is unusable on Debian 12
+# (it pulls in ROS 2's ament): find_library / find_path instead.
+find_library(PBTUNE_URDFDOM_MODEL urdfdom_model REQUIRED)
+find_path(PBTUNE_URDFDOM_INCLUDE urdf_parser/urdf_parser.h REQUIRED)
+find_library(PBTUNE_CONSOLE_BRIDGE console_bridge REQUIRED)
+add_library(pbtune_io_urdf src/io/urdf_plant.cpp)
+add_library(pbtune::io_urdf ALIAS pbtune_io_urdf)
+target_include_directories(pbtune_io_urdf PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src
+                           ${PBTUNE_URDFDOM_INCLUDE})
+target_link_libraries(pbtune_io_urdf PUBLIC pbtune PRIVATE yaml-cpp tinyxml2::tinyxml2
+                      ${PBTUNE_URDFDOM_MODEL} ${PBTUNE_CONSOLE_BRIDGE} pbtune_warnings)
 if(PBTUNE_BUILD_TESTS)
   add_executable(serial_chain_test tests/serial_chain_test.cpp)
   target_link_libraries(serial_chain_test PRIVATE pbtune GTest::gtest_main Ceres::ceres
                         pbtune_warnings)
   gtest_discover_tests(serial_chain_test DISCOVERY_TIMEOUT 60)
+  find_package(orocos_kdl REQUIRED)
+  find_library(PBTUNE_KDL_PARSER kdl_parser REQUIRED)
+  find_path(PBTUNE_KDL_PARSER_INCLUDE kdl_parser/kdl_parser.hpp REQUIRED)
+  add_executable(urdf_plant_test tests/urdf_plant_test.cpp)
+  target_include_directories(urdf_plant_test PRIVATE ${PBTUNE_KDL_PARSER_INCLUDE}
+                             ${orocos_kdl_INCLUDE_DIRS})
+  target_link_libraries(urdf_plant_test PRIVATE pbtune_io_urdf pbtune GTest::gtest_main
+                        ${PBTUNE_KDL_PARSER} ${orocos_kdl_LIBRARIES} ${PBTUNE_URDFDOM_MODEL}
+                        pbtune_warnings)
+  target_compile_definitions(urdf_plant_test PRIVATE PBTUNE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  gtest_discover_tests(urdf_plant_test DISCOVERY_TIMEOUT 60)
+endif()
+if(PBTUNE_BUILD_BENCHMARKS)
+  # Dynamics of a 6-joint chain (M, C qd, g): issue 11's target is <= 2 us in total.
+  add_executable(pbtune_chain_bench bench/chain_bench.cpp)
+  target_link_libraries(pbtune_chain_bench PRIVATE pbtune_io_urdf pbtune benchmark::benchmark
+                        pbtune_warnings)
+  target_compile_definitions(pbtune_chain_bench PRIVATE PBTUNE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 endif()

@@ -4,6 +4,8 @@ set -euo pipefail
 packages=(cmake g++ make libeigen3-dev libnlopt-dev libnlopt-cxx-dev libceres-dev libyaml-cpp-dev libcli11-dev
           nlohmann-json3-dev libtinyxml2-dev libssl-dev libgtest-dev libgmock-dev libbenchmark-dev
           python3
+          liburdfdom-dev                         # URDF plants (issue 11): the loader parses with urdfdom
+          liborocos-kdl-dev libkdl-parser-dev    # the chain dynamics' reference in tests (orocos-kdl)
           clang libclang-rt-14-dev)  # clang + its runtime: the libFuzzer targets (scripts/fuzz.sh)
 missing=()
 for p in "${packages[@]}"; do

@@ -28,6 +28,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>  // cross products
 #include <cmath>
 #include <string>
 #include <vector>

@@ -1,0 +1,60 @@
+// Dynamics of a 6-joint serial chain (tests/data/robots/test_chain6.urdf: 4 revolute, 2 prismatic
+// joints, general geometry): M(q) by the CRBA, C(q, qd) qd + g(q) and g(q) by the RNEA, the three
+// quantities a simulator step or an identification residual needs. Issue 11's target: <= 2 us for
+// the three together (BM_ChainMCqdG). The state changes each iteration so nothing is hoisted.
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+#include "pbtune/io/urdf_plant.hpp"
+
+namespace {
+
+pbtune::SerialChain<double> Chain() {
+  pbtune::SerialChain<double> c =
+      pbtune::LoadUrdfChain(std::string(PBTUNE_SOURCE_DIR) + "/tests/data/robots/test_chain6.urdf").chain;
+  c.gravity = Eigen::Vector3d(0.0, 0.0, -9.81);
+  return c;
+}
+
+void BM_ChainMCqdG(benchmark::State& state) {
+  const pbtune::SerialChain<double> c = Chain();
+  double q[6] = {0.1, -0.4, 0.05, 1.2, 0.02, -0.7}, v[6] = {0.3, -0.2, 0.1, 0.5, -0.05, 1.0};
+  double M[36], h[6], g[6];
+  for (auto _ : state) {
+    pbtune::MassMatrixInto(c, q, M);
+    pbtune::BiasForcesInto(c, q, v, h);
+    pbtune::GravityInto(c, q, g);
+    benchmark::DoNotOptimize(M);
+    benchmark::DoNotOptimize(h);
+    benchmark::DoNotOptimize(g);
+    q[0] += 1e-6;
+  }
+}
+BENCHMARK(BM_ChainMCqdG);
+
+void BM_ChainMassMatrix(benchmark::State& state) {
+  const pbtune::SerialChain<double> c = Chain();
+  double q[6] = {0.1, -0.4, 0.05, 1.2, 0.02, -0.7}, M[36];
+  for (auto _ : state) {
+    pbtune::MassMatrixInto(c, q, M);
+    benchmark::DoNotOptimize(M);
+    q[0] += 1e-6;
+  }
+}
+BENCHMARK(BM_ChainMassMatrix);
+
+void BM_ChainRnea(benchmark::State& state) {
+  const pbtune::SerialChain<double> c = Chain();
+  double q[6] = {0.1, -0.4, 0.05, 1.2, 0.02, -0.7}, v[6] = {0.3, -0.2, 0.1, 0.5, -0.05, 1.0}, h[6];
+  for (auto _ : state) {
+    pbtune::BiasForcesInto(c, q, v, h);
+    benchmark::DoNotOptimize(h);
+    q[0] += 1e-6;
+  }
+}
+BENCHMARK(BM_ChainRnea);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,358 @@
+// URDF plants (io/urdf_plant.hpp, model/chain_plant.hpp): the chain dynamics of every shipped URDF
+// against orocos-kdl (KDL::ChainDynParam on the chain kdl_parser builds from the same file), the
+// 2DSFJ as URDF + overlay against the quanser_2dsfj family, and every rule of the loader firing
+// with a message that names the file and the element.
+#include "pbtune/io/urdf_plant.hpp"
+
+#include <gtest/gtest.h>
+#include <kdl/chaindynparam.hpp>
+#include <kdl/tree.hpp>
+#include <kdl_parser/kdl_parser.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <regex>
+#include <unistd.h>
+
+#include "pbtune/config.hpp"
+#include "pbtune/plant.hpp"
+#include "test_util.hpp"
+
+namespace pbtune {
+namespace {
+
+namespace fs = std::filesystem;
+using VecX = Eigen::VectorXd;
+using MatX = Eigen::MatrixXd;
+
+// Every URDF the repository ships (configs/robots) and the test chains (tests/data/robots).
+std::vector<std::string> ShippedUrdfs() {
+  std::vector<std::string> out;
+  for (const char* dir : {"configs/robots", "tests/data/robots"}) {
+    for (const auto& e : fs::directory_iterator(test::SourcePath(dir))) {
+      if (e.path().extension() == ".urdf") out.push_back(e.path().string());
+    }
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST(UrdfChain, DynamicsAgreeWithOrocosKdlOnEveryShippedUrdf) {
+  const std::vector<std::string> files = ShippedUrdfs();
+  ASSERT_GE(files.size(), 2u);
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (const std::string& file : files) {
+    SCOPED_TRACE(file);
+    UrdfChain uc = LoadUrdfChain(file);
+    uc.chain.gravity = Eigen::Vector3d(0.4, -1.1, -9.81);  // not along an axis of the chain
+    KDL::Tree tree;
+    ASSERT_TRUE(kdl_parser::treeFromFile(file, tree));
+    KDL::Chain kchain;
+    ASSERT_TRUE(tree.getChain(uc.root_link, uc.tip_link, kchain));
+    const int n = uc.chain.dof();
+    ASSERT_EQ(static_cast<int>(kchain.getNrOfJoints()), n);
+    KDL::ChainDynParam dyn(kchain, KDL::Vector(uc.chain.gravity[0], uc.chain.gravity[1], uc.chain.gravity[2]));
+    for (int trial = 0; trial < 50; ++trial) {
+      KDL::JntArray q(n), v(n), cor(n), grav(n);
+      VecX qx(n), vx(n);
+      for (int i = 0; i < n; ++i) {
+        qx[i] = q(i) = (uc.chain.bodies[i].type == ChainJointType::kPrismatic ? 0.2 : 3.0) * u(rng);
+        vx[i] = v(i) = 2.0 * u(rng);
+      }
+      KDL::JntSpaceInertiaMatrix Mk(n);
+      ASSERT_EQ(dyn.JntToMass(q, Mk), 0);
+      ASSERT_EQ(dyn.JntToCoriolis(q, v, cor), 0);
+      ASSERT_EQ(dyn.JntToGravity(q, grav), 0);
+      std::vector<double> M(n * n);
+      VecX h(n), g(n);
+      MassMatrixInto(uc.chain, qx.data(), M.data());
+      BiasForcesInto(uc.chain, qx.data(), vx.data(), h.data());
+      GravityInto(uc.chain, qx.data(), g.data());
+      for (int i = 0; i < n; ++i) {
+        for (int j = 0; j < n; ++j) {
+          EXPECT_NEAR(M[i * n + j], Mk(i, j), 1e-10 * (1 + std::abs(Mk(i, j)))) << i << "," << j;
+        }
+        EXPECT_NEAR(g[i], grav(i), 1e-10 * (1 + std::abs(grav(i)))) << i;
+        EXPECT_NEAR(h[i] - g[i], cor(i), 1e-10 * (1 + std::abs(cor(i)))) << i;
+      }
+    }
+  }
+}
+
+TEST(UrdfPlant, Quanser2DsfjAsUrdfEqualsTheFamily) {
+  const Plant family = LoadPlantFile(test::SourcePath("configs/plants/quanser_2dsfj.yaml"));
+  const UrdfPlant urdf = LoadUrdfPlant(test::SourcePath("configs/robots/quanser_2dsfj.yaml"));
+  ASSERT_EQ(urdf.params.n(), 4);
+  ASSERT_EQ(urdf.params.m(), 2);
+  EXPECT_EQ(urdf.coordinates, (std::vector<std::string>{"joint1", "joint2", "joint1_motor", "joint2_motor"}));
+  std::mt19937 rng(22);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    double q[4], v[4], tau[4], M1[16], F1[16], M2[16], F2[16];
+    for (int i = 0; i < 4; ++i) q[i] = 4 * u(rng), v[i] = 3 * u(rng), tau[i] = u(rng);
+    DynamicsInto(family.params, q, v, tau, M1, F1);
+    ChainPlantDynamicsInto(urdf.params, q, v, tau, M2, F2);
+    for (int i = 0; i < 16; ++i) EXPECT_NEAR(M1[i], M2[i], 1e-12) << i;
+    for (int i = 0; i < 4; ++i) EXPECT_NEAR(F1[i], F2[i], 1e-12) << i;
+    const double E1 = EnergyOf(family.params, q, v), E2 = ChainPlantEnergy(urdf.params, q, v);
+    EXPECT_NEAR(E1, E2, 1e-12);
+  }
+  for (int i = 0; i < 4; ++i) {
+    const DryFriction<double>& a = family.params.friction[i];
+    const DryFriction<double>& b = urdf.params.friction[i];
+    EXPECT_EQ(a.coulomb, b.coulomb) << i;
+    EXPECT_EQ(a.breakaway, b.breakaway) << i;
+    EXPECT_EQ(a.stribeck_velocity, b.stribeck_velocity) << i;
+    EXPECT_EQ(a.offset, b.offset) << i;
+    EXPECT_NEAR(family.encoder.resolution[i], urdf.encoder_resolution[i], 1e-18) << i;
+  }
+  for (int i = 0; i < 2; ++i) EXPECT_EQ(family.actuator.limit[i], urdf.actuator_limit[i]);
+}
+
+TEST(UrdfPlant, OverlayOfTheTestChain) {
+  // j2 and j4 flexible: q = (j2, j4 | j1, j2_motor, slide1, j4_motor, slide2, j6).
+  const UrdfPlant p = LoadUrdfPlant(test::SourcePath("tests/data/robots/test_chain6.yaml"));
+  EXPECT_EQ(p.coordinates, (std::vector<std::string>{"j2", "j4", "j1", "j2_motor", "slide1",
+                                                      "j4_motor", "slide2", "j6"}));
+  EXPECT_EQ(p.params.l(), 2);
+  EXPECT_NEAR(p.params.drives[0].motor_inertia, 50.0 * 50.0 * 0.0001, 1e-15);  // N^2 J_m
+  EXPECT_NEAR(p.params.drives[1].motor_inertia, 100.0 * 100.0 * 0.0002, 1e-15);
+  EXPECT_EQ(p.params.drives[1].stiffness, 4000.0);
+  EXPECT_NEAR(p.actuator_limit[1], 2.0 * 12.0, 1e-15);        // 2 A at 12 N m/A
+  EXPECT_EQ(p.actuator_limit[0], 0.0 + std::numeric_limits<double>::infinity());  // continuous: no effort
+  EXPECT_EQ(p.actuator_limit[2], 200.0);                       // URDF effort of slide1, N
+  EXPECT_NEAR(p.encoder_resolution[3], 2 * M_PI / (2048 * 100.0), 1e-18);  // motor counts / N
+  EXPECT_EQ(p.encoder_resolution[4], 1e-6);
+  EXPECT_EQ(p.params.friction[3].breakaway, 1.5);
+  EXPECT_EQ(p.params.friction[0].breakaway, 0.3);  // breakaway defaults to coulomb
+  // The spring acts between j2 and its motor: a twist of 1 mrad loads both with K * 1e-3.
+  const int n = p.params.n();
+  std::vector<double> q(n, 0.0), v(n, 0.0), tau(n, 0.0), M(n * n), F(n), F0(n);
+  ChainPlantDynamicsInto(p.params, q.data(), v.data(), tau.data(), M.data(), F0.data());
+  q[3] = 1e-3;
+  ChainPlantDynamicsInto(p.params, q.data(), v.data(), tau.data(), M.data(), F.data());
+  EXPECT_NEAR(F[0] - F0[0], 4000.0 * 1e-3, 1e-9);
+  EXPECT_NEAR(F[3] - F0[3], -4000.0 * 1e-3, 1e-9);
+  EXPECT_NEAR(M[3 * n + 3], 2.0, 1e-15);
+  // The rigid j1 carries its reflected rotor inertia N^2 J_m = 0.25 kg m^2 on top of the chain's.
+  std::vector<double> ql(6, 0.0), Mc(36);
+  MassMatrixInto(p.params.chain, ql.data(), Mc.data());
+  EXPECT_NEAR(M[2 * n + 2], Mc[0] + 0.25, 1e-14);
+  EXPECT_NEAR(M[0 * n + 2], Mc[1], 1e-14);  // coupling of j1 (index 2) and j2 (index 0)
+}
+
+// ---- Every rule of the loader fires and names the file and the element ------------------------
+
+// A valid 2-link URDF whose parts the tests replace.
+const char* kGoodUrdf = R"(<?xml version="1.0"?>
+<robot name="two">
+  <link name="base"/>
+  <joint name="a" type="revolute">
+    <parent link="base"/><child link="l1"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" effort="5" velocity="1"/>
+  </joint>
+  <link name="l1">
+    <inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial>
+  </link>
+  <joint name="b" type="continuous">
+    <parent link="l1"/><child link="l2"/>
+    <origin xyz="0.3 0 0"/>
+    <axis xyz="0 0 1"/>
+  </joint>
+  <link name="l2">
+    <inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial>
+  </link>
+</robot>
+)";
+
+const char* kGoodOverlay = R"(urdf: robot.urdf
+gravity: [0, 0, -9.81]
+joints:
+  a: {rigid: {}}
+  b:
+    flexible: {motor_inertia: 0.01, stiffness: 100}
+)";
+
+class LoaderRules : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("pbtune_urdf_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string Write(const std::string& name, const std::string& text) {
+    const std::string path = (dir_ / name).string();
+    std::ofstream(path) << text;
+    return path;
+  }
+  // The message of loading `overlay` with `urdf` (both written to the temp directory).
+  std::string Error(const std::string& urdf, const std::string& overlay = kGoodOverlay) {
+    Write("robot.urdf", urdf);
+    const std::string path = Write("robot.yaml", overlay);
+    return test::ErrorOf([&] { LoadUrdfPlant(path); });
+  }
+  static std::string Replace(std::string s, const std::string& from, const std::string& to) {
+    const auto at = s.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) s.replace(at, from.size(), to);
+    return s;
+  }
+  fs::path dir_;
+};
+
+TEST_F(LoaderRules, TheGoodFilesLoad) {
+  Write("robot.urdf", kGoodUrdf);
+  const UrdfPlant p = LoadUrdfPlant(Write("robot.yaml", kGoodOverlay));
+  EXPECT_EQ(p.params.n(), 3);
+  EXPECT_EQ(p.actuator_limit[0], 5.0);  // URDF effort
+}
+
+// "<file>:<line>: <element>: ..." on one line.
+void ExpectNames(const std::string& message, const std::string& file_and_line,
+                 const std::string& element, const std::string& what) {
+  EXPECT_NE(message.find(file_and_line), std::string::npos) << message;
+  EXPECT_NE(message.find(element), std::string::npos) << message;
+  EXPECT_NE(message.find(what), std::string::npos) << message;
+  EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+}
+
+TEST_F(LoaderRules, ClosedChain) {
+  const std::string urdf = Replace(kGoodUrdf, "</robot>", R"(  <joint name="loop" type="fixed">
+    <parent link="base"/><child link="l2"/>
+  </joint>
+</robot>)");
+  ExpectNames(Error(urdf), "robot.urdf:20:", "joint 'loop'", "closed chain");
+}
+
+TEST_F(LoaderRules, LoopWithoutRoot) {
+  std::string urdf = Replace(kGoodUrdf, "<link name=\"base\"/>", "");
+  urdf = Replace(urdf, "<parent link=\"base\"/>", "<parent link=\"l2\"/>");
+  ExpectNames(Error(urdf), "robot.urdf:", "link 'l1'", "closed loop");
+}
+
+TEST_F(LoaderRules, Branching) {
+  const std::string urdf = Replace(kGoodUrdf, "</robot>", R"(  <link name="finger"/>
+  <joint name="grip" type="fixed">
+    <parent link="l1"/><child link="finger"/>
+  </joint>
+</robot>)");
+  ExpectNames(Error(urdf), "robot.urdf:21:", "joint 'grip'", "branches");
+}
+
+TEST_F(LoaderRules, FloatingBase) {
+  const std::string urdf = Replace(kGoodUrdf, "type=\"revolute\"", "type=\"floating\"");
+  ExpectNames(Error(urdf), "robot.urdf:4:", "joint 'a'", "floating base");
+}
+
+TEST_F(LoaderRules, PlanarJointAndUnknownType) {
+  ExpectNames(Error(Replace(kGoodUrdf, "type=\"continuous\"", "type=\"planar\"")), "robot.urdf:12:",
+              "joint 'b'", "planar");
+  ExpectNames(Error(Replace(kGoodUrdf, "type=\"continuous\"", "type=\"spherical\"")),
+              "robot.urdf:12:", "joint 'b'", "unknown type 'spherical'");
+}
+
+TEST_F(LoaderRules, MissingInertial) {
+  const std::string urdf = Replace(
+      kGoodUrdf,
+      R"(<link name="l2">
+    <inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial>
+  </link>)",
+      "<link name=\"l2\"/>");
+  ExpectNames(Error(urdf), "robot.urdf:17:", "link 'l2'", "no <inertial>");
+}
+
+TEST_F(LoaderRules, ZeroMass) {
+  std::string urdf = kGoodUrdf;
+  const auto at = urdf.rfind("<mass value=\"1\"/>");
+  urdf.replace(at, 18, "<mass value=\"0\"/>");
+  ExpectNames(Error(urdf), "robot.urdf:17:", "link 'l2'", "mass is 0 kg; it must be > 0");
+}
+
+TEST_F(LoaderRules, UnphysicalInertia) {
+  const std::string urdf = Replace(kGoodUrdf, "izz=\"0.1\"", "izz=\"0.3\"");
+  ExpectNames(Error(urdf), "robot.urdf:9:", "link 'l1'", "principal moments");
+}
+
+TEST_F(LoaderRules, MimicJoint) {
+  const std::string urdf = Replace(kGoodUrdf, "<origin xyz=\"0.3 0 0\"/>",
+                                   "<origin xyz=\"0.3 0 0\"/><mimic joint=\"a\"/>");
+  ExpectNames(Error(urdf), "robot.urdf:12:", "joint 'b'", "mimic");
+}
+
+TEST_F(LoaderRules, RevoluteWithoutLimitAndInvertedLimits) {
+  ExpectNames(Error(Replace(kGoodUrdf, "<limit lower=\"-1\" upper=\"1\" effort=\"5\" velocity=\"1\"/>", "")),
+              "robot.urdf:4:", "joint 'a'", "needs <limit");
+  ExpectNames(Error(Replace(kGoodUrdf, "lower=\"-1\" upper=\"1\"", "lower=\"1\" upper=\"-1\"")),
+              "robot.urdf:4:", "joint 'a'", "lower 1 > upper -1");
+}
+
+TEST_F(LoaderRules, UndefinedLinkAndTwoRoots) {
+  ExpectNames(Error(Replace(kGoodUrdf, "<child link=\"l2\"/>", "<child link=\"l9\"/>")),
+              "robot.urdf:12:", "joint 'b'", "child link 'l9' is not defined");
+  const std::string urdf = Replace(kGoodUrdf, "</robot>", "  <link name=\"stray\"/>\n</robot>");
+  ExpectNames(Error(urdf), "robot.urdf:20:", "link 'stray'", "not one connected chain");
+}
+
+TEST_F(LoaderRules, NotXml) {
+  ExpectNames(Error("<robot name=\"x\">\n<link name=\"a\">\n</robot>\n"), "robot.urdf:", "",
+              "not a readable XML file");
+}
+
+TEST_F(LoaderRules, OverlayJointTheUrdfLacks) {
+  const std::string overlay = std::string(kGoodOverlay) + "  c: {rigid: {}}\n";
+  ExpectNames(Error(kGoodUrdf, overlay), "robot.yaml:7:", "joints.c", "has no moving joint 'c'");
+}
+
+TEST_F(LoaderRules, UrdfJointTheOverlayLacks) {
+  const std::string overlay = Replace(kGoodOverlay, "  a: {rigid: {}}\n", "");
+  ExpectNames(Error(kGoodUrdf, overlay), "robot.yaml:", "joints", "no entry for joint 'a'");
+  EXPECT_NE(Error(kGoodUrdf, overlay).find("robot.urdf:4"), std::string::npos);
+}
+
+TEST_F(LoaderRules, NonPositiveStiffnessAndMotorInertia) {
+  ExpectNames(Error(kGoodUrdf, Replace(kGoodOverlay, "stiffness: 100", "stiffness: 0")),
+              "robot.yaml:6:", "joints.b.flexible.stiffness", "expected a value > 0");
+  ExpectNames(Error(kGoodUrdf, Replace(kGoodOverlay, "stiffness: 100", "stiffness: -3")),
+              "robot.yaml:6:", "joints.b.flexible.stiffness", "got -3");
+  ExpectNames(Error(kGoodUrdf, Replace(kGoodOverlay, "motor_inertia: 0.01", "motor_inertia: 0")),
+              "robot.yaml:6:", "joints.b.flexible.motor_inertia", "expected a value > 0");
+}
+
+TEST_F(LoaderRules, RigidOrFlexibleAndTheirKeys) {
+  ExpectNames(Error(kGoodUrdf, Replace(kGoodOverlay, "a: {rigid: {}}", "a: {link: {viscous: 1}}")),
+              "robot.yaml:4:", "joints.a", "exactly one of rigid");
+  ExpectNames(Error(kGoodUrdf, Replace(kGoodOverlay, "a: {rigid: {}}", "a: {rigid: {}, motor: {viscous: 1}}")),
+              "robot.yaml:4:", "joints.a.motor", "a rigid joint has one coordinate");
+  ExpectNames(Error(kGoodUrdf, Replace(kGoodOverlay, "a: {rigid: {}}", "a: {rigid: {stiffness: 3}}")),
+              "robot.yaml:4:", "joints.a.rigid", "stiffness");
+  ExpectNames(Error(kGoodUrdf, Replace(kGoodOverlay, "gravity", "gravty")), "robot.yaml:", "gravty", "");
+}
+
+TEST_F(LoaderRules, FrictionActuatorAndEncoder) {
+  const std::string base = Replace(kGoodOverlay, "a: {rigid: {}}", "a: {rigid: {}, link: LINK, actuator: ACT}");
+  auto with = [&](const std::string& link, const std::string& act) {
+    return Error(kGoodUrdf, Replace(Replace(base, "LINK", link), "ACT", act));
+  };
+  ExpectNames(with("{friction: {coulomb: 0.5, breakaway: 0.2}}", "{}"), "robot.yaml:4:",
+              "joints.a.link.friction.breakaway", "must be >= coulomb");
+  ExpectNames(with("{viscous: -1}", "{}"), "robot.yaml:4:", "joints.a.link.viscous", ">= 0");
+  ExpectNames(with("{}", "{limit: 2, unit: A}"), "robot.yaml:4:", "joints.a.actuator", "force_per_amp");
+  ExpectNames(with("{}", "{limit: 2, unit: kN}"), "robot.yaml:4:", "joints.a.actuator.unit",
+              "expected 'N m' or 'A'");
+  ExpectNames(with("{}", "{limit: 0}"), "robot.yaml:4:", "joints.a.actuator.limit", "> 0");
+  ExpectNames(with("{counts_per_rev: -5}", "{}"), "robot.yaml:4:", "joints.a.link.counts_per_rev",
+              ">= 0");
+}
+
+TEST_F(LoaderRules, MissingUrdfFile) {
+  const std::string path = Write("robot.yaml", Replace(kGoodOverlay, "robot.urdf", "nowhere.urdf"));
+  ExpectNames(test::ErrorOf([&] { LoadUrdfPlant(path); }), "robot.yaml:1:", "urdf", "no such file");
+}
+
+}  // namespace
+}  // namespace pbtune
