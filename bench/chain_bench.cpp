@@ -22,6 +22,21 @@ void BM_ChainMCqdG(benchmark::State& state) {
   double q[6] = {0.1, -0.4, 0.05, 1.2, 0.02, -0.7}, v[6] = {0.3, -0.2, 0.1, 0.5, -0.05, 1.0};
   double M[36], h[6], g[6];
   for (auto _ : state) {
+    pbtune::DynamicsTermsInto(c, q, v, M, h, g);
+    benchmark::DoNotOptimize(M);
+    benchmark::DoNotOptimize(h);
+    benchmark::DoNotOptimize(g);
+    q[0] += 1e-6;
+  }
+}
+BENCHMARK(BM_ChainMCqdG);
+
+// The same three by the three separate calls (each computes the joint transforms again).
+void BM_ChainMCqdGSeparately(benchmark::State& state) {
+  const pbtune::SerialChain<double> c = Chain();
+  double q[6] = {0.1, -0.4, 0.05, 1.2, 0.02, -0.7}, v[6] = {0.3, -0.2, 0.1, 0.5, -0.05, 1.0};
+  double M[36], h[6], g[6];
+  for (auto _ : state) {
     pbtune::MassMatrixInto(c, q, M);
     pbtune::BiasForcesInto(c, q, v, h);
     pbtune::GravityInto(c, q, g);
@@ -31,7 +46,7 @@ void BM_ChainMCqdG(benchmark::State& state) {
     q[0] += 1e-6;
   }
 }
-BENCHMARK(BM_ChainMCqdG);
+BENCHMARK(BM_ChainMCqdGSeparately);
 
 void BM_ChainMassMatrix(benchmark::State& state) {
   const pbtune::SerialChain<double> c = Chain();

@@ -223,6 +223,27 @@ TEST(SerialChain, GravityIsTheGradientOfThePotential) {
   }
 }
 
+TEST(SerialChain, DynamicsTermsAreTheSeparateFunctions) {
+  std::mt19937 rng(8);
+  const int n = 6;
+  const SerialChain<double> c = RandomChain(rng, n, {0, 5});
+  const VecX q = RandomVec(rng, n, 3.0), v = RandomVec(rng, n, 2.0);
+  double M[36], h[6], g[6];
+  DynamicsTermsInto(c, q.data(), v.data(), M, h, g);
+  const MatX Mref = MassOf(c, q);
+  const VecX href = BiasOf(c, q, v), gref = GravityOf(c, q);
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) EXPECT_EQ(M[i * n + j], Mref(i, j));
+    EXPECT_EQ(h[i], href[i]);
+    EXPECT_EQ(g[i], gref[i]);
+  }
+  // RNEA with qdd: M qdd + C qd + g.
+  const VecX a = RandomVec(rng, n, 1.0);
+  VecX tau(n);
+  InverseDynamicsInto(c, q.data(), v.data(), a.data(), tau.data());
+  EXPECT_LT((tau - (Mref * a + href)).norm(), 1e-12 * (1 + tau.norm()));
+}
+
 // Unforced chain with gravity: H = 1/2 qd^T M qd + V is conserved; RK4's drift shrinks as h^4.
 double EnergyDrift(const SerialChain<double>& c, const VecX& q0, const VecX& v0, double h,
                    double duration) {

@@ -87,8 +87,7 @@ void ChainPlantDynamicsInto(const ChainPlantParams<T>& p, const T* q, const T* v
     link[j] = p.LinkIndex(j);
     ql[j] = q[link[j]], vl[j] = v[link[j]];
   }
-  MassMatrixInto(p.chain, ql, Mc);
-  BiasForcesInto(p.chain, ql, vl, h);
+  DynamicsTermsInto(p.chain, ql, vl, Mc, h, static_cast<T*>(nullptr));
   for (int i = 0; i < n * n; ++i) M[i] = T(0.0);
   for (int i = 0; i < n; ++i) F[i] = tau[i];
   for (int i = 0; i < nj; ++i) {

@@ -183,44 +183,45 @@ T Project(const ChainBody<T>& b, const Vec3<T>& n, const Vec3<T>& f) {
 
 }  // namespace chain_detail
 
-// RNEA (RBDA table 5.1), fixed base, gravity as a fictitious base acceleration a_0 = (0, -g):
-// tau = M(q) qdd + C(q, qd) qd + g(q). q, qd, qdd, tau: arrays of chain.dof() entries; N m
-// (revolute) or N (prismatic). With gravity = false the gravity term is left out.
+namespace chain_detail {
+
+// The RNEA's passes on transforms X computed once per state (RBDA table 5.1, c_J = 0 for these
+// joints). a0 = -gravity (or 0): the fictitious base acceleration.
 template <typename T>
-void InverseDynamicsInto(const SerialChain<T>& chain, const T* q, const T* qd, const T* qdd, T* tau,
-                         bool gravity = true) {
-  using namespace chain_detail;
+void Rnea(const SerialChain<T>& chain, const Transform<T>* X, const T* qd, const T* qdd,
+          const Vec3<T>& a0, T* tau) {
   const int n = chain.dof();
-  Transform<T> X[kMaxChainDof];
   Vec3<T> fn[kMaxChainDof], ff[kMaxChainDof];
-  Vec3<T> w = Vec3<T>::Zero(), v = Vec3<T>::Zero(), dw = Vec3<T>::Zero(), dv = Vec3<T>::Zero();
-  if (gravity) dv = -chain.gravity.template cast<T>();
+  Vec3<T> w = Vec3<T>::Zero(), v = Vec3<T>::Zero(), dw = Vec3<T>::Zero(), dv = a0;
   for (int i = 0; i < n; ++i) {
     const ChainBody<T>& b = chain.bodies[i];
-    X[i] = JointTransform(b, q[i]);
     Vec3<T> wi, vi, dwi, dvi;
     MotionToChild(X[i], w, v, wi, vi);
     MotionToChild(X[i], dw, dv, dwi, dvi);
     const Vec3<T> a = b.axis.template cast<T>();
-    // v_i = X v_{i-1} + S qd_i;  a_i = X a_{i-1} + S qdd_i + v_i x S qd_i (c_J = 0 here).
+    // v_i = X v_{i-1} + S qd_i;  a_i = X a_{i-1} + S qdd_i + v_i x S qd_i.
+    const Vec3<T> vJ = a * (qd ? qd[i] : T(0.0));
+    const Vec3<T> aJ = a * (qdd ? qdd[i] : T(0.0));
     if (b.type == ChainJointType::kRevolute) {
-      const Vec3<T> vJ = a * qd[i];
       wi += vJ;
-      dwi += a * qdd[i] + wi.cross(vJ);
+      dwi += aJ + wi.cross(vJ);
       dvi += vi.cross(vJ);
     } else {
-      const Vec3<T> vJ = a * qd[i];
       vi += vJ;
-      dvi += a * qdd[i] + wi.cross(vJ);
+      dvi += aJ + wi.cross(vJ);
     }
     w = wi, v = vi, dw = dwi, dv = dvi;
     // f_i = I_i a_i + v_i x* I_i v_i, with v x* (n, f) = (w x n + v x f, w x f).
     const RigidInertia<T> I = BodyInertia(b);
-    Vec3<T> n1, f1, n2, f2;
+    Vec3<T> n1, f1;
     Apply(I, dw, dv, n1, f1);
-    Apply(I, w, v, n2, f2);
-    fn[i] = n1 + w.cross(n2) + v.cross(f2);
-    ff[i] = f1 + w.cross(f2);
+    if (qd) {
+      Vec3<T> n2, f2;
+      Apply(I, w, v, n2, f2);
+      n1 += w.cross(n2) + v.cross(f2);
+      f1 += w.cross(f2);
+    }
+    fn[i] = n1, ff[i] = f1;
   }
   for (int i = n - 1; i >= 0; --i) {
     tau[i] = Project(chain.bodies[i], fn[i], ff[i]);
@@ -232,17 +233,12 @@ void InverseDynamicsInto(const SerialChain<T>& chain, const T* q, const T* qd, c
   }
 }
 
-// CRBA (RBDA table 6.2): the joint-space inertia matrix M(q), row-major n x n into M.
+// The CRBA on transforms X (RBDA table 6.2).
 template <typename T>
-void MassMatrixInto(const SerialChain<T>& chain, const T* q, T* M) {
-  using namespace chain_detail;
+void Crba(const SerialChain<T>& chain, const Transform<T>* X, T* M) {
   const int n = chain.dof();
-  Transform<T> X[kMaxChainDof];
   RigidInertia<T> Ic[kMaxChainDof];
-  for (int i = 0; i < n; ++i) {
-    X[i] = JointTransform(chain.bodies[i], q[i]);
-    Ic[i] = BodyInertia(chain.bodies[i]);
-  }
+  for (int i = 0; i < n; ++i) Ic[i] = BodyInertia(chain.bodies[i]);
   for (int i = n - 1; i > 0; --i) {
     const RigidInertia<T> up = InertiaToParent(X[i], Ic[i]);
     Ic[i - 1].m += up.m, Ic[i - 1].h += up.h, Ic[i - 1].Ibar += up.Ibar;
@@ -268,20 +264,55 @@ void MassMatrixInto(const SerialChain<T>& chain, const T* q, T* M) {
   }
 }
 
+template <typename T>
+void Transforms(const SerialChain<T>& chain, const T* q, Transform<T>* X) {
+  for (int i = 0; i < chain.dof(); ++i) X[i] = JointTransform(chain.bodies[i], q[i]);
+}
+
+}  // namespace chain_detail
+
+// RNEA (RBDA table 5.1), fixed base, gravity as a fictitious base acceleration a_0 = (0, -g):
+// tau = M(q) qdd + C(q, qd) qd + g(q). q, qd, qdd, tau: arrays of chain.dof() entries; N m
+// (revolute) or N (prismatic). With gravity = false the gravity term is left out.
+template <typename T>
+void InverseDynamicsInto(const SerialChain<T>& chain, const T* q, const T* qd, const T* qdd, T* tau,
+                         bool gravity = true) {
+  chain_detail::Transform<T> X[kMaxChainDof];
+  chain_detail::Transforms(chain, q, X);
+  const Vec3<T> a0 = gravity ? Vec3<T>(-chain.gravity.template cast<T>()) : Vec3<T>::Zero();
+  chain_detail::Rnea(chain, X, qd, qdd, a0, tau);
+}
+
+// CRBA (RBDA table 6.2): the joint-space inertia matrix M(q), row-major n x n into M.
+template <typename T>
+void MassMatrixInto(const SerialChain<T>& chain, const T* q, T* M) {
+  chain_detail::Transform<T> X[kMaxChainDof];
+  chain_detail::Transforms(chain, q, X);
+  chain_detail::Crba(chain, X, M);
+}
+
 // C(q, qd) qd + g(q) = RNEA(q, qd, 0): every force but inertia's, N m (N).
 template <typename T>
 void BiasForcesInto(const SerialChain<T>& chain, const T* q, const T* qd, T* h) {
-  T zero[kMaxChainDof];
-  for (int i = 0; i < chain.dof(); ++i) zero[i] = T(0.0);
-  InverseDynamicsInto(chain, q, qd, zero, h, true);
+  InverseDynamicsInto(chain, q, qd, static_cast<const T*>(nullptr), h, true);
 }
 
 // g(q) = RNEA(q, 0, 0), N m (N).
 template <typename T>
 void GravityInto(const SerialChain<T>& chain, const T* q, T* g) {
-  T zero[kMaxChainDof];
-  for (int i = 0; i < chain.dof(); ++i) zero[i] = T(0.0);
-  InverseDynamicsInto(chain, q, zero, zero, g, true);
+  InverseDynamicsInto(chain, q, static_cast<const T*>(nullptr), static_cast<const T*>(nullptr), g, true);
+}
+
+// M(q), C(q, qd) qd + g(q) and (when g is not null) g(q) at one state, the joint transforms
+// computed once: what a simulator step needs (the same numbers as the three functions above).
+template <typename T>
+void DynamicsTermsInto(const SerialChain<T>& chain, const T* q, const T* qd, T* M, T* h, T* g) {
+  chain_detail::Transform<T> X[kMaxChainDof];
+  chain_detail::Transforms(chain, q, X);
+  chain_detail::Crba(chain, X, M);
+  const Vec3<T> a0 = -chain.gravity.template cast<T>();
+  chain_detail::Rnea(chain, X, qd, static_cast<const T*>(nullptr), a0, h);
+  if (g != nullptr) chain_detail::Rnea(chain, X, static_cast<const T*>(nullptr), static_cast<const T*>(nullptr), a0, g);
 }
 
 // Potential energy of gravity, V = -sum_i m_i g . p_ci (J), with p_ci body i's centre of mass in
