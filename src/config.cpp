@@ -29,15 +29,38 @@ int CoordinateIndex(const YamlNode& node, const std::string& name, const Plant& 
   node.Fail("unknown coordinate '" + name + "' (coordinates: " + list + ")");
 }
 
+DryFriction<double> ParseDryFriction(const YamlNode& entry) {
+  entry.CheckKeys({"coulomb", "breakaway", "stribeck_velocity", "stribeck_exponent", "viscous",
+                   "offset"});
+  DryFriction<double> f;
+  // A level is one number (both directions) or {positive: ..., negative: ...}.
+  auto level = [&](const char* key, double fallback_pos, double fallback_neg, double& pos, double& neg) {
+    pos = fallback_pos, neg = fallback_neg;
+    const auto node = entry.Find(key);
+    if (!node) return;
+    if (node->IsMap()) {
+      node->CheckKeys({"positive", "negative"});
+      pos = node->Child("positive", "the level of motion in +q").Number();
+      neg = node->Child("negative", "the level of motion in -q, as a magnitude (>= 0)").Number();
+      f.asymmetric = true;
+    } else {
+      pos = neg = node->Number();
+    }
+  };
+  FrictionSide<double>& n = f.negative;
+  level("coulomb", 0.0, 0.0, f.coulomb, n.coulomb);
+  level("breakaway", f.coulomb, n.coulomb, f.breakaway, n.breakaway);
+  level("stribeck_velocity", 0.0, 0.0, f.stribeck_velocity, n.stribeck_velocity);
+  level("stribeck_exponent", 2.0, 2.0, f.stribeck_exponent, n.stribeck_exponent);
+  level("viscous", 0.0, 0.0, f.viscous, n.viscous);
+  f.offset = entry.NumberOr("offset", 0.0);
+  return f;
+}
+
 void ParseFriction(const YamlNode& node, Plant& plant) {
   for (const auto& [name, entry] : node.Items()) {
     const int index = CoordinateIndex(node.Locate(name, -1), name, plant);
-    entry.CheckKeys({"coulomb", "breakaway", "stribeck_velocity", "offset"});
-    DryFriction<double>& f = plant.params.friction[index];
-    f.coulomb = entry.NumberOr("coulomb", 0.0);
-    f.breakaway = entry.NumberOr("breakaway", f.coulomb);
-    f.stribeck_velocity = entry.NumberOr("stribeck_velocity", 0.0);
-    f.offset = entry.NumberOr("offset", 0.0);
+    plant.params.friction[index] = ParseDryFriction(entry);
   }
 }
 

@@ -14,6 +14,10 @@ namespace pbtune::detail {
 std::string ResolvePath(const std::string& relative_to_file, const std::string& path);
 // A plant entry: a path, or {file, ideal, actuator_limit}. Sets plant_path.
 Plant ParsePlantEntry(const YamlNode& entry, std::string& plant_path);
+// One coordinate's friction entry {coulomb, breakaway, stribeck_velocity, stribeck_exponent,
+// viscous, offset}; each level but the offset one number or {positive, negative}
+// (friction.hpp). Values are checked by Plant::Validate.
+DryFriction<double> ParseDryFriction(const YamlNode& entry);
 // The index of a coordinate by name (fails naming the plant's coordinates).
 int CoordinateIndex(const YamlNode& node, const std::string& name, const Plant& plant);
 // A parameter `kind` ("coulomb", ...) of coordinate `coordinate`; fails when the family lacks it.

@@ -223,8 +223,23 @@ int Substeps(const IdentifyConfig& cfg, double dt) {
 
 // Before any work: the filter must leave samples to fit, and output error's steps must stay
 // within cfg.max_steps (a stiff friction model or a huge substeps makes the work unbounded).
+// identify's residuals model the symmetric friction of friction.hpp with the Gaussian dip and no
+// sliding viscous term; a plant with more would be fitted with a wrong model: refused.
+void CheckFrictionModel(const IdentifyConfig& cfg, const Plant& plant) {
+  for (int c = 0; c < plant.n(); ++c) {
+    const DryFriction<double>& f = plant.params.friction[c];
+    if (f.asymmetric || f.stribeck_exponent != 2.0 || f.viscous != 0.0) {
+      throw InputError(cfg.plant_path + ": friction." + plant.coordinates[c] +
+                       ": identify models symmetric friction with stribeck_exponent 2 and no "
+                       "friction viscous term (D holds the viscous damping); this one is "
+                       "direction-dependent or has another exponent or a viscous term");
+    }
+  }
+}
+
 void CheckWork(const IdentifyConfig& cfg, const std::vector<LogData>& estimation,
                const std::vector<LogData>& validation) {
+  CheckFrictionModel(cfg, cfg.plant);
   double steps = 0.0;
   for (const std::vector<LogData>* logs : {&estimation, &validation}) {
     for (const LogData& log : *logs) {
@@ -727,6 +742,7 @@ IdentifyResult Validate(const IdentifyConfig& config, const Plant& plant, const 
   }
   IdentifyConfig cfg = config;
   cfg.plant = plant;
+  CheckFrictionModel(cfg, plant);
   const std::size_t p = cfg.free.size();
   std::vector<double> theta(p);
   PlantParams<double> params = plant.params;

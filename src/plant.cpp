@@ -163,20 +163,34 @@ void Plant::Validate() const {
   for (int i = 0; i < nn; ++i) {
     const DryFriction<double>& f = p.friction[i];
     const std::string where = "friction." + coordinates[i];
-    if (!(f.coulomb >= 0.0) || !std::isfinite(f.coulomb)) {
-      throw InvalidParameter(where + ".coulomb", i,
-                             "Coulomb level of " + coordinates[i] + " is " + Num(f.coulomb) +
-                                 "; it must be >= 0");
-    }
-    if (!(f.breakaway >= f.coulomb) || !std::isfinite(f.breakaway)) {
-      throw InvalidParameter(where + ".breakaway", i,
-                             "breakaway level of " + coordinates[i] + " is " + Num(f.breakaway) +
-                                 "; it must be >= the Coulomb level " + Num(f.coulomb));
-    }
-    if (!(f.stribeck_velocity >= 0.0) || !std::isfinite(f.stribeck_velocity)) {
-      throw InvalidParameter(where + ".stribeck_velocity", i,
-                             "Stribeck velocity of " + coordinates[i] + " is " +
-                                 Num(f.stribeck_velocity) + "; it must be >= 0");
+    // Each direction's levels (one pass when symmetric). A breakaway level below the Coulomb
+    // level is valid (issue 11): the sliding level then rises from F_s to F_c.
+    for (int dir : {1, -1}) {
+      if (dir < 0 && !f.asymmetric) break;
+      const FrictionSide<double> sd = f.Side(dir);
+      const std::string of = coordinates[i] + (f.asymmetric ? (dir > 0 ? " (positive motion)" : " (negative motion)") : "");
+      if (!(sd.coulomb >= 0.0) || !std::isfinite(sd.coulomb)) {
+        throw InvalidParameter(where + ".coulomb", i,
+                               "Coulomb level of " + of + " is " + Num(sd.coulomb) + "; it must be >= 0");
+      }
+      if (!(sd.breakaway >= 0.0) || !std::isfinite(sd.breakaway)) {
+        throw InvalidParameter(where + ".breakaway", i,
+                               "breakaway level of " + of + " is " + Num(sd.breakaway) + "; it must be >= 0");
+      }
+      if (!(sd.stribeck_velocity >= 0.0) || !std::isfinite(sd.stribeck_velocity)) {
+        throw InvalidParameter(where + ".stribeck_velocity", i,
+                               "Stribeck velocity of " + of + " is " + Num(sd.stribeck_velocity) +
+                                   "; it must be >= 0");
+      }
+      if (!(sd.stribeck_exponent > 0.0) || !std::isfinite(sd.stribeck_exponent)) {
+        throw InvalidParameter(where + ".stribeck_exponent", i,
+                               "Stribeck exponent of " + of + " is " + Num(sd.stribeck_exponent) +
+                                   "; it must be > 0");
+      }
+      if (!(sd.viscous >= 0.0) || !std::isfinite(sd.viscous)) {
+        throw InvalidParameter(where + ".viscous", i,
+                               "viscous friction of " + of + " is " + Num(sd.viscous) + "; it must be >= 0");
+      }
     }
     if (!std::isfinite(f.offset)) {
       throw InvalidParameter(where + ".offset", i, "offset must be finite");

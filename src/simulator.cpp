@@ -207,7 +207,7 @@ class ClosedLoop {
       tau[i] = tau_ext_[i];
       if (mode.dir[i] != 0) {
         const DryFriction<double>& f = p_.friction[i];
-        tau[i] -= f.offset + mode.dir[i] * f.SlidingLevel(v[i]);
+        tau[i] -= f.SlidingForce(mode.dir[i], v[i]);
       }
     }
     for (int i = 0; i < kM; ++i) tau[kL + i] += u[i];
@@ -246,7 +246,9 @@ class ClosedLoop {
       for (int i = 0; i < N; ++i) {
         if (!mode.stuck[i]) continue;
         const DryFriction<double>& f = p_.friction[i];
-        const double excess = std::abs(stick[i] - f.offset) - f.breakaway;
+        // Outside the band [-F_s^-, F_s^+] around the offset (|.| - F_s when symmetric).
+        const double held = stick[i] - f.offset;
+        const double excess = held > 0.0 ? held - f.breakaway : -held - f.BreakawayOf(-1);
         if (excess > worst_excess) worst = i, worst_excess = excess;
       }
       if (worst < 0) break;

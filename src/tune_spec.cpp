@@ -133,6 +133,7 @@ PlantVariant ParseVariant(const std::string& name, const YamlNode& node, const P
   if (!(scale >= 0.0)) node.Child("friction_scale").Fail("friction_scale must be >= 0");
   for (auto& f : v.plant.params.friction) {
     f.coulomb *= scale, f.breakaway *= scale, f.offset *= scale;
+    f.negative.coulomb *= scale, f.negative.breakaway *= scale;
   }
   // sigma: k moves every parameter with a standard deviation (from identify) by k sigma.
   if (auto sigma = node.Find("sigma")) {

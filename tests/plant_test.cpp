@@ -175,8 +175,11 @@ TEST(Validation, PlantRulesNameTheQuantity) {
             std::string::npos);
   p = MakeQuanser2Dsfj();
   p.params.friction[2].coulomb = 0.01, p.params.friction[2].breakaway = 0.005;
+  p.Validate();  // a breakaway level below the Coulomb level is valid (a rise, no dip)
+  p.params.friction[2].asymmetric = true;
+  p.params.friction[2].negative.coulomb = -0.002;
   EXPECT_NE(ErrorOf<InvalidParameter>([&] { p.Validate(); })
-                .find("breakaway level of motor1 is 0.005; it must be >= the Coulomb level 0.01"),
+                .find("Coulomb level of motor1 (negative motion) is -0.002; it must be >= 0"),
             std::string::npos);
   p = MakeQuanser2Dsfj();
   p.params.damping(3, 3) = -0.1;
@@ -186,6 +189,65 @@ TEST(Validation, PlantRulesNameTheQuantity) {
   p.actuator.limit[0] = 0;
   EXPECT_NE(ErrorOf<InvalidParameter>([&] { p.Validate(); }).find("actuator limit of motor1 is 0"),
             std::string::npos);
+}
+
+TEST(Friction, SymmetricDefaultIsTheGaussianDipOfBefore) {
+  // The symmetric model with delta = 2 and no viscous term is offset + sgn(v) (F_c + (F_s - F_c)
+  // exp(-(v/v_s)^2)), computed by the same operations (bit for bit, so trajectories do not move).
+  const DryFriction<double> f{0.004, 0.005, 0.05, 0.0007};
+  for (double v : {1e-6, 0.01, 0.049, 0.3, 2.0}) {
+    for (int dir : {1, -1}) {
+      const double vv = dir * v;
+      const double r2 = (vv / 0.05) * (vv / 0.05);
+      const double level = r2 > 40.0 ? 0.004 : 0.004 + (0.005 - 0.004) * std::exp(-r2);
+      EXPECT_EQ(f.SlidingForce(dir, vv), 0.0007 + dir * level) << v;
+    }
+  }
+}
+
+TEST(Friction, EachDirectionHasItsOwnLevels) {
+  DryFriction<double> f{0.004, 0.006, 0.05, 0.001};
+  f.viscous = 0.02;
+  f.asymmetric = true;
+  f.negative = {0.003, 0.0035, 0.02, 1.0, 0.03};  // F_c, F_s, v_s, delta = 1, d_f
+  // Far from rest: offset +- F_c + d_f v.
+  EXPECT_NEAR(f.SlidingForce(1, 2.0), 0.001 + 0.004 + 0.02 * 2.0, 1e-15);
+  EXPECT_NEAR(f.SlidingForce(-1, -2.0), 0.001 - 0.003 - 0.03 * 2.0, 1e-15);
+  // Near rest: +- F_s; exponent 1 on the negative side: exp(-|v| / v_s).
+  EXPECT_NEAR(f.SlidingLevel(1, 1e-9), 0.006, 1e-12);
+  EXPECT_NEAR(f.SlidingLevel(-1, -0.01), 0.003 + 0.0005 * std::exp(-0.01 / 0.02), 1e-15);
+  EXPECT_EQ(f.BreakawayOf(1), 0.006);
+  EXPECT_EQ(f.BreakawayOf(-1), 0.0035);
+  EXPECT_TRUE(f.active());
+}
+
+TEST(Friction, BreakawayBelowCoulombRisesWithoutADip) {
+  DryFriction<double> f{0.05, 0.02, 0.1, 0.0};
+  double last = f.SlidingLevel(1, 1e-12);
+  EXPECT_NEAR(last, 0.02, 1e-12);
+  // Strictly rising towards F_c up to |v / v_s|^2 = 40, where the level is F_c to double precision.
+  for (double v = 0.01; v < 0.6; v += 0.01) {
+    const double level = f.SlidingLevel(1, v);
+    EXPECT_GT(level, last) << v;
+    EXPECT_LT(level, 0.05);
+    last = level;
+  }
+  EXPECT_EQ(f.SlidingLevel(1, 1.0), 0.05);
+  EXPECT_EQ(f.SlidingLevel(-1, -1.0), 0.05);
+}
+
+TEST(Friction, JetDerivativesOfTheAsymmetricForce) {
+  using J = ceres::Jet<double, 1>;
+  DryFriction<double> f{0.004, 0.006, 0.05, 0.001};
+  f.asymmetric = true;
+  f.negative = {0.003, 0.0035, 0.02, 1.5, 0.03};
+  const DryFriction<J> fj = f.Cast<J>();
+  for (double v : {0.01, 0.07, -0.01, -0.05}) {
+    const int dir = v > 0 ? 1 : -1;
+    const double d = fj.SlidingForce(dir, J(v, 0)).v[0];
+    const double fd = (f.SlidingForce(dir, v + 1e-7) - f.SlidingForce(dir, v - 1e-7)) / 2e-7;
+    EXPECT_NEAR(d, fd, 1e-6 * (1 + std::abs(fd))) << v;
+  }
 }
 
 }  // namespace

@@ -152,6 +152,46 @@ TEST(Sticking, AtRestInsideTheBandItDoesNotMove) {
   }
 }
 
+TEST(Sticking, TheBandIsAsymmetricWhenTheFrictionIs) {
+  // F_s^+ = 0.05, F_s^- = 0.02 N m: a load of +0.04 is held, -0.04 breaks it away in -q,
+  // -0.015 is held.
+  const Controller c = MakeLag(GainsFromShape({V1(0.4), V1(0.4), V1(1.7)}));
+  Scenario sc;
+  sc.target = V1(0.0);
+  sc.duration = 5.0;
+  SimOptions opt;
+  opt.mode = SimMode::kContinuous;
+  auto run = [&](double load) {
+    Plant p = FrictionAxis(load, 0.05);
+    p.params.friction[0].asymmetric = true;
+    p.params.friction[0].negative = {0.015, 0.02, 0.05, 2.0, 0.0};
+    const SimResult r = Simulate(p, c, sc, opt);
+    return r.trajectory.Q(r.trajectory.size() - 1, 0);
+  };
+  EXPECT_EQ(run(0.04), 0.0);
+  EXPECT_EQ(run(-0.015), 0.0);
+  EXPECT_LT(run(-0.04), -1e-4);
+}
+
+TEST(Sticking, BreakawayBelowCoulombSlipsAndStopsAgain) {
+  // F_s = 0.02 < F_c = 0.05 N m: a load of 0.03 breaks the axis away, the rising level stops it,
+  // and it slips again while the net force exceeds F_s; once the lag law (u -> -K_P q) has
+  // taken enough of the load, it stays at rest: 0.03 - K_P q <= F_s, q >= 0.025 rad.
+  const Controller c = MakeLag(GainsFromShape({V1(0.4), V1(0.4), V1(1.7)}));
+  Scenario sc;
+  sc.target = V1(0.0);
+  sc.duration = 30.0;
+  SimOptions opt;
+  opt.mode = SimMode::kContinuous;
+  Plant p = FrictionAxis(0.03, 0.05);
+  p.params.friction[0] = {0.05, 0.02, 0.01, 0.0};
+  const SimResult r = Simulate(p, c, sc, opt);
+  const std::size_t last = r.trajectory.size() - 1;
+  EXPECT_GE(r.trajectory.Q(last, 0), (0.03 - 0.02) / 0.4 - 1e-9);
+  EXPECT_LT(r.trajectory.Q(last, 0), 0.03 / 0.4 + 1e-9);  // the lag law's spring holds it
+  EXPECT_EQ(r.trajectory.Q(last, 0), r.trajectory.Q(last - last / 10, 0));
+}
+
 TEST(Sticking, ALagControlledMotorStopsWithinBreakawayOverKP) {
   // Single axis: the stuck error satisfies |e| <= F_s / K_P once x_c has converged.
   const double Fs = 0.02, KP = 0.4;

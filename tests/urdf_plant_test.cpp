@@ -338,8 +338,10 @@ TEST_F(LoaderRules, FrictionActuatorAndEncoder) {
   auto with = [&](const std::string& link, const std::string& act) {
     return Error(kGoodUrdf, Replace(Replace(base, "LINK", link), "ACT", act));
   };
-  ExpectNames(with("{friction: {coulomb: 0.5, breakaway: 0.2}}", "{}"), "robot.yaml:4:",
-              "joints.a.link.friction.breakaway", "must be >= coulomb");
+  ExpectNames(with("{friction: {coulomb: 0.5, breakaway: {positive: 0.2, negative: -0.1}}}", "{}"),
+              "robot.yaml:4:", "joints.a.link.friction.breakaway", "breakaway (negative motion) is -0.1");
+  ExpectNames(with("{friction: {coulomb: 0.5, stribeck_exponent: 0}}", "{}"), "robot.yaml:4:",
+              "joints.a.link.friction.stribeck_exponent", "must be > 0");
   ExpectNames(with("{viscous: -1}", "{}"), "robot.yaml:4:", "joints.a.link.viscous", ">= 0");
   ExpectNames(with("{}", "{limit: 2, unit: A}"), "robot.yaml:4:", "joints.a.actuator", "force_per_amp");
   ExpectNames(with("{}", "{limit: 2, unit: kN}"), "robot.yaml:4:", "joints.a.actuator.unit",

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "pbtune/error.hpp"
+#include "config_internal.hpp"
 #include "yaml_reader.hpp"
 
 namespace pbtune {
@@ -323,19 +324,24 @@ UrdfChain LoadUrdfChain(const std::string& path) {
 
 namespace {
 
+// The friction entry of one side (config.cpp's schema), with its values checked here: the
+// chain plant has no Plant::Validate yet.
 void ParseFrictionEntry(const YamlNode& node, DryFriction<double>& f) {
-  node.CheckKeys({"coulomb", "breakaway", "stribeck_velocity", "offset"});
-  f.coulomb = node.NumberOr("coulomb", 0.0);
-  f.breakaway = node.NumberOr("breakaway", f.coulomb);
-  f.stribeck_velocity = node.NumberOr("stribeck_velocity", 0.0);
-  f.offset = node.NumberOr("offset", 0.0);
-  if (!(f.coulomb >= 0.0)) node.Child("coulomb").Fail("the Coulomb level must be >= 0");
-  if (!(f.breakaway >= f.coulomb)) {
-    node.Find("breakaway") ? node.Child("breakaway").Fail("the breakaway level must be >= coulomb")
-                           : node.Fail("the breakaway level must be >= coulomb");
-  }
-  if (!(f.stribeck_velocity >= 0.0)) {
-    node.Child("stribeck_velocity").Fail("the Stribeck velocity must be >= 0");
+  f = detail::ParseDryFriction(node);
+  for (int dir : {1, -1}) {
+    const FrictionSide<double> s = f.Side(dir);
+    const std::string side = f.asymmetric ? (dir > 0 ? " (positive motion)" : " (negative motion)") : "";
+    auto check = [&](const char* key, double x, bool strict) {
+      if (strict ? !(x > 0.0) : !(x >= 0.0)) {
+        node.Locate(key, -1).Fail(std::string(key) + side + " is " + Num(x) + "; it must be " +
+                                  (strict ? "> 0" : ">= 0"));
+      }
+    };
+    check("coulomb", s.coulomb, false);
+    check("breakaway", s.breakaway, false);
+    check("stribeck_velocity", s.stribeck_velocity, false);
+    check("stribeck_exponent", s.stribeck_exponent, true);
+    check("viscous", s.viscous, false);
   }
 }
 
