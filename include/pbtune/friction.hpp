@@ -48,6 +48,12 @@ struct DryFriction {
   bool asymmetric{false};    // negative motion has its own levels below
   FrictionSide<T> negative;  // levels of negative motion (when asymmetric)
 
+  DryFriction() = default;
+  // A symmetric friction with delta = 2 and no viscous term (the model before directions).
+  DryFriction(T coulomb_, T breakaway_, T stribeck_velocity_, T offset_)
+      : coulomb(coulomb_), breakaway(breakaway_), stribeck_velocity(stribeck_velocity_),
+        offset(offset_) {}
+
   // The levels of direction dir (+1 or -1).
   FrictionSide<T> Side(int dir) const {
     if (asymmetric && dir < 0) return negative;
