@@ -309,3 +309,34 @@ if(PBTUNE_BUILD_FUZZERS)
   endforeach()
 endif()
 
+# ---- Serial-chain (URDF) plants ----------------------------------------------------------------
+# model/serial_chain.hpp and model/chain_plant.hpp are header-only (Eigen). The URDF loader (io
+# layer, its own library so that only its users need urdfdom) links urdfdom (values) and
+# tinyxml2 (structure with line numbers); console_bridge is urdfdom's logger, silenced by the
+# loader. The tests check the chain dynamics against orocos-kdl built from the same URDF with
+# kdl_parser, whose CMake package config is unusable on Debian 12 (it pulls in ROS 2's ament):
+# find_library / find_path instead. Not installed yet: no command reads URDF plants.
+find_library(PBTUNE_URDFDOM_MODEL urdfdom_model REQUIRED)
+find_path(PBTUNE_URDFDOM_INCLUDE urdf_parser/urdf_parser.h REQUIRED)
+find_library(PBTUNE_CONSOLE_BRIDGE console_bridge REQUIRED)
+pbtune_add_layer(pbtune_io_urdf io_urdf
+  src/io/urdf_plant.cpp
+)
+target_include_directories(pbtune_io_urdf PRIVATE ${PBTUNE_URDFDOM_INCLUDE})
+target_link_libraries(pbtune_io_urdf PUBLIC pbtune_core pbtune_io PRIVATE yaml-cpp tinyxml2::tinyxml2
+                      ${PBTUNE_URDFDOM_MODEL} ${PBTUNE_CONSOLE_BRIDGE})
+if(PBTUNE_BUILD_TESTS)
+  pbtune_test(serial_chain LABEL model LIBS pbtune_core Ceres::ceres)
+  find_package(orocos_kdl REQUIRED)
+  find_library(PBTUNE_KDL_PARSER kdl_parser REQUIRED)
+  find_path(PBTUNE_KDL_PARSER_INCLUDE kdl_parser/kdl_parser.hpp REQUIRED)
+  pbtune_test(urdf_plant LABEL io LIBS pbtune_io_urdf pbtune_io ${PBTUNE_KDL_PARSER} ${orocos_kdl_LIBRARIES}
+              ${PBTUNE_URDFDOM_MODEL})
+  target_include_directories(urdf_plant_test PRIVATE ${PBTUNE_KDL_PARSER_INCLUDE} ${orocos_kdl_INCLUDE_DIRS})
+endif()
+if(PBTUNE_BUILD_BENCHMARKS)
+  # Dynamics of a 6-joint chain (M, C qd, g): the target is <= 2 us in total.
+  add_executable(pbtune_chain_bench bench/chain_bench.cpp)
+  target_link_libraries(pbtune_chain_bench PRIVATE pbtune_io_urdf benchmark::benchmark pbtune_warnings)
+  target_compile_definitions(pbtune_chain_bench PRIVATE PBTUNE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+endif()
