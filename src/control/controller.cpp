@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "pbtune/control/rk4.hpp"
 #include "pbtune/error.hpp"
 #include "format_internal.hpp"
 
@@ -212,16 +213,11 @@ void Controller::Advance(double* xc, const double* e, double dt, int substeps) c
   // RK4 on the controller alone (the error is held, so it does not couple to the plant).
   const int ns = StateSize();
   const double h = dt / substeps;
-  double k1[2 * kMaxDof], k2[2 * kMaxDof], k3[2 * kMaxDof], k4[2 * kMaxDof], x[2 * kMaxDof];
+  const auto derivative = [&](const double* y, double* ydot) { Derivative(y, e, ydot); };
+  double k1[2 * kMaxDof];
   for (int s = 0; s < substeps; ++s) {
     Derivative(xc, e, k1);
-    for (int i = 0; i < ns; ++i) x[i] = xc[i] + 0.5 * h * k1[i];
-    Derivative(x, e, k2);
-    for (int i = 0; i < ns; ++i) x[i] = xc[i] + 0.5 * h * k2[i];
-    Derivative(x, e, k3);
-    for (int i = 0; i < ns; ++i) x[i] = xc[i] + h * k3[i];
-    Derivative(x, e, k4);
-    for (int i = 0; i < ns; ++i) xc[i] += h / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+    Rk4Step<2 * kMaxDof>(ns, xc, k1, h, derivative, xc);
   }
 }
 

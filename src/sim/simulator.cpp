@@ -8,6 +8,7 @@
 #include <optional>
 #include <sstream>
 
+#include "pbtune/control/rk4.hpp"
 #include "pbtune/error.hpp"
 
 namespace pbtune {
@@ -263,15 +264,9 @@ class ClosedLoop {
 
   void Rk4(const State& x, const double* k1, const Mode& mode, double h, State& out) const {
     const int ns = Integrated();
-    State k2, k3, k4, tmp;
     double stick[N];
-    for (int i = 0; i < ns; ++i) tmp[i] = x[i] + 0.5 * h * k1[i];
-    Evaluate(tmp.data(), mode, k2.data(), stick);
-    for (int i = 0; i < ns; ++i) tmp[i] = x[i] + 0.5 * h * k2[i];
-    Evaluate(tmp.data(), mode, k3.data(), stick);
-    for (int i = 0; i < ns; ++i) tmp[i] = x[i] + h * k3[i];
-    Evaluate(tmp.data(), mode, k4.data(), stick);
-    for (int i = 0; i < ns; ++i) out[i] = x[i] + h / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+    const auto derivative = [&](const double* y, double* ydot) { Evaluate(y, mode, ydot, stick); };
+    Rk4Step<kS>(ns, x.data(), k1, h, derivative, out.data());
     for (int i = ns; i < kS; ++i) out[i] = x[i];
   }
 
