@@ -10,6 +10,7 @@
 #include <Eigen/QR>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <random>
 #include <regex>
 
@@ -586,6 +587,17 @@ TEST(IdentifyConfig, EveryRuleFiresNamingFileKeyAndLine) {
        "identifiability.max_condition", "max_condition must be > 1"},
       {"negative input delay", "inverse_dynamics:", "input_delay: -0.001\ninverse_dynamics:", "input_delay",
        "input_delay must be >= 0 (s)"},
+      {"zero function tolerance", "inverse_dynamics:", "solver: {function_tolerance: 0}\ninverse_dynamics:",
+       "solver.function_tolerance", "function_tolerance must be positive and finite, got 0"},
+      {"negative parameter tolerance", "inverse_dynamics:",
+       "solver: {parameter_tolerance: -1e-9}\ninverse_dynamics:", "solver.parameter_tolerance",
+       "parameter_tolerance must be positive and finite, got -1e-09"},
+      {"zero gradient tolerance", "inverse_dynamics:", "solver: {gradient_tolerance: 0}\ninverse_dynamics:",
+       "solver.gradient_tolerance", "gradient_tolerance must be positive and finite, got 0"},
+      {"infinite gradient tolerance", "inverse_dynamics:", "solver: {gradient_tolerance: .inf}\ninverse_dynamics:",
+       "solver.gradient_tolerance", "expected a finite number"},
+      {"unknown solver option", "inverse_dynamics:", "solver: {max_time: 1}\ninverse_dynamics:", "solver.max_time",
+       "unknown key 'max_time'"},
   };
   const fs::path dir = TempDir("config_rules");
   std::ofstream(dir / "plant.yaml") << kAxisPlant;
@@ -609,6 +621,41 @@ TEST(IdentifyConfig, EveryRuleFiresNamingFileKeyAndLine) {
     EXPECT_NE(msg.find(c.key + ": "), std::string::npos) << msg;
     EXPECT_NE(msg.find(c.fragment), std::string::npos) << msg;
   }
+}
+
+TEST(IdentifyConfig, SolverTolerancesAreReadAndValidated) {
+  // Defaults are Ceres' stopping rules pbtune has always used; the config's solver section
+  // overrides each; a tolerance that is not positive and finite is an InvalidParameter naming it.
+  const SolverOptions defaults;
+  EXPECT_EQ(defaults.function_tolerance, 1e-12);
+  EXPECT_EQ(defaults.parameter_tolerance, 1e-12);
+  EXPECT_EQ(defaults.gradient_tolerance, 1e-14);
+  EXPECT_NO_THROW(defaults.Validate());
+  for (const double bad : {0.0, -1e-3, std::numeric_limits<double>::infinity(),
+                           std::numeric_limits<double>::quiet_NaN()}) {
+    SolverOptions o;
+    o.parameter_tolerance = bad;
+    try {
+      o.Validate();
+      ADD_FAILURE() << "parameter_tolerance " << bad << " accepted";
+    } catch (const InvalidParameter& e) {
+      EXPECT_EQ(e.key(), "parameter_tolerance");
+      EXPECT_NE(std::string(e.what()).find("parameter_tolerance must be positive and finite"), std::string::npos)
+          << e.what();
+    }
+  }
+  const fs::path dir = TempDir("solver_options");
+  std::ofstream(dir / "plant.yaml") << kAxisPlant;
+  const std::string path = (dir / "identify.yaml").string();
+  std::string text = kConfig;
+  text.replace(text.find("inverse_dynamics:"), 17,
+               "solver: {function_tolerance: 1e-6, parameter_tolerance: 2e-8, gradient_tolerance: 3e-10}\n"
+               "inverse_dynamics:");
+  std::ofstream(path) << text;
+  const IdentifyConfig cfg = LoadIdentifyConfig(path);
+  EXPECT_EQ(cfg.solver.function_tolerance, 1e-6);
+  EXPECT_EQ(cfg.solver.parameter_tolerance, 2e-8);
+  EXPECT_EQ(cfg.solver.gradient_tolerance, 3e-10);
 }
 
 TEST(IdentifyConfig, APrismaticAxisHasAMassUnderOneName) {

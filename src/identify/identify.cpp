@@ -7,7 +7,9 @@
 #include <cmath>
 #include <memory>
 #include <sstream>
+#include <utility>
 
+#include "pbtune/control/rk4.hpp"
 #include "pbtune/error.hpp"
 #include "format_internal.hpp"
 
@@ -15,6 +17,17 @@ namespace pbtune {
 
 const char* ToString(IdMethod method) {
   return method == IdMethod::kInverseDynamics ? "inverse_dynamics" : "output_error";
+}
+
+void SolverOptions::Validate() const {
+  const std::pair<const char*, double> tolerances[] = {{"function_tolerance", function_tolerance},
+                                                       {"parameter_tolerance", parameter_tolerance},
+                                                       {"gradient_tolerance", gradient_tolerance}};
+  for (const auto& [key, value] : tolerances) {
+    if (!(value > 0.0) || !std::isfinite(value)) {
+      throw InvalidParameter(key, -1, std::string(key) + " must be positive and finite, got " + detail::Num(value));
+    }
+  }
 }
 
 double FreeParameter::Scale() const {
@@ -168,18 +181,12 @@ class SegmentResidual {
       }
       if (k == k1_) break;
       const double* u = log_.u.data() + k * m;
+      const auto derivative = [&](const T* y, T* ydot) { deriv(y, u, ydot); };
       for (int s = 0; s < substeps_; ++s) {
-        T k1[2 * kMaxDof], k2[2 * kMaxDof], k3[2 * kMaxDof], k4[2 * kMaxDof], y[2 * kMaxDof];
+        T k1[2 * kMaxDof];
         deriv(x, u, k1);
-        for (int i = 0; i < 2 * n; ++i) y[i] = x[i] + T(0.5 * h) * k1[i];
-        deriv(y, u, k2);
-        for (int i = 0; i < 2 * n; ++i) y[i] = x[i] + T(0.5 * h) * k2[i];
-        deriv(y, u, k3);
-        for (int i = 0; i < 2 * n; ++i) y[i] = x[i] + T(h) * k3[i];
-        deriv(y, u, k4);
-        for (int i = 0; i < 2 * n; ++i) {
-          x[i] += T(h / 6.0) * (k1[i] + T(2.0) * k2[i] + T(2.0) * k3[i] + k4[i]);
-        }
+        Rk4Step<2 * kMaxDof, Rk4Sum::kInOrder>(2 * n, static_cast<const T*>(x), static_cast<const T*>(k1), h,
+                                               derivative, x);
       }
       using std::abs;
       using std::isfinite;
@@ -448,9 +455,9 @@ ceres::Solver::Summary Solve(Built& b, const IdentifyConfig& cfg, const Identify
     ordering->AddElementToGroup(b.blocks[0], 1);
     o.linear_solver_ordering = ordering;
   }
-  o.function_tolerance = 1e-12;
-  o.parameter_tolerance = 1e-12;
-  o.gradient_tolerance = 1e-14;
+  o.function_tolerance = cfg.solver.function_tolerance;
+  o.parameter_tolerance = cfg.solver.parameter_tolerance;
+  o.gradient_tolerance = cfg.solver.gradient_tolerance;
   o.num_threads = 1;
   o.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;
@@ -750,6 +757,200 @@ std::vector<LogData> Delayed(const std::vector<LogData>& logs, double delay) {
   for (const LogData& l : logs) out.push_back(DelayInputs(l, delay));
   return out;
 }
+
+// ---- The steps of Identify ---------------------------------------------------------------------
+
+// Output error starts from the inverse dynamic estimate on the same (delayed) logs: theta and its
+// solves on success, a note (and the config's values) when it fails.
+void StartFromInverseDynamics(const IdentifyConfig& cfg, const std::vector<LogData>& estimation,
+                              const IdentifyProgress& progress, std::vector<double>& theta,
+                              std::vector<SolveRecord>& solves, std::vector<std::string>& notes) {
+  IdentifyConfig id = cfg;
+  id.method = IdMethod::kInverseDynamics;
+  id.require_convergence = false;  // judged below with the other solves
+  try {
+    IdentifyProgress inner;
+    if (progress) {
+      inner = [&progress](IdentifyIteration it) {
+        it.stage = "inverse dynamic start, " + it.stage;
+        progress(it);
+      };
+    }
+    const IdentifyResult start = Identify(id, estimation, {}, inner);
+    theta = start.estimate;
+    for (SolveRecord s : start.solves) {
+      s.stage = "inverse dynamic start, " + s.stage;
+      solves.push_back(s);
+    }
+  } catch (const Error& e) {
+    notes.push_back(std::string("output error started from the config's values: the inverse dynamic "
+                                "start failed: ") + e.what());
+  }
+}
+
+// At least two residuals per free parameter (plus the segments' initial states); otherwise an
+// InputError naming the logs and, per log, why residuals are few.
+void CheckEnoughResiduals(const IdentifyConfig& cfg, const Built& b, const std::vector<LogData>& estimation,
+                          const std::vector<LogSettings>& settings, std::size_t nuisance) {
+  const int p = static_cast<int>(cfg.free.size());
+  const std::size_t needed = static_cast<std::size_t>(2 * p) + nuisance;
+  if (b.residuals >= needed) return;
+  std::string files, why;
+  for (const auto& log : estimation) files += (files.empty() ? "" : ", ") + log.file;
+  for (const LogSettings& st : settings) why += "; " + Shortage(cfg, st);
+  throw InputError(files + ": " + std::to_string(b.residuals) + " usable residuals (samples away from the filter "
+                   "edges, sliding); " + std::to_string(needed) + " are needed for " + std::to_string(p) +
+                   " free parameters" + (nuisance ? " and the segments' initial states" : "") + why +
+                   " (or longer logs, more motion, fewer free parameters)");
+}
+
+// First pass: equal weights; then each coordinate's residuals weighted by 1 / RMS (in `weight`,
+// which the residuals of b read). Records both solves; returns Ceres' message of the last.
+std::string SolveTwoPasses(Built& b, const IdentifyConfig& cfg, const IdentifyProgress& progress, int n,
+                           std::vector<double>& weight, std::vector<SolveRecord>& solves) {
+  const auto record = [&solves](const std::string& stage, const ceres::Solver::Summary& sm) {
+    solves.push_back({stage, sm.num_successful_steps + sm.num_unsuccessful_steps,
+                      sm.termination_type == ceres::CONVERGENCE || sm.termination_type == ceres::USER_SUCCESS,
+                      sm.message});
+  };
+  ceres::Solver::Summary summary = Solve(b, cfg, progress, "first pass (equal weights)");
+  record("first pass (equal weights)", summary);
+  if (!summary.IsSolutionUsable()) {
+    throw NumericalError("identify: the least-squares solve (first pass) failed: " + summary.message);
+  }
+  std::vector<double> r;
+  Evaluate(b, r, nullptr);
+  const std::vector<double> rms = GroupRms(b, r, weight);
+  double floor = 0.0;
+  for (double x : rms) floor = std::max(floor, x);
+  for (int i = 0; i < n; ++i) weight[i] = 1.0 / std::max(rms[i], 1e-9 * floor + 1e-300);
+  summary = Solve(b, cfg, progress, "final pass (weighted)");
+  record("final pass (weighted)", summary);
+  if (!summary.IsSolutionUsable()) {
+    throw NumericalError("identify: the least-squares solve failed: " + summary.message);
+  }
+  return summary.message;
+}
+
+// A warning per solve that stopped without converging; a NumericalError with require_convergence.
+std::vector<std::string> ConvergenceWarnings(const IdentifyConfig& cfg, const std::vector<SolveRecord>& solves) {
+  std::vector<std::string> warnings;
+  for (const SolveRecord& s : solves) {
+    if (s.converged) continue;
+    const std::string w = "the " + s.stage + " solve stopped without converging after " +
+                          std::to_string(s.iterations) + " iterations (max_iterations " +
+                          std::to_string(cfg.max_iterations) + "): " + s.termination +
+                          "; raise max_iterations, or start closer (initial values)";
+    if (cfg.require_convergence) throw NumericalError("identify: " + w + " (require_convergence is set)");
+    warnings.push_back(w);
+  }
+  return warnings;
+}
+
+// At the estimate: the weighted residuals r, s^2 = |r|^2 over the degrees of freedom (residuals
+// minus free parameters and segment states), the parameters' scales and the scaled information A.
+struct AtEstimate {
+  std::vector<double> r;
+  double s2{0.0};
+  std::vector<double> scale;
+  Eigen::MatrixXd A;
+};
+
+AtEstimate EvaluateAtEstimate(Built& b, const IdentifyConfig& cfg, std::size_t nuisance) {
+  const int p = static_cast<int>(cfg.free.size());
+  AtEstimate at;
+  ceres::CRSMatrix J;
+  Evaluate(b, at.r, &J);
+  double ssr = 0.0;
+  for (double x : at.r) ssr += x * x;
+  const double dof = static_cast<double>(b.residuals) - static_cast<double>(p + nuisance);
+  at.s2 = ssr / dof;
+  at.scale.resize(static_cast<std::size_t>(p));
+  for (int j = 0; j < p; ++j) at.scale[j] = cfg.free[j].Scale();
+  at.A = ThetaInformation(b, J, at.scale);
+  return at;
+}
+
+// The nominal plant with the estimates and their standard deviations.
+Plant IdentifiedPlant(const IdentifyConfig& cfg, const std::vector<double>& theta, const std::vector<double>& std_dev) {
+  Plant plant = cfg.plant;
+  plant.params = Model<double>(cfg.plant.params, cfg.free, theta.data());
+  plant.uncertainty.clear();
+  for (std::size_t j = 0; j < cfg.free.size(); ++j) plant.uncertainty.push_back({cfg.free[j].id, std_dev[j]});
+  return plant;
+}
+
+// The covariance from the reduced information matrix A already built (segment states
+// eliminated, theta scaled): (J^T J)^-1 restricted to theta = S A^-1 S. Memory and time are
+// linear in the log (no dense Jacobian). With a robust loss, the Jacobian is the one Ceres
+// solves with (the loss's corrections applied), as ceres::Covariance did. Sets the result's
+// correlation time, standard deviations and correlation matrix.
+void Covariance(Built& b, const Eigen::MatrixXd& A, const std::vector<double>& r, const std::vector<double>& scale,
+                double s2, int n, IdentifyResult& res) {
+  const int p = static_cast<int>(scale.size());
+  Eigen::MatrixXd Acov = A;
+  if (b.loss) {
+    std::vector<double> rl;
+    ceres::CRSMatrix JL;
+    Evaluate(b, rl, &JL, true);
+    Acov = ThetaInformation(b, JL, scale);
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(Acov);
+  const Eigen::VectorXd& lambda = eig.eigenvalues();
+  if (!(lambda.minCoeff() > 1e-14 * lambda.maxCoeff())) {
+    throw NumericalError("identify: the covariance failed: the Jacobian is rank-deficient at the estimate");
+  }
+  Eigen::MatrixXd C = eig.eigenvectors() * lambda.cwiseInverse().asDiagonal() * eig.eigenvectors().transpose();
+  for (int i = 0; i < p; ++i) {
+    for (int j = 0; j < p; ++j) C(i, j) *= scale[i] * scale[j];
+  }
+  // (J^T J)^-1 is for unit-variance, uncorrelated residuals.
+  res.correlation_time = CorrelationTime(b, r, n);
+  C *= s2 * res.correlation_time;
+  res.std_dev.resize(static_cast<std::size_t>(p));
+  res.correlation = Eigen::MatrixXd(p, p);
+  for (int j = 0; j < p; ++j) res.std_dev[j] = std::sqrt(std::max(C(j, j), 0.0));
+  for (int i = 0; i < p; ++i) {
+    for (int j = 0; j < p; ++j) {
+      res.correlation(i, j) = C(i, j) / std::sqrt(std::max(C(i, i) * C(j, j), 1e-300));
+    }
+  }
+}
+
+// A note per estimate at one of its bounds.
+void AddBoundNotes(const IdentifyConfig& cfg, const std::vector<double>& theta, std::vector<std::string>& notes) {
+  for (std::size_t j = 0; j < cfg.free.size(); ++j) {
+    const FreeParameter& f = cfg.free[j];
+    const double at = theta[j];
+    if (at <= f.lower + 1e-12 * f.Scale() || at >= f.upper - 1e-12 * f.Scale()) {
+      notes.push_back(cfg.plant.ParameterName(f.id) + " is at its " + (at <= f.lower + 1e-12 * f.Scale() ? "lower" : "upper") +
+                      " bound " + Num(at, 6) + " " + cfg.plant.ParameterUnit(f.id) +
+                      ": the optimum may lie beyond it and its standard deviation is not meaningful");
+    }
+  }
+}
+
+// A note per log whose fit is poor (relative error above kPoorFitPercent).
+void AddPoorFitNotes(const std::vector<LogFit>& fits, std::vector<std::string>& notes) {
+  for (const LogFit& fit : fits) {
+    if (fit.relative_error > kPoorFitPercent) {
+      notes.push_back("the fit of " + fit.file + (fit.validation ? " (validation)" : "") + " is poor: " +
+                      Num(fit.relative_error, 3) + " % relative error (above " + Num(kPoorFitPercent, 3) +
+                      " %); the model does not explain this log (a missing friction term, unmodelled "
+                      "dynamics, a wrong column or scale): treat the estimates with care");
+    }
+  }
+}
+
+// The identified plant must satisfy the plant's own rules (bounds too loose otherwise).
+void CheckIdentifiedPlant(const Plant& plant) {
+  try {
+    plant.Validate();
+  } catch (const InvalidParameter& e) {
+    throw NumericalError(std::string("identify: the estimates make an invalid plant: ") + e.what() +
+                         " (tighten the bounds of the free parameters)");
+  }
+}
 }  // namespace
 
 IdentifyResult Validate(const IdentifyConfig& config, const Plant& plant, const std::vector<LogData>& estimation_logs,
@@ -808,33 +1009,14 @@ IdentifyResult Identify(const IdentifyConfig& config, const std::vector<LogData>
   const int n = cfg.plant.n();
   if (p == 0) throw InputError(cfg.path + ": free: no free parameters");
   if (estimation.empty()) throw InputError(cfg.path + ": estimation: no estimation logs");
+  cfg.solver.Validate();
   CheckWork(cfg, estimation, validation);
   std::vector<double> theta(static_cast<std::size_t>(p));
   for (int j = 0; j < p; ++j) theta[j] = std::clamp(cfg.free[j].initial, cfg.free[j].lower, cfg.free[j].upper);
   std::vector<std::string> notes;
   std::vector<SolveRecord> solves;
   if (cfg.method == IdMethod::kOutputError && cfg.output_error.start_from_inverse_dynamics) {
-    IdentifyConfig id = cfg;
-    id.method = IdMethod::kInverseDynamics;
-    id.require_convergence = false;  // judged below with the other solves
-    try {
-      IdentifyProgress inner;
-      if (progress) {
-        inner = [&progress](IdentifyIteration it) {
-          it.stage = "inverse dynamic start, " + it.stage;
-          progress(it);
-        };
-      }
-      const IdentifyResult start = Identify(id, estimation, {}, inner);
-      theta = start.estimate;
-      for (SolveRecord s : start.solves) {
-        s.stage = "inverse dynamic start, " + s.stage;
-        solves.push_back(s);
-      }
-    } catch (const Error& e) {
-      notes.push_back(std::string("output error started from the config's values: the inverse dynamic "
-                                  "start failed: ") + e.what());
-    }
+    StartFromInverseDynamics(cfg, estimation, progress, theta, solves, notes);
   }
 
   const bool id_method = cfg.method == IdMethod::kInverseDynamics;
@@ -857,59 +1039,13 @@ IdentifyResult Identify(const IdentifyConfig& config, const std::vector<LogData>
   for (std::size_t j = 0; j < estimation.size(); ++j) {
     settings.push_back(SettingsOf(cfg, prep, estimation[j], prepared[j], false, segs, j));
   }
-  const std::size_t needed = static_cast<std::size_t>(2 * p) + nuisance;
-  if (b.residuals < needed) {
-    std::string files, why;
-    for (const auto& log : estimation) files += (files.empty() ? "" : ", ") + log.file;
-    for (const LogSettings& st : settings) why += "; " + Shortage(cfg, st);
-    throw InputError(files + ": " + std::to_string(b.residuals) + " usable residuals (samples away from the filter "
-                     "edges, sliding); " + std::to_string(needed) + " are needed for " + std::to_string(p) +
-                     " free parameters" + (nuisance ? " and the segments' initial states" : "") + why +
-                     " (or longer logs, more motion, fewer free parameters)");
-  }
+  CheckEnoughResiduals(cfg, b, estimation, settings, nuisance);
+  const std::string termination = SolveTwoPasses(b, cfg, progress, n, weight, solves);
+  const std::vector<std::string> warnings = ConvergenceWarnings(cfg, solves);
 
-  // First pass: equal weights; then each coordinate's residuals weighted by 1 / RMS.
-  const auto record = [&solves](const std::string& stage, const ceres::Solver::Summary& sm) {
-    solves.push_back({stage, sm.num_successful_steps + sm.num_unsuccessful_steps,
-                      sm.termination_type == ceres::CONVERGENCE || sm.termination_type == ceres::USER_SUCCESS,
-                      sm.message});
-  };
-  ceres::Solver::Summary summary = Solve(b, cfg, progress, "first pass (equal weights)");
-  record("first pass (equal weights)", summary);
-  if (!summary.IsSolutionUsable()) {
-    throw NumericalError("identify: the least-squares solve (first pass) failed: " + summary.message);
-  }
-  std::vector<double> r;
-  Evaluate(b, r, nullptr);
-  const std::vector<double> rms = GroupRms(b, r, weight);
-  double floor = 0.0;
-  for (double x : rms) floor = std::max(floor, x);
-  for (int i = 0; i < n; ++i) weight[i] = 1.0 / std::max(rms[i], 1e-9 * floor + 1e-300);
-  summary = Solve(b, cfg, progress, "final pass (weighted)");
-  record("final pass (weighted)", summary);
-  if (!summary.IsSolutionUsable()) {
-    throw NumericalError("identify: the least-squares solve failed: " + summary.message);
-  }
-  std::vector<std::string> warnings;
-  for (const SolveRecord& s : solves) {
-    if (s.converged) continue;
-    const std::string w = "the " + s.stage + " solve stopped without converging after " +
-                          std::to_string(s.iterations) + " iterations (max_iterations " +
-                          std::to_string(cfg.max_iterations) + "): " + s.termination +
-                          "; raise max_iterations, or start closer (initial values)";
-    if (cfg.require_convergence) throw NumericalError("identify: " + w + " (require_convergence is set)");
-    warnings.push_back(w);
-  }
-
-  ceres::CRSMatrix J;
-  Evaluate(b, r, &J);
-  double ssr = 0.0;
-  for (double x : r) ssr += x * x;
-  const double dof = static_cast<double>(b.residuals) - static_cast<double>(p + nuisance);
-  const double s2 = ssr / dof;
-  std::vector<double> scale(static_cast<std::size_t>(p));
-  for (int j = 0; j < p; ++j) scale[j] = cfg.free[j].Scale();
-  const Eigen::MatrixXd A = ThetaInformation(b, J, scale);
+  const AtEstimate at = EvaluateAtEstimate(b, cfg, nuisance);
+  const double s2 = at.s2;
+  const Eigen::MatrixXd& A = at.A;
 
   IdentifyResult res;
   res.method = cfg.method;
@@ -919,84 +1055,25 @@ IdentifyResult Identify(const IdentifyConfig& config, const std::vector<LogData>
   res.residuals = b.residuals;
   res.iterations = 0;
   for (const SolveRecord& s : solves) res.iterations += s.iterations;
-  res.termination = summary.message;
+  res.termination = termination;
   res.solves = solves;
   res.warnings = warnings;
   res.converged = warnings.empty();
   res.estimate = theta;
   res.notes = notes;
 
-  // The covariance from the reduced information matrix A already built (segment states
-  // eliminated, theta scaled): (J^T J)^-1 restricted to theta = S A^-1 S. Memory and time are
-  // linear in the log (no dense Jacobian). With a robust loss, the Jacobian is the one Ceres
-  // solves with (the loss's corrections applied), as ceres::Covariance did.
-  Eigen::MatrixXd Acov = A;
-  if (b.loss) {
-    std::vector<double> rl;
-    ceres::CRSMatrix JL;
-    Evaluate(b, rl, &JL, true);
-    Acov = ThetaInformation(b, JL, scale);
-  }
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(Acov);
-  const Eigen::VectorXd& lambda = eig.eigenvalues();
-  if (!(lambda.minCoeff() > 1e-14 * lambda.maxCoeff())) {
-    throw NumericalError("identify: the covariance failed: the Jacobian is rank-deficient at the estimate");
-  }
-  Eigen::MatrixXd C = eig.eigenvectors() * lambda.cwiseInverse().asDiagonal() * eig.eigenvectors().transpose();
-  for (int i = 0; i < p; ++i) {
-    for (int j = 0; j < p; ++j) C(i, j) *= scale[i] * scale[j];
-  }
-  // (J^T J)^-1 is for unit-variance, uncorrelated residuals.
-  res.correlation_time = CorrelationTime(b, r, n);
-  C *= s2 * res.correlation_time;
-  res.std_dev.resize(static_cast<std::size_t>(p));
-  res.correlation = Eigen::MatrixXd(p, p);
-  for (int j = 0; j < p; ++j) res.std_dev[j] = std::sqrt(std::max(C(j, j), 0.0));
-  for (int i = 0; i < p; ++i) {
-    for (int j = 0; j < p; ++j) {
-      res.correlation(i, j) = C(i, j) / std::sqrt(std::max(C(i, i) * C(j, j), 1e-300));
-    }
-  }
+  Covariance(b, A, at.r, at.scale, s2, n, res);
+  AddBoundNotes(cfg, theta, res.notes);
 
-  for (int j = 0; j < p; ++j) {
-    const FreeParameter& f = cfg.free[j];
-    const double at = theta[j];
-    if (at <= f.lower + 1e-12 * f.Scale() || at >= f.upper - 1e-12 * f.Scale()) {
-      res.notes.push_back(cfg.plant.ParameterName(f.id) + " is at its " + (at <= f.lower + 1e-12 * f.Scale() ? "lower" : "upper") +
-                          " bound " + Num(at, 6) + " " + cfg.plant.ParameterUnit(f.id) +
-                          ": the optimum may lie beyond it and its standard deviation is not meaningful");
-    }
-  }
-
-  // The identified plant.
-  res.plant = cfg.plant;
-  res.plant.params = Model<double>(cfg.plant.params, cfg.free, theta.data());
-  res.plant.uncertainty.clear();
-  for (int j = 0; j < p; ++j) res.plant.uncertainty.push_back({cfg.free[j].id, res.std_dev[j]});
-
-  // Fits.
-  {
-    const std::vector<Segment> vsegs = id_method ? std::vector<Segment>{} : Segments(validation, cfg.output_error.segment_duration);
-    for (std::size_t j = 0; j < validation.size(); ++j) {
-      settings.push_back(SettingsOf(cfg, prep, validation[j], prepared_val[j], true, vsegs, j));
-    }
+  res.plant = IdentifiedPlant(cfg, theta, res.std_dev);
+  const std::vector<Segment> vsegs = id_method ? std::vector<Segment>{} : Segments(validation, cfg.output_error.segment_duration);
+  for (std::size_t j = 0; j < validation.size(); ++j) {
+    settings.push_back(SettingsOf(cfg, prep, validation[j], prepared_val[j], true, vsegs, j));
   }
   res.settings = settings;
   res.fits = Fits(cfg, theta, estimation, validation, prepared, prepared_val, segs, states);
-  for (const LogFit& fit : res.fits) {
-    if (fit.relative_error > kPoorFitPercent) {
-      res.notes.push_back("the fit of " + fit.file + (fit.validation ? " (validation)" : "") + " is poor: " +
-                          Num(fit.relative_error, 3) + " % relative error (above " + Num(kPoorFitPercent, 3) +
-                          " %); the model does not explain this log (a missing friction term, unmodelled "
-                          "dynamics, a wrong column or scale): treat the estimates with care");
-    }
-  }
-  try {
-    res.plant.Validate();
-  } catch (const InvalidParameter& e) {
-    throw NumericalError(std::string("identify: the estimates make an invalid plant: ") + e.what() +
-                         " (tighten the bounds of the free parameters)");
-  }
+  AddPoorFitNotes(res.fits, res.notes);
+  CheckIdentifiedPlant(res.plant);
   return res;
 }
 

@@ -118,12 +118,81 @@ std::vector<FreeParameter> ParseFree(const YamlNode& node, const Plant& plant) {
   return free;
 }
 
+// The inverse_dynamics section into cfg.inverse_dynamics.
+void ParseInverseDynamics(const YamlNode& node, IdentifyConfig& cfg) {
+  node.CheckKeys({"cutoff", "order", "decimation", "filter_inputs", "zero_order_hold", "min_speed",
+                   "loss", "loss_scale"});
+  InverseDynamicsOptions& o = cfg.inverse_dynamics;
+  o.cutoff = node.NumberOr("cutoff", 0.0);
+  if (!(o.cutoff > 0.0) && node.Has("cutoff")) node.Child("cutoff").Fail("cutoff must be positive (Hz)");
+  if (auto x = node.Find("order")) {
+    o.order = x->Int();
+    if (o.order < 1 || o.order > 16) x->Fail("order must be in 1..16");
+  }
+  if (auto x = node.Find("decimation")) {
+    o.decimation = x->Int();
+    if (o.decimation < 1) x->Fail("decimation must be >= 1");
+  }
+  if (auto x = node.Find("filter_inputs")) o.filter_inputs = x->Bool();
+  if (auto x = node.Find("zero_order_hold")) o.zero_order_hold = x->Bool();
+  if (auto x = node.Find("min_speed")) {
+    o.min_speed = x->Number();
+    if (!(o.min_speed >= 0.0)) x->Fail("min_speed must be >= 0 (" + std::string(cfg.plant.VelocityUnit()) + ")");
+  }
+  if (auto x = node.Find("loss")) {
+    o.loss = x->String();
+    if (o.loss != "none" && o.loss != "huber" && o.loss != "cauchy" && o.loss != "soft_l1") {
+      x->Fail("expected none, huber, cauchy or soft_l1, got '" + o.loss + "'");
+    }
+  }
+  o.loss_scale = node.NumberOr("loss_scale", o.loss_scale);
+  if (!(o.loss_scale > 0.0)) node.Child("loss_scale").Fail("loss_scale must be positive");
+}
+
+// The output_error section into cfg.output_error.
+void ParseOutputError(const YamlNode& node, IdentifyConfig& cfg) {
+  node.CheckKeys({"segment_duration", "smoothing_velocity", "substeps", "start_from_inverse_dynamics"});
+  OutputErrorOptions& o = cfg.output_error;
+  o.segment_duration = node.NumberOr("segment_duration", o.segment_duration);
+  if (!(o.segment_duration > 0.0)) node.Child("segment_duration").Fail("segment_duration must be positive (s)");
+  o.smoothing_velocity = node.NumberOr("smoothing_velocity", o.smoothing_velocity);
+  if (!(o.smoothing_velocity > 0.0)) {
+    node.Child("smoothing_velocity").Fail("smoothing_velocity must be positive (" +
+                                            std::string(cfg.plant.VelocityUnit()) + ")");
+  }
+  if (auto x = node.Find("start_from_inverse_dynamics")) o.start_from_inverse_dynamics = x->Bool();
+  if (auto x = node.Find("substeps")) {
+    o.substeps = x->Int();
+    if (o.substeps < 0) x->Fail("substeps must be >= 0 (0 = automatic)");
+  }
+}
+
+// The identifiability section into cfg.identifiability.
+void ParseIdentifiability(const YamlNode& node, IdentifyConfig& cfg) {
+  node.CheckKeys({"max_condition", "max_relative_std"});
+  IdentifiabilityOptions& o = cfg.identifiability;
+  o.max_condition = node.NumberOr("max_condition", o.max_condition);
+  if (!(o.max_condition > 1.0)) node.Child("max_condition").Fail("max_condition must be > 1");
+  o.max_relative_std = node.NumberOr("max_relative_std", o.max_relative_std);
+  if (!(o.max_relative_std > 0.0)) node.Child("max_relative_std").Fail("max_relative_std must be positive");
+}
+
+// The solver section into cfg.solver (SolverOptions::Validate's rules, located at the key).
+void ParseSolver(const YamlNode& node, IdentifyConfig& cfg) {
+  node.CheckKeys({"function_tolerance", "parameter_tolerance", "gradient_tolerance"});
+  SolverOptions& o = cfg.solver;
+  o.function_tolerance = node.NumberOr("function_tolerance", o.function_tolerance);
+  o.parameter_tolerance = node.NumberOr("parameter_tolerance", o.parameter_tolerance);
+  o.gradient_tolerance = node.NumberOr("gradient_tolerance", o.gradient_tolerance);
+  WithLocation(node, [&] { o.Validate(); });
+}
+
 }  // namespace
 
 IdentifyConfig LoadIdentifyConfig(const std::string& path) {
   const YamlNode root = YamlNode::LoadFile(path);
   root.CheckKeys({"description", "plant", "method", "free", "estimation", "validation",
-                  "inverse_dynamics", "output_error", "identifiability", "max_iterations",
+                  "inverse_dynamics", "output_error", "identifiability", "max_iterations", "solver",
                   "require_convergence", "input_delay"});
   IdentifyConfig cfg;
   cfg.path = path;
@@ -137,63 +206,14 @@ IdentifyConfig LoadIdentifyConfig(const std::string& path) {
   cfg.free = ParseFree(root.Child("free", "the free parameters"), cfg.plant);
   cfg.estimation = ParseLogs(root.Child("estimation", "a list of logs"), cfg.plant);
   if (auto v = root.Find("validation")) cfg.validation = ParseLogs(*v, cfg.plant);
-  if (auto node = root.Find("inverse_dynamics")) {
-    node->CheckKeys({"cutoff", "order", "decimation", "filter_inputs", "zero_order_hold", "min_speed",
-                     "loss", "loss_scale"});
-    InverseDynamicsOptions& o = cfg.inverse_dynamics;
-    o.cutoff = node->NumberOr("cutoff", 0.0);
-    if (!(o.cutoff > 0.0) && node->Has("cutoff")) node->Child("cutoff").Fail("cutoff must be positive (Hz)");
-    if (auto x = node->Find("order")) {
-      o.order = x->Int();
-      if (o.order < 1 || o.order > 16) x->Fail("order must be in 1..16");
-    }
-    if (auto x = node->Find("decimation")) {
-      o.decimation = x->Int();
-      if (o.decimation < 1) x->Fail("decimation must be >= 1");
-    }
-    if (auto x = node->Find("filter_inputs")) o.filter_inputs = x->Bool();
-    if (auto x = node->Find("zero_order_hold")) o.zero_order_hold = x->Bool();
-    if (auto x = node->Find("min_speed")) {
-      o.min_speed = x->Number();
-      if (!(o.min_speed >= 0.0)) x->Fail("min_speed must be >= 0 (" + std::string(cfg.plant.VelocityUnit()) + ")");
-    }
-    if (auto x = node->Find("loss")) {
-      o.loss = x->String();
-      if (o.loss != "none" && o.loss != "huber" && o.loss != "cauchy" && o.loss != "soft_l1") {
-        x->Fail("expected none, huber, cauchy or soft_l1, got '" + o.loss + "'");
-      }
-    }
-    o.loss_scale = node->NumberOr("loss_scale", o.loss_scale);
-    if (!(o.loss_scale > 0.0)) node->Child("loss_scale").Fail("loss_scale must be positive");
-  }
-  if (auto node = root.Find("output_error")) {
-    node->CheckKeys({"segment_duration", "smoothing_velocity", "substeps", "start_from_inverse_dynamics"});
-    OutputErrorOptions& o = cfg.output_error;
-    o.segment_duration = node->NumberOr("segment_duration", o.segment_duration);
-    if (!(o.segment_duration > 0.0)) node->Child("segment_duration").Fail("segment_duration must be positive (s)");
-    o.smoothing_velocity = node->NumberOr("smoothing_velocity", o.smoothing_velocity);
-    if (!(o.smoothing_velocity > 0.0)) {
-      node->Child("smoothing_velocity").Fail("smoothing_velocity must be positive (" +
-                                              std::string(cfg.plant.VelocityUnit()) + ")");
-    }
-    if (auto x = node->Find("start_from_inverse_dynamics")) o.start_from_inverse_dynamics = x->Bool();
-    if (auto x = node->Find("substeps")) {
-      o.substeps = x->Int();
-      if (o.substeps < 0) x->Fail("substeps must be >= 0 (0 = automatic)");
-    }
-  }
-  if (auto node = root.Find("identifiability")) {
-    node->CheckKeys({"max_condition", "max_relative_std"});
-    IdentifiabilityOptions& o = cfg.identifiability;
-    o.max_condition = node->NumberOr("max_condition", o.max_condition);
-    if (!(o.max_condition > 1.0)) node->Child("max_condition").Fail("max_condition must be > 1");
-    o.max_relative_std = node->NumberOr("max_relative_std", o.max_relative_std);
-    if (!(o.max_relative_std > 0.0)) node->Child("max_relative_std").Fail("max_relative_std must be positive");
-  }
+  if (auto node = root.Find("inverse_dynamics")) ParseInverseDynamics(*node, cfg);
+  if (auto node = root.Find("output_error")) ParseOutputError(*node, cfg);
+  if (auto node = root.Find("identifiability")) ParseIdentifiability(*node, cfg);
   if (auto x = root.Find("max_iterations")) {
     cfg.max_iterations = x->Int();
     if (cfg.max_iterations < 1) x->Fail("max_iterations must be >= 1");
   }
+  if (auto node = root.Find("solver")) ParseSolver(*node, cfg);
   if (auto x = root.Find("require_convergence")) cfg.require_convergence = x->Bool();
   if (auto x = root.Find("input_delay")) {
     cfg.input_delay = x->Number();

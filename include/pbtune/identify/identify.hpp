@@ -119,6 +119,17 @@ struct IdentifiabilityOptions {
   double max_relative_std{1.0};  // of its weakest direction
 };
 
+// Ceres' stopping rules of every solve (the ceres::Solver::Options of the same names); a solve
+// stops when any is met (CONVERGENCE) or after IdentifyConfig::max_iterations (NO_CONVERGENCE).
+struct SolverOptions {
+  double function_tolerance{1e-12};   // 1, |cost change| / cost
+  double parameter_tolerance{1e-12};  // 1, |step| / (|parameters| + parameter_tolerance)
+  double gradient_tolerance{1e-14};   // 1, max-norm of the projected gradient (scaled problem)
+  // Throws InvalidParameter (key "function_tolerance", ...) unless every tolerance is positive
+  // and finite.
+  void Validate() const;
+};
+
 struct IdentifyConfig {
   std::string path;
   std::string plant_path;
@@ -130,6 +141,7 @@ struct IdentifyConfig {
   OutputErrorOptions output_error;
   IdentifiabilityOptions identifiability;
   int max_iterations{100};  // per solve
+  SolverOptions solver;
   // A solve that stops without converging (max_iterations reached, Ceres' NO_CONVERGENCE) is a
   // warning in the report; with this set it is a NumericalError (exit 3) instead.
   bool require_convergence{false};
