@@ -132,6 +132,32 @@ int ReportInterrupted(const TuneArgs& args, const TuneSpec& spec, const TuneResu
   return 128 + sig;
 }
 
+// One line of the --log JSON lines: the evaluation's design, cost and constraint values.
+std::string EvaluationLogLine(const TuneSpec& spec, const EvaluationRecord& r) {
+  nlohmann::json cons = nlohmann::json::object();
+  for (const Constraint& k : r.constraints) {
+    cons[k.name] = std::isfinite(k.value) ? nlohmann::json(k.value) : nlohmann::json(nullptr);
+  }
+  nlohmann::json values = nlohmann::json::object();
+  for (std::size_t i = 0; i < r.values.size(); ++i) {
+    const DesignVariable& v = spec.variables[i];
+    values[v.name + "[" + std::to_string(v.joint + 1) + "]"] = r.values[i];
+  }
+  return nlohmann::json{{"evaluation", r.index}, {"stage", r.stage}, {"design", values},
+                        {"ok", r.ok}, {"cost", r.ok ? nlohmann::json(r.cost) : nlohmann::json(nullptr)},
+                        {"constraints", cons}, {"feasible", r.feasible}}
+      .dump();
+}
+
+// Opens the --log file's temporary (renamed to `path` when the search ends), creating its folder.
+void OpenLog(const std::string& path, const std::string& tmp, std::ofstream& log) {
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  std::error_code ec;
+  if (!parent.empty()) std::filesystem::create_directories(parent, ec);
+  log.open(tmp, std::ios::trunc);
+  if (!log) throw InputError(path + ": cannot write file");
+}
+
 int RunTune(const TuneArgs& args) {
   TuneSpec spec = LoadTuneSpec(args.spec);
   if (args.seed >= 0) spec.search.seed = static_cast<unsigned>(args.seed);
@@ -149,35 +175,14 @@ int RunTune(const TuneArgs& args) {
   CheckOutputPaths(outputs);
   std::ofstream log;
   const std::string log_tmp = TemporaryPath(args.log);
-  if (!args.log.empty()) {
-    const std::filesystem::path parent = std::filesystem::path(args.log).parent_path();
-    std::error_code ec;
-    if (!parent.empty()) std::filesystem::create_directories(parent, ec);
-    log.open(log_tmp, std::ios::trunc);
-    if (!log) throw InputError(args.log + ": cannot write file");
-  }
+  if (!args.log.empty()) OpenLog(args.log, log_tmp, log);
   ProgressPrinter printer(args.quiet);
   TuneCallbacks cb;
   cb.progress = [&](const TuneProgress& p) { printer(p); };
   StopSignals signals;
   cb.stop = &g_stop;
   if (log.is_open()) {
-    cb.record = [&](const EvaluationRecord& r) {
-      nlohmann::json cons = nlohmann::json::object();
-      for (const Constraint& k : r.constraints) {
-        cons[k.name] = std::isfinite(k.value) ? nlohmann::json(k.value) : nlohmann::json(nullptr);
-      }
-      nlohmann::json values = nlohmann::json::object();
-      for (std::size_t i = 0; i < r.values.size(); ++i) {
-        const DesignVariable& v = spec.variables[i];
-        values[v.name + "[" + std::to_string(v.joint + 1) + "]"] = r.values[i];
-      }
-      log << nlohmann::json{{"evaluation", r.index}, {"stage", r.stage}, {"design", values},
-                            {"ok", r.ok}, {"cost", r.ok ? nlohmann::json(r.cost) : nlohmann::json(nullptr)},
-                            {"constraints", cons}, {"feasible", r.feasible}}
-                 .dump()
-          << "\n";
-    };
+    cb.record = [&](const EvaluationRecord& r) { log << EvaluationLogLine(spec, r) << "\n"; };
   }
   std::cout << "tune " << args.spec << ": " << ToString(spec.family) << " on " << spec.plant.name << ", "
             << spec.scenarios.size() << " scenario(s) x " << spec.variants.size() << " plant variant(s), "

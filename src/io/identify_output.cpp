@@ -123,15 +123,12 @@ std::string IdentifyReport(const IdentifyConfig& cfg, const IdentifyResult& res)
   return s.str();
 }
 
-nlohmann::json IdentifyJson(const IdentifyConfig& cfg, const IdentifyResult& res) {
+namespace {
+
+// The options as resolved: a default becomes the value used (on the first estimation log;
+// every log's values are in log_settings).
+nlohmann::json OptionsJson(const IdentifyConfig& cfg, const IdentifyResult& res) {
   const Plant& plant = cfg.plant;
-  nlohmann::json j;
-  j["config"] = cfg.path;
-  j["plant"] = cfg.plant_path;
-  j["method"] = ToString(cfg.method);
-  j["fitted"] = res.fitted;  // false: pbtune identify --validate (no fit)
-  // The options as resolved: a default becomes the value used (on the first estimation log;
-  // every log's values are in log_settings).
   nlohmann::json opt;
   const LogSettings* first = res.settings.empty() ? nullptr : &res.settings.front();
   const auto same = [&res](auto get) {
@@ -168,7 +165,11 @@ nlohmann::json IdentifyJson(const IdentifyConfig& cfg, const IdentifyResult& res
   opt["max_iterations"] = cfg.max_iterations;
   opt["require_convergence"] = cfg.require_convergence;
   opt["input_delay_s"] = cfg.input_delay;
-  j["options"] = opt;
+  return opt;
+}
+
+// Per free parameter: name, unit, initial value, bounds, estimate and standard deviation.
+nlohmann::json ParametersJson(const Plant& plant, const IdentifyResult& res) {
   nlohmann::json params = nlohmann::json::array();
   for (std::size_t k = 0; k < res.free.size(); ++k) {
     const FreeParameter& f = res.free[k];
@@ -182,14 +183,45 @@ nlohmann::json IdentifyJson(const IdentifyConfig& cfg, const IdentifyResult& res
                       {"relative_std_percent", res.estimate[k] != 0.0 ? nlohmann::json(Relative(res.std_dev[k], res.estimate[k]))
                                                                        : nlohmann::json(nullptr)}});
   }
-  j["parameters"] = params;
+  return params;
+}
+
+nlohmann::json CorrelationJson(const IdentifyResult& res) {
   nlohmann::json corr = nlohmann::json::array();
   for (int r = 0; r < res.correlation.rows(); ++r) {
     nlohmann::json row = nlohmann::json::array();
     for (int c = 0; c < res.correlation.cols(); ++c) row.push_back(res.correlation(r, c));
     corr.push_back(row);
   }
-  j["correlation"] = corr;
+  return corr;
+}
+
+nlohmann::json FitsJson(const IdentifyResult& res) {
+  nlohmann::json fits = nlohmann::json::array();
+  for (const LogFit& f : res.fits) {
+    fits.push_back({{"file", f.file},
+                    {"use", f.validation ? "validation" : "estimation"},
+                    {"quantity", f.quantity},
+                    {"residuals", f.residuals},
+                    {"relative_error_percent", f.relative_error},
+                    {"rms", f.rms},
+                    {"rms_unit", f.unit}});
+  }
+  return fits;
+}
+
+}  // namespace
+
+nlohmann::json IdentifyJson(const IdentifyConfig& cfg, const IdentifyResult& res) {
+  const Plant& plant = cfg.plant;
+  nlohmann::json j;
+  j["config"] = cfg.path;
+  j["plant"] = cfg.plant_path;
+  j["method"] = ToString(cfg.method);
+  j["fitted"] = res.fitted;  // false: pbtune identify --validate (no fit)
+  j["options"] = OptionsJson(cfg, res);
+  j["parameters"] = ParametersJson(plant, res);
+  j["correlation"] = CorrelationJson(res);
   j["correlation_unit"] = "1";
   j["condition_number"] = res.condition;
   j["residual_variance_weighted"] = res.sigma2;
@@ -208,17 +240,7 @@ nlohmann::json IdentifyJson(const IdentifyConfig& cfg, const IdentifyResult& res
   nlohmann::json ls = nlohmann::json::array();
   for (const LogSettings& st : res.settings) ls.push_back(SettingsJson(cfg, st));
   j["log_settings"] = ls;
-  nlohmann::json fits = nlohmann::json::array();
-  for (const LogFit& f : res.fits) {
-    fits.push_back({{"file", f.file},
-                    {"use", f.validation ? "validation" : "estimation"},
-                    {"quantity", f.quantity},
-                    {"residuals", f.residuals},
-                    {"relative_error_percent", f.relative_error},
-                    {"rms", f.rms},
-                    {"rms_unit", f.unit}});
-  }
-  j["fits"] = fits;
+  j["fits"] = FitsJson(res);
   j["notes"] = res.notes;
   return j;
 }

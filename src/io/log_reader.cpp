@@ -34,6 +34,56 @@ std::vector<std::string> SplitFields(const std::string& line) {
   return fields;
 }
 
+// Skips comments and blank lines up to the header row (counting rows) and splits it.
+std::vector<std::string> ReadHeader(std::istream& in, const std::string& file, long& row) {
+  std::string line;
+  while (std::getline(in, line)) {
+    ++row;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const std::string t = Trimmed(line);
+    if (t.empty() || t.front() == '#') continue;
+    return SplitFields(line);
+  }
+  throw InputError(file + ": no header row (expected the names of the columns)");
+}
+
+// The header's index of every wanted column; an InputError listing the header when one is missing.
+std::vector<std::size_t> ColumnIndices(const std::vector<std::string>& header,
+                                       const std::vector<const Column*>& wanted, const std::string& file,
+                                       long row) {
+  std::vector<std::size_t> index;
+  for (const Column* c : wanted) {
+    const auto at = std::find(header.begin(), header.end(), c->name);
+    if (at == header.end()) {
+      std::string list;
+      for (const auto& h : header) list += (list.empty() ? "" : ", ") + h;
+      throw InputError(file + ": row " + std::to_string(row) + ": no column '" + c->name +
+                       "' in the header (columns: " + list + ")");
+    }
+    index.push_back(static_cast<std::size_t>(at - header.begin()));
+  }
+  return index;
+}
+
+// The median sample interval (s) of times t read from `rows`; an InputError at the first row
+// whose interval is more than 25 % away from it.
+double UniformInterval(const std::vector<double>& t, const std::vector<long>& rows, const std::string& file,
+                       const std::string& time_column) {
+  std::vector<double> intervals(t.size() - 1);
+  for (std::size_t k = 0; k + 1 < t.size(); ++k) intervals[k] = t[k + 1] - t[k];
+  std::vector<double> sorted = intervals;
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2), sorted.end());
+  const double dt = sorted[sorted.size() / 2];
+  for (std::size_t k = 0; k < intervals.size(); ++k) {
+    if (std::abs(intervals[k] - dt) > 0.25 * dt) {
+      throw InputError(file + ": row " + std::to_string(rows[k + 1]) + ": column '" + time_column + "': " +
+                       "sample interval " + Num(intervals[k]) + " s is more than 25% away from the median " +
+                       Num(dt) + " s; identify needs uniformly sampled logs (resample, or split the log)");
+    }
+  }
+  return dt;
+}
+
 }  // namespace
 
 LogData ReadLog(const LogSpec& spec, const Plant& plant) {
@@ -52,32 +102,12 @@ LogData ReadLogText(std::string text, const LogSpec& spec, const Plant& plant) {
 
   std::string line;
   long row = 0;
-  std::vector<std::string> header;
-  while (std::getline(in, line)) {
-    ++row;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    const std::string t = Trimmed(line);
-    if (t.empty() || t.front() == '#') continue;
-    header = SplitFields(line);
-    break;
-  }
-  if (header.empty()) throw InputError(file + ": no header row (expected the names of the columns)");
-
+  const std::vector<std::string> header = ReadHeader(in, file, row);
   // Column index of every mapped column: time, positions, inputs.
   std::vector<const Column*> wanted = {&spec.time};
   for (const Column& c : spec.positions) wanted.push_back(&c);
   for (const Column& c : spec.inputs) wanted.push_back(&c);
-  std::vector<std::size_t> index;
-  for (const Column* c : wanted) {
-    const auto at = std::find(header.begin(), header.end(), c->name);
-    if (at == header.end()) {
-      std::string list;
-      for (const auto& h : header) list += (list.empty() ? "" : ", ") + h;
-      throw InputError(file + ": row " + std::to_string(row) + ": no column '" + c->name +
-                       "' in the header (columns: " + list + ")");
-    }
-    index.push_back(static_cast<std::size_t>(at - header.begin()));
-  }
+  const std::vector<std::size_t> index = ColumnIndices(header, wanted, file, row);
 
   LogData log;
   log.file = file;
@@ -119,18 +149,7 @@ LogData ReadLogText(std::string text, const LogSpec& spec, const Plant& plant) {
     throw InputError(file + ": " + std::to_string(log.size()) +
                      " samples; a log needs at least 3 (and more for the free parameters)");
   }
-  std::vector<double> intervals(log.size() - 1);
-  for (std::size_t k = 0; k + 1 < log.size(); ++k) intervals[k] = log.t[k + 1] - log.t[k];
-  std::vector<double> sorted = intervals;
-  std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2), sorted.end());
-  log.dt = sorted[sorted.size() / 2];
-  for (std::size_t k = 0; k < intervals.size(); ++k) {
-    if (std::abs(intervals[k] - log.dt) > 0.25 * log.dt) {
-      fail(rows[k + 1], spec.time.name,
-           "sample interval " + Num(intervals[k]) + " s is more than 25% away from the median " +
-               Num(log.dt) + " s; identify needs uniformly sampled logs (resample, or split the log)");
-    }
-  }
+  log.dt = UniformInterval(log.t, rows, file, spec.time.name);
   return log;
 }
 

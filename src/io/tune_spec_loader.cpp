@@ -200,16 +200,8 @@ void ParseSearch(const YamlNode& node, SearchOptions& s) {
   if (!(s.xtol_rel > 0.0)) node.Child("xtol_rel").Fail("xtol_rel must be positive");
 }
 
-}  // namespace
-
-TuneSpec LoadTuneSpec(const std::string& path) {
-  const YamlNode root = YamlNode::LoadFile(path);
-  root.CheckKeys({"description", "plant", "controller", "design", "simulation", "metrics",
-                  "scenarios", "variants", "cost", "constraints", "search"});
-  TuneSpec spec;
-  spec.path = path;
-  spec.plant = ParsePlantEntry(root.Child("plant", "a plant file path"), spec.plant_path);
-  const YamlNode ctrl = root.Child("controller", "the family: {type: lag | saturated_lag | pid}");
+// The controller section: the family and, for pid, its anti-windup.
+void ParseFamily(const YamlNode& ctrl, TuneSpec& spec) {
   ctrl.CheckKeys({"type", "anti_windup"});
   const std::string type = ctrl.Child("type", "lag, saturated_lag or pid").String();
   if (type == "lag") {
@@ -232,11 +224,11 @@ TuneSpec LoadTuneSpec(const std::string& path) {
       aw->Fail("expected none, clamping or back_calculation, got '" + s + "'");
     }
   }
-  ParseDesign(root.Child("design", "bounds of every design variable"), spec);
-  if (auto sim = root.Find("simulation")) spec.simulation = ParseOptions(*sim);
-  if (auto met = root.Find("metrics")) spec.metrics = ParseMetricOptions(*met);
+}
 
-  // Cost defaults (README): the paper's aims, steady-state error and no overshoot, first.
+// Cost defaults (docs/tune.md): the paper's aims, steady-state error and no overshoot, first;
+// every coordinate's metrics count.
+void SetCostDefaults(TuneSpec& spec) {
   spec.terms[static_cast<int>(CostMetric::kSteadyStateError)] = {1.0, 0.01};
   spec.terms[static_cast<int>(CostMetric::kOvershoot)] = {1.0, 5.0};
   spec.terms[static_cast<int>(CostMetric::kSettlingTime)] = {0.1, 5.0};
@@ -244,9 +236,10 @@ TuneSpec LoadTuneSpec(const std::string& path) {
   spec.terms[static_cast<int>(CostMetric::kSaturation)] = {0.0, 1.0};
   spec.terms[static_cast<int>(CostMetric::kInputVariation)] = {0.0, 1.0};
   for (int i = 0; i < spec.plant.n(); ++i) spec.cost_coordinates.push_back(i);
-  if (auto cost = root.Find("cost")) ParseCost(*cost, spec);
+}
 
-  const YamlNode scenarios = root.Child("scenarios", "a mapping of named scenarios");
+// The named scenarios, each with its weight and requirements.
+void ParseScenarios(const YamlNode& scenarios, TuneSpec& spec) {
   if (!scenarios.IsMap() || scenarios.size() == 0) scenarios.Fail("expected named scenarios");
   for (const auto& [name, node] : scenarios.Items()) {
     TuneScenario ts;
@@ -271,23 +264,46 @@ TuneSpec LoadTuneSpec(const std::string& path) {
     }
     spec.scenarios.push_back(ts);
   }
+}
+
+// The constraints section: the Corollary 1 margin.
+void ParseConstraints(const YamlNode& c, TuneSpec& spec) {
+  c.CheckKeys({"corollary1_margin"});
+  spec.corollary1_margin = c.NumberOr("corollary1_margin", spec.corollary1_margin);
+  // Corollary 1 is strict (R_c > 1/D_a); the search's constraint R_c >= (1 + margin)/D_a is
+  // not, so the margin must be positive for a feasible design to satisfy the corollary.
+  if (!(spec.corollary1_margin > 0.0) || !std::isfinite(spec.corollary1_margin)) {
+    c.Child("corollary1_margin")
+        .Fail("corollary1_margin is " + detail::Num(spec.corollary1_margin) +
+              "; it must be > 0 (Corollary 1 is strict: R_c > 1/D_a)");
+  }
+}
+
+}  // namespace
+
+TuneSpec LoadTuneSpec(const std::string& path) {
+  const YamlNode root = YamlNode::LoadFile(path);
+  root.CheckKeys({"description", "plant", "controller", "design", "simulation", "metrics",
+                  "scenarios", "variants", "cost", "constraints", "search"});
+  TuneSpec spec;
+  spec.path = path;
+  spec.plant = ParsePlantEntry(root.Child("plant", "a plant file path"), spec.plant_path);
+  ParseFamily(root.Child("controller", "the family: {type: lag | saturated_lag | pid}"), spec);
+  ParseDesign(root.Child("design", "bounds of every design variable"), spec);
+  if (auto sim = root.Find("simulation")) spec.simulation = ParseOptions(*sim);
+  if (auto met = root.Find("metrics")) spec.metrics = ParseMetricOptions(*met);
+
+  SetCostDefaults(spec);
+  if (auto cost = root.Find("cost")) ParseCost(*cost, spec);
+
+  ParseScenarios(root.Child("scenarios", "a mapping of named scenarios"), spec);
   if (auto variants = root.Find("variants")) {
     if (!variants->IsMap() || variants->size() == 0) variants->Fail("expected named plant variants");
     for (const auto& [name, node] : variants->Items()) spec.variants.push_back(ParseVariant(name, node, spec.plant));
   } else {
     spec.variants.push_back({"nominal", 1.0, spec.plant});
   }
-  if (auto c = root.Find("constraints")) {
-    c->CheckKeys({"corollary1_margin"});
-    spec.corollary1_margin = c->NumberOr("corollary1_margin", spec.corollary1_margin);
-    // Corollary 1 is strict (R_c > 1/D_a); the search's constraint R_c >= (1 + margin)/D_a is
-    // not, so the margin must be positive for a feasible design to satisfy the corollary.
-    if (!(spec.corollary1_margin > 0.0) || !std::isfinite(spec.corollary1_margin)) {
-      c->Child("corollary1_margin")
-          .Fail("corollary1_margin is " + detail::Num(spec.corollary1_margin) +
-                "; it must be > 0 (Corollary 1 is strict: R_c > 1/D_a)");
-    }
-  }
+  if (auto c = root.Find("constraints")) ParseConstraints(*c, spec);
   if (auto s = root.Find("search")) ParseSearch(*s, spec.search);
   return spec;
 }
