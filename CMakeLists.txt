@@ -38,8 +38,8 @@ find_package(Threads REQUIRED)
 # pbtune_identify  identify (filter, log preparation, Ceres fits) on the core; Ceres private
 # pbtune_export    export (C, ros2_control, MATLAB) on the core
 # pbtune_io        files <-> plain structs (YAML, CSV, JSON, JUnit XML, SHA-256) for every layer;
-#                  yaml-cpp, nlohmann_json, tinyxml2 and OpenSSL private (no third-party type in
-#                  a public header)
+#                  nlohmann_json public (the writers' headers return nlohmann::json documents);
+#                  yaml-cpp, tinyxml2 and OpenSSL private (no other third-party type in a header)
 # pbtune           INTERFACE umbrella that links them all
 set(PBTUNE_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 add_library(pbtune_warnings INTERFACE)
@@ -107,7 +107,8 @@ pbtune_add_layer(pbtune_io io
   src/io/identify_output.cpp
 )
 target_link_libraries(pbtune_io PUBLIC pbtune_core pbtune_tune pbtune_identify
-                      PRIVATE yaml-cpp nlohmann_json::nlohmann_json tinyxml2::tinyxml2
+                      nlohmann_json::nlohmann_json
+                      PRIVATE yaml-cpp tinyxml2::tinyxml2
                       OpenSSL::Crypto)
 
 add_library(pbtune INTERFACE)
