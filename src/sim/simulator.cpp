@@ -186,7 +186,11 @@ class ClosedLoop {
   }
 
   // dx = f(x) with the friction mode frozen; `stick` receives the holding force of every stuck
-  // coordinate.
+  // coordinate. Always inlined (GCC, Clang): called through Rk4Step's lambda, GCC otherwise keeps
+  // it out of line (+6 % instructions in the simulator, callgrind).
+#if defined(__GNUC__)
+  __attribute__((always_inline))
+#endif
   void Evaluate(const double* x, const Mode& mode, double* dx, double* stick) const {
     const double* q = x;
     const double* v = x + N;
