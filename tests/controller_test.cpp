@@ -272,5 +272,37 @@ TEST(Validation, RulesNameJointAndRule) {
             std::string::npos);
 }
 
+
+// Every enumerator's name reads back as itself; an unknown name is refused (value untouched);
+// the names for a message list the table in order.
+template <typename E, std::size_t N>
+void ExpectRoundTrip(const EnumName<E> (&table)[N], const char* (*to_string)(E),
+                     bool (*parse)(const std::string&, E&)) {
+  for (std::size_t i = 0; i < N; ++i) {
+    SCOPED_TRACE(table[i].name);
+    EXPECT_STREQ(to_string(table[i].value), table[i].name);
+    E back = table[(i + 1) % N].value;
+    ASSERT_TRUE(parse(table[i].name, back));
+    EXPECT_EQ(back, table[i].value);
+    for (std::size_t j = 0; j < i; ++j) EXPECT_NE(table[j].value, table[i].value);
+  }
+  E untouched = table[0].value;
+  EXPECT_FALSE(parse("no_such_name", untouched));
+  EXPECT_EQ(untouched, table[0].value);
+}
+
+TEST(EnumNames, ControllerFamiliesAndAntiWindupRoundTrip) {
+  ExpectRoundTrip(kControllerTypeNames, static_cast<const char* (*)(ControllerType)>(&ToString),
+                  &ParseControllerType);
+  ExpectRoundTrip(kAntiWindupNames, static_cast<const char* (*)(AntiWindup)>(&ToString), &ParseAntiWindup);
+  // Three families and three modes: the last enumerator is in each table.
+  EXPECT_EQ(std::size(kControllerTypeNames), 3u);
+  EXPECT_STREQ(ToString(ControllerType::kPid), "pid");
+  EXPECT_EQ(std::size(kAntiWindupNames), 3u);
+  EXPECT_STREQ(ToString(AntiWindup::kBackCalculation), "back_calculation");
+  EXPECT_EQ(NamesIn(kControllerTypeNames), "lag, saturated_lag or pid");
+  EXPECT_EQ(NamesIn(kAntiWindupNames), "none, clamping or back_calculation");
+}
+
 }  // namespace
 }  // namespace pbtune

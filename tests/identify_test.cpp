@@ -658,6 +658,21 @@ TEST(IdentifyConfig, SolverTolerancesAreReadAndValidated) {
   EXPECT_EQ(cfg.solver.gradient_tolerance, 3e-10);
 }
 
+TEST(EnumNames, IdMethodRoundTrips) {
+  ASSERT_EQ(std::size(kIdMethodNames), 2u);
+  for (const auto& e : kIdMethodNames) {
+    EXPECT_STREQ(ToString(e.value), e.name);
+    IdMethod back = e.value == IdMethod::kOutputError ? IdMethod::kInverseDynamics : IdMethod::kOutputError;
+    ASSERT_TRUE(ParseIdMethod(e.name, back)) << e.name;
+    EXPECT_EQ(back, e.value);
+  }
+  EXPECT_NE(kIdMethodNames[0].value, kIdMethodNames[1].value);
+  IdMethod untouched = IdMethod::kOutputError;
+  EXPECT_FALSE(ParseIdMethod("least_squares", untouched));
+  EXPECT_EQ(untouched, IdMethod::kOutputError);
+  EXPECT_EQ(NamesIn(kIdMethodNames), "inverse_dynamics or output_error");
+}
+
 TEST(IdentifyConfig, APrismaticAxisHasAMassUnderOneName) {
   // The plant file's parameters.mass is the free parameter `mass`, reported as axis.mass and
   // written back as such; `inertia` there, `mass` on a revolute axis and counts_per_rev on a

@@ -30,8 +30,7 @@ struct IdentifyArgs {
 
 int RunIdentify(const IdentifyArgs& args) {
   IdentifyConfig cfg = LoadIdentifyConfig(args.config);
-  if (args.method == "output_error") cfg.method = IdMethod::kOutputError;
-  if (args.method == "inverse_dynamics") cfg.method = IdMethod::kInverseDynamics;
+  if (!args.method.empty()) ParseIdMethod(args.method, cfg.method);  // CLI11 checked the name
   if (args.max_steps > 0) cfg.max_steps = args.max_steps;
   if (args.require_convergence) cfg.require_convergence = true;
   std::vector<LogData> estimation, validation;

@@ -54,23 +54,12 @@ void ValidateLagGains(const LagGains& g) {
 
 }  // namespace
 
-const char* ToString(ControllerType type) {
-  switch (type) {
-    case ControllerType::kLag: return "lag";
-    case ControllerType::kSaturatedLag: return "saturated_lag";
-    case ControllerType::kPid: return "pid";
-  }
-  return "?";
+const char* ToString(ControllerType type) { return NameIn(kControllerTypeNames, type); }
+const char* ToString(AntiWindup mode) { return NameIn(kAntiWindupNames, mode); }
+bool ParseControllerType(const std::string& name, ControllerType& type) {
+  return ValueIn(kControllerTypeNames, name, type);
 }
-
-const char* ToString(AntiWindup mode) {
-  switch (mode) {
-    case AntiWindup::kNone: return "none";
-    case AntiWindup::kClamping: return "clamping";
-    case AntiWindup::kBackCalculation: return "back_calculation";
-  }
-  return "?";
-}
+bool ParseAntiWindup(const std::string& name, AntiWindup& mode) { return ValueIn(kAntiWindupNames, name, mode); }
 
 LagGains GainsFromShape(const LagShape& s) {
   const int m = static_cast<int>(s.K.size());

@@ -15,9 +15,8 @@
 
 namespace pbtune {
 
-const char* ToString(IdMethod method) {
-  return method == IdMethod::kInverseDynamics ? "inverse_dynamics" : "output_error";
-}
+const char* ToString(IdMethod method) { return NameIn(kIdMethodNames, method); }
+bool ParseIdMethod(const std::string& name, IdMethod& method) { return ValueIn(kIdMethodNames, name, method); }
 
 void SolverOptions::Validate() const {
   const std::pair<const char*, double> tolerances[] = {{"function_tolerance", function_tolerance},

@@ -198,10 +198,8 @@ IdentifyConfig LoadIdentifyConfig(const std::string& path) {
   cfg.path = path;
   cfg.plant = detail::ParsePlantEntry(root.Child("plant", "a plant file"), cfg.plant_path);
   const YamlNode method = root.Child("method", "inverse_dynamics or output_error");
-  if (method.String() == "output_error") {
-    cfg.method = IdMethod::kOutputError;
-  } else if (method.String() != "inverse_dynamics") {
-    method.Fail("expected inverse_dynamics or output_error, got '" + method.String() + "'");
+  if (!ParseIdMethod(method.String(), cfg.method)) {
+    method.Fail("expected " + NamesIn(kIdMethodNames) + ", got '" + method.String() + "'");
   }
   cfg.free = ParseFree(root.Child("free", "the free parameters"), cfg.plant);
   cfg.estimation = ParseLogs(root.Child("estimation", "a list of logs"), cfg.plant);

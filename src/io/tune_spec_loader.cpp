@@ -204,24 +204,15 @@ void ParseSearch(const YamlNode& node, SearchOptions& s) {
 void ParseFamily(const YamlNode& ctrl, TuneSpec& spec) {
   ctrl.CheckKeys({"type", "anti_windup"});
   const std::string type = ctrl.Child("type", "lag, saturated_lag or pid").String();
-  if (type == "lag") {
-    spec.family = ControllerType::kLag;
-  } else if (type == "saturated_lag") {
-    spec.family = ControllerType::kSaturatedLag;
-  } else if (type == "pid") {
-    spec.family = ControllerType::kPid;
-  } else {
-    ctrl.Child("type").Fail("unknown controller type '" + type + "' (expected lag, saturated_lag or pid)");
+  if (!ParseControllerType(type, spec.family)) {
+    ctrl.Child("type").Fail("unknown controller type '" + type + "' (expected " + NamesIn(kControllerTypeNames) +
+                            ")");
   }
   if (auto aw = ctrl.Find("anti_windup")) {
     if (spec.family != ControllerType::kPid) aw->Fail("anti_windup applies to the pid family only");
     const std::string s = aw->String();
-    if (s == "clamping") {
-      spec.anti_windup = AntiWindup::kClamping;
-    } else if (s == "back_calculation") {
-      spec.anti_windup = AntiWindup::kBackCalculation;
-    } else if (s != "none") {
-      aw->Fail("expected none, clamping or back_calculation, got '" + s + "'");
+    if (!ParseAntiWindup(s, spec.anti_windup)) {
+      aw->Fail("expected " + NamesIn(kAntiWindupNames) + ", got '" + s + "'");
     }
   }
 }

@@ -32,6 +32,7 @@
 #include <Eigen/Core>
 #include <string>
 
+#include "pbtune/enum_names.hpp"
 #include "pbtune/model/plant.hpp"
 
 namespace pbtune {
@@ -39,8 +40,19 @@ namespace pbtune {
 enum class ControllerType { kLag, kSaturatedLag, kPid };
 enum class AntiWindup { kNone, kClamping, kBackCalculation };
 
+// The names of the families and anti-windup modes in files and messages (enum_names.hpp).
+inline constexpr EnumName<ControllerType> kControllerTypeNames[] = {
+    {ControllerType::kLag, "lag"},
+    {ControllerType::kSaturatedLag, "saturated_lag"},
+    {ControllerType::kPid, "pid"}};
+inline constexpr EnumName<AntiWindup> kAntiWindupNames[] = {{AntiWindup::kNone, "none"},
+                                                           {AntiWindup::kClamping, "clamping"},
+                                                           {AntiWindup::kBackCalculation, "back_calculation"}};
 const char* ToString(ControllerType type);
 const char* ToString(AntiWindup mode);
+// The value of a name in the table above; false for an unknown name.
+bool ParseControllerType(const std::string& name, ControllerType& type);
+bool ParseAntiWindup(const std::string& name, AntiWindup& mode);
 
 // Per-joint frequency-domain gains of (24).
 struct LagShape {

@@ -40,12 +40,16 @@
 #include <string>
 #include <vector>
 
+#include "pbtune/enum_names.hpp"
 #include "pbtune/model/plant.hpp"
 
 namespace pbtune {
 
 enum class IdMethod { kInverseDynamics, kOutputError };
+inline constexpr EnumName<IdMethod> kIdMethodNames[] = {{IdMethod::kInverseDynamics, "inverse_dynamics"},
+                                                        {IdMethod::kOutputError, "output_error"}};
 const char* ToString(IdMethod method);
+bool ParseIdMethod(const std::string& name, IdMethod& method);  // false for an unknown name
 
 struct FreeParameter {
   ParameterId id;
