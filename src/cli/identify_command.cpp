@@ -39,8 +39,7 @@ void WriteIdentifyPlot(const IdentifyResult& r, const std::string& path) {
 int RunIdentify(const IdentifyArgs& args) {
   if (!args.plot.empty()) plot::CheckPlotDevice("--plot", args.plot);
   IdentifyConfig cfg = LoadIdentifyConfig(args.config);
-  if (args.method == "output_error") cfg.method = IdMethod::kOutputError;
-  if (args.method == "inverse_dynamics") cfg.method = IdMethod::kInverseDynamics;
+  if (!args.method.empty()) ParseIdMethod(args.method, cfg.method);  // CLI11 checked the name
   if (args.max_steps > 0) cfg.max_steps = args.max_steps;
   if (args.require_convergence) cfg.require_convergence = true;
   std::vector<LogData> estimation, validation;

@@ -8,6 +8,7 @@
 #include <optional>
 #include <sstream>
 
+#include "pbtune/control/rk4.hpp"
 #include "pbtune/error.hpp"
 
 namespace pbtune {
@@ -185,7 +186,11 @@ class ClosedLoop {
   }
 
   // dx = f(x) with the friction mode frozen; `stick` receives the holding force of every stuck
-  // coordinate.
+  // coordinate. Always inlined (GCC, Clang): called through Rk4Step's lambda, GCC otherwise keeps
+  // it out of line (+6 % instructions in the simulator, callgrind).
+#if defined(__GNUC__)
+  __attribute__((always_inline))
+#endif
   void Evaluate(const double* x, const Mode& mode, double* dx, double* stick) const {
     const double* q = x;
     const double* v = x + N;
@@ -265,15 +270,9 @@ class ClosedLoop {
 
   void Rk4(const State& x, const double* k1, const Mode& mode, double h, State& out) const {
     const int ns = Integrated();
-    State k2, k3, k4, tmp;
     double stick[N];
-    for (int i = 0; i < ns; ++i) tmp[i] = x[i] + 0.5 * h * k1[i];
-    Evaluate(tmp.data(), mode, k2.data(), stick);
-    for (int i = 0; i < ns; ++i) tmp[i] = x[i] + 0.5 * h * k2[i];
-    Evaluate(tmp.data(), mode, k3.data(), stick);
-    for (int i = 0; i < ns; ++i) tmp[i] = x[i] + h * k3[i];
-    Evaluate(tmp.data(), mode, k4.data(), stick);
-    for (int i = 0; i < ns; ++i) out[i] = x[i] + h / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+    const auto derivative = [&](const double* y, double* ydot) { Evaluate(y, mode, ydot, stick); };
+    Rk4Step<kS>(ns, x.data(), k1, h, derivative, out.data());
     for (int i = ns; i < kS; ++i) out[i] = x[i];
   }
 
