@@ -209,6 +209,14 @@ if(PBTUNE_BUILD_TESTS)
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/scripts/results.py --check
                    --pbtune $<TARGET_FILE:pbtune_cli>)
   set_tests_properties(Docs.ResultsMatchWhatPbtunePrints PROPERTIES LABELS "docs;slow")
+  # The tree is formatted by .clang-format (scripts/format.sh rewrites it; this lists the files).
+  find_program(PBTUNE_CLANG_FORMAT clang-format)
+  if(PBTUNE_CLANG_FORMAT)
+    add_test(NAME Format.SourcesMatchClangFormat
+             COMMAND ${CMAKE_COMMAND} -E env CLANG_FORMAT=${PBTUNE_CLANG_FORMAT}
+                     bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/format.sh --check)
+    set_tests_properties(Format.SourcesMatchClangFormat PROPERTIES LABELS "format")
+  endif()
   # The install tree works for a project outside this one (tests/install_test.cmake).
   add_test(NAME Install.ConsumerBuildsAndRuns
            COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_CURRENT_BINARY_DIR}

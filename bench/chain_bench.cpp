@@ -12,7 +12,8 @@ namespace {
 
 pbtune::SerialChain<double> Chain() {
   pbtune::SerialChain<double> c =
-      pbtune::LoadUrdfChain(std::string(PBTUNE_SOURCE_DIR) + "/tests/data/robots/test_chain6.urdf").chain;
+      pbtune::LoadUrdfChain(std::string(PBTUNE_SOURCE_DIR) + "/tests/data/robots/test_chain6.urdf")
+          .chain;
   c.gravity = Eigen::Vector3d(0.0, 0.0, -9.81);
   return c;
 }

@@ -22,27 +22,28 @@ std::vector<double> Readings(bool near_target) {
   std::vector<double> y(1024 * 6);
   for (int k = 0; k < 1024; ++k) {
     for (int i = 0; i < 6; ++i) {
-      y[k * 6 + i] = near_target ? kTarget[i] + 0.01 * std::sin(0.01 * k + i) : 0.8 * std::sin(0.01 * k + i);
+      y[k * 6 + i] =
+          near_target ? kTarget[i] + 0.01 * std::sin(0.01 * k + i) : 0.8 * std::sin(0.01 * k + i);
     }
   }
   return y;
 }
 
-#define PBTUNE_STEP_BENCH(id)                                                   \
-  void Step_##id(benchmark::State& state) {                                     \
-    id##_coefficients k;                                                        \
-    id##_default_coefficients(&k);                                              \
-    id##_controller c;                                                          \
-    if (id##_init(&c, &k, 1000.0) != 0) state.SkipWithError("init refused");    \
-    const std::vector<double> y = Readings(state.range(0) == 1);                \
-    double u[6];                                                                \
-    std::size_t k_sample = 0;                                                   \
-    for (auto _ : state) {                                                      \
-      id##_step(&c, &y[(k_sample++ & 1023) * 6], kTarget, nullptr, u);          \
-      benchmark::DoNotOptimize(u);                                              \
-      benchmark::ClobberMemory();                                               \
-    }                                                                           \
-  }                                                                             \
+#define PBTUNE_STEP_BENCH(id)                                                \
+  void Step_##id(benchmark::State& state) {                                  \
+    id##_coefficients k;                                                     \
+    id##_default_coefficients(&k);                                           \
+    id##_controller c;                                                       \
+    if (id##_init(&c, &k, 1000.0) != 0) state.SkipWithError("init refused"); \
+    const std::vector<double> y = Readings(state.range(0) == 1);             \
+    double u[6];                                                             \
+    std::size_t k_sample = 0;                                                \
+    for (auto _ : state) {                                                   \
+      id##_step(&c, &y[(k_sample++ & 1023) * 6], kTarget, nullptr, u);       \
+      benchmark::DoNotOptimize(u);                                           \
+      benchmark::ClobberMemory();                                            \
+    }                                                                        \
+  }                                                                          \
   BENCHMARK(Step_##id)->Arg(0)->Arg(1);
 
 PBTUNE_STEP_BENCH(synth6_lag)

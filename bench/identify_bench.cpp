@@ -9,13 +9,13 @@
 #include <fstream>
 #include <string>
 
-#include "pbtune/io/config.hpp"
 #include "pbtune/identify/identify.hpp"
-#include "pbtune/io/simulate_output.hpp"
+#include "pbtune/io/config.hpp"
 #include "pbtune/io/files.hpp"
-#include "pbtune/sim/simulator.hpp"
-#include "pbtune/io/log_reader.hpp"
 #include "pbtune/io/identify_config.hpp"
+#include "pbtune/io/log_reader.hpp"
+#include "pbtune/io/simulate_output.hpp"
+#include "pbtune/sim/simulator.hpp"
 
 namespace {
 
@@ -24,8 +24,10 @@ const std::string kDir = std::string(PBTUNE_SOURCE_DIR) + "/configs/identify/";
 // The excitation log in a temporary CSV, and the identify config reading it.
 pbtune::IdentifyConfig Setup() {
   static const std::string csv = [] {
-    const pbtune::SimulateConfig sim = pbtune::LoadSimulateConfig(kDir + "rotary_axis_excitation.yaml");
-    const pbtune::SimResult r = pbtune::Simulate(sim.plant, sim.controller, sim.scenarios.front(), sim.options);
+    const pbtune::SimulateConfig sim =
+        pbtune::LoadSimulateConfig(kDir + "rotary_axis_excitation.yaml");
+    const pbtune::SimResult r =
+        pbtune::Simulate(sim.plant, sim.controller, sim.scenarios.front(), sim.options);
     const std::string path = "/tmp/pbtune_bench_rotary_axis_excite.csv";
     pbtune::WriteFileAtomic(path, pbtune::TrajectoryCsv(sim.plant, sim.controller, r.trajectory));
     return path;
@@ -56,10 +58,12 @@ void IdentifyRotaryAxis(benchmark::State& state, pbtune::IdMethod method, int de
 // decimation 0 = the default (25 at 1 kHz and a 10 Hz cut-off); 1 = every sample.
 BENCHMARK_CAPTURE(IdentifyRotaryAxis, inverse_dynamics, pbtune::IdMethod::kInverseDynamics, 0)
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(IdentifyRotaryAxis, inverse_dynamics_every_sample, pbtune::IdMethod::kInverseDynamics, 1)
+BENCHMARK_CAPTURE(IdentifyRotaryAxis, inverse_dynamics_every_sample,
+                  pbtune::IdMethod::kInverseDynamics, 1)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(IdentifyRotaryAxis, output_error, pbtune::IdMethod::kOutputError, 0)
-    ->Unit(benchmark::kMillisecond)->Iterations(2);
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2);
 
 namespace {
 
@@ -70,7 +74,8 @@ namespace {
 // left out). Peak memory: run this case alone under /usr/bin/time -v (docs/identify.md).
 void IdentifyLongLog(benchmark::State& state, const std::string& name, const std::string& config) {
   const char* dir = std::getenv("PBTUNE_LONG_LOGS");
-  const std::string csv = std::string(dir ? dir : "/tmp/pbtune_long_logs") + "/" + name + "_long.csv";
+  const std::string csv =
+      std::string(dir ? dir : "/tmp/pbtune_long_logs") + "/" + name + "_long.csv";
   if (!std::ifstream(csv)) {
     state.SkipWithError(("no " + csv + ": run scripts/identify_long_logs.py first").c_str());
     return;
@@ -98,7 +103,9 @@ void IdentifyLongLog(benchmark::State& state, const std::string& name, const std
 
 BENCHMARK_CAPTURE(IdentifyLongLog, rotary_axis_1000s_output_error, std::string("rotary_axis"),
                   std::string("rotary_axis_friction.yaml"))
-    ->Unit(benchmark::kSecond)->Iterations(1);
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
 BENCHMARK_CAPTURE(IdentifyLongLog, quanser_2dsfj_300s_output_error, std::string("quanser_2dsfj"),
                   std::string("quanser_2dsfj_motor_friction.yaml"))
-    ->Unit(benchmark::kSecond)->Iterations(1);
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);

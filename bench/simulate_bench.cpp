@@ -49,7 +49,8 @@ BENCHMARK_CAPTURE(SimulateConfigScenario, exp1_red_ideal, "exp1_red_ideal.yaml",
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(SimulateConfigScenario, exp2_satlag_step, "exp2_satlag.yaml", "step", false, 0.0)
     ->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(SimulateConfigScenario, exp2_satlag_clamp, "exp2_satlag.yaml", "clamp", false, 0.0)
+BENCHMARK_CAPTURE(SimulateConfigScenario, exp2_satlag_clamp, "exp2_satlag.yaml", "clamp", false,
+                  0.0)
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(SimulateConfigScenario, exp2_pid_clamp, "exp2_pid.yaml", "clamp", false, 0.0)
     ->Unit(benchmark::kMicrosecond);

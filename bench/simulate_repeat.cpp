@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
     pbtune::Simulate(cfg.plant, cfg.controller, sc, options, r);
     iae += pbtune::ComputeMetrics(cfg.plant, sc, r, cfg.metrics, selection).coordinates[0].iae;
   }
-  std::printf("%d runs, %ld RK4 steps each, sum of link1 IAE %.6g rad s\n", n, r.summary.steps, iae);
+  std::printf("%d runs, %ld RK4 steps each, sum of link1 IAE %.6g rad s\n", n, r.summary.steps,
+              iae);
   return 0;
 }

@@ -5,8 +5,8 @@
 // (the spec's scenarios repeated `copies` times) and of threads.
 #include <benchmark/benchmark.h>
 
-#include "pbtune/tune/tuner.hpp"
 #include "pbtune/io/tune_spec_loader.hpp"
+#include "pbtune/tune/tuner.hpp"
 
 namespace {
 
@@ -61,14 +61,33 @@ void EvaluateDesign(benchmark::State& state, const char* file) {
 }  // namespace
 
 BENCHMARK_CAPTURE(TuneShippedSpec, satlag, "quanser_2dsfj_satlag.yaml")
-    ->Arg(2)->Arg(1)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+    ->Arg(2)
+    ->Arg(1)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
 BENCHMARK_CAPTURE(TuneShippedSpec, lag, "quanser_2dsfj_lag.yaml")
-    ->Arg(2)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+    ->Arg(2)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
 BENCHMARK_CAPTURE(TuneShippedSpec, pid, "quanser_2dsfj_pid.yaml")
-    ->Arg(2)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+    ->Arg(2)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
 BENCHMARK_CAPTURE(TuneShippedSpec, pid_antiwindup, "quanser_2dsfj_pid_antiwindup.yaml")
-    ->Arg(2)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+    ->Arg(2)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
 // {threads, copies of the spec's 2 scenarios}
 BENCHMARK_CAPTURE(EvaluateDesign, satlag, "quanser_2dsfj_satlag.yaml")
-    ->Args({1, 1})->Args({2, 1})->Args({1, 2})->Args({2, 2})->Args({1, 4})->Args({2, 4})
-    ->Unit(benchmark::kMillisecond)->UseRealTime();
+    ->Args({1, 1})
+    ->Args({2, 1})
+    ->Args({1, 2})
+    ->Args({2, 2})
+    ->Args({1, 4})
+    ->Args({2, 4})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();

@@ -39,7 +39,8 @@ inline std::string PathFromFile(const std::string& path, const std::string& file
 // Today's date (UTC), or SOURCE_DATE_EPOCH's when set (reproducible files), YYYY-MM-DD.
 inline std::string Today() {
   std::time_t t = std::time(nullptr);
-  if (const char* epoch = std::getenv("SOURCE_DATE_EPOCH")) t = static_cast<std::time_t>(std::atoll(epoch));
+  if (const char* epoch = std::getenv("SOURCE_DATE_EPOCH"))
+    t = static_cast<std::time_t>(std::atoll(epoch));
   char buf[16];
   std::tm tm{};
   gmtime_r(&t, &tm);

@@ -27,34 +27,39 @@ constexpr double kPi = 3.14159265358979323846;
 // The paper's Experiment 2 saturated lag (spec section 4).
 Controller PaperSaturatedLag() {
   LagShape s{V2(0.15, 1.2), V2(2.0, 1.0), V2(1.7, 1.01)};
-  return MakeSaturatedLag(GainsFromShape(s), V2(1.7, 0.29), V2(4.0, 0.7), V2(0.8, 2.8), V2(0.8, 2.8));
+  return MakeSaturatedLag(GainsFromShape(s), V2(1.7, 0.29), V2(4.0, 0.7), V2(0.8, 2.8),
+                          V2(0.8, 2.8));
 }
-Controller PaperLag() { return MakeLag(GainsFromShape({V2(0.4, 0.6), V2(0.4, 0.2), V2(1.7, 1.01)})); }
+Controller PaperLag() {
+  return MakeLag(GainsFromShape({V2(0.4, 0.6), V2(0.4, 0.2), V2(1.7, 1.01)}));
+}
 
 double Rel(double a, double b) { return std::abs(a - b) / std::max(std::abs(b), 1e-300); }
 
 TEST(LagBode, MagnitudeAndPhaseMatchTheClosedFormAtManyFrequencies) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> logu(-3.0, 3.0);
-  for (const auto& [K, T, alpha] : {std::tuple{0.4, 0.4, 1.7}, {0.6, 0.2, 1.01}, {1.2, 78.9, 1.0001717},
-                                    {3.0, 0.05, 40.0}}) {
+  for (const auto& [K, T, alpha] :
+       {std::tuple{0.4, 0.4, 1.7}, {0.6, 0.2, 1.01}, {1.2, 78.9, 1.0001717}, {3.0, 0.05, 40.0}}) {
     for (int k = 0; k < 400; ++k) {
       const double w = std::pow(10.0, logu(rng)) / T;
       const std::complex<double> g = LagResponse(K, T, alpha, w);
-      const double mag = K * std::sqrt(1 + w * w * T * T) / std::sqrt(1 + w * w * alpha * alpha * T * T);
+      const double mag =
+          K * std::sqrt(1 + w * w * T * T) / std::sqrt(1 + w * w * alpha * alpha * T * T);
       // atan(w T) - atan(alpha w T), by the difference formula (no cancellation; |phase| < pi/2).
       const double phase = std::atan(-(alpha - 1) * w * T / (1 + alpha * w * w * T * T));
       EXPECT_LT(Rel(std::abs(g), mag), 1e-12) << K << " " << T << " " << alpha << " w=" << w;
       EXPECT_LT(Rel(std::arg(g), phase), 1e-12) << K << " " << T << " " << alpha << " w=" << w;
     }
     EXPECT_LT(Rel(std::abs(LagResponse(K, T, alpha, 1e-12 / T)), K), 1e-12) << "DC gain K";
-    EXPECT_LT(Rel(std::abs(LagResponse(K, T, alpha, 1e12 / T)), K / alpha), 1e-9) << "HF gain K/alpha";
+    EXPECT_LT(Rel(std::abs(LagResponse(K, T, alpha, 1e12 / T)), K / alpha), 1e-9)
+        << "HF gain K/alpha";
   }
 }
 
 TEST(LagBode, LargestLagMatchesItsFormulaAndADenseGrid) {
-  for (const auto& [K, T, alpha] : {std::tuple{0.4, 0.4, 1.7}, {0.6, 0.2, 1.01}, {1.0, 1.0, 10.0},
-                                    {2.0, 3.0, 100.0}}) {
+  for (const auto& [K, T, alpha] :
+       {std::tuple{0.4, 0.4, 1.7}, {0.6, 0.2, 1.01}, {1.0, 1.0, 10.0}, {2.0, 3.0, 100.0}}) {
     const LagFeatures f = LagFeaturesOf(K, T, alpha);
     EXPECT_DOUBLE_EQ(f.max_lag_frequency, 1.0 / (T * std::sqrt(alpha)));
     EXPECT_DOUBLE_EQ(f.max_lag, -std::asin((alpha - 1) / (alpha + 1)));
@@ -87,11 +92,13 @@ TEST(LagBode, AnalyzeGridsSpanTheCornersAndHoldTheClosedForm) {
     const CompensatorBode& b = a.bode[i];
     EXPECT_EQ(b.joint, i == 0 ? "motor1" : "motor2");
     ASSERT_TRUE(b.has_features);
-    EXPECT_LT(Rel(b.omega.front(), 0.1 / (s.alpha[i] * s.T[i])), 1e-12) << "a decade below the pole";
+    EXPECT_LT(Rel(b.omega.front(), 0.1 / (s.alpha[i] * s.T[i])), 1e-12)
+        << "a decade below the pole";
     EXPECT_LT(Rel(b.omega.back(), 10.0 / s.T[i]), 1e-12) << "a decade above the zero";
     for (std::size_t k = 0; k < b.omega.size(); ++k) {
       const double w = b.omega[k], T = s.T[i], al = s.alpha[i];
-      const double mag = s.K[i] * std::sqrt(1 + w * w * T * T) / std::sqrt(1 + w * w * al * al * T * T);
+      const double mag =
+          s.K[i] * std::sqrt(1 + w * w * T * T) / std::sqrt(1 + w * w * al * al * T * T);
       EXPECT_LT(Rel(b.magnitude[k], mag), 1e-12);
       EXPECT_LT(Rel(b.magnitude_db[k], 20 * std::log10(mag)), 1e-11);
       EXPECT_LT(Rel(b.phase[k], std::atan(-(al - 1) * w * T / (1 + al * w * w * T * T))), 1e-12);
@@ -104,13 +111,15 @@ TEST(LagBode, AnalyzeGridsSpanTheCornersAndHoldTheClosedForm) {
 TEST(LagBode, LinearisedControllerHasTheTransferOf24And34) {
   for (const Controller& c : {PaperLag(), PaperSaturatedLag()}) {
     const StateSpace k = LineariseController(c, false, 0.0);
-    const LagShape s = ShapeFromGainsUnchecked(c.type == ControllerType::kSaturatedLag ? c.Linearised() : c.lag);
+    const LagShape s =
+        ShapeFromGainsUnchecked(c.type == ControllerType::kSaturatedLag ? c.Linearised() : c.lag);
     for (int i = 0; i < 2; ++i) {
       StateSpace siso{k.A, k.B.col(i), k.C.row(i), k.D.block(i, i, 1, 1)};
       for (double w : LogGrid(1e-3, 1e3, 7)) {
         const std::complex<double> got = FrequencyResponse(siso, w);
         const std::complex<double> want = -LagResponse(s.K[i], s.T[i], s.alpha[i], w);
-        EXPECT_LT(std::abs(got - want) / std::abs(want), 1e-7) << ToString(c.type) << " joint " << i << " w=" << w;
+        EXPECT_LT(std::abs(got - want) / std::abs(want), 1e-7)
+            << ToString(c.type) << " joint " << i << " w=" << w;
       }
     }
   }
@@ -149,11 +158,13 @@ TEST(Margins, ThirdOrderLoopHasItsAnalyticMargins) {
     }
   }
   // k < 1: |L| < 1 everywhere, no gain crossover (PM infinite).
-  const LoopMargins small = MarginsOf([](double w) { return 0.5 / std::pow(std::complex<double>(1.0, w), 3); },
-                                      LogGrid(1e-3, 1e3, 100), true);
+  const LoopMargins small =
+      MarginsOf([](double w) { return 0.5 / std::pow(std::complex<double>(1.0, w), 3); },
+                LogGrid(1e-3, 1e3, 100), true);
   EXPECT_FALSE(small.has_gain_crossover);
   EXPECT_TRUE(small.has_phase_crossover);
-  // A first-order loop never reaches -180 deg (GM infinite); w_c = sqrt(k^2 - 1), PM = pi - atan(w_c).
+  // A first-order loop never reaches -180 deg (GM infinite); w_c = sqrt(k^2 - 1), PM = pi -
+  // atan(w_c).
   const LoopMargins first = MarginsOf([](double w) { return 5.0 / std::complex<double>(1.0, w); },
                                       LogGrid(1e-3, 1e3, 100), true);
   EXPECT_FALSE(first.has_phase_crossover);
@@ -176,7 +187,8 @@ TEST(Margins, BrokenLoopOfASingleAxisIsGOverTheAxis) {
   };
   const LoopMargins& m = a.loops[0];
   for (std::size_t k = 0; k < m.omega.size(); k += 17) {
-    EXPECT_LT(std::abs(m.response[k] - exact(m.omega[k])) / std::abs(exact(m.omega[k])), 1e-9) << m.omega[k];
+    EXPECT_LT(std::abs(m.response[k] - exact(m.omega[k])) / std::abs(exact(m.omega[k])), 1e-9)
+        << m.omega[k];
   }
   const LoopMargins want = MarginsOf(exact, m.omega, true);
   ASSERT_TRUE(m.has_gain_crossover);
@@ -226,7 +238,8 @@ TEST(Modes, EigenvaluesMatchAFiniteDifferenceJacobianOfTheClosedLoop) {
       for (int j = 0; j < N; ++j) {
         Eigen::VectorXd xp = x0, xm = x0;
         xp[j] += h, xm[j] -= h;
-        J.col(j) = (ClosedLoopField(plant, c, q_star, xp) - ClosedLoopField(plant, c, q_star, xm)) / (2 * h);
+        J.col(j) = (ClosedLoopField(plant, c, q_star, xp) - ClosedLoopField(plant, c, q_star, xm)) /
+                   (2 * h);
       }
       const auto want = Sorted(Eigen::EigenSolver<Eigen::MatrixXd>(J).eigenvalues());
       const Analysis a = Analyze(plant, c, target);
@@ -277,7 +290,9 @@ TEST(Modes, SampledModesMapToContinuousOnesAsTheRateGrows) {
   const Analysis a = Analyze(plant, PaperLag(), V2(1.0, -1.0), opt);
   ASSERT_EQ(a.sampled.size(), a.continuous.size());
   for (std::size_t r = 0; r < a.sampled.size(); ++r) {
-    EXPECT_LT(std::abs(a.sampled[r].s - a.continuous[r].s), 1e-3 * std::max(1.0, std::abs(a.continuous[r].s))) << r;
+    EXPECT_LT(std::abs(a.sampled[r].s - a.continuous[r].s),
+              1e-3 * std::max(1.0, std::abs(a.continuous[r].s)))
+        << r;
     // s = ln(z) / h exactly as reported.
     EXPECT_LT(std::abs(std::exp(a.sampled[r].s / opt.sample_rate) - a.sampled[r].z), 1e-12);
   }
@@ -291,7 +306,9 @@ TEST(Validation, EveryRuleNamesItsQuantity) {
   const Plant plant = MakeQuanser2Dsfj();
   AnalyzeOptions opt;
   opt.points_per_decade = 1;
-  EXPECT_NE(test::ErrorOf([&] { Analyze(plant, PaperLag(), V2(1, -1), opt); }).find("points_per_decade is 1"),
+  EXPECT_NE(test::ErrorOf([&] {
+              Analyze(plant, PaperLag(), V2(1, -1), opt);
+            }).find("points_per_decade is 1"),
             std::string::npos);
   opt = {};
   opt.decades = 0.0;
@@ -299,15 +316,22 @@ TEST(Validation, EveryRuleNamesItsQuantity) {
             std::string::npos);
   opt = {};
   opt.sample_rate = -5;
-  EXPECT_NE(test::ErrorOf([&] { Analyze(plant, PaperLag(), V2(1, -1), opt); }).find("sample_rate is -5 Hz"),
+  EXPECT_NE(test::ErrorOf([&] {
+              Analyze(plant, PaperLag(), V2(1, -1), opt);
+            }).find("sample_rate is -5 Hz"),
             std::string::npos);
-  EXPECT_NE(test::ErrorOf([&] { Analyze(plant, PaperLag(), V1(1)); }).find("the target has 1 entries"),
+  EXPECT_NE(
+      test::ErrorOf([&] { Analyze(plant, PaperLag(), V1(1)); }).find("the target has 1 entries"),
+      std::string::npos);
+  EXPECT_NE(
+      test::ErrorOf([&] { LogGrid(10.0, 1.0, 10); }).find("frequency grid from 10 to 1 rad/s"),
+      std::string::npos);
+  EXPECT_NE(test::ErrorOf([&] { LagFeaturesOf(-1.0, 1.0, 2.0); }).find("K is -1 N m/rad"),
             std::string::npos);
-  EXPECT_NE(test::ErrorOf([&] { LogGrid(10.0, 1.0, 10); }).find("frequency grid from 10 to 1 rad/s"),
+  EXPECT_NE(test::ErrorOf([&] { LagFeaturesOf(1.0, 0.0, 2.0); }).find("T is 0 s"),
             std::string::npos);
-  EXPECT_NE(test::ErrorOf([&] { LagFeaturesOf(-1.0, 1.0, 2.0); }).find("K is -1 N m/rad"), std::string::npos);
-  EXPECT_NE(test::ErrorOf([&] { LagFeaturesOf(1.0, 0.0, 2.0); }).find("T is 0 s"), std::string::npos);
-  EXPECT_NE(test::ErrorOf([&] { LagFeaturesOf(1.0, 1.0, -2.0); }).find("alpha is -2"), std::string::npos);
+  EXPECT_NE(test::ErrorOf([&] { LagFeaturesOf(1.0, 1.0, -2.0); }).find("alpha is -2"),
+            std::string::npos);
 }
 
 // ---- CLI -------------------------------------------------------------------------------------
@@ -321,7 +345,8 @@ class AnalyzeCli : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::path(::testing::TempDir()) /
-           ("pbtune_analyze_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("pbtune_analyze_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -337,15 +362,19 @@ class AnalyzeCli : public ::testing::Test {
     s << in.rdbuf();
     return s.str();
   }
-  static int Lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+  static int Lines(const std::string& s) {
+    return static_cast<int>(std::count(s.begin(), s.end(), '\n'));
+  }
   std::string Path(const std::string& name) const { return (dir_ / name).string(); }
-  static std::string Gains(const std::string& name) { return test::SourcePath("configs/gains/" + name + ".yaml"); }
+  static std::string Gains(const std::string& name) {
+    return test::SourcePath("configs/gains/" + name + ".yaml");
+  }
   fs::path dir_;
 };
 
 TEST_F(AnalyzeCli, TableAndJsonWithUnits) {
-  const CliRun r = Pbtune("analyze " + Gains("tuned_satlag") + " " + Gains("paper_exp2_pid") + " --json " +
-                          Path("a.json"));
+  const CliRun r = Pbtune("analyze " + Gains("tuned_satlag") + " " + Gains("paper_exp2_pid") +
+                          " --json " + Path("a.json"));
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("phi_m [deg]"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("phase margin [deg]"), std::string::npos);
@@ -363,7 +392,8 @@ TEST_F(AnalyzeCli, TableAndJsonWithUnits) {
 
 TEST_F(AnalyzeCli, UserErrorsAreOneLineAndExit2) {
   // A gain file without a plant.
-  std::ofstream(Path("noplant.yaml")) << "controller: {type: lag, K: [0.4, 0.6], T: [0.4, 0.2], alpha: [1.7, 1.01]}\n";
+  std::ofstream(Path("noplant.yaml"))
+      << "controller: {type: lag, K: [0.4, 0.6], T: [0.4, 0.2], alpha: [1.7, 1.01]}\n";
   CliRun r = Pbtune("analyze " + Path("noplant.yaml"));
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("needs --plant PLANT"), std::string::npos) << r.err;
@@ -377,7 +407,8 @@ TEST_F(AnalyzeCli, UserErrorsAreOneLineAndExit2) {
   EXPECT_NE(r.err.find("--decades: decades is 9"), std::string::npos) << r.err;
   r = Pbtune("analyze " + test::SourcePath("configs/paper/exp1_red.yaml"));
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("is a simulate config; analyze takes gain files"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("is a simulate config; analyze takes gain files"), std::string::npos)
+      << r.err;
   // The JSON may not replace an input.
   r = Pbtune("analyze " + Gains("tuned_lag") + " --json " + Gains("tuned_lag"));
   EXPECT_EQ(r.status, 2);

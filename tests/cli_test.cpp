@@ -38,7 +38,7 @@ class Cli : public test::TempFolderTest {
 
 TEST_F(Cli, SimulateWritesTrajectoryAndMetrics) {
   const CliRun r = Pbtune("simulate " + Paper("exp1_red") + " -o " + Path("t.csv") +
-                       " --metrics-json " + Path("m.json"));
+                          " --metrics-json " + Path("m.json"));
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("K_P = (0.4, 0.6)"), std::string::npos) << "both gain forms reported";
   EXPECT_NE(r.out.find("K = (0.4, 0.6) N m/rad, T = (0.4, 0.2) s, alpha = (1.7, 1.01)"),
@@ -69,13 +69,15 @@ TEST_F(Cli, SeveralScenariosGetOneTrajectoryEach) {
   ASSERT_EQ(Pbtune("simulate " + Paper("exp2_pid") + " -o " + Path("t.csv")).status, 0);
   EXPECT_TRUE(fs::exists(Path("t_step.csv")));
   EXPECT_TRUE(fs::exists(Path("t_clamp.csv")));
-  ASSERT_EQ(Pbtune("simulate " + Paper("exp2_pid") + " --scenario clamp -o " + Path("c.csv")).status, 0);
+  ASSERT_EQ(
+      Pbtune("simulate " + Paper("exp2_pid") + " --scenario clamp -o " + Path("c.csv")).status, 0);
   EXPECT_TRUE(fs::exists(Path("c.csv")));
 }
 
 TEST_F(Cli, BadInputExitsTwoWithOneLineAndWritesNothing) {
   const std::string bad = WriteConfig("bad.yaml", {{"alpha: [1.7, 1.01]", "alpha: [1.7, 0.9]"}});
-  CliRun r = Pbtune("simulate " + bad + " -o " + Path("t.csv") + " --metrics-json " + Path("m.json"));
+  CliRun r =
+      Pbtune("simulate " + bad + " -o " + Path("t.csv") + " --metrics-json " + Path("m.json"));
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.err, "pbtune: " + bad +
                        ":10:16: controller.alpha[1]: alpha of joint 2 is 0.9; a lag compensator "
@@ -102,11 +104,14 @@ TEST_F(Cli, DivergenceExitsThreeAndWritesNothing) {
       "stiff.yaml", {{"K: [0.4, 0.6]", "K: [0.4, 1.0e4]"},
                      {"plant: ../plants/quanser_2dsfj.yaml",
                       "plant: {file: ../plants/quanser_2dsfj.yaml, actuator_limit: [1e9, 1e9]}"}});
-  const CliRun r = Pbtune("simulate " + cfg + " -o " + Path("t.csv") + " --metrics-json " + Path("m.json"));
+  const CliRun r =
+      Pbtune("simulate " + cfg + " -o " + Path("t.csv") + " --metrics-json " + Path("m.json"));
   EXPECT_EQ(r.status, 3) << r.out << r.err;
   EXPECT_NE(r.err.find("numerical failure"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("simulation diverged at t = "), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("; if the plant is stiff, raise simulation.substeps (now 1)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("; if the plant is stiff, raise simulation.substeps (now 1)"),
+            std::string::npos)
+      << r.err;
   EXPECT_FALSE(fs::exists(Path("t.csv")));
   EXPECT_FALSE(fs::exists(Path("m.json")));
   for (const auto& e : fs::directory_iterator(dir_)) {
@@ -136,7 +141,8 @@ TEST_F(Cli, IdentifyWritesAPlantFileWithStandardDeviationsAndAReport) {
                     " --scenario excite -o " + Path("log.csv"));
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string cfg = IdentifyConfigFor(dir_.string(), Path("log.csv"));
-  r = Pbtune("identify " + cfg + " -o " + Path("plant.yaml") + " --report-json " + Path("report.json"));
+  r = Pbtune("identify " + cfg + " -o " + Path("plant.yaml") + " --report-json " +
+             Path("report.json"));
   ASSERT_EQ(r.status, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("axis.coulomb"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("condition number"), std::string::npos) << r.out;
@@ -148,7 +154,8 @@ TEST_F(Cli, IdentifyWritesAPlantFileWithStandardDeviationsAndAReport) {
   // The plant file is one every command reads, with the estimates and their sigmas.
   const Plant plant = LoadPlantFile(Path("plant.yaml"));
   ASSERT_EQ(plant.uncertainty.size(), 4u);
-  EXPECT_NEAR(plant.params.friction[0].coulomb, j["parameters"][2]["estimate"].get<double>(), 1e-15);
+  EXPECT_NEAR(plant.params.friction[0].coulomb, j["parameters"][2]["estimate"].get<double>(),
+              1e-15);
   EXPECT_NEAR(plant.params.friction[0].coulomb, 0.03, 0.003);  // the truth of the example, N m
   const std::string text = Read(Path("plant.yaml"));
   EXPECT_NE(text.find("# Identified by pbtune identify (inverse_dynamics)"), std::string::npos);
@@ -156,8 +163,10 @@ TEST_F(Cli, IdentifyWritesAPlantFileWithStandardDeviationsAndAReport) {
   EXPECT_EQ(j["status"], "converged");
   EXPECT_EQ(j["options"]["decimation"], 25);  // floor(1000 Hz / (4 x 10 Hz)), a value, not a rule
   EXPECT_EQ(j["options"]["edge_samples_dropped_each_end"], 200);
-  // --validate: the written plant's figures on the same log, no fit, nothing written but the report.
-  r = Pbtune("identify " + cfg + " --validate " + Path("plant.yaml") + " --report-json " + Path("validate.json"));
+  // --validate: the written plant's figures on the same log, no fit, nothing written but the
+  // report.
+  r = Pbtune("identify " + cfg + " --validate " + Path("plant.yaml") + " --report-json " +
+             Path("validate.json"));
   ASSERT_EQ(r.status, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("no fit"), std::string::npos) << r.out;
   const nlohmann::json v = nlohmann::json::parse(Read(Path("validate.json")));
@@ -172,20 +181,22 @@ TEST_F(Cli, IdentifyWritesAPlantFileWithStandardDeviationsAndAReport) {
 
 TEST_F(Cli, IdentifyBadLogOrRankDeficiencyWritesNothing) {
   std::ofstream(Path("bad.csv")) << "t[s],y_axis[rad],u_axis[N m]\n0,0,0\n0.001,0,0\n0.001,0,0\n";
-  CliRun r = Pbtune("identify " + IdentifyConfigFor(dir_.string(), Path("bad.csv")) + " -o " + Path("plant.yaml") +
-                    " --report-json " + Path("report.json"));
+  CliRun r = Pbtune("identify " + IdentifyConfigFor(dir_.string(), Path("bad.csv")) + " -o " +
+                    Path("plant.yaml") + " --report-json " + Path("report.json"));
   EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(r.err, "pbtune: " + Path("bad.csv") + ": row 4: column 't[s]': time 0.001 s does not increase "
-                   "(previous row: 0.001 s); logs need strictly increasing, unique times\n");
+  EXPECT_EQ(r.err, "pbtune: " + Path("bad.csv") +
+                       ": row 4: column 't[s]': time 0.001 s does not increase "
+                       "(previous row: 0.001 s); logs need strictly increasing, unique times\n");
   // Constant velocity: inertia, viscous, Coulomb and offset cannot be told apart.
   std::ofstream ramp(Path("ramp.csv"));
   ramp << "t[s],y_axis[rad],u_axis[N m]\n";
   for (int k = 0; k < 4000; ++k) ramp << k * 1e-3 << "," << 0.5 * k * 1e-3 << ",0.1\n";
   ramp.close();
-  r = Pbtune("identify " + IdentifyConfigFor(dir_.string(), Path("ramp.csv")) + " -o " + Path("plant.yaml") +
-             " --report-json " + Path("report.json"));
+  r = Pbtune("identify " + IdentifyConfigFor(dir_.string(), Path("ramp.csv")) + " -o " +
+             Path("plant.yaml") + " --report-json " + Path("report.json"));
   EXPECT_EQ(r.status, 3) << r.out << r.err;
-  EXPECT_NE(r.err.find("numerical failure: identify: rank-deficient problem"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("numerical failure: identify: rank-deficient problem"), std::string::npos)
+      << r.err;
   EXPECT_FALSE(fs::exists(Path("plant.yaml")));
   EXPECT_FALSE(fs::exists(Path("report.json")));
 }

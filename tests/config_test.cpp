@@ -58,8 +58,8 @@ scenarios:
 )";
 
 struct Case {
-  std::string what;     // the rule
-  std::string from;     // text replaced in the base file ("" = append `to`)
+  std::string what;  // the rule
+  std::string from;  // text replaced in the base file ("" = append `to`)
   std::string to;
   std::string key;      // expected key path in the message
   std::string message;  // expected fragment
@@ -96,7 +96,9 @@ class ConfigFiles : public test::TempFolderTest {
       }
     });
     EXPECT_EQ(msg.find('\n'), std::string::npos) << "one line: " << msg;
-    const std::regex where("^" + path + ":([0-9]+):([0-9]+): " + std::regex_replace(c.key, std::regex(R"([\[\]\.\(\)])"), R"(\$&)") + ": ");
+    const std::regex where("^" + path + ":([0-9]+):([0-9]+): " +
+                           std::regex_replace(c.key, std::regex(R"([\[\]\.\(\)])"), R"(\$&)") +
+                           ": ");
     std::smatch match;
     EXPECT_TRUE(std::regex_search(msg, match, where)) << msg;
     EXPECT_NE(msg.find(c.message), std::string::npos) << msg;
@@ -126,17 +128,19 @@ TEST_F(ConfigFiles, PlantRulesFireWithFileKeyAndLine) {
        "unknown coordinate 'motor3' (coordinates: link1, link2, motor1, motor2)", "motor3"},
       {"unknown friction key", "stribeck_velocity: 0.05}", "static: 0.05}",
        "friction.motor1.static", "unknown key 'static'", "motor1"},
-      {"negative breakaway", "breakaway: 0.005", "breakaway: -0.003",
-       "friction.motor1.breakaway", "breakaway level of motor1 is -0.003; it must be >= 0", "motor1"},
+      {"negative breakaway", "breakaway: 0.005", "breakaway: -0.003", "friction.motor1.breakaway",
+       "breakaway level of motor1 is -0.003; it must be >= 0", "motor1"},
       {"negative breakaway of negative motion", "breakaway: 0.005",
        "breakaway: {positive: 0.005, negative: -0.002}", "friction.motor1.breakaway",
        "breakaway level of motor1 (negative motion) is -0.002; it must be >= 0", "motor1"},
       {"direction key misspelt", "breakaway: 0.005", "breakaway: {positive: 0.005, negativ: 0.004}",
        "friction.motor1.breakaway.negativ", "unknown key 'negativ'", "motor1"},
-      {"zero Stribeck exponent", "stribeck_velocity: 0.05", "stribeck_velocity: 0.05, stribeck_exponent: 0",
-       "friction.motor1.stribeck_exponent", "Stribeck exponent of motor1 is 0; it must be > 0", "motor1"},
-      {"negative friction viscous", "stribeck_velocity: 0.05", "stribeck_velocity: 0.05, viscous: {positive: 0.1, negative: -1}",
-       "friction.motor1.viscous", "viscous friction of motor1 (negative motion) is -1; it must be >= 0", "motor1"},
+      {"zero Stribeck exponent", "stribeck_velocity: 0.05",
+       "stribeck_velocity: 0.05, stribeck_exponent: 0", "friction.motor1.stribeck_exponent",
+       "Stribeck exponent of motor1 is 0; it must be > 0", "motor1"},
+      {"negative friction viscous", "stribeck_velocity: 0.05",
+       "stribeck_velocity: 0.05, viscous: {positive: 0.1, negative: -1}", "friction.motor1.viscous",
+       "viscous friction of motor1 (negative motion) is -1; it must be >= 0", "motor1"},
       {"negative Coulomb", "coulomb: 0.004, breakaway: 0.005", "coulomb: -0.001, breakaway: 0.005",
        "friction.motor1.coulomb", "Coulomb level of motor1 is -0.001", "motor1"},
       {"negative Stribeck velocity", "stribeck_velocity: 0.05", "stribeck_velocity: -1",
@@ -154,18 +158,21 @@ TEST_F(ConfigFiles, PlantRulesFireWithFileKeyAndLine) {
        "give exactly one of counts_per_rev or resolution", "counts_per_rev"},
       {"negative counts", "[4096, 4096, 4096, 4096]", "[-4096, 4096, 4096, 4096]",
        "encoder.counts_per_rev[0]", "counts_per_rev must be >= 0", "counts_per_rev"},
-      {"coordinate names", "", "coordinates: [a, b]\n", "coordinates",
-       "expected a list of 4 names", "coordinates"},
+      {"coordinate names", "", "coordinates: [a, b]\n", "coordinates", "expected a list of 4 names",
+       "coordinates"},
       {"single axis joint", "family: quanser_2dsfj", "family: single_axis\njoint: screw", "joint",
        "expected revolute or prismatic, got 'screw'", "joint:"},
       {"negative standard deviation", "", "standard_deviation:\n  motor1: {coulomb: -0.001}\n",
        "standard_deviation.motor1.coulomb", "a standard deviation must be >= 0", "coulomb: -0.001"},
-      {"standard deviation of an unknown parameter", "", "standard_deviation:\n  motor1: {grip: 0.1}\n",
-       "standard_deviation.motor1.grip", "unknown parameter 'grip'", "grip"},
+      {"standard deviation of an unknown parameter", "",
+       "standard_deviation:\n  motor1: {grip: 0.1}\n", "standard_deviation.motor1.grip",
+       "unknown parameter 'grip'", "grip"},
       {"inertia of a link", "", "standard_deviation:\n  link1: {inertia: 0.1}\n",
-       "standard_deviation.link1.inertia", "inertia is not a parameter of link1 in this plant family", "inertia: 0.1"},
-      {"standard deviation of an unknown coordinate", "", "standard_deviation:\n  elbow: {coulomb: 0.1}\n",
-       "standard_deviation.elbow", "unknown coordinate 'elbow'", "elbow"},
+       "standard_deviation.link1.inertia",
+       "inertia is not a parameter of link1 in this plant family", "inertia: 0.1"},
+      {"standard deviation of an unknown coordinate", "",
+       "standard_deviation:\n  elbow: {coulomb: 0.1}\n", "standard_deviation.elbow",
+       "unknown coordinate 'elbow'", "elbow"},
   };
   for (const Case& c : cases) Expect(c, false);
 }
@@ -252,7 +259,8 @@ TEST_F(ConfigFiles, UnreadableAndMalformedFiles) {
   EXPECT_EQ(msg.rfind(bad + ":", 0), 0u) << msg;
   EXPECT_NE(msg.find("YAML syntax error"), std::string::npos) << msg;
   Write("plant.yaml", kPlant);
-  const std::string sim = Write("sim.yaml", Replace(kSimulate, {"", "plant: plant.yaml", "plant: gone.yaml", "", "", ""}));
+  const std::string sim = Write(
+      "sim.yaml", Replace(kSimulate, {"", "plant: plant.yaml", "plant: gone.yaml", "", "", ""}));
   EXPECT_NE(test::ErrorOf([&] { LoadSimulateConfig(sim); }).find("gone.yaml: cannot open file"),
             std::string::npos);
   const SimulateConfig cfg = LoadSimulateConfig(Write("ok.yaml", kSimulate));
@@ -266,8 +274,8 @@ TEST_F(ConfigFiles, AmpsAreConvertedAtTheBoundary) {
   Write("plant.yaml", Replace(kPlant, {"", "limit: [1.0, 1.0]",
                                        "limit: [2.0, 1.0]\n  unit: A\n  force_per_amp: [0.5, 0.25]",
                                        "", "", ""}));
-  const SimulateConfig cfg = LoadSimulateConfig(
-      Write("sim.yaml", Replace(kSimulate, {"", "type: lag", "type: lag\n  units: A", "", "", ""})));
+  const SimulateConfig cfg = LoadSimulateConfig(Write(
+      "sim.yaml", Replace(kSimulate, {"", "type: lag", "type: lag\n  units: A", "", "", ""})));
   EXPECT_DOUBLE_EQ(cfg.plant.actuator.limit[0], 1.0);
   EXPECT_DOUBLE_EQ(cfg.plant.actuator.limit[1], 0.25);
   EXPECT_DOUBLE_EQ(cfg.controller.lag.K_P[0], 0.2);

@@ -35,7 +35,8 @@ TEST(LagMaps, ShapeAndGainsAreInverse) {
 }
 
 TEST(LagMaps, PaperExperimentOneRed) {
-  // K = (0.4, 0.6), T = (0.4, 0.2), alpha = (1.7, 1.01): K_I = 0.7/1.7 * 0.4, R_c = 1/(0.7*0.4*0.4).
+  // K = (0.4, 0.6), T = (0.4, 0.2), alpha = (1.7, 1.01): K_I = 0.7/1.7 * 0.4, R_c =
+  // 1/(0.7*0.4*0.4).
   const LagGains g = GainsFromShape({V2(0.4, 0.6), V2(0.4, 0.2), V2(1.7, 1.01)});
   EXPECT_NEAR(g.K_I[0], 0.164705882352941, 1e-14);
   EXPECT_NEAR(g.R_c[0], 8.928571428571429, 1e-12);
@@ -215,7 +216,8 @@ TEST(SampledController, IsOutputAndAdvanceBitForBit) {
       for (int i = 0; i < 2; ++i) ASSERT_EQ(u[i], u_ref[i]) << ToString(c.type) << " k " << k;
       c.Advance(x.data(), e, dt);
       sampled.Advance(y.data(), e);
-      for (int i = 0; i < c.StateSize(); ++i) ASSERT_EQ(y[i], x[i]) << ToString(c.type) << " k " << k;
+      for (int i = 0; i < c.StateSize(); ++i)
+        ASSERT_EQ(y[i], x[i]) << ToString(c.type) << " k " << k;
     }
   }
 }
@@ -272,7 +274,6 @@ TEST(Validation, RulesNameJointAndRule) {
             std::string::npos);
 }
 
-
 // Every enumerator's name reads back as itself; an unknown name is refused (value untouched);
 // the names for a message list the table in order.
 template <typename E, std::size_t N>
@@ -294,7 +295,8 @@ void ExpectRoundTrip(const EnumName<E> (&table)[N], const char* (*to_string)(E),
 TEST(EnumNames, ControllerFamiliesAndAntiWindupRoundTrip) {
   ExpectRoundTrip(kControllerTypeNames, static_cast<const char* (*)(ControllerType)>(&ToString),
                   &ParseControllerType);
-  ExpectRoundTrip(kAntiWindupNames, static_cast<const char* (*)(AntiWindup)>(&ToString), &ParseAntiWindup);
+  ExpectRoundTrip(kAntiWindupNames, static_cast<const char* (*)(AntiWindup)>(&ToString),
+                  &ParseAntiWindup);
   // Three families and three modes: the last enumerator is in each table.
   EXPECT_EQ(std::size(kControllerTypeNames), 3u);
   EXPECT_STREQ(ToString(ControllerType::kPid), "pid");

@@ -21,8 +21,8 @@
 #include <set>
 #include <sstream>
 
-#include "pbtune/io/config.hpp"
 #include "pbtune/export/export.hpp"
+#include "pbtune/io/config.hpp"
 #include "pbtune/io/files.hpp"
 #include "pbtune/sim/simulator.hpp"
 #include "test_util.hpp"
@@ -63,27 +63,29 @@ struct Runner {
   virtual void FromCounts(const long* counts, double* y) const = 0;
 };
 
-#define PBTUNE_EXPORTED(id)                                                                  \
-  struct Runner_##id final : Runner {                                                        \
-    id##_controller c{};                                                                     \
-    id##_coefficients k{};                                                                   \
-    Runner_##id() { id##_default_coefficients(&k); }                                         \
-    int Init(double rate) override { return id##_init(&c, &k, rate); }                       \
-    int InitWithCoefficientRate(double kr, double rate) override {                           \
-      id##_coefficients k2 = k;                                                              \
-      k2.sample_rate_hz = kr;                                                                \
-      return id##_init(&c, &k2, rate);                                                       \
-    }                                                                                        \
-    int Reset() override { return id##_reset(&c); }                                          \
-    int Step(const double* y, const double* t, const double* us, double* u) override {       \
-      return id##_step(&c, y, t, us, u);                                                     \
-    }                                                                                        \
-    const double* State() const override { return c.x; }                                     \
-    int States() const override { return static_cast<int>(sizeof c.x / sizeof c.x[0]); }     \
+#define PBTUNE_EXPORTED(id)                                                                      \
+  struct Runner_##id final : Runner {                                                            \
+    id##_controller c{};                                                                         \
+    id##_coefficients k{};                                                                       \
+    Runner_##id() { id##_default_coefficients(&k); }                                             \
+    int Init(double rate) override { return id##_init(&c, &k, rate); }                           \
+    int InitWithCoefficientRate(double kr, double rate) override {                               \
+      id##_coefficients k2 = k;                                                                  \
+      k2.sample_rate_hz = kr;                                                                    \
+      return id##_init(&c, &k2, rate);                                                           \
+    }                                                                                            \
+    int Reset() override { return id##_reset(&c); }                                              \
+    int Step(const double* y, const double* t, const double* us, double* u) override {           \
+      return id##_step(&c, y, t, us, u);                                                         \
+    }                                                                                            \
+    const double* State() const override { return c.x; }                                         \
+    int States() const override { return static_cast<int>(sizeof c.x / sizeof c.x[0]); }         \
     int Joints() const override { return static_cast<int>(sizeof k.limit / sizeof k.limit[0]); } \
-    double Limit(int i) const override { return k.limit[i]; }                                \
-    double Rate() const override { return k.sample_rate_hz; }                                \
-    void FromCounts(const long* n, double* y) const override { id##_position_from_counts(&k, n, y); } \
+    double Limit(int i) const override { return k.limit[i]; }                                    \
+    double Rate() const override { return k.sample_rate_hz; }                                    \
+    void FromCounts(const long* n, double* y) const override {                                   \
+      id##_position_from_counts(&k, n, y);                                                       \
+    }                                                                                            \
   };
 
 PBTUNE_EXPORTED(paper_exp1_red)
@@ -106,8 +108,10 @@ struct Exported {
   std::function<std::unique_ptr<Runner>()> make;
 };
 
-#define PBTUNE_ENTRY(folder, id) \
-  Exported { folder "/" #id ".yaml", [] { return std::unique_ptr<Runner>(new Runner_##id); } }
+#define PBTUNE_ENTRY(folder, id)                                                    \
+  Exported {                                                                        \
+    folder "/" #id ".yaml", [] { return std::unique_ptr<Runner>(new Runner_##id); } \
+  }
 
 const std::vector<Exported>& AllExported() {
   static const std::vector<Exported> all = {
@@ -183,7 +187,8 @@ struct Agreement {
 
 // Drives `runner` with the readings the simulator's controller took in `sc`, comparing u_k and
 // x_k+1 with the simulator's.
-void Replay(const Design& d, const Scenario& sc, Runner& runner, Agreement& a, const std::string& what) {
+void Replay(const Design& d, const Scenario& sc, Runner& runner, Agreement& a,
+            const std::string& what) {
   SimOptions o = d.options;
   o.record_interval = 1.0 / o.sample_rate;  // one record per controller sample
   const SimResult r = Simulate(d.plant, d.controller, sc, o);
@@ -218,7 +223,8 @@ void Replay(const Design& d, const Scenario& sc, Runner& runner, Agreement& a, c
     if (quantised) {
       double from_counts[kMaxDof];
       runner.FromCounts(counts, from_counts);
-      for (int i = 0; i < m; ++i) ASSERT_EQ(from_counts[i], y[i]) << what << " counts, sample " << k;
+      for (int i = 0; i < m; ++i)
+        ASSERT_EQ(from_counts[i], y[i]) << what << " counts, sample " << k;
     }
     ASSERT_EQ(runner.Step(y, target.data(), nullptr, u), 0) << what;
     for (int i = 0; i < m; ++i) {
@@ -259,7 +265,8 @@ TEST(ExportC, AgreesWithTheSimulatorsControllerOnEveryShippedDesign) {
       EXPECT_GT(a.max_abs_u, 1e-3) << e.file << ":" << sc.name;
     }
     std::string family = ToString(d.controller.type);
-    if (d.controller.type == ControllerType::kPid) family += std::string("/") + ToString(d.controller.anti_windup);
+    if (d.controller.type == ControllerType::kPid)
+      family += std::string("/") + ToString(d.controller.anti_windup);
     families.insert(family);
   }
   // Every family and anti-windup mode, and the actuator clamp, were exercised.
@@ -336,7 +343,8 @@ TEST(ExportC, GravityCompensationHookAddsBeforeTheClamp) {
   tuned_satlag_controller a, b;
   ASSERT_EQ(tuned_satlag_init(&a, &k, 1000.0), 0);
   ASSERT_EQ(tuned_satlag_init(&b, &k, 1000.0), 0);
-  const double t[2] = {1.0, -1.0}, y[2] = {0.99, -0.98}, small[2] = {0.01, -0.02}, big[2] = {5.0, -5.0};
+  const double t[2] = {1.0, -1.0}, y[2] = {0.99, -0.98}, small[2] = {0.01, -0.02},
+               big[2] = {5.0, -5.0};
   double u0[2], u1[2];
   ASSERT_EQ(tuned_satlag_step(&a, y, t, nullptr, u0), 0);
   ASSERT_EQ(tuned_satlag_step(&b, y, t, small, u1), 0);
@@ -364,7 +372,8 @@ class ExportCli : public test::TempFolderTest {
   std::string CopyGains(const std::string& shipped, const std::string& name,
                         const std::vector<std::pair<std::string, std::string>>& edits = {}) {
     std::string text = Read(test::SourcePath("configs/gains/" + shipped));
-    text = std::regex_replace(text, std::regex("\\.\\./plants/"), test::SourcePath("configs/plants/"));
+    text =
+        std::regex_replace(text, std::regex("\\.\\./plants/"), test::SourcePath("configs/plants/"));
     for (const auto& [from, to] : edits) {
       const auto at = text.find(from);
       EXPECT_NE(at, std::string::npos) << from;
@@ -382,8 +391,9 @@ class ExportCli : public test::TempFolderTest {
 
 TEST_F(ExportCli, SeveralFormatsAtOnceAndTheCCompilesStandalone) {
   const std::string gains = test::SourcePath("configs/gains/tuned_satlag.yaml");
-  const CliRun r = Pbtune("export " + gains + " --format c --format ros2-control --format matlab -o " +
-                          Path("satlag.h"));
+  const CliRun r =
+      Pbtune("export " + gains + " --format c --format ros2-control --format matlab -o " +
+             Path("satlag.h"));
   ASSERT_EQ(r.status, 0) << r.err;
   for (const char* f : {"satlag.h", "satlag.c", "satlag.yaml", "satlag.m"}) {
     EXPECT_TRUE(fs::exists(Path(f))) << f;
@@ -396,19 +406,22 @@ TEST_F(ExportCli, SeveralFormatsAtOnceAndTheCCompilesStandalone) {
   EXPECT_NE(header.find("[0] motor1  [1] motor2"), std::string::npos);
   EXPECT_NE(header.find("Discretisation: exact"), std::string::npos);
   // Compiled on its own, as a user would, with the strict flags.
-  const CliRun cc = Run(std::string(PBTUNE_C_COMPILER) + " -std=c99 -Wall -Wextra -Werror -Wpedantic -c " +
-                        Path("satlag.c") + " -o " + Path("satlag.o"));
+  const CliRun cc =
+      Run(std::string(PBTUNE_C_COMPILER) + " -std=c99 -Wall -Wextra -Werror -Wpedantic -c " +
+          Path("satlag.c") + " -o " + Path("satlag.o"));
   EXPECT_EQ(cc.status, 0) << cc.err;
 }
 
 TEST_F(ExportCli, RefusesAGainFileWithoutRateAContinuousConfigAndAnUnknownFamily) {
-  ExpectOneLine(Pbtune("export " + test::SourcePath("configs/gains/example_violates_corollary1.yaml") +
-                       " --format c -o " + Path("x.h")),
-                "sample_rate: missing");
+  ExpectOneLine(
+      Pbtune("export " + test::SourcePath("configs/gains/example_violates_corollary1.yaml") +
+             " --format c -o " + Path("x.h")),
+      "sample_rate: missing");
   ExpectOneLine(Pbtune("export " + test::SourcePath("configs/paper/exp1_red_ideal.yaml") +
                        " --format matlab -o " + Path("x.m")),
                 "simulation.mode: continuous");
-  const std::string mpc = CopyGains("paper_exp1_red.yaml", "mpc.yaml", {{"type: lag", "type: mpc"}});
+  const std::string mpc =
+      CopyGains("paper_exp1_red.yaml", "mpc.yaml", {{"type: lag", "type: mpc"}});
   ExpectOneLine(Pbtune("export " + mpc + " --format c -o " + Path("x.h")), "controller.type");
   const std::string bad_rate =
       CopyGains("paper_exp1_red.yaml", "rate.yaml", {{"sample_rate: 1000", "sample_rate: -5"}});
@@ -439,9 +452,10 @@ TEST_F(ExportCli, NeverWritesOverAFileItReads) {
   const std::string gains = CopyGains("tuned_lag.yaml", "g.yaml");
   const std::string before = Read(gains);
   // The gain file itself, also through another spelling of its path; nothing else is written.
-  ExpectOneLine(Pbtune("export " + gains + " --format c --format ros2-control -o " + Path("g.yaml")),
-                Path("g.yaml") + ": -o (--format ros2-control) would overwrite " + gains +
-                    ", a file this command reads");
+  ExpectOneLine(
+      Pbtune("export " + gains + " --format c --format ros2-control -o " + Path("g.yaml")),
+      Path("g.yaml") + ": -o (--format ros2-control) would overwrite " + gains +
+          ", a file this command reads");
   ExpectOneLine(Pbtune("export " + gains + " --format ros2-control -o " + Path("sub/../g.yaml")),
                 "would overwrite " + gains);
   EXPECT_EQ(Read(gains), before);
@@ -454,9 +468,10 @@ TEST_F(ExportCli, NeverWritesOverAFileItReads) {
                 "would overwrite " + Path("plant.yaml"));
   // A simulate config's gain file (controller: ../gains/tuned_lag.yaml), through a symbolic link.
   fs::create_symlink(test::SourcePath("configs/gains/tuned_lag.yaml"), Path("link.yaml"));
-  ExpectOneLine(Pbtune("export " + test::SourcePath("configs/identify/quanser_2dsfj_excitation.yaml") +
-                       " --format ros2-control -o " + Path("link.yaml")),
-                "tuned_lag.yaml, a file this command reads");
+  ExpectOneLine(
+      Pbtune("export " + test::SourcePath("configs/identify/quanser_2dsfj_excitation.yaml") +
+             " --format ros2-control -o " + Path("link.yaml")),
+      "tuned_lag.yaml, a file this command reads");
 }
 
 TEST_F(ExportCli, TwoOutputsNeverShareAFileAndAFolderIsNoOutput) {
@@ -464,8 +479,9 @@ TEST_F(ExportCli, TwoOutputsNeverShareAFileAndAFolderIsNoOutput) {
   // OUT.c a link to OUT.h (an earlier export): the header and the source would be one file.
   std::ofstream(Path("arm.h")) << "/* an earlier export */\n";
   fs::create_symlink(Path("arm.h"), Path("arm.c"));
-  ExpectOneLine(Pbtune("export " + gains + " --format c --format matlab -o " + Path("arm")),
-                Path("arm.c") + ": -o (--format c source) and -o (--format c header) name the same file");
+  ExpectOneLine(
+      Pbtune("export " + gains + " --format c --format matlab -o " + Path("arm")),
+      Path("arm.c") + ": -o (--format c source) and -o (--format c header) name the same file");
   EXPECT_EQ(Read(Path("arm.h")), "/* an earlier export */\n");
   EXPECT_FALSE(fs::exists(Path("arm.m")));  // checked before anything is written
   // An output that is a folder.
@@ -480,7 +496,9 @@ TEST_F(ExportCli, TwoOutputsNeverShareAFileAndAFolderIsNoOutput) {
 // Per-joint values of a law as the export states them, keyed by field name.
 std::map<std::string, std::vector<double>> Expected(const Controller& c, const Plant& plant) {
   std::map<std::string, std::vector<double>> e;
-  auto put = [&](const char* name, const Vec& v) { e[name] = std::vector<double>(v.data(), v.data() + v.size()); };
+  auto put = [&](const char* name, const Vec& v) {
+    e[name] = std::vector<double>(v.data(), v.data() + v.size());
+  };
   if (c.type == ControllerType::kPid) {
     put("G_P", c.G_P);
     put("G_D", c.G_D);
@@ -504,8 +522,9 @@ std::map<std::string, std::vector<double>> Expected(const Controller& c, const P
   return e;
 }
 
-const char* kShippedGains[] = {"paper_exp1_red.yaml", "paper_exp2_pid.yaml", "tuned_lag.yaml",
-                               "tuned_pid.yaml", "tuned_pid_antiwindup.yaml", "tuned_satlag.yaml"};
+const char* kShippedGains[] = {
+    "paper_exp1_red.yaml", "paper_exp2_pid.yaml",       "tuned_lag.yaml",
+    "tuned_pid.yaml",      "tuned_pid_antiwindup.yaml", "tuned_satlag.yaml"};
 
 TEST_F(ExportCli, Ros2ControlParametersParseBackAndAgreeWithTheGainFile) {
   for (const char* shipped : kShippedGains) {
@@ -515,12 +534,15 @@ TEST_F(ExportCli, Ros2ControlParametersParseBackAndAgreeWithTheGainFile) {
     ASSERT_EQ(r.status, 0) << r.err;
     const Design d = LoadDesign(gains);
     const YAML::Node root = YAML::LoadFile(out);
-    EXPECT_EQ(root["controller_manager"]["ros__parameters"]["update_rate"].as<int>(), 1000) << shipped;
-    const std::string type = root["controller_manager"]["ros__parameters"]["arm"]["type"].as<std::string>();
+    EXPECT_EQ(root["controller_manager"]["ros__parameters"]["update_rate"].as<int>(), 1000)
+        << shipped;
+    const std::string type =
+        root["controller_manager"]["ros__parameters"]["arm"]["type"].as<std::string>();
     EXPECT_EQ(type.rfind("pbtune_controllers/", 0), 0u) << type;
     const YAML::Node p = root["arm"]["ros__parameters"];
     ASSERT_TRUE(p) << shipped;
-    EXPECT_EQ(p["joints"].as<std::vector<std::string>>(), (std::vector<std::string>{"motor1", "motor2"}));
+    EXPECT_EQ(p["joints"].as<std::vector<std::string>>(),
+              (std::vector<std::string>{"motor1", "motor2"}));
     EXPECT_EQ(p["family"].as<std::string>(), ToString(d.controller.type));
     EXPECT_EQ(p["sample_rate"].as<double>(), 1000.0);
     EXPECT_EQ(p["dt"].as<double>(), 1e-3);
@@ -572,9 +594,7 @@ std::map<std::string, MatlabValue> ReadMatlab(const std::string& file, const std
           std::size_t used = 0;
           const std::string c = std::regex_replace(cell, std::regex("^ +| +$"), "");
           r.push_back(c == "Inf" ? INFINITY : std::stod(c, &used));
-          if (c != "Inf") {
-            EXPECT_EQ(used, c.size()) << line;
-          }
+          if (c != "Inf") { EXPECT_EQ(used, c.size()) << line; }
         }
         v.rows.push_back(r);
       }
@@ -605,10 +625,12 @@ TEST_F(ExportCli, MatlabScriptParsesBackAndItsMatricesAreTheSimulatorsLaw) {
     EXPECT_EQ(vars.at("Ts").rows[0][0], 1e-3);
     EXPECT_EQ(vars.at("family").text, "'" + std::string(ToString(c.type)) + "'");
     EXPECT_EQ(vars.at("joints").text, "{'motor1', 'motor2'}");
-    const bool pid = c.type == ControllerType::kPid, rk4 = pid && c.anti_windup != AntiWindup::kNone;
+    const bool pid = c.type == ControllerType::kPid,
+               rk4 = pid && c.anti_windup != AntiWindup::kNone;
     // Every assignment of the script is one of these, and each is checked below.
-    std::set<std::string> checked_fields = {"family", "joints", "sample_rate", "Ts", "Ad", "Bd", "Cd",
-                                            "Dd", "u_star", "output", "clamp"};
+    std::set<std::string> checked_fields = {"family", "joints", "sample_rate", "Ts",
+                                            "Ad",     "Bd",     "Cd",          "Dd",
+                                            "u_star", "output", "clamp"};
     for (const char* handle : {"output", "clamp", rk4 ? "xdot" : "update"}) {
       ASSERT_TRUE(vars.count(handle)) << stem << " " << handle;
       EXPECT_EQ(vars.at(handle).text.rfind("@(", 0), 0u) << vars.at(handle).text;
@@ -630,11 +652,13 @@ TEST_F(ExportCli, MatlabScriptParsesBackAndItsMatricesAreTheSimulatorsLaw) {
       if (c.type == ControllerType::kLag) {
         expected["decay"].push_back(std::exp(-c.lag.R_c[i] * c.lag.K_I[i] * 1e-3));
       } else if (c.type == ControllerType::kSaturatedLag) {
-        expected["decay"].push_back(std::exp(-c.lag.R_c[i] * c.lag.K_I[i] * c.alpha_2[i] * c.beta_2[i] * 1e-3));
+        expected["decay"].push_back(
+            std::exp(-c.lag.R_c[i] * c.lag.K_I[i] * c.alpha_2[i] * c.beta_2[i] * 1e-3));
       } else if (!rk4) {
         expected["decay"].push_back(std::exp(-c.derivative_cutoff[i] * 1e-3));
       } else if (c.anti_windup == AntiWindup::kBackCalculation) {
-        expected["back_divisor"].push_back(c.G_I[i] > 0.0 ? c.G_I[i] * c.tracking_time[i] : INFINITY);
+        expected["back_divisor"].push_back(c.G_I[i] > 0.0 ? c.G_I[i] * c.tracking_time[i]
+                                                          : INFINITY);
       }
     }
     for (const auto& [name, values] : expected) {
@@ -644,7 +668,8 @@ TEST_F(ExportCli, MatlabScriptParsesBackAndItsMatricesAreTheSimulatorsLaw) {
       for (int i = 0; i < 2; ++i) EXPECT_EQ(rows[i][0], values[i]) << stem << " " << name;
       checked_fields.insert(name);
     }
-    for (const auto& [name, value] : vars) EXPECT_TRUE(checked_fields.count(name)) << stem << ": " << name;
+    for (const auto& [name, value] : vars)
+      EXPECT_TRUE(checked_fields.count(name)) << stem << ": " << name;
     // The matrices, against the simulator: for a linear law (lag, PID without anti-windup),
     // v_k = Cd x_k + Dd e_k and x_k+1 = Ad x_k + Bd e_k along a simulated step, wherever the
     // clamp is not active.
@@ -722,21 +747,25 @@ TEST_F(ExportCli, MatlabScriptParsesBackAndItsMatricesAreTheSimulatorsLaw) {
 }
 
 TEST(Export, LawOfAContinuousConfigIsRefusedAndTheRateRulesFire) {
-  const SimulateConfig cfg = LoadSimulateConfig(test::SourcePath("configs/paper/exp1_red_ideal.yaml"));
+  const SimulateConfig cfg =
+      LoadSimulateConfig(test::SourcePath("configs/paper/exp1_red_ideal.yaml"));
   ExportProvenance p;
   p.source = "exp1_red_ideal.yaml";
-  const std::string msg = test::ErrorOf([&] { MakeDiscreteLaw(cfg.controller, cfg.plant, cfg.options, p); });
+  const std::string msg =
+      test::ErrorOf([&] { MakeDiscreteLaw(cfg.controller, cfg.plant, cfg.options, p); });
   EXPECT_NE(msg.find("exp1_red_ideal.yaml: simulation.mode: continuous"), std::string::npos) << msg;
   SimOptions o;
   o.sample_rate = 1000.0;
   DiscreteLaw law = MakeDiscreteLaw(cfg.controller, cfg.plant, o, p);
   EXPECT_EQ(law.dt, 1e-3);
   law.sample_rate = 0.0;
-  EXPECT_NE(test::ErrorOf([&] { law.Validate(); }).find("sample_rate must be a positive"), std::string::npos);
+  EXPECT_NE(test::ErrorOf([&] { law.Validate(); }).find("sample_rate must be a positive"),
+            std::string::npos);
   law.sample_rate = 1000.0;
   law.limit.pop_back();
-  EXPECT_NE(test::ErrorOf([&] { law.Validate(); }).find("limit has 1 entries; the law has 2 joints"),
-            std::string::npos);
+  EXPECT_NE(
+      test::ErrorOf([&] { law.Validate(); }).find("limit has 1 entries; the law has 2 joints"),
+      std::string::npos);
 }
 
 TEST(Export, DecayIsTheSimulatorsExactUpdate) {
@@ -760,15 +789,17 @@ TEST(Export, DecayIsTheSimulatorsExactUpdate) {
 
 TEST_F(ExportCli, FreeTextCannotBreakTheGeneratedCode) {
   // A description that would end a C comment and start a new line of YAML / MATLAB code.
-  const std::string gains = CopyGains("tuned_satlag.yaml", "odd description.yaml",
-                                      {{"description: tuned by pbtune tune configs/tune/quanser_2dsfj_satlag.yaml",
-                                        "description: \"end */ int x;\\nx = 1 by\""}});
-  const CliRun r = Pbtune("export '" + gains + "' --format c --format ros2-control --format matlab -o " +
-                          Path("odd.h"));
+  const std::string gains =
+      CopyGains("tuned_satlag.yaml", "odd description.yaml",
+                {{"description: tuned by pbtune tune configs/tune/quanser_2dsfj_satlag.yaml",
+                  "description: \"end */ int x;\\nx = 1 by\""}});
+  const CliRun r = Pbtune("export '" + gains +
+                          "' --format c --format ros2-control --format matlab -o " + Path("odd.h"));
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(Read(Path("odd.h")).find("end * / int x; x = 1 by"), std::string::npos);
-  const CliRun cc = Run(std::string(PBTUNE_C_COMPILER) + " -std=c99 -Wall -Wextra -Werror -Wpedantic -c " +
-                        Path("odd.c") + " -o " + Path("odd.o"));
+  const CliRun cc =
+      Run(std::string(PBTUNE_C_COMPILER) + " -std=c99 -Wall -Wextra -Werror -Wpedantic -c " +
+          Path("odd.c") + " -o " + Path("odd.o"));
   EXPECT_EQ(cc.status, 0) << cc.err;
   EXPECT_NO_THROW(YAML::LoadFile(Path("odd.yaml")));
   // Every line of the script is a comment or an assignment (ReadMatlab expects it).

@@ -19,7 +19,8 @@ TEST(Butterworth, MagnitudeIsTheClosedFormOfTheBilinearDesign) {
     for (double f : {0.0, 1.0, 10.0, 20.0, 40.0, 100.0, 300.0}) {
       const double ratio = std::tan(M_PI * f / fs) / std::tan(M_PI * fc / fs);
       const double expected = 1.0 / std::sqrt(1.0 + std::pow(ratio, 2 * order));
-      EXPECT_NEAR(lp.Magnitude(f), expected, 1e-12 * (1.0 + expected)) << "order " << order << " f " << f;
+      EXPECT_NEAR(lp.Magnitude(f), expected, 1e-12 * (1.0 + expected))
+          << "order " << order << " f " << f;
     }
   }
 }
@@ -36,14 +37,16 @@ TEST(FiltFilt, HasNoPhaseLagAndTheSquaredMagnitude) {
   const double fs = 1000.0, fc = 10.0, f = 2.0;
   const LowPass lp(4, fc, fs);
   std::vector<double> x(8000);
-  for (std::size_t k = 0; k < x.size(); ++k) x[k] = std::sin(2.0 * M_PI * f * static_cast<double>(k) / fs);
+  for (std::size_t k = 0; k < x.size(); ++k)
+    x[k] = std::sin(2.0 * M_PI * f * static_cast<double>(k) / fs);
   const std::vector<double> y = lp.FiltFilt(x);
   const double gain = lp.Magnitude(f) * lp.Magnitude(f);
   for (std::size_t k = 2000; k < 6000; ++k) EXPECT_NEAR(y[k], gain * x[k], 1e-6);
   // The causal pass lags: its peak is not where the input's is.
   const std::vector<double> z = lp.Filter(x);
   double worst = 0.0;
-  for (std::size_t k = 2000; k < 6000; ++k) worst = std::max(worst, std::abs(z[k] - lp.Magnitude(f) * x[k]));
+  for (std::size_t k = 2000; k < 6000; ++k)
+    worst = std::max(worst, std::abs(z[k] - lp.Magnitude(f) * x[k]));
   EXPECT_GT(worst, 0.1);
 }
 

@@ -14,13 +14,13 @@
 #include <random>
 #include <regex>
 
-#include "pbtune/io/config.hpp"
 #include "pbtune/error.hpp"
-#include "pbtune/io/identify_output.hpp"
+#include "pbtune/io/config.hpp"
 #include "pbtune/io/files.hpp"
-#include "pbtune/sim/simulator.hpp"
-#include "pbtune/io/log_reader.hpp"
 #include "pbtune/io/identify_config.hpp"
+#include "pbtune/io/identify_output.hpp"
+#include "pbtune/io/log_reader.hpp"
+#include "pbtune/sim/simulator.hpp"
 #include "test_util.hpp"
 
 namespace pbtune {
@@ -76,8 +76,8 @@ LogSpec WriteRigLog(const Plant& plant, const Trajectory& tr, const std::string&
   return spec;
 }
 
-FreeParameter Free(const Plant& plant, const std::string& coordinate, ParamKind kind, double initial,
-                   double lower, double upper) {
+FreeParameter Free(const Plant& plant, const std::string& coordinate, ParamKind kind,
+                   double initial, double lower, double upper) {
   FreeParameter f;
   for (int i = 0; i < plant.n(); ++i) {
     if (plant.coordinates[i] == coordinate) f.id.coordinate = i;
@@ -102,7 +102,8 @@ struct QuanserCase {
 
 QuanserCase MakeQuanserCase(const std::string& dir_name) {
   // The shipped excitation run: the tuned lag compensator between eight set points, 24 s.
-  const SimulateConfig sim = LoadSimulateConfig(SourcePath("configs/identify/quanser_2dsfj_excitation.yaml"));
+  const SimulateConfig sim =
+      LoadSimulateConfig(SourcePath("configs/identify/quanser_2dsfj_excitation.yaml"));
   QuanserCase c;
   c.truth = sim.plant;
   const fs::path dir = TempDir(dir_name);
@@ -117,16 +118,18 @@ QuanserCase MakeQuanserCase(const std::string& dir_name) {
     f.coulomb *= 2.5, f.breakaway *= 2.5;
     c.cfg.plant.params.damping(i, i) *= 1.5;
     c.cfg.free.push_back(Free(c.cfg.plant, motor, ParamKind::kCoulomb, f.coulomb, 0.0, 0.1));
-    c.cfg.free.push_back(Free(c.cfg.plant, motor, ParamKind::kViscous, c.cfg.plant.params.damping(i, i), 0.0, 2.0));
+    c.cfg.free.push_back(
+        Free(c.cfg.plant, motor, ParamKind::kViscous, c.cfg.plant.params.damping(i, i), 0.0, 2.0));
     c.cfg.free.push_back(Free(c.cfg.plant, motor, ParamKind::kOffset, 0.0, -0.05, 0.05));
   }
-  const LogSpec spec = WriteRigLog(sim.plant, run.trajectory, (dir / "excite.csv").string(), 0.002, 7);
+  const LogSpec spec =
+      WriteRigLog(sim.plant, run.trajectory, (dir / "excite.csv").string(), 0.002, 7);
   c.logs.push_back(ReadLog(spec, c.cfg.plant));
   return c;
 }
 
-void ExpectRecovered(const QuanserCase& c, const IdentifyResult& r, double coulomb_tol, double viscous_tol,
-                     double sigmas) {
+void ExpectRecovered(const QuanserCase& c, const IdentifyResult& r, double coulomb_tol,
+                     double viscous_tol, double sigmas) {
   for (std::size_t j = 0; j < r.free.size(); ++j) {
     const ParameterId& id = r.free[j].id;
     const double truth = Truth(c.truth, id), est = r.estimate[j], sd = r.std_dev[j];
@@ -223,8 +226,9 @@ TEST(KnownTruth, BothMethodsRecoverASingleAxisUnderPd) {
     const double tol[] = {0.05, 0.10, 0.05};
     for (std::size_t j = 0; j < r.free.size(); ++j) {
       const double t = Truth(truth, r.free[j].id);
-      SCOPED_TRACE(truth.ParameterName(r.free[j].id) + ": truth " + std::to_string(t) + ", estimate " +
-                   std::to_string(r.estimate[j]) + " +- " + std::to_string(r.std_dev[j]));
+      SCOPED_TRACE(truth.ParameterName(r.free[j].id) + ": truth " + std::to_string(t) +
+                   ", estimate " + std::to_string(r.estimate[j]) + " +- " +
+                   std::to_string(r.std_dev[j]));
       EXPECT_LE(std::abs(r.estimate[j] - t), 3.0 * r.std_dev[j]);
       EXPECT_LE(std::abs(r.estimate[j] - t), j < 3 ? tol[j] * t : 1e-3);
     }
@@ -256,9 +260,7 @@ TEST(Identify, ProgressSeesEveryIterationOfEverySolveAndChangesNothing) {
     ASSERT_LE(of.size(), static_cast<std::size_t>(solve.iterations) + 1);
     for (std::size_t k = 0; k < of.size(); ++k) {
       EXPECT_EQ(of[k]->iteration, static_cast<int>(k));
-      if (k > 0) {
-        EXPECT_GE(of[k]->elapsed, of[k - 1]->elapsed);
-      }
+      if (k > 0) { EXPECT_GE(of[k]->elapsed, of[k - 1]->elapsed); }
       EXPECT_TRUE(std::isfinite(of[k]->cost));
     }
   }
@@ -343,7 +345,8 @@ TEST(Identifiability, ConstantVelocityWithInertiaFreeIsRefused) {
   cfg.plant = plant;
   cfg.free = {Free(plant, "axis", ParamKind::kInertia, 0.02, 1e-3, 1.0),
               Free(plant, "axis", ParamKind::kViscous, 0.1, 0.0, 2.0)};
-  const std::string msg = test::ErrorOf<NumericalError>([&] { Identify(cfg, {ConstantVelocityLog()}, {}); });
+  const std::string msg =
+      test::ErrorOf<NumericalError>([&] { Identify(cfg, {ConstantVelocityLog()}, {}); });
   EXPECT_NE(msg.find("rank-deficient"), std::string::npos) << msg;
   EXPECT_NE(msg.find("axis.inertia"), std::string::npos) << msg;
   EXPECT_EQ(msg.find("axis.viscous"), std::string::npos) << msg;  // determined: v is known
@@ -356,7 +359,8 @@ TEST(Identifiability, CollinearFrictionTermsAreRefusedNamingThem) {
   cfg.plant = plant;
   cfg.free = {Free(plant, "axis", ParamKind::kCoulomb, 0.05, 0.0, 1.0),
               Free(plant, "axis", ParamKind::kOffset, 0.0, -0.5, 0.5)};
-  const std::string msg = test::ErrorOf<NumericalError>([&] { Identify(cfg, {ConstantVelocityLog()}, {}); });
+  const std::string msg =
+      test::ErrorOf<NumericalError>([&] { Identify(cfg, {ConstantVelocityLog()}, {}); });
   EXPECT_NE(msg.find("rank-deficient"), std::string::npos) << msg;
   EXPECT_NE(msg.find("axis.coulomb"), std::string::npos) << msg;
   EXPECT_NE(msg.find("axis.offset"), std::string::npos) << msg;
@@ -377,12 +381,17 @@ TEST(ReadLog, EveryRuleFiresNamingFileRowAndColumn) {
   spec.inputs = {{"u", 1.0}};
   const std::string head = "# comment\nt,q,u\n";
   const std::vector<CsvCase> cases = {
-      {"missing column", "t,q,current\n0,0,0\n", "row 1: no column 'u' in the header (columns: t, q, current)"},
-      {"not a number", head + "0,0,0\n0.001,abc,0\n", "row 4: column 'q': expected a number, got 'abc'"},
-      {"not finite", head + "0,0,0\n0.001,0,nan\n", "row 4: column 'u': expected a finite number, got 'nan'"},
+      {"missing column", "t,q,current\n0,0,0\n",
+       "row 1: no column 'u' in the header (columns: t, q, current)"},
+      {"not a number", head + "0,0,0\n0.001,abc,0\n",
+       "row 4: column 'q': expected a number, got 'abc'"},
+      {"not finite", head + "0,0,0\n0.001,0,nan\n",
+       "row 4: column 'u': expected a finite number, got 'nan'"},
       {"short row", head + "0,0,0\n0.001,0\n", "row 4: has 2 fields; the header has 3"},
-      {"duplicated time", head + "0,0,0\n0.001,0,0\n0.001,0,0\n", "row 5: column 't': time 0.001 s does not increase"},
-      {"time going back", head + "0,0,0\n0.002,0,0\n0.001,0,0\n", "row 5: column 't': time 0.001 s does not increase"},
+      {"duplicated time", head + "0,0,0\n0.001,0,0\n0.001,0,0\n",
+       "row 5: column 't': time 0.001 s does not increase"},
+      {"time going back", head + "0,0,0\n0.002,0,0\n0.001,0,0\n",
+       "row 5: column 't': time 0.001 s does not increase"},
       {"irregular sampling", head + "0,0,0\n0.001,0,0\n0.002,0,0\n0.003,0,0\n0.0045,0,0\n",
        "row 7: column 't': sample interval 0.0015 s is more than 25% away from the median 0.001 s"},
       {"too few samples", head + "0,0,0\n0.001,0,0\n", "2 samples; a log needs at least 3"},
@@ -410,7 +419,8 @@ TEST(ReadLog, ScalesColumnsAndIgnoresOthers) {
   spec.time = {"ms", 1e-3};
   spec.positions = {{"deg", M_PI / 180.0}};
   spec.inputs = {{"amps", 0.5}};
-  std::ofstream(spec.file) << "# header comment\n\nextra, amps ,ms,deg\r\n9,2,0,180\r\n9,4,1,90\r\n9,6,2,0\r\n";
+  std::ofstream(spec.file)
+      << "# header comment\n\nextra, amps ,ms,deg\r\n9,2,0,180\r\n9,4,1,90\r\n9,6,2,0\r\n";
   const LogData log = ReadLog(spec, plant);
   ASSERT_EQ(log.size(), 3u);
   EXPECT_DOUBLE_EQ(log.t[1], 1e-3);
@@ -498,7 +508,8 @@ TEST(Identify, AConfiguredInputDelayUndoesTheShiftOfTheLoggedInput) {
   EXPECT_EQ(DelayInputs(lead, log.dt).u[100], log.u[100]);
   IdentifyConfig cfg = AxisConfig(truth);
   const IdentifyResult off = Identify(cfg, {lead}, {});
-  EXPECT_GT(std::abs(off.estimate[1] - 0.05), 3.0 * off.std_dev[1]) << off.estimate[1] << " +- " << off.std_dev[1];
+  EXPECT_GT(std::abs(off.estimate[1] - 0.05), 3.0 * off.std_dev[1])
+      << off.estimate[1] << " +- " << off.std_dev[1];
   cfg.input_delay = log.dt;
   for (IdMethod method : {IdMethod::kInverseDynamics, IdMethod::kOutputError}) {
     SCOPED_TRACE(ToString(method));
@@ -506,8 +517,9 @@ TEST(Identify, AConfiguredInputDelayUndoesTheShiftOfTheLoggedInput) {
     const IdentifyResult r = Identify(cfg, {lead}, {});
     for (std::size_t j = 0; j < r.free.size(); ++j) {
       const double t = Truth(truth, r.free[j].id);
-      SCOPED_TRACE(truth.ParameterName(r.free[j].id) + ": truth " + std::to_string(t) + ", estimate " +
-                   std::to_string(r.estimate[j]) + " +- " + std::to_string(r.std_dev[j]));
+      SCOPED_TRACE(truth.ParameterName(r.free[j].id) + ": truth " + std::to_string(t) +
+                   ", estimate " + std::to_string(r.estimate[j]) + " +- " +
+                   std::to_string(r.std_dev[j]));
       EXPECT_LE(std::abs(r.estimate[j] - t), 3.0 * r.std_dev[j]);
     }
   }
@@ -560,44 +572,57 @@ TEST(IdentifyConfig, EveryRuleFiresNamingFileKeyAndLine) {
     std::string what, from, to, key, fragment;
   };
   const std::vector<Case> cases = {
-      {"unknown method", "method: inverse_dynamics", "method: guess", "method", "expected inverse_dynamics or output_error"},
-      {"unknown parameter", "coulomb: [0, 1]", "stiction: [0, 1]", "free.axis.stiction", "unknown parameter 'stiction'"},
-      {"spring on a single axis", "coulomb: [0, 1]", "spring_stiffness: [0, 1]", "free.axis.spring_stiffness",
-       "spring_stiffness is not a parameter of axis"},
-      {"unknown coordinate", "  axis: {coulomb", "  elbow: {coulomb", "free.elbow", "unknown coordinate 'elbow'"},
-      {"bounds reversed", "coulomb: [0, 1]", "coulomb: [1, 0]", "free.axis.coulomb", "bounds must satisfy lower < upper"},
-      {"initial outside", "coulomb: [0, 1]", "coulomb: {initial: 2, bounds: [0, 1]}", "free.axis.coulomb",
-       "initial value 2.000000 N m lies outside the bounds"},
-      {"missing position", "positions: {axis: {column: q, scale: 0.0174533}}", "positions: {}", "estimation[0].positions",
-       "missing column of coordinate 'axis'"},
-      {"input of a wrong coordinate", "inputs: {axis: u}", "inputs: {arm: u}", "estimation[0].inputs.arm",
-       "'arm' is not one of axis"},
-      {"zero scale", "scale: 0.0174533", "scale: 0", "estimation[0].positions.axis.scale", "scale must be non-zero"},
-      {"no logs", "estimation:\n  - file: log.csv", "estimation: []\nvalidation:\n  - file: log.csv", "estimation",
-       "expected a list of logs"},
-      {"negative cutoff", "cutoff: 10", "cutoff: -1", "inverse_dynamics.cutoff", "cutoff must be positive (Hz)"},
+      {"unknown method", "method: inverse_dynamics", "method: guess", "method",
+       "expected inverse_dynamics or output_error"},
+      {"unknown parameter", "coulomb: [0, 1]", "stiction: [0, 1]", "free.axis.stiction",
+       "unknown parameter 'stiction'"},
+      {"spring on a single axis", "coulomb: [0, 1]", "spring_stiffness: [0, 1]",
+       "free.axis.spring_stiffness", "spring_stiffness is not a parameter of axis"},
+      {"unknown coordinate", "  axis: {coulomb", "  elbow: {coulomb", "free.elbow",
+       "unknown coordinate 'elbow'"},
+      {"bounds reversed", "coulomb: [0, 1]", "coulomb: [1, 0]", "free.axis.coulomb",
+       "bounds must satisfy lower < upper"},
+      {"initial outside", "coulomb: [0, 1]", "coulomb: {initial: 2, bounds: [0, 1]}",
+       "free.axis.coulomb", "initial value 2.000000 N m lies outside the bounds"},
+      {"missing position", "positions: {axis: {column: q, scale: 0.0174533}}", "positions: {}",
+       "estimation[0].positions", "missing column of coordinate 'axis'"},
+      {"input of a wrong coordinate", "inputs: {axis: u}", "inputs: {arm: u}",
+       "estimation[0].inputs.arm", "'arm' is not one of axis"},
+      {"zero scale", "scale: 0.0174533", "scale: 0", "estimation[0].positions.axis.scale",
+       "scale must be non-zero"},
+      {"no logs", "estimation:\n  - file: log.csv",
+       "estimation: []\nvalidation:\n  - file: log.csv", "estimation", "expected a list of logs"},
+      {"negative cutoff", "cutoff: 10", "cutoff: -1", "inverse_dynamics.cutoff",
+       "cutoff must be positive (Hz)"},
       {"order", "order: 4", "order: 0", "inverse_dynamics.order", "order must be in 1..16"},
-      {"unknown loss", "order: 4", "order: 4, loss: l3", "inverse_dynamics.loss", "expected none, huber, cauchy or soft_l1"},
-      {"unknown option", "order: 4", "order: 4, colour: red", "inverse_dynamics.colour", "unknown key 'colour'"},
+      {"unknown loss", "order: 4", "order: 4, loss: l3", "inverse_dynamics.loss",
+       "expected none, huber, cauchy or soft_l1"},
+      {"unknown option", "order: 4", "order: 4, colour: red", "inverse_dynamics.colour",
+       "unknown key 'colour'"},
       {"segment", "inverse_dynamics:", "output_error: {segment_duration: 0}\ninverse_dynamics:",
        "output_error.segment_duration", "segment_duration must be positive (s)"},
-      {"smoothing", "inverse_dynamics:", "output_error: {smoothing_velocity: -1}\ninverse_dynamics:",
+      {"smoothing",
+       "inverse_dynamics:", "output_error: {smoothing_velocity: -1}\ninverse_dynamics:",
        "output_error.smoothing_velocity", "smoothing_velocity must be positive (rad/s)"},
-      {"condition limit", "inverse_dynamics:", "identifiability: {max_condition: 0.5}\ninverse_dynamics:",
-       "identifiability.max_condition", "max_condition must be > 1"},
-      {"negative input delay", "inverse_dynamics:", "input_delay: -0.001\ninverse_dynamics:", "input_delay",
-       "input_delay must be >= 0 (s)"},
-      {"zero function tolerance", "inverse_dynamics:", "solver: {function_tolerance: 0}\ninverse_dynamics:",
-       "solver.function_tolerance", "function_tolerance must be positive and finite, got 0"},
+      {"condition limit", "inverse_dynamics:",
+       "identifiability: {max_condition: 0.5}\ninverse_dynamics:", "identifiability.max_condition",
+       "max_condition must be > 1"},
+      {"negative input delay", "inverse_dynamics:", "input_delay: -0.001\ninverse_dynamics:",
+       "input_delay", "input_delay must be >= 0 (s)"},
+      {"zero function tolerance", "inverse_dynamics:",
+       "solver: {function_tolerance: 0}\ninverse_dynamics:", "solver.function_tolerance",
+       "function_tolerance must be positive and finite, got 0"},
       {"negative parameter tolerance", "inverse_dynamics:",
        "solver: {parameter_tolerance: -1e-9}\ninverse_dynamics:", "solver.parameter_tolerance",
        "parameter_tolerance must be positive and finite, got -1e-09"},
-      {"zero gradient tolerance", "inverse_dynamics:", "solver: {gradient_tolerance: 0}\ninverse_dynamics:",
-       "solver.gradient_tolerance", "gradient_tolerance must be positive and finite, got 0"},
-      {"infinite gradient tolerance", "inverse_dynamics:", "solver: {gradient_tolerance: .inf}\ninverse_dynamics:",
-       "solver.gradient_tolerance", "expected a finite number"},
-      {"unknown solver option", "inverse_dynamics:", "solver: {max_time: 1}\ninverse_dynamics:", "solver.max_time",
-       "unknown key 'max_time'"},
+      {"zero gradient tolerance", "inverse_dynamics:",
+       "solver: {gradient_tolerance: 0}\ninverse_dynamics:", "solver.gradient_tolerance",
+       "gradient_tolerance must be positive and finite, got 0"},
+      {"infinite gradient tolerance", "inverse_dynamics:",
+       "solver: {gradient_tolerance: .inf}\ninverse_dynamics:", "solver.gradient_tolerance",
+       "expected a finite number"},
+      {"unknown solver option", "inverse_dynamics:", "solver: {max_time: 1}\ninverse_dynamics:",
+       "solver.max_time", "unknown key 'max_time'"},
   };
   const fs::path dir = TempDir("config_rules");
   std::ofstream(dir / "plant.yaml") << kAxisPlant;
@@ -640,7 +665,8 @@ TEST(IdentifyConfig, SolverTolerancesAreReadAndValidated) {
       ADD_FAILURE() << "parameter_tolerance " << bad << " accepted";
     } catch (const InvalidParameter& e) {
       EXPECT_EQ(e.key(), "parameter_tolerance");
-      EXPECT_NE(std::string(e.what()).find("parameter_tolerance must be positive and finite"), std::string::npos)
+      EXPECT_NE(std::string(e.what()).find("parameter_tolerance must be positive and finite"),
+                std::string::npos)
           << e.what();
     }
   }
@@ -648,9 +674,10 @@ TEST(IdentifyConfig, SolverTolerancesAreReadAndValidated) {
   std::ofstream(dir / "plant.yaml") << kAxisPlant;
   const std::string path = (dir / "identify.yaml").string();
   std::string text = kConfig;
-  text.replace(text.find("inverse_dynamics:"), 17,
-               "solver: {function_tolerance: 1e-6, parameter_tolerance: 2e-8, gradient_tolerance: 3e-10}\n"
-               "inverse_dynamics:");
+  text.replace(
+      text.find("inverse_dynamics:"), 17,
+      "solver: {function_tolerance: 1e-6, parameter_tolerance: 2e-8, gradient_tolerance: 3e-10}\n"
+      "inverse_dynamics:");
   std::ofstream(path) << text;
   const IdentifyConfig cfg = LoadIdentifyConfig(path);
   EXPECT_EQ(cfg.solver.function_tolerance, 1e-6);
@@ -662,7 +689,8 @@ TEST(EnumNames, IdMethodRoundTrips) {
   ASSERT_EQ(std::size(kIdMethodNames), 2u);
   for (const auto& e : kIdMethodNames) {
     EXPECT_STREQ(ToString(e.value), e.name);
-    IdMethod back = e.value == IdMethod::kOutputError ? IdMethod::kInverseDynamics : IdMethod::kOutputError;
+    IdMethod back =
+        e.value == IdMethod::kOutputError ? IdMethod::kInverseDynamics : IdMethod::kOutputError;
     ASSERT_TRUE(ParseIdMethod(e.name, back)) << e.name;
     EXPECT_EQ(back, e.value);
   }
@@ -698,27 +726,35 @@ TEST(IdentifyConfig, APrismaticAxisHasAMassUnderOneName) {
   text.replace(text.find("{mass:"), 6, "{inertia:");
   std::ofstream(path) << text;
   std::string msg = test::ErrorOf([&] { LoadIdentifyConfig(path); });
-  EXPECT_NE(msg.find("free.axis.inertia: on a prismatic axis this parameter is 'mass'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("free.axis.inertia: on a prismatic axis this parameter is 'mass'"),
+            std::string::npos)
+      << msg;
   std::ofstream(dir / "plant.yaml") << plant << "encoder: {counts_per_rev: [4096]}\n";
   msg = test::ErrorOf([&] { LoadPlantFile((dir / "plant.yaml").string()); });
-  EXPECT_NE(msg.find("encoder.counts_per_rev: counts_per_rev applies to revolute joints"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("encoder.counts_per_rev: counts_per_rev applies to revolute joints"),
+            std::string::npos)
+      << msg;
   std::ofstream(dir / "plant.yaml") << kAxisPlant;
   text.replace(text.find("{inertia:"), 9, "{mass:");
   std::ofstream(path) << text;
   msg = test::ErrorOf([&] { LoadIdentifyConfig(path); });
-  EXPECT_NE(msg.find("free.axis.mass: mass is the parameter of a prismatic axis"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("free.axis.mass: mass is the parameter of a prismatic axis"),
+            std::string::npos)
+      << msg;
 }
 
 TEST(IdentifyConfig, ShippedConfigsLoad) {
   for (const char* name : {"rotary_axis_friction.yaml", "quanser_2dsfj_motor_friction.yaml"}) {
     SCOPED_TRACE(name);
-    const IdentifyConfig cfg = LoadIdentifyConfig(SourcePath(std::string("configs/identify/") + name));
+    const IdentifyConfig cfg =
+        LoadIdentifyConfig(SourcePath(std::string("configs/identify/") + name));
     EXPECT_FALSE(cfg.free.empty());
     EXPECT_EQ(cfg.estimation.size(), 1u);
     EXPECT_EQ(cfg.validation.size(), 1u);
   }
   // Every entry of every coordinate is read, in file order, with its own bounds.
-  const IdentifyConfig q = LoadIdentifyConfig(SourcePath("configs/identify/quanser_2dsfj_motor_friction.yaml"));
+  const IdentifyConfig q =
+      LoadIdentifyConfig(SourcePath("configs/identify/quanser_2dsfj_motor_friction.yaml"));
   ASSERT_EQ(q.free.size(), 6u);
   const ParamKind kinds[] = {ParamKind::kCoulomb, ParamKind::kViscous, ParamKind::kOffset};
   for (std::size_t j = 0; j < 6; ++j) {
@@ -727,7 +763,8 @@ TEST(IdentifyConfig, ShippedConfigsLoad) {
   }
   EXPECT_EQ(q.free[4].upper, 2.0);
   EXPECT_EQ(q.free[5].lower, -0.05);
-  const IdentifyConfig a = LoadIdentifyConfig(SourcePath("configs/identify/rotary_axis_friction.yaml"));
+  const IdentifyConfig a =
+      LoadIdentifyConfig(SourcePath("configs/identify/rotary_axis_friction.yaml"));
   ASSERT_EQ(a.free.size(), 4u);
   EXPECT_EQ(a.free[0].initial, 0.03);  // {initial, bounds} form
   EXPECT_EQ(a.free[0].lower, 0.001);
@@ -757,12 +794,14 @@ TEST(PlantFile, IdentifiedPlantReadsBackWithItsStandardDeviations) {
   EXPECT_EQ(back.actuator.limit[0], truth.actuator.limit[0]);
   EXPECT_EQ(back.encoder.resolution[0], truth.encoder.resolution[0]);
   // The breakaway level (not free) kept its ratio to the identified Coulomb level.
-  EXPECT_NEAR(back.params.friction[0].breakaway / back.params.friction[0].coulomb, 0.04 / 0.03, 1e-12);
+  EXPECT_NEAR(back.params.friction[0].breakaway / back.params.friction[0].coulomb, 0.04 / 0.03,
+              1e-12);
 }
 
 TEST(PlantFile, EveryFieldOfTheShippedPlantsRoundTrips) {
   // Diagonal damping (written as a list) and coupled damping (a matrix) on the 2DSFJ, and the axis.
-  for (const auto& [name, coupled] : {std::pair{"quanser_2dsfj.yaml", false}, {"quanser_2dsfj.yaml", true},
+  for (const auto& [name, coupled] : {std::pair{"quanser_2dsfj.yaml", false},
+                                      {"quanser_2dsfj.yaml", true},
                                       {"rotary_axis.yaml", false}}) {
     SCOPED_TRACE(std::string(name) + (coupled ? " coupled" : ""));
     Plant plant = LoadPlantFile(SourcePath(std::string("configs/plants/") + name));
@@ -782,7 +821,8 @@ TEST(PlantFile, EveryFieldOfTheShippedPlantsRoundTrips) {
     for (int i = 0; i < plant.n(); ++i) {
       EXPECT_EQ(back.params.friction[i].coulomb, plant.params.friction[i].coulomb);
       EXPECT_EQ(back.params.friction[i].breakaway, plant.params.friction[i].breakaway);
-      EXPECT_EQ(back.params.friction[i].stribeck_velocity, plant.params.friction[i].stribeck_velocity);
+      EXPECT_EQ(back.params.friction[i].stribeck_velocity,
+                plant.params.friction[i].stribeck_velocity);
       EXPECT_EQ(back.params.friction[i].offset, plant.params.friction[i].offset);
     }
     EXPECT_EQ(back.actuator.limit, plant.actuator.limit);

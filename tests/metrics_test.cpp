@@ -53,9 +53,11 @@ TEST(Metrics, SecondOrderOvershootMatchesDampingRatio) {
   const double zeta = 0.3, wn = 4.0, wd = wn * std::sqrt(1 - zeta * zeta);
   const double phi = std::acos(zeta);
   auto y = [&](double t) {
-    return -2.0 * (1 - std::exp(-zeta * wn * t) * std::sin(wd * t + phi) / std::sqrt(1 - zeta * zeta));
+    return -2.0 *
+           (1 - std::exp(-zeta * wn * t) * std::sin(wd * t + phi) / std::sqrt(1 - zeta * zeta));
   };
-  const SimResult r = Synthetic(y, [](double) { return 0.0; }, 10.0, 1e-4, -2.0);
+  const SimResult r = Synthetic(
+      y, [](double) { return 0.0; }, 10.0, 1e-4, -2.0);
   Scenario sc;
   sc.target = test::V1(-2.0);
   const Metrics m = ComputeMetrics(Axis(1.0), sc, r, MetricOptions{});
@@ -65,9 +67,9 @@ TEST(Metrics, SecondOrderOvershootMatchesDampingRatio) {
 
 TEST(Metrics, SaturationAndEnergyIncrease) {
   // u at the limit for t in [1, 3) of 10 s: 20 % of the samples.
-  const SimResult base = Synthetic([](double) { return 0.0; },
-                                   [](double t) { return t >= 1 && t < 3 ? -0.5 : 0.1; }, 10, 1e-3,
-                                   0.0);
+  const SimResult base =
+      Synthetic([](double) { return 0.0; }, [](double t) { return t >= 1 && t < 3 ? -0.5 : 0.1; },
+                10, 1e-3, 0.0);
   Scenario sc;
   sc.target = test::V1(0.0);
   Metrics m = ComputeMetrics(Axis(0.5), sc, base, MetricOptions{});
@@ -92,10 +94,9 @@ TEST(Metrics, SelectedCoordinatesAreTheFullMetricsBitForBit) {
   Scenario sc;
   sc.target = test::V2(1.0, -1.0);
   sc.duration = 2.0;
-  const SimResult r =
-      Simulate(plant, MakeLag(GainsFromShape({test::V2(0.4, 0.6), test::V2(0.4, 0.2),
-                                              test::V2(1.7, 1.01)})),
-               sc, SimOptions{});
+  const SimResult r = Simulate(
+      plant, MakeLag(GainsFromShape({test::V2(0.4, 0.6), test::V2(0.4, 0.2), test::V2(1.7, 1.01)})),
+      sc, SimOptions{});
   const Metrics all = ComputeMetrics(plant, sc, r, MetricOptions{});
   MetricSelection some;
   some.coordinates = {0, 1};
@@ -120,8 +121,9 @@ TEST(Metrics, SelectedCoordinatesAreTheFullMetricsBitForBit) {
 TEST(Metrics, ClampCountsFromRelease) {
   // Held at 0 until 2 s, then a first-order rise: settling counted from the release.
   const double tau = 0.4;
-  const SimResult r = Synthetic([&](double t) { return t < 2 ? 0.0 : 1 - std::exp(-(t - 2) / tau); },
-                                [](double) { return 0.0; }, 10, 1e-4, 1.0);
+  const SimResult r =
+      Synthetic([&](double t) { return t < 2 ? 0.0 : 1 - std::exp(-(t - 2) / tau); },
+                [](double) { return 0.0; }, 10, 1e-4, 1.0);
   Scenario sc;
   sc.type = ScenarioType::kClamp;
   sc.release_time = 2.0;
@@ -133,8 +135,8 @@ TEST(Metrics, ClampCountsFromRelease) {
 }
 
 TEST(Metrics, NeverSettledHasNoSettlingTime) {
-  const SimResult r = Synthetic([](double t) { return 0.1 * t; }, [](double) { return 0.0; }, 5,
-                                1e-3, 1.0);
+  const SimResult r =
+      Synthetic([](double t) { return 0.1 * t; }, [](double) { return 0.0; }, 5, 1e-3, 1.0);
   Scenario sc;
   sc.target = test::V1(1.0);
   const Metrics m = ComputeMetrics(Axis(1.0), sc, r, MetricOptions{});

@@ -149,13 +149,11 @@ TEST(Dynamics, FusedQuanserKernelIsTheGenericOneBitForBit) {
         double M[16], F[4], a_ref[4], stick_ref[4] = {}, a[4], stick[4] = {};
         DynamicsInto(p, q.data(), v.data(), tau.data(), M, F);
         SolveMass<double>(p, M, F, stuck, a_ref, stick_ref);
-        kernel.Accelerations(std::cos(q[1]), std::sin(q[1]), q.data(), v.data(), tau.data(),
-                             stuck, a, stick);
+        kernel.Accelerations(std::cos(q[1]), std::sin(q[1]), q.data(), v.data(), tau.data(), stuck,
+                             a, stick);
         for (int i = 0; i < 4; ++i) {
           EXPECT_EQ(a[i], a_ref[i]) << "trial " << trial << " held " << held << " i " << i;
-          if (stuck[i]) {
-            EXPECT_EQ(stick[i], stick_ref[i]) << "trial " << trial << " i " << i;
-          }
+          if (stuck[i]) { EXPECT_EQ(stick[i], stick_ref[i]) << "trial " << trial << " i " << i; }
         }
       }
       EXPECT_EQ(kernel.Energy(std::cos(q[1]), q.data(), v.data()), EnergyOf(p, q.data(), v.data()));
@@ -178,8 +176,9 @@ TEST(Validation, PlantRulesNameTheQuantity) {
   p.Validate();  // a breakaway level below the Coulomb level is valid (a rise, no dip)
   p.params.friction[2].asymmetric = true;
   p.params.friction[2].negative.coulomb = -0.002;
-  EXPECT_NE(ErrorOf<InvalidParameter>([&] { p.Validate(); })
-                .find("Coulomb level of motor1 (negative motion) is -0.002; it must be >= 0"),
+  EXPECT_NE(ErrorOf<InvalidParameter>([&] {
+              p.Validate();
+            }).find("Coulomb level of motor1 (negative motion) is -0.002; it must be >= 0"),
             std::string::npos);
   p = MakeQuanser2Dsfj();
   p.params.damping(3, 3) = -0.1;

@@ -29,8 +29,10 @@ std::string Read(const fs::path& p) {
 }
 
 std::uint32_t BigEndian(const std::string& b, std::size_t at) {
-  return (std::uint32_t(static_cast<unsigned char>(b[at])) << 24) | (std::uint32_t(static_cast<unsigned char>(b[at + 1])) << 16) |
-         (std::uint32_t(static_cast<unsigned char>(b[at + 2])) << 8) | std::uint32_t(static_cast<unsigned char>(b[at + 3]));
+  return (std::uint32_t(static_cast<unsigned char>(b[at])) << 24) |
+         (std::uint32_t(static_cast<unsigned char>(b[at + 1])) << 16) |
+         (std::uint32_t(static_cast<unsigned char>(b[at + 2])) << 8) |
+         std::uint32_t(static_cast<unsigned char>(b[at + 3]));
 }
 
 // Lines per stroke colour ("#1F77B4" -> count) of an SVG, which must parse. PLplot's svg driver
@@ -73,7 +75,8 @@ class Plot : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::path(::testing::TempDir()) /
-           ("pbtune_plot_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("pbtune_plot_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -84,7 +87,8 @@ class Plot : public ::testing::Test {
   };
   Run Pbtune(const std::string& args, const std::string& env = "") {
     const std::string out = Path("stdout"), err = Path("stderr");
-    const std::string cmd = env + " " + std::string(PBTUNE_CLI) + " " + args + " >" + out + " 2>" + err;
+    const std::string cmd =
+        env + " " + std::string(PBTUNE_CLI) + " " + args + " >" + out + " 2>" + err;
     const int raw = std::system(cmd.c_str());
     return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, Read(out), Read(err)};
   }
@@ -149,21 +153,29 @@ TEST_F(Plot, SvgParsesWithOneLinePerSeriesAndIsDeterministic) {
 }
 
 TEST_F(Plot, BadInputsNameTheProblem) {
-  EXPECT_NE(test::ErrorOf([&] { plot::WritePlot(Sample(), Path("a.pdf")); }).find("ends in .png or .svg, not '.pdf'"),
+  EXPECT_NE(test::ErrorOf([&] {
+              plot::WritePlot(Sample(), Path("a.pdf"));
+            }).find("ends in .png or .svg, not '.pdf'"),
             std::string::npos);
   plot::Figure f = Sample();
   f.axes[0].series[0].y.pop_back();
-  EXPECT_NE(test::ErrorOf([&] { plot::WritePlot(f, Path("a.svg")); }).find("series 'sin' has 2001 x and 2000 y values"),
+  EXPECT_NE(test::ErrorOf([&] {
+              plot::WritePlot(f, Path("a.svg"));
+            }).find("series 'sin' has 2001 x and 2000 y values"),
             std::string::npos);
   f = Sample();
   f.rows = 1;
-  EXPECT_NE(test::ErrorOf([&] { plot::WritePlot(f, Path("a.svg")); }).find("2 axes do not fit a 1 x 1 grid"),
+  EXPECT_NE(test::ErrorOf([&] {
+              plot::WritePlot(f, Path("a.svg"));
+            }).find("2 axes do not fit a 1 x 1 grid"),
             std::string::npos);
-  EXPECT_NE(test::ErrorOf([&] { plot::CheckPlotDevice("--plot", Path("a.jpg")); }).find("--plot: "), std::string::npos);
+  EXPECT_NE(test::ErrorOf([&] { plot::CheckPlotDevice("--plot", Path("a.jpg")); }).find("--plot: "),
+            std::string::npos);
 }
 
 TEST_F(Plot, AnalyzePlotOverlaysDesignsWithMargins) {
-  const std::string a = test::SourcePath("configs/gains/tuned_lag.yaml"), b = test::SourcePath("configs/gains/paper_exp1_red.yaml");
+  const std::string a = test::SourcePath("configs/gains/tuned_lag.yaml"),
+                    b = test::SourcePath("configs/gains/paper_exp1_red.yaml");
   const Run r = Pbtune("analyze " + a + " " + b + " --plot " + Path("bode.svg"));
   ASSERT_EQ(r.status, 0) << r.err;
   const auto strokes = StrokesOf(Read(Path("bode.svg")));
@@ -176,8 +188,9 @@ TEST_F(Plot, AnalyzePlotOverlaysDesignsWithMargins) {
 
 TEST_F(Plot, SimulatePlotOverlaysGainFiles) {
   const std::string cfg = test::SourcePath("configs/paper/exp2_satlag.yaml");
-  const Run r = Pbtune("simulate " + cfg + " --scenario clamp --gains " +
-                       test::SourcePath("configs/gains/paper_exp2_pid.yaml") + " --plot " + Path("sim.png"));
+  const Run r =
+      Pbtune("simulate " + cfg + " --scenario clamp --gains " +
+             test::SourcePath("configs/gains/paper_exp2_pid.yaml") + " --plot " + Path("sim.png"));
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string png = Read(Path("sim.png"));
   EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
@@ -191,12 +204,17 @@ TEST_F(Plot, MissingDriverIsAnExit2LineBeforeAnyWorkAndTheRestStillWorks) {
   const std::string cfg = test::SourcePath("configs/paper/exp1_red.yaml");
   Run r = Pbtune("simulate " + cfg + " -o " + Path("t.csv") + " --plot " + Path("sim.png"), env);
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("--plot: plotting to " + Path("sim.png") + " needs PLplot's pngcairo driver"), std::string::npos) << r.err;
+  EXPECT_NE(
+      r.err.find("--plot: plotting to " + Path("sim.png") + " needs PLplot's pngcairo driver"),
+      std::string::npos)
+      << r.err;
   EXPECT_NE(r.err.find("Debian package plplot-driver-cairo"), std::string::npos) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_EQ(r.out, "") << "nothing simulated";
   EXPECT_FALSE(fs::exists(Path("t.csv")));
-  r = Pbtune("analyze " + test::SourcePath("configs/gains/tuned_lag.yaml") + " --plot " + Path("a.svg"), env);
+  r = Pbtune(
+      "analyze " + test::SourcePath("configs/gains/tuned_lag.yaml") + " --plot " + Path("a.svg"),
+      env);
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("needs PLplot's svg driver"), std::string::npos) << r.err;
   // Without --plot the same commands run.
@@ -207,7 +225,8 @@ TEST_F(Plot, MissingDriverIsAnExit2LineBeforeAnyWorkAndTheRestStillWorks) {
 
 TEST_F(Plot, TunePlotShowsConvergenceMarginsAndBothResponses) {
   const Run r = Pbtune("tune " + test::SourcePath("configs/tune/quanser_2dsfj_lag.yaml") +
-                       " --max-evaluations 30 --seed 1 --quiet -o " + Path("g.yaml") + " --plot " + Path("tune.svg"));
+                       " --max-evaluations 30 --seed 1 --quiet -o " + Path("g.yaml") + " --plot " +
+                       Path("tune.svg"));
   ASSERT_EQ(r.status, 0) << r.err;
   const auto strokes = StrokesOf(Read(Path("tune.svg")));
   // The initial (colour 0) and the tuned design (1): 7 panels (2 links, 2 motors, 2 inputs,
@@ -226,7 +245,9 @@ TEST_F(Plot, IdentifyPlotDrawsTheFrictionCurve) {
                  " --scenario excite -o " + Path("log.csv"));
   ASSERT_EQ(r.status, 0) << r.err;
   std::string text = Read(test::SourcePath("configs/identify/rotary_axis_friction.yaml"));
-  auto replace = [&](const std::string& from, const std::string& to) { text.replace(text.find(from), from.size(), to); };
+  auto replace = [&](const std::string& from, const std::string& to) {
+    text.replace(text.find(from), from.size(), to);
+  };
   replace("../plants/rotary_axis.yaml", test::SourcePath("configs/plants/rotary_axis.yaml"));
   replace("../../out/rotary_axis_excite.csv", Path("log.csv"));
   replace("../../out/rotary_axis_check.csv", Path("log.csv"));
@@ -244,7 +265,8 @@ TEST_F(Plot, IdentifyPlotDrawsTheFrictionCurve) {
 }
 
 TEST_F(Plot, ReportIsOneSelfContainedPageThatParses) {
-  const std::string a = test::SourcePath("configs/gains/tuned_lag.yaml"), b = test::SourcePath("configs/gains/tuned_satlag.yaml");
+  const std::string a = test::SourcePath("configs/gains/tuned_lag.yaml"),
+                    b = test::SourcePath("configs/gains/tuned_satlag.yaml");
   const Run r = Pbtune("report " + a + " " + b + " --duration 4 -o " + Path("report.html"));
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string html = Read(Path("report.html"));
@@ -257,38 +279,48 @@ TEST_F(Plot, ReportIsOneSelfContainedPageThatParses) {
     EXPECT_EQ(html.find(bad), std::string::npos) << bad;
   }
   // The SVG's clip paths are fragments of the page itself (url(#...)).
-  for (std::size_t at = html.find("url("); at != std::string::npos; at = html.find("url(", at + 1)) {
+  for (std::size_t at = html.find("url("); at != std::string::npos;
+       at = html.find("url(", at + 1)) {
     EXPECT_EQ(html[at + 4], '#') << html.substr(at, 40);
   }
   // Two inline figures (step response, Bode) and, per design, its verify table and gain file.
   std::size_t svgs = 0;
-  for (std::size_t at = html.find("<svg"); at != std::string::npos; at = html.find("<svg", at + 1)) ++svgs;
+  for (std::size_t at = html.find("<svg"); at != std::string::npos; at = html.find("<svg", at + 1))
+    ++svgs;
   EXPECT_EQ(svgs, 2u);
-  EXPECT_NE(html.find("tuned by pbtune tune configs/tune/quanser_2dsfj_lag.yaml"), std::string::npos) << "provenance";
-  EXPECT_NE(html.find("tuned by pbtune tune configs/tune/quanser_2dsfj_satlag.yaml"), std::string::npos);
+  EXPECT_NE(html.find("tuned by pbtune tune configs/tune/quanser_2dsfj_lag.yaml"),
+            std::string::npos)
+      << "provenance";
+  EXPECT_NE(html.find("tuned by pbtune tune configs/tune/quanser_2dsfj_satlag.yaml"),
+            std::string::npos);
   EXPECT_NE(html.find("corollary1"), std::string::npos) << "verify's table";
   EXPECT_NE(html.find("phase margin [deg]"), std::string::npos) << "margins";
   // With a tune log and an identify report: their summaries (a third figure), and a bad log is
   // an exit-2 line naming its file and line.
   std::ofstream(Path("tune.jsonl")) << "{\"evaluation\": 1, \"cost\": 5.0, \"feasible\": true}\n"
                                     << "{\"evaluation\": 2, \"cost\": 4.0, \"feasible\": true}\n";
-  std::ofstream(Path("id.json")) << "{\"method\": \"inverse_dynamics\", \"parameters\": [{\"name\": \"axis.coulomb\", "
-                                    "\"estimate\": 0.03, \"std_dev\": 0.001, \"unit\": \"N m\"}]}\n";
-  Run with = Pbtune("report " + a + " --duration 2 --tune-log " + Path("tune.jsonl") + " --identify-report " +
-                    Path("id.json") + " -o " + Path("r3.html"));
+  std::ofstream(Path("id.json"))
+      << "{\"method\": \"inverse_dynamics\", \"parameters\": [{\"name\": \"axis.coulomb\", "
+         "\"estimate\": 0.03, \"std_dev\": 0.001, \"unit\": \"N m\"}]}\n";
+  Run with = Pbtune("report " + a + " --duration 2 --tune-log " + Path("tune.jsonl") +
+                    " --identify-report " + Path("id.json") + " -o " + Path("r3.html"));
   ASSERT_EQ(with.status, 0) << with.err;
   const std::string h3 = Read(Path("r3.html"));
   EXPECT_NE(h3.find("2 evaluations, 2 feasible; best feasible cost 4"), std::string::npos);
-  EXPECT_NE(h3.find("<td>axis.coulomb</td><td>0.03</td><td>0.001</td><td>N m</td>"), std::string::npos);
+  EXPECT_NE(h3.find("<td>axis.coulomb</td><td>0.03</td><td>0.001</td><td>N m</td>"),
+            std::string::npos);
   tinyxml2::XMLDocument d3;
   EXPECT_EQ(d3.Parse(h3.c_str(), h3.size()), tinyxml2::XML_SUCCESS) << d3.ErrorStr();
-  std::ofstream(Path("bad.jsonl")) << "{\"evaluation\": 1, \"cost\": 5.0, \"feasible\": true}\nnot json\n";
+  std::ofstream(Path("bad.jsonl"))
+      << "{\"evaluation\": 1, \"cost\": 5.0, \"feasible\": true}\nnot json\n";
   with = Pbtune("report " + a + " --tune-log " + Path("bad.jsonl") + " -o " + Path("r4.html"));
   EXPECT_EQ(with.status, 2);
-  EXPECT_NE(with.err.find(Path("bad.jsonl") + ":2: expected a tune log record"), std::string::npos) << with.err;
+  EXPECT_NE(with.err.find(Path("bad.jsonl") + ":2: expected a tune log record"), std::string::npos)
+      << with.err;
   // A design whose target differs is refused with one line.
-  const Run bad = Pbtune("report " + a + " " + test::SourcePath("configs/gains/paper_exp2_pid.yaml") + " -o " +
-                         Path("r2.html"));
+  const Run bad =
+      Pbtune("report " + a + " " + test::SourcePath("configs/gains/paper_exp2_pid.yaml") + " -o " +
+             Path("r2.html"));
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("target: a report's designs share"), std::string::npos) << bad.err;
   EXPECT_FALSE(fs::exists(Path("r2.html")));

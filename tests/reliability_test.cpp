@@ -15,15 +15,15 @@
 #include <thread>
 
 #include "fuzz/fuzz_common.hpp"
-#include "pbtune/io/config.hpp"
-#include "pbtune/tune/cost.hpp"
-#include "pbtune/io/files.hpp"
 #include "pbtune/identify/identify.hpp"
-#include "pbtune/io/simulate_output.hpp"
-#include "pbtune/tune/tuner.hpp"
-#include "pbtune/io/tune_spec_loader.hpp"
-#include "pbtune/io/log_reader.hpp"
+#include "pbtune/io/config.hpp"
+#include "pbtune/io/files.hpp"
 #include "pbtune/io/identify_config.hpp"
+#include "pbtune/io/log_reader.hpp"
+#include "pbtune/io/simulate_output.hpp"
+#include "pbtune/io/tune_spec_loader.hpp"
+#include "pbtune/tune/cost.hpp"
+#include "pbtune/tune/tuner.hpp"
 #include "test_util.hpp"
 
 namespace pbtune {
@@ -121,21 +121,25 @@ class Hostile : public test::TempFolderTest {
 TEST_F(Hostile, DuplicateKeysAreErrorsInEveryFileKind) {
   // yaml-cpp keeps the first of two equal keys; every pbtune file kind refuses the second, at
   // its line and column.
-  const std::string plant = Write("dup_plant.yaml", Edit(kAxisPlant, "damping: [0.05]", "damping: [0.05]\ndamping: [0.5]"));
+  const std::string plant = Write(
+      "dup_plant.yaml", Edit(kAxisPlant, "damping: [0.05]", "damping: [0.05]\ndamping: [0.5]"));
   EXPECT_EQ(ErrorOf([&] { LoadPlantFile(plant); }),
             plant + ":6:1: duplicate key 'damping' (each key may appear once)");
-  const std::string sim = Write("dup_sim.yaml", Edit(kAxisSimulate, "K: [0.5],", "K: [0.5], K: [0.7],"));
+  const std::string sim =
+      Write("dup_sim.yaml", Edit(kAxisSimulate, "K: [0.5],", "K: [0.5], K: [0.7],"));
   EXPECT_EQ(ErrorOf([&] { LoadSimulateConfig(sim); }),
             sim + ":2:35: duplicate key 'K' (each key may appear once)");
-  const std::string gains = Write("dup_gains.yaml", std::string(kAxisGains) + "plant: other.yaml\n");
+  const std::string gains =
+      Write("dup_gains.yaml", std::string(kAxisGains) + "plant: other.yaml\n");
   const Plant p = LoadPlantFile(Path("plant.yaml"));
   EXPECT_EQ(ErrorOf([&] { LoadGainFile(gains, p); }),
             gains + ":3:1: duplicate key 'plant' (each key may appear once)");
   const std::string spec = Write("dup_spec.yaml", Edit(kAxisSpec, "seed: 7,", "seed: 7, seed: 8,"));
   EXPECT_NE(ErrorOf([&] { LoadTuneSpec(spec); }).find(spec + ":14:"), std::string::npos);
   EXPECT_NE(ErrorOf([&] { LoadTuneSpec(spec); }).find("duplicate key 'seed'"), std::string::npos);
-  const std::string id = Write("dup_id.yaml", Edit(kAxisIdentify, "method: inverse_dynamics",
-                                                   "method: inverse_dynamics\nmethod: output_error"));
+  const std::string id =
+      Write("dup_id.yaml", Edit(kAxisIdentify, "method: inverse_dynamics",
+                                "method: inverse_dynamics\nmethod: output_error"));
   EXPECT_EQ(ErrorOf([&] { LoadIdentifyConfig(id); }),
             id + ":3:1: duplicate key 'method' (each key may appear once)");
 }
@@ -146,11 +150,14 @@ TEST_F(Hostile, NonScalarKeysAndWrappingIntegersAreInputErrors) {
             plant + ":10:3: a key must be a plain name, not a list or mapping");
   // 4294967300 = 2^32 + 4 ran as order 4 before.
   Write("log.csv", AxisLog(100));
-  const std::string id = Write("order.yaml", std::string(kAxisIdentify) + "inverse_dynamics: {order: 4294967300}\n");
+  const std::string id =
+      Write("order.yaml", std::string(kAxisIdentify) + "inverse_dynamics: {order: 4294967300}\n");
   const std::string msg = ErrorOf([&] { LoadIdentifyConfig(id); });
   EXPECT_NE(msg.find(id + ":8:27: "), std::string::npos) << msg;
-  EXPECT_NE(msg.find("inverse_dynamics.order: expected a whole number in [-2147483648, 2147483647], got 4294967300"),
-            std::string::npos) << msg;
+  EXPECT_NE(msg.find("inverse_dynamics.order: expected a whole number in [-2147483648, "
+                     "2147483647], got 4294967300"),
+            std::string::npos)
+      << msg;
   // Ten levels of ten aliases: 1e10 nodes in a 300-byte file; the checks stop at 1e6.
   std::string bomb = "l0: &l0 [0, 0, 0, 0, 0, 0, 0, 0, 0, 0]\n";
   for (int i = 1; i <= 10; ++i) {
@@ -160,10 +167,15 @@ TEST_F(Hostile, NonScalarKeysAndWrappingIntegersAreInputErrors) {
     bomb += "]\n";
   }
   const std::string bombed = Write("bomb.yaml", bomb);
-  EXPECT_NE(ErrorOf([&] { LoadPlantFile(bombed); }).find("too many YAML nodes (more than 1000000; aliases expanding?)"),
+  EXPECT_NE(ErrorOf([&] {
+              LoadPlantFile(bombed);
+            }).find("too many YAML nodes (more than 1000000; aliases expanding?)"),
             std::string::npos);
-  const std::string spec = Write("evals.yaml", Edit(kAxisSpec, "max_evaluations: 300", "max_evaluations: 4294967596"));
-  EXPECT_NE(ErrorOf([&] { LoadTuneSpec(spec); }).find("search.max_evaluations: expected a whole number in"),
+  const std::string spec =
+      Write("evals.yaml", Edit(kAxisSpec, "max_evaluations: 300", "max_evaluations: 4294967596"));
+  EXPECT_NE(ErrorOf([&] {
+              LoadTuneSpec(spec);
+            }).find("search.max_evaluations: expected a whole number in"),
             std::string::npos);
 }
 
@@ -179,9 +191,12 @@ TEST_F(Hostile, ByteOrderMarksAreAcceptedInYamlAndCsv) {
 
 TEST_F(Hostile, FolderGivenAsAFileIsAnInputError) {
   fs::create_directories(dir_ / "folder.yaml");
-  EXPECT_EQ(ErrorOf([&] { LoadSimulateConfig(Path("folder.yaml")); }), Path("folder.yaml") + ": is a folder, expected a file");
-  const std::string sim = Write("sim.yaml", Edit(kAxisSimulate, "plant: plant.yaml", "plant: folder.yaml"));
-  EXPECT_EQ(ErrorOf([&] { LoadSimulateConfig(sim); }), Path("folder.yaml") + ": is a folder, expected a file");
+  EXPECT_EQ(ErrorOf([&] { LoadSimulateConfig(Path("folder.yaml")); }),
+            Path("folder.yaml") + ": is a folder, expected a file");
+  const std::string sim =
+      Write("sim.yaml", Edit(kAxisSimulate, "plant: plant.yaml", "plant: folder.yaml"));
+  EXPECT_EQ(ErrorOf([&] { LoadSimulateConfig(sim); }),
+            Path("folder.yaml") + ": is a folder, expected a file");
 }
 
 TEST_F(Hostile, DuplicateCoordinatesAndAmpsWithoutForcePerAmpAreErrors) {
@@ -191,22 +206,34 @@ parameters: {a1: 0.068, a2: 0.013, b: 0.018, motor_inertia: [0.042, 0.007], spri
 damping: [0.38, 0.30, 0.30, 0.14]
 )");
   EXPECT_EQ(ErrorOf([&] { LoadPlantFile(two); }),
-            two + ":2:37: coordinates[3]: duplicate coordinate name 'link1' (each coordinate needs its own name)");
+            two +
+                ":2:37: coordinates[3]: duplicate coordinate name 'link1' (each coordinate needs "
+                "its own name)");
   // Gains per amp with no torque constant in the plant: 1 N m/A was assumed before.
-  const std::string sim = Write("amps.yaml", Edit(kAxisSimulate, "type: lag,", "type: lag, units: A,"));
+  const std::string sim =
+      Write("amps.yaml", Edit(kAxisSimulate, "type: lag,", "type: lag, units: A,"));
   const std::string msg = ErrorOf([&] { LoadSimulateConfig(sim); });
-  EXPECT_NE(msg.find(sim + ":2:32: controller.units: gains in A need the plant's actuator.force_per_amp (N m/A)"),
-            std::string::npos) << msg;
+  EXPECT_NE(
+      msg.find(
+          sim +
+          ":2:32: controller.units: gains in A need the plant's actuator.force_per_amp (N m/A)"),
+      std::string::npos)
+      << msg;
   Write("plant.yaml", Edit(kAxisPlant, "limit: [0.5]", "limit: [0.5], force_per_amp: [0.1]"));
-  EXPECT_NEAR(LoadSimulateConfig(sim).controller.lag.K_P[0], 0.1 * LoadSimulateConfig(Write("si.yaml", kAxisSimulate)).controller.lag.K_P[0], 1e-15);
+  EXPECT_NEAR(LoadSimulateConfig(sim).controller.lag.K_P[0],
+              0.1 * LoadSimulateConfig(Write("si.yaml", kAxisSimulate)).controller.lag.K_P[0],
+              1e-15);
 }
 
 TEST_F(Hostile, BoundsThatAdmitUnphysicalParametersAreErrors) {
   Write("log.csv", AxisLog(100));
-  const std::string id = Write("neg.yaml", Edit(kAxisIdentify, "bounds: [0.001, 1.0]", "bounds: [-1.0, 1.0]"));
+  const std::string id =
+      Write("neg.yaml", Edit(kAxisIdentify, "bounds: [0.001, 1.0]", "bounds: [-1.0, 1.0]"));
   const std::string msg = ErrorOf([&] { LoadIdentifyConfig(id); });
   EXPECT_NE(msg.find(id + ":5:"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("free.axis.inertia.bounds: inertia must be positive; the lower bound is -1"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("free.axis.inertia.bounds: inertia must be positive; the lower bound is -1"),
+            std::string::npos)
+      << msg;
 }
 
 // ---- bounded work ---------------------------------------------------------------------------
@@ -214,19 +241,24 @@ TEST_F(Hostile, BoundsThatAdmitUnphysicalParametersAreErrors) {
 TEST_F(Hostile, IdentifyCutoffAndSubstepsAreCheckedAgainstTheLogs) {
   Write("log.csv", AxisLog(400));
   // 0.1 Hz at 1 kHz trims 2 fs / fc = 20000 samples at each end of a 400-sample log.
-  IdentifyConfig cfg = LoadIdentifyConfig(Write("low.yaml", std::string(kAxisIdentify) + "inverse_dynamics: {cutoff: 0.1}\n"));
+  IdentifyConfig cfg = LoadIdentifyConfig(
+      Write("low.yaml", std::string(kAxisIdentify) + "inverse_dynamics: {cutoff: 0.1}\n"));
   std::vector<LogData> logs = {ReadLog(cfg.estimation[0], cfg.plant)};
   EXPECT_EQ(ErrorOf([&] { Identify(cfg, logs, {}); }),
-            cfg.path + ": inverse_dynamics.cutoff: 0.1 Hz drops 20000 samples at each end of " + Path("log.csv") +
+            cfg.path + ": inverse_dynamics.cutoff: 0.1 Hz drops 20000 samples at each end of " +
+                Path("log.csv") +
                 ", which has 400; raise the cutoff above 10.0756 Hz or use a longer log");
   // Output error at 1e8 RK4 steps per sample interval on a 2000-sample log.
   Write("log.csv", AxisLog(2000));
   logs = {ReadLog(cfg.estimation[0], cfg.plant)};
-  cfg = LoadIdentifyConfig(Write("oe.yaml", Edit(kAxisIdentify, "method: inverse_dynamics", "method: output_error") +
-                                                "output_error: {substeps: 100000000, start_from_inverse_dynamics: false}\n"));
+  cfg = LoadIdentifyConfig(Write(
+      "oe.yaml", Edit(kAxisIdentify, "method: inverse_dynamics", "method: output_error") +
+                     "output_error: {substeps: 100000000, start_from_inverse_dynamics: false}\n"));
   const std::string msg = ErrorOf([&] { Identify(cfg, logs, {}); });
-  EXPECT_NE(msg.find(cfg.path + ": output_error.substeps: 2e+11 RK4 steps per residual evaluation exceed the limit of 2e+08"),
-            std::string::npos) << msg;
+  EXPECT_NE(msg.find(cfg.path + ": output_error.substeps: 2e+11 RK4 steps per residual evaluation "
+                                "exceed the limit of 2e+08"),
+            std::string::npos)
+      << msg;
   EXPECT_NE(msg.find("--max-steps"), std::string::npos);
 }
 
@@ -239,13 +271,15 @@ TEST_F(Hostile, PoorFitsAreNotedAndGoodFitsAreNot) {
   ASSERT_EQ(bad.fits.size(), 1u);
   EXPECT_GT(bad.fits[0].relative_error, kPoorFitPercent);
   bool noted = false;
-  for (const std::string& n : bad.notes) noted = noted || n.find("the fit of " + Path("log.csv") + " is poor: ") == 0;
+  for (const std::string& n : bad.notes)
+    noted = noted || n.find("the fit of " + Path("log.csv") + " is poor: ") == 0;
   EXPECT_TRUE(noted);
   // u from the plant's own inverse dynamics (inertia 0.01, damping 0.05, the Stribeck friction).
   std::ostringstream log;
   log << "t[s],q[rad],u[N m]\n";
   for (int k = 0; k < 3000; ++k) {
-    const double t = k * 1e-3, q = 0.3 * std::sin(2.0 * t), v = 0.6 * std::cos(2.0 * t), a = -1.2 * std::sin(2.0 * t);
+    const double t = k * 1e-3, q = 0.3 * std::sin(2.0 * t), v = 0.6 * std::cos(2.0 * t),
+                 a = -1.2 * std::sin(2.0 * t);
     const double sign = v > 0 ? 1.0 : (v < 0 ? -1.0 : 0.0);
     const double friction = sign * (0.004 + 0.001 * std::exp(-(v / 0.05) * (v / 0.05)));
     log << t << "," << q << "," << 0.01 * a + 0.05 * v + friction << "\n";
@@ -258,17 +292,23 @@ TEST_F(Hostile, PoorFitsAreNotedAndGoodFitsAreNot) {
 }
 
 TEST_F(Hostile, SimulationWorkIsBoundedBeforeTheRun) {
-  SimulateConfig cfg = LoadSimulateConfig(Write("sim.yaml", Edit(kAxisSimulate, "duration: 2.0", "duration: 100000")));
+  SimulateConfig cfg = LoadSimulateConfig(
+      Write("sim.yaml", Edit(kAxisSimulate, "duration: 2.0", "duration: 100000")));
   const Scenario& sc = cfg.scenarios[0];
   const SimWork w = EstimateWork(sc, cfg.options);
   EXPECT_DOUBLE_EQ(w.steps, 1e8);        // 1 kHz, 1 substep
   EXPECT_DOUBLE_EQ(w.samples, 1e8 + 2);  // every 1 ms, and the last step
   EXPECT_EQ(ErrorOf([&] { CheckWork(sc, cfg.options, WorkLimits{}, "cfg.yaml"); }),
-            "cfg.yaml: scenario step: 1e+08 recorded samples (duration 1e+05 s / record_interval 0.001 s) exceed the "
-            "limit of 1e+06; shorten the duration, raise simulation.record_interval, or raise the limit with --max-samples");
+            "cfg.yaml: scenario step: 1e+08 recorded samples (duration 1e+05 s / record_interval "
+            "0.001 s) exceed the "
+            "limit of 1e+06; shorten the duration, raise simulation.record_interval, or raise the "
+            "limit with --max-samples");
   cfg.options.record_interval = 10.0;
   cfg.options.substeps = 100;
-  EXPECT_NE(ErrorOf([&] { CheckWork(sc, cfg.options, WorkLimits{}, "cfg.yaml"); }).find("1e+10 RK4 steps"), std::string::npos);
+  EXPECT_NE(ErrorOf([&] {
+              CheckWork(sc, cfg.options, WorkLimits{}, "cfg.yaml");
+            }).find("1e+10 RK4 steps"),
+            std::string::npos);
   EXPECT_NO_THROW(CheckWork(sc, cfg.options, WorkLimits{1e6, 1e11}, "cfg.yaml"));
   // A realistic run (the same rig for 2 s) is far from the limits.
   const SimulateConfig ok = LoadSimulateConfig(Write("ok.yaml", kAxisSimulate));
@@ -293,26 +333,44 @@ TEST_F(Hostile, OutputsNeverNameAnInputOrEachOther) {
   fs::create_directories(dir_ / "sub");
   fs::create_symlink(in, dir_ / "link.yaml");
   fs::create_hard_link(in, dir_ / "hard.yaml");
-  for (const std::string& alias : {in, Path("sub/../plant.yaml"), Path("link.yaml"), Path("hard.yaml")}) {
+  for (const std::string& alias :
+       {in, Path("sub/../plant.yaml"), Path("link.yaml"), Path("hard.yaml")}) {
     SCOPED_TRACE(alias);
-    EXPECT_EQ(ErrorOf([&] { CheckOutputPaths({{"-o", alias}}); }),
-              alias + ": -o would overwrite " + in + ", a file this command reads; choose another output path");
+    EXPECT_EQ(ErrorOf([&] {
+                CheckOutputPaths({{"-o", alias}});
+              }),
+              alias + ": -o would overwrite " + in +
+                  ", a file this command reads; choose another output path");
   }
-  EXPECT_EQ(ErrorOf([&] { CheckOutputPaths({{"-o", Path("a.csv")}, {"--metrics-json", Path("sub/../a.csv")}}); }),
-            Path("sub/../a.csv") + ": --metrics-json and -o name the same file; give each output its own path");
-  EXPECT_EQ(ErrorOf([&] { CheckOutputPaths({{"--log", ""}}); }), "--log: empty path; expected the path of a file to write");
-  EXPECT_EQ(ErrorOf([&] { CheckOutputPaths({{"-o", Path("sub")}}); }),
+  EXPECT_EQ(ErrorOf([&] {
+              CheckOutputPaths({{"-o", Path("a.csv")}, {"--metrics-json", Path("sub/../a.csv")}});
+            }),
+            Path("sub/../a.csv") +
+                ": --metrics-json and -o name the same file; give each output its own path");
+  EXPECT_EQ(ErrorOf([&] {
+              CheckOutputPaths({{"--log", ""}});
+            }),
+            "--log: empty path; expected the path of a file to write");
+  EXPECT_EQ(ErrorOf([&] {
+              CheckOutputPaths({{"-o", Path("sub")}});
+            }),
             Path("sub") + ": -o names a folder; expected the path of a file to write");
-  EXPECT_EQ(ErrorOf([&] { CheckOutputPaths({{"-o", Path("plant.yaml/x/g.yaml")}}); }),
-            Path("plant.yaml/x/g.yaml") + ": -o: " + in + " is a file, not a folder; cannot create the output there");
+  EXPECT_EQ(ErrorOf([&] {
+              CheckOutputPaths({{"-o", Path("plant.yaml/x/g.yaml")}});
+            }),
+            Path("plant.yaml/x/g.yaml") + ": -o: " + in +
+                " is a file, not a folder; cannot create the output there");
   if (::geteuid() != 0) {  // root may write anywhere
     fs::create_directories(dir_ / "ro");
     fs::permissions(dir_ / "ro", fs::perms::owner_read | fs::perms::owner_exec);
-    EXPECT_EQ(ErrorOf([&] { CheckOutputPaths({{"-o", Path("ro/new/g.yaml")}}); }),
+    EXPECT_EQ(ErrorOf([&] {
+                CheckOutputPaths({{"-o", Path("ro/new/g.yaml")}});
+              }),
               Path("ro/new/g.yaml") + ": -o: cannot write in folder " + Path("ro"));
     fs::permissions(dir_ / "ro", fs::perms::owner_all);
   }
-  EXPECT_NO_THROW(CheckOutputPaths({{"-o", Path("new/deeper/g.yaml")}, {"--log", Path("new/g.jsonl")}}));
+  EXPECT_NO_THROW(
+      CheckOutputPaths({{"-o", Path("new/deeper/g.yaml")}, {"--log", Path("new/g.jsonl")}}));
   EXPECT_EQ(TemporaryPath("out/g.yaml"), "out/g.yaml.tmp." + std::to_string(::getpid()));
 }
 
@@ -342,7 +400,8 @@ TEST_F(Hostile, TuneRethrowsAnExceptionRaisedInsideNlopt) {
     if (p.evaluations == 40) throw std::logic_error("progress sink failed at evaluation 40");
   };
   // Before: NLopt's wrapper turned it into a failure code, the stage ended, the tune "succeeded".
-  EXPECT_EQ(ErrorOf<std::logic_error>([&] { Tune(spec, cb); }), "progress sink failed at evaluation 40");
+  EXPECT_EQ(ErrorOf<std::logic_error>([&] { Tune(spec, cb); }),
+            "progress sink failed at evaluation 40");
   EXPECT_EQ(seen, 40) << "the search stops at the exception";
 }
 
@@ -422,25 +481,31 @@ TEST_F(HostileCli, OutputNamingAnInputIsRefusedBeforeAnyWork) {
     const std::string before = ReadAll(victim);
     const CliRun r = Pbtune(args);
     EXPECT_EQ(r.status, 2) << r.err;
-    EXPECT_NE(r.err.find("would overwrite " + victim + ", a file this command reads"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("would overwrite " + victim + ", a file this command reads"),
+              std::string::npos)
+        << r.err;
     EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line";
     EXPECT_EQ(ReadAll(victim), before);
   }
-  const CliRun both = Pbtune("simulate " + sim + " -o " + Path("x.json") + " --metrics-json " + Path("x.json"));
+  const CliRun both =
+      Pbtune("simulate " + sim + " -o " + Path("x.json") + " --metrics-json " + Path("x.json"));
   EXPECT_EQ(both.status, 2);
-  EXPECT_NE(both.err.find("--metrics-json and -o name the same file"), std::string::npos) << both.err;
+  EXPECT_NE(both.err.find("--metrics-json and -o name the same file"), std::string::npos)
+      << both.err;
   EXPECT_FALSE(fs::exists(Path("x.json")));
 }
 
 TEST_F(HostileCli, EmptyPathsNonFiniteOptionsAndFoldersAreInputErrors) {
   const std::string sim = Write("sim.yaml", kAxisSimulate), spec = Write("spec.yaml", kAxisSpec);
-  for (const std::string& args : {"simulate " + sim + " -o ''", "tune " + spec + " --log ''",
-                                  "tune " + spec + " --max-time nan", "tune " + spec + " --max-time inf",
-                                  "simulate " + sim + " --max-samples nan"}) {
+  for (const std::string& args :
+       {"simulate " + sim + " -o ''", "tune " + spec + " --log ''",
+        "tune " + spec + " --max-time nan", "tune " + spec + " --max-time inf",
+        "simulate " + sim + " --max-samples nan"}) {
     SCOPED_TRACE(args);
     const CliRun r = Pbtune(args);
     EXPECT_EQ(r.status, 2) << r.err;
-    EXPECT_TRUE(r.err.find("empty path") != std::string::npos || r.err.find("expected a finite number") != std::string::npos)
+    EXPECT_TRUE(r.err.find("empty path") != std::string::npos ||
+                r.err.find("expected a finite number") != std::string::npos)
         << r.err;
   }
   const CliRun dir = Pbtune("simulate " + dir_.string());
@@ -456,10 +521,14 @@ TEST_F(HostileCli, EmptyPathsNonFiniteOptionsAndFoldersAreInputErrors) {
 TEST_F(HostileCli, CommandLineErrorsAreOneLineNamingTheFirstMistake) {
   const std::string sim = Write("sim.yaml", kAxisSimulate);
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {"frob", "pbtune: unknown command 'frob'; expected one of simulate, verify, tune, evaluate, identify, export, analyze, report "
-               "(see pbtune --help)\n"},
-      {"simulate --bogus", "pbtune simulate: unexpected argument '--bogus' (see pbtune simulate --help)\n"},
-      {"simulate " + sim + " --bogus", "pbtune simulate: unexpected argument '--bogus' (see pbtune simulate --help)\n"},
+      {"frob",
+       "pbtune: unknown command 'frob'; expected one of simulate, verify, tune, evaluate, "
+       "identify, export, analyze, report "
+       "(see pbtune --help)\n"},
+      {"simulate --bogus",
+       "pbtune simulate: unexpected argument '--bogus' (see pbtune simulate --help)\n"},
+      {"simulate " + sim + " --bogus",
+       "pbtune simulate: unexpected argument '--bogus' (see pbtune simulate --help)\n"},
       {"simulate", "pbtune simulate: CONFIG is required (see pbtune simulate --help)\n"},
       {"verify", "pbtune verify: FILE is required (see pbtune verify --help)\n"},
   };
@@ -477,19 +546,26 @@ TEST_F(HostileCli, CommandLineErrorsAreOneLineNamingTheFirstMistake) {
 }
 
 TEST_F(HostileCli, NonFiniteResultsExitThreeAndHugeRunsAreRefused) {
-  const std::string far = Write("far.yaml", Edit(kAxisSimulate, "target: [0.5]", "target: [1e300]"));
-  const CliRun r = Pbtune("simulate " + far + " -o " + Path("t.csv") + " --metrics-json " + Path("m.json"));
+  const std::string far =
+      Write("far.yaml", Edit(kAxisSimulate, "target: [0.5]", "target: [1e300]"));
+  const CliRun r =
+      Pbtune("simulate " + far + " -o " + Path("t.csv") + " --metrics-json " + Path("m.json"));
   EXPECT_EQ(r.status, 3) << r.err;
-  EXPECT_NE(r.err.find("numerical failure: " + far + ": scenario step: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("numerical failure: " + far + ": scenario step: "), std::string::npos)
+      << r.err;
   EXPECT_FALSE(fs::exists(Path("t.csv")));
   EXPECT_FALSE(fs::exists(Path("m.json")));
-  const std::string huge = Write("huge.yaml", Edit(kAxisSimulate, "duration: 2.0", "duration: 100000"));
+  const std::string huge =
+      Write("huge.yaml", Edit(kAxisSimulate, "duration: 2.0", "duration: 100000"));
   const CliRun h = Pbtune("simulate " + huge + " -o " + Path("t.csv"));
   EXPECT_EQ(h.status, 2);
-  EXPECT_NE(h.err.find("exceed the limit of 1e+06; shorten the duration, raise simulation.record_interval, or raise "
+  EXPECT_NE(h.err.find("exceed the limit of 1e+06; shorten the duration, raise "
+                       "simulation.record_interval, or raise "
                        "the limit with --max-samples"),
-            std::string::npos) << h.err;
-  const CliRun states = Pbtune("verify " + Write("gains.yaml", kAxisGains) + " --random-states 100000");
+            std::string::npos)
+      << h.err;
+  const CliRun states =
+      Pbtune("verify " + Write("gains.yaml", kAxisGains) + " --random-states 100000");
   EXPECT_EQ(states.status, 2);
   EXPECT_NE(states.err.find("--random-states"), std::string::npos) << states.err;
 }
@@ -500,11 +576,18 @@ struct Interrupted {
   std::string out, err;
 };
 
-Interrupted TuneAndSignal(const std::string& spec, const std::vector<std::string>& extra, const fs::path& dir,
-                          int sig, std::size_t lines) {
+Interrupted TuneAndSignal(const std::string& spec, const std::vector<std::string>& extra,
+                          const fs::path& dir, int sig, std::size_t lines) {
   const std::string out = (dir / "stdout").string(), err = (dir / "stderr").string();
-  std::vector<std::string> args = {PBTUNE_CLI, "tune", spec, "-o", (dir / "g.yaml").string(),
-                                   "--log", (dir / "t.jsonl").string(), "--max-evaluations", "1000000"};
+  std::vector<std::string> args = {PBTUNE_CLI,
+                                   "tune",
+                                   spec,
+                                   "-o",
+                                   (dir / "g.yaml").string(),
+                                   "--log",
+                                   (dir / "t.jsonl").string(),
+                                   "--max-evaluations",
+                                   "1000000"};
   args.insert(args.end(), extra.begin(), extra.end());
   const pid_t pid = ::fork();
   if (pid == 0) {
@@ -537,13 +620,17 @@ TEST_F(HostileCli, SigintDuringTuneReportsAndSavesTheBestDesign) {
   const std::string spec = Write("spec.yaml", kAxisSpec);
   const Interrupted r = TuneAndSignal(spec, {"--save-on-interrupt", "--quiet"}, dir_, SIGINT, 50);
   EXPECT_EQ(r.status, 130) << r.err;
-  EXPECT_NE(r.err.find("pbtune: tune " + spec + " interrupted by SIGINT: interrupted after "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("pbtune: tune " + spec + " interrupted by SIGINT: interrupted after "),
+            std::string::npos)
+      << r.err;
   EXPECT_NE(r.out.find("best feasible design so far (cost "), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("wrote " + Path("g.yaml")), std::string::npos) << r.out;
-  // The saved design is a gain file that loads and satisfies the theory's condition the tuner enforces.
+  // The saved design is a gain file that loads and satisfies the theory's condition the tuner
+  // enforces.
   const Plant plant = LoadPlantFile(Path("plant.yaml"));
   const GainFile g = LoadGainFile(Path("g.yaml"), plant);
-  EXPECT_GE(g.controller.lag.R_c[0] * 0.05, 1.1 * (1 - 1e-12)) << "corollary 1 with the 10 % margin";
+  EXPECT_GE(g.controller.lag.R_c[0] * 0.05, 1.1 * (1 - 1e-12))
+      << "corollary 1 with the 10 % margin";
   EXPECT_TRUE(fs::exists(Path("t.jsonl")));
   EXPECT_FALSE(AnyTemporary());
 }
@@ -553,7 +640,8 @@ TEST_F(HostileCli, SigtermDuringTuneLeavesNoFiles) {
   const Interrupted r = TuneAndSignal(spec, {"--quiet"}, dir_, SIGTERM, 20);
   EXPECT_EQ(r.status, 143) << r.err;
   EXPECT_NE(r.err.find("interrupted by SIGTERM"), std::string::npos) << r.err;
-  EXPECT_NE(r.out.find("not saved: run again with --save-on-interrupt"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("not saved: run again with --save-on-interrupt"), std::string::npos)
+      << r.out;
   EXPECT_FALSE(fs::exists(Path("g.yaml")));
   EXPECT_FALSE(fs::exists(Path("t.jsonl")));
   EXPECT_FALSE(AnyTemporary());

@@ -157,7 +157,8 @@ TEST(SerialChain, TwoLinkPlanarArmClosedForm) {
     EXPECT_NEAR(M(1, 0), M(0, 1), 0.0);
     EXPECT_NEAR(M(1, 1), m2 * lc2 * lc2 + I2, 1e-14);
     const VecX g = GravityOf(c, q);
-    EXPECT_NEAR(g[0], (m1 * lc1 + m2 * l1) * kG * std::cos(q[0]) + m2 * lc2 * kG * std::cos(q[0] + q[1]),
+    EXPECT_NEAR(g[0],
+                (m1 * lc1 + m2 * l1) * kG * std::cos(q[0]) + m2 * lc2 * kG * std::cos(q[0] + q[1]),
                 1e-13);
     EXPECT_NEAR(g[1], m2 * lc2 * kG * std::cos(q[0] + q[1]), 1e-13);
     const VecX h = BiasOf(c, q, v) - g;
@@ -196,7 +197,8 @@ TEST(SerialChain, CoriolisMatchesMassMatrixAndMdotMinus2CIsSkew) {
     for (int k = 0; k < n; ++k) {
       Mdot += dM[k] * v[k];
       for (int i = 0; i < n; ++i)
-        for (int j = 0; j < n; ++j) C(i, j) += 0.5 * (dM[k](i, j) + dM[j](i, k) - dM[i](j, k)) * v[k];
+        for (int j = 0; j < n; ++j)
+          C(i, j) += 0.5 * (dM[k](i, j) + dM[j](i, k) - dM[i](j, k)) * v[k];
     }
     const VecX rnea = BiasOf(c, q, v) - GravityOf(c, q);
     EXPECT_LT((C * v - rnea).norm(), 1e-7 * (1 + rnea.norm())) << trial;
@@ -322,13 +324,15 @@ TEST(SerialChain, JetDerivativesMatchFiniteDifferences) {
         cp.bodies[3].com[d - 2 * kN - 1] += step, cm.bodies[3].com[d - 2 * kN - 1] -= step;
       }
       const VecX fd = (eval(cp, qp, vp) - eval(cm, qm, vm)) / (2 * step);
-      for (int i = 0; i < kN * kN; ++i) EXPECT_NEAR(Mj[i].v[d], fd[i], 1e-7 * (1 + std::abs(fd[i])));
+      for (int i = 0; i < kN * kN; ++i)
+        EXPECT_NEAR(Mj[i].v[d], fd[i], 1e-7 * (1 + std::abs(fd[i])));
       for (int i = 0; i < kN; ++i)
         EXPECT_NEAR(hj[i].v[d], fd[kN * kN + i], 1e-6 * (1 + std::abs(fd[kN * kN + i])));
     }
     // The values themselves are the double ones.
     const VecX ref = eval(c, q, v);
-    for (int i = 0; i < kN; ++i) EXPECT_NEAR(hj[i].a, ref[kN * kN + i], 1e-12 * (1 + std::abs(ref[kN * kN + i])));
+    for (int i = 0; i < kN; ++i)
+      EXPECT_NEAR(hj[i].a, ref[kN * kN + i], 1e-12 * (1 + std::abs(ref[kN * kN + i])));
   }
 }
 

@@ -98,9 +98,7 @@ TEST(Theorem1, EquilibriumIsAFixedPoint) {
         ASSERT_NEAR(r.trajectory.Q(k, i), sc.initial_q[i], 1e-12) << name;
         ASSERT_EQ(r.trajectory.V(k, i), 0.0) << name;
       }
-      if (ideal) {
-        ASSERT_EQ(r.trajectory.U(k, 0), 0.0);
-      }
+      if (ideal) { ASSERT_EQ(r.trajectory.U(k, 0), 0.0); }
     }
   }
 }
@@ -231,12 +229,10 @@ TEST(Experiment2, PidOvershootsAfterReleaseSaturatedLagDoesNot) {
     const SimulateConfig lag = Paper(std::string("exp2_satlag") + suffix);
     const SimulateConfig pid = Paper(std::string("exp2_pid") + suffix);
     const Scenario& clamp = lag.FindScenario("clamp");
-    const Metrics ml =
-        ComputeMetrics(lag.plant, clamp, Simulate(lag.plant, lag.controller, clamp, lag.options),
-                       lag.metrics);
-    const Metrics mp =
-        ComputeMetrics(pid.plant, clamp, Simulate(pid.plant, pid.controller, clamp, pid.options),
-                       pid.metrics);
+    const Metrics ml = ComputeMetrics(
+        lag.plant, clamp, Simulate(lag.plant, lag.controller, clamp, lag.options), lag.metrics);
+    const Metrics mp = ComputeMetrics(
+        pid.plant, clamp, Simulate(pid.plant, pid.controller, clamp, pid.options), pid.metrics);
     for (int i = 0; i < 4; ++i) {
       EXPECT_GT(*mp.coordinates[i].overshoot, 40.0) << suffix << " " << mp.coordinates[i].name;
       EXPECT_LT(*ml.coordinates[i].overshoot, 1.0) << suffix << " " << ml.coordinates[i].name;
@@ -299,7 +295,7 @@ TEST(SetPoints, TheTargetChangesAtEachSetPointTime) {
   ASSERT_NO_THROW(sc.Validate(plant));
   const SimResult r = Simulate(plant, c, sc, opt);
   ASSERT_TRUE(r.summary.usable());
-  EXPECT_NEAR(r.trajectory.Q(2999, 0), 0.5, 1e-6);               // t = 2.999 s
+  EXPECT_NEAR(r.trajectory.Q(2999, 0), 0.5, 1e-6);  // t = 2.999 s
   EXPECT_NEAR(r.trajectory.Q(r.trajectory.size() - 1, 0), -0.2, 1e-6);
   EXPECT_NEAR(r.q_star[0], -0.2, 0.0);
   sc.set_points[1].first = 6.0;

@@ -35,9 +35,7 @@ template <typename E = InputError>
 std::string ErrorOf(const std::function<void()>& fn) {
   try {
     fn();
-  } catch (const E& e) {
-    return e.what();
-  }
+  } catch (const E& e) { return e.what(); }
   ADD_FAILURE() << "expected an exception";
   return "";
 }

@@ -8,15 +8,15 @@
 
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <sstream>
 
 #include "pbtune/io/config.hpp"
-#include "pbtune/io/verify_output.hpp"
 #include "pbtune/io/tune_output.hpp"
-#include "pbtune/verify/verify.hpp"
 #include "pbtune/io/tune_spec_loader.hpp"
+#include "pbtune/io/verify_output.hpp"
+#include "pbtune/verify/verify.hpp"
 #include "test_util.hpp"
 
 namespace pbtune {
@@ -67,9 +67,7 @@ class TuneFiles : public test::TempFolderTest {
 // clamp in the loop, a lag may leave it; verify reports that as a failure.
 void ExpectVerifiedButForTheInputRegime(const VerifyReport& v) {
   for (const Check& c : v.checks) {
-    if (c.id != "input_regime") {
-      EXPECT_NE(c.status, CheckStatus::kFail) << VerifyTable(v, {});
-    }
+    if (c.id != "input_regime") { EXPECT_NE(c.status, CheckStatus::kFail) << VerifyTable(v, {}); }
   }
 }
 
@@ -97,7 +95,8 @@ TEST_F(TuneFiles, WithinTwoPercentOfADenseGrid) {
   }
   ASSERT_TRUE(std::isfinite(grid_best));
   EXPECT_LE(r.evaluation.cost, 1.02 * grid_best)
-      << "tuned " << r.evaluation.cost << " after " << r.evaluations << " evaluations, grid " << grid_best;
+      << "tuned " << r.evaluation.cost << " after " << r.evaluations << " evaluations, grid "
+      << grid_best;
   RecordProperty("tuned_cost", std::to_string(r.evaluation.cost));
   RecordProperty("grid_cost", std::to_string(grid_best));
 }
@@ -109,7 +108,8 @@ TEST_F(TuneFiles, ReturnedDesignSatisfiesEveryConstraintAndVerifies) {
   for (const Constraint& k : r.constraints) EXPECT_TRUE(k.holds()) << k.name << " " << k.value;
   // Corollary 1 with the spec's 10 % margin, in physical terms.
   EXPECT_GE(r.controller.lag.R_c[0] * 0.05, 1.1 * (1 - 1e-12));
-  const VerifyReport v = Verify(spec.plant, r.controller, {spec.scenarios[0].scenario.target}, VerifyOptions{});
+  const VerifyReport v =
+      Verify(spec.plant, r.controller, {spec.scenarios[0].scenario.target}, VerifyOptions{});
   ExpectVerifiedButForTheInputRegime(v);
 }
 
@@ -135,12 +135,14 @@ TEST_F(TuneFiles, SameSeedGivesByteIdenticalGainFilesWithOneOrTwoThreads) {
 TEST_F(TuneFiles, GainFileReadsBackToTheSameController) {
   const TuneSpec spec = LoadTuneSpec(Spec());
   const TuneResult r = Tune(spec);
-  const std::string path = Write("gains.yaml", TunedGainFile(spec, r, (dir_ / "gains.yaml").string()));
+  const std::string path =
+      Write("gains.yaml", TunedGainFile(spec, r, (dir_ / "gains.yaml").string()));
   const GainFile g = LoadGainFile(path, spec.plant);
   EXPECT_EQ(g.controller.lag.K_P, r.controller.lag.K_P);
   EXPECT_EQ(g.controller.lag.R_c, r.controller.lag.R_c);
   // The rate the gains were tuned at, which `export` needs.
-  EXPECT_EQ(g.sample_rate, spec.simulation.mode == SimMode::kSampled ? spec.simulation.sample_rate : 0.0);
+  EXPECT_EQ(g.sample_rate,
+            spec.simulation.mode == SimMode::kSampled ? spec.simulation.sample_rate : 0.0);
   Evaluator ev(spec, 1);
   EXPECT_EQ(ev.Evaluate(g.controller).cost, r.evaluation.cost);
   Plant plant;
@@ -151,25 +153,30 @@ TEST_F(TuneFiles, GainFileReadsBackToTheSameController) {
 
 TEST_F(TuneFiles, InfeasibleBoundsAreReportedNotReturned) {
   // (alpha - 1) T K >= 0.5 * 1 * 1 = 0.5 > D / 1.1 = 0.045 everywhere in the box.
-  const TuneSpec spec = LoadTuneSpec(Spec("K: {min: [0.05], max: [5.0]}\n  T: {min: [0.05], max: [5.0]}",
-                                          "K: {min: [1.0], max: [5.0]}\n  T: {min: [1.0], max: [5.0]}"));
+  const TuneSpec spec =
+      LoadTuneSpec(Spec("K: {min: [0.05], max: [5.0]}\n  T: {min: [0.05], max: [5.0]}",
+                        "K: {min: [1.0], max: [5.0]}\n  T: {min: [1.0], max: [5.0]}"));
   const TuneResult r = Tune(spec);
   EXPECT_FALSE(r.usable());
-  EXPECT_TRUE(std::regex_search(r.message, std::regex("^no feasible design found in [0-9]+ evaluations")))
+  EXPECT_TRUE(
+      std::regex_search(r.message, std::regex("^no feasible design found in [0-9]+ evaluations")))
       << r.message;
   EXPECT_NE(r.message.find("corollary1 axis"), std::string::npos) << r.message;
 }
 
 TEST_F(TuneFiles, RequirementsAreConstraints) {
   // Without a requirement the best design overshoots a little; require at most 0.5 %.
-  const TuneSpec free = LoadTuneSpec(Spec("overshoot: {weight: 1.0, scale: 5.0}", "overshoot: {weight: 0.0, scale: 5.0}"));
+  const TuneSpec free = LoadTuneSpec(
+      Spec("overshoot: {weight: 1.0, scale: 5.0}", "overshoot: {weight: 0.0, scale: 5.0}"));
   const TuneResult rf = Tune(free);
   ASSERT_TRUE(rf.usable());
-  const double free_overshoot = rf.evaluation.parts[0].values[static_cast<int>(CostMetric::kOvershoot)];
+  const double free_overshoot =
+      rf.evaluation.parts[0].values[static_cast<int>(CostMetric::kOvershoot)];
   EXPECT_GT(free_overshoot, 0.5);
   const TuneSpec req = LoadTuneSpec(Write("spec2.yaml", [&] {
     std::string t = kAxisSpec;
-    t.replace(t.find("overshoot: {weight: 1.0, scale: 5.0}"), 36, "overshoot: {weight: 0.0, scale: 5.0}");
+    t.replace(t.find("overshoot: {weight: 1.0, scale: 5.0}"), 36,
+              "overshoot: {weight: 0.0, scale: 5.0}");
     t.replace(t.find("duration: 4.0}"), 14, "duration: 4.0, requirements: {overshoot: 0.5}}");
     return t;
   }()));
@@ -184,23 +191,32 @@ TEST_F(TuneFiles, SpecRulesFireWithFileKeyAndLine) {
   };
   const std::vector<Case> cases = {
       {"  alpha: {fixed: [1.5]}\n", "", "design", "missing key 'alpha'"},
-      {"alpha: {fixed: [1.5]}", "alpha: {fixed: [1.5]}\n  gamma: {fixed: [1]}", "design.gamma", "unknown key 'gamma'"},
-      {"K: {min: [0.05]", "K: {min: [0.0]", "design.K.min[0]", "min of K must be > 0 (searched on a log scale)"},
-      {"T: {min: [0.05], max: [5.0]}", "T: {min: [0.05], max: [0.01]}", "design.T.max[0]", "max of T is below its min"},
-      {"alpha: {fixed: [1.5]}", "alpha: {fixed: [1.0]}", "design.alpha.fixed[0]", "alpha must be > 1 (a lag)"},
-      {"K: {min: [0.05], max: [5.0]}", "K: {min: [0.05], max: [5.0], initial: [9]}", "design.K.initial[0]",
-       "initial K must lie within [min, max]"},
-      {"duration: 4.0}\n  back", "duration: 4.0, requirements: {speed: 1}}\n  back", "scenarios.step.requirements.speed",
-       "unknown metric 'speed'"},
+      {"alpha: {fixed: [1.5]}", "alpha: {fixed: [1.5]}\n  gamma: {fixed: [1]}", "design.gamma",
+       "unknown key 'gamma'"},
+      {"K: {min: [0.05]", "K: {min: [0.0]", "design.K.min[0]",
+       "min of K must be > 0 (searched on a log scale)"},
+      {"T: {min: [0.05], max: [5.0]}", "T: {min: [0.05], max: [0.01]}", "design.T.max[0]",
+       "max of T is below its min"},
+      {"alpha: {fixed: [1.5]}", "alpha: {fixed: [1.0]}", "design.alpha.fixed[0]",
+       "alpha must be > 1 (a lag)"},
+      {"K: {min: [0.05], max: [5.0]}", "K: {min: [0.05], max: [5.0], initial: [9]}",
+       "design.K.initial[0]", "initial K must lie within [min, max]"},
+      {"duration: 4.0}\n  back", "duration: 4.0, requirements: {speed: 1}}\n  back",
+       "scenarios.step.requirements.speed", "unknown metric 'speed'"},
       {"weight: 0.5}", "weight: -1}", "scenarios.back.weight", "weight must be positive"},
-      {"iae: {weight: 1.0, scale: 0.1}", "iae: {weight: 1.0, scale: 0}", "cost.iae.scale", "scale must be positive (rad s)"},
-      {"cost:\n", "cost:\n  coordinates: [elbow]\n", "cost.coordinates[0]", "unknown coordinate 'elbow'"},
-      {"max_evaluations: 300", "max_evaluations: 3", "search.max_evaluations", "max_evaluations must be >= 10"},
+      {"iae: {weight: 1.0, scale: 0.1}", "iae: {weight: 1.0, scale: 0}", "cost.iae.scale",
+       "scale must be positive (rad s)"},
+      {"cost:\n", "cost:\n  coordinates: [elbow]\n", "cost.coordinates[0]",
+       "unknown coordinate 'elbow'"},
+      {"max_evaluations: 300", "max_evaluations: 3", "search.max_evaluations",
+       "max_evaluations must be >= 10"},
       {"threads: 2", "threads: 0", "search.threads", "threads must be >= 1"},
-      {"controller: {type: lag}", "controller: {type: lead}", "controller.type", "unknown controller type 'lead'"},
-      {"constraints: {corollary1_margin: 0.1}", "constraints: {corollary1_margin: -1}", "constraints.corollary1_margin",
-       "corollary1_margin is -1; it must be > 0"},
-      {"constraints: {corollary1_margin: 0.1}", "constraints: {corollary1_margin: 0}", "constraints.corollary1_margin",
+      {"controller: {type: lag}", "controller: {type: lead}", "controller.type",
+       "unknown controller type 'lead'"},
+      {"constraints: {corollary1_margin: 0.1}", "constraints: {corollary1_margin: -1}",
+       "constraints.corollary1_margin", "corollary1_margin is -1; it must be > 0"},
+      {"constraints: {corollary1_margin: 0.1}", "constraints: {corollary1_margin: 0}",
+       "constraints.corollary1_margin",
        "corollary1_margin is 0; it must be > 0 (Corollary 1 is strict"},
       {"cost:\n", "variants: {sticky: {sigma: 2}}\ncost:\n", "variants.sticky.sigma",
        "sigma needs a plant file with standard deviations"},
@@ -209,7 +225,7 @@ TEST_F(TuneFiles, SpecRulesFireWithFileKeyAndLine) {
     SCOPED_TRACE(c.key);
     const std::string path = Spec(c.from, c.to);
     const std::string msg = test::ErrorOf([&] { LoadTuneSpec(path); });
-    EXPECT_TRUE(std::regex_search(msg, std::regex("^" + path + ":[0-9]+:[0-9]+: ")) ) << msg;
+    EXPECT_TRUE(std::regex_search(msg, std::regex("^" + path + ":[0-9]+:[0-9]+: "))) << msg;
     EXPECT_NE(msg.find(c.key + ": "), std::string::npos) << msg;
     EXPECT_NE(msg.find(c.message), std::string::npos) << msg;
   }
@@ -219,8 +235,9 @@ TEST_F(TuneFiles, SigmaVariantsMoveIdentifiedParametersByTheirStandardDeviations
   // A plant file as identify writes it: Coulomb level 0.004 +- 0.0005 N m, viscous 0.05 +- 0.002.
   Write("plant.yaml", std::string(kAxisPlant) +
                           "standard_deviation:\n  axis: {coulomb: 0.0005, viscous: 0.002}\n");
-  const TuneSpec spec = LoadTuneSpec(
-      Spec("cost:\n", "variants:\n  nominal: {}\n  high: {sigma: 2}\n  low: {sigma: -2, weight: 0.5}\ncost:\n"));
+  const TuneSpec spec = LoadTuneSpec(Spec(
+      "cost:\n",
+      "variants:\n  nominal: {}\n  high: {sigma: 2}\n  low: {sigma: -2, weight: 0.5}\ncost:\n"));
   ASSERT_EQ(spec.variants.size(), 3u);
   const Plant& high = spec.variants[1].plant;
   const Plant& low = spec.variants[2].plant;
@@ -238,14 +255,17 @@ TEST_F(TuneFiles, SigmaVariantsMoveIdentifiedParametersByTheirStandardDeviations
 }
 
 // pbtune's exit status; what it printed is in dir/stdout and dir/stderr.
-int RunCli(const std::string& args, const fs::path& dir) { return test::RunPbtune(args, dir).status; }
+int RunCli(const std::string& args, const fs::path& dir) {
+  return test::RunPbtune(args, dir).status;
+}
 
 std::string ReadText(const fs::path& p) { return test::ReadFile(p); }
 
 TEST_F(TuneFiles, CliTuneWritesGainsAndLogEvaluateReadsThem) {
   const std::string spec = Spec("max_evaluations: 300", "max_evaluations: 60");
   // Output folders that do not exist yet are made (a fresh clone has no out/).
-  const fs::path gains = dir_ / "new" / "gains.yaml", log = dir_ / "logs" / "log.jsonl", json = dir_ / "cost.json";
+  const fs::path gains = dir_ / "new" / "gains.yaml", log = dir_ / "logs" / "log.jsonl",
+                 json = dir_ / "cost.json";
   ASSERT_EQ(RunCli("tune " + spec + " -o " + gains.string() + " --log " + log.string(), dir_), 0)
       << ReadText(dir_ / "stderr");
   EXPECT_TRUE(fs::exists(gains));
@@ -260,7 +280,10 @@ TEST_F(TuneFiles, CliTuneWritesGainsAndLogEvaluateReadsThem) {
   }
   EXPECT_EQ(lines, 60);
   EXPECT_NE(ReadText(dir_ / "stderr").find("tune: 60/60 evaluations"), std::string::npos);
-  ASSERT_EQ(RunCli("evaluate " + spec + " --gains " + gains.string() + " --metrics-json " + json.string(), dir_), 0);
+  ASSERT_EQ(
+      RunCli("evaluate " + spec + " --gains " + gains.string() + " --metrics-json " + json.string(),
+             dir_),
+      0);
   const nlohmann::json cost = nlohmann::json::parse(ReadText(json));
   EXPECT_GT(cost["cost"].get<double>(), 0.0);
   EXPECT_EQ(cost["parts"].size(), 2u);
@@ -291,10 +314,12 @@ TEST(ShippedSpecs, TunedDesignsCostLessThanThePapers) {
     const TuneResult r = Tune(spec);
     ASSERT_TRUE(r.usable()) << r.message;
     Evaluator ev(spec, 2);
-    const double paper = ev.Evaluate(LoadSimulateConfig(test::SourcePath(paper_file)).controller).cost;
+    const double paper =
+        ev.Evaluate(LoadSimulateConfig(test::SourcePath(paper_file)).controller).cost;
     EXPECT_LT(r.evaluation.cost, paper);
     if (spec.family != ControllerType::kPid) {
-      const VerifyReport v = Verify(spec.plant, r.controller, {test::V2(1.0, -1.0)}, VerifyOptions{});
+      const VerifyReport v =
+          Verify(spec.plant, r.controller, {test::V2(1.0, -1.0)}, VerifyOptions{});
       ExpectVerifiedButForTheInputRegime(v);
     }
   }

@@ -9,11 +9,11 @@
 #include <kdl/tree.hpp>
 #include <kdl_parser/kdl_parser.hpp>
 
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <random>
 #include <regex>
-#include <unistd.h>
 
 #include "pbtune/io/config.hpp"
 #include "pbtune/model/plant.hpp"
@@ -53,7 +53,8 @@ TEST(UrdfChain, DynamicsAgreeWithOrocosKdlOnEveryShippedUrdf) {
     ASSERT_TRUE(tree.getChain(uc.root_link, uc.tip_link, kchain));
     const int n = uc.chain.dof();
     ASSERT_EQ(static_cast<int>(kchain.getNrOfJoints()), n);
-    KDL::ChainDynParam dyn(kchain, KDL::Vector(uc.chain.gravity[0], uc.chain.gravity[1], uc.chain.gravity[2]));
+    KDL::ChainDynParam dyn(
+        kchain, KDL::Vector(uc.chain.gravity[0], uc.chain.gravity[1], uc.chain.gravity[2]));
     for (int trial = 0; trial < 50; ++trial) {
       KDL::JntArray q(n), v(n), cor(n), grav(n);
       VecX qx(n), vx(n);
@@ -86,7 +87,8 @@ TEST(UrdfPlant, Quanser2DsfjAsUrdfEqualsTheFamily) {
   const UrdfPlant urdf = LoadUrdfPlant(test::SourcePath("configs/robots/quanser_2dsfj.yaml"));
   ASSERT_EQ(urdf.params.n(), 4);
   ASSERT_EQ(urdf.params.m(), 2);
-  EXPECT_EQ(urdf.coordinates, (std::vector<std::string>{"joint1", "joint2", "joint1_motor", "joint2_motor"}));
+  EXPECT_EQ(urdf.coordinates,
+            (std::vector<std::string>{"joint1", "joint2", "joint1_motor", "joint2_motor"}));
   std::mt19937 rng(22);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (int trial = 0; trial < 200; ++trial) {
@@ -115,14 +117,15 @@ TEST(UrdfPlant, OverlayOfTheTestChain) {
   // j2 and j4 flexible: q = (j2, j4 | j1, j2_motor, slide1, j4_motor, slide2, j6).
   const UrdfPlant p = LoadUrdfPlant(test::SourcePath("tests/data/robots/test_chain6.yaml"));
   EXPECT_EQ(p.coordinates, (std::vector<std::string>{"j2", "j4", "j1", "j2_motor", "slide1",
-                                                      "j4_motor", "slide2", "j6"}));
+                                                     "j4_motor", "slide2", "j6"}));
   EXPECT_EQ(p.params.l(), 2);
   EXPECT_NEAR(p.params.drives[0].motor_inertia, 50.0 * 50.0 * 0.0001, 1e-15);  // N^2 J_m
   EXPECT_NEAR(p.params.drives[1].motor_inertia, 100.0 * 100.0 * 0.0002, 1e-15);
   EXPECT_EQ(p.params.drives[1].stiffness, 4000.0);
-  EXPECT_NEAR(p.actuator_limit[1], 2.0 * 12.0, 1e-15);        // 2 A at 12 N m/A
-  EXPECT_EQ(p.actuator_limit[0], 0.0 + std::numeric_limits<double>::infinity());  // continuous: no effort
-  EXPECT_EQ(p.actuator_limit[2], 200.0);                       // URDF effort of slide1, N
+  EXPECT_NEAR(p.actuator_limit[1], 2.0 * 12.0, 1e-15);  // 2 A at 12 N m/A
+  EXPECT_EQ(p.actuator_limit[0],
+            0.0 + std::numeric_limits<double>::infinity());  // continuous: no effort
+  EXPECT_EQ(p.actuator_limit[2], 200.0);                     // URDF effort of slide1, N
   EXPECT_NEAR(p.encoder_resolution[3], 2 * M_PI / (2048 * 100.0), 1e-18);  // motor counts / N
   EXPECT_EQ(p.encoder_resolution[4], 1e-6);
   EXPECT_EQ(p.params.friction[3].breakaway, 1.5);
@@ -250,19 +253,18 @@ TEST_F(LoaderRules, FloatingBase) {
 }
 
 TEST_F(LoaderRules, PlanarJointAndUnknownType) {
-  ExpectNames(Error(Replace(kGoodUrdf, "type=\"continuous\"", "type=\"planar\"")), "robot.urdf:12:",
-              "joint 'b'", "planar");
+  ExpectNames(Error(Replace(kGoodUrdf, "type=\"continuous\"", "type=\"planar\"")),
+              "robot.urdf:12:", "joint 'b'", "planar");
   ExpectNames(Error(Replace(kGoodUrdf, "type=\"continuous\"", "type=\"spherical\"")),
               "robot.urdf:12:", "joint 'b'", "unknown type 'spherical'");
 }
 
 TEST_F(LoaderRules, MissingInertial) {
-  const std::string urdf = Replace(
-      kGoodUrdf,
-      R"(<link name="l2">
+  const std::string urdf = Replace(kGoodUrdf,
+                                   R"(<link name="l2">
     <inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial>
   </link>)",
-      "<link name=\"l2\"/>");
+                                   "<link name=\"l2\"/>");
   ExpectNames(Error(urdf), "robot.urdf:17:", "link 'l2'", "no <inertial>");
 }
 
@@ -285,7 +287,8 @@ TEST_F(LoaderRules, MimicJoint) {
 }
 
 TEST_F(LoaderRules, RevoluteWithoutLimitAndInvertedLimits) {
-  ExpectNames(Error(Replace(kGoodUrdf, "<limit lower=\"-1\" upper=\"1\" effort=\"5\" velocity=\"1\"/>", "")),
+  ExpectNames(Error(Replace(kGoodUrdf,
+                            "<limit lower=\"-1\" upper=\"1\" effort=\"5\" velocity=\"1\"/>", "")),
               "robot.urdf:4:", "joint 'a'", "needs <limit");
   ExpectNames(Error(Replace(kGoodUrdf, "lower=\"-1\" upper=\"1\"", "lower=\"1\" upper=\"-1\"")),
               "robot.urdf:4:", "joint 'a'", "lower 1 > upper -1");
@@ -326,24 +329,30 @@ TEST_F(LoaderRules, NonPositiveStiffnessAndMotorInertia) {
 TEST_F(LoaderRules, RigidOrFlexibleAndTheirKeys) {
   ExpectNames(Error(kGoodUrdf, Replace(kGoodOverlay, "a: {rigid: {}}", "a: {link: {viscous: 1}}")),
               "robot.yaml:4:", "joints.a", "exactly one of rigid");
-  ExpectNames(Error(kGoodUrdf, Replace(kGoodOverlay, "a: {rigid: {}}", "a: {rigid: {}, motor: {viscous: 1}}")),
+  ExpectNames(Error(kGoodUrdf,
+                    Replace(kGoodOverlay, "a: {rigid: {}}", "a: {rigid: {}, motor: {viscous: 1}}")),
               "robot.yaml:4:", "joints.a.motor", "a rigid joint has one coordinate");
-  ExpectNames(Error(kGoodUrdf, Replace(kGoodOverlay, "a: {rigid: {}}", "a: {rigid: {stiffness: 3}}")),
-              "robot.yaml:4:", "joints.a.rigid", "stiffness");
-  ExpectNames(Error(kGoodUrdf, Replace(kGoodOverlay, "gravity", "gravty")), "robot.yaml:", "gravty", "");
+  ExpectNames(
+      Error(kGoodUrdf, Replace(kGoodOverlay, "a: {rigid: {}}", "a: {rigid: {stiffness: 3}}")),
+      "robot.yaml:4:", "joints.a.rigid", "stiffness");
+  ExpectNames(Error(kGoodUrdf, Replace(kGoodOverlay, "gravity", "gravty")), "robot.yaml:", "gravty",
+              "");
 }
 
 TEST_F(LoaderRules, FrictionActuatorAndEncoder) {
-  const std::string base = Replace(kGoodOverlay, "a: {rigid: {}}", "a: {rigid: {}, link: LINK, actuator: ACT}");
+  const std::string base =
+      Replace(kGoodOverlay, "a: {rigid: {}}", "a: {rigid: {}, link: LINK, actuator: ACT}");
   auto with = [&](const std::string& link, const std::string& act) {
     return Error(kGoodUrdf, Replace(Replace(base, "LINK", link), "ACT", act));
   };
   ExpectNames(with("{friction: {coulomb: 0.5, breakaway: {positive: 0.2, negative: -0.1}}}", "{}"),
-              "robot.yaml:4:", "joints.a.link.friction.breakaway", "breakaway (negative motion) is -0.1");
-  ExpectNames(with("{friction: {coulomb: 0.5, stribeck_exponent: 0}}", "{}"), "robot.yaml:4:",
-              "joints.a.link.friction.stribeck_exponent", "must be > 0");
+              "robot.yaml:4:", "joints.a.link.friction.breakaway",
+              "breakaway (negative motion) is -0.1");
+  ExpectNames(with("{friction: {coulomb: 0.5, stribeck_exponent: 0}}", "{}"),
+              "robot.yaml:4:", "joints.a.link.friction.stribeck_exponent", "must be > 0");
   ExpectNames(with("{viscous: -1}", "{}"), "robot.yaml:4:", "joints.a.link.viscous", ">= 0");
-  ExpectNames(with("{}", "{limit: 2, unit: A}"), "robot.yaml:4:", "joints.a.actuator", "force_per_amp");
+  ExpectNames(with("{}", "{limit: 2, unit: A}"), "robot.yaml:4:", "joints.a.actuator",
+              "force_per_amp");
   ExpectNames(with("{}", "{limit: 2, unit: kN}"), "robot.yaml:4:", "joints.a.actuator.unit",
               "expected 'N m' or 'A'");
   ExpectNames(with("{}", "{limit: 0}"), "robot.yaml:4:", "joints.a.actuator.limit", "> 0");

@@ -4,9 +4,9 @@
 
 #include <gtest/gtest.h>
 
-#include <Eigen/Eigenvalues>
 #include <sys/wait.h>
 #include <tinyxml2.h>
+#include <Eigen/Eigenvalues>
 
 #include <filesystem>
 #include <fstream>
@@ -56,7 +56,8 @@ VerifyOptions Quick() {
 Check Find(const VerifyReport& r, const std::string& id, const std::string& joint,
            const std::string& quantity = "") {
   for (const Check& c : r.checks) {
-    if (c.id == id && (joint == "*" || c.joint == joint) && c.quantity.rfind(quantity, 0) == 0) return c;
+    if (c.id == id && (joint == "*" || c.joint == joint) && c.quantity.rfind(quantity, 0) == 0)
+      return c;
   }
   ADD_FAILURE() << "no check " << id << " " << joint << " " << quantity;
   return Check{};
@@ -79,8 +80,10 @@ TEST(Verify, PaperExperimentOneRedPassesEverything) {
 TEST(Verify, Corollary1AndC1AtTheirBoundary) {
   const Plant p = Rig();
   const double one_over_da = 1.0 / 0.14;
-  EXPECT_EQ(StatusOf(p, LagWithRc2(one_over_da * (1 + kEps)), "corollary1", "motor2"), CheckStatus::kPass);
-  EXPECT_EQ(StatusOf(p, LagWithRc2(one_over_da * (1 - kEps)), "corollary1", "motor2"), CheckStatus::kFail);
+  EXPECT_EQ(StatusOf(p, LagWithRc2(one_over_da * (1 + kEps)), "corollary1", "motor2"),
+            CheckStatus::kPass);
+  EXPECT_EQ(StatusOf(p, LagWithRc2(one_over_da * (1 - kEps)), "corollary1", "motor2"),
+            CheckStatus::kFail);
   EXPECT_EQ(StatusOf(p, LagWithRc2(one_over_da * (1 + kEps)), "C1", "all"), CheckStatus::kPass);
   EXPECT_EQ(StatusOf(p, LagWithRc2(one_over_da * (1 - kEps)), "C1", "all"), CheckStatus::kFail);
   // The message names the check, the joint, the quantity, value and bound.
@@ -98,7 +101,8 @@ TEST(Verify, Corollary1AndC1AtTheirBoundary) {
   const Check& edge = Find(Verify(unit, at_edge, {test::V1(1.0)}, Quick()), "corollary1", "axis");
   EXPECT_EQ(edge.margin, 0.0);
   EXPECT_EQ(edge.status, CheckStatus::kFail);
-  EXPECT_EQ(Find(Verify(unit, at_edge, {test::V1(1.0)}, Quick()), "C1", "all").status, CheckStatus::kFail);
+  EXPECT_EQ(Find(Verify(unit, at_edge, {test::V1(1.0)}, Quick()), "C1", "all").status,
+            CheckStatus::kFail);
 }
 
 TEST(Verify, C1ForANonDiagonalDamping) {
@@ -109,7 +113,8 @@ TEST(Verify, C1ForANonDiagonalDamping) {
   p.params.damping(2, 3) = p.params.damping(3, 2) = c;
   Eigen::Matrix2d Da;
   Da << 0.3, c, c, 0.14;
-  const double need = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(Da.inverse()).eigenvalues().maxCoeff();
+  const double need =
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(Da.inverse()).eigenvalues().maxCoeff();
   LagGains g = GainsFromShape({V2(0.4, 0.6), V2(0.4, 0.2), V2(1.7, 1.01)});
   for (double factor : {1 + 1e-4, 1 - 1e-4}) {
     g.R_c = V2(need * factor, need * factor);
@@ -135,7 +140,8 @@ TEST(Verify, LagAndPositivityAtTheirBoundary) {
   EXPECT_EQ(Find(r, "positive", "motor2", "K_I").status, CheckStatus::kFail);
   EXPECT_EQ(Find(r, "energy_decrease", "all").status, CheckStatus::kSkipped);
   // alpha = 1 exactly (K, T, alpha form): R_c is infinite; reported, not thrown.
-  const Controller inf = MakeLag(GainsFromShapeUnchecked({V2(0.4, 0.6), V2(0.4, 0.2), V2(1.0, 1.01)}));
+  const Controller inf =
+      MakeLag(GainsFromShapeUnchecked({V2(0.4, 0.6), V2(0.4, 0.2), V2(1.0, 1.01)}));
   const VerifyReport ri = Verify(p, inf, {V2(1.0, -1.0)}, Quick());
   EXPECT_EQ(Find(ri, "lag", "motor1").status, CheckStatus::kFail);
   EXPECT_EQ(Find(ri, "C1", "all").status, CheckStatus::kFail);
@@ -160,7 +166,8 @@ TEST(Verify, C2AtItsBoundary) {
   // K_P = 0 exactly: the Hessian's smallest eigenvalue is 0, which central differences give as a
   // few 1e-16; it must not pass as positive.
   g.K_P[0] = 0.0;
-  const Check& zero = Find(Verify(p, MakeLag(g), {V2(1.0, -1.0)}, Quick()), "C2", "*", "lambda_min");
+  const Check& zero =
+      Find(Verify(p, MakeLag(g), {V2(1.0, -1.0)}, Quick()), "C2", "*", "lambda_min");
   EXPECT_LT(std::abs(zero.value), 1e-12);
   EXPECT_EQ(zero.status, CheckStatus::kFail);
 }
@@ -218,7 +225,8 @@ TEST(Verify, JunitParsesBackWithOneTestcasePerCheck) {
   const std::string xml = VerifyJunit(r, "gains.yaml");
   tinyxml2::XMLDocument doc;
   ASSERT_EQ(doc.Parse(xml.c_str()), tinyxml2::XML_SUCCESS) << xml;
-  const tinyxml2::XMLElement* suite = doc.FirstChildElement("testsuites")->FirstChildElement("testsuite");
+  const tinyxml2::XMLElement* suite =
+      doc.FirstChildElement("testsuites")->FirstChildElement("testsuite");
   ASSERT_NE(suite, nullptr);
   EXPECT_EQ(suite->IntAttribute("tests"), static_cast<int>(r.checks.size()));
   EXPECT_EQ(suite->IntAttribute("failures"), r.failures());
@@ -230,11 +238,13 @@ TEST(Verify, JunitParsesBackWithOneTestcasePerCheck) {
     if (const tinyxml2::XMLElement* f = tc->FirstChildElement("failure")) {
       ++failures;
       failed.insert(tc->Attribute("name"));
-      EXPECT_NE(std::string(f->Attribute("message")).find("K_P alpha_1 + K_I alpha_2"), std::string::npos);
+      EXPECT_NE(std::string(f->Attribute("message")).find("K_P alpha_1 + K_I alpha_2"),
+                std::string::npos);
     }
   }
   EXPECT_EQ(cases, static_cast<int>(r.checks.size()));
-  EXPECT_EQ(failures, 1);  // alpha_1 = 0.28: joint 2's bound 0.344 N m holds; joint 1's 0.502 does not
+  EXPECT_EQ(failures,
+            1);  // alpha_1 = 0.28: joint 2's bound 0.344 N m holds; joint 1's 0.502 does not
   EXPECT_EQ(failed.count("input_bound motor1: K_P alpha_1 + K_I alpha_2"), 1u);
 }
 
@@ -247,7 +257,9 @@ Plant LoadedAxis(double load) {
 }
 
 // K = 2 N m/rad, T = 0.5 s, alpha = 1.5: K_P = 2, K_I = 2/3, R_c = 2 > 1/D_a.
-Controller AxisLag() { return MakeLag(GainsFromShape({test::V1(2.0), test::V1(0.5), test::V1(1.5)})); }
+Controller AxisLag() {
+  return MakeLag(GainsFromShape({test::V1(2.0), test::V1(0.5), test::V1(1.5)}));
+}
 
 TEST(Verify, C2AndC3FailOnALoadedAxisWithTheOffsetTheLagHolds) {
   const double load = 0.5;
@@ -290,13 +302,16 @@ TEST(Verify, C2AndC3FailOnALoadedAxisWithTheOffsetTheLagHolds) {
 TEST(Verify, ASaturatedLawThatCannotHoldTheLoadHasNoEquilibrium) {
   // K_P alpha_1 = 2 * 0.2 = 0.4 N m < load 0.5 N m: no state where the loop can rest.
   const LagGains g = GainsFromShape({test::V1(2.0), test::V1(0.5), test::V1(1.5)});
-  const Controller sat = MakeSaturatedLag(g, test::V1(0.2), test::V1(0.2), test::V1(1.0), test::V1(1.0));
+  const Controller sat =
+      MakeSaturatedLag(g, test::V1(0.2), test::V1(0.2), test::V1(1.0), test::V1(1.0));
   const VerifyReport r = Verify(LoadedAxis(0.5), sat, {test::V1(1.0)}, Quick());
-  EXPECT_NE(Find(r, "C2", "*", "|grad").note.find("may not be able to hold the constant force"), std::string::npos);
+  EXPECT_NE(Find(r, "C2", "*", "|grad").note.find("may not be able to hold the constant force"),
+            std::string::npos);
   EXPECT_EQ(Find(r, "C3", "*").status, CheckStatus::kFail);
   EXPECT_FALSE(std::isfinite(Find(r, "C3", "*").value));
   // With alpha_1 = 0.3 (0.6 N m > 0.5) it rests at tanh(b1 e) = load / (K_P a1): e = atanh(5/6).
-  const Controller hold = MakeSaturatedLag(g, test::V1(0.3), test::V1(0.2), test::V1(1.0), test::V1(1.0));
+  const Controller hold =
+      MakeSaturatedLag(g, test::V1(0.3), test::V1(0.2), test::V1(1.0), test::V1(1.0));
   const Check& c3 = Find(Verify(LoadedAxis(0.5), hold, {test::V1(1.0)}, Quick()), "C3", "*");
   EXPECT_NEAR(c3.value, std::atanh(0.5 / 0.6), 1e-9);
 }
@@ -321,11 +336,13 @@ TEST(Verify, AssignableChecksTheTargetAsGiven) {
   const Check& a = Find(r, "assignable", "*");
   EXPECT_EQ(a.status, CheckStatus::kFail);
   EXPECT_DOUBLE_EQ(a.value, 9.4 * 0.5);
-  EXPECT_NE(a.note.find("not at rest there: link1: spring force 4.7 N m at q*"), std::string::npos) << a.note;
+  EXPECT_NE(a.note.find("not at rest there: link1: spring force 4.7 N m at q*"), std::string::npos)
+      << a.note;
   EXPECT_EQ(a.note.find("link2:"), std::string::npos) << a.note;
   // The same q* with the link at its motor is on the set (5).
   q[0] = 1.0;
-  EXPECT_EQ(Find(Verify(p, c, {{V2(1.0, -1.0), q}}, {}, Quick()), "assignable", "*").status, CheckStatus::kPass);
+  EXPECT_EQ(Find(Verify(p, c, {{V2(1.0, -1.0), q}}, {}, Quick()), "assignable", "*").status,
+            CheckStatus::kPass);
   // A target given as q_a* gets q_u* from (5), which a link's constant force moves off the set.
   Plant off = p;
   off.params.friction[0].offset = 0.01;
@@ -345,7 +362,8 @@ TEST(Verify, EnergyDecreaseToleranceScalesWithTheSizeOfHdNotItsSign) {
   o.mode = SimMode::kContinuous;
   const SimResult sim = Simulate(LoadedAxis(2.0).Ideal(), AxisLag(), s, o);
   ASSERT_LT(sim.trajectory.Hd.front(), 0.0);
-  const Check& e = Find(Verify(LoadedAxis(2.0), AxisLag(), {test::V1(1.0)}, Quick()), "energy_decrease", "all");
+  const Check& e =
+      Find(Verify(LoadedAxis(2.0), AxisLag(), {test::V1(1.0)}, Quick()), "energy_decrease", "all");
   EXPECT_EQ(e.status, CheckStatus::kPass) << e.note;
   EXPECT_GT(e.bound, 1e-12);
 }
@@ -374,7 +392,8 @@ TEST(Verify, LagInputRegimeIsTheSublevelSetOfHdWhereUStaysInsideTheLimits) {
     EXPECT_LE(std::abs(sim.trajectory.U(k, 0)), 0.5);
     EXPECT_LE(std::abs(sim.trajectory.U(k, 1)), 0.35);
   }
-  // Set points: at each change by delta the bound grows to (sqrt(c) + sqrt(1/2 sum (K_P+K_I) delta^2))^2.
+  // Set points: at each change by delta the bound grows to (sqrt(c) + sqrt(1/2 sum (K_P+K_I)
+  // delta^2))^2.
   Scenario sp;
   sp.name = "sp";
   sp.type = ScenarioType::kSetPoints;
@@ -386,7 +405,8 @@ TEST(Verify, LagInputRegimeIsTheSublevelSetOfHdWhereUStaysInsideTheLimits) {
   // Unlimited actuators: nothing to check.
   Plant free = p;
   free.actuator.limit.setConstant(std::numeric_limits<double>::infinity());
-  EXPECT_EQ(Find(Verify(free, c, {V2(1.0, -1.0)}, Quick()), "input_regime", "*").status, CheckStatus::kSkipped);
+  EXPECT_EQ(Find(Verify(free, c, {V2(1.0, -1.0)}, Quick()), "input_regime", "*").status,
+            CheckStatus::kSkipped);
 }
 
 TEST(Verify, PidInputRegimeIsThePeakCommandedInput) {
@@ -406,7 +426,8 @@ TEST(Verify, PidInputRegimeIsThePeakCommandedInput) {
   // still seen: at 4 kHz every sample is recorded. u jumps by G_D w_c delta = 0.08 * 3000 * 0.01.
   Plant axis = MakeSingleAxis(JointKind::kRevolute, 0.02, 0.05);
   axis.actuator.limit = test::V1(2.0);
-  const Controller pd = MakePid(test::V1(2.0), test::V1(0.08), test::V1(0.0), test::V1(3000.0), axis.actuator.limit);
+  const Controller pd =
+      MakePid(test::V1(2.0), test::V1(0.08), test::V1(0.0), test::V1(3000.0), axis.actuator.limit);
   VerifyOptions fast = Quick();
   fast.sample_rate = 4000.0;
   Scenario kick;
@@ -415,19 +436,22 @@ TEST(Verify, PidInputRegimeIsThePeakCommandedInput) {
   kick.duration = 1.0;
   kick.set_points = {{0.0, test::V1(0.0)}, {0.50025, test::V1(0.01)}};
   kick.target = test::V1(0.01);
-  const Check& k = Find(Verify(axis, pd, {{test::V1(0.01), Vec()}}, {kick}, fast), "input_regime", "kick");
+  const Check& k =
+      Find(Verify(axis, pd, {{test::V1(0.01), Vec()}}, {kick}, fast), "input_regime", "kick");
   EXPECT_GT(k.value, 0.08 * 3000 * 0.01 / 2.0 * 0.9);
   EXPECT_EQ(k.status, CheckStatus::kFail);
 }
 
 TEST(Verify, PidEquilibriumGivesTheOffsetAPdHoldsAgainstALoad) {
   Plant axis = LoadedAxis(0.5);
-  const Controller pd = MakePid(test::V1(2.0), test::V1(0.1), test::V1(0.0), test::V1(300.0), axis.actuator.limit);
+  const Controller pd =
+      MakePid(test::V1(2.0), test::V1(0.1), test::V1(0.0), test::V1(300.0), axis.actuator.limit);
   const Check& e = Find(Verify(axis, pd, {test::V1(0.1)}, Quick()), "equilibrium", "*");
   EXPECT_EQ(e.status, CheckStatus::kFail);
   EXPECT_NEAR(e.value, 0.5 / 2.0, 1e-12);  // load / G_P
   // With integral action the offset is gone.
-  const Controller pid = MakePid(test::V1(2.0), test::V1(0.1), test::V1(0.5), test::V1(300.0), axis.actuator.limit);
+  const Controller pid =
+      MakePid(test::V1(2.0), test::V1(0.1), test::V1(0.5), test::V1(300.0), axis.actuator.limit);
   const Check& i = Find(Verify(axis, pid, {test::V1(0.1)}, Quick()), "equilibrium", "*");
   EXPECT_EQ(i.status, CheckStatus::kPass);
   EXPECT_EQ(i.value, 0.0);
@@ -456,10 +480,12 @@ TEST(Verify, LagInputRegimeSkipsWhatItsArgumentDoesNotCover) {
   force.force_coordinate = 0;
   force.force = 0.1;
   force.force_time = 1.0;
-  EXPECT_EQ(Find(Verify(p, c, {{V2(0.1, -0.1), Vec()}}, {force}, Quick()), "input_regime", "push").status,
-            CheckStatus::kSkipped);
+  EXPECT_EQ(
+      Find(Verify(p, c, {{V2(0.1, -0.1), Vec()}}, {force}, Quick()), "input_regime", "push").status,
+      CheckStatus::kSkipped);
   // Constant forces break V(q) >= V(q*), on which the bound rests.
-  const Check& loaded = Find(Verify(LoadedAxis(0.5), AxisLag(), {test::V1(0.1)}, Quick()), "input_regime", "*");
+  const Check& loaded =
+      Find(Verify(LoadedAxis(0.5), AxisLag(), {test::V1(0.1)}, Quick()), "input_regime", "*");
   EXPECT_EQ(loaded.status, CheckStatus::kSkipped);
   EXPECT_NE(loaded.note.find("constant forces"), std::string::npos);
 }
@@ -489,13 +515,15 @@ TEST(Verify, LoopStabilityAgreesWithTheClosedFormOfALagOnAnAxis) {
   const double a3 = alpha * T * J;
   companion.row(0) << -(J + alpha * T * d) / a3, -(d + K * T) / a3, -K / a3;
   companion(1, 0) = companion(2, 1) = 1.0;
-  const double expected = Eigen::EigenSolver<Eigen::Matrix3d>(companion).eigenvalues().real().maxCoeff();
+  const double expected =
+      Eigen::EigenSolver<Eigen::Matrix3d>(companion).eigenvalues().real().maxCoeff();
   VerifyOptions cont = Quick();
   cont.mode = SimMode::kContinuous;
   const Check& c = Find(Verify(p, AxisLag(), {test::V1(1.0)}, cont), "loop_stability", "*");
   EXPECT_NEAR(c.value, -expected, 1e-6 * std::abs(expected));  // value -max Re(lambda)
   EXPECT_NEAR(c.margin, -expected - 1e-10, 1e-6 * std::abs(expected));
-  // Sampled at 1 kHz the slowest mode is the same to first order in the period: rho ~ exp(lambda T).
+  // Sampled at 1 kHz the slowest mode is the same to first order in the period: rho ~ exp(lambda
+  // T).
   const Check& s = Find(Verify(p, AxisLag(), {test::V1(1.0)}, Quick()), "loop_stability", "*");
   EXPECT_NEAR(std::log(1.0 - s.value) * 1000.0, expected, 1e-2 * std::abs(expected));
 }
@@ -512,8 +540,9 @@ TEST(Verify, LoopStabilityMeetsTheCriticalGainOfASampledProportionalLoop) {
   const double k_crit = std::min(2 * d * (1 + beta) / (b1 - b0), d * (1 - beta) / b0);
   Plant p = MakeSingleAxis(JointKind::kRevolute, J, d);
   for (double f : {0.999, 1.001}) {
-    const Controller pid = MakePid(test::V1(f * k_crit), test::V1(0.0), test::V1(0.0), test::V1(100.0),
-                                   test::V1(std::numeric_limits<double>::infinity()));
+    const Controller pid =
+        MakePid(test::V1(f * k_crit), test::V1(0.0), test::V1(0.0), test::V1(100.0),
+                test::V1(std::numeric_limits<double>::infinity()));
     const Check& s = Find(Verify(p, pid, {test::V1(1.0)}, Quick()), "loop_stability", "*");
     EXPECT_EQ(s.status, f < 1 ? CheckStatus::kPass : CheckStatus::kFail) << s.note;
     EXPECT_LT(std::abs(s.value), 1e-3);  // near the boundary either way
@@ -541,7 +570,8 @@ TEST(Verify, LoopStabilityFailsASampledPidThatDiverges) {
   EXPECT_NE(s.note.find("grows at"), std::string::npos) << s.note;
   VerifyOptions cont = Quick();
   cont.mode = SimMode::kContinuous;
-  EXPECT_EQ(Find(Verify(p, pid, {V2(1.0, -1.0)}, cont), "loop_stability", "*").status, CheckStatus::kPass);
+  EXPECT_EQ(Find(Verify(p, pid, {V2(1.0, -1.0)}, cont), "loop_stability", "*").status,
+            CheckStatus::kPass);
   // The simulator agrees: the sampled loop diverges.
   Scenario sc;
   sc.target = V2(1.0, -1.0);
@@ -559,17 +589,25 @@ TEST(Verify, LoopStabilityFailsASampledPidThatDiverges) {
 TEST(Verify, FailuresReadAsTrueStatements) {
   const VerifyReport r = Verify(Rig(), LagWithRc2(7.0), {V2(1.0, -1.0)}, Quick());
   const std::string table = VerifyTable(r, {});
-  EXPECT_NE(table.find("R_c = 7 rad/(N m s) is not > 1/D_a = 7.14286 rad/(N m s), margin -0.142857"),
-            std::string::npos) << table;
-  EXPECT_NE(table.find("lambda_min([[D, G], [G^T, R_c]]) = -0.00280002 is not > 0, margin -0.00280002"),
-            std::string::npos) << table;
+  EXPECT_NE(
+      table.find("R_c = 7 rad/(N m s) is not > 1/D_a = 7.14286 rad/(N m s), margin -0.142857"),
+      std::string::npos)
+      << table;
+  EXPECT_NE(
+      table.find("lambda_min([[D, G], [G^T, R_c]]) = -0.00280002 is not > 0, margin -0.00280002"),
+      std::string::npos)
+      << table;
   // A passing line states the relation plainly.
   EXPECT_NE(table.find("R_c = 8.92857 rad/(N m s) > 1/D_a = 3.33333 rad/(N m s), margin 5.59524"),
-            std::string::npos) << table;
+            std::string::npos)
+      << table;
   // A value within 1e-8 of its bound is printed with the digits that tell them apart.
-  const VerifyReport close = Verify(Rig(), LagWithRc2((1.0 / 0.14) * (1 + 1e-8)), {V2(1.0, -1.0)}, Quick());
+  const VerifyReport close =
+      Verify(Rig(), LagWithRc2((1.0 / 0.14) * (1 + 1e-8)), {V2(1.0, -1.0)}, Quick());
   const std::string t2 = VerifyTable(close, {});
-  EXPECT_NE(t2.find("R_c = 7.1428572 rad/(N m s) > 1/D_a = 7.1428571 rad/(N m s)"), std::string::npos) << t2;
+  EXPECT_NE(t2.find("R_c = 7.1428572 rad/(N m s) > 1/D_a = 7.1428571 rad/(N m s)"),
+            std::string::npos)
+      << t2;
 }
 
 TEST(Verify, UnknownExpectedFailureIsAnInputErrorNamingIt) {
@@ -577,9 +615,11 @@ TEST(Verify, UnknownExpectedFailureIsAnInputErrorNamingIt) {
   const std::string dir = folder.path().string();
   std::ofstream(dir + "/bad_expect.yaml")
       << "plant: " << test::SourcePath("configs/plants/quanser_2dsfj.yaml")
-      << "\nexpected_failures:\n  corolary1: typo\ncontroller: {type: lag, K: [0.4, 0.6], T: [0.4, 0.2], "
+      << "\nexpected_failures:\n  corolary1: typo\ncontroller: {type: lag, K: [0.4, 0.6], T: [0.4, "
+         "0.2], "
          "alpha: [1.7, 1.01]}\n";
-  const std::string msg = test::ErrorOf([&] { LoadGainFile(dir + "/bad_expect.yaml", Rig(), GainRules::kReport); });
+  const std::string msg =
+      test::ErrorOf([&] { LoadGainFile(dir + "/bad_expect.yaml", Rig(), GainRules::kReport); });
   EXPECT_NE(msg.find("bad_expect.yaml:3:"), std::string::npos) << msg;
   EXPECT_NE(msg.find("expected_failures.corolary1"), std::string::npos) << msg;
   EXPECT_NE(msg.find("'corolary1' is not a check of pbtune verify"), std::string::npos) << msg;
@@ -595,7 +635,8 @@ TEST(ShippedFiles, VerifyOutcomeMatchesWhatEachFileStates) {
   for (const char* folder : {"configs/paper", "configs/gains", "configs/identify"}) {
     for (const auto& entry : fs::directory_iterator(test::SourcePath(folder))) {
       // configs/identify holds simulate configs (excitation runs) and identify configs.
-      if (std::string(folder) == "configs/identify" && !IsSimulateConfig(entry.path().string())) continue;
+      if (std::string(folder) == "configs/identify" && !IsSimulateConfig(entry.path().string()))
+        continue;
       SCOPED_TRACE(entry.path().string());
       ++files;
       const std::string cmd = std::string(PBTUNE_CLI) + " verify " + entry.path().string() +
@@ -620,9 +661,10 @@ TEST(ShippedFiles, VerifyOutcomeMatchesWhatEachFileStates) {
 TEST(ShippedFiles, ASimulateConfigCanNameAGainFile) {
   const test::TempFolder folder;
   const std::string dir = folder.path().string();
-  std::ofstream(dir + "/sim.yaml") << "plant: " << test::SourcePath("configs/plants/quanser_2dsfj.yaml")
-                                   << "\ncontroller: " << test::SourcePath("configs/gains/paper_exp1_red.yaml")
-                                   << "\nscenarios:\n  step: {type: step, target: [1.0, -1.0]}\n";
+  std::ofstream(dir + "/sim.yaml")
+      << "plant: " << test::SourcePath("configs/plants/quanser_2dsfj.yaml")
+      << "\ncontroller: " << test::SourcePath("configs/gains/paper_exp1_red.yaml")
+      << "\nscenarios:\n  step: {type: step, target: [1.0, -1.0]}\n";
   const SimulateConfig cfg = LoadSimulateConfig(dir + "/sim.yaml");
   EXPECT_EQ(cfg.controller.type, ControllerType::kLag);
   EXPECT_DOUBLE_EQ(cfg.controller.lag.K_P[1], 0.6);

@@ -66,7 +66,7 @@ void Corners(const Controller& c, int i, double& lo, double& hi) {
     return;
   }
   const LagGains g = c.type == ControllerType::kSaturatedLag ? c.Linearised() : c.lag;
-  const double pole = g.R_c[i] * g.K_I[i];                             // 1/(alpha T)
+  const double pole = g.R_c[i] * g.K_I[i];  // 1/(alpha T)
   const double zero = g.K_P[i] * g.R_c[i] * g.K_I[i] / std::abs(g.K_P[i] - g.K_I[i]);  // 1/T
   lo = std::min(pole, zero), hi = std::max(pole, zero);
   if (c.type == ControllerType::kSaturatedLag) {
@@ -86,7 +86,8 @@ Mode ModeOf(std::complex<double> s) {
 
 void SortModes(std::vector<Mode>& modes) {
   std::sort(modes.begin(), modes.end(), [](const Mode& a, const Mode& b) {
-    if (a.natural_frequency != b.natural_frequency) return a.natural_frequency < b.natural_frequency;
+    if (a.natural_frequency != b.natural_frequency)
+      return a.natural_frequency < b.natural_frequency;
     return a.s.imag() < b.s.imag();
   });
 }
@@ -147,9 +148,10 @@ void AnalyzeOptions::Validate() const {
                                "; the Bode grid needs 2 to 10000 points per decade");
   }
   if (!(decades > 0.0) || !(decades <= 6.0)) {
-    throw InvalidParameter("decades", -1,
-                           "decades is " + Num(decades) +
-                               "; the Bode grid extends 0 < decades <= 6 beyond the corner frequencies");
+    throw InvalidParameter(
+        "decades", -1,
+        "decades is " + Num(decades) +
+            "; the Bode grid extends 0 < decades <= 6 beyond the corner frequencies");
   }
   if (!(sample_rate > 0.0) || !std::isfinite(sample_rate)) {
     throw InvalidParameter("sample_rate", -1,
@@ -164,8 +166,9 @@ std::vector<double> LogGrid(double lo, double hi, int points_per_decade) {
                                " rad/s; it needs 0 < omega_lo < omega_hi < inf");
   }
   if (points_per_decade < 2) {
-    throw InvalidParameter("points_per_decade", -1,
-                           "points_per_decade is " + std::to_string(points_per_decade) + "; it must be >= 2");
+    throw InvalidParameter(
+        "points_per_decade", -1,
+        "points_per_decade is " + std::to_string(points_per_decade) + "; it must be >= 2");
   }
   const double span = std::log10(hi / lo);
   const int n = std::max(2, static_cast<int>(std::ceil(span * points_per_decade)) + 1);
@@ -251,8 +254,8 @@ LoopMargins MarginsOf(const std::function<std::complex<double>(double)>& loop,
     if (na != nb) {
       // The multiple crossed: -pi + 2 pi max(na, nb) lies between the two phases.
       const double target = -kPi + 2.0 * kPi * std::max(na, nb);
-      const double wp = Bisect(
-          [&](double w) { return ContinuePhase(phase[k], La, loop(w)) - target; }, a, b);
+      const double wp =
+          Bisect([&](double w) { return ContinuePhase(phase[k], La, loop(w)) - target; }, a, b);
       const double gm = 1.0 / std::abs(loop(wp));
       out.phase_crossovers.push_back(wp);
       if (std::abs(std::log(gm)) < std::abs(std::log(best_gm))) {
@@ -276,8 +279,8 @@ Analysis Analyze(const Plant& plant, const Controller& c, const Vec& qa_star,
   }
   if (c.m() != m) {
     throw InvalidParameter("controller", -1,
-                           "the controller has " + std::to_string(c.m()) + " joints; " + plant.name +
-                               " has " + std::to_string(m) + " actuated joints");
+                           "the controller has " + std::to_string(c.m()) + " joints; " +
+                               plant.name + " has " + std::to_string(m) + " actuated joints");
   }
   Analysis out;
   out.q_star = plant.Equilibrium(qa_star);
@@ -291,17 +294,21 @@ Analysis Analyze(const Plant& plant, const Controller& c, const Vec& qa_star,
     const std::vector<double> grid = LogGrid(lo / widen, hi * widen, options.points_per_decade);
     if (c.type == ControllerType::kPid) {
       const double GP = c.G_P[i], GD = c.G_D[i], GI = c.G_I[i], wc = c.derivative_cutoff[i];
-      out.bode.push_back(BodeOf(joint, "PID", [&](double w) {
-        const std::complex<double> s(0.0, w);
-        return GP + GI / s + GD * wc * s / (s + wc);
-      }, grid));
+      out.bode.push_back(BodeOf(
+          joint, "PID",
+          [&](double w) {
+            const std::complex<double> s(0.0, w);
+            return GP + GI / s + GD * wc * s / (s + wc);
+          },
+          grid));
       continue;
     }
     if (c.type == ControllerType::kSaturatedLag) {
       const LagShape nominal = ShapeFromGainsUnchecked(c.lag);
-      CompensatorBode b = BodeOf(joint, "saturated lag: nominal (24)", [&](double w) {
-        return LagResponse(nominal.K[i], nominal.T[i], nominal.alpha[i], w);
-      }, grid);
+      CompensatorBode b = BodeOf(
+          joint, "saturated lag: nominal (24)",
+          [&](double w) { return LagResponse(nominal.K[i], nominal.T[i], nominal.alpha[i], w); },
+          grid);
       b.has_features = true;
       b.features = LagFeaturesOf(nominal.K[i], nominal.T[i], nominal.alpha[i]);
       out.bode.push_back(b);
@@ -310,7 +317,8 @@ Analysis Analyze(const Plant& plant, const Controller& c, const Vec& qa_star,
     const LagShape shape = ShapeFromGainsUnchecked(g);
     const bool lag_shape = shape.K[i] > 0 && shape.T[i] > 0 && shape.alpha[i] > 0;
     CompensatorBode b = BodeOf(
-        joint, c.type == ControllerType::kSaturatedLag ? "saturated lag: linearisation (34)" : "lag (24)",
+        joint,
+        c.type == ControllerType::kSaturatedLag ? "saturated lag: linearisation (34)" : "lag (24)",
         [&](double w) {
           return lag_shape ? LagResponse(shape.K[i], shape.T[i], shape.alpha[i], w)
                            : LagFromGains(g.K_P[i], g.K_I[i], g.R_c[i], w);
@@ -328,7 +336,8 @@ Analysis Analyze(const Plant& plant, const Controller& c, const Vec& qa_star,
   const StateSpace pd = DiscretiseZoh(p, h);
   const StateSpace kd = LineariseController(c, true, h);
   const Eigen::MatrixXd Ld = ClosedLoopMatrix(pd, kd);
-  if (!L.allFinite() || !Ld.allFinite()) throw NumericalError("analyze: the linearisation at the target is not finite");
+  if (!L.allFinite() || !Ld.allFinite())
+    throw NumericalError("analyze: the linearisation at the target is not finite");
   const Eigen::VectorXcd ev = Eigen::EigenSolver<Eigen::MatrixXd>(L, false).eigenvalues();
   for (Eigen::Index r = 0; r < ev.size(); ++r) out.continuous.push_back(ModeOf(ev[r]));
   const Eigen::VectorXcd evd = Eigen::EigenSolver<Eigen::MatrixXd>(Ld, false).eigenvalues();
@@ -342,7 +351,8 @@ Analysis Analyze(const Plant& plant, const Controller& c, const Vec& qa_star,
   // Broken loops, on a grid two decades beyond the slowest and fastest mode and corner.
   double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
   for (const Mode& md : out.continuous) {
-    if (md.natural_frequency > 1e-9) lo = std::min(lo, md.natural_frequency), hi = std::max(hi, md.natural_frequency);
+    if (md.natural_frequency > 1e-9)
+      lo = std::min(lo, md.natural_frequency), hi = std::max(hi, md.natural_frequency);
   }
   for (int i = 0; i < m; ++i) {
     double a = 0.0, b = 0.0;

@@ -7,10 +7,9 @@
 #include "cli_util.hpp"
 #include "commands.hpp"
 #include "pbtune/analyze/analyze.hpp"
-#include "pbtune/io/config.hpp"
 #include "pbtune/error.hpp"
-#include "pbtune/io/files.hpp"
 #include "pbtune/io/analyze_output.hpp"
+#include "pbtune/io/config.hpp"
 #include "pbtune/io/files.hpp"
 #include "pbtune/plot/figures.hpp"
 
@@ -40,7 +39,8 @@ Design LoadDesign(const std::string& file, const AnalyzeArgs& args) {
   Design d;
   d.file = file;
   if (IsSimulateConfig(file)) {
-    throw InputError(file + ": is a simulate config; analyze takes gain files (configs/gains/*.yaml)");
+    throw InputError(file +
+                     ": is a simulate config; analyze takes gain files (configs/gains/*.yaml)");
   }
   if (!args.plant.empty()) {
     d.plant_path = args.plant;
@@ -56,7 +56,9 @@ Design LoadDesign(const std::string& file, const AnalyzeArgs& args) {
   } else if (g.target.size()) {
     d.target = g.target;
   }
-  d.sample_rate = args.sample_rate > 0.0 ? args.sample_rate : g.sample_rate > 0.0 ? g.sample_rate : 1000.0;
+  d.sample_rate = args.sample_rate > 0.0 ? args.sample_rate
+                  : g.sample_rate > 0.0  ? g.sample_rate
+                                         : 1000.0;
   return d;
 }
 
@@ -72,7 +74,8 @@ bool Finite(const Analysis& a) {
   }
   for (const auto* modes : {&a.continuous, &a.sampled}) {
     for (const Mode& m : *modes) {
-      if (!std::isfinite(m.s.real()) || !std::isfinite(m.s.imag()) || !std::isfinite(m.damping)) return false;
+      if (!std::isfinite(m.s.real()) || !std::isfinite(m.s.imag()) || !std::isfinite(m.damping))
+        return false;
     }
   }
   for (const LoopMargins& l : a.loops) {
@@ -96,8 +99,9 @@ int RunAnalyze(const AnalyzeArgs& args) {
   for (const std::string& f : args.files) designs.push_back(LoadDesign(f, args));
   for (const Design& d : designs) {
     if (d.plant.m() != designs[0].plant.m()) {
-      throw InputError(d.file + ": its plant has " + std::to_string(d.plant.m()) + " actuated joints, " +
-                       designs[0].file + "'s has " + std::to_string(designs[0].plant.m()) +
+      throw InputError(d.file + ": its plant has " + std::to_string(d.plant.m()) +
+                       " actuated joints, " + designs[0].file + "'s has " +
+                       std::to_string(designs[0].plant.m()) +
                        "; designs analysed together share the joints");
     }
   }
@@ -142,17 +146,20 @@ int RunAnalyze(const AnalyzeArgs& args) {
 void AddAnalyzeCommand(CLI::App& app, Action& action) {
   auto args = std::make_shared<AnalyzeArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "analyze", "Frequency analysis of gain files: compensator Bode (24), closed-loop modes, loop margins");
+      "analyze",
+      "Frequency analysis of gain files: compensator Bode (24), closed-loop modes, loop margins");
   cmd->add_option("GAINS", args->files, "gain file(s) (YAML)")->required();
   cmd->add_option("--plant", args->plant, "plant file (required for a gain file that names none)")
       ->check(NonEmptyPath());
   cmd->add_option("--json", args->json, "write the analysis (with the Bode and loop grids) as JSON")
       ->check(NonEmptyPath());
   cmd->add_option("--plot", args->plot,
-                  "draw the compensators' Bode (Fig. 1 style) and the broken loops with their margins (.png or .svg)")
+                  "draw the compensators' Bode (Fig. 1 style) and the broken loops with their "
+                  "margins (.png or .svg)")
       ->check(NonEmptyPath());
-  cmd->add_option("--sample-rate", args->sample_rate,
-                  "Hz, controller rate of the sampled modes (default: the file's sample_rate, else 1000)")
+  cmd->add_option(
+         "--sample-rate", args->sample_rate,
+         "Hz, controller rate of the sampled modes (default: the file's sample_rate, else 1000)")
       ->check(FiniteNumber() & CLI::PositiveNumber);
   cmd->add_option("--points-per-decade", args->options.points_per_decade,
                   "Bode grid points per decade (2 to 10000; default 50)");

@@ -12,7 +12,9 @@ namespace pbtune::cli {
 // A path option given as "" is an error, not "option absent".
 inline CLI::Validator NonEmptyPath() {
   return CLI::Validator(
-      [](std::string& s) { return s.empty() ? std::string("empty path; expected the path of a file") : std::string(); },
+      [](std::string& s) {
+        return s.empty() ? std::string("empty path; expected the path of a file") : std::string();
+      },
       "PATH", "NonEmptyPath");
 }
 
@@ -28,15 +30,17 @@ inline CLI::Validator FiniteNumber() {
         } catch (const std::exception&) {
           return std::string("expected a number, got '" + s + "'");
         }
-        return std::isfinite(x) ? std::string() : std::string("expected a finite number, got '" + s + "'");
+        return std::isfinite(x) ? std::string()
+                                : std::string("expected a finite number, got '" + s + "'");
       },
       "FINITE", "FiniteNumber");
 }
 
 // --max-samples / --max-steps: the bounds on one simulation's work (simulator.hpp WorkLimits).
 inline void AddWorkLimitOptions(CLI::App* cmd, WorkLimits& limits) {
-  cmd->add_option("--max-samples", limits.max_samples,
-                  "most recorded samples per simulation (default 1e6); more is an error before the run")
+  cmd->add_option(
+         "--max-samples", limits.max_samples,
+         "most recorded samples per simulation (default 1e6); more is an error before the run")
       ->check(FiniteNumber() & CLI::PositiveNumber);
   cmd->add_option("--max-steps", limits.max_steps,
                   "most RK4 steps per simulation (default 1e8); more is an error before the run")

@@ -1,12 +1,13 @@
-// pbtune export FILE --format c|ros2-control|matlab [--format ...] -o OUT [--plant PLANT] [--name NAME]
+// pbtune export FILE --format c|ros2-control|matlab [--format ...] -o OUT [--plant PLANT] [--name
+// NAME]
 #include <filesystem>
 #include <iostream>
 #include <set>
 
 #include "commands.hpp"
-#include "pbtune/io/config.hpp"
 #include "pbtune/error.hpp"
 #include "pbtune/export/export.hpp"
+#include "pbtune/io/config.hpp"
 #include "pbtune/io/files.hpp"
 
 namespace pbtune::cli {
@@ -107,7 +108,8 @@ int RunExport(const ExportArgs& args) {
   // Before anything is written: no output replaces a file read above or another output.
   std::vector<OutputPath> outputs;
   for (const ExportFile& f : files) {
-    outputs.push_back({"-o (--format " + f.format + (f.part.empty() ? "" : " " + f.part) + ")", f.path});
+    outputs.push_back(
+        {"-o (--format " + f.format + (f.part.empty() ? "" : " " + f.part) + ")", f.path});
   }
   CheckOutputPaths(outputs);
   const std::string name =
@@ -138,8 +140,9 @@ int RunExport(const ExportArgs& args) {
 void AddExportCommand(CLI::App& app, Action& action) {
   auto args = std::make_shared<ExportArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "export", "Write the discrete-time law the sampled simulator runs as C99, ros2_control "
-                "parameters or a MATLAB script");
+      "export",
+      "Write the discrete-time law the sampled simulator runs as C99, ros2_control "
+      "parameters or a MATLAB script");
   cmd->add_option("FILE", args->file, "gain file (with sample_rate) or sampled simulate config")
       ->required();
   cmd->add_option("-f,--format", args->formats, "c, ros2-control or matlab (repeatable)")

@@ -5,15 +5,15 @@
 
 #include "cli_util.hpp"
 #include "commands.hpp"
-#include "progress_line.hpp"
-#include "pbtune/io/files.hpp"
-#include "pbtune/io/config.hpp"
 #include "pbtune/error.hpp"
 #include "pbtune/identify/identify.hpp"
+#include "pbtune/io/config.hpp"
+#include "pbtune/io/files.hpp"
+#include "pbtune/io/identify_config.hpp"
 #include "pbtune/io/identify_output.hpp"
 #include "pbtune/io/log_reader.hpp"
-#include "pbtune/io/identify_config.hpp"
 #include "pbtune/plot/figures.hpp"
+#include "progress_line.hpp"
 
 namespace pbtune::cli {
 namespace {
@@ -53,15 +53,17 @@ int RunIdentify(const IdentifyArgs& args) {
   std::size_t samples = 0;
   for (const LogData& l : estimation) samples += l.size();
   std::cout << "identify " << args.config << ": " << ToString(cfg.method) << ", " << cfg.free.size()
-            << " free parameter(s), " << estimation.size() << " estimation log(s) (" << samples << " samples), "
-            << validation.size() << " validation log(s)" << std::endl;
+            << " free parameter(s), " << estimation.size() << " estimation log(s) (" << samples
+            << " samples), " << validation.size() << " validation log(s)" << std::endl;
   const auto start = std::chrono::steady_clock::now();
   if (!args.validate.empty()) {
-    if (!args.output.empty()) throw InputError("--validate " + args.validate + ": -o is not allowed (nothing is fitted)");
+    if (!args.output.empty())
+      throw InputError("--validate " + args.validate + ": -o is not allowed (nothing is fitted)");
     const Plant plant = LoadPlantFile(args.validate);
-    if (plant.params.family != cfg.plant.params.family || plant.coordinates != cfg.plant.coordinates) {
-      throw InputError(args.validate + ": coordinates: expected the family and coordinates of " + cfg.plant_path +
-                       " (the config's plant)");
+    if (plant.params.family != cfg.plant.params.family ||
+        plant.coordinates != cfg.plant.coordinates) {
+      throw InputError(args.validate + ": coordinates: expected the family and coordinates of " +
+                       cfg.plant_path + " (the config's plant)");
     }
     const IdentifyResult r = Validate(cfg, plant, estimation, validation);
     std::cout << "validate " << args.validate << " (no fit)\n" << IdentifyReport(cfg, r);
@@ -81,12 +83,13 @@ int RunIdentify(const IdentifyArgs& args) {
     r = Identify(cfg, estimation, validation, [&line](const IdentifyIteration& it) {
       const double elapsed = line.Elapsed();
       if (!line.Due(elapsed)) return;
-      line.Show("identify: " + it.stage + ": iteration " + std::to_string(it.iteration) + ", cost " +
-                    Fmt(it.cost) + ", " + Fmt(elapsed, 3) + " s elapsed",
+      line.Show("identify: " + it.stage + ": iteration " + std::to_string(it.iteration) +
+                    ", cost " + Fmt(it.cost) + ", " + Fmt(elapsed, 3) + " s elapsed",
                 elapsed);
     });
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << IdentifyReport(cfg, r) << "solved in " << seconds << " s: " << r.termination << "\n";
   for (const std::string& w : r.warnings) std::cerr << "pbtune: warning: identify: " << w << "\n";
   if (!args.report_json.empty()) {
@@ -105,25 +108,31 @@ int RunIdentify(const IdentifyArgs& args) {
 
 void AddIdentifyCommand(CLI::App& app, Action& action) {
   auto args = std::make_shared<IdentifyArgs>();
-  CLI::App* cmd = app.add_subcommand("identify", "Fit friction and plant parameters to logged data (Ceres)");
+  CLI::App* cmd =
+      app.add_subcommand("identify", "Fit friction and plant parameters to logged data (Ceres)");
   cmd->add_option("CONFIG", args->config, "identify config (YAML)")->required();
-  cmd->add_option("-o,--output", args->output, "plant file to write, with the estimates and their standard deviations")
+  cmd->add_option("-o,--output", args->output,
+                  "plant file to write, with the estimates and their standard deviations")
       ->check(NonEmptyPath());
-  cmd->add_option("--report-json", args->report_json, "write the report as JSON")->check(NonEmptyPath());
+  cmd->add_option("--report-json", args->report_json, "write the report as JSON")
+      ->check(NonEmptyPath());
   cmd->add_option("--max-steps", args->max_steps,
                   "most output-error RK4 steps per residual evaluation (default 2e8)")
       ->check(FiniteNumber() & CLI::PositiveNumber);
   cmd->add_option("--method", args->method, "override the config's method")
       ->check(CLI::IsMember({"inverse_dynamics", "output_error"}));
   cmd->add_option("--validate", args->validate,
-                  "no fit: the figures of this plant file on the config's logs (input error for inverse dynamics, "
+                  "no fit: the figures of this plant file on the config's logs (input error for "
+                  "inverse dynamics, "
                   "simulated position error for output error)");
-  cmd->add_option("--plot", args->plot,
-                  "draw the identified friction force against velocity with its +-2 sd band (.png or .svg)")
+  cmd->add_option(
+         "--plot", args->plot,
+         "draw the identified friction force against velocity with its +-2 sd band (.png or .svg)")
       ->check(NonEmptyPath());
-  cmd->add_flag("--require-convergence", args->require_convergence,
-                "a solve that stops without converging (max_iterations) is a numerical failure (exit 3), "
-                "not a warning");
+  cmd->add_flag(
+      "--require-convergence", args->require_convergence,
+      "a solve that stops without converging (max_iterations) is a numerical failure (exit 3), "
+      "not a warning");
   cmd->add_flag("--quiet", args->quiet, "no progress line (a fit over 1 s shows one on stderr)");
   cmd->callback([args, &action] { action = [args] { return RunIdentify(*args); }; });
 }

@@ -6,11 +6,11 @@
 
 #include "cli_util.hpp"
 #include "commands.hpp"
-#include "progress_line.hpp"
-#include "pbtune/io/files.hpp"
 #include "pbtune/io/config.hpp"
+#include "pbtune/io/files.hpp"
 #include "pbtune/io/simulate_output.hpp"
 #include "pbtune/plot/figures.hpp"
+#include "progress_line.hpp"
 
 namespace pbtune::cli {
 namespace {
@@ -45,10 +45,13 @@ int RunSimulate(const SimulateArgs& args) {
   const SimulateConfig cfg = LoadSimulateConfig(args.config);
   // Further designs (--gains): their controllers on the config's plant, scenarios and options.
   std::vector<std::pair<std::string, Controller>> designs = {
-      {std::filesystem::path(cfg.controller_path.empty() ? cfg.path : cfg.controller_path).stem().string(),
+      {std::filesystem::path(cfg.controller_path.empty() ? cfg.path : cfg.controller_path)
+           .stem()
+           .string(),
        cfg.controller}};
   for (const std::string& g : args.gains) {
-    designs.emplace_back(std::filesystem::path(g).stem().string(), LoadGainFile(g, cfg.plant).controller);
+    designs.emplace_back(std::filesystem::path(g).stem().string(),
+                         LoadGainFile(g, cfg.plant).controller);
   }
   std::vector<const Scenario*> chosen;
   if (!args.scenario.empty()) {
@@ -75,10 +78,13 @@ int RunSimulate(const SimulateArgs& args) {
             << ControllerSummary(cfg.plant, cfg.controller);
   std::cout << "simulation "
             << (cfg.options.mode == SimMode::kSampled
-                    ? "sampled at " + std::to_string(static_cast<int>(cfg.options.sample_rate)) + " Hz"
+                    ? "sampled at " + std::to_string(static_cast<int>(cfg.options.sample_rate)) +
+                          " Hz"
                     : "continuous, RK4 step " + std::to_string(cfg.options.step) + " s")
             << (cfg.plant.HasFriction() ? ", dry friction" : "")
-            << (cfg.options.quantise && cfg.plant.encoder.resolution.maxCoeff() > 0 ? ", quantised encoders" : "")
+            << (cfg.options.quantise && cfg.plant.encoder.resolution.maxCoeff() > 0
+                    ? ", quantised encoders"
+                    : "")
             << "\n\n";
 
   nlohmann::json metrics_json = {{"config", cfg.path},
@@ -89,71 +95,77 @@ int RunSimulate(const SimulateArgs& args) {
   std::vector<std::pair<std::string, plot::Figure>> plots;
   bool failed = false;
   for (const Scenario* sc : chosen) {
-  std::vector<SimResult> results;  // per design, for the plot
-  for (std::size_t d = 0; d < designs.size(); ++d) {
-    const Controller& controller = designs[d].second;
-    if (d > 0) std::cout << "design " << designs[d].first << " (--gains)\n" << ControllerSummary(cfg.plant, controller);
-    // A long run says so before it starts (the simulator reports nothing until it ends).
-    if (const SimWork w = EstimateWork(*sc, cfg.options); w.steps > 1e7) {
-      std::cerr << "simulate: scenario " << sc->name << ": " << w.steps << " RK4 steps, " << w.samples
-                << " samples to record; this takes a while" << std::endl;
-    }
-    // A run that takes over a second shows a progress line (simulated time, time left).
-    ProgressLine progress(args.quiet, 1.0);
-    SimOptions options = cfg.options;
-    double started = 0.0;  // s of wall time at the first step (after the buffers are allocated)
-    options.progress = [&progress, &started, sc](double t) {
-      const double elapsed = progress.Elapsed();
-      if (!(t > 0.0)) started = elapsed;
-      if (!progress.Due(elapsed) || !(t > 0.0)) return;
-      const double left = (elapsed - started) * (sc->duration - t) / t;
-      progress.Show("simulate: scenario " + sc->name + ": " + Fmt(t, 4) + " of " + Fmt(sc->duration, 4) +
-                        " s simulated (" + Fmt(100.0 * t / sc->duration, 3) + " %), " + Fmt(elapsed, 3) +
-                        " s elapsed, ~" + Fmt(left, 3) + " s left",
-                    elapsed);
-    };
-    SimResult r = Simulate(cfg.plant, controller, *sc, options);
-    progress.Finish();
-    if (!r.summary.usable()) {
-      // Divergence of a stiff plant is often the integrator's, not the loop's: say what to try.
-      const std::string hint =
-          cfg.options.mode == SimMode::kSampled
-              ? "; if the plant is stiff, raise simulation.substeps (now " + std::to_string(cfg.options.substeps) + ")"
-              : "; if the plant is stiff, lower simulation.step (now " + std::to_string(cfg.options.step) + " s)";
-      std::cerr << "pbtune: numerical failure: " << cfg.path << ": scenario " << sc->name << ": "
-                << r.summary.message << hint << "\n";
-      failed = true;
-      continue;
-    }
-    if (const std::string bad = FirstNonFinite(cfg.plant, r.trajectory); !bad.empty()) {
-      std::cerr << "pbtune: numerical failure: " << cfg.path << ": scenario " << sc->name
-                << ": the trajectory is not finite: " << bad << "\n";
-      failed = true;
-      continue;
-    }
-    const Metrics m = ComputeMetrics(cfg.plant, *sc, r, cfg.metrics);
-    std::cout << MetricsTable(cfg.plant, *sc, m) << "\n";
-    if (d == 0) {
-      metrics_json["scenarios"][sc->name] = MetricsJson(cfg.plant, m);
-      if (!args.trajectory.empty()) {
-        files.emplace_back(TrajectoryPath(args.trajectory, sc->name, chosen.size() > 1),
-                           TrajectoryCsv(cfg.plant, cfg.controller, r.trajectory));
+    std::vector<SimResult> results;  // per design, for the plot
+    for (std::size_t d = 0; d < designs.size(); ++d) {
+      const Controller& controller = designs[d].second;
+      if (d > 0)
+        std::cout << "design " << designs[d].first << " (--gains)\n"
+                  << ControllerSummary(cfg.plant, controller);
+      // A long run says so before it starts (the simulator reports nothing until it ends).
+      if (const SimWork w = EstimateWork(*sc, cfg.options); w.steps > 1e7) {
+        std::cerr << "simulate: scenario " << sc->name << ": " << w.steps << " RK4 steps, "
+                  << w.samples << " samples to record; this takes a while" << std::endl;
       }
-    } else {
-      metrics_json["designs"][designs[d].first][sc->name] = MetricsJson(cfg.plant, m);
+      // A run that takes over a second shows a progress line (simulated time, time left).
+      ProgressLine progress(args.quiet, 1.0);
+      SimOptions options = cfg.options;
+      double started = 0.0;  // s of wall time at the first step (after the buffers are allocated)
+      options.progress = [&progress, &started, sc](double t) {
+        const double elapsed = progress.Elapsed();
+        if (!(t > 0.0)) started = elapsed;
+        if (!progress.Due(elapsed) || !(t > 0.0)) return;
+        const double left = (elapsed - started) * (sc->duration - t) / t;
+        progress.Show("simulate: scenario " + sc->name + ": " + Fmt(t, 4) + " of " +
+                          Fmt(sc->duration, 4) + " s simulated (" +
+                          Fmt(100.0 * t / sc->duration, 3) + " %), " + Fmt(elapsed, 3) +
+                          " s elapsed, ~" + Fmt(left, 3) + " s left",
+                      elapsed);
+      };
+      SimResult r = Simulate(cfg.plant, controller, *sc, options);
+      progress.Finish();
+      if (!r.summary.usable()) {
+        // Divergence of a stiff plant is often the integrator's, not the loop's: say what to try.
+        const std::string hint = cfg.options.mode == SimMode::kSampled
+                                     ? "; if the plant is stiff, raise simulation.substeps (now " +
+                                           std::to_string(cfg.options.substeps) + ")"
+                                     : "; if the plant is stiff, lower simulation.step (now " +
+                                           std::to_string(cfg.options.step) + " s)";
+        std::cerr << "pbtune: numerical failure: " << cfg.path << ": scenario " << sc->name << ": "
+                  << r.summary.message << hint << "\n";
+        failed = true;
+        continue;
+      }
+      if (const std::string bad = FirstNonFinite(cfg.plant, r.trajectory); !bad.empty()) {
+        std::cerr << "pbtune: numerical failure: " << cfg.path << ": scenario " << sc->name
+                  << ": the trajectory is not finite: " << bad << "\n";
+        failed = true;
+        continue;
+      }
+      const Metrics m = ComputeMetrics(cfg.plant, *sc, r, cfg.metrics);
+      std::cout << MetricsTable(cfg.plant, *sc, m) << "\n";
+      if (d == 0) {
+        metrics_json["scenarios"][sc->name] = MetricsJson(cfg.plant, m);
+        if (!args.trajectory.empty()) {
+          files.emplace_back(TrajectoryPath(args.trajectory, sc->name, chosen.size() > 1),
+                             TrajectoryCsv(cfg.plant, cfg.controller, r.trajectory));
+        }
+      } else {
+        metrics_json["designs"][designs[d].first][sc->name] = MetricsJson(cfg.plant, m);
+      }
+      results.push_back(std::move(r));
     }
-    results.push_back(std::move(r));
-  }
-  if (!args.plot.empty() && results.size() == designs.size()) {
-    std::vector<plot::SimulatedRun> runs;
-    for (std::size_t d = 0; d < designs.size(); ++d) runs.push_back({designs[d].first, &results[d].trajectory});
-    plots.emplace_back(PlotPath(args.plot, sc->name, chosen.size() > 1),
-                       plot::SimulateFigure(cfg.plant, *sc, runs));
-  }
+    if (!args.plot.empty() && results.size() == designs.size()) {
+      std::vector<plot::SimulatedRun> runs;
+      for (std::size_t d = 0; d < designs.size(); ++d)
+        runs.push_back({designs[d].first, &results[d].trajectory});
+      plots.emplace_back(PlotPath(args.plot, sc->name, chosen.size() > 1),
+                         plot::SimulateFigure(cfg.plant, *sc, runs));
+    }
   }
   // Nothing is written when any scenario failed: no partial or NaN results.
   if (failed) return kExitNumerical;
-  if (!args.metrics_json.empty()) files.emplace_back(args.metrics_json, metrics_json.dump(2) + "\n");
+  if (!args.metrics_json.empty())
+    files.emplace_back(args.metrics_json, metrics_json.dump(2) + "\n");
   for (const auto& [path, content] : files) {
     WriteFileAtomic(path, content);
     std::cout << "wrote " << path << "\n";
@@ -169,7 +181,8 @@ int RunSimulate(const SimulateArgs& args) {
 
 void AddSimulateCommand(CLI::App& app, Action& action) {
   auto args = std::make_shared<SimulateArgs>();
-  CLI::App* cmd = app.add_subcommand("simulate", "Simulate the closed loop of a config's scenarios");
+  CLI::App* cmd =
+      app.add_subcommand("simulate", "Simulate the closed loop of a config's scenarios");
   cmd->add_option("CONFIG", args->config, "simulate config (YAML)")->required();
   cmd->add_option("--scenario", args->scenario, "run only this named scenario");
   cmd->add_option("-o,--output", args->trajectory,
@@ -179,11 +192,13 @@ void AddSimulateCommand(CLI::App& app, Action& action) {
       ->check(NonEmptyPath());
   cmd->add_flag("--quiet", args->quiet, "no progress line (a run over 1 s shows one on stderr)");
   cmd->add_option("--plot", args->plot,
-                  "draw positions with targets, inputs with limits and H_d (.png or .svg; PLOT_<scenario>.png "
+                  "draw positions with targets, inputs with limits and H_d (.png or .svg; "
+                  "PLOT_<scenario>.png "
                   "when several scenarios run)")
       ->check(NonEmptyPath());
   cmd->add_option("--gains", args->gains,
-                  "another design (gain file) to run on the config's plant and scenarios and overlay in the plot "
+                  "another design (gain file) to run on the config's plant and scenarios and "
+                  "overlay in the plot "
                   "(repeatable); its metrics are printed and go to --metrics-json under designs")
       ->check(NonEmptyPath());
   AddWorkLimitOptions(cmd, args->limits);

@@ -16,15 +16,15 @@
 
 #include "cli_util.hpp"
 #include "commands.hpp"
-#include "progress_line.hpp"
-#include "pbtune/io/files.hpp"
-#include "pbtune/io/config.hpp"
 #include "pbtune/error.hpp"
+#include "pbtune/io/config.hpp"
+#include "pbtune/io/files.hpp"
 #include "pbtune/io/simulate_output.hpp"
 #include "pbtune/io/tune_output.hpp"
-#include "pbtune/tune/tuner.hpp"
 #include "pbtune/io/tune_spec_loader.hpp"
 #include "pbtune/plot/figures.hpp"
+#include "pbtune/tune/tuner.hpp"
+#include "progress_line.hpp"
 
 namespace pbtune::cli {
 namespace {
@@ -72,7 +72,8 @@ class StopSignals {
   StopSignals& operator=(const StopSignals&) = delete;
 
  private:
-  struct sigaction old_int_ {}, old_term_ {};
+  struct sigaction old_int_ {
+  }, old_term_{};
 };
 
 // Live progress of the search (ProgressLine: rewritten on a terminal, every 5 s otherwise).
@@ -86,7 +87,8 @@ class ProgressPrinter {
     const double remaining = rate > 0 ? (p.budget - p.evaluations) / rate : 0.0;
     line_.Show("tune: " + std::to_string(p.evaluations) + "/" + std::to_string(p.budget) +
                    " evaluations (" + p.stage + "), best feasible cost " +
-                   (p.feasible_found ? Fmt(p.best_cost) : std::string("none yet")) + ", last design " +
+                   (p.feasible_found ? Fmt(p.best_cost) : std::string("none yet")) +
+                   ", last design " +
                    (p.violation <= 0 ? "feasible" : "violates by " + Fmt(p.violation, 3)) + ", " +
                    Fmt(p.elapsed, 3) + " s elapsed, ~" + Fmt(remaining, 3) + " s left",
                p.elapsed, last);
@@ -101,8 +103,9 @@ class ProgressPrinter {
 int ReportInterrupted(const TuneArgs& args, const TuneSpec& spec, const TuneResult& r,
                       const std::string& output, std::ofstream& log, const std::string& log_tmp) {
   const int sig = g_signal != 0 ? static_cast<int>(g_signal) : SIGINT;
-  std::cerr << "pbtune: tune " << args.spec << " interrupted by " << (sig == SIGTERM ? "SIGTERM" : "SIGINT")
-            << ": " << r.message << " in " << Fmt(r.elapsed, 3) << " s\n";
+  std::cerr << "pbtune: tune " << args.spec << " interrupted by "
+            << (sig == SIGTERM ? "SIGTERM" : "SIGINT") << ": " << r.message << " in "
+            << Fmt(r.elapsed, 3) << " s\n";
   const bool keep = args.save_on_interrupt && r.feasible_found;
   if (log.is_open()) {
     log.close();
@@ -125,9 +128,11 @@ int ReportInterrupted(const TuneArgs& args, const TuneSpec& spec, const TuneResu
   std::cout << "\n" << ControllerSummary(spec.plant, r.controller);
   if (keep) {
     WriteFileAtomic(output, TunedGainFile(spec, r, output));
-    std::cout << "wrote " << output << " (the best design when interrupted; verify it before use)\n";
+    std::cout << "wrote " << output
+              << " (the best design when interrupted; verify it before use)\n";
   } else {
-    std::cout << "not saved: run again with --save-on-interrupt to write the best design to " << output
+    std::cout << "not saved: run again with --save-on-interrupt to write the best design to "
+              << output
               << " when interrupted, or continue from it by making these values the spec's initial "
                  "values\n";
   }
@@ -136,8 +141,8 @@ int ReportInterrupted(const TuneArgs& args, const TuneSpec& spec, const TuneResu
 
 // tune --plot: the best feasible cost so far, the tuned design's constraint margins and the step
 // responses of the initial and the tuned design on the spec's first scenario (nominal plant).
-void WriteTunePlot(const TuneSpec& spec, const TuneResult& r, const std::vector<std::pair<int, double>>& best,
-                   const std::string& path) {
+void WriteTunePlot(const TuneSpec& spec, const TuneResult& r,
+                   const std::vector<std::pair<int, double>>& best, const std::string& path) {
   plot::Series curve;
   for (const auto& [k, c] : best) curve.x.push_back(k), curve.y.push_back(c);
   std::vector<plot::ConstraintMargin> margins;
@@ -150,12 +155,15 @@ void WriteTunePlot(const TuneSpec& spec, const TuneResult& r, const std::vector<
   const Scenario& sc = spec.scenarios.front().scenario;
   SimOptions options = spec.simulation;
   options.record_energy = true;
-  const SimResult a = Simulate(spec.plant, initial, sc, options), b = Simulate(spec.plant, r.controller, sc, options);
+  const SimResult a = Simulate(spec.plant, initial, sc, options),
+                  b = Simulate(spec.plant, r.controller, sc, options);
   if (!a.summary.usable() || !b.summary.usable()) {
-    throw NumericalError(spec.path + ": --plot: the step response of the " + (a.summary.usable() ? "tuned" : "initial") +
+    throw NumericalError(spec.path + ": --plot: the step response of the " +
+                         (a.summary.usable() ? "tuned" : "initial") +
                          " design failed: " + (a.summary.usable() ? b : a).summary.message);
   }
-  plot::WritePlot(plot::TuneFigure(spec.plant, sc, curve, margins, {{"initial", &a.trajectory}, {"tuned", &b.trajectory}}),
+  plot::WritePlot(plot::TuneFigure(spec.plant, sc, curve, margins,
+                                   {{"initial", &a.trajectory}, {"tuned", &b.trajectory}}),
                   path);
   std::cout << "wrote " << path << "\n";
 }
@@ -171,9 +179,13 @@ std::string EvaluationLogLine(const TuneSpec& spec, const EvaluationRecord& r) {
     const DesignVariable& v = spec.variables[i];
     values[v.name + "[" + std::to_string(v.joint + 1) + "]"] = r.values[i];
   }
-  return nlohmann::json{{"evaluation", r.index}, {"stage", r.stage}, {"design", values},
-                        {"ok", r.ok}, {"cost", r.ok ? nlohmann::json(r.cost) : nlohmann::json(nullptr)},
-                        {"constraints", cons}, {"feasible", r.feasible}}
+  return nlohmann::json{{"evaluation", r.index},
+                        {"stage", r.stage},
+                        {"design", values},
+                        {"ok", r.ok},
+                        {"cost", r.ok ? nlohmann::json(r.cost) : nlohmann::json(nullptr)},
+                        {"constraints", cons},
+                        {"feasible", r.feasible}}
       .dump();
 }
 
@@ -193,12 +205,14 @@ int RunTune(const TuneArgs& args) {
   if (args.max_evaluations > 0) spec.search.max_evaluations = args.max_evaluations;
   if (args.max_time >= 0) spec.search.max_time = args.max_time;
   if (args.threads > 0) spec.search.threads = args.threads;
-  const std::string output = args.output.empty()
-                                 ? "out/" + std::filesystem::path(args.spec).stem().string() + "_gains.yaml"
-                                 : args.output;
+  const std::string output =
+      args.output.empty()
+          ? "out/" + std::filesystem::path(args.spec).stem().string() + "_gains.yaml"
+          : args.output;
   // Before any work: bounded simulations, and outputs that replace no input and no other output
   // and lie in folders we can write.
-  for (const TuneScenario& ts : spec.scenarios) CheckWork(ts.scenario, spec.simulation, args.limits, args.spec);
+  for (const TuneScenario& ts : spec.scenarios)
+    CheckWork(ts.scenario, spec.simulation, args.limits, args.spec);
   std::vector<OutputPath> outputs = {{args.output.empty() ? "-o (default)" : "-o", output}};
   if (!args.log.empty()) outputs.push_back({"--log", args.log});
   if (!args.plot.empty()) outputs.push_back({"--plot", args.plot});
@@ -221,10 +235,10 @@ int RunTune(const TuneArgs& args) {
       if (log.is_open()) log << EvaluationLogLine(spec, r) << "\n";
     };
   }
-  std::cout << "tune " << args.spec << ": " << ToString(spec.family) << " on " << spec.plant.name << ", "
-            << spec.scenarios.size() << " scenario(s) x " << spec.variants.size() << " plant variant(s), "
-            << spec.search.max_evaluations << " evaluations, seed " << spec.search.seed << ", "
-            << spec.search.threads << " thread(s)\n";
+  std::cout << "tune " << args.spec << ": " << ToString(spec.family) << " on " << spec.plant.name
+            << ", " << spec.scenarios.size() << " scenario(s) x " << spec.variants.size()
+            << " plant variant(s), " << spec.search.max_evaluations << " evaluations, seed "
+            << spec.search.seed << ", " << spec.search.threads << " thread(s)\n";
   TuneResult r;
   try {
     r = Tune(spec, cb);
@@ -236,26 +250,32 @@ int RunTune(const TuneArgs& args) {
     throw;
   }
   printer.Finish();
-  if (r.status == TuneStatus::kInterrupted) return ReportInterrupted(args, spec, r, output, log, log_tmp);
+  if (r.status == TuneStatus::kInterrupted)
+    return ReportInterrupted(args, spec, r, output, log, log_tmp);
   if (log.is_open()) {
     log.close();
     std::filesystem::rename(log_tmp, args.log);
   }
   std::cout << r.evaluations << " evaluations in " << Fmt(r.elapsed, 3) << " s ("
             << Fmt(r.evaluations / std::max(r.elapsed, 1e-9), 4) << " designs/s, "
-            << Fmt(static_cast<double>(r.evaluations) * static_cast<double>(spec.scenarios.size() * spec.variants.size()) / std::max(r.elapsed, 1e-9), 4)
+            << Fmt(static_cast<double>(r.evaluations) *
+                       static_cast<double>(spec.scenarios.size() * spec.variants.size()) /
+                       std::max(r.elapsed, 1e-9),
+                   4)
             << " simulations/s), " << r.algorithm << "\n";
   if (!r.usable()) {
     std::cerr << "pbtune: numerical failure: " << args.spec << ": " << r.message << "\n";
     return kExitNumerical;
   }
   std::cout << ControllerSummary(spec.plant, r.controller) << "constraints (g <= 0 holds):";
-  for (const Constraint& k : r.constraints) std::cout << " " << k.name << " " << Fmt(k.value, 3) << ";";
+  for (const Constraint& k : r.constraints)
+    std::cout << " " << k.name << " " << Fmt(k.value, 3) << ";";
   std::cout << "\n" << CostTable(r.evaluation);
   WriteFileAtomic(output, TunedGainFile(spec, r, output));
   std::cout << "wrote " << output << "\n";
   if (!args.plot.empty()) {
-    if (!best.empty()) best.emplace_back(r.evaluations, best.back().second);  // the curve runs to the end
+    if (!best.empty())
+      best.emplace_back(r.evaluations, best.back().second);  // the curve runs to the end
     WriteTunePlot(spec, r, best, args.plot);
   }
   return kExitOk;
@@ -273,7 +293,8 @@ int RunEvaluate(const EvaluateArgs& args) {
   const Controller controller = IsSimulateConfig(args.gains)
                                     ? LoadSimulateConfig(args.gains).controller
                                     : LoadGainFile(args.gains, spec.plant).controller;
-  for (const TuneScenario& ts : spec.scenarios) CheckWork(ts.scenario, spec.simulation, args.limits, args.spec);
+  for (const TuneScenario& ts : spec.scenarios)
+    CheckWork(ts.scenario, spec.simulation, args.limits, args.spec);
   std::vector<OutputPath> outputs;
   if (!args.metrics_json.empty()) outputs.push_back({"--metrics-json", args.metrics_json});
   CheckOutputPaths(outputs);
@@ -292,8 +313,8 @@ int RunEvaluate(const EvaluateArgs& args) {
   std::cout << CostTable(e);
   for (std::size_t i = 0; i < spec.requirements.size(); ++i) {
     const Requirement& q = spec.requirements[i];
-    std::cout << "requirement " << ToString(q.metric) << " <= " << q.bound << " " << UnitOf(q.metric)
-              << " in " << spec.scenarios[q.scenario].scenario.name << ": "
+    std::cout << "requirement " << ToString(q.metric) << " <= " << q.bound << " "
+              << UnitOf(q.metric) << " in " << spec.scenarios[q.scenario].scenario.name << ": "
               << (e.requirement_values[i] <= 0 ? "holds" : "broken") << "\n";
   }
   if (!args.metrics_json.empty()) {
@@ -311,20 +332,26 @@ int RunEvaluate(const EvaluateArgs& args) {
 
 void AddTuneCommand(CLI::App& app, Action& action) {
   auto args = std::make_shared<TuneArgs>();
-  CLI::App* cmd = app.add_subcommand("tune", "Search gains that satisfy the theory and minimise the closed-loop cost");
+  CLI::App* cmd = app.add_subcommand(
+      "tune", "Search gains that satisfy the theory and minimise the closed-loop cost");
   cmd->add_option("SPEC", args->spec, "tune spec (YAML)")->required();
   cmd->add_option("-o,--output", args->output, "gain file to write (default out/<spec>_gains.yaml)")
       ->check(NonEmptyPath());
-  cmd->add_option("--log", args->log, "record every evaluation as JSON lines")->check(NonEmptyPath());
-  cmd->add_option("--seed", args->seed, "random seed (overrides the spec)")->check(CLI::Range(0L, 4294967295L));
-  cmd->add_option("--max-evaluations", args->max_evaluations, "evaluation budget (overrides the spec)")
+  cmd->add_option("--log", args->log, "record every evaluation as JSON lines")
+      ->check(NonEmptyPath());
+  cmd->add_option("--seed", args->seed, "random seed (overrides the spec)")
+      ->check(CLI::Range(0L, 4294967295L));
+  cmd->add_option("--max-evaluations", args->max_evaluations,
+                  "evaluation budget (overrides the spec)")
       ->check(CLI::Range(10, 100000000));
   cmd->add_option("--max-time", args->max_time, "time limit in s, 0 = none (overrides the spec)")
       ->check(FiniteNumber() & CLI::NonNegativeNumber);
-  cmd->add_option("--threads", args->threads, "parallel scenario evaluations")->check(CLI::Range(1, 256));
+  cmd->add_option("--threads", args->threads, "parallel scenario evaluations")
+      ->check(CLI::Range(1, 256));
   cmd->add_flag("--quiet", args->quiet, "no progress lines");
   cmd->add_option("--plot", args->plot,
-                  "draw the best feasible cost against evaluations, the tuned design's constraint margins and the "
+                  "draw the best feasible cost against evaluations, the tuned design's constraint "
+                  "margins and the "
                   "step responses of the initial and tuned design (.png or .svg)")
       ->check(NonEmptyPath());
   cmd->add_flag("--save-on-interrupt", args->save_on_interrupt,
@@ -333,9 +360,12 @@ void AddTuneCommand(CLI::App& app, Action& action) {
   cmd->callback([args, &action] { action = [args] { return RunTune(*args); }; });
 
   auto eargs = std::make_shared<EvaluateArgs>();
-  CLI::App* ev = app.add_subcommand("evaluate", "Cost and breakdown of a gain file (or simulate config) under a tune spec");
+  CLI::App* ev = app.add_subcommand(
+      "evaluate", "Cost and breakdown of a gain file (or simulate config) under a tune spec");
   ev->add_option("SPEC", eargs->spec, "tune spec (YAML)")->required();
-  ev->add_option("--gains", eargs->gains, "gain file or simulate config")->required()->check(NonEmptyPath());
+  ev->add_option("--gains", eargs->gains, "gain file or simulate config")
+      ->required()
+      ->check(NonEmptyPath());
   ev->add_option("--metrics-json", eargs->metrics_json, "write the cost and breakdown as JSON")
       ->check(NonEmptyPath());
   AddWorkLimitOptions(ev, eargs->limits);

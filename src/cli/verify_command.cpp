@@ -4,9 +4,9 @@
 
 #include "cli_util.hpp"
 #include "commands.hpp"
-#include "pbtune/io/files.hpp"
-#include "pbtune/io/config.hpp"
 #include "pbtune/error.hpp"
+#include "pbtune/io/config.hpp"
+#include "pbtune/io/files.hpp"
 #include "pbtune/io/verify_output.hpp"
 #include "pbtune/verify/verify.hpp"
 
@@ -76,8 +76,12 @@ int RunVerify(const VerifyArgs& args) {
     scenarios.push_back(step);
     expected = g.expected_failures;
     // The rate: --sample-rate, else the gain file's sample_rate, else the rig's usual 1 kHz.
-    options.sample_rate = args.sample_rate > 0.0 ? args.sample_rate : g.sample_rate > 0.0 ? g.sample_rate : 1000.0;
-    loop = args.sample_rate > 0.0 ? "--sample-rate" : g.sample_rate > 0.0 ? "the gain file's" : "default";
+    options.sample_rate = args.sample_rate > 0.0 ? args.sample_rate
+                          : g.sample_rate > 0.0  ? g.sample_rate
+                                                 : 1000.0;
+    loop = args.sample_rate > 0.0 ? "--sample-rate"
+           : g.sample_rate > 0.0  ? "the gain file's"
+                                  : "default";
   }
   std::vector<OutputPath> outputs;
   if (!args.junit.empty()) outputs.push_back({"--junit", args.junit});
@@ -93,7 +97,8 @@ int RunVerify(const VerifyArgs& args) {
   std::cout << " (" << loop << ")\n";
   const VerifyReport report = Verify(plant, controller, targets, scenarios, options);
   std::cout << VerifyTable(report, expected);
-  std::cout << (report.passed() ? "all checks hold" : std::to_string(report.failures()) + " check(s) fail")
+  std::cout << (report.passed() ? "all checks hold"
+                                : std::to_string(report.failures()) + " check(s) fail")
             << "\n";
   if (!args.junit.empty()) WriteFileAtomic(args.junit, VerifyJunit(report, args.file));
   if (!args.json.empty()) {
@@ -107,7 +112,8 @@ int RunVerify(const VerifyArgs& args) {
 void AddVerifyCommand(CLI::App& app, Action& action) {
   auto args = std::make_shared<VerifyArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "verify", "Check a gain file or simulate config against the theory's conditions (exit 1 if any fails)");
+      "verify",
+      "Check a gain file or simulate config against the theory's conditions (exit 1 if any fails)");
   cmd->add_option("FILE", args->file, "gain file or simulate config (YAML)")->required();
   cmd->add_option("--plant", args->plant, "plant file (required for a gain file that names none)")
       ->check(NonEmptyPath());
@@ -115,7 +121,8 @@ void AddVerifyCommand(CLI::App& app, Action& action) {
       ->check(NonEmptyPath());
   cmd->add_option("--json", args->json, "write the checks as JSON")->check(NonEmptyPath());
   cmd->add_option("--sample-rate", args->sample_rate,
-                  "Hz, controller rate of a gain file's loop (default: the file's sample_rate, else 1000; a simulate config states its own)")
+                  "Hz, controller rate of a gain file's loop (default: the file's sample_rate, "
+                  "else 1000; a simulate config states its own)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--seed", args->options.seed, "seed of energy_decrease's random initial states");
   cmd->add_option("--random-states", args->options.random_states,

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <sstream>
 
+#include "format_internal.hpp"
 #include "pbtune/control/rk4.hpp"
 #include "pbtune/error.hpp"
-#include "format_internal.hpp"
 
 namespace pbtune {
 namespace {
@@ -27,9 +27,9 @@ void RequirePositive(const char* key, const Vec& v, int m) {
   RequireSize(key, v, m);
   for (int i = 0; i < m; ++i) {
     if (!(v[i] > 0.0) || !std::isfinite(v[i])) {
-      throw InvalidParameter(key, i,
-                             std::string(key) + " of " + Joint(i) + " is " + Num(v[i]) +
-                                 "; it must be positive");
+      throw InvalidParameter(
+          key, i,
+          std::string(key) + " of " + Joint(i) + " is " + Num(v[i]) + "; it must be positive");
     }
   }
 }
@@ -38,9 +38,8 @@ void RequireNonNegative(const char* key, const Vec& v, int m) {
   RequireSize(key, v, m);
   for (int i = 0; i < m; ++i) {
     if (!(v[i] >= 0.0) || !std::isfinite(v[i])) {
-      throw InvalidParameter(key, i,
-                             std::string(key) + " of " + Joint(i) + " is " + Num(v[i]) +
-                                 "; it must be >= 0");
+      throw InvalidParameter(
+          key, i, std::string(key) + " of " + Joint(i) + " is " + Num(v[i]) + "; it must be >= 0");
     }
   }
 }
@@ -59,7 +58,9 @@ const char* ToString(AntiWindup mode) { return NameIn(kAntiWindupNames, mode); }
 bool ParseControllerType(const std::string& name, ControllerType& type) {
   return ValueIn(kControllerTypeNames, name, type);
 }
-bool ParseAntiWindup(const std::string& name, AntiWindup& mode) { return ValueIn(kAntiWindupNames, name, mode); }
+bool ParseAntiWindup(const std::string& name, AntiWindup& mode) {
+  return ValueIn(kAntiWindupNames, name, mode);
+}
 
 LagGains GainsFromShape(const LagShape& s) {
   const int m = static_cast<int>(s.K.size());
@@ -148,8 +149,7 @@ void Controller::Derivative(const double* xc, const double* e, double* xc_dot) c
       return;
     case ControllerType::kSaturatedLag:
       for (int i = 0; i < mm; ++i) {
-        xc_dot[i] =
-            -lag.R_c[i] * lag.K_I[i] * alpha_2[i] * std::tanh(beta_2[i] * (xc[i] - e[i]));
+        xc_dot[i] = -lag.R_c[i] * lag.K_I[i] * alpha_2[i] * std::tanh(beta_2[i] * (xc[i] - e[i]));
       }
       return;
     case ControllerType::kPid:
@@ -336,8 +336,8 @@ void Controller::Validate() const {
     if (type == ControllerType::kLag && !(lag.K_P[i] > lag.K_I[i])) {
       throw InvalidParameter("K_I", i,
                              "K_I of " + Joint(i) + " is " + Num(lag.K_I[i]) +
-                                 "; a lag compensator needs K_P > K_I (K_P = " +
-                                 Num(lag.K_P[i]) + ", i.e. alpha > 1)");
+                                 "; a lag compensator needs K_P > K_I (K_P = " + Num(lag.K_P[i]) +
+                                 ", i.e. alpha > 1)");
     }
   }
   if (type == ControllerType::kSaturatedLag) {

@@ -12,7 +12,9 @@ namespace {
 
 using detail::Exact;
 
-std::vector<double> ToStd(const Vec& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+std::vector<double> ToStd(const Vec& v) {
+  return std::vector<double>(v.data(), v.data() + v.size());
+}
 
 bool IsIdentifier(const std::string& s) {
   if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
@@ -61,7 +63,8 @@ std::string CommentSafe(std::string s) {
   for (char& ch : s) {
     if (ch == '\n' || ch == '\r' || ch == '\t') ch = ' ';
   }
-  for (std::size_t at = s.find("*/"); at != std::string::npos; at = s.find("*/", at)) s.replace(at, 2, "* /");
+  for (std::size_t at = s.find("*/"); at != std::string::npos; at = s.find("*/", at))
+    s.replace(at, 2, "* /");
   return s;
 }
 
@@ -77,7 +80,8 @@ std::string Quoted(const std::string& s) {
 const char* FamilyTitle(const DiscreteLaw& law) {
   switch (law.family) {
     case ControllerType::kLag: return "lag compensator (22) of Hamada et al. 2020";
-    case ControllerType::kSaturatedLag: return "saturated lag compensator (30)-(33) of Hamada et al. 2020";
+    case ControllerType::kSaturatedLag:
+      return "saturated lag compensator (30)-(33) of Hamada et al. 2020";
     case ControllerType::kPid:
       switch (law.anti_windup) {
         case AntiWindup::kNone: return "PID with a filtered derivative, no anti-windup";
@@ -104,7 +108,8 @@ std::vector<Field> Fields(const DiscreteLaw& law) {
     f.push_back({"G_P", fu + "/" + pu, "proportional gain", &law.G_P});
     f.push_back({"G_D", fu + " s/" + pu, "derivative gain", &law.G_D});
     f.push_back({"G_I", fu + "/(" + pu + " s)", "integral gain", &law.G_I});
-    f.push_back({"derivative_cutoff", "rad/s", "cut-off w_c of the derivative filter", &law.derivative_cutoff});
+    f.push_back({"derivative_cutoff", "rad/s", "cut-off w_c of the derivative filter",
+                 &law.derivative_cutoff});
     if (law.anti_windup == AntiWindup::kNone) {
       f.push_back({"decay", "1", "exp(-w_c dt), the filter's exact update", &law.decay});
     } else {
@@ -112,8 +117,8 @@ std::vector<Field> Fields(const DiscreteLaw& law) {
     }
     if (law.anti_windup == AntiWindup::kBackCalculation) {
       f.push_back({"tracking_time", "s", "back-calculation tracking time T_t", &law.tracking_time});
-      f.push_back({"back_divisor", fu + "/" + pu, "G_I T_t (+inf when G_I = 0), the back-calculation divisor",
-                   &law.back_divisor});
+      f.push_back({"back_divisor", fu + "/" + pu,
+                   "G_I T_t (+inf when G_I = 0), the back-calculation divisor", &law.back_divisor});
     }
   } else {
     f.push_back({"K_P", fu + "/" + pu, "K_P of (22)", &law.K_P});
@@ -130,7 +135,8 @@ std::vector<Field> Fields(const DiscreteLaw& law) {
     }
   }
   f.push_back({"limit", fu, "actuator clamp |u_i| <= limit_i", &law.limit});
-  f.push_back({"resolution", pu + "/count", "encoder resolution of the reading (0: exact)", &law.resolution});
+  f.push_back({"resolution", pu + "/count", "encoder resolution of the reading (0: exact)",
+               &law.resolution});
   return f;
 }
 
@@ -144,45 +150,59 @@ std::string LawText(const DiscreteLaw& law, const std::string& p) {
     case ControllerType::kLag:
       s << p << "  v_k   = -K_P e_k - K_I (x_k - e_k)\n"
         << p << "  x_k+1 = e_k + (x_k - e_k) decay,   decay = exp(-R_c K_I dt)\n"
-        << p << "Discretisation: exact (the solution of xdot = -R_c K_I (x - e) over dt with e held).\n"
+        << p
+        << "Discretisation: exact (the solution of xdot = -R_c K_I (x - e) over dt with e held).\n"
         << p << "State x (" << law.position_unit << ") starts at 0 (x = 0 at the equilibrium).\n";
       break;
     case ControllerType::kSaturatedLag:
       s << p << "  v_k   = -K_P alpha_1 tanh(beta_1 e_k) - K_I alpha_2 tanh(beta_2 (x_k - e_k))\n"
         << p << "  x_k+1 = e_k + asinh(sinh(beta_2 (x_k - e_k)) decay) / beta_2,\n"
         << p << "          decay = exp(-R_c K_I alpha_2 beta_2 dt)\n"
-        << p << "Discretisation: exact (sinh(beta_2 (x - e)) decays as exp(-R_c K_I alpha_2 beta_2 t)\n"
-        << p << "along xdot = -R_c K_I alpha_2 tanh(beta_2 (x - e)) with e held). |v| <= K_P alpha_1 +\n"
+        << p
+        << "Discretisation: exact (sinh(beta_2 (x - e)) decays as exp(-R_c K_I alpha_2 beta_2 t)\n"
+        << p
+        << "along xdot = -R_c K_I alpha_2 tanh(beta_2 (x - e)) with e held). |v| <= K_P alpha_1 +\n"
         << p << "K_I alpha_2, the bound (32). State x (" << law.position_unit << ") starts at 0.\n";
       break;
     case ControllerType::kPid:
       s << p << "  d_k   = w_c (e_k - w_k)                  (filtered derivative)\n"
         << p << "  v_k   = -G_P e_k - G_D d_k - G_I I_k\n";
       if (law.anti_windup == AntiWindup::kNone) {
-        s << p << "  I_k+1 = I_k + e_k dt,   w_k+1 = e_k + (w_k - e_k) decay,   decay = exp(-w_c dt)\n"
+        s << p
+          << "  I_k+1 = I_k + e_k dt,   w_k+1 = e_k + (w_k - e_k) decay,   decay = exp(-w_c dt)\n"
           << p << "Discretisation: exact (I' = e, w' = w_c (e - w) with e held); no anti-windup.\n";
       } else {
-        s << p << "  (I, w) advance by " << law.rk4_substeps << " classical RK4 steps of dt/" << law.rk4_substeps
-          << " on I' = e + a(I, w, e), w' = w_c (e - w), e held,\n";
+        s << p << "  (I, w) advance by " << law.rk4_substeps << " classical RK4 steps of dt/"
+          << law.rk4_substeps << " on I' = e + a(I, w, e), w' = w_c (e - w), e held,\n";
         if (law.anti_windup == AntiWindup::kClamping) {
-          s << p << "  clamping: I' = 0 while v > law_limit and -G_I e > 0, or v < -law_limit and -G_I e < 0\n";
+          s << p
+            << "  clamping: I' = 0 while v > law_limit and -G_I e > 0, or v < -law_limit and -G_I "
+               "e < 0\n";
         } else {
-          s << p << "  back-calculation: I' = e - (sat(v) - v) / back_divisor, back_divisor = G_I T_t (+inf if\n"
+          s << p
+            << "  back-calculation: I' = e - (sat(v) - v) / back_divisor, back_divisor = G_I T_t "
+               "(+inf if\n"
             << p << "  G_I = 0), sat = clamp to +-law_limit\n";
         }
-        s << p << "Discretisation: RK4 (no closed form with the saturation); this is what the simulator runs.\n";
+        s << p
+          << "Discretisation: RK4 (no closed form with the saturation); this is what the simulator "
+             "runs.\n";
       }
       s << p << "State: I_0..I_" << law.m() - 1 << " (" << law.position_unit << " s), then w_0..w_"
         << law.m() - 1 << " (" << law.position_unit << "); on the first step I = 0 and w = e\n"
         << p << "(no derivative kick).\n";
       break;
   }
-  s << p << "  u_k   = clamp(u*_k + v_k, -limit, limit)    (the actuator clamp the simulator applies)\n"
-    << p << "u*: the static compensation of the paper's u = u* + v (the input that holds q* against\n"
-    << p << "gravity or springs). Exported: only the hook, u*_k added to v_k before the clamp, given\n"
+  s << p
+    << "  u_k   = clamp(u*_k + v_k, -limit, limit)    (the actuator clamp the simulator applies)\n"
+    << p
+    << "u*: the static compensation of the paper's u = u* + v (the input that holds q* against\n"
+    << p
+    << "gravity or springs). Exported: only the hook, u*_k added to v_k before the clamp, given\n"
     << p << "by the caller (NULL / zeros: u* = 0). Not exported: any value of u*; pbtune's plants\n"
     << p << "have no gravity yet and its simulator applies none (a single axis's load_force is a\n"
-    << p << "disturbance, not compensated). u* is not part of the state, and the PID's anti-windup\n"
+    << p
+    << "disturbance, not compensated). u* is not part of the state, and the PID's anti-windup\n"
     << p << "tests v alone, not u* + v, against law_limit.\n";
   (void)m;
   return s.str();
@@ -202,7 +222,8 @@ std::string ProvenanceText(const DiscreteLaw& law, const std::string& p) {
   s << p << "Exported by pbtune " << PBTUNE_VERSION << " from " << CommentSafe(pr.source) << "\n"
     << p << "  SHA-256 " << CommentSafe(pr.source_sha256) << "\n";
   if (!pr.plant.empty()) {
-    s << p << "  plant " << CommentSafe(pr.plant) << ", SHA-256 " << CommentSafe(pr.plant_sha256) << "\n";
+    s << p << "  plant " << CommentSafe(pr.plant) << ", SHA-256 " << CommentSafe(pr.plant_sha256)
+      << "\n";
   }
   if (!pr.description.empty()) s << p << "  description: " << CommentSafe(pr.description) << "\n";
   return s.str();
@@ -257,7 +278,8 @@ void DiscreteLaw::Validate() const {
   if (!(sample_rate > 0.0) || !std::isfinite(sample_rate)) {
     throw InvalidParameter("sample_rate", -1, "sample_rate must be a positive number of Hz");
   }
-  if (!(dt > 0.0) || !std::isfinite(dt)) throw InvalidParameter("dt", -1, "dt must be positive (s)");
+  if (!(dt > 0.0) || !std::isfinite(dt))
+    throw InvalidParameter("dt", -1, "dt must be positive (s)");
   if (rk4_substeps < 1) throw InvalidParameter("rk4_substeps", -1, "rk4_substeps must be >= 1");
   for (const Field& f : Fields(*this)) {
     if (static_cast<int>(f.values->size()) != mm) {
@@ -288,8 +310,8 @@ DiscreteLaw MakeDiscreteLaw(const Controller& c, const Plant& plant, const SimOp
   c.Validate();
   if (c.m() != plant.m()) {
     throw InvalidParameter("controller", -1,
-                           "the controller has " + std::to_string(c.m()) + " joints; the plant has " +
-                               std::to_string(plant.m()) + " inputs");
+                           "the controller has " + std::to_string(c.m()) +
+                               " joints; the plant has " + std::to_string(plant.m()) + " inputs");
   }
   DiscreteLaw law;
   law.family = c.type;
@@ -360,7 +382,8 @@ bool UsesRk4(const DiscreteLaw& law) {
 }
 
 // The header's opening comment: provenance, joints, units, rate, the law, how to use it.
-std::string CHeaderComment(const DiscreteLaw& law, const CNames& n, const std::string& header_name) {
+std::string CHeaderComment(const DiscreteLaw& law, const CNames& n,
+                           const std::string& header_name) {
   const std::string& id = n.id;
   const bool sat = law.family == ControllerType::kSaturatedLag;
   std::ostringstream h;
@@ -383,7 +406,8 @@ std::string CHeaderComment(const DiscreteLaw& law, const CNames& n, const std::s
     << "_OK) { ... }   (the loop's rate, Hz)\n"
     << " *   each period: read y (" << law.position_unit << "), " << id
     << "_step(&c, y, target, NULL, u), apply u (" << law.force_unit << ").\n"
-    << " * The first step after init or " << id << "_reset starts the state from that step's error.\n */\n";
+    << " * The first step after init or " << id
+    << "_reset starts the state from that step's error.\n */\n";
   return h.str();
 }
 
@@ -391,20 +415,23 @@ std::string CHeaderComment(const DiscreteLaw& law, const CNames& n, const std::s
 std::string CHeaderTypes(const DiscreteLaw& law, const CNames& n) {
   const std::string &id = n.id, &U = n.U;
   std::ostringstream h;
-  h << "#ifndef " << U << "_H\n#define " << U << "_H\n\n#ifdef __cplusplus\nextern \"C\" {\n#endif\n\n";
+  h << "#ifndef " << U << "_H\n#define " << U
+    << "_H\n\n#ifdef __cplusplus\nextern \"C\" {\n#endif\n\n";
   h << "#define " << U << "_JOINTS " << law.m() << "\n"
     << "#define " << U << "_STATES " << law.StateSize() << "\n"
     << "#define " << U << "_SAMPLE_RATE_HZ " << CNum(law.sample_rate) << "\n";
   if (UsesRk4(law)) h << "#define " << U << "_RK4_SUBSTEPS " << law.rk4_substeps << "\n";
   h << "#define " << U << "_OK 0\n"
     << "#define " << U << "_ERROR_ARGUMENT (-1) /* a NULL pointer, or not initialised */\n"
-    << "#define " << U << "_ERROR_RATE (-2)     /* init at a rate the law was not derived for */\n\n";
+    << "#define " << U
+    << "_ERROR_RATE (-2)     /* init at a rate the law was not derived for */\n\n";
   h << "/* Coefficients (" << id << "_default_coefficients fills the exported values). */\n"
     << "typedef struct {\n"
     << "  double sample_rate_hz; /* Hz, the rate the coefficients were derived for */\n"
     << "  double dt;             /* s, the sample period */\n";
   for (const Field& f : Fields(law)) {
-    h << "  double " << f.name << "[" << U << "_JOINTS]; /* " << f.unit << ", " << f.meaning << " */\n";
+    h << "  double " << f.name << "[" << U << "_JOINTS]; /* " << f.unit << ", " << f.meaning
+      << " */\n";
   }
   h << "} " << id << "_coefficients;\n\n";
   h << "/* One controller instance: coefficients and state. */\n"
@@ -412,7 +439,8 @@ std::string CHeaderTypes(const DiscreteLaw& law, const CNames& n) {
     << "  " << id << "_coefficients k;\n"
     << "  double x[" << U << "_STATES]; /* "
     << (law.family == ControllerType::kPid
-            ? "integrals I (" + law.position_unit + " s), then filter states w (" + law.position_unit + ")"
+            ? "integrals I (" + law.position_unit + " s), then filter states w (" +
+                  law.position_unit + ")"
             : "lag states x (" + law.position_unit + ")")
     << " */\n"
     << "  int started;     /* 0 until the first step after init / reset */\n"
@@ -428,22 +456,23 @@ std::string CHeaderFunctions(const DiscreteLaw& law, const CNames& n) {
   h << "/* Fills k with the exported coefficients. */\n"
     << "void " << id << "_default_coefficients(" << id << "_coefficients *k);\n"
     << "/* Copies k into c and arms it. Returns " << U << "_ERROR_RATE unless sample_rate_hz and\n"
-    << " * k->sample_rate_hz are both " << U << "_SAMPLE_RATE_HZ (to 1e-9 relative), "
-    << U << "_ERROR_ARGUMENT for NULL. */\n"
+    << " * k->sample_rate_hz are both " << U << "_SAMPLE_RATE_HZ (to 1e-9 relative), " << U
+    << "_ERROR_ARGUMENT for NULL. */\n"
     << "int " << id << "_init(" << id << "_controller *c, const " << id
     << "_coefficients *k, double sample_rate_hz);\n"
     << "/* The next step restarts the state from its own error (as after init). */\n"
     << "int " << id << "_reset(" << id << "_controller *c);\n"
     << "/* One sample: y the encoder reading (" << law.position_unit << "), target q_a* ("
     << law.position_unit << "), u_star the\n"
-    << " * gravity-compensation hook (" << law.force_unit << ", NULL for none), u the clamped input ("
-    << law.force_unit << "). */\n"
+    << " * gravity-compensation hook (" << law.force_unit
+    << ", NULL for none), u the clamped input (" << law.force_unit << "). */\n"
     << "int " << id << "_step(" << id << "_controller *c, const double y[" << U
     << "_JOINTS], const double target[" << U << "_JOINTS],\n"
     << "    const double u_star[" << U << "_JOINTS], double u[" << U << "_JOINTS]);\n"
     << "/* y = counts x resolution: the reading the simulator's quantised encoder gives. */\n"
-    << "void " << id << "_position_from_counts(const " << id << "_coefficients *k, const long counts["
-    << U << "_JOINTS],\n    double y[" << U << "_JOINTS]);\n\n";
+    << "void " << id << "_position_from_counts(const " << id
+    << "_coefficients *k, const long counts[" << U << "_JOINTS],\n    double y[" << U
+    << "_JOINTS]);\n\n";
   h << "#ifdef __cplusplus\n}\n#endif\n\n#endif /* " << U << "_H */\n";
   return h.str();
 }
@@ -452,9 +481,8 @@ std::string CHeaderFunctions(const DiscreteLaw& law, const CNames& n) {
 std::string CSourceSetup(const DiscreteLaw& law, const CNames& n, const std::string& header_name) {
   const std::string &id = n.id, &U = n.U;
   std::ostringstream s;
-  s << "/* " << id << ": the discrete-time " << FamilyTitle(law)
-    << ".\n * Generated by pbtune " << PBTUNE_VERSION << " (pbtune export); the law and its units: "
-    << header_name << ". */\n";
+  s << "/* " << id << ": the discrete-time " << FamilyTitle(law) << ".\n * Generated by pbtune "
+    << PBTUNE_VERSION << " (pbtune export); the law and its units: " << header_name << ". */\n";
   s << "#include \"" << header_name << "\"\n\n";
   if (NeedsMathH(law)) s << "#include <math.h>\n\n";
   s << "#define " << U << "_MAGIC 0x70627475 /* \"pbtu\" */\n\n";
@@ -464,8 +492,8 @@ std::string CSourceSetup(const DiscreteLaw& law, const CNames& n, const std::str
     << "  k->dt = " << CNum(law.dt) << "; /* s */\n";
   for (const Field& f : Fields(law)) {
     for (int i = 0; i < law.m(); ++i) {
-      s << "  k->" << f.name << "[" << i << "] = " << CNum((*f.values)[i]) << "; /* " << law.joints[i]
-        << ", " << f.unit << " */\n";
+      s << "  k->" << f.name << "[" << i << "] = " << CNum((*f.values)[i]) << "; /* "
+        << law.joints[i] << ", " << f.unit << " */\n";
     }
   }
   s << "}\n\n";
@@ -478,7 +506,8 @@ std::string CSourceSetup(const DiscreteLaw& law, const CNames& n, const std::str
     << "_coefficients *k, double sample_rate_hz) {\n"
     << "  if (!c || !k) return " << U << "_ERROR_ARGUMENT;\n"
     << "  c->initialised = 0;\n"
-    << "  if (!" << id << "_rate_matches(sample_rate_hz) || !" << id << "_rate_matches(k->sample_rate_hz)) {\n"
+    << "  if (!" << id << "_rate_matches(sample_rate_hz) || !" << id
+    << "_rate_matches(k->sample_rate_hz)) {\n"
     << "    return " << U << "_ERROR_RATE;\n  }\n"
     << "  c->k = *k;\n"
     << "  for (int i = 0; i < " << U << "_STATES; ++i) c->x[i] = 0.0;\n"
@@ -489,9 +518,11 @@ std::string CSourceSetup(const DiscreteLaw& law, const CNames& n, const std::str
     << "  if (!c || c->initialised != " << U << "_MAGIC) return " << U << "_ERROR_ARGUMENT;\n"
     << "  c->started = 0;\n"
     << "  return " << U << "_OK;\n}\n\n";
-  s << "void " << id << "_position_from_counts(const " << id << "_coefficients *k, const long counts["
-    << U << "_JOINTS],\n    double y[" << U << "_JOINTS]) {\n"
-    << "  for (int i = 0; i < " << U << "_JOINTS; ++i) y[i] = (double)counts[i] * k->resolution[i];\n}\n\n";
+  s << "void " << id << "_position_from_counts(const " << id
+    << "_coefficients *k, const long counts[" << U << "_JOINTS],\n    double y[" << U
+    << "_JOINTS]) {\n"
+    << "  for (int i = 0; i < " << U
+    << "_JOINTS; ++i) y[i] = (double)counts[i] * k->resolution[i];\n}\n\n";
   return s.str();
 }
 
@@ -509,9 +540,11 @@ std::string CJointDerivative(const DiscreteLaw& law, const CNames& n) {
       << "    const double kI = (v > k->law_limit[i] && -k->G_I[i] * e[i] > 0.0) ||\n"
       << "                      (v < -k->law_limit[i] && -k->G_I[i] * e[i] < 0.0) ? 0.0 : e[i];\n";
   } else {
-    s << "    double vs = v < -k->law_limit[i] ? -k->law_limit[i] : v; /* std::clamp, as two selects */\n"
+    s << "    double vs = v < -k->law_limit[i] ? -k->law_limit[i] : v; /* std::clamp, as two "
+         "selects */\n"
       << "    vs = k->law_limit[i] < vs ? k->law_limit[i] : vs;\n"
-      << "    /* back_divisor = G_I T_t, +inf when G_I = 0 (the term is then 0): no branch, so the\n"
+      << "    /* back_divisor = G_I T_t, +inf when G_I = 0 (the term is then 0): no branch, so "
+         "the\n"
       << "     * loop vectorises */\n"
       << "    const double kI = e[i] - (vs - v) / k->back_divisor[i];\n";
   }
@@ -523,7 +556,8 @@ std::string CJointDerivative(const DiscreteLaw& law, const CNames& n) {
 // the fourth stage's derivative and the step x0 += h/6 (k1 + 2 (k2 + k3) + k4).
 std::string CRk4Stages(const DiscreteLaw& law, const CNames& n) {
   const std::string &id = n.id, &U = n.U;
-  const std::string params = "(const " + id + "_coefficients *restrict k, const double *restrict pe,\n"
+  const std::string params = "(const " + id +
+                             "_coefficients *restrict k, const double *restrict pe,\n"
                              "    const double *restrict e, const double *restrict xin";
   std::ostringstream s;
   s << "/* One RK4 stage of the PID's state with the error held (Controller::Advance and\n"
@@ -531,17 +565,17 @@ std::string CRk4Stages(const DiscreteLaw& law, const CNames& n) {
     << "static void " << id << "_stage" << params
     << ", const double *restrict x0,\n    double c, double *restrict kd, double *restrict xn) {\n"
     << "  for (int i = 0; i < " << U << "_JOINTS; ++i) {\n"
-    << CJointDerivative(law, n)
-    << "    kd[i] = kI;\n    kd[" << U << "_JOINTS + i] = kw;\n"
-    << "    xn[i] = x0[i] + c * kI;\n    xn[" << U << "_JOINTS + i] = x0[" << U << "_JOINTS + i] + c * kw;\n"
+    << CJointDerivative(law, n) << "    kd[i] = kI;\n    kd[" << U << "_JOINTS + i] = kw;\n"
+    << "    xn[i] = x0[i] + c * kI;\n    xn[" << U << "_JOINTS + i] = x0[" << U
+    << "_JOINTS + i] + c * kw;\n"
     << "  }\n}\n\n";
   s << "/* The last stage: k4 = xdot(xin) and x += c6 (k1 + 2 (k2 + k3) + k4), c6 = h / 6. */\n"
     << "static void " << id << "_last" << params
-    << ", double c6,\n    const double *restrict k1, const double *restrict k2, const double *restrict k3,\n"
+    << ", double c6,\n    const double *restrict k1, const double *restrict k2, const double "
+       "*restrict k3,\n"
     << "    double *restrict x) {\n"
     << "  for (int i = 0; i < " << U << "_JOINTS; ++i) {\n"
-    << CJointDerivative(law, n)
-    << "    x[i] += c6 * (k1[i] + 2.0 * (k2[i] + k3[i]) + kI);\n"
+    << CJointDerivative(law, n) << "    x[i] += c6 * (k1[i] + 2.0 * (k2[i] + k3[i]) + kI);\n"
     << "    x[" << U << "_JOINTS + i] += c6 * (k1[" << U << "_JOINTS + i] + 2.0 * (k2[" << U
     << "_JOINTS + i] + k3[" << U << "_JOINTS + i]) + kw);\n"
     << "  }\n}\n\n";
@@ -593,7 +627,8 @@ std::string CStepOutput(const DiscreteLaw& law, const CNames& n) {
       s << "    double v = -k->K_P[i] * e[i] - k->K_I[i] * (x[i] - e[i]);\n";
       break;
     case ControllerType::kSaturatedLag:
-      s << "    double v = -k->K_P[i] * k->alpha_1[i] * th1[i] - k->K_I[i] * k->alpha_2[i] * th2[i];\n";
+      s << "    double v = -k->K_P[i] * k->alpha_1[i] * th1[i] - k->K_I[i] * k->alpha_2[i] * "
+           "th2[i];\n";
       break;
     case ControllerType::kPid:
       s << "    const double de = k->derivative_cutoff[i] * (e[i] - x[" << U << "_JOINTS + i]);\n"
@@ -613,8 +648,8 @@ std::string CRk4Update(const CNames& n) {
   std::ostringstream s;
   s << "  {\n"
     << "    const double h = k->dt / " << U << "_RK4_SUBSTEPS;\n"
-    << "    double pe[" << U << "_JOINTS], xl[" << S << "], k1[" << S << "], k2[" << S << "], k3[" << S
-    << "], xa[" << S << "], xb[" << S << "];\n"
+    << "    double pe[" << U << "_JOINTS], xl[" << S << "], k1[" << S << "], k2[" << S << "], k3["
+    << S << "], xa[" << S << "], xb[" << S << "];\n"
     << "    for (int i = 0; i < " << U << "_JOINTS; ++i) pe[i] = -k->G_P[i] * e[i];\n"
     << "    for (int j = 0; j < " << S << "; ++j) xl[j] = x[j];\n"
     << "    for (int s = 0; s < " << U << "_RK4_SUBSTEPS; ++s) {\n"
@@ -635,7 +670,8 @@ std::string CStepUpdate(const DiscreteLaw& law, const CNames& n) {
   s << "  /* the state over the period, e held */\n";
   switch (law.family) {
     case ControllerType::kLag:
-      s << "  for (int i = 0; i < " << U << "_JOINTS; ++i) x[i] = e[i] + (x[i] - e[i]) * k->decay[i];\n";
+      s << "  for (int i = 0; i < " << U
+        << "_JOINTS; ++i) x[i] = e[i] + (x[i] - e[i]) * k->decay[i];\n";
       break;
     case ControllerType::kSaturatedLag:
       s << "  for (int i = 0; i < " << U << "_JOINTS; ++i) w[i] = asinh(w[i] * k->decay[i]);\n"
@@ -645,7 +681,8 @@ std::string CStepUpdate(const DiscreteLaw& law, const CNames& n) {
       if (!UsesRk4(law)) {
         s << "  for (int i = 0; i < " << U << "_JOINTS; ++i) {\n"
           << "    x[i] += e[i] * k->dt;\n"
-          << "    x[" << U << "_JOINTS + i] = e[i] + (x[" << U << "_JOINTS + i] - e[i]) * k->decay[i];\n  }\n";
+          << "    x[" << U << "_JOINTS + i] = e[i] + (x[" << U
+          << "_JOINTS + i] - e[i]) * k->decay[i];\n  }\n";
       } else {
         s << CRk4Update(n);
       }
@@ -662,7 +699,8 @@ CExport ExportC(const DiscreteLaw& law, const std::string& id, const std::string
   RequireIdentifier(id, "C name");
   const CNames n{id, Upper(id)};
   CExport out;
-  out.header = CHeaderComment(law, n, header_name) + CHeaderTypes(law, n) + CHeaderFunctions(law, n);
+  out.header =
+      CHeaderComment(law, n, header_name) + CHeaderTypes(law, n) + CHeaderFunctions(law, n);
   out.source = CSourceSetup(law, n, header_name);
   if (UsesRk4(law)) out.source += CRk4Stages(law, n);
   out.source += CStepOutput(law, n) + CStepUpdate(law, n);
@@ -680,14 +718,13 @@ std::string ExportRos2Control(const DiscreteLaw& law, const std::string& name) {
     throw InputError("sample_rate " + Exact(rate) +
                      " Hz is not a whole number of Hz; ros2_control's update_rate is an integer");
   }
-  const char* type = law.family == ControllerType::kLag        ? "LagCompensator"
+  const char* type = law.family == ControllerType::kLag            ? "LagCompensator"
                      : law.family == ControllerType::kSaturatedLag ? "SaturatedLagCompensator"
                                                                    : "Pid";
   std::ostringstream s;
   s << "# pbtune export: ros2_control parameters of the discrete-time " << FamilyTitle(law) << ".\n"
-    << ProvenanceText(law, "# ")
-    << "# Units: SI. Positions " << law.position_unit << ", efforts " << law.force_unit
-    << ", times s, rates Hz; each number's unit is beside it.\n"
+    << ProvenanceText(law, "# ") << "# Units: SI. Positions " << law.position_unit << ", efforts "
+    << law.force_unit << ", times s, rates Hz; each number's unit is beside it.\n"
     << RateText(law, "# ")
     << "# The controller type names the ros2_control plugin that wraps the exported C step\n"
     << "# (pbtune export --format c); pbtune does not ship that plugin. See docs/export.md.\n"
@@ -706,7 +743,8 @@ std::string ExportRos2Control(const DiscreteLaw& law, const std::string& name) {
   if (law.family == ControllerType::kPid) {
     s << "    anti_windup: " << ToString(law.anti_windup) << "\n";
     if (law.anti_windup != AntiWindup::kNone) {
-      s << "    rk4_substeps: " << law.rk4_substeps << "  # RK4 steps of dt/rk4_substeps per sample\n";
+      s << "    rk4_substeps: " << law.rk4_substeps
+        << "  # RK4 steps of dt/rk4_substeps per sample\n";
     }
   }
   s << "    sample_rate: " << YamlNum(law.sample_rate) << "  # Hz\n"
@@ -823,18 +861,20 @@ std::string MatlabParameters(const DiscreteLaw& law, const std::string& n) {
     << RateText(law, "% ") << LawText(law, "% ");
   s << n << " = struct();\n";
   s << n << ".family = '" << ToString(law.family) << "';\n";
-  if (law.family == ControllerType::kPid) s << n << ".anti_windup = '" << ToString(law.anti_windup) << "';\n";
+  if (law.family == ControllerType::kPid)
+    s << n << ".anti_windup = '" << ToString(law.anti_windup) << "';\n";
   s << n << ".joints = {";
   for (int i = 0; i < law.m(); ++i) s << (i ? ", " : "") << "'" << law.joints[i] << "'";
   s << "};\n";
   s << n << ".sample_rate = " << MatlabNum(law.sample_rate) << "; % Hz\n";
   s << n << ".Ts = " << MatlabNum(law.dt) << "; % s, the sample time of the discrete blocks\n";
   if (law.family == ControllerType::kPid && law.anti_windup != AntiWindup::kNone) {
-    s << n << ".rk4_substeps = " << law.rk4_substeps << "; % RK4 steps of Ts/rk4_substeps per sample\n";
+    s << n << ".rk4_substeps = " << law.rk4_substeps
+      << "; % RK4 steps of Ts/rk4_substeps per sample\n";
   }
   for (const Field& f : Fields(law)) {
-    s << n << "." << f.name << " = " << MatlabColumn(*f.values) << "; % " << f.unit << ", " << f.meaning
-      << "\n";
+    s << n << "." << f.name << " = " << MatlabColumn(*f.values) << "; % " << f.unit << ", "
+      << f.meaning << "\n";
   }
   return s.str();
 }
@@ -843,13 +883,16 @@ std::string MatlabMatrices(const DiscreteLaw& law, const std::string& n) {
   const bool pid = law.family == ControllerType::kPid;
   const StateSpace d = pid ? PidStateSpace(law) : LagStateSpace(law);
   std::ostringstream s;
-  s << "% Discrete-time matrices, x_k+1 = Ad x_k + Bd e_k, v_k = Cd x_k + Dd e_k, u_k = clamp(u*_k + v_k):\n"
+  s << "% Discrete-time matrices, x_k+1 = Ad x_k + Bd e_k, v_k = Cd x_k + Dd e_k, u_k = clamp(u*_k "
+       "+ v_k):\n"
     << "% " << d.which << ".\n";
   const std::string pu = law.position_unit, fu = law.force_unit;
   s << n << ".Ad = " << MatlabMatrix(d.Ad) << "; % 1\n";
-  s << n << ".Bd = " << MatlabMatrix(d.Bd) << "; % " << (pid ? "s (integral rows), 1 (filter rows)" : "1") << "\n";
+  s << n << ".Bd = " << MatlabMatrix(d.Bd) << "; % "
+    << (pid ? "s (integral rows), 1 (filter rows)" : "1") << "\n";
   s << n << ".Cd = " << MatlabMatrix(d.Cd) << "; % "
-    << (pid ? fu + "/(" + pu + " s) (integral columns), " + fu + "/" + pu + " (filter columns)" : fu + "/" + pu)
+    << (pid ? fu + "/(" + pu + " s) (integral columns), " + fu + "/" + pu + " (filter columns)"
+            : fu + "/" + pu)
     << "\n";
   s << n << ".Dd = " << MatlabMatrix(d.Dd) << "; % " << fu << "/" << pu << "\n";
   s << n << ".u_star = zeros(" << law.m() << ", 1); % " << fu
@@ -877,7 +920,8 @@ std::string MatlabPidUpdate(const DiscreteLaw& law, const std::string& n) {
       << ".law_limit) - " << v << ") ./ " << n << ".back_divisor; " << n
       << ".derivative_cutoff .* (e - " << w << ")];\n";
   }
-  s << "% update: rk4_substeps classical RK4 steps of Ts/rk4_substeps on xdot with e held (the C export's step).\n";
+  s << "% update: rk4_substeps classical RK4 steps of Ts/rk4_substeps on xdot with e held (the C "
+       "export's step).\n";
   return s.str();
 }
 
@@ -889,14 +933,16 @@ std::string MatlabHandles(const DiscreteLaw& law, const std::string& n) {
     s << n << ".output = @(x, e) -" << n << ".K_P .* e - " << n << ".K_I .* (x - e);\n"
       << n << ".update = @(x, e) e + (x - e) .* " << n << ".decay;\n";
   } else if (law.family == ControllerType::kSaturatedLag) {
-    s << n << ".output = @(x, e) -" << n << ".K_P .* " << n << ".alpha_1 .* tanh(" << n << ".beta_1 .* e) - "
-      << n << ".K_I .* " << n << ".alpha_2 .* tanh(" << n << ".beta_2 .* (x - e));\n"
-      << n << ".update = @(x, e) e + asinh(sinh(" << n << ".beta_2 .* (x - e)) .* " << n << ".decay) ./ "
-      << n << ".beta_2;\n";
+    s << n << ".output = @(x, e) -" << n << ".K_P .* " << n << ".alpha_1 .* tanh(" << n
+      << ".beta_1 .* e) - " << n << ".K_I .* " << n << ".alpha_2 .* tanh(" << n
+      << ".beta_2 .* (x - e));\n"
+      << n << ".update = @(x, e) e + asinh(sinh(" << n << ".beta_2 .* (x - e)) .* " << n
+      << ".decay) ./ " << n << ".beta_2;\n";
   } else {
     const std::string M = std::to_string(law.m());
     s << n << ".output = @(x, e) -" << n << ".G_P .* e - " << n << ".G_D .* " << n
-      << ".derivative_cutoff .* (e - x(" << M << "+1:end)) - " << n << ".G_I .* x(1:" << M << ");\n";
+      << ".derivative_cutoff .* (e - x(" << M << "+1:end)) - " << n << ".G_I .* x(1:" << M
+      << ");\n";
     s << MatlabPidUpdate(law, n);
   }
   s << n << ".clamp = @(v) min(max(v, -" << n << ".limit), " << n << ".limit);\n";

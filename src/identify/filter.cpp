@@ -87,7 +87,8 @@ std::vector<double> LowPass::FiltFilt(const std::vector<double>& x) const {
   ext.reserve(static_cast<std::size_t>(n) + 2 * static_cast<std::size_t>(pad));
   for (int k = pad; k >= 1; --k) ext.push_back(2.0 * x.front() - x[static_cast<std::size_t>(k)]);
   ext.insert(ext.end(), x.begin(), x.end());
-  for (int k = 1; k <= pad; ++k) ext.push_back(2.0 * x.back() - x[static_cast<std::size_t>(n - 1 - k)]);
+  for (int k = 1; k <= pad; ++k)
+    ext.push_back(2.0 * x.back() - x[static_cast<std::size_t>(n - 1 - k)]);
   Run(sections_, ext);
   std::reverse(ext.begin(), ext.end());
   Run(sections_, ext);

@@ -9,14 +9,16 @@
 #include <sstream>
 #include <utility>
 
+#include "format_internal.hpp"
 #include "pbtune/control/rk4.hpp"
 #include "pbtune/error.hpp"
-#include "format_internal.hpp"
 
 namespace pbtune {
 
 const char* ToString(IdMethod method) { return NameIn(kIdMethodNames, method); }
-bool ParseIdMethod(const std::string& name, IdMethod& method) { return ValueIn(kIdMethodNames, name, method); }
+bool ParseIdMethod(const std::string& name, IdMethod& method) {
+  return ValueIn(kIdMethodNames, name, method);
+}
 
 void SolverOptions::Validate() const {
   const std::pair<const char*, double> tolerances[] = {{"function_tolerance", function_tolerance},
@@ -24,14 +26,16 @@ void SolverOptions::Validate() const {
                                                        {"gradient_tolerance", gradient_tolerance}};
   for (const auto& [key, value] : tolerances) {
     if (!(value > 0.0) || !std::isfinite(value)) {
-      throw InvalidParameter(key, -1, std::string(key) + " must be positive and finite, got " + detail::Num(value));
+      throw InvalidParameter(
+          key, -1, std::string(key) + " must be positive and finite, got " + detail::Num(value));
     }
   }
 }
 
 double FreeParameter::Scale() const {
   if (initial != 0.0) return std::abs(initial);
-  if (std::isfinite(upper - lower) && upper > lower && upper - lower < 1e299) return 0.5 * (upper - lower);
+  if (std::isfinite(upper - lower) && upper > lower && upper - lower < 1e299)
+    return 0.5 * (upper - lower);
   return 1.0;
 }
 
@@ -81,11 +85,13 @@ struct IdSample {
 class IdResidual {
  public:
   IdResidual(const PlantParams<double>& nominal, const std::vector<FreeParameter>& free,
-             const PreparedLog& log, std::vector<IdSample> samples, const std::vector<double>& weight)
+             const PreparedLog& log, std::vector<IdSample> samples,
+             const std::vector<double>& weight)
       : nominal_(nominal), free_(free), log_(log), samples_(std::move(samples)), weight_(weight),
         stribeck_free_(static_cast<std::size_t>(log.n), false) {
     for (const auto& f : free) {
-      if (f.id.kind == ParamKind::kStribeckVelocity) stribeck_free_[static_cast<std::size_t>(f.id.coordinate)] = true;
+      if (f.id.kind == ParamKind::kStribeckVelocity)
+        stribeck_free_[static_cast<std::size_t>(f.id.coordinate)] = true;
     }
   }
 
@@ -94,7 +100,8 @@ class IdResidual {
     const PlantParams<T> p = Model<T>(nominal_, free_, params[0]);
     const int n = log_.n, l = log_.n - log_.m;
     for (std::size_t s = 0; s < samples_.size(); ++s) {
-      residuals[s] = Residual(p, samples_[s], n, l) * T(weight_[static_cast<std::size_t>(samples_[s].row)]);
+      residuals[s] =
+          Residual(p, samples_[s], n, l) * T(weight_[static_cast<std::size_t>(samples_[s].row)]);
     }
     return true;
   }
@@ -113,7 +120,8 @@ class IdResidual {
     const DryFriction<T>& f = p.friction[c];
     const double vc = log_.v[s.k * n + c];
     if (log_.filtered_friction && !stribeck_free_[static_cast<std::size_t>(c)]) {
-      r += f.offset + f.coulomb * T(log_.sgn[s.k * n + c]) + (f.breakaway - f.coulomb) * T(log_.dip[s.k * n + c]);
+      r += f.offset + f.coulomb * T(log_.sgn[s.k * n + c]) +
+           (f.breakaway - f.coulomb) * T(log_.dip[s.k * n + c]);
     } else {
       r += f.offset + (vc > 0.0 ? T(1.0) : T(-1.0)) * f.SlidingLevel(T(std::abs(vc)));
     }
@@ -184,8 +192,8 @@ class SegmentResidual {
       for (int s = 0; s < substeps_; ++s) {
         T k1[2 * kMaxDof];
         deriv(x, u, k1);
-        Rk4Step<2 * kMaxDof, Rk4Sum::kInOrder>(2 * n, static_cast<const T*>(x), static_cast<const T*>(k1), h,
-                                               derivative, x);
+        Rk4Step<2 * kMaxDof, Rk4Sum::kInOrder>(2 * n, static_cast<const T*>(x),
+                                               static_cast<const T*>(k1), h, derivative, x);
       }
       using std::abs;
       using std::isfinite;
@@ -218,7 +226,8 @@ int Substeps(const IdentifyConfig& cfg, double dt) {
   for (int c = 0; c < p.n(); ++c) {
     double level = std::max(p.friction[c].breakaway, p.friction[c].coulomb);
     for (const auto& f : cfg.free) {
-      if (f.id.coordinate == c && (f.id.kind == ParamKind::kCoulomb || f.id.kind == ParamKind::kBreakaway)) {
+      if (f.id.coordinate == c &&
+          (f.id.kind == ParamKind::kCoulomb || f.id.kind == ParamKind::kBreakaway)) {
         level = std::max(level, f.initial);
       }
     }
@@ -262,8 +271,8 @@ void CheckWork(const IdentifyConfig& cfg, const std::vector<LogData>& estimation
       const double trim = std::ceil(2.0 * fs / fc);
       if (!(trim < n)) {
         throw InputError(cfg.path + ": inverse_dynamics.cutoff: " + detail::Num(fc) + " Hz drops " +
-                         detail::Num(trim) + " samples at each end of " + log.file + ", which has " +
-                         detail::Num(n) + "; raise the cutoff above " +
+                         detail::Num(trim) + " samples at each end of " + log.file +
+                         ", which has " + detail::Num(n) + "; raise the cutoff above " +
                          detail::Num(4.0 * fs / (n - 3.0)) + " Hz or use a longer log");
       }
       if (cfg.method == IdMethod::kOutputError) steps += n * Substeps(cfg, log.dt);
@@ -304,7 +313,7 @@ struct Built {
   std::unique_ptr<ceres::LossFunction> loss;
   std::vector<double*> blocks;  // theta, then segment states
   std::vector<int> block_sizes;
-  std::vector<int> group;       // per residual (in Evaluate's order): coordinate
+  std::vector<int> group;  // per residual (in Evaluate's order): coordinate
   std::size_t residuals{0};
 };
 
@@ -323,18 +332,22 @@ ceres::Problem::Options ProblemOptions() {
 
 void Bound(ceres::Problem& problem, double* theta, const std::vector<FreeParameter>& free) {
   for (std::size_t j = 0; j < free.size(); ++j) {
-    if (free[j].lower > -1e299) problem.SetParameterLowerBound(theta, static_cast<int>(j), free[j].lower);
-    if (free[j].upper < 1e299) problem.SetParameterUpperBound(theta, static_cast<int>(j), free[j].upper);
+    if (free[j].lower > -1e299)
+      problem.SetParameterLowerBound(theta, static_cast<int>(j), free[j].lower);
+    if (free[j].upper < 1e299)
+      problem.SetParameterUpperBound(theta, static_cast<int>(j), free[j].upper);
   }
 }
 
 }  // namespace
 
-double MinSpeed(const PreparedLog& log, int c, const InverseDynamicsOptions& o, const Plant& plant) {
+double MinSpeed(const PreparedLog& log, int c, const InverseDynamicsOptions& o,
+                const Plant& plant) {
   if (o.min_speed >= 0.0) return o.min_speed;
   double vmax = 0.0;
   if (log.last >= log.first && log.size() > 0) {
-    for (std::size_t k = log.first; k <= log.last; ++k) vmax = std::max(vmax, std::abs(log.v[k * log.n + c]));
+    for (std::size_t k = log.first; k <= log.last; ++k)
+      vmax = std::max(vmax, std::abs(log.v[k * log.n + c]));
   }
   const double fc = o.CutoffFor(1.0 / log.raw_dt);
   return std::max(0.02 * vmax, 2.0 * M_PI * fc * plant.encoder.resolution[c]);
@@ -393,7 +406,8 @@ std::vector<Segment> Segments(const std::vector<LogData>& logs, double duration)
   std::vector<Segment> segs;
   for (std::size_t j = 0; j < logs.size(); ++j) {
     const std::size_t N = logs[j].size();
-    const std::size_t len = std::max<std::size_t>(2, static_cast<std::size_t>(std::lround(duration / logs[j].dt)));
+    const std::size_t len =
+        std::max<std::size_t>(2, static_cast<std::size_t>(std::lround(duration / logs[j].dt)));
     for (std::size_t k0 = 0; k0 + 1 < N; k0 += len) {
       std::size_t k1 = std::min(N - 1, k0 + len);
       if (N - 1 - k1 < len / 2) k1 = N - 1;  // no short tail segment
@@ -407,7 +421,8 @@ std::vector<Segment> Segments(const std::vector<LogData>& logs, double duration)
 // Initial state of a segment from the filtered data.
 std::vector<double> SegmentStart(const PreparedLog& prep, std::size_t k) {
   std::vector<double> x(static_cast<std::size_t>(2 * prep.n));
-  for (int i = 0; i < prep.n; ++i) x[i] = prep.q[k * prep.n + i], x[prep.n + i] = prep.v[k * prep.n + i];
+  for (int i = 0; i < prep.n; ++i)
+    x[i] = prep.q[k * prep.n + i], x[prep.n + i] = prep.v[k * prep.n + i];
   return x;
 }
 
@@ -481,7 +496,8 @@ ceres::Solver::Summary Solve(Built& b, const IdentifyConfig& cfg, const Identify
 
 // Residuals (weighted, without the robust loss) and, when asked, their Jacobian at the current
 // parameters.
-void Evaluate(Built& b, std::vector<double>& residuals, ceres::CRSMatrix* jacobian, bool loss = false) {
+void Evaluate(Built& b, std::vector<double>& residuals, ceres::CRSMatrix* jacobian,
+              bool loss = false) {
   ceres::Problem::EvaluateOptions o;
   o.parameter_blocks = b.blocks;
   o.apply_loss_function = loss;
@@ -491,7 +507,8 @@ void Evaluate(Built& b, std::vector<double>& residuals, ceres::CRSMatrix* jacobi
 }
 
 // RMS per group (coordinate) of the unweighted residuals.
-std::vector<double> GroupRms(const Built& b, const std::vector<double>& r, const std::vector<double>& weight) {
+std::vector<double> GroupRms(const Built& b, const std::vector<double>& r,
+                             const std::vector<double>& weight) {
   std::vector<double> sum(weight.size(), 0.0);
   std::vector<std::size_t> count(weight.size(), 0);
   for (std::size_t i = 0; i < r.size(); ++i) {
@@ -499,7 +516,8 @@ std::vector<double> GroupRms(const Built& b, const std::vector<double>& r, const
     const double e = r[i] / weight[g];
     sum[g] += e * e, ++count[g];
   }
-  for (std::size_t g = 0; g < sum.size(); ++g) sum[g] = count[g] ? std::sqrt(sum[g] / static_cast<double>(count[g])) : 0.0;
+  for (std::size_t g = 0; g < sum.size(); ++g)
+    sum[g] = count[g] ? std::sqrt(sum[g] / static_cast<double>(count[g])) : 0.0;
   return sum;
 }
 
@@ -536,12 +554,14 @@ double CorrelationTime(const Built& b, const std::vector<double>& r, int groups)
 }
 
 // J^T J of theta with the other blocks (each touching its own residual rows) eliminated.
-Eigen::MatrixXd ThetaInformation(const Built& b, const ceres::CRSMatrix& J, const std::vector<double>& scale) {
+Eigen::MatrixXd ThetaInformation(const Built& b, const ceres::CRSMatrix& J,
+                                 const std::vector<double>& scale) {
   const int p = b.block_sizes[0];
   const std::size_t nb = b.blocks.size() - 1;
   const int w = nb ? b.block_sizes[1] : 0;
   Eigen::MatrixXd Att = Eigen::MatrixXd::Zero(p, p);
-  std::vector<Eigen::MatrixXd> Axx(nb, Eigen::MatrixXd::Zero(w, w)), Atx(nb, Eigen::MatrixXd::Zero(p, w));
+  std::vector<Eigen::MatrixXd> Axx(nb, Eigen::MatrixXd::Zero(w, w)),
+      Atx(nb, Eigen::MatrixXd::Zero(p, w));
   Eigen::VectorXd rt(p), rx(w);
   for (int r = 0; r < J.num_rows; ++r) {
     rt.setZero(), rx.setZero();
@@ -584,19 +604,22 @@ double CheckIdentifiable(const Eigen::MatrixXd& A, double s2, const Plant& plant
   const double lmax = lambda.maxCoeff();
   const double lmin = std::max(lambda.minCoeff(), 0.0);
   const double condition = lmin > 0.0 ? lmax / lmin : std::numeric_limits<double>::infinity();
-  const double worst_rel = lmin > 0.0 ? std::sqrt(s2 / lmin) : std::numeric_limits<double>::infinity();
+  const double worst_rel =
+      lmin > 0.0 ? std::sqrt(s2 / lmin) : std::numeric_limits<double>::infinity();
   if (condition <= o.max_condition && worst_rel <= o.max_relative_std) return condition;
   const Eigen::VectorXd v = eig.eigenvectors().col(0);
   std::string names;
   for (int j = 0; j < v.size(); ++j) {
     if (std::abs(v[j]) >= 0.05 * v.cwiseAbs().maxCoeff()) {
-      names += (names.empty() ? "" : ", ") + plant.ParameterName(free[j].id) + " (" + Num(v[j], 2) + ")";
+      names +=
+          (names.empty() ? "" : ", ") + plant.ParameterName(free[j].id) + " (" + Num(v[j], 2) + ")";
     }
   }
   throw NumericalError(
       "identify: rank-deficient problem: the logs do not determine the combination of " + names +
       " (condition number " + Num(condition, 3) + ", limit " + Num(o.max_condition, 3) +
-      "; relative standard deviation along it " + Num(worst_rel, 3) + ", limit " + Num(o.max_relative_std, 3) +
+      "; relative standard deviation along it " + Num(worst_rel, 3) + ", limit " +
+      Num(o.max_relative_std, 3) +
       "); excite these parameters (motion in both directions, at several speeds and "
       "accelerations) or fix some of them");
 }
@@ -629,18 +652,18 @@ LogFit IdFit(const IdentifyConfig& cfg, const PreparedLog& log, const std::vecto
 }
 
 LogFit OeFit(const IdentifyConfig& cfg, const LogData& log, const std::vector<Segment>& segs,
-             std::size_t index, const std::vector<double>& theta,
-             const SegmentStates& states, bool validation) {
+             std::size_t index, const std::vector<double>& theta, const SegmentStates& states,
+             bool validation) {
   const std::vector<double> unit(static_cast<std::size_t>(cfg.plant.n()), 1.0);
   std::vector<double> e, y;
   for (std::size_t s = 0; s < segs.size(); ++s) {
     if (segs[s].log != index) continue;
-    const SegmentResidual f(cfg.plant.params, cfg.free, log, segs[s].k0, segs[s].k1, cfg.output_error, unit,
-                            Substeps(cfg, log.dt));
+    const SegmentResidual f(cfg.plant.params, cfg.free, log, segs[s].k0, segs[s].k1,
+                            cfg.output_error, unit, Substeps(cfg, log.dt));
     std::vector<double> r(f.size());
     if (!f.Simulate(theta.data(), states[s], r.data())) {
-      throw NumericalError("identify: the identified model diverges on " + log.file + " (segment from t = " +
-                           Num(log.t[segs[s].k0], 6) + " s)");
+      throw NumericalError("identify: the identified model diverges on " + log.file +
+                           " (segment from t = " + Num(log.t[segs[s].k0], 6) + " s)");
     }
     e.insert(e.end(), r.begin(), r.end());
     for (std::size_t k = segs[s].k0; k <= segs[s].k1; ++k) {
@@ -663,16 +686,16 @@ InverseDynamicsOptions PreparationOf(const IdentifyConfig& cfg) {
   return prep;
 }
 
-std::vector<PreparedLog> PrepareLogs(const std::vector<LogData>& logs, const InverseDynamicsOptions& prep,
-                                     const Plant& plant) {
+std::vector<PreparedLog> PrepareLogs(const std::vector<LogData>& logs,
+                                     const InverseDynamicsOptions& prep, const Plant& plant) {
   std::vector<PreparedLog> out;
   for (const LogData& log : logs) out.push_back(PrepareLog(log, prep, plant));
   return out;
 }
 
-LogSettings SettingsOf(const IdentifyConfig& cfg, const InverseDynamicsOptions& prep, const LogData& log,
-                       const PreparedLog& prepared, bool validation, const std::vector<Segment>& segs,
-                       std::size_t index) {
+LogSettings SettingsOf(const IdentifyConfig& cfg, const InverseDynamicsOptions& prep,
+                       const LogData& log, const PreparedLog& prepared, bool validation,
+                       const std::vector<Segment>& segs, std::size_t index) {
   LogSettings s;
   s.file = log.file;
   s.validation = validation;
@@ -687,8 +710,8 @@ LogSettings SettingsOf(const IdentifyConfig& cfg, const InverseDynamicsOptions& 
     const std::vector<IdSample> samples = IdSamples(prepared, s.rows, prep, cfg.plant);
     for (int c : s.rows) {
       s.min_speed.push_back(MinSpeed(prepared, c, prep, cfg.plant));
-      s.sliding.push_back(static_cast<std::size_t>(
-          std::count_if(samples.begin(), samples.end(), [c](const IdSample& x) { return x.row == c; })));
+      s.sliding.push_back(static_cast<std::size_t>(std::count_if(
+          samples.begin(), samples.end(), [c](const IdSample& x) { return x.row == c; })));
     }
     s.residuals = samples.size();
   } else {
@@ -705,16 +728,19 @@ LogSettings SettingsOf(const IdentifyConfig& cfg, const InverseDynamicsOptions& 
 
 // Why a log gives few residuals, and which setting changes that.
 std::string Shortage(const IdentifyConfig& cfg, const LogSettings& s) {
-  std::string m = s.file + " (" + Num(s.sample_rate, 4) + " Hz, " + std::to_string(s.samples) + " samples): ";
+  std::string m =
+      s.file + " (" + Num(s.sample_rate, 4) + " Hz, " + std::to_string(s.samples) + " samples): ";
   if (cfg.method == IdMethod::kOutputError) {
     return m + std::to_string(s.segments) + " segment(s) of output_error.segment_duration " +
            Num(cfg.output_error.segment_duration, 4) + " s";
   }
-  m += std::to_string(s.edge_samples) + " dropped at each edge by the filter (2 periods of the " + Num(s.cutoff, 4) +
-       " Hz cut-off: raise inverse_dynamics.cutoff to drop fewer), every " + std::to_string(s.decimation) +
+  m += std::to_string(s.edge_samples) + " dropped at each edge by the filter (2 periods of the " +
+       Num(s.cutoff, 4) + " Hz cut-off: raise inverse_dynamics.cutoff to drop fewer), every " +
+       std::to_string(s.decimation) +
        "th of the rest kept (inverse_dynamics.decimation: lower it to keep more)";
   for (std::size_t r = 0; r < s.rows.size(); ++r) {
-    m += ", " + std::to_string(s.sliding[r]) + " of " + cfg.plant.coordinates[static_cast<std::size_t>(s.rows[r])] +
+    m += ", " + std::to_string(s.sliding[r]) + " of " +
+         cfg.plant.coordinates[static_cast<std::size_t>(s.rows[r])] +
          " sliding at |qdot| >= " + Num(s.min_speed[r], 4) + " " + cfg.plant.VelocityUnit() +
          " (inverse_dynamics.min_speed: lower it to keep slower samples)";
   }
@@ -725,20 +751,26 @@ std::string Shortage(const IdentifyConfig& cfg, const LogSettings& s) {
 // the simulation of every segment from `states` (estimation) and from its filtered initial state
 // (validation).
 std::vector<LogFit> Fits(const IdentifyConfig& cfg, const std::vector<double>& theta,
-                         const std::vector<LogData>& estimation, const std::vector<LogData>& validation,
-                         const std::vector<PreparedLog>& prepared, const std::vector<PreparedLog>& prepared_val,
+                         const std::vector<LogData>& estimation,
+                         const std::vector<LogData>& validation,
+                         const std::vector<PreparedLog>& prepared,
+                         const std::vector<PreparedLog>& prepared_val,
                          const std::vector<Segment>& segs, const SegmentStates& states) {
   std::vector<LogFit> fits;
   if (cfg.method == IdMethod::kInverseDynamics) {
-    for (std::size_t j = 0; j < prepared.size(); ++j) fits.push_back(IdFit(cfg, prepared[j], theta, false, estimation[j].file));
-    for (std::size_t j = 0; j < prepared_val.size(); ++j) fits.push_back(IdFit(cfg, prepared_val[j], theta, true, validation[j].file));
+    for (std::size_t j = 0; j < prepared.size(); ++j)
+      fits.push_back(IdFit(cfg, prepared[j], theta, false, estimation[j].file));
+    for (std::size_t j = 0; j < prepared_val.size(); ++j)
+      fits.push_back(IdFit(cfg, prepared_val[j], theta, true, validation[j].file));
   } else {
-    for (std::size_t j = 0; j < estimation.size(); ++j) fits.push_back(OeFit(cfg, estimation[j], segs, j, theta, states, false));
+    for (std::size_t j = 0; j < estimation.size(); ++j)
+      fits.push_back(OeFit(cfg, estimation[j], segs, j, theta, states, false));
     // Validation: every segment started from the filtered data, not fitted.
     const std::vector<Segment> vsegs = Segments(validation, cfg.output_error.segment_duration);
     SegmentStates vstates;
     for (const Segment& s : vsegs) vstates.Add(SegmentStart(prepared_val[s.log], s.k0));
-    for (std::size_t j = 0; j < validation.size(); ++j) fits.push_back(OeFit(cfg, validation[j], vsegs, j, theta, vstates, true));
+    for (std::size_t j = 0; j < validation.size(); ++j)
+      fits.push_back(OeFit(cfg, validation[j], vsegs, j, theta, vstates, true));
   }
   return fits;
 }
@@ -760,7 +792,8 @@ LogData DelayInputs(const LogData& log, double delay) {
     const auto k0 = static_cast<std::size_t>(std::floor(x + 1e-9));
     const double w = std::max(0.0, x - static_cast<double>(k0));
     const std::size_t k1 = std::min(N - 1, k0 + 1);
-    for (int i = 0; i < m; ++i) out.u[k * m + i] = (1.0 - w) * log.u[k0 * m + i] + w * log.u[k1 * m + i];
+    for (int i = 0; i < m; ++i)
+      out.u[k * m + i] = (1.0 - w) * log.u[k0 * m + i] + w * log.u[k1 * m + i];
   }
   return out;
 }
@@ -797,14 +830,17 @@ void StartFromInverseDynamics(const IdentifyConfig& cfg, const std::vector<LogDa
       solves.push_back(s);
     }
   } catch (const Error& e) {
-    notes.push_back(std::string("output error started from the config's values: the inverse dynamic "
-                                "start failed: ") + e.what());
+    notes.push_back(
+        std::string("output error started from the config's values: the inverse dynamic "
+                    "start failed: ") +
+        e.what());
   }
 }
 
 // At least two residuals per free parameter (plus the segments' initial states); otherwise an
 // InputError naming the logs and, per log, why residuals are few.
-void CheckEnoughResiduals(const IdentifyConfig& cfg, const Built& b, const std::vector<LogData>& estimation,
+void CheckEnoughResiduals(const IdentifyConfig& cfg, const Built& b,
+                          const std::vector<LogData>& estimation,
                           const std::vector<LogSettings>& settings, std::size_t nuisance) {
   const int p = static_cast<int>(cfg.free.size());
   const std::size_t needed = static_cast<std::size_t>(2 * p) + nuisance;
@@ -812,25 +848,29 @@ void CheckEnoughResiduals(const IdentifyConfig& cfg, const Built& b, const std::
   std::string files, why;
   for (const auto& log : estimation) files += (files.empty() ? "" : ", ") + log.file;
   for (const LogSettings& st : settings) why += "; " + Shortage(cfg, st);
-  throw InputError(files + ": " + std::to_string(b.residuals) + " usable residuals (samples away from the filter "
-                   "edges, sliding); " + std::to_string(needed) + " are needed for " + std::to_string(p) +
-                   " free parameters" + (nuisance ? " and the segments' initial states" : "") + why +
-                   " (or longer logs, more motion, fewer free parameters)");
+  throw InputError(files + ": " + std::to_string(b.residuals) +
+                   " usable residuals (samples away from the filter "
+                   "edges, sliding); " +
+                   std::to_string(needed) + " are needed for " + std::to_string(p) +
+                   " free parameters" + (nuisance ? " and the segments' initial states" : "") +
+                   why + " (or longer logs, more motion, fewer free parameters)");
 }
 
 // First pass: equal weights; then each coordinate's residuals weighted by 1 / RMS (in `weight`,
 // which the residuals of b read). Records both solves; returns Ceres' message of the last.
-std::string SolveTwoPasses(Built& b, const IdentifyConfig& cfg, const IdentifyProgress& progress, int n,
-                           std::vector<double>& weight, std::vector<SolveRecord>& solves) {
+std::string SolveTwoPasses(Built& b, const IdentifyConfig& cfg, const IdentifyProgress& progress,
+                           int n, std::vector<double>& weight, std::vector<SolveRecord>& solves) {
   const auto record = [&solves](const std::string& stage, const ceres::Solver::Summary& sm) {
-    solves.push_back({stage, sm.num_successful_steps + sm.num_unsuccessful_steps,
-                      sm.termination_type == ceres::CONVERGENCE || sm.termination_type == ceres::USER_SUCCESS,
-                      sm.message});
+    solves.push_back(
+        {stage, sm.num_successful_steps + sm.num_unsuccessful_steps,
+         sm.termination_type == ceres::CONVERGENCE || sm.termination_type == ceres::USER_SUCCESS,
+         sm.message});
   };
   ceres::Solver::Summary summary = Solve(b, cfg, progress, "first pass (equal weights)");
   record("first pass (equal weights)", summary);
   if (!summary.IsSolutionUsable()) {
-    throw NumericalError("identify: the least-squares solve (first pass) failed: " + summary.message);
+    throw NumericalError("identify: the least-squares solve (first pass) failed: " +
+                         summary.message);
   }
   std::vector<double> r;
   Evaluate(b, r, nullptr);
@@ -847,7 +887,8 @@ std::string SolveTwoPasses(Built& b, const IdentifyConfig& cfg, const IdentifyPr
 }
 
 // A warning per solve that stopped without converging; a NumericalError with require_convergence.
-std::vector<std::string> ConvergenceWarnings(const IdentifyConfig& cfg, const std::vector<SolveRecord>& solves) {
+std::vector<std::string> ConvergenceWarnings(const IdentifyConfig& cfg,
+                                             const std::vector<SolveRecord>& solves) {
   std::vector<std::string> warnings;
   for (const SolveRecord& s : solves) {
     if (s.converged) continue;
@@ -855,7 +896,8 @@ std::vector<std::string> ConvergenceWarnings(const IdentifyConfig& cfg, const st
                           std::to_string(s.iterations) + " iterations (max_iterations " +
                           std::to_string(cfg.max_iterations) + "): " + s.termination +
                           "; raise max_iterations, or start closer (initial values)";
-    if (cfg.require_convergence) throw NumericalError("identify: " + w + " (require_convergence is set)");
+    if (cfg.require_convergence)
+      throw NumericalError("identify: " + w + " (require_convergence is set)");
     warnings.push_back(w);
   }
   return warnings;
@@ -886,11 +928,13 @@ AtEstimate EvaluateAtEstimate(Built& b, const IdentifyConfig& cfg, std::size_t n
 }
 
 // The nominal plant with the estimates and their standard deviations.
-Plant IdentifiedPlant(const IdentifyConfig& cfg, const std::vector<double>& theta, const std::vector<double>& std_dev) {
+Plant IdentifiedPlant(const IdentifyConfig& cfg, const std::vector<double>& theta,
+                      const std::vector<double>& std_dev) {
   Plant plant = cfg.plant;
   plant.params = Model<double>(cfg.plant.params, cfg.free, theta.data());
   plant.uncertainty.clear();
-  for (std::size_t j = 0; j < cfg.free.size(); ++j) plant.uncertainty.push_back({cfg.free[j].id, std_dev[j]});
+  for (std::size_t j = 0; j < cfg.free.size(); ++j)
+    plant.uncertainty.push_back({cfg.free[j].id, std_dev[j]});
   return plant;
 }
 
@@ -899,8 +943,8 @@ Plant IdentifiedPlant(const IdentifyConfig& cfg, const std::vector<double>& thet
 // linear in the log (no dense Jacobian). With a robust loss, the Jacobian is the one Ceres
 // solves with (the loss's corrections applied), as ceres::Covariance did. Sets the result's
 // correlation time, standard deviations and correlation matrix.
-void Covariance(Built& b, const Eigen::MatrixXd& A, const std::vector<double>& r, const std::vector<double>& scale,
-                double s2, int n, IdentifyResult& res) {
+void Covariance(Built& b, const Eigen::MatrixXd& A, const std::vector<double>& r,
+                const std::vector<double>& scale, double s2, int n, IdentifyResult& res) {
   const int p = static_cast<int>(scale.size());
   Eigen::MatrixXd Acov = A;
   if (b.loss) {
@@ -912,9 +956,11 @@ void Covariance(Built& b, const Eigen::MatrixXd& A, const std::vector<double>& r
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(Acov);
   const Eigen::VectorXd& lambda = eig.eigenvalues();
   if (!(lambda.minCoeff() > 1e-14 * lambda.maxCoeff())) {
-    throw NumericalError("identify: the covariance failed: the Jacobian is rank-deficient at the estimate");
+    throw NumericalError(
+        "identify: the covariance failed: the Jacobian is rank-deficient at the estimate");
   }
-  Eigen::MatrixXd C = eig.eigenvectors() * lambda.cwiseInverse().asDiagonal() * eig.eigenvectors().transpose();
+  Eigen::MatrixXd C =
+      eig.eigenvectors() * lambda.cwiseInverse().asDiagonal() * eig.eigenvectors().transpose();
   for (int i = 0; i < p; ++i) {
     for (int j = 0; j < p; ++j) C(i, j) *= scale[i] * scale[j];
   }
@@ -932,14 +978,17 @@ void Covariance(Built& b, const Eigen::MatrixXd& A, const std::vector<double>& r
 }
 
 // A note per estimate at one of its bounds.
-void AddBoundNotes(const IdentifyConfig& cfg, const std::vector<double>& theta, std::vector<std::string>& notes) {
+void AddBoundNotes(const IdentifyConfig& cfg, const std::vector<double>& theta,
+                   std::vector<std::string>& notes) {
   for (std::size_t j = 0; j < cfg.free.size(); ++j) {
     const FreeParameter& f = cfg.free[j];
     const double at = theta[j];
     if (at <= f.lower + 1e-12 * f.Scale() || at >= f.upper - 1e-12 * f.Scale()) {
-      notes.push_back(cfg.plant.ParameterName(f.id) + " is at its " + (at <= f.lower + 1e-12 * f.Scale() ? "lower" : "upper") +
-                      " bound " + Num(at, 6) + " " + cfg.plant.ParameterUnit(f.id) +
-                      ": the optimum may lie beyond it and its standard deviation is not meaningful");
+      notes.push_back(
+          cfg.plant.ParameterName(f.id) + " is at its " +
+          (at <= f.lower + 1e-12 * f.Scale() ? "lower" : "upper") + " bound " + Num(at, 6) + " " +
+          cfg.plant.ParameterUnit(f.id) +
+          ": the optimum may lie beyond it and its standard deviation is not meaningful");
     }
   }
 }
@@ -948,10 +997,11 @@ void AddBoundNotes(const IdentifyConfig& cfg, const std::vector<double>& theta, 
 void AddPoorFitNotes(const std::vector<LogFit>& fits, std::vector<std::string>& notes) {
   for (const LogFit& fit : fits) {
     if (fit.relative_error > kPoorFitPercent) {
-      notes.push_back("the fit of " + fit.file + (fit.validation ? " (validation)" : "") + " is poor: " +
-                      Num(fit.relative_error, 3) + " % relative error (above " + Num(kPoorFitPercent, 3) +
-                      " %); the model does not explain this log (a missing friction term, unmodelled "
-                      "dynamics, a wrong column or scale): treat the estimates with care");
+      notes.push_back(
+          "the fit of " + fit.file + (fit.validation ? " (validation)" : "") + " is poor: " +
+          Num(fit.relative_error, 3) + " % relative error (above " + Num(kPoorFitPercent, 3) +
+          " %); the model does not explain this log (a missing friction term, unmodelled "
+          "dynamics, a wrong column or scale): treat the estimates with care");
     }
   }
 }
@@ -967,12 +1017,15 @@ void CheckIdentifiedPlant(const Plant& plant) {
 }
 }  // namespace
 
-IdentifyResult Validate(const IdentifyConfig& config, const Plant& plant, const std::vector<LogData>& estimation_logs,
+IdentifyResult Validate(const IdentifyConfig& config, const Plant& plant,
+                        const std::vector<LogData>& estimation_logs,
                         const std::vector<LogData>& validation_logs) {
   const std::vector<LogData> estimation = Delayed(estimation_logs, config.input_delay);
   const std::vector<LogData> validation = Delayed(validation_logs, config.input_delay);
-  if (plant.params.family != config.plant.params.family || plant.coordinates != config.plant.coordinates) {
-    throw InputError(plant.name + ": the plant to validate must have the family and coordinates of " +
+  if (plant.params.family != config.plant.params.family ||
+      plant.coordinates != config.plant.coordinates) {
+    throw InputError(plant.name +
+                     ": the plant to validate must have the family and coordinates of " +
                      config.plant_path + " (the config's plant)");
   }
   IdentifyConfig cfg = config;
@@ -986,8 +1039,10 @@ IdentifyResult Validate(const IdentifyConfig& config, const Plant& plant, const 
   const InverseDynamicsOptions prep = PreparationOf(cfg);
   const std::vector<PreparedLog> prepared = PrepareLogs(estimation, prep, cfg.plant);
   const std::vector<PreparedLog> prepared_val = PrepareLogs(validation, prep, cfg.plant);
-  // Output error: the estimation logs' segments start from the filtered data too (nothing is fitted).
-  const std::vector<Segment> segs = id_method ? std::vector<Segment>{} : Segments(estimation, cfg.output_error.segment_duration);
+  // Output error: the estimation logs' segments start from the filtered data too (nothing is
+  // fitted).
+  const std::vector<Segment> segs =
+      id_method ? std::vector<Segment>{} : Segments(estimation, cfg.output_error.segment_duration);
   SegmentStates states;
   for (const Segment& s : segs) states.Add(SegmentStart(prepared[s.log], s.k0));
   IdentifyResult res;
@@ -1004,17 +1059,22 @@ IdentifyResult Validate(const IdentifyConfig& config, const Plant& plant, const 
     res.std_dev.push_back(sd);
   }
   res.correlation = Eigen::MatrixXd::Identity(static_cast<int>(p), static_cast<int>(p));
-  const std::vector<Segment> vsegs = id_method ? std::vector<Segment>{} : Segments(validation, cfg.output_error.segment_duration);
-  for (std::size_t j = 0; j < estimation.size(); ++j) res.settings.push_back(SettingsOf(cfg, prep, estimation[j], prepared[j], false, segs, j));
-  for (std::size_t j = 0; j < validation.size(); ++j) res.settings.push_back(SettingsOf(cfg, prep, validation[j], prepared_val[j], true, vsegs, j));
+  const std::vector<Segment> vsegs =
+      id_method ? std::vector<Segment>{} : Segments(validation, cfg.output_error.segment_duration);
+  for (std::size_t j = 0; j < estimation.size(); ++j)
+    res.settings.push_back(SettingsOf(cfg, prep, estimation[j], prepared[j], false, segs, j));
+  for (std::size_t j = 0; j < validation.size(); ++j)
+    res.settings.push_back(SettingsOf(cfg, prep, validation[j], prepared_val[j], true, vsegs, j));
   res.fits = Fits(cfg, theta, estimation, validation, prepared, prepared_val, segs, states);
   for (const LogFit& f : res.fits) res.residuals += f.validation ? 0 : f.residuals;
-  if (plant.uncertainty.empty()) res.notes.push_back("the plant file has no standard_deviation section: std dev 0 = not stated");
+  if (plant.uncertainty.empty())
+    res.notes.push_back("the plant file has no standard_deviation section: std dev 0 = not stated");
   return res;
 }
 
 IdentifyResult Identify(const IdentifyConfig& config, const std::vector<LogData>& estimation_logs,
-                        const std::vector<LogData>& validation_logs, const IdentifyProgress& progress) {
+                        const std::vector<LogData>& validation_logs,
+                        const IdentifyProgress& progress) {
   // The input delay is applied once, here; the inverse dynamic start below sees delayed logs.
   IdentifyConfig cfg = config;
   cfg.input_delay = 0.0;
@@ -1027,7 +1087,8 @@ IdentifyResult Identify(const IdentifyConfig& config, const std::vector<LogData>
   cfg.solver.Validate();
   CheckWork(cfg, estimation, validation);
   std::vector<double> theta(static_cast<std::size_t>(p));
-  for (int j = 0; j < p; ++j) theta[j] = std::clamp(cfg.free[j].initial, cfg.free[j].lower, cfg.free[j].upper);
+  for (int j = 0; j < p; ++j)
+    theta[j] = std::clamp(cfg.free[j].initial, cfg.free[j].lower, cfg.free[j].upper);
   std::vector<std::string> notes;
   std::vector<SolveRecord> solves;
   if (cfg.method == IdMethod::kOutputError && cfg.output_error.start_from_inverse_dynamics) {
@@ -1081,7 +1142,8 @@ IdentifyResult Identify(const IdentifyConfig& config, const std::vector<LogData>
   AddBoundNotes(cfg, theta, res.notes);
 
   res.plant = IdentifiedPlant(cfg, theta, res.std_dev);
-  const std::vector<Segment> vsegs = id_method ? std::vector<Segment>{} : Segments(validation, cfg.output_error.segment_duration);
+  const std::vector<Segment> vsegs =
+      id_method ? std::vector<Segment>{} : Segments(validation, cfg.output_error.segment_duration);
   for (std::size_t j = 0; j < validation.size(); ++j) {
     settings.push_back(SettingsOf(cfg, prep, validation[j], prepared_val[j], true, vsegs, j));
   }

@@ -12,7 +12,8 @@ std::size_t Trim(const LogData& log, const InverseDynamicsOptions& options) {
   return static_cast<std::size_t>(std::ceil(2.0 * fs / options.CutoffFor(fs) * (1.0 - 1e-9)));
 }
 
-PreparedLog PrepareLog(const LogData& log, const InverseDynamicsOptions& options, const Plant& plant) {
+PreparedLog PrepareLog(const LogData& log, const InverseDynamicsOptions& options,
+                       const Plant& plant) {
   const double fs = 1.0 / log.dt;
   const LowPass filter(options.order, options.CutoffFor(fs), fs);
   const std::size_t N = log.size();

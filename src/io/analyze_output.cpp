@@ -31,7 +31,8 @@ class Table {
     std::ostringstream s;
     for (const auto& r : rows_) {
       for (std::size_t c = 0; c < r.size(); ++c) {
-        s << (c ? "  " : "  ") << (c == 0 ? std::left : std::right) << std::setw(static_cast<int>(w[c])) << r[c];
+        s << (c ? "  " : "  ") << (c == 0 ? std::left : std::right)
+          << std::setw(static_cast<int>(w[c])) << r[c];
       }
       s << "\n";
     }
@@ -80,18 +81,21 @@ void ModesTable(std::ostringstream& s, const std::vector<Mode>& modes, bool samp
 std::string AnalysisTable(const Plant& plant, const Controller& c, const Analysis& a) {
   std::ostringstream s;
   const std::string gu = GainUnit(plant);
-  s << "compensator per joint, U = -G(s) E (" << (c.type == ControllerType::kPid ? "PID as linearised" : "(24)")
+  s << "compensator per joint, U = -G(s) E ("
+    << (c.type == ControllerType::kPid ? "PID as linearised" : "(24)")
     << "); phi_m = -asin((alpha-1)/(alpha+1)) at w_m = 1/(T sqrt(alpha))\n";
-  Table t({"joint", "law", "K [" + gu + "]", "T [s]", "alpha [1]", "HF gain [" + gu + "]", "1/T [rad/s]",
-           "1/(alpha T) [rad/s]", "w_m [rad/s]", "phi_m [deg]", "|G(j w_m)| [" + gu + "]"});
+  Table t({"joint", "law", "K [" + gu + "]", "T [s]", "alpha [1]", "HF gain [" + gu + "]",
+           "1/T [rad/s]", "1/(alpha T) [rad/s]", "w_m [rad/s]", "phi_m [deg]",
+           "|G(j w_m)| [" + gu + "]"});
   for (const CompensatorBode& b : a.bode) {
     if (!b.has_features) {
       t.Add({b.joint, b.law, "-", "-", "-", "-", "-", "-", "-", "-", "-"});
       continue;
     }
     const LagFeatures& f = b.features;
-    t.Add({b.joint, b.law, Fmt(f.K), Fmt(f.T), Fmt(f.alpha, 8), Fmt(f.hf_gain), Fmt(f.zero_frequency),
-           Fmt(f.pole_frequency), Fmt(f.max_lag_frequency), Fmt(f.max_lag * kDeg, 4), Fmt(f.gain_at_max_lag)});
+    t.Add({b.joint, b.law, Fmt(f.K), Fmt(f.T), Fmt(f.alpha, 8), Fmt(f.hf_gain),
+           Fmt(f.zero_frequency), Fmt(f.pole_frequency), Fmt(f.max_lag_frequency),
+           Fmt(f.max_lag * kDeg, 4), Fmt(f.gain_at_max_lag)});
   }
   s << t.Text();
   s << "\nclosed-loop modes linearised at q* = (";
@@ -145,43 +149,53 @@ json AnalysisJson(const Plant& plant, const Controller& c, const Analysis& a) {
     json j = {{"joint", b.joint}, {"law", b.law}};
     if (b.has_features) {
       const LagFeatures& f = b.features;
-      j["K"] = f.K, j["T"] = f.T, j["alpha"] = f.alpha, j["dc_gain"] = f.dc_gain, j["hf_gain"] = f.hf_gain;
+      j["K"] = f.K, j["T"] = f.T, j["alpha"] = f.alpha, j["dc_gain"] = f.dc_gain,
+      j["hf_gain"] = f.hf_gain;
       j["zero_frequency"] = f.zero_frequency, j["pole_frequency"] = f.pole_frequency;
       j["max_lag_frequency"] = f.max_lag_frequency, j["max_lag"] = f.max_lag;
       j["gain_at_max_lag"] = f.gain_at_max_lag;
     }
-    j["omega"] = b.omega, j["magnitude"] = b.magnitude, j["magnitude_dB"] = b.magnitude_db, j["phase"] = b.phase;
+    j["omega"] = b.omega, j["magnitude"] = b.magnitude, j["magnitude_dB"] = b.magnitude_db,
+    j["phase"] = b.phase;
     comp.push_back(j);
   }
   json loops = json::array();
   for (const LoopMargins& l : a.loops) {
-    json j = {{"input", l.joint}, {"gain_crossovers", l.gain_crossovers}, {"phase_crossovers", l.phase_crossovers}};
+    json j = {{"input", l.joint},
+              {"gain_crossovers", l.gain_crossovers},
+              {"phase_crossovers", l.phase_crossovers}};
     if (l.has_gain_crossover) {
-      j["gain_crossover"] = l.gain_crossover, j["phase_margin"] = l.phase_margin, j["delay_margin"] = l.delay_margin;
+      j["gain_crossover"] = l.gain_crossover, j["phase_margin"] = l.phase_margin,
+      j["delay_margin"] = l.delay_margin;
     } else {
       j["gain_crossover"] = j["phase_margin"] = j["delay_margin"] = nullptr;
-      j["note_phase_margin"] = "|L| never crosses 1 on the grid: phase and delay margins are infinite";
+      j["note_phase_margin"] =
+          "|L| never crosses 1 on the grid: phase and delay margins are infinite";
     }
     if (l.has_phase_crossover) {
       j["phase_crossover"] = l.phase_crossover, j["gain_margin"] = l.gain_margin;
       j["gain_margin_dB"] = 20.0 * std::log10(l.gain_margin);
     } else {
       j["phase_crossover"] = j["gain_margin"] = j["gain_margin_dB"] = nullptr;
-      j["note_gain_margin"] = "the phase never crosses -180 deg on the grid: the gain margin is infinite";
+      j["note_gain_margin"] =
+          "the phase never crosses -180 deg on the grid: the gain margin is infinite";
     }
     json re = json::array(), im = json::array();
     for (const auto& z : l.response) re.push_back(z.real()), im.push_back(z.imag());
     j["omega"] = l.omega, j["loop_response_real"] = re, j["loop_response_imag"] = im;
     loops.push_back(j);
   }
-  return {{"units", units},
-          {"controller", ToString(c.type)},
-          {"q_star", std::vector<double>(a.q_star.data(), a.q_star.data() + a.q_star.size())},
-          {"sample_rate", a.sample_rate},
-          {"compensator", comp},
-          {"modes", {{"continuous", ModesJson(a.continuous, false)}, {"sampled", ModesJson(a.sampled, true)}}},
-          {"margins_loop", "continuous; L_j = -(controller output j)/(input j) with the other inputs closed"},
-          {"loops", loops}};
+  return {
+      {"units", units},
+      {"controller", ToString(c.type)},
+      {"q_star", std::vector<double>(a.q_star.data(), a.q_star.data() + a.q_star.size())},
+      {"sample_rate", a.sample_rate},
+      {"compensator", comp},
+      {"modes",
+       {{"continuous", ModesJson(a.continuous, false)}, {"sampled", ModesJson(a.sampled, true)}}},
+      {"margins_loop",
+       "continuous; L_j = -(controller output j)/(input j) with the other inputs closed"},
+      {"loops", loops}};
 }
 
 }  // namespace pbtune

@@ -5,9 +5,9 @@
 #include <filesystem>
 #include <limits>
 
+#include "config_internal.hpp"
 #include "pbtune/error.hpp"
 #include "pbtune/verify/verify.hpp"
-#include "config_internal.hpp"
 #include "yaml_reader.hpp"
 
 namespace pbtune {
@@ -30,11 +30,12 @@ int CoordinateIndex(const YamlNode& node, const std::string& name, const Plant& 
 }
 
 DryFriction<double> ParseDryFriction(const YamlNode& entry) {
-  entry.CheckKeys({"coulomb", "breakaway", "stribeck_velocity", "stribeck_exponent", "viscous",
-                   "offset"});
+  entry.CheckKeys(
+      {"coulomb", "breakaway", "stribeck_velocity", "stribeck_exponent", "viscous", "offset"});
   DryFriction<double> f;
   // A level is one number (both directions) or {positive: ..., negative: ...}.
-  auto level = [&](const char* key, double fallback_pos, double fallback_neg, double& pos, double& neg) {
+  auto level = [&](const char* key, double fallback_pos, double fallback_neg, double& pos,
+                   double& neg) {
     pos = fallback_pos, neg = fallback_neg;
     const auto node = entry.Find(key);
     if (!node) return;
@@ -67,14 +68,18 @@ void ParseFriction(const YamlNode& node, Plant& plant) {
 ParameterId ParseParameterId(const YamlNode& node, int coordinate, const std::string& kind,
                              const Plant& plant) {
   ParameterId id{coordinate, ParamKind::kCoulomb};
-  const bool prismatic = plant.params.family == PlantFamily::kSingleAxis && plant.params.joint == JointKind::kPrismatic;
+  const bool prismatic = plant.params.family == PlantFamily::kSingleAxis &&
+                         plant.params.joint == JointKind::kPrismatic;
   // One name per quantity (Plant::ParameterKey): mass on a prismatic axis, inertia elsewhere.
   if (kind == "mass") {
-    if (!prismatic) node.Fail("mass is the parameter of a prismatic axis; here it is 'inertia' (kg m^2)");
+    if (!prismatic)
+      node.Fail("mass is the parameter of a prismatic axis; here it is 'inertia' (kg m^2)");
     return {coordinate, ParamKind::kInertia};
   }
   if (kind == "inertia" && prismatic) {
-    node.Fail("on a prismatic axis this parameter is 'mass' (kg), as in the plant file's parameters.mass");
+    node.Fail(
+        "on a prismatic axis this parameter is 'mass' (kg), as in the plant file's "
+        "parameters.mass");
   }
   if (!ParseParamKind(kind, id.kind)) {
     node.Fail("unknown parameter '" + kind +
@@ -82,7 +87,8 @@ ParameterId ParseParameterId(const YamlNode& node, int coordinate, const std::st
               "spring_stiffness)");
   }
   if (!ParameterExists(plant.params.family, id)) {
-    node.Fail(kind + " is not a parameter of " + plant.coordinates[coordinate] + " in this plant family");
+    node.Fail(kind + " is not a parameter of " + plant.coordinates[coordinate] +
+              " in this plant family");
   }
   return id;
 }
@@ -93,8 +99,10 @@ void ParseUncertainty(const YamlNode& node, Plant& plant) {
     const int c = CoordinateIndex(node.Locate(name, -1), name, plant);
     for (const auto& [kind, value] : entry.Items()) {
       // Plant files identified before the one-name rule wrote a prismatic axis' mass as inertia.
-      const bool prismatic = plant.params.family == PlantFamily::kSingleAxis && plant.params.joint == JointKind::kPrismatic;
-      const ParameterId id = ParseParameterId(entry.Locate(kind, -1), c, prismatic && kind == "inertia" ? "mass" : kind, plant);
+      const bool prismatic = plant.params.family == PlantFamily::kSingleAxis &&
+                             plant.params.joint == JointKind::kPrismatic;
+      const ParameterId id = ParseParameterId(
+          entry.Locate(kind, -1), c, prismatic && kind == "inertia" ? "mass" : kind, plant);
       const double sd = value.Number();
       if (!(sd >= 0.0)) value.Fail("a standard deviation must be >= 0");
       plant.uncertainty.push_back({id, sd});
@@ -148,7 +156,8 @@ Plant ParsePlant(const YamlNode& root) {
     }
     for (int i = 0; i < n; ++i) {
       plant.coordinates[i] = coords->Element(i).String();
-      if (plant.coordinates[i].empty()) coords->Element(i).Fail("a coordinate name must not be empty");
+      if (plant.coordinates[i].empty())
+        coords->Element(i).Fail("a coordinate name must not be empty");
       for (int j = 0; j < i; ++j) {
         if (plant.coordinates[j] == plant.coordinates[i]) {
           coords->Element(i).Fail("duplicate coordinate name '" + plant.coordinates[i] +
@@ -192,8 +201,11 @@ Plant ParsePlant(const YamlNode& root) {
       enc->Fail("give exactly one of counts_per_rev or resolution");
     }
     if (auto c = enc->Find("counts_per_rev")) {
-      if (plant.params.family == PlantFamily::kSingleAxis && plant.params.joint == JointKind::kPrismatic) {
-        c->Fail("counts_per_rev applies to revolute joints; give a prismatic axis' encoder as resolution (m/count)");
+      if (plant.params.family == PlantFamily::kSingleAxis &&
+          plant.params.joint == JointKind::kPrismatic) {
+        c->Fail(
+            "counts_per_rev applies to revolute joints; give a prismatic axis' encoder as "
+            "resolution (m/count)");
       }
       const Vec counts = c->Vector(n);
       for (int i = 0; i < n; ++i) {
@@ -252,12 +264,13 @@ Controller ParseController(const YamlNode& node, const Plant& plant, GainRules r
     if (type == "lag") {
       node.CheckKeys({"type", "units", "K", "T", "alpha", "K_P", "K_I", "R_c"});
     } else {
-      node.CheckKeys({"type", "units", "K", "T", "alpha", "K_P", "K_I", "R_c", "alpha_1",
-                      "alpha_2", "beta_1", "beta_2"});
+      node.CheckKeys({"type", "units", "K", "T", "alpha", "K_P", "K_I", "R_c", "alpha_1", "alpha_2",
+                      "beta_1", "beta_2"});
     }
     const bool shape = node.Has("K") || node.Has("T") || node.Has("alpha");
     const bool gains = node.Has("K_P") || node.Has("K_I") || node.Has("R_c");
-    if (shape == gains) node.Fail("give the gains as (K, T, alpha) or as (K_P, K_I, R_c), not both");
+    if (shape == gains)
+      node.Fail("give the gains as (K, T, alpha) or as (K_P, K_I, R_c), not both");
     LagGains g;
     if (shape) {
       LagShape s;
@@ -333,8 +346,8 @@ Controller ParseControllerEntry(const YamlNode& node, const Plant& plant, GainRu
 }
 
 SimOptions ParseOptions(const YamlNode& node) {
-  node.CheckKeys({"mode", "sample_rate", "substeps", "step", "quantisation", "record_interval",
-                  "runaway"});
+  node.CheckKeys(
+      {"mode", "sample_rate", "substeps", "step", "quantisation", "record_interval", "runaway"});
   SimOptions o;
   if (auto mode = node.Find("mode")) {
     const std::string s = mode->String();
@@ -380,12 +393,14 @@ Scenario ParseScenario(const std::string& name, const YamlNode& node, const Plan
     s.type = ScenarioType::kSetPoints;
     keys({"type", "set_points", "initial_q", "initial_v", "duration"});
     const YamlNode list = node.Child("set_points", "list of {time: s, target: [q_a*]}");
-    if (!list.IsSequence() || list.size() == 0) list.Fail("expected a non-empty list of {time, target}");
+    if (!list.IsSequence() || list.size() == 0)
+      list.Fail("expected a non-empty list of {time, target}");
     for (std::size_t j = 0; j < list.size(); ++j) {
       const YamlNode point = list.Element(j);
       point.CheckKeys({"time", "target"});
-      s.set_points.emplace_back(point.Child("time", "s").Number(),
-                                point.Child("target", "q_a*").Vector(plant.m(), plant.PositionUnit()));
+      s.set_points.emplace_back(
+          point.Child("time", "s").Number(),
+          point.Child("target", "q_a*").Vector(plant.m(), plant.PositionUnit()));
     }
   } else {
     node.Child("type").Fail("unknown scenario type '" + type +

@@ -3,8 +3,8 @@
 #include <openssl/evp.h>
 #include <unistd.h>
 
-#include <filesystem>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <mutex>
@@ -85,10 +85,12 @@ void CheckOutputPaths(const std::vector<OutputPath>& outputs) {
   const std::vector<std::string> inputs = InputFilesRead();
   for (std::size_t i = 0; i < outputs.size(); ++i) {
     const OutputPath& o = outputs[i];
-    if (o.path.empty()) throw InputError(o.option + ": empty path; expected the path of a file to write");
+    if (o.path.empty())
+      throw InputError(o.option + ": empty path; expected the path of a file to write");
     std::error_code ec;
     if (fs::is_directory(o.path, ec)) {
-      throw InputError(o.path + ": " + o.option + " names a folder; expected the path of a file to write");
+      throw InputError(o.path + ": " + o.option +
+                       " names a folder; expected the path of a file to write");
     }
     for (const std::string& in : inputs) {
       if (SameFile(o.path, in)) {
@@ -150,7 +152,8 @@ std::string Sha256OfFile(const std::string& path) {
   unsigned int len = 0;
   EVP_Digest(data.data(), data.size(), md, &len, EVP_sha256(), nullptr);
   std::ostringstream hex;
-  for (unsigned int i = 0; i < len; ++i) hex << std::hex << std::setw(2) << std::setfill('0') << int(md[i]);
+  for (unsigned int i = 0; i < len; ++i)
+    hex << std::hex << std::setw(2) << std::setfill('0') << int(md[i]);
   return hex.str();
 }
 

@@ -24,14 +24,16 @@ Column ParseColumn(const YamlNode& node, const std::string& unit) {
   node.CheckKeys({"column", "scale"});
   c.name = node.Child("column", "the column's header name").String();
   c.scale = node.NumberOr("scale", 1.0);
-  if (!(c.scale != 0.0)) node.Child("scale").Fail("scale must be non-zero (factor to " + unit + ")");
+  if (!(c.scale != 0.0))
+    node.Child("scale").Fail("scale must be non-zero (factor to " + unit + ")");
   return c;
 }
 
 // {coordinate: column} for every coordinate in `names` (all are required).
 std::vector<Column> ParseColumns(const YamlNode& node, const std::vector<std::string>& names,
                                  const std::string& unit) {
-  if (!node.IsMap()) node.Fail("expected {coordinate: column} for " + std::to_string(names.size()) + " coordinates");
+  if (!node.IsMap())
+    node.Fail("expected {coordinate: column} for " + std::to_string(names.size()) + " coordinates");
   std::vector<Column> cols(names.size());
   std::vector<bool> seen(names.size(), false);
   for (const auto& [name, entry] : node.Items()) {
@@ -48,7 +50,8 @@ std::vector<Column> ParseColumns(const YamlNode& node, const std::vector<std::st
     seen[index] = true;
   }
   for (std::size_t i = 0; i < names.size(); ++i) {
-    if (!seen[i]) node.Fail("missing column of coordinate '" + names[i] + "' (every one is needed)");
+    if (!seen[i])
+      node.Fail("missing column of coordinate '" + names[i] + "' (every one is needed)");
   }
   return cols;
 }
@@ -60,14 +63,16 @@ LogSpec ParseLog(const YamlNode& node, const Plant& plant) {
   log.time = ParseColumn(node.Child("time", "column of the time"), "s");
   log.positions = ParseColumns(node.Child("positions", "{coordinate: column}"), plant.coordinates,
                                plant.PositionUnit());
-  const std::vector<std::string> actuated(plant.coordinates.begin() + plant.l(), plant.coordinates.end());
+  const std::vector<std::string> actuated(plant.coordinates.begin() + plant.l(),
+                                          plant.coordinates.end());
   log.inputs = ParseColumns(node.Child("inputs", "{actuated coordinate: column}"), actuated,
                             plant.ForceUnit());
   return log;
 }
 
 std::vector<LogSpec> ParseLogs(const YamlNode& node, const Plant& plant) {
-  if (!node.IsSequence() || node.size() == 0) node.Fail("expected a list of logs ({file, time, positions, inputs})");
+  if (!node.IsSequence() || node.size() == 0)
+    node.Fail("expected a list of logs ({file, time, positions, inputs})");
   std::vector<LogSpec> logs;
   for (std::size_t i = 0; i < node.size(); ++i) logs.push_back(ParseLog(node.Element(i), plant));
   return logs;
@@ -75,7 +80,8 @@ std::vector<LogSpec> ParseLogs(const YamlNode& node, const Plant& plant) {
 
 // free: {coordinate: {parameter: [lower, upper] | {initial, bounds}}}.
 std::vector<FreeParameter> ParseFree(const YamlNode& node, const Plant& plant) {
-  if (!node.IsMap() || node.size() == 0) node.Fail("expected {coordinate: {parameter: [lower, upper]}}");
+  if (!node.IsMap() || node.size() == 0)
+    node.Fail("expected {coordinate: {parameter: [lower, upper]}}");
   std::vector<FreeParameter> free;
   for (const auto& [name, entry] : node.Items()) {
     const int c = CoordinateIndex(node.Locate(name, -1), name, plant);
@@ -98,7 +104,8 @@ std::vector<FreeParameter> ParseFree(const YamlNode& node, const Plant& plant) {
       f.lower = b[0], f.upper = b[1];
       if (!(f.lower < f.upper)) bounds.Fail("bounds must satisfy lower < upper");
       // The plant's own sign rules (plant.hpp): a bound may not admit a value the plant rejects.
-      const bool positive = f.id.kind == ParamKind::kInertia || f.id.kind == ParamKind::kSpringStiffness;
+      const bool positive =
+          f.id.kind == ParamKind::kInertia || f.id.kind == ParamKind::kSpringStiffness;
       const bool non_negative = f.id.kind != ParamKind::kOffset && !positive;
       if (positive && !(f.lower > 0.0)) {
         bounds.Fail(std::string(ToString(f.id.kind)) + " must be positive; the lower bound is " +
@@ -121,10 +128,11 @@ std::vector<FreeParameter> ParseFree(const YamlNode& node, const Plant& plant) {
 // The inverse_dynamics section into cfg.inverse_dynamics.
 void ParseInverseDynamics(const YamlNode& node, IdentifyConfig& cfg) {
   node.CheckKeys({"cutoff", "order", "decimation", "filter_inputs", "zero_order_hold", "min_speed",
-                   "loss", "loss_scale"});
+                  "loss", "loss_scale"});
   InverseDynamicsOptions& o = cfg.inverse_dynamics;
   o.cutoff = node.NumberOr("cutoff", 0.0);
-  if (!(o.cutoff > 0.0) && node.Has("cutoff")) node.Child("cutoff").Fail("cutoff must be positive (Hz)");
+  if (!(o.cutoff > 0.0) && node.Has("cutoff"))
+    node.Child("cutoff").Fail("cutoff must be positive (Hz)");
   if (auto x = node.Find("order")) {
     o.order = x->Int();
     if (o.order < 1 || o.order > 16) x->Fail("order must be in 1..16");
@@ -137,7 +145,8 @@ void ParseInverseDynamics(const YamlNode& node, IdentifyConfig& cfg) {
   if (auto x = node.Find("zero_order_hold")) o.zero_order_hold = x->Bool();
   if (auto x = node.Find("min_speed")) {
     o.min_speed = x->Number();
-    if (!(o.min_speed >= 0.0)) x->Fail("min_speed must be >= 0 (" + std::string(cfg.plant.VelocityUnit()) + ")");
+    if (!(o.min_speed >= 0.0))
+      x->Fail("min_speed must be >= 0 (" + std::string(cfg.plant.VelocityUnit()) + ")");
   }
   if (auto x = node.Find("loss")) {
     o.loss = x->String();
@@ -151,14 +160,17 @@ void ParseInverseDynamics(const YamlNode& node, IdentifyConfig& cfg) {
 
 // The output_error section into cfg.output_error.
 void ParseOutputError(const YamlNode& node, IdentifyConfig& cfg) {
-  node.CheckKeys({"segment_duration", "smoothing_velocity", "substeps", "start_from_inverse_dynamics"});
+  node.CheckKeys(
+      {"segment_duration", "smoothing_velocity", "substeps", "start_from_inverse_dynamics"});
   OutputErrorOptions& o = cfg.output_error;
   o.segment_duration = node.NumberOr("segment_duration", o.segment_duration);
-  if (!(o.segment_duration > 0.0)) node.Child("segment_duration").Fail("segment_duration must be positive (s)");
+  if (!(o.segment_duration > 0.0))
+    node.Child("segment_duration").Fail("segment_duration must be positive (s)");
   o.smoothing_velocity = node.NumberOr("smoothing_velocity", o.smoothing_velocity);
   if (!(o.smoothing_velocity > 0.0)) {
-    node.Child("smoothing_velocity").Fail("smoothing_velocity must be positive (" +
-                                            std::string(cfg.plant.VelocityUnit()) + ")");
+    node.Child("smoothing_velocity")
+        .Fail("smoothing_velocity must be positive (" + std::string(cfg.plant.VelocityUnit()) +
+              ")");
   }
   if (auto x = node.Find("start_from_inverse_dynamics")) o.start_from_inverse_dynamics = x->Bool();
   if (auto x = node.Find("substeps")) {
@@ -174,7 +186,8 @@ void ParseIdentifiability(const YamlNode& node, IdentifyConfig& cfg) {
   o.max_condition = node.NumberOr("max_condition", o.max_condition);
   if (!(o.max_condition > 1.0)) node.Child("max_condition").Fail("max_condition must be > 1");
   o.max_relative_std = node.NumberOr("max_relative_std", o.max_relative_std);
-  if (!(o.max_relative_std > 0.0)) node.Child("max_relative_std").Fail("max_relative_std must be positive");
+  if (!(o.max_relative_std > 0.0))
+    node.Child("max_relative_std").Fail("max_relative_std must be positive");
 }
 
 // The solver section into cfg.solver (SolverOptions::Validate's rules, located at the key).
@@ -215,7 +228,8 @@ IdentifyConfig LoadIdentifyConfig(const std::string& path) {
   if (auto x = root.Find("require_convergence")) cfg.require_convergence = x->Bool();
   if (auto x = root.Find("input_delay")) {
     cfg.input_delay = x->Number();
-    if (!(cfg.input_delay >= 0.0) || !std::isfinite(cfg.input_delay)) x->Fail("input_delay must be >= 0 (s)");
+    if (!(cfg.input_delay >= 0.0) || !std::isfinite(cfg.input_delay))
+      x->Fail("input_delay must be >= 0 (s)");
   }
   return cfg;
 }

@@ -29,32 +29,35 @@ std::string List(const std::vector<double>& v) {
 std::string SettingsLine(const IdentifyConfig& cfg, const LogSettings& st) {
   const Plant& plant = cfg.plant;
   std::ostringstream s;
-  s << st.file << " (" << (st.validation ? "validation" : "estimation") << "): " << G(st.sample_rate, 6) << " Hz, "
-    << st.samples << " samples; low-pass " << G(st.cutoff, 4) << " Hz (order " << st.order << ")";
+  s << st.file << " (" << (st.validation ? "validation" : "estimation")
+    << "): " << G(st.sample_rate, 6) << " Hz, " << st.samples << " samples; low-pass "
+    << G(st.cutoff, 4) << " Hz (order " << st.order << ")";
   if (cfg.method == IdMethod::kInverseDynamics) {
-    s << ", decimation " << st.decimation << ", " << st.edge_samples << " samples dropped at each edge";
+    s << ", decimation " << st.decimation << ", " << st.edge_samples
+      << " samples dropped at each edge";
     for (std::size_t r = 0; r < st.rows.size(); ++r) {
-      s << ", " << plant.coordinates[static_cast<std::size_t>(st.rows[r])] << ": min speed " << G(st.min_speed[r], 4)
-        << " " << plant.VelocityUnit() << " (" << st.sliding[r] << " residuals)";
+      s << ", " << plant.coordinates[static_cast<std::size_t>(st.rows[r])] << ": min speed "
+        << G(st.min_speed[r], 4) << " " << plant.VelocityUnit() << " (" << st.sliding[r]
+        << " residuals)";
     }
     s << "; loss " << cfg.inverse_dynamics.loss;
-    if (cfg.inverse_dynamics.loss != "none") s << " (scale " << G(cfg.inverse_dynamics.loss_scale, 4) << " RMS)";
+    if (cfg.inverse_dynamics.loss != "none")
+      s << " (scale " << G(cfg.inverse_dynamics.loss_scale, 4) << " RMS)";
   } else {
-    s << " for the segment starts, " << st.segments << " segments of " << G(cfg.output_error.segment_duration, 4)
-      << " s, RK4 " << st.substeps << " substeps per sample, smoothing velocity "
-      << G(cfg.output_error.smoothing_velocity, 4) << " " << plant.VelocityUnit() << "; loss none";
+    s << " for the segment starts, " << st.segments << " segments of "
+      << G(cfg.output_error.segment_duration, 4) << " s, RK4 " << st.substeps
+      << " substeps per sample, smoothing velocity " << G(cfg.output_error.smoothing_velocity, 4)
+      << " " << plant.VelocityUnit() << "; loss none";
   }
   return s.str();
 }
 
 nlohmann::json SettingsJson(const IdentifyConfig& cfg, const LogSettings& st) {
-  nlohmann::json j = {{"file", st.file},
-                      {"use", st.validation ? "validation" : "estimation"},
-                      {"samples", st.samples},
-                      {"sample_rate_Hz", st.sample_rate},
-                      {"cutoff_Hz", st.cutoff},
-                      {"order", st.order},
-                      {"residuals", st.residuals}};
+  nlohmann::json j = {
+      {"file", st.file},          {"use", st.validation ? "validation" : "estimation"},
+      {"samples", st.samples},    {"sample_rate_Hz", st.sample_rate},
+      {"cutoff_Hz", st.cutoff},   {"order", st.order},
+      {"residuals", st.residuals}};
   if (cfg.method == IdMethod::kInverseDynamics) {
     j["decimation"] = st.decimation;
     j["edge_samples_dropped_each_end"] = st.edge_samples;
@@ -80,36 +83,45 @@ std::string IdentifyReport(const IdentifyConfig& cfg, const IdentifyResult& res)
   const Plant& plant = cfg.plant;
   s << std::left << std::setw(28) << "parameter" << std::setw(12) << "unit" << std::right
     << std::setw(12) << "initial" << std::setw(14) << "estimate" << std::setw(12) << "std dev"
-    << std::setw(10) << "rel[%]" << "  bounds\n";
+    << std::setw(10) << "rel[%]"
+    << "  bounds\n";
   for (std::size_t j = 0; j < res.free.size(); ++j) {
     const FreeParameter& f = res.free[j];
     s << std::left << std::setw(28) << plant.ParameterName(f.id) << std::setw(12)
       << plant.ParameterUnit(f.id) << std::right << std::setw(12) << G(f.initial) << std::setw(14)
       << G(res.estimate[j], 6) << std::setw(12) << G(res.std_dev[j], 3) << std::setw(10)
-      << G(Relative(res.std_dev[j], res.estimate[j]), 3) << "  [" << G(f.lower) << ", " << G(f.upper)
-      << "]\n";
+      << G(Relative(res.std_dev[j], res.estimate[j]), 3) << "  [" << G(f.lower) << ", "
+      << G(f.upper) << "]\n";
   }
   std::size_t width = 44;  // the log column: as wide as the longest path
   for (const LogFit& f : res.fits) width = std::max(width, f.file.size() + 2);
-  s << "\n" << std::left << std::setw(static_cast<int>(width)) << "log" << std::setw(12) << "use" << std::setw(10)
-    << "quantity" << std::right << std::setw(10) << "residuals" << std::setw(12) << "rel.err[%]"
-    << std::setw(14) << "rms" << "\n";
+  s << "\n"
+    << std::left << std::setw(static_cast<int>(width)) << "log" << std::setw(12) << "use"
+    << std::setw(10) << "quantity" << std::right << std::setw(10) << "residuals" << std::setw(12)
+    << "rel.err[%]" << std::setw(14) << "rms"
+    << "\n";
   for (const LogFit& f : res.fits) {
-    s << std::left << std::setw(static_cast<int>(width)) << f.file << std::setw(12) << (f.validation ? "validation" : "estimation")
-      << std::setw(10) << f.quantity << std::right << std::setw(10) << f.residuals << std::setw(12)
-      << G(f.relative_error, 4) << std::setw(14) << (G(f.rms, 4) + " " + f.unit) << "\n";
+    s << std::left << std::setw(static_cast<int>(width)) << f.file << std::setw(12)
+      << (f.validation ? "validation" : "estimation") << std::setw(10) << f.quantity << std::right
+      << std::setw(10) << f.residuals << std::setw(12) << G(f.relative_error, 4) << std::setw(14)
+      << (G(f.rms, 4) + " " + f.unit) << "\n";
   }
   if (!res.fitted) {
-    s << "\nno fit: the given plant's values of the free parameters (estimate) and its standard deviations, "
-      << "on the config's logs" << (cfg.method == IdMethod::kOutputError ? " (every segment simulated from its filtered initial state)" : "")
+    s << "\nno fit: the given plant's values of the free parameters (estimate) and its standard "
+         "deviations, "
+      << "on the config's logs"
+      << (cfg.method == IdMethod::kOutputError
+              ? " (every segment simulated from its filtered initial state)"
+              : "")
       << "\nsettings (resolved):\n";
     for (const LogSettings& st : res.settings) s << "  " << SettingsLine(cfg, st) << "\n";
     for (const std::string& note : res.notes) s << "note: " << note << "\n";
     return s.str();
   }
   s << "\ncondition number " << G(res.condition, 3) << " (scaled information matrix, limit "
-    << G(cfg.identifiability.max_condition, 3) << "), weighted residual variance s^2 = " << G(res.sigma2, 4)
-    << " over " << res.residuals << " residuals, residual correlation time " << G(res.correlation_time, 3)
+    << G(cfg.identifiability.max_condition, 3)
+    << "), weighted residual variance s^2 = " << G(res.sigma2, 4) << " over " << res.residuals
+    << " residuals, residual correlation time " << G(res.correlation_time, 3)
     << " samples (standard deviations include it), " << res.iterations << " iterations over "
     << res.solves.size() << " solves (";
   for (std::size_t k = 0; k < res.solves.size(); ++k) {
@@ -138,17 +150,21 @@ nlohmann::json OptionsJson(const IdentifyConfig& cfg, const IdentifyResult& res)
     return true;
   };
   const auto resolved = [&](auto get) {
-    return first && same(get) ? nlohmann::json(get(*first)) : nlohmann::json("per log, see log_settings");
+    return first && same(get) ? nlohmann::json(get(*first))
+                              : nlohmann::json("per log, see log_settings");
   };
   if (cfg.method == IdMethod::kInverseDynamics) {
     const InverseDynamicsOptions& o = cfg.inverse_dynamics;
     opt = {{"cutoff_Hz", resolved([](const LogSettings& x) { return x.cutoff; })},
            {"order", o.order},
            {"decimation", resolved([](const LogSettings& x) { return x.decimation; })},
-           {"edge_samples_dropped_each_end", resolved([](const LogSettings& x) { return x.edge_samples; })},
+           {"edge_samples_dropped_each_end",
+            resolved([](const LogSettings& x) { return x.edge_samples; })},
            {"zero_order_hold", o.zero_order_hold},
            {"filter_inputs", o.filter_inputs},
-           {"min_speed", o.min_speed >= 0.0 ? nlohmann::json(o.min_speed) : nlohmann::json("per log and coordinate, see log_settings")},
+           {"min_speed", o.min_speed >= 0.0
+                             ? nlohmann::json(o.min_speed)
+                             : nlohmann::json("per log and coordinate, see log_settings")},
            {"speed_unit", plant.VelocityUnit()},
            {"loss", o.loss},
            {"loss_scale_rms", o.loss_scale}};
@@ -173,15 +189,17 @@ nlohmann::json ParametersJson(const Plant& plant, const IdentifyResult& res) {
   nlohmann::json params = nlohmann::json::array();
   for (std::size_t k = 0; k < res.free.size(); ++k) {
     const FreeParameter& f = res.free[k];
-    params.push_back({{"name", plant.ParameterName(f.id)},
-                      {"unit", plant.ParameterUnit(f.id)},
-                      {"initial", f.initial},
-                      {"lower", f.lower},
-                      {"upper", f.upper},
-                      {"estimate", res.estimate[k]},
-                      {"std_dev", res.std_dev[k]},
-                      {"relative_std_percent", res.estimate[k] != 0.0 ? nlohmann::json(Relative(res.std_dev[k], res.estimate[k]))
-                                                                       : nlohmann::json(nullptr)}});
+    params.push_back(
+        {{"name", plant.ParameterName(f.id)},
+         {"unit", plant.ParameterUnit(f.id)},
+         {"initial", f.initial},
+         {"lower", f.lower},
+         {"upper", f.upper},
+         {"estimate", res.estimate[k]},
+         {"std_dev", res.std_dev[k]},
+         {"relative_std_percent", res.estimate[k] != 0.0
+                                      ? nlohmann::json(Relative(res.std_dev[k], res.estimate[k]))
+                                      : nlohmann::json(nullptr)}});
   }
   return params;
 }
@@ -233,7 +251,9 @@ nlohmann::json IdentifyJson(const IdentifyConfig& cfg, const IdentifyResult& res
   j["warnings"] = res.warnings;
   nlohmann::json solves = nlohmann::json::array();
   for (const SolveRecord& sv : res.solves) {
-    solves.push_back({{"stage", sv.stage}, {"iterations", sv.iterations}, {"converged", sv.converged},
+    solves.push_back({{"stage", sv.stage},
+                      {"iterations", sv.iterations},
+                      {"converged", sv.converged},
                       {"termination", sv.termination}});
   }
   j["solves"] = solves;
@@ -254,7 +274,8 @@ std::string PlantFile(const Plant& plant, const std::string& header) {
   s << "name: " << nlohmann::json(plant.name).dump() << "\n";
   const bool quanser = p.family == PlantFamily::kQuanser2Dsfj;
   s << "family: " << (quanser ? "quanser_2dsfj" : "single_axis") << "\n";
-  if (!quanser) s << "joint: " << (p.joint == JointKind::kPrismatic ? "prismatic" : "revolute") << "\n";
+  if (!quanser)
+    s << "joint: " << (p.joint == JointKind::kPrismatic ? "prismatic" : "revolute") << "\n";
   s << "coordinates: [";
   for (int i = 0; i < plant.n(); ++i) s << (i ? ", " : "") << plant.coordinates[i];
   s << "]\n";
@@ -291,21 +312,25 @@ std::string PlantFile(const Plant& plant, const std::string& header) {
     for (int i = 0; i < plant.n(); ++i) {
       const DryFriction<double>& f = p.friction[i];
       if (!f.active()) continue;
-      s << "  " << plant.coordinates[i] << ": {coulomb: " << Exact(f.coulomb) << ", breakaway: "
-        << Exact(f.breakaway) << ", stribeck_velocity: " << Exact(f.stribeck_velocity)
-        << ", offset: " << Exact(f.offset) << "}\n";
+      s << "  " << plant.coordinates[i] << ": {coulomb: " << Exact(f.coulomb)
+        << ", breakaway: " << Exact(f.breakaway)
+        << ", stribeck_velocity: " << Exact(f.stribeck_velocity) << ", offset: " << Exact(f.offset)
+        << "}\n";
     }
   }
   const Vec& lim = plant.actuator.limit;
   if (lim.allFinite() || (lim.array() < std::numeric_limits<double>::infinity()).any()) {
     std::vector<double> l(static_cast<std::size_t>(lim.size()));
     for (int i = 0; i < lim.size(); ++i) l[i] = std::isfinite(lim[i]) ? lim[i] : 1e300;
-    std::vector<double> k(plant.actuator.force_per_amp.data(),
-                          plant.actuator.force_per_amp.data() + plant.actuator.force_per_amp.size());
+    std::vector<double> k(
+        plant.actuator.force_per_amp.data(),
+        plant.actuator.force_per_amp.data() + plant.actuator.force_per_amp.size());
     s << "actuator:\n  limit: " << List(l) << "  # " << fu << ", |u_i| <= limit_i\n";
-    if (plant.actuator.force_per_amp_given) s << "  force_per_amp: " << List(k) << "  # " << fu << "/A\n";
+    if (plant.actuator.force_per_amp_given)
+      s << "  force_per_amp: " << List(k) << "  # " << fu << "/A\n";
   }
-  std::vector<double> r(plant.encoder.resolution.data(), plant.encoder.resolution.data() + plant.n());
+  std::vector<double> r(plant.encoder.resolution.data(),
+                        plant.encoder.resolution.data() + plant.n());
   s << "encoder:\n  resolution: " << List(r) << "  # " << pu << "/count, 0 = exact\n";
   if (!plant.uncertainty.empty()) {
     s << "standard_deviation:  # 1 sigma, the unit of each parameter\n";
@@ -313,7 +338,8 @@ std::string PlantFile(const Plant& plant, const std::string& header) {
       std::string line;
       for (const ParameterUncertainty& u : plant.uncertainty) {
         if (u.id.coordinate != i) continue;
-        line += (line.empty() ? "" : ", ") + plant.ParameterKey(u.id.kind) + ": " + Exact(u.std_dev);
+        line +=
+            (line.empty() ? "" : ", ") + plant.ParameterKey(u.id.kind) + ": " + Exact(u.std_dev);
       }
       if (!line.empty()) s << "  " << plant.coordinates[i] << ": {" << line << "}\n";
     }
@@ -324,18 +350,20 @@ std::string PlantFile(const Plant& plant, const std::string& header) {
 std::string IdentifiedPlantFile(const IdentifyConfig& cfg, const IdentifyResult& res,
                                 const std::string& output_path) {
   std::ostringstream h;
-  h << "# Identified by pbtune identify (" << ToString(cfg.method) << ") on " << detail::Today() << ".\n";
-  h << "# Config: " << detail::PathFromFile(cfg.path, output_path) << "; nominal plant: "
-    << detail::PathFromFile(cfg.plant_path, output_path) << ".\n";
+  h << "# Identified by pbtune identify (" << ToString(cfg.method) << ") on " << detail::Today()
+    << ".\n";
+  h << "# Config: " << detail::PathFromFile(cfg.path, output_path)
+    << "; nominal plant: " << detail::PathFromFile(cfg.plant_path, output_path) << ".\n";
   h << "# Estimates (1 sigma):\n";
   for (std::size_t j = 0; j < res.free.size(); ++j) {
-    h << "#   " << cfg.plant.ParameterName(res.free[j].id) << " = " << G(res.estimate[j], 6) << " +- "
-      << G(res.std_dev[j], 3) << " " << cfg.plant.ParameterUnit(res.free[j].id) << "\n";
+    h << "#   " << cfg.plant.ParameterName(res.free[j].id) << " = " << G(res.estimate[j], 6)
+      << " +- " << G(res.std_dev[j], 3) << " " << cfg.plant.ParameterUnit(res.free[j].id) << "\n";
   }
   h << "# Condition number " << G(res.condition, 3) << "; fits (relative error, RMS):\n";
   for (const LogFit& f : res.fits) {
-    h << "#   " << (f.validation ? "validation " : "estimation ") << detail::PathFromFile(f.file, output_path) << ": "
-      << G(f.relative_error, 3) << " %, " << G(f.rms, 3) << " " << f.unit << " (" << f.quantity << ")\n";
+    h << "#   " << (f.validation ? "validation " : "estimation ")
+      << detail::PathFromFile(f.file, output_path) << ": " << G(f.relative_error, 3) << " %, "
+      << G(f.rms, 3) << " " << f.unit << " (" << f.quantity << ")\n";
   }
   return PlantFile(res.plant, h.str());
 }

@@ -8,8 +8,8 @@
 
 #include "format_internal.hpp"
 #include "pbtune/error.hpp"
-#include "pbtune/io/files.hpp"
 #include "pbtune/identify/identify.hpp"
+#include "pbtune/io/files.hpp"
 
 namespace pbtune {
 namespace {
@@ -21,7 +21,8 @@ std::string Trimmed(const std::string& s) {
   while (b < e && std::isspace(static_cast<unsigned char>(s[b]))) ++b;
   while (e > b && std::isspace(static_cast<unsigned char>(s[e - 1]))) --e;
   std::string out = s.substr(b, e - b);
-  if (out.size() >= 2 && out.front() == '"' && out.back() == '"') out = out.substr(1, out.size() - 2);
+  if (out.size() >= 2 && out.front() == '"' && out.back() == '"')
+    out = out.substr(1, out.size() - 2);
   return out;
 }
 
@@ -49,8 +50,8 @@ std::vector<std::string> ReadHeader(std::istream& in, const std::string& file, l
 
 // The header's index of every wanted column; an InputError listing the header when one is missing.
 std::vector<std::size_t> ColumnIndices(const std::vector<std::string>& header,
-                                       const std::vector<const Column*>& wanted, const std::string& file,
-                                       long row) {
+                                       const std::vector<const Column*>& wanted,
+                                       const std::string& file, long row) {
   std::vector<std::size_t> index;
   for (const Column* c : wanted) {
     const auto at = std::find(header.begin(), header.end(), c->name);
@@ -67,18 +68,20 @@ std::vector<std::size_t> ColumnIndices(const std::vector<std::string>& header,
 
 // The median sample interval (s) of times t read from `rows`; an InputError at the first row
 // whose interval is more than 25 % away from it.
-double UniformInterval(const std::vector<double>& t, const std::vector<long>& rows, const std::string& file,
-                       const std::string& time_column) {
+double UniformInterval(const std::vector<double>& t, const std::vector<long>& rows,
+                       const std::string& file, const std::string& time_column) {
   std::vector<double> intervals(t.size() - 1);
   for (std::size_t k = 0; k + 1 < t.size(); ++k) intervals[k] = t[k + 1] - t[k];
   std::vector<double> sorted = intervals;
-  std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2), sorted.end());
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2),
+                   sorted.end());
   const double dt = sorted[sorted.size() / 2];
   for (std::size_t k = 0; k < intervals.size(); ++k) {
     if (std::abs(intervals[k] - dt) > 0.25 * dt) {
-      throw InputError(file + ": row " + std::to_string(rows[k + 1]) + ": column '" + time_column + "': " +
-                       "sample interval " + Num(intervals[k]) + " s is more than 25% away from the median " +
-                       Num(dt) + " s; identify needs uniformly sampled logs (resample, or split the log)");
+      throw InputError(file + ": row " + std::to_string(rows[k + 1]) + ": column '" + time_column +
+                       "': " + "sample interval " + Num(intervals[k]) +
+                       " s is more than 25% away from the median " + Num(dt) +
+                       " s; identify needs uniformly sampled logs (resample, or split the log)");
     }
   }
   return dt;
@@ -121,8 +124,9 @@ LogData ReadLogText(std::string text, const LogSpec& spec, const Plant& plant) {
     if (t.empty() || t.front() == '#') continue;
     const std::vector<std::string> fields = SplitFields(line);
     if (fields.size() != header.size()) {
-      fail(row, "", "has " + std::to_string(fields.size()) + " fields; the header has " +
-                        std::to_string(header.size()));
+      fail(row, "",
+           "has " + std::to_string(fields.size()) + " fields; the header has " +
+               std::to_string(header.size()));
     }
     double values[1 + 2 * kMaxDof] = {};
     for (std::size_t j = 0; j < wanted.size(); ++j) {
@@ -132,7 +136,8 @@ LogData ReadLogText(std::string text, const LogSpec& spec, const Plant& plant) {
       if (field.empty() || end != field.c_str() + field.size()) {
         fail(row, wanted[j]->name, "expected a number, got '" + field + "'");
       }
-      if (!std::isfinite(x)) fail(row, wanted[j]->name, "expected a finite number, got '" + field + "'");
+      if (!std::isfinite(x))
+        fail(row, wanted[j]->name, "expected a finite number, got '" + field + "'");
       values[j] = x * wanted[j]->scale;
     }
     if (!log.t.empty() && !(values[0] > log.t.back())) {

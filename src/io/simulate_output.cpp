@@ -2,6 +2,7 @@
 
 #include "format_internal.hpp"
 
+#include <unistd.h>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -9,7 +10,6 @@
 #include <iomanip>
 #include <nlohmann/json.hpp>
 #include <sstream>
-#include <unistd.h>
 
 #include "pbtune/error.hpp"
 #include "pbtune/io/files.hpp"
@@ -42,7 +42,8 @@ std::string TrajectoryCsv(const Plant& plant, const Controller& controller, cons
   for (const auto& c : plant.coordinates) s << ",q_" << c << "[" << pu << "]";
   for (const auto& c : plant.coordinates) s << ",v_" << c << "[" << vu << "]";
   for (int j = 0; j < tr.m; ++j) s << ",u_" << plant.coordinates[plant.l() + j] << "[" << fu << "]";
-  for (int j = 0; j < tr.nc; ++j) s << ",xc" << j + 1 << "[" << StateUnit(plant, controller, j) << "]";
+  for (int j = 0; j < tr.nc; ++j)
+    s << ",xc" << j + 1 << "[" << StateUnit(plant, controller, j) << "]";
   if (tr.has_energy) s << ",H_d[J]";
   for (const auto& c : plant.coordinates) s << ",y_" << c << "[" << pu << "]";
   s << "\n";
@@ -77,14 +78,18 @@ std::string FirstNonFinite(const Plant& plant, const Trajectory& tr) {
     };
     if (!std::isfinite(tr.t[k])) return bad("t", tr.t[k]);
     for (int i = 0; i < tr.n; ++i) {
-      if (!std::isfinite(tr.q[k * tr.n + i])) return bad("q_" + plant.coordinates[i], tr.q[k * tr.n + i]);
-      if (!std::isfinite(tr.v[k * tr.n + i])) return bad("v_" + plant.coordinates[i], tr.v[k * tr.n + i]);
+      if (!std::isfinite(tr.q[k * tr.n + i]))
+        return bad("q_" + plant.coordinates[i], tr.q[k * tr.n + i]);
+      if (!std::isfinite(tr.v[k * tr.n + i]))
+        return bad("v_" + plant.coordinates[i], tr.v[k * tr.n + i]);
     }
     for (int j = 0; j < tr.m; ++j) {
-      if (!std::isfinite(tr.u[k * tr.m + j])) return bad("u_" + std::to_string(j + 1), tr.u[k * tr.m + j]);
+      if (!std::isfinite(tr.u[k * tr.m + j]))
+        return bad("u_" + std::to_string(j + 1), tr.u[k * tr.m + j]);
     }
     for (int j = 0; j < tr.nc; ++j) {
-      if (!std::isfinite(tr.xc[k * tr.nc + j])) return bad("xc" + std::to_string(j + 1), tr.xc[k * tr.nc + j]);
+      if (!std::isfinite(tr.xc[k * tr.nc + j]))
+        return bad("xc" + std::to_string(j + 1), tr.xc[k * tr.nc + j]);
     }
     if (tr.has_energy && !std::isfinite(tr.Hd[k])) return bad("H_d", tr.Hd[k]);
   }
@@ -108,11 +113,12 @@ json MetricsJson(const Plant& plant, const Metrics& m) {
   }
   json inputs = json::array();
   for (const auto& in : m.inputs) {
-    inputs.push_back({{"name", in.name},
-                      {rad ? "peak_Nm" : "peak_N", in.peak},
-                      {"peak_over_limit", Optional(in.peak_ratio)},
-                      {"saturation_fraction", in.saturation_fraction},
-                      {rad ? "final_variation_Nm_per_s" : "final_variation_N_per_s", in.final_variation}});
+    inputs.push_back(
+        {{"name", in.name},
+         {rad ? "peak_Nm" : "peak_N", in.peak},
+         {"peak_over_limit", Optional(in.peak_ratio)},
+         {"saturation_fraction", in.saturation_fraction},
+         {rad ? "final_variation_Nm_per_s" : "final_variation_N_per_s", in.final_variation}});
   }
   json out = {{"coordinates", coords}, {"inputs", inputs}, {"actuator_work_J", m.actuator_work}};
   if (m.has_energy) {
@@ -167,8 +173,8 @@ std::string ControllerSummary(const Plant& plant, const Controller& c) {
   const std::string fu = plant.ForceUnit(), pu = plant.PositionUnit();
   s << "controller " << ToString(c.type) << "\n";
   if (c.type == ControllerType::kPid) {
-    s << "  G_P = " << Row(c.G_P) << " " << fu << "/" << pu << ", G_D = " << Row(c.G_D) << " "
-      << fu << " s/" << pu << ", G_I = " << Row(c.G_I) << " " << fu << "/(" << pu << " s)\n"
+    s << "  G_P = " << Row(c.G_P) << " " << fu << "/" << pu << ", G_D = " << Row(c.G_D) << " " << fu
+      << " s/" << pu << ", G_I = " << Row(c.G_I) << " " << fu << "/(" << pu << " s)\n"
       << "  derivative cut-off " << Row(c.derivative_cutoff) << " rad/s, anti-windup "
       << ToString(c.anti_windup) << "\n";
     return s.str();
@@ -193,18 +199,24 @@ std::string MetricsTable(const Plant& plant, const Scenario& sc, const Metrics& 
   s << "scenario " << sc.name << " (" << ToString(sc.type) << ", " << sc.duration << " s)\n";
   s << std::left << std::setw(10) << "coord" << std::right << std::setw(10) << "target"
     << std::setw(12) << "e_ss" << std::setw(12) << "overshoot" << std::setw(11) << "settling"
-    << std::setw(11) << "IAE" << "\n";
+    << std::setw(11) << "IAE"
+    << "\n";
   s << std::left << std::setw(10) << "" << std::right << std::setw(10) << "[" + pu + "]"
     << std::setw(12) << "[" + pu + "]" << std::setw(12) << "[%]" << std::setw(11) << "[s]"
-    << std::setw(11) << "[" + pu + " s]" << "\n";
+    << std::setw(11) << "[" + pu + " s]"
+    << "\n";
   for (const auto& c : m.coordinates) {
     s << std::left << std::setw(10) << c.name << std::right << std::setw(10) << Fmt(c.target)
       << std::setw(12) << Fmt(c.steady_state_error, 3) << std::setw(12) << Fmt(c.overshoot, 3)
-      << std::setw(11) << (c.settling_time ? Fmt(c.settling_time, 3) : c.step_size > 1e-9 ? ">end" : "-")
+      << std::setw(11)
+      << (c.settling_time      ? Fmt(c.settling_time, 3)
+          : c.step_size > 1e-9 ? ">end"
+                               : "-")
       << std::setw(11) << Fmt(c.iae, 3) << "\n";
   }
   s << std::left << std::setw(10) << "input" << std::right << std::setw(14) << "peak |u|"
-    << std::setw(14) << "peak/limit" << std::setw(14) << "at limit" << "\n";
+    << std::setw(14) << "peak/limit" << std::setw(14) << "at limit"
+    << "\n";
   for (const auto& in : m.inputs) {
     s << std::left << std::setw(10) << in.name << std::right << std::setw(14)
       << Fmt(in.peak) + " " + plant.ForceUnit() << std::setw(14) << Fmt(in.peak_ratio, 3)

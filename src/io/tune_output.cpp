@@ -9,9 +9,9 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "format_internal.hpp"
 #include "pbtune/error.hpp"
 #include "pbtune/io/files.hpp"
-#include "format_internal.hpp"
 #include "pbtune/io/tune_output.hpp"
 
 namespace pbtune {
@@ -47,8 +47,10 @@ std::string CostTable(const Evaluation& e) {
   std::ostringstream s;
   s << std::left << std::setw(10) << "scenario" << std::setw(12) << "variant" << std::right
     << std::setw(7) << "weight";
-  for (int k = 0; k < kCostMetrics; ++k) s << std::setw(14) << MetricHeader(static_cast<CostMetric>(k));
-  s << std::setw(10) << "cost" << "\n";
+  for (int k = 0; k < kCostMetrics; ++k)
+    s << std::setw(14) << MetricHeader(static_cast<CostMetric>(k));
+  s << std::setw(10) << "cost"
+    << "\n";
   for (const ScenarioCost& p : e.parts) {
     s << std::left << std::setw(10) << p.scenario << std::setw(12) << p.variant << std::right
       << std::setw(7) << Short(p.weight, 3);
@@ -67,8 +69,11 @@ nlohmann::json CostJson(const Evaluation& e, const TuneSpec& spec) {
       const CostMetric m = static_cast<CostMetric>(k);
       metrics[ToString(m)] = {{"value", p.values[k]}, {"unit", UnitOf(m)}, {"term", p.terms[k]}};
     }
-    parts.push_back({{"scenario", p.scenario}, {"variant", p.variant}, {"weight", p.weight},
-                     {"cost", p.total}, {"metrics", metrics}});
+    parts.push_back({{"scenario", p.scenario},
+                     {"variant", p.variant},
+                     {"weight", p.weight},
+                     {"cost", p.total},
+                     {"metrics", metrics}});
   }
   nlohmann::json req = nlohmann::json::array();
   for (std::size_t r = 0; r < spec.requirements.size(); ++r) {
@@ -96,7 +101,8 @@ void EmitPlantAndTarget(YAML::Emitter& out, const TuneSpec& spec, const std::str
   out << YAML::Key << "plant" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "file"
       << YAML::Value << plant_rel;
   bool finite_limits = true;
-  for (int i = 0; i < plant.m(); ++i) finite_limits = finite_limits && std::isfinite(plant.actuator.limit[i]);
+  for (int i = 0; i < plant.m(); ++i)
+    finite_limits = finite_limits && std::isfinite(plant.actuator.limit[i]);
   if (finite_limits) {
     out << YAML::Key << "actuator_limit" << YAML::Value << YAML::Flow << YAML::BeginSeq;
     for (int i = 0; i < plant.m(); ++i) out << Exact(plant.actuator.limit[i]);
@@ -168,9 +174,12 @@ void EmitDerived(YAML::Emitter& out, const Plant& plant, const Controller& c) {
 }
 
 void EmitMargins(YAML::Emitter& out, const TuneSpec& spec, const TuneResult& r) {
-  out << YAML::Key << "margins" << YAML::Value << YAML::Comment(
-      "every constraint of the search: value, relation, bound, margin (positive holds), unit; "
-      "corollary1 includes the spec's margin " + Short(spec.corollary1_margin));
+  out << YAML::Key << "margins" << YAML::Value
+      << YAML::Comment(
+             "every constraint of the search: value, relation, bound, margin (positive holds), "
+             "unit; "
+             "corollary1 includes the spec's margin " +
+             Short(spec.corollary1_margin));
   out << YAML::BeginMap;
   for (const Constraint& k : r.constraints) {
     const double margin = k.relation[0] == '<' ? k.bound - k.quantity : k.quantity - k.bound;
@@ -195,9 +204,9 @@ void EmitCost(YAML::Emitter& out, const TuneResult& r) {
     out << YAML::Key << "cost" << YAML::Value << Exact(p.total);
     for (int k = 0; k < kCostMetrics; ++k) {
       const CostMetric m = static_cast<CostMetric>(k);
-      out << YAML::Key << ToString(m) << YAML::Value << YAML::Flow << YAML::BeginMap
-          << YAML::Key << "value" << YAML::Value << Exact(p.values[k]) << YAML::Key << "term"
-          << YAML::Value << Exact(p.terms[k]) << YAML::EndMap << YAML::Comment(UnitOf(m));
+      out << YAML::Key << ToString(m) << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
+          << "value" << YAML::Value << Exact(p.values[k]) << YAML::Key << "term" << YAML::Value
+          << Exact(p.terms[k]) << YAML::EndMap << YAML::Comment(UnitOf(m));
     }
     out << YAML::EndMap;
   }
@@ -221,7 +230,8 @@ void EmitProvenance(YAML::Emitter& out, const TuneSpec& spec, const TuneResult& 
 
 }  // namespace
 
-std::string TunedGainFile(const TuneSpec& spec, const TuneResult& r, const std::string& output_path) {
+std::string TunedGainFile(const TuneSpec& spec, const TuneResult& r,
+                          const std::string& output_path) {
   const Controller& c = r.controller;
   YAML::Emitter out;
   out << YAML::Comment("pbtune gain file: " + std::string(ToString(c.type)) + " tuned by pbtune " +

@@ -39,7 +39,8 @@ bool ParseMetric(const std::string& name, CostMetric& out) {
 
 std::string MetricList() {
   std::string s;
-  for (int i = 0; i < kCostMetrics; ++i) s += std::string(i ? ", " : "") + ToString(static_cast<CostMetric>(i));
+  for (int i = 0; i < kCostMetrics; ++i)
+    s += std::string(i ? ", " : "") + ToString(static_cast<CostMetric>(i));
   return s;
 }
 
@@ -48,19 +49,22 @@ void ParseDesign(const YamlNode& node, TuneSpec& spec) {
   node.CheckKeys(names);
   const int m = spec.plant.m();
   for (const std::string& name : names) {
-    const YamlNode v = node.Child(name, std::string("{min, max} or {fixed} per joint, ") + VariableUnit(name));
+    const YamlNode v =
+        node.Child(name, std::string("{min, max} or {fixed} per joint, ") + VariableUnit(name));
     v.CheckKeys({"min", "max", "initial", "fixed"});
     const double floor = name == "alpha" ? 1.0 : 0.0;  // alpha > 1, everything else > 0
     const std::string rule = name == "alpha" ? "> 1 (a lag)" : "> 0 (searched on a log scale)";
     Vec lo, hi, init;
     if (auto f = v.Find("fixed")) {
-      if (v.Has("min") || v.Has("max") || v.Has("initial")) v.Fail("give fixed, or min and max, not both");
+      if (v.Has("min") || v.Has("max") || v.Has("initial"))
+        v.Fail("give fixed, or min and max, not both");
       lo = hi = init = f->Vector(m, VariableUnit(name));
       for (int i = 0; i < m; ++i) {
         if (!(lo[i] > floor)) f->Element(i).Fail(name + " must be " + rule);
       }
     } else {
-      const YamlNode ymin = v.Child("min", VariableUnit(name)), ymax = v.Child("max", VariableUnit(name));
+      const YamlNode ymin = v.Child("min", VariableUnit(name)),
+                     ymax = v.Child("max", VariableUnit(name));
       lo = ymin.Vector(m, VariableUnit(name));
       hi = ymax.Vector(m, VariableUnit(name));
       for (int i = 0; i < m; ++i) {
@@ -106,8 +110,10 @@ PlantVariant ParseVariant(const std::string& name, const YamlNode& node, const P
   if (auto sigma = node.Find("sigma")) {
     const double k = sigma->Number();
     if (nominal.uncertainty.empty()) {
-      sigma->Fail("sigma needs a plant file with standard deviations (standard_deviation, written by "
-                  "pbtune identify); " + nominal.name + " has none");
+      sigma->Fail(
+          "sigma needs a plant file with standard deviations (standard_deviation, written by "
+          "pbtune identify); " +
+          nominal.name + " has none");
     }
     for (const ParameterUncertainty& u : nominal.uncertainty) {
       ParameterOf(v.plant.params, u.id) += k * u.std_dev;
@@ -125,7 +131,8 @@ PlantVariant ParseVariant(const std::string& name, const YamlNode& node, const P
     try {
       v.plant.Validate();
     } catch (const InvalidParameter& e) {
-      sigma->Fail(std::string("the plant moved by ") + std::to_string(k) + " sigma is invalid: " + e.what());
+      sigma->Fail(std::string("the plant moved by ") + std::to_string(k) +
+                  " sigma is invalid: " + e.what());
     }
   }
   if (auto off = node.Find("offsets")) {
@@ -162,7 +169,8 @@ void ParseCost(const YamlNode& node, TuneSpec& spec) {
   node.CheckKeys(keys);
   if (auto coords = node.Find("coordinates")) {
     spec.cost_coordinates.clear();
-    if (!coords->IsSequence() || coords->size() == 0) coords->Fail("expected a list of coordinate names");
+    if (!coords->IsSequence() || coords->size() == 0)
+      coords->Fail("expected a list of coordinate names");
     for (std::size_t k = 0; k < coords->size(); ++k) {
       const YamlNode name = coords->Element(k);
       spec.cost_coordinates.push_back(CoordinateIndex(name, name.String(), spec.plant));
@@ -176,7 +184,9 @@ void ParseCost(const YamlNode& node, TuneSpec& spec) {
     term.weight = t->NumberOr("weight", term.weight);
     term.scale = t->NumberOr("scale", term.scale);
     if (!(term.weight >= 0.0)) t->Child("weight").Fail("weight must be >= 0");
-    if (!(term.scale > 0.0)) t->Child("scale").Fail(std::string("scale must be positive (") + UnitOf(static_cast<CostMetric>(i)) + ")");
+    if (!(term.scale > 0.0))
+      t->Child("scale").Fail(std::string("scale must be positive (") +
+                             UnitOf(static_cast<CostMetric>(i)) + ")");
   }
 }
 
@@ -206,8 +216,8 @@ void ParseFamily(const YamlNode& ctrl, TuneSpec& spec) {
   ctrl.CheckKeys({"type", "anti_windup"});
   const std::string type = ctrl.Child("type", "lag, saturated_lag or pid").String();
   if (!ParseControllerType(type, spec.family)) {
-    ctrl.Child("type").Fail("unknown controller type '" + type + "' (expected " + NamesIn(kControllerTypeNames) +
-                            ")");
+    ctrl.Child("type").Fail("unknown controller type '" + type + "' (expected " +
+                            NamesIn(kControllerTypeNames) + ")");
   }
   if (auto aw = ctrl.Find("anti_windup")) {
     if (spec.family != ControllerType::kPid) aw->Fail("anti_windup applies to the pid family only");
@@ -247,10 +257,13 @@ void ParseScenarios(const YamlNode& scenarios, TuneSpec& spec) {
         Requirement r;
         r.scenario = index;
         if (!ParseMetric(metric, r.metric)) {
-          req->Locate(metric, -1).Fail("unknown metric '" + metric + "' (metrics: " + MetricList() + ")");
+          req->Locate(metric, -1)
+              .Fail("unknown metric '" + metric + "' (metrics: " + MetricList() + ")");
         }
         r.bound = bound.Number();
-        if (!(r.bound > 0.0)) bound.Fail(std::string("a requirement's bound must be positive (") + UnitOf(r.metric) + ")");
+        if (!(r.bound > 0.0))
+          bound.Fail(std::string("a requirement's bound must be positive (") + UnitOf(r.metric) +
+                     ")");
         spec.requirements.push_back(r);
       }
     }
@@ -290,8 +303,10 @@ TuneSpec LoadTuneSpec(const std::string& path) {
 
   ParseScenarios(root.Child("scenarios", "a mapping of named scenarios"), spec);
   if (auto variants = root.Find("variants")) {
-    if (!variants->IsMap() || variants->size() == 0) variants->Fail("expected named plant variants");
-    for (const auto& [name, node] : variants->Items()) spec.variants.push_back(ParseVariant(name, node, spec.plant));
+    if (!variants->IsMap() || variants->size() == 0)
+      variants->Fail("expected named plant variants");
+    for (const auto& [name, node] : variants->Items())
+      spec.variants.push_back(ParseVariant(name, node, spec.plant));
   } else {
     spec.variants.push_back({"nominal", 1.0, spec.plant});
   }

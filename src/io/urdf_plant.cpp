@@ -12,8 +12,8 @@
 #include <map>
 #include <sstream>
 
-#include "pbtune/error.hpp"
 #include "config_internal.hpp"
+#include "pbtune/error.hpp"
 #include "yaml_reader.hpp"
 
 namespace pbtune {
@@ -110,17 +110,20 @@ const XmlLink* FindLink(const std::vector<XmlLink>& links, const std::string& na
 
 // The rules of a fixed-base serial chain, in the order a reader would look for them.
 // Returns the joints from the root to the tip.
-std::vector<const XmlJoint*> CheckSerial(const std::string& path, const std::vector<XmlJoint>& joints,
+std::vector<const XmlJoint*> CheckSerial(const std::string& path,
+                                         const std::vector<XmlJoint>& joints,
                                          const std::vector<XmlLink>& links, std::string& root) {
   if (links.empty()) throw InputError(path + ":1: the URDF has no <link>");
   for (const XmlJoint& j : joints) {
     const std::string el = "joint '" + j.name + "'";
     if (j.type == "floating" || j.type == "planar") {
       FailAt(path, j.line, el,
-             "type " + j.type + " (a floating base or a planar joint); pbtune handles fixed-base "
-             "serial chains of revolute, continuous, prismatic and fixed joints");
+             "type " + j.type +
+                 " (a floating base or a planar joint); pbtune handles fixed-base "
+                 "serial chains of revolute, continuous, prismatic and fixed joints");
     }
-    if (j.type != "revolute" && j.type != "continuous" && j.type != "prismatic" && j.type != "fixed") {
+    if (j.type != "revolute" && j.type != "continuous" && j.type != "prismatic" &&
+        j.type != "fixed") {
       FailAt(path, j.line, el,
              "unknown type '" + j.type + "' (expected revolute, continuous, prismatic or fixed)");
     }
@@ -129,8 +132,9 @@ std::vector<const XmlJoint*> CheckSerial(const std::string& path, const std::vec
     }
     if ((j.type == "revolute" || j.type == "prismatic") && !j.has_limit) {
       FailAt(path, j.line, el,
-             "a " + j.type + " joint needs <limit effort=... velocity=... lower=... upper=...> "
-             "(URDF); an unlimited revolute joint is type continuous");
+             "a " + j.type +
+                 " joint needs <limit effort=... velocity=... lower=... upper=...> "
+                 "(URDF); an unlimited revolute joint is type continuous");
     }
     if (FindLink(links, j.parent) == nullptr) {
       FailAt(path, j.line, el, "parent link '" + j.parent + "' is not defined");
@@ -138,7 +142,8 @@ std::vector<const XmlJoint*> CheckSerial(const std::string& path, const std::vec
     if (FindLink(links, j.child) == nullptr) {
       FailAt(path, j.line, el, "child link '" + j.child + "' is not defined");
     }
-    if (j.parent == j.child) FailAt(path, j.line, el, "joins link '" + j.child + "' to itself (a closed chain)");
+    if (j.parent == j.child)
+      FailAt(path, j.line, el, "joins link '" + j.child + "' to itself (a closed chain)");
   }
   std::map<std::string, const XmlJoint*> parent_of, child_of;
   for (const XmlJoint& j : joints) {
@@ -241,7 +246,8 @@ void CheckInertial(const std::string& path, const XmlLink& xl, const urdf::Link&
   if (e.minCoeff() < -tol || e[2] > e[0] + e[1] + tol) {
     FailAt(path, xl.line, el,
            "the inertia tensor's principal moments (" + Num(e[0]) + ", " + Num(e[1]) + ", " +
-               Num(e[2]) + " kg m^2) are not those of a body (each >= 0 and at most the sum of "
+               Num(e[2]) +
+               " kg m^2) are not those of a body (each >= 0 and at most the sum of "
                "the other two)");
   }
 }
@@ -258,7 +264,8 @@ UrdfChain LoadUrdfChain(const std::string& path) {
   console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);  // the library never prints
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(path);
   if (!model) {
-    throw InputError(path + ":1: urdfdom could not read the URDF (a malformed origin, axis, "
+    throw InputError(path +
+                     ":1: urdfdom could not read the URDF (a malformed origin, axis, "
                      "limit or inertial attribute)");
   }
   // Walk root to tip: (R, p) is the current link's pose in the frame of the last moving body
@@ -330,7 +337,8 @@ void ParseFrictionEntry(const YamlNode& node, DryFriction<double>& f) {
   f = detail::ParseDryFriction(node);
   for (int dir : {1, -1}) {
     const FrictionSide<double> s = f.Side(dir);
-    const std::string side = f.asymmetric ? (dir > 0 ? " (positive motion)" : " (negative motion)") : "";
+    const std::string side =
+        f.asymmetric ? (dir > 0 ? " (positive motion)" : " (negative motion)") : "";
     auto check = [&](const char* key, double x, bool strict) {
       if (strict ? !(x > 0.0) : !(x >= 0.0)) {
         node.Locate(key, -1).Fail(std::string(key) + side + " is " + Num(x) + "; it must be " +
@@ -410,8 +418,8 @@ UrdfPlant LoadUrdfPlant(const std::string& overlay_path) {
     if (!found) {
       std::string list;
       for (const auto& b : uc.chain.bodies) list += (list.empty() ? "" : ", ") + b.joint;
-      joints.Locate(name, -1).Fail("the URDF " + plant.urdf_path + " has no moving joint '" +
-                                   name + "' in its chain (moving joints: " + list + ")");
+      joints.Locate(name, -1).Fail("the URDF " + plant.urdf_path + " has no moving joint '" + name +
+                                   "' in its chain (moving joints: " + list + ")");
     }
   }
   params.drives.assign(nj, ChainJointDrive<double>{});
@@ -421,7 +429,8 @@ UrdfPlant LoadUrdfPlant(const std::string& overlay_path) {
     const auto entry = joints.Find(name);
     if (!entry) {
       joints.Fail("no entry for joint '" + name + "' (" + plant.urdf_path + ":" +
-                  std::to_string(uc.joint_line[j]) + "); every moving joint needs one (rigid or "
+                  std::to_string(uc.joint_line[j]) +
+                  "); every moving joint needs one (rigid or "
                   "flexible)");
     }
     entries.push_back(*entry);
@@ -436,7 +445,8 @@ UrdfPlant LoadUrdfPlant(const std::string& overlay_path) {
       e.Child("flexible").Fail("expected a map {motor_inertia, gear_ratio, stiffness, damping}");
     }
     if (!d.flexible && e.Has("motor")) {
-      e.Child("motor").Fail("a rigid joint has one coordinate: give its damping and friction under link");
+      e.Child("motor").Fail(
+          "a rigid joint has one coordinate: give its damping and friction under link");
     }
   }
   plant.coordinates.assign(params.n(), "");
@@ -457,21 +467,26 @@ UrdfPlant LoadUrdfPlant(const std::string& overlay_path) {
     if (d.flexible) {
       drive.CheckKeys({"motor_inertia", "gear_ratio", "stiffness", "damping"});
       const double Jm = Positive(drive, "motor_inertia", inertia_unit + " at the motor shaft");
-      if (drive.Has("gear_ratio")) gear = Positive(drive, "gear_ratio", "motor turns per joint turn");
+      if (drive.Has("gear_ratio"))
+        gear = Positive(drive, "gear_ratio", "motor turns per joint turn");
       d.motor_inertia = gear * gear * Jm;
       d.stiffness = Positive(drive, "stiffness", stiffness_unit);
       d.spring_damping = NonNegative(drive, "damping", damping_unit);
     } else {
-      if (!drive.IsMap()) drive.Fail("expected a map {motor_inertia, gear_ratio} (rigid: {} for none)");
+      if (!drive.IsMap())
+        drive.Fail("expected a map {motor_inertia, gear_ratio} (rigid: {} for none)");
       drive.CheckKeys({"motor_inertia", "gear_ratio"});
-      if (drive.Has("gear_ratio")) gear = Positive(drive, "gear_ratio", "motor turns per joint turn");
-      d.motor_inertia = gear * gear * NonNegative(drive, "motor_inertia", inertia_unit + " at the motor shaft");
+      if (drive.Has("gear_ratio"))
+        gear = Positive(drive, "gear_ratio", "motor turns per joint turn");
+      d.motor_inertia =
+          gear * gear * NonNegative(drive, "motor_inertia", inertia_unit + " at the motor shaft");
     }
     const int li = params.LinkIndex(j), ai = params.ActuatedIndex(j);
     const std::string& name = uc.chain.bodies[j].joint;
     plant.coordinates[li] = name;
     if (auto link = e.Find("link")) {
-      ParseSide(*link, prismatic, 1.0, d.link_viscous, params.friction[li], plant.encoder_resolution[li]);
+      ParseSide(*link, prismatic, 1.0, d.link_viscous, params.friction[li],
+                plant.encoder_resolution[li]);
     }
     if (d.flexible) {
       plant.coordinates[ai] = name + "_motor";

@@ -25,13 +25,14 @@ const std::string* Expectation(const ExpectedFailures& expected, const std::stri
 // a failure reads "R_c = 1.25 rad/(N m s) is not > 1/D_a = 3.33333 rad/(N m s), margin ...".
 std::string Statement(const Check& c) {
   if (c.status == CheckStatus::kSkipped) return c.quantity + ": " + c.note;
-  const std::string u =
-      c.unit.empty() || c.unit == "1" || c.unit == "mixed" ? "" : " " + c.unit;
+  const std::string u = c.unit.empty() || c.unit == "1" || c.unit == "mixed" ? "" : " " + c.unit;
   const std::string relation = c.status == CheckStatus::kFail ? "is not " + c.relation : c.relation;
   // Enough digits that a value just inside or outside its bound does not print as the bound.
   int digits = 6;
-  while (digits < 17 && c.value != c.bound && Num(c.value, digits) == Num(c.bound, digits)) ++digits;
-  const std::string bound = c.bound_name.empty() ? Num(c.bound, digits) : c.bound_name + " = " + Num(c.bound, digits);
+  while (digits < 17 && c.value != c.bound && Num(c.value, digits) == Num(c.bound, digits))
+    ++digits;
+  const std::string bound =
+      c.bound_name.empty() ? Num(c.bound, digits) : c.bound_name + " = " + Num(c.bound, digits);
   std::string s = c.quantity + " = " + Num(c.value, digits) + u + " " + relation + " " + bound + u;
   if (std::isfinite(c.margin)) s += ", margin " + Num(c.margin) + u;
   if (!c.note.empty()) s += " (" + c.note + ")";
@@ -48,8 +49,8 @@ std::string VerifyTable(const VerifyReport& report, const ExpectedFailures& expe
   }
   std::ostringstream s;
   for (const Check& c : report.checks) {
-    s << ToString(c.status) << "  " << std::left << std::setw(static_cast<int>(id_width + 1)) << c.id
-      << std::setw(static_cast<int>(joint_width + 1)) << c.joint << Statement(c);
+    s << ToString(c.status) << "  " << std::left << std::setw(static_cast<int>(id_width + 1))
+      << c.id << std::setw(static_cast<int>(joint_width + 1)) << c.joint << Statement(c);
     if (c.status == CheckStatus::kFail) {
       if (const std::string* why = Expectation(expected, c.id)) s << "  (expected: " << *why << ")";
     }
@@ -62,13 +63,18 @@ nlohmann::json VerifyJson(const VerifyReport& report, const std::string& file,
                           const ExpectedFailures& expected) {
   nlohmann::json checks = nlohmann::json::array();
   for (const Check& c : report.checks) {
-    nlohmann::json j = {{"id", c.id},          {"joint", c.joint},
-                        {"quantity", c.quantity}, {"status", ToString(c.status)},
-                        {"relation", c.relation}, {"bound_name", c.bound_name},
-                        {"unit", c.unit}, {"statement", Statement(c)},
+    nlohmann::json j = {{"id", c.id},
+                        {"joint", c.joint},
+                        {"quantity", c.quantity},
+                        {"status", ToString(c.status)},
+                        {"relation", c.relation},
+                        {"bound_name", c.bound_name},
+                        {"unit", c.unit},
+                        {"statement", Statement(c)},
                         {"note", c.note}};
     // Values only when finite: JSON has no NaN or infinity.
-    for (const auto& [key, x] : {std::pair{"value", c.value}, {"bound", c.bound}, {"margin", c.margin}}) {
+    for (const auto& [key, x] :
+         {std::pair{"value", c.value}, {"bound", c.bound}, {"margin", c.margin}}) {
       j[key] = c.status != CheckStatus::kSkipped && std::isfinite(x) ? nlohmann::json(x) : nullptr;
     }
     checks.push_back(j);

@@ -9,7 +9,9 @@
 
 namespace pbtune {
 
-YamlNode YamlNode::LoadFile(const std::string& path) { return LoadString(ReadInputFile(path), path); }
+YamlNode YamlNode::LoadFile(const std::string& path) {
+  return LoadString(ReadInputFile(path), path);
+}
 
 namespace {
 
@@ -21,16 +23,19 @@ void CheckTree(const YAML::Node& node, const std::string& file, long& budget) {
     s << file << ":" << mark.line + 1 << ":" << mark.column + 1 << ": " << what;
     throw InputError(s.str());
   };
-  if (--budget < 0) fail(node.Mark(), "too many YAML nodes (more than 1000000; aliases expanding?)");
+  if (--budget < 0)
+    fail(node.Mark(), "too many YAML nodes (more than 1000000; aliases expanding?)");
   if (node.IsSequence()) {
     for (const auto& child : node) CheckTree(child, file, budget);
   } else if (node.IsMap()) {
     std::vector<std::string> keys;
     for (const auto& kv : node) {
-      if (!kv.first.IsScalar()) fail(kv.first.Mark(), "a key must be a plain name, not a list or mapping");
+      if (!kv.first.IsScalar())
+        fail(kv.first.Mark(), "a key must be a plain name, not a list or mapping");
       const std::string& key = kv.first.Scalar();
       for (const std::string& k : keys) {
-        if (k == key) fail(kv.first.Mark(), "duplicate key '" + key + "' (each key may appear once)");
+        if (k == key)
+          fail(kv.first.Mark(), "duplicate key '" + key + "' (each key may appear once)");
       }
       keys.push_back(key);
       CheckTree(kv.second, file, budget);
@@ -53,8 +58,8 @@ YamlNode YamlNode::LoadString(std::string text, const std::string& path) {
     return YamlNode(root, file, "");
   } catch (const YAML::Exception& e) {
     std::ostringstream s;
-    s << path << ":" << e.mark.line + 1 << ":" << e.mark.column + 1 << ": YAML syntax error: "
-      << e.msg;
+    s << path << ":" << e.mark.line + 1 << ":" << e.mark.column + 1
+      << ": YAML syntax error: " << e.msg;
     throw InputError(s.str());
   }
 }
@@ -68,7 +73,9 @@ std::string YamlNode::Where() const {
   return s.str();
 }
 
-void YamlNode::Fail(const std::string& message) const { throw InputError(Where() + ": " + message); }
+void YamlNode::Fail(const std::string& message) const {
+  throw InputError(Where() + ": " + message);
+}
 
 std::optional<YamlNode> YamlNode::Find(const std::string& key) const {
   if (!node_.IsMap()) return std::nullopt;
@@ -121,16 +128,15 @@ double YamlNode::Number() const {
   double x = 0.0;
   try {
     x = node_.as<double>();
-  } catch (const YAML::Exception&) {
-    Fail("expected a number, got '" + node_.Scalar() + "'");
-  }
+  } catch (const YAML::Exception&) { Fail("expected a number, got '" + node_.Scalar() + "'"); }
   if (!std::isfinite(x)) Fail("expected a finite number, got '" + node_.Scalar() + "'");
   return x;
 }
 
 long YamlNode::Integer() const {
   const double x = Number();
-  if (x != std::floor(x) || std::abs(x) > 1e15) Fail("expected a whole number, got " + node_.Scalar());
+  if (x != std::floor(x) || std::abs(x) > 1e15)
+    Fail("expected a whole number, got " + node_.Scalar());
   return static_cast<long>(x);
 }
 
@@ -147,9 +153,7 @@ bool YamlNode::Bool() const {
   if (!node_.IsScalar()) Fail("expected true or false");
   try {
     return node_.as<bool>();
-  } catch (const YAML::Exception&) {
-    Fail("expected true or false, got '" + node_.Scalar() + "'");
-  }
+  } catch (const YAML::Exception&) { Fail("expected true or false, got '" + node_.Scalar() + "'"); }
 }
 
 std::string YamlNode::String() const {
@@ -158,8 +162,8 @@ std::string YamlNode::String() const {
 }
 
 Vec YamlNode::Vector(int expected, const std::string& unit) const {
-  const std::string what = expected >= 0 ? "a list of " + std::to_string(expected) + " numbers"
-                                         : "a list of numbers";
+  const std::string what =
+      expected >= 0 ? "a list of " + std::to_string(expected) + " numbers" : "a list of numbers";
   const std::string suffix = unit.empty() ? "" : " (" + unit + ")";
   if (!node_.IsSequence()) Fail("expected " + what + suffix);
   if (expected >= 0 && static_cast<int>(node_.size()) != expected) {

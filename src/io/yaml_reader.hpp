@@ -94,8 +94,6 @@ template <typename Fn>
 auto WithLocation(const YamlNode& section, Fn&& fn) -> decltype(fn()) {
   try {
     return fn();
-  } catch (const InvalidParameter& e) {
-    section.Locate(e.key(), e.index()).Fail(e.what());
-  }
+  } catch (const InvalidParameter& e) { section.Locate(e.key(), e.index()).Fail(e.what()); }
 }
 }  // namespace pbtune

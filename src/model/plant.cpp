@@ -1,5 +1,5 @@
-#include "format_internal.hpp"
 #include "pbtune/model/plant.hpp"
+#include "format_internal.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -21,11 +21,11 @@ void RequirePositive(const std::string& key, int index, const std::string& what,
 
 const char* Plant::PositionUnit() const {
   return params.family == PlantFamily::kSingleAxis && params.joint == JointKind::kPrismatic ? "m"
-                                                                                          : "rad";
+                                                                                            : "rad";
 }
 const char* Plant::ForceUnit() const {
   return params.family == PlantFamily::kSingleAxis && params.joint == JointKind::kPrismatic ? "N"
-                                                                                          : "N m";
+                                                                                            : "N m";
 }
 const char* Plant::VelocityUnit() const {
   return params.family == PlantFamily::kSingleAxis && params.joint == JointKind::kPrismatic
@@ -73,7 +73,8 @@ bool ParameterExists(PlantFamily family, const ParameterId& id) {
 
 std::string Plant::ParameterKey(ParamKind kind) const {
   // One name per quantity, the plant file's: a prismatic axis has a mass (parameters.mass).
-  if (kind == ParamKind::kInertia && params.family == PlantFamily::kSingleAxis && params.joint == JointKind::kPrismatic) {
+  if (kind == ParamKind::kInertia && params.family == PlantFamily::kSingleAxis &&
+      params.joint == JointKind::kPrismatic) {
     return "mass";
   }
   return ToString(kind);
@@ -176,14 +177,18 @@ void ValidateFriction(const Plant& plant) {
     for (int dir : {1, -1}) {
       if (dir < 0 && !f.asymmetric) break;
       const FrictionSide<double> sd = f.Side(dir);
-      const std::string of = plant.coordinates[i] + (f.asymmetric ? (dir > 0 ? " (positive motion)" : " (negative motion)") : "");
+      const std::string of =
+          plant.coordinates[i] +
+          (f.asymmetric ? (dir > 0 ? " (positive motion)" : " (negative motion)") : "");
       if (!(sd.coulomb >= 0.0) || !std::isfinite(sd.coulomb)) {
-        throw InvalidParameter(where + ".coulomb", i,
-                               "Coulomb level of " + of + " is " + Num(sd.coulomb) + "; it must be >= 0");
+        throw InvalidParameter(
+            where + ".coulomb", i,
+            "Coulomb level of " + of + " is " + Num(sd.coulomb) + "; it must be >= 0");
       }
       if (!(sd.breakaway >= 0.0) || !std::isfinite(sd.breakaway)) {
-        throw InvalidParameter(where + ".breakaway", i,
-                               "breakaway level of " + of + " is " + Num(sd.breakaway) + "; it must be >= 0");
+        throw InvalidParameter(
+            where + ".breakaway", i,
+            "breakaway level of " + of + " is " + Num(sd.breakaway) + "; it must be >= 0");
       }
       if (!(sd.stribeck_velocity >= 0.0) || !std::isfinite(sd.stribeck_velocity)) {
         throw InvalidParameter(where + ".stribeck_velocity", i,
@@ -191,13 +196,14 @@ void ValidateFriction(const Plant& plant) {
                                    "; it must be >= 0");
       }
       if (!(sd.stribeck_exponent > 0.0) || !std::isfinite(sd.stribeck_exponent)) {
-        throw InvalidParameter(where + ".stribeck_exponent", i,
-                               "Stribeck exponent of " + of + " is " + Num(sd.stribeck_exponent) +
-                                   "; it must be > 0");
+        throw InvalidParameter(
+            where + ".stribeck_exponent", i,
+            "Stribeck exponent of " + of + " is " + Num(sd.stribeck_exponent) + "; it must be > 0");
       }
       if (!(sd.viscous >= 0.0) || !std::isfinite(sd.viscous)) {
-        throw InvalidParameter(where + ".viscous", i,
-                               "viscous friction of " + of + " is " + Num(sd.viscous) + "; it must be >= 0");
+        throw InvalidParameter(
+            where + ".viscous", i,
+            "viscous friction of " + of + " is " + Num(sd.viscous) + "; it must be >= 0");
       }
     }
     if (!std::isfinite(f.offset)) {

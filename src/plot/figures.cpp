@@ -44,7 +44,8 @@ Figure AnalyzeFigure(const Plant& plant, const std::vector<AnalyzedDesign>& desi
     mag[j] = {"G(j#gw) of " + joint, "#gw [rad/s]", "|G| [dB re 1 " + gu + "]", true, false};
     ph[j] = {"", "#gw [rad/s]", "arg G [deg]", true, false};
     ph[j].legend = LegendPosition::kBottomRight;
-    lmag[j] = {"loop broken at " + joint + " (others closed)", "#gw [rad/s]", "|L| [dB]", true, false};
+    lmag[j] = {"loop broken at " + joint + " (others closed)", "#gw [rad/s]", "|L| [dB]", true,
+               false};
     lph[j] = {"", "#gw [rad/s]", "arg L [deg]", true, false};
     lph[j].legend = LegendPosition::kBottomLeft;
     lmag[j].lines.push_back({"", 0.0, false, kReference, LineStyle::kDotted});
@@ -55,7 +56,8 @@ Figure AnalyzeFigure(const Plant& plant, const std::vector<AnalyzedDesign>& desi
     const int c = RunColour(d);
     // A saturated design is drawn by its linearisation (34), in every panel.
     bool saturated = false;
-    for (const CompensatorBode& b : a.bode) saturated = saturated || b.law == "saturated lag: linearisation (34)";
+    for (const CompensatorBode& b : a.bode)
+      saturated = saturated || b.law == "saturated lag: linearisation (34)";
     const std::string label = designs[d].label + (saturated ? " (34)" : "");
     for (const CompensatorBode& b : a.bode) {
       if (b.law == "saturated lag: nominal (24)") continue;  // the loop runs the linearisation
@@ -65,8 +67,8 @@ Figure AnalyzeFigure(const Plant& plant, const std::vector<AnalyzedDesign>& desi
       mag[j].series.push_back({label, b.omega, b.magnitude_db, c});
       ph[j].series.push_back({label, b.omega, Scaled(b.phase, kDeg), c});
       if (b.has_features) {
-        ph[j].markers.push_back({Fmt(b.features.max_lag * kDeg) + " deg", b.features.max_lag_frequency,
-                                 b.features.max_lag * kDeg, c});
+        ph[j].markers.push_back({Fmt(b.features.max_lag * kDeg) + " deg",
+                                 b.features.max_lag_frequency, b.features.max_lag * kDeg, c});
       }
     }
     for (int j = 0; j < m && j < static_cast<int>(a.loops.size()); ++j) {
@@ -75,11 +77,13 @@ Figure AnalyzeFigure(const Plant& plant, const std::vector<AnalyzedDesign>& desi
       double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
       for (double w : l.gain_crossovers) lo = std::min(lo, w), hi = std::max(hi, w);
       for (double w : l.phase_crossovers) lo = std::min(lo, w), hi = std::max(hi, w);
-      if (!(lo <= hi)) lo = l.omega.front() * 1e2, hi = l.omega.back() * 1e-2;  // the modes and corners
+      if (!(lo <= hi))
+        lo = l.omega.front() * 1e2, hi = l.omega.back() * 1e-2;  // the modes and corners
       Series sm{label, {}, {}, c}, sp{label, {}, {}, c};
       double phase = 0.0;
       for (std::size_t k = 0; k < l.omega.size(); ++k) {
-        phase = k == 0 ? std::arg(l.response[0]) : phase + std::arg(l.response[k] / l.response[k - 1]);
+        phase =
+            k == 0 ? std::arg(l.response[0]) : phase + std::arg(l.response[k] / l.response[k - 1]);
         if (l.omega[k] < lo / 100 || l.omega[k] > hi * 100) continue;
         sm.x.push_back(l.omega[k]), sm.y.push_back(20.0 * std::log10(std::abs(l.response[k])));
         sp.x.push_back(l.omega[k]), sp.y.push_back(phase * kDeg);
@@ -87,7 +91,8 @@ Figure AnalyzeFigure(const Plant& plant, const std::vector<AnalyzedDesign>& desi
       lmag[j].series.push_back(sm);
       lph[j].series.push_back(sp);
       if (l.has_gain_crossover) {
-        lmag[j].markers.push_back({"PM " + Fmt(l.phase_margin * kDeg) + " deg", l.gain_crossover, 0.0, c});
+        lmag[j].markers.push_back(
+            {"PM " + Fmt(l.phase_margin * kDeg) + " deg", l.gain_crossover, 0.0, c});
       }
       if (l.has_phase_crossover) {
         // The phase of the crossover as plotted: the -180 + 360 k the unwrapped curve passes.
@@ -97,7 +102,8 @@ Figure AnalyzeFigure(const Plant& plant, const std::vector<AnalyzedDesign>& desi
             at = -180.0 + 360.0 * std::round((sp.y[k] + 180.0) / 360.0);
           }
         }
-        lph[j].markers.push_back({"GM " + Fmt(20.0 * std::log10(l.gain_margin)) + " dB", l.phase_crossover, at, c});
+        lph[j].markers.push_back(
+            {"GM " + Fmt(20.0 * std::log10(l.gain_margin)) + " dB", l.phase_crossover, at, c});
       }
     }
   }
@@ -108,7 +114,8 @@ Figure AnalyzeFigure(const Plant& plant, const std::vector<AnalyzedDesign>& desi
   return f;
 }
 
-Figure SimulateFigure(const Plant& plant, const Scenario& scenario, const std::vector<SimulatedRun>& runs) {
+Figure SimulateFigure(const Plant& plant, const Scenario& scenario,
+                      const std::vector<SimulatedRun>& runs) {
   const int m = plant.m(), l = plant.l();
   const bool links = l > 0;
   const std::string pu = plant.PositionUnit(), fu = plant.ForceUnit();
@@ -145,7 +152,8 @@ Figure SimulateFigure(const Plant& plant, const Scenario& scenario, const std::v
       link[i].legend = LegendPosition::kBottomRight;
       link[i].series.push_back(target_series(i));
     }
-    motor[i] = {std::string(links ? "motor angle " : "position ") + mn, "t [s]", "q_" + mn + " [" + pu + "]"};
+    motor[i] = {std::string(links ? "motor angle " : "position ") + mn, "t [s]",
+                "q_" + mn + " [" + pu + "]"};
     motor[i].legend = LegendPosition::kBottomRight;
     motor[i].series.push_back(target_series(l + i));
     input[i] = {"input " + mn, "t [s]", "u_" + mn + " [" + fu + "]"};
@@ -160,7 +168,8 @@ Figure SimulateFigure(const Plant& plant, const Scenario& scenario, const std::v
     const Trajectory& tr = *runs[k].trajectory;
     const int c = RunColour(k);
     for (int i = 0; i < m; ++i) {
-      Series ql{runs[k].label, tr.t, {}, c}, qm{runs[k].label, tr.t, {}, c}, u{runs[k].label, tr.t, {}, c};
+      Series ql{runs[k].label, tr.t, {}, c}, qm{runs[k].label, tr.t, {}, c},
+          u{runs[k].label, tr.t, {}, c};
       for (std::size_t s = 0; s < tr.t.size(); ++s) {
         if (links) ql.y.push_back(tr.Q(s, i));
         qm.y.push_back(tr.Q(s, l + i));
@@ -184,19 +193,25 @@ Figure SimulateFigure(const Plant& plant, const Scenario& scenario, const std::v
 }
 
 Figure TuneFigure(const Plant& plant, const Scenario& scenario, const Series& best,
-                  const std::vector<ConstraintMargin>& margins, const std::vector<SimulatedRun>& runs) {
+                  const std::vector<ConstraintMargin>& margins,
+                  const std::vector<SimulatedRun>& runs) {
   Figure f = SimulateFigure(plant, scenario, runs);
   f.title = "Tune: convergence, constraint margins, scenario " + scenario.name;
   Axes cost{"best feasible cost", "evaluation [1]", "cost [1]"};
   cost.series.push_back(best);
   cost.series.back().colour = 4;  // not a run's colour
   cost.series.back().label = "best feasible";
-  Axes margin{"tuned design's constraint margins", "constraint [1]", "margin / |bound| [1]", false, false};
+  Axes margin{"tuned design's constraint margins", "constraint [1]", "margin / |bound| [1]", false,
+              false};
   margin.lines.push_back({"", 0.0, false, kReference, LineStyle::kSolid});
   for (std::size_t k = 0; k < margins.size(); ++k) {
     const double x = static_cast<double>(k + 1);
-    margin.series.push_back({"", {x, x}, {0.0, margins[k].relative}, margins[k].relative > 0 ? 2 : 3,
-                             LineStyle::kSolid, 8.0});
+    margin.series.push_back({"",
+                             {x, x},
+                             {0.0, margins[k].relative},
+                             margins[k].relative > 0 ? 2 : 3,
+                             LineStyle::kSolid,
+                             8.0});
     margin.markers.push_back({margins[k].name, x, margins[k].relative, kReference});
   }
   margin.x_min = 0.0, margin.x_max = static_cast<double>(margins.size() + 1);
@@ -219,9 +234,11 @@ Figure IdentifyFigure(const IdentifyResult& r) {
   std::vector<int> coords;
   for (const FreeParameter& f : r.free) {
     const ParamKind k = f.id.kind;
-    const bool friction = k == ParamKind::kCoulomb || k == ParamKind::kBreakaway || k == ParamKind::kStribeckVelocity ||
-                          k == ParamKind::kOffset || k == ParamKind::kViscous;
-    if (friction && std::find(coords.begin(), coords.end(), f.id.coordinate) == coords.end()) coords.push_back(f.id.coordinate);
+    const bool friction = k == ParamKind::kCoulomb || k == ParamKind::kBreakaway ||
+                          k == ParamKind::kStribeckVelocity || k == ParamKind::kOffset ||
+                          k == ParamKind::kViscous;
+    if (friction && std::find(coords.begin(), coords.end(), f.id.coordinate) == coords.end())
+      coords.push_back(f.id.coordinate);
   }
   Figure f;
   f.title = "Identified friction (+-2 standard deviations, linearised)";
@@ -230,7 +247,8 @@ Figure IdentifyFigure(const IdentifyResult& r) {
   f.width = 1000 * f.cols, f.height = 560 * f.rows + 60;
   const std::size_t p = r.free.size();
   auto force = [&](const PlantParams<double>& pp, int c, double v) {
-    return pp.friction[c].offset + (v > 0 ? 1.0 : -1.0) * pp.friction[c].SlidingLevel(std::abs(v)) + pp.damping(c, c) * v;
+    return pp.friction[c].offset + (v > 0 ? 1.0 : -1.0) * pp.friction[c].SlidingLevel(std::abs(v)) +
+           pp.damping(c, c) * v;
   };
   for (int c : coords) {
     const std::string vu = plant.VelocityUnit(), fu = plant.ForceUnit();
@@ -256,7 +274,8 @@ Figure IdentifyFigure(const IdentifyResult& r) {
         double var = 0.0;
         for (std::size_t a = 0; a < p; ++a)
           for (std::size_t b = 0; b < p; ++b)
-            var += g[a] * r.std_dev[a] * r.correlation(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b)) *
+            var += g[a] * r.std_dev[a] *
+                   r.correlation(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b)) *
                    r.std_dev[b] * g[b];
         const double sd = std::sqrt(std::max(var, 0.0));
         curve.x.push_back(v), curve.y.push_back(y);
@@ -273,7 +292,8 @@ Figure IdentifyFigure(const IdentifyResult& r) {
     f.axes.push_back(ax);
   }
   if (f.axes.empty()) {
-    f.axes.push_back({"no friction or damping parameter was identified", "velocity [-]", "force [-]"});
+    f.axes.push_back(
+        {"no friction or damping parameter was identified", "velocity [-]", "force [-]"});
   }
   return f;
 }

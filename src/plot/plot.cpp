@@ -20,7 +20,7 @@ namespace pbtune::plot {
 namespace {
 
 // The tab10 palette: distinct, readable on white, and told apart by most colour-blind readers.
-constexpr int kPalette[10][3] = {{31, 119, 180}, {214, 39, 40},  {44, 160, 44},  {255, 127, 14},
+constexpr int kPalette[10][3] = {{31, 119, 180},  {214, 39, 40}, {44, 160, 44},   {255, 127, 14},
                                  {148, 103, 189}, {140, 86, 75}, {227, 119, 194}, {127, 127, 127},
                                  {188, 189, 34},  {23, 190, 207}};
 // cmap0 slots: 0 page, 1 axes and text, 2 grid, 3..12 palette, 13..22 palette at 25 % (bands).
@@ -32,7 +32,8 @@ thread_local double kText = 0.62;
 
 std::string Extension(const std::string& path) {
   std::string e = std::filesystem::path(path).extension().string();
-  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(e.begin(), e.end(), e.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return e;
 }
 
@@ -81,14 +82,18 @@ void DrawLegend(plstream& pls, Legend l, PLINT position, PLINT rows, PLINT optio
   const std::size_t n = l.text.size();
   std::vector<const char*> t, sy(n, "#(728)");
   for (const auto& s : l.text) t.push_back(s.c_str());
-  std::vector<PLINT> text_colour(n, kInk), box_pattern(n, 0), symbol_colour(n, kInk), symbol_number(n, 1);
+  std::vector<PLINT> text_colour(n, kInk), box_pattern(n, 0), symbol_colour(n, kInk),
+      symbol_number(n, 1);
   std::vector<PLFLT> box_scale(n, 0.8), box_line_width(n, 1.0), symbol_scale(n, 1.0);
-  const PLINT columns = static_cast<PLINT>((n + static_cast<std::size_t>(rows) - 1) / static_cast<std::size_t>(rows));
+  const PLINT columns =
+      static_cast<PLINT>((n + static_cast<std::size_t>(rows) - 1) / static_cast<std::size_t>(rows));
   PLFLT w = 0.0, h = 0.0;
   pls.col0(kInk);
-  pls.legend(&w, &h, options, position, 0.01, 0.02, 0.05, kPage, kInk, 1, rows, columns, static_cast<PLINT>(n), l.opt.data(), 0.7, 0.9, 1.8, 0.0, text_colour.data(), t.data(), l.box_colour.data(),
-             box_pattern.data(), box_scale.data(), box_line_width.data(), l.line_colour.data(), l.line_style.data(),
-             l.line_width.data(), symbol_colour.data(), symbol_scale.data(), symbol_number.data(), sy.data());
+  pls.legend(&w, &h, options, position, 0.01, 0.02, 0.05, kPage, kInk, 1, rows, columns,
+             static_cast<PLINT>(n), l.opt.data(), 0.7, 0.9, 1.8, 0.0, text_colour.data(), t.data(),
+             l.box_colour.data(), box_pattern.data(), box_scale.data(), box_line_width.data(),
+             l.line_colour.data(), l.line_style.data(), l.line_width.data(), symbol_colour.data(),
+             symbol_scale.data(), symbol_number.data(), sy.data());
 }
 
 // The shared legend: one row of entries centred in the strip [y0, y1] of the page. Text widths
@@ -98,8 +103,8 @@ void DrawStrip(plstream& pls, const Legend& l, double y0, double y1) {
   pls.vpor(0.0, 1.0, y0, y1);
   pls.wind(0.0, 1.0, 0.0, 1.0);
   PLFLT xmin, xmax, ymin, ymax, def, height;
-  pls.gspa(xmin, xmax, ymin, ymax);  // mm
-  pls.gchr(def, height);             // mm
+  pls.gspa(xmin, xmax, ymin, ymax);    // mm
+  pls.gchr(def, height);               // mm
   double em = height / (xmax - xmin);  // a character height as a fraction of the width
   auto layout = [&](std::vector<double>& width) {
     width.clear();
@@ -141,15 +146,16 @@ void DrawStrip(plstream& pls, const Legend& l, double y0, double y1) {
   pls.schr(0.0, kText);
 }
 
-void DrawAxes(plstream& pls, const Axes& ax, double vx0, double vx1, double vy0, double vy1, Legend* shared) {
+void DrawAxes(plstream& pls, const Axes& ax, double vx0, double vx1, double vy0, double vy1,
+              Legend* shared) {
   // Colours: each element with kAuto takes the next palette colour, in drawing order.
   int next = 0;
   auto colour = [&next](int c) { return c == kAuto ? (next++) % 10 : ((c % 10) + 10) % 10; };
   Range xr, yr;
   for (const Series& s : ax.series) {
     if (s.x.size() != s.y.size()) {
-      throw InputError("plot: series '" + s.label + "' has " + std::to_string(s.x.size()) + " x and " +
-                       std::to_string(s.y.size()) + " y values");
+      throw InputError("plot: series '" + s.label + "' has " + std::to_string(s.x.size()) +
+                       " x and " + std::to_string(s.y.size()) + " y values");
     }
     for (std::size_t k = 0; k < s.x.size(); ++k) {
       const double x = Tx(s.x[k], ax.log_x), y = Tx(s.y[k], ax.log_y);
@@ -164,7 +170,8 @@ void DrawAxes(plstream& pls, const Axes& ax, double vx0, double vx1, double vy0,
       xr.Add(Tx(b.x[k], ax.log_x)), yr.Add(Tx(b.lo[k], ax.log_y)), yr.Add(Tx(b.hi[k], ax.log_y));
     }
   }
-  for (const RefLine& l : ax.lines) (l.vertical ? xr : yr).Add(Tx(l.value, l.vertical ? ax.log_x : ax.log_y));
+  for (const RefLine& l : ax.lines)
+    (l.vertical ? xr : yr).Add(Tx(l.value, l.vertical ? ax.log_x : ax.log_y));
   for (const Marker& m : ax.markers) xr.Add(Tx(m.x, ax.log_x)), yr.Add(Tx(m.y, ax.log_y));
   double x0, x1, y0, y1;
   Window(ax.x_min, ax.x_max, xr, ax.log_x, x0, x1);
@@ -174,7 +181,7 @@ void DrawAxes(plstream& pls, const Axes& ax, double vx0, double vx1, double vy0,
   pls.wind(x0, x1, y0, y1);
   pls.width(1.0);
   pls.lsty(1);
-  const std::string xo = std::string(ax.log_x ? "l" : "") , yo = std::string(ax.log_y ? "l" : "");
+  const std::string xo = std::string(ax.log_x ? "l" : ""), yo = std::string(ax.log_y ? "l" : "");
   pls.col0(kGrid);
   pls.box(("g" + xo).c_str(), 0.0, 0, ("g" + yo).c_str(), 0.0, 0);
   pls.col0(kInk);
@@ -195,10 +202,13 @@ void DrawAxes(plstream& pls, const Axes& ax, double vx0, double vx1, double vy0,
   for (const Band& b : ax.bands) {
     const int c = colour(b.colour);
     std::vector<PLFLT> px, py;
-    for (std::size_t k = 0; k < b.x.size(); ++k) px.push_back(Tx(b.x[k], ax.log_x)), py.push_back(Tx(b.hi[k], ax.log_y));
-    for (std::size_t k = b.x.size(); k-- > 0;) px.push_back(Tx(b.x[k], ax.log_x)), py.push_back(Tx(b.lo[k], ax.log_y));
+    for (std::size_t k = 0; k < b.x.size(); ++k)
+      px.push_back(Tx(b.x[k], ax.log_x)), py.push_back(Tx(b.hi[k], ax.log_y));
+    for (std::size_t k = b.x.size(); k-- > 0;)
+      px.push_back(Tx(b.x[k], ax.log_x)), py.push_back(Tx(b.lo[k], ax.log_y));
     bool finite = px.size() >= 3;
-    for (std::size_t k = 0; k < px.size() && finite; ++k) finite = std::isfinite(px[k]) && std::isfinite(py[k]);
+    for (std::size_t k = 0; k < px.size() && finite; ++k)
+      finite = std::isfinite(px[k]) && std::isfinite(py[k]);
     if (finite) {
       pls.col0(kFirstBand + c);
       pls.fill(static_cast<PLINT>(px.size()), px.data(), py.data());
@@ -234,7 +244,8 @@ void DrawAxes(plstream& pls, const Axes& ax, double vx0, double vx1, double vy0,
       pls.col0(kFirst + c);
       pls.lsty(Style(l.style));
       pls.width(1.5);
-      PLFLT px[2] = {l.vertical ? v : x0, l.vertical ? v : x1}, py[2] = {l.vertical ? y0 : v, l.vertical ? y1 : v};
+      PLFLT px[2] = {l.vertical ? v : x0, l.vertical ? v : x1},
+            py[2] = {l.vertical ? y0 : v, l.vertical ? y1 : v};
       pls.line(2, px, py);
     }
     entry(l.label, PL_LEGEND_LINE, c, l.style, 1.5);
@@ -251,9 +262,11 @@ void DrawAxes(plstream& pls, const Axes& ax, double vx0, double vx1, double vy0,
     pls.col0(kInk);
     pls.schr(0.0, 0.85 * kText);
     const double up = (0.04 + 0.08 * (shown++ % 3)) * (y1 - y0);
-    const double ty = py + up < y1 - 0.06 * (y1 - y0) ? py + up : py - up - 0.04 * (y1 - y0);  // inside the axes
+    const double ty =
+        py + up < y1 - 0.06 * (y1 - y0) ? py + up : py - up - 0.04 * (y1 - y0);  // inside the axes
     const bool right_half = px > x0 + 0.65 * (x1 - x0);  // the text then ends at the marker
-    pls.ptex(px + (right_half ? -0.012 : 0.012) * (x1 - x0), ty, 1.0, 0.0, right_half ? 1.0 : 0.0, m.text.c_str());
+    pls.ptex(px + (right_half ? -0.012 : 0.012) * (x1 - x0), ty, 1.0, 0.0, right_half ? 1.0 : 0.0,
+             m.text.c_str());
     pls.schr(0.0, kText);
   }
   if (shared != nullptr) {
@@ -261,7 +274,8 @@ void DrawAxes(plstream& pls, const Axes& ax, double vx0, double vx1, double vy0,
       bool seen = false;
       for (const auto& e : shared->text) seen = seen || e == text[k];
       if (seen) continue;
-      shared->opt.push_back(opt[k]), shared->text.push_back(text[k]), shared->line_colour.push_back(line_colour[k]);
+      shared->opt.push_back(opt[k]), shared->text.push_back(text[k]),
+          shared->line_colour.push_back(line_colour[k]);
       shared->line_style.push_back(line_style[k]), shared->line_width.push_back(line_width[k]);
       shared->box_colour.push_back(box_colour[k]);
     }
@@ -269,10 +283,15 @@ void DrawAxes(plstream& pls, const Axes& ax, double vx0, double vx1, double vy0,
   }
   if (ax.legend != LegendPosition::kNone && !text.empty()) {
     PLINT pos = PL_POSITION_INSIDE;
-    pos |= ax.legend == LegendPosition::kTopRight || ax.legend == LegendPosition::kTopLeft ? PL_POSITION_TOP : PL_POSITION_BOTTOM;
-    pos |= ax.legend == LegendPosition::kTopRight || ax.legend == LegendPosition::kBottomRight ? PL_POSITION_RIGHT : PL_POSITION_LEFT;
+    pos |= ax.legend == LegendPosition::kTopRight || ax.legend == LegendPosition::kTopLeft
+               ? PL_POSITION_TOP
+               : PL_POSITION_BOTTOM;
+    pos |= ax.legend == LegendPosition::kTopRight || ax.legend == LegendPosition::kBottomRight
+               ? PL_POSITION_RIGHT
+               : PL_POSITION_LEFT;
     Legend l{opt, line_colour, line_style, box_colour, line_width, text};
-    DrawLegend(pls, l, pos, static_cast<PLINT>(text.size()), PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX);
+    DrawLegend(pls, l, pos, static_cast<PLINT>(text.size()),
+               PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX);
   }
 }
 
@@ -289,13 +308,15 @@ std::string DeviceFor(const std::string& option, const std::string& path) {
   const std::string e = Extension(path);
   if (e == ".png") return "pngcairo";
   if (e == ".svg") return "svg";
-  throw InputError(option + ": " + path + ": a plot file name ends in .png or .svg, not '" + e + "'");
+  throw InputError(option + ": " + path + ": a plot file name ends in .png or .svg, not '" + e +
+                   "'");
 }
 
 void CheckPlotDevice(const std::string& option, const std::string& path) {
   const std::string device = DeviceFor(option, path);
   const std::string driver = device == "svg" ? "svg" : "cairo";
-  const std::string package = device == "svg" ? "libplplot17 (with libplplot-dev)" : "plplot-driver-cairo";
+  const std::string package =
+      device == "svg" ? "libplplot17 (with libplplot-dev)" : "plplot-driver-cairo";
   const std::string folder = DriverFolder();
   const std::string missing = option + ": plotting to " + path + " needs PLplot's " + device +
                               " driver, which is not installed in " + folder + " (Debian package " +
@@ -303,13 +324,15 @@ void CheckPlotDevice(const std::string& option, const std::string& path) {
   // The description lists the devices a driver provides, one "name:..." per line.
   std::ifstream info(folder + "/" + driver + ".driver_info");
   bool listed = false;
-  for (std::string line; std::getline(info, line);) listed = listed || line.rfind(device + ":", 0) == 0;
+  for (std::string line; std::getline(info, line);)
+    listed = listed || line.rfind(device + ":", 0) == 0;
   if (!listed) throw InputError(missing);
   void* handle = dlopen((folder + "/" + driver + ".so").c_str(), RTLD_LAZY | RTLD_LOCAL);
   if (handle == nullptr) {
     const char* why = dlerror();
-    throw InputError(missing.substr(0, missing.find(", which")) + ", whose library does not load: " +
-                     (why ? why : "unknown reason") + " (Debian package " + package + ")");
+    throw InputError(missing.substr(0, missing.find(", which")) +
+                     ", whose library does not load: " + (why ? why : "unknown reason") +
+                     " (Debian package " + package + ")");
   }
   dlclose(handle);
 }
@@ -317,9 +340,11 @@ void CheckPlotDevice(const std::string& option, const std::string& path) {
 void WritePlot(const Figure& figure, const std::string& path) {
   const std::string device = DeviceFor("plot", path);
   if (figure.axes.empty()) throw InputError("plot: " + path + ": the figure has no axes");
-  if (figure.rows < 1 || figure.cols < 1 || figure.rows * figure.cols < static_cast<int>(figure.axes.size())) {
-    throw InputError("plot: " + path + ": " + std::to_string(figure.axes.size()) + " axes do not fit a " +
-                     std::to_string(figure.rows) + " x " + std::to_string(figure.cols) + " grid");
+  if (figure.rows < 1 || figure.cols < 1 ||
+      figure.rows * figure.cols < static_cast<int>(figure.axes.size())) {
+    throw InputError("plot: " + path + ": " + std::to_string(figure.axes.size()) +
+                     " axes do not fit a " + std::to_string(figure.rows) + " x " +
+                     std::to_string(figure.cols) + " grid");
   }
   const std::string tmp = TemporaryPath(path);
   {
@@ -340,8 +365,10 @@ void WritePlot(const Figure& figure, const std::string& path) {
     kText = 0.62 * 1400.0 / std::max(figure.width, figure.height);
     pls->schr(0.0, kText);
     // Page-normalised margins of each cell: room for tick labels, axis labels and the title.
-    const double W = figure.width, H = figure.height;  // margins in pixels, as fractions of the page
-    const double title = figure.title.empty() ? 0.0 : 38.0 / H, strip = figure.shared_legend ? 40.0 / H : 0.0;
+    const double W = figure.width,
+                 H = figure.height;  // margins in pixels, as fractions of the page
+    const double title = figure.title.empty() ? 0.0 : 38.0 / H,
+                 strip = figure.shared_legend ? 40.0 / H : 0.0;
     const double top = title + strip;
     const double cw = 1.0 / figure.cols, ch = (1.0 - top) / figure.rows;
     const double left = 112.0 / W, right = 22.0 / W, bottom = 72.0 / H, above = 42.0 / H;
@@ -360,7 +387,8 @@ void WritePlot(const Figure& figure, const std::string& path) {
       DrawAxes(*pls, figure.axes[k], x0 + left, x0 + cw - right, y1 - ch + bottom, y1 - above,
                figure.shared_legend ? &shared : nullptr);
     }
-    if (figure.shared_legend && !shared.text.empty()) DrawStrip(*pls, shared, 1.0 - top, 1.0 - title);
+    if (figure.shared_legend && !shared.text.empty())
+      DrawStrip(*pls, shared, 1.0 - top, 1.0 - title);
   }  // plend1: the file is complete
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
@@ -384,7 +412,8 @@ std::string RenderSvgElement(const Figure& figure) {
   const std::size_t start = svg.find("<svg");
   if (start == std::string::npos) throw InputError("report: the svg driver wrote no <svg> element");
   svg = svg.substr(start);
-  for (const char* attr : {"xmlns=\"http://www.w3.org/2000/svg\"", "xmlns:xlink=\"http://www.w3.org/1999/xlink\""}) {
+  for (const char* attr :
+       {"xmlns=\"http://www.w3.org/2000/svg\"", "xmlns:xlink=\"http://www.w3.org/1999/xlink\""}) {
     const std::size_t at = svg.find(attr);
     if (at != std::string::npos) svg.erase(at, std::string(attr).size());
   }

@@ -21,8 +21,8 @@ namespace {
 // One coordinate's step metrics from the motion start k0: IAE, peak error, overshoot, settling
 // time (within the band around the target) and the steady-state error (mean |error| over the
 // final window, from t_window).
-void StepMetrics(const Trajectory& tr, int i, std::size_t k0, double t_window, const MetricOptions& options,
-                 CoordinateMetrics& c) {
+void StepMetrics(const Trajectory& tr, int i, std::size_t k0, double t_window,
+                 const MetricOptions& options, CoordinateMetrics& c) {
   const std::size_t ns = tr.size();
   const double y0 = tr.Q(k0, i);
   c.step_size = std::abs(c.target - y0);
@@ -45,14 +45,12 @@ void StepMetrics(const Trajectory& tr, int i, std::size_t k0, double t_window, c
     peak_over = std::max(peak_over, err * sgn);
     if (abs_err > band) last_outside = k, ever_outside = true;
   }
-  c.steady_state_error = window_time > 0.0 ? window_sum / window_time
-                                           : std::abs(tr.Q(ns - 1, i) - c.target);
+  c.steady_state_error =
+      window_time > 0.0 ? window_sum / window_time : std::abs(tr.Q(ns - 1, i) - c.target);
   if (c.step_size > 1e-9) {
     c.overshoot = 100.0 * peak_over / c.step_size;
     c.settled = !ever_outside || last_outside + 1 < ns;
-    if (c.settled) {
-      c.settling_time = ever_outside ? tr.t[last_outside + 1] - tr.t[k0] : 0.0;
-    }
+    if (c.settled) { c.settling_time = ever_outside ? tr.t[last_outside + 1] - tr.t[k0] : 0.0; }
   }
 }
 
@@ -126,8 +124,8 @@ Metrics ComputeMetrics(const Plant& plant, const Scenario& scenario, const SimRe
     c.name = plant.coordinates[i];
     c.target = result.q_star[i];
     const bool selected = selection.coordinates.empty() ||
-                          std::find(selection.coordinates.begin(), selection.coordinates.end(), i) !=
-                              selection.coordinates.end();
+                          std::find(selection.coordinates.begin(), selection.coordinates.end(),
+                                    i) != selection.coordinates.end();
     if (selected) StepMetrics(tr, i, k0, t_window, options, c);
     out.coordinates.push_back(c);
   }

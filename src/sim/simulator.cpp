@@ -27,8 +27,9 @@ void Scenario::Validate(const Plant& plant) const {
   const int n = plant.n(), m = plant.m();
   if (target.size() != m) {
     throw InvalidParameter("target", -1,
-                           "target has " + std::to_string(target.size()) + " entries; the plant has " +
-                               std::to_string(m) + " actuated coordinates");
+                           "target has " + std::to_string(target.size()) +
+                               " entries; the plant has " + std::to_string(m) +
+                               " actuated coordinates");
   }
   for (int i = 0; i < m; ++i) {
     if (!std::isfinite(target[i])) throw InvalidParameter("target", i, "target must be finite");
@@ -40,16 +41,17 @@ void Scenario::Validate(const Plant& plant) const {
                                  " entries; the plant has " + std::to_string(n) + " coordinates");
     }
     for (int i = 0; i < vec->size(); ++i) {
-      if (!std::isfinite((*vec)[i])) throw InvalidParameter(key, i, std::string(key) + " must be finite");
+      if (!std::isfinite((*vec)[i]))
+        throw InvalidParameter(key, i, std::string(key) + " must be finite");
     }
   }
   if (!(duration > 0.0) || !std::isfinite(duration)) {
     throw InvalidParameter("duration", -1, "duration must be positive (s)");
   }
   if (type == ScenarioType::kClamp && !(release_time > 0.0 && release_time < duration)) {
-    throw InvalidParameter("release_time", -1,
-                           "release_time must lie inside (0, duration) s, got " +
-                               std::to_string(release_time));
+    throw InvalidParameter(
+        "release_time", -1,
+        "release_time must lie inside (0, duration) s, got " + std::to_string(release_time));
   }
   if (type == ScenarioType::kSetPoints) {
     if (set_points.empty()) throw InvalidParameter("set_points", -1, "set_points is empty");
@@ -60,7 +62,8 @@ void Scenario::Validate(const Plant& plant) const {
       if (!(j == 0 ? time == 0.0 : time > before) || !(time < duration)) {
         throw InvalidParameter("set_points", idx,
                                "set point times must start at 0 s, increase strictly and stay "
-                               "below the duration; got " + std::to_string(time) + " s");
+                               "below the duration; got " +
+                                   std::to_string(time) + " s");
       }
       if (qa.size() != m) {
         throw InvalidParameter("set_points", idx,
@@ -68,7 +71,8 @@ void Scenario::Validate(const Plant& plant) const {
                                    " target entries; the plant has " + std::to_string(m) +
                                    " actuated coordinates");
       }
-      if (!qa.allFinite()) throw InvalidParameter("set_points", idx, "set point target must be finite");
+      if (!qa.allFinite())
+        throw InvalidParameter("set_points", idx, "set point target must be finite");
     }
   }
   if (type == ScenarioType::kForceStep) {
@@ -112,8 +116,8 @@ namespace {
 // docs/performance.md.)
 template <int N>
 struct Sizes {
-  static constexpr int kM = N == 4 ? 2 : 1;    // actuated coordinates of the family
-  static constexpr int kL = N - kM;            // unactuated
+  static constexpr int kM = N == 4 ? 2 : 1;      // actuated coordinates of the family
+  static constexpr int kL = N - kM;              // unactuated
   static constexpr int kState = 2 * N + 2 * kM;  // q, qdot, x_c (x_c of a PID is 2 m)
 };
 
@@ -134,8 +138,8 @@ class ClosedLoop {
 
  public:
   ClosedLoop(const Plant& plant, const Controller& ctrl, const Scenario& sc, const SimOptions& opt)
-      : plant_(plant), p_(plant.params), ctrl_(ctrl), sc_(sc), opt_(opt),
-        nc_(ctrl.StateSize()), kernel_(KernelFor(plant.params)) {
+      : plant_(plant), p_(plant.params), ctrl_(ctrl), sc_(sc), opt_(opt), nc_(ctrl.StateSize()),
+        kernel_(KernelFor(plant.params)) {
     qa_star_ = sc.type == ScenarioType::kSetPoints ? sc.set_points.front().second : sc.target;
     q_star_ = plant.Equilibrium(sc.target);
     for (int i = 0; i < N; ++i) {
@@ -191,7 +195,8 @@ class ClosedLoop {
 #if defined(__GNUC__)
   __attribute__((always_inline))
 #endif
-  void Evaluate(const double* x, const Mode& mode, double* dx, double* stick) const {
+  void
+  Evaluate(const double* x, const Mode& mode, double* dx, double* stick) const {
     const double* q = x;
     const double* v = x + N;
     const double* xc = x + 2 * N;
@@ -449,11 +454,12 @@ void ClosedLoop<N, kSampled>::Run(SimResult& result) {
   // In sampled mode the controller runs every `substeps` plant steps.
   const long per_sample = kSampled ? opt_.substeps : 1;
   if (kSampled) sampled_.emplace(ctrl_, h * static_cast<double>(per_sample));
-  const long record_every =
-      std::max(per_sample, per_sample * std::lround(opt_.record_interval / (h * static_cast<double>(per_sample))));
+  const long record_every = std::max(
+      per_sample,
+      per_sample * std::lround(opt_.record_interval / (h * static_cast<double>(per_sample))));
   // Samples at k = 0, record_every, 2 record_every, ... and at the final step.
-  const std::size_t samples = static_cast<std::size_t>(total / record_every + 1 +
-                                                       (total % record_every != 0 ? 1 : 0));
+  const std::size_t samples =
+      static_cast<std::size_t>(total / record_every + 1 + (total % record_every != 0 ? 1 : 0));
   Resize(tr, samples);
   std::size_t recorded = 0;
 
@@ -465,9 +471,7 @@ void ClosedLoop<N, kSampled>::Run(SimResult& result) {
     if (report && k % SimOptions::kProgressSteps == 0) opt_.progress(t);
     if (k == total) break;
     Step(x, h);
-    if (kSampled && (k + 1) % per_sample == 0) {
-      sampled_->Advance(x.data() + 2 * N, e_hold_);
-    }
+    if (kSampled && (k + 1) % per_sample == 0) { sampled_->Advance(x.data() + 2 * N, e_hold_); }
     const int bad = FirstBad(x);
     if (bad >= 0) {
       std::ostringstream s;

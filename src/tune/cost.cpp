@@ -61,9 +61,7 @@ class TaskPool {
       std::exception_ptr error;
       try {
         (*task_)(i);
-      } catch (...) {
-        error = std::current_exception();
-      }
+      } catch (...) { error = std::current_exception(); }
       std::lock_guard<std::mutex> lock(mutex_);
       if (error && !error_) error_ = error;  // the first one is rethrown by Run
       if (++done_ == count_) finished_.notify_all();
@@ -101,9 +99,11 @@ std::array<double, kCostMetrics> CostValues(const TuneSpec& spec, const Scenario
   auto at = [&](CostMetric k) -> double& { return v[static_cast<int>(k)]; };
   for (int i : spec.cost_coordinates) {
     const CoordinateMetrics& c = m.coordinates[i];
-    at(CostMetric::kSteadyStateError) = std::max(at(CostMetric::kSteadyStateError), c.steady_state_error);
+    at(CostMetric::kSteadyStateError) =
+        std::max(at(CostMetric::kSteadyStateError), c.steady_state_error);
     at(CostMetric::kIae) += c.iae;
-    if (c.overshoot) at(CostMetric::kOvershoot) = std::max(at(CostMetric::kOvershoot), *c.overshoot);
+    if (c.overshoot)
+      at(CostMetric::kOvershoot) = std::max(at(CostMetric::kOvershoot), *c.overshoot);
     if (c.step_size > 1e-9) {
       const double ts = c.settling_time ? *c.settling_time : sc.duration - sc.MotionStart();
       at(CostMetric::kSettlingTime) = std::max(at(CostMetric::kSettlingTime), ts);
@@ -131,8 +131,7 @@ struct Evaluator::Impl {
 
   Impl(const TuneSpec& s, int threads)
       : spec(s), simulation(s.simulation), pool(std::max(1, threads)),
-        workspace(s.scenarios.size() * s.variants.size()),
-        parts(workspace.size()),
+        workspace(s.scenarios.size() * s.variants.size()), parts(workspace.size()),
         failures(workspace.size()) {
     simulation.record_energy = false;
     selection.coordinates = s.cost_coordinates;
@@ -162,7 +161,8 @@ Evaluation Evaluator::Evaluate(const Controller& controller) {
     im.failures[task].clear();
     part.values = {}, part.terms = {}, part.total = 0.0;
     if (!r.summary.usable()) {
-      im.failures[task] = "scenario " + ts.scenario.name + " on " + pv.name + ": " + r.summary.message;
+      im.failures[task] =
+          "scenario " + ts.scenario.name + " on " + pv.name + ": " + r.summary.message;
       return;
     }
     const Metrics m = ComputeMetrics(pv.plant, ts.scenario, r, spec.metrics, im.selection);

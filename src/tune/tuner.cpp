@@ -3,8 +3,8 @@
 #include <nlopt.hpp>
 
 #include <Eigen/Eigenvalues>
-#include <chrono>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <exception>
 #include <limits>
@@ -90,7 +90,8 @@ std::vector<Constraint> DesignSpace::Constraints(const Controller& c) const {
     if (diagonal) {
       const double da = D(p.l() + i, p.l() + i);
       out.push_back({"corollary1 " + joint, std::log(margin / (c.lag.R_c[i] * da)), false,
-                     c.lag.R_c[i], ">=", margin / da, p.PositionUnit() + std::string("/(") + p.ForceUnit() + " s)"});
+                     c.lag.R_c[i], ">=", margin / da,
+                     p.PositionUnit() + std::string("/(") + p.ForceUnit() + " s)"});
     }
   }
   if (!diagonal) {
@@ -167,12 +168,13 @@ class Search {
     ++evaluations_;
     if (e.feasible && (!best_ || e.eval.cost < best_->eval.cost)) best_ = e;
     if (e.feasible && std::string(stage_) == "global") KeepElite(e);
-    if (!e.feasible && e.eval.ok && (!least_violating_ || e.violation < least_violating_->violation)) {
+    if (!e.feasible && e.eval.ok &&
+        (!least_violating_ || e.violation < least_violating_->violation)) {
       least_violating_ = e;
     }
     if (cb_.record) {
-      EvaluationRecord rec{evaluations_, stage_, space_.Values(y), e.eval.ok, e.eval.cost,
-                           e.constraints, e.feasible};
+      EvaluationRecord rec{evaluations_, stage_,        space_.Values(y), e.eval.ok,
+                           e.eval.cost,  e.constraints, e.feasible};
       cb_.record(rec);
     }
     if (cb_.progress) {
@@ -202,8 +204,8 @@ class Search {
     });
     return f;
   }
-  static void Constraints(unsigned m, double* result, unsigned n, const double* x,
-                          double* /*grad*/, void* data) {
+  static void Constraints(unsigned m, double* result, unsigned n, const double* x, double* /*grad*/,
+                          void* data) {
     Search& s = *static_cast<Search*>(data);
     for (unsigned i = 0; i < m; ++i) result[i] = HUGE_VAL;
     s.Guarded([&] {
@@ -244,7 +246,8 @@ class Search {
     opt.set_upper_bounds(space_.Upper());
     opt.set_min_objective(&Search::Objective, this);
     const unsigned nc = static_cast<unsigned>(ConstraintCount());
-    if (nc > 0) opt.add_inequality_mconstraint(&Search::Constraints, this, std::vector<double>(nc, 0.0));
+    if (nc > 0)
+      opt.add_inequality_mconstraint(&Search::Constraints, this, std::vector<double>(nc, 0.0));
     opt.set_maxeval(budget);
     if (time_left > 0.0) opt.set_maxtime(time_left);
     if (algorithm == nlopt::LN_COBYLA) {
@@ -307,9 +310,9 @@ class Search {
   std::optional<Entry> best_;
   std::optional<Entry> least_violating_;
   std::vector<Entry> elite_;
-  nlopt::opt* opt_{nullptr};     // the stage running, for force_stop
-  std::exception_ptr error_;     // the first exception thrown inside NLopt's callbacks
-  bool interrupted_{false};      // cb_.stop was seen
+  nlopt::opt* opt_{nullptr};  // the stage running, for force_stop
+  std::exception_ptr error_;  // the first exception thrown inside NLopt's callbacks
+  bool interrupted_{false};   // cb_.stop was seen
 };
 
 }  // namespace
@@ -327,16 +330,20 @@ TuneResult Tune(const TuneSpec& spec, const TuneCallbacks& callbacks) {
   auto stopped = [&] { return search.interrupted_ || (callbacks.stop && callbacks.stop->load()); };
   const int global_budget = static_cast<int>(std::lround(o.global_fraction * o.max_evaluations));
   nlopt::srand(o.seed);
-  auto time_left = [&] { return o.max_time > 0 ? std::max(1e-3, o.max_time - search.Elapsed()) : 0.0; };
-  if (!stopped()) search.RunStage(nlopt::GN_ISRES, "global", global_budget - search.evaluations_, y, time_left());
+  auto time_left = [&] {
+    return o.max_time > 0 ? std::max(1e-3, o.max_time - search.Elapsed()) : 0.0;
+  };
+  if (!stopped())
+    search.RunStage(nlopt::GN_ISRES, "global", global_budget - search.evaluations_, y, time_left());
   result.global_evaluations = search.evaluations_;
   // Local refinement: COBYLA from the best distinct feasible designs in turn (the least
   // violating one when none is feasible yet), while evaluations remain.
   std::vector<std::vector<double>> starts;
   for (const auto& e : search.elite_) starts.push_back(e.y);
-  if (starts.empty()) starts.push_back(search.best_ ? search.best_->y
-                                       : search.least_violating_ ? search.least_violating_->y
-                                                                 : y);
+  if (starts.empty())
+    starts.push_back(search.best_              ? search.best_->y
+                     : search.least_violating_ ? search.least_violating_->y
+                                               : y);
   for (std::vector<double>& start : starts) {
     const int left = o.max_evaluations - search.evaluations_;
     if (left < 2 * (search.space_.size() + 1)) break;  // too few for a simplex

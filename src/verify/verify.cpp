@@ -28,25 +28,37 @@ const char* ToString(CheckStatus status) {
 }
 
 const std::vector<std::string>& CheckIds() {
-  static const std::vector<std::string> ids = {
-      "positive", "lag",        "corollary1",  "input_bound",    "linearised_lag",
-      "C1",       "assignable", "C2",          "C3",             "input_regime",
-      "loop_stability",         "energy_decrease",               "derivative_filter",
-      "equilibrium"};
+  static const std::vector<std::string> ids = {"positive",
+                                               "lag",
+                                               "corollary1",
+                                               "input_bound",
+                                               "linearised_lag",
+                                               "C1",
+                                               "assignable",
+                                               "C2",
+                                               "C3",
+                                               "input_regime",
+                                               "loop_stability",
+                                               "energy_decrease",
+                                               "derivative_filter",
+                                               "equilibrium"};
   return ids;
 }
 
 void VerifyOptions::Validate() const {
   if (random_states < 0) {
-    throw InvalidParameter("random_states", -1, "random_states is " + std::to_string(random_states) +
-                                                    "; it must be >= 0");
+    throw InvalidParameter(
+        "random_states", -1,
+        "random_states is " + std::to_string(random_states) + "; it must be >= 0");
   }
   if (!(duration > 0.0) || !std::isfinite(duration)) {
-    throw InvalidParameter("duration", -1, "duration is " + Num(duration) + " s; it must be positive");
+    throw InvalidParameter("duration", -1,
+                           "duration is " + Num(duration) + " s; it must be positive");
   }
   if (!(energy_rel_tolerance >= 0.0) || !std::isfinite(energy_rel_tolerance)) {
-    throw InvalidParameter("energy_rel_tolerance", -1,
-                           "energy_rel_tolerance is " + Num(energy_rel_tolerance) + "; it must be >= 0");
+    throw InvalidParameter(
+        "energy_rel_tolerance", -1,
+        "energy_rel_tolerance is " + Num(energy_rel_tolerance) + "; it must be >= 0");
   }
   if (mode == SimMode::kSampled && (!(sample_rate > 0.0) || !std::isfinite(sample_rate))) {
     throw InvalidParameter("sample_rate", -1,
@@ -146,8 +158,9 @@ std::string ForceCauses(const Plant& plant, const Vec& q, int i) {
   const double off = OffsetGradient(plant)[i];
   if (off != 0.0) causes.push_back("friction offset " + Num(off) + " " + fu);
   // The spring's force on the coordinate, -dV/dq_i without the load's part.
-  const double spring = -PotentialGradient(plant.params, q)[i] -
-                        (plant.params.family == PlantFamily::kSingleAxis ? plant.params.load_force : 0.0);
+  const double spring =
+      -PotentialGradient(plant.params, q)[i] -
+      (plant.params.family == PlantFamily::kSingleAxis ? plant.params.load_force : 0.0);
   if (std::abs(spring) > kGradientTolerance) {
     causes.push_back("spring force " + Num(spring) + " " + fu + " at q*");
   }
@@ -200,7 +213,8 @@ Eigen::VectorXd StaticGradient(const Plant& plant, const Controller& c, const Ve
 
 // A root of f near z by damped Newton's method with a central-difference Jacobian; false when
 // none is found (which does not prove there is none).
-bool NewtonRoot(const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& f, Eigen::VectorXd& z) {
+bool NewtonRoot(const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& f,
+                Eigen::VectorXd& z) {
   const int N = static_cast<int>(z.size());
   Eigen::VectorXd g = f(z);
   for (int it = 0; it < 100 && g.norm() > 1e-13; ++it) {
@@ -232,7 +246,8 @@ bool CriticalPoint(const Plant& plant, const Controller& c, const Vec& q_star, c
                    Eigen::VectorXd& z) {
   z = Eigen::VectorXd::Zero(plant.n() + plant.m());
   z.head(plant.n()) = q_star;
-  return NewtonRoot([&](const Eigen::VectorXd& x) { return StaticGradient(plant, c, qa_star, x); }, z);
+  return NewtonRoot([&](const Eigen::VectorXd& x) { return StaticGradient(plant, c, qa_star, x); },
+                    z);
 }
 
 // H_d(q, p, x_c) = 1/2 p^T M(q)^{-1} p + V(q) + Hbar(q_a - q_a*, x_c).
@@ -309,8 +324,8 @@ void CheckGains(const Plant& plant, const Controller& c, std::vector<Check>& out
       out.push_back(Compare("corollary1", joint, "R_c", c.lag.R_c[i], ">", da > 0 ? 1.0 / da : kInf,
                             rc_unit, "1/D_a"));
     } else {
-      out.push_back(Skipped("corollary1", joint, "R_c",
-                            "D is not diagonal: condition C1 below is the test"));
+      out.push_back(
+          Skipped("corollary1", joint, "R_c", "D is not diagonal: condition C1 below is the test"));
     }
   }
   if (c.type == ControllerType::kSaturatedLag) {
@@ -320,8 +335,8 @@ void CheckGains(const Plant& plant, const Controller& c, std::vector<Check>& out
       const std::string joint = plant.coordinates[plant.l() + i];
       const double limit = plant.actuator.limit[i];
       if (std::isfinite(limit)) {
-        out.push_back(Compare("input_bound", joint, "K_P alpha_1 + K_I alpha_2", bound[i], "<=",
-                              limit, fu, "U_max"));
+        out.push_back(Compare("input_bound", joint, "K_P alpha_1 + K_I alpha_2", bound[i],
+                              "<=", limit, fu, "U_max"));
       } else {
         out.push_back(Skipped("input_bound", joint, "K_P alpha_1 + K_I alpha_2",
                               "the plant has no actuator limit for " + joint));
@@ -372,7 +387,8 @@ void CheckAssignable(const Plant& plant, const VerifyTarget& t, const std::strin
   a.note = t.q.size() == plant.n() ? "q* = " + VecText(q_star) + " as given"
                                    : "q* = " + VecText(q_star) + " from (5) for the family";
   if (l == 0) a.note += "; no unactuated coordinates";
-  if (a.status == CheckStatus::kFail) a.note += "; not at rest there: " + UnbalancedForces(plant, q_star, l);
+  if (a.status == CheckStatus::kFail)
+    a.note += "; not at rest there: " + UnbalancedForces(plant, q_star, l);
   out.push_back(a);
 }
 
@@ -399,22 +415,28 @@ void CheckTarget(const Plant& plant, const Controller& c, const VerifyTarget& t,
     out.push_back(Skipped("C3", at, "critical point of W", "gains are not positive and finite"));
     return;
   }
-  // C2 (a): the gradient. At xi* only grad_q V_f is left (Hbar's gradient vanishes at e = 0, x_c = 0).
+  // C2 (a): the gradient. At xi* only grad_q V_f is left (Hbar's gradient vanishes at e = 0, x_c =
+  // 0).
   Eigen::VectorXd z0 = Eigen::VectorXd::Zero(n + plant.m());
   z0.head(n) = q_star;
   const Eigen::VectorXd g = StaticGradient(plant, c, t.q_a, z0);
-  Check grad = Compare("C2", at, "|grad H_d(xi*)|", g.cwiseAbs().maxCoeff(), "<=", kGradientTolerance, fu);
+  Check grad =
+      Compare("C2", at, "|grad H_d(xi*)|", g.cwiseAbs().maxCoeff(), "<=", kGradientTolerance, fu);
   Eigen::VectorXd crit;
   const bool found = CriticalPoint(plant, c, q_star, t.q_a, crit);
   if (grad.status == CheckStatus::kFail) {
     const std::string causes = UnbalancedForces(plant, q_star, n);
     if (found) {
       const Vec offset = crit.head(n) - q_star;
-      grad.note = "xi* is not an equilibrium (" + causes + "); without dry friction the loop settles at "
-                  "q - q* = " + VecText(offset) + " " + pu + " instead (uncompensated; friction can hold it "
+      grad.note = "xi* is not an equilibrium (" + causes +
+                  "); without dry friction the loop settles at "
+                  "q - q* = " +
+                  VecText(offset) + " " + pu +
+                  " instead (uncompensated; friction can hold it "
                   "anywhere within about F_s/K_P of that)";
     } else {
-      grad.note = "xi* is not an equilibrium (" + causes + ") and Newton's method found no critical point "
+      grad.note = "xi* is not an equilibrium (" + causes +
+                  ") and Newton's method found no critical point "
                   "of H_d near it: the law may not be able to hold the constant force";
     }
   }
@@ -426,8 +448,8 @@ void CheckTarget(const Plant& plant, const Controller& c, const VerifyTarget& t,
   const double lmin = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(H).eigenvalues().minCoeff();
   Eigen::VectorXd xi_star = Eigen::VectorXd::Zero(2 * n + plant.m());
   xi_star.head(n) = q_star;
-  const double fd_error =
-      1e-7 * (1.0 + std::abs(ClosedLoopEnergy(plant, c, t.q_a, xi_star))) + 1e-9 * H.cwiseAbs().maxCoeff();
+  const double fd_error = 1e-7 * (1.0 + std::abs(ClosedLoopEnergy(plant, c, t.q_a, xi_star))) +
+                          1e-9 * H.cwiseAbs().maxCoeff();
   Check hess = Compare("C2", at, "lambda_min(Hess H_d(xi*))", lmin, ">", fd_error, "mixed",
                        "the finite-difference error");
   hess.note = "central differences, step 1e-4";
@@ -451,7 +473,8 @@ void CheckTarget(const Plant& plant, const Controller& c, const VerifyTarget& t,
   const double dist = (crit.head(n) - q_star).cwiseAbs().maxCoeff();
   Check c3 = Compare("C3", at, "|q_crit - q*| of W", dist, "<=", kOffsetTolerance, pu);
   c3.note = "W strictly convex, its one critical point by Newton";
-  if (c3.status == CheckStatus::kFail) c3.note += ": the largest invariant set with dH_d/dt = 0 is not xi*";
+  if (c3.status == CheckStatus::kFail)
+    c3.note += ": the largest invariant set with dH_d/dt = 0 is not xi*";
   out.push_back(c3);
 }
 
@@ -468,7 +491,8 @@ double InitialEnergy(const Plant& plant, const Controller& c, const Scenario& s)
   for (int i = 0; i < m; ++i) e[i] = q0[l + i] - qa0[i];
   const Vec xc0 = c.InitialState(e);
   const Vec zero = Vec::Zero(n);
-  return Energy(plant.params, q0, v0) - Energy(plant.params, q_star, zero) + c.Storage(xc0.data(), e.data());
+  return Energy(plant.params, q0, v0) - Energy(plant.params, q_star, zero) +
+         c.Storage(xc0.data(), e.data());
 }
 
 void CheckLagRegime(const Plant& plant, const Controller& c, const std::vector<Scenario>& scenarios,
@@ -551,12 +575,14 @@ void CheckPidRegime(const Plant& plant, const Controller& c, const std::vector<S
     double peak = 0.0;
     const Trajectory& tr = r.trajectory;
     for (std::size_t k = 0; k < tr.size(); ++k) {
-      for (int i = 0; i < plant.m(); ++i) peak = std::max(peak, std::abs(tr.U(k, i)) / plant.actuator.limit[i]);
+      for (int i = 0; i < plant.m(); ++i)
+        peak = std::max(peak, std::abs(tr.U(k, i)) / plant.actuator.limit[i]);
     }
     Check chk = Compare("input_regime", s.name, quantity, peak, "<=", 1.0, "1");
     chk.note = chk.status == CheckStatus::kPass
                    ? "no friction, no clamp: the loop stays linear in u"
-                   : "the actuator limit would act: loop_stability's linear analysis does not cover this run";
+                   : "the actuator limit would act: loop_stability's linear analysis does not "
+                     "cover this run";
     out.push_back(chk);
   }
 }
@@ -586,10 +612,13 @@ Check LoopStability(const Plant& plant, const Controller& c, const Vec& qa_star,
   if (sampled) {
     const double rho = ev.cwiseAbs().maxCoeff(), rate = -std::log(rho) * opt.sample_rate;
     Check s = Compare("loop_stability", at, "1 - spectral radius", 1.0 - rho, ">", kMarginal, "1");
-    s.note = "spectral radius " + Num(rho, 10) + ", sampled at " + Num(opt.sample_rate) +
-             " Hz with the zero-order hold (exact; the simulator's RK4 approximates it), linearised at "
-             "xi*; slowest mode " + (rate > 0 ? "decays at " + Num(rate) : "grows at " + Num(-rate)) + " 1/s";
-    if (s.status == CheckStatus::kFail && rho < 1.0) s.note += "; marginal within numerical precision";
+    s.note =
+        "spectral radius " + Num(rho, 10) + ", sampled at " + Num(opt.sample_rate) +
+        " Hz with the zero-order hold (exact; the simulator's RK4 approximates it), linearised at "
+        "xi*; slowest mode " +
+        (rate > 0 ? "decays at " + Num(rate) : "grows at " + Num(-rate)) + " 1/s";
+    if (s.status == CheckStatus::kFail && rho < 1.0)
+      s.note += "; marginal within numerical precision";
     return s;
   }
   const double re = ev.real().maxCoeff();
@@ -608,7 +637,8 @@ Check LeastMargin(const std::vector<VerifyTarget>& targets,
     if (k == 0 || s.status == CheckStatus::kSkipped || !(s.margin >= worst.margin)) worst = s;
     if (s.status == CheckStatus::kSkipped) break;
   }
-  if (targets.size() > 1) worst.note += "; the least margin of " + std::to_string(targets.size()) + " targets";
+  if (targets.size() > 1)
+    worst.note += "; the least margin of " + std::to_string(targets.size()) + " targets";
   return worst;
 }
 
@@ -619,7 +649,8 @@ void CheckEnergy(const Plant& plant, const Controller& c, const std::vector<Vec>
   const std::string quantity = "max rise of H_d above its running minimum";
   // Theorem 1 needs positive gains (not alpha > 1, nor C1: violating C1 is what it may expose).
   if (AnyFailed(out, "positive")) {
-    out.push_back(Skipped("energy_decrease", "all", quantity, "not simulated: a gain is not positive"));
+    out.push_back(
+        Skipped("energy_decrease", "all", quantity, "not simulated: a gain is not positive"));
     return;
   }
   const Plant ideal = plant.Ideal();
@@ -683,13 +714,14 @@ void CheckPidGains(const Plant& plant, const Controller& c, const VerifyOptions&
     out.push_back(Compare("positive", joint, "G_P", c.G_P[i], ">=", 0.0, fu + "/" + pu));
     out.push_back(Compare("positive", joint, "G_D", c.G_D[i], ">=", 0.0, fu + " s/" + pu));
     out.push_back(Compare("positive", joint, "G_I", c.G_I[i], ">=", 0.0, fu + "/(" + pu + " s)"));
-    out.push_back(Compare("positive", joint, "derivative_cutoff", c.derivative_cutoff[i], ">", 0.0,
-                          "rad/s"));
+    out.push_back(
+        Compare("positive", joint, "derivative_cutoff", c.derivative_cutoff[i], ">", 0.0, "rad/s"));
     if (opt.mode == SimMode::kSampled) {
       out.push_back(Compare("derivative_filter", joint, "cut-off", c.derivative_cutoff[i], "<",
                             M_PI * opt.sample_rate, "rad/s", "Nyquist pi f_s"));
     } else {
-      out.push_back(Skipped("derivative_filter", joint, "cut-off", "a continuous controller has no Nyquist limit"));
+      out.push_back(Skipped("derivative_filter", joint, "cut-off",
+                            "a continuous controller has no Nyquist limit"));
     }
   }
 }
@@ -714,12 +746,13 @@ Check PidEquilibrium(const Plant& plant, const Controller& c, const VerifyTarget
   Eigen::VectorXd z = q_star;
   const bool found = NewtonRoot(balance, z);
   const double offset = found ? (z - Eigen::VectorXd(q_star)).cwiseAbs().maxCoeff() : kInf;
-  Check k = Compare("equilibrium", at, "|q_eq - q*| without dry friction", offset, "<=", kOffsetTolerance, pu);
+  Check k = Compare("equilibrium", at, "|q_eq - q*| without dry friction", offset,
+                    "<=", kOffsetTolerance, pu);
   if (!found) {
     k.note = "Newton's method found no static balance near q*";
   } else if (k.status == CheckStatus::kFail) {
-    k.note = "the loop settles at q - q* = " + VecText(Vec(z - Eigen::VectorXd(q_star))) + " " + pu + " (" +
-             UnbalancedForces(plant, q_star, n) + "; no integral action where G_I = 0)";
+    k.note = "the loop settles at q - q* = " + VecText(Vec(z - Eigen::VectorXd(q_star))) + " " +
+             pu + " (" + UnbalancedForces(plant, q_star, n) + "; no integral action where G_I = 0)";
   } else {
     k.note = "integral action or no constant force";
   }
@@ -735,8 +768,8 @@ std::vector<Vec> QaTargets(const std::vector<VerifyTarget>& targets) {
 }  // namespace
 
 VerifyReport Verify(const Plant& plant, const Controller& controller,
-                    const std::vector<VerifyTarget>& targets, const std::vector<Scenario>& scenarios,
-                    const VerifyOptions& options) {
+                    const std::vector<VerifyTarget>& targets,
+                    const std::vector<Scenario>& scenarios, const VerifyOptions& options) {
   options.Validate();
   if (targets.empty()) throw InputError("verify needs at least one target");
   if (controller.m() != plant.m()) {
@@ -745,8 +778,8 @@ VerifyReport Verify(const Plant& plant, const Controller& controller,
   }
   for (const VerifyTarget& t : targets) {
     if (t.q_a.size() != plant.m() || (t.q.size() != 0 && t.q.size() != plant.n())) {
-      throw InputError("a verify target needs " + std::to_string(plant.m()) + " entries (q_a*) or " +
-                       std::to_string(plant.n()) + " (q*)");
+      throw InputError("a verify target needs " + std::to_string(plant.m()) +
+                       " entries (q_a*) or " + std::to_string(plant.n()) + " (q*)");
     }
   }
   VerifyReport report;
@@ -754,11 +787,14 @@ VerifyReport Verify(const Plant& plant, const Controller& controller,
   if (controller.type == ControllerType::kPid) {
     CheckPidGains(plant, controller, options, out);
     for (const VerifyTarget& t : targets) CheckAssignable(plant, t, "q_a*=" + VecText(t.q_a), out);
-    out.push_back(LeastMargin(targets, [&](const VerifyTarget& t) { return PidEquilibrium(plant, controller, t); }));
+    out.push_back(LeastMargin(
+        targets, [&](const VerifyTarget& t) { return PidEquilibrium(plant, controller, t); }));
     CheckPidRegime(plant, controller, scenarios, options, out);
-    out.push_back(LeastMargin(targets, [&](const VerifyTarget& t) { return LoopStability(plant, controller, t.q_a, options); }));
-    out.push_back(Skipped("energy_decrease", "all", "H_d",
-                          "a PID has no H_d: Theorem 1 does not apply"));
+    out.push_back(LeastMargin(targets, [&](const VerifyTarget& t) {
+      return LoopStability(plant, controller, t.q_a, options);
+    }));
+    out.push_back(
+        Skipped("energy_decrease", "all", "H_d", "a PID has no H_d: Theorem 1 does not apply"));
     return report;
   }
   CheckGains(plant, controller, out);
@@ -770,16 +806,18 @@ VerifyReport Verify(const Plant& plant, const Controller& controller,
   if (controller.type == ControllerType::kLag) {
     CheckLagRegime(plant, controller, scenarios, out, out);
   } else {
-    out.push_back(Skipped("input_regime", "all", "|u|",
-                          "bounded by construction: (32), see input_bound"));
+    out.push_back(
+        Skipped("input_regime", "all", "|u|", "bounded by construction: (32), see input_bound"));
   }
-  out.push_back(LeastMargin(targets, [&](const VerifyTarget& t) { return LoopStability(plant, controller, t.q_a, options); }));
+  out.push_back(LeastMargin(targets, [&](const VerifyTarget& t) {
+    return LoopStability(plant, controller, t.q_a, options);
+  }));
   CheckEnergy(plant, controller, QaTargets(targets), options, out);
   return report;
 }
 
-VerifyReport Verify(const Plant& plant, const Controller& controller, const std::vector<Vec>& targets,
-                    const VerifyOptions& options) {
+VerifyReport Verify(const Plant& plant, const Controller& controller,
+                    const std::vector<Vec>& targets, const VerifyOptions& options) {
   std::vector<VerifyTarget> t;
   std::vector<Scenario> steps;
   for (const Vec& qa : targets) {

@@ -12,20 +12,20 @@
 #include <stdexcept>
 #include <string>
 
-#include "pbtune/io/config.hpp"
 #include "pbtune/error.hpp"
 #include "pbtune/identify/identify.hpp"
-#include "pbtune/tune/tune_spec.hpp"
-#include "pbtune/io/tune_spec_loader.hpp"
-#include "pbtune/io/log_reader.hpp"
+#include "pbtune/io/config.hpp"
 #include "pbtune/io/identify_config.hpp"
+#include "pbtune/io/log_reader.hpp"
+#include "pbtune/io/tune_spec_loader.hpp"
+#include "pbtune/tune/tune_spec.hpp"
 
 namespace pbtune::fuzz {
 
 // The targets: the YAML loaders (simulate config, plant, tune spec, identify config, gain file)
 // and the CSV log reader.
-inline const char* const kTargets[] = {"simulate_config", "plant", "tune_spec", "identify_config",
-                                       "gain_file", "csv_log"};
+inline const char* const kTargets[] = {"simulate_config", "plant",     "tune_spec",
+                                       "identify_config", "gain_file", "csv_log"};
 
 // A folder with a valid plant file (plant.yaml) that fuzzed configs may reference; removed at
 // exit.
@@ -35,9 +35,10 @@ struct ScratchFolder {
     const char* tmp = std::getenv("TMPDIR");
     path = std::string(tmp && *tmp ? tmp : "/tmp") + "/pbtune_fuzz_" + std::to_string(::getpid());
     std::filesystem::create_directories(path);
-    std::ofstream(path + "/plant.yaml") << "family: single_axis\njoint: revolute\ncoordinates: [axis]\n"
-                                           "parameters: {inertia: 0.01}\ndamping: [0.05]\n"
-                                           "actuator: {limit: [0.5], force_per_amp: [0.1]}\n";
+    std::ofstream(path + "/plant.yaml")
+        << "family: single_axis\njoint: revolute\ncoordinates: [axis]\n"
+           "parameters: {inertia: 0.01}\ndamping: [0.05]\n"
+           "actuator: {limit: [0.5], force_per_amp: [0.1]}\n";
   }
   ~ScratchFolder() {
     std::error_code ec;

@@ -4,8 +4,8 @@
 // Compensator (the paper's (24); spec 2a): per joint U_i(s) = -G_i(s) E_i(s),
 //   G(s) = K (T s + 1) / (alpha T s + 1),  zero at -1/T, pole at -1/(alpha T).
 // With alpha > 1 the pole lies a factor alpha below the zero (a lag):
-//   |G(j w)|   = K sqrt(1 + w^2 T^2) / sqrt(1 + w^2 alpha^2 T^2),  arg G(j w) = atan(w T) - atan(alpha w T)
-//   G(0) = K (DC gain),  G(inf) = K / alpha (high-frequency gain).
+//   |G(j w)|   = K sqrt(1 + w^2 T^2) / sqrt(1 + w^2 alpha^2 T^2),  arg G(j w) = atan(w T) -
+//   atan(alpha w T) G(0) = K (DC gain),  G(inf) = K / alpha (high-frequency gain).
 // The phase has one extremum, where d/dw [atan(w T) - atan(alpha w T)] = 0, i.e. at
 //   w_m = 1 / (T sqrt(alpha))        (geometric mean of 1/T and 1/(alpha T)),
 // with tan(arg G(j w_m)) = (1/sqrt(alpha) - sqrt(alpha)) / 2 = -(alpha - 1) / (2 sqrt(alpha)), so
@@ -48,8 +48,8 @@
 #include <vector>
 
 #include "pbtune/control/controller.hpp"
-#include "pbtune/sim/linearise.hpp"
 #include "pbtune/model/plant.hpp"
+#include "pbtune/sim/linearise.hpp"
 
 namespace pbtune {
 
@@ -72,8 +72,9 @@ LagFeatures LagFeaturesOf(double K, double T, double alpha);
 
 struct AnalyzeOptions {
   int points_per_decade{50};  // Bode grid density, points per decade of omega (2 ... 10000)
-  double decades{1.0};        // Bode grid: decades below the lowest and above the highest corner (0 < d <= 6)
-  double sample_rate{1000.0}; // Hz, the controller rate of the sampled modes (> 0)
+  double decades{
+      1.0};  // Bode grid: decades below the lowest and above the highest corner (0 < d <= 6)
+  double sample_rate{1000.0};  // Hz, the controller rate of the sampled modes (> 0)
   // Throws InvalidParameter (keys points_per_decade, decades, sample_rate).
   void Validate() const;
 };
@@ -85,7 +86,8 @@ std::vector<double> LogGrid(double omega_lo, double omega_hi, int points_per_dec
 // Per-joint compensator response, U = -C(j omega) E, C = G of (24) for the lag laws.
 struct CompensatorBode {
   std::string joint;  // coordinate name of the actuated joint
-  std::string law;    // "lag (24)", "saturated lag: linearisation (34)", "saturated lag: nominal (24)", "PID"
+  std::string
+      law;  // "lag (24)", "saturated lag: linearisation (34)", "saturated lag: nominal (24)", "PID"
   bool has_features{false};  // a lag-type shape (K, T, alpha > 0) exists
   LagFeatures features;
   std::vector<double> omega;         // rad/s
@@ -95,23 +97,23 @@ struct CompensatorBode {
 };
 
 struct Mode {
-  std::complex<double> s;   // 1/s: the continuous eigenvalue, or ln(z)/h when sampled
-  std::complex<double> z;   // 1: the sampled eigenvalue (sampled modes only; 0 otherwise)
+  std::complex<double> s;         // 1/s: the continuous eigenvalue, or ln(z)/h when sampled
+  std::complex<double> z;         // 1: the sampled eigenvalue (sampled modes only; 0 otherwise)
   double natural_frequency{0.0};  // rad/s, |s|
   double damping{0.0};            // 1, -Re(s)/|s| (1 for s = 0 by convention)
 };
 
 struct LoopMargins {
-  std::string joint;             // the actuator input the loop is broken at
+  std::string joint;  // the actuator input the loop is broken at
   bool has_gain_crossover{false};
-  double gain_crossover{0.0};    // rad/s
-  double phase_margin{0.0};      // rad
-  double delay_margin{0.0};      // s (0 when the closed loop is not stable)
+  double gain_crossover{0.0};  // rad/s
+  double phase_margin{0.0};    // rad
+  double delay_margin{0.0};    // s (0 when the closed loop is not stable)
   bool has_phase_crossover{false};
-  double phase_crossover{0.0};   // rad/s
-  double gain_margin{0.0};       // 1 (ratio)
-  std::vector<double> gain_crossovers;   // rad/s, every one found
-  std::vector<double> phase_crossovers;  // rad/s
+  double phase_crossover{0.0};                 // rad/s
+  double gain_margin{0.0};                     // 1 (ratio)
+  std::vector<double> gain_crossovers;         // rad/s, every one found
+  std::vector<double> phase_crossovers;        // rad/s
   std::vector<double> omega;                   // rad/s, the grid
   std::vector<std::complex<double>> response;  // L(j omega) on the grid, 1
 };
@@ -128,12 +130,12 @@ std::complex<double> FrequencyResponse(const StateSpace& siso, double omega);
 StateSpace BrokenLoop(const StateSpace& plant, const StateSpace& controller, int j);
 
 struct Analysis {
-  Vec q_star;                             // the linearisation point, rad (m)
-  std::vector<CompensatorBode> bode;      // per joint; two per joint for the saturated law
-  std::vector<Mode> continuous;           // sorted by natural frequency
-  std::vector<Mode> sampled;              // at sample_rate
-  double sample_rate{0.0};                // Hz
-  std::vector<LoopMargins> loops;         // per actuator
+  Vec q_star;                         // the linearisation point, rad (m)
+  std::vector<CompensatorBode> bode;  // per joint; two per joint for the saturated law
+  std::vector<Mode> continuous;       // sorted by natural frequency
+  std::vector<Mode> sampled;          // at sample_rate
+  double sample_rate{0.0};            // Hz
+  std::vector<LoopMargins> loops;     // per actuator
 };
 
 // The whole analysis at q_a* (m entries). Throws InvalidParameter for bad options or a target

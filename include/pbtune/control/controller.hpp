@@ -14,8 +14,8 @@
 // Saturated lag compensator, Theorem 3, eq. (30)-(33):
 //   u_i      = -K_P,i a1_i tanh(b1_i e_i) - K_I,i a2_i tanh(b2_i (x_c,i - e_i))
 //   xdot_c,i = -R_c,i K_I,i a2_i tanh(b2_i (x_c,i - e_i))
-//   Hbar     = sum_i K_P,i a1_i/b1_i log cosh(b1_i e_i) + K_I,i a2_i/b2_i log cosh(b2_i (x_c,i - e_i))
-//   |u_i| <= K_P,i a1_i + K_I,i a2_i                                                    (32)
+//   Hbar     = sum_i K_P,i a1_i/b1_i log cosh(b1_i e_i) + K_I,i a2_i/b2_i log cosh(b2_i (x_c,i -
+//   e_i)) |u_i| <= K_P,i a1_i + K_I,i a2_i                                                    (32)
 //   linearisation (34): K~_P = K_P a1 b1, K~_I = K_I a2 b2, same R_c.
 //
 // PID baseline (Experiment 2): u = sat(-G_P e - G_D d/dt e - G_I int e dt), the derivative
@@ -45,9 +45,10 @@ inline constexpr EnumName<ControllerType> kControllerTypeNames[] = {
     {ControllerType::kLag, "lag"},
     {ControllerType::kSaturatedLag, "saturated_lag"},
     {ControllerType::kPid, "pid"}};
-inline constexpr EnumName<AntiWindup> kAntiWindupNames[] = {{AntiWindup::kNone, "none"},
-                                                           {AntiWindup::kClamping, "clamping"},
-                                                           {AntiWindup::kBackCalculation, "back_calculation"}};
+inline constexpr EnumName<AntiWindup> kAntiWindupNames[] = {
+    {AntiWindup::kNone, "none"},
+    {AntiWindup::kClamping, "clamping"},
+    {AntiWindup::kBackCalculation, "back_calculation"}};
 const char* ToString(ControllerType type);
 const char* ToString(AntiWindup mode);
 // The value of a name in the table above; false for an unknown name.
@@ -83,11 +84,11 @@ struct Controller {
   LagGains lag;
   Vec alpha_1, alpha_2, beta_1, beta_2;  // saturated lag only
   // PID.
-  Vec G_P, G_D, G_I;           // N m/rad, N m s/rad, N m/(rad s)
-  Vec derivative_cutoff;       // rad/s
+  Vec G_P, G_D, G_I;      // N m/rad, N m s/rad, N m/(rad s)
+  Vec derivative_cutoff;  // rad/s
   AntiWindup anti_windup{AntiWindup::kNone};
-  Vec tracking_time;           // s, back-calculation T_t
-  Vec limit;                   // N m, the saturation the PID knows about (actuator limit)
+  Vec tracking_time;  // s, back-calculation T_t
+  Vec limit;          // N m, the saturation the PID knows about (actuator limit)
 
   int m() const;
   int StateSize() const { return type == ControllerType::kPid ? 2 * m() : m(); }
@@ -122,7 +123,8 @@ struct Controller {
 // mode, once per sample): Controller::Output and Controller::Advance(xc, e, dt), with what depends
 // on dt alone (the decay factors of the exact update) computed once, and the saturated law's
 // tanh(b1 e) reused while the quantised error of a joint is unchanged. The results are bit for
-// bit the Controller's (tested). Keeps a reference to the controller; not thread-safe (one per run).
+// bit the Controller's (tested). Keeps a reference to the controller; not thread-safe (one per
+// run).
 class SampledController {
  public:
   SampledController(const Controller& controller, double dt);
@@ -134,9 +136,9 @@ class SampledController {
   double dt_;
   bool exact_{true};  // a closed-form update exists (all but the PID with anti-windup)
   double decay_[2 * kMaxDof] = {};
-  double gain_[kMaxDof] = {};     // saturated law: -K_P a1, K_I a2
+  double gain_[kMaxDof] = {};  // saturated law: -K_P a1, K_I a2
   double gain_i_[kMaxDof] = {};
-  double e_seen_[kMaxDof] = {};   // the error of the cached tanh(b1 e)
+  double e_seen_[kMaxDof] = {};  // the error of the cached tanh(b1 e)
   double tanh_e_[kMaxDof] = {};
   bool cached_[kMaxDof] = {};
 };

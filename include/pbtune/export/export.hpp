@@ -45,7 +45,7 @@ struct ExportProvenance {
   std::string source_sha256;  // SHA-256 of its bytes, lowercase hex
   std::string plant;          // the plant file it was simulated with
   std::string plant_sha256;
-  std::string description;    // the file's description (may be empty)
+  std::string description;  // the file's description (may be empty)
 };
 
 // The discrete law of one controller at one rate, per-joint arrays in `joints` order. Plain
@@ -99,7 +99,8 @@ struct CExport {
   std::string header;
   std::string source;
 };
-CExport ExportC(const DiscreteLaw& law, const std::string& identifier, const std::string& header_name);
+CExport ExportC(const DiscreteLaw& law, const std::string& identifier,
+                const std::string& header_name);
 
 // ros2_control parameters YAML: controller_manager (update_rate, the controller's type) and the
 // controller's ros__parameters (joints, rate, per-joint gains and discrete coefficients, units,

@@ -13,7 +13,8 @@
 namespace pbtune {
 
 struct Biquad {
-  double b0{1.0}, b1{0.0}, b2{0.0}, a1{0.0}, a2{0.0};  // y = (b0 + b1 z^-1 + b2 z^-2) / (1 + a1 z^-1 + a2 z^-2) x
+  double b0{1.0}, b1{0.0}, b2{0.0}, a1{0.0},
+      a2{0.0};  // y = (b0 + b1 z^-1 + b2 z^-2) / (1 + a1 z^-1 + a2 z^-2) x
 };
 
 class LowPass {
@@ -38,7 +39,8 @@ class LowPass {
 };
 
 // Central differences of a uniformly sampled signal (step dt): the first derivative
-// (x[k+1] - x[k-1]) / (2 dt) and the second (x[k+1] - 2 x[k] + x[k-1]) / dt^2; one-sided at the ends.
+// (x[k+1] - x[k-1]) / (2 dt) and the second (x[k+1] - 2 x[k] + x[k-1]) / dt^2; one-sided at the
+// ends.
 std::vector<double> FirstDerivative(const std::vector<double>& x, double dt);
 std::vector<double> SecondDerivative(const std::vector<double>& x, double dt);
 

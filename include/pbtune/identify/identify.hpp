@@ -10,8 +10,9 @@
 //     r_c = [M(q) qddot + h(q, qdot) + grad V(q) + D qdot]_c + f_c(qdot_c) - [G u]_c,
 //     f_c = offset_c + sign(qdot_c) (F_c + (F_s - F_c) exp(-(qdot_c / v_s)^2)),
 //   its terms filtered like the inputs (PreparedLog), and u_k taken as held over [t_k, t_k+1)
-//   (InverseDynamicsOptions::zero_order_hold). Samples within Trim() of either end (filter edges) are left out. For a model linear in
-//   theta (inertia, viscous, Coulomb, offset) this is ordinary least squares.
+//   (InverseDynamicsOptions::zero_order_hold). Samples within Trim() of either end (filter edges)
+//   are left out. For a model linear in theta (inertia, viscous, Coulomb, offset) this is ordinary
+//   least squares.
 //
 // * Output error (kOutputError), multiple shooting. The log is cut into segments of
 //   `segment_duration`; each segment has its own initial state (q, qdot) as extra unknowns,
@@ -46,8 +47,8 @@
 namespace pbtune {
 
 enum class IdMethod { kInverseDynamics, kOutputError };
-inline constexpr EnumName<IdMethod> kIdMethodNames[] = {{IdMethod::kInverseDynamics, "inverse_dynamics"},
-                                                        {IdMethod::kOutputError, "output_error"}};
+inline constexpr EnumName<IdMethod> kIdMethodNames[] = {
+    {IdMethod::kInverseDynamics, "inverse_dynamics"}, {IdMethod::kOutputError, "output_error"}};
 const char* ToString(IdMethod method);
 bool ParseIdMethod(const std::string& name, IdMethod& method);  // false for an unknown name
 
@@ -83,8 +84,8 @@ struct LogData {
 };
 
 struct InverseDynamicsOptions {
-  double cutoff{0.0};      // Hz, 0 = default: sample rate / 100 (10 Hz at 1 kHz)
-  int order{4};            // Butterworth order of each pass
+  double cutoff{0.0};  // Hz, 0 = default: sample rate / 100 (10 Hz at 1 kHz)
+  int order{4};        // Butterworth order of each pass
   // Keep every k-th filtered sample; 0 = default: floor(sample rate / (4 cut-off)), 25 at the
   // defaults, so that the kept residuals are nearly uncorrelated and the covariance is honest.
   int decimation{0};
@@ -102,7 +103,8 @@ struct InverseDynamicsOptions {
   int DecimationFor(double sample_rate) const {
     if (decimation > 0) return decimation;
     // The relative 1e-9 keeps a rate computed as 1 / dt (999.99999999 Hz for 1 ms) on its integer.
-    return std::max(1, static_cast<int>(std::floor(sample_rate / (4.0 * CutoffFor(sample_rate)) * (1.0 + 1e-9))));
+    return std::max(1, static_cast<int>(std::floor(sample_rate / (4.0 * CutoffFor(sample_rate)) *
+                                                   (1.0 + 1e-9))));
   }
 };
 
@@ -168,24 +170,26 @@ struct IdentifyConfig {
 // in the friction levels; when v_s itself is free the unfiltered law is used instead.
 struct PreparedLog {
   int n{0}, m{0};
-  double dt{0.0};      // s, after decimation
-  double raw_dt{0.0};  // s, the log's
+  double dt{0.0};                     // s, after decimation
+  double raw_dt{0.0};                 // s, the log's
   std::vector<double> t, q, v, a, u;  // per sample: n, n, n, m entries
   std::vector<double> sgn, dip;       // per sample: n entries (filtered friction regressors)
   bool filtered_friction{false};
   std::size_t first{0}, last{0};
   std::size_t size() const { return t.size(); }
 };
-PreparedLog PrepareLog(const LogData& log, const InverseDynamicsOptions& options, const Plant& plant);
+PreparedLog PrepareLog(const LogData& log, const InverseDynamicsOptions& options,
+                       const Plant& plant);
 // Samples dropped at each end: two periods of the cut-off, ceil(2 f_s / f_c).
 std::size_t Trim(const LogData& log, const InverseDynamicsOptions& options);
 // The minimum speed of coordinate c on a prepared log (InverseDynamicsOptions::min_speed resolved).
-double MinSpeed(const PreparedLog& log, int c, const InverseDynamicsOptions& options, const Plant& plant);
+double MinSpeed(const PreparedLog& log, int c, const InverseDynamicsOptions& options,
+                const Plant& plant);
 
 struct LogFit {
   std::string file;
   bool validation{false};
-  std::string quantity;        // "force" (inverse dynamics) or "position" (output error)
+  std::string quantity;  // "force" (inverse dynamics) or "position" (output error)
   std::string unit;
   std::size_t residuals{0};
   double relative_error{0.0};  // %, 100 ||e|| / ||y||
@@ -209,16 +213,19 @@ struct LogSettings {
   std::string file;
   bool validation{false};
   std::size_t samples{0};
-  double sample_rate{0.0};      // Hz
-  double cutoff{0.0};           // Hz, the zero-phase low-pass (inverse dynamics; output error's segment starts)
+  double sample_rate{0.0};  // Hz
+  double cutoff{
+      0.0};  // Hz, the zero-phase low-pass (inverse dynamics; output error's segment starts)
   int order{0};
-  int decimation{1};            // inverse dynamics; 1 for output error
-  std::size_t edge_samples{0};  // raw samples dropped at each end (inverse dynamics), 0 for output error
-  std::vector<int> rows;           // coordinates whose equations are fitted (inverse dynamics)
-  std::vector<double> min_speed;   // per row, the velocity unit
-  std::vector<std::size_t> sliding;  // per row: residuals kept (away from the edges, decimated, |qdot| >= min_speed)
-  std::size_t segments{0};         // output error
-  int substeps{0};                 // output error, RK4 steps per sample
+  int decimation{1};  // inverse dynamics; 1 for output error
+  std::size_t edge_samples{
+      0};                 // raw samples dropped at each end (inverse dynamics), 0 for output error
+  std::vector<int> rows;  // coordinates whose equations are fitted (inverse dynamics)
+  std::vector<double> min_speed;  // per row, the velocity unit
+  std::vector<std::size_t>
+      sliding;  // per row: residuals kept (away from the edges, decimated, |qdot| >= min_speed)
+  std::size_t segments{0};  // output error
+  int substeps{0};          // output error, RK4 steps per sample
   std::size_t residuals{0};
 };
 
@@ -227,9 +234,9 @@ struct IdentifyResult {
   Plant plant;  // nominal with the estimates and their standard deviations (plant.uncertainty)
   std::vector<FreeParameter> free;
   std::vector<double> estimate, std_dev;  // per free parameter, its unit
-  Eigen::MatrixXd correlation;             // p x p
+  Eigen::MatrixXd correlation;            // p x p
   double condition{0.0};
-  double sigma2{0.0};  // s^2 of the weighted residuals
+  double sigma2{0.0};            // s^2 of the weighted residuals
   double correlation_time{1.0};  // tau, samples: the covariance is s^2 tau (J^T J)^-1
   std::size_t residuals{0};
   int iterations{0};        // over every solve
@@ -238,7 +245,7 @@ struct IdentifyResult {
   bool converged{true};               // every solve converged
   std::vector<std::string> warnings;  // a solve that did not converge
   std::vector<LogSettings> settings;  // per estimation log, then per validation log
-  bool fitted{true};  // false: Validate (a given plant's figures, no fit)
+  bool fitted{true};                  // false: Validate (a given plant's figures, no fit)
   std::vector<LogFit> fits;
   std::vector<std::string> notes;  // e.g. an estimate at its bound, a poor fit
 };
@@ -252,22 +259,24 @@ LogData DelayInputs(const LogData& log, double delay);
 // solve or covariance, naming the parameters involved.
 // One iteration of a least-squares solve, for a progress line.
 struct IdentifyIteration {
-  std::string stage;     // the solve, e.g. "first pass (equal weights)"
-  int iteration{0};      // Ceres' iteration number within the solve
-  double cost{0.0};      // 1/2 the sum of the squared weighted residuals
-  double elapsed{0.0};   // s since the solve began
+  std::string stage;    // the solve, e.g. "first pass (equal weights)"
+  int iteration{0};     // Ceres' iteration number within the solve
+  double cost{0.0};     // 1/2 the sum of the squared weighted residuals
+  double elapsed{0.0};  // s since the solve began
 };
 using IdentifyProgress = std::function<void(const IdentifyIteration&)>;
 
 IdentifyResult Identify(const IdentifyConfig& config, const std::vector<LogData>& estimation,
-                        const std::vector<LogData>& validation, const IdentifyProgress& progress = {});
+                        const std::vector<LogData>& validation,
+                        const IdentifyProgress& progress = {});
 
 // The figures of a given plant on the config's logs, without fitting: the input (force) error
 // for inverse dynamics, the position error of the simulation from each segment's filtered
 // initial state for output error; the same settings as Identify. The estimates are the plant's
 // values of the free parameters, the standard deviations its standard_deviation section's (0
 // where it has none). Throws InputError when the plant does not have the config's coordinates.
-IdentifyResult Validate(const IdentifyConfig& config, const Plant& plant, const std::vector<LogData>& estimation,
+IdentifyResult Validate(const IdentifyConfig& config, const Plant& plant,
+                        const std::vector<LogData>& estimation,
                         const std::vector<LogData>& validation);
 
 // The model with the free parameters set to theta (the plant's values elsewhere).

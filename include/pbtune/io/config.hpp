@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "pbtune/control/controller.hpp"
-#include "pbtune/sim/metrics.hpp"
 #include "pbtune/model/plant.hpp"
+#include "pbtune/sim/metrics.hpp"
 #include "pbtune/sim/simulator.hpp"
 
 namespace pbtune {
@@ -33,7 +33,7 @@ struct GainFile {
   std::string path;
   std::string plant_path;  // empty when the file names none
   Controller controller;
-  Vec target;              // q_a* (m) or q* (n); empty when the file gives none
+  Vec target;               // q_a* (m) or q* (n); empty when the file gives none
   double sample_rate{0.0};  // Hz, `sample_rate`: the controller rate of the design; 0 when none
   std::string description;
   ExpectedFailures expected_failures;

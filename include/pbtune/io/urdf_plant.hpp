@@ -24,9 +24,9 @@ namespace pbtune {
 
 // The chain of a URDF file, fixed joints lumped, with the URDF line of every moving joint.
 struct UrdfChain {
-  SerialChain<double> chain;      // gravity left at its default; the overlay sets it
-  std::vector<int> joint_line;    // line of each moving joint's <joint> element
-  std::vector<double> effort;     // URDF <limit effort> of each joint, N m (N); 0 = none given
+  SerialChain<double> chain;    // gravity left at its default; the overlay sets it
+  std::vector<int> joint_line;  // line of each moving joint's <joint> element
+  std::vector<double> effort;   // URDF <limit effort> of each joint, N m (N); 0 = none given
   std::string root_link, tip_link;
 };
 
@@ -35,13 +35,13 @@ UrdfChain LoadUrdfChain(const std::string& urdf_path);
 
 struct UrdfPlant {
   std::string name;
-  std::string urdf_path;                 // as resolved from the overlay
+  std::string urdf_path;  // as resolved from the overlay
   ChainPlantParams<double> params;
   std::vector<std::string> coordinates;  // n names: a joint's link coordinate is the joint's
                                          // name, a flexible joint's motor is "<joint>_motor"
   Eigen::VectorXd actuator_limit;        // m entries, generalized force (N m or N); +inf = none
   Eigen::VectorXd force_per_amp;         // m entries, N m/A (N/A); 1 when not given
-  Eigen::VectorXd encoder_resolution;    // n entries, rad (m) per count on the coordinate; 0 = exact
+  Eigen::VectorXd encoder_resolution;  // n entries, rad (m) per count on the coordinate; 0 = exact
 };
 
 // Loads the overlay at `overlay_path` and the URDF it names (relative to the overlay).

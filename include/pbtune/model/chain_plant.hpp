@@ -11,8 +11,8 @@
 // A motor coordinate is expressed on the link side: theta = (motor shaft angle) / N with N the
 // gear ratio, so its inertia is B = N^2 J_m and its generalized force is N times the motor torque.
 //
-//   chain:   M(q_l) qdd_l + C(q_l, qd_l) qd_l + g(q_l) = tau_l - d_l qd_l - K (q_l - theta) - d_s (qd_l - thetad)
-//   motor:   B thetadd = u - d_m thetad + K (q_l - theta) + d_s (qd_l - thetad)
+//   chain:   M(q_l) qdd_l + C(q_l, qd_l) qd_l + g(q_l) = tau_l - d_l qd_l - K (q_l - theta) - d_s
+//   (qd_l - thetad) motor:   B thetadd = u - d_m thetad + K (q_l - theta) + d_s (qd_l - thetad)
 //   rigid:   (M(q_l) + diag(B)) qdd_l + C qd_l + g = u - d_l qd_l
 //   V(q) = V_gravity(q_l) + 1/2 sum_flexible K (q_l - theta)^2,   H = 1/2 qd^T M qd + V.
 //
@@ -38,16 +38,16 @@ struct ChainJointDrive {
 
   template <typename U>
   ChainJointDrive<U> Cast() const {
-    return {flexible, U(motor_inertia), U(stiffness), U(spring_damping), U(link_viscous),
-            U(motor_viscous)};
+    return {flexible,          U(motor_inertia), U(stiffness),
+            U(spring_damping), U(link_viscous),  U(motor_viscous)};
   }
 };
 
 template <typename T>
 struct ChainPlantParams {
   SerialChain<T> chain;
-  std::vector<ChainJointDrive<T>> drives;    // one per chain joint
-  std::vector<DryFriction<T>> friction;      // one per coordinate (the simulator applies it)
+  std::vector<ChainJointDrive<T>> drives;  // one per chain joint
+  std::vector<DryFriction<T>> friction;    // one per coordinate (the simulator applies it)
 
   int joints() const { return chain.dof(); }
   int l() const {
@@ -113,7 +113,8 @@ void ChainPlantDynamicsInto(const ChainPlantParams<T>& p, const T* q, const T* v
 template <typename T>
 T ChainPlantEnergy(const ChainPlantParams<T>& p, const T* q, const T* v) {
   const int nj = p.joints(), n = p.n();
-  T M[4 * kMaxChainDof * kMaxChainDof], F[2 * kMaxChainDof], zero[2 * kMaxChainDof], ql[kMaxChainDof];
+  T M[4 * kMaxChainDof * kMaxChainDof], F[2 * kMaxChainDof], zero[2 * kMaxChainDof],
+      ql[kMaxChainDof];
   for (T& z : zero) z = T(0.0);
   ChainPlantDynamicsInto(p, q, zero, zero, M, F);
   T H(0.0);

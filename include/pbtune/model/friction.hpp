@@ -40,8 +40,8 @@ struct FrictionSide {
 
 template <typename T>
 struct DryFriction {
-  T coulomb{0.0};            // F_c >= 0, N m (N): kinetic level (positive motion; both if symmetric)
-  T breakaway{0.0};          // F_s >= 0, N m (N): static level
+  T coulomb{0.0};    // F_c >= 0, N m (N): kinetic level (positive motion; both if symmetric)
+  T breakaway{0.0};  // F_s >= 0, N m (N): static level
   T stribeck_velocity{0.0};  // v_s >= 0, rad/s (m/s); 0 = no Stribeck dip (F_s acts at v = 0 only)
   T offset{0.0};             // N m (N): constant bias acting always (position-independent)
   T stribeck_exponent{2.0};  // delta > 0 (2: exp(-(v/v_s)^2))

@@ -51,9 +51,9 @@ template <typename T>
 struct PlantParams {
   PlantFamily family{PlantFamily::kQuanser2Dsfj};
   // Quanser 2DSFJ (Table I).
-  T a1{0.068};                          // kg m^2
-  T a2{0.013};                          // kg m^2
-  T b{0.018};                           // kg m^2
+  T a1{0.068};                                          // kg m^2
+  T a2{0.013};                                          // kg m^2
+  T b{0.018};                                           // kg m^2
   std::array<T, 2> motor_inertia{T(0.042), T(0.0070)};  // I_1, I_2, kg m^2
   std::array<T, 2> spring{T(9.4), T(4.2)};              // K_s1, K_s2, N m/rad
   // Single axis.
@@ -72,7 +72,8 @@ struct PlantParams {
     PlantParams<U> o;
     o.family = family;
     o.a1 = U(a1), o.a2 = U(a2), o.b = U(b);
-    for (int i = 0; i < 2; ++i) o.motor_inertia[i] = U(motor_inertia[i]), o.spring[i] = U(spring[i]);
+    for (int i = 0; i < 2; ++i)
+      o.motor_inertia[i] = U(motor_inertia[i]), o.spring[i] = U(spring[i]);
     o.joint = joint;
     o.inertia = U(inertia), o.load_force = U(load_force);
     o.damping = damping.template cast<U>();
@@ -109,7 +110,7 @@ void DynamicsInto(const PlantParams<T>& p, const T* q, const T* v, const T* tau,
     const T bs = p.b * s;
     const T f0 = p.spring[0] * (q[0] - q[2]), f1 = p.spring[1] * (q[1] - q[3]);
     F[0] += bs * (T(2.0) * v[0] * v[1] + v[1] * v[1]) - f0;  // -h_0 - dV/dq_u1
-    F[1] += -bs * v[0] * v[0] - f1;                           // -h_1 - dV/dq_u2
+    F[1] += -bs * v[0] * v[0] - f1;                          // -h_1 - dV/dq_u2
     F[2] += f0;
     F[3] += f1;
   } else {
@@ -194,8 +195,7 @@ T Energy(const PlantParams<T>& p, const VecN<T>& q, const VecN<T>& v) {
 // f_i = F_i - sum_j M_ij a_j is returned in stick[i]. stuck may be null (nothing held).
 // Closed form, no pivoting: exact derivatives with ceres::Jet.
 template <typename T>
-void SolveMass(const PlantParams<T>& p, const T* M, const T* F, const bool* stuck, T* a,
-               T* stick) {
+void SolveMass(const PlantParams<T>& p, const T* M, const T* F, const bool* stuck, T* a, T* stick) {
   const int n = p.n();
   const int pi = p.family == PlantFamily::kQuanser2Dsfj ? 0 : -1, pj = pi + 1;
   auto held = [&](int i) { return stuck != nullptr && stuck[i]; };
@@ -232,8 +232,9 @@ void SolveMass(const PlantParams<T>& p, const T* M, const T* F, const bool* stuc
 class Quanser2DsfjKernel {
  public:
   explicit Quanser2DsfjKernel(const PlantParams<double>& p)
-      : a12_(p.a1 + p.a2), a2_(p.a2), b_(p.b), two_b_(2.0 * p.b),
-        inertia_{p.motor_inertia[0], p.motor_inertia[1]}, spring_{p.spring[0], p.spring[1]} {
+      : a12_(p.a1 + p.a2), a2_(p.a2), b_(p.b),
+        two_b_(2.0 * p.b), inertia_{p.motor_inertia[0], p.motor_inertia[1]}, spring_{p.spring[0],
+                                                                                     p.spring[1]} {
     diagonal_ = true;
     for (int i = 0; i < 4; ++i) {
       for (int j = 0; j < 4; ++j) {
@@ -331,14 +332,24 @@ VecN<T> InverseDynamics(const PlantParams<T>& p, const VecN<T>& q, const VecN<T>
 // its velocity (rad/s or m/s) for stribeck_velocity; N m s/rad (N s/m) for viscous (the diagonal
 // of D); kg m^2 (kg) for inertia (a 2DSFJ motor's I_i, a single axis' inertia or mass); N m/rad
 // for spring_stiffness (the 2DSFJ spring K_s,i between link i and motor i, named on the motor).
-enum class ParamKind { kCoulomb, kBreakaway, kStribeckVelocity, kOffset, kViscous, kInertia, kSpringStiffness };
+enum class ParamKind {
+  kCoulomb,
+  kBreakaway,
+  kStribeckVelocity,
+  kOffset,
+  kViscous,
+  kInertia,
+  kSpringStiffness
+};
 const char* ToString(ParamKind kind);
 bool ParseParamKind(const std::string& name, ParamKind& kind);
 
 struct ParameterId {
   int coordinate{0};
   ParamKind kind{ParamKind::kCoulomb};
-  bool operator==(const ParameterId& o) const { return coordinate == o.coordinate && kind == o.kind; }
+  bool operator==(const ParameterId& o) const {
+    return coordinate == o.coordinate && kind == o.kind;
+  }
 };
 
 // Whether the family has this parameter on this coordinate (inertia and spring stiffness only
@@ -372,8 +383,8 @@ struct ParameterUncertainty {
 
 // Actuator per input: |u_i| <= limit_i (hard clamp), SI force (N m or N) internally.
 struct Actuator {
-  Vec limit;          // N m (N); +inf = unlimited
-  Vec force_per_amp;  // N m/A (N/A); 1 when the plant file gives none
+  Vec limit;                        // N m (N); +inf = unlimited
+  Vec force_per_amp;                // N m/A (N/A); 1 when the plant file gives none
   bool force_per_amp_given{false};  // the plant file states force_per_amp (gains in A need it)
 };
 

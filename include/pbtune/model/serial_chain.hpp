@@ -49,14 +49,16 @@ using Mat3 = Eigen::Matrix<T, 3, 3>;
 // One joint of the chain and the body it moves.
 template <typename T>
 struct ChainBody {
-  std::string joint;                          // the joint's name (URDF joint name)
+  std::string joint;  // the joint's name (URDF joint name)
   ChainJointType type{ChainJointType::kRevolute};
-  Eigen::Vector3d axis{0.0, 0.0, 1.0};        // unit vector, body frame
-  Eigen::Matrix3d origin_rotation{Eigen::Matrix3d::Identity()};  // body frame axes in the parent frame
-  Eigen::Vector3d origin_translation{Eigen::Vector3d::Zero()};    // m, body origin in the parent frame
-  T mass{1.0};                                // kg, > 0
-  Vec3<T> com{Vec3<T>::Zero()};               // m, centre of mass in the body frame
-  Mat3<T> inertia{Mat3<T>::Identity()};       // kg m^2, about the centre of mass, body-frame axes
+  Eigen::Vector3d axis{0.0, 0.0, 1.0};  // unit vector, body frame
+  Eigen::Matrix3d origin_rotation{
+      Eigen::Matrix3d::Identity()};  // body frame axes in the parent frame
+  Eigen::Vector3d origin_translation{
+      Eigen::Vector3d::Zero()};          // m, body origin in the parent frame
+  T mass{1.0};                           // kg, > 0
+  Vec3<T> com{Vec3<T>::Zero()};          // m, centre of mass in the body frame
+  Mat3<T> inertia{Mat3<T>::Identity()};  // kg m^2, about the centre of mass, body-frame axes
 
   template <typename U>
   ChainBody<U> Cast() const {
@@ -72,8 +74,8 @@ struct ChainBody {
 
 template <typename T>
 struct SerialChain {
-  std::vector<ChainBody<T>> bodies;            // base to tip; joint i moves body i
-  Eigen::Vector3d gravity{0.0, 0.0, -9.81};    // m/s^2, base frame
+  std::vector<ChainBody<T>> bodies;          // base to tip; joint i moves body i
+  Eigen::Vector3d gravity{0.0, 0.0, -9.81};  // m/s^2, base frame
 
   int dof() const { return static_cast<int>(bodies.size()); }
 
@@ -99,8 +101,8 @@ struct RigidInertia {
 
 template <typename T>
 struct Transform {
-  Mat3<T> E;   // parent coordinates -> child coordinates
-  Vec3<T> r;   // child origin, parent coordinates
+  Mat3<T> E;  // parent coordinates -> child coordinates
+  Vec3<T> r;  // child origin, parent coordinates
 };
 
 // The inertia of body b in its own frame: Ibar = I_c + m (c^T c 1 - c c^T) (parallel axes).
@@ -109,11 +111,13 @@ RigidInertia<T> BodyInertia(const ChainBody<T>& b) {
   RigidInertia<T> I;
   I.m = b.mass;
   I.h = b.mass * b.com;
-  I.Ibar = b.inertia + b.mass * (b.com.dot(b.com) * Mat3<T>::Identity() - b.com * b.com.transpose());
+  I.Ibar =
+      b.inertia + b.mass * (b.com.dot(b.com) * Mat3<T>::Identity() - b.com * b.com.transpose());
   return I;
 }
 
-// Transform from body i-1's frame to body i's frame at joint position qi (RBDA section 4.1: X_i = X_J(q_i) X_T,i).
+// Transform from body i-1's frame to body i's frame at joint position qi (RBDA section 4.1: X_i =
+// X_J(q_i) X_T,i).
 template <typename T>
 Transform<T> JointTransform(const ChainBody<T>& b, const T& qi) {
   using std::cos;
@@ -300,7 +304,8 @@ void BiasForcesInto(const SerialChain<T>& chain, const T* q, const T* qd, T* h) 
 // g(q) = RNEA(q, 0, 0), N m (N).
 template <typename T>
 void GravityInto(const SerialChain<T>& chain, const T* q, T* g) {
-  InverseDynamicsInto(chain, q, static_cast<const T*>(nullptr), static_cast<const T*>(nullptr), g, true);
+  InverseDynamicsInto(chain, q, static_cast<const T*>(nullptr), static_cast<const T*>(nullptr), g,
+                      true);
 }
 
 // M(q), C(q, qd) qd + g(q) and (when g is not null) g(q) at one state, the joint transforms
@@ -312,7 +317,9 @@ void DynamicsTermsInto(const SerialChain<T>& chain, const T* q, const T* qd, T* 
   chain_detail::Crba(chain, X, M);
   const Vec3<T> a0 = -chain.gravity.template cast<T>();
   chain_detail::Rnea(chain, X, qd, static_cast<const T*>(nullptr), a0, h);
-  if (g != nullptr) chain_detail::Rnea(chain, X, static_cast<const T*>(nullptr), static_cast<const T*>(nullptr), a0, g);
+  if (g != nullptr)
+    chain_detail::Rnea(chain, X, static_cast<const T*>(nullptr), static_cast<const T*>(nullptr), a0,
+                       g);
 }
 
 // Potential energy of gravity, V = -sum_i m_i g . p_ci (J), with p_ci body i's centre of mass in

@@ -35,7 +35,8 @@ struct SimulatedRun {
 // Laid out like the paper's Figs. 3-6, one column per actuated joint: link angle (2DSFJ), motor
 // angle (with the target q*(t), set points included), input u (with the actuator limits) against
 // time; then H_d (passive laws). Runs share the plant and the scenario.
-Figure SimulateFigure(const Plant& plant, const Scenario& scenario, const std::vector<SimulatedRun>& runs);
+Figure SimulateFigure(const Plant& plant, const Scenario& scenario,
+                      const std::vector<SimulatedRun>& runs);
 
 // One constraint of a tuned design, as the tuner reports it (tuner.hpp Constraint).
 struct ConstraintMargin {
@@ -49,7 +50,8 @@ struct ConstraintMargin {
 // Colours: the runs as SimulateFigure's (0, 1, ...), the cost curve 4, margins that hold 2 and
 // margins that do not 3.
 Figure TuneFigure(const Plant& plant, const Scenario& scenario, const Series& best,
-                  const std::vector<ConstraintMargin>& margins, const std::vector<SimulatedRun>& runs);
+                  const std::vector<ConstraintMargin>& margins,
+                  const std::vector<SimulatedRun>& runs);
 
 // identify --plot: per coordinate with a free friction or damping parameter, the identified
 // force against velocity while sliding, f(v) = offset + sgn(v) (F_c + (F_s - F_c) exp(-(v/v_s)^2))

@@ -23,7 +23,8 @@ struct Series {
   Series() = default;
   Series(std::string label_, std::vector<double> x_, std::vector<double> y_, int colour_ = kAuto,
          LineStyle style_ = LineStyle::kSolid, double width_ = 2.0)
-      : label(std::move(label_)), x(std::move(x_)), y(std::move(y_)), colour(colour_), style(style_), width(width_) {}
+      : label(std::move(label_)), x(std::move(x_)), y(std::move(y_)), colour(colour_),
+        style(style_), width(width_) {}
   std::string label;  // legend text; empty: not in the legend
   std::vector<double> x, y;
   int colour{kAuto};  // palette index 0..9
@@ -36,7 +37,8 @@ struct RefLine {
   RefLine() = default;
   RefLine(std::string label_, double value_, bool vertical_ = false, int colour_ = kAuto,
           LineStyle style_ = LineStyle::kDashed)
-      : label(std::move(label_)), value(value_), vertical(vertical_), colour(colour_), style(style_) {}
+      : label(std::move(label_)), value(value_), vertical(vertical_), colour(colour_),
+        style(style_) {}
   std::string label;
   double value{0.0};
   bool vertical{false};
@@ -49,7 +51,8 @@ struct Band {
   Band() = default;
   Band(std::string label_, std::vector<double> x_, std::vector<double> lo_, std::vector<double> hi_,
        int colour_ = kAuto)
-      : label(std::move(label_)), x(std::move(x_)), lo(std::move(lo_)), hi(std::move(hi_)), colour(colour_) {}
+      : label(std::move(label_)), x(std::move(x_)), lo(std::move(lo_)), hi(std::move(hi_)),
+        colour(colour_) {}
   std::string label;
   std::vector<double> x, lo, hi;
   int colour{kAuto};
@@ -67,9 +70,10 @@ struct Marker {
 
 struct Axes {
   Axes() = default;
-  Axes(std::string title_, std::string x_label_, std::string y_label_, bool log_x_ = false, bool log_y_ = false)
-      : title(std::move(title_)), x_label(std::move(x_label_)), y_label(std::move(y_label_)), log_x(log_x_),
-        log_y(log_y_) {}
+  Axes(std::string title_, std::string x_label_, std::string y_label_, bool log_x_ = false,
+       bool log_y_ = false)
+      : title(std::move(title_)), x_label(std::move(x_label_)), y_label(std::move(y_label_)),
+        log_x(log_x_), log_y(log_y_) {}
   std::string title, x_label, y_label;
   bool log_x{false}, log_y{false};
   // Limits; min >= max means automatic (the data's range, 5 % padding).
@@ -82,8 +86,8 @@ struct Axes {
 };
 
 struct Figure {
-  std::string title;       // above the first row; empty: none
-  int rows{1}, cols{1};    // subplot grid, filled row by row from axes[0]
+  std::string title;             // above the first row; empty: none
+  int rows{1}, cols{1};          // subplot grid, filled row by row from axes[0]
   int width{1200}, height{800};  // pixels (PNG) or points (SVG)
   // One legend for the whole figure, in a strip under the title (each label once, in order of
   // first appearance), instead of one per axes: the axes keep their data uncovered.

@@ -96,9 +96,9 @@ enum class SimStatus { kOk, kDiverged };
 
 struct SimSummary {
   SimStatus status{SimStatus::kOk};
-  std::string message;   // empty when ok; otherwise what diverged, where and when
-  double t_end{0.0};     // s, time reached
-  long steps{0};         // RK4 steps taken (including cut steps)
+  std::string message;      // empty when ok; otherwise what diverged, where and when
+  double t_end{0.0};        // s, time reached
+  long steps{0};            // RK4 steps taken (including cut steps)
   long friction_events{0};  // stick/slip transitions resolved
   bool usable() const { return status == SimStatus::kOk; }
 };

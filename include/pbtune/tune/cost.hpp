@@ -16,15 +16,15 @@ namespace pbtune {
 
 struct ScenarioCost {
   std::string scenario, variant;
-  double weight{1.0};                               // w_s w_v
-  std::array<double, kCostMetrics> values{};        // metric values in their units
-  std::array<double, kCostMetrics> terms{};         // w_m value / scale
-  double total{0.0};                                // weight * sum of terms
+  double weight{1.0};                         // w_s w_v
+  std::array<double, kCostMetrics> values{};  // metric values in their units
+  std::array<double, kCostMetrics> terms{};   // w_m value / scale
+  double total{0.0};                          // weight * sum of terms
 };
 
 struct Evaluation {
-  bool ok{true};          // false when a simulation diverged
-  std::string message;    // the divergence
+  bool ok{true};        // false when a simulation diverged
+  std::string message;  // the divergence
   double cost{0.0};
   std::vector<ScenarioCost> parts;  // scenario-major, variants inner
   // max over variants of metric / bound - 1 per requirement (<= 0 holds)

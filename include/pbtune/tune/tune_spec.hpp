@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "pbtune/control/controller.hpp"
-#include "pbtune/sim/metrics.hpp"
 #include "pbtune/model/plant.hpp"
+#include "pbtune/sim/metrics.hpp"
 #include "pbtune/sim/simulator.hpp"
 
 namespace pbtune {
@@ -17,7 +17,8 @@ namespace pbtune {
 // One design variable of one joint, in its physical unit. The search runs on
 // y = log(value) (alpha: y = log(alpha - 1), so that alpha > 1 always holds).
 struct DesignVariable {
-  std::string name;  // K, T, alpha, alpha_1, alpha_2, beta_1, beta_2, G_P, G_D, G_I, derivative_cutoff
+  std::string
+      name;  // K, T, alpha, alpha_1, alpha_2, beta_1, beta_2, G_P, G_D, G_I, derivative_cutoff
   int joint{0};
   double lower{0.0}, upper{0.0};  // bounds (equal when fixed)
   double initial{0.0};            // start of the search (the bounds' geometric middle by default)
@@ -29,7 +30,14 @@ struct DesignVariable {
 //   settling_time       max settling, the rest of the run when never settled (s)
 //   iae                 sum of IAE (rad s)       saturation     max fraction of time at a limit (1)
 //   input_variation     sum of final-window input variation (N m/s)
-enum class CostMetric { kSteadyStateError, kOvershoot, kSettlingTime, kIae, kSaturation, kInputVariation };
+enum class CostMetric {
+  kSteadyStateError,
+  kOvershoot,
+  kSettlingTime,
+  kIae,
+  kSaturation,
+  kInputVariation
+};
 constexpr int kCostMetrics = 6;
 const char* ToString(CostMetric metric);
 const char* UnitOf(CostMetric metric);
@@ -82,7 +90,7 @@ struct TuneSpec {
   std::vector<int> cost_coordinates;   // indices into the plant's coordinates
   CostTerm terms[kCostMetrics];
   std::vector<Requirement> requirements;
-  double corollary1_margin{0.1};       // R_c >= (1 + margin) / D_a
+  double corollary1_margin{0.1};  // R_c >= (1 + margin) / D_a
   SearchOptions search;
 };
 

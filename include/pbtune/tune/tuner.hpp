@@ -59,9 +59,9 @@ struct TuneProgress {
   int budget{0};
   const char* stage{"global"};
   bool feasible_found{false};
-  double best_cost{0.0};        // best feasible cost so far
-  double violation{0.0};        // largest constraint value of the last design (<= 0 feasible)
-  double elapsed{0.0};          // s
+  double best_cost{0.0};  // best feasible cost so far
+  double violation{0.0};  // largest constraint value of the last design (<= 0 feasible)
+  double elapsed{0.0};    // s
 };
 
 struct EvaluationRecord {
@@ -75,8 +75,8 @@ struct EvaluationRecord {
 };
 
 struct TuneCallbacks {
-  std::function<void(const TuneProgress&)> progress;     // after every evaluation
-  std::function<void(const EvaluationRecord&)> record;   // every evaluation (the --log file)
+  std::function<void(const TuneProgress&)> progress;    // after every evaluation
+  std::function<void(const EvaluationRecord&)> record;  // every evaluation (the --log file)
   // When set and it becomes true (a signal handler's flag), the search stops before its next
   // evaluation and returns kInterrupted with the best feasible design so far.
   const std::atomic<bool>* stop{nullptr};
@@ -89,15 +89,15 @@ enum class TuneStatus { kOk, kInfeasible, kInterrupted };
 struct TuneResult {
   TuneStatus status{TuneStatus::kInfeasible};
   std::string message;
-  Controller controller;              // the best feasible design
-  std::vector<double> values;         // its physical design values, spec order
-  Evaluation evaluation;              // its cost and breakdown
+  Controller controller;       // the best feasible design
+  std::vector<double> values;  // its physical design values, spec order
+  Evaluation evaluation;       // its cost and breakdown
   std::vector<Constraint> constraints;
   int evaluations{0};
   int global_evaluations{0};
-  double elapsed{0.0};                // s
-  std::string algorithm;              // "GN_ISRES + LN_COBYLA"
-  bool feasible_found{false};         // controller ... constraints hold a feasible design
+  double elapsed{0.0};         // s
+  std::string algorithm;       // "GN_ISRES + LN_COBYLA"
+  bool feasible_found{false};  // controller ... constraints hold a feasible design
   bool usable() const { return status == TuneStatus::kOk; }
 };
 

@@ -50,7 +50,8 @@
 //                   is marginal within the precision of the controller's central-difference
 //                   Jacobians; the plant's are automatic derivatives, linearise.hpp); in
 //                   continuous mode -max Re(eigenvalue) > 1e-10. Every family; a controller state
-//                   that reaches neither u nor another state (a PID's integral, G_I = 0) is left out.
+//                   that reaches neither u nor another state (a PID's integral, G_I = 0) is left
+//                   out.
 //   equilibrium     PID, per target: the static balance without dry friction (links at rest,
 //                   e_i = 0 where G_I,i > 0, else grad_{q_a,i} V_f = -G_P,i e_i) is q*.
 //   energy_decrease a falsification test, not a proof: on the ideal model (continuous RK4, no
@@ -71,12 +72,12 @@
 namespace pbtune {
 
 struct VerifyOptions {
-  int random_states{5};              // random initial states of energy_decrease
-  unsigned seed{1};                  // their seed
-  double duration{5.0};              // s, length of each energy_decrease run
-  double energy_rel_tolerance{1e-9}; // tolerance on H_d rises, relative to max |H_d| of a run
-  SimMode mode{SimMode::kSampled};   // the loop the design runs in (loop_stability, PID runs)
-  double sample_rate{1000.0};        // Hz, the controller rate in sampled mode
+  int random_states{5};               // random initial states of energy_decrease
+  unsigned seed{1};                   // their seed
+  double duration{5.0};               // s, length of each energy_decrease run
+  double energy_rel_tolerance{1e-9};  // tolerance on H_d rises, relative to max |H_d| of a run
+  SimMode mode{SimMode::kSampled};    // the loop the design runs in (loop_stability, PID runs)
+  double sample_rate{1000.0};         // Hz, the controller rate in sampled mode
 
   // Throws InvalidParameter (keys random_states, duration, energy_rel_tolerance, sample_rate).
   void Validate() const;
@@ -89,17 +90,17 @@ const char* ToString(CheckStatus status);
 const std::vector<std::string>& CheckIds();
 
 struct Check {
-  std::string id;          // corollary1, input_bound, ...
-  std::string joint;       // coordinate name, "all", or a scenario / target
-  std::string quantity;    // what is compared, e.g. "R_c"
+  std::string id;        // corollary1, input_bound, ...
+  std::string joint;     // coordinate name, "all", or a scenario / target
+  std::string quantity;  // what is compared, e.g. "R_c"
   double value{0.0};
   std::string relation;    // ">", ">=", "<", "<="
   std::string bound_name;  // what the bound is, e.g. "1/D_a"; empty for a plain number
   double bound{0.0};
-  double margin{0.0};      // value - bound for > and >=, bound - value for < and <=: > 0 holds
-  std::string unit;        // of value, bound and margin
+  double margin{0.0};  // value - bound for > and >=, bound - value for < and <=: > 0 holds
+  std::string unit;    // of value, bound and margin
   CheckStatus status{CheckStatus::kPass};
-  std::string note;        // how it was computed, why skipped, or what a failure means
+  std::string note;  // how it was computed, why skipped, or what a failure means
 };
 
 struct VerifyReport {
@@ -118,10 +119,10 @@ struct VerifyTarget {
 // evaluated; `scenarios` are the runs the design is meant for (input_regime), each valid for
 // the plant. Gains that break a rule are reported, not thrown on (GainRules::kReport).
 VerifyReport Verify(const Plant& plant, const Controller& controller,
-                    const std::vector<VerifyTarget>& targets, const std::vector<Scenario>& scenarios,
-                    const VerifyOptions& options);
+                    const std::vector<VerifyTarget>& targets,
+                    const std::vector<Scenario>& scenarios, const VerifyOptions& options);
 // The same with q_a* targets, each also a step from rest at q = 0.
-VerifyReport Verify(const Plant& plant, const Controller& controller, const std::vector<Vec>& targets,
-                    const VerifyOptions& options);
+VerifyReport Verify(const Plant& plant, const Controller& controller,
+                    const std::vector<Vec>& targets, const VerifyOptions& options);
 
 }  // namespace pbtune
