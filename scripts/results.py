@@ -35,14 +35,19 @@ def run(*args, ok=(0,)):
     return r.stdout
 
 
-def variant(config, edits, name):
-    """A copy of a shipped config with textual edits, in the temporary folder."""
+def edited(config, edits):
+    """A shipped config's text with textual edits, its plant paths made absolute."""
     text = open(os.path.join(ROOT, config)).read()
     for old, new in edits:
         if old not in text:
             sys.exit("results.py: %r not found in %s" % (old, config))
         text = text.replace(old, new)
-    text = text.replace("../plants/", os.path.join(ROOT, "configs", "plants") + "/")
+    return text.replace("../plants/", os.path.join(ROOT, "configs", "plants") + "/")
+
+
+def variant(config, edits, name):
+    """A copy of a shipped config with textual edits, in the temporary folder."""
+    text = edited(config, edits)
     text = text.replace("../gains/", os.path.join(ROOT, "configs", "gains") + "/")
     path = os.path.join(TMP, name)
     with open(path, "w") as f:
@@ -375,12 +380,7 @@ def excitation_logs(name):
 def identify_run(config, *extra, edits=()):
     """pbtune identify on a shipped identify config (with textual edits), run in the temporary
     folder on the logs of TMP/out/; returns (printed text, report JSON)."""
-    text = open(os.path.join(ROOT, config)).read()
-    for old, new in edits:
-        if old not in text:
-            sys.exit("results.py: %r not found in %s" % (old, config))
-        text = text.replace(old, new)
-    text = text.replace("../plants/", os.path.join(ROOT, "configs", "plants") + "/")
+    text = edited(config, edits)
     os.makedirs(os.path.join(TMP, os.path.dirname(config)), exist_ok=True)
     with open(os.path.join(TMP, config), "w") as f:
         f.write(text)
