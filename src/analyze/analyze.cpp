@@ -268,6 +268,90 @@ LoopMargins MarginsOf(const std::function<std::complex<double>(double)>& loop,
   return out;
 }
 
+namespace {
+
+// Joint i's compensator Bode data (two for the saturated law: nominal and linearised).
+void AppendBode(const Controller& c, int i, const std::string& joint, const AnalyzeOptions& options,
+                std::vector<CompensatorBode>& bode) {
+  double lo = 0.0, hi = 0.0;
+  Corners(c, i, lo, hi);
+  const double widen = std::pow(10.0, options.decades);
+  const std::vector<double> grid = LogGrid(lo / widen, hi * widen, options.points_per_decade);
+  if (c.type == ControllerType::kPid) {
+    const double GP = c.G_P[i], GD = c.G_D[i], GI = c.G_I[i], wc = c.derivative_cutoff[i];
+    bode.push_back(BodeOf(
+        joint, "PID",
+        [&](double w) {
+          const std::complex<double> s(0.0, w);
+          return GP + GI / s + GD * wc * s / (s + wc);
+        },
+        grid));
+    return;
+  }
+  if (c.type == ControllerType::kSaturatedLag) {
+    const LagShape nominal = ShapeFromGainsUnchecked(c.lag);
+    CompensatorBode b = BodeOf(
+        joint, "saturated lag: nominal (24)",
+        [&](double w) { return LagResponse(nominal.K[i], nominal.T[i], nominal.alpha[i], w); },
+        grid);
+    b.has_features = true;
+    b.features = LagFeaturesOf(nominal.K[i], nominal.T[i], nominal.alpha[i]);
+    bode.push_back(b);
+  }
+  const LagGains g = c.type == ControllerType::kSaturatedLag ? c.Linearised() : c.lag;
+  const LagShape shape = ShapeFromGainsUnchecked(g);
+  const bool lag_shape = shape.K[i] > 0 && shape.T[i] > 0 && shape.alpha[i] > 0;
+  CompensatorBode b = BodeOf(
+      joint,
+      c.type == ControllerType::kSaturatedLag ? "saturated lag: linearisation (34)" : "lag (24)",
+      [&](double w) {
+        return lag_shape ? LagResponse(shape.K[i], shape.T[i], shape.alpha[i], w)
+                         : LagFromGains(g.K_P[i], g.K_I[i], g.R_c[i], w);
+      },
+      grid);
+  b.has_features = lag_shape;
+  if (lag_shape) b.features = LagFeaturesOf(shape.K[i], shape.T[i], shape.alpha[i]);
+  bode.push_back(b);
+}
+
+// The closed loop's modes, continuous (of p and k) and sampled at h (ZOH), each sorted.
+void ComputeModes(const StateSpace& p, const StateSpace& k, const Controller& c, double h,
+                  Analysis& out) {
+  const Eigen::MatrixXd L = ClosedLoopMatrix(p, k);
+  const StateSpace pd = DiscretiseZoh(p, h);
+  const StateSpace kd = LineariseController(c, true, h);
+  const Eigen::MatrixXd Ld = ClosedLoopMatrix(pd, kd);
+  if (!L.allFinite() || !Ld.allFinite())
+    throw NumericalError("analyze: the linearisation at the target is not finite");
+  const Eigen::VectorXcd ev = Eigen::EigenSolver<Eigen::MatrixXd>(L, false).eigenvalues();
+  for (Eigen::Index r = 0; r < ev.size(); ++r) out.continuous.push_back(ModeOf(ev[r]));
+  const Eigen::VectorXcd evd = Eigen::EigenSolver<Eigen::MatrixXd>(Ld, false).eigenvalues();
+  for (Eigen::Index r = 0; r < evd.size(); ++r) {
+    Mode md = ModeOf(std::log(evd[r]) / h);
+    md.z = evd[r];
+    out.sampled.push_back(md);
+  }
+  SortModes(out.continuous);
+  SortModes(out.sampled);
+}
+
+// The broken loops' grid: two decades beyond the slowest and fastest mode and corner.
+std::vector<double> LoopGrid(const Controller& c, int m, const std::vector<Mode>& continuous) {
+  double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
+  for (const Mode& md : continuous) {
+    if (md.natural_frequency > 1e-9)
+      lo = std::min(lo, md.natural_frequency), hi = std::max(hi, md.natural_frequency);
+  }
+  for (int i = 0; i < m; ++i) {
+    double a = 0.0, b = 0.0;
+    Corners(c, i, a, b);
+    lo = std::min(lo, a), hi = std::max(hi, b);
+  }
+  return LogGrid(lo * 1e-2, hi * 1e2, 50);
+}
+
+}  // namespace
+
 Analysis Analyze(const Plant& plant, const Controller& c, const Vec& qa_star,
                  const AnalyzeOptions& options) {
   options.Validate();
@@ -285,81 +369,11 @@ Analysis Analyze(const Plant& plant, const Controller& c, const Vec& qa_star,
   Analysis out;
   out.q_star = plant.Equilibrium(qa_star);
   out.sample_rate = options.sample_rate;
-  // Compensator Bode per joint.
-  for (int i = 0; i < m; ++i) {
-    const std::string joint = plant.coordinates[plant.l() + i];
-    double lo = 0.0, hi = 0.0;
-    Corners(c, i, lo, hi);
-    const double widen = std::pow(10.0, options.decades);
-    const std::vector<double> grid = LogGrid(lo / widen, hi * widen, options.points_per_decade);
-    if (c.type == ControllerType::kPid) {
-      const double GP = c.G_P[i], GD = c.G_D[i], GI = c.G_I[i], wc = c.derivative_cutoff[i];
-      out.bode.push_back(BodeOf(
-          joint, "PID",
-          [&](double w) {
-            const std::complex<double> s(0.0, w);
-            return GP + GI / s + GD * wc * s / (s + wc);
-          },
-          grid));
-      continue;
-    }
-    if (c.type == ControllerType::kSaturatedLag) {
-      const LagShape nominal = ShapeFromGainsUnchecked(c.lag);
-      CompensatorBode b = BodeOf(
-          joint, "saturated lag: nominal (24)",
-          [&](double w) { return LagResponse(nominal.K[i], nominal.T[i], nominal.alpha[i], w); },
-          grid);
-      b.has_features = true;
-      b.features = LagFeaturesOf(nominal.K[i], nominal.T[i], nominal.alpha[i]);
-      out.bode.push_back(b);
-    }
-    const LagGains g = c.type == ControllerType::kSaturatedLag ? c.Linearised() : c.lag;
-    const LagShape shape = ShapeFromGainsUnchecked(g);
-    const bool lag_shape = shape.K[i] > 0 && shape.T[i] > 0 && shape.alpha[i] > 0;
-    CompensatorBode b = BodeOf(
-        joint,
-        c.type == ControllerType::kSaturatedLag ? "saturated lag: linearisation (34)" : "lag (24)",
-        [&](double w) {
-          return lag_shape ? LagResponse(shape.K[i], shape.T[i], shape.alpha[i], w)
-                           : LagFromGains(g.K_P[i], g.K_I[i], g.R_c[i], w);
-        },
-        grid);
-    b.has_features = lag_shape;
-    if (lag_shape) b.features = LagFeaturesOf(shape.K[i], shape.T[i], shape.alpha[i]);
-    out.bode.push_back(b);
-  }
-  // Modes, continuous and sampled.
+  for (int i = 0; i < m; ++i) AppendBode(c, i, plant.coordinates[plant.l() + i], options, out.bode);
   const StateSpace p = LinearisePlant(plant, out.q_star);
   const StateSpace k = LineariseController(c, false, 0.0);
-  const Eigen::MatrixXd L = ClosedLoopMatrix(p, k);
-  const double h = 1.0 / options.sample_rate;
-  const StateSpace pd = DiscretiseZoh(p, h);
-  const StateSpace kd = LineariseController(c, true, h);
-  const Eigen::MatrixXd Ld = ClosedLoopMatrix(pd, kd);
-  if (!L.allFinite() || !Ld.allFinite())
-    throw NumericalError("analyze: the linearisation at the target is not finite");
-  const Eigen::VectorXcd ev = Eigen::EigenSolver<Eigen::MatrixXd>(L, false).eigenvalues();
-  for (Eigen::Index r = 0; r < ev.size(); ++r) out.continuous.push_back(ModeOf(ev[r]));
-  const Eigen::VectorXcd evd = Eigen::EigenSolver<Eigen::MatrixXd>(Ld, false).eigenvalues();
-  for (Eigen::Index r = 0; r < evd.size(); ++r) {
-    Mode md = ModeOf(std::log(evd[r]) / h);
-    md.z = evd[r];
-    out.sampled.push_back(md);
-  }
-  SortModes(out.continuous);
-  SortModes(out.sampled);
-  // Broken loops, on a grid two decades beyond the slowest and fastest mode and corner.
-  double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
-  for (const Mode& md : out.continuous) {
-    if (md.natural_frequency > 1e-9)
-      lo = std::min(lo, md.natural_frequency), hi = std::max(hi, md.natural_frequency);
-  }
-  for (int i = 0; i < m; ++i) {
-    double a = 0.0, b = 0.0;
-    Corners(c, i, a, b);
-    lo = std::min(lo, a), hi = std::max(hi, b);
-  }
-  const std::vector<double> grid = LogGrid(lo * 1e-2, hi * 1e2, 50);
+  ComputeModes(p, k, c, 1.0 / options.sample_rate, out);
+  const std::vector<double> grid = LoopGrid(c, m, out.continuous);
   bool stable = true;
   for (const Mode& md : out.continuous) stable = stable && md.s.real() < 0.0;
   for (int j = 0; j < m; ++j) {

@@ -131,72 +131,50 @@ struct Design {
   SimResult step;
 };
 
-int RunReport(const ReportArgs& args) {
-  // The svg driver first: PLplot ends the process when it is missing.
-  plot::CheckPlotDevice("report", "figure.svg");
-  std::vector<Design> designs;
-  for (const std::string& f : args.files) {
-    Design d;
-    d.file = f;
-    d.name = std::filesystem::path(f).stem().string();
-    if (IsSimulateConfig(f))
-      throw InputError(f +
-                       ": is a simulate config; report takes gain files (configs/gains/*.yaml)");
-    if (!args.plant.empty()) {
-      d.plant_path = args.plant;
-      d.plant = LoadPlantFile(args.plant);
-    } else if (!LoadGainFilePlant(f, d.plant, d.plant_path)) {
-      throw InputError(f + ": a gain file that names no plant needs --plant PLANT");
-    }
-    d.gains = LoadGainFile(f, d.plant, GainRules::kReport);
-    d.target = Vec::Ones(d.plant.m());
-    if (d.gains.target.size() == d.plant.n() && d.plant.n() != d.plant.m()) {
-      d.target = d.gains.target.tail(d.plant.m());
-    } else if (d.gains.target.size()) {
-      d.target = d.gains.target;
-    }
-    d.sample_rate = d.gains.sample_rate > 0 ? d.gains.sample_rate : 1000.0;
-    if (!designs.empty() &&
-        (d.plant.m() != designs[0].plant.m() || d.target != designs[0].target)) {
-      throw InputError(f + ": target: a report's designs share the joints and the target q_a* of " +
-                       designs[0].file);
-    }
-    designs.push_back(std::move(d));
+// A gain file with its plant (the file's, or --plant) and target (q_a*, default all ones).
+Design LoadDesign(const std::string& f, const ReportArgs& args) {
+  Design d;
+  d.file = f;
+  d.name = std::filesystem::path(f).stem().string();
+  if (IsSimulateConfig(f))
+    throw InputError(f + ": is a simulate config; report takes gain files (configs/gains/*.yaml)");
+  if (!args.plant.empty()) {
+    d.plant_path = args.plant;
+    d.plant = LoadPlantFile(args.plant);
+  } else if (!LoadGainFilePlant(f, d.plant, d.plant_path)) {
+    throw InputError(f + ": a gain file that names no plant needs --plant PLANT");
   }
-  // The summaries first: a bad file is an input error before any work.
-  const std::string tune = args.tune_log.empty() ? "" : TuneSection(args.tune_log);
-  const std::string identify =
-      args.identify_report.empty() ? "" : IdentifySection(args.identify_report);
-  CheckOutputPaths({{"-o", args.output}});
-  Scenario step;
-  step.name = "step";
-  step.target = designs[0].target;
-  step.duration = args.duration;
-  for (Design& d : designs) {
-    VerifyOptions vo;
-    vo.sample_rate = d.sample_rate;
-    d.verify = Verify(d.plant, d.gains.controller, {VerifyTarget{d.target, Vec()}}, {step}, vo);
-    AnalyzeOptions ao;
-    ao.sample_rate = d.sample_rate;
-    d.analysis = Analyze(d.plant, d.gains.controller, d.target, ao);
-    SimOptions so;
-    so.sample_rate = d.sample_rate;
-    d.step = Simulate(d.plant, d.gains.controller, step, so);
-    if (!d.step.summary.usable()) {
-      throw NumericalError(d.file + ": the step response failed: " + d.step.summary.message);
-    }
+  d.gains = LoadGainFile(f, d.plant, GainRules::kReport);
+  d.target = Vec::Ones(d.plant.m());
+  if (d.gains.target.size() == d.plant.n() && d.plant.n() != d.plant.m()) {
+    d.target = d.gains.target.tail(d.plant.m());
+  } else if (d.gains.target.size()) {
+    d.target = d.gains.target;
   }
-  std::vector<plot::AnalyzedDesign> analysed;
-  std::vector<plot::SimulatedRun> runs;
-  for (const Design& d : designs) {
-    analysed.push_back({d.name, &d.analysis});
-    runs.push_back({d.name, &d.step.trajectory});
-  }
-  const std::string bode = plot::RenderSvgElement(plot::AnalyzeFigure(designs[0].plant, analysed));
-  const std::string response =
-      plot::RenderSvgElement(plot::SimulateFigure(designs[0].plant, step, runs));
+  d.sample_rate = d.gains.sample_rate > 0 ? d.gains.sample_rate : 1000.0;
+  return d;
+}
 
-  std::ostringstream h;
+// Verify, analyze and the step response of one design, at its rate.
+void Evaluate(Design& d, const Scenario& step) {
+  VerifyOptions vo;
+  vo.sample_rate = d.sample_rate;
+  d.verify = Verify(d.plant, d.gains.controller, {VerifyTarget{d.target, Vec()}}, {step}, vo);
+  AnalyzeOptions ao;
+  ao.sample_rate = d.sample_rate;
+  d.analysis = Analyze(d.plant, d.gains.controller, d.target, ao);
+  SimOptions so;
+  so.sample_rate = d.sample_rate;
+  d.step = Simulate(d.plant, d.gains.controller, step, so);
+  if (!d.step.summary.usable()) {
+    throw NumericalError(d.file + ": the step response failed: " + d.step.summary.message);
+  }
+}
+
+// The page's head, title and introduction, with the step response and Bode figures.
+void WriteIntroduction(std::ostringstream& h, const std::vector<Design>& designs,
+                       const ReportArgs& args, const std::string& response,
+                       const std::string& bode) {
   h << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\"/>\n<title>pbtune "
        "report: "
     << Escape(designs[0].name)
@@ -216,33 +194,72 @@ int RunReport(const ReportArgs& args) {
        "its rate.</p>\n"
     << response << "\n";
   h << "<h2>Compensator and margins</h2>\n" << bode << "\n";
-  for (const Design& d : designs) {
-    h << "<h2>" << Escape(d.name) << "</h2>\n<h3>Plant: " << Escape(d.plant.name) << " (<code>"
-      << Escape(d.plant_path) << "</code>)</h3>\n";
-    const std::string plant_file = d.plant_path.substr(0, d.plant_path.find(" ("));
-    if (std::filesystem::is_regular_file(plant_file)) h << Pre(ReadInputFile(plant_file));
-    h << "<h3>Gains with provenance (<code>" << Escape(d.file) << "</code>, as written)</h3>\n"
-      << Pre(ReadInputFile(d.file)) << Pre(ControllerSummary(d.plant, d.gains.controller));
-    h << "<h3>Verify (sampled at " << d.sample_rate
-      << " Hz)</h3>\n<table>\n<tr><th>status</th><th>check</th>"
-         "<th>joint</th><th>statement</th><th>margin</th><th>unit</th><th>note</th></tr>\n";
-    for (const Check& c : d.verify.checks) {
-      h << "<tr class=\"" << ToString(c.status) << "\"><td>" << ToString(c.status) << "</td><td>"
-        << Escape(c.id) << "</td><td>" << Escape(c.joint) << "</td><td>"
-        << Escape(c.quantity + " " + c.relation + " " +
-                  (c.bound_name.empty() ? std::to_string(c.bound) : c.bound_name))
-        << "</td><td>"
-        << (c.status == CheckStatus::kSkipped || !std::isfinite(c.margin)
-                ? "-"
-                : std::to_string(c.margin))
-        << "</td><td>" << Escape(c.unit) << "</td><td>" << Escape(c.note) << "</td></tr>\n";
-    }
-    h << "</table>\n<p>"
-      << (d.verify.passed() ? "all checks hold"
-                            : std::to_string(d.verify.failures()) + " check(s) fail")
-      << "</p>\n<h3>Analysis</h3>\n"
-      << Pre(AnalysisTable(d.plant, d.gains.controller, d.analysis));
+}
+
+// One design's section: plant and gain files as read, verify's checks, the analysis table.
+void WriteDesign(std::ostringstream& h, const Design& d) {
+  h << "<h2>" << Escape(d.name) << "</h2>\n<h3>Plant: " << Escape(d.plant.name) << " (<code>"
+    << Escape(d.plant_path) << "</code>)</h3>\n";
+  const std::string plant_file = d.plant_path.substr(0, d.plant_path.find(" ("));
+  if (std::filesystem::is_regular_file(plant_file)) h << Pre(ReadInputFile(plant_file));
+  h << "<h3>Gains with provenance (<code>" << Escape(d.file) << "</code>, as written)</h3>\n"
+    << Pre(ReadInputFile(d.file)) << Pre(ControllerSummary(d.plant, d.gains.controller));
+  h << "<h3>Verify (sampled at " << d.sample_rate
+    << " Hz)</h3>\n<table>\n<tr><th>status</th><th>check</th>"
+       "<th>joint</th><th>statement</th><th>margin</th><th>unit</th><th>note</th></tr>\n";
+  for (const Check& c : d.verify.checks) {
+    h << "<tr class=\"" << ToString(c.status) << "\"><td>" << ToString(c.status) << "</td><td>"
+      << Escape(c.id) << "</td><td>" << Escape(c.joint) << "</td><td>"
+      << Escape(c.quantity + " " + c.relation + " " +
+                (c.bound_name.empty() ? std::to_string(c.bound) : c.bound_name))
+      << "</td><td>"
+      << (c.status == CheckStatus::kSkipped || !std::isfinite(c.margin) ? "-"
+                                                                        : std::to_string(c.margin))
+      << "</td><td>" << Escape(c.unit) << "</td><td>" << Escape(c.note) << "</td></tr>\n";
   }
+  h << "</table>\n<p>"
+    << (d.verify.passed() ? "all checks hold"
+                          : std::to_string(d.verify.failures()) + " check(s) fail")
+    << "</p>\n<h3>Analysis</h3>\n"
+    << Pre(AnalysisTable(d.plant, d.gains.controller, d.analysis));
+}
+
+int RunReport(const ReportArgs& args) {
+  // The svg driver first: PLplot ends the process when it is missing.
+  plot::CheckPlotDevice("report", "figure.svg");
+  std::vector<Design> designs;
+  for (const std::string& f : args.files) {
+    Design d = LoadDesign(f, args);
+    if (!designs.empty() &&
+        (d.plant.m() != designs[0].plant.m() || d.target != designs[0].target)) {
+      throw InputError(f + ": target: a report's designs share the joints and the target q_a* of " +
+                       designs[0].file);
+    }
+    designs.push_back(std::move(d));
+  }
+  // The summaries first: a bad file is an input error before any work.
+  const std::string tune = args.tune_log.empty() ? "" : TuneSection(args.tune_log);
+  const std::string identify =
+      args.identify_report.empty() ? "" : IdentifySection(args.identify_report);
+  CheckOutputPaths({{"-o", args.output}});
+  Scenario step;
+  step.name = "step";
+  step.target = designs[0].target;
+  step.duration = args.duration;
+  for (Design& d : designs) Evaluate(d, step);
+  std::vector<plot::AnalyzedDesign> analysed;
+  std::vector<plot::SimulatedRun> runs;
+  for (const Design& d : designs) {
+    analysed.push_back({d.name, &d.analysis});
+    runs.push_back({d.name, &d.step.trajectory});
+  }
+  const std::string bode = plot::RenderSvgElement(plot::AnalyzeFigure(designs[0].plant, analysed));
+  const std::string response =
+      plot::RenderSvgElement(plot::SimulateFigure(designs[0].plant, step, runs));
+
+  std::ostringstream h;
+  WriteIntroduction(h, designs, args, response, bode);
+  for (const Design& d : designs) WriteDesign(h, d);
   h << tune << identify << "</body>\n</html>\n";
   WriteFileAtomic(args.output, h.str());
   std::cout << "wrote " << args.output << "\n";

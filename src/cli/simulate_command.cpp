@@ -38,12 +38,9 @@ std::string PlotPath(const std::string& base, const std::string& name, bool seve
   return TrajectoryPath(base, name, several);
 }
 
-int RunSimulate(const SimulateArgs& args) {
-  // The plot's driver first: PLplot ends the process when it is missing, and no run should be
-  // wasted on an output that cannot be drawn.
-  if (!args.plot.empty()) plot::CheckPlotDevice("--plot", args.plot);
-  const SimulateConfig cfg = LoadSimulateConfig(args.config);
-  // Further designs (--gains): their controllers on the config's plant, scenarios and options.
+// The config's design first, then each --gains design on the config's plant.
+std::vector<std::pair<std::string, Controller>> DesignsOf(const SimulateConfig& cfg,
+                                                          const SimulateArgs& args) {
   std::vector<std::pair<std::string, Controller>> designs = {
       {std::filesystem::path(cfg.controller_path.empty() ? cfg.path : cfg.controller_path)
            .stem()
@@ -53,27 +50,28 @@ int RunSimulate(const SimulateArgs& args) {
     designs.emplace_back(std::filesystem::path(g).stem().string(),
                          LoadGainFile(g, cfg.plant).controller);
   }
-  std::vector<const Scenario*> chosen;
-  if (!args.scenario.empty()) {
-    chosen.push_back(&cfg.FindScenario(args.scenario));
-  } else {
-    for (const auto& s : cfg.scenarios) chosen.push_back(&s);
-  }
-  // Before any work: bounded runs, and outputs that replace no input and no other output.
+  return designs;
+}
+
+// Before any work: bounded runs, and outputs that replace no input and no other output.
+void CheckBeforeRunning(const SimulateConfig& cfg, const SimulateArgs& args,
+                        const std::vector<const Scenario*>& chosen) {
   for (const Scenario* sc : chosen) CheckWork(*sc, cfg.options, args.limits, cfg.path);
+  const bool several = chosen.size() > 1;
   std::vector<OutputPath> outputs;
   if (!args.trajectory.empty()) {
-    for (const Scenario* sc : chosen) {
-      outputs.push_back({"-o", TrajectoryPath(args.trajectory, sc->name, chosen.size() > 1)});
-    }
+    for (const Scenario* sc : chosen)
+      outputs.push_back({"-o", TrajectoryPath(args.trajectory, sc->name, several)});
   }
   if (!args.metrics_json.empty()) outputs.push_back({"--metrics-json", args.metrics_json});
   if (!args.plot.empty()) {
-    for (const Scenario* sc : chosen) {
-      outputs.push_back({"--plot", PlotPath(args.plot, sc->name, chosen.size() > 1)});
-    }
+    for (const Scenario* sc : chosen)
+      outputs.push_back({"--plot", PlotPath(args.plot, sc->name, several)});
   }
   CheckOutputPaths(outputs);
+}
+
+void PrintSetting(const SimulateConfig& cfg) {
   std::cout << "plant " << cfg.plant.name << " (" << cfg.plant_path << ")\n"
             << ControllerSummary(cfg.plant, cfg.controller);
   std::cout << "simulation "
@@ -86,6 +84,70 @@ int RunSimulate(const SimulateArgs& args) {
                     ? ", quantised encoders"
                     : "")
             << "\n\n";
+}
+
+// One run, with a note before a long one and a progress line during a run over a second.
+SimResult RunScenario(const SimulateConfig& cfg, const Controller& controller, const Scenario& sc,
+                      bool quiet) {
+  if (const SimWork w = EstimateWork(sc, cfg.options); w.steps > 1e7) {
+    std::cerr << "simulate: scenario " << sc.name << ": " << w.steps << " RK4 steps, " << w.samples
+              << " samples to record; this takes a while" << std::endl;
+  }
+  ProgressLine progress(quiet, 1.0);
+  SimOptions options = cfg.options;
+  double started = 0.0;  // s of wall time at the first step (after the buffers are allocated)
+  options.progress = [&progress, &started, &sc](double t) {
+    const double elapsed = progress.Elapsed();
+    if (!(t > 0.0)) started = elapsed;
+    if (!progress.Due(elapsed) || !(t > 0.0)) return;
+    const double left = (elapsed - started) * (sc.duration - t) / t;
+    progress.Show("simulate: scenario " + sc.name + ": " + Fmt(t, 4) + " of " +
+                      Fmt(sc.duration, 4) + " s simulated (" + Fmt(100.0 * t / sc.duration, 3) +
+                      " %), " + Fmt(elapsed, 3) + " s elapsed, ~" + Fmt(left, 3) + " s left",
+                  elapsed);
+  };
+  SimResult r = Simulate(cfg.plant, controller, sc, options);
+  progress.Finish();
+  return r;
+}
+
+// False, with the numerical failure on stderr, for a diverged or non-finite run.
+bool Usable(const SimulateConfig& cfg, const Scenario& sc, const SimResult& r) {
+  if (!r.summary.usable()) {
+    // Divergence of a stiff plant is often the integrator's, not the loop's: say what to try.
+    const std::string hint = cfg.options.mode == SimMode::kSampled
+                                 ? "; if the plant is stiff, raise simulation.substeps (now " +
+                                       std::to_string(cfg.options.substeps) + ")"
+                                 : "; if the plant is stiff, lower simulation.step (now " +
+                                       std::to_string(cfg.options.step) + " s)";
+    std::cerr << "pbtune: numerical failure: " << cfg.path << ": scenario " << sc.name << ": "
+              << r.summary.message << hint << "\n";
+    return false;
+  }
+  if (const std::string bad = FirstNonFinite(cfg.plant, r.trajectory); !bad.empty()) {
+    std::cerr << "pbtune: numerical failure: " << cfg.path << ": scenario " << sc.name
+              << ": the trajectory is not finite: " << bad << "\n";
+    return false;
+  }
+  return true;
+}
+
+int RunSimulate(const SimulateArgs& args) {
+  // The plot's driver first: PLplot ends the process when it is missing, and no run should be
+  // wasted on an output that cannot be drawn.
+  if (!args.plot.empty()) plot::CheckPlotDevice("--plot", args.plot);
+  const SimulateConfig cfg = LoadSimulateConfig(args.config);
+  // Further designs (--gains): their controllers on the config's plant, scenarios and options.
+  const std::vector<std::pair<std::string, Controller>> designs = DesignsOf(cfg, args);
+  std::vector<const Scenario*> chosen;
+  if (!args.scenario.empty()) {
+    chosen.push_back(&cfg.FindScenario(args.scenario));
+  } else {
+    for (const auto& s : cfg.scenarios) chosen.push_back(&s);
+  }
+  const bool several = chosen.size() > 1;
+  CheckBeforeRunning(cfg, args, chosen);
+  PrintSetting(cfg);
 
   nlohmann::json metrics_json = {{"config", cfg.path},
                                  {"plant", cfg.plant_path},
@@ -101,43 +163,8 @@ int RunSimulate(const SimulateArgs& args) {
       if (d > 0)
         std::cout << "design " << designs[d].first << " (--gains)\n"
                   << ControllerSummary(cfg.plant, controller);
-      // A long run says so before it starts (the simulator reports nothing until it ends).
-      if (const SimWork w = EstimateWork(*sc, cfg.options); w.steps > 1e7) {
-        std::cerr << "simulate: scenario " << sc->name << ": " << w.steps << " RK4 steps, "
-                  << w.samples << " samples to record; this takes a while" << std::endl;
-      }
-      // A run that takes over a second shows a progress line (simulated time, time left).
-      ProgressLine progress(args.quiet, 1.0);
-      SimOptions options = cfg.options;
-      double started = 0.0;  // s of wall time at the first step (after the buffers are allocated)
-      options.progress = [&progress, &started, sc](double t) {
-        const double elapsed = progress.Elapsed();
-        if (!(t > 0.0)) started = elapsed;
-        if (!progress.Due(elapsed) || !(t > 0.0)) return;
-        const double left = (elapsed - started) * (sc->duration - t) / t;
-        progress.Show("simulate: scenario " + sc->name + ": " + Fmt(t, 4) + " of " +
-                          Fmt(sc->duration, 4) + " s simulated (" +
-                          Fmt(100.0 * t / sc->duration, 3) + " %), " + Fmt(elapsed, 3) +
-                          " s elapsed, ~" + Fmt(left, 3) + " s left",
-                      elapsed);
-      };
-      SimResult r = Simulate(cfg.plant, controller, *sc, options);
-      progress.Finish();
-      if (!r.summary.usable()) {
-        // Divergence of a stiff plant is often the integrator's, not the loop's: say what to try.
-        const std::string hint = cfg.options.mode == SimMode::kSampled
-                                     ? "; if the plant is stiff, raise simulation.substeps (now " +
-                                           std::to_string(cfg.options.substeps) + ")"
-                                     : "; if the plant is stiff, lower simulation.step (now " +
-                                           std::to_string(cfg.options.step) + " s)";
-        std::cerr << "pbtune: numerical failure: " << cfg.path << ": scenario " << sc->name << ": "
-                  << r.summary.message << hint << "\n";
-        failed = true;
-        continue;
-      }
-      if (const std::string bad = FirstNonFinite(cfg.plant, r.trajectory); !bad.empty()) {
-        std::cerr << "pbtune: numerical failure: " << cfg.path << ": scenario " << sc->name
-                  << ": the trajectory is not finite: " << bad << "\n";
+      SimResult r = RunScenario(cfg, controller, *sc, args.quiet);
+      if (!Usable(cfg, *sc, r)) {
         failed = true;
         continue;
       }
@@ -146,7 +173,7 @@ int RunSimulate(const SimulateArgs& args) {
       if (d == 0) {
         metrics_json["scenarios"][sc->name] = MetricsJson(cfg.plant, m);
         if (!args.trajectory.empty()) {
-          files.emplace_back(TrajectoryPath(args.trajectory, sc->name, chosen.size() > 1),
+          files.emplace_back(TrajectoryPath(args.trajectory, sc->name, several),
                              TrajectoryCsv(cfg.plant, cfg.controller, r.trajectory));
         }
       } else {
@@ -158,7 +185,7 @@ int RunSimulate(const SimulateArgs& args) {
       std::vector<plot::SimulatedRun> runs;
       for (std::size_t d = 0; d < designs.size(); ++d)
         runs.push_back({designs[d].first, &results[d].trajectory});
-      plots.emplace_back(PlotPath(args.plot, sc->name, chosen.size() > 1),
+      plots.emplace_back(PlotPath(args.plot, sc->name, several),
                          plot::SimulateFigure(cfg.plant, *sc, runs));
     }
   }

@@ -389,6 +389,101 @@ void ParseSide(const YamlNode& side, bool prismatic, double gear, double& viscou
   }
 }
 
+// Every overlay joint is a moving joint of the URDF (the other direction: DriveEntries).
+void CheckJointNames(const YamlNode& joints, const UrdfChain& uc, const std::string& urdf_path) {
+  for (const auto& [name, entry] : joints.Items()) {
+    bool found = false;
+    for (const auto& b : uc.chain.bodies) found = found || b.joint == name;
+    if (!found) {
+      std::string list;
+      for (const auto& b : uc.chain.bodies) list += (list.empty() ? "" : ", ") + b.joint;
+      joints.Locate(name, -1).Fail("the URDF " + urdf_path + " has no moving joint '" + name +
+                                   "' in its chain (moving joints: " + list + ")");
+    }
+  }
+}
+
+// The entry of every moving joint of the URDF, in chain order, with its kind (rigid or
+// flexible) set in `drives`.
+std::vector<YamlNode> DriveEntries(const YamlNode& joints, const UrdfChain& uc,
+                                   const std::string& urdf_path,
+                                   std::vector<ChainJointDrive<double>>& drives) {
+  const int nj = uc.chain.dof();
+  drives.assign(nj, ChainJointDrive<double>{});
+  std::vector<YamlNode> entries;
+  for (int j = 0; j < nj; ++j) {
+    const std::string& name = uc.chain.bodies[j].joint;
+    const auto entry = joints.Find(name);
+    if (!entry) {
+      joints.Fail("no entry for joint '" + name + "' (" + urdf_path + ":" +
+                  std::to_string(uc.joint_line[j]) +
+                  "); every moving joint needs one (rigid or "
+                  "flexible)");
+    }
+    entries.push_back(*entry);
+    const YamlNode& e = *entry;
+    e.CheckKeys({"rigid", "flexible", "link", "motor", "actuator"});
+    if (e.Has("rigid") == e.Has("flexible")) {
+      e.Fail("give exactly one of rigid: {...} or flexible: {...}");
+    }
+    ChainJointDrive<double>& d = drives[j];
+    d.flexible = e.Has("flexible");
+    if (d.flexible && !e.Child("flexible").IsMap()) {
+      e.Child("flexible").Fail("expected a map {motor_inertia, gear_ratio, stiffness, damping}");
+    }
+    if (!d.flexible && e.Has("motor")) {
+      e.Child("motor").Fail(
+          "a rigid joint has one coordinate: give its damping and friction under link");
+    }
+  }
+  return entries;
+}
+
+// The rigid or flexible section of a joint's entry into its drive; returns the gear ratio.
+double ParseDrive(const YamlNode& e, bool prismatic, ChainJointDrive<double>& d) {
+  const std::string inertia_unit = prismatic ? "kg" : "kg m^2";
+  const std::string stiffness_unit = prismatic ? "N/m" : "N m/rad";
+  const std::string damping_unit = prismatic ? "N s/m" : "N m s/rad";
+  const YamlNode drive = e.Child(d.flexible ? "flexible" : "rigid");
+  double gear = 1.0;
+  if (d.flexible) {
+    drive.CheckKeys({"motor_inertia", "gear_ratio", "stiffness", "damping"});
+    const double Jm = Positive(drive, "motor_inertia", inertia_unit + " at the motor shaft");
+    if (drive.Has("gear_ratio")) gear = Positive(drive, "gear_ratio", "motor turns per joint turn");
+    d.motor_inertia = gear * gear * Jm;
+    d.stiffness = Positive(drive, "stiffness", stiffness_unit);
+    d.spring_damping = NonNegative(drive, "damping", damping_unit);
+  } else {
+    if (!drive.IsMap())
+      drive.Fail("expected a map {motor_inertia, gear_ratio} (rigid: {} for none)");
+    drive.CheckKeys({"motor_inertia", "gear_ratio"});
+    if (drive.Has("gear_ratio")) gear = Positive(drive, "gear_ratio", "motor turns per joint turn");
+    d.motor_inertia =
+        gear * gear * NonNegative(drive, "motor_inertia", inertia_unit + " at the motor shaft");
+  }
+  return gear;
+}
+
+// A joint's actuator: {limit, unit, force_per_amp}; a limit in A becomes a force.
+void ParseJointActuator(const YamlNode& act, const std::string& force_unit, double& limit_out,
+                        double& force_per_amp) {
+  act.CheckKeys({"limit", "unit", "force_per_amp"});
+  if (act.Has("force_per_amp")) force_per_amp = Positive(act, "force_per_amp", force_unit + "/A");
+  std::string unit = force_unit;
+  if (auto u = act.Find("unit")) unit = u->String();
+  if (unit != force_unit && unit != "A") {
+    act.Child("unit").Fail("expected '" + force_unit + "' or 'A', got '" + unit + "'");
+  }
+  if (act.Has("limit")) {
+    double limit = Positive(act, "limit", unit);
+    if (unit == "A") {
+      if (!act.Has("force_per_amp")) act.Fail("unit A needs force_per_amp");
+      limit *= force_per_amp;
+    }
+    limit_out = limit;
+  }
+}
+
 }  // namespace
 
 UrdfPlant LoadUrdfPlant(const std::string& overlay_path) {
@@ -410,45 +505,8 @@ UrdfPlant LoadUrdfPlant(const std::string& overlay_path) {
 
   const YamlNode joints = root.Child("joints", "one entry per moving joint of the URDF");
   const int nj = uc.chain.dof();
-  // Both directions: every overlay joint is a moving joint of the URDF, and every moving joint
-  // of the URDF has an entry.
-  for (const auto& [name, entry] : joints.Items()) {
-    bool found = false;
-    for (const auto& b : uc.chain.bodies) found = found || b.joint == name;
-    if (!found) {
-      std::string list;
-      for (const auto& b : uc.chain.bodies) list += (list.empty() ? "" : ", ") + b.joint;
-      joints.Locate(name, -1).Fail("the URDF " + plant.urdf_path + " has no moving joint '" + name +
-                                   "' in its chain (moving joints: " + list + ")");
-    }
-  }
-  params.drives.assign(nj, ChainJointDrive<double>{});
-  std::vector<YamlNode> entries;
-  for (int j = 0; j < nj; ++j) {
-    const std::string& name = uc.chain.bodies[j].joint;
-    const auto entry = joints.Find(name);
-    if (!entry) {
-      joints.Fail("no entry for joint '" + name + "' (" + plant.urdf_path + ":" +
-                  std::to_string(uc.joint_line[j]) +
-                  "); every moving joint needs one (rigid or "
-                  "flexible)");
-    }
-    entries.push_back(*entry);
-    const YamlNode& e = *entry;
-    e.CheckKeys({"rigid", "flexible", "link", "motor", "actuator"});
-    if (e.Has("rigid") == e.Has("flexible")) {
-      e.Fail("give exactly one of rigid: {...} or flexible: {...}");
-    }
-    ChainJointDrive<double>& d = params.drives[j];
-    d.flexible = e.Has("flexible");
-    if (d.flexible && !e.Child("flexible").IsMap()) {
-      e.Child("flexible").Fail("expected a map {motor_inertia, gear_ratio, stiffness, damping}");
-    }
-    if (!d.flexible && e.Has("motor")) {
-      e.Child("motor").Fail(
-          "a rigid joint has one coordinate: give its damping and friction under link");
-    }
-  }
+  CheckJointNames(joints, uc, plant.urdf_path);
+  const std::vector<YamlNode> entries = DriveEntries(joints, uc, plant.urdf_path, params.drives);
   plant.coordinates.assign(params.n(), "");
   params.friction.assign(params.n(), DryFriction<double>{});
   plant.encoder_resolution = Eigen::VectorXd::Zero(params.n());
@@ -458,29 +516,7 @@ UrdfPlant LoadUrdfPlant(const std::string& overlay_path) {
     const YamlNode& e = entries[j];
     ChainJointDrive<double>& d = params.drives[j];
     const bool prismatic = uc.chain.bodies[j].type == ChainJointType::kPrismatic;
-    const std::string inertia_unit = prismatic ? "kg" : "kg m^2";
-    const std::string stiffness_unit = prismatic ? "N/m" : "N m/rad";
-    const std::string damping_unit = prismatic ? "N s/m" : "N m s/rad";
-    const std::string force_unit = prismatic ? "N" : "N m";
-    const YamlNode drive = e.Child(d.flexible ? "flexible" : "rigid");
-    double gear = 1.0;
-    if (d.flexible) {
-      drive.CheckKeys({"motor_inertia", "gear_ratio", "stiffness", "damping"});
-      const double Jm = Positive(drive, "motor_inertia", inertia_unit + " at the motor shaft");
-      if (drive.Has("gear_ratio"))
-        gear = Positive(drive, "gear_ratio", "motor turns per joint turn");
-      d.motor_inertia = gear * gear * Jm;
-      d.stiffness = Positive(drive, "stiffness", stiffness_unit);
-      d.spring_damping = NonNegative(drive, "damping", damping_unit);
-    } else {
-      if (!drive.IsMap())
-        drive.Fail("expected a map {motor_inertia, gear_ratio} (rigid: {} for none)");
-      drive.CheckKeys({"motor_inertia", "gear_ratio"});
-      if (drive.Has("gear_ratio"))
-        gear = Positive(drive, "gear_ratio", "motor turns per joint turn");
-      d.motor_inertia =
-          gear * gear * NonNegative(drive, "motor_inertia", inertia_unit + " at the motor shaft");
-    }
+    const double gear = ParseDrive(e, prismatic, d);
     const int li = params.LinkIndex(j), ai = params.ActuatedIndex(j);
     const std::string& name = uc.chain.bodies[j].joint;
     plant.coordinates[li] = name;
@@ -497,23 +533,8 @@ UrdfPlant LoadUrdfPlant(const std::string& overlay_path) {
     }
     if (uc.effort[j] > 0.0) plant.actuator_limit[j] = uc.effort[j];
     if (auto act = e.Find("actuator")) {
-      act->CheckKeys({"limit", "unit", "force_per_amp"});
-      if (act->Has("force_per_amp")) {
-        plant.force_per_amp[j] = Positive(*act, "force_per_amp", force_unit + "/A");
-      }
-      std::string unit = force_unit;
-      if (auto u = act->Find("unit")) unit = u->String();
-      if (unit != force_unit && unit != "A") {
-        act->Child("unit").Fail("expected '" + force_unit + "' or 'A', got '" + unit + "'");
-      }
-      if (act->Has("limit")) {
-        double limit = Positive(*act, "limit", unit);
-        if (unit == "A") {
-          if (!act->Has("force_per_amp")) act->Fail("unit A needs force_per_amp");
-          limit *= plant.force_per_amp[j];
-        }
-        plant.actuator_limit[j] = limit;
-      }
+      ParseJointActuator(*act, prismatic ? "N" : "N m", plant.actuator_limit[j],
+                         plant.force_per_amp[j]);
     }
   }
   return plant;

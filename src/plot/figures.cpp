@@ -28,6 +28,39 @@ std::vector<double> Scaled(const std::vector<double>& v, double f) {
   return o;
 }
 
+// A broken loop's |L| and arg L, two decades either side of its crossovers (the whole grid
+// spans six more), with the phase and gain margins marked.
+void AddBrokenLoop(const LoopMargins& l, const std::string& label, int c, Axes& lmag, Axes& lph) {
+  double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
+  for (double w : l.gain_crossovers) lo = std::min(lo, w), hi = std::max(hi, w);
+  for (double w : l.phase_crossovers) lo = std::min(lo, w), hi = std::max(hi, w);
+  if (!(lo <= hi)) lo = l.omega.front() * 1e2, hi = l.omega.back() * 1e-2;  // modes and corners
+  Series sm{label, {}, {}, c}, sp{label, {}, {}, c};
+  double phase = 0.0;
+  for (std::size_t k = 0; k < l.omega.size(); ++k) {
+    phase = k == 0 ? std::arg(l.response[0]) : phase + std::arg(l.response[k] / l.response[k - 1]);
+    if (l.omega[k] < lo / 100 || l.omega[k] > hi * 100) continue;
+    sm.x.push_back(l.omega[k]), sm.y.push_back(20.0 * std::log10(std::abs(l.response[k])));
+    sp.x.push_back(l.omega[k]), sp.y.push_back(phase * kDeg);
+  }
+  lmag.series.push_back(sm);
+  lph.series.push_back(sp);
+  if (l.has_gain_crossover) {
+    lmag.markers.push_back({"PM " + Fmt(l.phase_margin * kDeg) + " deg", l.gain_crossover, 0.0, c});
+  }
+  if (l.has_phase_crossover) {
+    // The phase of the crossover as plotted: the -180 + 360 k the unwrapped curve passes.
+    double at = -180.0;
+    for (std::size_t k = 0; k + 1 < sp.x.size(); ++k) {
+      if (sp.x[k] <= l.phase_crossover && l.phase_crossover <= sp.x[k + 1]) {
+        at = -180.0 + 360.0 * std::round((sp.y[k] + 180.0) / 360.0);
+      }
+    }
+    lph.markers.push_back(
+        {"GM " + Fmt(20.0 * std::log10(l.gain_margin)) + " dB", l.phase_crossover, at, c});
+  }
+}
+
 }  // namespace
 
 Figure AnalyzeFigure(const Plant& plant, const std::vector<AnalyzedDesign>& designs) {
@@ -71,41 +104,8 @@ Figure AnalyzeFigure(const Plant& plant, const std::vector<AnalyzedDesign>& desi
                                  b.features.max_lag_frequency, b.features.max_lag * kDeg, c});
       }
     }
-    for (int j = 0; j < m && j < static_cast<int>(a.loops.size()); ++j) {
-      const LoopMargins& l = a.loops[j];
-      // Two decades either side of the crossovers (the whole grid spans six more).
-      double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
-      for (double w : l.gain_crossovers) lo = std::min(lo, w), hi = std::max(hi, w);
-      for (double w : l.phase_crossovers) lo = std::min(lo, w), hi = std::max(hi, w);
-      if (!(lo <= hi))
-        lo = l.omega.front() * 1e2, hi = l.omega.back() * 1e-2;  // the modes and corners
-      Series sm{label, {}, {}, c}, sp{label, {}, {}, c};
-      double phase = 0.0;
-      for (std::size_t k = 0; k < l.omega.size(); ++k) {
-        phase =
-            k == 0 ? std::arg(l.response[0]) : phase + std::arg(l.response[k] / l.response[k - 1]);
-        if (l.omega[k] < lo / 100 || l.omega[k] > hi * 100) continue;
-        sm.x.push_back(l.omega[k]), sm.y.push_back(20.0 * std::log10(std::abs(l.response[k])));
-        sp.x.push_back(l.omega[k]), sp.y.push_back(phase * kDeg);
-      }
-      lmag[j].series.push_back(sm);
-      lph[j].series.push_back(sp);
-      if (l.has_gain_crossover) {
-        lmag[j].markers.push_back(
-            {"PM " + Fmt(l.phase_margin * kDeg) + " deg", l.gain_crossover, 0.0, c});
-      }
-      if (l.has_phase_crossover) {
-        // The phase of the crossover as plotted: the -180 + 360 k the unwrapped curve passes.
-        double at = -180.0;
-        for (std::size_t k = 0; k + 1 < sp.x.size(); ++k) {
-          if (sp.x[k] <= l.phase_crossover && l.phase_crossover <= sp.x[k + 1]) {
-            at = -180.0 + 360.0 * std::round((sp.y[k] + 180.0) / 360.0);
-          }
-        }
-        lph[j].markers.push_back(
-            {"GM " + Fmt(20.0 * std::log10(l.gain_margin)) + " dB", l.phase_crossover, at, c});
-      }
-    }
+    for (int j = 0; j < m && j < static_cast<int>(a.loops.size()); ++j)
+      AddBrokenLoop(a.loops[j], label, c, lmag[j], lph[j]);
   }
   for (int j = 0; j < m; ++j) f.axes.push_back(mag[j]);
   for (int j = 0; j < m; ++j) f.axes.push_back(ph[j]);
