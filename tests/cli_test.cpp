@@ -98,6 +98,38 @@ TEST_F(Cli, BadInputExitsTwoWithOneLineAndWritesNothing) {
   EXPECT_EQ(Pbtune("--help").status, 0);
 }
 
+// A flag that sets a member of an options struct is checked by that struct's Validate(): the
+// line names the flag, the struct's message says the rule (the same as in a file).
+TEST_F(Cli, OptionFlagsObeyTheirStructsRules) {
+  const std::string spec = test::SourcePath("configs/tune/quanser_2dsfj_lag.yaml");
+  const std::string gains = test::SourcePath("configs/gains/tuned_lag.yaml");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"tune " + spec + " --threads 0", "--threads: threads must be >= 1 and <= 256, got 0"},
+      {"tune " + spec + " --max-evaluations 5",
+       "--max-evaluations: max_evaluations must be >= 10 and <= 100000000, got 5"},
+      {"tune " + spec + " --max-time -1", "--max-time: max_time must be >= 0 s (0 = no limit)"},
+      {"simulate " + Paper("exp1_red") + " --max-samples 0",
+       "--max-samples: max_samples is 0; it must be positive and finite"},
+      {"evaluate " + spec + " --gains " + gains + " --max-steps -5",
+       "--max-steps: max_steps is -5; it must be positive and finite"},
+      {"verify " + gains + " --random-states 10001",
+       "--random-states: random_states is 10001; it must lie in [0, 10000]"},
+      {"verify " + gains + " --sample-rate 0",
+       "--sample-rate: sample_rate is 0 Hz; it must be positive"},
+      {"analyze " + gains + " --sample-rate 0",
+       "--sample-rate: sample_rate is 0 Hz; it must be positive"},
+      {"analyze " + gains + " --decades 7", "--decades: decades is 7"},
+  };
+  for (const auto& [args, message] : cases) {
+    SCOPED_TRACE(args);
+    const CliRun r = Pbtune(args);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_TRUE(r.out.empty()) << "refused before any work: " << r.out;
+  }
+}
+
 TEST_F(Cli, DivergenceExitsThreeAndWritesNothing) {
   // K = 1e4 N m/rad on the 0.007 kg m^2 motor, unclamped: w ~ 1.2e3 rad/s, beyond RK4 at 1 ms.
   const std::string cfg = WriteConfig(

@@ -111,7 +111,7 @@ class ConfigFiles : public test::TempFolderTest {
 TEST_F(ConfigFiles, PlantRulesFireWithFileKeyAndLine) {
   const std::vector<Case> cases = {
       {"unknown family", "family: quanser_2dsfj", "family: quanser_3dsfj", "family",
-       "unknown plant family 'quanser_3dsfj'", "family:"},
+       "unknown plant family 'quanser_3dsfj' (expected quanser_2dsfj or single_axis)", "family:"},
       {"unknown key", "", "colour: red\n", "colour", "unknown key 'colour'", "colour"},
       {"not a number", "  a1: 0.068", "  a1: heavy", "parameters.a1",
        "expected a number, got 'heavy'", "a1:"},
@@ -166,7 +166,9 @@ TEST_F(ConfigFiles, PlantRulesFireWithFileKeyAndLine) {
        "standard_deviation.motor1.coulomb", "a standard deviation must be >= 0", "coulomb: -0.001"},
       {"standard deviation of an unknown parameter", "",
        "standard_deviation:\n  motor1: {grip: 0.1}\n", "standard_deviation.motor1.grip",
-       "unknown parameter 'grip'", "grip"},
+       "unknown parameter 'grip' (expected coulomb, breakaway, stribeck_velocity, offset, viscous, "
+       "inertia or spring_stiffness)",
+       "grip"},
       {"inertia of a link", "", "standard_deviation:\n  link1: {inertia: 0.1}\n",
        "standard_deviation.link1.inertia",
        "inertia is not a parameter of link1 in this plant family", "inertia: 0.1"},
@@ -214,7 +216,8 @@ TEST_F(ConfigFiles, SimulateRulesFireWithFileKeyAndLine) {
       {"not a boolean", "quantisation: true", "quantisation: maybe", "simulation.quantisation",
        "expected true or false, got 'maybe'", "quantisation"},
       {"unknown scenario type", "    type: step", "    type: ramp", "scenarios.step.type",
-       "unknown scenario type 'ramp'", "type: ramp"},
+       "unknown scenario type 'ramp' (expected step, clamp, force_step or set_points)",
+       "type: ramp"},
       {"target length", "target: [1.0, -1.0]\n    duration: 10.0\n  clamp",
        "target: [1.0]\n    duration: 10.0\n  clamp", "scenarios.step.target",
        "expected a list of 2 numbers (rad), got 1", "target: [1.0]"},
@@ -247,6 +250,9 @@ TEST_F(ConfigFiles, SimulateRulesFireWithFileKeyAndLine) {
       {"limit override length", "plant: plant.yaml",
        "plant: {file: plant.yaml, actuator_limit: [0.5]}", "plant.actuator_limit",
        "expected a list of 2 numbers (N m), got 1", "plant:"},
+      {"limit override not positive", "plant: plant.yaml",
+       "plant: {file: plant.yaml, actuator_limit: [0.5, 0]}", "plant.actuator_limit[1]",
+       "actuator limit of motor2 is 0; it must be positive", "plant:"},
   };
   for (const Case& c : cases) Expect(c, true);
 }

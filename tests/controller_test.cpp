@@ -13,6 +13,7 @@ namespace pbtune {
 namespace {
 
 using test::ErrorOf;
+using test::ExpectRoundTrip;
 using test::V2;
 
 TEST(LagMaps, ShapeAndGainsAreInverse) {
@@ -272,24 +273,6 @@ TEST(Validation, RulesNameJointAndRule) {
               MakePid(V2(1, 1), V2(1, 1), V2(1, 1), V2(0, 100), V2(1, 1)).Validate();
             }).find("derivative_cutoff of joint 1 is 0"),
             std::string::npos);
-}
-
-// Every enumerator's name reads back as itself; an unknown name is refused (value untouched);
-// the names for a message list the table in order.
-template <typename E, std::size_t N>
-void ExpectRoundTrip(const EnumName<E> (&table)[N], const char* (*to_string)(E),
-                     bool (*parse)(const std::string&, E&)) {
-  for (std::size_t i = 0; i < N; ++i) {
-    SCOPED_TRACE(table[i].name);
-    EXPECT_STREQ(to_string(table[i].value), table[i].name);
-    E back = table[(i + 1) % N].value;
-    ASSERT_TRUE(parse(table[i].name, back));
-    EXPECT_EQ(back, table[i].value);
-    for (std::size_t j = 0; j < i; ++j) EXPECT_NE(table[j].value, table[i].value);
-  }
-  E untouched = table[0].value;
-  EXPECT_FALSE(parse("no_such_name", untouched));
-  EXPECT_EQ(untouched, table[0].value);
 }
 
 TEST(EnumNames, ControllerFamiliesAndAntiWindupRoundTrip) {

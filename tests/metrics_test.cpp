@@ -144,5 +144,23 @@ TEST(Metrics, NeverSettledHasNoSettlingTime) {
   EXPECT_FALSE(m.coordinates[0].settled);
 }
 
+// The final window must fit in a scenario: the rule loaders apply to every scenario of a file.
+TEST(MetricOptions, FinalWindowMustFitTheScenario) {
+  MetricOptions o;
+  o.final_window = 2.0;
+  Scenario s;
+  s.duration = 2.0;
+  EXPECT_NO_THROW(o.ValidateFor(s));  // the window may be the whole run
+  s.duration = 1.5;
+  try {
+    o.ValidateFor(s);
+    ADD_FAILURE() << "a window longer than the run was accepted";
+  } catch (const InvalidParameter& e) {
+    EXPECT_EQ(e.key(), "duration");
+    EXPECT_NE(std::string(e.what()).find("duration is shorter than metrics.final_window"),
+              std::string::npos);
+  }
+}
+
 }  // namespace
 }  // namespace pbtune

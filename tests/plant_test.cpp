@@ -249,5 +249,41 @@ TEST(Friction, JetDerivativesOfTheAsymmetricForce) {
   }
 }
 
+TEST(EnumNames, FamiliesJointsAndParametersRoundTrip) {
+  test::ExpectRoundTrip(kPlantFamilyNames, static_cast<const char* (*)(PlantFamily)>(&ToString),
+                        &ParsePlantFamily);
+  test::ExpectRoundTrip(kJointKindNames, static_cast<const char* (*)(JointKind)>(&ToString),
+                        &ParseJointKind);
+  test::ExpectRoundTrip(kParamKindNames, static_cast<const char* (*)(ParamKind)>(&ToString),
+                        &ParseParamKind);
+  // Complete: the last enumerator of each is named.
+  EXPECT_EQ(std::size(kPlantFamilyNames), 2u);
+  EXPECT_STREQ(ToString(PlantFamily::kSingleAxis), "single_axis");
+  EXPECT_EQ(std::size(kJointKindNames), 2u);
+  EXPECT_STREQ(ToString(JointKind::kPrismatic), "prismatic");
+  EXPECT_EQ(std::size(kParamKindNames), 7u);
+  EXPECT_STREQ(ToString(ParamKind::kSpringStiffness), "spring_stiffness");
+  EXPECT_EQ(NamesIn(kPlantFamilyNames), "quanser_2dsfj or single_axis");
+  EXPECT_EQ(NamesIn(kParamKindNames),
+            "coulomb, breakaway, stribeck_velocity, offset, viscous, inertia or spring_stiffness");
+}
+
+// A standard deviation's rule is the plant's (a plant file's loader only reads the number).
+TEST(Plant, StandardDeviationsMustBeNonNegative) {
+  Plant p = MakeSingleAxis(JointKind::kRevolute, 0.01, 0.05);
+  p.uncertainty.push_back({{0, ParamKind::kViscous}, 0.002});
+  EXPECT_NO_THROW(p.Validate());
+  for (double bad : {-0.001, std::nan(""), HUGE_VAL}) {
+    p.uncertainty.back().std_dev = bad;
+    try {
+      p.Validate();
+      ADD_FAILURE() << bad << " accepted";
+    } catch (const InvalidParameter& e) {
+      EXPECT_EQ(e.key(), "standard_deviation.axis.viscous");
+      EXPECT_NE(std::string(e.what()).find("a standard deviation must be >= 0"), std::string::npos);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace pbtune

@@ -367,5 +367,41 @@ TEST(Divergence, UnstableIntegrationIsReportedNotReturnedAsNaN) {
   for (double q : r.trajectory.q) EXPECT_TRUE(std::isfinite(q));
 }
 
+TEST(EnumNames, ScenarioTypesAndModesRoundTrip) {
+  test::ExpectRoundTrip(kScenarioTypeNames, static_cast<const char* (*)(ScenarioType)>(&ToString),
+                        &ParseScenarioType);
+  test::ExpectRoundTrip(kSimModeNames, static_cast<const char* (*)(SimMode)>(&ToString),
+                        &ParseSimMode);
+  // Complete: four types and two modes, the last enumerator of each named.
+  EXPECT_EQ(std::size(kScenarioTypeNames), 4u);
+  EXPECT_STREQ(ToString(ScenarioType::kSetPoints), "set_points");
+  EXPECT_EQ(std::size(kSimModeNames), 2u);
+  EXPECT_STREQ(ToString(SimMode::kContinuous), "continuous");
+  EXPECT_EQ(NamesIn(kScenarioTypeNames), "step, clamp, force_step or set_points");
+  EXPECT_EQ(NamesIn(kSimModeNames), "sampled or continuous");
+}
+
+// The work bounds' rule (the CLI's --max-samples and --max-steps check with it).
+TEST(WorkLimits, ValidateNamesTheBound) {
+  EXPECT_NO_THROW(WorkLimits{}.Validate());
+  for (double bad : {0.0, -1.0, std::nan(""), HUGE_VAL}) {
+    SCOPED_TRACE(bad);
+    WorkLimits samples, steps;
+    samples.max_samples = bad;
+    steps.max_steps = bad;
+    try {
+      samples.Validate();
+      ADD_FAILURE() << "max_samples accepted";
+    } catch (const InvalidParameter& e) {
+      EXPECT_EQ(e.key(), "max_samples");
+      EXPECT_NE(std::string(e.what()).find("it must be positive and finite"), std::string::npos);
+    }
+    try {
+      steps.Validate();
+      ADD_FAILURE() << "max_steps accepted";
+    } catch (const InvalidParameter& e) { EXPECT_EQ(e.key(), "max_steps"); }
+  }
+}
+
 }  // namespace
 }  // namespace pbtune

@@ -14,6 +14,7 @@
 #include <string>
 #include <system_error>
 
+#include "pbtune/enum_names.hpp"
 #include "pbtune/error.hpp"
 #include "pbtune/model/plant.hpp"
 
@@ -28,6 +29,24 @@ inline Vec V1(double a) { return Vec::Constant(1, a); }
 
 inline std::string SourcePath(const std::string& relative) {
   return std::string(PBTUNE_SOURCE_DIR) + "/" + relative;
+}
+
+// Every enumerator's name reads back as itself; an unknown name is refused (value untouched);
+// the names for a message list the table in order.
+template <typename E, std::size_t N>
+void ExpectRoundTrip(const EnumName<E> (&table)[N], const char* (*to_string)(E),
+                     bool (*parse)(const std::string&, E&)) {
+  for (std::size_t i = 0; i < N; ++i) {
+    SCOPED_TRACE(table[i].name);
+    EXPECT_STREQ(to_string(table[i].value), table[i].name);
+    E back = table[(i + 1) % N].value;
+    ASSERT_TRUE(parse(table[i].name, back));
+    EXPECT_EQ(back, table[i].value);
+    for (std::size_t j = 0; j < i; ++j) EXPECT_NE(table[j].value, table[i].value);
+  }
+  E untouched = table[0].value;
+  EXPECT_FALSE(parse("no_such_name", untouched));
+  EXPECT_EQ(untouched, table[0].value);
 }
 
 // Runs fn, expects it to throw E, returns the message (empty and a failure otherwise).

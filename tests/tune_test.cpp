@@ -115,28 +115,30 @@ TEST_F(TuneFiles, ReturnedDesignSatisfiesEveryConstraintAndVerifies) {
 
 TEST_F(TuneFiles, SameSeedGivesByteIdenticalGainFilesWithOneOrTwoThreads) {
   ::setenv("SOURCE_DATE_EPOCH", "1700000000", 1);
-  TuneSpec spec = LoadTuneSpec(Spec("max_evaluations: 300", "max_evaluations: 120"));
+  TuneSpecFile file = LoadTuneSpecFile(Spec("max_evaluations: 300", "max_evaluations: 120"));
+  TuneSpec& spec = file.spec;
   std::vector<std::string> files;
   for (int threads : {1, 2, 2}) {
     spec.search.threads = threads;
     const TuneResult r = Tune(spec);
     ASSERT_TRUE(r.usable());
-    files.push_back(TunedGainFile(spec, r, (dir_ / "gains.yaml").string()));
+    files.push_back(TunedGainFile(file, r, (dir_ / "gains.yaml").string()));
   }
   EXPECT_EQ(files[0], files[1]);
   EXPECT_EQ(files[1], files[2]);
   EXPECT_NE(files[0].find("date: 2023-11-14"), std::string::npos);
   // And a different seed searches differently.
   spec.search.seed = 8;
-  EXPECT_NE(TunedGainFile(spec, Tune(spec), (dir_ / "gains.yaml").string()), files[0]);
+  EXPECT_NE(TunedGainFile(file, Tune(spec), (dir_ / "gains.yaml").string()), files[0]);
   ::unsetenv("SOURCE_DATE_EPOCH");
 }
 
 TEST_F(TuneFiles, GainFileReadsBackToTheSameController) {
-  const TuneSpec spec = LoadTuneSpec(Spec());
+  const TuneSpecFile file = LoadTuneSpecFile(Spec());
+  const TuneSpec& spec = file.spec;
   const TuneResult r = Tune(spec);
   const std::string path =
-      Write("gains.yaml", TunedGainFile(spec, r, (dir_ / "gains.yaml").string()));
+      Write("gains.yaml", TunedGainFile(file, r, (dir_ / "gains.yaml").string()));
   const GainFile g = LoadGainFile(path, spec.plant);
   EXPECT_EQ(g.controller.lag.K_P, r.controller.lag.K_P);
   EXPECT_EQ(g.controller.lag.R_c, r.controller.lag.R_c);
@@ -202,7 +204,23 @@ TEST_F(TuneFiles, SpecRulesFireWithFileKeyAndLine) {
       {"K: {min: [0.05], max: [5.0]}", "K: {min: [0.05], max: [5.0], initial: [9]}",
        "design.K.initial[0]", "initial K must lie within [min, max]"},
       {"duration: 4.0}\n  back", "duration: 4.0, requirements: {speed: 1}}\n  back",
-       "scenarios.step.requirements.speed", "unknown metric 'speed'"},
+       "scenarios.step.requirements.speed",
+       "unknown metric 'speed' (metrics: steady_state_error, overshoot, settling_time, iae, "
+       "saturation or input_variation)"},
+      {"duration: 4.0}\n  back", "duration: 4.0, requirements: {overshoot: 0}}\n  back",
+       "scenarios.step.requirements.overshoot", "a requirement's bound must be positive (%)"},
+      {"duration: 4.0}\n  back", "duration: 0.5}\n  back", "scenarios.step",
+       "duration is shorter than metrics.final_window"},
+      {"cost:\n", "variants: {light: {weight: 0}}\ncost:\n", "variants.light.weight",
+       "weight must be positive"},
+      {"overshoot: {weight: 1.0,", "overshoot: {weight: -1.0,", "cost.overshoot.weight",
+       "weight must be >= 0"},
+      {"threads: 2}", "threads: 2, max_time: -1}", "search.max_time",
+       "max_time must be >= 0 s (0 = no limit)"},
+      {"threads: 2}", "threads: 2, global_fraction: 1}", "search.global_fraction",
+       "global_fraction must lie in [0, 1)"},
+      {"threads: 2}", "threads: 2, xtol_rel: 0}", "search.xtol_rel", "xtol_rel must be positive"},
+      {"threads: 2}", "threads: 1000}", "search.threads", "threads must be >= 1 and <= 256"},
       {"weight: 0.5}", "weight: -1}", "scenarios.back.weight", "weight must be positive"},
       {"iae: {weight: 1.0, scale: 0.1}", "iae: {weight: 1.0, scale: 0}", "cost.iae.scale",
        "scale must be positive (rad s)"},
@@ -229,6 +247,104 @@ TEST_F(TuneFiles, SpecRulesFireWithFileKeyAndLine) {
     EXPECT_NE(msg.find(c.key + ": "), std::string::npos) << msg;
     EXPECT_NE(msg.find(c.message), std::string::npos) << msg;
   }
+}
+
+// The rules the loader applies above are the structs' own: each fires from the struct, with the
+// key of the spec file (relative to its section; TuneSpec::Validate gives the whole path).
+TEST_F(TuneFiles, SpecStructsValidateThemselvesWithTheFilesKeys) {
+  using test::ErrorOf;
+  auto key_of = [](const std::function<void()>& fn) {
+    try {
+      fn();
+    } catch (const InvalidParameter& e) { return e.key() + "[" + std::to_string(e.index()) + "]"; }
+    ADD_FAILURE() << "expected InvalidParameter";
+    return std::string();
+  };
+  DesignVariable k{"K", 1, 0.1, 1.0, 0.3, false};
+  EXPECT_NO_THROW(k.Validate());
+  DesignVariable bad = k;
+  bad.lower = 0.0;
+  EXPECT_EQ(key_of([&] { bad.Validate(); }), "min[1]");
+  EXPECT_NE(ErrorOf([&] { bad.Validate(); }).find("min of K must be > 0"), std::string::npos);
+  bad = k, bad.upper = 0.05;
+  EXPECT_EQ(key_of([&] { bad.Validate(); }), "max[1]");
+  bad = k, bad.initial = 2.0;
+  EXPECT_EQ(key_of([&] { bad.Validate(); }), "initial[1]");
+  DesignVariable alpha{"alpha", 0, 1.0, 1.0, 1.0, true};
+  EXPECT_EQ(key_of([&] { alpha.Validate(); }), "fixed[0]");
+  EXPECT_NE(ErrorOf([&] { alpha.Validate(); }).find("alpha must be > 1 (a lag)"),
+            std::string::npos);
+  alpha.lower = alpha.upper = alpha.initial = 1.2;
+  EXPECT_NO_THROW(alpha.Validate());
+
+  EXPECT_EQ(key_of([] { CostTerm{-1.0, 1.0}.Validate(CostMetric::kIae); }), "weight[-1]");
+  EXPECT_NE(ErrorOf([] {
+              CostTerm{1.0, 0.0}.Validate(CostMetric::kIae);
+            }).find("scale must be positive (rad s)"),
+            std::string::npos);
+  EXPECT_EQ(key_of([] {
+              Requirement{0, CostMetric::kSettlingTime, 0.0}.Validate();
+            }),
+            "settling_time[-1]");
+  TuneScenario ts;
+  ts.weight = 0.0;
+  EXPECT_EQ(key_of([&] { ts.Validate(); }), "weight[-1]");
+  PlantVariant v;
+  v.plant = MakeSingleAxis(JointKind::kRevolute, 0.01, 0.05);
+  v.weight = std::nan("");
+  EXPECT_EQ(key_of([&] { v.Validate(); }), "weight[-1]");
+
+  for (const auto& [field, key] :
+       std::vector<std::pair<std::function<void(SearchOptions&)>, std::string>>{
+           {[](SearchOptions& s) { s.max_evaluations = 9; }, "max_evaluations"},
+           {[](SearchOptions& s) { s.max_evaluations = 100000001; }, "max_evaluations"},
+           {[](SearchOptions& s) { s.max_time = -1.0; }, "max_time"},
+           {[](SearchOptions& s) { s.threads = 0; }, "threads"},
+           {[](SearchOptions& s) { s.threads = 257; }, "threads"},
+           {[](SearchOptions& s) { s.global_fraction = 1.0; }, "global_fraction"},
+           {[](SearchOptions& s) { s.xtol_rel = 0.0; }, "xtol_rel"}}) {
+    SCOPED_TRACE(key);
+    SearchOptions s;
+    EXPECT_NO_THROW(s.Validate());
+    field(s);
+    EXPECT_EQ(key_of([&] { s.Validate(); }), key + "[-1]");
+  }
+
+  // The whole spec: the parts' keys under their sections, and the spec's own rules.
+  const TuneSpec spec = LoadTuneSpec(Spec());
+  EXPECT_NO_THROW(spec.Validate());
+  TuneSpec broken = spec;
+  broken.corollary1_margin = 0.0;
+  EXPECT_EQ(key_of([&] { broken.Validate(); }), "constraints.corollary1_margin[-1]");
+  broken = spec, broken.variables[1].upper = 0.01;  // T (joint 0) below its min
+  EXPECT_EQ(key_of([&] { broken.Validate(); }), "design.T.max[0]");
+  broken = spec, broken.scenarios[1].weight = -1.0;
+  EXPECT_EQ(key_of([&] { broken.Validate(); }), "scenarios.back.weight[-1]");
+  broken = spec, broken.scenarios[0].scenario.duration = 0.5;  // below the 1 s window
+  EXPECT_EQ(key_of([&] { broken.Validate(); }), "scenarios.step.duration[-1]");
+  broken = spec, broken.terms[static_cast<int>(CostMetric::kIae)].scale = 0.0;
+  EXPECT_EQ(key_of([&] { broken.Validate(); }), "cost.iae.scale[-1]");
+  broken = spec, broken.requirements.push_back({1, CostMetric::kOvershoot, -2.0});
+  EXPECT_EQ(key_of([&] { broken.Validate(); }), "scenarios.back.requirements.overshoot[-1]");
+  broken = spec, broken.requirements.push_back({2, CostMetric::kOvershoot, 2.0});
+  EXPECT_EQ(key_of([&] { broken.Validate(); }), "scenarios[-1]");
+  broken = spec, broken.search.threads = 0;
+  EXPECT_EQ(key_of([&] { broken.Validate(); }), "search.threads[-1]");
+  broken = spec, broken.cost_coordinates = {1};
+  EXPECT_EQ(key_of([&] { broken.Validate(); }), "cost.coordinates[-1]");
+  broken = spec, broken.variants.clear();
+  EXPECT_EQ(key_of([&] { broken.Validate(); }), "variants[-1]");
+}
+
+TEST(EnumNames, CostMetricsRoundTrip) {
+  test::ExpectRoundTrip(kCostMetricNames, static_cast<const char* (*)(CostMetric)>(&ToString),
+                        &ParseCostMetric);
+  // The table is in the enum's order (the cost's arrays are indexed by it) and complete.
+  ASSERT_EQ(std::size(kCostMetricNames), static_cast<std::size_t>(kCostMetrics));
+  for (int i = 0; i < kCostMetrics; ++i)
+    EXPECT_EQ(kCostMetricNames[i].value, static_cast<CostMetric>(i));
+  EXPECT_EQ(NamesIn(kCostMetricNames),
+            "steady_state_error, overshoot, settling_time, iae, saturation or input_variation");
 }
 
 TEST_F(TuneFiles, SigmaVariantsMoveIdentifiedParametersByTheirStandardDeviations) {

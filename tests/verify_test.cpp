@@ -670,5 +670,30 @@ TEST(ShippedFiles, ASimulateConfigCanNameAGainFile) {
   EXPECT_DOUBLE_EQ(cfg.controller.lag.K_P[1], 0.6);
 }
 
+TEST(EnumNames, CheckStatusesAreNamedOnce) {
+  test::ExpectRoundTrip(
+      kCheckStatusNames, static_cast<const char* (*)(CheckStatus)>(&ToString),
+      +[](const std::string& name, CheckStatus& s) { return ValueIn(kCheckStatusNames, name, s); });
+  EXPECT_EQ(std::size(kCheckStatusNames), 3u);
+  EXPECT_STREQ(ToString(CheckStatus::kSkipped), "SKIP");
+}
+
+// random_states is bounded: each is a simulation (the CLI's --random-states checks with it).
+TEST(VerifyOptions, RandomStatesAreBounded) {
+  VerifyOptions o;
+  o.random_states = 10000;
+  EXPECT_NO_THROW(o.Validate());
+  for (int bad : {-1, 10001}) {
+    o.random_states = bad;
+    try {
+      o.Validate();
+      ADD_FAILURE() << bad << " accepted";
+    } catch (const InvalidParameter& e) {
+      EXPECT_EQ(e.key(), "random_states");
+      EXPECT_NE(std::string(e.what()).find("it must lie in [0, 10000]"), std::string::npos);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace pbtune

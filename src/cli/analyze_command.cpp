@@ -87,13 +87,6 @@ bool Finite(const Analysis& a) {
 }
 
 int RunAnalyze(const AnalyzeArgs& args) {
-  try {
-    AnalyzeOptions probe = args.options;
-    probe.Validate();
-  } catch (const InvalidParameter& e) {
-    const std::string option = e.key() == "points_per_decade" ? "--points-per-decade" : "--decades";
-    throw InputError(option + ": " + e.what());
-  }
   if (!args.plot.empty()) plot::CheckPlotDevice("--plot", args.plot);
   std::vector<Design> designs;
   for (const std::string& f : args.files) designs.push_back(LoadDesign(f, args));
@@ -160,12 +153,13 @@ void AddAnalyzeCommand(CLI::App& app, Action& action) {
   cmd->add_option(
          "--sample-rate", args->sample_rate,
          "Hz, controller rate of the sampled modes (default: the file's sample_rate, else 1000)")
-      ->check(FiniteNumber() & CLI::PositiveNumber);
+      ->check(FiniteNumber() & RuleOf(&AnalyzeOptions::sample_rate));
   cmd->add_option("--points-per-decade", args->options.points_per_decade,
-                  "Bode grid points per decade (2 to 10000; default 50)");
+                  "Bode grid points per decade (2 to 10000; default 50)")
+      ->check(RuleOf(&AnalyzeOptions::points_per_decade));
   cmd->add_option("--decades", args->options.decades,
                   "decades of the Bode grid beyond the corner frequencies (0 < d <= 6; default 1)")
-      ->check(FiniteNumber());
+      ->check(FiniteNumber() & RuleOf(&AnalyzeOptions::decades));
   cmd->callback([args, &action] { action = [args] { return RunAnalyze(*args); }; });
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 
+#include "pbtune/error.hpp"
 #include "pbtune/sim/simulator.hpp"
 
 namespace pbtune::cli {
@@ -36,15 +37,35 @@ inline CLI::Validator FiniteNumber() {
       "FINITE", "FiniteNumber");
 }
 
+// The rule of one member of an options struct as a check of the flag that sets it: the value
+// goes into a default `Options` and `Options::Validate()` decides, so that a flag and a file
+// obey the struct's one rule, with its message. (Text that is no number of type T is left to
+// CLI11's conversion, which names the flag.)
+template <typename Options, typename T>
+CLI::Validator RuleOf(T Options::*member) {
+  return CLI::Validator(
+      [member](std::string& text) {
+        T value{};
+        if (!CLI::detail::lexical_cast(text, value)) return std::string();
+        Options options;
+        options.*member = value;
+        try {
+          options.Validate();
+        } catch (const InvalidParameter& e) { return std::string(e.what()); }
+        return std::string();
+      },
+      "", "RuleOf");
+}
+
 // --max-samples / --max-steps: the bounds on one simulation's work (simulator.hpp WorkLimits).
 inline void AddWorkLimitOptions(CLI::App* cmd, WorkLimits& limits) {
   cmd->add_option(
          "--max-samples", limits.max_samples,
          "most recorded samples per simulation (default 1e6); more is an error before the run")
-      ->check(FiniteNumber() & CLI::PositiveNumber);
+      ->check(FiniteNumber() & RuleOf(&WorkLimits::max_samples));
   cmd->add_option("--max-steps", limits.max_steps,
                   "most RK4 steps per simulation (default 1e8); more is an error before the run")
-      ->check(FiniteNumber() & CLI::PositiveNumber);
+      ->check(FiniteNumber() & RuleOf(&WorkLimits::max_steps));
 }
 
 }  // namespace pbtune::cli

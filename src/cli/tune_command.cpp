@@ -100,8 +100,9 @@ class ProgressPrinter {
 };
 
 // After SIGINT/SIGTERM: the best feasible design so far, and how to keep it. Exit 128 + signal.
-int ReportInterrupted(const TuneArgs& args, const TuneSpec& spec, const TuneResult& r,
+int ReportInterrupted(const TuneArgs& args, const TuneSpecFile& file, const TuneResult& r,
                       const std::string& output, std::ofstream& log, const std::string& log_tmp) {
+  const TuneSpec& spec = file.spec;
   const int sig = g_signal != 0 ? static_cast<int>(g_signal) : SIGINT;
   std::cerr << "pbtune: tune " << args.spec << " interrupted by "
             << (sig == SIGTERM ? "SIGTERM" : "SIGINT") << ": " << r.message << " in "
@@ -127,7 +128,7 @@ int ReportInterrupted(const TuneArgs& args, const TuneSpec& spec, const TuneResu
   }
   std::cout << "\n" << ControllerSummary(spec.plant, r.controller);
   if (keep) {
-    WriteFileAtomic(output, TunedGainFile(spec, r, output));
+    WriteFileAtomic(output, TunedGainFile(file, r, output));
     std::cout << "wrote " << output
               << " (the best design when interrupted; verify it before use)\n";
   } else {
@@ -141,8 +142,9 @@ int ReportInterrupted(const TuneArgs& args, const TuneSpec& spec, const TuneResu
 
 // tune --plot: the best feasible cost so far, the tuned design's constraint margins and the step
 // responses of the initial and the tuned design on the spec's first scenario (nominal plant).
-void WriteTunePlot(const TuneSpec& spec, const TuneResult& r,
+void WriteTunePlot(const TuneSpecFile& file, const TuneResult& r,
                    const std::vector<std::pair<int, double>>& best, const std::string& path) {
+  const TuneSpec& spec = file.spec;
   plot::Series curve;
   for (const auto& [k, c] : best) curve.x.push_back(k), curve.y.push_back(c);
   std::vector<plot::ConstraintMargin> margins;
@@ -158,7 +160,7 @@ void WriteTunePlot(const TuneSpec& spec, const TuneResult& r,
   const SimResult a = Simulate(spec.plant, initial, sc, options),
                   b = Simulate(spec.plant, r.controller, sc, options);
   if (!a.summary.usable() || !b.summary.usable()) {
-    throw NumericalError(spec.path + ": --plot: the step response of the " +
+    throw NumericalError(file.path + ": --plot: the step response of the " +
                          (a.summary.usable() ? "tuned" : "initial") +
                          " design failed: " + (a.summary.usable() ? b : a).summary.message);
   }
@@ -198,13 +200,30 @@ void OpenLog(const std::string& path, const std::string& tmp, std::ofstream& log
   if (!log) throw InputError(path + ": cannot write file");
 }
 
+// The command line's overrides of the spec's search options (each flag checked by its rule).
+void ApplySearchFlags(const TuneArgs& args, SearchOptions& search) {
+  if (args.seed >= 0) search.seed = static_cast<unsigned>(args.seed);
+  if (args.max_evaluations > 0) search.max_evaluations = args.max_evaluations;
+  if (args.max_time >= 0) search.max_time = args.max_time;
+  if (args.threads > 0) search.threads = args.threads;
+}
+
+// The run's pace: evaluations, designs and simulations per second, and the algorithms.
+void PrintPace(const TuneResult& r, const TuneSpec& spec) {
+  std::cout << r.evaluations << " evaluations in " << Fmt(r.elapsed, 3) << " s ("
+            << Fmt(r.evaluations / std::max(r.elapsed, 1e-9), 4) << " designs/s, "
+            << Fmt(static_cast<double>(r.evaluations) *
+                       static_cast<double>(spec.scenarios.size() * spec.variants.size()) /
+                       std::max(r.elapsed, 1e-9),
+                   4)
+            << " simulations/s), " << r.algorithm << "\n";
+}
+
 int RunTune(const TuneArgs& args) {
   if (!args.plot.empty()) plot::CheckPlotDevice("--plot", args.plot);
-  TuneSpec spec = LoadTuneSpec(args.spec);
-  if (args.seed >= 0) spec.search.seed = static_cast<unsigned>(args.seed);
-  if (args.max_evaluations > 0) spec.search.max_evaluations = args.max_evaluations;
-  if (args.max_time >= 0) spec.search.max_time = args.max_time;
-  if (args.threads > 0) spec.search.threads = args.threads;
+  TuneSpecFile file = LoadTuneSpecFile(args.spec);
+  TuneSpec& spec = file.spec;
+  ApplySearchFlags(args, spec.search);
   const std::string output =
       args.output.empty()
           ? "out/" + std::filesystem::path(args.spec).stem().string() + "_gains.yaml"
@@ -251,18 +270,12 @@ int RunTune(const TuneArgs& args) {
   }
   printer.Finish();
   if (r.status == TuneStatus::kInterrupted)
-    return ReportInterrupted(args, spec, r, output, log, log_tmp);
+    return ReportInterrupted(args, file, r, output, log, log_tmp);
   if (log.is_open()) {
     log.close();
     std::filesystem::rename(log_tmp, args.log);
   }
-  std::cout << r.evaluations << " evaluations in " << Fmt(r.elapsed, 3) << " s ("
-            << Fmt(r.evaluations / std::max(r.elapsed, 1e-9), 4) << " designs/s, "
-            << Fmt(static_cast<double>(r.evaluations) *
-                       static_cast<double>(spec.scenarios.size() * spec.variants.size()) /
-                       std::max(r.elapsed, 1e-9),
-                   4)
-            << " simulations/s), " << r.algorithm << "\n";
+  PrintPace(r, spec);
   if (!r.usable()) {
     std::cerr << "pbtune: numerical failure: " << args.spec << ": " << r.message << "\n";
     return kExitNumerical;
@@ -271,12 +284,12 @@ int RunTune(const TuneArgs& args) {
   for (const Constraint& k : r.constraints)
     std::cout << " " << k.name << " " << Fmt(k.value, 3) << ";";
   std::cout << "\n" << CostTable(r.evaluation);
-  WriteFileAtomic(output, TunedGainFile(spec, r, output));
+  WriteFileAtomic(output, TunedGainFile(file, r, output));
   std::cout << "wrote " << output << "\n";
   if (!args.plot.empty()) {
     if (!best.empty())
       best.emplace_back(r.evaluations, best.back().second);  // the curve runs to the end
-    WriteTunePlot(spec, r, best, args.plot);
+    WriteTunePlot(file, r, best, args.plot);
   }
   return kExitOk;
 }
@@ -343,11 +356,11 @@ void AddTuneCommand(CLI::App& app, Action& action) {
       ->check(CLI::Range(0L, 4294967295L));
   cmd->add_option("--max-evaluations", args->max_evaluations,
                   "evaluation budget (overrides the spec)")
-      ->check(CLI::Range(10, 100000000));
+      ->check(RuleOf(&SearchOptions::max_evaluations));
   cmd->add_option("--max-time", args->max_time, "time limit in s, 0 = none (overrides the spec)")
-      ->check(FiniteNumber() & CLI::NonNegativeNumber);
+      ->check(FiniteNumber() & RuleOf(&SearchOptions::max_time));
   cmd->add_option("--threads", args->threads, "parallel scenario evaluations")
-      ->check(CLI::Range(1, 256));
+      ->check(RuleOf(&SearchOptions::threads));
   cmd->add_flag("--quiet", args->quiet, "no progress lines");
   cmd->add_option("--plot", args->plot,
                   "draw the best feasible cost against evaluations, the tuned design's constraint "

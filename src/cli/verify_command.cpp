@@ -123,11 +123,11 @@ void AddVerifyCommand(CLI::App& app, Action& action) {
   cmd->add_option("--sample-rate", args->sample_rate,
                   "Hz, controller rate of a gain file's loop (default: the file's sample_rate, "
                   "else 1000; a simulate config states its own)")
-      ->check(CLI::PositiveNumber);
+      ->check(FiniteNumber() & RuleOf(&VerifyOptions::sample_rate));
   cmd->add_option("--seed", args->options.seed, "seed of energy_decrease's random initial states");
   cmd->add_option("--random-states", args->options.random_states,
                   "random initial states of energy_decrease (at most 10000; each is a simulation)")
-      ->check(CLI::Range(0, 10000));
+      ->check(RuleOf(&VerifyOptions::random_states));
   cmd->callback([args, &action] { action = [args] { return RunVerify(*args); }; });
 }
 

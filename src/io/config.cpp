@@ -82,9 +82,7 @@ ParameterId ParseParameterId(const YamlNode& node, int coordinate, const std::st
         "parameters.mass");
   }
   if (!ParseParamKind(kind, id.kind)) {
-    node.Fail("unknown parameter '" + kind +
-              "' (expected coulomb, breakaway, stribeck_velocity, offset, viscous, inertia or "
-              "spring_stiffness)");
+    node.Fail("unknown parameter '" + kind + "' (expected " + NamesIn(kParamKindNames) + ")");
   }
   if (!ParameterExists(plant.params.family, id)) {
     node.Fail(kind + " is not a parameter of " + plant.coordinates[coordinate] +
@@ -103,22 +101,22 @@ void ParseUncertainty(const YamlNode& node, Plant& plant) {
                              plant.params.joint == JointKind::kPrismatic;
       const ParameterId id = ParseParameterId(
           entry.Locate(kind, -1), c, prismatic && kind == "inertia" ? "mass" : kind, plant);
-      const double sd = value.Number();
-      if (!(sd >= 0.0)) value.Fail("a standard deviation must be >= 0");
-      plant.uncertainty.push_back({id, sd});
+      plant.uncertainty.push_back({id, value.Number()});  // checked by Plant::Validate
     }
   }
 }
 
-Plant ParsePlant(const YamlNode& root) {
-  root.CheckKeys({"name", "family", "joint", "coordinates", "parameters", "damping", "friction",
-                  "actuator", "encoder", "standard_deviation"});
-  const YamlNode family = root.Child("family", "quanser_2dsfj or single_axis");
+// family, joint and parameters: the family's defaults with the file's parameters.
+Plant ParseFamilyAndParameters(const YamlNode& root) {
+  const YamlNode family = root.Child("family", NamesIn(kPlantFamilyNames));
   const std::string fam = family.String();
-  Plant plant;
   const YamlNode params = root.Child("parameters");
-  if (fam == "quanser_2dsfj") {
-    plant = MakeQuanser2Dsfj();
+  PlantFamily kind = PlantFamily::kQuanser2Dsfj;
+  if (!ParsePlantFamily(fam, kind)) {
+    family.Fail("unknown plant family '" + fam + "' (expected " + NamesIn(kPlantFamilyNames) + ")");
+  }
+  if (kind == PlantFamily::kQuanser2Dsfj) {
+    Plant plant = MakeQuanser2Dsfj();
     if (root.Has("joint")) root.Child("joint").Fail("joint applies to the single_axis family only");
     params.CheckKeys({"a1", "a2", "b", "motor_inertia", "spring_stiffness"});
     PlantParams<double>& p = plant.params;
@@ -128,94 +126,113 @@ Plant ParsePlant(const YamlNode& root) {
     const Vec I = params.Child("motor_inertia", "kg m^2").Vector(2, "kg m^2");
     const Vec Ks = params.Child("spring_stiffness", "N m/rad").Vector(2, "N m/rad");
     for (int i = 0; i < 2; ++i) p.motor_inertia[i] = I[i], p.spring[i] = Ks[i];
-  } else if (fam == "single_axis") {
-    const std::string joint = root.Child("joint", "revolute or prismatic").String();
-    JointKind kind = JointKind::kRevolute;
-    if (joint == "prismatic") {
-      kind = JointKind::kPrismatic;
-    } else if (joint != "revolute") {
-      root.Child("joint").Fail("expected revolute or prismatic, got '" + joint + "'");
-    }
-    plant = MakeSingleAxis(kind, 1.0, 0.0);
-    if (kind == JointKind::kRevolute) {
-      params.CheckKeys({"inertia", "load_force"});
-      plant.params.inertia = params.Child("inertia", "kg m^2").Number();
-    } else {
-      params.CheckKeys({"mass", "load_force"});
-      plant.params.inertia = params.Child("mass", "kg").Number();
-    }
-    plant.params.load_force = params.NumberOr("load_force", 0.0);
-  } else {
-    family.Fail("unknown plant family '" + fam + "' (expected quanser_2dsfj or single_axis)");
+    return plant;
   }
-  if (auto name = root.Find("name")) plant.name = name->String();
-  const int n = plant.n(), m = plant.m();
-  if (auto coords = root.Find("coordinates")) {
-    if (!coords->IsSequence() || static_cast<int>(coords->size()) != n) {
-      coords->Fail("expected a list of " + std::to_string(n) + " names");
-    }
-    for (int i = 0; i < n; ++i) {
-      plant.coordinates[i] = coords->Element(i).String();
-      if (plant.coordinates[i].empty())
-        coords->Element(i).Fail("a coordinate name must not be empty");
-      for (int j = 0; j < i; ++j) {
-        if (plant.coordinates[j] == plant.coordinates[i]) {
-          coords->Element(i).Fail("duplicate coordinate name '" + plant.coordinates[i] +
-                                  "' (each coordinate needs its own name)");
-        }
+  const std::string joint = root.Child("joint", NamesIn(kJointKindNames)).String();
+  JointKind joint_kind = JointKind::kRevolute;
+  if (!ParseJointKind(joint, joint_kind)) {
+    root.Child("joint").Fail("expected " + NamesIn(kJointKindNames) + ", got '" + joint + "'");
+  }
+  Plant plant = MakeSingleAxis(joint_kind, 1.0, 0.0);
+  if (joint_kind == JointKind::kRevolute) {
+    params.CheckKeys({"inertia", "load_force"});
+    plant.params.inertia = params.Child("inertia", "kg m^2").Number();
+  } else {
+    params.CheckKeys({"mass", "load_force"});
+    plant.params.inertia = params.Child("mass", "kg").Number();
+  }
+  plant.params.load_force = params.NumberOr("load_force", 0.0);
+  return plant;
+}
+
+// coordinates: n distinct, non-empty names.
+void ParseCoordinates(const YamlNode& coords, Plant& plant) {
+  const int n = plant.n();
+  if (!coords.IsSequence() || static_cast<int>(coords.size()) != n) {
+    coords.Fail("expected a list of " + std::to_string(n) + " names");
+  }
+  for (int i = 0; i < n; ++i) {
+    plant.coordinates[i] = coords.Element(i).String();
+    if (plant.coordinates[i].empty()) coords.Element(i).Fail("a coordinate name must not be empty");
+    for (int j = 0; j < i; ++j) {
+      if (plant.coordinates[j] == plant.coordinates[i]) {
+        coords.Element(i).Fail("duplicate coordinate name '" + plant.coordinates[i] +
+                               "' (each coordinate needs its own name)");
       }
     }
   }
-  const YamlNode damping = root.Child("damping", "list of n coefficients or an n x n matrix");
+}
+
+// damping: n coefficients (the diagonal) or an n x n matrix.
+void ParseDamping(const YamlNode& damping, Plant& plant) {
+  const int n = plant.n();
   if (damping.IsSequence() && damping.size() > 0 && damping.Element(0).IsSequence()) {
     plant.params.damping = damping.Matrix(n);
   } else {
     const Vec d = damping.Vector(n, plant.ForceUnit() + std::string(" s/") + plant.PositionUnit());
     plant.params.damping = d.asDiagonal();
   }
+}
+
+// actuator: {limit, unit, force_per_amp}; a limit in A becomes a force through force_per_amp.
+void ParseActuator(const YamlNode& act, Plant& plant) {
+  const int m = plant.m();
+  act.CheckKeys({"limit", "unit", "force_per_amp"});
+  std::string unit = plant.ForceUnit();
+  if (auto u = act.Find("unit")) unit = u->String();
+  if (auto k = act.Find("force_per_amp")) {
+    plant.actuator.force_per_amp = k->Vector(m);
+    plant.actuator.force_per_amp_given = true;
+  }
+  if (auto lim = act.Find("limit")) {
+    Vec limit = lim->Vector(m);
+    if (unit == "A") {
+      if (!act.Has("force_per_amp")) act.Fail("unit A needs force_per_amp");
+      limit = (limit.array() * plant.actuator.force_per_amp.array()).matrix();
+    } else if (unit != plant.ForceUnit()) {
+      act.Child("unit").Fail("expected '" + std::string(plant.ForceUnit()) + "' or 'A', got '" +
+                             unit + "'");
+    }
+    plant.actuator.limit = limit;
+  }
+}
+
+// encoder: counts_per_rev (revolute joints) or resolution (rad or m per count), 0 = exact.
+void ParseEncoder(const YamlNode& enc, Plant& plant) {
+  const int n = plant.n();
+  enc.CheckKeys({"counts_per_rev", "resolution"});
+  if (enc.Has("counts_per_rev") == enc.Has("resolution")) {
+    enc.Fail("give exactly one of counts_per_rev or resolution");
+  }
+  if (auto c = enc.Find("counts_per_rev")) {
+    if (plant.params.family == PlantFamily::kSingleAxis &&
+        plant.params.joint == JointKind::kPrismatic) {
+      c->Fail(
+          "counts_per_rev applies to revolute joints; give a prismatic axis' encoder as "
+          "resolution (m/count)");
+    }
+    // A count is the file's form, not the plant's (which holds the resolution): its rule is here.
+    const Vec counts = c->Vector(n);
+    for (int i = 0; i < n; ++i) {
+      if (!(counts[i] >= 0.0)) c->Element(i).Fail("counts_per_rev must be >= 0 (0 = exact)");
+      plant.encoder.resolution[i] = counts[i] > 0.0 ? 2.0 * M_PI / counts[i] : 0.0;
+    }
+  } else {
+    plant.encoder.resolution = enc.Child("resolution").Vector(n);
+  }
+}
+
+Plant ParsePlant(const YamlNode& root) {
+  root.CheckKeys({"name", "family", "joint", "coordinates", "parameters", "damping", "friction",
+                  "actuator", "encoder", "standard_deviation"});
+  Plant plant = ParseFamilyAndParameters(root);
+  if (auto name = root.Find("name")) plant.name = name->String();
+  if (auto coords = root.Find("coordinates")) ParseCoordinates(*coords, plant);
+  ParseDamping(root.Child("damping", "list of n coefficients or an n x n matrix"), plant);
   if (auto friction = root.Find("friction")) ParseFriction(*friction, plant);
   if (auto sd = root.Find("standard_deviation")) ParseUncertainty(*sd, plant);
-  if (auto act = root.Find("actuator")) {
-    act->CheckKeys({"limit", "unit", "force_per_amp"});
-    std::string unit = plant.ForceUnit();
-    if (auto u = act->Find("unit")) unit = u->String();
-    if (auto k = act->Find("force_per_amp")) {
-      plant.actuator.force_per_amp = k->Vector(m);
-      plant.actuator.force_per_amp_given = true;
-    }
-    if (auto lim = act->Find("limit")) {
-      Vec limit = lim->Vector(m);
-      if (unit == "A") {
-        if (!act->Has("force_per_amp")) act->Fail("unit A needs force_per_amp");
-        limit = (limit.array() * plant.actuator.force_per_amp.array()).matrix();
-      } else if (unit != plant.ForceUnit()) {
-        act->Child("unit").Fail("expected '" + std::string(plant.ForceUnit()) + "' or 'A', got '" +
-                                unit + "'");
-      }
-      plant.actuator.limit = limit;
-    }
-  }
-  if (auto enc = root.Find("encoder")) {
-    enc->CheckKeys({"counts_per_rev", "resolution"});
-    if (enc->Has("counts_per_rev") == enc->Has("resolution")) {
-      enc->Fail("give exactly one of counts_per_rev or resolution");
-    }
-    if (auto c = enc->Find("counts_per_rev")) {
-      if (plant.params.family == PlantFamily::kSingleAxis &&
-          plant.params.joint == JointKind::kPrismatic) {
-        c->Fail(
-            "counts_per_rev applies to revolute joints; give a prismatic axis' encoder as "
-            "resolution (m/count)");
-      }
-      const Vec counts = c->Vector(n);
-      for (int i = 0; i < n; ++i) {
-        if (!(counts[i] >= 0.0)) c->Element(i).Fail("counts_per_rev must be >= 0 (0 = exact)");
-        plant.encoder.resolution[i] = counts[i] > 0.0 ? 2.0 * M_PI / counts[i] : 0.0;
-      }
-    } else {
-      plant.encoder.resolution = enc->Child("resolution").Vector(n);
-    }
-  }
+  if (auto act = root.Find("actuator")) ParseActuator(*act, plant);
+  if (auto enc = root.Find("encoder")) ParseEncoder(*enc, plant);
   WithLocation(root, [&] { plant.Validate(); });
   return plant;
 }
@@ -232,18 +249,29 @@ Plant ParsePlantEntry(const YamlNode& entry, std::string& plant_path) {
   if (auto ideal = entry.Find("ideal"); ideal && ideal->Bool()) plant = plant.Ideal();
   if (auto lim = entry.Find("actuator_limit")) {
     plant.actuator.limit = lim->Vector(plant.m(), plant.ForceUnit());
-    WithLocation(entry, [&] { plant.Validate(); });
-    for (int i = 0; i < plant.m(); ++i) {
-      if (!(plant.actuator.limit[i] > 0.0)) lim->Element(i).Fail("actuator limit must be positive");
+    // The override's rule is the plant's (its key actuator.limit), told at actuator_limit here.
+    try {
+      plant.Validate();
+    } catch (const InvalidParameter& e) {
+      if (e.key() == "actuator.limit" && e.index() >= 0) lim->Element(e.index()).Fail(e.what());
+      entry.Locate(e.key(), e.index()).Fail(e.what());
     }
   }
   return plant;
 }
 
-Controller ParseController(const YamlNode& node, const Plant& plant, GainRules rules) {
-  const bool enforce = rules == GainRules::kEnforce;
-  const std::string type = node.Child("type", "lag, saturated_lag or pid").String();
-  const int m = plant.m();
+// A controller section's gains in SI: stated per amp (units: A), they become force gains through
+// the actuator's force per amp.
+struct GainReader {
+  const YamlNode& node;
+  Vec scale;  // force per unit of the file's gains, per joint
+  int m;
+  Vec operator()(const char* key, const char* what) const {
+    return Vec((node.Child(key, what).Vector(m, what).array() * scale.array()).matrix());
+  }
+};
+
+GainReader ReadGainsIn(const YamlNode& node, const Plant& plant) {
   std::string unit = plant.ForceUnit();
   if (auto u = node.Find("units")) unit = u->String();
   if (unit != plant.ForceUnit() && unit != "A") {
@@ -254,70 +282,77 @@ Controller ParseController(const YamlNode& node, const Plant& plant, GainRules r
     node.Child("units").Fail("gains in A need the plant's actuator.force_per_amp (" +
                              std::string(plant.ForceUnit()) + "/A); the plant file gives none");
   }
-  // Gains stated per amp become SI force gains through the actuator's force per amp.
-  const Vec scale = unit == "A" ? plant.actuator.force_per_amp : Vec::Ones(m);
-  auto gain = [&](const char* key, const char* what) {
-    return Vec((node.Child(key, what).Vector(m, what).array() * scale.array()).matrix());
-  };
-  Controller c;
-  if (type == "lag" || type == "saturated_lag") {
-    if (type == "lag") {
-      node.CheckKeys({"type", "units", "K", "T", "alpha", "K_P", "K_I", "R_c"});
-    } else {
-      node.CheckKeys({"type", "units", "K", "T", "alpha", "K_P", "K_I", "R_c", "alpha_1", "alpha_2",
-                      "beta_1", "beta_2"});
-    }
-    const bool shape = node.Has("K") || node.Has("T") || node.Has("alpha");
-    const bool gains = node.Has("K_P") || node.Has("K_I") || node.Has("R_c");
-    if (shape == gains)
-      node.Fail("give the gains as (K, T, alpha) or as (K_P, K_I, R_c), not both");
-    LagGains g;
-    if (shape) {
-      LagShape s;
-      s.K = gain("K", "N m/rad");
-      s.T = node.Child("T", "s").Vector(m, "s");
-      s.alpha = node.Child("alpha", "dimensionless, > 1").Vector(m);
-      g = enforce ? WithLocation(node, [&] { return GainsFromShape(s); })
-                  : GainsFromShapeUnchecked(s);
-    } else {
-      g.K_P = gain("K_P", "N m/rad");
-      g.K_I = gain("K_I", "N m/rad");
-      // R_c K_I has units 1/s, so R_c scales inversely with the gains.
-      g.R_c = (node.Child("R_c", "rad/(N m s)").Vector(m).array() / scale.array()).matrix();
-    }
-    if (type == "lag") {
-      c = MakeLag(g);
-    } else {
-      const Vec a1 = node.Child("alpha_1", "dimensionless").Vector(m);
-      const Vec a2 = node.Child("alpha_2", "dimensionless").Vector(m);
-      const Vec b1 = node.Child("beta_1", "1/rad").Vector(m);
-      const Vec b2 = node.Child("beta_2", "1/rad").Vector(m);
-      c = MakeSaturatedLag(g, a1, a2, b1, b2);
-    }
-  } else if (type == "pid") {
-    node.CheckKeys({"type", "units", "G_P", "G_D", "G_I", "derivative_cutoff", "anti_windup",
-                    "tracking_time"});
-    Vec cutoff = Vec::Constant(m, 100.0);
-    if (auto cut = node.Find("derivative_cutoff")) cutoff = cut->Vector(m, "rad/s");
-    AntiWindup aw = AntiWindup::kNone;
-    if (auto a = node.Find("anti_windup")) {
-      const std::string s = a->String();
-      if (s == "clamping") {
-        aw = AntiWindup::kClamping;
-      } else if (s == "back_calculation") {
-        aw = AntiWindup::kBackCalculation;
-      } else if (s != "none") {
-        a->Fail("expected none, clamping or back_calculation, got '" + s + "'");
-      }
-    }
-    const Vec gp = gain("G_P", "N m/rad"), gd = gain("G_D", "N m s/rad");
-    const Vec gi = gain("G_I", "N m/(rad s)");
-    c = MakePid(gp, gd, gi, cutoff, plant.actuator.limit, aw);
-    if (auto tt = node.Find("tracking_time")) c.tracking_time = tt->Vector(m, "s");
+  const int m = plant.m();
+  return {node, unit == "A" ? plant.actuator.force_per_amp : Vec::Ones(m), m};
+}
+
+// lag / saturated_lag: (K, T, alpha) or (K_P, K_I, R_c), and the saturated law's alpha_i, beta_i.
+Controller ParseLagController(const YamlNode& node, ControllerType type, const GainReader& gain,
+                              bool enforce) {
+  const int m = gain.m;
+  if (type == ControllerType::kLag) {
+    node.CheckKeys({"type", "units", "K", "T", "alpha", "K_P", "K_I", "R_c"});
   } else {
-    node.Child("type").Fail("unknown controller type '" + type +
-                            "' (expected lag, saturated_lag or pid)");
+    node.CheckKeys({"type", "units", "K", "T", "alpha", "K_P", "K_I", "R_c", "alpha_1", "alpha_2",
+                    "beta_1", "beta_2"});
   }
+  const bool shape = node.Has("K") || node.Has("T") || node.Has("alpha");
+  const bool gains = node.Has("K_P") || node.Has("K_I") || node.Has("R_c");
+  if (shape == gains) node.Fail("give the gains as (K, T, alpha) or as (K_P, K_I, R_c), not both");
+  LagGains g;
+  if (shape) {
+    LagShape s;
+    s.K = gain("K", "N m/rad");
+    s.T = node.Child("T", "s").Vector(m, "s");
+    s.alpha = node.Child("alpha", "dimensionless, > 1").Vector(m);
+    g = enforce ? WithLocation(node, [&] { return GainsFromShape(s); })
+                : GainsFromShapeUnchecked(s);
+  } else {
+    g.K_P = gain("K_P", "N m/rad");
+    g.K_I = gain("K_I", "N m/rad");
+    // R_c K_I has units 1/s, so R_c scales inversely with the gains.
+    g.R_c = (node.Child("R_c", "rad/(N m s)").Vector(m).array() / gain.scale.array()).matrix();
+  }
+  if (type == ControllerType::kLag) return MakeLag(g);
+  const Vec a1 = node.Child("alpha_1", "dimensionless").Vector(m);
+  const Vec a2 = node.Child("alpha_2", "dimensionless").Vector(m);
+  const Vec b1 = node.Child("beta_1", "1/rad").Vector(m);
+  const Vec b2 = node.Child("beta_2", "1/rad").Vector(m);
+  return MakeSaturatedLag(g, a1, a2, b1, b2);
+}
+
+// pid: G_P, G_D, G_I, derivative_cutoff (default 100 rad/s), anti_windup, tracking_time.
+Controller ParsePidController(const YamlNode& node, const Plant& plant, const GainReader& gain) {
+  const int m = gain.m;
+  node.CheckKeys(
+      {"type", "units", "G_P", "G_D", "G_I", "derivative_cutoff", "anti_windup", "tracking_time"});
+  Vec cutoff = Vec::Constant(m, 100.0);
+  if (auto cut = node.Find("derivative_cutoff")) cutoff = cut->Vector(m, "rad/s");
+  AntiWindup aw = AntiWindup::kNone;
+  if (auto a = node.Find("anti_windup")) {
+    const std::string s = a->String();
+    if (!ParseAntiWindup(s, aw))
+      a->Fail("expected " + NamesIn(kAntiWindupNames) + ", got '" + s + "'");
+  }
+  const Vec gp = gain("G_P", "N m/rad"), gd = gain("G_D", "N m s/rad");
+  const Vec gi = gain("G_I", "N m/(rad s)");
+  Controller c = MakePid(gp, gd, gi, cutoff, plant.actuator.limit, aw);
+  if (auto tt = node.Find("tracking_time")) c.tracking_time = tt->Vector(m, "s");
+  return c;
+}
+
+Controller ParseController(const YamlNode& node, const Plant& plant, GainRules rules) {
+  const bool enforce = rules == GainRules::kEnforce;
+  const YamlNode type_node = node.Child("type", NamesIn(kControllerTypeNames));
+  const std::string type_name = type_node.String();
+  const GainReader gain = ReadGainsIn(node, plant);
+  ControllerType type = ControllerType::kLag;
+  if (!ParseControllerType(type_name, type)) {
+    type_node.Fail("unknown controller type '" + type_name + "' (expected " +
+                   NamesIn(kControllerTypeNames) + ")");
+  }
+  Controller c = type == ControllerType::kPid ? ParsePidController(node, plant, gain)
+                                              : ParseLagController(node, type, gain, enforce);
   if (enforce) WithLocation(node, [&] { c.Validate(); });
   return c;
 }
@@ -351,11 +386,8 @@ SimOptions ParseOptions(const YamlNode& node) {
   SimOptions o;
   if (auto mode = node.Find("mode")) {
     const std::string s = mode->String();
-    if (s == "continuous") {
-      o.mode = SimMode::kContinuous;
-    } else if (s != "sampled") {
-      mode->Fail("expected sampled or continuous, got '" + s + "'");
-    }
+    if (!ParseSimMode(s, o.mode))
+      mode->Fail("expected " + NamesIn(kSimModeNames) + ", got '" + s + "'");
   }
   o.sample_rate = node.NumberOr("sample_rate", o.sample_rate);
   if (auto s = node.Find("substeps")) o.substeps = s->Int();
@@ -367,44 +399,53 @@ SimOptions ParseOptions(const YamlNode& node) {
   return o;
 }
 
+// set_points: a non-empty list of {time: s, target: [q_a*]}.
+std::vector<std::pair<double, Vec>> ParseSetPoints(const YamlNode& list, const Plant& plant) {
+  if (!list.IsSequence() || list.size() == 0)
+    list.Fail("expected a non-empty list of {time, target}");
+  std::vector<std::pair<double, Vec>> points;
+  for (std::size_t j = 0; j < list.size(); ++j) {
+    const YamlNode point = list.Element(j);
+    point.CheckKeys({"time", "target"});
+    points.emplace_back(point.Child("time", "s").Number(),
+                        point.Child("target", "q_a*").Vector(plant.m(), plant.PositionUnit()));
+  }
+  return points;
+}
+
 Scenario ParseScenario(const std::string& name, const YamlNode& node, const Plant& plant,
                        const std::vector<std::string>& extra_keys) {
   Scenario s;
   s.name = name;
-  const std::string type = node.Child("type", "step, clamp, force_step or set_points").String();
+  const YamlNode type_node = node.Child("type", NamesIn(kScenarioTypeNames));
+  const std::string type = type_node.String();
+  if (!ParseScenarioType(type, s.type)) {
+    type_node.Fail("unknown scenario type '" + type + "' (expected " + NamesIn(kScenarioTypeNames) +
+                   ")");
+  }
   auto keys = [&](std::vector<std::string> allowed) {
     allowed.insert(allowed.end(), extra_keys.begin(), extra_keys.end());
     node.CheckKeys(allowed);
   };
-  if (type == "step") {
-    keys({"type", "target", "initial_q", "initial_v", "duration"});
-  } else if (type == "clamp") {
-    s.type = ScenarioType::kClamp;
-    keys({"type", "target", "initial_q", "duration", "release_time"});
-    s.release_time = node.Child("release_time", "s").Number();
-  } else if (type == "force_step") {
-    s.type = ScenarioType::kForceStep;
-    keys({"type", "target", "initial_q", "initial_v", "duration", "coordinate", "force", "time"});
-    const YamlNode coord = node.Child("coordinate", "name of a plant coordinate");
-    s.force_coordinate = CoordinateIndex(coord, coord.String(), plant);
-    s.force = node.Child("force", plant.ForceUnit()).Number();
-    s.force_time = node.NumberOr("time", 0.0);
-  } else if (type == "set_points") {
-    s.type = ScenarioType::kSetPoints;
-    keys({"type", "set_points", "initial_q", "initial_v", "duration"});
-    const YamlNode list = node.Child("set_points", "list of {time: s, target: [q_a*]}");
-    if (!list.IsSequence() || list.size() == 0)
-      list.Fail("expected a non-empty list of {time, target}");
-    for (std::size_t j = 0; j < list.size(); ++j) {
-      const YamlNode point = list.Element(j);
-      point.CheckKeys({"time", "target"});
-      s.set_points.emplace_back(
-          point.Child("time", "s").Number(),
-          point.Child("target", "q_a*").Vector(plant.m(), plant.PositionUnit()));
+  switch (s.type) {
+    case ScenarioType::kStep: keys({"type", "target", "initial_q", "initial_v", "duration"}); break;
+    case ScenarioType::kClamp:
+      keys({"type", "target", "initial_q", "duration", "release_time"});
+      s.release_time = node.Child("release_time", "s").Number();
+      break;
+    case ScenarioType::kForceStep: {
+      keys({"type", "target", "initial_q", "initial_v", "duration", "coordinate", "force", "time"});
+      const YamlNode coord = node.Child("coordinate", "name of a plant coordinate");
+      s.force_coordinate = CoordinateIndex(coord, coord.String(), plant);
+      s.force = node.Child("force", plant.ForceUnit()).Number();
+      s.force_time = node.NumberOr("time", 0.0);
+      break;
     }
-  } else {
-    node.Child("type").Fail("unknown scenario type '" + type +
-                            "' (expected step, clamp, force_step or set_points)");
+    case ScenarioType::kSetPoints:
+      keys({"type", "set_points", "initial_q", "initial_v", "duration"});
+      s.set_points =
+          ParseSetPoints(node.Child("set_points", "list of {time: s, target: [q_a*]}"), plant);
+      break;
   }
   if (s.type == ScenarioType::kSetPoints) {
     s.target = s.set_points.back().second;
@@ -417,6 +458,14 @@ Scenario ParseScenario(const std::string& name, const YamlNode& node, const Plan
   s.duration = node.NumberOr("duration", s.duration);
   WithLocation(node, [&] { s.Validate(plant); });
   return s;
+}
+
+void CheckMetricWindow(const YamlNode& scenario_node, const MetricOptions& metrics,
+                       const Scenario& scenario) {
+  // At the scenario, whose duration and the metrics' window disagree.
+  try {
+    metrics.ValidateFor(scenario);
+  } catch (const InvalidParameter& e) { scenario_node.Fail(e.what()); }
 }
 
 MetricOptions ParseMetricOptions(const YamlNode& node) {
@@ -498,9 +547,7 @@ SimulateConfig LoadSimulateConfig(const std::string& path, GainRules rules) {
   if (!scenarios.IsMap() || scenarios.size() == 0) scenarios.Fail("expected named scenarios");
   for (const auto& [name, node] : scenarios.Items()) {
     cfg.scenarios.push_back(ParseScenario(name, node, cfg.plant));
-    if (cfg.metrics.final_window > cfg.scenarios.back().duration) {
-      node.Fail("duration is shorter than metrics.final_window");
-    }
+    CheckMetricWindow(node, cfg.metrics, cfg.scenarios.back());
   }
   return cfg;
 }

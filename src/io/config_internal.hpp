@@ -26,6 +26,9 @@ ParameterId ParseParameterId(const YamlNode& node, int coordinate, const std::st
 Controller ParseController(const YamlNode& node, const Plant& plant, GainRules rules);
 SimOptions ParseOptions(const YamlNode& node);
 MetricOptions ParseMetricOptions(const YamlNode& node);
+// MetricOptions::ValidateFor at the scenario's node.
+void CheckMetricWindow(const YamlNode& scenario_node, const MetricOptions& metrics,
+                       const Scenario& scenario);
 // A named scenario; `extra_keys` are allowed beside the scenario's own (a tune spec's weight).
 Scenario ParseScenario(const std::string& name, const YamlNode& node, const Plant& plant,
                        const std::vector<std::string>& extra_keys = {});

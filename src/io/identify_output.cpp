@@ -265,22 +265,14 @@ nlohmann::json IdentifyJson(const IdentifyConfig& cfg, const IdentifyResult& res
   return j;
 }
 
-std::string PlantFile(const Plant& plant, const std::string& header) {
+namespace {
+
+// A plant file's parameters (the family's) and damping (a diagonal as a list, else the matrix).
+void WriteParametersAndDamping(std::ostringstream& s, const Plant& plant) {
   const PlantParams<double>& p = plant.params;
-  const std::string pu = plant.PositionUnit(), fu = plant.ForceUnit(), vu = plant.VelocityUnit();
-  std::ostringstream s;
-  s << header;
-  s << "# Units: SI. Positions " << pu << ", forces " << fu << ", velocities " << vu << ".\n";
-  s << "name: " << nlohmann::json(plant.name).dump() << "\n";
-  const bool quanser = p.family == PlantFamily::kQuanser2Dsfj;
-  s << "family: " << (quanser ? "quanser_2dsfj" : "single_axis") << "\n";
-  if (!quanser)
-    s << "joint: " << (p.joint == JointKind::kPrismatic ? "prismatic" : "revolute") << "\n";
-  s << "coordinates: [";
-  for (int i = 0; i < plant.n(); ++i) s << (i ? ", " : "") << plant.coordinates[i];
-  s << "]\n";
+  const std::string pu = plant.PositionUnit(), fu = plant.ForceUnit();
   s << "parameters:\n";
-  if (quanser) {
+  if (p.family == PlantFamily::kQuanser2Dsfj) {
     s << "  a1: " << Exact(p.a1) << "  # kg m^2\n";
     s << "  a2: " << Exact(p.a2) << "  # kg m^2\n";
     s << "  b: " << Exact(p.b) << "  # kg m^2\n";
@@ -305,6 +297,23 @@ std::string PlantFile(const Plant& plant, const std::string& header) {
       s << "  - " << List(row) << "\n";
     }
   }
+}
+
+}  // namespace
+
+std::string PlantFile(const Plant& plant, const std::string& header) {
+  const PlantParams<double>& p = plant.params;
+  const std::string pu = plant.PositionUnit(), fu = plant.ForceUnit(), vu = plant.VelocityUnit();
+  std::ostringstream s;
+  s << header;
+  s << "# Units: SI. Positions " << pu << ", forces " << fu << ", velocities " << vu << ".\n";
+  s << "name: " << nlohmann::json(plant.name).dump() << "\n";
+  s << "family: " << ToString(p.family) << "\n";
+  if (p.family != PlantFamily::kQuanser2Dsfj) s << "joint: " << ToString(p.joint) << "\n";
+  s << "coordinates: [";
+  for (int i = 0; i < plant.n(); ++i) s << (i ? ", " : "") << plant.coordinates[i];
+  s << "]\n";
+  WriteParametersAndDamping(s, plant);
   bool any = false;
   for (int i = 0; i < plant.n(); ++i) any |= p.friction[i].active();
   if (any) {

@@ -93,11 +93,13 @@ namespace {
 // The sections of a tuned gain file, in file order (TunedGainFile).
 
 // plant (the path relative to the output file), target and sample_rate.
-void EmitPlantAndTarget(YAML::Emitter& out, const TuneSpec& spec, const std::string& output_path) {
+void EmitPlantAndTarget(YAML::Emitter& out, const TuneSpecFile& file,
+                        const std::string& output_path) {
+  const TuneSpec& spec = file.spec;
   const Plant& plant = spec.plant;
   const std::string fu = plant.ForceUnit(), pu = plant.PositionUnit();
   // The plant as the spec uses it, the path relative to this file.
-  const std::string plant_rel = detail::PathFromFile(spec.plant_path, output_path);
+  const std::string plant_rel = detail::PathFromFile(file.plant_path, output_path);
   out << YAML::Key << "plant" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "file"
       << YAML::Value << plant_rel;
   bool finite_limits = true;
@@ -213,14 +215,14 @@ void EmitCost(YAML::Emitter& out, const TuneResult& r) {
   out << YAML::EndSeq << YAML::EndMap;
 }
 
-void EmitProvenance(YAML::Emitter& out, const TuneSpec& spec, const TuneResult& r) {
+void EmitProvenance(YAML::Emitter& out, const TuneSpecFile& file, const TuneResult& r) {
   out << YAML::Key << "provenance" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "pbtune_version" << YAML::Value << PBTUNE_VERSION;
-  out << YAML::Key << "spec" << YAML::Value << spec.path;
-  out << YAML::Key << "spec_sha256" << YAML::Value << Sha256OfFile(spec.path);
-  out << YAML::Key << "plant_file" << YAML::Value << spec.plant_path;
-  out << YAML::Key << "plant_sha256" << YAML::Value << Sha256OfFile(spec.plant_path);
-  out << YAML::Key << "seed" << YAML::Value << std::to_string(spec.search.seed);
+  out << YAML::Key << "spec" << YAML::Value << file.path;
+  out << YAML::Key << "spec_sha256" << YAML::Value << Sha256OfFile(file.path);
+  out << YAML::Key << "plant_file" << YAML::Value << file.plant_path;
+  out << YAML::Key << "plant_sha256" << YAML::Value << Sha256OfFile(file.plant_path);
+  out << YAML::Key << "seed" << YAML::Value << std::to_string(file.spec.search.seed);
   out << YAML::Key << "algorithm" << YAML::Value << r.algorithm;
   out << YAML::Key << "evaluations" << YAML::Value << std::to_string(r.evaluations);
   out << YAML::Key << "global_evaluations" << YAML::Value << std::to_string(r.global_evaluations);
@@ -230,22 +232,23 @@ void EmitProvenance(YAML::Emitter& out, const TuneSpec& spec, const TuneResult& 
 
 }  // namespace
 
-std::string TunedGainFile(const TuneSpec& spec, const TuneResult& r,
+std::string TunedGainFile(const TuneSpecFile& file, const TuneResult& r,
                           const std::string& output_path) {
+  const TuneSpec& spec = file.spec;
   const Controller& c = r.controller;
   YAML::Emitter out;
   out << YAML::Comment("pbtune gain file: " + std::string(ToString(c.type)) + " tuned by pbtune " +
-                       PBTUNE_VERSION + " from " + spec.path + "\n" +
+                       PBTUNE_VERSION + " from " + file.path + "\n" +
                        "Units: SI. Each number's unit is in the comment beside it; cost terms are "
                        "dimensionless (value / scale).");
   out << YAML::BeginMap;
-  out << YAML::Key << "description" << YAML::Value << "tuned by pbtune tune " + spec.path;
-  EmitPlantAndTarget(out, spec, output_path);
+  out << YAML::Key << "description" << YAML::Value << "tuned by pbtune tune " + file.path;
+  EmitPlantAndTarget(out, file, output_path);
   EmitController(out, spec, r);
   EmitDerived(out, spec.plant, c);
   EmitMargins(out, spec, r);
   EmitCost(out, r);
-  EmitProvenance(out, spec, r);
+  EmitProvenance(out, file, r);
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }

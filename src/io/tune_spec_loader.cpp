@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "config_internal.hpp"
-#include "format_internal.hpp"
 #include "pbtune/error.hpp"
 
 namespace pbtune {
@@ -27,23 +26,6 @@ const char* VariableUnit(const std::string& name) {
   return "1";
 }
 
-bool ParseMetric(const std::string& name, CostMetric& out) {
-  for (int i = 0; i < kCostMetrics; ++i) {
-    if (name == ToString(static_cast<CostMetric>(i))) {
-      out = static_cast<CostMetric>(i);
-      return true;
-    }
-  }
-  return false;
-}
-
-std::string MetricList() {
-  std::string s;
-  for (int i = 0; i < kCostMetrics; ++i)
-    s += std::string(i ? ", " : "") + ToString(static_cast<CostMetric>(i));
-  return s;
-}
-
 void ParseDesign(const YamlNode& node, TuneSpec& spec) {
   const std::vector<std::string> names = DesignVariableNames(spec.family);
   node.CheckKeys(names);
@@ -52,42 +34,26 @@ void ParseDesign(const YamlNode& node, TuneSpec& spec) {
     const YamlNode v =
         node.Child(name, std::string("{min, max} or {fixed} per joint, ") + VariableUnit(name));
     v.CheckKeys({"min", "max", "initial", "fixed"});
-    const double floor = name == "alpha" ? 1.0 : 0.0;  // alpha > 1, everything else > 0
-    const std::string rule = name == "alpha" ? "> 1 (a lag)" : "> 0 (searched on a log scale)";
     Vec lo, hi, init;
     if (auto f = v.Find("fixed")) {
       if (v.Has("min") || v.Has("max") || v.Has("initial"))
         v.Fail("give fixed, or min and max, not both");
       lo = hi = init = f->Vector(m, VariableUnit(name));
-      for (int i = 0; i < m; ++i) {
-        if (!(lo[i] > floor)) f->Element(i).Fail(name + " must be " + rule);
-      }
     } else {
-      const YamlNode ymin = v.Child("min", VariableUnit(name)),
-                     ymax = v.Child("max", VariableUnit(name));
-      lo = ymin.Vector(m, VariableUnit(name));
-      hi = ymax.Vector(m, VariableUnit(name));
-      for (int i = 0; i < m; ++i) {
-        if (!(lo[i] > floor)) ymin.Element(i).Fail("min of " + name + " must be " + rule);
-        if (!(hi[i] >= lo[i])) ymax.Element(i).Fail("max of " + name + " is below its min");
-      }
+      lo = v.Child("min", VariableUnit(name)).Vector(m, VariableUnit(name));
+      hi = v.Child("max", VariableUnit(name)).Vector(m, VariableUnit(name));
       init = Vec(m);
       for (int i = 0; i < m; ++i) {
-        // Geometric middle, on the scale the search uses.
+        // Geometric middle, on the scale the search uses (NaN for bounds Validate refuses).
         init[i] = name == "alpha" ? 1.0 + std::sqrt((lo[i] - 1.0) * (hi[i] - 1.0))
                                   : std::sqrt(lo[i] * hi[i]);
       }
-      if (auto in = v.Find("initial")) {
-        init = in->Vector(m, VariableUnit(name));
-        for (int i = 0; i < m; ++i) {
-          if (!(init[i] >= lo[i] && init[i] <= hi[i])) {
-            in->Element(i).Fail("initial " + name + " must lie within [min, max]");
-          }
-        }
-      }
+      if (auto in = v.Find("initial")) init = in->Vector(m, VariableUnit(name));
     }
     for (int i = 0; i < m; ++i) {
-      spec.variables.push_back({name, i, lo[i], hi[i], init[i], v.Has("fixed")});
+      const DesignVariable dv{name, i, lo[i], hi[i], init[i], v.Has("fixed")};
+      WithLocation(v, [&] { dv.Validate(); });
+      spec.variables.push_back(dv);
     }
   }
 }
@@ -97,8 +63,8 @@ PlantVariant ParseVariant(const std::string& name, const YamlNode& node, const P
   PlantVariant v;
   v.name = name;
   v.weight = node.NumberOr("weight", 1.0);
-  if (!(v.weight > 0.0)) node.Child("weight").Fail("weight must be positive");
   v.plant = nominal;
+  WithLocation(node, [&] { v.Validate(); });  // the weight: the nominal plant is valid
   v.plant.name = nominal.name + " [" + name + "]";
   const double scale = node.NumberOr("friction_scale", 1.0);
   if (!(scale >= 0.0)) node.Child("friction_scale").Fail("friction_scale must be >= 0");
@@ -165,7 +131,7 @@ PlantVariant ParseVariant(const std::string& name, const YamlNode& node, const P
 
 void ParseCost(const YamlNode& node, TuneSpec& spec) {
   std::vector<std::string> keys = {"coordinates"};
-  for (int i = 0; i < kCostMetrics; ++i) keys.push_back(ToString(static_cast<CostMetric>(i)));
+  for (const EnumName<CostMetric>& metric : kCostMetricNames) keys.push_back(metric.name);
   node.CheckKeys(keys);
   if (auto coords = node.Find("coordinates")) {
     spec.cost_coordinates.clear();
@@ -183,32 +149,23 @@ void ParseCost(const YamlNode& node, TuneSpec& spec) {
     CostTerm& term = spec.terms[i];
     term.weight = t->NumberOr("weight", term.weight);
     term.scale = t->NumberOr("scale", term.scale);
-    if (!(term.weight >= 0.0)) t->Child("weight").Fail("weight must be >= 0");
-    if (!(term.scale > 0.0))
-      t->Child("scale").Fail(std::string("scale must be positive (") +
-                             UnitOf(static_cast<CostMetric>(i)) + ")");
+    WithLocation(*t, [&] { term.Validate(static_cast<CostMetric>(i)); });
   }
 }
 
 void ParseSearch(const YamlNode& node, SearchOptions& s) {
   node.CheckKeys({"max_evaluations", "max_time", "seed", "threads", "global_fraction", "xtol_rel"});
   if (auto e = node.Find("max_evaluations")) s.max_evaluations = e->Int();
-  if (s.max_evaluations < 10) node.Child("max_evaluations").Fail("max_evaluations must be >= 10");
   s.max_time = node.NumberOr("max_time", s.max_time);
-  if (!(s.max_time >= 0.0)) node.Child("max_time").Fail("max_time must be >= 0 s (0 = no limit)");
   if (auto e = node.Find("seed")) {
     const long seed = e->Integer();
     if (seed < 0 || seed > 4294967295L) e->Fail("seed must be a whole number in [0, 2^32)");
     s.seed = static_cast<unsigned>(seed);
   }
   if (auto e = node.Find("threads")) s.threads = e->Int();
-  if (s.threads < 1) node.Child("threads").Fail("threads must be >= 1");
   s.global_fraction = node.NumberOr("global_fraction", s.global_fraction);
-  if (!(s.global_fraction >= 0.0 && s.global_fraction < 1.0)) {
-    node.Child("global_fraction").Fail("global_fraction must lie in [0, 1)");
-  }
   s.xtol_rel = node.NumberOr("xtol_rel", s.xtol_rel);
-  if (!(s.xtol_rel > 0.0)) node.Child("xtol_rel").Fail("xtol_rel must be positive");
+  WithLocation(node, [&] { s.Validate(); });
 }
 
 // The controller section: the family and, for pid, its anti-windup.
@@ -247,23 +204,19 @@ void ParseScenarios(const YamlNode& scenarios, TuneSpec& spec) {
     TuneScenario ts;
     ts.scenario = ParseScenario(name, node, spec.plant, {"weight", "requirements"});
     ts.weight = node.NumberOr("weight", 1.0);
-    if (!(ts.weight > 0.0)) node.Child("weight").Fail("weight must be positive");
-    if (spec.metrics.final_window > ts.scenario.duration) {
-      node.Fail("duration is shorter than metrics.final_window");
-    }
+    WithLocation(node, [&] { ts.Validate(); });
+    detail::CheckMetricWindow(node, spec.metrics, ts.scenario);
     const int index = static_cast<int>(spec.scenarios.size());
     if (auto req = node.Find("requirements")) {
       for (const auto& [metric, bound] : req->Items()) {
         Requirement r;
         r.scenario = index;
-        if (!ParseMetric(metric, r.metric)) {
+        if (!ParseCostMetric(metric, r.metric)) {
           req->Locate(metric, -1)
-              .Fail("unknown metric '" + metric + "' (metrics: " + MetricList() + ")");
+              .Fail("unknown metric '" + metric + "' (metrics: " + NamesIn(kCostMetricNames) + ")");
         }
         r.bound = bound.Number();
-        if (!(r.bound > 0.0))
-          bound.Fail(std::string("a requirement's bound must be positive (") + UnitOf(r.metric) +
-                     ")");
+        WithLocation(*req, [&] { r.Validate(); });
         spec.requirements.push_back(r);
       }
     }
@@ -271,28 +224,22 @@ void ParseScenarios(const YamlNode& scenarios, TuneSpec& spec) {
   }
 }
 
-// The constraints section: the Corollary 1 margin.
+// The constraints section: the Corollary 1 margin (checked by TuneSpec::Validate).
 void ParseConstraints(const YamlNode& c, TuneSpec& spec) {
   c.CheckKeys({"corollary1_margin"});
   spec.corollary1_margin = c.NumberOr("corollary1_margin", spec.corollary1_margin);
-  // Corollary 1 is strict (R_c > 1/D_a); the search's constraint R_c >= (1 + margin)/D_a is
-  // not, so the margin must be positive for a feasible design to satisfy the corollary.
-  if (!(spec.corollary1_margin > 0.0) || !std::isfinite(spec.corollary1_margin)) {
-    c.Child("corollary1_margin")
-        .Fail("corollary1_margin is " + detail::Num(spec.corollary1_margin) +
-              "; it must be > 0 (Corollary 1 is strict: R_c > 1/D_a)");
-  }
 }
 
 }  // namespace
 
-TuneSpec LoadTuneSpec(const std::string& path) {
+TuneSpecFile LoadTuneSpecFile(const std::string& path) {
   const YamlNode root = YamlNode::LoadFile(path);
   root.CheckKeys({"description", "plant", "controller", "design", "simulation", "metrics",
                   "scenarios", "variants", "cost", "constraints", "search"});
-  TuneSpec spec;
-  spec.path = path;
-  spec.plant = ParsePlantEntry(root.Child("plant", "a plant file path"), spec.plant_path);
+  TuneSpecFile file;
+  file.path = path;
+  TuneSpec& spec = file.spec;
+  spec.plant = ParsePlantEntry(root.Child("plant", "a plant file path"), file.plant_path);
   ParseFamily(root.Child("controller", "the family: {type: lag | saturated_lag | pid}"), spec);
   ParseDesign(root.Child("design", "bounds of every design variable"), spec);
   if (auto sim = root.Find("simulation")) spec.simulation = ParseOptions(*sim);
@@ -312,7 +259,11 @@ TuneSpec LoadTuneSpec(const std::string& path) {
   }
   if (auto c = root.Find("constraints")) ParseConstraints(*c, spec);
   if (auto s = root.Find("search")) ParseSearch(*s, spec.search);
-  return spec;
+  // Each part was checked where it was read; the whole spec's rules (the margin, indices) here.
+  WithLocation(root, [&] { spec.Validate(); });
+  return file;
 }
+
+TuneSpec LoadTuneSpec(const std::string& path) { return LoadTuneSpecFile(path).spec; }
 
 }  // namespace pbtune

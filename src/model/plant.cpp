@@ -33,33 +33,17 @@ const char* Plant::VelocityUnit() const {
              : "rad/s";
 }
 
-namespace {
-constexpr std::pair<ParamKind, const char*> kParamNames[] = {
-    {ParamKind::kCoulomb, "coulomb"},
-    {ParamKind::kBreakaway, "breakaway"},
-    {ParamKind::kStribeckVelocity, "stribeck_velocity"},
-    {ParamKind::kOffset, "offset"},
-    {ParamKind::kViscous, "viscous"},
-    {ParamKind::kInertia, "inertia"},
-    {ParamKind::kSpringStiffness, "spring_stiffness"},
-};
-}  // namespace
-
-const char* ToString(ParamKind kind) {
-  for (const auto& [k, name] : kParamNames) {
-    if (k == kind) return name;
-  }
-  return "?";
+const char* ToString(PlantFamily family) { return NameIn(kPlantFamilyNames, family); }
+const char* ToString(JointKind joint) { return NameIn(kJointKindNames, joint); }
+const char* ToString(ParamKind kind) { return NameIn(kParamKindNames, kind); }
+bool ParsePlantFamily(const std::string& name, PlantFamily& family) {
+  return ValueIn(kPlantFamilyNames, name, family);
 }
-
+bool ParseJointKind(const std::string& name, JointKind& joint) {
+  return ValueIn(kJointKindNames, name, joint);
+}
 bool ParseParamKind(const std::string& name, ParamKind& kind) {
-  for (const auto& [k, text] : kParamNames) {
-    if (name == text) {
-      kind = k;
-      return true;
-    }
-  }
-  return false;
+  return ValueIn(kParamKindNames, name, kind);
 }
 
 bool ParameterExists(PlantFamily family, const ParameterId& id) {
@@ -247,7 +231,7 @@ void ValidateUncertainty(const Plant& plant) {
     if (!(u.std_dev >= 0.0) || !std::isfinite(u.std_dev)) {
       throw InvalidParameter(key, -1,
                              "standard deviation of " + plant.ParameterName(u.id) + " is " +
-                                 Num(u.std_dev) + "; it must be finite and >= 0");
+                                 Num(u.std_dev) + "; a standard deviation must be >= 0 and finite");
     }
   }
 }

@@ -16,6 +16,12 @@ void MetricOptions::Validate() const {
   }
 }
 
+void MetricOptions::ValidateFor(const Scenario& scenario) const {
+  if (final_window > scenario.duration) {
+    throw InvalidParameter("duration", -1, "duration is shorter than metrics.final_window");
+  }
+}
+
 namespace {
 
 // One coordinate's step metrics from the motion start k0: IAE, peak error, overshoot, settling

@@ -13,14 +13,13 @@
 
 namespace pbtune {
 
-const char* ToString(ScenarioType type) {
-  switch (type) {
-    case ScenarioType::kStep: return "step";
-    case ScenarioType::kClamp: return "clamp";
-    case ScenarioType::kForceStep: return "force_step";
-    case ScenarioType::kSetPoints: return "set_points";
-  }
-  return "?";
+const char* ToString(ScenarioType type) { return NameIn(kScenarioTypeNames, type); }
+const char* ToString(SimMode mode) { return NameIn(kSimModeNames, mode); }
+bool ParseScenarioType(const std::string& name, ScenarioType& type) {
+  return ValueIn(kScenarioTypeNames, name, type);
+}
+bool ParseSimMode(const std::string& name, SimMode& mode) {
+  return ValueIn(kSimModeNames, name, mode);
 }
 
 void Scenario::Validate(const Plant& plant) const {
@@ -538,6 +537,17 @@ SimWork EstimateWork(const Scenario& scenario, const SimOptions& options) {
   const double record_every =
       std::max(per_sample, per_sample * std::round(options.record_interval / (h * per_sample)));
   return {total, std::floor(total / record_every) + 2.0};
+}
+
+void WorkLimits::Validate() const {
+  for (const auto& [key, value] :
+       {std::pair{"max_samples", max_samples}, {"max_steps", max_steps}}) {
+    if (!(value > 0.0) || !std::isfinite(value)) {
+      std::ostringstream s;
+      s << key << " is " << value << "; it must be positive and finite";
+      throw InvalidParameter(key, -1, s.str());
+    }
+  }
 }
 
 void CheckWork(const Scenario& scenario, const SimOptions& options, const WorkLimits& limits,

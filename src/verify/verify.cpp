@@ -18,14 +18,7 @@ namespace pbtune {
 
 using detail::Num;
 
-const char* ToString(CheckStatus status) {
-  switch (status) {
-    case CheckStatus::kPass: return "PASS";
-    case CheckStatus::kFail: return "FAIL";
-    case CheckStatus::kSkipped: return "SKIP";
-  }
-  return "?";
-}
+const char* ToString(CheckStatus status) { return NameIn(kCheckStatusNames, status); }
 
 const std::vector<std::string>& CheckIds() {
   static const std::vector<std::string> ids = {"positive",
@@ -46,10 +39,11 @@ const std::vector<std::string>& CheckIds() {
 }
 
 void VerifyOptions::Validate() const {
-  if (random_states < 0) {
+  // Each state is a simulation of `duration`: the upper bound keeps a typo from running for hours.
+  if (random_states < 0 || random_states > 10000) {
     throw InvalidParameter(
         "random_states", -1,
-        "random_states is " + std::to_string(random_states) + "; it must be >= 0");
+        "random_states is " + std::to_string(random_states) + "; it must lie in [0, 10000]");
   }
   if (!(duration > 0.0) || !std::isfinite(duration)) {
     throw InvalidParameter("duration", -1,

@@ -39,13 +39,14 @@
 
 namespace pbtune {
 
-// Where the exported gains came from (written into every export).
+// Where the exported gains came from (written into every export). Labels the caller fills, as
+// text: the export writes them into its files and opens no file by them.
 struct ExportProvenance {
-  std::string source;         // the gain file or simulate config, as the user named it
+  std::string source;         // label: the gain file or simulate config, as the user named it
   std::string source_sha256;  // SHA-256 of its bytes, lowercase hex
-  std::string plant;          // the plant file it was simulated with
-  std::string plant_sha256;
-  std::string description;  // the file's description (may be empty)
+  std::string plant;          // label: the plant file it was simulated with
+  std::string plant_sha256;   // SHA-256 of the plant file's bytes, lowercase hex
+  std::string description;    // the file's description (may be empty)
 };
 
 // The discrete law of one controller at one rate, per-joint arrays in `joints` order. Plain

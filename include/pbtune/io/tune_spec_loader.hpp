@@ -8,6 +8,15 @@
 
 namespace pbtune {
 
+// A tune spec with the files it was read from: `spec` is the algorithm's input (no paths); the
+// paths are for the tuned gain file's provenance and for messages.
+struct TuneSpecFile {
+  std::string path;        // the spec file, as the user named it
+  std::string plant_path;  // the plant file the spec names, resolved against the spec's folder
+  TuneSpec spec;
+};
+TuneSpecFile LoadTuneSpecFile(const std::string& path);
+// The spec alone, for a caller that needs no provenance.
 TuneSpec LoadTuneSpec(const std::string& path);
 
 }  // namespace pbtune

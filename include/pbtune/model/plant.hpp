@@ -31,6 +31,7 @@
 #include <utility>
 #include <vector>
 
+#include "pbtune/enum_names.hpp"
 #include "pbtune/model/friction.hpp"
 
 namespace pbtune {
@@ -45,6 +46,17 @@ using Mat = MatN<double>;
 
 enum class PlantFamily { kQuanser2Dsfj, kSingleAxis };
 enum class JointKind { kRevolute, kPrismatic };
+
+// The names of the families and joint kinds in plant files and messages (enum_names.hpp).
+inline constexpr EnumName<PlantFamily> kPlantFamilyNames[] = {
+    {PlantFamily::kQuanser2Dsfj, "quanser_2dsfj"}, {PlantFamily::kSingleAxis, "single_axis"}};
+inline constexpr EnumName<JointKind> kJointKindNames[] = {{JointKind::kRevolute, "revolute"},
+                                                          {JointKind::kPrismatic, "prismatic"}};
+const char* ToString(PlantFamily family);
+const char* ToString(JointKind joint);
+// The value of a name in the table above; false for an unknown name.
+bool ParsePlantFamily(const std::string& name, PlantFamily& family);
+bool ParseJointKind(const std::string& name, JointKind& joint);
 
 // Physical parameters. Only the fields of `family` are used.
 template <typename T>
@@ -341,8 +353,18 @@ enum class ParamKind {
   kInertia,
   kSpringStiffness
 };
+// The parameters' names in files and messages (enum_names.hpp).
+inline constexpr EnumName<ParamKind> kParamKindNames[] = {
+    {ParamKind::kCoulomb, "coulomb"},
+    {ParamKind::kBreakaway, "breakaway"},
+    {ParamKind::kStribeckVelocity, "stribeck_velocity"},
+    {ParamKind::kOffset, "offset"},
+    {ParamKind::kViscous, "viscous"},
+    {ParamKind::kInertia, "inertia"},
+    {ParamKind::kSpringStiffness, "spring_stiffness"},
+};
 const char* ToString(ParamKind kind);
-bool ParseParamKind(const std::string& name, ParamKind& kind);
+bool ParseParamKind(const std::string& name, ParamKind& kind);  // false for an unknown name
 
 struct ParameterId {
   int coordinate{0};

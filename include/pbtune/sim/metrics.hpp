@@ -22,7 +22,11 @@ namespace pbtune {
 struct MetricOptions {
   double final_window{1.0};    // s, window at the end for the steady-state error
   double settling_band{0.02};  // fraction of the step size
+  // Throws InvalidParameter (keys final_window, settling_band).
   void Validate() const;
+  // The window must fit in the scenario: throws InvalidParameter (key duration, the scenario's)
+  // when scenario.duration < final_window.
+  void ValidateFor(const Scenario& scenario) const;
 };
 
 // What to measure: a tuner skips what its cost never reads.

@@ -22,12 +22,20 @@
 #include <vector>
 
 #include "pbtune/control/controller.hpp"
+#include "pbtune/enum_names.hpp"
 #include "pbtune/model/plant.hpp"
 
 namespace pbtune {
 
 enum class ScenarioType { kStep, kClamp, kForceStep, kSetPoints };
+// The scenario types' names in files and messages (enum_names.hpp).
+inline constexpr EnumName<ScenarioType> kScenarioTypeNames[] = {
+    {ScenarioType::kStep, "step"},
+    {ScenarioType::kClamp, "clamp"},
+    {ScenarioType::kForceStep, "force_step"},
+    {ScenarioType::kSetPoints, "set_points"}};
 const char* ToString(ScenarioType type);
+bool ParseScenarioType(const std::string& name, ScenarioType& type);  // false for an unknown name
 
 struct Scenario {
   std::string name{"step"};
@@ -54,6 +62,11 @@ struct Scenario {
 };
 
 enum class SimMode { kSampled, kContinuous };
+// The modes' names in files and messages (enum_names.hpp).
+inline constexpr EnumName<SimMode> kSimModeNames[] = {{SimMode::kSampled, "sampled"},
+                                                      {SimMode::kContinuous, "continuous"}};
+const char* ToString(SimMode mode);
+bool ParseSimMode(const std::string& name, SimMode& mode);  // false for an unknown name
 
 struct SimOptions {
   SimMode mode{SimMode::kSampled};  // sampled (rig) or continuous (theory)
@@ -129,9 +142,12 @@ SimWork EstimateWork(const Scenario& scenario, const SimOptions& options);
 struct WorkLimits {
   double max_samples{1e6};  // recorded rows per run (a row of the trajectory CSV each)
   double max_steps{1e8};    // RK4 steps per run
+  // Throws InvalidParameter (keys max_samples, max_steps) unless both are positive and finite.
+  void Validate() const;
 };
 // Throws InputError "<where>: scenario <name>: ... exceed the limit of ..." naming the option
-// that raises the limit and the settings that cause the work.
+// that raises the limit and the settings that cause the work. `where` is only a label for the
+// message (the caller's file name, say); nothing is opened by it.
 void CheckWork(const Scenario& scenario, const SimOptions& options, const WorkLimits& limits,
                const std::string& where);
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "pbtune/control/controller.hpp"
+#include "pbtune/enum_names.hpp"
 #include "pbtune/model/plant.hpp"
 #include "pbtune/sim/metrics.hpp"
 #include "pbtune/sim/simulator.hpp"
@@ -23,6 +24,10 @@ struct DesignVariable {
   double lower{0.0}, upper{0.0};  // bounds (equal when fixed)
   double initial{0.0};            // start of the search (the bounds' geometric middle by default)
   bool fixed{false};
+  // Throws InvalidParameter (key fixed, or min, max and initial, as in the spec's design
+  // section; index the joint) unless lower > 0 (alpha: > 1), upper >= lower and initial lies
+  // in [lower, upper], all finite.
+  void Validate() const;
 };
 
 // The metrics a cost is built from, each reduced over the cost's coordinates (or inputs):
@@ -39,45 +44,67 @@ enum class CostMetric {
   kInputVariation
 };
 constexpr int kCostMetrics = 6;
+// The metrics' names in tune specs, gain files, reports and messages (enum_names.hpp), in the
+// enum's order.
+inline constexpr EnumName<CostMetric> kCostMetricNames[kCostMetrics] = {
+    {CostMetric::kSteadyStateError, "steady_state_error"},
+    {CostMetric::kOvershoot, "overshoot"},
+    {CostMetric::kSettlingTime, "settling_time"},
+    {CostMetric::kIae, "iae"},
+    {CostMetric::kSaturation, "saturation"},
+    {CostMetric::kInputVariation, "input_variation"}};
 const char* ToString(CostMetric metric);
+bool ParseCostMetric(const std::string& name, CostMetric& metric);  // false for an unknown name
 const char* UnitOf(CostMetric metric);
 
 struct CostTerm {
   double weight{0.0};  // 1
   double scale{1.0};   // in the metric's unit: the term is weight * value / scale
+  // Throws InvalidParameter (keys weight, scale) unless weight >= 0 and scale > 0, both finite.
+  void Validate(CostMetric metric) const;
 };
 
 // metric <= bound in one scenario (every plant variant): an inequality constraint of the search.
 struct Requirement {
   int scenario{0};
   CostMetric metric{CostMetric::kOvershoot};
-  double bound{0.0};
+  double bound{0.0};  // in the metric's unit
+  // Throws InvalidParameter (key: the metric's name, as in a scenario's requirements) unless the
+  // bound is positive and finite.
+  void Validate() const;
 };
 
 struct TuneScenario {
   Scenario scenario;
-  double weight{1.0};
+  double weight{1.0};  // 1
+  // Throws InvalidParameter (key weight) unless the weight is positive and finite.
+  void Validate() const;
 };
 
 // A plant for robustness: the nominal one with friction levels scaled and parameters offset.
 struct PlantVariant {
   std::string name{"nominal"};
-  double weight{1.0};
+  double weight{1.0};  // 1
   Plant plant;
+  // Throws InvalidParameter: key weight unless it is positive and finite, else the plant's.
+  void Validate() const;
 };
 
 struct SearchOptions {
-  int max_evaluations{3000};    // designs evaluated, both stages together
+  int max_evaluations{3000};    // designs evaluated, both stages together (10 ... 1e8)
   double max_time{0.0};         // s, 0 = no limit (a time limit makes a run machine-dependent)
   unsigned seed{1};             // NLopt's random seed (ISRES) and the start points
-  int threads{2};               // scenario evaluations in parallel
-  double global_fraction{0.5};  // share of the evaluations for the global stage (ISRES)
-  double xtol_rel{1e-4};        // COBYLA's stopping tolerance on y
+  int threads{2};               // scenario evaluations in parallel (1 ... 256)
+  double global_fraction{0.5};  // share of the evaluations for the global stage (ISRES), [0, 1)
+  double xtol_rel{1e-4};        // COBYLA's stopping tolerance on y, > 0
+  // Throws InvalidParameter (keys max_evaluations, max_time, threads, global_fraction,
+  // xtol_rel, as in the spec's search section).
+  void Validate() const;
 };
 
+// The tune's input as plain data: no file paths (the loader's TuneSpecFile keeps where it came
+// from, io/tune_spec_loader.hpp).
 struct TuneSpec {
-  std::string path;
-  std::string plant_path;
   Plant plant;
   ControllerType family{ControllerType::kSaturatedLag};
   // PID settings that are not design variables.
@@ -90,8 +117,14 @@ struct TuneSpec {
   std::vector<int> cost_coordinates;   // indices into the plant's coordinates
   CostTerm terms[kCostMetrics];
   std::vector<Requirement> requirements;
-  double corollary1_margin{0.1};  // R_c >= (1 + margin) / D_a
+  double corollary1_margin{0.1};  // R_c >= (1 + margin) / D_a, > 0
   SearchOptions search;
+
+  // Throws InvalidParameter with the key path of the spec file (design.K.min, cost.iae.scale,
+  // scenarios.<name>.weight, constraints.corollary1_margin, search.threads, ...): every part's
+  // rule above, the plant's, the simulation's and metrics', indices in range, and a nominal plant
+  // and at least one scenario.
+  void Validate() const;
 };
 
 // The design variables a family has, in file order.

@@ -66,13 +66,14 @@
 #include <vector>
 
 #include "pbtune/control/controller.hpp"
+#include "pbtune/enum_names.hpp"
 #include "pbtune/model/plant.hpp"
 #include "pbtune/sim/simulator.hpp"
 
 namespace pbtune {
 
 struct VerifyOptions {
-  int random_states{5};               // random initial states of energy_decrease
+  int random_states{5};               // random initial states of energy_decrease (0 ... 10000)
   unsigned seed{1};                   // their seed
   double duration{5.0};               // s, length of each energy_decrease run
   double energy_rel_tolerance{1e-9};  // tolerance on H_d rises, relative to max |H_d| of a run
@@ -84,6 +85,9 @@ struct VerifyOptions {
 };
 
 enum class CheckStatus { kPass, kFail, kSkipped };
+// The statuses' names in verify's table, JSON and report (enum_names.hpp); written, never read.
+inline constexpr EnumName<CheckStatus> kCheckStatusNames[] = {
+    {CheckStatus::kPass, "PASS"}, {CheckStatus::kFail, "FAIL"}, {CheckStatus::kSkipped, "SKIP"}};
 const char* ToString(CheckStatus status);
 
 // Every check id verify reports, in report order (the names `expected_failures` may use).
