@@ -1,6 +1,6 @@
 // Dynamics of a 6-joint serial chain (tests/data/robots/test_chain6.urdf: 4 revolute, 2 prismatic
 // joints, general geometry): M(q) by the CRBA, C(q, qd) qd + g(q) and g(q) by the RNEA, the three
-// quantities a simulator step or an identification residual needs. Issue 11's target: <= 2 us for
+// quantities a simulator step or an identification residual needs. The target: <= 2 us for
 // the three together (BM_ChainMCqdG). The state changes each iteration so nothing is hoisted.
 #include <benchmark/benchmark.h>
 

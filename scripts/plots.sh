@@ -22,7 +22,7 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 run tune configs/tune/quanser_2dsfj_lag.yaml --max-evaluations 300 --seed 1 --quiet -o "$tmp/gains.yaml" \
     --plot "$out/tune_lag_short.png"
-# identify reads the excitation logs from out/ (as in README.md, "identify").
+# identify reads the excitation logs from out/ (as in docs/identify.md).
 run simulate configs/identify/rotary_axis_excitation.yaml -o out/rotary_axis.csv
 run identify configs/identify/rotary_axis_friction.yaml --plot "$out/identify_rotary_axis.png"
 echo "plots.sh: wrote $(ls "$out"/*.png | wc -l) pictures in $out"

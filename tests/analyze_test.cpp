@@ -24,7 +24,7 @@ using test::V1;
 using test::V2;
 constexpr double kPi = 3.14159265358979323846;
 
-// The paper's Experiment 2 saturated lag (spec section 4).
+// The paper's Experiment 2 saturated lag (its Section IV; configs/paper/exp2_satlag.yaml).
 Controller PaperSaturatedLag() {
   LagShape s{V2(0.15, 1.2), V2(2.0, 1.0), V2(1.7, 1.01)};
   return MakeSaturatedLag(GainsFromShape(s), V2(1.7, 0.29), V2(4.0, 0.7), V2(0.8, 2.8),

@@ -223,8 +223,8 @@ TEST(Sticking, ALagControlledMotorStopsWithinBreakawayOverKP) {
 }
 
 TEST(Experiment2, PidOvershootsAfterReleaseSaturatedLagDoesNot) {
-  // Measured (README): PID ~54 % (link1) and ~51 % (link2) overshoot after the 2 s clamp, the
-  // saturated lag < 1 %, on both models.
+  // Measured (docs/results.md): PID ~54 % (link1) and ~51 % (link2) overshoot after the 2 s clamp,
+  // the saturated lag < 1 %, on both models.
   for (const char* suffix : {"", "_ideal"}) {
     const SimulateConfig lag = Paper(std::string("exp2_satlag") + suffix);
     const SimulateConfig pid = Paper(std::string("exp2_pid") + suffix);

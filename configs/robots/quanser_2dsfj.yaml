@@ -6,7 +6,7 @@
 # motor_inertia (I_1, I_2), stiffness (K_s1, K_s2), viscous (d_u1, d_u2, d_a1, d_a2): Table I of the paper.
 # gear_ratio 1: Table I's motor inertias and springs are already on the link side.
 # friction, actuator and encoder: MODELLED ASSUMPTIONS of pbtune, the values of
-#   configs/plants/quanser_2dsfj.yaml (see README.md, "Model assumptions").
+#   configs/plants/quanser_2dsfj.yaml (see docs/simulate.md, "Model assumptions").
 name: Quanser 2-DoF serial flexible joint (URDF)
 urdf: quanser_2dsfj.urdf
 gravity: [0.0, 0.0, -9.81]  # m/s^2, URDF base frame (z up; the arm moves in the horizontal plane)

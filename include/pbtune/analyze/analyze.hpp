@@ -1,7 +1,7 @@
 // Frequency analysis of a design: the compensator's Bode data, the closed loop's modes and the
 // margins of the loop broken at each actuator input. Eigen only; never prints.
 //
-// Compensator (the paper's (24); spec 2a): per joint U_i(s) = -G_i(s) E_i(s),
+// Compensator (the paper's (24)): per joint U_i(s) = -G_i(s) E_i(s),
 //   G(s) = K (T s + 1) / (alpha T s + 1),  zero at -1/T, pole at -1/(alpha T).
 // With alpha > 1 the pole lies a factor alpha below the zero (a lag):
 //   |G(j w)|   = K sqrt(1 + w^2 T^2) / sqrt(1 + w^2 alpha^2 T^2),  arg G(j w) = atan(w T) -
@@ -15,7 +15,7 @@
 // its pole.) The saturated law (33) is analysed through its linearisation (34): K~_P = K_P a1 b1,
 // K~_I = K_I a2 b2, the same R_c, and (K~, T~, alpha~) from (24); from the gains directly,
 //   G(s) = (K_P R_c K_I + (K_P - K_I) s) / (R_c K_I + s),
-// which holds whether or not K~_P > K~_I. The PID (spec 3) as linearised at e = 0:
+// which holds whether or not K~_P > K~_I. The PID (control/controller.hpp) as linearised at e = 0:
 //   C(s) = G_P + G_I / s + G_D w_c s / (s + w_c),  U = -C(s) E.
 //
 // Closed loop: linearise.hpp, at xi* for the target q_a*. Continuous modes are the eigenvalues s

@@ -2,7 +2,7 @@
 //
 // Integration: fixed-step classical Runge-Kutta (RK4) on (q, qdot, x_c).
 // * Continuous mode: the controller reads q(t) at every RK4 stage; step `step` (default 0.5 ms,
-//   position error about 1e-9 rad over Experiment 1's 10 s, see README).
+//   position error about 1e-9 rad over Experiment 1's 10 s, see docs/simulate.md).
 // * Sampled mode (the rig): at t_k = k / sample_rate the controller reads the measured angles
 //   (quantised to the encoder resolution), computes u_k (zero-order hold), and its state
 //   advances over the period with that measurement held (Controller::Advance, exact where a
