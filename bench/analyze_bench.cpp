@@ -1,5 +1,6 @@
 // Google Benchmark of `pbtune analyze`'s library call (issue 12 target: the analysis of a 2DSFJ
-// design <= 10 ms): compensator Bode, continuous and sampled modes, both broken loops, for each
+// design <= 10 ms): compensator Bode, continuous and sampled modes, both broken loops (continuous
+// and sampled with the zero-order hold, up to Nyquist), for each
 // shipped 2DSFJ lag-type design. Loading the files is outside the timed loop.
 #include <benchmark/benchmark.h>
 

@@ -312,10 +312,13 @@ ANALYZED = [
 
 
 def analyze_table():
-    """docs/analyze.md: margins of the loop broken at each motor and the slowest mode, per design."""
+    """docs/analyze.md: margins of the loop broken at each motor (continuous, and sampled at the
+    file's rate with the zero-order hold) and the slowest mode, per design."""
     rows = ["| design | input | gain crossover (rad/s) | phase margin (deg) | delay margin (s) | "
-            "gain margin (dB) | slowest mode (1/s) | least damping ratio, sampled (1) |",
-            "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+            "gain margin (dB) | sampled: phase margin (deg) | sampled: delay margin (s / samples) | "
+            "sampled: gain margin (dB) | slowest mode (1/s) | least damping ratio, sampled (1) |",
+            "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+    deg = 180 / 3.141592653589793
     for label, gains in ANALYZED:
         out = os.path.join(TMP, "a.json")
         run("analyze", gains, "--json", out)
@@ -323,14 +326,18 @@ def analyze_table():
         os.remove(out)
         slowest = max(m["s_real"] for m in d["modes"]["continuous"])
         damping = min(m["damping_ratio"] for m in d["modes"]["sampled"])
-        for i, l in enumerate(d["loops"]):
+        for i, (l, ls) in enumerate(zip(d["loops"], d["sampled_loops"])):
             gm = "inf" if l["gain_margin_dB"] is None else g(l["gain_margin_dB"], 3)
             wc = "none" if l["gain_crossover"] is None else g(l["gain_crossover"], 3)
-            pm = "inf" if l["phase_margin"] is None else g(l["phase_margin"] * 180 / 3.141592653589793, 3)
+            pm = "inf" if l["phase_margin"] is None else g(l["phase_margin"] * deg, 3)
             dm = "inf" if l["delay_margin"] is None else g(l["delay_margin"], 3)
+            pms = "inf" if ls["phase_margin"] is None else g(ls["phase_margin"] * deg, 3)
+            dms = "inf" if ls["delay_margin"] is None else "%s / %s" % (
+                g(ls["delay_margin"], 3), g(ls["delay_margin_samples"], 3))
+            gms = "inf" if ls["gain_margin_dB"] is None else g(ls["gain_margin_dB"], 3)
             first = i == 0
-            rows.append("| %s | %s | %s | %s | %s | %s | %s | %s |" % (
-                label if first else "", l["input"], wc, pm, dm, gm,
+            rows.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+                label if first else "", l["input"], wc, pm, dm, gm, pms, dms, gms,
                 g(slowest, 3) if first else "", g(damping, 3) if first else ""))
     return "\n".join(rows)
 

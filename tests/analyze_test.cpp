@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <sstream>
@@ -173,6 +174,91 @@ TEST(Margins, ThirdOrderLoopHasItsAnalyticMargins) {
   EXPECT_LT(std::abs(first.phase_margin - (kPi - std::atan(std::sqrt(24.0)))), 1e-12);
 }
 
+// An integrator with the zero-order hold and a gain k: L(z) = k h / (z - 1). On z = e^{j theta}
+// (theta = w h), z - 1 = 2 j sin(theta/2) e^{j theta/2}, so |L| = k h / (2 sin(theta/2)) and
+// arg L = -pi/2 - theta/2: w_c = 2 asin(k h / 2) / h, PM = pi/2 - w_c h/2, DM = PM / w_c, and the
+// phase reaches -pi at Nyquist, where L = -k h/2: GM = 2/(k h) (the closed-loop pole 1 - k h
+// leaves the unit circle at k h = 2).
+TEST(SampledMargins, IntegratorWithZeroOrderHoldHasItsAnalyticMargins) {
+  const double h = 0.01;
+  for (double kh : {0.1, 0.5, 1.0, 1.5}) {
+    const double k = kh / h;
+    const StateSpace P{Eigen::MatrixXd::Zero(1, 1), Eigen::MatrixXd::Ones(1, 1),
+                       Eigen::MatrixXd::Ones(1, 1), Eigen::MatrixXd::Zero(1, 1)};
+    StateSpace L = DiscretiseZoh(P, h);
+    EXPECT_NEAR(L.A(0, 0), 1.0, 1e-15);
+    EXPECT_NEAR(L.B(0, 0), h, 1e-15);
+    L.C *= k;
+    const double nyquist = kPi / h;
+    const LoopMargins m =
+        SampledMarginsOf([&](double w) { return SampledFrequencyResponse(L, w, h); },
+                         LogGrid(1e-3, nyquist, 100), true, h);
+    const double wc = 2.0 * std::asin(kh / 2.0) / h, pm = kPi / 2.0 - wc * h / 2.0;
+    ASSERT_TRUE(m.has_gain_crossover && m.has_phase_crossover) << kh;
+    EXPECT_LT(Rel(m.gain_crossover, wc), 1e-12) << kh;
+    EXPECT_LT(std::abs(m.phase_margin - pm), 1e-12) << kh;
+    EXPECT_LT(Rel(m.delay_margin, pm / wc), 1e-12) << kh;
+    EXPECT_LT(Rel(m.delay_margin_samples, pm / (wc * h)), 1e-12) << kh;
+    EXPECT_LT(Rel(m.phase_crossover, nyquist), 1e-12) << kh;
+    EXPECT_LT(Rel(m.gain_margin, 2.0 / kh), 1e-12) << kh;
+  }
+}
+
+// The same integrator with one sample of computational delay: L(z) = k h / (z (z - 1)),
+// arg L = -pi/2 - 3 theta/2: the phase crossover at theta = pi/3 (w_p = pi/(3 h)), where
+// |L| = k h: GM = 1/(k h) (z^2 - z + k h is stable iff k h < 1); w_c = 2 asin(k h/2)/h,
+// PM = pi/2 - 3 w_c h/2.
+TEST(SampledMargins, DelayedIntegratorHasItsAnalyticMargins) {
+  const double h = 1e-3;
+  for (double kh : {0.1, 0.3, 0.5, 0.8}) {
+    const double k = kh / h;
+    Eigen::MatrixXd A(2, 2), B(2, 1), C(1, 2);
+    A << 1.0, h, 0.0, 0.0;  // x1' = x1 + h x2 (ZOH integrator), x2' = w (one sample)
+    B << 0.0, 1.0;
+    C << k, 0.0;
+    const StateSpace L{A, B, C, Eigen::MatrixXd::Zero(1, 1)};
+    const LoopMargins m =
+        SampledMarginsOf([&](double w) { return SampledFrequencyResponse(L, w, h); },
+                         LogGrid(1e-2, kPi / h, 50), true, h);
+    const double wc = 2.0 * std::asin(kh / 2.0) / h, pm = kPi / 2.0 - 1.5 * wc * h;
+    ASSERT_TRUE(m.has_gain_crossover && m.has_phase_crossover) << kh;
+    EXPECT_LT(Rel(m.phase_crossover, kPi / (3.0 * h)), 1e-12) << kh;
+    EXPECT_LT(Rel(m.gain_margin, 1.0 / kh), 1e-12) << kh;
+    EXPECT_LT(Rel(m.gain_crossover, wc), 1e-12) << kh;
+    EXPECT_LT(std::abs(m.phase_margin - pm), 1e-12) << kh;
+    EXPECT_LT(Rel(m.delay_margin_samples, pm / (wc * h)), 1e-12) << kh;
+  }
+}
+
+// As the rate grows, the sampled loop's margins tend to the continuous loop's, to first order in
+// the period (the hold and the controller's sampled update each lag by O(w_c h)).
+TEST(SampledMargins, TendToTheContinuousOnesAsTheRateGrows) {
+  const Plant plant = MakeQuanser2Dsfj();
+  for (const Controller& c : {PaperLag(), PaperSaturatedLag()}) {
+    double previous_error = std::numeric_limits<double>::infinity();
+    for (double rate : {1e3, 1e4, 1e5}) {
+      AnalyzeOptions opt;
+      opt.sample_rate = rate;
+      const Analysis a = Analyze(plant, c, V2(1.0, -1.0), opt);
+      ASSERT_EQ(a.sampled_loops.size(), a.loops.size());
+      double error = 0.0;
+      for (std::size_t j = 0; j < a.loops.size(); ++j) {
+        const LoopMargins &ct = a.loops[j], &sd = a.sampled_loops[j];
+        ASSERT_TRUE(ct.has_gain_crossover && sd.has_gain_crossover) << j;
+        EXPECT_LT(Rel(sd.omega.back(), kPi * rate), 1e-15) << "the grid ends at Nyquist";
+        EXPECT_LT(sd.phase_margin, ct.phase_margin) << "sampling adds lag";
+        EXPECT_LT(Rel(sd.delay_margin_samples, sd.delay_margin * rate), 1e-12);
+        error = std::max({error, std::abs(sd.phase_margin - ct.phase_margin),
+                          Rel(sd.gain_crossover, ct.gain_crossover),
+                          Rel(sd.delay_margin, ct.delay_margin)});
+      }
+      EXPECT_LT(error, previous_error / 5.0) << ToString(c.type) << " " << rate << " Hz";
+      previous_error = error;
+    }
+    EXPECT_LT(previous_error, 1e-4) << ToString(c.type) << " at 100 kHz";
+  }
+}
+
 // A single axis J qddot + d qdot = u with the lag law: L(s) = G(s) / (J s^2 + d s) exactly.
 TEST(Margins, BrokenLoopOfASingleAxisIsGOverTheAxis) {
   const double J = 0.05, d = 0.2;
@@ -279,6 +365,95 @@ TEST(Modes, PlantJacobianByAutomaticDifferentiationMatchesFiniteDifferences) {
         EXPECT_NEAR(p.A(4 + i, j), dq[i], 1e-6 * (1 + std::abs(dq[i])));
         EXPECT_NEAR(p.A(4 + i, 4 + j), dv[i], 1e-6 * (1 + std::abs(dv[i])));
       }
+    }
+  }
+}
+
+// Every law the linearisation meets: the lag, the saturated lag, the PID plain and with each
+// anti-windup (their RK4 update when sampled).
+std::vector<Controller> EveryLaw() {
+  std::vector<Controller> laws = {PaperLag(), PaperSaturatedLag()};
+  for (AntiWindup mode : {AntiWindup::kNone, AntiWindup::kClamping, AntiWindup::kBackCalculation}) {
+    laws.push_back(
+        MakePid(V2(4.0, 2.0), V2(0.3, 0.1), V2(1.5, 0.7), V2(200.0, 150.0), V2(0.5, 0.35), mode));
+  }
+  return laws;
+}
+
+// The controller's Jacobians by automatic differentiation against central differences of the
+// calls the simulator makes (Controller::Derivative, Advance and Output).
+TEST(Linearise, ControllerJacobianByAutomaticDifferentiationMatchesFiniteDifferences) {
+  const double period = 1e-3, h = 1e-6;
+  for (const Controller& c : EveryLaw()) {
+    for (bool sampled : {false, true}) {
+      const StateSpace k = LineariseController(c, sampled, period);
+      const int m = c.m(), nc = c.StateSize();
+      ASSERT_EQ(k.A.rows(), nc) << ToString(c.type) << ": no state is dropped here";
+      auto update = [&](Eigen::VectorXd xc, const Eigen::VectorXd& e) {
+        Eigen::VectorXd out = xc;
+        if (sampled) {
+          c.Advance(out.data(), e.data(), period);
+        } else {
+          c.Derivative(xc.data(), e.data(), out.data());
+        }
+        return out;
+      };
+      auto output = [&](const Eigen::VectorXd& xc, const Eigen::VectorXd& e) {
+        Eigen::VectorXd u(m);
+        c.Output(xc.data(), e.data(), u.data());
+        return u;
+      };
+      const Eigen::VectorXd x0 = Eigen::VectorXd::Zero(nc), e0 = Eigen::VectorXd::Zero(m);
+      for (int j = 0; j < nc + m; ++j) {
+        Eigen::VectorXd xp = x0, xm = x0, ep = e0, em = e0;
+        if (j < nc) {
+          xp[j] += h, xm[j] -= h;
+        } else {
+          ep[j - nc] += h, em[j - nc] -= h;
+        }
+        const Eigen::VectorXd du = (update(xp, ep) - update(xm, em)) / (2 * h);
+        const Eigen::VectorXd dy = (output(xp, ep) - output(xm, em)) / (2 * h);
+        for (int r = 0; r < nc; ++r) {
+          const double ad = j < nc ? k.A(r, j) : k.B(r, j - nc);
+          EXPECT_NEAR(ad, du[r], 1e-7 * (1 + std::abs(du[r])))
+              << ToString(c.type) << (sampled ? " sampled" : " continuous") << " row " << r
+              << " seed " << j;
+        }
+        for (int r = 0; r < m; ++r) {
+          const double ad = j < nc ? k.C(r, j) : k.D(r, j - nc);
+          EXPECT_NEAR(ad, dy[r], 1e-7 * (1 + std::abs(dy[r])))
+              << ToString(c.type) << " output " << r << " seed " << j;
+        }
+      }
+    }
+  }
+}
+
+// The lag law (22) is linear: x_c' = -R_c K_I x_c + R_c K_I e, u = -K_I x_c - (K_P - K_I) e, and
+// its exact update over h has A_d = exp(-R_c K_I h), B_d = 1 - A_d. The saturated law (30) at 0
+// is the same with the gains of (34).
+TEST(Linearise, LagControllerBlockIsItsStateSpaceInClosedForm) {
+  const double period = 1e-3;
+  for (const Controller& c : {PaperLag(), PaperSaturatedLag()}) {
+    const LagGains g = c.type == ControllerType::kSaturatedLag ? c.Linearised() : c.lag;
+    const StateSpace k = LineariseController(c, false, 0.0);
+    const StateSpace kd = LineariseController(c, true, period);
+    for (int i = 0; i < 2; ++i) {
+      for (int j = 0; j < 2; ++j) {
+        if (i == j) continue;
+        for (const Eigen::MatrixXd* M : {&k.A, &k.B, &k.C, &k.D, &kd.A, &kd.B}) {
+          EXPECT_EQ((*M)(i, j), 0.0) << "joints are decoupled";
+        }
+      }
+      const double rate = g.R_c[i] * g.K_I[i];  // 1/(alpha T), 1/s
+      EXPECT_LT(Rel(k.A(i, i), -rate), 1e-14) << ToString(c.type) << " joint " << i;
+      EXPECT_LT(Rel(k.B(i, i), rate), 1e-14);
+      EXPECT_LT(Rel(k.C(i, i), -g.K_I[i]), 1e-14);
+      EXPECT_LT(Rel(k.D(i, i), -(g.K_P[i] - g.K_I[i])), 1e-12);
+      EXPECT_LT(Rel(kd.A(i, i), std::exp(-rate * period)), 1e-14);
+      EXPECT_LT(Rel(kd.B(i, i), -std::expm1(-rate * period)), 1e-9);
+      EXPECT_EQ(kd.C(i, i), k.C(i, i));
+      EXPECT_EQ(kd.D(i, i), k.D(i, i));
     }
   }
 }

@@ -179,6 +179,14 @@ std::vector<double> LogGrid(double lo, double hi, int points_per_decade) {
 }
 
 std::complex<double> FrequencyResponse(const StateSpace& sys, double omega) {
+  return TransferAt(sys, std::complex<double>(0.0, omega));
+}
+
+std::complex<double> SampledFrequencyResponse(const StateSpace& sys, double omega, double period) {
+  return TransferAt(sys, std::polar(1.0, omega * period));
+}
+
+std::complex<double> TransferAt(const StateSpace& sys, std::complex<double> at) {
   const Eigen::Index n = sys.A.rows();
   // Stack storage up to 16 states (2n + 2m <= 16 for every plant and law pbtune has): no
   // allocation per frequency.
@@ -186,14 +194,14 @@ std::complex<double> FrequencyResponse(const StateSpace& sys, double omega) {
   using Column = Eigen::Matrix<std::complex<double>, Eigen::Dynamic, 1, 0, 16, 1>;
   if (n > 16) {
     Eigen::MatrixXcd M = -sys.A.cast<std::complex<double>>();
-    M.diagonal().array() += std::complex<double>(0.0, omega);
+    M.diagonal().array() += at;
     const Eigen::VectorXcd x = M.partialPivLu().solve(sys.B.col(0).cast<std::complex<double>>());
     std::complex<double> y = sys.D(0, 0);
     for (Eigen::Index i = 0; i < n; ++i) y += sys.C(0, i) * x[i];
     return y;
   }
   Square M = -sys.A.cast<std::complex<double>>();
-  M.diagonal().array() += std::complex<double>(0.0, omega);
+  M.diagonal().array() += at;
   const Column b = sys.B.col(0).cast<std::complex<double>>();
   const Column x = Eigen::PartialPivLU<Square>(M).solve(b);
   std::complex<double> y = sys.D(0, 0);
@@ -265,6 +273,28 @@ LoopMargins MarginsOf(const std::function<std::complex<double>(double)>& loop,
       }
     }
   }
+  return out;
+}
+
+LoopMargins SampledMarginsOf(const std::function<std::complex<double>(double)>& loop,
+                             const std::vector<double>& grid, bool closed_loop_stable,
+                             double period) {
+  LoopMargins out = MarginsOf(loop, grid, closed_loop_stable);
+  // At Nyquist z = -1 and L is real: on the negative real axis when negative. The unwrapped
+  // phase may only touch -pi there (an integrator's -pi/2 - w h/2), which MarginsOf need not see.
+  const double nyquist = grid.back();
+  const std::complex<double> Ln = out.response.back();
+  const bool seen =
+      !out.phase_crossovers.empty() && out.phase_crossovers.back() >= grid[grid.size() - 2];
+  if (Ln.real() < 0.0 && !seen) {
+    out.phase_crossovers.push_back(nyquist);
+    const double gm = 1.0 / std::abs(Ln.real());
+    if (!out.has_phase_crossover || std::abs(std::log(gm)) < std::abs(std::log(out.gain_margin))) {
+      out.has_phase_crossover = true;
+      out.phase_crossover = nyquist, out.gain_margin = gm;
+    }
+  }
+  out.delay_margin_samples = out.delay_margin / period;
   return out;
 }
 
@@ -367,6 +397,19 @@ Analysis Analyze(const Plant& plant, const Controller& c, const Vec& qa_star,
     LoopMargins lm = MarginsOf([&](double w) { return FrequencyResponse(Lj, w); }, grid, stable);
     lm.joint = plant.coordinates[plant.l() + j];
     out.loops.push_back(std::move(lm));
+  }
+  // The sampled loop on the unit circle, from the same lower end (or three decades below
+  // Nyquist, for a rate slower than the loop) up to Nyquist.
+  const double nyquist = kPi / h;
+  const std::vector<double> grid_d = LogGrid(std::min(lo * 1e-2, nyquist * 1e-3), nyquist, 50);
+  bool stable_d = true;
+  for (const Mode& md : out.sampled) stable_d = stable_d && std::abs(md.z) < 1.0;
+  for (int j = 0; j < m; ++j) {
+    const StateSpace Lj = BrokenLoop(pd, kd, j);
+    LoopMargins lm = SampledMarginsOf([&](double w) { return SampledFrequencyResponse(Lj, w, h); },
+                                      grid_d, stable_d, h);
+    lm.joint = plant.coordinates[plant.l() + j];
+    out.sampled_loops.push_back(std::move(lm));
   }
   return out;
 }

@@ -78,9 +78,11 @@ bool Finite(const Analysis& a) {
         return false;
     }
   }
-  for (const LoopMargins& l : a.loops) {
-    for (const auto& z : l.response) {
-      if (!std::isfinite(z.real()) || !std::isfinite(z.imag())) return false;
+  for (const auto* loops : {&a.loops, &a.sampled_loops}) {
+    for (const LoopMargins& l : *loops) {
+      for (const auto& z : l.response) {
+        if (!std::isfinite(z.real()) || !std::isfinite(z.imag())) return false;
+      }
     }
   }
   return true;

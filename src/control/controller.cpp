@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "format_internal.hpp"
-#include "pbtune/control/rk4.hpp"
+#include "pbtune/control/controller_law.hpp"
 #include "pbtune/error.hpp"
 
 namespace pbtune {
@@ -121,93 +121,15 @@ Vec Controller::InitialState(const Vec& e0) const {
 }
 
 void Controller::Output(const double* xc, const double* e, double* u) const {
-  const int mm = m();
-  switch (type) {
-    case ControllerType::kLag:
-      for (int i = 0; i < mm; ++i) u[i] = -lag.K_P[i] * e[i] - lag.K_I[i] * (xc[i] - e[i]);
-      return;
-    case ControllerType::kSaturatedLag:
-      for (int i = 0; i < mm; ++i) {
-        u[i] = -lag.K_P[i] * alpha_1[i] * std::tanh(beta_1[i] * e[i]) -
-               lag.K_I[i] * alpha_2[i] * std::tanh(beta_2[i] * (xc[i] - e[i]));
-      }
-      return;
-    case ControllerType::kPid:
-      for (int i = 0; i < mm; ++i) {
-        const double de = derivative_cutoff[i] * (e[i] - xc[mm + i]);
-        u[i] = -G_P[i] * e[i] - G_D[i] * de - G_I[i] * xc[i];
-      }
-      return;
-  }
+  LawOutput(*this, xc, e, u);
 }
 
 void Controller::Derivative(const double* xc, const double* e, double* xc_dot) const {
-  const int mm = m();
-  switch (type) {
-    case ControllerType::kLag:
-      for (int i = 0; i < mm; ++i) xc_dot[i] = -lag.R_c[i] * lag.K_I[i] * (xc[i] - e[i]);
-      return;
-    case ControllerType::kSaturatedLag:
-      for (int i = 0; i < mm; ++i) {
-        xc_dot[i] = -lag.R_c[i] * lag.K_I[i] * alpha_2[i] * std::tanh(beta_2[i] * (xc[i] - e[i]));
-      }
-      return;
-    case ControllerType::kPid:
-      for (int i = 0; i < mm; ++i) {
-        const double de = derivative_cutoff[i] * (e[i] - xc[mm + i]);
-        xc_dot[mm + i] = de;
-        xc_dot[i] = e[i];
-        if (anti_windup == AntiWindup::kNone) continue;
-        const double u = -G_P[i] * e[i] - G_D[i] * de - G_I[i] * xc[i];
-        const double us = std::clamp(u, -limit[i], limit[i]);
-        if (anti_windup == AntiWindup::kClamping) {
-          // Stop integrating while saturated and integration would push deeper (du/dt = -G_I e).
-          if ((u > limit[i] && -G_I[i] * e[i] > 0.0) || (u < -limit[i] && -G_I[i] * e[i] < 0.0)) {
-            xc_dot[i] = 0.0;
-          }
-        } else if (G_I[i] > 0.0) {
-          xc_dot[i] -= (us - u) / (G_I[i] * tracking_time[i]);
-        }
-      }
-      return;
-  }
+  LawDerivative(*this, xc, e, xc_dot);
 }
 
 void Controller::Advance(double* xc, const double* e, double dt, int substeps) const {
-  const int mm = m();
-  switch (type) {
-    case ControllerType::kLag:
-      for (int i = 0; i < mm; ++i) {
-        xc[i] = e[i] + (xc[i] - e[i]) * std::exp(-lag.R_c[i] * lag.K_I[i] * dt);
-      }
-      return;
-    case ControllerType::kSaturatedLag:
-      for (int i = 0; i < mm; ++i) {
-        const double b = beta_2[i];
-        const double w = std::sinh(b * (xc[i] - e[i])) *
-                         std::exp(-lag.R_c[i] * lag.K_I[i] * alpha_2[i] * b * dt);
-        xc[i] = e[i] + std::asinh(w) / b;
-      }
-      return;
-    case ControllerType::kPid:
-      if (anti_windup == AntiWindup::kNone) {
-        for (int i = 0; i < mm; ++i) {
-          xc[i] += e[i] * dt;
-          xc[mm + i] = e[i] + (xc[mm + i] - e[i]) * std::exp(-derivative_cutoff[i] * dt);
-        }
-        return;
-      }
-      break;
-  }
-  // RK4 on the controller alone (the error is held, so it does not couple to the plant).
-  const int ns = StateSize();
-  const double h = dt / substeps;
-  const auto derivative = [&](const double* y, double* ydot) { Derivative(y, e, ydot); };
-  double k1[2 * kMaxDof];
-  for (int s = 0; s < substeps; ++s) {
-    Derivative(xc, e, k1);
-    Rk4Step<2 * kMaxDof>(ns, xc, k1, h, derivative, xc);
-  }
+  LawAdvance(*this, xc, e, dt, substeps);
 }
 
 SampledController::SampledController(const Controller& controller, double dt)

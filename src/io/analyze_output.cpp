@@ -10,7 +10,8 @@ namespace pbtune {
 namespace {
 
 using nlohmann::json;
-constexpr double kDeg = 180.0 / 3.14159265358979323846;
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = 180.0 / kPi;
 
 std::string Fmt(double x, int precision = 5) {
   std::ostringstream s;
@@ -76,6 +77,57 @@ void ModesTable(std::ostringstream& s, const std::vector<Mode>& modes, bool samp
   s << t.Text();
 }
 
+void MarginsTable(std::ostringstream& s, const std::vector<LoopMargins>& loops, bool sampled) {
+  std::vector<std::string> head = {"input", "gain crossover [rad/s]", "phase margin [deg]",
+                                   "delay margin [s]"};
+  if (sampled) head.push_back("delay margin [samples]");
+  head.push_back("phase crossover [rad/s]");
+  head.push_back("gain margin [dB]");
+  Table m(head);
+  for (const LoopMargins& l : loops) {
+    std::vector<std::string> r = {l.joint, l.has_gain_crossover ? Fmt(l.gain_crossover) : "none",
+                                  l.has_gain_crossover ? Fmt(l.phase_margin * kDeg, 4) : "inf",
+                                  l.has_gain_crossover ? Fmt(l.delay_margin, 4) : "inf"};
+    if (sampled) r.push_back(l.has_gain_crossover ? Fmt(l.delay_margin_samples, 4) : "inf");
+    r.push_back(l.has_phase_crossover ? Fmt(l.phase_crossover) : "none");
+    r.push_back(l.has_phase_crossover ? Fmt(20.0 * std::log10(l.gain_margin), 4) : "inf");
+    m.Add(r);
+  }
+  s << m.Text();
+}
+
+json LoopsJson(const std::vector<LoopMargins>& loops, bool sampled) {
+  json out = json::array();
+  for (const LoopMargins& l : loops) {
+    json j = {{"input", l.joint},
+              {"gain_crossovers", l.gain_crossovers},
+              {"phase_crossovers", l.phase_crossovers}};
+    if (l.has_gain_crossover) {
+      j["gain_crossover"] = l.gain_crossover, j["phase_margin"] = l.phase_margin,
+      j["delay_margin"] = l.delay_margin;
+      if (sampled) j["delay_margin_samples"] = l.delay_margin_samples;
+    } else {
+      j["gain_crossover"] = j["phase_margin"] = j["delay_margin"] = nullptr;
+      if (sampled) j["delay_margin_samples"] = nullptr;
+      j["note_phase_margin"] =
+          "|L| never crosses 1 on the grid: phase and delay margins are infinite";
+    }
+    if (l.has_phase_crossover) {
+      j["phase_crossover"] = l.phase_crossover, j["gain_margin"] = l.gain_margin;
+      j["gain_margin_dB"] = 20.0 * std::log10(l.gain_margin);
+    } else {
+      j["phase_crossover"] = j["gain_margin"] = j["gain_margin_dB"] = nullptr;
+      j["note_gain_margin"] =
+          "the phase never crosses -180 deg on the grid: the gain margin is infinite";
+    }
+    json re = json::array(), im = json::array();
+    for (const auto& z : l.response) re.push_back(z.real()), im.push_back(z.imag());
+    j["omega"] = l.omega, j["loop_response_real"] = re, j["loop_response_imag"] = im;
+    out.push_back(j);
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string AnalysisTable(const Plant& plant, const Controller& c, const Analysis& a) {
@@ -105,16 +157,11 @@ std::string AnalysisTable(const Plant& plant, const Controller& c, const Analysi
   s << "\nsampled at " << Fmt(a.sample_rate) << " Hz (zero-order hold; s = ln(z) f_s):\n";
   ModesTable(s, a.sampled, true);
   s << "\nloop broken at each actuator input, the others closed (continuous loop):\n";
-  Table m({"input", "gain crossover [rad/s]", "phase margin [deg]", "delay margin [s]",
-           "phase crossover [rad/s]", "gain margin [dB]"});
-  for (const LoopMargins& l : a.loops) {
-    m.Add({l.joint, l.has_gain_crossover ? Fmt(l.gain_crossover) : "none",
-           l.has_gain_crossover ? Fmt(l.phase_margin * kDeg, 4) : "inf",
-           l.has_gain_crossover ? Fmt(l.delay_margin, 4) : "inf",
-           l.has_phase_crossover ? Fmt(l.phase_crossover) : "none",
-           l.has_phase_crossover ? Fmt(20.0 * std::log10(l.gain_margin), 4) : "inf"});
-  }
-  s << m.Text();
+  MarginsTable(s, a.loops, false);
+  s << "\nsampled loop at " << Fmt(a.sample_rate)
+    << " Hz (zero-order hold, the exact discrete law), on the unit circle up to Nyquist "
+    << Fmt(kPi * a.sample_rate) << " rad/s:\n";
+  MarginsTable(s, a.sampled_loops, true);
   return s.str();
 }
 
@@ -141,6 +188,7 @@ json AnalysisJson(const Plant& plant, const Controller& c, const Analysis& a) {
                 {"sample_rate", "Hz"},
                 {"phase_margin", "rad"},
                 {"delay_margin", "s"},
+                {"delay_margin_samples", "samples (1/sample_rate)"},
                 {"gain_margin", "1 (ratio)"},
                 {"gain_margin_dB", "dB"},
                 {"loop_response", "1 (real, imag)"}};
@@ -159,32 +207,6 @@ json AnalysisJson(const Plant& plant, const Controller& c, const Analysis& a) {
     j["phase"] = b.phase;
     comp.push_back(j);
   }
-  json loops = json::array();
-  for (const LoopMargins& l : a.loops) {
-    json j = {{"input", l.joint},
-              {"gain_crossovers", l.gain_crossovers},
-              {"phase_crossovers", l.phase_crossovers}};
-    if (l.has_gain_crossover) {
-      j["gain_crossover"] = l.gain_crossover, j["phase_margin"] = l.phase_margin,
-      j["delay_margin"] = l.delay_margin;
-    } else {
-      j["gain_crossover"] = j["phase_margin"] = j["delay_margin"] = nullptr;
-      j["note_phase_margin"] =
-          "|L| never crosses 1 on the grid: phase and delay margins are infinite";
-    }
-    if (l.has_phase_crossover) {
-      j["phase_crossover"] = l.phase_crossover, j["gain_margin"] = l.gain_margin;
-      j["gain_margin_dB"] = 20.0 * std::log10(l.gain_margin);
-    } else {
-      j["phase_crossover"] = j["gain_margin"] = j["gain_margin_dB"] = nullptr;
-      j["note_gain_margin"] =
-          "the phase never crosses -180 deg on the grid: the gain margin is infinite";
-    }
-    json re = json::array(), im = json::array();
-    for (const auto& z : l.response) re.push_back(z.real()), im.push_back(z.imag());
-    j["omega"] = l.omega, j["loop_response_real"] = re, j["loop_response_imag"] = im;
-    loops.push_back(j);
-  }
   return {
       {"units", units},
       {"controller", ToString(c.type)},
@@ -194,8 +216,11 @@ json AnalysisJson(const Plant& plant, const Controller& c, const Analysis& a) {
       {"modes",
        {{"continuous", ModesJson(a.continuous, false)}, {"sampled", ModesJson(a.sampled, true)}}},
       {"margins_loop",
-       "continuous; L_j = -(controller output j)/(input j) with the other inputs closed"},
-      {"loops", loops}};
+       "L_j = -(controller output j)/(input j) with the other inputs closed; loops: the "
+       "continuous loop at s = j omega; sampled_loops: the zero-order-hold loop at sample_rate "
+       "at z = exp(j omega / sample_rate), 0 < omega <= pi sample_rate (Nyquist)"},
+      {"loops", LoopsJson(a.loops, false)},
+      {"sampled_loops", LoopsJson(a.sampled_loops, true)}};
 }
 
 }  // namespace pbtune

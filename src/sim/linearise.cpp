@@ -1,9 +1,22 @@
 #include <Eigen/Core>
 // AutoDiff after Eigen/Core: the unsupported module relies on Core's internals being declared.
+#include <cmath>
 #include <unsupported/Eigen/AutoDiff>
 #include <unsupported/Eigen/MatrixFunctions>
 #include <vector>
 
+// Eigen's AutoDiffScalar has no asinh; the saturated lag's exact update (controller_law.hpp)
+// needs one, found by argument-dependent lookup: d/dx asinh(x) = 1 / sqrt(1 + x^2).
+namespace Eigen {
+template <typename DerType>
+inline AutoDiffScalar<typename internal::remove_all<DerType>::type::PlainObject> asinh(
+    const AutoDiffScalar<DerType>& x) {
+  const double v = x.value();
+  return MakeAutoDiffScalar(std::asinh(v), x.derivatives() * (1.0 / std::sqrt(1.0 + v * v)));
+}
+}  // namespace Eigen
+
+#include "pbtune/control/controller_law.hpp"
 #include "pbtune/sim/linearise.hpp"
 
 namespace pbtune {
@@ -40,35 +53,26 @@ StateSpace LinearisePlant(const Plant& plant, const Vec& q_star) {
 
 StateSpace LineariseController(const Controller& c, bool sampled, double period) {
   const int m = c.m(), nc = c.StateSize();
-  auto update = [&](const Eigen::VectorXd& xc, const Eigen::VectorXd& e) {
-    Eigen::VectorXd x = xc;
-    if (sampled) {
-      c.Advance(x.data(), e.data(), period);
-    } else {
-      c.Derivative(xc.data(), e.data(), x.data());
-    }
-    return x;
-  };
-  auto output = [&](const Eigen::VectorXd& xc, const Eigen::VectorXd& e) {
-    Eigen::VectorXd u(m);
-    c.Output(xc.data(), e.data(), u.data());
-    return u;
-  };
+  // Seeds: x_c (nc), then e (m); nc + m <= 3 m <= kSeeds.
+  Dual xc[2 * kMaxDof], e[kMaxDof], next[2 * kMaxDof], u[kMaxDof];
+  for (int j = 0; j < nc; ++j) xc[j] = next[j] = Dual(0.0, kSeeds, j);
+  for (int j = 0; j < m; ++j) e[j] = Dual(0.0, kSeeds, nc + j);
+  if (sampled) {
+    LawAdvance(c, next, static_cast<const Dual*>(e), period, Controller::kAdvanceSubsteps);
+  } else {
+    LawDerivative(c, static_cast<const Dual*>(xc), static_cast<const Dual*>(e), next);
+  }
+  LawOutput(c, static_cast<const Dual*>(xc), static_cast<const Dual*>(e), u);
   StateSpace k{Eigen::MatrixXd(nc, nc), Eigen::MatrixXd(nc, m), Eigen::MatrixXd(m, nc),
                Eigen::MatrixXd(m, m)};
-  const Eigen::VectorXd x0 = Eigen::VectorXd::Zero(nc), e0 = Eigen::VectorXd::Zero(m);
-  const double h = 1e-7;
-  for (int j = 0; j < nc; ++j) {
-    Eigen::VectorXd p = x0, q = x0;
-    p[j] += h, q[j] -= h;
-    k.A.col(j) = (update(p, e0) - update(q, e0)) / (2 * h);
-    k.C.col(j) = (output(p, e0) - output(q, e0)) / (2 * h);
+  auto d = [](const Dual& x, int j) { return x.derivatives()[j]; };
+  for (int r = 0; r < nc; ++r) {
+    for (int j = 0; j < nc; ++j) k.A(r, j) = d(next[r], j);
+    for (int j = 0; j < m; ++j) k.B(r, j) = d(next[r], nc + j);
   }
-  for (int j = 0; j < m; ++j) {
-    Eigen::VectorXd p = e0, q = e0;
-    p[j] += h, q[j] -= h;
-    k.B.col(j) = (update(x0, p) - update(x0, q)) / (2 * h);
-    k.D.col(j) = (output(x0, p) - output(x0, q)) / (2 * h);
+  for (int r = 0; r < m; ++r) {
+    for (int j = 0; j < nc; ++j) k.C(r, j) = d(u[r], j);
+    for (int j = 0; j < m; ++j) k.D(r, j) = d(u[r], nc + j);
   }
   std::vector<int> keep;
   for (int j = 0; j < nc; ++j) {

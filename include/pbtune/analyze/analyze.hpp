@@ -24,10 +24,9 @@
 // (principal logarithm: |Im s| <= pi / h). Natural frequency w_n = |s| (rad/s), damping ratio
 // zeta = -Re(s) / |s| (1 for a real stable mode, < 0 for an unstable one).
 //
-// Broken loop (continuous loop only; the sampled loop's margins are not computed): the input of
-// actuator j is cut, the other actuators stay closed through the controller; w is injected at
-// u_j and y = the controller's output for joint j is measured. L_j(s) = -Y(s)/W(s), so the loop
-// closed again is 1 / (1 + L_j). On L_j(j w):
+// Broken loop (continuous, and sampled at f_s): the input of actuator j is cut, the other actuators
+// stay closed through the controller; w is injected at u_j and y = the controller's output for
+// joint j is measured. L_j(s) = -Y(s)/W(s), so the loop closed again is 1 / (1 + L_j). On L_j(j w):
 //   gain crossover w_c: |L_j| = 1; phase margin PM = arg L_j(j w_c) + pi, wrapped to (-pi, pi]
 //     (its angle from -1 on the unit circle; negative: -1 is reached by adding lead);
 //   phase crossover w_p: arg L_j = -pi (mod 2 pi); gain margin GM = 1 / |L_j(j w_p)|;
@@ -40,6 +39,13 @@
 // Crossings are bracketed on a log grid (50 points per decade, two decades beyond the slowest
 // and the fastest mode and corner) and refined by bisection to machine precision; two crossings
 // closer than one grid step (a factor 1.047 in omega) are seen as none.
+// Sampled loop: the plant discretised exactly with the zero-order hold (DiscretiseZoh), the
+// controller by its exact one-period update (the discrete law of SampledController and `pbtune
+// export`; u[k] reads e[k] with no computational delay, as the simulator runs it), the loop
+// broken at u_j as above, L_j(z) on the unit circle z = e^{j w h} for 0 < w <= pi/h (Nyquist).
+// The same definitions; a delay tau multiplies L_j by e^{-j w tau} (z^-d for d = tau f_s whole
+// samples), so the delay margin is also given in samples, DM f_s. At Nyquist L_j is real: a
+// negative L_j(-1) is a phase crossover there. Stable: every |z| < 1.
 #pragma once
 
 #include <complex>
@@ -106,9 +112,10 @@ struct Mode {
 struct LoopMargins {
   std::string joint;  // the actuator input the loop is broken at
   bool has_gain_crossover{false};
-  double gain_crossover{0.0};  // rad/s
-  double phase_margin{0.0};    // rad
-  double delay_margin{0.0};    // s (0 when the closed loop is not stable)
+  double gain_crossover{0.0};        // rad/s
+  double phase_margin{0.0};          // rad
+  double delay_margin{0.0};          // s (0 when the closed loop is not stable)
+  double delay_margin_samples{0.0};  // 1, DM f_s (sampled loops only; 0 otherwise)
   bool has_phase_crossover{false};
   double phase_crossover{0.0};                 // rad/s
   double gain_margin{0.0};                     // 1 (ratio)
@@ -123,19 +130,32 @@ struct LoopMargins {
 LoopMargins MarginsOf(const std::function<std::complex<double>(double)>& loop,
                       const std::vector<double>& grid, bool closed_loop_stable);
 
-// The SISO transfer C (j omega I - A)^{-1} B + D of a state-space model (one input, one output).
+// The SISO transfer C (x I - A)^{-1} B + D of a state-space model (one input, one output) at the
+// complex point x (s for a continuous model, z for a sampled one).
+std::complex<double> TransferAt(const StateSpace& siso, std::complex<double> x);
+// Continuous: the transfer at s = j omega.
 std::complex<double> FrequencyResponse(const StateSpace& siso, double omega);
+// Sampled with period h (s): the transfer at z = e^{j omega h}, omega in rad/s.
+std::complex<double> SampledFrequencyResponse(const StateSpace& siso, double omega, double period);
+
+// Margins of a sampled loop L(e^{j omega h}) given as a function of omega: MarginsOf on `grid`
+// (increasing, rad/s, its last point pi/h), plus the phase crossover at Nyquist when L there is
+// negative, and the delay margin in samples. Public for tests.
+LoopMargins SampledMarginsOf(const std::function<std::complex<double>(double)>& loop,
+                             const std::vector<double>& grid, bool closed_loop_stable,
+                             double period);
 
 // The loop broken at actuator j (see above): a SISO state-space whose transfer is L_j(s).
 StateSpace BrokenLoop(const StateSpace& plant, const StateSpace& controller, int j);
 
 struct Analysis {
-  Vec q_star;                         // the linearisation point, rad (m)
-  std::vector<CompensatorBode> bode;  // per joint; two per joint for the saturated law
-  std::vector<Mode> continuous;       // sorted by natural frequency
-  std::vector<Mode> sampled;          // at sample_rate
-  double sample_rate{0.0};            // Hz
-  std::vector<LoopMargins> loops;     // per actuator
+  Vec q_star;                              // the linearisation point, rad (m)
+  std::vector<CompensatorBode> bode;       // per joint; two per joint for the saturated law
+  std::vector<Mode> continuous;            // sorted by natural frequency
+  std::vector<Mode> sampled;               // at sample_rate
+  double sample_rate{0.0};                 // Hz
+  std::vector<LoopMargins> loops;          // per actuator, continuous loop
+  std::vector<LoopMargins> sampled_loops;  // per actuator, sampled at sample_rate, up to Nyquist
 };
 
 // The whole analysis at q_a* (m entries). Throws InvalidParameter for bad options or a target

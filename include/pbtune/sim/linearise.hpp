@@ -7,11 +7,11 @@
 //   x' = A x + B u,  e = C x,  A = [[0, I], [d qddot/d q, d qddot/d qdot]],  B = [0; d qddot/d u],
 // with the Jacobians of the templated ForwardDynamics by forward-mode automatic differentiation
 // (Eigen's AutoDiffScalar): exact to rounding.
-// Controller at (x_c = 0, e = 0): x_c' = A_k x_c + B_k e (continuous: Controller::Derivative) or
-// x_c[k+1] = A_k x_c[k] + B_k e[k] (sampled: Controller::Advance over one period, the law's
-// exact update), u = C_k x_c + D_k e (Controller::Output). The controller is not templated on
-// the scalar, so its Jacobians are central differences (step 1e-7; the laws are linear or tanh
-// near 0, error ~1e-9 relative).
+// Controller at (x_c = 0, e = 0): x_c' = A_k x_c + B_k e (continuous: the law's Derivative) or
+// x_c[k+1] = A_k x_c[k] + B_k e[k] (sampled: the law's Advance over one period, the exact update
+// Controller::Advance, SampledController and `pbtune export` run), u = C_k x_c + D_k e (Output),
+// by forward-mode automatic differentiation of the same templated laws
+// (control/controller_law.hpp): exact to rounding, for the plant and the controller alike.
 #pragma once
 
 #include <Eigen/Core>

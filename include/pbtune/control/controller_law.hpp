@@ -1,0 +1,133 @@
+// The controllers' laws (controller.hpp: Output (22)/(30)/PID, Derivative, Advance) written once,
+// templated on the scalar T. Controller::Output, Derivative and Advance are these for T = double
+// (the same expressions, so the same results bit for bit); the linearisation (sim/linearise.hpp)
+// instantiates them with a forward-mode dual number for the exact controller Jacobians. The gains
+// stay double (they are not differentiated); the states, errors and outputs are T.
+//
+// T needs +, -, *, / with double, comparisons with double, and tanh, sinh, asinh found by
+// argument-dependent lookup (or std:: for double). Eigen's AutoDiffScalar has no asinh: its user
+// supplies one (linearise.cpp does).
+#pragma once
+
+#include <cmath>
+
+#include "pbtune/control/controller.hpp"
+#include "pbtune/control/rk4.hpp"
+
+namespace pbtune {
+
+// u (before the actuator clamp) for state xc and measured error e (Controller::Output).
+template <typename T>
+inline void LawOutput(const Controller& c, const T* xc, const T* e, T* u) {
+  using std::tanh;
+  const int mm = c.m();
+  switch (c.type) {
+    case ControllerType::kLag:
+      for (int i = 0; i < mm; ++i) u[i] = -c.lag.K_P[i] * e[i] - c.lag.K_I[i] * (xc[i] - e[i]);
+      return;
+    case ControllerType::kSaturatedLag:
+      for (int i = 0; i < mm; ++i) {
+        u[i] = -c.lag.K_P[i] * c.alpha_1[i] * tanh(c.beta_1[i] * e[i]) -
+               c.lag.K_I[i] * c.alpha_2[i] * tanh(c.beta_2[i] * (xc[i] - e[i]));
+      }
+      return;
+    case ControllerType::kPid:
+      for (int i = 0; i < mm; ++i) {
+        const T de = c.derivative_cutoff[i] * (e[i] - xc[mm + i]);
+        u[i] = -c.G_P[i] * e[i] - c.G_D[i] * de - c.G_I[i] * xc[i];
+      }
+      return;
+  }
+}
+
+// xdot_c for state xc and measured error e (Controller::Derivative).
+template <typename T>
+inline void LawDerivative(const Controller& c, const T* xc, const T* e, T* xc_dot) {
+  using std::tanh;
+  const int mm = c.m();
+  switch (c.type) {
+    case ControllerType::kLag:
+      for (int i = 0; i < mm; ++i) xc_dot[i] = -c.lag.R_c[i] * c.lag.K_I[i] * (xc[i] - e[i]);
+      return;
+    case ControllerType::kSaturatedLag:
+      for (int i = 0; i < mm; ++i) {
+        xc_dot[i] =
+            -c.lag.R_c[i] * c.lag.K_I[i] * c.alpha_2[i] * tanh(c.beta_2[i] * (xc[i] - e[i]));
+      }
+      return;
+    case ControllerType::kPid:
+      for (int i = 0; i < mm; ++i) {
+        const T de = c.derivative_cutoff[i] * (e[i] - xc[mm + i]);
+        xc_dot[mm + i] = de;
+        xc_dot[i] = e[i];
+        if (c.anti_windup == AntiWindup::kNone) continue;
+        const T u = -c.G_P[i] * e[i] - c.G_D[i] * de - c.G_I[i] * xc[i];
+        const T lo = T(-c.limit[i]), hi = T(c.limit[i]);
+        const T us = u < lo ? lo : (hi < u ? hi : u);  // std::clamp(u, lo, hi)
+        if (c.anti_windup == AntiWindup::kClamping) {
+          // Stop integrating while saturated and integration would push deeper (du/dt = -G_I e).
+          if ((u > c.limit[i] && -c.G_I[i] * e[i] > 0.0) ||
+              (u < -c.limit[i] && -c.G_I[i] * e[i] < 0.0)) {
+            xc_dot[i] = T(0.0);
+          }
+        } else if (c.G_I[i] > 0.0) {
+          xc_dot[i] -= (us - u) / (c.G_I[i] * c.tracking_time[i]);
+        }
+      }
+      return;
+  }
+}
+
+// GCC 12 flags RK4's stage arrays of dual numbers (which have no default value) passed on by
+// pointer as "maybe uninitialized"; every entry read (the first StateSize()) is written first.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+// The state after dt seconds with the error held at e (Controller::Advance: the exact update
+// where one exists, else RK4 over `substeps` pieces).
+template <typename T>
+inline void LawAdvance(const Controller& c, T* xc, const T* e, double dt, int substeps) {
+  using std::asinh;
+  using std::sinh;
+  const int mm = c.m();
+  switch (c.type) {
+    case ControllerType::kLag:
+      for (int i = 0; i < mm; ++i) {
+        xc[i] = e[i] + (xc[i] - e[i]) * std::exp(-c.lag.R_c[i] * c.lag.K_I[i] * dt);
+      }
+      return;
+    case ControllerType::kSaturatedLag:
+      for (int i = 0; i < mm; ++i) {
+        const double b = c.beta_2[i];
+        const T w =
+            sinh(b * (xc[i] - e[i])) * std::exp(-c.lag.R_c[i] * c.lag.K_I[i] * c.alpha_2[i] * b * dt);
+        xc[i] = e[i] + asinh(w) / b;
+      }
+      return;
+    case ControllerType::kPid:
+      if (c.anti_windup == AntiWindup::kNone) {
+        for (int i = 0; i < mm; ++i) {
+          xc[i] += e[i] * dt;
+          xc[mm + i] = e[i] + (xc[mm + i] - e[i]) * std::exp(-c.derivative_cutoff[i] * dt);
+        }
+        return;
+      }
+      break;
+  }
+  // RK4 on the controller alone (the error is held, so it does not couple to the plant).
+  const int ns = c.StateSize();
+  const double h = dt / substeps;
+  const auto derivative = [&](const T* y, T* ydot) { LawDerivative(c, y, e, ydot); };
+  T k1[2 * kMaxDof];
+  for (int s = 0; s < substeps; ++s) {
+    LawDerivative(c, static_cast<const T*>(xc), e, k1);
+    Rk4Step<2 * kMaxDof>(ns, static_cast<const T*>(xc), static_cast<const T*>(k1), h, derivative,
+                         xc);
+  }
+}
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
+
+}  // namespace pbtune
