@@ -123,19 +123,33 @@ add_library(pbtune::pbtune ALIAS pbtune)
 target_link_libraries(pbtune INTERFACE pbtune_core pbtune_tune pbtune_identify pbtune_export
                       pbtune_analyze pbtune_io)
 
-# pbtune_plot: figures as plain structs, drawn by PLplot (not installed: the CLI's). PLplot's own
-# CMake config is broken on Debian 12 (it imports libtclmatrix): pkg-config. Its output drivers
-# load at run time from drvdir, checked before any work (src/plot/plot.cpp).
+# pbtune_plot: figures as plain structs and the loader of the plot module (not installed: the
+# CLI's); no PLplot. The module pbtune_plot_plplot.so draws them with PLplot and is loaded with
+# dlopen only when a command draws (src/plot/plot_module.hpp), so that pbtune runs without PLplot.
+# It is built next to the executable and installed in <libdir>/pbtune. PLplot's own CMake config
+# is broken on Debian 12 (it imports libtclmatrix): pkg-config. Its output drivers load at run
+# time from drvdir, checked before any work (src/plot/plot_loader.cpp).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)
 pkg_get_variable(PBTUNE_PLPLOT_DRV_DIR plplot drvdir)
+include(GNUInstallDirs)
 pbtune_add_layer(pbtune_plot plot
-  src/plot/plot.cpp
+  src/plot/plot_loader.cpp
   src/plot/figures.cpp
 )
 target_link_libraries(pbtune_plot PUBLIC pbtune_core pbtune_analyze pbtune_identify pbtune_io
-                      PRIVATE PkgConfig::PLPLOT ${CMAKE_DL_LIBS})
-target_compile_definitions(pbtune_plot PRIVATE PBTUNE_PLPLOT_DRV_DIR="${PBTUNE_PLPLOT_DRV_DIR}")
+                      PRIVATE ${CMAKE_DL_LIBS})
+target_compile_definitions(pbtune_plot PRIVATE PBTUNE_PLPLOT_DRV_DIR="${PBTUNE_PLPLOT_DRV_DIR}"
+                           PBTUNE_INSTALL_LIBDIR="${CMAKE_INSTALL_LIBDIR}")
+add_library(pbtune_plot_plplot MODULE src/plot/plot.cpp)
+set_target_properties(pbtune_plot_plplot PROPERTIES PREFIX "" OUTPUT_NAME pbtune_plot_plplot
+                      SUFFIX ".so" CXX_VISIBILITY_PRESET hidden
+                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+target_include_directories(pbtune_plot_plplot PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include
+                           ${CMAKE_CURRENT_SOURCE_DIR}/src/plot)
+target_compile_features(pbtune_plot_plplot PRIVATE cxx_std_17)
+target_compile_options(pbtune_plot_plplot PRIVATE ${PBTUNE_WARNINGS})
+target_link_libraries(pbtune_plot_plplot PRIVATE PkgConfig::PLPLOT)
 
 add_executable(pbtune_cli
   src/cli/main.cpp
@@ -150,6 +164,7 @@ add_executable(pbtune_cli
 set_target_properties(pbtune_cli PROPERTIES OUTPUT_NAME pbtune)
 target_link_libraries(pbtune_cli PRIVATE pbtune pbtune_plot CLI11::CLI11 nlohmann_json::nlohmann_json
                       pbtune_warnings)
+add_dependencies(pbtune_cli pbtune_plot_plplot)  # loaded at run time, built with it
 
 # ---- Install and export: find_package(pbtune) from a prefix gives pbtune::core, ... ----
 include(GNUInstallDirs)
@@ -161,6 +176,7 @@ install(TARGETS pbtune_core pbtune_tune pbtune_identify pbtune_export pbtune_ana
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS pbtune_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS pbtune_plot_plplot LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/pbtune)
 install(DIRECTORY include/pbtune DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT pbtuneTargets NAMESPACE pbtune:: DESTINATION ${PBTUNE_CMAKE_DIR})
 export(EXPORT pbtuneTargets NAMESPACE pbtune:: FILE ${CMAKE_CURRENT_BINARY_DIR}/pbtuneTargets.cmake)

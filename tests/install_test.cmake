@@ -1,7 +1,8 @@
 # Install.ConsumerBuildsAndRuns: installs pbtune into a fresh prefix inside the build tree,
 # builds tests/consumer against it with find_package(pbtune), runs it on a simulate config and
 # checks that the steady-state error of every scenario and coordinate is the one `pbtune
-# simulate --metrics-json` reports for the same config (the same double, bit for bit).
+# simulate --metrics-json` reports for the same config (the same double, bit for bit), and that
+# the installed program draws a plot through its installed plot module.
 # Variables: BUILD_DIR, SOURCE_DIR, CLI, CONFIG, CXX_COMPILER, PYTHON, LINK_FLAGS (may be empty).
 set(work ${BUILD_DIR}/install_test)
 file(REMOVE_RECURSE ${work})
@@ -43,3 +44,15 @@ if not expected or sorted(got) != sorted(expected):
 print("%d steady-state errors agree, e.g. %s %s e_ss = %.17g" % ((len(got),) + got[0]))
 ]=] ${work}/consumer.txt ${work}/metrics.json)
 message(STATUS "${out}")
+
+# The installed program finds its plot module in <prefix>/<libdir>/pbtune and draws.
+file(GLOB_RECURSE installed_module ${work}/prefix/*/pbtune/pbtune_plot_plplot.so)
+if(NOT installed_module)
+  message(FATAL_ERROR "the install has no pbtune/pbtune_plot_plplot.so")
+endif()
+run("the installed pbtune --plot" ${work}/prefix/bin/pbtune simulate ${CONFIG}
+    -o ${work}/installed.csv --plot ${work}/installed.svg)
+if(NOT EXISTS ${work}/installed.svg)
+  message(FATAL_ERROR "the installed pbtune wrote no plot")
+endif()
+message(STATUS "the installed pbtune draws with ${installed_module}")

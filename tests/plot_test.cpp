@@ -223,6 +223,65 @@ TEST_F(Plot, MissingDriverIsAnExit2LineBeforeAnyWorkAndTheRestStillWorks) {
   EXPECT_EQ(Pbtune("analyze " + test::SourcePath("configs/gains/tuned_lag.yaml"), env).status, 0);
 }
 
+// The libraries an ELF file needs (its DT_NEEDED entries, as readelf lists them).
+std::string NeededLibraries(const std::string& file, const fs::path& dir) {
+  const test::CliRun r = test::RunCommand("readelf -d " + file, dir);
+  EXPECT_EQ(r.status, 0) << r.err;
+  std::string needed;
+  std::istringstream lines(r.out);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.find("(NEEDED)") != std::string::npos) needed += line + "\n";
+  }
+  return needed;
+}
+
+// PLplot is a run-time module: the program does not need its libraries, the module does.
+TEST_F(Plot, OnlyThePlotModuleNeedsPlplot) {
+  const std::string cli = PBTUNE_CLI;
+  const std::string program = NeededLibraries(cli, dir_);
+  EXPECT_NE(program.find("libstdc++"), std::string::npos) << program;
+  EXPECT_EQ(program.find("plplot"), std::string::npos) << program;
+  const std::string module = (fs::path(cli).parent_path() / "pbtune_plot_plplot.so").string();
+  ASSERT_TRUE(fs::exists(module));
+  EXPECT_NE(NeededLibraries(module, dir_).find("libplplotcxx"), std::string::npos);
+}
+
+// Without the module (or with one that does not load, as when PLplot's libraries are missing), a
+// plot is one exit-2 line naming the module and the Debian packages, before any work; every
+// command without a plot runs.
+TEST_F(Plot, MissingModuleIsAnExit2LineBeforeAnyWorkAndTheRestStillWorks) {
+  std::ofstream(Path("broken.so")) << "not a shared object\n";
+  const std::string cfg = test::SourcePath("configs/paper/exp1_red.yaml");
+  const std::string gains = test::SourcePath("configs/gains/tuned_lag.yaml");
+  for (const std::string& module : {Path("missing.so"), Path("broken.so")}) {
+    const std::string env = "PBTUNE_PLOT_MODULE=" + module;
+    Run r = Pbtune("simulate " + cfg + " -o " + Path("t.csv") + " --plot " + Path("s.png"), env);
+    EXPECT_EQ(r.status, 2) << module;
+    EXPECT_EQ(r.err.rfind("pbtune: --plot: plotting needs pbtune's plot module " + module, 0), 0)
+        << r.err;
+    EXPECT_NE(r.err.find("Debian packages libplplot17 and libplplotcxx15"), std::string::npos)
+        << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_EQ(r.out, "") << "nothing simulated";
+    EXPECT_FALSE(fs::exists(Path("t.csv")));
+    r = Pbtune("analyze " + gains + " --plot " + Path("a.svg"), env);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("plot module " + module), std::string::npos) << r.err;
+    r = Pbtune("report " + gains + " -o " + Path("r.html"), env);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("report: plotting needs pbtune's plot module"), std::string::npos)
+        << r.err;
+    EXPECT_FALSE(fs::exists(Path("r.html")));
+    EXPECT_EQ(Pbtune("simulate " + cfg + " -o " + Path("t.csv"), env).status, 0);
+    EXPECT_TRUE(fs::exists(Path("t.csv")));
+    fs::remove(Path("t.csv"));
+    EXPECT_EQ(Pbtune("analyze " + gains, env).status, 0);
+    EXPECT_EQ(Pbtune("export " + gains + " --format c -o " + Path("law.h"), env).status, 0);
+    EXPECT_TRUE(fs::exists(Path("law.h")));
+    fs::remove(Path("law.h")), fs::remove(Path("law.c"));
+  }
+}
+
 TEST_F(Plot, TunePlotShowsConvergenceMarginsAndBothResponses) {
   const Run r = Pbtune("tune " + test::SourcePath("configs/tune/quanser_2dsfj_lag.yaml") +
                        " --max-evaluations 30 --seed 1 --quiet -o " + Path("g.yaml") + " --plot " +

@@ -1,6 +1,5 @@
-#include "pbtune/plot/plot.hpp"
-
-#include <dlfcn.h>
+// The plot module (pbtune_plot_plplot.so): the figures drawn with PLplot. The CLI loads it at run
+// time (plot_module.hpp) only when a command draws, so that pbtune runs without PLplot installed.
 #include <plstream.h>
 
 #include <algorithm>
@@ -12,35 +11,20 @@
 #include <memory>
 #include <sstream>
 
+#include "palette.hpp"
 #include "pbtune/error.hpp"
-#include "pbtune/io/files.hpp"
+#include "plot_module.hpp"
 
 namespace pbtune::plot {
 
 namespace {
 
-// The tab10 palette: distinct, readable on white, and told apart by most colour-blind readers.
-constexpr int kPalette[10][3] = {{31, 119, 180},  {214, 39, 40}, {44, 160, 44},   {255, 127, 14},
-                                 {148, 103, 189}, {140, 86, 75}, {227, 119, 194}, {127, 127, 127},
-                                 {188, 189, 34},  {23, 190, 207}};
 // cmap0 slots: 0 page, 1 axes and text, 2 grid, 3..12 palette, 13..22 palette at 25 % (bands).
 constexpr int kPage = 0, kInk = 1, kGrid = 2, kFirst = 3, kFirstBand = 13;
 // Character scale of the figure being drawn: PLplot's characters grow with the page, so the
 // scale is 0.62 at 1400 pixels (the larger side) and in proportion to 1/size elsewhere, which
 // keeps text the same size in pixels. Set by WritePlot; one figure per thread at a time.
 thread_local double kText = 0.62;
-
-std::string Extension(const std::string& path) {
-  std::string e = std::filesystem::path(path).extension().string();
-  std::transform(e.begin(), e.end(), e.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return e;
-}
-
-std::string DriverFolder() {
-  const char* env = std::getenv("PLPLOT_DRV_DIR");
-  return env && *env ? std::string(env) : std::string(PBTUNE_PLPLOT_DRV_DIR);
-}
 
 struct Range {
   double lo{std::numeric_limits<double>::infinity()}, hi{-std::numeric_limits<double>::infinity()};
@@ -252,23 +236,49 @@ void DrawAxes(plstream& pls, const Axes& ax, double vx0, double vx1, double vy0,
   }
   pls.lsty(1);
   pls.width(1.0);
-  int shown = 0;  // markers' texts are staggered upwards, so that neighbours do not overlap
+  // Markers' texts: beside the marker, moved up (else down) in steps of a line until the text's
+  // box overlaps no text placed before it, so that neighbouring margins stay readable.
+  PLFLT sx0, sx1, sy0, sy1, def, char_mm;
+  pls.gspa(sx0, sx1, sy0, sy1);  // the page in mm
+  pls.schr(0.0, 0.85 * kText);
+  pls.gchr(def, char_mm);
+  const double char_h = char_mm / ((vy1 - vy0) * (sy1 - sy0)) * (y1 - y0);  // world units
+  const double char_w = char_mm / ((vx1 - vx0) * (sx1 - sx0)) * (x1 - x0);
+  struct Box {
+    double x0, x1, y0, y1;
+  };
+  std::vector<Box> placed;
   for (const Marker& m : ax.markers) {
     const int c = colour(m.colour);
     PLFLT px = Tx(m.x, ax.log_x), py = Tx(m.y, ax.log_y);
     if (!std::isfinite(px) || !std::isfinite(py)) continue;
     pls.col0(kFirst + c);
+    pls.schr(0.0, kText);
     pls.string(1, &px, &py, "#(728)");
     pls.col0(kInk);
     pls.schr(0.0, 0.85 * kText);
-    const double up = (0.04 + 0.08 * (shown++ % 3)) * (y1 - y0);
-    const double ty =
-        py + up < y1 - 0.06 * (y1 - y0) ? py + up : py - up - 0.04 * (y1 - y0);  // inside the axes
     const bool right_half = px > x0 + 0.65 * (x1 - x0);  // the text then ends at the marker
-    pls.ptex(px + (right_half ? -0.012 : 0.012) * (x1 - x0), ty, 1.0, 0.0, right_half ? 1.0 : 0.0,
-             m.text.c_str());
-    pls.schr(0.0, kText);
+    const double w = 0.62 * char_w * static_cast<double>(m.text.size()) + 0.5 * char_w;
+    const double tx = px + (right_half ? -0.012 : 0.012) * (x1 - x0);
+    const double bx0 = right_half ? tx - w : tx, bx1 = right_half ? tx : tx + w;
+    auto free = [&](double yc) {
+      if (yc + 0.75 * char_h > y1 || yc - 0.75 * char_h < y0) return false;
+      for (const Box& b : placed) {
+        if (bx0 < b.x1 && b.x0 < bx1 && yc - 0.75 * char_h < b.y1 && b.y0 < yc + 0.75 * char_h)
+          return false;
+      }
+      return true;
+    };
+    double ty = py + 1.4 * char_h;
+    for (int step = 0; step < 12 && !free(ty); ++step) ty += 1.6 * char_h;
+    if (!free(ty)) {
+      ty = py - 1.4 * char_h;
+      for (int step = 0; step < 12 && !free(ty); ++step) ty -= 1.6 * char_h;
+    }
+    placed.push_back({bx0, bx1, ty - 0.75 * char_h, ty + 0.75 * char_h});
+    pls.ptex(tx, ty, 1.0, 0.0, right_half ? 1.0 : 0.0, m.text.c_str());
   }
+  pls.schr(0.0, kText);
   if (shared != nullptr) {
     for (std::size_t k = 0; k < text.size(); ++k) {
       bool seen = false;
@@ -297,60 +307,20 @@ void DrawAxes(plstream& pls, const Axes& ax, double vx0, double vx1, double vy0,
 
 }  // namespace
 
-std::string PaletteColour(int index) {
-  const int* c = kPalette[((index % 10) + 10) % 10];
-  char buf[8];
-  std::snprintf(buf, sizeof buf, "#%02X%02X%02X", c[0], c[1], c[2]);
-  return buf;
-}
+}  // namespace pbtune::plot
 
-std::string DeviceFor(const std::string& option, const std::string& path) {
-  const std::string e = Extension(path);
-  if (e == ".png") return "pngcairo";
-  if (e == ".svg") return "svg";
-  throw InputError(option + ": " + path + ": a plot file name ends in .png or .svg, not '" + e +
-                   "'");
-}
-
-void CheckPlotDevice(const std::string& option, const std::string& path) {
-  const std::string device = DeviceFor(option, path);
-  const std::string driver = device == "svg" ? "svg" : "cairo";
-  const std::string package =
-      device == "svg" ? "libplplot17 (with libplplot-dev)" : "plplot-driver-cairo";
-  const std::string folder = DriverFolder();
-  const std::string missing = option + ": plotting to " + path + " needs PLplot's " + device +
-                              " driver, which is not installed in " + folder + " (Debian package " +
-                              package + "; PLPLOT_DRV_DIR chooses the folder)";
-  // The description lists the devices a driver provides, one "name:..." per line.
-  std::ifstream info(folder + "/" + driver + ".driver_info");
-  bool listed = false;
-  for (std::string line; std::getline(info, line);)
-    listed = listed || line.rfind(device + ":", 0) == 0;
-  if (!listed) throw InputError(missing);
-  void* handle = dlopen((folder + "/" + driver + ".so").c_str(), RTLD_LAZY | RTLD_LOCAL);
-  if (handle == nullptr) {
-    const char* why = dlerror();
-    throw InputError(missing.substr(0, missing.find(", which")) +
-                     ", whose library does not load: " + (why ? why : "unknown reason") +
-                     " (Debian package " + package + ")");
-  }
-  dlclose(handle);
-}
-
-void WritePlot(const Figure& figure, const std::string& path) {
-  const std::string device = DeviceFor("plot", path);
-  if (figure.axes.empty()) throw InputError("plot: " + path + ": the figure has no axes");
-  if (figure.rows < 1 || figure.cols < 1 ||
-      figure.rows * figure.cols < static_cast<int>(figure.axes.size())) {
-    throw InputError("plot: " + path + ": " + std::to_string(figure.axes.size()) +
-                     " axes do not fit a " + std::to_string(figure.rows) + " x " +
-                     std::to_string(figure.cols) + " grid");
-  }
-  const std::string tmp = TemporaryPath(path);
-  {
+// The module's one entry point (plot_module.hpp): draws `figure` with PLplot's `device` to
+// `file`. Returns 0, or 1 with the reason in *error (a bad figure, PLplot's failure); throws
+// nothing across the module's boundary.
+extern "C" __attribute__((visibility("default"))) int pbtune_plot_draw(
+    const pbtune::plot::Figure* figure_ptr, const char* device, const char* file,
+    std::string* error) {
+  using namespace pbtune::plot;
+  try {
+    const Figure& figure = *figure_ptr;
     auto pls = std::make_unique<plstream>();
-    pls->sdev(device.c_str());
-    pls->sfnam(tmp.c_str());
+    pls->sdev(device);
+    pls->sfnam(file);
     pls->spage(0.0, 0.0, figure.width, figure.height, 0, 0);
     pls->scmap0n(kFirstBand + 10);
     pls->scol0(kPage, 255, 255, 255);
@@ -367,17 +337,18 @@ void WritePlot(const Figure& figure, const std::string& path) {
     // Page-normalised margins of each cell: room for tick labels, axis labels and the title.
     const double W = figure.width,
                  H = figure.height;  // margins in pixels, as fractions of the page
-    const double title = figure.title.empty() ? 0.0 : 38.0 / H,
-                 strip = figure.shared_legend ? 40.0 / H : 0.0;
+    // The title's band keeps a margin above the text; the page a margin below the last x label.
+    const double title = figure.title.empty() ? 0.0 : 58.0 / H,
+                 strip = figure.shared_legend ? 44.0 / H : 0.0, foot = 14.0 / H;
     const double top = title + strip;
-    const double cw = 1.0 / figure.cols, ch = (1.0 - top) / figure.rows;
+    const double cw = 1.0 / figure.cols, ch = (1.0 - top - foot) / figure.rows;
     const double left = 112.0 / W, right = 22.0 / W, bottom = 72.0 / H, above = 42.0 / H;
     if (!figure.title.empty()) {
       pls->vpor(0.0, 1.0, 1.0 - title, 1.0);
       pls->wind(0.0, 1.0, 0.0, 1.0);
       pls->col0(kInk);
       pls->schr(0.0, 1.3 * kText);
-      pls->ptex(0.5, 0.3, 1.0, 0.0, 0.5, figure.title.c_str());
+      pls->ptex(0.5, 0.42, 1.0, 0.0, 0.5, figure.title.c_str());
       pls->schr(0.0, kText);
     }
     Legend shared;
@@ -389,35 +360,9 @@ void WritePlot(const Figure& figure, const std::string& path) {
     }
     if (figure.shared_legend && !shared.text.empty())
       DrawStrip(*pls, shared, 1.0 - top, 1.0 - title);
-  }  // plend1: the file is complete
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw InputError(path + ": cannot write the plot (" + ec.message() + ")");
+    return 0;
+  } catch (const std::exception& e) {
+    *error = e.what();
+    return 1;
   }
 }
-
-std::string RenderSvgElement(const Figure& figure) {
-  const std::string path = (std::filesystem::temp_directory_path() / "pbtune_figure.svg").string();
-  CheckPlotDevice("report", path);
-  const std::string tmp = TemporaryPath(path);  // unique per process
-  WritePlot(figure, tmp + ".svg");
-  std::ifstream in(tmp + ".svg");
-  std::stringstream buf;
-  buf << in.rdbuf();
-  std::error_code ec;
-  std::filesystem::remove(tmp + ".svg", ec);
-  std::string svg = buf.str();
-  const std::size_t start = svg.find("<svg");
-  if (start == std::string::npos) throw InputError("report: the svg driver wrote no <svg> element");
-  svg = svg.substr(start);
-  for (const char* attr :
-       {"xmlns=\"http://www.w3.org/2000/svg\"", "xmlns:xlink=\"http://www.w3.org/1999/xlink\""}) {
-    const std::size_t at = svg.find(attr);
-    if (at != std::string::npos) svg.erase(at, std::string(attr).size());
-  }
-  return svg;
-}
-
-}  // namespace pbtune::plot

@@ -1,7 +1,9 @@
 // Figures as plain structs, drawn by PLplot (Debian: libplplot-dev; the output drivers are
 // loaded by PLplot at run time: `svg` from libplplot17, `pngcairo` from plplot-driver-cairo).
-// Nothing of PLplot shows in this header. The file format follows the extension: .png
-// (pngcairo) or .svg (svg). Output is deterministic (the same figure gives the same bytes) and
+// Nothing of PLplot shows in this header, and pbtune_plot does not link it: the drawing is the
+// module pbtune_plot_plplot.so, loaded with dlopen on the first plot ($PBTUNE_PLOT_MODULE, else
+// next to the executable, else <prefix>/<libdir>/pbtune). The file format follows the extension:
+// .png (pngcairo) or .svg (svg). Output is deterministic (the same figure gives the same bytes) and
 // needs no display. White page, black axes, light grey grid, a fixed ten-colour palette.
 //
 // Every axis label should carry its unit ("t [s]"); PLplot's escapes work in labels ("#gw" is
@@ -102,15 +104,17 @@ std::string PaletteColour(int index);
 // "<option>: <path>: ..." for another extension.
 std::string DeviceFor(const std::string& option, const std::string& path);
 
-// Throws InputError "<option>: plotting to <path> needs PLplot's <device> driver, which is not
-// installed in <folder> (Debian package <package>)" unless the driver's description and shared
-// object are present in PLplot's driver folder (PLPLOT_DRV_DIR, else the folder PLplot was
-// built with) and the object loads. Call before any work: PLplot itself ends the process when a
-// driver is missing.
+// Throws InputError "<option>: plotting needs pbtune's plot module <path>, which does not load
+// (<why>); it needs PLplot: Debian packages ..." unless the plot module loads, and "<option>:
+// plotting to <path> needs PLplot's <device> driver, which is not installed in <folder> (Debian
+// package <package>)" unless the driver's description and shared object are present in PLplot's
+// driver folder (PLPLOT_DRV_DIR, else the folder PLplot was built with) and the object loads.
+// Call before any work: PLplot itself ends the process when a driver is missing.
 void CheckPlotDevice(const std::string& option, const std::string& path);
 
-// Draws the figure to path (through a temporary file renamed into place). Throws InputError for
-// an empty figure, axes with mismatched series sizes, or a bad extension.
+// Draws the figure to path (through a temporary file renamed into place) with the plot module.
+// Throws InputError for an empty figure, axes with mismatched series sizes, a bad extension, or a
+// module that does not load.
 void WritePlot(const Figure& figure, const std::string& path);
 
 // The figure as an SVG element for inline use in HTML: the svg driver's output (through a
