@@ -8,6 +8,7 @@
 
 #include <Eigen/LU>
 #include <Eigen/QR>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -213,6 +214,34 @@ IdentifyConfig AxisConfig(const Plant& truth) {
   return cfg;
 }
 
+// The series of a fit are its residuals: one entry each, e = measured - predicted with the
+// reported rms, at the log's sample times; output error's measured values are the logged
+// positions themselves.
+void ExpectSeriesAreTheResiduals(const LogFit& fit, const LogData& log) {
+  ASSERT_EQ(fit.t.size(), fit.residuals);
+  ASSERT_EQ(fit.coordinate.size(), fit.residuals);
+  ASSERT_EQ(fit.measured.size(), fit.residuals);
+  ASSERT_EQ(fit.predicted.size(), fit.residuals);
+  ASSERT_GT(fit.residuals, 100u);
+  double sum2 = 0.0, y2 = 0.0;
+  for (std::size_t i = 0; i < fit.residuals; ++i) {
+    const double e = fit.measured[i] - fit.predicted[i];
+    sum2 += e * e, y2 += fit.measured[i] * fit.measured[i];
+    const auto k = static_cast<std::size_t>(std::lower_bound(log.t.begin(), log.t.end(), fit.t[i]) -
+                                            log.t.begin());
+    ASSERT_LT(k, log.size());
+    ASSERT_EQ(log.t[k], fit.t[i]) << "a sample time of the log";
+    ASSERT_GE(fit.coordinate[i], 0);
+    ASSERT_LT(fit.coordinate[i], log.n);
+    if (fit.quantity == "position") {
+      EXPECT_EQ(fit.measured[i], log.q[k * log.n + fit.coordinate[i]]);
+    }
+  }
+  const double rms = std::sqrt(sum2 / static_cast<double>(fit.residuals));
+  EXPECT_NEAR(rms, fit.rms, 1e-9 * fit.rms);
+  EXPECT_NEAR(100.0 * std::sqrt(sum2 / y2), fit.relative_error, 1e-9 * fit.relative_error);
+}
+
 TEST(KnownTruth, BothMethodsRecoverASingleAxisUnderPd) {
   // Tolerances: inertia and Coulomb within 5%, viscous within 10% (0.05 N m s/rad, small
   // against the PD's 0.08), offset within 1 mN m; each truth within 3 standard deviations.
@@ -223,6 +252,8 @@ TEST(KnownTruth, BothMethodsRecoverASingleAxisUnderPd) {
     IdentifyConfig cfg = AxisConfig(truth);
     cfg.method = method;
     const IdentifyResult r = Identify(cfg, {log}, {});
+    ASSERT_EQ(r.fits.size(), 1u);
+    ExpectSeriesAreTheResiduals(r.fits[0], log);
     const double tol[] = {0.05, 0.10, 0.05};
     for (std::size_t j = 0; j < r.free.size(); ++j) {
       const double t = Truth(truth, r.free[j].id);

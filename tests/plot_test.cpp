@@ -298,7 +298,7 @@ TEST_F(Plot, TunePlotShowsConvergenceMarginsAndBothResponses) {
   EXPECT_EQ(Count(strokes, 3), 0);
 }
 
-TEST_F(Plot, IdentifyPlotDrawsTheFrictionCurve) {
+TEST_F(Plot, IdentifyPlotDrawsSignalsResidualsAndTheFrictionCurve) {
   // The shipped example: simulate the excitation log, identify from it (as cli_test does).
   Run r = Pbtune("simulate " + test::SourcePath("configs/identify/rotary_axis_excitation.yaml") +
                  " --scenario excite -o " + Path("log.csv"));
@@ -313,14 +313,60 @@ TEST_F(Plot, IdentifyPlotDrawsTheFrictionCurve) {
   std::ofstream(Path("identify.yaml")) << text;
   r = Pbtune("identify " + Path("identify.yaml") + " --plot " + Path("friction.svg"));
   ASSERT_EQ(r.status, 0) << r.err;
-  // One coordinate: the curve's two halves (v < 0, v > 0) and the legend sample in colour 0.
-  EXPECT_EQ(Count(StrokesOf(Read(Path("friction.svg"))), 0), 3);
+  // One coordinate: the curve's two halves (v < 0, v > 0) and the legend sample in colour 0;
+  // the measured (7) and predicted (1) inputs of both logs, each with its legend sample, and the
+  // residuals (2) in the same runs of sliding samples.
+  const std::map<std::string, int> strokes = StrokesOf(Read(Path("friction.svg")));
+  EXPECT_EQ(Count(strokes, 0), 3);
+  EXPECT_GT(Count(strokes, 2), 10) << "sticking breaks the sliding samples into runs";
+  EXPECT_EQ(Count(strokes, 7), Count(strokes, 2) + 1);
+  EXPECT_EQ(Count(strokes, 1), Count(strokes, 2) + 1);
   r = Pbtune("identify " + Path("identify.yaml") + " --plot " + Path("friction.png"));
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string png = Read(Path("friction.png"));
   ASSERT_GT(png.size(), 24u);
   EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
-  EXPECT_EQ(BigEndian(png, 16), 1000u) << "one coordinate, one column";
+  EXPECT_EQ(BigEndian(png, 16), 1700u) << "signals and residuals: two columns";
+  EXPECT_EQ(BigEndian(png, 20), 430u * 3 + 110) << "two logs and the friction: three rows";
+}
+
+// The signals of a fit as IdentifyFigure draws them: measured and predicted, the residual their
+// difference, a line broken where a segment restarts (time does not increase) and where samples
+// are left out (a gap of more than 1.5 steps): three runs here, each drawn as one line.
+TEST_F(Plot, IdentifyFigureDrawsEachFitsSignalsAndResidualsInRuns) {
+  IdentifyResult r;
+  r.plant = MakeSingleAxis(JointKind::kRevolute, 0.02, 0.05);
+  LogFit fit;
+  fit.file = "dir/log.csv", fit.quantity = "position", fit.unit = "rad";
+  auto add = [&](double t0, double t1) {
+    for (double t = t0; t <= t1 + 1e-9; t += 0.01) {
+      fit.t.push_back(t), fit.coordinate.push_back(0);
+      fit.measured.push_back(std::sin(t)), fit.predicted.push_back(std::sin(t) + 0.01 * t);
+    }
+  };
+  // A segment restarts at 0.45 s (time goes back); 1 to 2 s are left out. (A restart at the last
+  // run's final point would continue its line: the SVG's chains could not tell them apart.)
+  add(0.0, 0.5), add(0.45, 1.0), add(2.0, 2.5);
+  r.fits = {fit};
+  const plot::Figure f = plot::IdentifyFigure(r);
+  ASSERT_EQ(f.axes.size(), 2u) << "no friction parameter: the signals only";
+  ASSERT_EQ(f.axes[1].series.size(), 1u);
+  const plot::Series& residual = f.axes[1].series[0];
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < residual.y.size(); ++i) {
+    if (!std::isfinite(residual.y[i])) continue;
+    EXPECT_EQ(residual.x[i], fit.t[k]);
+    EXPECT_EQ(residual.y[i], fit.measured[k] - fit.predicted[k]);
+    ++k;
+  }
+  EXPECT_EQ(k, fit.t.size());
+  EXPECT_NE(f.axes[0].title.find("log.csv (estimation)"), std::string::npos) << f.axes[0].title;
+  EXPECT_NE(f.axes[1].title.find(" rad"), std::string::npos) << "the rms with its unit";
+  plot::WritePlot(f, Path("signals.svg"));
+  const std::map<std::string, int> strokes = StrokesOf(Read(Path("signals.svg")));
+  EXPECT_EQ(Count(strokes, 7), 3 + 1) << "measured: three runs and the legend's sample";
+  EXPECT_EQ(Count(strokes, 1), 3 + 1) << "predicted";
+  EXPECT_EQ(Count(strokes, 2), 3) << "residual (no legend entry)";
 }
 
 TEST_F(Plot, ReportIsOneSelfContainedPageThatParses) {

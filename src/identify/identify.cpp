@@ -644,7 +644,13 @@ LogFit IdFit(const IdentifyConfig& cfg, const PreparedLog& log, const std::vecto
     e.push_back(functor.Residual(p, s, log.n, l));
     y.push_back(s.row >= l ? log.u[s.k * log.m + (s.row - l)] : 0.0);
   }
-  LogFit fit{file, validation, "force", cfg.plant.ForceUnit(), e.size(), 0.0, 0.0};
+  LogFit fit;
+  fit.file = file, fit.validation = validation, fit.quantity = "force";
+  fit.unit = cfg.plant.ForceUnit(), fit.residuals = e.size();
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    fit.t.push_back(log.t[samples[i].k]), fit.coordinate.push_back(samples[i].row);
+    fit.measured.push_back(y[i]), fit.predicted.push_back(y[i] + e[i]);  // r = model - G u
+  }
   const double ny = Norm(y);
   fit.relative_error = ny > 0.0 ? 100.0 * Norm(e) / ny : 0.0;
   fit.rms = e.empty() ? 0.0 : Norm(e) / std::sqrt(static_cast<double>(e.size()));
@@ -656,6 +662,7 @@ LogFit OeFit(const IdentifyConfig& cfg, const LogData& log, const std::vector<Se
              bool validation) {
   const std::vector<double> unit(static_cast<std::size_t>(cfg.plant.n()), 1.0);
   std::vector<double> e, y;
+  LogFit fit;
   for (std::size_t s = 0; s < segs.size(); ++s) {
     if (segs[s].log != index) continue;
     const SegmentResidual f(cfg.plant.params, cfg.free, log, segs[s].k0, segs[s].k1,
@@ -667,10 +674,17 @@ LogFit OeFit(const IdentifyConfig& cfg, const LogData& log, const std::vector<Se
     }
     e.insert(e.end(), r.begin(), r.end());
     for (std::size_t k = segs[s].k0; k <= segs[s].k1; ++k) {
-      for (int i = 0; i < log.n; ++i) y.push_back(log.q[k * log.n + i]);
+      for (int i = 0; i < log.n; ++i) {
+        y.push_back(log.q[k * log.n + i]);
+        fit.t.push_back(log.t[k]), fit.coordinate.push_back(i);
+      }
     }
   }
-  LogFit fit{log.file, validation, "position", cfg.plant.PositionUnit(), e.size(), 0.0, 0.0};
+  fit.file = log.file, fit.validation = validation, fit.quantity = "position";
+  fit.unit = cfg.plant.PositionUnit(), fit.residuals = e.size();
+  for (std::size_t i = 0; i < e.size(); ++i) {
+    fit.measured.push_back(y[i]), fit.predicted.push_back(y[i] - e[i]);  // r = q - q_simulated
+  }
   const double ny = Norm(y);
   fit.relative_error = ny > 0.0 ? 100.0 * Norm(e) / ny : 0.0;
   fit.rms = e.empty() ? 0.0 : Norm(e) / std::sqrt(static_cast<double>(e.size()));

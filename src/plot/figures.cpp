@@ -229,6 +229,72 @@ Figure TuneFigure(const Plant& plant, const Scenario& scenario, const Series& be
   return f;
 }
 
+namespace {
+
+// Appends (x, y) to s, first a break (NaN) when x leaves the run: it does not increase (a new
+// segment) or jumps by more than 1.5 of the run's step (samples left out).
+void AppendRun(Series& s, double x, double y, double step) {
+  if (!s.x.empty() && std::isfinite(s.x.back()) && (x <= s.x.back() || x - s.x.back() > 1.5 * step))
+    s.x.push_back(std::nan("")), s.y.push_back(std::nan(""));
+  s.x.push_back(x), s.y.push_back(y);
+}
+
+std::string FileName(const std::string& path) {
+  const std::size_t slash = path.find_last_of('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+// Per log and coordinate: measured and predicted against time, and the residual.
+std::vector<std::pair<Axes, Axes>> SignalAxes(const IdentifyResult& r) {
+  std::vector<std::pair<Axes, Axes>> out;
+  for (const LogFit& fit : r.fits) {
+    if (fit.t.empty()) continue;
+    std::vector<int> coords;
+    for (int c : fit.coordinate)
+      if (std::find(coords.begin(), coords.end(), c) == coords.end()) coords.push_back(c);
+    for (int c : coords) {
+      // The step between the coordinate's consecutive residual samples (the decimated period).
+      double step = std::numeric_limits<double>::infinity(), prev = std::nan("");
+      double sum2 = 0.0;
+      std::size_t count = 0;
+      for (std::size_t i = 0; i < fit.t.size(); ++i) {
+        if (fit.coordinate[i] != c) continue;
+        if (fit.t[i] > prev) step = std::min(step, fit.t[i] - prev);
+        prev = fit.t[i];
+        const double e = fit.measured[i] - fit.predicted[i];
+        sum2 += e * e, ++count;
+      }
+      const bool force = fit.quantity == "force";
+      const std::string coord = r.plant.coordinates[static_cast<std::size_t>(c)];
+      const std::string where =
+          FileName(fit.file) + (fit.validation ? " (validation)" : " (estimation)");
+      const std::string sym = force ? "u_" + coord : "q_" + coord;
+      Axes m{(force ? "input of " : "position of ") + coord + ", " + where, "t [s]",
+             sym + " [" + fit.unit + "]"};
+      Axes e{"residual " + sym + ", rms " + Fmt(std::sqrt(sum2 / static_cast<double>(count)), 4) +
+                 " " + fit.unit,
+             "t [s]", "measured - predicted [" + fit.unit + "]"};
+      e.legend = LegendPosition::kNone;
+      Series meas{force ? "measured (filtered)" : "measured", {}, {}, kReference};
+      Series pred{force ? "model, sliding samples" : "simulated per segment", {}, {}, 1};
+      Series res{"", {}, {}, 2, LineStyle::kSolid, 1.5};
+      for (std::size_t i = 0; i < fit.t.size(); ++i) {
+        if (fit.coordinate[i] != c) continue;
+        AppendRun(meas, fit.t[i], fit.measured[i], step);
+        AppendRun(pred, fit.t[i], fit.predicted[i], step);
+        AppendRun(res, fit.t[i], fit.measured[i] - fit.predicted[i], step);
+      }
+      meas.width = 6.0, pred.width = 1.5;  // the measured signal a grey band under the model's
+      m.series = {meas, pred};
+      e.series = {res};
+      out.push_back({m, e});
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 Figure IdentifyFigure(const IdentifyResult& r) {
   const Plant& plant = r.plant;
   std::vector<int> coords;
@@ -245,6 +311,15 @@ Figure IdentifyFigure(const IdentifyResult& r) {
   f.cols = std::max<int>(1, std::min<int>(2, static_cast<int>(coords.size())));
   f.rows = std::max<int>(1, (static_cast<int>(coords.size()) + f.cols - 1) / f.cols);
   f.width = 1000 * f.cols, f.height = 560 * f.rows + 60;
+  const std::vector<std::pair<Axes, Axes>> signals = SignalAxes(r);
+  if (!signals.empty()) {
+    f.title = "Identification: friction (+-2 sd, linearised), measured vs predicted, residuals";
+    f.cols = 2;
+    const int friction_rows = coords.empty() ? 0 : (static_cast<int>(coords.size()) + 1) / 2;
+    f.rows = friction_rows + static_cast<int>(signals.size());
+    f.width = 1700, f.height = 430 * f.rows + 110;
+    f.shared_legend = true;  // one legend under the title: the signals fill their axes
+  }
   const std::size_t p = r.free.size();
   auto force = [&](const PlantParams<double>& pp, int c, double v) {
     return pp.friction[c].offset + (v > 0 ? 1.0 : -1.0) * pp.friction[c].SlidingLevel(std::abs(v)) +
@@ -291,9 +366,16 @@ Figure IdentifyFigure(const IdentifyResult& r) {
     }
     f.axes.push_back(ax);
   }
-  if (f.axes.empty()) {
+  if (f.axes.empty() && signals.empty()) {
     f.axes.push_back(
         {"no friction or damping parameter was identified", "velocity [-]", "force [-]"});
+  }
+  if (!signals.empty()) {  // the signals' rows first, the friction curves in the last row(s)
+    std::vector<Axes> axes;
+    for (const auto& [measured, residual] : signals)
+      axes.push_back(measured), axes.push_back(residual);
+    axes.insert(axes.end(), f.axes.begin(), f.axes.end());
+    f.axes = std::move(axes);
   }
   return f;
 }

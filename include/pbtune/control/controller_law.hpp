@@ -100,8 +100,8 @@ inline void LawAdvance(const Controller& c, T* xc, const T* e, double dt, int su
     case ControllerType::kSaturatedLag:
       for (int i = 0; i < mm; ++i) {
         const double b = c.beta_2[i];
-        const T w =
-            sinh(b * (xc[i] - e[i])) * std::exp(-c.lag.R_c[i] * c.lag.K_I[i] * c.alpha_2[i] * b * dt);
+        const T w = sinh(b * (xc[i] - e[i])) *
+                    std::exp(-c.lag.R_c[i] * c.lag.K_I[i] * c.alpha_2[i] * b * dt);
         xc[i] = e[i] + asinh(w) / b;
       }
       return;

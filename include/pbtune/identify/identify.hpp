@@ -194,6 +194,15 @@ struct LogFit {
   std::size_t residuals{0};
   double relative_error{0.0};  // %, 100 ||e|| / ||y||
   double rms{0.0};             // the quantity's unit
+  // The series behind the figures, one entry per residual, in the residuals' order: the
+  // sample's time (s), its coordinate, the measured value y and the model's prediction, with
+  // e = y - predicted (so rms = sqrt(mean(e^2))). Inverse dynamics: y the input G u after the
+  // same zero-phase filter (0 on an unactuated coordinate), the prediction the model's force
+  // [M qddot + h + grad V + D qdot]_c + f_c; output error: y the logged position, the prediction
+  // the simulation of its segment.
+  std::vector<double> t;
+  std::vector<int> coordinate;
+  std::vector<double> measured, predicted;
 };
 
 // A fit whose relative error 100 ||e|| / ||y|| exceeds this (%) adds a note to the result.
