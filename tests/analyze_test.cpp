@@ -259,6 +259,35 @@ TEST(SampledMargins, TendToTheContinuousOnesAsTheRateGrows) {
   }
 }
 
+std::vector<Controller> EveryLaw();  // below: every law and anti-windup
+
+// Analyze evaluates the broken loops through a Hessenberg form; on its grids the responses are
+// the plain LU evaluation (TransferAt) of the loops built from the public pieces.
+TEST(SampledMargins, BrokenLoopResponsesAreTheStateSpaceTransfers) {
+  const Plant plant = MakeQuanser2Dsfj();
+  for (const Controller& c : {PaperLag(), PaperSaturatedLag(), EveryLaw().back()}) {
+    const Analysis a = Analyze(plant, c, V2(1.0, -1.0));
+    const double h = 1.0 / a.sample_rate;
+    const StateSpace p = LinearisePlant(plant, a.q_star);
+    const StateSpace k = LineariseController(c, false, 0.0);
+    const StateSpace pd = DiscretiseZoh(p, h), kd = LineariseController(c, true, h);
+    for (int j = 0; j < 2; ++j) {
+      const StateSpace L = BrokenLoop(p, k, j), Ld = BrokenLoop(pd, kd, j);
+      const LoopMargins &ct = a.loops[j], &sd = a.sampled_loops[j];
+      for (std::size_t i = 0; i < ct.omega.size(); i += 7) {
+        const std::complex<double> want = FrequencyResponse(L, ct.omega[i]);
+        EXPECT_LT(std::abs(ct.response[i] - want), 1e-10 * std::abs(want)) << ct.omega[i];
+      }
+      for (std::size_t i = 0; i < sd.omega.size(); i += 7) {
+        const std::complex<double> want = SampledFrequencyResponse(Ld, sd.omega[i], h);
+        // Near z = 1 (w h ~ 1e-7 at the grid's low end) z I - A is nearly singular for the
+        // loop's integrators: either evaluation carries ~cond * eps relative error there.
+        EXPECT_LT(std::abs(sd.response[i] - want), 1e-7 * std::abs(want)) << sd.omega[i];
+      }
+    }
+  }
+}
+
 // A single axis J qddot + d qdot = u with the lag law: L(s) = G(s) / (J s^2 + d s) exactly.
 TEST(Margins, BrokenLoopOfASingleAxisIsGOverTheAxis) {
   const double J = 0.05, d = 0.2;

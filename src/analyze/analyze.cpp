@@ -108,6 +108,61 @@ double Bisect(const std::function<double(double)>& f, double a, double b) {
   return std::sqrt(a * b);
 }
 
+// A SISO state space evaluated at many points: A reduced once to upper Hessenberg form,
+// A = Q H Q^T, so that C (x I - A)^{-1} B + D = (C Q) (x I - H)^{-1} (Q^T B) + D, and each point
+// costs one O(n^2) elimination of the Hessenberg matrix (pivoting between neighbouring rows)
+// instead of an O(n^3) LU: the margins' grids and bisections evaluate each loop ~10^3 times.
+class HessenbergTransfer {
+ public:
+  explicit HessenbergTransfer(const StateSpace& sys) : n_(sys.A.rows()), d_(sys.D(0, 0)) {
+    const Eigen::HessenbergDecomposition<Eigen::MatrixXd> hd(sys.A);
+    const Eigen::MatrixXd Q = hd.matrixQ();
+    H_ = hd.matrixH();
+    b_ = Q.transpose() * sys.B.col(0);
+    c_ = sys.C.row(0) * Q;
+  }
+  std::complex<double> operator()(std::complex<double> x) const {
+    using C = std::complex<double>;
+    constexpr int kMax = 16;
+    if (n_ > kMax) {
+      const StateSpace big{H_, b_, c_, Eigen::MatrixXd::Constant(1, 1, d_)};
+      return TransferAt(big, x);
+    }
+    C M[kMax][kMax], y[kMax];
+    const int n = static_cast<int>(n_);
+    for (int r = 0; r < n; ++r) {
+      for (int k = 0; k < n; ++k) M[r][k] = k >= r - 1 ? C(-H_(r, k)) : C(0.0);
+      M[r][r] += x;
+      y[r] = b_[r];
+    }
+    // Elimination of the subdiagonal, column by column, the larger of rows k and k+1 the pivot.
+    for (int k = 0; k + 1 < n; ++k) {
+      if (std::abs(M[k + 1][k]) > std::abs(M[k][k])) {
+        for (int j = k; j < n; ++j) std::swap(M[k][j], M[k + 1][j]);
+        std::swap(y[k], y[k + 1]);
+      }
+      if (M[k + 1][k] == C(0.0)) continue;
+      const C f = M[k + 1][k] / M[k][k];
+      for (int j = k; j < n; ++j) M[k + 1][j] -= f * M[k][j];
+      y[k + 1] -= f * y[k];
+    }
+    for (int r = n - 1; r >= 0; --r) {
+      for (int j = r + 1; j < n; ++j) y[r] -= M[r][j] * y[j];
+      y[r] /= M[r][r];
+    }
+    C out = d_;
+    for (int r = 0; r < n; ++r) out += c_[r] * y[r];
+    return out;
+  }
+
+ private:
+  Eigen::Index n_;
+  double d_;
+  Eigen::MatrixXd H_;
+  Eigen::VectorXd b_;
+  Eigen::RowVectorXd c_;
+};
+
 }  // namespace
 
 std::complex<double> LagResponse(double K, double T, double alpha, double omega) {
@@ -393,8 +448,9 @@ Analysis Analyze(const Plant& plant, const Controller& c, const Vec& qa_star,
   bool stable = true;
   for (const Mode& md : out.continuous) stable = stable && md.s.real() < 0.0;
   for (int j = 0; j < m; ++j) {
-    const StateSpace Lj = BrokenLoop(p, k, j);
-    LoopMargins lm = MarginsOf([&](double w) { return FrequencyResponse(Lj, w); }, grid, stable);
+    const HessenbergTransfer Lj(BrokenLoop(p, k, j));
+    LoopMargins lm =
+        MarginsOf([&](double w) { return Lj(std::complex<double>(0.0, w)); }, grid, stable);
     lm.joint = plant.coordinates[plant.l() + j];
     out.loops.push_back(std::move(lm));
   }
@@ -405,9 +461,9 @@ Analysis Analyze(const Plant& plant, const Controller& c, const Vec& qa_star,
   bool stable_d = true;
   for (const Mode& md : out.sampled) stable_d = stable_d && std::abs(md.z) < 1.0;
   for (int j = 0; j < m; ++j) {
-    const StateSpace Lj = BrokenLoop(pd, kd, j);
-    LoopMargins lm = SampledMarginsOf([&](double w) { return SampledFrequencyResponse(Lj, w, h); },
-                                      grid_d, stable_d, h);
+    const HessenbergTransfer Lj(BrokenLoop(pd, kd, j));
+    LoopMargins lm =
+        SampledMarginsOf([&](double w) { return Lj(std::polar(1.0, w * h)); }, grid_d, stable_d, h);
     lm.joint = plant.coordinates[plant.l() + j];
     out.sampled_loops.push_back(std::move(lm));
   }
