@@ -330,6 +330,37 @@ TEST_F(Plot, IdentifyPlotDrawsSignalsResidualsAndTheFrictionCurve) {
   EXPECT_EQ(BigEndian(png, 20), 430u * 3 + 110) << "two logs and the friction: three rows";
 }
 
+// The friction curve uses each direction's levels: an asymmetric friction's negative side is its
+// own, and the band is zero where no free parameter acts.
+TEST_F(Plot, IdentifyFrictionCurveHasEachDirectionsLevels) {
+  IdentifyResult r;
+  r.plant = MakeSingleAxis(JointKind::kRevolute, 0.02, 0.05);
+  DryFriction<double>& f = r.plant.params.friction[0];
+  f = DryFriction<double>(0.03, 0.04, 0.1, 0.005);
+  f.asymmetric = true;
+  f.negative = f.Side(1);
+  f.negative.coulomb = 0.06, f.negative.breakaway = 0.07;
+  r.free = {{{0, ParamKind::kOffset}, 0.005, -1.0, 1.0}};
+  r.estimate = {0.005}, r.std_dev = {0.001};
+  r.correlation = Eigen::MatrixXd::Ones(1, 1);
+  const plot::Figure fig = plot::IdentifyFigure(r);
+  ASSERT_EQ(fig.axes.size(), 1u);
+  const plot::Axes& ax = fig.axes[0];
+  ASSERT_EQ(ax.series.size(), 2u);  // v < 0, v > 0
+  for (const plot::Series& half : ax.series) {
+    for (std::size_t k = 0; k < half.x.size(); ++k) {
+      const double v = half.x[k];
+      EXPECT_NEAR(half.y[k], f.SlidingForce(v > 0 ? 1 : -1, v) + 0.05 * v, 1e-15) << v;
+    }
+  }
+  EXPECT_LT(ax.series[0].y.back(), -0.06) << "the negative side's Coulomb level";
+  EXPECT_LT(ax.series[1].y.front(), 0.05);
+  // The offset's band: +-2 sd, the same at every velocity.
+  for (const plot::Band& b : ax.bands) {
+    for (std::size_t k = 0; k < b.x.size(); ++k) EXPECT_NEAR(b.hi[k] - b.lo[k], 0.004, 1e-9);
+  }
+}
+
 // The signals of a fit as IdentifyFigure draws them: measured and predicted, the residual their
 // difference, a line broken where a segment restarts (time does not increase) and where samples
 // are left out (a gap of more than 1.5 steps): three runs here, each drawn as one line.

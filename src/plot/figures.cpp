@@ -321,15 +321,16 @@ Figure IdentifyFigure(const IdentifyResult& r) {
     f.shared_legend = true;  // one legend under the title: the signals fill their axes
   }
   const std::size_t p = r.free.size();
+  // Each direction with its own levels (an asymmetric friction's negative side).
   auto force = [&](const PlantParams<double>& pp, int c, double v) {
-    return pp.friction[c].offset + (v > 0 ? 1.0 : -1.0) * pp.friction[c].SlidingLevel(std::abs(v)) +
-           pp.damping(c, c) * v;
+    return pp.friction[c].SlidingForce(v > 0 ? 1 : -1, v) + pp.damping(c, c) * v;
   };
   for (int c : coords) {
     const std::string vu = plant.VelocityUnit(), fu = plant.ForceUnit();
     Axes ax{"friction of " + plant.coordinates[c], "velocity [" + vu + "]", "force [" + fu + "]"};
     ax.legend = LegendPosition::kBottomRight;
-    const double vs = plant.params.friction[c].stribeck_velocity;
+    const double vs = std::max(plant.params.friction[c].Side(1).stribeck_velocity,
+                               plant.params.friction[c].Side(-1).stribeck_velocity);
     const double vmax = std::max(4.0 * vs, 0.5);
     for (int side : {-1, 1}) {
       Series curve{side > 0 ? "identified" : "", {}, {}, 0};

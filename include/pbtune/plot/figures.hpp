@@ -54,17 +54,17 @@ Figure TuneFigure(const Plant& plant, const Scenario& scenario, const Series& be
                   const std::vector<SimulatedRun>& runs);
 
 // identify --plot: per coordinate with a free friction or damping parameter, the identified
-// force against velocity while sliding, f(v) = offset + sgn(v) (F_c + (F_s - F_c) exp(-(v/v_s)^2))
-// + D_ii v, with its band of +-2 standard deviations, linearised: var f = g^T S g, g the
-// central-difference gradient of f in the free parameters of that coordinate, S = diag(sd) C
-// diag(sd) from the result's correlation C. Velocity from -v_max to v_max, v_max = max(4 v_s,
-// 0.5) (rad/s or m/s); v = 0 is left out (f jumps there). Above them, one row per log (estimation
-// logs first) and fitted coordinate: the measured and the predicted signal against time (inverse
-// dynamics: the filtered input and the model's force on the sliding samples; output error: the
-// position and its segment's simulation; LogFit), and the residual measured - predicted, its rms
-// in the title (the report's). A line breaks where samples are left out (sticking, decimation
-// gaps wider than 1.5 steps) and where a segment restarts. Colours: the friction curve 0,
-// measured 7, predicted 1, residual 2.
+// force against velocity while sliding, f(v) = DryFriction::SlidingForce(sgn v, v) + D_ii v
+// (offset + sgn(v) (F_c + (F_s - F_c) exp(-(v/v_s)^2)) with each direction's levels), with its band
+// of +-2 standard deviations, linearised: var f = g^T S g, g the central-difference gradient of f
+// in the free parameters of that coordinate, S = diag(sd) C diag(sd) from the result's correlation
+// C. Velocity from -v_max to v_max, v_max = max(4 v_s, 0.5) (rad/s or m/s); v = 0 is left out (f
+// jumps there). Above them, one row per log (estimation logs first) and fitted coordinate: the
+// measured and the predicted signal against time (inverse dynamics: the filtered input and the
+// model's force on the sliding samples; output error: the position and its segment's simulation;
+// LogFit), and the residual measured - predicted, its rms in the title (the report's). A line
+// breaks where samples are left out (sticking, decimation gaps wider than 1.5 steps) and where a
+// segment restarts. Colours: the friction curve 0, measured 7, predicted 1, residual 2.
 Figure IdentifyFigure(const IdentifyResult& result);
 
 }  // namespace pbtune::plot
