@@ -87,6 +87,8 @@ pbtune_add_layer(pbtune_identify identify
   src/identify/filter.cpp
   src/identify/prepare_log.cpp
   src/identify/identify.cpp
+  src/identify/options.cpp
+  src/identify/friction_map.cpp
 )
 target_link_libraries(pbtune_identify PUBLIC pbtune_core PRIVATE Ceres::ceres)
 
@@ -111,6 +113,8 @@ pbtune_add_layer(pbtune_io io
   src/io/verify_output.cpp
   src/io/tune_output.cpp
   src/io/identify_output.cpp
+  src/io/friction_map_reader.cpp
+  src/io/friction_map_output.cpp
   src/io/analyze_output.cpp
 )
 target_link_libraries(pbtune_io PUBLIC pbtune_core pbtune_tune pbtune_identify pbtune_analyze

@@ -22,7 +22,7 @@ namespace {
 const std::string kDir = std::string(PBTUNE_SOURCE_DIR) + "/configs/identify/";
 
 // The excitation log in a temporary CSV, and the identify config reading it.
-pbtune::IdentifyConfig Setup() {
+pbtune::IdentifySetup Setup() {
   static const std::string csv = [] {
     const pbtune::SimulateConfig sim =
         pbtune::LoadSimulateConfig(kDir + "rotary_axis_excitation.yaml");
@@ -32,19 +32,20 @@ pbtune::IdentifyConfig Setup() {
     pbtune::WriteFileAtomic(path, pbtune::TrajectoryCsv(sim.plant, sim.controller, r.trajectory));
     return path;
   }();
-  pbtune::IdentifyConfig cfg = pbtune::LoadIdentifyConfig(kDir + "rotary_axis_friction.yaml");
-  cfg.estimation.front().file = csv;
-  return cfg;
+  pbtune::IdentifySetup setup = pbtune::LoadIdentifyConfig(kDir + "rotary_axis_friction.yaml");
+  setup.estimation.front().file = csv;
+  return setup;
 }
 
 void IdentifyRotaryAxis(benchmark::State& state, pbtune::IdMethod method, int decimation) {
-  pbtune::IdentifyConfig cfg = Setup();
+  const pbtune::IdentifySetup setup = Setup();
+  pbtune::IdentifyConfig cfg = setup.config;
   cfg.method = method;
   cfg.inverse_dynamics.decimation = decimation;
   double coulomb = 0.0;
   std::size_t samples = 0;
   for (auto _ : state) {
-    const pbtune::LogData log = pbtune::ReadLog(cfg.estimation.front(), cfg.plant);
+    const pbtune::LogData log = pbtune::ReadLog(setup.estimation.front(), cfg.plant);
     const pbtune::IdentifyResult r = pbtune::Identify(cfg, {log}, {});
     coulomb = r.estimate[2];
     samples = log.size();
@@ -80,15 +81,16 @@ void IdentifyLongLog(benchmark::State& state, const std::string& name, const std
     state.SkipWithError(("no " + csv + ": run scripts/identify_long_logs.py first").c_str());
     return;
   }
-  pbtune::IdentifyConfig cfg = pbtune::LoadIdentifyConfig(kDir + config);
+  pbtune::IdentifySetup setup = pbtune::LoadIdentifyConfig(kDir + config);
+  pbtune::IdentifyConfig& cfg = setup.config;
   cfg.method = pbtune::IdMethod::kOutputError;
-  cfg.estimation.front().file = csv;
-  cfg.validation.clear();
+  setup.estimation.front().file = csv;
+  setup.validation.clear();
   std::size_t samples = 0;
   double log_bytes = 0.0;
   int iterations = 0;
   for (auto _ : state) {
-    const pbtune::LogData log = pbtune::ReadLog(cfg.estimation.front(), cfg.plant);
+    const pbtune::LogData log = pbtune::ReadLog(setup.estimation.front(), cfg.plant);
     const pbtune::IdentifyResult r = pbtune::Identify(cfg, {log}, {});
     samples = log.size();
     log_bytes = static_cast<double>(sizeof(double) * (log.t.size() + log.q.size() + log.u.size()));

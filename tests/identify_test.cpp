@@ -110,7 +110,7 @@ QuanserCase MakeQuanserCase(const std::string& dir_name) {
   const SimResult run = Simulate(sim.plant, sim.controller, sim.scenarios.front(), sim.options);
   EXPECT_TRUE(run.summary.usable());
   c.cfg.plant = sim.plant;
-  c.cfg.path = (dir / "identify.yaml").string();
+  c.cfg.label = (dir / "identify.yaml").string();
   // A nominal model that is wrong: friction 2.5x too high, viscous 1.5x.
   for (const char* motor : {"motor1", "motor2"}) {
     const int i = motor[5] == '1' ? 2 : 3;
@@ -201,7 +201,7 @@ LogData AxisLog(const Plant& truth, const std::string& dir_name, double noise, u
 
 IdentifyConfig AxisConfig(const Plant& truth) {
   IdentifyConfig cfg;
-  cfg.path = "axis.yaml";
+  cfg.label = "axis.yaml";
   cfg.plant = truth;
   cfg.plant.params.inertia = 0.03;
   cfg.plant.params.damping(0, 0) = 0.1;
@@ -315,7 +315,7 @@ TEST(InverseDynamics, ARobustLossResistsDisturbedStretchesOfTheLog) {
   double error[2];
   for (int robust = 0; robust < 2; ++robust) {
     IdentifyConfig cfg = AxisConfig(truth);
-    cfg.inverse_dynamics.loss = robust ? "cauchy" : "none";
+    cfg.inverse_dynamics.loss = robust ? Loss::kCauchy : Loss::kNone;
     const IdentifyResult r = Identify(cfg, {log}, {});
     error[robust] = std::abs(r.estimate[3] - truth.params.friction[0].offset);
   }
@@ -573,7 +573,7 @@ TEST(IdentifyConfig, EveryRuleFiresNamingFileKeyAndLine) {
   };
   const std::vector<Case> cases = {
       {"unknown method", "method: inverse_dynamics", "method: guess", "method",
-       "expected inverse_dynamics or output_error"},
+       "expected inverse_dynamics, output_error or friction_map"},
       {"unknown parameter", "coulomb: [0, 1]", "stiction: [0, 1]", "free.axis.stiction",
        "unknown parameter 'stiction'"},
       {"spring on a single axis", "coulomb: [0, 1]", "spring_stiffness: [0, 1]",
@@ -629,10 +629,10 @@ TEST(IdentifyConfig, EveryRuleFiresNamingFileKeyAndLine) {
   const std::string path = (dir / "identify.yaml").string();
   {
     std::ofstream(path) << kConfig;
-    const IdentifyConfig cfg = LoadIdentifyConfig(path);
-    EXPECT_EQ(cfg.free.size(), 2u);
-    EXPECT_NEAR(cfg.estimation[0].positions[0].scale, 0.0174533, 0.0);
-    EXPECT_EQ(cfg.estimation[0].file, (dir / "log.csv").string());
+    const IdentifySetup setup = LoadIdentifyConfig(path);
+    EXPECT_EQ(setup.config.free.size(), 2u);
+    EXPECT_NEAR(setup.estimation[0].positions[0].scale, 0.0174533, 0.0);
+    EXPECT_EQ(setup.estimation[0].file, (dir / "log.csv").string());
   }
   for (const Case& c : cases) {
     SCOPED_TRACE(c.what);
@@ -679,7 +679,7 @@ TEST(IdentifyConfig, SolverTolerancesAreReadAndValidated) {
       "solver: {function_tolerance: 1e-6, parameter_tolerance: 2e-8, gradient_tolerance: 3e-10}\n"
       "inverse_dynamics:");
   std::ofstream(path) << text;
-  const IdentifyConfig cfg = LoadIdentifyConfig(path);
+  const IdentifyConfig cfg = LoadIdentifyConfig(path).config;
   EXPECT_EQ(cfg.solver.function_tolerance, 1e-6);
   EXPECT_EQ(cfg.solver.parameter_tolerance, 2e-8);
   EXPECT_EQ(cfg.solver.gradient_tolerance, 3e-10);
@@ -714,7 +714,7 @@ TEST(IdentifyConfig, APrismaticAxisHasAMassUnderOneName) {
   std::string text = kConfig;
   text.replace(text.find("{coulomb: [0, 1]"), 16, "{mass: [0.1, 10], coulomb: [0, 1]");
   std::ofstream(path) << text;
-  const IdentifyConfig cfg = LoadIdentifyConfig(path);
+  const IdentifyConfig cfg = LoadIdentifyConfig(path).config;
   ASSERT_EQ(cfg.free.size(), 3u);
   EXPECT_EQ(cfg.plant.ParameterName(cfg.free[0].id), "axis.mass");
   EXPECT_EQ(cfg.plant.ParameterUnit(cfg.free[0].id), "kg");
@@ -746,15 +746,18 @@ TEST(IdentifyConfig, APrismaticAxisHasAMassUnderOneName) {
 TEST(IdentifyConfig, ShippedConfigsLoad) {
   for (const char* name : {"rotary_axis_friction.yaml", "quanser_2dsfj_motor_friction.yaml"}) {
     SCOPED_TRACE(name);
-    const IdentifyConfig cfg =
+    const IdentifySetup setup =
         LoadIdentifyConfig(SourcePath(std::string("configs/identify/") + name));
-    EXPECT_FALSE(cfg.free.empty());
-    EXPECT_EQ(cfg.estimation.size(), 1u);
-    EXPECT_EQ(cfg.validation.size(), 1u);
+    EXPECT_FALSE(setup.config.free.empty());
+    EXPECT_EQ(setup.estimation.size(), 1u);
+    EXPECT_EQ(setup.validation.size(), 1u);
+    EXPECT_FALSE(setup.PlantInline());
+    EXPECT_EQ(setup.config.label, setup.path);
+    EXPECT_EQ(setup.config.plant_label, setup.plant_path);
   }
   // Every entry of every coordinate is read, in file order, with its own bounds.
   const IdentifyConfig q =
-      LoadIdentifyConfig(SourcePath("configs/identify/quanser_2dsfj_motor_friction.yaml"));
+      LoadIdentifyConfig(SourcePath("configs/identify/quanser_2dsfj_motor_friction.yaml")).config;
   ASSERT_EQ(q.free.size(), 6u);
   const ParamKind kinds[] = {ParamKind::kCoulomb, ParamKind::kViscous, ParamKind::kOffset};
   for (std::size_t j = 0; j < 6; ++j) {
@@ -764,7 +767,7 @@ TEST(IdentifyConfig, ShippedConfigsLoad) {
   EXPECT_EQ(q.free[4].upper, 2.0);
   EXPECT_EQ(q.free[5].lower, -0.05);
   const IdentifyConfig a =
-      LoadIdentifyConfig(SourcePath("configs/identify/rotary_axis_friction.yaml"));
+      LoadIdentifyConfig(SourcePath("configs/identify/rotary_axis_friction.yaml")).config;
   ASSERT_EQ(a.free.size(), 4u);
   EXPECT_EQ(a.free[0].initial, 0.03);  // {initial, bounds} form
   EXPECT_EQ(a.free[0].lower, 0.001);
@@ -776,11 +779,13 @@ TEST(IdentifyConfig, ShippedConfigsLoad) {
 TEST(PlantFile, IdentifiedPlantReadsBackWithItsStandardDeviations) {
   const Plant truth = AxisTruth();
   const LogData log = AxisLog(truth, "axis_file", 0.005, 9);
-  IdentifyConfig cfg = AxisConfig(truth);
-  cfg.plant_path = SourcePath("configs/plants/quanser_2dsfj.yaml");  // only named in a comment
-  const IdentifyResult r = Identify(cfg, {log}, {});
+  IdentifySetup setup;
+  setup.config = AxisConfig(truth);
+  setup.path = setup.config.label;
+  setup.plant_path = SourcePath("configs/plants/quanser_2dsfj.yaml");  // only named in a comment
+  const IdentifyResult r = Identify(setup.config, {log}, {});
   const fs::path path = TempDir("plant_file") / "identified.yaml";
-  WriteFileAtomic(path.string(), IdentifiedPlantFile(cfg, r, path.string()));
+  WriteFileAtomic(path.string(), IdentifiedPlantFile(setup, r, path.string()));
   const Plant back = LoadPlantFile(path.string());
   for (std::size_t j = 0; j < r.free.size(); ++j) {
     PlantParams<double> p = back.params;

@@ -241,23 +241,25 @@ TEST_F(Hostile, BoundsThatAdmitUnphysicalParametersAreErrors) {
 TEST_F(Hostile, IdentifyCutoffAndSubstepsAreCheckedAgainstTheLogs) {
   Write("log.csv", AxisLog(400));
   // 0.1 Hz at 1 kHz trims 2 fs / fc = 20000 samples at each end of a 400-sample log.
-  IdentifyConfig cfg = LoadIdentifyConfig(
+  IdentifySetup setup = LoadIdentifyConfig(
       Write("low.yaml", std::string(kAxisIdentify) + "inverse_dynamics: {cutoff: 0.1}\n"));
-  std::vector<LogData> logs = {ReadLog(cfg.estimation[0], cfg.plant)};
-  EXPECT_EQ(ErrorOf([&] { Identify(cfg, logs, {}); }),
-            cfg.path + ": inverse_dynamics.cutoff: 0.1 Hz drops 20000 samples at each end of " +
+  const IdentifyConfig* cfg = &setup.config;
+  std::vector<LogData> logs = {ReadLog(setup.estimation[0], cfg->plant)};
+  EXPECT_EQ(ErrorOf([&] { Identify(*cfg, logs, {}); }),
+            setup.path + ": inverse_dynamics.cutoff: 0.1 Hz drops 20000 samples at each end of " +
                 Path("log.csv") +
                 ", which has 400; raise the cutoff above 10.0756 Hz or use a longer log");
   // Output error at 1e8 RK4 steps per sample interval on a 2000-sample log.
   Write("log.csv", AxisLog(2000));
-  logs = {ReadLog(cfg.estimation[0], cfg.plant)};
-  cfg = LoadIdentifyConfig(Write(
+  logs = {ReadLog(setup.estimation[0], cfg->plant)};
+  setup = LoadIdentifyConfig(Write(
       "oe.yaml", Edit(kAxisIdentify, "method: inverse_dynamics", "method: output_error") +
                      "output_error: {substeps: 100000000, start_from_inverse_dynamics: false}\n"));
-  const std::string msg = ErrorOf([&] { Identify(cfg, logs, {}); });
-  EXPECT_NE(msg.find(cfg.path + ": output_error.substeps: 2e+11 RK4 steps per residual evaluation "
-                                "exceed the limit of 2e+08"),
-            std::string::npos)
+  const std::string msg = ErrorOf([&] { Identify(*cfg, logs, {}); });
+  EXPECT_NE(
+      msg.find(setup.path + ": output_error.substeps: 2e+11 RK4 steps per residual evaluation "
+                            "exceed the limit of 2e+08"),
+      std::string::npos)
       << msg;
   EXPECT_NE(msg.find("--max-steps"), std::string::npos);
 }
@@ -266,8 +268,9 @@ TEST_F(Hostile, PoorFitsAreNotedAndGoodFitsAreNot) {
   // u unrelated to q: no inertia explains it. A 2-million-row log that fit with 63 % relative
   // error used to pass without a word.
   Write("log.csv", AxisLog(3000));
-  const IdentifyConfig cfg = LoadIdentifyConfig(Write("id.yaml", kAxisIdentify));
-  const IdentifyResult bad = Identify(cfg, {ReadLog(cfg.estimation[0], cfg.plant)}, {});
+  const IdentifySetup setup = LoadIdentifyConfig(Write("id.yaml", kAxisIdentify));
+  const IdentifyConfig& cfg = setup.config;
+  const IdentifyResult bad = Identify(cfg, {ReadLog(setup.estimation[0], cfg.plant)}, {});
   ASSERT_EQ(bad.fits.size(), 1u);
   EXPECT_GT(bad.fits[0].relative_error, kPoorFitPercent);
   bool noted = false;
@@ -285,7 +288,7 @@ TEST_F(Hostile, PoorFitsAreNotedAndGoodFitsAreNot) {
     log << t << "," << q << "," << 0.01 * a + 0.05 * v + friction << "\n";
   }
   Write("log.csv", log.str());
-  const IdentifyResult good = Identify(cfg, {ReadLog(cfg.estimation[0], cfg.plant)}, {});
+  const IdentifyResult good = Identify(cfg, {ReadLog(setup.estimation[0], cfg.plant)}, {});
   EXPECT_LT(good.fits[0].relative_error, kPoorFitPercent);
   EXPECT_NEAR(good.estimate[0], 0.01, 1e-3) << "kg m^2";
   for (const std::string& n : good.notes) EXPECT_EQ(n.find("is poor"), std::string::npos) << n;

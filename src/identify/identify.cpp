@@ -244,7 +244,7 @@ void CheckFrictionModel(const IdentifyConfig& cfg, const Plant& plant) {
   for (int c = 0; c < plant.n(); ++c) {
     const DryFriction<double>& f = plant.params.friction[c];
     if (f.asymmetric || f.stribeck_exponent != 2.0 || f.viscous != 0.0) {
-      throw InputError(cfg.plant_path + ": friction." + plant.coordinates[c] +
+      throw InputError(cfg.plant_label + ": friction." + plant.coordinates[c] +
                        ": identify models symmetric friction with stribeck_exponent 2 and no "
                        "friction viscous term (D holds the viscous damping); this one is "
                        "direction-dependent or has another exponent or a viscous term");
@@ -261,7 +261,7 @@ void CheckWork(const IdentifyConfig& cfg, const std::vector<LogData>& estimation
       const double fs = 1.0 / log.dt, fc = cfg.inverse_dynamics.CutoffFor(fs);
       const double n = static_cast<double>(log.size());
       if (!(fc < 0.5 * fs)) {
-        throw InputError(cfg.path + ": inverse_dynamics.cutoff: " + detail::Num(fc) +
+        throw InputError(cfg.label + ": inverse_dynamics.cutoff: " + detail::Num(fc) +
                          " Hz is not below the Nyquist frequency " + detail::Num(0.5 * fs) +
                          " Hz of " + log.file);
       }
@@ -270,8 +270,8 @@ void CheckWork(const IdentifyConfig& cfg, const std::vector<LogData>& estimation
       // (Edges that merely leave too few samples are the usable-residuals rule's, later.)
       const double trim = std::ceil(2.0 * fs / fc);
       if (!(trim < n)) {
-        throw InputError(cfg.path + ": inverse_dynamics.cutoff: " + detail::Num(fc) + " Hz drops " +
-                         detail::Num(trim) + " samples at each end of " + log.file +
+        throw InputError(cfg.label + ": inverse_dynamics.cutoff: " + detail::Num(fc) +
+                         " Hz drops " + detail::Num(trim) + " samples at each end of " + log.file +
                          ", which has " + detail::Num(n) + "; raise the cutoff above " +
                          detail::Num(4.0 * fs / (n - 3.0)) + " Hz or use a longer log");
       }
@@ -279,7 +279,7 @@ void CheckWork(const IdentifyConfig& cfg, const std::vector<LogData>& estimation
     }
   }
   if (steps > cfg.max_steps) {
-    throw InputError(cfg.path + ": output_error.substeps: " + detail::Num(steps) +
+    throw InputError(cfg.label + ": output_error.substeps: " + detail::Num(steps) +
                      " RK4 steps per residual evaluation exceed the limit of " +
                      detail::Num(cfg.max_steps) +
                      "; lower substeps (or raise smoothing_velocity), shorten the logs, or raise "
@@ -318,9 +318,12 @@ struct Built {
 };
 
 ceres::LossFunction* MakeLoss(const InverseDynamicsOptions& o) {
-  if (o.loss == "huber") return new ceres::HuberLoss(o.loss_scale);
-  if (o.loss == "cauchy") return new ceres::CauchyLoss(o.loss_scale);
-  if (o.loss == "soft_l1") return new ceres::SoftLOneLoss(o.loss_scale);
+  switch (o.loss) {
+    case Loss::kHuber: return new ceres::HuberLoss(o.loss_scale);
+    case Loss::kCauchy: return new ceres::CauchyLoss(o.loss_scale);
+    case Loss::kSoftL1: return new ceres::SoftLOneLoss(o.loss_scale);
+    case Loss::kNone: break;
+  }
   return nullptr;
 }
 
@@ -807,6 +810,15 @@ std::vector<LogData> Delayed(const std::vector<LogData>& logs, double delay) {
 
 // ---- The steps of Identify ---------------------------------------------------------------------
 
+// IdentifyConfig::Validate, its InvalidParameter turned into an InputError naming the config.
+void ValidateConfig(const IdentifyConfig& cfg) {
+  try {
+    cfg.Validate();
+  } catch (const InvalidParameter& e) {
+    throw InputError(cfg.label + ": " + e.key() + ": " + e.what());
+  }
+}
+
 // Output error starts from the inverse dynamic estimate on the same (delayed) logs: theta and its
 // solves on success, a note (and the config's values) when it fails.
 void StartFromInverseDynamics(const IdentifyConfig& cfg, const std::vector<LogData>& estimation,
@@ -1026,7 +1038,7 @@ IdentifyResult Validate(const IdentifyConfig& config, const Plant& plant,
       plant.coordinates != config.plant.coordinates) {
     throw InputError(plant.name +
                      ": the plant to validate must have the family and coordinates of " +
-                     config.plant_path + " (the config's plant)");
+                     config.plant_label + " (the config's plant)");
   }
   IdentifyConfig cfg = config;
   cfg.plant = plant;
@@ -1048,6 +1060,7 @@ IdentifyResult Validate(const IdentifyConfig& config, const Plant& plant,
   IdentifyResult res;
   res.method = cfg.method;
   res.fitted = false;
+  res.message = "no fit";
   res.free = cfg.free;
   res.estimate = theta;
   res.plant = plant;
@@ -1082,9 +1095,9 @@ IdentifyResult Identify(const IdentifyConfig& config, const std::vector<LogData>
   const std::vector<LogData> validation = Delayed(validation_logs, config.input_delay);
   const int p = static_cast<int>(cfg.free.size());
   const int n = cfg.plant.n();
-  if (p == 0) throw InputError(cfg.path + ": free: no free parameters");
-  if (estimation.empty()) throw InputError(cfg.path + ": estimation: no estimation logs");
-  cfg.solver.Validate();
+  if (p == 0) throw InputError(cfg.label + ": free: no free parameters");
+  if (estimation.empty()) throw InputError(cfg.label + ": estimation: no estimation logs");
+  ValidateConfig(config);
   CheckWork(cfg, estimation, validation);
   std::vector<double> theta(static_cast<std::size_t>(p));
   for (int j = 0; j < p; ++j)
@@ -1135,6 +1148,7 @@ IdentifyResult Identify(const IdentifyConfig& config, const std::vector<LogData>
   res.solves = solves;
   res.warnings = warnings;
   res.converged = warnings.empty();
+  res.message = warnings.empty() ? "converged" : warnings.front();
   res.estimate = theta;
   res.notes = notes;
 

@@ -12,6 +12,9 @@ namespace pbtune::detail {
 
 // `path` relative to the folder of `relative_to_file` (absolute paths unchanged).
 std::string ResolvePath(const std::string& relative_to_file, const std::string& path);
+// A plant file's mapping (the schema of docs/formats.md), wherever it is: a plant file's root or
+// a config's inline plant; messages name the node's file, line and key path.
+Plant ParsePlant(const YamlNode& root);
 // A plant entry: a path, or {file, ideal, actuator_limit}. Sets plant_path.
 Plant ParsePlantEntry(const YamlNode& entry, std::string& plant_path);
 // One coordinate's friction entry {coulomb, breakaway, stribeck_velocity, stribeck_exponent,

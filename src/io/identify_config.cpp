@@ -4,6 +4,7 @@
 #include "config_internal.hpp"
 #include "pbtune/error.hpp"
 #include "pbtune/identify/identify.hpp"
+#include "pbtune/io/files.hpp"
 #include "pbtune/io/identify_config.hpp"
 #include "yaml_reader.hpp"
 
@@ -125,7 +126,8 @@ std::vector<FreeParameter> ParseFree(const YamlNode& node, const Plant& plant) {
   return free;
 }
 
-// The inverse_dynamics section into cfg.inverse_dynamics.
+// The inverse_dynamics section into cfg.inverse_dynamics (InverseDynamicsOptions::Validate's
+// rules, located at the key; a value given explicitly may not ask for the default).
 void ParseInverseDynamics(const YamlNode& node, IdentifyConfig& cfg) {
   node.CheckKeys({"cutoff", "order", "decimation", "filter_inputs", "zero_order_hold", "min_speed",
                   "loss", "loss_scale"});
@@ -133,10 +135,7 @@ void ParseInverseDynamics(const YamlNode& node, IdentifyConfig& cfg) {
   o.cutoff = node.NumberOr("cutoff", 0.0);
   if (!(o.cutoff > 0.0) && node.Has("cutoff"))
     node.Child("cutoff").Fail("cutoff must be positive (Hz)");
-  if (auto x = node.Find("order")) {
-    o.order = x->Int();
-    if (o.order < 1 || o.order > 16) x->Fail("order must be in 1..16");
-  }
+  if (auto x = node.Find("order")) o.order = x->Int();
   if (auto x = node.Find("decimation")) {
     o.decimation = x->Int();
     if (o.decimation < 1) x->Fail("decimation must be >= 1");
@@ -149,23 +148,19 @@ void ParseInverseDynamics(const YamlNode& node, IdentifyConfig& cfg) {
       x->Fail("min_speed must be >= 0 (" + std::string(cfg.plant.VelocityUnit()) + ")");
   }
   if (auto x = node.Find("loss")) {
-    o.loss = x->String();
-    if (o.loss != "none" && o.loss != "huber" && o.loss != "cauchy" && o.loss != "soft_l1") {
-      x->Fail("expected none, huber, cauchy or soft_l1, got '" + o.loss + "'");
-    }
+    if (!ParseLoss(x->String(), o.loss))
+      x->Fail("expected " + NamesIn(kLossNames) + ", got '" + x->String() + "'");
   }
   o.loss_scale = node.NumberOr("loss_scale", o.loss_scale);
-  if (!(o.loss_scale > 0.0)) node.Child("loss_scale").Fail("loss_scale must be positive");
+  WithLocation(node, [&] { o.Validate(); });
 }
 
-// The output_error section into cfg.output_error.
+// The output_error section into cfg.output_error (OutputErrorOptions::Validate's rules).
 void ParseOutputError(const YamlNode& node, IdentifyConfig& cfg) {
   node.CheckKeys(
       {"segment_duration", "smoothing_velocity", "substeps", "start_from_inverse_dynamics"});
   OutputErrorOptions& o = cfg.output_error;
   o.segment_duration = node.NumberOr("segment_duration", o.segment_duration);
-  if (!(o.segment_duration > 0.0))
-    node.Child("segment_duration").Fail("segment_duration must be positive (s)");
   o.smoothing_velocity = node.NumberOr("smoothing_velocity", o.smoothing_velocity);
   if (!(o.smoothing_velocity > 0.0)) {
     node.Child("smoothing_velocity")
@@ -173,65 +168,187 @@ void ParseOutputError(const YamlNode& node, IdentifyConfig& cfg) {
               ")");
   }
   if (auto x = node.Find("start_from_inverse_dynamics")) o.start_from_inverse_dynamics = x->Bool();
-  if (auto x = node.Find("substeps")) {
-    o.substeps = x->Int();
-    if (o.substeps < 0) x->Fail("substeps must be >= 0 (0 = automatic)");
-  }
+  if (auto x = node.Find("substeps")) o.substeps = x->Int();
+  WithLocation(node, [&] { o.Validate(); });
 }
 
-// The identifiability section into cfg.identifiability.
-void ParseIdentifiability(const YamlNode& node, IdentifyConfig& cfg) {
+// The identifiability section into `o` (IdentifiabilityOptions::Validate's rules).
+void ParseIdentifiability(const YamlNode& node, IdentifiabilityOptions& o) {
   node.CheckKeys({"max_condition", "max_relative_std"});
-  IdentifiabilityOptions& o = cfg.identifiability;
   o.max_condition = node.NumberOr("max_condition", o.max_condition);
-  if (!(o.max_condition > 1.0)) node.Child("max_condition").Fail("max_condition must be > 1");
   o.max_relative_std = node.NumberOr("max_relative_std", o.max_relative_std);
-  if (!(o.max_relative_std > 0.0))
-    node.Child("max_relative_std").Fail("max_relative_std must be positive");
+  WithLocation(node, [&] { o.Validate(); });
 }
 
-// The solver section into cfg.solver (SolverOptions::Validate's rules, located at the key).
-void ParseSolver(const YamlNode& node, IdentifyConfig& cfg) {
+// The solver section into `o` (SolverOptions::Validate's rules, located at the key).
+void ParseSolver(const YamlNode& node, SolverOptions& o) {
   node.CheckKeys({"function_tolerance", "parameter_tolerance", "gradient_tolerance"});
-  SolverOptions& o = cfg.solver;
   o.function_tolerance = node.NumberOr("function_tolerance", o.function_tolerance);
   o.parameter_tolerance = node.NumberOr("parameter_tolerance", o.parameter_tolerance);
   o.gradient_tolerance = node.NumberOr("gradient_tolerance", o.gradient_tolerance);
   WithLocation(node, [&] { o.Validate(); });
 }
 
-}  // namespace
+// The plant: a path, {file, ideal, actuator_limit}, or a plant file's mapping inline (it has a
+// `family`), parsed by the plant file's own parser at its place in the config.
+void ParseIdentifyPlant(const YamlNode& root, IdentifySetup& setup) {
+  const YamlNode node = root.Child("plant", "a plant file, or a plant file's mapping inline");
+  if (node.IsMap() && node.Has("family")) {
+    setup.config.plant = detail::ParsePlant(node);
+    setup.plant_sha256 = Sha256OfFile(setup.path);
+  } else {
+    setup.config.plant = detail::ParsePlantEntry(node, setup.plant_path);
+  }
+  setup.config.label = setup.path;
+  setup.config.plant_label = setup.PlantProvenance();
+}
 
-IdentifyConfig LoadIdentifyConfig(const std::string& path) {
-  const YamlNode root = YamlNode::LoadFile(path);
+// max_iterations and the solver and identifiability sections, shared by every method.
+void ParseSolveOptions(const YamlNode& root, int& max_iterations, SolverOptions& solver,
+                       IdentifiabilityOptions& identifiability) {
+  if (auto x = root.Find("max_iterations")) {
+    max_iterations = x->Int();
+    if (max_iterations < 1) x->Fail("max_iterations must be >= 1");
+  }
+  if (auto node = root.Find("solver")) ParseSolver(*node, solver);
+  if (auto node = root.Find("identifiability")) ParseIdentifiability(*node, identifiability);
+}
+
+// The top-level keys of inverse_dynamics and output_error.
+void ParseDynamicMethod(const YamlNode& root, IdentifySetup& setup) {
   root.CheckKeys({"description", "plant", "method", "free", "estimation", "validation",
                   "inverse_dynamics", "output_error", "identifiability", "max_iterations", "solver",
                   "require_convergence", "input_delay"});
-  IdentifyConfig cfg;
-  cfg.path = path;
-  cfg.plant = detail::ParsePlantEntry(root.Child("plant", "a plant file"), cfg.plant_path);
-  const YamlNode method = root.Child("method", "inverse_dynamics or output_error");
-  if (!ParseIdMethod(method.String(), cfg.method)) {
-    method.Fail("expected " + NamesIn(kIdMethodNames) + ", got '" + method.String() + "'");
-  }
+  IdentifyConfig& cfg = setup.config;
   cfg.free = ParseFree(root.Child("free", "the free parameters"), cfg.plant);
-  cfg.estimation = ParseLogs(root.Child("estimation", "a list of logs"), cfg.plant);
-  if (auto v = root.Find("validation")) cfg.validation = ParseLogs(*v, cfg.plant);
+  setup.estimation = ParseLogs(root.Child("estimation", "a list of logs"), cfg.plant);
+  if (auto v = root.Find("validation")) setup.validation = ParseLogs(*v, cfg.plant);
   if (auto node = root.Find("inverse_dynamics")) ParseInverseDynamics(*node, cfg);
   if (auto node = root.Find("output_error")) ParseOutputError(*node, cfg);
-  if (auto node = root.Find("identifiability")) ParseIdentifiability(*node, cfg);
-  if (auto x = root.Find("max_iterations")) {
-    cfg.max_iterations = x->Int();
-    if (cfg.max_iterations < 1) x->Fail("max_iterations must be >= 1");
-  }
-  if (auto node = root.Find("solver")) ParseSolver(*node, cfg);
+  ParseSolveOptions(root, cfg.max_iterations, cfg.solver, cfg.identifiability);
   if (auto x = root.Find("require_convergence")) cfg.require_convergence = x->Bool();
   if (auto x = root.Find("input_delay")) {
     cfg.input_delay = x->Number();
     if (!(cfg.input_delay >= 0.0) || !std::isfinite(cfg.input_delay))
       x->Fail("input_delay must be >= 0 (s)");
   }
-  return cfg;
+  WithLocation(root, [&] { cfg.Validate(); });
+}
+
+// A coordinate by name (`node` is its entry).
+int MapCoordinate(const YamlNode& node, const Plant& plant) {
+  const std::string name = node.String();
+  return CoordinateIndex(node, name, plant);
+}
+
+FrictionTableSpec ParseFrictionTable(const YamlNode& node, const Plant& plant) {
+  node.CheckKeys({"file", "coordinate", "velocity", "friction"});
+  FrictionTableSpec t;
+  t.file = ResolvePath(node.file(), node.Child("file", "path of a CSV table").String());
+  t.coordinate = MapCoordinate(node.Child("coordinate", "the coordinate's name"), plant);
+  t.velocity = ParseColumn(node.Child("velocity", "column of the velocity"), plant.VelocityUnit());
+  t.friction = ParseColumn(node.Child("friction", "column of the friction"), plant.ForceUnit());
+  return t;
+}
+
+FrictionRunSpec ParseFrictionRun(const YamlNode& node, const Plant& plant) {
+  node.CheckKeys({"file", "time", "positions", "inputs", "coordinate", "steady"});
+  FrictionRunSpec r;
+  r.key = node.key_path();
+  r.log.file = ResolvePath(node.file(), node.Child("file", "path of a CSV log").String());
+  r.log.time = ParseColumn(node.Child("time", "column of the time"), "s");
+  r.log.positions = ParseColumns(node.Child("positions", "{coordinate: column}"), plant.coordinates,
+                                 plant.PositionUnit());
+  const std::vector<std::string> actuated(plant.coordinates.begin() + plant.l(),
+                                          plant.coordinates.end());
+  r.log.inputs = ParseColumns(node.Child("inputs", "{actuated coordinate: column}"), actuated,
+                              plant.ForceUnit());
+  const YamlNode coordinate = node.Child("coordinate", "the coordinate at constant velocity");
+  r.coordinate = MapCoordinate(coordinate, plant);
+  if (r.coordinate < plant.l())
+    coordinate.Fail("a constant-velocity run needs an actuated coordinate");
+  const YamlNode steady = node.Child("steady", "a list of [t0, t1] (s), the steady parts");
+  if (!steady.IsSequence() || steady.size() == 0)
+    steady.Fail("expected a list of [t0, t1] (s), the steady parts of the runs");
+  for (std::size_t i = 0; i < steady.size(); ++i) {
+    const Vec w = steady.Element(i).Vector(2, "s");
+    if (!(w[0] < w[1])) steady.Element(i).Fail("a steady part [t0, t1] needs t0 < t1 (s)");
+    r.steady.emplace_back(w[0], w[1]);
+  }
+  return r;
+}
+
+// The friction_map section into setup.map.
+void ParseFrictionMapSection(const YamlNode& node, IdentifySetup& setup) {
+  node.CheckKeys({"per_direction", "tables", "runs"});
+  const Plant& plant = setup.config.plant;
+  if (auto x = node.Find("per_direction")) setup.map.options.per_direction = x->Bool();
+  if (!node.Has("tables") && !node.Has("runs"))
+    node.Fail("expected tables (CSV of steady points) or runs (constant-velocity logs), or both");
+  if (auto t = node.Find("tables")) {
+    if (!t->IsSequence() || t->size() == 0) t->Fail("expected a list of tables");
+    for (std::size_t i = 0; i < t->size(); ++i)
+      setup.map.tables.push_back(ParseFrictionTable(t->Element(i), plant));
+  }
+  if (auto r = node.Find("runs")) {
+    if (!r->IsSequence() || r->size() == 0) r->Fail("expected a list of runs");
+    for (std::size_t i = 0; i < r->size(); ++i)
+      setup.map.runs.push_back(ParseFrictionRun(r->Element(i), plant));
+  }
+}
+
+// The top-level keys of method friction_map.
+void ParseFrictionMapMethod(const YamlNode& root, IdentifySetup& setup) {
+  root.CheckKeys({"description", "plant", "method", "free", "friction_map", "identifiability",
+                  "max_iterations", "solver"});
+  setup.friction_map = true;
+  IdentifyConfig& cfg = setup.config;
+  cfg.free = ParseFree(root.Child("free", "the free parameters"), cfg.plant);
+  for (const FreeParameter& f : cfg.free) {
+    if (f.id.kind == ParamKind::kInertia || f.id.kind == ParamKind::kSpringStiffness) {
+      root.Locate("free." + cfg.plant.ParameterName(f.id), -1)
+          .Fail(
+              "a friction map determines coulomb, breakaway, stribeck_velocity, offset and "
+              "viscous only");
+    }
+    if (f.id.kind == ParamKind::kOffset && root.Has("friction_map") &&
+        root.Child("friction_map").Has("per_direction") &&
+        root.Child("friction_map").Child("per_direction").Bool()) {
+      root.Locate("free." + cfg.plant.ParameterName(f.id), -1)
+          .Fail(
+              "with friction_map.per_direction the offset is not separable from the two "
+              "Coulomb levels; leave it out of free");
+    }
+  }
+  ParseFrictionMapSection(root.Child("friction_map", "{tables, runs, per_direction}"), setup);
+  FrictionMapOptions& o = setup.map.options;
+  ParseSolveOptions(root, o.max_iterations, o.solver, o.identifiability);
+  WithLocation(root, [&] { o.Validate(); });
+}
+
+}  // namespace
+
+std::string IdentifySetup::PlantProvenance() const {
+  return PlantInline() ? "inline in " + path : plant_path;
+}
+
+IdentifySetup LoadIdentifyConfig(const std::string& path) {
+  const YamlNode root = YamlNode::LoadFile(path);
+  IdentifySetup setup;
+  setup.path = path;
+  ParseIdentifyPlant(root, setup);
+  IdentifyConfig& cfg = setup.config;
+  const YamlNode method = root.Child("method", "inverse_dynamics, output_error or friction_map");
+  if (method.String() == "friction_map") {
+    ParseFrictionMapMethod(root, setup);
+    return setup;
+  }
+  if (!ParseIdMethod(method.String(), cfg.method)) {
+    method.Fail("expected inverse_dynamics, output_error or friction_map, got '" + method.String() +
+                "'");
+  }
+  ParseDynamicMethod(root, setup);
+  return setup;
 }
 
 }  // namespace pbtune

@@ -40,8 +40,8 @@ std::string SettingsLine(const IdentifyConfig& cfg, const LogSettings& st) {
         << G(st.min_speed[r], 4) << " " << plant.VelocityUnit() << " (" << st.sliding[r]
         << " residuals)";
     }
-    s << "; loss " << cfg.inverse_dynamics.loss;
-    if (cfg.inverse_dynamics.loss != "none")
+    s << "; loss " << ToString(cfg.inverse_dynamics.loss);
+    if (cfg.inverse_dynamics.loss != Loss::kNone)
       s << " (scale " << G(cfg.inverse_dynamics.loss_scale, 4) << " RMS)";
   } else {
     s << " for the segment starts, " << st.segments << " segments of "
@@ -76,9 +76,24 @@ nlohmann::json SettingsJson(const IdentifyConfig& cfg, const LogSettings& st) {
   return j;
 }
 
+// A friction with levels per direction, a Stribeck exponent or a viscous term: every level,
+// {positive, negative} where the directions differ (the plant file's friction entry).
+std::string FullFriction(const DryFriction<double>& f) {
+  const FrictionSide<double> p = f.Side(1), n = f.Side(-1);
+  const auto level = [](double pos, double neg) {
+    return pos == neg ? Exact(pos) : "{positive: " + Exact(pos) + ", negative: " + Exact(neg) + "}";
+  };
+  return "{coulomb: " + level(p.coulomb, n.coulomb) +
+         ", breakaway: " + level(p.breakaway, n.breakaway) +
+         ", stribeck_velocity: " + level(p.stribeck_velocity, n.stribeck_velocity) +
+         ", stribeck_exponent: " + level(p.stribeck_exponent, n.stribeck_exponent) +
+         ", viscous: " + level(p.viscous, n.viscous) + ", offset: " + Exact(f.offset) + "}";
+}
+
 }  // namespace
 
-std::string IdentifyReport(const IdentifyConfig& cfg, const IdentifyResult& res) {
+std::string IdentifyReport(const IdentifySetup& setup, const IdentifyResult& res) {
+  const IdentifyConfig& cfg = setup.config;
   std::ostringstream s;
   const Plant& plant = cfg.plant;
   s << std::left << std::setw(28) << "parameter" << std::setw(12) << "unit" << std::right
@@ -129,6 +144,10 @@ std::string IdentifyReport(const IdentifyConfig& cfg, const IdentifyResult& res)
   }
   s << ")\n";
   s << "settings (resolved): input delay " << G(cfg.input_delay, 4) << " s\n";
+  if (setup.PlantInline()) {
+    s << "  plant: " << setup.PlantProvenance() << " (config sha256 " << setup.plant_sha256
+      << ")\n";
+  }
   for (const LogSettings& st : res.settings) s << "  " << SettingsLine(cfg, st) << "\n";
   for (const std::string& w : res.warnings) s << "warning: " << w << "\n";
   for (const std::string& note : res.notes) s << "note: " << note << "\n";
@@ -166,7 +185,7 @@ nlohmann::json OptionsJson(const IdentifyConfig& cfg, const IdentifyResult& res)
                              ? nlohmann::json(o.min_speed)
                              : nlohmann::json("per log and coordinate, see log_settings")},
            {"speed_unit", plant.VelocityUnit()},
-           {"loss", o.loss},
+           {"loss", ToString(o.loss)},
            {"loss_scale_rms", o.loss_scale}};
   } else {
     const OutputErrorOptions& o = cfg.output_error;
@@ -230,11 +249,13 @@ nlohmann::json FitsJson(const IdentifyResult& res) {
 
 }  // namespace
 
-nlohmann::json IdentifyJson(const IdentifyConfig& cfg, const IdentifyResult& res) {
+nlohmann::json IdentifyJson(const IdentifySetup& setup, const IdentifyResult& res) {
+  const IdentifyConfig& cfg = setup.config;
   const Plant& plant = cfg.plant;
   nlohmann::json j;
-  j["config"] = cfg.path;
-  j["plant"] = cfg.plant_path;
+  j["config"] = setup.path;
+  j["plant"] = setup.PlantProvenance();
+  if (setup.PlantInline()) j["config_sha256"] = setup.plant_sha256;
   j["method"] = ToString(cfg.method);
   j["fitted"] = res.fitted;  // false: pbtune identify --validate (no fit)
   j["options"] = OptionsJson(cfg, res);
@@ -247,7 +268,7 @@ nlohmann::json IdentifyJson(const IdentifyConfig& cfg, const IdentifyResult& res
   j["residuals"] = res.residuals;
   j["iterations"] = res.iterations;
   j["termination"] = res.termination;
-  j["status"] = res.converged ? "converged" : "not_converged";
+  j["status"] = res.usable() ? "converged" : "not_converged";
   j["warnings"] = res.warnings;
   nlohmann::json solves = nlohmann::json::array();
   for (const SolveRecord& sv : res.solves) {
@@ -312,6 +333,11 @@ std::string PlantFile(const Plant& plant, const std::string& header) {
     for (int i = 0; i < plant.n(); ++i) {
       const DryFriction<double>& f = p.friction[i];
       if (!f.active()) continue;
+      if (f.asymmetric || f.stribeck_exponent != 2.0 || f.viscous != 0.0) {
+        s << "  " << plant.coordinates[i] << ": " << FullFriction(f) << "  # " << fu << ", " << fu
+          << ", " << vu << ", 1, " << fu << " s/" << pu << ", " << fu << "\n";
+        continue;
+      }
       s << "  " << plant.coordinates[i] << ": {coulomb: " << Exact(f.coulomb)
         << ", breakaway: " << Exact(f.breakaway)
         << ", stribeck_velocity: " << Exact(f.stribeck_velocity) << ", offset: " << Exact(f.offset)
@@ -347,13 +373,16 @@ std::string PlantFile(const Plant& plant, const std::string& header) {
   return s.str();
 }
 
-std::string IdentifiedPlantFile(const IdentifyConfig& cfg, const IdentifyResult& res,
+std::string IdentifiedPlantFile(const IdentifySetup& setup, const IdentifyResult& res,
                                 const std::string& output_path) {
+  const IdentifyConfig& cfg = setup.config;
   std::ostringstream h;
   h << "# Identified by pbtune identify (" << ToString(cfg.method) << ") on " << detail::Today()
     << ".\n";
-  h << "# Config: " << detail::PathFromFile(cfg.path, output_path)
-    << "; nominal plant: " << detail::PathFromFile(cfg.plant_path, output_path) << ".\n";
+  h << "# Config: " << detail::PathFromFile(setup.path, output_path) << "; nominal plant: "
+    << (setup.PlantInline() ? "inline in the config (sha256 " + setup.plant_sha256 + ")"
+                            : detail::PathFromFile(setup.plant_path, output_path))
+    << ".\n";
   h << "# Estimates (1 sigma):\n";
   for (std::size_t j = 0; j < res.free.size(); ++j) {
     h << "#   " << cfg.plant.ParameterName(res.free[j].id) << " = " << G(res.estimate[j], 6)

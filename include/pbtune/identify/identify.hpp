@@ -59,21 +59,10 @@ struct FreeParameter {
   double Scale() const;  // |initial|, else (upper - lower) / 2 when finite, else 1
 };
 
-// One column of a log: its header name and the factor that takes it to SI.
-struct Column {
-  std::string name;
-  double scale{1.0};
-};
-
-struct LogSpec {
-  std::string file;
-  Column time;                    // to s
-  std::vector<Column> positions;  // n, to rad (m)
-  std::vector<Column> inputs;     // m, to N m (N)
-};
-
 // A log in SI, uniformly sampled.
 struct LogData {
+  // The log's name in messages and in the result (LogFit, LogSettings); the caller fills it (the
+  // log reader: the file's path). The algorithms open no file.
   std::string file;
   int n{0}, m{0};
   std::vector<double> t;  // s
@@ -82,6 +71,15 @@ struct LogData {
   double dt{0.0};         // s, median sample interval
   std::size_t size() const { return t.size(); }
 };
+
+// The robust loss of inverse dynamics (on the weighted residual), by its name in configs.
+enum class Loss { kNone, kHuber, kCauchy, kSoftL1 };
+inline constexpr EnumName<Loss> kLossNames[] = {{Loss::kNone, "none"},
+                                                {Loss::kHuber, "huber"},
+                                                {Loss::kCauchy, "cauchy"},
+                                                {Loss::kSoftL1, "soft_l1"}};
+const char* ToString(Loss loss);
+bool ParseLoss(const std::string& name, Loss& loss);  // false for an unknown name
 
 struct InverseDynamicsOptions {
   double cutoff{0.0};  // Hz, 0 = default: sample rate / 100 (10 Hz at 1 kHz)
@@ -96,8 +94,12 @@ struct InverseDynamicsOptions {
   // rad/s (m/s); < 0 = default: the larger of 2% of the log's max |qdot_c| and 2 pi f_c times the
   // encoder resolution (slower, the encoder moves less than a count per filter time constant).
   double min_speed{-1.0};
-  std::string loss{"none"};  // none, huber, cauchy, soft_l1 (on the weighted residual)
-  double loss_scale{3.0};    // in units of the residual's RMS (the weighting makes it 1)
+  Loss loss{Loss::kNone};  // on the weighted residual
+  double loss_scale{3.0};  // in units of the residual's RMS (the weighting makes it 1)
+  // Throws InvalidParameter naming the key ("cutoff", "order", ...) unless cutoff >= 0 (0 = the
+  // default), 1 <= order <= 16, decimation >= 0 (0 = the default), min_speed is not NaN and
+  // loss_scale is positive, each finite.
+  void Validate() const;
 
   double CutoffFor(double sample_rate) const { return cutoff > 0.0 ? cutoff : sample_rate / 100.0; }
   int DecimationFor(double sample_rate) const {
@@ -118,11 +120,16 @@ struct OutputErrorOptions {
   // Start from the inverse dynamic estimate (output error has local minima far from the truth);
   // false, or when that estimate fails, from the config's initial values.
   bool start_from_inverse_dynamics{true};
+  // Throws InvalidParameter naming the key unless segment_duration and smoothing_velocity are
+  // positive and finite and substeps >= 0.
+  void Validate() const;
 };
 
 struct IdentifiabilityOptions {
   double max_condition{1e8};     // of the scaled information matrix
   double max_relative_std{1.0};  // of its weakest direction
+  // Throws InvalidParameter naming the key unless max_condition > 1 and max_relative_std > 0.
+  void Validate() const;
 };
 
 // Ceres' stopping rules of every solve (the ceres::Solver::Options of the same names); a solve
@@ -137,12 +144,13 @@ struct SolverOptions {
 };
 
 struct IdentifyConfig {
-  std::string path;
-  std::string plant_path;
+  // Labels for messages only, filled by the caller (the config loader: the config file's path and
+  // the nominal plant's provenance); the algorithms open no file.
+  std::string label;
+  std::string plant_label;
   Plant plant;  // nominal
   IdMethod method{IdMethod::kInverseDynamics};
   std::vector<FreeParameter> free;
-  std::vector<LogSpec> estimation, validation;
   InverseDynamicsOptions inverse_dynamics;
   OutputErrorOptions output_error;
   IdentifiabilityOptions identifiability;
@@ -158,6 +166,11 @@ struct IdentifyConfig {
   // Bound on the work of one residual evaluation: output error's RK4 steps over every log
   // (samples x substeps); more is an InputError that names this limit (CLI: --max-steps).
   double max_steps{2e8};
+  // Throws InvalidParameter naming the key as a config names it ("inverse_dynamics.order",
+  // "free.axis.coulomb", "max_iterations", ...) when a rule of the options above breaks: each
+  // section's Validate, at least one free parameter, each with lower < upper and its initial
+  // value within them, max_iterations >= 1, input_delay >= 0 and finite, max_steps > 0.
+  void Validate() const;
 };
 
 // A log prepared for the inverse dynamic model: filtered positions, their derivatives and the
@@ -248,6 +261,11 @@ struct IdentifyResult {
   bool fitted{true};                  // false: Validate (a given plant's figures, no fit)
   std::vector<LogFit> fits;
   std::vector<std::string> notes;  // e.g. an estimate at its bound, a poor fit
+  // Whether the estimates can be used as they are, and why not (like Ceres'
+  // Summary::IsSolutionUsable() and message): every solve converged. A failed solve, a
+  // rank-deficient problem or an invalid identified plant never make a result (they throw).
+  bool usable() const { return converged; }
+  std::string message;  // "converged" (or "no fit" for Validate), else the first warning
 };
 
 // The log with its inputs shifted by `delay` s (IdentifyConfig::input_delay).

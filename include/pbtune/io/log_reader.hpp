@@ -2,10 +2,25 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "pbtune/identify/identify.hpp"
 
 namespace pbtune {
+
+// One column of a log: its header name and the factor that takes it to SI.
+struct Column {
+  std::string name;
+  double scale{1.0};
+};
+
+// Where a log's quantities are in its CSV file (an identify config's log entry).
+struct LogSpec {
+  std::string file;
+  Column time;                    // to s
+  std::vector<Column> positions;  // n, to rad (m)
+  std::vector<Column> inputs;     // m, to N m (N)
+};
 
 // Reads a CSV log: '#' comment lines and blank lines before a header row of column names, then
 // one comma-separated row per sample, any column order, extra columns ignored. Rows are counted
