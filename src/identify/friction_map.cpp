@@ -123,9 +123,9 @@ class MapModel {
       if (coulomb && !breakaway && (f.asymmetric || dir > 0)) {
         FrictionSide<T> side = f.Side(dir);
         const FrictionSide<double> nominal = nominal_.Side(dir);
-        side.breakaway =
-            nominal.coulomb > 0.0 ? side.coulomb * T(nominal.breakaway / nominal.coulomb)
-                                  : side.coulomb;
+        side.breakaway = nominal.coulomb > 0.0
+                             ? side.coulomb * T(nominal.breakaway / nominal.coulomb)
+                             : side.coulomb;
         Store(f, dir, side);
       }
     }
@@ -223,9 +223,9 @@ void CheckPoints(const Plant& plant, int c, const std::vector<FrictionPoint>& po
   for (const FrictionMapParameter& p : params) {
     const std::size_t have = p.direction > 0 ? fit.positive : (p.direction < 0 ? fit.negative : 1);
     if (have == 0) {
-      throw InputError(label + ": friction_map.per_direction: " +
-                       FrictionMapParameterName(plant, p) + " has no point of " + coord +
-                       " moving in that direction");
+      throw InputError(label +
+                       ": friction_map.per_direction: " + FrictionMapParameterName(plant, p) +
+                       " has no point of " + coord + " moving in that direction");
     }
   }
   if (points.size() <= params.size()) {
@@ -256,13 +256,14 @@ double Identifiable(const Eigen::MatrixXd& A, double s2, const Plant& plant,
                Num(v[j], 2) + ")";
     }
   }
-  throw NumericalError("friction map: rank-deficient problem: the points do not determine the "
-                       "combination of " +
-                       names + " (condition number " + Num(condition, 3) + ", limit " +
-                       Num(o.max_condition, 3) + "; relative standard deviation along it " +
-                       Num(worst, 3) + ", limit " + Num(o.max_relative_std, 3) +
-                       "); add points at other speeds (both directions, low speeds for the "
-                       "Stribeck dip) or fix some of them");
+  throw NumericalError(
+      "friction map: rank-deficient problem: the points do not determine the "
+      "combination of " +
+      names + " (condition number " + Num(condition, 3) + ", limit " + Num(o.max_condition, 3) +
+      "; relative standard deviation along it " + Num(worst, 3) + ", limit " +
+      Num(o.max_relative_std, 3) +
+      "); add points at other speeds (both directions, low speeds for the "
+      "Stribeck dip) or fix some of them");
 }
 
 ceres::Solver::Summary SolveMap(ceres::Problem& problem, const FrictionMapOptions& o) {
@@ -296,8 +297,8 @@ void Covariance(const Eigen::MatrixXd& J, double s2, FrictionMapFit& fit) {
 
 // One coordinate's fit; the fitted friction and damping go into `plant`.
 FrictionMapFit FitCoordinate(Plant& plant, const std::vector<FreeParameter>& free, int c,
-                             const std::vector<FrictionPoint>& points,
-                             const FrictionMapOptions& o, const std::string& label) {
+                             const std::vector<FrictionPoint>& points, const FrictionMapOptions& o,
+                             const std::string& label) {
   FrictionMapFit fit;
   fit.coordinate = c;
   fit.parameters = MapParameters(plant, free, c, o.per_direction, label);
@@ -310,7 +311,8 @@ FrictionMapFit FitCoordinate(Plant& plant, const std::vector<FreeParameter>& fre
   }
   const MapModel model(plant, c, fit.parameters, o.per_direction);
   ceres::Problem problem;
-  auto* cost = new ceres::DynamicAutoDiffCostFunction<MapResidual, 8>(new MapResidual(model, points));
+  auto* cost =
+      new ceres::DynamicAutoDiffCostFunction<MapResidual, 8>(new MapResidual(model, points));
   cost->AddParameterBlock(p);
   cost->SetNumResiduals(static_cast<int>(points.size()));
   problem.AddResidualBlock(cost, nullptr, theta.data());
@@ -335,8 +337,8 @@ FrictionMapFit FitCoordinate(Plant& plant, const std::vector<FreeParameter>& fre
   fit.rms = std::sqrt(ssr / static_cast<double>(points.size()));
   Eigen::MatrixXd Js = J;
   for (int j = 0; j < p; ++j) Js.col(j) *= fit.parameters[j].free.Scale();
-  fit.condition = Identifiable(Js.transpose() * Js, fit.sigma2, plant, fit.parameters,
-                               o.identifiability);
+  fit.condition =
+      Identifiable(Js.transpose() * Js, fit.sigma2, plant, fit.parameters, o.identifiability);
   for (int j = 0; j < p; ++j) fit.parameters[j].estimate = theta[j];
   Covariance(J, fit.sigma2, fit);
   double damping = 0.0;
@@ -365,8 +367,8 @@ FrictionMapResult FitFrictionMap(const Plant& plant, const std::vector<FreeParam
                                  const FrictionMapOptions& options, const std::string& label) {
   options.Validate();
   if (static_cast<int>(points.size()) != plant.n())
-    throw InputError(label + ": friction_map: expected the points of " +
-                     std::to_string(plant.n()) + " coordinates");
+    throw InputError(label + ": friction_map: expected the points of " + std::to_string(plant.n()) +
+                     " coordinates");
   if (free.empty()) throw InputError(label + ": free: no free parameters");
   FrictionMapResult res;
   res.plant = plant;

@@ -34,9 +34,11 @@ void ValidateSection(const Options& o, const std::string& section) {
 void InverseDynamicsOptions::Validate() const {
   if (!(cutoff >= 0.0) || !std::isfinite(cutoff))
     Fail("cutoff", "cutoff must be positive (Hz), or 0 for sample rate / 100; got " + Num(cutoff));
-  if (order < 1 || order > 16) Fail("order", "order must be in 1..16, got " + std::to_string(order));
+  if (order < 1 || order > 16)
+    Fail("order", "order must be in 1..16, got " + std::to_string(order));
   if (decimation < 0)
-    Fail("decimation", "decimation must be >= 1 (0 = automatic), got " + std::to_string(decimation));
+    Fail("decimation",
+         "decimation must be >= 1 (0 = automatic), got " + std::to_string(decimation));
   if (std::isnan(min_speed) || std::isinf(min_speed))
     Fail("min_speed", "min_speed must be a finite number (< 0 = automatic)");
   if (!(loss_scale > 0.0) || !std::isfinite(loss_scale))

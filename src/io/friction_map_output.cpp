@@ -60,12 +60,11 @@ std::string FrictionMapReport(const IdentifySetup& setup,
   for (const FrictionMapFit& fit : res.fits) {
     const std::string& coord = plant.coordinates[static_cast<std::size_t>(fit.coordinate)];
     s << "\n"
-      << coord << ": " << fit.points << " points (" << fit.positive << " positive, "
-      << fit.negative << " negative velocity), residual RMS " << G(fit.rms, 4) << " "
-      << plant.ForceUnit() << ", s^2 = " << G(fit.sigma2, 4) << " (" << plant.ForceUnit()
-      << ")^2, condition number " << G(fit.condition, 3) << " (scaled, limit "
-      << G(o.identifiability.max_condition, 3) << "), " << fit.iterations
-      << " iterations: " << fit.termination << "\n";
+      << coord << ": " << fit.points << " points (" << fit.positive << " positive, " << fit.negative
+      << " negative velocity), residual RMS " << G(fit.rms, 4) << " " << plant.ForceUnit()
+      << ", s^2 = " << G(fit.sigma2, 4) << " (" << plant.ForceUnit() << ")^2, condition number "
+      << G(fit.condition, 3) << " (scaled, limit " << G(o.identifiability.max_condition, 3) << "), "
+      << fit.iterations << " iterations: " << fit.termination << "\n";
     PointRows(s, res, fit.coordinate, points[static_cast<std::size_t>(fit.coordinate)]);
   }
   s << "settings (resolved): per_direction " << (o.per_direction ? "true" : "false")

@@ -103,8 +103,7 @@ std::vector<std::vector<FrictionPoint>> ReadFrictionMapPoints(const IdentifySetu
   const Plant& plant = setup.config.plant;
   std::vector<std::vector<FrictionPoint>> points(static_cast<std::size_t>(plant.n()));
   for (const FrictionTableSpec& t : setup.map.tables) {
-    const std::vector<FrictionPoint> table =
-        ReadFrictionTableText(ReadInputFile(t.file), t, plant);
+    const std::vector<FrictionPoint> table = ReadFrictionTableText(ReadInputFile(t.file), t, plant);
     auto& into = points[static_cast<std::size_t>(t.coordinate)];
     into.insert(into.end(), table.begin(), table.end());
   }
@@ -115,8 +114,8 @@ std::vector<std::vector<FrictionPoint>> ReadFrictionMapPoints(const IdentifySetu
                     setup.path + ": " + r.key + ".steady[" + std::to_string(i) + "]"};
       FrictionPoint p = SteadyFriction(log, plant, run);
       if (p.velocity == 0.0) {
-        throw InputError(run.label + ": the position does not move over [" +
-                         detail::Num(run.t0) + ", " + detail::Num(run.t1) + "] s of " + log.file +
+        throw InputError(run.label + ": the position does not move over [" + detail::Num(run.t0) +
+                         ", " + detail::Num(run.t1) + "] s of " + log.file +
                          "; a steady friction point needs a non-zero velocity");
       }
       points[static_cast<std::size_t>(r.coordinate)].push_back(p);
