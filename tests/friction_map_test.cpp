@@ -194,7 +194,8 @@ TEST(FrictionMapRuns, DerivedPointsAgreeWithTheTableOfTheSameRuns) {
   const Plant truth = AxisPlant();
   // Levels that keep the axis sliding (above the minimum of D v + f(v), 0.0383 N m), slowing
   // down in each direction.
-  const std::vector<double> levels = {0.2, 0.13, 0.09, 0.06, 0.045, -0.2, -0.13, -0.09, -0.06, -0.045};
+  const std::vector<double> levels = {0.2,  0.13,  0.09,  0.06,  0.045,
+                                      -0.2, -0.13, -0.09, -0.06, -0.045};
   std::vector<double> speed;
   const std::string csv = ConstantTorqueLog(truth, levels, speed);
   test::TempFolder dir;
@@ -215,12 +216,14 @@ free:
   axis: {coulomb: [0, 1], viscous: [0, 1], offset: [-0.1, 0.1]}
 )";
   const std::string runs = dir.Write(
-      "runs.yaml", head + "friction_map:\n  runs:\n    - {file: runs.csv, time: t, positions: "
-                          "{axis: y}, inputs: {axis: u}, coordinate: axis, steady: [" +
+      "runs.yaml", head +
+                       "friction_map:\n  runs:\n    - {file: runs.csv, time: t, positions: "
+                       "{axis: y}, inputs: {axis: u}, coordinate: axis, steady: [" +
                        steady + "]}\n");
   const std::string tables = dir.Write(
-      "tables.yaml", head + "friction_map:\n  tables:\n    - {file: table.csv, coordinate: axis, "
-                            "velocity: v, friction: f}\n");
+      "tables.yaml", head +
+                         "friction_map:\n  tables:\n    - {file: table.csv, coordinate: axis, "
+                         "velocity: v, friction: f}\n");
   const IdentifySetup from_runs = LoadIdentifyConfig(runs);
   const IdentifySetup from_table = LoadIdentifyConfig(tables);
   const auto run_points = ReadFrictionMapPoints(from_runs);
@@ -315,9 +318,10 @@ TEST(FrictionMapConfig, EveryRuleFiresNamingFileLineAndKey) {
        "friction_map.per_direction", "expected true or false"},
       {"unknown friction_map key", "per_direction: false", "per_direction: false\n  colour: red",
        "friction_map.colour", "unknown key 'colour'"},
-      {"no data", "  tables:\n    - {file: map.csv, coordinate: axis, velocity: v, friction: f}\n  "
-                  "runs:\n    - {file: log.csv, time: t, positions: {axis: q}, inputs: {axis: u}, "
-                  "coordinate: axis, steady: [[1, 2]]}\n",
+      {"no data",
+       "  tables:\n    - {file: map.csv, coordinate: axis, velocity: v, friction: f}\n  "
+       "runs:\n    - {file: log.csv, time: t, positions: {axis: q}, inputs: {axis: u}, "
+       "coordinate: axis, steady: [[1, 2]]}\n",
        "", "friction_map", "expected tables (CSV of steady points) or runs"},
       {"unknown coordinate of a table", "coordinate: axis, velocity", "coordinate: elbow, velocity",
        "friction_map.tables[0].coordinate", "unknown coordinate 'elbow'"},
@@ -376,8 +380,9 @@ TEST(FrictionMapFit, EveryRuleFiresNamingTheQuantity) {
   };
   std::vector<FrictionPoint> zero = map;
   zero[3] = {0.0, 0.03, "map.csv: row 5"};
-  EXPECT_EQ(error(cv, zero, o).find("map.csv: row 5: velocity 0 rad/s, friction 0.03 N m: a "
-                                    "steady friction point needs a finite, non-zero velocity"),
+  EXPECT_EQ(error(cv, zero, o)
+                .find("map.csv: row 5: velocity 0 rad/s, friction 0.03 N m: a "
+                      "steady friction point needs a finite, non-zero velocity"),
             0u);
   EXPECT_EQ(error(cv, {map[0], map[1]}, o),
             "cfg.yaml: friction_map: 2 point(s) of axis for 2 free parameter(s); at least 3 are "
@@ -391,8 +396,8 @@ TEST(FrictionMapFit, EveryRuleFiresNamingTheQuantity) {
   EXPECT_EQ(error(cv, positive, per),
             "cfg.yaml: friction_map.per_direction: axis.coulomb (negative) has no point of axis "
             "moving in that direction");
-  EXPECT_EQ(error({Free(ParamKind::kOffset, 0.0, -1.0, 1.0)}, map, per).find(
-                "cfg.yaml: free.axis.offset: with per_direction the offset is not separable"),
+  EXPECT_EQ(error({Free(ParamKind::kOffset, 0.0, -1.0, 1.0)}, map, per)
+                .find("cfg.yaml: free.axis.offset: with per_direction the offset is not separable"),
             0u);
   EXPECT_EQ(error({Free(ParamKind::kInertia, 0.02, 0.01, 1.0)}, map, o)
                 .find("cfg.yaml: free.axis.inertia: a friction map determines friction"),
@@ -435,12 +440,11 @@ TEST(FrictionMapFit, AStoppedSolveIsNotUsableAndSaysWhy) {
   nominal.params.friction[0] = {0.02, 0.03, 0.2, 0.0};
   FrictionMapOptions o;
   o.max_iterations = 1;
-  const FrictionMapResult r =
-      FitFrictionMap(nominal,
-                     {Free(ParamKind::kCoulomb, 0.02, 0.0, 1.0),
-                      Free(ParamKind::kBreakaway, 0.03, 0.0, 1.0),
-                      Free(ParamKind::kStribeckVelocity, 0.2, 1e-3, 2.0)},
-                     {NoisyMap(truth, 1e-4, 2)}, o, "c");
+  const FrictionMapResult r = FitFrictionMap(
+      nominal,
+      {Free(ParamKind::kCoulomb, 0.02, 0.0, 1.0), Free(ParamKind::kBreakaway, 0.03, 0.0, 1.0),
+       Free(ParamKind::kStribeckVelocity, 0.2, 1e-3, 2.0)},
+      {NoisyMap(truth, 1e-4, 2)}, o, "c");
   EXPECT_FALSE(r.usable());
   EXPECT_EQ(r.message.find("the fit of axis stopped without converging after "), 0u) << r.message;
   EXPECT_NE(r.message.find("(max_iterations 1)"), std::string::npos) << r.message;
