@@ -447,6 +447,71 @@ def identify_truth():
                g(c["estimate"], 3), g(c["std_dev"], 1), g(truth["axis.coulomb"]), g(oe["estimate"], 6), g(oe["std_dev"], 1)))
 
 
+FRICTION_MAP = "configs/identify/rotary_axis_friction_map.yaml"
+
+
+def friction_map_run(config_text=None):
+    """pbtune identify on the shipped friction-map config (or a variant's text, its paths made
+    absolute), from the repository's root; returns (printed text, report JSON)."""
+    check = subprocess.run([sys.executable, os.path.join(ROOT, "scripts", "friction_map_example.py"), "--check"],
+                           capture_output=True, text=True)
+    if check.returncode != 0:
+        sys.exit("results.py: " + check.stderr.strip())
+    config = FRICTION_MAP
+    if config_text is not None:
+        config = os.path.join(TMP, "friction_map_variant.yaml")
+        with open(config, "w") as f:
+            f.write(config_text.replace("file: rotary_axis_friction_map.csv", "file: " + os.path.join(
+                ROOT, "configs", "identify", "rotary_axis_friction_map.csv")))
+    report = os.path.join(TMP, "friction_map.json")
+    printed = run("identify", config, "--report-json", report)
+    j = json.load(open(report))
+    os.remove(report)
+    return printed.replace(report, "out/friction_map.json"), j
+
+
+def friction_map_example():
+    """The friction map's fit as printed, the points table shortened to its first and last rows."""
+    text, _ = friction_map_run()
+    lines = text.rstrip("\n").splitlines()
+    head = next(i for i, l in enumerate(lines) if "velocity[" in l)
+    tail = next(i for i, l in enumerate(lines) if l.startswith("settings (resolved)"))
+    shown = lines[:head + 4] + ["  ... (%d rows in all)" % (tail - head - 1)] + lines[tail - 2:]
+    return "```\n$ ./build/pbtune identify %s --report-json out/friction_map.json\n%s\n```" % (
+        FRICTION_MAP, "\n".join(shown))
+
+
+def friction_map_truth():
+    """The map's estimates against the plant its points were made from, symmetric and per direction."""
+    _, j = friction_map_run()
+    text = open(os.path.join(ROOT, "configs", "plants", "rotary_axis.yaml")).read()
+    truth = {"axis.coulomb": float(re.search(r"coulomb: ([0-9.e+-]+)", text).group(1)),
+             "axis.breakaway": float(re.search(r"breakaway: ([0-9.e+-]+)", text).group(1)),
+             "axis.stribeck_velocity": float(re.search(r"stribeck_velocity: ([0-9.e+-]+)", text).group(1)),
+             "axis.offset": float(re.search(r"offset: ([0-9.e+-]+)", text).group(1)),
+             "axis.viscous": float(re.search(r"damping: \[([0-9.e+-]+)\]", text).group(1))}
+    params = j["coordinates"][0]["parameters"]
+    sig = {p["name"]: abs(p["estimate"] - truth[p["name"]]) / p["std_dev"] for p in params}
+    require(max(sig.values()) < 3, "every truth of the friction map lies within three standard deviations")
+    src = open(os.path.join(ROOT, FRICTION_MAP)).read()
+    src = src.replace("per_direction: false", "per_direction: true")
+    src = "\n".join(l for l in src.splitlines() if "offset: {initial" not in l) + "\n"
+    src = src.replace("../plants/", os.path.join(ROOT, "configs", "plants") + "/")
+    _, jd = friction_map_run(src)
+    pd = {(p["name"], p["direction"]): p for p in jd["coordinates"][0]["parameters"]}
+    sigd = [abs(p["estimate"] - truth[p["name"]]) / p["std_dev"] for p in pd.values()
+            if p["name"] in truth]
+    require(max(sigd) < 3, "per direction, every truth lies within three standard deviations")
+    cp, cn = pd[("axis.coulomb", "positive")], pd[("axis.coulomb", "negative")]
+    return ("Every truth lies within three standard deviations (Coulomb %.1f, breakaway %.1f, Stribeck velocity "
+            "%.1f, bias %.1f, viscous %.1f of them). With `per_direction: true` (and the bias, no longer "
+            "separable, left at the plant's %s N m) the two directions' Coulomb levels are %s +- %s and "
+            "%s +- %s N m, every level within %.1f standard deviations of the truth."
+            % (sig["axis.coulomb"], sig["axis.breakaway"], sig["axis.stribeck_velocity"], sig["axis.offset"],
+               sig["axis.viscous"], g(truth["axis.offset"]), g(cp["estimate"], 4), g(cp["std_dev"], 2),
+               g(cn["estimate"], 4), g(cn["std_dev"], 2), max(sigd)))
+
+
 QUANSER_ID_RESULT = {}
 
 
@@ -673,6 +738,8 @@ BLOCKS = {
     "identify-robust-loss": lambda doc: robust_loss_text(),
     "identify-zero-order-hold": lambda doc: zero_order_hold_text(),
     "identify-truth": lambda doc: identify_truth(),
+    "identify-friction-map": lambda doc: friction_map_example(),
+    "identify-friction-map-truth": lambda doc: friction_map_truth(),
     "identify-2dsfj": lambda doc: identify_2dsfj(),
     "identify-2dsfj-verify": lambda doc: identify_2dsfj_verify(),
     "analyze-margins": lambda doc: analyze_table(),

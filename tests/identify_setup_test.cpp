@@ -110,7 +110,8 @@ TEST(InlinePlant, ErrorsNameTheConfigsLineAndTheKeyBelowPlant) {
   const std::vector<Case> cases = {
       {"parameters: {inertia: 0.02}", "parameters: {inertia: -0.02}", 5, "plant.parameters.inertia",
        "inertia"},
-      {"damping: [0.05]", "damping: [0.05]\ncolour: red", 7, "plant.colour", "unknown key 'colour'"},
+      {"damping: [0.05]", "damping: [0.05]\ncolour: red", 7, "plant.colour",
+       "unknown key 'colour'"},
       {"joint: revolute", "joint: hinge", 3, "plant.joint", "expected revolute or prismatic"},
       {"damping: [0.05]", "damping: [0.05, 1]", 6, "plant.damping", "expected a list of 1 numbers"},
   };
@@ -121,8 +122,8 @@ TEST(InlinePlant, ErrorsNameTheConfigsLineAndTheKeyBelowPlant) {
     body.replace(body.find(c.from), c.from.size(), c.to);
     const std::string path = dir.Write("inline.yaml", Inline(body) + kRest);
     const std::string msg = test::ErrorOf([&] { LoadIdentifyConfig(path); });
-    EXPECT_TRUE(std::regex_search(msg, std::regex("^" + path + ":" + std::to_string(c.line) +
-                                                  ":[0-9]+: " + c.key + ": ")))
+    EXPECT_TRUE(std::regex_search(
+        msg, std::regex("^" + path + ":" + std::to_string(c.line) + ":[0-9]+: " + c.key + ": ")))
         << msg;
     EXPECT_NE(msg.find(c.fragment), std::string::npos) << msg;
   }
@@ -224,7 +225,8 @@ TEST(IdentifyResult, SaysWhetherItIsUsableAndWhy) {
   test::TempFolder dir;
   dir.Write("plant.yaml", kPlantBody);
   dir.Write("log.csv", Log());
-  IdentifySetup s = LoadIdentifyConfig(dir.Write("c.yaml", std::string("plant: plant.yaml\n") + kRest));
+  IdentifySetup s =
+      LoadIdentifyConfig(dir.Write("c.yaml", std::string("plant: plant.yaml\n") + kRest));
   const LogData log = ReadLog(s.estimation[0], s.config.plant);
   const IdentifyResult ok = Identify(s.config, {log}, {});
   EXPECT_TRUE(ok.usable());

@@ -1,6 +1,7 @@
 // The report, JSON and plant file of a friction map fit.
 #include "pbtune/io/friction_map_output.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <limits>
@@ -21,9 +22,20 @@ double Relative(double sd, double value) {
   return value != 0.0 ? 100.0 * sd / std::abs(value) : std::numeric_limits<double>::infinity();
 }
 
-void ParameterRows(std::ostringstream& s, const Plant& plant, const FrictionMapFit& fit) {
+// The parameter column: as wide as the longest name, at least 30.
+int NameWidth(const Plant& plant, const FrictionMapResult& res) {
+  std::size_t width = 30;
+  for (const FrictionMapFit& fit : res.fits) {
+    for (const FrictionMapParameter& p : fit.parameters)
+      width = std::max(width, FrictionMapParameterName(plant, p).size() + 2);
+  }
+  return static_cast<int>(width);
+}
+
+void ParameterRows(std::ostringstream& s, const Plant& plant, const FrictionMapFit& fit,
+                   int width) {
   for (const FrictionMapParameter& p : fit.parameters) {
-    s << std::left << std::setw(30) << FrictionMapParameterName(plant, p) << std::setw(12)
+    s << std::left << std::setw(width) << FrictionMapParameterName(plant, p) << std::setw(12)
       << plant.ParameterUnit(p.free.id) << std::right << std::setw(12) << G(p.free.initial)
       << std::setw(14) << G(p.estimate, 6) << std::setw(12) << G(p.std_dev, 3) << std::setw(10)
       << G(Relative(p.std_dev, p.estimate), 3) << "  [" << G(p.free.lower) << ", "
@@ -52,11 +64,12 @@ std::string FrictionMapReport(const IdentifySetup& setup,
   const Plant& plant = setup.config.plant;
   const FrictionMapOptions& o = setup.map.options;
   std::ostringstream s;
-  s << std::left << std::setw(30) << "parameter" << std::setw(12) << "unit" << std::right
+  const int width = NameWidth(plant, res);
+  s << std::left << std::setw(width) << "parameter" << std::setw(12) << "unit" << std::right
     << std::setw(12) << "initial" << std::setw(14) << "estimate" << std::setw(12) << "std dev"
     << std::setw(10) << "rel[%]"
     << "  bounds\n";
-  for (const FrictionMapFit& fit : res.fits) ParameterRows(s, plant, fit);
+  for (const FrictionMapFit& fit : res.fits) ParameterRows(s, plant, fit, width);
   for (const FrictionMapFit& fit : res.fits) {
     const std::string& coord = plant.coordinates[static_cast<std::size_t>(fit.coordinate)];
     s << "\n"
