@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <regex>
 #include <sstream>
@@ -450,6 +451,36 @@ TEST(FrictionMapFit, AStoppedSolveIsNotUsableAndSaysWhy) {
   EXPECT_NE(r.message.find("(max_iterations 1)"), std::string::npos) << r.message;
   ASSERT_EQ(r.warnings.size(), 1u);
   EXPECT_EQ(r.warnings[0], r.message);
+}
+
+// ---- the command --------------------------------------------------------------------------------
+
+class FrictionMapCli : public test::TempFolderTest {};
+
+TEST_F(FrictionMapCli, TheShippedExampleFitsWritesItsFilesAndRefusesWhatDoesNotApply) {
+  const std::string config = test::SourcePath("configs/identify/rotary_axis_friction_map.yaml");
+  const std::string json = Path("map.json"), plant = Path("plant.yaml");
+  const test::CliRun run =
+      test::RunPbtune("identify " + config + " --report-json " + json + " -o " + plant, dir_);
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(run.out.find("status: usable: converged"), std::string::npos) << run.out;
+  const nlohmann::json j = nlohmann::json::parse(test::ReadFile(json));
+  EXPECT_EQ(j["method"], "friction_map");
+  EXPECT_EQ(j["usable"], true);
+  EXPECT_EQ(j["coordinates"][0]["friction_unit"], "N m");
+  EXPECT_EQ(j["coordinates"][0]["points"], 56);
+  // The written plant reads back with the estimates (to the digits written) and their sigmas.
+  const Plant back = LoadPlantFile(plant);
+  const auto& params = j["coordinates"][0]["parameters"];
+  EXPECT_EQ(back.params.friction[0].coulomb, params[0]["estimate"].get<double>());
+  EXPECT_EQ(back.params.damping(0, 0), params[4]["estimate"].get<double>());
+  ASSERT_EQ(back.uncertainty.size(), 5u);
+  EXPECT_EQ(back.uncertainty[0].std_dev, params[0]["std_dev"].get<double>());
+  for (const char* flag : {"--validate x.yaml", "--method output_error", "--plot x.png"}) {
+    const test::CliRun bad = test::RunPbtune("identify " + config + " " + flag, dir_);
+    EXPECT_EQ(bad.status, 2) << flag;
+    EXPECT_NE(bad.err.find("not available for method friction_map"), std::string::npos) << bad.err;
+  }
 }
 
 }  // namespace

@@ -634,8 +634,10 @@ TEST(ShippedFiles, VerifyOutcomeMatchesWhatEachFileStates) {
   int files = 0;
   for (const char* folder : {"configs/paper", "configs/gains", "configs/identify"}) {
     for (const auto& entry : fs::directory_iterator(test::SourcePath(folder))) {
-      // configs/identify holds simulate configs (excitation runs) and identify configs.
-      if (std::string(folder) == "configs/identify" && !IsSimulateConfig(entry.path().string()))
+      // configs/identify holds simulate configs (excitation runs), identify configs and the
+      // example friction map (a CSV).
+      if (std::string(folder) == "configs/identify" &&
+          (entry.path().extension() != ".yaml" || !IsSimulateConfig(entry.path().string())))
         continue;
       SCOPED_TRACE(entry.path().string());
       ++files;

@@ -819,6 +819,19 @@ void ValidateConfig(const IdentifyConfig& cfg) {
   }
 }
 
+// The solves in the result: every one's record, the iterations over all, the last one's message,
+// the warnings of those that stopped without converging (usable() and message).
+void RecordSolves(const std::vector<SolveRecord>& solves, const std::string& termination,
+                  const std::vector<std::string>& warnings, IdentifyResult& res) {
+  res.iterations = 0;
+  for (const SolveRecord& s : solves) res.iterations += s.iterations;
+  res.termination = termination;
+  res.solves = solves;
+  res.warnings = warnings;
+  res.converged = warnings.empty();
+  res.message = warnings.empty() ? "converged" : warnings.front();
+}
+
 // Output error starts from the inverse dynamic estimate on the same (delayed) logs: theta and its
 // solves on success, a note (and the config's values) when it fails.
 void StartFromInverseDynamics(const IdentifyConfig& cfg, const std::vector<LogData>& estimation,
@@ -1142,13 +1155,7 @@ IdentifyResult Identify(const IdentifyConfig& config, const std::vector<LogData>
   res.condition = CheckIdentifiable(A, s2, cfg.plant, cfg.free, cfg.identifiability);
   res.sigma2 = s2;
   res.residuals = b.residuals;
-  res.iterations = 0;
-  for (const SolveRecord& s : solves) res.iterations += s.iterations;
-  res.termination = termination;
-  res.solves = solves;
-  res.warnings = warnings;
-  res.converged = warnings.empty();
-  res.message = warnings.empty() ? "converged" : warnings.front();
+  RecordSolves(solves, termination, warnings, res);
   res.estimate = theta;
   res.notes = notes;
 

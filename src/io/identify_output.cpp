@@ -286,22 +286,14 @@ nlohmann::json IdentifyJson(const IdentifySetup& setup, const IdentifyResult& re
   return j;
 }
 
-std::string PlantFile(const Plant& plant, const std::string& header) {
+namespace {
+
+// The plant file's parameters section (per family) and its damping, units in comments.
+void WriteMechanics(std::ostringstream& s, const Plant& plant) {
   const PlantParams<double>& p = plant.params;
-  const std::string pu = plant.PositionUnit(), fu = plant.ForceUnit(), vu = plant.VelocityUnit();
-  std::ostringstream s;
-  s << header;
-  s << "# Units: SI. Positions " << pu << ", forces " << fu << ", velocities " << vu << ".\n";
-  s << "name: " << nlohmann::json(plant.name).dump() << "\n";
-  const bool quanser = p.family == PlantFamily::kQuanser2Dsfj;
-  s << "family: " << (quanser ? "quanser_2dsfj" : "single_axis") << "\n";
-  if (!quanser)
-    s << "joint: " << (p.joint == JointKind::kPrismatic ? "prismatic" : "revolute") << "\n";
-  s << "coordinates: [";
-  for (int i = 0; i < plant.n(); ++i) s << (i ? ", " : "") << plant.coordinates[i];
-  s << "]\n";
+  const std::string pu = plant.PositionUnit(), fu = plant.ForceUnit();
   s << "parameters:\n";
-  if (quanser) {
+  if (p.family == PlantFamily::kQuanser2Dsfj) {
     s << "  a1: " << Exact(p.a1) << "  # kg m^2\n";
     s << "  a2: " << Exact(p.a2) << "  # kg m^2\n";
     s << "  b: " << Exact(p.b) << "  # kg m^2\n";
@@ -326,24 +318,35 @@ std::string PlantFile(const Plant& plant, const std::string& header) {
       s << "  - " << List(row) << "\n";
     }
   }
+}
+
+// The friction section (coordinates with friction only): the four symmetric levels on one line,
+// or every level (FullFriction) for a friction with directions, an exponent or a viscous term.
+void WriteFriction(std::ostringstream& s, const Plant& plant) {
+  const PlantParams<double>& p = plant.params;
+  const std::string pu = plant.PositionUnit(), fu = plant.ForceUnit(), vu = plant.VelocityUnit();
   bool any = false;
   for (int i = 0; i < plant.n(); ++i) any |= p.friction[i].active();
-  if (any) {
-    s << "friction:  # " << fu << ", " << fu << ", " << vu << ", " << fu << "\n";
-    for (int i = 0; i < plant.n(); ++i) {
-      const DryFriction<double>& f = p.friction[i];
-      if (!f.active()) continue;
-      if (f.asymmetric || f.stribeck_exponent != 2.0 || f.viscous != 0.0) {
-        s << "  " << plant.coordinates[i] << ": " << FullFriction(f) << "  # " << fu << ", " << fu
-          << ", " << vu << ", 1, " << fu << " s/" << pu << ", " << fu << "\n";
-        continue;
-      }
-      s << "  " << plant.coordinates[i] << ": {coulomb: " << Exact(f.coulomb)
-        << ", breakaway: " << Exact(f.breakaway)
-        << ", stribeck_velocity: " << Exact(f.stribeck_velocity) << ", offset: " << Exact(f.offset)
-        << "}\n";
+  if (!any) return;
+  s << "friction:  # " << fu << ", " << fu << ", " << vu << ", " << fu << "\n";
+  for (int i = 0; i < plant.n(); ++i) {
+    const DryFriction<double>& f = p.friction[i];
+    if (!f.active()) continue;
+    if (f.asymmetric || f.stribeck_exponent != 2.0 || f.viscous != 0.0) {
+      s << "  " << plant.coordinates[i] << ": " << FullFriction(f) << "  # " << fu << ", " << fu
+        << ", " << vu << ", 1, " << fu << " s/" << pu << ", " << fu << "\n";
+      continue;
     }
+    s << "  " << plant.coordinates[i] << ": {coulomb: " << Exact(f.coulomb)
+      << ", breakaway: " << Exact(f.breakaway)
+      << ", stribeck_velocity: " << Exact(f.stribeck_velocity) << ", offset: " << Exact(f.offset)
+      << "}\n";
   }
+}
+
+// The actuator, encoder and standard_deviation sections.
+void WriteInstruments(std::ostringstream& s, const Plant& plant) {
+  const std::string pu = plant.PositionUnit(), fu = plant.ForceUnit();
   const Vec& lim = plant.actuator.limit;
   if (lim.allFinite() || (lim.array() < std::numeric_limits<double>::infinity()).any()) {
     std::vector<double> l(static_cast<std::size_t>(lim.size()));
@@ -370,6 +373,27 @@ std::string PlantFile(const Plant& plant, const std::string& header) {
       if (!line.empty()) s << "  " << plant.coordinates[i] << ": {" << line << "}\n";
     }
   }
+}
+
+}  // namespace
+
+std::string PlantFile(const Plant& plant, const std::string& header) {
+  const PlantParams<double>& p = plant.params;
+  const std::string pu = plant.PositionUnit(), fu = plant.ForceUnit(), vu = plant.VelocityUnit();
+  std::ostringstream s;
+  s << header;
+  s << "# Units: SI. Positions " << pu << ", forces " << fu << ", velocities " << vu << ".\n";
+  s << "name: " << nlohmann::json(plant.name).dump() << "\n";
+  const bool quanser = p.family == PlantFamily::kQuanser2Dsfj;
+  s << "family: " << (quanser ? "quanser_2dsfj" : "single_axis") << "\n";
+  if (!quanser)
+    s << "joint: " << (p.joint == JointKind::kPrismatic ? "prismatic" : "revolute") << "\n";
+  s << "coordinates: [";
+  for (int i = 0; i < plant.n(); ++i) s << (i ? ", " : "") << plant.coordinates[i];
+  s << "]\n";
+  WriteMechanics(s, plant);
+  WriteFriction(s, plant);
+  WriteInstruments(s, plant);
   return s.str();
 }
 
