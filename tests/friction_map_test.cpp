@@ -258,6 +258,32 @@ free:
   }
 }
 
+TEST(FrictionMapRuns, TheSteadyPointIsTheSlopeAndTheMeanInputMinusThePositionForces) {
+  // q = 0.1 + 0.4 t exactly and u = 0.07 + 0.01 sin(50 t) + load: the slope is 0.4 rad/s, the
+  // friction the mean of u minus the load force (grad V = -load_force).
+  Plant plant = AxisPlant();
+  plant.params.load_force = 0.02;
+  LogData log;
+  log.file = "run.csv";
+  log.n = 1, log.m = 1, log.dt = 1e-3;
+  for (int k = 0; k <= 2000; ++k) {
+    const double t = 1e-3 * k;
+    log.t.push_back(t);
+    log.q.push_back(0.1 + 0.4 * t);
+    log.u.push_back(0.07 + 0.01 * std::sin(2.0 * M_PI * 5.0 * t) - 0.02);
+  }
+  const FrictionPoint p = SteadyFriction(log, plant, {0, 0.5, 1.5, "cfg: runs[0].steady[0]"});
+  EXPECT_NEAR(p.velocity, 0.4, 1e-12);
+  EXPECT_NEAR(p.friction, 0.07 - 0.02 + 0.02, 1e-6);  // 5 whole periods of the sine
+  EXPECT_EQ(p.label, "cfg: runs[0].steady[0]");
+  const std::string msg = test::ErrorOf([&] {
+    SteadyFriction(log, plant, {0, 3.0, 4.0, "cfg: runs[0].steady[1]"});
+  });
+  EXPECT_EQ(msg,
+            "cfg: runs[0].steady[1]: 0 samples of run.csv lie in [3, 4] s; the steady part "
+            "of a run needs at least 3");
+}
+
 // ---- validation rules --------------------------------------------------------------------------
 
 TEST(FrictionMapTable, EveryRuleFiresNamingFileRowAndColumn) {
@@ -476,6 +502,23 @@ TEST_F(FrictionMapCli, TheShippedExampleFitsWritesItsFilesAndRefusesWhatDoesNotA
   EXPECT_EQ(back.params.damping(0, 0), params[4]["estimate"].get<double>());
   ASSERT_EQ(back.uncertainty.size(), 5u);
   EXPECT_EQ(back.uncertainty[0].std_dev, params[0]["std_dev"].get<double>());
+  // A solve stopped by max_iterations: a warning, exit 3 with --require-convergence.
+  std::string text = test::ReadFile(config);
+  text.replace(text.find("max_iterations: 100"), 19, "max_iterations: 1");
+  text.replace(text.find("file: rotary_axis_friction_map.csv"), 34,
+               "file: " + test::SourcePath("configs/identify/rotary_axis_friction_map.csv"));
+  text.replace(text.find("../plants/"), 10, test::SourcePath("configs/plants/"));
+  const std::string stopped = Write("stopped.yaml", text);
+  const test::CliRun warned = test::RunPbtune("identify " + stopped, dir_);
+  EXPECT_EQ(warned.status, 0) << warned.err;
+  EXPECT_NE(
+      warned.err.find("pbtune: warning: identify: the fit of axis stopped without converging"),
+      std::string::npos)
+      << warned.err;
+  EXPECT_NE(warned.out.find("status: not usable: the fit of axis stopped"), std::string::npos);
+  const test::CliRun refused =
+      test::RunPbtune("identify " + stopped + " --require-convergence", dir_);
+  EXPECT_EQ(refused.status, 3) << refused.err;
   for (const char* flag : {"--validate x.yaml", "--method output_error", "--plot x.png"}) {
     const test::CliRun bad = test::RunPbtune("identify " + config + " " + flag, dir_);
     EXPECT_EQ(bad.status, 2) << flag;
