@@ -152,14 +152,11 @@ TEST(MetricOptions, FinalWindowMustFitTheScenario) {
   s.duration = 2.0;
   EXPECT_NO_THROW(o.ValidateFor(s));  // the window may be the whole run
   s.duration = 1.5;
-  try {
-    o.ValidateFor(s);
-    ADD_FAILURE() << "a window longer than the run was accepted";
-  } catch (const InvalidParameter& e) {
-    EXPECT_EQ(e.key(), "duration");
-    EXPECT_NE(std::string(e.what()).find("duration is shorter than metrics.final_window"),
-              std::string::npos);
-  }
+  EXPECT_EQ(test::KeyOf([&] { o.ValidateFor(s); }), "duration[-1]");
+  EXPECT_NE(test::ErrorOf([&] {
+              o.ValidateFor(s);
+            }).find("duration is shorter than metrics.final_window"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -275,13 +275,9 @@ TEST(Plant, StandardDeviationsMustBeNonNegative) {
   EXPECT_NO_THROW(p.Validate());
   for (double bad : {-0.001, std::nan(""), HUGE_VAL}) {
     p.uncertainty.back().std_dev = bad;
-    try {
-      p.Validate();
-      ADD_FAILURE() << bad << " accepted";
-    } catch (const InvalidParameter& e) {
-      EXPECT_EQ(e.key(), "standard_deviation.axis.viscous");
-      EXPECT_NE(std::string(e.what()).find("a standard deviation must be >= 0"), std::string::npos);
-    }
+    EXPECT_EQ(test::KeyOf([&] { p.Validate(); }), "standard_deviation.axis.viscous[-1]");
+    EXPECT_NE(test::ErrorOf([&] { p.Validate(); }).find("a standard deviation must be >= 0"),
+              std::string::npos);
   }
 }
 

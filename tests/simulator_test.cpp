@@ -389,17 +389,10 @@ TEST(WorkLimits, ValidateNamesTheBound) {
     WorkLimits samples, steps;
     samples.max_samples = bad;
     steps.max_steps = bad;
-    try {
-      samples.Validate();
-      ADD_FAILURE() << "max_samples accepted";
-    } catch (const InvalidParameter& e) {
-      EXPECT_EQ(e.key(), "max_samples");
-      EXPECT_NE(std::string(e.what()).find("it must be positive and finite"), std::string::npos);
-    }
-    try {
-      steps.Validate();
-      ADD_FAILURE() << "max_steps accepted";
-    } catch (const InvalidParameter& e) { EXPECT_EQ(e.key(), "max_steps"); }
+    EXPECT_EQ(test::KeyOf([&] { samples.Validate(); }), "max_samples[-1]");
+    EXPECT_NE(test::ErrorOf([&] { samples.Validate(); }).find("it must be positive and finite"),
+              std::string::npos);
+    EXPECT_EQ(test::KeyOf([&] { steps.Validate(); }), "max_steps[-1]");
   }
 }
 

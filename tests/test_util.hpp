@@ -59,6 +59,15 @@ std::string ErrorOf(const std::function<void()>& fn) {
   return "";
 }
 
+// Runs fn, expects an InvalidParameter, returns its "key[index]" (empty and a failure otherwise).
+inline std::string KeyOf(const std::function<void()>& fn) {
+  try {
+    fn();
+  } catch (const InvalidParameter& e) { return e.key() + "[" + std::to_string(e.index()) + "]"; }
+  ADD_FAILURE() << "expected InvalidParameter";
+  return "";
+}
+
 // The whole content of a file ("" when it cannot be read).
 inline std::string ReadFile(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);

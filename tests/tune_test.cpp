@@ -253,13 +253,7 @@ TEST_F(TuneFiles, SpecRulesFireWithFileKeyAndLine) {
 // key of the spec file (relative to its section; TuneSpec::Validate gives the whole path).
 TEST_F(TuneFiles, SpecStructsValidateThemselvesWithTheFilesKeys) {
   using test::ErrorOf;
-  auto key_of = [](const std::function<void()>& fn) {
-    try {
-      fn();
-    } catch (const InvalidParameter& e) { return e.key() + "[" + std::to_string(e.index()) + "]"; }
-    ADD_FAILURE() << "expected InvalidParameter";
-    return std::string();
-  };
+  const auto key_of = test::KeyOf;
   DesignVariable k{"K", 1, 0.1, 1.0, 0.3, false};
   EXPECT_NO_THROW(k.Validate());
   DesignVariable bad = k;

@@ -685,13 +685,9 @@ TEST(VerifyOptions, RandomStatesAreBounded) {
   EXPECT_NO_THROW(o.Validate());
   for (int bad : {-1, 10001}) {
     o.random_states = bad;
-    try {
-      o.Validate();
-      ADD_FAILURE() << bad << " accepted";
-    } catch (const InvalidParameter& e) {
-      EXPECT_EQ(e.key(), "random_states");
-      EXPECT_NE(std::string(e.what()).find("it must lie in [0, 10000]"), std::string::npos);
-    }
+    EXPECT_EQ(test::KeyOf([&] { o.Validate(); }), "random_states[-1]");
+    EXPECT_NE(test::ErrorOf([&] { o.Validate(); }).find("it must lie in [0, 10000]"),
+              std::string::npos);
   }
 }
 
