@@ -353,6 +353,122 @@ LoopMargins SampledMarginsOf(const std::function<std::complex<double>(double)>& 
   return out;
 }
 
+namespace {
+
+// Joint i's compensator Bode data (two for the saturated law: nominal and linearised).
+void AppendBode(const Controller& c, int i, const std::string& joint, const AnalyzeOptions& options,
+                std::vector<CompensatorBode>& bode) {
+  double lo = 0.0, hi = 0.0;
+  Corners(c, i, lo, hi);
+  const double widen = std::pow(10.0, options.decades);
+  const std::vector<double> grid = LogGrid(lo / widen, hi * widen, options.points_per_decade);
+  if (c.type == ControllerType::kPid) {
+    const double GP = c.G_P[i], GD = c.G_D[i], GI = c.G_I[i], wc = c.derivative_cutoff[i];
+    bode.push_back(BodeOf(
+        joint, "PID",
+        [&](double w) {
+          const std::complex<double> s(0.0, w);
+          return GP + GI / s + GD * wc * s / (s + wc);
+        },
+        grid));
+    return;
+  }
+  if (c.type == ControllerType::kSaturatedLag) {
+    const LagShape nominal = ShapeFromGainsUnchecked(c.lag);
+    CompensatorBode b = BodeOf(
+        joint, "saturated lag: nominal (24)",
+        [&](double w) { return LagResponse(nominal.K[i], nominal.T[i], nominal.alpha[i], w); },
+        grid);
+    b.has_features = true;
+    b.features = LagFeaturesOf(nominal.K[i], nominal.T[i], nominal.alpha[i]);
+    bode.push_back(b);
+  }
+  const LagGains g = c.type == ControllerType::kSaturatedLag ? c.Linearised() : c.lag;
+  const LagShape shape = ShapeFromGainsUnchecked(g);
+  const bool lag_shape = shape.K[i] > 0 && shape.T[i] > 0 && shape.alpha[i] > 0;
+  CompensatorBode b = BodeOf(
+      joint,
+      c.type == ControllerType::kSaturatedLag ? "saturated lag: linearisation (34)" : "lag (24)",
+      [&](double w) {
+        return lag_shape ? LagResponse(shape.K[i], shape.T[i], shape.alpha[i], w)
+                         : LagFromGains(g.K_P[i], g.K_I[i], g.R_c[i], w);
+      },
+      grid);
+  b.has_features = lag_shape;
+  if (lag_shape) b.features = LagFeaturesOf(shape.K[i], shape.T[i], shape.alpha[i]);
+  bode.push_back(b);
+}
+
+// The closed loop's modes, continuous (plant p, controller k) and sampled (pd, kd, period h).
+void ComputeModes(const StateSpace& p, const StateSpace& k, const StateSpace& pd,
+                  const StateSpace& kd, double h, Analysis& out) {
+  const Eigen::MatrixXd L = ClosedLoopMatrix(p, k);
+  const Eigen::MatrixXd Ld = ClosedLoopMatrix(pd, kd);
+  if (!L.allFinite() || !Ld.allFinite())
+    throw NumericalError("analyze: the linearisation at the target is not finite");
+  const Eigen::VectorXcd ev = Eigen::EigenSolver<Eigen::MatrixXd>(L, false).eigenvalues();
+  for (Eigen::Index r = 0; r < ev.size(); ++r) out.continuous.push_back(ModeOf(ev[r]));
+  const Eigen::VectorXcd evd = Eigen::EigenSolver<Eigen::MatrixXd>(Ld, false).eigenvalues();
+  for (Eigen::Index r = 0; r < evd.size(); ++r) {
+    Mode md = ModeOf(std::log(evd[r]) / h);
+    md.z = evd[r];
+    out.sampled.push_back(md);
+  }
+  SortModes(out.continuous);
+  SortModes(out.sampled);
+}
+
+// The lowest frequency of interest (rad/s): the slowest continuous mode or compensator corner;
+// `hi` is set to the fastest.
+double SlowestFrequency(const Controller& c, int m, const std::vector<Mode>& continuous,
+                        double& hi) {
+  double lo = std::numeric_limits<double>::infinity();
+  hi = 0.0;
+  for (const Mode& md : continuous) {
+    if (md.natural_frequency > 1e-9)
+      lo = std::min(lo, md.natural_frequency), hi = std::max(hi, md.natural_frequency);
+  }
+  for (int i = 0; i < m; ++i) {
+    double a = 0.0, b = 0.0;
+    Corners(c, i, a, b);
+    lo = std::min(lo, a), hi = std::max(hi, b);
+  }
+  return lo;
+}
+
+// The loops broken at each actuator input, continuous on a grid two decades beyond the slowest
+// and fastest mode and corner; sampled on the unit circle from the same lower end (or three
+// decades below Nyquist, for a rate slower than the loop) up to Nyquist.
+void ComputeLoops(const Plant& plant, const Controller& c, const StateSpace& p, const StateSpace& k,
+                  const StateSpace& pd, const StateSpace& kd, double h, Analysis& out) {
+  const int m = plant.m();
+  double hi = 0.0;
+  const double lo = SlowestFrequency(c, m, out.continuous, hi);
+  const std::vector<double> grid = LogGrid(lo * 1e-2, hi * 1e2, 50);
+  bool stable = true;
+  for (const Mode& md : out.continuous) stable = stable && md.s.real() < 0.0;
+  for (int j = 0; j < m; ++j) {
+    const HessenbergTransfer Lj(BrokenLoop(p, k, j));
+    LoopMargins lm =
+        MarginsOf([&](double w) { return Lj(std::complex<double>(0.0, w)); }, grid, stable);
+    lm.joint = plant.coordinates[plant.l() + j];
+    out.loops.push_back(std::move(lm));
+  }
+  const double nyquist = kPi / h;
+  const std::vector<double> grid_d = LogGrid(std::min(lo * 1e-2, nyquist * 1e-3), nyquist, 50);
+  bool stable_d = true;
+  for (const Mode& md : out.sampled) stable_d = stable_d && std::abs(md.z) < 1.0;
+  for (int j = 0; j < m; ++j) {
+    const HessenbergTransfer Lj(BrokenLoop(pd, kd, j));
+    LoopMargins lm =
+        SampledMarginsOf([&](double w) { return Lj(std::polar(1.0, w * h)); }, grid_d, stable_d, h);
+    lm.joint = plant.coordinates[plant.l() + j];
+    out.sampled_loops.push_back(std::move(lm));
+  }
+}
+
+}  // namespace
+
 Analysis Analyze(const Plant& plant, const Controller& c, const Vec& qa_star,
                  const AnalyzeOptions& options) {
   options.Validate();
@@ -370,103 +486,14 @@ Analysis Analyze(const Plant& plant, const Controller& c, const Vec& qa_star,
   Analysis out;
   out.q_star = plant.Equilibrium(qa_star);
   out.sample_rate = options.sample_rate;
-  // Compensator Bode per joint.
-  for (int i = 0; i < m; ++i) {
-    const std::string joint = plant.coordinates[plant.l() + i];
-    double lo = 0.0, hi = 0.0;
-    Corners(c, i, lo, hi);
-    const double widen = std::pow(10.0, options.decades);
-    const std::vector<double> grid = LogGrid(lo / widen, hi * widen, options.points_per_decade);
-    if (c.type == ControllerType::kPid) {
-      const double GP = c.G_P[i], GD = c.G_D[i], GI = c.G_I[i], wc = c.derivative_cutoff[i];
-      out.bode.push_back(BodeOf(
-          joint, "PID",
-          [&](double w) {
-            const std::complex<double> s(0.0, w);
-            return GP + GI / s + GD * wc * s / (s + wc);
-          },
-          grid));
-      continue;
-    }
-    if (c.type == ControllerType::kSaturatedLag) {
-      const LagShape nominal = ShapeFromGainsUnchecked(c.lag);
-      CompensatorBode b = BodeOf(
-          joint, "saturated lag: nominal (24)",
-          [&](double w) { return LagResponse(nominal.K[i], nominal.T[i], nominal.alpha[i], w); },
-          grid);
-      b.has_features = true;
-      b.features = LagFeaturesOf(nominal.K[i], nominal.T[i], nominal.alpha[i]);
-      out.bode.push_back(b);
-    }
-    const LagGains g = c.type == ControllerType::kSaturatedLag ? c.Linearised() : c.lag;
-    const LagShape shape = ShapeFromGainsUnchecked(g);
-    const bool lag_shape = shape.K[i] > 0 && shape.T[i] > 0 && shape.alpha[i] > 0;
-    CompensatorBode b = BodeOf(
-        joint,
-        c.type == ControllerType::kSaturatedLag ? "saturated lag: linearisation (34)" : "lag (24)",
-        [&](double w) {
-          return lag_shape ? LagResponse(shape.K[i], shape.T[i], shape.alpha[i], w)
-                           : LagFromGains(g.K_P[i], g.K_I[i], g.R_c[i], w);
-        },
-        grid);
-    b.has_features = lag_shape;
-    if (lag_shape) b.features = LagFeaturesOf(shape.K[i], shape.T[i], shape.alpha[i]);
-    out.bode.push_back(b);
-  }
-  // Modes, continuous and sampled.
+  for (int i = 0; i < m; ++i) AppendBode(c, i, plant.coordinates[plant.l() + i], options, out.bode);
+  const double h = 1.0 / options.sample_rate;
   const StateSpace p = LinearisePlant(plant, out.q_star);
   const StateSpace k = LineariseController(c, false, 0.0);
-  const Eigen::MatrixXd L = ClosedLoopMatrix(p, k);
-  const double h = 1.0 / options.sample_rate;
   const StateSpace pd = DiscretiseZoh(p, h);
   const StateSpace kd = LineariseController(c, true, h);
-  const Eigen::MatrixXd Ld = ClosedLoopMatrix(pd, kd);
-  if (!L.allFinite() || !Ld.allFinite())
-    throw NumericalError("analyze: the linearisation at the target is not finite");
-  const Eigen::VectorXcd ev = Eigen::EigenSolver<Eigen::MatrixXd>(L, false).eigenvalues();
-  for (Eigen::Index r = 0; r < ev.size(); ++r) out.continuous.push_back(ModeOf(ev[r]));
-  const Eigen::VectorXcd evd = Eigen::EigenSolver<Eigen::MatrixXd>(Ld, false).eigenvalues();
-  for (Eigen::Index r = 0; r < evd.size(); ++r) {
-    Mode md = ModeOf(std::log(evd[r]) / h);
-    md.z = evd[r];
-    out.sampled.push_back(md);
-  }
-  SortModes(out.continuous);
-  SortModes(out.sampled);
-  // Broken loops, on a grid two decades beyond the slowest and fastest mode and corner.
-  double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
-  for (const Mode& md : out.continuous) {
-    if (md.natural_frequency > 1e-9)
-      lo = std::min(lo, md.natural_frequency), hi = std::max(hi, md.natural_frequency);
-  }
-  for (int i = 0; i < m; ++i) {
-    double a = 0.0, b = 0.0;
-    Corners(c, i, a, b);
-    lo = std::min(lo, a), hi = std::max(hi, b);
-  }
-  const std::vector<double> grid = LogGrid(lo * 1e-2, hi * 1e2, 50);
-  bool stable = true;
-  for (const Mode& md : out.continuous) stable = stable && md.s.real() < 0.0;
-  for (int j = 0; j < m; ++j) {
-    const HessenbergTransfer Lj(BrokenLoop(p, k, j));
-    LoopMargins lm =
-        MarginsOf([&](double w) { return Lj(std::complex<double>(0.0, w)); }, grid, stable);
-    lm.joint = plant.coordinates[plant.l() + j];
-    out.loops.push_back(std::move(lm));
-  }
-  // The sampled loop on the unit circle, from the same lower end (or three decades below
-  // Nyquist, for a rate slower than the loop) up to Nyquist.
-  const double nyquist = kPi / h;
-  const std::vector<double> grid_d = LogGrid(std::min(lo * 1e-2, nyquist * 1e-3), nyquist, 50);
-  bool stable_d = true;
-  for (const Mode& md : out.sampled) stable_d = stable_d && std::abs(md.z) < 1.0;
-  for (int j = 0; j < m; ++j) {
-    const HessenbergTransfer Lj(BrokenLoop(pd, kd, j));
-    LoopMargins lm =
-        SampledMarginsOf([&](double w) { return Lj(std::polar(1.0, w * h)); }, grid_d, stable_d, h);
-    lm.joint = plant.coordinates[plant.l() + j];
-    out.sampled_loops.push_back(std::move(lm));
-  }
+  ComputeModes(p, k, pd, kd, h, out);
+  ComputeLoops(plant, c, p, k, pd, kd, h, out);
   return out;
 }
 

@@ -130,11 +130,18 @@ void DrawStrip(plstream& pls, const Legend& l, double y0, double y1) {
   pls.schr(0.0, kText);
 }
 
-void DrawAxes(plstream& pls, const Axes& ax, double vx0, double vx1, double vy0, double vy1,
-              Legend* shared) {
-  // Colours: each element with kAuto takes the next palette colour, in drawing order.
-  int next = 0;
-  auto colour = [&next](int c) { return c == kAuto ? (next++) % 10 : ((c % 10) + 10) % 10; };
+// Colours: each element with kAuto takes the next palette colour, in drawing order.
+struct Palette {
+  int next{0};
+  int operator()(int c) { return c == kAuto ? (next++) % 10 : ((c % 10) + 10) % 10; }
+};
+
+// The axes' window in plot coordinates (log10 on a log axis): given, or from the data.
+struct PlotWindow {
+  double x0, x1, y0, y1;
+};
+
+PlotWindow WindowOf(const Axes& ax) {
   Range xr, yr;
   for (const Series& s : ax.series) {
     if (s.x.size() != s.y.size()) {
@@ -157,12 +164,15 @@ void DrawAxes(plstream& pls, const Axes& ax, double vx0, double vx1, double vy0,
   for (const RefLine& l : ax.lines)
     (l.vertical ? xr : yr).Add(Tx(l.value, l.vertical ? ax.log_x : ax.log_y));
   for (const Marker& m : ax.markers) xr.Add(Tx(m.x, ax.log_x)), yr.Add(Tx(m.y, ax.log_y));
-  double x0, x1, y0, y1;
-  Window(ax.x_min, ax.x_max, xr, ax.log_x, x0, x1);
-  Window(ax.y_min, ax.y_max, yr, ax.log_y, y0, y1);
+  PlotWindow w{};
+  Window(ax.x_min, ax.x_max, xr, ax.log_x, w.x0, w.x1);
+  Window(ax.y_min, ax.y_max, yr, ax.log_y, w.y0, w.y1);
+  return w;
+}
 
-  pls.vpor(vx0, vx1, vy0, vy1);
-  pls.wind(x0, x1, y0, y1);
+// Frame, grid, ticks and labels.
+void DrawFrame(plstream& pls, const Axes& ax, const PlotWindow& w) {
+  pls.wind(w.x0, w.x1, w.y0, w.y1);
   pls.width(1.0);
   pls.lsty(1);
   const std::string xo = std::string(ax.log_x ? "l" : ""), yo = std::string(ax.log_y ? "l" : "");
@@ -171,18 +181,19 @@ void DrawAxes(plstream& pls, const Axes& ax, double vx0, double vx1, double vy0,
   pls.col0(kInk);
   pls.box(("bcnst" + xo).c_str(), 0.0, 0, ("bcnstv" + yo).c_str(), 0.0, 0);
   pls.lab(ax.x_label.c_str(), ax.y_label.c_str(), ax.title.c_str());
+}
 
-  // Legend entries, in drawing order.
-  std::vector<PLINT> opt, line_colour, line_style, box_colour;
-  std::vector<PLFLT> line_width;
-  std::vector<std::string> text;
-  auto entry = [&](const std::string& label, PLINT kind, int c, LineStyle st, double w) {
-    if (label.empty()) return;
-    opt.push_back(kind), text.push_back(label);
-    line_colour.push_back(kFirst + c), line_style.push_back(Style(st)), line_width.push_back(w);
-    box_colour.push_back(kFirstBand + c);
-  };
-  pls.wind(x0, x1, y0, y1);
+// A legend entry, in drawing order (none for an empty label).
+void AddEntry(Legend& legend, const std::string& label, PLINT kind, int c, LineStyle st, double w) {
+  if (label.empty()) return;
+  legend.opt.push_back(kind), legend.text.push_back(label);
+  legend.line_colour.push_back(kFirst + c), legend.line_style.push_back(Style(st));
+  legend.line_width.push_back(w);
+  legend.box_colour.push_back(kFirstBand + c);
+}
+
+// Bands: filled between lo and hi (not drawn when a point is not finite).
+void DrawBands(plstream& pls, const Axes& ax, Palette& colour, Legend& legend) {
   for (const Band& b : ax.bands) {
     const int c = colour(b.colour);
     std::vector<PLFLT> px, py;
@@ -197,14 +208,17 @@ void DrawAxes(plstream& pls, const Axes& ax, double vx0, double vx1, double vy0,
       pls.col0(kFirstBand + c);
       pls.fill(static_cast<PLINT>(px.size()), px.data(), py.data());
     }
-    entry(b.label, PL_LEGEND_COLOR_BOX, c, LineStyle::kSolid, 1.0);
+    AddEntry(legend, b.label, PL_LEGEND_COLOR_BOX, c, LineStyle::kSolid, 1.0);
   }
+}
+
+// Series: runs of finite points, drawn one polyline each.
+void DrawSeries(plstream& pls, const Axes& ax, Palette& colour, Legend& legend) {
   for (const Series& s : ax.series) {
     const int c = colour(s.colour);
     pls.col0(kFirst + c);
     pls.lsty(Style(s.style));
     pls.width(s.width);
-    // Runs of finite points, drawn one polyline each.
     std::vector<PLFLT> px, py;
     auto flush = [&] {
       if (px.size() >= 2) pls.line(static_cast<PLINT>(px.size()), px.data(), py.data());
@@ -219,8 +233,13 @@ void DrawAxes(plstream& pls, const Axes& ax, double vx0, double vx1, double vy0,
       }
     }
     flush();
-    entry(s.label, PL_LEGEND_LINE, c, s.style, s.width);
+    AddEntry(legend, s.label, PL_LEGEND_LINE, c, s.style, s.width);
   }
+}
+
+// Reference lines across the whole window.
+void DrawRefLines(plstream& pls, const Axes& ax, const PlotWindow& w, Palette& colour,
+                  Legend& legend) {
   for (const RefLine& l : ax.lines) {
     const int c = colour(l.colour);
     const double v = Tx(l.value, l.vertical ? ax.log_x : ax.log_y);
@@ -228,16 +247,22 @@ void DrawAxes(plstream& pls, const Axes& ax, double vx0, double vx1, double vy0,
       pls.col0(kFirst + c);
       pls.lsty(Style(l.style));
       pls.width(1.5);
-      PLFLT px[2] = {l.vertical ? v : x0, l.vertical ? v : x1},
-            py[2] = {l.vertical ? y0 : v, l.vertical ? y1 : v};
+      PLFLT px[2] = {l.vertical ? v : w.x0, l.vertical ? v : w.x1},
+            py[2] = {l.vertical ? w.y0 : v, l.vertical ? w.y1 : v};
       pls.line(2, px, py);
     }
-    entry(l.label, PL_LEGEND_LINE, c, l.style, 1.5);
+    AddEntry(legend, l.label, PL_LEGEND_LINE, c, l.style, 1.5);
   }
   pls.lsty(1);
   pls.width(1.0);
-  // Markers' texts: beside the marker, moved up (else down) in steps of a line until the text's
-  // box overlaps no text placed before it, so that neighbouring margins stay readable.
+}
+
+// Markers with their texts: beside the marker, moved up (else down) in steps of a line until the
+// text's box overlaps no text placed before it, so that neighbouring margins stay readable. The
+// viewport (vx0..vy1, page-normalised) sizes a character in world units.
+void DrawMarkers(plstream& pls, const Axes& ax, const PlotWindow& w, double vx0, double vx1,
+                 double vy0, double vy1, Palette& colour) {
+  const double x0 = w.x0, x1 = w.x1, y0 = w.y0, y1 = w.y1;
   PLFLT sx0, sx1, sy0, sy1, def, char_mm;
   pls.gspa(sx0, sx1, sy0, sy1);  // the page in mm
   pls.schr(0.0, 0.85 * kText);
@@ -258,9 +283,9 @@ void DrawAxes(plstream& pls, const Axes& ax, double vx0, double vx1, double vy0,
     pls.col0(kInk);
     pls.schr(0.0, 0.85 * kText);
     const bool right_half = px > x0 + 0.65 * (x1 - x0);  // the text then ends at the marker
-    const double w = 0.62 * char_w * static_cast<double>(m.text.size()) + 0.5 * char_w;
+    const double tw = 0.62 * char_w * static_cast<double>(m.text.size()) + 0.5 * char_w;
     const double tx = px + (right_half ? -0.012 : 0.012) * (x1 - x0);
-    const double bx0 = right_half ? tx - w : tx, bx1 = right_half ? tx : tx + w;
+    const double bx0 = right_half ? tx - tw : tx, bx1 = right_half ? tx : tx + tw;
     auto free = [&](double yc) {
       if (yc + 0.75 * char_h > y1 || yc - 0.75 * char_h < y0) return false;
       for (const Box& b : placed) {
@@ -279,29 +304,51 @@ void DrawAxes(plstream& pls, const Axes& ax, double vx0, double vx1, double vy0,
     pls.ptex(tx, ty, 1.0, 0.0, right_half ? 1.0 : 0.0, m.text.c_str());
   }
   pls.schr(0.0, kText);
-  if (shared != nullptr) {
-    for (std::size_t k = 0; k < text.size(); ++k) {
-      bool seen = false;
-      for (const auto& e : shared->text) seen = seen || e == text[k];
-      if (seen) continue;
-      shared->opt.push_back(opt[k]), shared->text.push_back(text[k]),
-          shared->line_colour.push_back(line_colour[k]);
-      shared->line_style.push_back(line_style[k]), shared->line_width.push_back(line_width[k]);
-      shared->box_colour.push_back(box_colour[k]);
-    }
-    return;
+}
+
+// The axes' entries join the figure's shared legend (each label once).
+void JoinLegend(const Legend& own, Legend& shared) {
+  for (std::size_t k = 0; k < own.text.size(); ++k) {
+    bool seen = false;
+    for (const auto& e : shared.text) seen = seen || e == own.text[k];
+    if (seen) continue;
+    shared.opt.push_back(own.opt[k]), shared.text.push_back(own.text[k]),
+        shared.line_colour.push_back(own.line_colour[k]);
+    shared.line_style.push_back(own.line_style[k]), shared.line_width.push_back(own.line_width[k]);
+    shared.box_colour.push_back(own.box_colour[k]);
   }
-  if (ax.legend != LegendPosition::kNone && !text.empty()) {
-    PLINT pos = PL_POSITION_INSIDE;
-    pos |= ax.legend == LegendPosition::kTopRight || ax.legend == LegendPosition::kTopLeft
-               ? PL_POSITION_TOP
-               : PL_POSITION_BOTTOM;
-    pos |= ax.legend == LegendPosition::kTopRight || ax.legend == LegendPosition::kBottomRight
-               ? PL_POSITION_RIGHT
-               : PL_POSITION_LEFT;
-    Legend l{opt, line_colour, line_style, box_colour, line_width, text};
-    DrawLegend(pls, l, pos, static_cast<PLINT>(text.size()),
-               PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX);
+}
+
+// The axes' own legend, in the corner the axes ask for.
+void DrawAxesLegend(plstream& pls, const Axes& ax, const Legend& legend) {
+  if (ax.legend == LegendPosition::kNone || legend.text.empty()) return;
+  PLINT pos = PL_POSITION_INSIDE;
+  pos |= ax.legend == LegendPosition::kTopRight || ax.legend == LegendPosition::kTopLeft
+             ? PL_POSITION_TOP
+             : PL_POSITION_BOTTOM;
+  pos |= ax.legend == LegendPosition::kTopRight || ax.legend == LegendPosition::kBottomRight
+             ? PL_POSITION_RIGHT
+             : PL_POSITION_LEFT;
+  DrawLegend(pls, legend, pos, static_cast<PLINT>(legend.text.size()),
+             PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX);
+}
+
+void DrawAxes(plstream& pls, const Axes& ax, double vx0, double vx1, double vy0, double vy1,
+              Legend* shared) {
+  const PlotWindow w = WindowOf(ax);
+  pls.vpor(vx0, vx1, vy0, vy1);
+  DrawFrame(pls, ax, w);
+  pls.wind(w.x0, w.x1, w.y0, w.y1);
+  Palette colour;
+  Legend legend;
+  DrawBands(pls, ax, colour, legend);
+  DrawSeries(pls, ax, colour, legend);
+  DrawRefLines(pls, ax, w, colour, legend);
+  DrawMarkers(pls, ax, w, vx0, vx1, vy0, vy1, colour);
+  if (shared != nullptr) {
+    JoinLegend(legend, *shared);
+  } else {
+    DrawAxesLegend(pls, ax, legend);
   }
 }
 
