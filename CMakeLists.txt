@@ -94,6 +94,17 @@ pbtune_add_layer(pbtune_export export
   src/export/export.cpp
 )
 target_link_libraries(pbtune_export PUBLIC pbtune_core)
+# The saturated law's tanh, sinh and asinh (src/control/law_math.h) are compiled into the
+# simulator and written verbatim into every saturated-lag C export: one text, so both agree to
+# the bit. The exporter gets it as a string literal, regenerated when the header changes.
+set(PBTUNE_LAW_MATH ${CMAKE_CURRENT_SOURCE_DIR}/src/control/law_math.h)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PBTUNE_LAW_MATH})
+file(READ ${PBTUNE_LAW_MATH} PBTUNE_LAW_MATH_TEXT)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/generated/law_math_text.inc.tmp
+     "R\"pbtune_law_math(${PBTUNE_LAW_MATH_TEXT})pbtune_law_math\"\n")
+configure_file(${CMAKE_CURRENT_BINARY_DIR}/generated/law_math_text.inc.tmp
+               ${CMAKE_CURRENT_BINARY_DIR}/generated/law_math_text.inc COPYONLY)
+target_include_directories(pbtune_export PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
 pbtune_add_layer(pbtune_analyze analyze
   src/analyze/analyze.cpp
@@ -191,6 +202,7 @@ if(PBTUNE_BUILD_TESTS)
   endfunction()
   pbtune_test(plant LABEL model LIBS pbtune_core Ceres::ceres)
   pbtune_test(controller LABEL control LIBS pbtune_core)
+  target_include_directories(controller_test PRIVATE src)  # control/law_math.h
   pbtune_test(simulator LABEL sim LIBS pbtune_core pbtune_io)
   pbtune_test(metrics LABEL sim LIBS pbtune_core)
   pbtune_test(config LABEL io LIBS pbtune_io)
@@ -280,7 +292,7 @@ if(PBTUNE_BUILD_BENCHMARKS)
   set(PBTUNE_SYNTH_DIR ${CMAKE_CURRENT_BINARY_DIR}/export_synth)
   set(PBTUNE_SYNTH_C)
   set(PBTUNE_SYNTH_OUT)
-  foreach(law synth6_lag synth6_satlag synth6_pid synth6_pid_backcalc)
+  foreach(law synth6_lag synth6_satlag synth6_pid synth6_pid_clamping synth6_pid_backcalc)
     list(APPEND PBTUNE_SYNTH_C ${PBTUNE_SYNTH_DIR}/${law}.c)
     list(APPEND PBTUNE_SYNTH_OUT ${PBTUNE_SYNTH_DIR}/${law}.c ${PBTUNE_SYNTH_DIR}/${law}.h)
   endforeach()

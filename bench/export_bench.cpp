@@ -9,6 +9,7 @@
 #include "synth6_lag.h"
 #include "synth6_pid.h"
 #include "synth6_pid_backcalc.h"
+#include "synth6_pid_clamping.h"
 #include "synth6_satlag.h"
 
 namespace {
@@ -49,6 +50,7 @@ std::vector<double> Readings(bool near_target) {
 PBTUNE_STEP_BENCH(synth6_lag)
 PBTUNE_STEP_BENCH(synth6_satlag)
 PBTUNE_STEP_BENCH(synth6_pid)
+PBTUNE_STEP_BENCH(synth6_pid_clamping)
 PBTUNE_STEP_BENCH(synth6_pid_backcalc)
 
 }  // namespace

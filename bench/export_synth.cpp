@@ -53,6 +53,7 @@ int main(int argc, char** argv) {
       {"synth6_lag", Synthetic(ControllerType::kLag, AntiWindup::kNone)},
       {"synth6_satlag", Synthetic(ControllerType::kSaturatedLag, AntiWindup::kNone)},
       {"synth6_pid", Synthetic(ControllerType::kPid, AntiWindup::kNone)},
+      {"synth6_pid_clamping", Synthetic(ControllerType::kPid, AntiWindup::kClamping)},
       {"synth6_pid_backcalc", Synthetic(ControllerType::kPid, AntiWindup::kBackCalculation)},
   };
   try {

@@ -37,6 +37,7 @@ if command -v valgrind >/dev/null; then
 #include "synth6_lag.h"
 #include "synth6_pid.h"
 #include "synth6_pid_backcalc.h"
+#include "synth6_pid_clamping.h"
 #include "synth6_satlag.h"
 /* 10000 steps on the benchmark's saturating readings (bench/export_bench.cpp, Arg 0). */
 #define RUN(id)                                                              \
@@ -60,12 +61,13 @@ int main(int argc, char **argv) {
   if (w == '1') RUN(synth6_satlag)
   if (w == '2') RUN(synth6_pid)
   if (w == '3') RUN(synth6_pid_backcalc)
+  if (w == '4') RUN(synth6_pid_clamping)
   printf("%g\n", s);
   return 0;
 }
 C
   cc -O3 -std=c99 -I"$synth" out/export/step_driver.c "$synth"/synth6_*.c -o out/export/step_driver -lm
-  for w in 0 1 2 3; do
+  for w in 0 1 2 3 4; do
     valgrind --tool=callgrind --callgrind-out-file=out/export/callgrind.$w out/export/step_driver $w \
       >/dev/null 2>&1
     callgrind_annotate --inclusive=yes out/export/callgrind.$w 2>/dev/null | grep -E '_step ' |

@@ -4,9 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <complex>
+#include <iostream>
 #include <random>
 
+#include "control/law_math.h"
+#include "pbtune/control/rk4.hpp"
 #include "test_util.hpp"
 
 namespace pbtune {
@@ -200,8 +205,9 @@ TEST(SampledController, IsOutputAndAdvanceBitForBit) {
   const std::vector<Controller> laws = {
       MakeLag(g), MakeSaturatedLag(g, V2(1.7, 0.29), V2(4.0, 0.7), V2(0.8, 2.8), V2(0.8, 2.8)),
       MakePid(V2(1.5, 4), V2(1, 2), V2(0.4, 1), V2(100, 100), V2(0.5, 0.35)),
+      MakePid(V2(1.5, 4), V2(1, 2), V2(0.4, 1), V2(100, 100), V2(0.5, 0.35), AntiWindup::kClamping),
       MakePid(V2(1.5, 4), V2(1, 2), V2(0.4, 1), V2(100, 100), V2(0.5, 0.35),
-              AntiWindup::kClamping)};
+              AntiWindup::kBackCalculation)};
   std::mt19937 rng(3);
   std::uniform_int_distribution<int> counts(-3, 3);
   const double dt = 1e-3, r = 2 * M_PI / 4096;
@@ -220,6 +226,115 @@ TEST(SampledController, IsOutputAndAdvanceBitForBit) {
         ASSERT_EQ(y[i], x[i]) << ToString(c.type) << " k " << k;
     }
   }
+}
+
+// The saturated law's own functions (control/law_math.h) against long double, in ulp of the
+// correctly rounded value, over 4e-18 .. 1e3 (log-uniform, both signs where the function is odd):
+// the bounds its header states.
+double Ulps(double x, long double exact) {
+  const double r = static_cast<double>(exact);
+  const double ulp = std::nextafter(std::abs(r), INFINITY) - std::abs(r);
+  return static_cast<double>(std::abs(static_cast<long double>(x) - exact) / ulp);
+}
+
+TEST(LawMath, WithinTheStatedUlpOfTheExactFunctions) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> lg(std::log(4e-18), std::log(1e3));
+  double expm1_err = 0, log1p_err = 0, tanh_err = 0, sinh_err = 0, tanh_of_err = 0, asinh_err = 0;
+  for (int n = 0; n < 200000; ++n) {
+    const double a = std::exp(lg(rng)), x = n % 2 ? -a : a;
+    const long double al = a, xl = x;
+    const double t = pbtune_expm1(pbtune_sinh_arg(x));
+    expm1_err = std::max(expm1_err,
+                         Ulps(pbtune_expm1(std::min(a, 709.0)), std::expm1(std::min(al, 709.0L))));
+    log1p_err = std::max(log1p_err, Ulps(pbtune_log1p(a), std::log1p(al)));
+    tanh_err = std::max(tanh_err, Ulps(pbtune_tanh(x), std::tanh(xl)));
+    if (a <= 709.0) sinh_err = std::max(sinh_err, Ulps(pbtune_sinh_from(t), std::sinh(al)));
+    tanh_of_err = std::max(tanh_of_err, Ulps(pbtune_tanh_of(x, t), std::tanh(xl)));
+    asinh_err = std::max(asinh_err, Ulps(pbtune_log1p(pbtune_asinh_arg(a)), std::asinh(al)));
+  }
+  EXPECT_LE(expm1_err, 2.0);
+  EXPECT_LE(log1p_err, 1.5);
+  EXPECT_LE(tanh_err, 2.5);
+  EXPECT_LE(sinh_err, 3.0);
+  EXPECT_LE(tanh_of_err, 3.5);
+  EXPECT_LE(asinh_err, 3.0);
+  std::cout << "law_math ulp: expm1 " << expm1_err << ", log1p " << log1p_err << ", tanh "
+            << tanh_err << ", sinh " << sinh_err << ", tanh of the state " << tanh_of_err
+            << ", asinh " << asinh_err << "\n";
+  // Exact where the functions are: 0 maps to 0, saturation to +-1, the odd symmetry.
+  EXPECT_EQ(pbtune_expm1(0.0), 0.0);
+  EXPECT_EQ(pbtune_log1p(0.0), 0.0);
+  EXPECT_EQ(pbtune_tanh(25.0), 1.0);
+  EXPECT_EQ(pbtune_tanh(-1e300), -1.0);
+  EXPECT_EQ(pbtune_tanh(-0.3), -pbtune_tanh(0.3));
+  // sinh beyond 709 is sinh(709) (finite), and asinh of it log(2 sinh(709)) = 709 to 1 ulp.
+  const double big = pbtune_sinh_from(pbtune_expm1(pbtune_sinh_arg(800.0)));
+  EXPECT_TRUE(std::isfinite(big));
+  EXPECT_NEAR(pbtune_log1p(pbtune_asinh_arg(big)), 709.0, 2e-13);
+  EXPECT_TRUE(std::isnan(pbtune_tanh(NAN)));
+}
+
+// The sampled laws whose arithmetic is pbtune's own are the textbook expressions to rounding:
+// the saturated lag's output and update against glibc's tanh, sinh and asinh, the
+// back-calculation PID's RK4 against Rk4Step on the slope with a division by G_I T_t.
+TEST(LawMath, SampledLawsAreTheTextbookExpressionsToRounding) {
+  const LagGains g = GainsFromShape({V2(0.4, 0.6), V2(0.4, 0.2), V2(1.7, 1.01)});
+  const Controller sat =
+      MakeSaturatedLag(g, V2(1.7, 0.29), V2(4.0, 0.7), V2(0.8, 2.8), V2(0.8, 2.8));
+  const Controller pid = MakePid(V2(1.5, 4), V2(1, 2), V2(0.4, 1), V2(100, 400), V2(0.5, 0.35),
+                                 AntiWindup::kBackCalculation);
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> d(-2.0, 2.0);
+  const double dt = 1e-3;
+  double du = 0, dx = 0, dpid = 0;
+  int saturated = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const double e[2] = {d(rng), d(rng)};
+    double x[2] = {d(rng), d(rng)}, u[2];
+    sat.Output(x, e, u);
+    double ref[2];
+    for (int i = 0; i < 2; ++i) {
+      const double b = sat.beta_2[i];
+      const double u_ref = -sat.lag.K_P[i] * sat.alpha_1[i] * std::tanh(sat.beta_1[i] * e[i]) -
+                           sat.lag.K_I[i] * sat.alpha_2[i] * std::tanh(b * (x[i] - e[i]));
+      du = std::max(du, std::abs(u[i] - u_ref));
+      ref[i] =
+          e[i] + std::asinh(std::sinh(b * (x[i] - e[i])) *
+                            std::exp(-sat.lag.R_c[i] * sat.lag.K_I[i] * sat.alpha_2[i] * b * dt)) /
+                     b;
+    }
+    sat.Advance(x, e, dt);
+    for (int i = 0; i < 2; ++i) dx = std::max(dx, std::abs(x[i] - ref[i]) / (1 + std::abs(ref[i])));
+    // PID: states from far inside to far beyond the limit.
+    double xp[4] = {5 * d(rng), 5 * d(rng), d(rng), d(rng)}, xr[4];
+    std::copy(xp, xp + 4, xr);
+    const auto slope = [&](const double* y, double* ydot) {
+      for (int i = 0; i < 2; ++i) {
+        const double de = pid.derivative_cutoff[i] * (e[i] - y[2 + i]);
+        const double v = -pid.G_P[i] * e[i] - pid.G_D[i] * de - pid.G_I[i] * y[i];
+        const double vs = std::clamp(v, -pid.limit[i], pid.limit[i]);
+        saturated += vs != v;
+        ydot[i] = e[i] - (vs - v) / (pid.G_I[i] * pid.tracking_time[i]);
+        ydot[2 + i] = de;
+      }
+    };
+    const double h = dt / Controller::kAdvanceSubsteps;
+    for (int s = 0; s < Controller::kAdvanceSubsteps; ++s) {
+      double k1[4];
+      slope(xr, k1);
+      Rk4Step<4>(4, xr, k1, h, slope, xr);
+    }
+    pid.Advance(xp, e, dt);
+    for (int j = 0; j < 4; ++j)
+      dpid = std::max(dpid, std::abs(xp[j] - xr[j]) / (1 + std::abs(xr[j])));
+  }
+  EXPECT_GT(saturated, 10000);  // the anti-windup term is exercised
+  EXPECT_LE(du, 1e-15);
+  EXPECT_LE(dx, 2e-15);
+  EXPECT_LE(dpid, 2e-15);
+  std::cout << "against the textbook expressions: saturated lag |du| " << du << " N m, |dx| " << dx
+            << " (relative), back-calculation PID |dx| " << dpid << " (relative)\n";
 }
 
 TEST(Pid, ProportionalDerivativeIntegralTermsAndSaturationAwareness) {

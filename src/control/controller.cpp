@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "control/law_math.h"
 #include "format_internal.hpp"
 #include "pbtune/control/rk4.hpp"
 #include "pbtune/error.hpp"
@@ -12,6 +13,23 @@ namespace pbtune {
 namespace {
 
 using detail::Num;
+
+// tanh(z) of the saturated law's second term, from the same expm1 as the state update's
+// sinh(z) (control/law_math.h; the exported C computes both from one expm1).
+double TanhOfLagState(double z) { return pbtune_tanh_of(z, pbtune_expm1(pbtune_sinh_arg(z))); }
+
+// The saturated law's exact update of one joint: e + asinh(sinh(b z') decay) / b, z' = x - e,
+// with asinh odd: the sign of x - e, asinh of |sinh| decay (control/law_math.h).
+double SaturatedLagUpdate(double x, double e, double b, double decay) {
+  const double z = b * (x - e);
+  const double s = pbtune_sinh_from(pbtune_expm1(pbtune_sinh_arg(z))) * decay;
+  const double l = pbtune_log1p(pbtune_asinh_arg(s));
+  return e + (z < 0.0 ? -l : l) / b;
+}
+
+// The back-calculation gain 1 / (G_I T_t) (0 when G_I = 0: no term), as the exported C's init
+// computes it from back_divisor = G_I T_t (+inf when G_I = 0).
+double BackGain(double G_I, double T_t) { return G_I > 0.0 ? 1.0 / (G_I * T_t) : 0.0; }
 
 std::string Joint(int i) { return "joint " + std::to_string(i + 1); }
 
@@ -128,8 +146,8 @@ void Controller::Output(const double* xc, const double* e, double* u) const {
       return;
     case ControllerType::kSaturatedLag:
       for (int i = 0; i < mm; ++i) {
-        u[i] = -lag.K_P[i] * alpha_1[i] * std::tanh(beta_1[i] * e[i]) -
-               lag.K_I[i] * alpha_2[i] * std::tanh(beta_2[i] * (xc[i] - e[i]));
+        u[i] = -lag.K_P[i] * alpha_1[i] * pbtune_tanh(beta_1[i] * e[i]) -
+               lag.K_I[i] * alpha_2[i] * TanhOfLagState(beta_2[i] * (xc[i] - e[i]));
       }
       return;
     case ControllerType::kPid:
@@ -149,7 +167,8 @@ void Controller::Derivative(const double* xc, const double* e, double* xc_dot) c
       return;
     case ControllerType::kSaturatedLag:
       for (int i = 0; i < mm; ++i) {
-        xc_dot[i] = -lag.R_c[i] * lag.K_I[i] * alpha_2[i] * std::tanh(beta_2[i] * (xc[i] - e[i]));
+        xc_dot[i] =
+            -lag.R_c[i] * lag.K_I[i] * alpha_2[i] * TanhOfLagState(beta_2[i] * (xc[i] - e[i]));
       }
       return;
     case ControllerType::kPid:
@@ -165,11 +184,50 @@ void Controller::Derivative(const double* xc, const double* e, double* xc_dot) c
           if ((u > limit[i] && -G_I[i] * e[i] > 0.0) || (u < -limit[i] && -G_I[i] * e[i] < 0.0)) {
             xc_dot[i] = 0.0;
           }
-        } else if (G_I[i] > 0.0) {
-          xc_dot[i] -= (us - u) / (G_I[i] * tracking_time[i]);
+        } else {
+          xc_dot[i] = e[i] - BackGain(G_I[i], tracking_time[i]) * (us - u);
         }
       }
       return;
+  }
+}
+
+// RK4 of the PID with back-calculation, stage by stage as the exported C runs it: with d = sat(v)
+// - v, the integral's slope is e - g d (g = BackGain) and a stage's integral is formed as
+// (I + c e) - (c g) d, c the stage's fraction of h (one multiplication on the path from one
+// stage's integral to the next). The filter's stages are Rk4Step's.
+void Controller::AdvanceBackCalculation(double* xc, const double* e, double dt,
+                                        int substeps) const {
+  const int mm = m();
+  const double h = dt / substeps, half = 0.5 * h, sixth = h / 6.0;
+  for (int i = 0; i < mm; ++i) {
+    const double g = BackGain(G_I[i], tracking_time[i]), L = limit[i], ei = e[i];
+    const double pe = -G_P[i] * ei, ce_half = half * ei, ce_full = h * ei;
+    const double cg_half = half * g, cg_full = h * g;
+    double I = xc[i], w = xc[mm + i];
+    for (int s = 0; s < substeps; ++s) {
+      double yI = I, yw = w, kI[4], kw[4];
+      for (int stage = 0; stage < 4; ++stage) {
+        const double de = derivative_cutoff[i] * (ei - yw);
+        const double v = pe - G_D[i] * de - G_I[i] * yI;
+        double vs = v < -L ? -L : v;
+        vs = L < vs ? L : vs;
+        const double d = vs - v;
+        kI[stage] = ei - g * d;
+        kw[stage] = de;
+        if (stage < 2) {
+          yI = (I + ce_half) - cg_half * d;
+          yw = w + half * de;
+        } else if (stage == 2) {
+          yI = (I + ce_full) - cg_full * d;
+          yw = w + h * de;
+        }
+      }
+      I += sixth * (kI[0] + 2.0 * (kI[1] + kI[2]) + kI[3]);
+      w += sixth * (kw[0] + 2.0 * (kw[1] + kw[2]) + kw[3]);
+    }
+    xc[i] = I;
+    xc[mm + i] = w;
   }
 }
 
@@ -184,9 +242,8 @@ void Controller::Advance(double* xc, const double* e, double dt, int substeps) c
     case ControllerType::kSaturatedLag:
       for (int i = 0; i < mm; ++i) {
         const double b = beta_2[i];
-        const double w = std::sinh(b * (xc[i] - e[i])) *
-                         std::exp(-lag.R_c[i] * lag.K_I[i] * alpha_2[i] * b * dt);
-        xc[i] = e[i] + std::asinh(w) / b;
+        xc[i] = SaturatedLagUpdate(xc[i], e[i], b,
+                                   std::exp(-lag.R_c[i] * lag.K_I[i] * alpha_2[i] * b * dt));
       }
       return;
     case ControllerType::kPid:
@@ -195,6 +252,10 @@ void Controller::Advance(double* xc, const double* e, double dt, int substeps) c
           xc[i] += e[i] * dt;
           xc[mm + i] = e[i] + (xc[mm + i] - e[i]) * std::exp(-derivative_cutoff[i] * dt);
         }
+        return;
+      }
+      if (anti_windup == AntiWindup::kBackCalculation) {
+        AdvanceBackCalculation(xc, e, dt, substeps);
         return;
       }
       break;
@@ -240,9 +301,9 @@ void SampledController::Output(const double* xc, const double* e, double* u) {
   }
   for (int i = 0; i < c_.m(); ++i) {
     if (!cached_[i] || e[i] != e_seen_[i] || std::signbit(e[i]) != std::signbit(e_seen_[i])) {
-      cached_[i] = true, e_seen_[i] = e[i], tanh_e_[i] = std::tanh(c_.beta_1[i] * e[i]);
+      cached_[i] = true, e_seen_[i] = e[i], tanh_e_[i] = pbtune_tanh(c_.beta_1[i] * e[i]);
     }
-    u[i] = gain_[i] * tanh_e_[i] - gain_i_[i] * std::tanh(c_.beta_2[i] * (xc[i] - e[i]));
+    u[i] = gain_[i] * tanh_e_[i] - gain_i_[i] * TanhOfLagState(c_.beta_2[i] * (xc[i] - e[i]));
   }
 }
 
@@ -257,10 +318,7 @@ void SampledController::Advance(double* xc, const double* e) const {
       for (int i = 0; i < mm; ++i) xc[i] = e[i] + (xc[i] - e[i]) * decay_[i];
       return;
     case ControllerType::kSaturatedLag:
-      for (int i = 0; i < mm; ++i) {
-        const double b = c_.beta_2[i];
-        xc[i] = e[i] + std::asinh(std::sinh(b * (xc[i] - e[i])) * decay_[i]) / b;
-      }
+      for (int i = 0; i < mm; ++i) xc[i] = SaturatedLagUpdate(xc[i], e[i], c_.beta_2[i], decay_[i]);
       return;
     case ControllerType::kPid:
       for (int i = 0; i < mm; ++i) {

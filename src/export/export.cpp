@@ -12,6 +12,12 @@ namespace {
 
 using detail::Exact;
 
+// src/control/law_math.h, the saturated law's tanh, sinh and asinh as the simulator computes
+// them, embedded by the build (CMakeLists.txt): every saturated-lag export carries this text.
+const char kLawMathText[] =
+#include "law_math_text.inc"
+    ;
+
 std::vector<double> ToStd(const Vec& v) {
   return std::vector<double>(v.data(), v.data() + v.size());
 }
@@ -162,7 +168,9 @@ std::string LawText(const DiscreteLaw& law, const std::string& p) {
         << "Discretisation: exact (sinh(beta_2 (x - e)) decays as exp(-R_c K_I alpha_2 beta_2 t)\n"
         << p
         << "along xdot = -R_c K_I alpha_2 tanh(beta_2 (x - e)) with e held). |v| <= K_P alpha_1 +\n"
-        << p << "K_I alpha_2, the bound (32). State x (" << law.position_unit << ") starts at 0.\n";
+        << p << "K_I alpha_2, the bound (32). State x (" << law.position_unit << ") starts at 0.\n"
+        << p << "tanh, sinh and asinh are pbtune's own (pbtune_* in the source, from its expm1\n"
+        << p << "and log1p, within 3 ulp of the exact functions): the simulator's, to the bit.\n";
       break;
     case ControllerType::kPid:
       s << p << "  d_k   = w_c (e_k - w_k)                  (filtered derivative)\n"
@@ -180,9 +188,11 @@ std::string LawText(const DiscreteLaw& law, const std::string& p) {
                "e < 0\n";
         } else {
           s << p
-            << "  back-calculation: I' = e - (sat(v) - v) / back_divisor, back_divisor = G_I T_t "
-               "(+inf if\n"
-            << p << "  G_I = 0), sat = clamp to +-law_limit\n";
+            << "  back-calculation: I' = e - g (sat(v) - v), g = 1 / back_divisor, back_divisor = "
+               "G_I T_t\n"
+            << p
+            << "  (+inf if G_I = 0: g = 0), sat = clamp to +-law_limit; a stage's integral is\n"
+            << p << "  (I + c e) - (c g) (sat(v) - v), c its fraction of the RK4 step\n";
         }
         s << p
           << "Discretisation: RK4 (no closed form with the saturation); this is what the simulator "
@@ -262,8 +272,9 @@ void DiscreteLaw::ComputeDecay() {
       case ControllerType::kPid: decay[i] = std::exp(-derivative_cutoff[i] * dt); break;
     }
   }
-  // Controller::Derivative's back-calculation divisor, the same expression; +inf where G_I = 0
-  // (no integral action to unwind) makes the term 0 without a branch.
+  // The back-calculation divisor G_I T_t, the product the controller's gain 1 / (G_I T_t) divides
+  // by; +inf where G_I = 0 (no integral action to unwind), so that the C's 1 / back_divisor is
+  // the controller's 0 there.
   back_divisor.clear();
   if (family == ControllerType::kPid && anti_windup == AntiWindup::kBackCalculation) {
     for (int i = 0; i < mm; ++i) {
@@ -396,7 +407,8 @@ std::string CHeaderComment(const DiscreteLaw& law, const CNames& n,
   h << LawText(law, " * ") << " *\n";
   h << " * C99, no dependencies, no allocation, no global state: everything lives in the\n"
     << " * " << id << "_controller the caller owns. "
-    << (sat ? "<math.h>: tanh, sinh and asinh (the law and its exact\n * update); link with -lm.\n"
+    << (sat ? "tanh, sinh and asinh are computed in the source (pbtune_*);\n"
+              " * <math.h> only for sqrt (link with -lm).\n"
             : "No libm call (the exponentials are coefficients).\n");
   h << " *\n * Use:\n"
     << " *   " << id << "_coefficients k;\n"
@@ -443,6 +455,9 @@ std::string CHeaderTypes(const DiscreteLaw& law, const CNames& n) {
                   law.position_unit + ")"
             : "lag states x (" + law.position_unit + ")")
     << " */\n"
+    << (law.family == ControllerType::kPid && law.anti_windup == AntiWindup::kBackCalculation
+            ? "  double back_gain[" + U + "_JOINTS]; /* 1 / back_divisor, set by init */\n"
+            : std::string())
     << "  int started;     /* 0 until the first step after init / reset */\n"
     << "  int initialised; /* set by init */\n"
     << "} " << id << "_controller;\n\n";
@@ -485,6 +500,7 @@ std::string CSourceSetup(const DiscreteLaw& law, const CNames& n, const std::str
     << PBTUNE_VERSION << " (pbtune export); the law and its units: " << header_name << ". */\n";
   s << "#include \"" << header_name << "\"\n\n";
   if (NeedsMathH(law)) s << "#include <math.h>\n\n";
+  if (law.family == ControllerType::kSaturatedLag) s << kLawMathText << "\n";
   s << "#define " << U << "_MAGIC 0x70627475 /* \"pbtu\" */\n\n";
   s << "void " << id << "_default_coefficients(" << id << "_coefficients *k) {\n"
     << "  if (!k) return;\n"
@@ -510,6 +526,10 @@ std::string CSourceSetup(const DiscreteLaw& law, const CNames& n, const std::str
     << "_rate_matches(k->sample_rate_hz)) {\n"
     << "    return " << U << "_ERROR_RATE;\n  }\n"
     << "  c->k = *k;\n"
+    << (law.family == ControllerType::kPid && law.anti_windup == AntiWindup::kBackCalculation
+            ? "  for (int i = 0; i < " + U +
+                  "_JOINTS; ++i) c->back_gain[i] = 1.0 / k->back_divisor[i];\n"
+            : std::string())
     << "  for (int i = 0; i < " << U << "_STATES; ++i) c->x[i] = 0.0;\n"
     << "  c->started = 0;\n"
     << "  c->initialised = " << U << "_MAGIC;\n"
@@ -543,31 +563,34 @@ std::string CJointDerivative(const DiscreteLaw& law, const CNames& n) {
     s << "    double vs = v < -k->law_limit[i] ? -k->law_limit[i] : v; /* std::clamp, as two "
          "selects */\n"
       << "    vs = k->law_limit[i] < vs ? k->law_limit[i] : vs;\n"
-      << "    /* back_divisor = G_I T_t, +inf when G_I = 0 (the term is then 0): no branch, so "
-         "the\n"
-      << "     * loop vectorises */\n"
-      << "    const double kI = e[i] - (vs - v) / k->back_divisor[i];\n";
+      << "    const double d = vs - v;\n"
+      << "    const double kI = e[i] - g[i] * d; /* g = 1 / back_divisor: 0 when G_I = 0 */\n";
   }
   return s.str();
 }
 
 // The RK4 stages of Controller::Advance for the PID with anti-windup: `stage` evaluates the
-// derivative at xin and forms the next stage's state x0 + c kd in the same loop; `last` forms
-// the fourth stage's derivative and the step x0 += h/6 (k1 + 2 (k2 + k3) + k4).
+// derivative at xin and forms the next stage's state in the same loop; `last` forms the fourth
+// stage's derivative and the step x0 += h/6 (k1 + 2 (k2 + k3) + k4). Clamping: the next state is
+// x0 + c kd (Rk4Step); back-calculation: the integral's is (x0 + c e) - (c g) d
+// (Controller::AdvanceBackCalculation), given ce = c e and cg = c g.
 std::string CRk4Stages(const DiscreteLaw& law, const CNames& n) {
   const std::string &id = n.id, &U = n.U;
-  const std::string params = "(const " + id +
-                             "_coefficients *restrict k, const double *restrict pe,\n"
+  const bool back = law.anti_windup == AntiWindup::kBackCalculation;
+  const std::string params = "(const " + id + "_coefficients *restrict k, " +
+                             (back ? "const double *restrict g, " : "") +
+                             "const double *restrict pe,\n"
                              "    const double *restrict e, const double *restrict xin";
   std::ostringstream s;
-  s << "/* One RK4 stage of the PID's state with the error held (Controller::Advance and\n"
-    << " * Controller::Derivative): kd = xdot(xin), xn = x0 + c kd. */\n"
-    << "static void " << id << "_stage" << params
-    << ", const double *restrict x0,\n    double c, double *restrict kd, double *restrict xn) {\n"
+  s << "/* One RK4 stage of the PID's state with the error held (Controller::Advance): kd =\n"
+    << " * xdot(xin), xn the next stage's state from x0. */\n"
+    << "static void " << id << "_stage" << params << ", const double *restrict x0,\n    double c, "
+    << (back ? "const double *restrict ce, const double *restrict cg, " : "")
+    << "double *restrict kd, double *restrict xn) {\n"
     << "  for (int i = 0; i < " << U << "_JOINTS; ++i) {\n"
     << CJointDerivative(law, n) << "    kd[i] = kI;\n    kd[" << U << "_JOINTS + i] = kw;\n"
-    << "    xn[i] = x0[i] + c * kI;\n    xn[" << U << "_JOINTS + i] = x0[" << U
-    << "_JOINTS + i] + c * kw;\n"
+    << (back ? "    xn[i] = (x0[i] + ce[i]) - cg[i] * d;\n" : "    xn[i] = x0[i] + c * kI;\n")
+    << "    xn[" << U << "_JOINTS + i] = x0[" << U << "_JOINTS + i] + c * kw;\n"
     << "  }\n}\n\n";
   s << "/* The last stage: k4 = xdot(xin) and x += c6 (k1 + 2 (k2 + k3) + k4), c6 = h / 6. */\n"
     << "static void " << id << "_last" << params
@@ -582,20 +605,27 @@ std::string CRk4Stages(const DiscreteLaw& law, const CNames& n) {
   return s.str();
 }
 
-// The saturated law's libm calls, each in its own loop over the joints: the calls of one loop
-// are independent, so a processor overlaps them. The values are those of Controller::Output and
-// Advance, operation for operation.
+// The saturated law's tanh(beta_1 e), tanh(z) and sinh(z), z = beta_2 (x - e), by the
+// pbtune_* functions of the source (Controller::Output and Advance), one piece per loop over the
+// joints so that each loop vectorises; w = sinh(|z|) decay for the update.
 std::string CSatLagPrelude(const CNames& n) {
   const std::string& U = n.U;
   const std::string J = U + "_JOINTS";
   std::ostringstream s;
-  s << "  /* tanh(beta_1 e), z = beta_2 (x - e), tanh(z), sinh(z): each libm call in its own loop\n"
-    << "   * over the joints so that the calls overlap */\n"
-    << "  double th1[" << J << "], z[" << J << "], th2[" << J << "], w[" << J << "];\n"
-    << "  for (int i = 0; i < " << J << "; ++i) th1[i] = tanh(k->beta_1[i] * e[i]);\n"
-    << "  for (int i = 0; i < " << J << "; ++i) z[i] = k->beta_2[i] * (x[i] - e[i]);\n"
-    << "  for (int i = 0; i < " << J << "; ++i) th2[i] = tanh(z[i]);\n"
-    << "  for (int i = 0; i < " << J << "; ++i) w[i] = sinh(z[i]);\n";
+  s << "  /* tanh(beta_1 e), z = beta_2 (x - e), tanh(z), sinh(|z|) decay: one piece of the law\n"
+    << "   * per loop over the joints, so that each loop vectorises */\n"
+    << "  double a1[" << J << "], z[" << J << "], a2[" << J << "], th1[" << J << "], th2[" << J
+    << "], w[" << J << "];\n"
+    << "  for (int i = 0; i < " << J << "; ++i) {\n"
+    << "    a1[i] = pbtune_tanh_arg(k->beta_1[i] * e[i]);\n"
+    << "    z[i] = k->beta_2[i] * (x[i] - e[i]);\n"
+    << "    a2[i] = pbtune_sinh_arg(z[i]);\n  }\n"
+    << "  for (int i = 0; i < " << J
+    << "; ++i) th1[i] = pbtune_tanh_from(k->beta_1[i] * e[i], pbtune_expm1(a1[i]));\n"
+    << "  for (int i = 0; i < " << J << "; ++i) {\n"
+    << "    const double t = pbtune_expm1(a2[i]);\n"
+    << "    th2[i] = pbtune_tanh_of(z[i], t);\n"
+    << "    w[i] = pbtune_sinh_from(t) * k->decay[i];\n  }\n";
   return s.str();
 }
 
@@ -642,21 +672,35 @@ std::string CStepOutput(const DiscreteLaw& law, const CNames& n) {
 
 // The classical RK4 steps of the PID with anti-windup (Controller::Advance's loop), on a local
 // copy of the state (so that the compiler knows it aliases no coefficient).
-std::string CRk4Update(const CNames& n) {
+std::string CRk4Update(const DiscreteLaw& law, const CNames& n) {
   const std::string &id = n.id, &U = n.U;
-  const std::string S = U + "_STATES";
+  const std::string S = U + "_STATES", J = U + "_JOINTS";
+  const bool back = law.anti_windup == AntiWindup::kBackCalculation;
   std::ostringstream s;
   s << "  {\n"
-    << "    const double h = k->dt / " << U << "_RK4_SUBSTEPS;\n"
-    << "    double pe[" << U << "_JOINTS], xl[" << S << "], k1[" << S << "], k2[" << S << "], k3["
-    << S << "], xa[" << S << "], xb[" << S << "];\n"
-    << "    for (int i = 0; i < " << U << "_JOINTS; ++i) pe[i] = -k->G_P[i] * e[i];\n"
-    << "    for (int j = 0; j < " << S << "; ++j) xl[j] = x[j];\n"
+    << "    const double h = k->dt / " << U << "_RK4_SUBSTEPS, half = 0.5 * h;\n"
+    << "    double pe[" << J << "], xl[" << S << "], k1[" << S << "], k2[" << S << "], k3[" << S
+    << "], xa[" << S << "], xb[" << S << "];\n";
+  if (back) {
+    s << "    const double *g = c->back_gain;\n"
+      << "    double ceh[" << J << "], cef[" << J << "], cgh[" << J << "], cgf[" << J << "];\n"
+      << "    for (int i = 0; i < " << J << "; ++i) {\n"
+      << "      pe[i] = -k->G_P[i] * e[i];\n"
+      << "      ceh[i] = half * e[i];\n      cef[i] = h * e[i];\n"
+      << "      cgh[i] = half * g[i];\n      cgf[i] = h * g[i];\n    }\n";
+  } else {
+    s << "    for (int i = 0; i < " << J << "; ++i) pe[i] = -k->G_P[i] * e[i];\n";
+  }
+  const std::string g = back ? "g, " : "";
+  s << "    for (int j = 0; j < " << S << "; ++j) xl[j] = x[j];\n"
     << "    for (int s = 0; s < " << U << "_RK4_SUBSTEPS; ++s) {\n"
-    << "      " << id << "_stage(k, pe, e, xl, xl, 0.5 * h, k1, xa);\n"
-    << "      " << id << "_stage(k, pe, e, xa, xl, 0.5 * h, k2, xb);\n"
-    << "      " << id << "_stage(k, pe, e, xb, xl, h, k3, xa);\n"
-    << "      " << id << "_last(k, pe, e, xa, h / 6.0, k1, k2, k3, xl);\n"
+    << "      " << id << "_stage(k, " << g << "pe, e, xl, xl, half, " << (back ? "ceh, cgh, " : "")
+    << "k1, xa);\n"
+    << "      " << id << "_stage(k, " << g << "pe, e, xa, xl, half, " << (back ? "ceh, cgh, " : "")
+    << "k2, xb);\n"
+    << "      " << id << "_stage(k, " << g << "pe, e, xb, xl, h, " << (back ? "cef, cgf, " : "")
+    << "k3, xa);\n"
+    << "      " << id << "_last(k, " << g << "pe, e, xa, h / 6.0, k1, k2, k3, xl);\n"
     << "    }\n"
     << "    for (int j = 0; j < " << S << "; ++j) x[j] = xl[j];\n"
     << "  }\n";
@@ -674,8 +718,10 @@ std::string CStepUpdate(const DiscreteLaw& law, const CNames& n) {
         << "_JOINTS; ++i) x[i] = e[i] + (x[i] - e[i]) * k->decay[i];\n";
       break;
     case ControllerType::kSaturatedLag:
-      s << "  for (int i = 0; i < " << U << "_JOINTS; ++i) w[i] = asinh(w[i] * k->decay[i]);\n"
-        << "  for (int i = 0; i < " << U << "_JOINTS; ++i) x[i] = e[i] + w[i] / k->beta_2[i];\n";
+      s << "  for (int i = 0; i < " << U << "_JOINTS; ++i) w[i] = pbtune_asinh_arg(w[i]);\n"
+        << "  for (int i = 0; i < " << U << "_JOINTS; ++i) {\n"
+        << "    const double l = pbtune_log1p(w[i]); /* asinh(sinh(|z|) decay) */\n"
+        << "    x[i] = e[i] + (z[i] < 0.0 ? -l : l) / k->beta_2[i];\n  }\n";
       break;
     case ControllerType::kPid:
       if (!UsesRk4(law)) {
@@ -684,7 +730,7 @@ std::string CStepUpdate(const DiscreteLaw& law, const CNames& n) {
           << "    x[" << U << "_JOINTS + i] = e[i] + (x[" << U
           << "_JOINTS + i] - e[i]) * k->decay[i];\n  }\n";
       } else {
-        s << CRk4Update(n);
+        s << CRk4Update(law, n);
       }
       break;
   }

@@ -17,12 +17,14 @@
 //   Hbar     = sum_i K_P,i a1_i/b1_i log cosh(b1_i e_i) + K_I,i a2_i/b2_i log cosh(b2_i (x_c,i -
 //   e_i)) |u_i| <= K_P,i a1_i + K_I,i a2_i                                                    (32)
 //   linearisation (34): K~_P = K_P a1 b1, K~_I = K_I a2 b2, same R_c.
+//   tanh, sinh and asinh are pbtune's own (src/control/law_math.h, within 3 ulp), the text the
+//   C export carries: the exported law is this one to the bit, whatever the target's libm.
 //
 // PID baseline (Experiment 2): u = sat(-G_P e - G_D d/dt e - G_I int e dt), the derivative
 // through a first-order filter w' = w_c (e - w), d/dt e ~ w_c (e - w) with cut-off w_c (rad/s),
 // w(0) = e(0) (no derivative kick). Integrator: plain (the paper's), or with anti-windup by
 // clamping (conditional integration) or back-calculation with tracking time T_t:
-//   int' = e - (sat(u) - u) / (G_I T_t).
+//   int' = e - g (sat(u) - u),  g = 1 / (G_I T_t)  (0 when G_I = 0).
 // State layout: [integral (m), filter (m)].
 //
 // Units: e in rad (m), u in N m (N); K, K_P, K_I, G_P in N m/rad; T in s; alpha, a_l
@@ -117,6 +119,10 @@ struct Controller {
 
   // Throws InvalidParameter naming the joint and the rule.
   void Validate() const;
+
+ private:
+  // Advance's RK4 for the PID with back-calculation, in the exported C's operation order.
+  void AdvanceBackCalculation(double* xc, const double* e, double dt, int substeps) const;
 };
 
 // The law as a sampled implementation runs it at a fixed period dt (the simulator's sampled
