@@ -8,36 +8,36 @@ expected_failures:  # checks this file is known to fail, and why (pbtune verify)
 sample_rate: 1000  # Hz, the controller rate the gains were tuned at
 controller:
   type: pid
-  G_P: [4.236980888147547, 3.18947727467286]  # N m/rad
-  G_D: [0.49956204543007, 0.07985539496633735]  # N m s/rad
-  G_I: [4.539858084880592, 5.090808075253152]  # N m/(rad s)
-  derivative_cutoff: [454.9104152402286, 25.284429732292924]  # rad/s
+  G_P: [4.243004564784282, 3.1854730559820656]  # N m/rad
+  G_D: [0.5044180134104673, 0.07996262167648449]  # N m s/rad
+  G_I: [4.520677878307113, 5.07862868787563]  # N m/(rad s)
+  derivative_cutoff: [457.3223192685804, 25.44963628807486]  # rad/s
   anti_windup: back_calculation
 margins:  # every constraint of the search: value, relation, bound, margin (positive holds), unit; corollary1 includes the spec's margin 0.1
   {}
 cost:
-  total: 3.557505338800363  # 1
+  total: 3.559692704426237  # 1
   parts:
     - scenario: step
       variant: nominal
       weight: 1
-      cost: 1.7639157544292772
-      steady_state_error: {value: 0.00045795348013175427, term: 0.045795348013175426}  # rad
-      overshoot: {value: 0.1045897768145343, term: 0.02091795536290686}  # %
-      settling_time: {value: 2.117, term: 0.04234}  # s
-      iae: {value: 1.6539069402155095, term: 1.6539069402155095}  # rad s
-      saturation: {value: 0.10258974102589741, term: 0}  # 1
-      input_variation: {value: 0.009555108376853097, term: 0.0009555108376853097}  # N m/s
+      cost: 1.763786961823065
+      steady_state_error: {value: 0.00045880104915250786, term: 0.04588010491525078}  # rad
+      overshoot: {value: 0.10402054294404994, term: 0.02080410858880999}  # %
+      settling_time: {value: 2.124, term: 0.042480000000000004}  # s
+      iae: {value: 1.6544735043466963, term: 1.6544735043466963}  # rad s
+      saturation: {value: 0.1024897510248975, term: 0}  # 1
+      input_variation: {value: 0.0014924397230818807, term: 0.00014924397230818809}  # N m/s
     - scenario: clamp
       variant: nominal
       weight: 1
-      cost: 1.7935895843710854
-      steady_state_error: {value: 0.0004586885947912046, term: 0.045868859479120457}  # rad
-      overshoot: {value: 0.09957671158804526, term: 0.019915342317609053}  # %
-      settling_time: {value: 2.308, term: 0.04616}  # s
-      iae: {value: 1.681495651042833, term: 1.681495651042833}  # rad s
+      cost: 1.795905742603172
+      steady_state_error: {value: 0.00046452482010862973, term: 0.046452482010862974}  # rad
+      overshoot: {value: 0.09949161705631315, term: 0.01989832341126263}  # %
+      settling_time: {value: 2.319, term: 0.04638}  # s
+      iae: {value: 1.6830256932087382, term: 1.6830256932087382}  # rad s
       saturation: {value: 0.24447962669777518, term: 0}  # 1
-      input_variation: {value: 0.0014973153152290466, term: 0.00014973153152290466}  # N m/s
+      input_variation: {value: 0.0014924397230819087, term: 0.00014924397230819088}  # N m/s
 provenance:
   pbtune_version: 0.1.0
   spec: configs/tune/quanser_2dsfj_pid_antiwindup.yaml
@@ -46,6 +46,6 @@ provenance:
   plant_sha256: 42c7bdbcadcd6b95996ff0ef733568ddd3206ad83a1a429029a7b0922032a734
   seed: 1
   algorithm: NLopt 2.7.1 GN_ISRES + LN_COBYLA
-  evaluations: 2000
+  evaluations: 1953
   global_evaluations: 999
-  date: 2026-12-12  # UTC
+  date: 2026-12-15  # UTC

@@ -556,9 +556,12 @@ std::string CJointDerivative(const DiscreteLaw& law, const CNames& n) {
     << "    const double v = pe[i] - k->G_D[i] * de - k->G_I[i] * xin[i];\n"
     << "    const double kw = de;\n";
   if (law.anti_windup == AntiWindup::kClamping) {
-    s << "    /* stop integrating while saturated and integration would push deeper */\n"
-      << "    const double kI = (v > k->law_limit[i] && -k->G_I[i] * e[i] > 0.0) ||\n"
-      << "                      (v < -k->law_limit[i] && -k->G_I[i] * e[i] < 0.0) ? 0.0 : e[i];\n";
+    s << "    /* stop integrating while saturated and integration would push deeper; & and |\n"
+      << "     * (no short circuit: the same truth value, no branch, so the loop vectorises) */\n"
+      << "    const double ge = -k->G_I[i] * e[i];\n"
+      << "    const int stop = ((v > k->law_limit[i]) & (ge > 0.0)) | ((v < -k->law_limit[i]) & "
+         "(ge < 0.0));\n"
+      << "    const double kI = stop ? 0.0 : e[i];\n";
   } else {
     s << "    double vs = v < -k->law_limit[i] ? -k->law_limit[i] : v; /* std::clamp, as two "
          "selects */\n"
