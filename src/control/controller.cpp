@@ -4,8 +4,10 @@
 #include <cmath>
 #include <sstream>
 
+#include "control/law_math.h"
 #include "format_internal.hpp"
 #include "pbtune/control/controller_law.hpp"
+#include "pbtune/control/rk4.hpp"
 #include "pbtune/error.hpp"
 
 namespace pbtune {
@@ -52,6 +54,22 @@ void ValidateLagGains(const LagGains& g) {
 }
 
 }  // namespace
+
+// The saturated law's functions for double (controller_law.hpp), from control/law_math.h.
+double LawTanh(double z) { return pbtune_tanh(z); }
+
+// tanh(z) from the same expm1 as the state update's sinh(z) (the exported C computes both from
+// one expm1).
+double LawStateTanh(double z) { return pbtune_tanh_of(z, pbtune_expm1(pbtune_sinh_arg(z))); }
+
+// e + asinh(sinh(b z') decay) / b, z' = x - e, with asinh odd: the sign of x - e, asinh of
+// |sinh| decay.
+double LawSaturatedUpdate(double x, double e, double b, double decay) {
+  const double z = b * (x - e);
+  const double s = pbtune_sinh_from(pbtune_expm1(pbtune_sinh_arg(z))) * decay;
+  const double l = pbtune_log1p(pbtune_asinh_arg(s));
+  return e + (z < 0.0 ? -l : l) / b;
+}
 
 const char* ToString(ControllerType type) { return NameIn(kControllerTypeNames, type); }
 const char* ToString(AntiWindup mode) { return NameIn(kAntiWindupNames, mode); }
@@ -128,7 +146,50 @@ void Controller::Derivative(const double* xc, const double* e, double* xc_dot) c
   LawDerivative(*this, xc, e, xc_dot);
 }
 
+// RK4 of the PID with back-calculation, stage by stage as the exported C runs it: with d = sat(v)
+// - v, the integral's slope is e - g d (g = BackGain) and a stage's integral is formed as
+// (I + c e) - (c g) d, c the stage's fraction of h (one multiplication on the path from one
+// stage's integral to the next). The filter's stages are Rk4Step's.
+void Controller::AdvanceBackCalculation(double* xc, const double* e, double dt,
+                                        int substeps) const {
+  const int mm = m();
+  const double h = dt / substeps, half = 0.5 * h, sixth = h / 6.0;
+  for (int i = 0; i < mm; ++i) {
+    const double g = BackGain(G_I[i], tracking_time[i]), L = limit[i], ei = e[i];
+    const double pe = -G_P[i] * ei, ce_half = half * ei, ce_full = h * ei;
+    const double cg_half = half * g, cg_full = h * g;
+    double I = xc[i], w = xc[mm + i];
+    for (int s = 0; s < substeps; ++s) {
+      double yI = I, yw = w, kI[4], kw[4];
+      for (int stage = 0; stage < 4; ++stage) {
+        const double de = derivative_cutoff[i] * (ei - yw);
+        const double v = pe - G_D[i] * de - G_I[i] * yI;
+        double vs = v < -L ? -L : v;
+        vs = L < vs ? L : vs;
+        const double d = vs - v;
+        kI[stage] = ei - g * d;
+        kw[stage] = de;
+        if (stage < 2) {
+          yI = (I + ce_half) - cg_half * d;
+          yw = w + half * de;
+        } else if (stage == 2) {
+          yI = (I + ce_full) - cg_full * d;
+          yw = w + h * de;
+        }
+      }
+      I += sixth * (kI[0] + 2.0 * (kI[1] + kI[2]) + kI[3]);
+      w += sixth * (kw[0] + 2.0 * (kw[1] + kw[2]) + kw[3]);
+    }
+    xc[i] = I;
+    xc[mm + i] = w;
+  }
+}
+
 void Controller::Advance(double* xc, const double* e, double dt, int substeps) const {
+  if (type == ControllerType::kPid && anti_windup == AntiWindup::kBackCalculation) {
+    AdvanceBackCalculation(xc, e, dt, substeps);
+    return;
+  }
   LawAdvance(*this, xc, e, dt, substeps);
 }
 
@@ -162,9 +223,9 @@ void SampledController::Output(const double* xc, const double* e, double* u) {
   }
   for (int i = 0; i < c_.m(); ++i) {
     if (!cached_[i] || e[i] != e_seen_[i] || std::signbit(e[i]) != std::signbit(e_seen_[i])) {
-      cached_[i] = true, e_seen_[i] = e[i], tanh_e_[i] = std::tanh(c_.beta_1[i] * e[i]);
+      cached_[i] = true, e_seen_[i] = e[i], tanh_e_[i] = LawTanh(c_.beta_1[i] * e[i]);
     }
-    u[i] = gain_[i] * tanh_e_[i] - gain_i_[i] * std::tanh(c_.beta_2[i] * (xc[i] - e[i]));
+    u[i] = gain_[i] * tanh_e_[i] - gain_i_[i] * LawStateTanh(c_.beta_2[i] * (xc[i] - e[i]));
   }
 }
 
@@ -179,10 +240,7 @@ void SampledController::Advance(double* xc, const double* e) const {
       for (int i = 0; i < mm; ++i) xc[i] = e[i] + (xc[i] - e[i]) * decay_[i];
       return;
     case ControllerType::kSaturatedLag:
-      for (int i = 0; i < mm; ++i) {
-        const double b = c_.beta_2[i];
-        xc[i] = e[i] + std::asinh(std::sinh(b * (xc[i] - e[i])) * decay_[i]) / b;
-      }
+      for (int i = 0; i < mm; ++i) xc[i] = LawSaturatedUpdate(xc[i], e[i], c_.beta_2[i], decay_[i]);
       return;
     case ControllerType::kPid:
       for (int i = 0; i < mm; ++i) {

@@ -4,9 +4,13 @@
 // instantiates them with a forward-mode dual number for the exact controller Jacobians. The gains
 // stay double (they are not differentiated); the states, errors and outputs are T.
 //
-// T needs +, -, *, / with double, comparisons with double, and tanh, sinh, asinh found by
-// argument-dependent lookup (or std:: for double). Eigen's AutoDiffScalar has no asinh: its user
-// supplies one (linearise.cpp does).
+// The saturated law's tanh, sinh and asinh are, for double, pbtune's own (src/control/law_math.h,
+// the text every C export carries), so that the simulator computes the exported law to the bit on
+// any libm; for any other T they are tanh, sinh and asinh found by argument-dependent lookup, so T
+// needs those and +, -, *, / and comparisons with double. Eigen's AutoDiffScalar has no asinh: its
+// user supplies one (linearise.cpp does). The PID with back-calculation's Controller::Advance runs
+// the exported C's operation order (Controller::AdvanceBackCalculation); LawAdvance is the same
+// RK4 in Rk4Step's order.
 #pragma once
 
 #include <cmath>
@@ -16,10 +20,37 @@
 
 namespace pbtune {
 
+// The saturated law's functions for double (controller.cpp): tanh, tanh of the lag state z from
+// the same expm1 as its update's sinh(z), and the exact update e + asinh(sinh(b (x - e)) decay) / b.
+double LawTanh(double z);
+double LawStateTanh(double z);
+double LawSaturatedUpdate(double x, double e, double b, double decay);
+
+// The same for any other scalar (a dual number): the functions of T.
+template <typename T>
+T LawTanh(const T& z) {
+  using std::tanh;
+  return tanh(z);
+}
+template <typename T>
+T LawStateTanh(const T& z) {
+  using std::tanh;
+  return tanh(z);
+}
+template <typename T>
+T LawSaturatedUpdate(const T& x, const T& e, double b, double decay) {
+  using std::asinh;
+  using std::sinh;
+  return e + asinh(sinh(b * (x - e)) * decay) / b;
+}
+
+// The back-calculation gain 1 / (G_I T_t) (0 when G_I = 0: no term), as the exported C's init
+// computes it from back_divisor = G_I T_t (+inf when G_I = 0).
+inline double BackGain(double G_I, double T_t) { return G_I > 0.0 ? 1.0 / (G_I * T_t) : 0.0; }
+
 // u (before the actuator clamp) for state xc and measured error e (Controller::Output).
 template <typename T>
 inline void LawOutput(const Controller& c, const T* xc, const T* e, T* u) {
-  using std::tanh;
   const int mm = c.m();
   switch (c.type) {
     case ControllerType::kLag:
@@ -27,8 +58,8 @@ inline void LawOutput(const Controller& c, const T* xc, const T* e, T* u) {
       return;
     case ControllerType::kSaturatedLag:
       for (int i = 0; i < mm; ++i) {
-        u[i] = -c.lag.K_P[i] * c.alpha_1[i] * tanh(c.beta_1[i] * e[i]) -
-               c.lag.K_I[i] * c.alpha_2[i] * tanh(c.beta_2[i] * (xc[i] - e[i]));
+        u[i] = -c.lag.K_P[i] * c.alpha_1[i] * LawTanh(T(c.beta_1[i] * e[i])) -
+               c.lag.K_I[i] * c.alpha_2[i] * LawStateTanh(T(c.beta_2[i] * (xc[i] - e[i])));
       }
       return;
     case ControllerType::kPid:
@@ -43,7 +74,6 @@ inline void LawOutput(const Controller& c, const T* xc, const T* e, T* u) {
 // xdot_c for state xc and measured error e (Controller::Derivative).
 template <typename T>
 inline void LawDerivative(const Controller& c, const T* xc, const T* e, T* xc_dot) {
-  using std::tanh;
   const int mm = c.m();
   switch (c.type) {
     case ControllerType::kLag:
@@ -51,8 +81,8 @@ inline void LawDerivative(const Controller& c, const T* xc, const T* e, T* xc_do
       return;
     case ControllerType::kSaturatedLag:
       for (int i = 0; i < mm; ++i) {
-        xc_dot[i] =
-            -c.lag.R_c[i] * c.lag.K_I[i] * c.alpha_2[i] * tanh(c.beta_2[i] * (xc[i] - e[i]));
+        xc_dot[i] = -c.lag.R_c[i] * c.lag.K_I[i] * c.alpha_2[i] *
+                    LawStateTanh(T(c.beta_2[i] * (xc[i] - e[i])));
       }
       return;
     case ControllerType::kPid:
@@ -70,8 +100,8 @@ inline void LawDerivative(const Controller& c, const T* xc, const T* e, T* xc_do
               (u < -c.limit[i] && -c.G_I[i] * e[i] < 0.0)) {
             xc_dot[i] = T(0.0);
           }
-        } else if (c.G_I[i] > 0.0) {
-          xc_dot[i] -= (us - u) / (c.G_I[i] * c.tracking_time[i]);
+        } else {
+          xc_dot[i] = e[i] - BackGain(c.G_I[i], c.tracking_time[i]) * (us - u);
         }
       }
       return;
@@ -88,8 +118,6 @@ inline void LawDerivative(const Controller& c, const T* xc, const T* e, T* xc_do
 // where one exists, else RK4 over `substeps` pieces).
 template <typename T>
 inline void LawAdvance(const Controller& c, T* xc, const T* e, double dt, int substeps) {
-  using std::asinh;
-  using std::sinh;
   const int mm = c.m();
   switch (c.type) {
     case ControllerType::kLag:
@@ -100,9 +128,8 @@ inline void LawAdvance(const Controller& c, T* xc, const T* e, double dt, int su
     case ControllerType::kSaturatedLag:
       for (int i = 0; i < mm; ++i) {
         const double b = c.beta_2[i];
-        const T w = sinh(b * (xc[i] - e[i])) *
-                    std::exp(-c.lag.R_c[i] * c.lag.K_I[i] * c.alpha_2[i] * b * dt);
-        xc[i] = e[i] + asinh(w) / b;
+        xc[i] = LawSaturatedUpdate(xc[i], e[i], b,
+                                   std::exp(-c.lag.R_c[i] * c.lag.K_I[i] * c.alpha_2[i] * b * dt));
       }
       return;
     case ControllerType::kPid:
