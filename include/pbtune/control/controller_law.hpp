@@ -21,7 +21,8 @@
 namespace pbtune {
 
 // The saturated law's functions for double (controller.cpp): tanh, tanh of the lag state z from
-// the same expm1 as its update's sinh(z), and the exact update e + asinh(sinh(b (x - e)) decay) / b.
+// the same expm1 as its update's sinh(z), and the exact update e + asinh(sinh(b (x - e)) decay) /
+// b.
 double LawTanh(double z);
 double LawStateTanh(double z);
 double LawSaturatedUpdate(double x, double e, double b, double decay);
