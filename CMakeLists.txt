@@ -301,7 +301,8 @@ if(PBTUNE_BUILD_BENCHMARKS)
                bench/identify_bench.cpp bench/export_bench.cpp bench/analyze_bench.cpp)
   target_link_libraries(pbtune_bench PRIVATE pbtune pbtune_synth_c benchmark::benchmark
                         pbtune_warnings)
-  target_compile_definitions(pbtune_bench PRIVATE PBTUNE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  target_compile_definitions(pbtune_bench PRIVATE PBTUNE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+                             PBTUNE_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
   # Repeated runs of one scenario, for callgrind instruction counts (scripts/performance.sh).
   add_executable(pbtune_simulate_repeat bench/simulate_repeat.cpp)
   target_link_libraries(pbtune_simulate_repeat PRIVATE pbtune pbtune_warnings)

@@ -4,10 +4,15 @@
 // iteration reads the CSV and identifies (configs/identify/rotary_axis_friction.yaml).
 #include <benchmark/benchmark.h>
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
+#include <stdexcept>
 #include <string>
+#include <system_error>
 
 #include "pbtune/identify/identify.hpp"
 #include "pbtune/io/config.hpp"
@@ -21,14 +26,40 @@ namespace {
 
 const std::string kDir = std::string(PBTUNE_SOURCE_DIR) + "/configs/identify/";
 
+// A folder of its own under $TMPDIR (else /tmp), made on first use and removed with everything
+// in it when the benchmark program ends.
+class BenchFolder {
+ public:
+  BenchFolder() {
+    const char* base = std::getenv("TMPDIR");
+    std::string pattern =
+        (std::filesystem::path(base && *base ? base : "/tmp") / "pbtune_bench_XXXXXX").string();
+    if (mkdtemp(pattern.data()) != nullptr) path_ = pattern;
+  }
+  ~BenchFolder() {
+    std::error_code ec;
+    if (!path_.empty()) std::filesystem::remove_all(path_, ec);
+  }
+  BenchFolder(const BenchFolder&) = delete;
+  BenchFolder& operator=(const BenchFolder&) = delete;
+  std::string Path(const std::string& name) const {
+    if (path_.empty()) throw std::runtime_error("identify_bench: mkdtemp failed");
+    return (path_ / name).string();
+  }
+
+ private:
+  std::filesystem::path path_;
+};
+
 // The excitation log in a temporary CSV, and the identify config reading it.
 pbtune::IdentifyConfig Setup() {
+  static const BenchFolder folder;
   static const std::string csv = [] {
     const pbtune::SimulateConfig sim =
         pbtune::LoadSimulateConfig(kDir + "rotary_axis_excitation.yaml");
     const pbtune::SimResult r =
         pbtune::Simulate(sim.plant, sim.controller, sim.scenarios.front(), sim.options);
-    const std::string path = "/tmp/pbtune_bench_rotary_axis_excite.csv";
+    const std::string path = folder.Path("rotary_axis_excite.csv");
     pbtune::WriteFileAtomic(path, pbtune::TrajectoryCsv(sim.plant, sim.controller, r.trajectory));
     return path;
   }();
@@ -68,14 +99,14 @@ BENCHMARK_CAPTURE(IdentifyRotaryAxis, output_error, pbtune::IdMethod::kOutputErr
 namespace {
 
 // Output error on long logs (memory must grow linearly with the log). The logs are made by
-// scripts/identify_long_logs.py (default /tmp/pbtune_long_logs, or $PBTUNE_LONG_LOGS): the shipped
+// scripts/identify_long_logs.py (default build/long_logs, or $PBTUNE_LONG_LOGS): the shipped
 // excitation schedules repeated to 1000 s (rotary axis) and 300 s (2DSFJ). One iteration reads
 // the CSV and identifies by output error with the shipped identify config (validation logs
 // left out). Peak memory: run this case alone under /usr/bin/time -v (docs/identify.md).
 void IdentifyLongLog(benchmark::State& state, const std::string& name, const std::string& config) {
   const char* dir = std::getenv("PBTUNE_LONG_LOGS");
   const std::string csv =
-      std::string(dir ? dir : "/tmp/pbtune_long_logs") + "/" + name + "_long.csv";
+      std::string(dir ? dir : PBTUNE_BINARY_DIR "/long_logs") + "/" + name + "_long.csv";
   if (!std::ifstream(csv)) {
     state.SkipWithError(("no " + csv + ": run scripts/identify_long_logs.py first").c_str());
     return;

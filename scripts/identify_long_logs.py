@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Long excitation logs for the output-error scaling benchmark (docs/identify.md, "Scaling").
 
-Writes, into DIR (default /tmp/pbtune_long_logs), copies of the shipped excitation configs
+Writes, into DIR (default build/long_logs, where bench/identify_bench.cpp looks), copies of the shipped excitation configs
 whose `excite` set-point schedule is repeated to DURATION seconds (rotary axis 1000 s, 2DSFJ
 300 s by default), runs `pbtune simulate` on each and leaves the CSV logs there:
   DIR/rotary_axis_long.csv, DIR/quanser_2dsfj_long.csv
@@ -42,7 +42,7 @@ def repeated(src, duration, period):
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--pbtune", default=os.path.join(ROOT, "build", "pbtune"))
-    ap.add_argument("--dir", default="/tmp/pbtune_long_logs")
+    ap.add_argument("--dir", default=os.path.join(ROOT, "build", "long_logs"))
     ap.add_argument("--rotary-seconds", type=float, default=1000.0)
     ap.add_argument("--quanser-seconds", type=float, default=300.0)
     a = ap.parse_args()
