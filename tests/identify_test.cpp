@@ -277,7 +277,8 @@ TEST(InverseDynamics, AgreesWithOrdinaryLeastSquaresForALinearModel) {
   const LogData log = AxisLog(truth, "axis_ols", 0.005, 11);
   IdentifyConfig cfg = AxisConfig(truth);
   cfg.plant.params.friction[0] = {0.01, 0.01, 0.0, 0.0};
-  cfg.inverse_dynamics.min_speed = 0.05;  // rad/s, so that the test selects the same samples
+  cfg.inverse_dynamics.min_speed = 0.05;      // rad/s, so that the test selects the same samples
+  cfg.inverse_dynamics.sliding_margin = 0.0;  // s: each sample by its own speed
   const IdentifyResult r = Identify(cfg, {log}, {});
 
   const PreparedLog p = PrepareLog(log, cfg.inverse_dynamics, cfg.plant);

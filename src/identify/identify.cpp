@@ -355,16 +355,27 @@ double MinSpeed(const PreparedLog& log, int c, const InverseDynamicsOptions& o,
 
 namespace {
 
-// Samples of each inverse dynamic row: away from the edges, sliding (|qdot_c| >= min speed).
+// Samples of each inverse dynamic row: away from the edges, sliding (|qdot_c| >= min speed) the
+// same way at every kept sample within the sliding margin (InverseDynamicsOptions).
 std::vector<IdSample> IdSamples(const PreparedLog& log, const std::vector<int>& rows,
                                 const InverseDynamicsOptions& o, const Plant& plant) {
   std::vector<IdSample> samples;
   if (log.last < log.first) return samples;
+  const double margin = o.SlidingMarginFor(1.0 / log.raw_dt);
+  const auto reach = static_cast<std::size_t>(std::ceil(margin / log.dt * (1.0 - 1e-9)));
   for (int c : rows) {
     const double min_speed = MinSpeed(log, c, o, plant);
+    const auto slides = [&](std::size_t k, double sign) {
+      const double v = log.v[k * log.n + c];
+      return std::abs(v) >= min_speed && v * sign > 0.0;
+    };
     for (std::size_t k = log.first; k <= log.last; ++k) {
       const double v = log.v[k * log.n + c];
-      if (std::abs(v) >= min_speed && v != 0.0) samples.push_back({k, c});
+      const double sign = v > 0.0 ? 1.0 : -1.0;
+      bool ok = slides(k, sign);
+      const std::size_t lo = k > reach ? k - reach : 0, hi = std::min(log.size() - 1, k + reach);
+      for (std::size_t j = lo; ok && j <= hi; ++j) ok = slides(j, sign);
+      if (ok) samples.push_back({k, c});
     }
   }
   return samples;
@@ -553,15 +564,23 @@ double CorrelationTime(const Built& b, const std::vector<double>& r, int groups)
   return worst;
 }
 
-// J^T J of theta with the other blocks (each touching its own residual rows) eliminated.
+// J^T J of theta with the other blocks (each touching its own residual rows) eliminated. With
+// `residuals` and `meat` given, also the sum over the other blocks (output error's segments) of
+// g_k g_k^T, g_k = J_t,k^T r_k - A_tx,k A_xx,k^+ J_x,k^T r_k the reduced gradient of segment k
+// (the theta score of its residuals with its own state eliminated); all in the scaled theta.
 Eigen::MatrixXd ThetaInformation(const Built& b, const ceres::CRSMatrix& J,
-                                 const std::vector<double>& scale) {
+                                 const std::vector<double>& scale,
+                                 const std::vector<double>* residuals = nullptr,
+                                 Eigen::MatrixXd* meat = nullptr) {
   const int p = b.block_sizes[0];
   const std::size_t nb = b.blocks.size() - 1;
   const int w = nb ? b.block_sizes[1] : 0;
   Eigen::MatrixXd Att = Eigen::MatrixXd::Zero(p, p);
   std::vector<Eigen::MatrixXd> Axx(nb, Eigen::MatrixXd::Zero(w, w)),
       Atx(nb, Eigen::MatrixXd::Zero(p, w));
+  const bool scores = residuals != nullptr && meat != nullptr;
+  std::vector<Eigen::VectorXd> gt(scores ? nb : 0, Eigen::VectorXd::Zero(p)),
+      gx(scores ? nb : 0, Eigen::VectorXd::Zero(w));
   Eigen::VectorXd rt(p), rx(w);
   for (int r = 0; r < J.num_rows; ++r) {
     rt.setZero(), rx.setZero();
@@ -579,8 +598,13 @@ Eigen::MatrixXd ThetaInformation(const Built& b, const ceres::CRSMatrix& J,
     if (block >= 0) {
       Axx[block].noalias() += rx * rx.transpose();
       Atx[block].noalias() += rt * rx.transpose();
+      if (scores) {
+        const double e = (*residuals)[static_cast<std::size_t>(r)];
+        gt[block] += e * rt, gx[block] += e * rx;
+      }
     }
   }
+  if (scores) *meat = Eigen::MatrixXd::Zero(p, p);
   // A_xx^+ (pseudo-inverse): a direction of a segment's state that no residual sees (J_x v = 0)
   // has A_tx v = J_t^T J_x v = 0 too, so it carries no information about theta either way.
   for (std::size_t k = 0; k < nb; ++k) {
@@ -592,6 +616,11 @@ Eigen::MatrixXd ThetaInformation(const Built& b, const ceres::CRSMatrix& J,
     }
     const Eigen::MatrixXd B = Atx[k] * eig.eigenvectors();
     Att -= B * inv.asDiagonal() * B.transpose();
+    if (scores) {
+      const Eigen::VectorXd g =
+          gt[k] - B * inv.asDiagonal() * (eig.eigenvectors().transpose() * gx[k]);
+      meat->noalias() += g * g.transpose();
+    }
   }
   return 0.5 * (Att + Att.transpose());
 }
@@ -707,6 +736,7 @@ LogSettings SettingsOf(const IdentifyConfig& cfg, const InverseDynamicsOptions& 
     s.decimation = prep.DecimationFor(s.sample_rate);
     s.edge_samples = Trim(log, prep);
     s.rows = FreeRows(cfg.plant, cfg.free);
+    s.sliding_margin = prep.SlidingMarginFor(s.sample_rate);
     const std::vector<IdSample> samples = IdSamples(prepared, s.rows, prep, cfg.plant);
     for (int c : s.rows) {
       s.min_speed.push_back(MinSpeed(prepared, c, prep, cfg.plant));
@@ -742,7 +772,9 @@ std::string Shortage(const IdentifyConfig& cfg, const LogSettings& s) {
     m += ", " + std::to_string(s.sliding[r]) + " of " +
          cfg.plant.coordinates[static_cast<std::size_t>(s.rows[r])] +
          " sliding at |qdot| >= " + Num(s.min_speed[r], 4) + " " + cfg.plant.VelocityUnit() +
-         " (inverse_dynamics.min_speed: lower it to keep slower samples)";
+         " for +-" + Num(s.sliding_margin, 4) +
+         " s (inverse_dynamics.min_speed: lower it to keep slower samples; "
+         "inverse_dynamics.sliding_margin: lower it to keep samples nearer a stop)";
   }
   return m;
 }
@@ -904,12 +936,14 @@ std::vector<std::string> ConvergenceWarnings(const IdentifyConfig& cfg,
 }
 
 // At the estimate: the weighted residuals r, s^2 = |r|^2 over the degrees of freedom (residuals
-// minus free parameters and segment states), the parameters' scales and the scaled information A.
+// minus free parameters and segment states), the parameters' scales and the scaled information A;
+// for output error also the sum of the segments' reduced score products (ThetaInformation's meat).
 struct AtEstimate {
   std::vector<double> r;
   double s2{0.0};
   std::vector<double> scale;
   Eigen::MatrixXd A;
+  Eigen::MatrixXd meat;  // empty for inverse dynamics
 };
 
 AtEstimate EvaluateAtEstimate(Built& b, const IdentifyConfig& cfg, std::size_t nuisance) {
@@ -923,7 +957,9 @@ AtEstimate EvaluateAtEstimate(Built& b, const IdentifyConfig& cfg, std::size_t n
   at.s2 = ssr / dof;
   at.scale.resize(static_cast<std::size_t>(p));
   for (int j = 0; j < p; ++j) at.scale[j] = cfg.free[j].Scale();
-  at.A = ThetaInformation(b, J, at.scale);
+  const bool segments = b.blocks.size() > 1;
+  at.A =
+      ThetaInformation(b, J, at.scale, segments ? &at.r : nullptr, segments ? &at.meat : nullptr);
   return at;
 }
 
@@ -943,8 +979,17 @@ Plant IdentifiedPlant(const IdentifyConfig& cfg, const std::vector<double>& thet
 // linear in the log (no dense Jacobian). With a robust loss, the Jacobian is the one Ceres
 // solves with (the loss's corrections applied), as ceres::Covariance did. Sets the result's
 // correlation time, standard deviations and correlation matrix.
-void Covariance(Built& b, const Eigen::MatrixXd& A, const std::vector<double>& r,
-                const std::vector<double>& scale, double s2, int n, IdentifyResult& res) {
+//
+// Inverse dynamics: s^2 tau S A^-1 S (decimated residuals, nearly white). Output error, given
+// `meat` (the segments' reduced scores): the segment-wise sandwich S A^-1 B A^-1 S K / (K - p)
+// over K segments. Within a segment the residuals are strongly correlated (the logged input's
+// noise, integrated twice by the plant, and the quantisation of a slow motion), so the white
+// formula with tau was about half the scatter of the estimates over noise seeds; segments share
+// no noise, so their scores are independent, and K / (K - p) corrects for the p directions in
+// which they sum to zero at the estimate.
+void Covariance(Built& b, const Eigen::MatrixXd& A, const Eigen::MatrixXd& meat,
+                const std::vector<double>& r, const std::vector<double>& scale, double s2, int n,
+                IdentifyResult& res) {
   const int p = static_cast<int>(scale.size());
   Eigen::MatrixXd Acov = A;
   if (b.loss) {
@@ -961,12 +1006,25 @@ void Covariance(Built& b, const Eigen::MatrixXd& A, const std::vector<double>& r
   }
   Eigen::MatrixXd C =
       eig.eigenvectors() * lambda.cwiseInverse().asDiagonal() * eig.eigenvectors().transpose();
+  res.correlation_time = CorrelationTime(b, r, n);
+  const auto segments = static_cast<double>(b.blocks.size() - 1);
+  res.segment_sandwich = meat.size() > 0 && segments > p;
+  // (J^T J)^-1 is for unit-variance, uncorrelated residuals.
+  const Eigen::MatrixXd white = C * (s2 * res.correlation_time);
+  if (res.segment_sandwich) {
+    C = (C * meat * C).eval() * (segments / (segments - p));
+    // A sandwich over few segments is noisy itself: where it is below the white formula (a
+    // parameter informed by few segments), the white formula's variance is kept.
+    for (int j = 0; j < p; ++j) {
+      const double grow = std::sqrt(std::max(white(j, j), 0.0) / std::max(C(j, j), 1e-300));
+      if (grow > 1.0) C.row(j) *= grow, C.col(j) *= grow;
+    }
+  } else {
+    C = white;
+  }
   for (int i = 0; i < p; ++i) {
     for (int j = 0; j < p; ++j) C(i, j) *= scale[i] * scale[j];
   }
-  // (J^T J)^-1 is for unit-variance, uncorrelated residuals.
-  res.correlation_time = CorrelationTime(b, r, n);
-  C *= s2 * res.correlation_time;
   res.std_dev.resize(static_cast<std::size_t>(p));
   res.correlation = Eigen::MatrixXd(p, p);
   for (int j = 0; j < p; ++j) res.std_dev[j] = std::sqrt(std::max(C(j, j), 0.0));
@@ -1138,7 +1196,7 @@ IdentifyResult Identify(const IdentifyConfig& config, const std::vector<LogData>
   res.estimate = theta;
   res.notes = notes;
 
-  Covariance(b, A, at.r, at.scale, s2, n, res);
+  Covariance(b, A, at.meat, at.r, at.scale, s2, n, res);
   AddBoundNotes(cfg, theta, res.notes);
 
   res.plant = IdentifiedPlant(cfg, theta, res.std_dev);

@@ -128,7 +128,7 @@ std::vector<FreeParameter> ParseFree(const YamlNode& node, const Plant& plant) {
 // The inverse_dynamics section into cfg.inverse_dynamics.
 void ParseInverseDynamics(const YamlNode& node, IdentifyConfig& cfg) {
   node.CheckKeys({"cutoff", "order", "decimation", "filter_inputs", "zero_order_hold", "min_speed",
-                  "loss", "loss_scale"});
+                  "sliding_margin", "loss", "loss_scale"});
   InverseDynamicsOptions& o = cfg.inverse_dynamics;
   o.cutoff = node.NumberOr("cutoff", 0.0);
   if (!(o.cutoff > 0.0) && node.Has("cutoff"))
@@ -147,6 +147,11 @@ void ParseInverseDynamics(const YamlNode& node, IdentifyConfig& cfg) {
     o.min_speed = x->Number();
     if (!(o.min_speed >= 0.0))
       x->Fail("min_speed must be >= 0 (" + std::string(cfg.plant.VelocityUnit()) + ")");
+  }
+  if (auto x = node.Find("sliding_margin")) {
+    o.sliding_margin = x->Number();
+    if (!(o.sliding_margin >= 0.0) || !std::isfinite(o.sliding_margin))
+      x->Fail("sliding_margin must be >= 0 (s)");
   }
   if (auto x = node.Find("loss")) {
     o.loss = x->String();

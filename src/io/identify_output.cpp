@@ -40,6 +40,7 @@ std::string SettingsLine(const IdentifyConfig& cfg, const LogSettings& st) {
         << G(st.min_speed[r], 4) << " " << plant.VelocityUnit() << " (" << st.sliding[r]
         << " residuals)";
     }
+    s << ", sliding margin " << G(st.sliding_margin, 4) << " s";
     s << "; loss " << cfg.inverse_dynamics.loss;
     if (cfg.inverse_dynamics.loss != "none")
       s << " (scale " << G(cfg.inverse_dynamics.loss_scale, 4) << " RMS)";
@@ -61,6 +62,7 @@ nlohmann::json SettingsJson(const IdentifyConfig& cfg, const LogSettings& st) {
   if (cfg.method == IdMethod::kInverseDynamics) {
     j["decimation"] = st.decimation;
     j["edge_samples_dropped_each_end"] = st.edge_samples;
+    j["sliding_margin_s"] = st.sliding_margin;
     nlohmann::json rows = nlohmann::json::array();
     for (std::size_t r = 0; r < st.rows.size(); ++r) {
       rows.push_back({{"coordinate", cfg.plant.coordinates[static_cast<std::size_t>(st.rows[r])]},
@@ -122,8 +124,10 @@ std::string IdentifyReport(const IdentifyConfig& cfg, const IdentifyResult& res)
     << G(cfg.identifiability.max_condition, 3)
     << "), weighted residual variance s^2 = " << G(res.sigma2, 4) << " over " << res.residuals
     << " residuals, residual correlation time " << G(res.correlation_time, 3)
-    << " samples (standard deviations include it), " << res.iterations << " iterations over "
-    << res.solves.size() << " solves (";
+    << (res.segment_sandwich
+            ? " samples (standard deviations: segment-wise sandwich, from the segments' scores), "
+            : " samples (standard deviations include it), ")
+    << res.iterations << " iterations over " << res.solves.size() << " solves (";
   for (std::size_t k = 0; k < res.solves.size(); ++k) {
     s << (k ? ", " : "") << res.solves[k].stage << " " << res.solves[k].iterations;
   }
@@ -166,6 +170,7 @@ nlohmann::json OptionsJson(const IdentifyConfig& cfg, const IdentifyResult& res)
                              ? nlohmann::json(o.min_speed)
                              : nlohmann::json("per log and coordinate, see log_settings")},
            {"speed_unit", plant.VelocityUnit()},
+           {"sliding_margin_s", resolved([](const LogSettings& x) { return x.sliding_margin; })},
            {"loss", o.loss},
            {"loss_scale_rms", o.loss_scale}};
   } else {
@@ -244,6 +249,7 @@ nlohmann::json IdentifyJson(const IdentifyConfig& cfg, const IdentifyResult& res
   j["condition_number"] = res.condition;
   j["residual_variance_weighted"] = res.sigma2;
   j["residual_correlation_time_samples"] = res.correlation_time;
+  j["covariance"] = res.segment_sandwich ? "segment_sandwich" : "s2_tau_inverse_information";
   j["residuals"] = res.residuals;
   j["iterations"] = res.iterations;
   j["termination"] = res.termination;

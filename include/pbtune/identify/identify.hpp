@@ -96,10 +96,20 @@ struct InverseDynamicsOptions {
   // rad/s (m/s); < 0 = default: the larger of 2% of the log's max |qdot_c| and 2 pi f_c times the
   // encoder resolution (slower, the encoder moves less than a count per filter time constant).
   double min_speed{-1.0};
+  // s; a sample is used only when its coordinate slides the same way (|qdot| >= min_speed, one
+  // sign) at every kept sample within +-sliding_margin of it. The filtered friction regressors
+  // (and inputs) of a sample near a stop mix in samples that stick, whose friction is the static
+  // one and not the sliding law: without the margin, Coulomb levels came out 1.5 % (2 standard
+  // deviations) low on closed-loop logs (docs/identify.md). < 0 = default: one period of the
+  // cut-off, 1 / f_c (0.1 s at 10 Hz); 0 = the sample alone.
+  double sliding_margin{-1.0};
   std::string loss{"none"};  // none, huber, cauchy, soft_l1 (on the weighted residual)
   double loss_scale{3.0};    // in units of the residual's RMS (the weighting makes it 1)
 
   double CutoffFor(double sample_rate) const { return cutoff > 0.0 ? cutoff : sample_rate / 100.0; }
+  double SlidingMarginFor(double sample_rate) const {
+    return sliding_margin >= 0.0 ? sliding_margin : 1.0 / CutoffFor(sample_rate);
+  }
   int DecimationFor(double sample_rate) const {
     if (decimation > 0) return decimation;
     // The relative 1e-9 keeps a rate computed as 1 / dt (999.99999999 Hz for 1 ms) on its integer.
@@ -222,6 +232,7 @@ struct LogSettings {
       0};                 // raw samples dropped at each end (inverse dynamics), 0 for output error
   std::vector<int> rows;  // coordinates whose equations are fitted (inverse dynamics)
   std::vector<double> min_speed;  // per row, the velocity unit
+  double sliding_margin{0.0};     // s (inverse dynamics)
   std::vector<std::size_t>
       sliding;  // per row: residuals kept (away from the edges, decimated, |qdot| >= min_speed)
   std::size_t segments{0};  // output error
@@ -238,6 +249,9 @@ struct IdentifyResult {
   double condition{0.0};
   double sigma2{0.0};            // s^2 of the weighted residuals
   double correlation_time{1.0};  // tau, samples: the covariance is s^2 tau (J^T J)^-1
+  // Output error: the covariance is the segment-wise sandwich instead (tau not used); false when
+  // there are no more segments than free parameters (then s^2 tau (J^T J)^-1).
+  bool segment_sandwich{false};
   std::size_t residuals{0};
   int iterations{0};        // over every solve
   std::string termination;  // Ceres' message of the final solve
