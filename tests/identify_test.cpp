@@ -526,6 +526,62 @@ TEST(Identify, AConfiguredInputDelayUndoesTheShiftOfTheLoggedInput) {
   }
 }
 
+// The largest |estimate - truth| / std dev over the free parameters of r, and the largest
+// |a - b| / sqrt(sd_a^2 + sd_b^2) between two fits of the same parameters.
+double WorstSigmas(const Plant& truth, const IdentifyResult& r) {
+  double worst = 0.0;
+  for (std::size_t j = 0; j < r.free.size(); ++j) {
+    worst = std::max(worst, std::abs(r.estimate[j] - Truth(truth, r.free[j].id)) / r.std_dev[j]);
+  }
+  return worst;
+}
+double WorstDisagreement(const IdentifyResult& a, const IdentifyResult& b) {
+  double worst = 0.0;
+  for (std::size_t j = 0; j < a.free.size(); ++j) {
+    worst = std::max(
+        worst, std::abs(a.estimate[j] - b.estimate[j]) / std::hypot(a.std_dev[j], b.std_dev[j]));
+  }
+  return worst;
+}
+std::string Estimates(const Plant& truth, const IdentifyResult& r) {
+  std::string s = ToString(r.method);
+  for (std::size_t j = 0; j < r.free.size(); ++j) {
+    s += "; " + truth.ParameterName(r.free[j].id) + " " + std::to_string(r.estimate[j]) + " +- " +
+         std::to_string(r.std_dev[j]) + " (truth " + std::to_string(Truth(truth, r.free[j].id)) +
+         ")";
+  }
+  return s;
+}
+
+TEST(KnownTruth, BothMethodsAgreeOnAClosedLoopLogWithQuantisationInputNoiseAndADelay) {
+  // A lab's log: a PD loop at 1 kHz, the 4096-count encoder's reading, the input with noise
+  // (sd 5 mN m) and a one-sample delay (the logged u_k acts from sample k + 1 on), stated as
+  // input_delay. Both methods recover every truth within 3 standard deviations and agree with
+  // each other within their combined standard deviation, parameter by parameter. With the cause of
+  // the disagreement put back (inverse dynamics using samples whose filter window reaches a stop:
+  // sliding_margin 0), the Coulomb levels disagree by more than that.
+  const Plant truth = AxisTruth();
+  const LogData log = AxisLog(truth, "axis_lab", 0.005, 3, 25.0);
+  LogData lab = log;
+  for (std::size_t k = 0; k + 1 < log.size(); ++k) lab.u[k] = log.u[k + 1];
+  IdentifyConfig cfg = AxisConfig(truth);
+  cfg.input_delay = log.dt;
+  const IdentifyResult id = Identify(cfg, {lab}, {});
+  cfg.method = IdMethod::kOutputError;
+  const IdentifyResult oe = Identify(cfg, {lab}, {});
+  SCOPED_TRACE(Estimates(truth, id));
+  SCOPED_TRACE(Estimates(truth, oe));
+  EXPECT_LE(WorstSigmas(truth, id), 3.0);
+  EXPECT_LE(WorstSigmas(truth, oe), 3.0);
+  EXPECT_LE(WorstDisagreement(id, oe), 1.0);
+
+  cfg.method = IdMethod::kInverseDynamics;
+  cfg.inverse_dynamics.sliding_margin = 0.0;
+  const IdentifyResult near_stops = Identify(cfg, {lab}, {});
+  SCOPED_TRACE(Estimates(truth, near_stops));
+  EXPECT_GT(WorstDisagreement(near_stops, oe), 1.0);
+}
+
 TEST(Identify, ASolveStoppedAtTheIterationLimitIsAWarningOrAnError) {
   // Output error is nonlinear: one iteration from the config's values (inertia 1.5x, Coulomb
   // 3x off) cannot converge.
