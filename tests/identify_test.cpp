@@ -582,6 +582,43 @@ TEST(KnownTruth, BothMethodsAgreeOnAClosedLoopLogWithQuantisationInputNoiseAndAD
   EXPECT_GT(WorstDisagreement(near_stops, oe), 1.0);
 }
 
+TEST(OutputError, FitsAnInputDelayOfOneSampleAndOfAFraction) {
+  // The delay as a free parameter (input_delay {initial, bounds}). One sample: the logged u_k is
+  // the force that acts from sample k + 1 on. A fraction s = 0.4 of a sample: the logged sequence
+  // l is made so that the force acting over each interval is the mean of l delayed by s samples,
+  // (1 - s) l_k + s l_k-1 = u_k (the model's rule, DelayInputs). Each is recovered within 3 of its
+  // standard deviations and within 0.1 ms, and so is every plant parameter.
+  const Plant truth = AxisTruth();
+  const LogData log = AxisLog(truth, "axis_free_delay", 0.005, 3);
+  LogData one = log, part = log;
+  for (std::size_t k = 0; k + 1 < log.size(); ++k) one.u[k] = log.u[k + 1];
+  const double s = 0.4;
+  for (std::size_t k = 1; k < log.size(); ++k) part.u[k] = (log.u[k] - s * part.u[k - 1]) / (1 - s);
+  EXPECT_NEAR(DelayInputs(part, s * log.dt).u[500], log.u[500], 1e-12);
+  for (const auto& [lab, delay] : {std::pair<const LogData&, double>{one, log.dt},
+                                   std::pair<const LogData&, double>{part, s * log.dt}}) {
+    IdentifyConfig cfg = AxisConfig(truth);
+    cfg.method = IdMethod::kOutputError;
+    cfg.input_delay_free = true;
+    cfg.input_delay = 0.0005, cfg.input_delay_lower = 0.0, cfg.input_delay_upper = 0.003;  // s
+    const IdentifyResult r = Identify(cfg, {lab}, {});
+    SCOPED_TRACE(Estimates(truth, r) + "; input_delay " + std::to_string(r.input_delay) + " +- " +
+                 std::to_string(r.input_delay_std) + " s (truth " + std::to_string(delay) + ")");
+    ASSERT_TRUE(r.input_delay_fitted);
+    EXPECT_GT(r.input_delay_std, 0.0);
+    EXPECT_LE(std::abs(r.input_delay - delay), 3.0 * r.input_delay_std);
+    EXPECT_LE(std::abs(r.input_delay - delay), 1e-4);
+    EXPECT_LE(WorstSigmas(truth, r), 3.0);
+    ASSERT_EQ(r.estimate.size(), cfg.free.size());
+  }
+  // Inverse dynamics takes a fixed delay only: a free one is an input error naming the key.
+  IdentifyConfig cfg = AxisConfig(truth);
+  cfg.input_delay_free = true, cfg.input_delay_upper = 0.003;
+  const std::string msg = test::ErrorOf([&] { Identify(cfg, {one}, {}); });
+  EXPECT_NE(msg.find("input_delay"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("output_error"), std::string::npos) << msg;
+}
+
 TEST(Identify, ASolveStoppedAtTheIterationLimitIsAWarningOrAnError) {
   // Output error is nonlinear: one iteration from the config's values (inertia 1.5x, Coulomb
   // 3x off) cannot converge.

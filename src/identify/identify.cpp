@@ -43,6 +43,14 @@ namespace {
 
 using detail::Num;
 
+// A free input delay as a FreeParameter (for its scale and bounds; its id is not used).
+FreeParameter DelayParameter(const IdentifyConfig& cfg) {
+  FreeParameter d;
+  d.initial = cfg.input_delay;
+  d.lower = cfg.input_delay_lower, d.upper = cfg.input_delay_upper;
+  return d;
+}
+
 constexpr int kStride = 8;  // Jet width of the dynamic autodiff cost functions
 
 // A breakaway level that is not free keeps its nominal ratio to a free Coulomb level.
@@ -150,13 +158,39 @@ T SmoothFriction(const DryFriction<T>& f, const T& v, double eps) {
   return f.offset + tanh(v / T(eps)) * f.SlidingLevel(abs(v));
 }
 
+inline double ValueOf(double x) { return x; }
+template <int N>
+double ValueOf(const ceres::Jet<double, N>& x) {
+  return x.a;
+}
+
+// The force acting over [t_k, t_k+1) when the logged inputs (held between samples) act `delay`
+// s late: their mean over that interval, (1 - w) u_k0 + w u_k0+1 with k - delay / dt = k0 + w
+// (DelayInputs' rule; the first logged value before the log starts). Differentiable in the delay
+// between whole samples.
+template <typename T>
+void DelayedInput(const LogData& log, std::size_t k, const T& delay, T* u) {
+  const int m = log.m;
+  const T x = T(static_cast<double>(k)) - delay / T(log.dt);
+  if (!(ValueOf(x) > 0.0)) {
+    for (int i = 0; i < m; ++i) u[i] = T(log.u[static_cast<std::size_t>(i)]);
+    return;
+  }
+  const auto k0 = static_cast<std::size_t>(std::floor(ValueOf(x) + 1e-9));
+  const T w = x - T(static_cast<double>(k0));
+  const std::size_t k1 = std::min(log.size() - 1, k0 + 1);
+  for (int i = 0; i < m; ++i) u[i] = (T(1.0) - w) * T(log.u[k0 * m + i]) + w * T(log.u[k1 * m + i]);
+}
+
 class SegmentResidual {
  public:
+  // delay_index >= 0: theta[delay_index] is the input delay (s), applied to the log's inputs here
+  // (IdentifyConfig::input_delay_free); < 0: the log's inputs act as logged.
   SegmentResidual(const PlantParams<double>& nominal, const std::vector<FreeParameter>& free,
                   const LogData& log, std::size_t k0, std::size_t k1, const OutputErrorOptions& opt,
-                  const std::vector<double>& weight, int substeps)
+                  const std::vector<double>& weight, int substeps, int delay_index = -1)
       : nominal_(nominal), free_(free), log_(log), k0_(k0), k1_(k1), opt_(opt), weight_(weight),
-        substeps_(substeps) {}
+        substeps_(substeps), delay_index_(delay_index) {}
 
   // params[0] = theta, params[1] = the segment's initial state (q0, qdot0), 2n entries.
   template <typename T>
@@ -172,10 +206,10 @@ class SegmentResidual {
     T x[2 * kMaxDof];
     for (int i = 0; i < 2 * n; ++i) x[i] = x0[i];
     const double h = log_.dt / substeps_;
-    auto deriv = [&](const T* s, const double* u, T* ds) {
+    auto deriv = [&](const T* s, const T* u, T* ds) {
       T tau[kMaxDof], M[kMaxDof * kMaxDof], F[kMaxDof], a[kMaxDof];
       for (int i = 0; i < n; ++i) {
-        tau[i] = i >= l ? T(u[i - l]) : T(0.0);
+        tau[i] = i >= l ? u[i - l] : T(0.0);
         tau[i] -= SmoothFriction(p.friction[i], s[n + i], opt_.smoothing_velocity);
       }
       DynamicsInto(p, s, s + n, tau, M, F);
@@ -187,7 +221,12 @@ class SegmentResidual {
         residuals[(k - k0_) * n + i] = (T(log_.q[k * n + i]) - x[i]) * T(weight_[i]);
       }
       if (k == k1_) break;
-      const double* u = log_.u.data() + k * m;
+      T u[kMaxDof];
+      if (delay_index_ >= 0) {
+        DelayedInput(log_, k, theta[delay_index_], u);
+      } else {
+        for (int i = 0; i < m; ++i) u[i] = T(log_.u[k * m + i]);
+      }
       const auto derivative = [&](const T* y, T* ydot) { deriv(y, u, ydot); };
       for (int s = 0; s < substeps_; ++s) {
         T k1[2 * kMaxDof];
@@ -214,6 +253,7 @@ class SegmentResidual {
   const OutputErrorOptions& opt_;
   const std::vector<double>& weight_;
   int substeps_;
+  int delay_index_;
 };
 
 // OutputErrorOptions::substeps, resolved (0 = the default rule of identify.hpp).
@@ -437,9 +477,10 @@ std::vector<double> SegmentStart(const PreparedLog& prep, std::size_t k) {
   return x;
 }
 
+// theta: the free parameters, then (delay_index >= 0) the input delay.
 Built BuildOutputError(const IdentifyConfig& cfg, const std::vector<LogData>& logs,
                        const std::vector<Segment>& segs, std::vector<double>& theta,
-                       SegmentStates& states, const std::vector<double>& weight) {
+                       SegmentStates& states, const std::vector<double>& weight, int delay_index) {
   Built b;
   b.problem = std::make_unique<ceres::Problem>(ProblemOptions());
   const int p = static_cast<int>(theta.size()), n = cfg.plant.n();
@@ -447,8 +488,9 @@ Built BuildOutputError(const IdentifyConfig& cfg, const std::vector<LogData>& lo
   b.block_sizes = {p};
   for (std::size_t s = 0; s < segs.size(); ++s) {
     const Segment& g = segs[s];
-    auto* functor = new SegmentResidual(cfg.plant.params, cfg.free, logs[g.log], g.k0, g.k1,
-                                        cfg.output_error, weight, Substeps(cfg, logs[g.log].dt));
+    auto* functor =
+        new SegmentResidual(cfg.plant.params, cfg.free, logs[g.log], g.k0, g.k1, cfg.output_error,
+                            weight, Substeps(cfg, logs[g.log].dt), delay_index);
     auto* cost = new ceres::DynamicAutoDiffCostFunction<SegmentResidual, kStride>(functor);
     cost->AddParameterBlock(p);
     cost->AddParameterBlock(2 * n);
@@ -462,6 +504,10 @@ Built BuildOutputError(const IdentifyConfig& cfg, const std::vector<LogData>& lo
     b.block_sizes.push_back(2 * n);
   }
   Bound(*b.problem, theta.data(), cfg.free);
+  if (delay_index >= 0 && !segs.empty()) {
+    b.problem->SetParameterLowerBound(theta.data(), delay_index, cfg.input_delay_lower);
+    b.problem->SetParameterUpperBound(theta.data(), delay_index, cfg.input_delay_upper);
+  }
   return b;
 }
 
@@ -640,8 +686,9 @@ double CheckIdentifiable(const Eigen::MatrixXd& A, double s2, const Plant& plant
   std::string names;
   for (int j = 0; j < v.size(); ++j) {
     if (std::abs(v[j]) >= 0.05 * v.cwiseAbs().maxCoeff()) {
-      names +=
-          (names.empty() ? "" : ", ") + plant.ParameterName(free[j].id) + " (" + Num(v[j], 2) + ")";
+      const std::string name =
+          j < static_cast<int>(free.size()) ? plant.ParameterName(free[j].id) : "input_delay";
+      names += (names.empty() ? "" : ", ") + name + " (" + Num(v[j], 2) + ")";
     }
   }
   throw NumericalError(
@@ -684,11 +731,13 @@ LogFit OeFit(const IdentifyConfig& cfg, const LogData& log, const std::vector<Se
              std::size_t index, const std::vector<double>& theta, const SegmentStates& states,
              bool validation) {
   const std::vector<double> unit(static_cast<std::size_t>(cfg.plant.n()), 1.0);
+  // theta longer than the free parameters: its last entry is the fitted input delay.
+  const int delay_index = theta.size() > cfg.free.size() ? static_cast<int>(cfg.free.size()) : -1;
   std::vector<double> e, y;
   for (std::size_t s = 0; s < segs.size(); ++s) {
     if (segs[s].log != index) continue;
     const SegmentResidual f(cfg.plant.params, cfg.free, log, segs[s].k0, segs[s].k1,
-                            cfg.output_error, unit, Substeps(cfg, log.dt));
+                            cfg.output_error, unit, Substeps(cfg, log.dt), delay_index);
     std::vector<double> r(f.size());
     if (!f.Simulate(theta.data(), states[s], r.data())) {
       throw NumericalError("identify: the identified model diverges on " + log.file +
@@ -812,21 +861,8 @@ std::vector<LogFit> Fits(const IdentifyConfig& cfg, const std::vector<double>& t
 LogData DelayInputs(const LogData& log, double delay) {
   if (!(delay > 0.0)) return log;
   LogData out = log;
-  const std::size_t N = log.size();
-  const int m = log.m;
-  const double shift = delay / log.dt;  // samples
-  for (std::size_t k = 0; k < N; ++k) {
-    const double x = static_cast<double>(k) - shift;
-    if (x <= 0.0) {
-      for (int i = 0; i < m; ++i) out.u[k * m + i] = log.u[static_cast<std::size_t>(i)];
-      continue;
-    }
-    const auto k0 = static_cast<std::size_t>(std::floor(x + 1e-9));
-    const double w = std::max(0.0, x - static_cast<double>(k0));
-    const std::size_t k1 = std::min(N - 1, k0 + 1);
-    for (int i = 0; i < m; ++i)
-      out.u[k * m + i] = (1.0 - w) * log.u[k0 * m + i] + w * log.u[k1 * m + i];
-  }
+  for (std::size_t k = 0; k < log.size(); ++k)
+    DelayedInput(log, k, delay, out.u.data() + k * static_cast<std::size_t>(log.m));
   return out;
 }
 
@@ -846,6 +882,7 @@ void StartFromInverseDynamics(const IdentifyConfig& cfg, const std::vector<LogDa
                               std::vector<SolveRecord>& solves, std::vector<std::string>& notes) {
   IdentifyConfig id = cfg;
   id.method = IdMethod::kInverseDynamics;
+  id.input_delay_free = false;     // the logs come delayed by its initial value
   id.require_convergence = false;  // judged below with the other solves
   try {
     IdentifyProgress inner;
@@ -947,7 +984,7 @@ struct AtEstimate {
 };
 
 AtEstimate EvaluateAtEstimate(Built& b, const IdentifyConfig& cfg, std::size_t nuisance) {
-  const int p = static_cast<int>(cfg.free.size());
+  const int p = b.block_sizes[0];  // the free parameters, and a free input delay
   AtEstimate at;
   ceres::CRSMatrix J;
   Evaluate(b, at.r, &J);
@@ -956,7 +993,10 @@ AtEstimate EvaluateAtEstimate(Built& b, const IdentifyConfig& cfg, std::size_t n
   const double dof = static_cast<double>(b.residuals) - static_cast<double>(p + nuisance);
   at.s2 = ssr / dof;
   at.scale.resize(static_cast<std::size_t>(p));
-  for (int j = 0; j < p; ++j) at.scale[j] = cfg.free[j].Scale();
+  for (int j = 0; j < p; ++j) {
+    at.scale[j] =
+        j < static_cast<int>(cfg.free.size()) ? cfg.free[j].Scale() : DelayParameter(cfg).Scale();
+  }
   const bool segments = b.blocks.size() > 1;
   at.A =
       ThetaInformation(b, J, at.scale, segments ? &at.r : nullptr, segments ? &at.meat : nullptr);
@@ -1106,6 +1146,7 @@ IdentifyResult Validate(const IdentifyConfig& config, const Plant& plant,
   IdentifyResult res;
   res.method = cfg.method;
   res.fitted = false;
+  res.input_delay = config.input_delay;
   res.free = cfg.free;
   res.estimate = theta;
   res.plant = plant;
@@ -1133,11 +1174,19 @@ IdentifyResult Validate(const IdentifyConfig& config, const Plant& plant,
 IdentifyResult Identify(const IdentifyConfig& config, const std::vector<LogData>& estimation_logs,
                         const std::vector<LogData>& validation_logs,
                         const IdentifyProgress& progress) {
-  // The input delay is applied once, here; the inverse dynamic start below sees delayed logs.
+  // The input delay is applied once, here; the inverse dynamic start below sees delayed logs. A
+  // free delay is applied inside output error's residuals instead (the logs stay as logged).
   IdentifyConfig cfg = config;
   cfg.input_delay = 0.0;
-  const std::vector<LogData> estimation = Delayed(estimation_logs, config.input_delay);
-  const std::vector<LogData> validation = Delayed(validation_logs, config.input_delay);
+  const bool delay_free = config.input_delay_free;
+  if (delay_free && config.method != IdMethod::kOutputError) {
+    throw InputError(cfg.path +
+                     ": input_delay: a free input delay ({initial, bounds}) needs method "
+                     "output_error; inverse dynamics takes a fixed input_delay (s)");
+  }
+  const double applied = delay_free ? 0.0 : config.input_delay;
+  const std::vector<LogData> estimation = Delayed(estimation_logs, applied);
+  const std::vector<LogData> validation = Delayed(validation_logs, applied);
   const int p = static_cast<int>(cfg.free.size());
   const int n = cfg.plant.n();
   if (p == 0) throw InputError(cfg.path + ": free: no free parameters");
@@ -1150,8 +1199,15 @@ IdentifyResult Identify(const IdentifyConfig& config, const std::vector<LogData>
   std::vector<std::string> notes;
   std::vector<SolveRecord> solves;
   if (cfg.method == IdMethod::kOutputError && cfg.output_error.start_from_inverse_dynamics) {
-    StartFromInverseDynamics(cfg, estimation, progress, theta, solves, notes);
+    StartFromInverseDynamics(cfg,
+                             delay_free ? Delayed(estimation_logs, config.input_delay) : estimation,
+                             progress, theta, solves, notes);
   }
+  // The delay is the last entry of theta (SegmentResidual's delay_index).
+  const int delay_index = delay_free ? p : -1;
+  if (delay_free)
+    theta.push_back(
+        std::clamp(config.input_delay, config.input_delay_lower, config.input_delay_upper));
 
   const bool id_method = cfg.method == IdMethod::kInverseDynamics;
   const InverseDynamicsOptions prep = PreparationOf(cfg);
@@ -1168,7 +1224,7 @@ IdentifyResult Identify(const IdentifyConfig& config, const std::vector<LogData>
     nuisance = segs.size() * static_cast<std::size_t>(2 * n);
   }
   Built b = id_method ? BuildInverseDynamics(cfg, prepared, theta, weight)
-                      : BuildOutputError(cfg, estimation, segs, theta, states, weight);
+                      : BuildOutputError(cfg, estimation, segs, theta, states, weight, delay_index);
   std::vector<LogSettings> settings;
   for (std::size_t j = 0; j < estimation.size(); ++j) {
     settings.push_back(SettingsOf(cfg, prep, estimation[j], prepared[j], false, segs, j));
@@ -1177,7 +1233,7 @@ IdentifyResult Identify(const IdentifyConfig& config, const std::vector<LogData>
   const std::string termination = SolveTwoPasses(b, cfg, progress, n, weight, solves);
   const std::vector<std::string> warnings = ConvergenceWarnings(cfg, solves);
 
-  const AtEstimate at = EvaluateAtEstimate(b, cfg, nuisance);
+  const AtEstimate at = EvaluateAtEstimate(b, config, nuisance);
   const double s2 = at.s2;
   const Eigen::MatrixXd& A = at.A;
 
@@ -1198,6 +1254,21 @@ IdentifyResult Identify(const IdentifyConfig& config, const std::vector<LogData>
 
   Covariance(b, A, at.meat, at.r, at.scale, s2, n, res);
   AddBoundNotes(cfg, theta, res.notes);
+  res.input_delay = config.input_delay;
+  if (delay_free) {
+    res.input_delay_fitted = true;
+    res.input_delay = theta[static_cast<std::size_t>(p)];
+    res.input_delay_std = res.std_dev[static_cast<std::size_t>(p)];
+    const FreeParameter d = DelayParameter(config);
+    if (res.input_delay <= d.lower + 1e-12 * d.Scale() ||
+        res.input_delay >= d.upper - 1e-12 * d.Scale()) {
+      res.notes.push_back("input_delay is at a bound " + Num(res.input_delay, 6) +
+                          " s: the optimum may lie beyond it");
+    }
+    res.estimate.resize(static_cast<std::size_t>(p));
+    res.std_dev.resize(static_cast<std::size_t>(p));
+    res.correlation = Eigen::MatrixXd(res.correlation.topLeftCorner(p, p));
+  }
 
   res.plant = IdentifiedPlant(cfg, theta, res.std_dev);
   const std::vector<Segment> vsegs =

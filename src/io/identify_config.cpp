@@ -231,10 +231,24 @@ IdentifyConfig LoadIdentifyConfig(const std::string& path) {
   }
   if (auto node = root.Find("solver")) ParseSolver(*node, cfg);
   if (auto x = root.Find("require_convergence")) cfg.require_convergence = x->Bool();
+  // input_delay: s, or {initial, bounds: [lower, upper]} for a delay fitted by output error.
   if (auto x = root.Find("input_delay")) {
-    cfg.input_delay = x->Number();
-    if (!(cfg.input_delay >= 0.0) || !std::isfinite(cfg.input_delay))
-      x->Fail("input_delay must be >= 0 (s)");
+    if (x->IsMap()) {
+      x->CheckKeys({"initial", "bounds"});
+      const YamlNode bounds = x->Child("bounds", "[lower, upper] in s");
+      const Vec b = bounds.Vector(2, "s");
+      if (!(b[0] >= 0.0) || !(b[0] < b[1]) || !std::isfinite(b[1]))
+        bounds.Fail("input_delay bounds must satisfy 0 <= lower < upper (s)");
+      cfg.input_delay_free = true;
+      cfg.input_delay_lower = b[0], cfg.input_delay_upper = b[1];
+      cfg.input_delay = x->NumberOr("initial", 0.5 * (b[0] + b[1]));
+      if (!(cfg.input_delay >= b[0] && cfg.input_delay <= b[1]))
+        x->Child("initial").Fail("input_delay initial value lies outside its bounds (s)");
+    } else {
+      cfg.input_delay = x->Number();
+      if (!(cfg.input_delay >= 0.0) || !std::isfinite(cfg.input_delay))
+        x->Fail("input_delay must be >= 0 (s), or {initial, bounds} to fit it");
+    }
   }
   return cfg;
 }

@@ -132,7 +132,14 @@ std::string IdentifyReport(const IdentifyConfig& cfg, const IdentifyResult& res)
     s << (k ? ", " : "") << res.solves[k].stage << " " << res.solves[k].iterations;
   }
   s << ")\n";
-  s << "settings (resolved): input delay " << G(cfg.input_delay, 4) << " s\n";
+  s << "settings (resolved): input delay ";
+  if (res.input_delay_fitted) {
+    s << G(res.input_delay, 6) << " +- " << G(res.input_delay_std, 3) << " s (fitted, initial "
+      << G(cfg.input_delay, 4) << ", bounds [" << G(cfg.input_delay_lower, 4) << ", "
+      << G(cfg.input_delay_upper, 4) << "] s)\n";
+  } else {
+    s << G(res.input_delay, 4) << " s\n";
+  }
   for (const LogSettings& st : res.settings) s << "  " << SettingsLine(cfg, st) << "\n";
   for (const std::string& w : res.warnings) s << "warning: " << w << "\n";
   for (const std::string& note : res.notes) s << "note: " << note << "\n";
@@ -185,7 +192,15 @@ nlohmann::json OptionsJson(const IdentifyConfig& cfg, const IdentifyResult& res)
   }
   opt["max_iterations"] = cfg.max_iterations;
   opt["require_convergence"] = cfg.require_convergence;
-  opt["input_delay_s"] = cfg.input_delay;
+  opt["input_delay_s"] = res.input_delay;
+  if (res.input_delay_fitted) {
+    opt["input_delay"] = {{"fitted", true},
+                          {"estimate_s", res.input_delay},
+                          {"std_dev_s", res.input_delay_std},
+                          {"initial_s", cfg.input_delay},
+                          {"lower_s", cfg.input_delay_lower},
+                          {"upper_s", cfg.input_delay_upper}};
+  }
   return opt;
 }
 

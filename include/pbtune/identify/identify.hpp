@@ -165,6 +165,12 @@ struct IdentifyConfig {
   // computation and transport delay); the logs' inputs are shifted by it before either method
   // (linear interpolation between samples, the first logged value before the log starts).
   double input_delay{0.0};
+  // The delay as a free parameter (output error only): input_delay is its initial value, and the
+  // fit keeps it within [input_delay_lower, input_delay_upper] s. The logs' inputs are then
+  // delayed inside the residuals (the mean force of each sample interval, as DelayInputs), with
+  // the delay's derivative; the estimate and its standard deviation are in IdentifyResult.
+  bool input_delay_free{false};
+  double input_delay_lower{0.0}, input_delay_upper{0.0};  // s
   // Bound on the work of one residual evaluation: output error's RK4 steps over every log
   // (samples x substeps); more is an InputError that names this limit (CLI: --max-steps).
   double max_steps{2e8};
@@ -259,12 +265,18 @@ struct IdentifyResult {
   bool converged{true};               // every solve converged
   std::vector<std::string> warnings;  // a solve that did not converge
   std::vector<LogSettings> settings;  // per estimation log, then per validation log
+  double input_delay{0.0};            // s, as configured, or the estimate when fitted
+  bool input_delay_fitted{false};     // IdentifyConfig::input_delay_free
+  double input_delay_std{0.0};        // s, its standard deviation when fitted
   bool fitted{true};                  // false: Validate (a given plant's figures, no fit)
   std::vector<LogFit> fits;
   std::vector<std::string> notes;  // e.g. an estimate at its bound, a poor fit
 };
 
-// The log with its inputs shifted by `delay` s (IdentifyConfig::input_delay).
+// The log with its inputs shifted by `delay` s (IdentifyConfig::input_delay): each sample
+// interval's input is the mean over it of the logged inputs (held between samples) delayed by
+// `delay`, (1 - w) u_k0 + w u_k0+1 with k - delay / dt = k0 + w; the first logged value before the
+// log starts.
 LogData DelayInputs(const LogData& log, double delay);
 
 // Runs the configured method; `progress`, when given, is called after every iteration of every
