@@ -55,7 +55,8 @@ def main():
             f.write(f"# {name} excitation repeated to {duration} s (scripts/identify_long_logs.py)\n")
             f.write(repeated(src, duration, period))
         out = os.path.join(a.dir, f"{name}_long.csv")
-        subprocess.run([a.pbtune, "simulate", cfg, "-o", out], check=True, stdout=subprocess.DEVNULL)
+        subprocess.run([a.pbtune, "simulate", cfg, "-o", out, "--max-samples", "2e6"], check=True,
+                       stdout=subprocess.DEVNULL)
         print(out)
     return 0
 

@@ -11,8 +11,9 @@
 //     f_c = offset_c + sign(qdot_c) (F_c + (F_s - F_c) exp(-(qdot_c / v_s)^2)),
 //   its terms filtered like the inputs (PreparedLog), and u_k taken as held over [t_k, t_k+1)
 //   (InverseDynamicsOptions::zero_order_hold). Samples within Trim() of either end (filter edges)
-//   are left out. For a model linear in theta (inertia, viscous, Coulomb, offset) this is ordinary
-//   least squares.
+//   are left out, and so are samples within sliding_margin of one that does not slide the same
+//   way (their filtered terms would mix in static friction). For a model linear in theta (inertia,
+//   viscous, Coulomb, offset) this is ordinary least squares.
 //
 // * Output error (kOutputError), multiple shooting. The log is cut into segments of
 //   `segment_duration`; each segment has its own initial state (q, qdot) as extra unknowns,
@@ -24,9 +25,12 @@
 //
 // Both: a first solve gives every residual group (one per coordinate) its RMS; the final solve
 // weights each group by 1 / RMS, so the weighted residuals have unit variance. The parameter
-// covariance is ceres::Covariance of the final problem times s^2 = sum r_w^2 / (N - p) and times
-// the residuals' integrated autocorrelation time tau = 1 + 2 sum_k rho_k (summed while rho_k > 0;
-// the largest over the coordinates): N correlated residuals inform like N / tau independent ones.
+// covariance (inverse dynamics) is the inverse of the reduced information matrix times
+// s^2 = sum r_w^2 / (N - p) and times the residuals' integrated autocorrelation time
+// tau = 1 + 2 sum_k rho_k (summed while rho_k > 0; the largest over the coordinates): N correlated
+// residuals inform like N / tau independent ones. Output error: the segment-wise sandwich
+// A^-1 (sum_k g_k g_k^T) A^-1 K / (K - p) over the K segments' reduced gradients g_k, never below
+// the white formula per parameter (IdentifyResult::segment_sandwich).
 // Identifiability: on the Jacobian with every column scaled by its parameter's scale
 // (|initial value|, else half its bound width, else 1), the information matrix of theta (the
 // segments' initial states eliminated) is decomposed; the condition number is the ratio of its
