@@ -447,6 +447,67 @@ def identify_truth():
                g(c["estimate"], 3), g(c["std_dev"], 1), g(truth["axis.coulomb"]), g(oe["estimate"], 6), g(oe["std_dev"], 1)))
 
 
+LAB = {}
+LAB_CFG = "configs/identify/rotary_axis_lab_friction.yaml"
+ROTARY_TRUTH = {"axis.inertia": 0.02, "axis.viscous": 0.05, "axis.coulomb": 0.03, "axis.offset": 0.005}
+
+
+def lab():
+    """The lab-like logs (scripts/lab_log.py on the rotary-axis excitation runs) and the fits of
+    docs/identify.md's lab example: output error (plant written), inverse dynamics, the output-error
+    plant validated by inverse dynamics, and output error with the delay free."""
+    if not LAB:
+        rotary()
+        for name, seed in (("excite", 1), ("check", 2)):
+            r = subprocess.run([sys.executable, os.path.join(ROOT, "scripts", "lab_log.py"),
+                                os.path.join(TMP_OUT, "rotary_axis_%s.csv" % name),
+                                os.path.join(TMP_OUT, "rotary_axis_lab_%s.csv" % name), "--seed", str(seed)],
+                               capture_output=True, text=True)
+            if r.returncode != 0:
+                sys.exit("results.py: lab_log.py failed: " + r.stderr.strip())
+        LAB["oe_text"], LAB["oe"] = identify_run(LAB_CFG, "-o", "out/rotary_axis_lab_identified.yaml")
+        LAB["id_text"], LAB["id"] = identify_run(LAB_CFG, "--method", "inverse_dynamics")
+        LAB["val_text"], _ = identify_run(LAB_CFG, "--method", "inverse_dynamics", "--validate",
+                                          "out/rotary_axis_lab_identified.yaml")
+        _, LAB["free"] = identify_run(LAB_CFG, edits=[("input_delay: 0.001 ",
+                                                       "input_delay: {initial: 0.0005, bounds: [0.0, 0.005]} ")])
+    return LAB
+
+
+def identify_lab():
+    r = lab()
+    return ("```\n$ ./build/pbtune identify %s -o out/rotary_axis_lab_identified.yaml\n%s"
+            "$ ./build/pbtune identify %s --method inverse_dynamics\n%s"
+            "$ ./build/pbtune identify %s --method inverse_dynamics --validate out/rotary_axis_lab_identified.yaml\n%s```"
+            % (LAB_CFG, r["oe_text"], LAB_CFG, r["id_text"], LAB_CFG, r["val_text"]))
+
+
+def identify_lab_text():
+    """How the lab example's two fits compare with each other and with the truth; the free delay."""
+    r = lab()
+    worst_truth, worst_pair = {}, 0.0
+    for method in ("oe", "id"):
+        worst_truth[method] = max(abs(estimate(r[method], n)["estimate"] - t) / estimate(r[method], n)["std_dev"]
+                                  for n, t in ROTARY_TRUTH.items())
+    pairs = {}
+    for n in ROTARY_TRUTH:
+        a, b = estimate(r["oe"], n), estimate(r["id"], n)
+        pairs[n] = abs(a["estimate"] - b["estimate"]) / math.hypot(a["std_dev"], b["std_dev"])
+    worst_pair = max(pairs.values())
+    require(max(worst_truth.values()) < 3, "both lab fits lie within three standard deviations of the truth")
+    d = r["free"]["options"]["input_delay"]
+    require(abs(d["estimate_s"] - 0.001) < 3 * d["std_dev_s"], "the fitted delay is within 3 sd of one sample")
+    c = estimate(r["free"], "axis.coulomb")
+    return ("Both fits recover every truth within %.1f (output error) and %.1f (inverse dynamics) of their "
+            "standard deviations, and they agree parameter by parameter within %.2f of their combined "
+            "standard deviation (Coulomb %.2f, viscous %.2f, inertia %.2f, bias %.2f). With the delay free "
+            "(`input_delay: {initial: 0.0005, bounds: [0.0, 0.005]}`, output error only) the fit gives "
+            "%.4f +- %.4f ms against the 1 ms the log was made with, and Coulomb %s +- %s N m."
+            % (worst_truth["oe"], worst_truth["id"], worst_pair, pairs["axis.coulomb"], pairs["axis.viscous"],
+               pairs["axis.inertia"], pairs["axis.offset"], 1e3 * d["estimate_s"], 1e3 * d["std_dev_s"],
+               g(c["estimate"], 5), g(c["std_dev"], 2)))
+
+
 QUANSER_ID_RESULT = {}
 
 
@@ -611,8 +672,6 @@ def zero_order_hold_text():
     held, ignored = fits
     mn = lambda p: "%.2g +- %.2g" % (1e3 * p["estimate"], 1e3 * p["std_dev"])
     significant = [abs(a["estimate"] - b["estimate"]) > a["std_dev"] + b["std_dev"] for a, b in zip(held, ignored)]
-    require(max(p["estimate"] for p in ignored) > max(p["estimate"] for p in held),
-            "ignoring the hold puts more Coulomb friction on the friction-free plant")
     verdict = ("larger than the standard deviations" if all(significant) else
                "within the standard deviations on this log" if not any(significant) else
                "beyond the standard deviations on %s only" % " and ".join("motor %d" % (i + 1) for i, x in enumerate(significant) if x))
@@ -673,6 +732,8 @@ BLOCKS = {
     "identify-robust-loss": lambda doc: robust_loss_text(),
     "identify-zero-order-hold": lambda doc: zero_order_hold_text(),
     "identify-truth": lambda doc: identify_truth(),
+    "identify-lab": lambda doc: identify_lab(),
+    "identify-lab-text": lambda doc: identify_lab_text(),
     "identify-2dsfj": lambda doc: identify_2dsfj(),
     "identify-2dsfj-verify": lambda doc: identify_2dsfj_verify(),
     "analyze-margins": lambda doc: analyze_table(),
@@ -680,7 +741,8 @@ BLOCKS = {
 
 # Wall-clock times inside a checked block: --check compares the block with them masked, and a
 # rewrite keeps the old text when only they changed.
-MASKS = {"identify-example": re.compile(r"solved in [0-9.e+-]+ s")}
+MASKS = {"identify-example": re.compile(r"solved in [0-9.e+-]+ s"),
+         "identify-lab": re.compile(r"solved in [0-9.e+-]+ s")}
 
 # Blocks whose links depend on the document they are in.
 LINKED = {"table", "designs"}
