@@ -838,8 +838,8 @@ TEST(IdentifyConfig, APrismaticAxisHasAMassUnderOneName) {
 }
 
 TEST(IdentifyConfig, ShippedConfigsLoad) {
-  for (const char* name :
-       {"rotary_axis_friction.yaml", "quanser_2dsfj_motor_friction.yaml", "rotary_axis_lab_friction.yaml"}) {
+  for (const char* name : {"rotary_axis_friction.yaml", "quanser_2dsfj_motor_friction.yaml",
+                           "rotary_axis_lab_friction.yaml"}) {
     SCOPED_TRACE(name);
     const IdentifyConfig cfg =
         LoadIdentifyConfig(SourcePath(std::string("configs/identify/") + name));
