@@ -156,6 +156,7 @@ TEST(IdentifyOptions, EveryRuleFiresFromTheStructNamingItsKey) {
   EXPECT_EQ(id([](auto& o) { o.order = 17; }), "order");
   EXPECT_EQ(id([](auto& o) { o.decimation = -1; }), "decimation");
   EXPECT_EQ(id([](auto& o) { o.min_speed = NAN; }), "min_speed");
+  EXPECT_EQ(id([](auto& o) { o.sliding_margin = INFINITY; }), "sliding_margin");
   EXPECT_EQ(id([](auto& o) { o.loss_scale = 0.0; }), "loss_scale");
   const auto oe = [](auto edit) {
     OutputErrorOptions o;
@@ -194,6 +195,15 @@ TEST(IdentifyOptions, EveryRuleFiresFromTheStructNamingItsKey) {
   EXPECT_EQ(cfg([](auto& c) { c.free[0].initial = 5.0; }), "free.axis.inertia");
   EXPECT_EQ(cfg([](auto& c) { c.max_iterations = 0; }), "max_iterations");
   EXPECT_EQ(cfg([](auto& c) { c.input_delay = -1e-3; }), "input_delay");
+  const auto free_delay = [](double lower, double initial, double upper) {
+    return [=](auto& c) {
+      c.input_delay_free = true;
+      c.input_delay_lower = lower, c.input_delay = initial, c.input_delay_upper = upper;
+    };
+  };
+  EXPECT_NO_THROW(IdentifyConfig(good).Validate());
+  EXPECT_EQ(cfg(free_delay(2e-3, 2e-3, 1e-3)), "input_delay");  // lower >= upper
+  EXPECT_EQ(cfg(free_delay(0.0, 3e-3, 2e-3)), "input_delay");   // initial outside the bounds
   EXPECT_EQ(cfg([](auto& c) { c.max_steps = 0.0; }), "max_steps");
   // Identify refuses an invalid config naming its label and the key (an input error, exit 2).
   IdentifyConfig bad = good;

@@ -308,7 +308,8 @@ TEST(InverseDynamics, AgreesWithOrdinaryLeastSquaresForALinearModel) {
   const LogData log = AxisLog(truth, "axis_ols", 0.005, 11);
   IdentifyConfig cfg = AxisConfig(truth);
   cfg.plant.params.friction[0] = {0.01, 0.01, 0.0, 0.0};
-  cfg.inverse_dynamics.min_speed = 0.05;  // rad/s, so that the test selects the same samples
+  cfg.inverse_dynamics.min_speed = 0.05;      // rad/s, so that the test selects the same samples
+  cfg.inverse_dynamics.sliding_margin = 0.0;  // s: each sample by its own speed
   const IdentifyResult r = Identify(cfg, {log}, {});
 
   const PreparedLog p = PrepareLog(log, cfg.inverse_dynamics, cfg.plant);
@@ -556,6 +557,99 @@ TEST(Identify, AConfiguredInputDelayUndoesTheShiftOfTheLoggedInput) {
   }
 }
 
+// The largest |estimate - truth| / std dev over the free parameters of r, and the largest
+// |a - b| / sqrt(sd_a^2 + sd_b^2) between two fits of the same parameters.
+double WorstSigmas(const Plant& truth, const IdentifyResult& r) {
+  double worst = 0.0;
+  for (std::size_t j = 0; j < r.free.size(); ++j) {
+    worst = std::max(worst, std::abs(r.estimate[j] - Truth(truth, r.free[j].id)) / r.std_dev[j]);
+  }
+  return worst;
+}
+double WorstDisagreement(const IdentifyResult& a, const IdentifyResult& b) {
+  double worst = 0.0;
+  for (std::size_t j = 0; j < a.free.size(); ++j) {
+    worst = std::max(
+        worst, std::abs(a.estimate[j] - b.estimate[j]) / std::hypot(a.std_dev[j], b.std_dev[j]));
+  }
+  return worst;
+}
+std::string Estimates(const Plant& truth, const IdentifyResult& r) {
+  std::string s = ToString(r.method);
+  for (std::size_t j = 0; j < r.free.size(); ++j) {
+    s += "; " + truth.ParameterName(r.free[j].id) + " " + std::to_string(r.estimate[j]) + " +- " +
+         std::to_string(r.std_dev[j]) + " (truth " + std::to_string(Truth(truth, r.free[j].id)) +
+         ")";
+  }
+  return s;
+}
+
+TEST(KnownTruth, BothMethodsAgreeOnAClosedLoopLogWithQuantisationInputNoiseAndADelay) {
+  // A lab's log: a PD loop at 1 kHz, the 4096-count encoder's reading, the input with noise
+  // (sd 5 mN m) and a one-sample delay (the logged u_k acts from sample k + 1 on), stated as
+  // input_delay. Both methods recover every truth within 3 standard deviations and agree with
+  // each other within their combined standard deviation, parameter by parameter. With the cause of
+  // the disagreement put back (inverse dynamics using samples whose filter window reaches a stop:
+  // sliding_margin 0), the Coulomb levels disagree by more than that.
+  const Plant truth = AxisTruth();
+  const LogData log = AxisLog(truth, "axis_lab", 0.005, 3, 25.0);
+  LogData lab = log;
+  for (std::size_t k = 0; k + 1 < log.size(); ++k) lab.u[k] = log.u[k + 1];
+  IdentifyConfig cfg = AxisConfig(truth);
+  cfg.input_delay = log.dt;
+  const IdentifyResult id = Identify(cfg, {lab}, {});
+  cfg.method = IdMethod::kOutputError;
+  const IdentifyResult oe = Identify(cfg, {lab}, {});
+  SCOPED_TRACE(Estimates(truth, id));
+  SCOPED_TRACE(Estimates(truth, oe));
+  EXPECT_LE(WorstSigmas(truth, id), 3.0);
+  EXPECT_LE(WorstSigmas(truth, oe), 3.0);
+  EXPECT_LE(WorstDisagreement(id, oe), 1.0);
+
+  cfg.method = IdMethod::kInverseDynamics;
+  cfg.inverse_dynamics.sliding_margin = 0.0;
+  const IdentifyResult near_stops = Identify(cfg, {lab}, {});
+  SCOPED_TRACE(Estimates(truth, near_stops));
+  EXPECT_GT(WorstDisagreement(near_stops, oe), 1.0);
+}
+
+TEST(OutputError, FitsAnInputDelayOfOneSampleAndOfAFraction) {
+  // The delay as a free parameter (input_delay {initial, bounds}). One sample: the logged u_k is
+  // the force that acts from sample k + 1 on. A fraction s = 0.4 of a sample: the logged sequence
+  // l is made so that the force acting over each interval is the mean of l delayed by s samples,
+  // (1 - s) l_k + s l_k-1 = u_k (the model's rule, DelayInputs). Each is recovered within 3 of its
+  // standard deviations and within 0.1 ms, and so is every plant parameter.
+  const Plant truth = AxisTruth();
+  const LogData log = AxisLog(truth, "axis_free_delay", 0.005, 3);
+  LogData one = log, part = log;
+  for (std::size_t k = 0; k + 1 < log.size(); ++k) one.u[k] = log.u[k + 1];
+  const double s = 0.4;
+  for (std::size_t k = 1; k < log.size(); ++k) part.u[k] = (log.u[k] - s * part.u[k - 1]) / (1 - s);
+  EXPECT_NEAR(DelayInputs(part, s * log.dt).u[500], log.u[500], 1e-12);
+  for (const auto& [lab, delay] : {std::pair<const LogData&, double>{one, log.dt},
+                                   std::pair<const LogData&, double>{part, s * log.dt}}) {
+    IdentifyConfig cfg = AxisConfig(truth);
+    cfg.method = IdMethod::kOutputError;
+    cfg.input_delay_free = true;
+    cfg.input_delay = 0.0005, cfg.input_delay_lower = 0.0, cfg.input_delay_upper = 0.003;  // s
+    const IdentifyResult r = Identify(cfg, {lab}, {});
+    SCOPED_TRACE(Estimates(truth, r) + "; input_delay " + std::to_string(r.input_delay) + " +- " +
+                 std::to_string(r.input_delay_std) + " s (truth " + std::to_string(delay) + ")");
+    ASSERT_TRUE(r.input_delay_fitted);
+    EXPECT_GT(r.input_delay_std, 0.0);
+    EXPECT_LE(std::abs(r.input_delay - delay), 3.0 * r.input_delay_std);
+    EXPECT_LE(std::abs(r.input_delay - delay), 1e-4);
+    EXPECT_LE(WorstSigmas(truth, r), 3.0);
+    ASSERT_EQ(r.estimate.size(), cfg.free.size());
+  }
+  // Inverse dynamics takes a fixed delay only: a free one is an input error naming the key.
+  IdentifyConfig cfg = AxisConfig(truth);
+  cfg.input_delay_free = true, cfg.input_delay_upper = 0.003;
+  const std::string msg = test::ErrorOf([&] { Identify(cfg, {one}, {}); });
+  EXPECT_NE(msg.find("input_delay"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("output_error"), std::string::npos) << msg;
+}
+
 TEST(Identify, ASolveStoppedAtTheIterationLimitIsAWarningOrAnError) {
   // Output error is nonlinear: one iteration from the config's values (inertia 1.5x, Coulomb
   // 3x off) cannot converge.
@@ -775,7 +869,8 @@ TEST(IdentifyConfig, APrismaticAxisHasAMassUnderOneName) {
 }
 
 TEST(IdentifyConfig, ShippedConfigsLoad) {
-  for (const char* name : {"rotary_axis_friction.yaml", "quanser_2dsfj_motor_friction.yaml"}) {
+  for (const char* name : {"rotary_axis_friction.yaml", "quanser_2dsfj_motor_friction.yaml",
+                           "rotary_axis_lab_friction.yaml"}) {
     SCOPED_TRACE(name);
     const IdentifySetup setup =
         LoadIdentifyConfig(SourcePath(std::string("configs/identify/") + name));

@@ -43,6 +43,14 @@ namespace {
 
 using detail::Num;
 
+// A free input delay as a FreeParameter (for its scale and bounds; its id is not used).
+FreeParameter DelayParameter(const IdentifyConfig& cfg) {
+  FreeParameter d;
+  d.initial = cfg.input_delay;
+  d.lower = cfg.input_delay_lower, d.upper = cfg.input_delay_upper;
+  return d;
+}
+
 constexpr int kStride = 8;  // Jet width of the dynamic autodiff cost functions
 
 // A breakaway level that is not free keeps its nominal ratio to a free Coulomb level.
@@ -150,13 +158,39 @@ T SmoothFriction(const DryFriction<T>& f, const T& v, double eps) {
   return f.offset + tanh(v / T(eps)) * f.SlidingLevel(abs(v));
 }
 
+inline double ValueOf(double x) { return x; }
+template <int N>
+double ValueOf(const ceres::Jet<double, N>& x) {
+  return x.a;
+}
+
+// The force acting over [t_k, t_k+1) when the logged inputs (held between samples) act `delay`
+// s late: their mean over that interval, (1 - w) u_k0 + w u_k0+1 with k - delay / dt = k0 + w
+// (DelayInputs' rule; the first logged value before the log starts). Differentiable in the delay
+// between whole samples.
+template <typename T>
+void DelayedInput(const LogData& log, std::size_t k, const T& delay, T* u) {
+  const int m = log.m;
+  const T x = T(static_cast<double>(k)) - delay / T(log.dt);
+  if (!(ValueOf(x) > 0.0)) {
+    for (int i = 0; i < m; ++i) u[i] = T(log.u[static_cast<std::size_t>(i)]);
+    return;
+  }
+  const auto k0 = static_cast<std::size_t>(std::floor(ValueOf(x) + 1e-9));
+  const T w = x - T(static_cast<double>(k0));
+  const std::size_t k1 = std::min(log.size() - 1, k0 + 1);
+  for (int i = 0; i < m; ++i) u[i] = (T(1.0) - w) * T(log.u[k0 * m + i]) + w * T(log.u[k1 * m + i]);
+}
+
 class SegmentResidual {
  public:
+  // delay_index >= 0: theta[delay_index] is the input delay (s), applied to the log's inputs here
+  // (IdentifyConfig::input_delay_free); < 0: the log's inputs act as logged.
   SegmentResidual(const PlantParams<double>& nominal, const std::vector<FreeParameter>& free,
                   const LogData& log, std::size_t k0, std::size_t k1, const OutputErrorOptions& opt,
-                  const std::vector<double>& weight, int substeps)
+                  const std::vector<double>& weight, int substeps, int delay_index = -1)
       : nominal_(nominal), free_(free), log_(log), k0_(k0), k1_(k1), opt_(opt), weight_(weight),
-        substeps_(substeps) {}
+        substeps_(substeps), delay_index_(delay_index) {}
 
   // params[0] = theta, params[1] = the segment's initial state (q0, qdot0), 2n entries.
   template <typename T>
@@ -172,10 +206,10 @@ class SegmentResidual {
     T x[2 * kMaxDof];
     for (int i = 0; i < 2 * n; ++i) x[i] = x0[i];
     const double h = log_.dt / substeps_;
-    auto deriv = [&](const T* s, const double* u, T* ds) {
+    auto deriv = [&](const T* s, const T* u, T* ds) {
       T tau[kMaxDof], M[kMaxDof * kMaxDof], F[kMaxDof], a[kMaxDof];
       for (int i = 0; i < n; ++i) {
-        tau[i] = i >= l ? T(u[i - l]) : T(0.0);
+        tau[i] = i >= l ? u[i - l] : T(0.0);
         tau[i] -= SmoothFriction(p.friction[i], s[n + i], opt_.smoothing_velocity);
       }
       DynamicsInto(p, s, s + n, tau, M, F);
@@ -187,7 +221,12 @@ class SegmentResidual {
         residuals[(k - k0_) * n + i] = (T(log_.q[k * n + i]) - x[i]) * T(weight_[i]);
       }
       if (k == k1_) break;
-      const double* u = log_.u.data() + k * m;
+      T u[kMaxDof];
+      if (delay_index_ >= 0) {
+        DelayedInput(log_, k, theta[delay_index_], u);
+      } else {
+        for (int i = 0; i < m; ++i) u[i] = T(log_.u[k * m + i]);
+      }
       const auto derivative = [&](const T* y, T* ydot) { deriv(y, u, ydot); };
       for (int s = 0; s < substeps_; ++s) {
         T k1[2 * kMaxDof];
@@ -214,6 +253,7 @@ class SegmentResidual {
   const OutputErrorOptions& opt_;
   const std::vector<double>& weight_;
   int substeps_;
+  int delay_index_;
 };
 
 // OutputErrorOptions::substeps, resolved (0 = the default rule of identify.hpp).
@@ -358,16 +398,27 @@ double MinSpeed(const PreparedLog& log, int c, const InverseDynamicsOptions& o,
 
 namespace {
 
-// Samples of each inverse dynamic row: away from the edges, sliding (|qdot_c| >= min speed).
+// Samples of each inverse dynamic row: away from the edges, sliding (|qdot_c| >= min speed) the
+// same way at every kept sample within the sliding margin (InverseDynamicsOptions).
 std::vector<IdSample> IdSamples(const PreparedLog& log, const std::vector<int>& rows,
                                 const InverseDynamicsOptions& o, const Plant& plant) {
   std::vector<IdSample> samples;
   if (log.last < log.first) return samples;
+  const double margin = o.SlidingMarginFor(1.0 / log.raw_dt);
+  const auto reach = static_cast<std::size_t>(std::ceil(margin / log.dt * (1.0 - 1e-9)));
   for (int c : rows) {
     const double min_speed = MinSpeed(log, c, o, plant);
+    const auto slides = [&](std::size_t k, double sign) {
+      const double v = log.v[k * log.n + c];
+      return std::abs(v) >= min_speed && v * sign > 0.0;
+    };
     for (std::size_t k = log.first; k <= log.last; ++k) {
       const double v = log.v[k * log.n + c];
-      if (std::abs(v) >= min_speed && v != 0.0) samples.push_back({k, c});
+      const double sign = v > 0.0 ? 1.0 : -1.0;
+      bool ok = slides(k, sign);
+      const std::size_t lo = k > reach ? k - reach : 0, hi = std::min(log.size() - 1, k + reach);
+      for (std::size_t j = lo; ok && j <= hi; ++j) ok = slides(j, sign);
+      if (ok) samples.push_back({k, c});
     }
   }
   return samples;
@@ -429,9 +480,10 @@ std::vector<double> SegmentStart(const PreparedLog& prep, std::size_t k) {
   return x;
 }
 
+// theta: the free parameters, then (delay_index >= 0) the input delay.
 Built BuildOutputError(const IdentifyConfig& cfg, const std::vector<LogData>& logs,
                        const std::vector<Segment>& segs, std::vector<double>& theta,
-                       SegmentStates& states, const std::vector<double>& weight) {
+                       SegmentStates& states, const std::vector<double>& weight, int delay_index) {
   Built b;
   b.problem = std::make_unique<ceres::Problem>(ProblemOptions());
   const int p = static_cast<int>(theta.size()), n = cfg.plant.n();
@@ -439,8 +491,9 @@ Built BuildOutputError(const IdentifyConfig& cfg, const std::vector<LogData>& lo
   b.block_sizes = {p};
   for (std::size_t s = 0; s < segs.size(); ++s) {
     const Segment& g = segs[s];
-    auto* functor = new SegmentResidual(cfg.plant.params, cfg.free, logs[g.log], g.k0, g.k1,
-                                        cfg.output_error, weight, Substeps(cfg, logs[g.log].dt));
+    auto* functor =
+        new SegmentResidual(cfg.plant.params, cfg.free, logs[g.log], g.k0, g.k1, cfg.output_error,
+                            weight, Substeps(cfg, logs[g.log].dt), delay_index);
     auto* cost = new ceres::DynamicAutoDiffCostFunction<SegmentResidual, kStride>(functor);
     cost->AddParameterBlock(p);
     cost->AddParameterBlock(2 * n);
@@ -454,6 +507,10 @@ Built BuildOutputError(const IdentifyConfig& cfg, const std::vector<LogData>& lo
     b.block_sizes.push_back(2 * n);
   }
   Bound(*b.problem, theta.data(), cfg.free);
+  if (delay_index >= 0 && !segs.empty()) {
+    b.problem->SetParameterLowerBound(theta.data(), delay_index, cfg.input_delay_lower);
+    b.problem->SetParameterUpperBound(theta.data(), delay_index, cfg.input_delay_upper);
+  }
   return b;
 }
 
@@ -556,15 +613,23 @@ double CorrelationTime(const Built& b, const std::vector<double>& r, int groups)
   return worst;
 }
 
-// J^T J of theta with the other blocks (each touching its own residual rows) eliminated.
+// J^T J of theta with the other blocks (each touching its own residual rows) eliminated. With
+// `residuals` and `meat` given, also the sum over the other blocks (output error's segments) of
+// g_k g_k^T, g_k = J_t,k^T r_k - A_tx,k A_xx,k^+ J_x,k^T r_k the reduced gradient of segment k
+// (the theta score of its residuals with its own state eliminated); all in the scaled theta.
 Eigen::MatrixXd ThetaInformation(const Built& b, const ceres::CRSMatrix& J,
-                                 const std::vector<double>& scale) {
+                                 const std::vector<double>& scale,
+                                 const std::vector<double>* residuals = nullptr,
+                                 Eigen::MatrixXd* meat = nullptr) {
   const int p = b.block_sizes[0];
   const std::size_t nb = b.blocks.size() - 1;
   const int w = nb ? b.block_sizes[1] : 0;
   Eigen::MatrixXd Att = Eigen::MatrixXd::Zero(p, p);
   std::vector<Eigen::MatrixXd> Axx(nb, Eigen::MatrixXd::Zero(w, w)),
       Atx(nb, Eigen::MatrixXd::Zero(p, w));
+  const bool scores = residuals != nullptr && meat != nullptr;
+  std::vector<Eigen::VectorXd> gt(scores ? nb : 0, Eigen::VectorXd::Zero(p)),
+      gx(scores ? nb : 0, Eigen::VectorXd::Zero(w));
   Eigen::VectorXd rt(p), rx(w);
   for (int r = 0; r < J.num_rows; ++r) {
     rt.setZero(), rx.setZero();
@@ -582,8 +647,13 @@ Eigen::MatrixXd ThetaInformation(const Built& b, const ceres::CRSMatrix& J,
     if (block >= 0) {
       Axx[block].noalias() += rx * rx.transpose();
       Atx[block].noalias() += rt * rx.transpose();
+      if (scores) {
+        const double e = (*residuals)[static_cast<std::size_t>(r)];
+        gt[block] += e * rt, gx[block] += e * rx;
+      }
     }
   }
+  if (scores) *meat = Eigen::MatrixXd::Zero(p, p);
   // A_xx^+ (pseudo-inverse): a direction of a segment's state that no residual sees (J_x v = 0)
   // has A_tx v = J_t^T J_x v = 0 too, so it carries no information about theta either way.
   for (std::size_t k = 0; k < nb; ++k) {
@@ -595,6 +665,11 @@ Eigen::MatrixXd ThetaInformation(const Built& b, const ceres::CRSMatrix& J,
     }
     const Eigen::MatrixXd B = Atx[k] * eig.eigenvectors();
     Att -= B * inv.asDiagonal() * B.transpose();
+    if (scores) {
+      const Eigen::VectorXd g =
+          gt[k] - B * inv.asDiagonal() * (eig.eigenvectors().transpose() * gx[k]);
+      meat->noalias() += g * g.transpose();
+    }
   }
   return 0.5 * (Att + Att.transpose());
 }
@@ -614,8 +689,9 @@ double CheckIdentifiable(const Eigen::MatrixXd& A, double s2, const Plant& plant
   std::string names;
   for (int j = 0; j < v.size(); ++j) {
     if (std::abs(v[j]) >= 0.05 * v.cwiseAbs().maxCoeff()) {
-      names +=
-          (names.empty() ? "" : ", ") + plant.ParameterName(free[j].id) + " (" + Num(v[j], 2) + ")";
+      const std::string name =
+          j < static_cast<int>(free.size()) ? plant.ParameterName(free[j].id) : "input_delay";
+      names += (names.empty() ? "" : ", ") + name + " (" + Num(v[j], 2) + ")";
     }
   }
   throw NumericalError(
@@ -664,12 +740,14 @@ LogFit OeFit(const IdentifyConfig& cfg, const LogData& log, const std::vector<Se
              std::size_t index, const std::vector<double>& theta, const SegmentStates& states,
              bool validation) {
   const std::vector<double> unit(static_cast<std::size_t>(cfg.plant.n()), 1.0);
+  // theta longer than the free parameters: its last entry is the fitted input delay.
+  const int delay_index = theta.size() > cfg.free.size() ? static_cast<int>(cfg.free.size()) : -1;
   std::vector<double> e, y;
   LogFit fit;
   for (std::size_t s = 0; s < segs.size(); ++s) {
     if (segs[s].log != index) continue;
     const SegmentResidual f(cfg.plant.params, cfg.free, log, segs[s].k0, segs[s].k1,
-                            cfg.output_error, unit, Substeps(cfg, log.dt));
+                            cfg.output_error, unit, Substeps(cfg, log.dt), delay_index);
     std::vector<double> r(f.size());
     if (!f.Simulate(theta.data(), states[s], r.data())) {
       throw NumericalError("identify: the identified model diverges on " + log.file +
@@ -724,6 +802,7 @@ LogSettings SettingsOf(const IdentifyConfig& cfg, const InverseDynamicsOptions& 
     s.decimation = prep.DecimationFor(s.sample_rate);
     s.edge_samples = Trim(log, prep);
     s.rows = FreeRows(cfg.plant, cfg.free);
+    s.sliding_margin = prep.SlidingMarginFor(s.sample_rate);
     const std::vector<IdSample> samples = IdSamples(prepared, s.rows, prep, cfg.plant);
     for (int c : s.rows) {
       s.min_speed.push_back(MinSpeed(prepared, c, prep, cfg.plant));
@@ -759,7 +838,9 @@ std::string Shortage(const IdentifyConfig& cfg, const LogSettings& s) {
     m += ", " + std::to_string(s.sliding[r]) + " of " +
          cfg.plant.coordinates[static_cast<std::size_t>(s.rows[r])] +
          " sliding at |qdot| >= " + Num(s.min_speed[r], 4) + " " + cfg.plant.VelocityUnit() +
-         " (inverse_dynamics.min_speed: lower it to keep slower samples)";
+         " for +-" + Num(s.sliding_margin, 4) +
+         " s (inverse_dynamics.min_speed: lower it to keep slower samples; "
+         "inverse_dynamics.sliding_margin: lower it to keep samples nearer a stop)";
   }
   return m;
 }
@@ -797,21 +878,8 @@ std::vector<LogFit> Fits(const IdentifyConfig& cfg, const std::vector<double>& t
 LogData DelayInputs(const LogData& log, double delay) {
   if (!(delay > 0.0)) return log;
   LogData out = log;
-  const std::size_t N = log.size();
-  const int m = log.m;
-  const double shift = delay / log.dt;  // samples
-  for (std::size_t k = 0; k < N; ++k) {
-    const double x = static_cast<double>(k) - shift;
-    if (x <= 0.0) {
-      for (int i = 0; i < m; ++i) out.u[k * m + i] = log.u[static_cast<std::size_t>(i)];
-      continue;
-    }
-    const auto k0 = static_cast<std::size_t>(std::floor(x + 1e-9));
-    const double w = std::max(0.0, x - static_cast<double>(k0));
-    const std::size_t k1 = std::min(N - 1, k0 + 1);
-    for (int i = 0; i < m; ++i)
-      out.u[k * m + i] = (1.0 - w) * log.u[k0 * m + i] + w * log.u[k1 * m + i];
-  }
+  for (std::size_t k = 0; k < log.size(); ++k)
+    DelayedInput(log, k, delay, out.u.data() + k * static_cast<std::size_t>(log.m));
   return out;
 }
 
@@ -853,6 +921,7 @@ void StartFromInverseDynamics(const IdentifyConfig& cfg, const std::vector<LogDa
                               std::vector<SolveRecord>& solves, std::vector<std::string>& notes) {
   IdentifyConfig id = cfg;
   id.method = IdMethod::kInverseDynamics;
+  id.input_delay_free = false;     // the logs come delayed by its initial value
   id.require_convergence = false;  // judged below with the other solves
   try {
     IdentifyProgress inner;
@@ -943,16 +1012,18 @@ std::vector<std::string> ConvergenceWarnings(const IdentifyConfig& cfg,
 }
 
 // At the estimate: the weighted residuals r, s^2 = |r|^2 over the degrees of freedom (residuals
-// minus free parameters and segment states), the parameters' scales and the scaled information A.
+// minus free parameters and segment states), the parameters' scales and the scaled information A;
+// for output error also the sum of the segments' reduced score products (ThetaInformation's meat).
 struct AtEstimate {
   std::vector<double> r;
   double s2{0.0};
   std::vector<double> scale;
   Eigen::MatrixXd A;
+  Eigen::MatrixXd meat;  // empty for inverse dynamics
 };
 
 AtEstimate EvaluateAtEstimate(Built& b, const IdentifyConfig& cfg, std::size_t nuisance) {
-  const int p = static_cast<int>(cfg.free.size());
+  const int p = b.block_sizes[0];  // the free parameters, and a free input delay
   AtEstimate at;
   ceres::CRSMatrix J;
   Evaluate(b, at.r, &J);
@@ -961,8 +1032,13 @@ AtEstimate EvaluateAtEstimate(Built& b, const IdentifyConfig& cfg, std::size_t n
   const double dof = static_cast<double>(b.residuals) - static_cast<double>(p + nuisance);
   at.s2 = ssr / dof;
   at.scale.resize(static_cast<std::size_t>(p));
-  for (int j = 0; j < p; ++j) at.scale[j] = cfg.free[j].Scale();
-  at.A = ThetaInformation(b, J, at.scale);
+  for (int j = 0; j < p; ++j) {
+    at.scale[j] =
+        j < static_cast<int>(cfg.free.size()) ? cfg.free[j].Scale() : DelayParameter(cfg).Scale();
+  }
+  const bool segments = b.blocks.size() > 1;
+  at.A =
+      ThetaInformation(b, J, at.scale, segments ? &at.r : nullptr, segments ? &at.meat : nullptr);
   return at;
 }
 
@@ -982,8 +1058,17 @@ Plant IdentifiedPlant(const IdentifyConfig& cfg, const std::vector<double>& thet
 // linear in the log (no dense Jacobian). With a robust loss, the Jacobian is the one Ceres
 // solves with (the loss's corrections applied), as ceres::Covariance did. Sets the result's
 // correlation time, standard deviations and correlation matrix.
-void Covariance(Built& b, const Eigen::MatrixXd& A, const std::vector<double>& r,
-                const std::vector<double>& scale, double s2, int n, IdentifyResult& res) {
+//
+// Inverse dynamics: s^2 tau S A^-1 S (decimated residuals, nearly white). Output error, given
+// `meat` (the segments' reduced scores): the segment-wise sandwich S A^-1 B A^-1 S K / (K - p)
+// over K segments. Within a segment the residuals are strongly correlated (the logged input's
+// noise, integrated twice by the plant, and the quantisation of a slow motion), so the white
+// formula with tau was about half the scatter of the estimates over noise seeds; segments share
+// no noise, so their scores are independent, and K / (K - p) corrects for the p directions in
+// which they sum to zero at the estimate.
+void Covariance(Built& b, const Eigen::MatrixXd& A, const Eigen::MatrixXd& meat,
+                const std::vector<double>& r, const std::vector<double>& scale, double s2, int n,
+                IdentifyResult& res) {
   const int p = static_cast<int>(scale.size());
   Eigen::MatrixXd Acov = A;
   if (b.loss) {
@@ -1000,12 +1085,25 @@ void Covariance(Built& b, const Eigen::MatrixXd& A, const std::vector<double>& r
   }
   Eigen::MatrixXd C =
       eig.eigenvectors() * lambda.cwiseInverse().asDiagonal() * eig.eigenvectors().transpose();
+  res.correlation_time = CorrelationTime(b, r, n);
+  const auto segments = static_cast<double>(b.blocks.size() - 1);
+  res.segment_sandwich = meat.size() > 0 && segments > p;
+  // (J^T J)^-1 is for unit-variance, uncorrelated residuals.
+  const Eigen::MatrixXd white = C * (s2 * res.correlation_time);
+  if (res.segment_sandwich) {
+    C = (C * meat * C).eval() * (segments / (segments - p));
+    // A sandwich over few segments is noisy itself: where it is below the white formula (a
+    // parameter informed by few segments), the white formula's variance is kept.
+    for (int j = 0; j < p; ++j) {
+      const double grow = std::sqrt(std::max(white(j, j), 0.0) / std::max(C(j, j), 1e-300));
+      if (grow > 1.0) C.row(j) *= grow, C.col(j) *= grow;
+    }
+  } else {
+    C = white;
+  }
   for (int i = 0; i < p; ++i) {
     for (int j = 0; j < p; ++j) C(i, j) *= scale[i] * scale[j];
   }
-  // (J^T J)^-1 is for unit-variance, uncorrelated residuals.
-  res.correlation_time = CorrelationTime(b, r, n);
-  C *= s2 * res.correlation_time;
   res.std_dev.resize(static_cast<std::size_t>(p));
   res.correlation = Eigen::MatrixXd(p, p);
   for (int j = 0; j < p; ++j) res.std_dev[j] = std::sqrt(std::max(C(j, j), 0.0));
@@ -1088,6 +1186,7 @@ IdentifyResult Validate(const IdentifyConfig& config, const Plant& plant,
   res.method = cfg.method;
   res.fitted = false;
   res.message = "no fit";
+  res.input_delay = config.input_delay;
   res.free = cfg.free;
   res.estimate = theta;
   res.plant = plant;
@@ -1115,11 +1214,19 @@ IdentifyResult Validate(const IdentifyConfig& config, const Plant& plant,
 IdentifyResult Identify(const IdentifyConfig& config, const std::vector<LogData>& estimation_logs,
                         const std::vector<LogData>& validation_logs,
                         const IdentifyProgress& progress) {
-  // The input delay is applied once, here; the inverse dynamic start below sees delayed logs.
+  // The input delay is applied once, here; the inverse dynamic start below sees delayed logs. A
+  // free delay is applied inside output error's residuals instead (the logs stay as logged).
   IdentifyConfig cfg = config;
   cfg.input_delay = 0.0;
-  const std::vector<LogData> estimation = Delayed(estimation_logs, config.input_delay);
-  const std::vector<LogData> validation = Delayed(validation_logs, config.input_delay);
+  const bool delay_free = config.input_delay_free;
+  if (delay_free && config.method != IdMethod::kOutputError) {
+    throw InputError(cfg.label +
+                     ": input_delay: a free input delay ({initial, bounds}) needs method "
+                     "output_error; inverse dynamics takes a fixed input_delay (s)");
+  }
+  const double applied = delay_free ? 0.0 : config.input_delay;
+  const std::vector<LogData> estimation = Delayed(estimation_logs, applied);
+  const std::vector<LogData> validation = Delayed(validation_logs, applied);
   const int p = static_cast<int>(cfg.free.size());
   const int n = cfg.plant.n();
   if (p == 0) throw InputError(cfg.label + ": free: no free parameters");
@@ -1132,8 +1239,15 @@ IdentifyResult Identify(const IdentifyConfig& config, const std::vector<LogData>
   std::vector<std::string> notes;
   std::vector<SolveRecord> solves;
   if (cfg.method == IdMethod::kOutputError && cfg.output_error.start_from_inverse_dynamics) {
-    StartFromInverseDynamics(cfg, estimation, progress, theta, solves, notes);
+    StartFromInverseDynamics(cfg,
+                             delay_free ? Delayed(estimation_logs, config.input_delay) : estimation,
+                             progress, theta, solves, notes);
   }
+  // The delay is the last entry of theta (SegmentResidual's delay_index).
+  const int delay_index = delay_free ? p : -1;
+  if (delay_free)
+    theta.push_back(
+        std::clamp(config.input_delay, config.input_delay_lower, config.input_delay_upper));
 
   const bool id_method = cfg.method == IdMethod::kInverseDynamics;
   const InverseDynamicsOptions prep = PreparationOf(cfg);
@@ -1150,7 +1264,7 @@ IdentifyResult Identify(const IdentifyConfig& config, const std::vector<LogData>
     nuisance = segs.size() * static_cast<std::size_t>(2 * n);
   }
   Built b = id_method ? BuildInverseDynamics(cfg, prepared, theta, weight)
-                      : BuildOutputError(cfg, estimation, segs, theta, states, weight);
+                      : BuildOutputError(cfg, estimation, segs, theta, states, weight, delay_index);
   std::vector<LogSettings> settings;
   for (std::size_t j = 0; j < estimation.size(); ++j) {
     settings.push_back(SettingsOf(cfg, prep, estimation[j], prepared[j], false, segs, j));
@@ -1159,7 +1273,7 @@ IdentifyResult Identify(const IdentifyConfig& config, const std::vector<LogData>
   const std::string termination = SolveTwoPasses(b, cfg, progress, n, weight, solves);
   const std::vector<std::string> warnings = ConvergenceWarnings(cfg, solves);
 
-  const AtEstimate at = EvaluateAtEstimate(b, cfg, nuisance);
+  const AtEstimate at = EvaluateAtEstimate(b, config, nuisance);
   const double s2 = at.s2;
   const Eigen::MatrixXd& A = at.A;
 
@@ -1173,8 +1287,23 @@ IdentifyResult Identify(const IdentifyConfig& config, const std::vector<LogData>
   res.estimate = theta;
   res.notes = notes;
 
-  Covariance(b, A, at.r, at.scale, s2, n, res);
+  Covariance(b, A, at.meat, at.r, at.scale, s2, n, res);
   AddBoundNotes(cfg, theta, res.notes);
+  res.input_delay = config.input_delay;
+  if (delay_free) {
+    res.input_delay_fitted = true;
+    res.input_delay = theta[static_cast<std::size_t>(p)];
+    res.input_delay_std = res.std_dev[static_cast<std::size_t>(p)];
+    const FreeParameter d = DelayParameter(config);
+    if (res.input_delay <= d.lower + 1e-12 * d.Scale() ||
+        res.input_delay >= d.upper - 1e-12 * d.Scale()) {
+      res.notes.push_back("input_delay is at a bound " + Num(res.input_delay, 6) +
+                          " s: the optimum may lie beyond it");
+    }
+    res.estimate.resize(static_cast<std::size_t>(p));
+    res.std_dev.resize(static_cast<std::size_t>(p));
+    res.correlation = Eigen::MatrixXd(res.correlation.topLeftCorner(p, p));
+  }
 
   res.plant = IdentifiedPlant(cfg, theta, res.std_dev);
   const std::vector<Segment> vsegs =

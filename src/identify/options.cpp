@@ -41,6 +41,8 @@ void InverseDynamicsOptions::Validate() const {
          "decimation must be >= 1 (0 = automatic), got " + std::to_string(decimation));
   if (std::isnan(min_speed) || std::isinf(min_speed))
     Fail("min_speed", "min_speed must be a finite number (< 0 = automatic)");
+  if (std::isnan(sliding_margin) || std::isinf(sliding_margin))
+    Fail("sliding_margin", "sliding_margin must be a finite number (s; < 0 = one cut-off period)");
   if (!(loss_scale > 0.0) || !std::isfinite(loss_scale))
     Fail("loss_scale", "loss_scale must be positive, got " + Num(loss_scale));
 }
@@ -81,6 +83,13 @@ void IdentifyConfig::Validate() const {
     Fail("max_iterations", "max_iterations must be >= 1, got " + std::to_string(max_iterations));
   if (!(input_delay >= 0.0) || !std::isfinite(input_delay))
     Fail("input_delay", "input_delay must be >= 0 (s)");
+  if (input_delay_free) {
+    if (!(input_delay_lower >= 0.0 && input_delay_lower < input_delay_upper) ||
+        !std::isfinite(input_delay_upper))
+      Fail("input_delay", "input_delay bounds must satisfy 0 <= lower < upper (s)");
+    if (!(input_delay >= input_delay_lower && input_delay <= input_delay_upper))
+      Fail("input_delay", "input_delay initial value lies outside its bounds (s)");
+  }
   if (!(max_steps > 0.0)) Fail("max_steps", "max_steps must be positive, got " + Num(max_steps));
 }
 

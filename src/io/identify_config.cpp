@@ -130,7 +130,7 @@ std::vector<FreeParameter> ParseFree(const YamlNode& node, const Plant& plant) {
 // rules, located at the key; a value given explicitly may not ask for the default).
 void ParseInverseDynamics(const YamlNode& node, IdentifyConfig& cfg) {
   node.CheckKeys({"cutoff", "order", "decimation", "filter_inputs", "zero_order_hold", "min_speed",
-                  "loss", "loss_scale"});
+                  "sliding_margin", "loss", "loss_scale"});
   InverseDynamicsOptions& o = cfg.inverse_dynamics;
   o.cutoff = node.NumberOr("cutoff", 0.0);
   if (!(o.cutoff > 0.0) && node.Has("cutoff"))
@@ -146,6 +146,11 @@ void ParseInverseDynamics(const YamlNode& node, IdentifyConfig& cfg) {
     o.min_speed = x->Number();
     if (!(o.min_speed >= 0.0))
       x->Fail("min_speed must be >= 0 (" + std::string(cfg.plant.VelocityUnit()) + ")");
+  }
+  if (auto x = node.Find("sliding_margin")) {
+    o.sliding_margin = x->Number();
+    if (!(o.sliding_margin >= 0.0) || !std::isfinite(o.sliding_margin))
+      x->Fail("sliding_margin must be >= 0 (s)");
   }
   if (auto x = node.Find("loss")) {
     if (!ParseLoss(x->String(), o.loss))
@@ -227,10 +232,24 @@ void ParseDynamicMethod(const YamlNode& root, IdentifySetup& setup) {
   if (auto node = root.Find("output_error")) ParseOutputError(*node, cfg);
   ParseSolveOptions(root, cfg.max_iterations, cfg.solver, cfg.identifiability);
   if (auto x = root.Find("require_convergence")) cfg.require_convergence = x->Bool();
+  // input_delay: s, or {initial, bounds: [lower, upper]} for a delay fitted by output error.
   if (auto x = root.Find("input_delay")) {
-    cfg.input_delay = x->Number();
-    if (!(cfg.input_delay >= 0.0) || !std::isfinite(cfg.input_delay))
-      x->Fail("input_delay must be >= 0 (s)");
+    if (x->IsMap()) {
+      x->CheckKeys({"initial", "bounds"});
+      const YamlNode bounds = x->Child("bounds", "[lower, upper] in s");
+      const Vec b = bounds.Vector(2, "s");
+      if (!(b[0] >= 0.0) || !(b[0] < b[1]) || !std::isfinite(b[1]))
+        bounds.Fail("input_delay bounds must satisfy 0 <= lower < upper (s)");
+      cfg.input_delay_free = true;
+      cfg.input_delay_lower = b[0], cfg.input_delay_upper = b[1];
+      cfg.input_delay = x->NumberOr("initial", 0.5 * (b[0] + b[1]));
+      if (!(cfg.input_delay >= b[0] && cfg.input_delay <= b[1]))
+        x->Child("initial").Fail("input_delay initial value lies outside its bounds (s)");
+    } else {
+      cfg.input_delay = x->Number();
+      if (!(cfg.input_delay >= 0.0) || !std::isfinite(cfg.input_delay))
+        x->Fail("input_delay must be >= 0 (s), or {initial, bounds} to fit it");
+    }
   }
   WithLocation(root, [&] { cfg.Validate(); });
 }

@@ -40,6 +40,7 @@ std::string SettingsLine(const IdentifyConfig& cfg, const LogSettings& st) {
         << G(st.min_speed[r], 4) << " " << plant.VelocityUnit() << " (" << st.sliding[r]
         << " residuals)";
     }
+    s << ", sliding margin " << G(st.sliding_margin, 4) << " s";
     s << "; loss " << ToString(cfg.inverse_dynamics.loss);
     if (cfg.inverse_dynamics.loss != Loss::kNone)
       s << " (scale " << G(cfg.inverse_dynamics.loss_scale, 4) << " RMS)";
@@ -61,6 +62,7 @@ nlohmann::json SettingsJson(const IdentifyConfig& cfg, const LogSettings& st) {
   if (cfg.method == IdMethod::kInverseDynamics) {
     j["decimation"] = st.decimation;
     j["edge_samples_dropped_each_end"] = st.edge_samples;
+    j["sliding_margin_s"] = st.sliding_margin;
     nlohmann::json rows = nlohmann::json::array();
     for (std::size_t r = 0; r < st.rows.size(); ++r) {
       rows.push_back({{"coordinate", cfg.plant.coordinates[static_cast<std::size_t>(st.rows[r])]},
@@ -137,13 +139,22 @@ std::string IdentifyReport(const IdentifySetup& setup, const IdentifyResult& res
     << G(cfg.identifiability.max_condition, 3)
     << "), weighted residual variance s^2 = " << G(res.sigma2, 4) << " over " << res.residuals
     << " residuals, residual correlation time " << G(res.correlation_time, 3)
-    << " samples (standard deviations include it), " << res.iterations << " iterations over "
-    << res.solves.size() << " solves (";
+    << (res.segment_sandwich
+            ? " samples (standard deviations: segment-wise sandwich, from the segments' scores), "
+            : " samples (standard deviations include it), ")
+    << res.iterations << " iterations over " << res.solves.size() << " solves (";
   for (std::size_t k = 0; k < res.solves.size(); ++k) {
     s << (k ? ", " : "") << res.solves[k].stage << " " << res.solves[k].iterations;
   }
   s << ")\n";
-  s << "settings (resolved): input delay " << G(cfg.input_delay, 4) << " s\n";
+  s << "settings (resolved): input delay ";
+  if (res.input_delay_fitted) {
+    s << G(res.input_delay, 6) << " +- " << G(res.input_delay_std, 3) << " s (fitted, initial "
+      << G(cfg.input_delay, 4) << ", bounds [" << G(cfg.input_delay_lower, 4) << ", "
+      << G(cfg.input_delay_upper, 4) << "] s)\n";
+  } else {
+    s << G(res.input_delay, 4) << " s\n";
+  }
   if (setup.PlantInline()) {
     s << "  plant: " << setup.PlantProvenance() << " (config sha256 " << setup.plant_sha256
       << ")\n";
@@ -185,6 +196,7 @@ nlohmann::json OptionsJson(const IdentifyConfig& cfg, const IdentifyResult& res)
                              ? nlohmann::json(o.min_speed)
                              : nlohmann::json("per log and coordinate, see log_settings")},
            {"speed_unit", plant.VelocityUnit()},
+           {"sliding_margin_s", resolved([](const LogSettings& x) { return x.sliding_margin; })},
            {"loss", ToString(o.loss)},
            {"loss_scale_rms", o.loss_scale}};
   } else {
@@ -199,7 +211,15 @@ nlohmann::json OptionsJson(const IdentifyConfig& cfg, const IdentifyResult& res)
   }
   opt["max_iterations"] = cfg.max_iterations;
   opt["require_convergence"] = cfg.require_convergence;
-  opt["input_delay_s"] = cfg.input_delay;
+  opt["input_delay_s"] = res.input_delay;
+  if (res.input_delay_fitted) {
+    opt["input_delay"] = {{"fitted", true},
+                          {"estimate_s", res.input_delay},
+                          {"std_dev_s", res.input_delay_std},
+                          {"initial_s", cfg.input_delay},
+                          {"lower_s", cfg.input_delay_lower},
+                          {"upper_s", cfg.input_delay_upper}};
+  }
   return opt;
 }
 
@@ -265,6 +285,7 @@ nlohmann::json IdentifyJson(const IdentifySetup& setup, const IdentifyResult& re
   j["condition_number"] = res.condition;
   j["residual_variance_weighted"] = res.sigma2;
   j["residual_correlation_time_samples"] = res.correlation_time;
+  j["covariance"] = res.segment_sandwich ? "segment_sandwich" : "s2_tau_inverse_information";
   j["residuals"] = res.residuals;
   j["iterations"] = res.iterations;
   j["termination"] = res.termination;

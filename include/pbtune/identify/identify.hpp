@@ -11,8 +11,9 @@
 //     f_c = offset_c + sign(qdot_c) (F_c + (F_s - F_c) exp(-(qdot_c / v_s)^2)),
 //   its terms filtered like the inputs (PreparedLog), and u_k taken as held over [t_k, t_k+1)
 //   (InverseDynamicsOptions::zero_order_hold). Samples within Trim() of either end (filter edges)
-//   are left out. For a model linear in theta (inertia, viscous, Coulomb, offset) this is ordinary
-//   least squares.
+//   are left out, and so are samples within sliding_margin of one that does not slide the same
+//   way (their filtered terms would mix in static friction). For a model linear in theta (inertia,
+//   viscous, Coulomb, offset) this is ordinary least squares.
 //
 // * Output error (kOutputError), multiple shooting. The log is cut into segments of
 //   `segment_duration`; each segment has its own initial state (q, qdot) as extra unknowns,
@@ -24,9 +25,12 @@
 //
 // Both: a first solve gives every residual group (one per coordinate) its RMS; the final solve
 // weights each group by 1 / RMS, so the weighted residuals have unit variance. The parameter
-// covariance is ceres::Covariance of the final problem times s^2 = sum r_w^2 / (N - p) and times
-// the residuals' integrated autocorrelation time tau = 1 + 2 sum_k rho_k (summed while rho_k > 0;
-// the largest over the coordinates): N correlated residuals inform like N / tau independent ones.
+// covariance (inverse dynamics) is the inverse of the reduced information matrix times
+// s^2 = sum r_w^2 / (N - p) and times the residuals' integrated autocorrelation time
+// tau = 1 + 2 sum_k rho_k (summed while rho_k > 0; the largest over the coordinates): N correlated
+// residuals inform like N / tau independent ones. Output error: the segment-wise sandwich
+// A^-1 (sum_k g_k g_k^T) A^-1 K / (K - p) over the K segments' reduced gradients g_k, never below
+// the white formula per parameter (IdentifyResult::segment_sandwich).
 // Identifiability: on the Jacobian with every column scaled by its parameter's scale
 // (|initial value|, else half its bound width, else 1), the information matrix of theta (the
 // segments' initial states eliminated) is decomposed; the condition number is the ratio of its
@@ -94,6 +98,13 @@ struct InverseDynamicsOptions {
   // rad/s (m/s); < 0 = default: the larger of 2% of the log's max |qdot_c| and 2 pi f_c times the
   // encoder resolution (slower, the encoder moves less than a count per filter time constant).
   double min_speed{-1.0};
+  // s; a sample is used only when its coordinate slides the same way (|qdot| >= min_speed, one
+  // sign) at every kept sample within +-sliding_margin of it. The filtered friction regressors
+  // (and inputs) of a sample near a stop mix in samples that stick, whose friction is the static
+  // one and not the sliding law: without the margin, Coulomb levels came out 1.5 % (2 standard
+  // deviations) low on closed-loop logs (docs/identify.md). < 0 = default: one period of the
+  // cut-off, 1 / f_c (0.1 s at 10 Hz); 0 = the sample alone.
+  double sliding_margin{-1.0};
   Loss loss{Loss::kNone};  // on the weighted residual
   double loss_scale{3.0};  // in units of the residual's RMS (the weighting makes it 1)
   // Throws InvalidParameter naming the key ("cutoff", "order", ...) unless cutoff >= 0 (0 = the
@@ -102,6 +113,9 @@ struct InverseDynamicsOptions {
   void Validate() const;
 
   double CutoffFor(double sample_rate) const { return cutoff > 0.0 ? cutoff : sample_rate / 100.0; }
+  double SlidingMarginFor(double sample_rate) const {
+    return sliding_margin >= 0.0 ? sliding_margin : 1.0 / CutoffFor(sample_rate);
+  }
   int DecimationFor(double sample_rate) const {
     if (decimation > 0) return decimation;
     // The relative 1e-9 keeps a rate computed as 1 / dt (999.99999999 Hz for 1 ms) on its integer.
@@ -163,6 +177,12 @@ struct IdentifyConfig {
   // computation and transport delay); the logs' inputs are shifted by it before either method
   // (linear interpolation between samples, the first logged value before the log starts).
   double input_delay{0.0};
+  // The delay as a free parameter (output error only): input_delay is its initial value, and the
+  // fit keeps it within [input_delay_lower, input_delay_upper] s. The logs' inputs are then
+  // delayed inside the residuals (the mean force of each sample interval, as DelayInputs), with
+  // the delay's derivative; the estimate and its standard deviation are in IdentifyResult.
+  bool input_delay_free{false};
+  double input_delay_lower{0.0}, input_delay_upper{0.0};  // s
   // Bound on the work of one residual evaluation: output error's RK4 steps over every log
   // (samples x substeps); more is an InputError that names this limit (CLI: --max-steps).
   double max_steps{2e8};
@@ -244,6 +264,7 @@ struct LogSettings {
       0};                 // raw samples dropped at each end (inverse dynamics), 0 for output error
   std::vector<int> rows;  // coordinates whose equations are fitted (inverse dynamics)
   std::vector<double> min_speed;  // per row, the velocity unit
+  double sliding_margin{0.0};     // s (inverse dynamics)
   std::vector<std::size_t>
       sliding;  // per row: residuals kept (away from the edges, decimated, |qdot| >= min_speed)
   std::size_t segments{0};  // output error
@@ -260,6 +281,9 @@ struct IdentifyResult {
   double condition{0.0};
   double sigma2{0.0};            // s^2 of the weighted residuals
   double correlation_time{1.0};  // tau, samples: the covariance is s^2 tau (J^T J)^-1
+  // Output error: the covariance is the segment-wise sandwich instead (tau not used); false when
+  // there are no more segments than free parameters (then s^2 tau (J^T J)^-1).
+  bool segment_sandwich{false};
   std::size_t residuals{0};
   int iterations{0};        // over every solve
   std::string termination;  // Ceres' message of the final solve
@@ -267,6 +291,9 @@ struct IdentifyResult {
   bool converged{true};               // every solve converged
   std::vector<std::string> warnings;  // a solve that did not converge
   std::vector<LogSettings> settings;  // per estimation log, then per validation log
+  double input_delay{0.0};            // s, as configured, or the estimate when fitted
+  bool input_delay_fitted{false};     // IdentifyConfig::input_delay_free
+  double input_delay_std{0.0};        // s, its standard deviation when fitted
   bool fitted{true};                  // false: Validate (a given plant's figures, no fit)
   std::vector<LogFit> fits;
   std::vector<std::string> notes;  // e.g. an estimate at its bound, a poor fit
@@ -277,7 +304,10 @@ struct IdentifyResult {
   std::string message;  // "converged" (or "no fit" for Validate), else the first warning
 };
 
-// The log with its inputs shifted by `delay` s (IdentifyConfig::input_delay).
+// The log with its inputs shifted by `delay` s (IdentifyConfig::input_delay): each sample
+// interval's input is the mean over it of the logged inputs (held between samples) delayed by
+// `delay`, (1 - w) u_k0 + w u_k0+1 with k - delay / dt = k0 + w; the first logged value before the
+// log starts.
 LogData DelayInputs(const LogData& log, double delay);
 
 // Runs the configured method; `progress`, when given, is called after every iteration of every
