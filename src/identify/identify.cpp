@@ -1152,6 +1152,63 @@ void CheckIdentifiedPlant(const Plant& plant) {
                          " (tighten the bounds of the free parameters)");
   }
 }
+// A free input delay is output error's (inverse dynamics takes a fixed one): InputError else.
+void RequireDelayMethod(const IdentifyConfig& config) {
+  if (config.input_delay_free && config.method != IdMethod::kOutputError) {
+    throw InputError(config.label +
+                     ": input_delay: a free input delay ({initial, bounds}) needs method "
+                     "output_error; inverse dynamics takes a fixed input_delay (s)");
+  }
+}
+
+// The resolved settings of each validation log (output error: its own segments).
+void AppendValidationSettings(const IdentifyConfig& cfg, const InverseDynamicsOptions& prep,
+                              const std::vector<LogData>& validation,
+                              const std::vector<PreparedLog>& prepared_val,
+                              std::vector<LogSettings>& settings) {
+  const std::vector<Segment> vsegs = cfg.method == IdMethod::kInverseDynamics
+                                         ? std::vector<Segment>{}
+                                         : Segments(validation, cfg.output_error.segment_duration);
+  for (std::size_t j = 0; j < validation.size(); ++j)
+    settings.push_back(SettingsOf(cfg, prep, validation[j], prepared_val[j], true, vsegs, j));
+}
+
+// theta's start: each free parameter's initial value within its bounds.
+std::vector<double> InitialTheta(const IdentifyConfig& cfg) {
+  std::vector<double> theta;
+  for (const FreeParameter& f : cfg.free) theta.push_back(std::clamp(f.initial, f.lower, f.upper));
+  return theta;
+}
+
+// Output error's segments of the estimation logs, each started from the filtered data; returns
+// the number of their states (the nuisance parameters).
+std::size_t StartSegments(const IdentifyConfig& cfg, const std::vector<LogData>& estimation,
+                          const std::vector<PreparedLog>& prepared, std::vector<Segment>& segs,
+                          SegmentStates& states) {
+  segs = Segments(estimation, cfg.output_error.segment_duration);
+  for (const Segment& s : segs) states.Add(SegmentStart(prepared[s.log], s.k0));
+  return segs.size() * static_cast<std::size_t>(2 * cfg.plant.n());
+}
+
+// A fitted input delay (theta's entry after the free parameters) moved out of the parameters'
+// estimate, standard deviation and correlation into its own fields, with a note at a bound.
+void TakeFittedDelay(const IdentifyConfig& config, const std::vector<double>& theta,
+                     IdentifyResult& res) {
+  const std::size_t p = config.free.size();
+  res.input_delay_fitted = true;
+  res.input_delay = theta[p];
+  res.input_delay_std = res.std_dev[p];
+  const FreeParameter d = DelayParameter(config);
+  if (res.input_delay <= d.lower + 1e-12 * d.Scale() ||
+      res.input_delay >= d.upper - 1e-12 * d.Scale()) {
+    res.notes.push_back("input_delay is at a bound " + Num(res.input_delay, 6) +
+                        " s: the optimum may lie beyond it");
+  }
+  const auto pi = static_cast<Eigen::Index>(p);
+  res.estimate.resize(p);
+  res.std_dev.resize(p);
+  res.correlation = Eigen::MatrixXd(res.correlation.topLeftCorner(pi, pi));
+}
 }  // namespace
 
 IdentifyResult Validate(const IdentifyConfig& config, const Plant& plant,
@@ -1198,12 +1255,9 @@ IdentifyResult Validate(const IdentifyConfig& config, const Plant& plant,
     res.std_dev.push_back(sd);
   }
   res.correlation = Eigen::MatrixXd::Identity(static_cast<int>(p), static_cast<int>(p));
-  const std::vector<Segment> vsegs =
-      id_method ? std::vector<Segment>{} : Segments(validation, cfg.output_error.segment_duration);
   for (std::size_t j = 0; j < estimation.size(); ++j)
     res.settings.push_back(SettingsOf(cfg, prep, estimation[j], prepared[j], false, segs, j));
-  for (std::size_t j = 0; j < validation.size(); ++j)
-    res.settings.push_back(SettingsOf(cfg, prep, validation[j], prepared_val[j], true, vsegs, j));
+  AppendValidationSettings(cfg, prep, validation, prepared_val, res.settings);
   res.fits = Fits(cfg, theta, estimation, validation, prepared, prepared_val, segs, states);
   for (const LogFit& f : res.fits) res.residuals += f.validation ? 0 : f.residuals;
   if (plant.uncertainty.empty())
@@ -1219,11 +1273,7 @@ IdentifyResult Identify(const IdentifyConfig& config, const std::vector<LogData>
   IdentifyConfig cfg = config;
   cfg.input_delay = 0.0;
   const bool delay_free = config.input_delay_free;
-  if (delay_free && config.method != IdMethod::kOutputError) {
-    throw InputError(cfg.label +
-                     ": input_delay: a free input delay ({initial, bounds}) needs method "
-                     "output_error; inverse dynamics takes a fixed input_delay (s)");
-  }
+  RequireDelayMethod(config);
   const double applied = delay_free ? 0.0 : config.input_delay;
   const std::vector<LogData> estimation = Delayed(estimation_logs, applied);
   const std::vector<LogData> validation = Delayed(validation_logs, applied);
@@ -1233,9 +1283,7 @@ IdentifyResult Identify(const IdentifyConfig& config, const std::vector<LogData>
   if (estimation.empty()) throw InputError(cfg.label + ": estimation: no estimation logs");
   ValidateConfig(config);
   CheckWork(cfg, estimation, validation);
-  std::vector<double> theta(static_cast<std::size_t>(p));
-  for (int j = 0; j < p; ++j)
-    theta[j] = std::clamp(cfg.free[j].initial, cfg.free[j].lower, cfg.free[j].upper);
+  std::vector<double> theta = InitialTheta(cfg);
   std::vector<std::string> notes;
   std::vector<SolveRecord> solves;
   if (cfg.method == IdMethod::kOutputError && cfg.output_error.start_from_inverse_dynamics) {
@@ -1257,12 +1305,8 @@ IdentifyResult Identify(const IdentifyConfig& config, const std::vector<LogData>
   std::vector<double> weight(static_cast<std::size_t>(n), 1.0);
   std::vector<Segment> segs;
   SegmentStates states;
-  std::size_t nuisance = 0;
-  if (!id_method) {
-    segs = Segments(estimation, cfg.output_error.segment_duration);
-    for (const Segment& s : segs) states.Add(SegmentStart(prepared[s.log], s.k0));
-    nuisance = segs.size() * static_cast<std::size_t>(2 * n);
-  }
+  const std::size_t nuisance =
+      id_method ? 0 : StartSegments(cfg, estimation, prepared, segs, states);
   Built b = id_method ? BuildInverseDynamics(cfg, prepared, theta, weight)
                       : BuildOutputError(cfg, estimation, segs, theta, states, weight, delay_index);
   std::vector<LogSettings> settings;
@@ -1290,27 +1334,10 @@ IdentifyResult Identify(const IdentifyConfig& config, const std::vector<LogData>
   Covariance(b, A, at.meat, at.r, at.scale, s2, n, res);
   AddBoundNotes(cfg, theta, res.notes);
   res.input_delay = config.input_delay;
-  if (delay_free) {
-    res.input_delay_fitted = true;
-    res.input_delay = theta[static_cast<std::size_t>(p)];
-    res.input_delay_std = res.std_dev[static_cast<std::size_t>(p)];
-    const FreeParameter d = DelayParameter(config);
-    if (res.input_delay <= d.lower + 1e-12 * d.Scale() ||
-        res.input_delay >= d.upper - 1e-12 * d.Scale()) {
-      res.notes.push_back("input_delay is at a bound " + Num(res.input_delay, 6) +
-                          " s: the optimum may lie beyond it");
-    }
-    res.estimate.resize(static_cast<std::size_t>(p));
-    res.std_dev.resize(static_cast<std::size_t>(p));
-    res.correlation = Eigen::MatrixXd(res.correlation.topLeftCorner(p, p));
-  }
+  if (delay_free) TakeFittedDelay(config, theta, res);
 
   res.plant = IdentifiedPlant(cfg, theta, res.std_dev);
-  const std::vector<Segment> vsegs =
-      id_method ? std::vector<Segment>{} : Segments(validation, cfg.output_error.segment_duration);
-  for (std::size_t j = 0; j < validation.size(); ++j) {
-    settings.push_back(SettingsOf(cfg, prep, validation[j], prepared_val[j], true, vsegs, j));
-  }
+  AppendValidationSettings(cfg, prep, validation, prepared_val, settings);
   res.settings = settings;
   res.fits = Fits(cfg, theta, estimation, validation, prepared, prepared_val, segs, states);
   AddPoorFitNotes(res.fits, res.notes);

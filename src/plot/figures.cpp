@@ -293,10 +293,8 @@ std::vector<std::pair<Axes, Axes>> SignalAxes(const IdentifyResult& r) {
   return out;
 }
 
-}  // namespace
-
-Figure IdentifyFigure(const IdentifyResult& r) {
-  const Plant& plant = r.plant;
+// The coordinates with an identified friction or damping parameter, in the order first seen.
+std::vector<int> FrictionCoordinates(const IdentifyResult& r) {
   std::vector<int> coords;
   for (const FreeParameter& f : r.free) {
     const ParamKind k = f.id.kind;
@@ -306,6 +304,64 @@ Figure IdentifyFigure(const IdentifyResult& r) {
     if (friction && std::find(coords.begin(), coords.end(), f.id.coordinate) == coords.end())
       coords.push_back(f.id.coordinate);
   }
+  return coords;
+}
+
+// Coordinate c's identified friction force against velocity, each direction with its own levels,
+// and its +-2 sd band: the estimates' covariance propagated through the law's gradient (central
+// differences in each free parameter of c).
+Axes FrictionAxes(const IdentifyResult& r, int c) {
+  const Plant& plant = r.plant;
+  const std::size_t p = r.free.size();
+  auto force = [&](const PlantParams<double>& pp, double v) {
+    return pp.friction[c].SlidingForce(v > 0 ? 1 : -1, v) + pp.damping(c, c) * v;
+  };
+  const std::string vu = plant.VelocityUnit(), fu = plant.ForceUnit();
+  Axes ax{"friction of " + plant.coordinates[c], "velocity [" + vu + "]", "force [" + fu + "]"};
+  ax.legend = LegendPosition::kBottomRight;
+  const double vs = std::max(plant.params.friction[c].Side(1).stribeck_velocity,
+                             plant.params.friction[c].Side(-1).stribeck_velocity);
+  const double vmax = std::max(4.0 * vs, 0.5);
+  for (int side : {-1, 1}) {
+    Series curve{side > 0 ? "identified" : "", {}, {}, 0};
+    Band band{side > 0 ? "+-2 sd" : "", {}, {}, {}, 0};
+    for (int k = 1; k <= 200; ++k) {
+      const double v = side * vmax * k / 200.0;
+      const double y = force(plant.params, v);
+      std::vector<double> g(p, 0.0);
+      for (std::size_t j = 0; j < p; ++j) {
+        if (r.free[j].id.coordinate != c) continue;
+        PlantParams<double> up = plant.params, dn = plant.params;
+        const double h = 1e-6 * std::max(std::abs(r.estimate[j]), 1e-3);
+        ParameterOf(up, r.free[j].id) += h;
+        ParameterOf(dn, r.free[j].id) -= h;
+        g[j] = (force(up, v) - force(dn, v)) / (2.0 * h);
+      }
+      double var = 0.0;
+      for (std::size_t a = 0; a < p; ++a)
+        for (std::size_t b = 0; b < p; ++b)
+          var += g[a] * r.std_dev[a] *
+                 r.correlation(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b)) *
+                 r.std_dev[b] * g[b];
+      const double sd = std::sqrt(std::max(var, 0.0));
+      curve.x.push_back(v), curve.y.push_back(y);
+      band.x.push_back(v), band.lo.push_back(y - 2 * sd), band.hi.push_back(y + 2 * sd);
+    }
+    if (side < 0) {
+      std::reverse(curve.x.begin(), curve.x.end()), std::reverse(curve.y.begin(), curve.y.end());
+      std::reverse(band.x.begin(), band.x.end()), std::reverse(band.lo.begin(), band.lo.end());
+      std::reverse(band.hi.begin(), band.hi.end());
+    }
+    ax.bands.push_back(band);
+    ax.series.push_back(curve);
+  }
+  return ax;
+}
+
+}  // namespace
+
+Figure IdentifyFigure(const IdentifyResult& r) {
+  const std::vector<int> coords = FrictionCoordinates(r);
   Figure f;
   f.title = "Identified friction (+-2 standard deviations, linearised)";
   f.cols = std::max<int>(1, std::min<int>(2, static_cast<int>(coords.size())));
@@ -320,53 +376,7 @@ Figure IdentifyFigure(const IdentifyResult& r) {
     f.width = 1700, f.height = 430 * f.rows + 110;
     f.shared_legend = true;  // one legend under the title: the signals fill their axes
   }
-  const std::size_t p = r.free.size();
-  // Each direction with its own levels (an asymmetric friction's negative side).
-  auto force = [&](const PlantParams<double>& pp, int c, double v) {
-    return pp.friction[c].SlidingForce(v > 0 ? 1 : -1, v) + pp.damping(c, c) * v;
-  };
-  for (int c : coords) {
-    const std::string vu = plant.VelocityUnit(), fu = plant.ForceUnit();
-    Axes ax{"friction of " + plant.coordinates[c], "velocity [" + vu + "]", "force [" + fu + "]"};
-    ax.legend = LegendPosition::kBottomRight;
-    const double vs = std::max(plant.params.friction[c].Side(1).stribeck_velocity,
-                               plant.params.friction[c].Side(-1).stribeck_velocity);
-    const double vmax = std::max(4.0 * vs, 0.5);
-    for (int side : {-1, 1}) {
-      Series curve{side > 0 ? "identified" : "", {}, {}, 0};
-      Band band{side > 0 ? "+-2 sd" : "", {}, {}, {}, 0};
-      for (int k = 1; k <= 200; ++k) {
-        const double v = side * vmax * k / 200.0;
-        const double y = force(plant.params, c, v);
-        std::vector<double> g(p, 0.0);
-        for (std::size_t j = 0; j < p; ++j) {
-          if (r.free[j].id.coordinate != c) continue;
-          PlantParams<double> up = plant.params, dn = plant.params;
-          const double h = 1e-6 * std::max(std::abs(r.estimate[j]), 1e-3);
-          ParameterOf(up, r.free[j].id) += h;
-          ParameterOf(dn, r.free[j].id) -= h;
-          g[j] = (force(up, c, v) - force(dn, c, v)) / (2.0 * h);
-        }
-        double var = 0.0;
-        for (std::size_t a = 0; a < p; ++a)
-          for (std::size_t b = 0; b < p; ++b)
-            var += g[a] * r.std_dev[a] *
-                   r.correlation(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b)) *
-                   r.std_dev[b] * g[b];
-        const double sd = std::sqrt(std::max(var, 0.0));
-        curve.x.push_back(v), curve.y.push_back(y);
-        band.x.push_back(v), band.lo.push_back(y - 2 * sd), band.hi.push_back(y + 2 * sd);
-      }
-      if (side < 0) {
-        std::reverse(curve.x.begin(), curve.x.end()), std::reverse(curve.y.begin(), curve.y.end());
-        std::reverse(band.x.begin(), band.x.end()), std::reverse(band.lo.begin(), band.lo.end());
-        std::reverse(band.hi.begin(), band.hi.end());
-      }
-      ax.bands.push_back(band);
-      ax.series.push_back(curve);
-    }
-    f.axes.push_back(ax);
-  }
+  for (int c : coords) f.axes.push_back(FrictionAxes(r, c));
   if (f.axes.empty() && signals.empty()) {
     f.axes.push_back(
         {"no friction or damping parameter was identified", "velocity [-]", "force [-]"});
