@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "csv_fields.hpp"
 #include "format_internal.hpp"
 #include "pbtune/error.hpp"
 #include "pbtune/io/files.hpp"
@@ -13,24 +14,8 @@
 namespace pbtune {
 namespace {
 
-std::string Trimmed(const std::string& s) {
-  std::size_t b = 0, e = s.size();
-  while (b < e && std::isspace(static_cast<unsigned char>(s[b]))) ++b;
-  while (e > b && std::isspace(static_cast<unsigned char>(s[e - 1]))) --e;
-  std::string out = s.substr(b, e - b);
-  if (out.size() >= 2 && out.front() == '"' && out.back() == '"')
-    out = out.substr(1, out.size() - 2);
-  return out;
-}
-
-std::vector<std::string> Fields(const std::string& line) {
-  std::vector<std::string> fields;
-  std::string field;
-  std::istringstream s(line);
-  while (std::getline(s, field, ',')) fields.push_back(Trimmed(field));
-  if (!line.empty() && line.back() == ',') fields.emplace_back();
-  return fields;
-}
+using detail::SplitFields;
+using detail::Trimmed;
 
 // The next row that is not blank or a comment ('#'); false at the end. Counts rows from 1.
 bool NextRow(std::istream& in, std::string& line, long& row) {
@@ -65,14 +50,14 @@ std::vector<FrictionPoint> ReadFrictionTableText(std::string text, const Frictio
   long row = 0;
   if (!NextRow(in, line, row))
     throw InputError(file + ": no header row (expected the names of the columns)");
-  const std::vector<std::string> header = Fields(line);
+  const std::vector<std::string> header = SplitFields(line);
   const Column* columns[] = {&spec.velocity, &spec.friction};
   const std::size_t index[] = {IndexOf(header, spec.velocity, file, row),
                                IndexOf(header, spec.friction, file, row)};
   const char* units[] = {plant.VelocityUnit(), plant.ForceUnit()};
   std::vector<FrictionPoint> points;
   while (NextRow(in, line, row)) {
-    const std::vector<std::string> fields = Fields(line);
+    const std::vector<std::string> fields = SplitFields(line);
     const std::string where = file + ": row " + std::to_string(row);
     if (fields.size() != header.size()) {
       throw InputError(where + ": has " + std::to_string(fields.size()) +

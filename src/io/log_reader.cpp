@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "csv_fields.hpp"
 #include "format_internal.hpp"
 #include "pbtune/error.hpp"
 #include "pbtune/identify/identify.hpp"
@@ -16,24 +17,8 @@ namespace {
 
 using detail::Num;
 
-std::string Trimmed(const std::string& s) {
-  std::size_t b = 0, e = s.size();
-  while (b < e && std::isspace(static_cast<unsigned char>(s[b]))) ++b;
-  while (e > b && std::isspace(static_cast<unsigned char>(s[e - 1]))) --e;
-  std::string out = s.substr(b, e - b);
-  if (out.size() >= 2 && out.front() == '"' && out.back() == '"')
-    out = out.substr(1, out.size() - 2);
-  return out;
-}
-
-std::vector<std::string> SplitFields(const std::string& line) {
-  std::vector<std::string> fields;
-  std::string field;
-  std::istringstream s(line);
-  while (std::getline(s, field, ',')) fields.push_back(Trimmed(field));
-  if (!line.empty() && line.back() == ',') fields.emplace_back();
-  return fields;
-}
+using detail::SplitFields;
+using detail::Trimmed;
 
 // Skips comments and blank lines up to the header row (counting rows) and splits it.
 std::vector<std::string> ReadHeader(std::istream& in, const std::string& file, long& row) {
