@@ -10,6 +10,7 @@
 #include <limits>
 #include <memory>
 
+#include "ceres_options.hpp"
 #include "format_internal.hpp"
 #include "pbtune/error.hpp"
 
@@ -270,11 +271,7 @@ ceres::Solver::Summary SolveMap(ceres::Problem& problem, const FrictionMapOption
   ceres::Solver::Options so;
   so.max_num_iterations = o.max_iterations;
   so.linear_solver_type = ceres::DENSE_QR;
-  so.function_tolerance = o.solver.function_tolerance;
-  so.parameter_tolerance = o.solver.parameter_tolerance;
-  so.gradient_tolerance = o.solver.gradient_tolerance;
-  so.num_threads = 1;
-  so.logging_type = ceres::SILENT;
+  detail::ApplySolverOptions(o.solver, so);
   ceres::Solver::Summary summary;
   ceres::Solve(so, &problem, &summary);
   if (!summary.IsSolutionUsable())

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <utility>
 
+#include "ceres_options.hpp"
 #include "format_internal.hpp"
 #include "pbtune/control/rk4.hpp"
 #include "pbtune/error.hpp"
@@ -544,11 +545,7 @@ ceres::Solver::Summary Solve(Built& b, const IdentifyConfig& cfg, const Identify
     ordering->AddElementToGroup(b.blocks[0], 1);
     o.linear_solver_ordering = ordering;
   }
-  o.function_tolerance = cfg.solver.function_tolerance;
-  o.parameter_tolerance = cfg.solver.parameter_tolerance;
-  o.gradient_tolerance = cfg.solver.gradient_tolerance;
-  o.num_threads = 1;
-  o.logging_type = ceres::SILENT;
+  detail::ApplySolverOptions(cfg.solver, o);
   ceres::Solver::Summary summary;
   ceres::Solve(o, b.problem.get(), &summary);
   return summary;
