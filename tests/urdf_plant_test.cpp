@@ -40,7 +40,7 @@ std::vector<std::string> ShippedUrdfs() {
 
 TEST(UrdfChain, DynamicsAgreeWithOrocosKdlOnEveryShippedUrdf) {
   const std::vector<std::string> files = ShippedUrdfs();
-  ASSERT_GE(files.size(), 2u);
+  ASSERT_GE(files.size(), 4u);  // the 2DSFJ, the Pelican, the PUMA 560, the test chain
   std::mt19937 rng(21);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (const std::string& file : files) {
@@ -71,12 +71,19 @@ TEST(UrdfChain, DynamicsAgreeWithOrocosKdlOnEveryShippedUrdf) {
       MassMatrixInto(uc.chain, qx.data(), M.data());
       BiasForcesInto(uc.chain, qx.data(), vx.data(), h.data());
       GravityInto(uc.chain, qx.data(), g.data());
+      // The three at once (what the simulator calls).
+      std::vector<double> M3(n * n);
+      VecX h3(n), g3(n);
+      DynamicsTermsInto(uc.chain, qx.data(), vx.data(), M3.data(), h3.data(), g3.data());
       for (int i = 0; i < n; ++i) {
         for (int j = 0; j < n; ++j) {
           EXPECT_NEAR(M[i * n + j], Mk(i, j), 1e-10 * (1 + std::abs(Mk(i, j)))) << i << "," << j;
+          EXPECT_NEAR(M3[i * n + j], Mk(i, j), 1e-10 * (1 + std::abs(Mk(i, j)))) << i << "," << j;
         }
         EXPECT_NEAR(g[i], grav(i), 1e-10 * (1 + std::abs(grav(i)))) << i;
         EXPECT_NEAR(h[i] - g[i], cor(i), 1e-10 * (1 + std::abs(cor(i)))) << i;
+        EXPECT_NEAR(g3[i], grav(i), 1e-10 * (1 + std::abs(grav(i)))) << i;
+        EXPECT_NEAR(h3[i] - g3[i], cor(i), 1e-10 * (1 + std::abs(cor(i)))) << i;
       }
     }
   }
@@ -111,6 +118,147 @@ TEST(UrdfPlant, Quanser2DsfjAsUrdfEqualsTheFamily) {
     EXPECT_NEAR(family.encoder.resolution[i], urdf.encoder_resolution[i], 1e-18) << i;
   }
   for (int i = 0; i < 2; ++i) EXPECT_EQ(family.actuator.limit[i], urdf.actuator_limit[i]);
+}
+
+// The Pelican (configs/robots/pelican_2dof.*) against the closed form of Kelly, Santibanez and
+// Loria (2005, Ch. 5) with the Table 5.1 values: M, C qd and g at random states, and the overlay's
+// friction per direction (the elbow's breakaway below its Coulomb level is accepted).
+TEST(UrdfPlant, PelicanIsTheBooksClosedForm) {
+  const UrdfPlant p = LoadUrdfPlant(test::SourcePath("configs/robots/pelican_2dof.yaml"));
+  ASSERT_EQ(p.params.n(), 2);
+  ASSERT_EQ(p.params.l(), 0);
+  EXPECT_EQ(p.coordinates, (std::vector<std::string>{"shoulder", "elbow"}));
+  const double l1 = 0.26, lc1 = 0.0983, lc2 = 0.0229, m1 = 6.5225, m2 = 2.0458, I1 = 0.1213,
+               I2 = 0.0116, g0 = 9.81;
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 100; ++trial) {
+    const double q[2] = {3 * u(rng), 3 * u(rng)}, v[2] = {4 * u(rng), 4 * u(rng)};
+    const double c2 = std::cos(q[1]), s2 = std::sin(q[1]);
+    const double M11 = m1 * lc1 * lc1 + m2 * (l1 * l1 + lc2 * lc2 + 2 * l1 * lc2 * c2) + I1 + I2;
+    const double M12 = m2 * (lc2 * lc2 + l1 * lc2 * c2) + I2, M22 = m2 * lc2 * lc2 + I2;
+    const double b = m2 * l1 * lc2 * s2;
+    const double Cqd1 = -b * v[1] * v[0] - b * (v[0] + v[1]) * v[1], Cqd2 = b * v[0] * v[0];
+    const double gr1 =
+        (m1 * lc1 + m2 * l1) * g0 * std::sin(q[0]) + m2 * lc2 * g0 * std::sin(q[0] + q[1]);
+    const double gr2 = m2 * lc2 * g0 * std::sin(q[0] + q[1]);
+    double M[4], h[2], g[2];
+    DynamicsTermsInto(p.params.chain, q, v, M, h, g);
+    EXPECT_NEAR(M[0], M11, 1e-13);
+    EXPECT_NEAR(M[1], M12, 1e-13);
+    EXPECT_NEAR(M[2], M12, 1e-13);
+    EXPECT_NEAR(M[3], M22, 1e-13);
+    EXPECT_NEAR(g[0], gr1, 1e-12);
+    EXPECT_NEAR(g[1], gr2, 1e-12);
+    EXPECT_NEAR(h[0] - g[0], Cqd1, 1e-12);
+    EXPECT_NEAR(h[1] - g[1], Cqd2, 1e-12);
+  }
+  EXPECT_EQ(p.actuator_limit[0], 150.0);
+  EXPECT_EQ(p.actuator_limit[1], 15.0);
+  EXPECT_NEAR(p.encoder_resolution[0], 2 * M_PI / 8192, 1e-18);
+  const DryFriction<double>& shoulder = p.params.friction[0];
+  const DryFriction<double>& elbow = p.params.friction[1];
+  ASSERT_TRUE(shoulder.asymmetric && elbow.asymmetric);
+  EXPECT_GT(shoulder.breakaway, shoulder.coulomb);  // a Stribeck dip
+  EXPECT_LT(elbow.breakaway, elbow.coulomb);        // a rise from breakaway to Coulomb
+  EXPECT_LT(elbow.negative.breakaway, elbow.negative.coulomb);
+  // 10-40 % between the directions, as the overlay states.
+  for (const DryFriction<double>* f : {&shoulder, &elbow}) {
+    const double ratio = f->negative.coulomb / f->coulomb;
+    EXPECT_GE(std::abs(ratio - 1), 0.1);
+    EXPECT_LE(std::abs(ratio - 1), 0.4);
+  }
+  // Sliding just above 0 in each direction: the elbow's level rises towards Coulomb.
+  EXPECT_NEAR(elbow.SlidingLevel(1, 1e-9), elbow.breakaway, 1e-6);
+  EXPECT_NEAR(elbow.SlidingLevel(-1, 10.0), elbow.negative.coulomb, 1e-12);
+}
+
+// The PUMA 560 (configs/robots/puma560.*) against its standard Denavit-Hartenberg table
+// (mdl_puma560.m, with the URDF's stated ASSUMED completions of links 1 and 3), computed here
+// independently of the URDF: DH frames, centres of mass and Jacobians give
+//   M = sum_k m_k Jv_k^T Jv_k + Jw_k^T R_k I_k R_k^T Jw_k,   g = -sum_k m_k Jv_k^T gravity.
+TEST(UrdfPlant, Puma560IsItsDhTable) {
+  const UrdfPlant p = LoadUrdfPlant(test::SourcePath("configs/robots/puma560.yaml"));
+  const double d[6] = {0, 0, 0.15005, 0.4318, 0, 0}, a[6] = {0, 0.4318, 0.0203, 0, 0, 0};
+  const double alpha[6] = {M_PI / 2, 0, -M_PI / 2, M_PI / 2, -M_PI / 2, 0};
+  const double m[6] = {1.0, 17.4, 4.8, 0.82, 0.34, 0.09};
+  const Eigen::Vector3d r[6] = {
+      {0, 0, 0},    {-0.3638, 0.006, 0.2275}, {-0.0203, -0.0141, 0.070}, {0, 0.019, 0}, {0, 0, 0},
+      {0, 0, 0.032}};
+  const Eigen::Vector3d I[6] = {{0.18, 0.35, 0.18},       {0.13, 0.524, 0.539},
+                                {0.0735, 0.086, 0.0125},  {1.8e-3, 1.3e-3, 1.8e-3},
+                                {0.3e-3, 0.4e-3, 0.3e-3}, {0.15e-3, 0.15e-3, 0.04e-3}};
+  const Eigen::Vector3d gravity(0, 0, -9.81);
+  ASSERT_EQ(p.params.chain.dof(), 6);
+  std::mt19937 rng(24);
+  std::uniform_real_distribution<double> u(-3.0, 3.0);
+  for (int trial = 0; trial < 50; ++trial) {
+    double q[6];
+    for (double& x : q) x = u(rng);
+    // z_{i-1}, o_{i-1} (joint i's axis and a point on it), R_i, o_i: DH frames in the base.
+    Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+    Eigen::Vector3d o = Eigen::Vector3d::Zero();
+    Eigen::Vector3d z[6], pivot[6], com[6];
+    Eigen::Matrix3d Rk[6];
+    for (int i = 0; i < 6; ++i) {
+      z[i] = R.col(2), pivot[i] = o;
+      const Eigen::Matrix3d Rz = Eigen::AngleAxisd(q[i], Eigen::Vector3d::UnitZ()).matrix();
+      const Eigen::Matrix3d Rx = Eigen::AngleAxisd(alpha[i], Eigen::Vector3d::UnitX()).matrix();
+      o = o + R * Rz * Eigen::Vector3d(a[i], 0, d[i]);
+      R = R * Rz * Rx;
+      Rk[i] = R, com[i] = o + R * r[i];
+    }
+    Eigen::Matrix<double, 6, 6> Mref = Eigen::Matrix<double, 6, 6>::Zero();
+    Eigen::Matrix<double, 6, 1> gref = Eigen::Matrix<double, 6, 1>::Zero();
+    for (int k = 0; k < 6; ++k) {
+      Eigen::Matrix<double, 3, 6> Jv = Eigen::Matrix<double, 3, 6>::Zero(), Jw = Jv;
+      for (int j = 0; j <= k; ++j) Jv.col(j) = z[j].cross(com[k] - pivot[j]), Jw.col(j) = z[j];
+      const Eigen::Matrix3d Iw = Rk[k] * I[k].asDiagonal() * Rk[k].transpose();
+      Mref += m[k] * Jv.transpose() * Jv + Jw.transpose() * Iw * Jw;
+      gref -= m[k] * Jv.transpose() * gravity;
+    }
+    double M[36], h[6], g[6];
+    const double zero[6] = {0, 0, 0, 0, 0, 0};
+    DynamicsTermsInto(p.params.chain, q, zero, M, h, g);
+    for (int i = 0; i < 6; ++i) {
+      for (int j = 0; j < 6; ++j) EXPECT_NEAR(M[i * 6 + j], Mref(i, j), 1e-12) << i << "," << j;
+      EXPECT_NEAR(g[i], gref[i], 1e-11) << i;
+    }
+  }
+  // The overlay: joints 1-3 flexible with the rotors' N^2 Jm, the wrist rigid; the friction of the
+  // toolbox referred to the link side (|G| Tc per direction, B G^2).
+  EXPECT_EQ(p.coordinates,
+            (std::vector<std::string>{"joint1", "joint2", "joint3", "joint1_motor", "joint2_motor",
+                                      "joint3_motor", "joint4", "joint5", "joint6"}));
+  const double G[6] = {62.6111, 107.815, 53.7063, 76.0364, 71.923, 76.686};
+  const double Jm[6] = {200e-6, 200e-6, 200e-6, 33e-6, 33e-6, 33e-6};
+  const double B[6] = {1.48e-3, 0.817e-3, 1.38e-3, 71.2e-6, 82.6e-6, 36.7e-6};
+  const double Tc[6][2] = {{0.395, 0.435},     {0.126, 0.071},     {0.132, 0.105},
+                           {11.2e-3, 16.9e-3}, {9.26e-3, 14.5e-3}, {3.96e-3, 10.5e-3}};
+  for (int j = 0; j < 6; ++j) {
+    SCOPED_TRACE(j);
+    EXPECT_NEAR(p.params.drives[j].motor_inertia, G[j] * G[j] * Jm[j], 1e-12);
+    EXPECT_EQ(p.params.drives[j].flexible, j < 3);
+    const int c = p.params.ActuatedIndex(j);
+    const double viscous =
+        j < 3 ? p.params.drives[j].motor_viscous : p.params.drives[j].link_viscous;
+    EXPECT_NEAR(viscous, B[j] * G[j] * G[j], 5e-4 * viscous);  // 4 digits
+    EXPECT_NEAR(p.params.friction[c].coulomb, G[j] * Tc[j][0], 5e-4 * G[j] * Tc[j][0]);
+    EXPECT_NEAR(p.params.friction[c].negative.coulomb, G[j] * Tc[j][1], 5e-4 * G[j] * Tc[j][1]);
+    EXPECT_NEAR(p.encoder_resolution[c], 2 * M_PI / (1000 * G[j]),
+                1e-6 * 2 * M_PI / (1000 * G[j]));  // 7 digits
+  }
+  // The two-mass modes the overlay states (29, 21, 34 Hz at the nominal pose qn).
+  const double qn[6] = {0, M_PI / 4, M_PI, 0, M_PI / 4, 0};
+  double Mn[36];
+  MassMatrixInto(p.params.chain, qn, Mn);
+  const double stated[3] = {29, 21, 34};
+  for (int j = 0; j < 3; ++j) {
+    const ChainJointDrive<double>& dr = p.params.drives[j];
+    const double f =
+        std::sqrt(dr.stiffness * (1 / Mn[j * 6 + j] + 1 / dr.motor_inertia)) / (2 * M_PI);
+    EXPECT_NEAR(f, stated[j], 0.5) << j;
+  }
 }
 
 TEST(UrdfPlant, OverlayOfTheTestChain) {
