@@ -383,4 +383,7 @@ if(PBTUNE_BUILD_BENCHMARKS)
   add_executable(pbtune_chain_bench bench/chain_bench.cpp)
   target_link_libraries(pbtune_chain_bench PRIVATE pbtune_io_urdf benchmark::benchmark pbtune_warnings)
   target_compile_definitions(pbtune_chain_bench PRIVATE PBTUNE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  # Repeated calls for callgrind instruction counts (docs/performance.md, "Chain dynamics").
+  add_executable(pbtune_chain_repeat bench/chain_repeat.cpp)
+  target_link_libraries(pbtune_chain_repeat PRIVATE pbtune_io_urdf pbtune_warnings)
 endif()

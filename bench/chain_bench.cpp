@@ -1,7 +1,9 @@
 // Dynamics of a 6-joint serial chain (tests/data/robots/test_chain6.urdf: 4 revolute, 2 prismatic
-// joints, general geometry): M(q) by the CRBA, C(q, qd) qd + g(q) and g(q) by the RNEA, the three
+// joints, general geometry): M(q) by the CRBA, C(q, qd) qd + g(q) by the RNEA and g(q), the three
 // quantities a simulator step or an identification residual needs. The target: <= 2 us for
 // the three together (BM_ChainMCqdG). The state changes each iteration so nothing is hoisted.
+// The shipped 6-DoF arm (configs/robots/puma560.*): the same three (BM_Puma560MCqdG) and the
+// plant's M and F with its three flexible joints, 9 coordinates (BM_Puma560PlantDynamics).
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -70,6 +72,37 @@ void BM_ChainRnea(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ChainRnea);
+
+void BM_Puma560MCqdG(benchmark::State& state) {
+  pbtune::SerialChain<double> c =
+      pbtune::LoadUrdfChain(std::string(PBTUNE_SOURCE_DIR) + "/configs/robots/puma560.urdf").chain;
+  c.gravity = Eigen::Vector3d(0.0, 0.0, -9.81);
+  double q[6] = {0.1, 0.8, 3.0, 0.05, 0.7, -0.2}, v[6] = {0.3, -0.2, 0.1, 0.5, -0.05, 1.0};
+  double M[36], h[6], g[6];
+  for (auto _ : state) {
+    pbtune::DynamicsTermsInto(c, q, v, M, h, g);
+    benchmark::DoNotOptimize(M);
+    benchmark::DoNotOptimize(h);
+    benchmark::DoNotOptimize(g);
+    q[0] += 1e-6;
+  }
+}
+BENCHMARK(BM_Puma560MCqdG);
+
+void BM_Puma560PlantDynamics(benchmark::State& state) {
+  const pbtune::UrdfPlant p =
+      pbtune::LoadUrdfPlant(std::string(PBTUNE_SOURCE_DIR) + "/configs/robots/puma560.yaml");
+  double q[9] = {0.1, 0.8, 3.0, 0.1001, 0.7995, 3.0002, 0.05, 0.7, -0.2};
+  double v[9] = {0.3, -0.2, 0.1, 0.31, -0.21, 0.1, 0.5, -0.05, 1.0}, tau[9] = {0};
+  double M[81], F[9];
+  for (auto _ : state) {
+    pbtune::ChainPlantDynamicsInto(p.params, q, v, tau, M, F);
+    benchmark::DoNotOptimize(M);
+    benchmark::DoNotOptimize(F);
+    q[0] += 1e-6;
+  }
+}
+BENCHMARK(BM_Puma560PlantDynamics);
 
 }  // namespace
 

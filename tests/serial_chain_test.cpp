@@ -310,6 +310,30 @@ TEST(SerialChain, JetDerivativesMatchFiniteDifferences) {
     for (int i = 0; i < kN; ++i) qj[i] = J(q[i], i), vj[i] = J(v[i], kN + i);
     MassMatrixInto(cj, qj, Mj);
     BiasForcesInto(cj, qj, vj, hj);
+    // The three at once with Jets: the same values and derivatives; g's derivatives are those of
+    // GravityInto (g from the composite inertias flows Jets as the RNEA does).
+    {
+      J M3[kN * kN], h3[kN], g3[kN], gj[kN];
+      DynamicsTermsInto(cj, qj, vj, M3, h3, g3);
+      GravityInto(cj, qj, gj);
+      for (int i = 0; i < kN * kN; ++i) {
+        EXPECT_EQ(M3[i].a, Mj[i].a);
+        EXPECT_EQ((M3[i].v - Mj[i].v).norm(), 0.0);
+      }
+      for (int i = 0; i < kN; ++i) {
+        EXPECT_EQ(h3[i].a, hj[i].a);
+        EXPECT_EQ((h3[i].v - hj[i].v).norm(), 0.0);
+        EXPECT_EQ(g3[i].a, gj[i].a);
+        EXPECT_EQ((g3[i].v - gj[i].v).norm(), 0.0);
+      }
+      // d g / d q against central differences of the double GravityInto.
+      for (int k = 0; k < kN; ++k) {
+        VecX qp = q, qm = q;
+        qp[k] += 1e-6, qm[k] -= 1e-6;
+        const VecX fd = (GravityOf(c, qp) - GravityOf(c, qm)) / 2e-6;
+        for (int i = 0; i < kN; ++i) EXPECT_NEAR(gj[i].v[k], fd[i], 1e-6 * (1 + std::abs(fd[i])));
+      }
+    }
     for (int d = 0; d < 2 * kN + kP; ++d) {
       const double step = 1e-6;
       SerialChain<double> cp = c, cm = c;

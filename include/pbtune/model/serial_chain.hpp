@@ -169,12 +169,22 @@ void Apply(const RigidInertia<T>& I, const Vec3<T>& w, const Vec3<T>& v, Vec3<T>
 template <typename T>
 RigidInertia<T> InertiaToParent(const Transform<T>& X, const RigidInertia<T>& I) {
   RigidInertia<T> o;
+  const Vec3<T>& r = X.r;
   const Vec3<T> u = X.E.transpose() * I.h;
   o.m = I.m;
-  o.h = u + I.m * X.r;
-  const Mat3<T> one = Mat3<T>::Identity();
-  o.Ibar = X.E.transpose() * I.Ibar * X.E + (T(2.0) * X.r.dot(u)) * one - u * X.r.transpose() -
-           X.r * u.transpose() + I.m * (X.r.dot(X.r) * one - X.r * X.r.transpose());
+  o.h = u + I.m * r;
+  // E^T Ibar E with one product kept (A = Ibar E), then the symmetric terms entry by entry:
+  // Ibar'_jk = (E^T A)_jk + d delta_jk - (u_j r_k + r_j u_k + m r_j r_k), d = 2 r.u + m r.r.
+  const Mat3<T> A = I.Ibar * X.E;
+  const T d = T(2.0) * r.dot(u) + I.m * r.dot(r);
+  for (int j = 0; j < 3; ++j) {
+    for (int k = j; k < 3; ++k) {
+      T x = X.E.col(j).dot(A.col(k)) - (u[j] * r[k] + r[j] * u[k] + I.m * r[j] * r[k]);
+      if (j == k) x += d;
+      o.Ibar(j, k) = x;
+      o.Ibar(k, j) = x;
+    }
+  }
   return o;
 }
 
@@ -189,11 +199,17 @@ T Project(const ChainBody<T>& b, const Vec3<T>& n, const Vec3<T>& f) {
 
 namespace chain_detail {
 
-// The RNEA's passes on transforms X computed once per state (RBDA table 5.1, c_J = 0 for these
-// joints). a0 = -gravity (or 0): the fictitious base acceleration.
+// Every body's inertia in its own frame (computed once per evaluation and shared by the passes).
 template <typename T>
-void Rnea(const SerialChain<T>& chain, const Transform<T>* X, const T* qd, const T* qdd,
-          const Vec3<T>& a0, T* tau) {
+void BodyInertias(const SerialChain<T>& chain, RigidInertia<T>* I) {
+  for (int i = 0; i < chain.dof(); ++i) I[i] = BodyInertia(chain.bodies[i]);
+}
+
+// The RNEA's passes on transforms X and body inertias I computed once per state (RBDA table 5.1,
+// c_J = 0 for these joints). a0 = -gravity (or 0): the fictitious base acceleration.
+template <typename T>
+void Rnea(const SerialChain<T>& chain, const Transform<T>* X, const RigidInertia<T>* I, const T* qd,
+          const T* qdd, const Vec3<T>& a0, T* tau) {
   const int n = chain.dof();
   Vec3<T> fn[kMaxChainDof], ff[kMaxChainDof];
   Vec3<T> w = Vec3<T>::Zero(), v = Vec3<T>::Zero(), dw = Vec3<T>::Zero(), dv = a0;
@@ -216,12 +232,11 @@ void Rnea(const SerialChain<T>& chain, const Transform<T>* X, const T* qd, const
     }
     w = wi, v = vi, dw = dwi, dv = dvi;
     // f_i = I_i a_i + v_i x* I_i v_i, with v x* (n, f) = (w x n + v x f, w x f).
-    const RigidInertia<T> I = BodyInertia(b);
     Vec3<T> n1, f1;
-    Apply(I, dw, dv, n1, f1);
+    Apply(I[i], dw, dv, n1, f1);
     if (qd) {
       Vec3<T> n2, f2;
-      Apply(I, w, v, n2, f2);
+      Apply(I[i], w, v, n2, f2);
       n1 += w.cross(n2) + v.cross(f2);
       f1 += w.cross(f2);
     }
@@ -237,26 +252,33 @@ void Rnea(const SerialChain<T>& chain, const Transform<T>* X, const T* qd, const
   }
 }
 
-// The CRBA on transforms X (RBDA table 6.2).
+// The composite inertias I^c_i of bodies i..n-1, each in body i's frame (RBDA table 6.2).
 template <typename T>
-void Crba(const SerialChain<T>& chain, const Transform<T>* X, T* M) {
+void CompositeInertias(const SerialChain<T>& chain, const Transform<T>* X, const RigidInertia<T>* I,
+                       RigidInertia<T>* Ic) {
   const int n = chain.dof();
-  RigidInertia<T> Ic[kMaxChainDof];
-  for (int i = 0; i < n; ++i) Ic[i] = BodyInertia(chain.bodies[i]);
+  for (int i = 0; i < n; ++i) Ic[i] = I[i];
   for (int i = n - 1; i > 0; --i) {
     const RigidInertia<T> up = InertiaToParent(X[i], Ic[i]);
     Ic[i - 1].m += up.m, Ic[i - 1].h += up.h, Ic[i - 1].Ibar += up.Ibar;
   }
+}
+
+// The CRBA on transforms X and composite inertias Ic (RBDA table 6.2).
+template <typename T>
+void Crba(const SerialChain<T>& chain, const Transform<T>* X, const RigidInertia<T>* Ic, T* M) {
+  const int n = chain.dof();
   for (int i = n - 1; i >= 0; --i) {
     // F = I^c_i S_i, M_ii = S_i^T F; then F travels to the base, M_ij = S_j^T F.
     const ChainBody<T>& b = chain.bodies[i];
     const Vec3<T> a = b.axis.template cast<T>();
-    const Vec3<T> zero = Vec3<T>::Zero();
     Vec3<T> fn, ff;
-    if (b.type == ChainJointType::kRevolute) {
-      Apply(Ic[i], a, zero, fn, ff);
-    } else {
-      Apply(Ic[i], zero, a, fn, ff);
+    if (b.type == ChainJointType::kRevolute) {  // I (a, 0) = (Ibar a, -h x a)
+      fn = Ic[i].Ibar * a;
+      ff = a.cross(Ic[i].h);
+    } else {  // I (0, a) = (h x a, m a)
+      fn = Ic[i].h.cross(a);
+      ff = Ic[i].m * a;
     }
     M[i * n + i] = Project(b, fn, ff);
     for (int j = i; j > 0; --j) {
@@ -265,6 +287,21 @@ void Crba(const SerialChain<T>& chain, const Transform<T>* X, T* M) {
       fn = np, ff = fp;
       M[i * n + (j - 1)] = M[(j - 1) * n + i] = Project(chain.bodies[j - 1], fn, ff);
     }
+  }
+}
+
+// g(q) from the composite inertias: at rest every body has the base's fictitious acceleration
+// (0, -gravity), so the force across joint i is I^c_i (0, a_i) = (h x a_i, m a_i) with a_i =
+// -gravity in body i's coordinates, and g_i = S_i^T of it (the RNEA's g without its passes).
+template <typename T>
+void GravityFromComposites(const SerialChain<T>& chain, const Transform<T>* X,
+                           const RigidInertia<T>* Ic, T* g) {
+  Vec3<T> a = -chain.gravity.template cast<T>();
+  for (int i = 0; i < chain.dof(); ++i) {
+    a = X[i].E * a;
+    const Vec3<T> axis = chain.bodies[i].axis.template cast<T>();
+    g[i] = chain.bodies[i].type == ChainJointType::kRevolute ? axis.dot(Ic[i].h.cross(a))
+                                                             : axis.dot(Ic[i].m * a);
   }
 }
 
@@ -282,17 +319,22 @@ template <typename T>
 void InverseDynamicsInto(const SerialChain<T>& chain, const T* q, const T* qd, const T* qdd, T* tau,
                          bool gravity = true) {
   chain_detail::Transform<T> X[kMaxChainDof];
+  chain_detail::RigidInertia<T> I[kMaxChainDof];
   chain_detail::Transforms(chain, q, X);
+  chain_detail::BodyInertias(chain, I);
   const Vec3<T> a0 = gravity ? Vec3<T>(-chain.gravity.template cast<T>()) : Vec3<T>::Zero();
-  chain_detail::Rnea(chain, X, qd, qdd, a0, tau);
+  chain_detail::Rnea(chain, X, I, qd, qdd, a0, tau);
 }
 
 // CRBA (RBDA table 6.2): the joint-space inertia matrix M(q), row-major n x n into M.
 template <typename T>
 void MassMatrixInto(const SerialChain<T>& chain, const T* q, T* M) {
   chain_detail::Transform<T> X[kMaxChainDof];
+  chain_detail::RigidInertia<T> I[kMaxChainDof], Ic[kMaxChainDof];
   chain_detail::Transforms(chain, q, X);
-  chain_detail::Crba(chain, X, M);
+  chain_detail::BodyInertias(chain, I);
+  chain_detail::CompositeInertias(chain, X, I, Ic);
+  chain_detail::Crba(chain, X, Ic, M);
 }
 
 // C(q, qd) qd + g(q) = RNEA(q, qd, 0): every force but inertia's, N m (N).
@@ -301,25 +343,31 @@ void BiasForcesInto(const SerialChain<T>& chain, const T* q, const T* qd, T* h) 
   InverseDynamicsInto(chain, q, qd, static_cast<const T*>(nullptr), h, true);
 }
 
-// g(q) = RNEA(q, 0, 0), N m (N).
+// g(q) = RNEA(q, 0, 0), N m (N), computed from the composite inertias (GravityFromComposites).
 template <typename T>
 void GravityInto(const SerialChain<T>& chain, const T* q, T* g) {
-  InverseDynamicsInto(chain, q, static_cast<const T*>(nullptr), static_cast<const T*>(nullptr), g,
-                      true);
+  chain_detail::Transform<T> X[kMaxChainDof];
+  chain_detail::RigidInertia<T> I[kMaxChainDof], Ic[kMaxChainDof];
+  chain_detail::Transforms(chain, q, X);
+  chain_detail::BodyInertias(chain, I);
+  chain_detail::CompositeInertias(chain, X, I, Ic);
+  chain_detail::GravityFromComposites(chain, X, Ic, g);
 }
 
-// M(q), C(q, qd) qd + g(q) and (when g is not null) g(q) at one state, the joint transforms
-// computed once: what a simulator step needs (the same numbers as the three functions above).
+// M(q), C(q, qd) qd + g(q) and (when g is not null) g(q) at one state, with one set of joint
+// transforms (one sine and cosine per revolute joint), body inertias and composite inertias: what
+// a simulator step needs (the same numbers as the three functions above, bit for bit).
 template <typename T>
 void DynamicsTermsInto(const SerialChain<T>& chain, const T* q, const T* qd, T* M, T* h, T* g) {
   chain_detail::Transform<T> X[kMaxChainDof];
+  chain_detail::RigidInertia<T> I[kMaxChainDof], Ic[kMaxChainDof];
   chain_detail::Transforms(chain, q, X);
-  chain_detail::Crba(chain, X, M);
+  chain_detail::BodyInertias(chain, I);
+  chain_detail::CompositeInertias(chain, X, I, Ic);
+  chain_detail::Crba(chain, X, Ic, M);
   const Vec3<T> a0 = -chain.gravity.template cast<T>();
-  chain_detail::Rnea(chain, X, qd, static_cast<const T*>(nullptr), a0, h);
-  if (g != nullptr)
-    chain_detail::Rnea(chain, X, static_cast<const T*>(nullptr), static_cast<const T*>(nullptr), a0,
-                       g);
+  chain_detail::Rnea(chain, X, I, qd, static_cast<const T*>(nullptr), a0, h);
+  if (g != nullptr) chain_detail::GravityFromComposites(chain, X, Ic, g);
 }
 
 // Potential energy of gravity, V = -sum_i m_i g . p_ci (J), with p_ci body i's centre of mass in
