@@ -9,7 +9,6 @@
 #include <kdl/tree.hpp>
 #include <kdl_parser/kdl_parser.hpp>
 
-#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -327,20 +326,8 @@ joints:
     flexible: {motor_inertia: 0.01, stiffness: 100}
 )";
 
-class LoaderRules : public ::testing::Test {
+class LoaderRules : public test::TempFolderTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("pbtune_urdf_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string Write(const std::string& name, const std::string& text) {
-    const std::string path = (dir_ / name).string();
-    std::ofstream(path) << text;
-    return path;
-  }
   // The message of loading `overlay` with `urdf` (both written to the temp directory).
   std::string Error(const std::string& urdf, const std::string& overlay = kGoodOverlay) {
     Write("robot.urdf", urdf);
@@ -353,7 +340,14 @@ class LoaderRules : public ::testing::Test {
     if (at != std::string::npos) s.replace(at, from.size(), to);
     return s;
   }
-  fs::path dir_;
+  // Nothing but the two inputs is in the folder after a load that failed.
+  void ExpectNothingWritten() {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir_))
+      names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    EXPECT_EQ(names, (std::vector<std::string>{"robot.urdf", "robot.yaml"}));
+  }
 };
 
 TEST_F(LoaderRules, TheGoodFilesLoad) {
@@ -378,6 +372,7 @@ TEST_F(LoaderRules, ClosedChain) {
   </joint>
 </robot>)");
   ExpectNames(Error(urdf), "robot.urdf:20:", "joint 'loop'", "closed chain");
+  ExpectNothingWritten();
 }
 
 TEST_F(LoaderRules, LoopWithoutRoot) {
@@ -398,6 +393,7 @@ TEST_F(LoaderRules, Branching) {
 TEST_F(LoaderRules, FloatingBase) {
   const std::string urdf = Replace(kGoodUrdf, "type=\"revolute\"", "type=\"floating\"");
   ExpectNames(Error(urdf), "robot.urdf:4:", "joint 'a'", "floating base");
+  ExpectNothingWritten();
 }
 
 TEST_F(LoaderRules, PlanarJointAndUnknownType) {
@@ -421,6 +417,33 @@ TEST_F(LoaderRules, ZeroMass) {
   const auto at = urdf.rfind("<mass value=\"1\"/>");
   urdf.replace(at, 18, "<mass value=\"0\"/>");
   ExpectNames(Error(urdf), "robot.urdf:17:", "link 'l2'", "mass is 0 kg; it must be > 0");
+  ExpectNothingWritten();
+  urdf.replace(at, 18, "<mass value=\"-2\"/>");
+  ExpectNames(Error(urdf), "robot.urdf:17:", "link 'l2'", "mass is -2 kg; it must be > 0");
+}
+
+// A link with mass but all of it on the joint's axis and no rotational inertia: joint b moves
+// nothing (M singular). A rotor on a rigid joint b is inertia enough.
+TEST_F(LoaderRules, JointThatMovesNoInertia) {
+  std::string urdf = kGoodUrdf;
+  const std::string l2 =
+      R"(<mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/>)";
+  const auto at = urdf.rfind(l2);
+  ASSERT_NE(at, std::string::npos);
+  urdf.replace(at, l2.size(),
+               R"(<mass value="1"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>)");
+  ExpectNames(Error(urdf), "robot.urdf:12:", "joint 'b'", "moves no inertia of its own");
+  ExpectNothingWritten();
+  const std::string rigid_b =
+      Replace(kGoodOverlay, "    flexible: {motor_inertia: 0.01, stiffness: 100}",
+              "    rigid: {motor_inertia: 0.01}");
+  ExpectNames(
+      Error(urdf, Replace(kGoodOverlay, "    flexible: {motor_inertia: 0.01, stiffness: 100}",
+                          "    rigid: {}")),
+      "robot.urdf:12:", "joint 'b'", "or the overlay a motor_inertia");
+  Write("robot.urdf", urdf);
+  const UrdfPlant p = LoadUrdfPlant(Write("robot.yaml", rigid_b));
+  EXPECT_EQ(p.params.n(), 2);
 }
 
 TEST_F(LoaderRules, UnphysicalInertia) {
@@ -457,12 +480,14 @@ TEST_F(LoaderRules, NotXml) {
 TEST_F(LoaderRules, OverlayJointTheUrdfLacks) {
   const std::string overlay = std::string(kGoodOverlay) + "  c: {rigid: {}}\n";
   ExpectNames(Error(kGoodUrdf, overlay), "robot.yaml:7:", "joints.c", "has no moving joint 'c'");
+  ExpectNothingWritten();
 }
 
 TEST_F(LoaderRules, UrdfJointTheOverlayLacks) {
   const std::string overlay = Replace(kGoodOverlay, "  a: {rigid: {}}\n", "");
   ExpectNames(Error(kGoodUrdf, overlay), "robot.yaml:", "joints", "no entry for joint 'a'");
   EXPECT_NE(Error(kGoodUrdf, overlay).find("robot.urdf:4"), std::string::npos);
+  ExpectNothingWritten();
 }
 
 TEST_F(LoaderRules, NonPositiveStiffnessAndMotorInertia) {
@@ -472,6 +497,7 @@ TEST_F(LoaderRules, NonPositiveStiffnessAndMotorInertia) {
               "robot.yaml:6:", "joints.b.flexible.stiffness", "got -3");
   ExpectNames(Error(kGoodUrdf, Replace(kGoodOverlay, "motor_inertia: 0.01", "motor_inertia: 0")),
               "robot.yaml:6:", "joints.b.flexible.motor_inertia", "expected a value > 0");
+  ExpectNothingWritten();
 }
 
 TEST_F(LoaderRules, RigidOrFlexibleAndTheirKeys) {

@@ -484,6 +484,40 @@ void ParseJointActuator(const YamlNode& act, const std::string& force_unit, doub
   }
 }
 
+// Every joint must move some inertia of its own: M(0) of the link coordinates, with a rigid
+// joint's rotor N^2 J_m on its diagonal, is positive definite. It is not when a joint moves only
+// bodies without mass off its axis and without rotational inertia about it (a massless or
+// point-mass link on the axis), or when its motion repeats that of joints before it; the
+// simulator could not solve for its acceleration. The first joint whose leading block of M is
+// singular is named.
+void CheckMovesInertia(const ChainPlantParams<double>& params, const UrdfChain& uc,
+                       const std::string& urdf_path) {
+  const int nj = params.joints();
+  std::vector<double> q(nj, 0.0), flat(nj * nj);
+  MassMatrixInto(params.chain, q.data(), flat.data());
+  Eigen::MatrixXd M(nj, nj);
+  for (int i = 0; i < nj; ++i) {
+    for (int j = 0; j < nj; ++j) M(i, j) = flat[i * nj + j];
+    if (!params.drives[i].flexible) M(i, i) += params.drives[i].motor_inertia;
+  }
+  const double scale = std::max(1e-300, M.diagonal().cwiseAbs().maxCoeff());
+  for (int k = 0; k < nj; ++k) {
+    // The pivot of joint k in M's Cholesky factor: what joint k moves beyond joints 0..k-1.
+    const Eigen::LLT<Eigen::MatrixXd> llt(M.topLeftCorner(k + 1, k + 1));
+    const double pivot = llt.info() == Eigen::Success ? llt.matrixL()(k, k) : 0.0;
+    if (!(pivot * pivot > 1e-12 * scale)) {
+      const bool prismatic = params.chain.bodies[k].type == ChainJointType::kPrismatic;
+      FailAt(urdf_path, uc.joint_line[k], "joint '" + params.chain.bodies[k].joint + "'",
+             std::string("moves no inertia of its own at q = 0 (the joint-space inertia M is "
+                         "singular there, pivot ") +
+                 Num(pivot * pivot) + (prismatic ? " kg" : " kg m^2") +
+                 "): the links it moves need a mass off its axis or a rotational inertia "
+                 "about it" +
+                 (params.drives[k].flexible ? "" : ", or the overlay a motor_inertia"));
+    }
+  }
+}
+
 }  // namespace
 
 UrdfPlant LoadUrdfPlant(const std::string& overlay_path) {
@@ -537,6 +571,7 @@ UrdfPlant LoadUrdfPlant(const std::string& overlay_path) {
                          plant.force_per_amp[j]);
     }
   }
+  CheckMovesInertia(params, uc, plant.urdf_path);
   return plant;
 }
 
