@@ -7,10 +7,10 @@
      Springer 2005, Table 5.1 (physical parameters of the Pelican prototype):
        l1 = 0.26 m, l2 = 0.26 m, lc1 = 0.0983 m, lc2 = 0.0229 m,
        m1 = 6.5225 kg, m2 = 2.0458 kg, I1 = 0.1213 kg m^2, I2 = 0.0116 kg m^2, g = 9.81 m/s^2.
-     What was verified: the book itself was not at hand; these nine values were cross-checked
-     against five independent public simulations of the Pelican that cite the book (MATLAB,
-     Python and C++ code on GitHub): all agree on every value except one, which writes
-     I2 = 0.01616 (read here as a typo; the others give 0.0116).
+     What was verified: the book itself was not at hand; the nine values were cross-checked
+     against about ten public simulations of the Pelican that cite the book (MATLAB, Python and
+     C++ code on GitHub): they agree on every value except one C++ file (m1 = 6.5525) and one
+     Python project (I2 = 0.01616), read here as typos.
 
      Geometry (the book's convention): the arm moves in a vertical plane, both joint
      axes horizontal and parallel, q measured from the downward vertical, so that
