@@ -59,6 +59,7 @@ endfunction()
 
 pbtune_add_layer(pbtune_core core
   src/model/plant.cpp
+  src/model/equilibrium.cpp
   src/control/controller.cpp
   src/sim/simulator.cpp
   src/sim/metrics.cpp

@@ -169,7 +169,8 @@ Vec YamlNode::Vector(int expected, const std::string& unit) const {
   if (expected >= 0 && static_cast<int>(node_.size()) != expected) {
     Fail("expected " + what + suffix + ", got " + std::to_string(node_.size()));
   }
-  if (node_.size() > static_cast<std::size_t>(kMaxDof)) Fail("at most 4 entries are supported");
+  if (node_.size() > static_cast<std::size_t>(kMaxDof))
+    Fail("at most " + std::to_string(kMaxDof) + " entries are supported");
   Vec v(static_cast<int>(node_.size()));
   for (std::size_t i = 0; i < node_.size(); ++i) v[static_cast<int>(i)] = Element(i).Number();
   return v;

@@ -1,6 +1,9 @@
 #include "pbtune/model/plant.hpp"
 #include "format_internal.hpp"
 
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -11,6 +14,46 @@ namespace {
 
 using detail::Num;
 
+// The chain's q* for actuated targets theta* (Plant::Equilibrium): Newton's method on the
+// unactuated rows r(q_u) = grad_{q_u} V(q) with the Jacobian by central differences; the actuated
+// coordinates (motors, rigid links) stay at their targets.
+Vec ChainEquilibrium(const Plant& plant, const Vec& qa_star) {
+  const int n = plant.n(), m = plant.m(), l = plant.l();
+  Vec q(n);
+  q.tail(m) = qa_star;
+  const ChainPlantParams<double>& c = plant.params.chain;
+  for (int j = 0; j < c.joints(); ++j) {
+    if (c.drives[j].flexible) q[c.LinkIndex(j)] = qa_star[j];  // theta*: exact without gravity
+  }
+  if (l == 0) return q;
+  auto residual = [&](const Vec& x) -> Vec { return PotentialGradient(plant.params, x).head(l); };
+  Vec r = residual(q);
+  double scale = 0.0;
+  for (const auto& d : c.drives) scale = std::max(scale, d.flexible ? d.stiffness : 0.0);
+  for (int iter = 0; iter < 50; ++iter) {
+    if (!r.allFinite()) break;
+    if (r.cwiseAbs().maxCoeff() <= 1e-13 * scale * (1.0 + q.head(l).cwiseAbs().maxCoeff())) {
+      return q;
+    }
+    Mat J(l, l);
+    for (int k = 0; k < l; ++k) {
+      const double h = 1e-6 * (1.0 + std::abs(q[k]));
+      Vec qp = q, qm = q;
+      qp[k] += h, qm[k] -= h;
+      J.col(k) = (residual(qp) - residual(qm)) / (2.0 * h);
+    }
+    const Vec dq = J.partialPivLu().solve(-r);
+    q.head(l) += dq;
+    r = residual(q);
+    if (dq.cwiseAbs().maxCoeff() <= 1e-15 * (1.0 + q.head(l).cwiseAbs().maxCoeff())) return q;
+  }
+  std::ostringstream s;
+  s << plant.name << ": no equilibrium of the links holds the actuated target (Newton's method "
+    << "on grad_{q_u} V = 0 did not converge; residual " << r.cwiseAbs().maxCoeff() << " "
+    << plant.ForceUnit() << "): a joint's spring is too weak for the gravity it holds";
+  throw NumericalError(s.str());
+}
+
 void RequirePositive(const std::string& key, int index, const std::string& what, double value) {
   if (!(value > 0.0) || !std::isfinite(value)) {
     throw InvalidParameter(key, index, what + " is " + Num(value) + "; it must be positive");
@@ -19,19 +62,23 @@ void RequirePositive(const std::string& key, int index, const std::string& what,
 
 }  // namespace
 
-const char* Plant::PositionUnit() const {
-  return params.family == PlantFamily::kSingleAxis && params.joint == JointKind::kPrismatic ? "m"
-                                                                                            : "rad";
+namespace {
+
+// A prismatic single axis, or a chain of prismatic joints (Validate keeps a chain's joints of one
+// type): positions in m, forces in N.
+bool Prismatic(const PlantParams<double>& p) {
+  if (p.family == PlantFamily::kChain) {
+    return !p.chain.chain.bodies.empty() &&
+           p.chain.chain.bodies.front().type == ChainJointType::kPrismatic;
+  }
+  return p.family == PlantFamily::kSingleAxis && p.joint == JointKind::kPrismatic;
 }
-const char* Plant::ForceUnit() const {
-  return params.family == PlantFamily::kSingleAxis && params.joint == JointKind::kPrismatic ? "N"
-                                                                                            : "N m";
-}
-const char* Plant::VelocityUnit() const {
-  return params.family == PlantFamily::kSingleAxis && params.joint == JointKind::kPrismatic
-             ? "m/s"
-             : "rad/s";
-}
+
+}  // namespace
+
+const char* Plant::PositionUnit() const { return Prismatic(params) ? "m" : "rad"; }
+const char* Plant::ForceUnit() const { return Prismatic(params) ? "N" : "N m"; }
+const char* Plant::VelocityUnit() const { return Prismatic(params) ? "m/s" : "rad/s"; }
 
 const char* ToString(PlantFamily family) { return NameIn(kPlantFamilyNames, family); }
 const char* ToString(JointKind joint) { return NameIn(kJointKindNames, joint); }
@@ -47,6 +94,10 @@ bool ParseParamKind(const std::string& name, ParamKind& kind) {
 }
 
 bool ParameterExists(PlantFamily family, const ParameterId& id) {
+  if (family == PlantFamily::kChain) {
+    return id.coordinate >= 0 && id.kind != ParamKind::kInertia &&
+           id.kind != ParamKind::kSpringStiffness;
+  }
   const bool quanser = family == PlantFamily::kQuanser2Dsfj;
   const int n = quanser ? 4 : 1;
   if (id.coordinate < 0 || id.coordinate >= n) return false;
@@ -57,10 +108,7 @@ bool ParameterExists(PlantFamily family, const ParameterId& id) {
 
 std::string Plant::ParameterKey(ParamKind kind) const {
   // One name per quantity, the plant file's: a prismatic axis has a mass (parameters.mass).
-  if (kind == ParamKind::kInertia && params.family == PlantFamily::kSingleAxis &&
-      params.joint == JointKind::kPrismatic) {
-    return "mass";
-  }
+  if (kind == ParamKind::kInertia && Prismatic(params)) { return "mass"; }
   return ToString(kind);
 }
 
@@ -90,6 +138,7 @@ bool Plant::HasFriction() const {
 }
 
 Vec Plant::Equilibrium(const Vec& qa_star) const {
+  if (params.family == PlantFamily::kChain) return ChainEquilibrium(*this, qa_star);
   Vec q(n());
   // Both families: grad_{q_u} V = K_s (q_u - q_a) = 0 gives q_u* = q_a* (2DSFJ); n = m otherwise.
   q.head(l()) = qa_star.head(l());
@@ -119,10 +168,62 @@ void ValidateFamilyParameters(const PlantParams<double>& p) {
                              "b is " + Num(p.b) + "; the link inertia matrix needs a1 a2 > b^2 (" +
                                  Num(p.a1 * p.a2) + ")");
     }
-  } else {
+  } else if (p.family == PlantFamily::kSingleAxis) {
     RequirePositive("parameters.inertia", -1, "inertia", p.inertia);
     if (!std::isfinite(p.load_force)) {
       throw InvalidParameter("parameters.load_force", -1, "load_force must be finite");
+    }
+  }
+}
+
+// The chain's sizes, bodies and drives (the overlay's keys: joints.<joint>.<section>.<key>).
+void ValidateChain(const PlantParams<double>& p) {
+  const ChainPlantParams<double>& c = p.chain;
+  const int nj = c.joints();
+  if (nj < 1) throw InvalidParameter("joints", -1, "the chain has no moving joint");
+  if (static_cast<int>(c.drives.size()) != nj) {
+    throw InvalidParameter("joints", -1,
+                           "the chain has " + std::to_string(nj) + " joints and " +
+                               std::to_string(c.drives.size()) + " drives");
+  }
+  if (c.n() > kMaxDof || c.m() > kMaxDof / 2) {
+    throw InvalidParameter("joints", -1,
+                           "the chain has " + std::to_string(c.n()) + " coordinates and " +
+                               std::to_string(c.m()) + " inputs; pbtune simulates at most " +
+                               std::to_string(kMaxDof) + " coordinates and " +
+                               std::to_string(kMaxDof / 2) + " inputs");
+  }
+  if (!c.chain.gravity.allFinite()) throw InvalidParameter("gravity", -1, "gravity must be finite");
+  for (int j = 0; j < nj; ++j) {
+    const ChainBody<double>& b = c.chain.bodies[j];
+    const ChainJointDrive<double>& d = c.drives[j];
+    const std::string at = "joints." + b.joint;
+    if (b.type != c.chain.bodies.front().type) {
+      throw InvalidParameter(at, -1,
+                             "joint " + b.joint + " is " +
+                                 (b.type == ChainJointType::kPrismatic ? "prismatic" : "revolute") +
+                                 " and joint " + c.chain.bodies.front().joint +
+                                 " is not; pbtune's files have one unit per quantity, so a "
+                                 "chain's joints must be all revolute or all prismatic");
+    }
+    if (!(b.mass > 0.0) || !std::isfinite(b.mass) || !b.com.allFinite() || !b.inertia.allFinite()) {
+      throw InvalidParameter(at, -1,
+                             "the body moved by joint " + b.joint + " has mass " + Num(b.mass) +
+                                 "; it needs a positive finite mass and finite inertia");
+    }
+    if (d.flexible) {
+      RequirePositive(at + ".flexible.stiffness", -1, "stiffness of joint " + b.joint, d.stiffness);
+      RequirePositive(at + ".flexible.motor_inertia", -1, "motor inertia of joint " + b.joint,
+                      d.motor_inertia);
+    } else if (!(d.motor_inertia >= 0.0) || !std::isfinite(d.motor_inertia)) {
+      throw InvalidParameter(at + ".rigid.motor_inertia", -1,
+                             "motor inertia of joint " + b.joint + " is " + Num(d.motor_inertia) +
+                                 "; it must be >= 0");
+    }
+    if (d.link_viscous != 0.0 || d.motor_viscous != 0.0 || d.spring_damping != 0.0) {
+      throw InvalidParameter(at, -1,
+                             "the drive of joint " + b.joint +
+                                 " holds viscous terms; a chain plant keeps them in damping");
     }
   }
 }
@@ -143,6 +244,15 @@ void ValidateDamping(const Plant& plant) {
       if (std::abs(p.damping(i, j) - p.damping(j, i)) > 1e-12 * (1 + std::abs(p.damping(i, j)))) {
         throw InvalidParameter("damping", i, "damping matrix must be symmetric");
       }
+    }
+  }
+  if (p.family == PlantFamily::kChain) {
+    // The springs' damping couples link and motor: only the whole of D says it dissipates.
+    const double lowest = Eigen::SelfAdjointEigenSolver<Mat>(p.damping).eigenvalues().minCoeff();
+    if (lowest < -1e-12 * (1.0 + p.damping.cwiseAbs().maxCoeff())) {
+      throw InvalidParameter("damping", -1,
+                             "the damping matrix has the eigenvalue " + Num(lowest) +
+                                 "; it must be positive semidefinite");
     }
   }
 }
@@ -239,6 +349,7 @@ void ValidateUncertainty(const Plant& plant) {
 }  // namespace
 
 void Plant::Validate() const {
+  if (params.family == PlantFamily::kChain) ValidateChain(params);
   const int nn = n();
   if (static_cast<int>(coordinates.size()) != nn) {
     throw InvalidParameter("coordinates", -1,

@@ -120,6 +120,20 @@ struct Sizes {
   static constexpr int kState = 2 * N + 2 * kM;  // q, qdot, x_c (x_c of a PID is 2 m)
 };
 
+// The sizes the loop's code reads as N, kM and kL: compile-time constants for the 2DSFJ (4) and
+// the single axis (1); for the chain (kN = 0) the plant's, at run time, with the work arrays at
+// their capacity (kMaxDof coordinates, kMaxDof / 2 inputs).
+template <int kN>
+struct LoopSizes {
+  static constexpr int N = kN, kM = Sizes<kN>::kM, kL = Sizes<kN>::kL;
+  explicit LoopSizes(const Plant&) {}
+};
+template <>
+struct LoopSizes<0> {
+  explicit LoopSizes(const Plant& plant) : N(plant.n()), kM(plant.m()), kL(plant.l()) {}
+  const int N, kM, kL;
+};
+
 template <int N>
 struct StepMode {
   std::array<bool, N> stuck{};
@@ -128,17 +142,22 @@ struct StepMode {
 
 // The closed loop of one scenario: the immutable descriptions plus the run's workspace.
 // kSampled: the controller is sampled (its state is advanced per sample, not integrated).
-template <int N, bool kSampled>
-class ClosedLoop {
-  static constexpr int kM = Sizes<N>::kM, kL = Sizes<N>::kL, kS = Sizes<N>::kState;
-  static constexpr int kPlantStates = 2 * N;
+template <int kN, bool kSampled>
+class ClosedLoop : LoopSizes<kN> {
+  using LoopSizes<kN>::N;
+  using LoopSizes<kN>::kM;
+  using LoopSizes<kN>::kL;
+  // The work arrays' sizes (the chain's at capacity).
+  static constexpr int kCap = kN > 0 ? kN : kMaxDof;
+  static constexpr int kCapM = kN > 0 ? Sizes<kN>::kM : kMaxDof / 2;
+  static constexpr int kS = 2 * kCap + 2 * kCapM;  // q, qdot, x_c (x_c of a PID is 2 m)
   using State = std::array<double, kS>;
-  using Mode = StepMode<N>;
+  using Mode = StepMode<kCap>;
 
  public:
   ClosedLoop(const Plant& plant, const Controller& ctrl, const Scenario& sc, const SimOptions& opt)
-      : plant_(plant), p_(plant.params), ctrl_(ctrl), sc_(sc), opt_(opt), nc_(ctrl.StateSize()),
-        kernel_(KernelFor(plant.params)) {
+      : LoopSizes<kN>(plant), plant_(plant), p_(plant.params), ctrl_(ctrl), sc_(sc), opt_(opt),
+        nc_(ctrl.StateSize()), kernel_(KernelFor(plant.params)) {
     qa_star_ = sc.type == ScenarioType::kSetPoints ? sc.set_points.front().second : sc.target;
     q_star_ = plant.Equilibrium(sc.target);
     for (int i = 0; i < N; ++i) {
@@ -156,7 +175,7 @@ class ClosedLoop {
 
  private:
   static std::optional<Quanser2DsfjKernel> KernelFor(const PlantParams<double>& p) {
-    if constexpr (N == 4) return Quanser2DsfjKernel(p);
+    if constexpr (kN == 4) return Quanser2DsfjKernel(p);
     return std::nullopt;
   }
 
@@ -199,7 +218,7 @@ class ClosedLoop {
     const double* q = x;
     const double* v = x + N;
     const double* xc = x + 2 * N;
-    double e[kM], u[kM];
+    double e[kCapM], u[kCapM];
     if (kSampled || clamped_) {
       for (int i = 0; i < kM; ++i) e[i] = e_hold_[i], u[i] = u_hold_[i];
     } else {
@@ -211,7 +230,8 @@ class ClosedLoop {
       for (int i = 0; i < 2 * N; ++i) dx[i] = 0.0;
       return;
     }
-    double tau[N];
+    double tau[kCap];
+    if constexpr (kN == 0) std::fill(tau, tau + kCap, 0.0);  // sizes at run time: GCC cannot tell
     for (int i = 0; i < N; ++i) {
       tau[i] = tau_ext_[i];
       if (mode.dir[i] != 0) {
@@ -220,11 +240,11 @@ class ClosedLoop {
       }
     }
     for (int i = 0; i < kM; ++i) tau[kL + i] += u[i];
-    if constexpr (N == 4) {
+    if constexpr (kN == 4) {
       LinkTrig(q[1]);
       kernel_->Accelerations(trig_c_, trig_s_, q, v, tau, mode.stuck.data(), dx + N, stick);
     } else {
-      double M[N * N], F[N];
+      double M[kCap * kCap], F[kCap];
       DynamicsInto(p_, q, v, tau, M, F);
       SolveMass<double>(p_, M, F, mode.stuck.data(), dx + N, stick);
     }
@@ -246,7 +266,7 @@ class ClosedLoop {
         }
       }
     }
-    double stick[N] = {};
+    double stick[kCap] = {};
     Evaluate(x.data(), mode, k1, stick);
     // Release, one at a time, the stuck coordinate whose holding force exceeds its band most.
     while (any_rest) {
@@ -270,11 +290,11 @@ class ClosedLoop {
   }
 
   // The entries RK4 integrates: the plant's, plus the controller's in continuous mode.
-  int Integrated() const { return kSampled ? kPlantStates : kPlantStates + nc_; }
+  int Integrated() const { return kSampled ? 2 * N : 2 * N + nc_; }
 
   void Rk4(const State& x, const double* k1, const Mode& mode, double h, State& out) const {
     const int ns = Integrated();
-    double stick[N];
+    double stick[kCap];
     const auto derivative = [&](const double* y, double* ydot) { Evaluate(y, mode, ydot, stick); };
     Rk4Step<kS>(ns, x.data(), k1, h, derivative, out.data());
     for (int i = ns; i < kS; ++i) out[i] = x[i];
@@ -341,7 +361,7 @@ class ClosedLoop {
   }
 
   double PlantEnergy(const double* q, const double* v) const {
-    if constexpr (N == 4) {
+    if constexpr (kN == 4) {
       LinkTrig(q[1]);
       return kernel_->Energy(trig_c_, q, v);
     }
@@ -358,7 +378,7 @@ class ClosedLoop {
     std::copy(v, v + N, tr.v.begin() + static_cast<long>(k * N));
     std::copy(xc, xc + nc_, tr.xc.begin() + static_cast<long>(k * nc_));
     double* u = tr.u.data() + k * kM;
-    double e[kM];
+    double e[kCapM];
     if (kSampled || clamped_) {
       for (int i = 0; i < kM; ++i) u[i] = u_hold_[i];
     } else {
@@ -411,25 +431,25 @@ class ClosedLoop {
   const std::optional<Quanser2DsfjKernel> kernel_;
   std::optional<SampledController> sampled_;  // sampled mode: the law at the sample period
   Vec qa_star_, q_star_;
-  std::array<bool, N> has_friction_{};
+  std::array<bool, kCap> has_friction_{};
   bool any_friction_{false};
-  double limit_[kM];       // actuator limits, N m (N)
-  double resolution_[kM];  // encoder resolution of the actuated coordinates (0 = exact)
+  double limit_[kCapM];       // actuator limits, N m (N)
+  double resolution_[kCapM];  // encoder resolution of the actuated coordinates (0 = exact)
   // The last link angle whose cos/sin were computed (NaN: none yet).
   mutable double trig_q_{std::numeric_limits<double>::quiet_NaN()};
   mutable double trig_c_{1.0}, trig_s_{0.0};
   // Per-sample inputs of the loop (held over a controller period / a step).
   bool clamped_{false};
-  double e_hold_[kM] = {};
-  double u_hold_[kM] = {};
-  double tau_ext_[N] = {};
+  double e_hold_[kCapM] = {};
+  double u_hold_[kCapM] = {};
+  double tau_ext_[kCap] = {};
   long steps_{0};
   long events_{0};
   std::size_t next_set_point_{0};
 };
 
-template <int N, bool kSampled>
-void ClosedLoop<N, kSampled>::Run(SimResult& result) {
+template <int kN, bool kSampled>
+void ClosedLoop<kN, kSampled>::Run(SimResult& result) {
   result.summary = SimSummary{};
   result.q_star = q_star_;
   Trajectory& tr = result.trajectory;
@@ -441,7 +461,7 @@ void ClosedLoop<N, kSampled>::Run(SimResult& result) {
     x[i] = sc_.initial_q.size() ? sc_.initial_q[i] : 0.0;
     x[N + i] = sc_.initial_v.size() ? sc_.initial_v[i] : 0.0;
   }
-  double e0[kM];
+  double e0[kCapM];
   MeasureError(x.data(), e0);
   Vec e0v(kM);
   for (int i = 0; i < kM; ++i) e0v[i] = e0[i];
@@ -522,7 +542,9 @@ void Simulate(const Plant& plant, const Controller& controller, const Scenario& 
                            "the controller has " + std::to_string(controller.m()) +
                                " joints; the plant has " + std::to_string(plant.m()) + " inputs");
   }
-  if (plant.n() == 4) {
+  if (plant.params.family == PlantFamily::kChain) {
+    RunLoop<0>(plant, controller, scenario, options, result);  // sizes at run time
+  } else if (plant.n() == 4) {
     RunLoop<4>(plant, controller, scenario, options, result);
   } else {
     RunLoop<1>(plant, controller, scenario, options, result);

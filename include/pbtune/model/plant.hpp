@@ -17,6 +17,12 @@
 //     V = 1/2 (q_u - q_a)^T K_s (q_u - q_a)
 // * Single axis, n = m = 1, revolute (rad, N m, kg m^2) or prismatic (m, N, kg):
 //     M = inertia,  V = -load_force q  (a constant load force, e.g. gravity on a vertical axis).
+// * Chain (a URDF and its overlay, io/urdf_plant.hpp): a serial chain with rigid or flexible
+//   joints, M, the Coriolis/centrifugal terms, gravity and the springs as model/chain_plant.hpp,
+//   n = l + m with l the flexible joints and m the joints. Every viscous term of the chain (the
+//   link's d_l, the motor's d_m and the spring's d_s) is in `damping` (D_ll = d_l + d_s,
+//   D_mm = d_m + d_s, D_lm = D_ml = -d_s, symmetric positive semidefinite), so the chain's drives
+//   hold none of their own: D is the plant's whole damping structure, as for the other families.
 //
 // The dynamics below are written once, templated on the scalar, so they run with double
 // (simulation, tuning) and with ceres::Jet (identification). Parameters that can be identified
@@ -32,11 +38,14 @@
 #include <vector>
 
 #include "pbtune/enum_names.hpp"
+#include "pbtune/model/chain_plant.hpp"
 #include "pbtune/model/friction.hpp"
 
 namespace pbtune {
 
-constexpr int kMaxDof = 4;
+// The most coordinates a plant has: a 6-joint arm with flexible joints (n = 12, m = 6). The
+// plant loaders also keep m <= kMaxDof / 2, so that a PID's state (2 m entries) fits a Vec.
+constexpr int kMaxDof = 12;
 template <typename T>
 using VecN = Eigen::Matrix<T, Eigen::Dynamic, 1, 0, kMaxDof, 1>;
 template <typename T>
@@ -44,12 +53,14 @@ using MatN = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxDof, kMaxDo
 using Vec = VecN<double>;
 using Mat = MatN<double>;
 
-enum class PlantFamily { kQuanser2Dsfj, kSingleAxis };
+enum class PlantFamily { kQuanser2Dsfj, kSingleAxis, kChain };
 enum class JointKind { kRevolute, kPrismatic };
 
 // The names of the families and joint kinds in plant files and messages (enum_names.hpp).
 inline constexpr EnumName<PlantFamily> kPlantFamilyNames[] = {
-    {PlantFamily::kQuanser2Dsfj, "quanser_2dsfj"}, {PlantFamily::kSingleAxis, "single_axis"}};
+    {PlantFamily::kQuanser2Dsfj, "quanser_2dsfj"},
+    {PlantFamily::kSingleAxis, "single_axis"},
+    {PlantFamily::kChain, "chain"}};
 inline constexpr EnumName<JointKind> kJointKindNames[] = {{JointKind::kRevolute, "revolute"},
                                                           {JointKind::kPrismatic, "prismatic"}};
 const char* ToString(PlantFamily family);
@@ -72,12 +83,24 @@ struct PlantParams {
   JointKind joint{JointKind::kRevolute};
   T inertia{1.0};     // kg m^2 (revolute) or kg (prismatic)
   T load_force{0.0};  // N m (revolute) or N (prismatic), constant, positive along +q
-  // Both: viscous damping D (n x n, symmetric), N m s/rad (N s/m), and dry friction per coordinate.
+  // Chain: the bodies, gravity and drives (the drives' viscous terms zero: they are in damping);
+  // chain.friction is unused (the plant's friction below is the one).
+  ChainPlantParams<T> chain;
+  // Every family: viscous damping D (n x n, symmetric), N m s/rad (N s/m), and dry friction per
+  // coordinate.
   MatN<T> damping;
   std::vector<DryFriction<T>> friction;
 
-  int n() const { return family == PlantFamily::kQuanser2Dsfj ? 4 : 1; }
-  int m() const { return family == PlantFamily::kQuanser2Dsfj ? 2 : 1; }
+  int n() const {
+    return family == PlantFamily::kQuanser2Dsfj ? 4
+           : family == PlantFamily::kSingleAxis ? 1
+                                                : chain.n();
+  }
+  int m() const {
+    return family == PlantFamily::kQuanser2Dsfj ? 2
+           : family == PlantFamily::kSingleAxis ? 1
+                                                : chain.m();
+  }
 
   template <typename U>
   PlantParams<U> Cast() const {
@@ -88,6 +111,7 @@ struct PlantParams {
       o.motor_inertia[i] = U(motor_inertia[i]), o.spring[i] = U(spring[i]);
     o.joint = joint;
     o.inertia = U(inertia), o.load_force = U(load_force);
+    if (family == PlantFamily::kChain) o.chain = chain.template Cast<U>();
     o.damping = damping.template cast<U>();
     for (const auto& f : friction) o.friction.push_back(f.template Cast<U>());
     return o;
@@ -125,15 +149,21 @@ void DynamicsInto(const PlantParams<T>& p, const T* q, const T* v, const T* tau,
     F[1] += -bs * v[0] * v[0] - f1;                          // -h_1 - dV/dq_u2
     F[2] += f0;
     F[3] += f1;
-  } else {
+  } else if (p.family == PlantFamily::kSingleAxis) {
     M[0] = p.inertia;
     F[0] += p.load_force;
+  } else {
+    // The chain's M and forces on top of tau - D qdot (its drives hold no viscous term).
+    T t[kMaxDof];
+    for (int i = 0; i < n; ++i) t[i] = F[i];
+    ChainPlantDynamicsInto(p.chain, q, v, t, M, F);
   }
 }
 
 template <typename T>
 void MassMatrixInto(const PlantParams<T>& p, const T* q, T* M) {
-  T zero[kMaxDof] = {T(0.0), T(0.0), T(0.0), T(0.0)}, F[kMaxDof];
+  T zero[kMaxDof], F[kMaxDof];
+  for (T& z : zero) z = T(0.0);
   DynamicsInto(p, q, zero, zero, M, F);
 }
 
@@ -146,6 +176,7 @@ void NetForceInto(const PlantParams<T>& p, const T* q, const T* v, const T* tau,
 // H = 1/2 qdot^T M(q) qdot + V(q), J.
 template <typename T>
 T EnergyOf(const PlantParams<T>& p, const T* q, const T* v) {
+  if (p.family == PlantFamily::kChain) return ChainPlantEnergy(p.chain, q, v);
   T M[kMaxDof * kMaxDof];
   MassMatrixInto(p, q, M);
   const int n = p.n();
@@ -202,13 +233,64 @@ T Energy(const PlantParams<T>& p, const VecN<T>& q, const VecN<T>& v) {
   return EnergyOf(p, q.data(), v.data());
 }
 
-// Solves M a = F - f for the block-diagonal M of both families (the 2DSFJ's links form the only
-// 2 x 2 block), where every coordinate with stuck[i] is held: a_i = 0, and its holding force
-// f_i = F_i - sum_j M_ij a_j is returned in stick[i]. stuck may be null (nothing held).
-// Closed form, no pivoting: exact derivatives with ceres::Jet.
+// The chain's SolveMass: M symmetric positive definite and dense, so the free coordinates'
+// block M_ff a_f = F_f is solved by an LDL^T factorisation without pivoting (exact derivatives
+// with ceres::Jet; no pivoting is needed for a positive definite matrix), then
+// stick_h = F_h - sum_f M_hf a_f.
+template <typename T>
+void SolveChainMass(int n, const T* M, const T* F, const bool* stuck, T* a, T* stick) {
+  int free[kMaxDof];
+  int nf = 0;
+  for (int i = 0; i < n; ++i) {
+    if (stuck != nullptr && stuck[i]) {
+      a[i] = T(0.0);
+    } else {
+      free[nf++] = i;
+    }
+  }
+  T L[kMaxDof * kMaxDof], d[kMaxDof], y[kMaxDof];
+  for (int i = 0; i < nf; ++i) {
+    for (int j = 0; j <= i; ++j) {
+      T s = M[free[i] * n + free[j]];
+      for (int k = 0; k < j; ++k) s -= L[i * kMaxDof + k] * L[j * kMaxDof + k] * d[k];
+      if (i == j) {
+        d[i] = s;
+      } else {
+        L[i * kMaxDof + j] = s / d[j];
+      }
+    }
+  }
+  for (int i = 0; i < nf; ++i) {
+    T s = F[free[i]];
+    for (int k = 0; k < i; ++k) s -= L[i * kMaxDof + k] * y[k];
+    y[i] = s;
+  }
+  for (int i = nf - 1; i >= 0; --i) {
+    T s = y[i] / d[i];
+    for (int k = i + 1; k < nf; ++k) s -= L[k * kMaxDof + i] * a[free[k]];
+    a[free[i]] = s;
+  }
+  if (stuck == nullptr) return;
+  for (int i = 0; i < n; ++i) {
+    if (!stuck[i]) continue;
+    T s = F[i];
+    for (int k = 0; k < nf; ++k) s -= M[i * n + free[k]] * a[free[k]];
+    stick[i] = s;
+  }
+}
+
+// Solves M a = F - f, where every coordinate with stuck[i] is held: a_i = 0, and its holding
+// force f_i = F_i - sum_j M_ij a_j is returned in stick[i]. stuck may be null (nothing held).
+// For the block-diagonal M of the 2DSFJ (its links form the only 2 x 2 block) and the single
+// axis in closed form; for the chain by SolveChainMass. No pivoting: exact derivatives with
+// ceres::Jet.
 template <typename T>
 void SolveMass(const PlantParams<T>& p, const T* M, const T* F, const bool* stuck, T* a, T* stick) {
   const int n = p.n();
+  if (p.family == PlantFamily::kChain) {
+    SolveChainMass(n, M, F, stuck, a, stick);
+    return;
+  }
   const int pi = p.family == PlantFamily::kQuanser2Dsfj ? 0 : -1, pj = pi + 1;
   auto held = [&](int i) { return stuck != nullptr && stuck[i]; };
   for (int i = 0; i < n; ++i) {
@@ -375,7 +457,9 @@ struct ParameterId {
 };
 
 // Whether the family has this parameter on this coordinate (inertia and spring stiffness only
-// on a 2DSFJ motor or the single axis; no spring on a single axis).
+// on a 2DSFJ motor or the single axis; no spring on a single axis). A chain's coordinates are
+// not known from its family: for the chain this checks the kind only (friction and viscous
+// terms; its inertias and springs are not named parameters yet), the caller the coordinate.
 bool ParameterExists(PlantFamily family, const ParameterId& id);
 
 // The parameter inside PlantParams (precondition: ParameterExists).
@@ -438,12 +522,19 @@ struct Plant {
   bool HasFriction() const;
 
   // The desired configuration q* for an actuated target q_a*: the assignable equilibrium (5)
-  // with grad_{q_u} V(q*) = 0 (for the 2DSFJ q_u* = q_a*).
+  // with grad_{q_u} V(q*) = 0 (for the 2DSFJ q_u* = q_a*). For a chain the links of its flexible
+  // joints solve g_u(q_l) + K (q_u - theta*) = 0 by Newton's method from q_u = theta* (exact in
+  // one step without gravity); throws NumericalError when that does not converge (a spring too
+  // weak for the gravity it holds). From link targets instead: model/equilibrium.hpp.
   Vec Equilibrium(const Vec& qa_star) const;
 
   // Throws InvalidParameter (key as in the plant file) when a parameter breaks a rule:
   // positive inertias and stiffnesses, symmetric D with non-negative diagonal,
-  // 0 <= F_c <= F_s, v_s >= 0, positive limits and force-per-amp, resolution >= 0.
+  // 0 <= F_c <= F_s, v_s >= 0, positive limits and force-per-amp, resolution >= 0. A chain (keys
+  // as in the overlay, joints.<joint>...): 1 <= n <= kMaxDof and m <= kMaxDof / 2, joints all
+  // revolute or all prismatic (one unit per file column), bodies of positive finite mass, a
+  // flexible joint's stiffness and motor inertia > 0, a rigid one's motor inertia >= 0, no
+  // viscous term in the drives (it is in D), D positive semidefinite, finite gravity.
   void Validate() const;
 
   // The same plant without dry friction, actuator limits or quantisation: the model the
