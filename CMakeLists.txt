@@ -128,11 +128,20 @@ pbtune_add_layer(pbtune_io io
   src/io/friction_map_reader.cpp
   src/io/friction_map_output.cpp
   src/io/analyze_output.cpp
+  src/io/urdf_plant.cpp
+  src/io/robot_plant.cpp
 )
+# URDF plants (io/urdf_plant.hpp, io/robot_plant.hpp): every plant loader accepts an overlay, so
+# urdfdom (values) and console_bridge (its logger, silenced by the loader) are io's. urdfdom's
+# CMake config is not used (Debian 12's pulls in more than the library): find_library.
+find_library(PBTUNE_URDFDOM_MODEL urdfdom_model REQUIRED)
+find_path(PBTUNE_URDFDOM_INCLUDE urdf_parser/urdf_parser.h REQUIRED)
+find_library(PBTUNE_CONSOLE_BRIDGE console_bridge REQUIRED)
+target_include_directories(pbtune_io PRIVATE ${PBTUNE_URDFDOM_INCLUDE})
 target_link_libraries(pbtune_io PUBLIC pbtune_core pbtune_tune pbtune_identify pbtune_analyze
                       nlohmann_json::nlohmann_json
                       PRIVATE yaml-cpp tinyxml2::tinyxml2
-                      OpenSSL::Crypto)
+                      OpenSSL::Crypto ${PBTUNE_URDFDOM_MODEL} ${PBTUNE_CONSOLE_BRIDGE})
 
 add_library(pbtune INTERFACE)
 add_library(pbtune::pbtune ALIAS pbtune)
@@ -355,21 +364,13 @@ if(PBTUNE_BUILD_FUZZERS)
 endif()
 
 # ---- Serial-chain (URDF) plants ----------------------------------------------------------------
-# model/serial_chain.hpp and model/chain_plant.hpp are header-only (Eigen). The URDF loader (io
-# layer, its own library so that only its users need urdfdom) links urdfdom (values) and
-# tinyxml2 (structure with line numbers); console_bridge is urdfdom's logger, silenced by the
-# loader. The tests check the chain dynamics against orocos-kdl built from the same URDF with
+# model/serial_chain.hpp and model/chain_plant.hpp are header-only (Eigen). The URDF loader (in
+# pbtune_io) reads urdfdom (values) and tinyxml2 (structure with line numbers). The tests check the chain dynamics against orocos-kdl built from the same URDF with
 # kdl_parser, whose CMake package config is unusable on Debian 12 (it pulls in ROS 2's ament):
-# find_library / find_path instead. Not installed yet: no command reads URDF plants.
-find_library(PBTUNE_URDFDOM_MODEL urdfdom_model REQUIRED)
-find_path(PBTUNE_URDFDOM_INCLUDE urdf_parser/urdf_parser.h REQUIRED)
-find_library(PBTUNE_CONSOLE_BRIDGE console_bridge REQUIRED)
-pbtune_add_layer(pbtune_io_urdf io_urdf
-  src/io/urdf_plant.cpp
-)
-target_include_directories(pbtune_io_urdf PRIVATE ${PBTUNE_URDFDOM_INCLUDE})
-target_link_libraries(pbtune_io_urdf PUBLIC pbtune_core pbtune_io PRIVATE yaml-cpp tinyxml2::tinyxml2
-                      ${PBTUNE_URDFDOM_MODEL} ${PBTUNE_CONSOLE_BRIDGE})
+# find_library / find_path instead. The loader itself is part of pbtune_io (every plant loader
+# accepts an overlay); pbtune_io_urdf is the name its tests and benchmark link.
+add_library(pbtune_io_urdf INTERFACE)
+target_link_libraries(pbtune_io_urdf INTERFACE pbtune_io)
 if(PBTUNE_BUILD_TESTS)
   pbtune_test(serial_chain LABEL model LIBS pbtune_core Ceres::ceres)
   find_package(orocos_kdl REQUIRED)
@@ -378,6 +379,7 @@ if(PBTUNE_BUILD_TESTS)
   pbtune_test(urdf_plant LABEL io LIBS pbtune_io_urdf pbtune_io ${PBTUNE_KDL_PARSER} ${orocos_kdl_LIBRARIES}
               ${PBTUNE_URDFDOM_MODEL})
   target_include_directories(urdf_plant_test PRIVATE ${PBTUNE_KDL_PARSER_INCLUDE} ${orocos_kdl_INCLUDE_DIRS})
+  pbtune_test(robot_plant LABEL io LIBS pbtune_io Ceres::ceres CLI)
 endif()
 if(PBTUNE_BUILD_BENCHMARKS)
   # Dynamics of a 6-joint chain (M, C qd, g): the target is <= 2 us in total.

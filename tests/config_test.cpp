@@ -112,6 +112,8 @@ TEST_F(ConfigFiles, PlantRulesFireWithFileKeyAndLine) {
   const std::vector<Case> cases = {
       {"unknown family", "family: quanser_2dsfj", "family: quanser_3dsfj", "family",
        "unknown plant family 'quanser_3dsfj' (expected quanser_2dsfj or single_axis)", "family:"},
+      {"chain family", "family: quanser_2dsfj", "family: chain", "family",
+       "a chain plant is a URDF and its overlay: give the overlay's path", "family:"},
       {"unknown key", "", "colour: red\n", "colour", "unknown key 'colour'", "colour"},
       {"not a number", "  a1: 0.068", "  a1: heavy", "parameters.a1",
        "expected a number, got 'heavy'", "a1:"},

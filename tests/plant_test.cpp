@@ -257,13 +257,13 @@ TEST(EnumNames, FamiliesJointsAndParametersRoundTrip) {
   test::ExpectRoundTrip(kParamKindNames, static_cast<const char* (*)(ParamKind)>(&ToString),
                         &ParseParamKind);
   // Complete: the last enumerator of each is named.
-  EXPECT_EQ(std::size(kPlantFamilyNames), 2u);
-  EXPECT_STREQ(ToString(PlantFamily::kSingleAxis), "single_axis");
+  EXPECT_EQ(std::size(kPlantFamilyNames), 3u);
+  EXPECT_STREQ(ToString(PlantFamily::kChain), "chain");
   EXPECT_EQ(std::size(kJointKindNames), 2u);
   EXPECT_STREQ(ToString(JointKind::kPrismatic), "prismatic");
   EXPECT_EQ(std::size(kParamKindNames), 7u);
   EXPECT_STREQ(ToString(ParamKind::kSpringStiffness), "spring_stiffness");
-  EXPECT_EQ(NamesIn(kPlantFamilyNames), "quanser_2dsfj or single_axis");
+  EXPECT_EQ(NamesIn(kPlantFamilyNames), "quanser_2dsfj, single_axis or chain");
   EXPECT_EQ(NamesIn(kParamKindNames),
             "coulomb, breakaway, stribeck_velocity, offset, viscous, inertia or spring_stiffness");
 }

@@ -9,6 +9,7 @@
 #include "pbtune/export/export.hpp"
 #include "pbtune/io/config.hpp"
 #include "pbtune/io/files.hpp"
+#include "pbtune/io/robot_plant.hpp"
 
 namespace pbtune::cli {
 namespace {
@@ -98,7 +99,7 @@ DiscreteLaw LoadLaw(const ExportArgs& args) {
     provenance.description = g.description;
   }
   provenance.source_sha256 = Sha256OfFile(args.file);
-  provenance.plant_sha256 = Sha256OfFile(provenance.plant);
+  provenance.plant_sha256 = PlantSha256(provenance.plant);  // an overlay with its URDF
   return MakeDiscreteLaw(controller, plant, options, provenance);
 }
 

@@ -7,6 +7,7 @@
 
 #include "config_internal.hpp"
 #include "pbtune/error.hpp"
+#include "pbtune/io/robot_plant.hpp"
 #include "pbtune/verify/verify.hpp"
 #include "yaml_reader.hpp"
 
@@ -108,13 +109,20 @@ void ParseUncertainty(const YamlNode& node, Plant& plant) {
 
 // family, joint and parameters: the family's defaults with the file's parameters.
 Plant ParseFamilyAndParameters(const YamlNode& root) {
-  const YamlNode family = root.Child("family", NamesIn(kPlantFamilyNames));
+  // A plant file's families: the chain comes from a URDF overlay only.
+  const std::string families = "quanser_2dsfj or single_axis";
+  const YamlNode family = root.Child("family", families);
   const std::string fam = family.String();
-  const YamlNode params = root.Child("parameters");
   PlantFamily kind = PlantFamily::kQuanser2Dsfj;
   if (!ParsePlantFamily(fam, kind)) {
-    family.Fail("unknown plant family '" + fam + "' (expected " + NamesIn(kPlantFamilyNames) + ")");
+    family.Fail("unknown plant family '" + fam + "' (expected " + families + ")");
   }
+  if (kind == PlantFamily::kChain) {
+    family.Fail(
+        "a chain plant is a URDF and its overlay: give the overlay's path (a file with "
+        "`urdf:`, docs/robots.md) in place of this plant file");
+  }
+  const YamlNode params = root.Child("parameters");
   if (kind == PlantFamily::kQuanser2Dsfj) {
     Plant plant = MakeQuanser2Dsfj();
     if (root.Has("joint")) root.Child("joint").Fail("joint applies to the single_axis family only");
@@ -481,7 +489,11 @@ MetricOptions ParseMetricOptions(const YamlNode& node) {
 
 using namespace detail;
 
-Plant LoadPlantFile(const std::string& path) { return ParsePlant(YamlNode::LoadFile(path)); }
+Plant LoadPlantFile(const std::string& path) {
+  const YamlNode root = YamlNode::LoadFile(path);
+  if (root.IsMap() && root.Has("urdf")) return LoadRobotPlant(path);  // a URDF overlay
+  return ParsePlant(root);
+}
 
 bool LoadGainFilePlant(const std::string& path, Plant& plant, std::string& plant_path) {
   const YamlNode root = YamlNode::LoadFile(path);

@@ -146,8 +146,11 @@ void WriteFileAtomic(const std::string& path, const std::string& content) {
   }
 }
 
-std::string Sha256OfFile(const std::string& path) {
-  const std::string data = ReadInputFile(path);
+std::string Sha256OfFile(const std::string& path) { return Sha256OfFiles({path}); }
+
+std::string Sha256OfFiles(const std::vector<std::string>& paths) {
+  std::string data;
+  for (const std::string& path : paths) data += ReadInputFile(path);
   unsigned char md[EVP_MAX_MD_SIZE];
   unsigned int len = 0;
   EVP_Digest(data.data(), data.size(), md, &len, EVP_sha256(), nullptr);

@@ -203,6 +203,11 @@ void ParseIdentifyPlant(const YamlNode& root, IdentifySetup& setup) {
     setup.plant_sha256 = Sha256OfFile(setup.path);
   } else {
     setup.config.plant = detail::ParsePlantEntry(node, setup.plant_path);
+    if (setup.config.plant.params.family == PlantFamily::kChain) {
+      node.Fail("the URDF plant " + setup.plant_path +
+                " cannot be identified yet: pbtune identify fits and writes plant files of the "
+                "quanser_2dsfj and single_axis families");
+    }
   }
   setup.config.label = setup.path;
   setup.config.plant_label = setup.PlantProvenance();

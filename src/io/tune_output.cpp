@@ -12,6 +12,7 @@
 #include "format_internal.hpp"
 #include "pbtune/error.hpp"
 #include "pbtune/io/files.hpp"
+#include "pbtune/io/robot_plant.hpp"
 #include "pbtune/io/tune_output.hpp"
 
 namespace pbtune {
@@ -221,7 +222,8 @@ void EmitProvenance(YAML::Emitter& out, const TuneSpecFile& file, const TuneResu
   out << YAML::Key << "spec" << YAML::Value << file.path;
   out << YAML::Key << "spec_sha256" << YAML::Value << Sha256OfFile(file.path);
   out << YAML::Key << "plant_file" << YAML::Value << file.plant_path;
-  out << YAML::Key << "plant_sha256" << YAML::Value << Sha256OfFile(file.plant_path);
+  // An overlay's hash covers its URDF too (PlantSha256).
+  out << YAML::Key << "plant_sha256" << YAML::Value << PlantSha256(file.plant_path);
   out << YAML::Key << "seed" << YAML::Value << std::to_string(file.spec.search.seed);
   out << YAML::Key << "algorithm" << YAML::Value << r.algorithm;
   out << YAML::Key << "evaluations" << YAML::Value << std::to_string(r.evaluations);

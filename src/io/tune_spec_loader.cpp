@@ -115,6 +115,8 @@ PlantVariant ParseVariant(const std::string& name, const YamlNode& node, const P
           for (int i = 0; i < 2; ++i) target[i] += dv[i];
         }
       }
+    } else if (nominal.params.family == PlantFamily::kChain) {
+      off->CheckKeys({"damping"});  // a URDF plant's masses are moved in its URDF
     } else {
       off->CheckKeys({"inertia", "load_force", "damping"});
       p.inertia += off->NumberOr("inertia", 0.0);

@@ -512,6 +512,7 @@ UrdfPlant LoadUrdfPlant(const std::string& overlay_path) {
   plant.encoder_resolution = Eigen::VectorXd::Zero(params.n());
   plant.actuator_limit = Eigen::VectorXd::Constant(nj, std::numeric_limits<double>::infinity());
   plant.force_per_amp = Eigen::VectorXd::Ones(nj);
+  plant.force_per_amp_given = true;
   for (int j = 0; j < nj; ++j) {
     const YamlNode& e = entries[j];
     ChainJointDrive<double>& d = params.drives[j];
@@ -532,10 +533,12 @@ UrdfPlant LoadUrdfPlant(const std::string& overlay_path) {
       }
     }
     if (uc.effort[j] > 0.0) plant.actuator_limit[j] = uc.effort[j];
-    if (auto act = e.Find("actuator")) {
+    const auto act = e.Find("actuator");
+    if (act) {
       ParseJointActuator(*act, prismatic ? "N" : "N m", plant.actuator_limit[j],
                          plant.force_per_amp[j]);
     }
+    if (!act || !act->Has("force_per_amp")) plant.force_per_amp_given = false;
   }
   return plant;
 }

@@ -22,8 +22,8 @@ inline AutoDiffScalar<typename internal::remove_all<DerType>::type::PlainObject>
 namespace pbtune {
 
 namespace {
-// Fixed-size derivatives (at most 2n + m = 12 seeds): constants get zero derivatives of the same
-// size, which Eigen's AutoDiffScalar needs for mixed expressions.
+// Fixed-size derivatives (at most 2n + m = 30 seeds: n = kMaxDof, m = kMaxDof / 2): constants get
+// zero derivatives of the same size, which Eigen's AutoDiffScalar needs for mixed expressions.
 constexpr int kSeeds = 3 * kMaxDof;
 using Derivatives = Eigen::Matrix<double, kSeeds, 1>;
 using Dual = Eigen::AutoDiffScalar<Derivatives>;

@@ -45,7 +45,7 @@ struct ExportProvenance {
   std::string source;         // label: the gain file or simulate config, as the user named it
   std::string source_sha256;  // SHA-256 of its bytes, lowercase hex
   std::string plant;          // label: the plant file it was simulated with
-  std::string plant_sha256;   // SHA-256 of the plant file's bytes, lowercase hex
+  std::string plant_sha256;   // SHA-256 of the plant file's bytes (an overlay's, then its URDF's)
   std::string description;    // the file's description (may be empty)
 };
 

@@ -46,5 +46,7 @@ void WriteFileAtomic(const std::string& path, const std::string& content);
 
 // SHA-256 of a file's bytes, lowercase hex. Throws InputError when unreadable.
 std::string Sha256OfFile(const std::string& path);
+// SHA-256 of the files' bytes one after the other (`cat a b | sha256sum`), lowercase hex.
+std::string Sha256OfFiles(const std::vector<std::string>& paths);
 
 }  // namespace pbtune

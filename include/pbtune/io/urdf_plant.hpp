@@ -41,6 +41,7 @@ struct UrdfPlant {
                                          // name, a flexible joint's motor is "<joint>_motor"
   Eigen::VectorXd actuator_limit;        // m entries, generalized force (N m or N); +inf = none
   Eigen::VectorXd force_per_amp;         // m entries, N m/A (N/A); 1 when not given
+  bool force_per_amp_given{false};       // every joint's actuator states force_per_amp
   Eigen::VectorXd encoder_resolution;  // n entries, rad (m) per count on the coordinate; 0 = exact
 };
 
