@@ -18,6 +18,7 @@
 
 #include "pbtune/io/config.hpp"
 #include "pbtune/io/files.hpp"
+#include "pbtune/io/identify_config.hpp"
 #include "pbtune/model/equilibrium.hpp"
 #include "pbtune/sim/simulator.hpp"
 #include "test_util.hpp"
@@ -184,9 +185,9 @@ TEST(RobotPlant, JetsFlowThroughTheChainFamily) {
       const double h = 1e-6;
       Vec qp = q, qm = q;
       qp[k] += h, qm[k] -= h;
-      const Vec fd = (ForwardDynamics(plant.params, qp, v, tau) -
-                      ForwardDynamics(plant.params, qm, v, tau)) /
-                     (2.0 * h);
+      const Vec fd =
+          (ForwardDynamics(plant.params, qp, v, tau) - ForwardDynamics(plant.params, qm, v, tau)) /
+          (2.0 * h);
       const Vec a0 = ForwardDynamics(plant.params, q, v, tau);
       for (int i = 0; i < 3; ++i) {
         EXPECT_NEAR(a[i].a, a0[i], 1e-14 * (1.0 + std::abs(a0[i])));
@@ -204,9 +205,9 @@ TEST(RobotPlant, EquilibriaAndStaticInputsWithGravity) {
                    "  joint1: {flexible: {motor_inertia: 0.04, stiffness: 30.0}}\n"
                    "  joint2: {flexible: {motor_inertia: 0.007, stiffness: 20.0}}\n"));
   const test::TempFolder dir2;
-  const Plant rigid =
-      LoadPlantFile(WriteOverlay(dir2, "[0.0, -9.81, 0.0]",
-                                 "  joint1: {rigid: {}}\n  joint2: {rigid: {motor_inertia: 0.01}}\n"));
+  const Plant rigid = LoadPlantFile(
+      WriteOverlay(dir2, "[0.0, -9.81, 0.0]",
+                   "  joint1: {rigid: {}}\n  joint2: {rigid: {motor_inertia: 0.01}}\n"));
   std::mt19937 rng(4);
   for (int trial = 0; trial < 30; ++trial) {
     const Vec ql = Random(2, rng, 1.5);
@@ -258,11 +259,10 @@ TEST(RobotPlant, ValidateRulesOfTheChain) {
             "joints.joint2.flexible.stiffness[-1]");
   EXPECT_EQ(key([](Plant& p) { p.params.chain.drives[0].motor_inertia = -1.0; }),
             "joints.joint1.flexible.motor_inertia[-1]");
-  EXPECT_EQ(key([](Plant& p) { p.params.chain.drives[0].link_viscous = 0.1; }), "joints.joint1[-1]");
+  EXPECT_EQ(key([](Plant& p) { p.params.chain.drives[0].link_viscous = 0.1; }),
+            "joints.joint1[-1]");
   EXPECT_EQ(key([](Plant& p) { p.params.chain.chain.bodies[1].mass = 0.0; }), "joints.joint2[-1]");
-  EXPECT_EQ(key([](Plant& p) {
-              p.params.chain.chain.bodies[1].type = ChainJointType::kPrismatic;
-            }),
+  EXPECT_EQ(key([](Plant& p) { p.params.chain.chain.bodies[1].type = ChainJointType::kPrismatic; }),
             "joints.joint2[-1]");
   EXPECT_EQ(key([](Plant& p) { p.params.chain.chain.gravity[2] = NAN; }), "gravity[-1]");
   EXPECT_EQ(key([](Plant& p) { p.params.damping(0, 2) = p.params.damping(2, 0) = 1.0; }),
@@ -297,14 +297,28 @@ TEST(RobotPlant, ProvenanceHashCoversTheUrdf) {
             "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
   // An edit of the URDF alone changes the plant's hash.
   const std::string copy = dir.Write("arm.urdf", test::ReadFile(urdf));
-  const std::string overlay =
-      dir.Write("arm.yaml", std::regex_replace(test::ReadFile(Overlay()),
-                                               std::regex("urdf: quanser_2dsfj.urdf"),
-                                               "urdf: arm.urdf"));
+  const std::string overlay = dir.Write(
+      "arm.yaml", std::regex_replace(test::ReadFile(Overlay()),
+                                     std::regex("urdf: quanser_2dsfj.urdf"), "urdf: arm.urdf"));
   const std::string before = PlantSha256(overlay);
   dir.Write("arm.urdf", test::ReadFile(urdf) + "\n");
   EXPECT_NE(PlantSha256(overlay), before);
   EXPECT_EQ(PlantFiles(overlay)[1], copy);
+}
+
+TEST(RobotPlant, IdentifyRefusesAUrdfPlantAtTheConfigsPlantKey) {
+  const test::TempFolder dir;
+  std::string text =
+      test::ReadFile(test::SourcePath("configs/identify/quanser_2dsfj_motor_friction.yaml"));
+  const std::string from = "plant: ../plants/quanser_2dsfj.yaml";
+  const std::size_t at = text.find(from);
+  ASSERT_NE(at, std::string::npos);
+  const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
+  text.replace(at, from.size(), "plant: " + Overlay());
+  const std::string config = dir.Write("identify.yaml", text);
+  const std::string msg = test::ErrorOf([&] { LoadIdentifyConfig(config); });
+  EXPECT_EQ(msg.rfind(config + ":" + std::to_string(line) + ":", 0), 0u) << msg;
+  EXPECT_NE(msg.find("cannot be identified yet"), std::string::npos) << msg;
 }
 
 // A paper config with the 2DSFJ overlay in place of the family's plant file (the plant entry's
@@ -321,13 +335,13 @@ TEST(RobotPlant, PaperConfigsSimulateAsWithTheFamily) {
   double worst = 0.0;
   for (const char* name : {"exp1_red", "exp1_blue_ideal", "exp2_pid", "exp2_satlag"}) {
     SCOPED_TRACE(name);
-    const SimulateConfig family = LoadSimulateConfig(test::SourcePath(
-        std::string("configs/paper/") + name + ".yaml"));
+    const SimulateConfig family =
+        LoadSimulateConfig(test::SourcePath(std::string("configs/paper/") + name + ".yaml"));
     const SimulateConfig chain = LoadSimulateConfig(SwapPlant(dir, name));
     ASSERT_EQ(chain.plant.params.family, PlantFamily::kChain);
     for (std::size_t k = 0; k < family.scenarios.size(); ++k) {
-      const SimResult a = Simulate(family.plant, family.controller, family.scenarios[k],
-                                   family.options);
+      const SimResult a =
+          Simulate(family.plant, family.controller, family.scenarios[k], family.options);
       const SimResult b =
           Simulate(chain.plant, chain.controller, chain.scenarios[k], chain.options);
       ASSERT_TRUE(a.summary.usable());
@@ -358,8 +372,7 @@ TEST_F(RobotCli, SimulateAndVerifyAnOverlayPlant) {
   std::ifstream csv(Path("t.csv"));
   std::string header;
   std::getline(csv, header);
-  EXPECT_EQ(header.rfind("t[s],q_joint1[rad],q_joint2[rad],q_joint1_motor[rad],", 0), 0u)
-      << header;
+  EXPECT_EQ(header.rfind("t[s],q_joint1[rad],q_joint2[rad],q_joint1_motor[rad],", 0), 0u) << header;
   // verify gives the family's verdicts (the same checks pass and fail on the same dynamics).
   r = Pbtune("verify " + cfg + " --junit " + Path("v.xml"));
   const test::CliRun f = Pbtune("verify " + test::SourcePath("configs/paper/exp1_red.yaml") +
@@ -368,7 +381,8 @@ TEST_F(RobotCli, SimulateAndVerifyAnOverlayPlant) {
   EXPECT_LE(r.status, 1) << r.err;
   const std::string xml = test::ReadFile(Path("v.xml")), fxml = test::ReadFile(Path("f.xml"));
   EXPECT_EQ(std::count(xml.begin(), xml.end(), '<'), std::count(fxml.begin(), fxml.end(), '<'));
-  EXPECT_EQ(xml.find("failures=\"") == std::string::npos, fxml.find("failures=\"") == std::string::npos);
+  EXPECT_EQ(xml.find("failures=\"") == std::string::npos,
+            fxml.find("failures=\"") == std::string::npos);
 }
 
 TEST_F(RobotCli, BrokenUrdfExitsTwoNamingTheUrdfAndItsLine) {
