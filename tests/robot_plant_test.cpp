@@ -88,7 +88,7 @@ TEST(RobotPlant, Quanser2DsfjOverlayIsTheFamily) {
       SolveMass<double>(family.params, Mf.data(), Ff.data(), stuck, af, sf);
       for (int i = 0; i < 4; ++i) {
         EXPECT_NEAR(ac[i], af[i], 1e-10 * (1.0 + std::abs(af[i])));
-        if (stuck[i]) EXPECT_NEAR(sc[i], sf[i], 1e-12 * (1.0 + std::abs(sf[i])));
+        if (stuck[i]) { EXPECT_NEAR(sc[i], sf[i], 1e-12 * (1.0 + std::abs(sf[i]))); }
       }
     }
   }
@@ -160,7 +160,7 @@ TEST(RobotPlant, DenseMassSolveIsTheReducedSystemsSolution) {
       const Eigen::VectorXd held = F - M * full;
       for (int i = 0; i < n; ++i) {
         EXPECT_NEAR(a[i], full[i], 1e-10 * (1.0 + std::abs(full[i])));
-        if (stuck[i]) EXPECT_NEAR(stick[i], held[i], 1e-10 * (1.0 + std::abs(held[i])));
+        if (stuck[i]) { EXPECT_NEAR(stick[i], held[i], 1e-10 * (1.0 + std::abs(held[i]))); }
       }
     }
   }
