@@ -60,6 +60,7 @@ endfunction()
 pbtune_add_layer(pbtune_core core
   src/model/plant.cpp
   src/control/controller.cpp
+  src/control/compensation.cpp
   src/sim/simulator.cpp
   src/sim/metrics.cpp
   src/verify/verify.cpp
@@ -224,6 +225,7 @@ if(PBTUNE_BUILD_TESTS)
   pbtune_test(controller LABEL control LIBS pbtune_core)
   target_include_directories(controller_test PRIVATE src)  # control/law_math.h
   pbtune_test(simulator LABEL sim LIBS pbtune_core pbtune_io)
+  pbtune_test(compensation LABEL control LIBS pbtune_core pbtune_io)
   pbtune_test(metrics LABEL sim LIBS pbtune_core)
   pbtune_test(config LABEL io LIBS pbtune_io)
   pbtune_test(verify LABEL verify LIBS pbtune_core pbtune_io tinyxml2::tinyxml2

@@ -307,6 +307,13 @@ void Controller::Validate() const {
     if (anti_windup == AntiWindup::kBackCalculation) {
       RequirePositive("tracking_time", tracking_time, mm);
     }
+    // The anti-windup models sat(v) of the law's own output v; with u* the actuator saturates
+    // u* + v instead, which it does not know.
+    if (gravity_compensation && anti_windup != AntiWindup::kNone) {
+      throw InvalidParameter("gravity_compensation", -1,
+                             "gravity_compensation with a PID needs anti_windup: none (its "
+                             "anti-windup tests the law's output without u* against the limit)");
+    }
     return;
   }
   ValidateLagGains(lag);

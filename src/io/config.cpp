@@ -291,10 +291,11 @@ Controller ParseLagController(const YamlNode& node, ControllerType type, const G
                               bool enforce) {
   const int m = gain.m;
   if (type == ControllerType::kLag) {
-    node.CheckKeys({"type", "units", "K", "T", "alpha", "K_P", "K_I", "R_c"});
+    node.CheckKeys(
+        {"type", "units", "K", "T", "alpha", "K_P", "K_I", "R_c", "gravity_compensation"});
   } else {
     node.CheckKeys({"type", "units", "K", "T", "alpha", "K_P", "K_I", "R_c", "alpha_1", "alpha_2",
-                    "beta_1", "beta_2"});
+                    "beta_1", "beta_2", "gravity_compensation"});
   }
   const bool shape = node.Has("K") || node.Has("T") || node.Has("alpha");
   const bool gains = node.Has("K_P") || node.Has("K_I") || node.Has("R_c");
@@ -324,8 +325,8 @@ Controller ParseLagController(const YamlNode& node, ControllerType type, const G
 // pid: G_P, G_D, G_I, derivative_cutoff (default 100 rad/s), anti_windup, tracking_time.
 Controller ParsePidController(const YamlNode& node, const Plant& plant, const GainReader& gain) {
   const int m = gain.m;
-  node.CheckKeys(
-      {"type", "units", "G_P", "G_D", "G_I", "derivative_cutoff", "anti_windup", "tracking_time"});
+  node.CheckKeys({"type", "units", "G_P", "G_D", "G_I", "derivative_cutoff", "anti_windup",
+                  "tracking_time", "gravity_compensation"});
   Vec cutoff = Vec::Constant(m, 100.0);
   if (auto cut = node.Find("derivative_cutoff")) cutoff = cut->Vector(m, "rad/s");
   AntiWindup aw = AntiWindup::kNone;
@@ -353,6 +354,7 @@ Controller ParseController(const YamlNode& node, const Plant& plant, GainRules r
   }
   Controller c = type == ControllerType::kPid ? ParsePidController(node, plant, gain)
                                               : ParseLagController(node, type, gain, enforce);
+  if (auto g = node.Find("gravity_compensation")) c.gravity_compensation = g->Bool();
   if (enforce) WithLocation(node, [&] { c.Validate(); });
   return c;
 }

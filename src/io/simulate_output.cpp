@@ -133,6 +133,7 @@ json MetricsJson(const Plant& plant, const Metrics& m) {
 
 json ControllerJson(const Controller& c) {
   json j = {{"type", ToString(c.type)}};
+  if (c.gravity_compensation) j["gravity_compensation"] = true;
   if (c.type == ControllerType::kPid) {
     j["G_P_Nm_per_rad"] = VecJson(c.G_P);
     j["G_D_Nms_per_rad"] = VecJson(c.G_D);
@@ -171,7 +172,8 @@ std::string Row(const Vec& v) {
 std::string ControllerSummary(const Plant& plant, const Controller& c) {
   std::ostringstream s;
   const std::string fu = plant.ForceUnit(), pu = plant.PositionUnit();
-  s << "controller " << ToString(c.type) << "\n";
+  s << "controller " << ToString(c.type)
+    << (c.gravity_compensation ? " with gravity compensation u* = grad_{q_a} V(q*)" : "") << "\n";
   if (c.type == ControllerType::kPid) {
     s << "  G_P = " << Row(c.G_P) << " " << fu << "/" << pu << ", G_D = " << Row(c.G_D) << " " << fu
       << " s/" << pu << ", G_I = " << Row(c.G_I) << " " << fu << "/(" << pu << " s)\n"

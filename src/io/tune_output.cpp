@@ -124,6 +124,10 @@ void EmitController(YAML::Emitter& out, const TuneSpec& spec, const TuneResult& 
   const std::string fu = plant.ForceUnit(), pu = plant.PositionUnit();
   out << YAML::Key << "controller" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "type" << YAML::Value << ToString(c.type);
+  if (c.gravity_compensation) {
+    out << YAML::Key << "gravity_compensation" << YAML::Value << true
+        << YAML::Comment("u = u* + law, u* = grad_{q_a} V(q*) in " + fu);
+  }
   if (c.type == ControllerType::kPid) {
     EmitVec(out, "G_P", c.G_P, fu + "/" + pu);
     EmitVec(out, "G_D", c.G_D, fu + " s/" + pu);

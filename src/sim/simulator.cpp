@@ -8,6 +8,7 @@
 #include <optional>
 #include <sstream>
 
+#include "pbtune/control/compensation.hpp"
 #include "pbtune/control/rk4.hpp"
 #include "pbtune/error.hpp"
 
@@ -141,6 +142,7 @@ class ClosedLoop {
         kernel_(KernelFor(plant.params)) {
     qa_star_ = sc.type == ScenarioType::kSetPoints ? sc.set_points.front().second : sc.target;
     q_star_ = plant.Equilibrium(sc.target);
+    SetCompensation();
     for (int i = 0; i < N; ++i) {
       const DryFriction<double>& f = p_.friction[i];
       has_friction_[i] = f.active();
@@ -172,12 +174,26 @@ class ClosedLoop {
 
   void ClampedOutput(const double* xc, const double* e, double* u) const {
     ctrl_.Output(xc, e, u);
+    Compensate(u);
     Clamp(u);
   }
   // The same through the sampled law (per sample in sampled mode).
   void SampledOutput(const double* xc, const double* e, double* u) {
     sampled_->Output(xc, e, u);
+    Compensate(u);
     Clamp(u);
+  }
+  // u* of the target in force (compensation.hpp); without compensation nothing is added, so the
+  // arithmetic is the plain law's.
+  void SetCompensation() {
+    compensated_ = ctrl_.gravity_compensation;
+    if (!compensated_) return;
+    const Vec u_star = CompensationAt(ctrl_, plant_, qa_star_);
+    for (int i = 0; i < kM; ++i) u_star_[i] = u_star[i];
+  }
+  void Compensate(double* u) const {
+    if (!compensated_) return;
+    for (int i = 0; i < kM; ++i) u[i] += u_star_[i];
   }
   void Clamp(double* u) const {
     for (int i = 0; i < kM; ++i) u[i] = std::clamp(u[i], -limit_[i], limit_[i]);
@@ -329,6 +345,7 @@ class ClosedLoop {
       while (next_set_point_ < sc_.set_points.size() &&
              t >= sc_.set_points[next_set_point_].first - 1e-12) {
         qa_star_ = sc_.set_points[next_set_point_++].second;
+        SetCompensation();
       }
     }
     if (kSampled) {
@@ -367,7 +384,11 @@ class ClosedLoop {
     }
     if (tr.has_energy) {
       for (int i = 0; i < kM; ++i) e[i] = q[kL + i] - qa_star_[i];
-      tr.Hd[k] = PlantEnergy(q, v) + ctrl_.Storage(xc, e);
+      double shaped = ctrl_.Storage(xc, e);  // Hbar' = Hbar - u*^T e with compensation
+      if (compensated_) {
+        for (int i = 0; i < kM; ++i) shaped -= u_star_[i] * e[i];
+      }
+      tr.Hd[k] = PlantEnergy(q, v) + shaped;
     }
   }
 
@@ -422,6 +443,8 @@ class ClosedLoop {
   bool clamped_{false};
   double e_hold_[kM] = {};
   double u_hold_[kM] = {};
+  bool compensated_{false};
+  double u_star_[kM] = {};  // N m (N), u* of the target in force
   double tau_ext_[N] = {};
   long steps_{0};
   long events_{0};

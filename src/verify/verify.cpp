@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "format_internal.hpp"
+#include "pbtune/control/compensation.hpp"
 #include "pbtune/error.hpp"
 #include "pbtune/sim/linearise.hpp"
 #include "pbtune/sim/simulator.hpp"
@@ -142,11 +143,14 @@ Vec PotentialGradientF(const Plant& plant, const Vec& q) {
   return PotentialGradient(plant.params, q) + OffsetGradient(plant);
 }
 
-// What makes grad V_f non-zero on coordinate i, in words.
-std::string ForceCauses(const Plant& plant, const Vec& q, int i) {
+// What makes grad V_f - G u* non-zero on coordinate i, in words (`compensated`: the law adds u*,
+// which balances the load and the springs on the actuated coordinates).
+std::string ForceCauses(const Plant& plant, const Vec& q, int i, bool compensated) {
   std::vector<std::string> causes;
   const std::string fu = plant.ForceUnit();
-  if (plant.params.family == PlantFamily::kSingleAxis && plant.params.load_force != 0.0) {
+  const bool balanced = compensated && i >= plant.l();
+  if (!balanced && plant.params.family == PlantFamily::kSingleAxis &&
+      plant.params.load_force != 0.0) {
     causes.push_back("load_force " + Num(plant.params.load_force) + " " + fu);
   }
   const double off = OffsetGradient(plant)[i];
@@ -155,7 +159,7 @@ std::string ForceCauses(const Plant& plant, const Vec& q, int i) {
   const double spring =
       -PotentialGradient(plant.params, q)[i] -
       (plant.params.family == PlantFamily::kSingleAxis ? plant.params.load_force : 0.0);
-  if (std::abs(spring) > kGradientTolerance) {
+  if (!balanced && std::abs(spring) > kGradientTolerance) {
     causes.push_back("spring force " + Num(spring) + " " + fu + " at q*");
   }
   std::string s;
@@ -163,16 +167,42 @@ std::string ForceCauses(const Plant& plant, const Vec& q, int i) {
   return s.empty() ? "a potential" : s;
 }
 
+// grad V_f(q) - G u*: the plant's static forces with the law's compensation u* (zeros without).
+Vec ShapedGradient(const Plant& plant, const Vec& q, const Vec& u_star) {
+  Vec g = PotentialGradientF(plant, q);
+  g.tail(plant.m()) -= u_star;
+  return g;
+}
+
 // "link1: spring force 4.7 N m at q*; motor1: ..." for every one of the first `count`
-// coordinates on which grad V_f(q*) does not vanish.
-std::string UnbalancedForces(const Plant& plant, const Vec& q_star, int count) {
-  const Vec g = PotentialGradientF(plant, q_star);
+// coordinates on which grad V_f(q*) - G u* does not vanish.
+std::string UnbalancedForces(const Plant& plant, const Controller& c, const Vec& qa_star,
+                             const Vec& q_star, int count) {
+  const Vec g = ShapedGradient(plant, q_star, CompensationAt(c, plant, qa_star));
   std::string s;
   for (int i = 0; i < count; ++i) {
     if (std::abs(g[i]) > kGradientTolerance) {
-      s += (s.empty() ? "" : "; ") + plant.coordinates[i] + ": " + ForceCauses(plant, q_star, i);
+      s += (s.empty() ? "" : "; ") + plant.coordinates[i] + ": " +
+           ForceCauses(plant, q_star, i, c.gravity_compensation);
     }
   }
+  return s;
+}
+
+// Without compensation: "u* = 2 N m is needed at motor1; the law supplies 0 (...)" for every
+// actuated coordinate where grad_{q_a} V(q*) (the static input, compensation.hpp) is not zero.
+std::string MissingCompensation(const Plant& plant, const Controller& c, const Vec& q_star) {
+  if (c.gravity_compensation) return "";
+  const Vec grad = PotentialGradient(plant.params, q_star);
+  std::string s;
+  for (int i = 0; i < plant.m(); ++i) {
+    const double need = grad[plant.l() + i];
+    if (std::abs(need) > kGradientTolerance) {
+      s += (s.empty() ? "" : "; ") + std::string("u* = ") + Num(need) + " " + plant.ForceUnit() +
+           " is needed at " + plant.coordinates[plant.l() + i] + "; the law supplies 0";
+    }
+  }
+  if (!s.empty()) s += " (gravity_compensation: false)";
   return s;
 }
 
@@ -200,7 +230,7 @@ Eigen::VectorXd StaticGradient(const Plant& plant, const Controller& c, const Ve
   for (int i = 0; i < m; ++i) e[i] = q[l + i] - qa_star[i], xc[i] = z[n + i];
   StorageGradient(c, xc, e, ge, gx);
   Eigen::VectorXd g(n + m);
-  g.head(n) = PotentialGradientF(plant, q);
+  g.head(n) = ShapedGradient(plant, q, CompensationAt(c, plant, qa_star));
   for (int i = 0; i < m; ++i) g[l + i] += ge[i], g[n + i] = gx[i];
   return g;
 }
@@ -244,16 +274,21 @@ bool CriticalPoint(const Plant& plant, const Controller& c, const Vec& q_star, c
                     z);
 }
 
-// H_d(q, p, x_c) = 1/2 p^T M(q)^{-1} p + V(q) + Hbar(q_a - q_a*, x_c).
+// H_d(q, p, x_c) = 1/2 p^T M(q)^{-1} p + V(q) + Hbar'(q_a - q_a*, x_c), Hbar' = Hbar - u*^T e
+// (compensation.hpp; u* = 0 without compensation).
 double ClosedLoopEnergy(const Plant& plant, const Controller& c, const Vec& qa_star,
                         const Eigen::VectorXd& xi) {
   const int n = plant.n(), m = plant.m();
   const Vec q = xi.head(n), p = xi.segment(n, n);
   const Vec zero = Vec::Zero(n);
   const Vec v = MassMatrix(plant.params, q).ldlt().solve(p);
-  double e[kMaxDof], xc[kMaxDof];
-  for (int i = 0; i < m; ++i) e[i] = q[plant.l() + i] - qa_star[i], xc[i] = xi[2 * n + i];
-  return 0.5 * p.dot(v) + Energy(plant.params, q, zero) + c.Storage(xc, e);
+  const Vec u_star = CompensationAt(c, plant, qa_star);
+  double e[kMaxDof], xc[kMaxDof], linear = 0.0;
+  for (int i = 0; i < m; ++i) {
+    e[i] = q[plant.l() + i] - qa_star[i], xc[i] = xi[2 * n + i];
+    linear += u_star[i] * e[i];
+  }
+  return 0.5 * p.dot(v) + Energy(plant.params, q, zero) + c.Storage(xc, e) - linear;
 }
 
 // Central second differences of H_d at xi* (step h in every coordinate). The constant forces
@@ -282,7 +317,24 @@ Eigen::MatrixXd EnergyHessian(const Plant& plant, const Controller& c, const Vec
 
 // ---- Per-joint gain checks -------------------------------------------------------------------
 
-void CheckGains(const Plant& plant, const Controller& c, std::vector<Check>& out) {
+// The largest |u*_i| over the targets, per joint, and the target it belongs to.
+Vec LargestCompensation(const Plant& plant, const Controller& c,
+                        const std::vector<VerifyTarget>& targets, std::vector<Vec>& where) {
+  Vec largest = Vec::Zero(plant.m());
+  where.assign(plant.m(), Vec());
+  for (const VerifyTarget& t : targets) {
+    const Vec u_star = CompensationAt(c, plant, t.q_a);
+    for (int i = 0; i < plant.m(); ++i) {
+      if (where[i].size() == 0 || std::abs(u_star[i]) > largest[i]) {
+        largest[i] = std::abs(u_star[i]), where[i] = t.q_a;
+      }
+    }
+  }
+  return largest;
+}
+
+void CheckGains(const Plant& plant, const Controller& c, const std::vector<VerifyTarget>& targets,
+                std::vector<Check>& out) {
   const int m = plant.m();
   const std::string fu = plant.ForceUnit(), pu = plant.PositionUnit();
   const std::string gain_unit = fu + "/" + pu, rc_unit = pu + "/(" + fu + " s)";
@@ -325,14 +377,25 @@ void CheckGains(const Plant& plant, const Controller& c, std::vector<Check>& out
   if (c.type == ControllerType::kSaturatedLag) {
     const Vec bound = c.SaturationBound();
     const LagGains lin = c.Linearised();
+    std::vector<Vec> where;
+    const Vec room = LargestCompensation(plant, c, targets, where);
+    const std::string quantity =
+        c.gravity_compensation ? "K_P alpha_1 + K_I alpha_2 + |u*|" : "K_P alpha_1 + K_I alpha_2";
     for (int i = 0; i < m; ++i) {
       const std::string joint = plant.coordinates[plant.l() + i];
       const double limit = plant.actuator.limit[i];
       if (std::isfinite(limit)) {
-        out.push_back(Compare("input_bound", joint, "K_P alpha_1 + K_I alpha_2", bound[i],
-                              "<=", limit, fu, "U_max"));
+        // Without compensation room is 0 and the sum is the plain bound, bit for bit.
+        Check b = Compare("input_bound", joint, quantity,
+                          c.gravity_compensation ? bound[i] + room[i] : bound[i], "<=", limit, fu,
+                          "U_max");
+        if (c.gravity_compensation) {
+          b.note = "|u*| = " + Num(room[i]) + " " + fu + " at q_a*=" + VecText(where[i]) +
+                   " (the largest of the targets); (32) with the room u* takes";
+        }
+        out.push_back(b);
       } else {
-        out.push_back(Skipped("input_bound", joint, "K_P alpha_1 + K_I alpha_2",
+        out.push_back(Skipped("input_bound", joint, quantity,
                               "the plant has no actuator limit for " + joint));
       }
       out.push_back(Compare("linearised_lag", joint, "K_P a1 b1 - K_I a2 b2",
@@ -370,8 +433,8 @@ Vec FullTarget(const Plant& plant, const VerifyTarget& t) {
   return t.q.size() == plant.n() ? t.q : plant.Equilibrium(t.q_a);
 }
 
-void CheckAssignable(const Plant& plant, const VerifyTarget& t, const std::string& at,
-                     std::vector<Check>& out) {
+void CheckAssignable(const Plant& plant, const Controller& c, const VerifyTarget& t,
+                     const std::string& at, std::vector<Check>& out) {
   const Vec q_star = FullTarget(plant, t);
   const Vec grad = PotentialGradientF(plant, q_star);
   const int l = plant.l();
@@ -382,8 +445,32 @@ void CheckAssignable(const Plant& plant, const VerifyTarget& t, const std::strin
                                    : "q* = " + VecText(q_star) + " from (5) for the family";
   if (l == 0) a.note += "; no unactuated coordinates";
   if (a.status == CheckStatus::kFail)
-    a.note += "; not at rest there: " + UnbalancedForces(plant, q_star, l);
+    a.note += "; not at rest there: " + UnbalancedForces(plant, c, t.q_a, q_star, l);
   out.push_back(a);
+}
+
+// Whether the family's V is convex in q (compensation.hpp: then W = V_f - u*^T e + phi_1 is
+// strictly convex whenever phi_1 is): the 2DSFJ's spring energy, the single axis' linear load.
+bool PotentialConvex(const Plant& plant) {
+  switch (plant.params.family) {
+    case PlantFamily::kQuanser2Dsfj: return true;
+    case PlantFamily::kSingleAxis: return true;
+  }
+  return false;
+}
+
+// lambda_min(Hess V(q)) by central differences of the exact gradient (step 1e-5).
+double PotentialCurvature(const Plant& plant, const Vec& q) {
+  const int n = plant.n();
+  const double h = 1e-5;
+  Eigen::MatrixXd H(n, n);
+  for (int j = 0; j < n; ++j) {
+    Vec a = q, b = q;
+    a[j] += h, b[j] -= h;
+    H.col(j) = (PotentialGradient(plant.params, a) - PotentialGradient(plant.params, b)) / (2 * h);
+  }
+  const Eigen::MatrixXd S = 0.5 * (H + H.transpose());
+  return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(S).eigenvalues().minCoeff();
 }
 
 // The smallest curvature at e = 0 of phi_1's terms, K_P (22) or K_P alpha_1 beta_1 (30), and
@@ -419,7 +506,9 @@ void CheckTarget(const Plant& plant, const Controller& c, const VerifyTarget& t,
   Eigen::VectorXd crit;
   const bool found = CriticalPoint(plant, c, q_star, t.q_a, crit);
   if (grad.status == CheckStatus::kFail) {
-    const std::string causes = UnbalancedForces(plant, q_star, n);
+    const std::string missing = MissingCompensation(plant, c, q_star);
+    const std::string causes =
+        UnbalancedForces(plant, c, t.q_a, q_star, n) + (missing.empty() ? "" : "; " + missing);
     if (found) {
       const Vec offset = crit.head(n) - q_star;
       grad.note = "xi* is not an equilibrium (" + causes +
@@ -447,10 +536,29 @@ void CheckTarget(const Plant& plant, const Controller& c, const VerifyTarget& t,
   Check hess = Compare("C2", at, "lambda_min(Hess H_d(xi*))", lmin, ">", fd_error, "mixed",
                        "the finite-difference error");
   hess.note = "central differences, step 1e-4";
+  if (hess.status == CheckStatus::kFail) {
+    std::string joint_least;
+    const double stiffness = -PotentialCurvature(plant, q_star);
+    hess.note +=
+        "; xi* is not a strict minimum (a saddle when negative): Hess V(q*) + Hess Hbar "
+        "is not positive definite";
+    if (stiffness > 0.0) {
+      hess.note += "; the potential's negative stiffness " + Num(stiffness) + " " + fu + "/" + pu +
+                   " (-lambda_min(Hess V(q*))) is not outweighed by K_P (least " +
+                   Num(Phi1Curvature(plant, c, joint_least)) + " " + fu + "/" + pu + " at " +
+                   joint_least + ")";
+    }
+  }
   out.push_back(hess);
   // C3 by Corollary 1's argument: W strictly convex, its one critical point must be q*.
   std::string joint;
   const double curvature = Phi1Curvature(plant, c, joint);
+  if (!PotentialConvex(plant)) {
+    out.push_back(Skipped("C3", at, "critical point of W",
+                          "V is not convex for this family: W = V_f - u*^T e + phi_1 is strictly "
+                          "convex only under a bound on the potential's stiffness, not checked"));
+    return;
+  }
   if (!(curvature > 0.0)) {
     Check c3 = Compare("C3", at, "least curvature of phi_1 (" + joint + ")", curvature, ">", 0.0,
                        fu + "/" + pu);
@@ -466,7 +574,10 @@ void CheckTarget(const Plant& plant, const Controller& c, const VerifyTarget& t,
   }
   const double dist = (crit.head(n) - q_star).cwiseAbs().maxCoeff();
   Check c3 = Compare("C3", at, "|q_crit - q*| of W", dist, "<=", kOffsetTolerance, pu);
-  c3.note = "W strictly convex, its one critical point by Newton";
+  c3.note = c.gravity_compensation
+                ? "W = V_f - u*^T e + phi_1 strictly convex (the linear term keeps V's convexity), "
+                  "its one critical point by Newton"
+                : "W strictly convex, its one critical point by Newton";
   if (c3.status == CheckStatus::kFail)
     c3.note += ": the largest invariant set with dH_d/dt = 0 is not xi*";
   out.push_back(c3);
@@ -474,7 +585,8 @@ void CheckTarget(const Plant& plant, const Controller& c, const VerifyTarget& t,
 
 // ---- input_regime --------------------------------------------------------------------------
 
-// H_d at the start of a scenario on the ideal model, relative to V(q*).
+// H_d at the start of a scenario on the ideal model, relative to V(q*) (with compensation H_d's
+// Hbar' = Hbar - u*^T e, compensation.hpp).
 double InitialEnergy(const Plant& plant, const Controller& c, const Scenario& s) {
   const int n = plant.n(), m = plant.m(), l = plant.l();
   const Vec q0 = s.initial_q.size() ? s.initial_q : Vec(Vec::Zero(n));
@@ -485,8 +597,9 @@ double InitialEnergy(const Plant& plant, const Controller& c, const Scenario& s)
   for (int i = 0; i < m; ++i) e[i] = q0[l + i] - qa0[i];
   const Vec xc0 = c.InitialState(e);
   const Vec zero = Vec::Zero(n);
+  const Vec u_star = CompensationAt(c, plant, qa0);
   return Energy(plant.params, q0, v0) - Energy(plant.params, q_star, zero) +
-         c.Storage(xc0.data(), e.data());
+         c.Storage(xc0.data(), e.data()) - u_star.dot(e);
 }
 
 void CheckLagRegime(const Plant& plant, const Controller& c, const std::vector<Scenario>& scenarios,
@@ -502,23 +615,52 @@ void CheckLagRegime(const Plant& plant, const Controller& c, const std::vector<S
                           "needs positive gains and C1 (H_d must not rise along the loop)"));
     return;
   }
+  // With u* the bound rests on V(q) - u*^T e >= V(q*), which holds for a convex V (u* = the
+  // actuated part of grad V(q*)); for the families of PotentialConvex the excess V(q) - V(q*) -
+  // u*^T e (0 for the single axis' linear V, the spring energy for the 2DSFJ, whose u* is 0) does
+  // not depend on the target, so a set-point change raises only Hbar, as below.
   if (OffsetGradient(plant).cwiseAbs().maxCoeff() > 0.0 ||
-      (plant.params.family == PlantFamily::kSingleAxis && plant.params.load_force != 0.0)) {
+      (!c.gravity_compensation && plant.params.family == PlantFamily::kSingleAxis &&
+       plant.params.load_force != 0.0)) {
     out.push_back(Skipped("input_regime", "all", quantity,
-                          "with the plant's constant forces V(q) >= V(q*) fails, and with it the "
-                          "bound H_d >= Hbar this check rests on (see C2)"));
+                          "with the plant's uncompensated constant forces V(q) >= V(q*) fails, "
+                          "and with it the bound H_d >= Hbar this check rests on (see C2)"));
     return;
   }
-  double c_max = kInf;
-  Vec KPI(m);
-  for (int i = 0; i < m; ++i) {
-    KPI[i] = c.lag.K_P[i] + c.lag.K_I[i];
-    const double U = plant.actuator.limit[i];
-    c_max = std::min(c_max, U * U / (2.0 * KPI[i]));
+  if (c.gravity_compensation && !PotentialConvex(plant)) {
+    out.push_back(
+        Skipped("input_regime", "all", quantity,
+                "V is not convex for this family: V(q) - u*^T e >= V(q*), which the bound "
+                "H_d >= Hbar rests on, is not established"));
+    return;
   }
+  Vec KPI(m);
+  for (int i = 0; i < m; ++i) KPI[i] = c.lag.K_P[i] + c.lag.K_I[i];
+  // c_max = min_i (U_max,i - |u*_i|)^2 / (2 (K_P,i + K_I,i)) for the largest |u*_i| of `qa`s.
+  auto level = [&](const std::vector<Vec>& qa, std::string& short_joint) {
+    double c_max = kInf;
+    for (int i = 0; i < m; ++i) {
+      double room = 0.0;
+      for (const Vec& t : qa) room = std::max(room, std::abs(CompensationAt(c, plant, t)[i]));
+      const double U = plant.actuator.limit[i] - room;
+      if (!(U > 0.0)) short_joint = plant.coordinates[plant.l() + i];
+      c_max = std::min(c_max, U > 0.0 ? U * U / (2.0 * KPI[i]) : 0.0);
+    }
+    return c_max;
+  };
+  std::string none;
+  std::vector<Vec> all_targets;
+  for (const Scenario& s : scenarios) {
+    if (s.type == ScenarioType::kSetPoints) {
+      for (const auto& sp : s.set_points) all_targets.push_back(sp.second);
+    } else {
+      all_targets.push_back(s.target);
+    }
+  }
+  const double c_all = level(all_targets, none);
   std::string largest = "the largest step from rest on one joint alone that this bound certifies:";
   for (int i = 0; i < m; ++i) {
-    largest += " " + plant.coordinates[plant.l() + i] + " " + Num(std::sqrt(2.0 * c_max / KPI[i])) +
+    largest += " " + plant.coordinates[plant.l() + i] + " " + Num(std::sqrt(2.0 * c_all / KPI[i])) +
                " " + plant.PositionUnit();
   }
   for (const Scenario& s : scenarios) {
@@ -527,6 +669,14 @@ void CheckLagRegime(const Plant& plant, const Controller& c, const std::vector<S
                             "an external force step is outside the theorem's model"));
       continue;
     }
+    std::vector<Vec> qa;
+    if (s.type == ScenarioType::kSetPoints) {
+      for (const auto& sp : s.set_points) qa.push_back(sp.second);
+    } else {
+      qa.push_back(s.target);
+    }
+    std::string short_joint;
+    const double c_max = level(qa, short_joint);
     double bound = InitialEnergy(plant, c, s);
     if (s.type == ScenarioType::kSetPoints) {
       for (std::size_t k = 1; k < s.set_points.size(); ++k) {
@@ -537,10 +687,14 @@ void CheckLagRegime(const Plant& plant, const Controller& c, const std::vector<S
       }
     }
     Check r = Compare("input_regime", s.name, quantity, bound, "<=", c_max, "J",
-                      "c_max = min U_max^2/(2 (K_P + K_I))");
+                      c.gravity_compensation ? "c_max = min (U_max - |u*|)^2/(2 (K_P + K_I))"
+                                             : "c_max = min U_max^2/(2 (K_P + K_I))");
+    if (!short_joint.empty()) r.status = CheckStatus::kFail;
     r.note = r.status == CheckStatus::kPass
                  ? "u stays exactly (11) on the continuous ideal loop; " + largest
                  : "the theorem's input (11) is not established: the clamp may act; " + largest;
+    if (!short_joint.empty())
+      r.note += "; |u*| at " + short_joint + " reaches U_max: no room is left for the law";
     out.push_back(r);
   }
 }
@@ -726,9 +880,10 @@ Check PidEquilibrium(const Plant& plant, const Controller& c, const VerifyTarget
   const int n = plant.n(), l = plant.l();
   const Vec q_star = FullTarget(plant, t);
   const std::string at = "q_a*=" + VecText(t.q_a), pu = plant.PositionUnit();
+  const Vec u_star = CompensationAt(c, plant, t.q_a);
   auto balance = [&](const Eigen::VectorXd& x) {
     const Vec q = x;
-    const Vec g = PotentialGradientF(plant, q);
+    const Vec g = ShapedGradient(plant, q, u_star);
     Eigen::VectorXd r(n);
     r.head(l) = g.head(l);
     for (int i = 0; i < plant.m(); ++i) {
@@ -746,9 +901,11 @@ Check PidEquilibrium(const Plant& plant, const Controller& c, const VerifyTarget
     k.note = "Newton's method found no static balance near q*";
   } else if (k.status == CheckStatus::kFail) {
     k.note = "the loop settles at q - q* = " + VecText(Vec(z - Eigen::VectorXd(q_star))) + " " +
-             pu + " (" + UnbalancedForces(plant, q_star, n) + "; no integral action where G_I = 0)";
+             pu + " (" + UnbalancedForces(plant, c, t.q_a, q_star, n) +
+             "; no integral action where G_I = 0)";
   } else {
-    k.note = "integral action or no constant force";
+    k.note = c.gravity_compensation ? "u* compensates the potential, or integral action"
+                                    : "integral action or no constant force";
   }
   return k;
 }
@@ -780,7 +937,8 @@ VerifyReport Verify(const Plant& plant, const Controller& controller,
   std::vector<Check>& out = report.checks;
   if (controller.type == ControllerType::kPid) {
     CheckPidGains(plant, controller, options, out);
-    for (const VerifyTarget& t : targets) CheckAssignable(plant, t, "q_a*=" + VecText(t.q_a), out);
+    for (const VerifyTarget& t : targets)
+      CheckAssignable(plant, controller, t, "q_a*=" + VecText(t.q_a), out);
     out.push_back(LeastMargin(
         targets, [&](const VerifyTarget& t) { return PidEquilibrium(plant, controller, t); }));
     CheckPidRegime(plant, controller, scenarios, options, out);
@@ -791,10 +949,10 @@ VerifyReport Verify(const Plant& plant, const Controller& controller,
         Skipped("energy_decrease", "all", "H_d", "a PID has no H_d: Theorem 1 does not apply"));
     return report;
   }
-  CheckGains(plant, controller, out);
+  CheckGains(plant, controller, targets, out);
   CheckC1(plant, controller, out);
   for (const VerifyTarget& t : targets) {
-    CheckAssignable(plant, t, "q_a*=" + VecText(t.q_a), out);
+    CheckAssignable(plant, controller, t, "q_a*=" + VecText(t.q_a), out);
     CheckTarget(plant, controller, t, out);
   }
   if (controller.type == ControllerType::kLag) {

@@ -20,6 +20,9 @@
 //   tanh, sinh and asinh are pbtune's own (src/control/law_math.h, within 3 ulp), the text the
 //   C export carries: the exported law is this one to the bit, whatever the target's libm.
 //
+// Static compensation (control/compensation.hpp): with gravity_compensation every law's u gets the
+// constant u* = grad_{q_a} V(q*) added before the clamp; Output below is the law without it.
+//
 // PID baseline (Experiment 2): u = sat(-G_P e - G_D d/dt e - G_I int e dt), the derivative
 // through a first-order filter w' = w_c (e - w), d/dt e ~ w_c (e - w) with cut-off w_c (rad/s),
 // w(0) = e(0) (no derivative kick). Integrator: plain (the paper's), or with anti-windup by
@@ -91,6 +94,9 @@ struct Controller {
   AntiWindup anti_windup{AntiWindup::kNone};
   Vec tracking_time;  // s, back-calculation T_t
   Vec limit;          // N m, the saturation the PID knows about (actuator limit)
+  // u = u* + (the law's output) with u* = grad_{q_a} V(q*) of the target in force, computed from
+  // the plant (control/compensation.hpp: the extended Hbar and why); off: u* = 0, the law alone.
+  bool gravity_compensation{false};
 
   int m() const;
   int StateSize() const { return type == ControllerType::kPid ? 2 * m() : m(); }

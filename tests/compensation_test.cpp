@@ -1,0 +1,275 @@
+// The static compensation u* (control/compensation.hpp): u* = grad_{q_a} V(q*), the lag laws'
+// and the PID's u = u* + law, the extended H_d = H + Hbar - u*^T e along the ideal loop, and
+// what verify says with and without it.
+#include "pbtune/control/compensation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "pbtune/error.hpp"
+#include "pbtune/io/config.hpp"
+#include "pbtune/sim/simulator.hpp"
+#include "pbtune/verify/verify.hpp"
+#include "test_util.hpp"
+
+namespace pbtune {
+namespace {
+
+using test::V1;
+using test::V2;
+
+// A vertical revolute axis: V = -load q (load_force = -m g r under gravity), so u* = -load.
+Plant VerticalAxis(double load) {
+  Plant p = MakeSingleAxis(JointKind::kRevolute, 0.02, 1.0);  // 1/D_a = 1 rad/(N m s)
+  p.params.load_force = load;
+  p.actuator.limit = V1(2.0);
+  return p;
+}
+
+// K_P = 2, K_I = 2/3 N m/rad, R_c = 2 rad/(N m s) > 1/D_a.
+Controller AxisLag(bool compensated) {
+  Controller c = MakeLag(GainsFromShape({V1(2.0), V1(0.5), V1(1.5)}));
+  c.gravity_compensation = compensated;
+  return c;
+}
+
+// K_P a1 = 1.2, K_I a2 = 0.4 N m: bound (32) 1.6 N m.
+Controller AxisSatLag(bool compensated) {
+  const LagGains g = GainsFromShape({V1(2.0), V1(0.5), V1(1.5)});
+  Controller c = MakeSaturatedLag(g, V1(0.6), V1(0.6), V1(1.0), V1(1.0));
+  c.gravity_compensation = compensated;
+  return c;
+}
+
+VerifyOptions Quick() {
+  VerifyOptions o;
+  o.random_states = 2;
+  o.duration = 3.0;
+  return o;
+}
+
+Check Find(const VerifyReport& r, const std::string& id, const std::string& quantity = "") {
+  for (const Check& c : r.checks) {
+    if (c.id == id && c.quantity.rfind(quantity, 0) == 0) return c;
+  }
+  ADD_FAILURE() << "no check " << id << " " << quantity;
+  return {};
+}
+
+double FinalError(const Plant& p, const Controller& c, SimMode mode, double target = 1.0) {
+  Scenario s;
+  s.target = V1(target);
+  s.duration = 40.0;
+  SimOptions o;
+  o.mode = mode;
+  o.quantise = false;
+  const SimResult r = Simulate(p, c, s, o);
+  EXPECT_TRUE(r.summary.usable()) << r.summary.message;
+  return r.trajectory.q.back() - target;
+}
+
+TEST(StaticInput, IsTheActuatedGradientOfThePotential) {
+  // Single axis: V = -load q, grad V = -load everywhere.
+  EXPECT_EQ(StaticInput(VerticalAxis(0.5), V1(0.3))[0], -0.5);
+  EXPECT_EQ(StaticInput(VerticalAxis(-1.25), V1(-2.0))[0], 1.25);
+  // 2DSFJ: at q_u = q_a the springs hold nothing, u* = 0; q* from Equilibrium is assignable.
+  const Plant rig = MakeQuanser2Dsfj();
+  const Vec u = StaticInput(rig, rig.Equilibrium(V2(1.0, -1.0)));
+  EXPECT_EQ(u[0], 0.0);
+  EXPECT_EQ(u[1], 0.0);
+  // The controller adds it only with gravity_compensation.
+  EXPECT_EQ(CompensationAt(AxisLag(false), VerticalAxis(0.5), V1(1.0))[0], 0.0);
+  EXPECT_EQ(CompensationAt(AxisLag(true), VerticalAxis(0.5), V1(1.0))[0], -0.5);
+}
+
+TEST(StaticInput, ATargetOffTheAssignableSetIsAnInputErrorNamingTheJoints) {
+  const Plant rig = MakeQuanser2Dsfj();
+  Vec q(4);
+  q << 1.0, -0.5, 1.0, -1.0;  // link2 is 0.5 rad off its motor: its spring pulls it back
+  const std::string what = test::ErrorOf<InvalidParameter>([&] { StaticInput(rig, q); });
+  EXPECT_NE(what.find("not an assignable equilibrium (5)"), std::string::npos) << what;
+  EXPECT_NE(what.find("link2 (dV/dq = 2.1 N m)"), std::string::npos) << what;
+  EXPECT_EQ(what.find("link1"), std::string::npos) << what;
+  EXPECT_EQ(test::KeyOf([&] { StaticInput(rig, q); }), "target[1]");
+  q[0] = 0.0;  // link1 too
+  const std::string both = test::ErrorOf<InvalidParameter>([&] { StaticInput(rig, q); });
+  EXPECT_NE(both.find("link1 (dV/dq = -9.4 N m), link2"), std::string::npos) << both;
+  EXPECT_EQ(test::KeyOf([&] { StaticInput(rig, Vec::Zero(2)); }), "target[-1]");
+}
+
+TEST(Compensation, TheLagLoopRestsAtTheTargetExactlyAndWithoutItSagsByTheClosedForm) {
+  // At rest x_c = e, so (25) is u = -K_P e and the axis balances u = grad V = -load: e = load /
+  // K_P. With u* = -load added the balance is -K_P e = 0: e = 0.
+  for (double load : {0.5, -0.8}) {
+    for (SimMode mode : {SimMode::kContinuous, SimMode::kSampled}) {
+      EXPECT_NEAR(FinalError(VerticalAxis(load), AxisLag(false), mode), load / 2.0, 1e-9);
+      EXPECT_NEAR(FinalError(VerticalAxis(load), AxisLag(true), mode), 0.0, 1e-9);
+    }
+  }
+}
+
+TEST(Compensation, TheSaturatedLoopRestsAtTheTargetAndWithoutItAtTheTanhOffset) {
+  // At rest: -K_P a1 tanh(b1 e) = -load, e = atanh(load / (K_P a1)) / b1 (K_P a1 = 1.2 N m).
+  const double load = 0.5;
+  for (SimMode mode : {SimMode::kContinuous, SimMode::kSampled}) {
+    EXPECT_NEAR(FinalError(VerticalAxis(load), AxisSatLag(false), mode), std::atanh(load / 1.2),
+                1e-8);
+    EXPECT_NEAR(FinalError(VerticalAxis(load), AxisSatLag(true), mode), 0.0, 1e-9);
+  }
+}
+
+TEST(Compensation, APdWithFeedforwardHoldsTheTargetThatItOtherwiseMissesByLoadOverGp) {
+  // A PD (G_I = 0): at rest -G_P e + u* = -load; without u*: e = load / G_P.
+  const double load = 0.5, gp = 4.0;
+  Controller pd = MakePid(V1(gp), V1(0.5), V1(0.0), V1(200.0), V1(2.0));
+  EXPECT_NEAR(FinalError(VerticalAxis(load), pd, SimMode::kContinuous), load / gp, 1e-9);
+  pd.gravity_compensation = true;
+  EXPECT_NEAR(FinalError(VerticalAxis(load), pd, SimMode::kContinuous), 0.0, 1e-9);
+  const VerifyReport r = Verify(VerticalAxis(load), pd, {V1(1.0)}, Quick());
+  EXPECT_EQ(Find(r, "equilibrium").status, CheckStatus::kPass);
+  EXPECT_EQ(Find(r, "equilibrium").value, 0.0);
+  pd.gravity_compensation = false;
+  EXPECT_NEAR(Find(Verify(VerticalAxis(load), pd, {V1(1.0)}, Quick()), "equilibrium").value,
+              load / gp, 1e-12);
+  // Its anti-windup would test the law's output without u* against the limit: refused.
+  Controller aw = MakePid(V1(gp), V1(0.5), V1(1.0), V1(200.0), V1(2.0), AntiWindup::kClamping);
+  aw.gravity_compensation = true;
+  EXPECT_EQ(test::KeyOf([&] { aw.Validate(); }), "gravity_compensation[-1]");
+}
+
+TEST(Compensation, TheExtendedEnergyDecreasesAlongTheIdealLoopAndIsWhatTheSimulatorRecords) {
+  // Theorem 1 with H_d = H + Hbar - u*^T e: the continuous ideal loop (no friction, no clamp)
+  // dissipates it, from a step and from a moving start; it ends at H_d(xi*) = V(q*) = -load q*.
+  const double load = 0.5, target = 1.0;
+  Plant p = VerticalAxis(load);
+  p.actuator.limit = V1(std::numeric_limits<double>::infinity());
+  for (const Controller& c : {AxisLag(true), AxisSatLag(true)}) {
+    for (double v0 : {0.0, 3.0}) {
+      Scenario s;
+      s.target = V1(target);
+      s.initial_v = V1(v0);
+      s.duration = 30.0;
+      SimOptions o;
+      o.mode = SimMode::kContinuous;
+      const SimResult r = Simulate(p, c, s, o);
+      ASSERT_TRUE(r.summary.usable());
+      const Trajectory& tr = r.trajectory;
+      double rise = 0.0, least = tr.Hd.front();
+      for (double h : tr.Hd) rise = std::max(rise, h - least), least = std::min(least, h);
+      EXPECT_LE(rise, 1e-9 * std::abs(tr.Hd.front()) + 1e-12);
+      EXPECT_NEAR(tr.Hd.back(), -load * target, 1e-9);
+      // The recorded value is 1/2 J v^2 - load q + Hbar(e, x_c) - u* e at a sample.
+      const std::size_t k = tr.size() / 7;
+      const double e = tr.Q(k, 0) - target, xc = tr.xc[k], u_star = -load;
+      const double expected = 0.5 * 0.02 * tr.V(k, 0) * tr.V(k, 0) - load * tr.Q(k, 0) +
+                              c.Storage(&xc, &e) - u_star * e;
+      EXPECT_NEAR(tr.Hd[k], expected, 1e-12 * (1.0 + std::abs(expected)));
+    }
+  }
+}
+
+TEST(Compensation, ASetPointScheduleReachesEveryTarget) {
+  Scenario s;
+  s.type = ScenarioType::kSetPoints;
+  s.set_points = {{0.0, V1(0.5)}, {20.0, V1(-1.0)}};
+  s.target = V1(-1.0);
+  s.duration = 40.0;
+  SimOptions o;
+  o.mode = SimMode::kContinuous;
+  o.record_interval = 0.01;
+  const SimResult r = Simulate(VerticalAxis(0.5), AxisLag(true), s, o);
+  ASSERT_TRUE(r.summary.usable());
+  const std::size_t before = static_cast<std::size_t>(19.99 / 0.01);
+  EXPECT_NEAR(r.trajectory.Q(before, 0), 0.5, 1e-7);
+  EXPECT_NEAR(r.trajectory.q.back(), -1.0, 1e-9);
+}
+
+TEST(VerifyWithCompensation, C2SaysWhichInputIsMissingAndPassesWithIt) {
+  const double load = 0.5;
+  const VerifyReport bare = Verify(VerticalAxis(load), AxisLag(false), {V1(1.0)}, Quick());
+  const Check grad = Find(bare, "C2", "|grad");
+  EXPECT_EQ(grad.status, CheckStatus::kFail);
+  EXPECT_NE(grad.note.find("u* = -0.5 N m is needed at axis; the law supplies 0"),
+            std::string::npos)
+      << grad.note;
+  const VerifyReport comp = Verify(VerticalAxis(load), AxisLag(true), {V1(0.5)}, Quick());
+  const Check g = Find(comp, "C2", "|grad");
+  EXPECT_EQ(g.status, CheckStatus::kPass);
+  EXPECT_EQ(g.value, 0.0);  // -load + (-u*) = 0 exactly
+  EXPECT_EQ(Find(comp, "C2", "lambda_min").status, CheckStatus::kPass);
+  const Check c3 = Find(comp, "C3");
+  EXPECT_EQ(c3.status, CheckStatus::kPass);
+  EXPECT_EQ(c3.value, 0.0);
+  EXPECT_NE(c3.note.find("u*^T e"), std::string::npos) << c3.note;
+  // The lag's input_regime is no longer skipped: with u* it runs on (U_max - |u*|)^2.
+  const Check regime = Find(comp, "input_regime");
+  EXPECT_NE(regime.status, CheckStatus::kSkipped) << regime.note;
+  EXPECT_DOUBLE_EQ(regime.bound, (2.0 - 0.5) * (2.0 - 0.5) / (2.0 * (2.0 + 2.0 / 3.0)));
+  // The step from rest at 0 to 0.5 rad: H_d - H_d(xi*) = 1/2 (K_P + K_I) 0.5^2 (x_c = 0, e =
+  // -0.5) + the load's and u*'s linear terms, which cancel; within the certified 0.5625 rad.
+  EXPECT_NEAR(regime.value, 0.5 * (2.0 + 2.0 / 3.0) * 0.25, 1e-12);
+  EXPECT_EQ(regime.status, CheckStatus::kPass);
+  EXPECT_EQ(Find(comp, "energy_decrease").status, CheckStatus::kPass);
+  for (const Check& k : comp.checks) {
+    EXPECT_NE(k.status, CheckStatus::kFail) << k.id << " " << k.quantity << ": " << k.note;
+  }
+}
+
+TEST(VerifyWithCompensation, TheInputBoundTakesTheRoomOfUStarAndNamesTheJoint) {
+  // K_P a1 + K_I a2 = 1.6 N m <= 2 N m alone; with |u*| = 0.3 it is 1.9 (holds), with 0.5 it is
+  // 2.1 (fails).
+  const Check ok =
+      Find(Verify(VerticalAxis(0.3), AxisSatLag(true), {V1(1.0)}, Quick()), "input_bound");
+  EXPECT_EQ(ok.status, CheckStatus::kPass);
+  EXPECT_NEAR(ok.value, 1.9, 1e-12);
+  EXPECT_EQ(ok.quantity, "K_P alpha_1 + K_I alpha_2 + |u*|");
+  const Check bad =
+      Find(Verify(VerticalAxis(-0.5), AxisSatLag(true), {V1(1.0)}, Quick()), "input_bound");
+  EXPECT_EQ(bad.status, CheckStatus::kFail);
+  EXPECT_EQ(bad.joint, "axis");
+  EXPECT_NEAR(bad.value, 2.1, 1e-12);
+  EXPECT_NEAR(bad.margin, -0.1, 1e-12);
+  EXPECT_NE(bad.note.find("|u*| = 0.5 N m"), std::string::npos) << bad.note;
+  // Without compensation the bound is (32) alone.
+  const Check plain =
+      Find(Verify(VerticalAxis(-0.5), AxisSatLag(false), {V1(1.0)}, Quick()), "input_bound");
+  EXPECT_NEAR(plain.value, 1.6, 1e-12);
+  EXPECT_EQ(plain.quantity, "K_P alpha_1 + K_I alpha_2");
+}
+
+TEST(VerifyWithCompensation, TheLagRegimeFailsWhenUStarLeavesNoRoom) {
+  // |u*| = 2.5 N m > U_max = 2 N m: the compensated law cannot even hold the target unclamped.
+  const Check r =
+      Find(Verify(VerticalAxis(2.5), AxisLag(true), {V1(1.0)}, Quick()), "input_regime");
+  EXPECT_EQ(r.status, CheckStatus::kFail);
+  EXPECT_NE(r.note.find("|u*| at axis reaches U_max"), std::string::npos) << r.note;
+}
+
+TEST(GainFile, GravityCompensationIsAKeyOfEveryFamily) {
+  test::TempFolder dir;
+  const Plant p = VerticalAxis(-0.5);
+  const std::string lag = dir.Write("lag.yaml",
+                                    "controller:\n  type: lag\n  K: [2]\n  T: [0.5]\n"
+                                    "  alpha: [1.5]\n  gravity_compensation: true\n");
+  EXPECT_TRUE(LoadGainFile(lag, p).controller.gravity_compensation);
+  const std::string pid =
+      dir.Write("pid.yaml",
+                "controller:\n  type: pid\n  G_P: [4]\n  G_D: [0.5]\n  G_I: [0]\n"
+                "  gravity_compensation: true\n");
+  EXPECT_TRUE(LoadGainFile(pid, p).controller.gravity_compensation);
+  const std::string off =
+      dir.Write("off.yaml", "controller: {type: lag, K: [2], T: [0.5], alpha: [1.5]}\n");
+  EXPECT_FALSE(LoadGainFile(off, p).controller.gravity_compensation);
+  const std::string bad =
+      dir.Write("bad.yaml",
+                "controller: {type: lag, K: [2], T: [0.5], alpha: [1.5], gravity_compensation: "
+                "maybe}\n");
+  const std::string what = test::ErrorOf<InputError>([&] { LoadGainFile(bad, p); });
+  EXPECT_NE(what.find("bad.yaml:1:"), std::string::npos) << what;
+  EXPECT_NE(what.find("gravity_compensation"), std::string::npos) << what;
+}
+
+}  // namespace
+}  // namespace pbtune
