@@ -5,11 +5,15 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "pbtune/error.hpp"
 #include "pbtune/io/config.hpp"
+#include "pbtune/model/equilibrium.hpp"
+#include "pbtune/sim/linearise.hpp"
 #include "pbtune/sim/simulator.hpp"
 #include "pbtune/verify/verify.hpp"
 #include "test_util.hpp"
@@ -74,7 +78,7 @@ TEST(StaticInput, IsTheActuatedGradientOfThePotential) {
   // Single axis: V = -load q, grad V = -load everywhere.
   EXPECT_EQ(StaticInput(VerticalAxis(0.5), V1(0.3))[0], -0.5);
   EXPECT_EQ(StaticInput(VerticalAxis(-1.25), V1(-2.0))[0], 1.25);
-  // 2DSFJ: at q_u = q_a the springs hold nothing, u* = 0; q* from Equilibrium is assignable.
+  // 2DSFJ: at q_u = q_a the springs hold nothing, u* = 0.
   const Plant rig = MakeQuanser2Dsfj();
   const Vec u = StaticInput(rig, rig.Equilibrium(V2(1.0, -1.0)));
   EXPECT_EQ(u[0], 0.0);
@@ -84,19 +88,20 @@ TEST(StaticInput, IsTheActuatedGradientOfThePotential) {
   EXPECT_EQ(CompensationAt(AxisLag(true), VerticalAxis(0.5), V1(1.0))[0], -0.5);
 }
 
-TEST(StaticInput, ATargetOffTheAssignableSetIsAnInputErrorNamingTheJoints) {
+TEST(RequireAssignable, ATargetOffTheAssignableSetIsAnInputErrorNamingTheJoints) {
   const Plant rig = MakeQuanser2Dsfj();
   Vec q(4);
   q << 1.0, -0.5, 1.0, -1.0;  // link2 is 0.5 rad off its motor: its spring pulls it back
-  const std::string what = test::ErrorOf<InvalidParameter>([&] { StaticInput(rig, q); });
+  const std::string what = test::ErrorOf<InvalidParameter>([&] { RequireAssignable(rig, q); });
   EXPECT_NE(what.find("not an assignable equilibrium (5)"), std::string::npos) << what;
   EXPECT_NE(what.find("link2 (dV/dq = 2.1 N m)"), std::string::npos) << what;
   EXPECT_EQ(what.find("link1"), std::string::npos) << what;
-  EXPECT_EQ(test::KeyOf([&] { StaticInput(rig, q); }), "target[1]");
+  EXPECT_EQ(test::KeyOf([&] { RequireAssignable(rig, q); }), "target[1]");
   q[0] = 0.0;  // link1 too
-  const std::string both = test::ErrorOf<InvalidParameter>([&] { StaticInput(rig, q); });
+  const std::string both = test::ErrorOf<InvalidParameter>([&] { RequireAssignable(rig, q); });
   EXPECT_NE(both.find("link1 (dV/dq = -9.4 N m), link2"), std::string::npos) << both;
-  EXPECT_EQ(test::KeyOf([&] { StaticInput(rig, Vec::Zero(2)); }), "target[-1]");
+  EXPECT_EQ(test::KeyOf([&] { RequireAssignable(rig, Vec::Zero(2)); }), "target[-1]");
+  RequireAssignable(rig, rig.Equilibrium(V2(1.0, -1.0)));  // on the set: no throw
 }
 
 TEST(Compensation, TheLagLoopRestsAtTheTargetExactlyAndWithoutItSagsByTheClosedForm) {
@@ -245,6 +250,177 @@ TEST(VerifyWithCompensation, TheLagRegimeFailsWhenUStarLeavesNoRoom) {
       Find(Verify(VerticalAxis(2.5), AxisLag(true), {V1(1.0)}, Quick()), "input_regime");
   EXPECT_EQ(r.status, CheckStatus::kFail);
   EXPECT_NE(r.note.find("|u*| at axis reaches U_max"), std::string::npos) << r.note;
+}
+
+// A pendulum on the chain family: one rigid revolute joint about y, a point-like body of 1 kg
+// at r = 0.5 m along x (rotational inertia 0.01 kg m^2), gravity -9.81 m/s^2 along z. Rotating
+// (r, 0, 0) by q about y gives z = -r sin q, so V(q) = -m g r sin q, u*(q*) = V'(q*) =
+// -m g r cos q*, and the gravity stiffness V''(q*) = m g r sin q* (negative above the horizontal).
+constexpr double kMgr = 1.0 * 9.81 * 0.5;
+
+Plant Pendulum() {
+  Plant p;
+  p.name = "pendulum";
+  p.params.family = PlantFamily::kChain;
+  ChainBody<double> body;
+  body.joint = "joint1";
+  body.axis = Eigen::Vector3d(0.0, 1.0, 0.0);
+  body.mass = 1.0;
+  body.com = Eigen::Vector3d(0.5, 0.0, 0.0);
+  body.inertia = 0.01 * Eigen::Matrix3d::Identity();
+  p.params.chain.chain.bodies = {body};
+  p.params.chain.chain.gravity = Eigen::Vector3d(0.0, 0.0, -9.81);
+  p.params.chain.drives.assign(1, ChainJointDrive<double>{});
+  p.params.damping = Mat::Constant(1, 1, 3.0);  // 1/D_a = 1/3 rad/(N m s)
+  p.params.friction.assign(1, DryFriction<double>{});
+  p.coordinates = {"joint1"};
+  p.actuator.limit = V1(std::numeric_limits<double>::infinity());
+  p.actuator.force_per_amp = V1(1.0);
+  p.encoder.resolution = V1(0.0);
+  return p;
+}
+
+// K_P = K, K_I = K/3, R_c = 1/((alpha - 1) T K) = 16/K rad/(N m s): above 1/D_a = 1/3 for K < 48.
+Controller PendulumLag(double K, bool compensated) {
+  Controller c = MakeLag(GainsFromShape({V1(K), V1(0.125), V1(1.5)}));
+  c.gravity_compensation = compensated;
+  return c;
+}
+
+TEST(Pendulum, UStarIsTheGravityTorqueAndTheCompensatedLoopRestsAtTheTarget) {
+  const Plant p = Pendulum();
+  for (double target : {0.0, -M_PI / 4, 1.0}) {
+    EXPECT_NEAR(CompensationAt(PendulumLag(8.0, true), p, V1(target))[0], -kMgr * std::cos(target),
+                1e-12);
+    EXPECT_NEAR(FinalError(p, PendulumLag(8.0, true), SimMode::kContinuous, target), 0.0, 1e-9);
+    EXPECT_NEAR(FinalError(p, PendulumLag(8.0, true), SimMode::kSampled, target), 0.0, 1e-9);
+  }
+  // Without u* it rests where -K_P e = V'(q* + e) = -m g r cos(q* + e) (x_c = e): at the horizontal
+  // K_P e = m g r cos e, solved here by bisection on [0, m g r / K_P].
+  double lo = 0.0, hi = kMgr / 8.0;
+  for (int k = 0; k < 200; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (8.0 * mid - kMgr * std::cos(mid) < 0.0 ? lo : hi) = mid;
+  }
+  EXPECT_NEAR(FinalError(p, PendulumLag(8.0, false), SimMode::kContinuous, 0.0), lo, 1e-9);
+}
+
+TEST(Pendulum, ASetPointChangeUpdatesUStarWithTheTarget) {
+  Scenario s;
+  s.type = ScenarioType::kSetPoints;
+  s.set_points = {{0.0, V1(-M_PI / 4)}, {20.0, V1(0.3)}};
+  s.target = V1(0.3);
+  s.duration = 40.0;
+  SimOptions o;
+  o.mode = SimMode::kContinuous;
+  o.record_interval = 0.01;
+  const SimResult r = Simulate(Pendulum(), PendulumLag(8.0, true), s, o);
+  ASSERT_TRUE(r.summary.usable());
+  // Each target held exactly (with the first target's u* kept, the second would sag by about
+  // (u*(0.3) - u*(-pi/4)) / K_P, 0.15 rad).
+  const std::size_t before = static_cast<std::size_t>(19.99 / 0.01);
+  EXPECT_NEAR(r.trajectory.Q(before, 0), -M_PI / 4, 1e-7);
+  EXPECT_NEAR(r.trajectory.q.back(), 0.3, 1e-9);
+  // The recorded u at rest is u* of the target in force: -m g r cos 0.3.
+  EXPECT_NEAR(r.trajectory.u.back(), -kMgr * std::cos(0.3), 1e-8);
+}
+
+TEST(Pendulum, TheExtendedEnergyDecreasesWithGravity) {
+  // Theorem 1 on the ideal loop with gravity and u*: H_d = H + Hbar - u*^T e never rises.
+  const double target = -M_PI / 4;
+  for (double v0 : {0.0, 2.0, -4.0}) {
+    Scenario s;
+    s.target = V1(target);
+    s.initial_q = V1(0.5);
+    s.initial_v = V1(v0);
+    s.duration = 20.0;
+    SimOptions o;
+    o.mode = SimMode::kContinuous;
+    const SimResult r = Simulate(Pendulum(), PendulumLag(8.0, true), s, o);
+    ASSERT_TRUE(r.summary.usable());
+    const std::vector<double>& Hd = r.trajectory.Hd;
+    double rise = 0.0, least = Hd.front(), scale = 0.0;
+    for (double h : Hd) {
+      rise = std::max(rise, h - least), least = std::min(least, h);
+      scale = std::max(scale, std::abs(h));
+    }
+    EXPECT_LE(rise, 1e-9 * scale + 1e-12) << "v0 " << v0;
+    EXPECT_NEAR(Hd.back(), -kMgr * std::sin(target), 1e-9);  // H_d(xi*) = V(q*)
+  }
+}
+
+TEST(Pendulum, C2sHessianFailsBelowTheGravityStiffnessWhereXiStarIsASaddle) {
+  // At q* = -pi/4 gravity's stiffness is -m g r sin(pi/4) = -3.47 N m/rad: Hess H_d's (q, x_c)
+  // block is [[K_P + K_I - 3.47, -K_I], [-K_I, K_I]], positive definite iff K_P > 3.47.
+  const double target = -M_PI / 4, soft = kMgr * std::sin(M_PI / 4);
+  for (double K : {2.0, 3.3, 3.6, 8.0}) {
+    const VerifyReport r = Verify(Pendulum(), PendulumLag(K, true), {V1(target)}, Quick());
+    const Check grad = Find(r, "C2", "|grad");
+    EXPECT_EQ(grad.status, CheckStatus::kPass) << grad.note;
+    EXPECT_LE(grad.value, 1e-12);
+    const Check hess = Find(r, "C2", "lambda_min");
+    const double ki = K / 3.0;
+    Eigen::Matrix3d H;  // (q, p, x_c); the p block is 1/M = 1/0.26
+    H << K + ki - soft, 0, -ki, 0, 1 / 0.26, 0, -ki, 0, ki;
+    const double lmin = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(H).eigenvalues().minCoeff();
+    EXPECT_NEAR(hess.value, lmin, 1e-5) << "K " << K;
+    EXPECT_EQ(hess.status, K > soft ? CheckStatus::kPass : CheckStatus::kFail) << "K " << K;
+    if (K < soft) {
+      EXPECT_NE(hess.note.find("negative stiffness 3.46"), std::string::npos) << hess.note;
+      EXPECT_NE(hess.note.find("a saddle"), std::string::npos) << hess.note;
+    }
+    // W is not convex with gravity: C3 is not claimed for the chain.
+    EXPECT_EQ(Find(r, "C3").status, CheckStatus::kSkipped);
+  }
+  // Without u* C2 fails on the gradient and names the missing gravity torque.
+  const Check bare =
+      Find(Verify(Pendulum(), PendulumLag(8.0, false), {V1(0.0)}, Quick()), "C2", "|grad");
+  EXPECT_EQ(bare.status, CheckStatus::kFail);
+  EXPECT_NE(bare.note.find("u* = -4.905 N m is needed at joint1; the law supplies 0"),
+            std::string::npos)
+      << bare.note;
+}
+
+// Two rigid links in a vertical plane (axes y, gravity -z): M depends on q2.
+Plant TwoLinks() {
+  Plant p = Pendulum();
+  ChainBody<double> second = p.params.chain.chain.bodies[0];
+  second.joint = "joint2";
+  second.origin_translation = Eigen::Vector3d(0.5, 0.0, 0.0);
+  second.mass = 0.5;
+  second.com = Eigen::Vector3d(0.2, 0.0, 0.0);
+  p.params.chain.chain.bodies.push_back(second);
+  p.params.chain.drives.assign(2, ChainJointDrive<double>{});
+  p.params.damping = Mat::Identity(2, 2) * 3.0;
+  p.params.friction.assign(2, DryFriction<double>{});
+  p.coordinates = {"joint1", "joint2"};
+  p.actuator.limit = Vec::Constant(2, std::numeric_limits<double>::infinity());
+  p.actuator.force_per_amp = Vec::Ones(2);
+  p.encoder.resolution = Vec::Zero(2);
+  return p;
+}
+
+TEST(Linearisation, AtTheStaticInputTheStiffnessBlockIsMinusMInverseHessV) {
+  // At an equilibrium (q*, 0, u*) the plant's d qddot/d q is -M(q*)^{-1} Hess V(q*) exactly (the
+  // dM^{-1}/dq term multiplies G u* - grad V(q*) = 0); at u = 0 it is not.
+  const Plant p = TwoLinks();
+  const Vec q = V2(0.4, -0.9);
+  const Vec u_star = StaticInput(p, q);
+  const double h = 1e-5;
+  Eigen::Matrix2d hess;
+  for (int j = 0; j < 2; ++j) {
+    Vec a = q, b = q;
+    a[j] += h, b[j] -= h;
+    hess.col(j) = (PotentialGradient(p.params, a) - PotentialGradient(p.params, b)) / (2 * h);
+  }
+  const Eigen::Matrix2d M = MassMatrix(p.params, q);
+  const Eigen::Matrix2d expected = -M.inverse() * hess;
+  const StateSpace at = LinearisePlant(p, q, u_star);
+  EXPECT_LT((at.A.block(2, 0, 2, 2) - expected).cwiseAbs().maxCoeff(), 1e-7);
+  const StateSpace bare = LinearisePlant(p, q);
+  EXPECT_GT((bare.A.block(2, 0, 2, 2) - expected).cwiseAbs().maxCoeff(), 1e-2);
+  // u* itself is the static balance: qddot = 0 at rest under u*.
+  EXPECT_LT(ForwardDynamics(p.params, q, Vec(Vec::Zero(2)), u_star).cwiseAbs().maxCoeff(), 1e-12);
 }
 
 TEST(GainFile, GravityCompensationIsAKeyOfEveryFamily) {

@@ -69,6 +69,7 @@ DiscreteLaw LoadLaw(const ExportArgs& args) {
   Controller controller;
   SimOptions options;
   ExportProvenance provenance;
+  Vec target;  // q_a* of a compensated controller's u*: the first scenario's, or the gain file's
   provenance.source = args.file;
   if (IsSimulateConfig(args.file)) {
     const SimulateConfig cfg = LoadSimulateConfig(args.file);
@@ -76,6 +77,11 @@ DiscreteLaw LoadLaw(const ExportArgs& args) {
     provenance.plant = args.plant.empty() ? cfg.plant_path : args.plant;
     controller = cfg.controller;
     options = cfg.options;
+    if (!cfg.scenarios.empty()) {
+      const Scenario& first = cfg.scenarios.front();
+      target =
+          first.type == ScenarioType::kSetPoints ? first.set_points.front().second : first.target;
+    }
     if (!cfg.controller_path.empty()) {
       provenance.description = "controller from " + cfg.controller_path + " (SHA-256 " +
                                Sha256OfFile(cfg.controller_path) + ")";
@@ -94,12 +100,17 @@ DiscreteLaw LoadLaw(const ExportArgs& args) {
                        "were designed at (add e.g. `sample_rate: 1000  # Hz`)");
     }
     controller = g.controller;
+    if (g.target.size() == plant.n() && plant.n() != plant.m()) {
+      target = g.target.tail(plant.m());  // the whole q*: its actuated part
+    } else {
+      target = g.target;
+    }
     options.sample_rate = g.sample_rate;  // sampled, 1 plant step per sample, quantised
     provenance.description = g.description;
   }
   provenance.source_sha256 = Sha256OfFile(args.file);
   provenance.plant_sha256 = Sha256OfFile(provenance.plant);
-  return MakeDiscreteLaw(controller, plant, options, provenance);
+  return MakeDiscreteLaw(controller, plant, options, provenance, target);
 }
 
 int RunExport(const ExportArgs& args) {

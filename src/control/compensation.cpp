@@ -5,10 +5,11 @@
 
 #include "format_internal.hpp"
 #include "pbtune/error.hpp"
+#include "pbtune/model/equilibrium.hpp"
 
 namespace pbtune {
 
-Vec StaticInput(const Plant& plant, const Vec& q_star) {
+void RequireAssignable(const Plant& plant, const Vec& q_star) {
   const int n = plant.n(), l = plant.l();
   if (q_star.size() != n) {
     throw InvalidParameter("target", -1,
@@ -30,12 +31,13 @@ Vec StaticInput(const Plant& plant, const Vec& q_star) {
                            "the target is not an assignable equilibrium (5): no input holds " +
                                off + " at rest; grad_{q_u} V(q*) must be 0");
   }
-  return grad.tail(plant.m());
 }
 
 Vec CompensationAt(const Controller& controller, const Plant& plant, const Vec& qa_star) {
   if (!controller.gravity_compensation) return Vec::Zero(plant.m());
-  return StaticInput(plant, plant.Equilibrium(qa_star));
+  const Vec q_star = plant.Equilibrium(qa_star);
+  RequireAssignable(plant, q_star);
+  return StaticInput(plant, q_star);
 }
 
 }  // namespace pbtune

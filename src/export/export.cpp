@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "format_internal.hpp"
+#include "pbtune/control/compensation.hpp"
 #include "pbtune/error.hpp"
 
 namespace pbtune {
@@ -140,6 +141,10 @@ std::vector<Field> Fields(const DiscreteLaw& law) {
       f.push_back({"decay", "1", "exp(-R_c K_I dt), the exact update", &law.decay});
     }
   }
+  if (law.gravity_compensation) {
+    f.push_back({"u_star", fu, "static compensation u* = grad_{q_a} V(q*) at the exported target",
+                 &law.u_star});
+  }
   f.push_back({"limit", fu, "actuator clamp |u_i| <= limit_i", &law.limit});
   f.push_back({"resolution", pu + "/count", "encoder resolution of the reading (0: exact)",
                &law.resolution});
@@ -204,16 +209,23 @@ std::string LawText(const DiscreteLaw& law, const std::string& p) {
       break;
   }
   s << p
-    << "  u_k   = clamp(u*_k + v_k, -limit, limit)    (the actuator clamp the simulator applies)\n"
-    << p
-    << "u*: the static compensation of the paper's u = u* + v (the input that holds q* against\n"
-    << p
-    << "gravity or springs). Exported: only the hook, u*_k added to v_k before the clamp, given\n"
-    << p << "by the caller (NULL / zeros: u* = 0). Not exported: any value of u*; pbtune's plants\n"
-    << p << "have no gravity yet and its simulator applies none (a single axis's load_force is a\n"
-    << p
-    << "disturbance, not compensated). u* is not part of the state, and the PID's anti-windup\n"
-    << p << "tests v alone, not u* + v, against law_limit.\n";
+    << "  u_k   = clamp(u*_k + v_k, -limit, limit)    (the actuator clamp the simulator applies)\n";
+  if (law.gravity_compensation) {
+    s << p
+      << "u*: the static compensation u = u* + v, u* = grad_{q_a} V(q*) (the input that holds\n"
+      << p << "q* against gravity, a load or springs), at the exported target q_a* = (";
+    for (int i = 0; i < law.m(); ++i) s << (i ? ", " : "") << CNum(law.target[i]);
+    s << ") " << law.position_unit << ":\n"
+      << p << "u_star (" << law.force_unit << "). It depends on the target: for another target\n"
+      << p << "the caller gives that target's u* (the C step's u_star argument; NULL: u_star).\n";
+  } else {
+    s << p
+      << "u*: the static compensation of u = u* + v (the input that holds q* against gravity or\n"
+      << p
+      << "springs). This controller has none (gravity_compensation off): the hook u*_k, added\n"
+      << p << "to v_k before the clamp, is the caller's (NULL / zeros: u* = 0). u* is not part of\n"
+      << p << "the state.\n";
+  }
   (void)m;
   return s.str();
 }
@@ -307,11 +319,14 @@ void DiscreteLaw::Validate() const {
     if (!(resolution[i] >= 0.0) || !std::isfinite(resolution[i])) {
       throw InvalidParameter("resolution", i, "resolution of " + joints[i] + " must be >= 0");
     }
+    if (gravity_compensation && !std::isfinite(u_star[i])) {
+      throw InvalidParameter("u_star", i, "u_star of " + joints[i] + " must be finite");
+    }
   }
 }
 
 DiscreteLaw MakeDiscreteLaw(const Controller& c, const Plant& plant, const SimOptions& options,
-                            const ExportProvenance& provenance) {
+                            const ExportProvenance& provenance, const Vec& qa_star) {
   if (options.mode != SimMode::kSampled) {
     throw InputError(provenance.source +
                      ": simulation.mode: continuous; an export needs the sampled law "
@@ -350,6 +365,17 @@ DiscreteLaw MakeDiscreteLaw(const Controller& c, const Plant& plant, const SimOp
       law.beta_1 = ToStd(c.beta_1);
       law.beta_2 = ToStd(c.beta_2);
     }
+  }
+  if (c.gravity_compensation) {
+    if (qa_star.size() != plant.m()) {
+      throw InputError(provenance.source +
+                       ": target: missing; a controller with gravity_compensation needs the target "
+                       "q_a* (" +
+                       std::to_string(plant.m()) + " entries) its u* is exported for");
+    }
+    law.gravity_compensation = true;
+    law.target = ToStd(qa_star);
+    law.u_star = ToStd(CompensationAt(c, plant, qa_star));
   }
   law.limit = ToStd(plant.actuator.limit);
   law.resolution.assign(plant.m(), 0.0);
@@ -668,8 +694,12 @@ std::string CStepOutput(const DiscreteLaw& law, const CNames& n) {
         << "    double v = -k->G_P[i] * e[i] - k->G_D[i] * de - k->G_I[i] * x[i];\n";
       break;
   }
-  s << "    if (u_star) v += u_star[i]; /* gravity-compensation hook */\n"
-    << "    u[i] = v < -k->limit[i] ? -k->limit[i] : (k->limit[i] < v ? k->limit[i] : v);\n  }\n";
+  if (law.gravity_compensation) {
+    s << "    v += u_star ? u_star[i] : k->u_star[i]; /* u*: the caller's, else the target's */\n";
+  } else {
+    s << "    if (u_star) v += u_star[i]; /* gravity-compensation hook */\n";
+  }
+  s << "    u[i] = v < -k->limit[i] ? -k->limit[i] : (k->limit[i] < v ? k->limit[i] : v);\n  }\n";
   return s.str();
 }
 
@@ -944,8 +974,10 @@ std::string MatlabMatrices(const DiscreteLaw& law, const std::string& n) {
             : fu + "/" + pu)
     << "\n";
   s << n << ".Dd = " << MatlabMatrix(d.Dd) << "; % " << fu << "/" << pu << "\n";
-  s << n << ".u_star = zeros(" << law.m() << ", 1); % " << fu
-    << ", gravity-compensation hook (no modelled plant needs it)\n";
+  if (!law.gravity_compensation) {
+    s << n << ".u_star = zeros(" << law.m() << ", 1); % " << fu
+      << ", gravity-compensation hook (this controller has none)\n";
+  }
   return s.str();
 }
 

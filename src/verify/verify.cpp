@@ -160,7 +160,9 @@ std::string ForceCauses(const Plant& plant, const Vec& q, int i, bool compensate
       -PotentialGradient(plant.params, q)[i] -
       (plant.params.family == PlantFamily::kSingleAxis ? plant.params.load_force : 0.0);
   if (!balanced && std::abs(spring) > kGradientTolerance) {
-    causes.push_back("spring force " + Num(spring) + " " + fu + " at q*");
+    const char* what =
+        plant.params.family == PlantFamily::kChain ? "gravity and spring force " : "spring force ";
+    causes.push_back(what + Num(spring) + " " + fu + " at q*");
   }
   std::string s;
   for (const std::string& c : causes) s += (s.empty() ? "" : ", ") + c;
@@ -455,6 +457,7 @@ bool PotentialConvex(const Plant& plant) {
   switch (plant.params.family) {
     case PlantFamily::kQuanser2Dsfj: return true;
     case PlantFamily::kSingleAxis: return true;
+    case PlantFamily::kChain: return false;  // gravity: not convex in general
   }
   return false;
 }
@@ -743,7 +746,8 @@ Check LoopStability(const Plant& plant, const Controller& c, const Vec& qa_star,
   const std::string at = "q_a*=" + VecText(qa_star);
   const bool sampled = opt.mode == SimMode::kSampled;
   const double period = sampled ? 1.0 / opt.sample_rate : 0.0;
-  StateSpace p = LinearisePlant(plant, plant.Equilibrium(qa_star));
+  StateSpace p =
+      LinearisePlant(plant, plant.Equilibrium(qa_star), CompensationAt(c, plant, qa_star));
   if (sampled) p = DiscretiseZoh(p, period);  // exact; the simulator's RK4 approximates it
   const StateSpace k = LineariseController(c, sampled, period);
   const Eigen::MatrixXd L = ClosedLoopMatrix(p, k);

@@ -63,15 +63,14 @@
 
 namespace pbtune {
 
-// u* = grad_{q_a} V(q*) (m entries): the input that holds the plant at rest at q* (constant
-// forces of dry friction, its offsets, are friction's and not in V). Throws InvalidParameter
-// (key "target") naming every unactuated coordinate that is not at rest there when q* is off
-// the assignable set (5), |grad_{q_u} V(q*)| > 1e-9 (force unit), and when q* has not n
-// entries.
-Vec StaticInput(const Plant& plant, const Vec& q_star);
+// Throws InvalidParameter (key "target") naming every unactuated coordinate that is not at rest at
+// q* when q* is off the assignable set (5), |grad_{q_u} V(q*)| > 1e-9 (force unit), or when q*
+// has not n entries. u* = StaticInput(plant, q*) (model/equilibrium.hpp) holds q* only then.
+void RequireAssignable(const Plant& plant, const Vec& q_star);
 
-// The u* that `controller` adds at the target q_a* (m entries): StaticInput(plant,
-// plant.Equilibrium(qa_star)) when Controller::gravity_compensation is on, else zeros.
+// The u* that `controller` adds at the target q_a* (m entries): StaticInput(plant, q*) with q* =
+// plant.Equilibrium(qa_star), after RequireAssignable, when Controller::gravity_compensation is on;
+// else zeros. Constant forces of dry friction (its offsets) are friction's, not V's: not in u*.
 Vec CompensationAt(const Controller& controller, const Plant& plant, const Vec& qa_star);
 
 }  // namespace pbtune

@@ -17,14 +17,16 @@
 // The exponentials are computed here, once, with the expressions Advance uses, so an export
 // and the simulator agree to the last bit on the same platform's libm.
 //
-// u* (the static compensation of the paper's u = u* + v: the input that holds q* against
-// gravity or springs). What is exported: only a hook. The C step takes u*_k from its caller
-// (NULL: none) and adds it to v_k before the actuator clamp; the MATLAB struct has
-// u_star = zeros(m, 1); the ros2 file has no u*. What is not exported: any value of u*. pbtune's
-// plants have no gravity yet (a single axis's load_force is simulated as an uncompensated
-// disturbance), its simulator applies u* = 0, and MakeDiscreteLaw computes none. u* is not in
-// the controller state, and the PID's anti-windup tests v alone (not u* + v) against law_limit;
-// a plant with gravity needs both (u*(q*) computed here, and the anti-windup on u* + v).
+// u* (the static compensation u = u* + v, control/compensation.hpp: the input that holds q*
+// against gravity, a load or springs). Without Controller::gravity_compensation the simulator adds
+// nothing and the export only has a hook: the C step adds u*_k from its caller (NULL: none)
+// before the clamp, the MATLAB struct has u_star = zeros(m, 1), the ros2 file no u*. With it, the
+// law carries u* = grad_{q_a} V(q*) of the export's target (DiscreteLaw::u_star: a coefficient
+// of the C struct, which the step adds when its caller passes NULL; `u_star` in the ros2 and
+// MATLAB files). u* depends on the target: a caller that moves the target passes the u* of the new
+// one (for a plant whose V is linear in q_a, such as a loaded axis, it is the same for every
+// target). u* is not in the controller state; a PID with anti-windup refuses compensation
+// (Controller::Validate: its anti-windup would test v, not u* + v, against law_limit).
 //
 // Units: SI; positions in the plant's unit (rad or m), efforts N m (N), gains as in the gain
 // file (controller.hpp), times s, rates Hz.
@@ -73,6 +75,10 @@ struct DiscreteLaw {
   // Per-period factor of the exact update: lag exp(-R_c K_I dt); saturated lag
   // exp(-R_c K_I a2 b2 dt); PID without anti-windup exp(-w_c dt) (unused with anti-windup).
   std::vector<double> decay;
+  // Static compensation (controller's gravity_compensation): u* [force] at `target` [position],
+  // m entries each; both empty without compensation.
+  bool gravity_compensation{false};
+  std::vector<double> target, u_star;
   std::vector<double> limit;       // force, actuator clamp |u_i| <= limit_i (+inf: none)
   std::vector<double> resolution;  // position/count of each reading (0: exact)
   ExportProvenance provenance;
@@ -86,11 +92,14 @@ struct DiscreteLaw {
   void Validate() const;
 };
 
-// The law `Simulate(plant, controller, ., options)` runs. Throws InputError when the options
-// are continuous (no sample rate: nothing discrete to export), InvalidParameter when the
-// controller is invalid.
+// The law `Simulate(plant, controller, ., options)` runs toward the target q_a* `qa_star` (m
+// entries; only a compensated controller needs one: u* = CompensationAt(controller, plant,
+// qa_star)). Throws InputError when the options are continuous (no sample rate: nothing discrete
+// to export) or a compensated controller has no target, InvalidParameter when the controller is
+// invalid or the target off the assignable set.
 DiscreteLaw MakeDiscreteLaw(const Controller& controller, const Plant& plant,
-                            const SimOptions& options, const ExportProvenance& provenance);
+                            const SimOptions& options, const ExportProvenance& provenance,
+                            const Vec& qa_star = Vec());
 
 // ---- formats (src/export/export.cpp); all throw InputError for a name they cannot use ----
 

@@ -4,23 +4,34 @@
 // H_d = H + Hbar. "Constant forces" are the plant's load_force and dry-friction offsets: the
 // theory's model (1) has none, but each is the gradient of a linear potential, so they enter
 // V_f(q) = V(q) + sum_i offset_i q_i (the single axis' V already holds -load_force q).
+// With Controller::gravity_compensation the law adds u* = grad_{q_a} V(q*) of each target
+// (control/compensation.hpp: the extended Hbar' = Hbar - u*^T e, its C2 condition and why), and
+// every check below is of H_d = H + Hbar'; friction offsets stay uncompensated constant forces.
 //
 // Per actuated joint (lag and saturated lag):
 //   positive        K_P, K_I, R_c > 0 (saturated: also alpha_1, alpha_2, beta_1, beta_2 > 0)
 //   lag             alpha = K_P/(K_P - K_I) > 1, i.e. K_P > K_I                      (Theorem 2)
-//   corollary1      R_c,i > 1/D_a,i, for a diagonal D                               (Corollary 1)
-//   input_bound     K_P alpha_1 + K_I alpha_2 <= U_max  (saturated law)                     (32)
+//   corollary1      R_c,i > 1/D_a,i, for a diagonal D (else skipped: C1 is the test) (Corollary 1)
+//   input_bound     K_P alpha_1 + K_I alpha_2 <= U_max (saturated law); with compensation
+//                   K_P alpha_1 + K_I alpha_2 + |u*_i| <= U_max, the largest |u*_i| of the targets
+//                   (32)
 //   linearised_lag  K_P alpha_1 beta_1 - K_I alpha_2 beta_2 > 0  (saturated law)           (34)
 // For the closed loop:
-//   C1              lambda_min([[D, G], [G^T, R_c]]) > 0 (any D; Cholesky)         (Theorem 1)
+//   C1              lambda_min([[D, G], [G^T, R_c]]) > 0 (Theorem 1) for the plant's whole D
+//                   (any symmetric D, off-diagonal couplings and unactuated rows included; the
+//                   Cholesky factorisation decides): Corollary 1's per-joint form is its special
+//                   case for a diagonal D. u* does not enter (the linear term dissipates nothing).
 //   assignable      per target: |grad_{q_u} V_f(q*)| <= 1e-9 (force unit): q* is in the set (5).
 //                   A target given in full (q*, n entries) is checked as given; one given as
 //                   q_a* (m entries) gets q_u* from the family's solution of (5) (2DSFJ:
 //                   q_u* = q_a*), which a link's constant force moves off the set.
 //   C2              per target, an isolated minimum of H_d at xi*: (a) |grad H_d(xi*)| <= 1e-9
-//                   (it is grad V_f(q*): Hbar has zero gradient at e = 0, x_c = 0); when it
-//                   fails, the line gives the offset the loop holds instead (the critical point
-//                   of H_d, by Newton's method) and its cause; (b) lambda_min(Hess H_d(xi*)) > 0
+//                   (it is grad V_f(q*) - G u*: Hbar has zero gradient at e = 0, x_c = 0); when
+//                   it fails, the line gives the offset the loop holds instead (the critical point
+//                   of H_d, by Newton's method) and its cause, and without compensation the u*
+//                   each joint needs ("u* = ... N m is needed at motor1; the law supplies 0");
+//                   (b) lambda_min(Hess H_d(xi*)) > 0, Hess V(q*) included (gravity's negative
+//                   stiffness: below it the line names the stiffness and xi* is a saddle)
 //                   (central second differences, step 1e-4; below their error bound, 1e-7 (1 +
 //                   |H_d(xi*)|) + 1e-9 max|Hess|, it counts as 0). (a) and (b) make xi* a strict,
 //                   hence isolated, local minimum.
@@ -32,12 +43,17 @@
 //                   convex iff K_P > 0, and alpha_1 beta_1 > 0 for (30)), so it has at most one
 //                   critical point: C3 holds if W is strictly convex and that point is q* (the
 //                   margin is its distance from q*); it fails when the point is elsewhere (the
-//                   invariant set is not xi*) and is not established when W is not convex.
+//                   invariant set is not xi*) and is not established when W is not convex. With
+//                   u*, W = V_f - u*^T e + phi_1: the linear term keeps the convexity. A chain
+//                   (gravity: V not convex) is skipped: W is strictly convex only under a bound
+//                   on the gravity stiffness (compensation.hpp), which is not checked.
 //   input_regime    per scenario, whether the input stays exactly (11) (no clamp acts), which
 //                   Theorems 1-2 assume. Lag: with C1 and V_f(q) >= V_f(q*), H_d(t) <= c along
 //                   the ideal loop and |u_i| <= sqrt(2 c (K_P,i + K_I,i)), so every state with
 //                   H_d <= c_max = min_i U_max,i^2 / (2 (K_P,i + K_I,i)) keeps u inside the
-//                   limits, on the continuous ideal loop (a sufficient condition). c is H_d at
+//                   limits, on the continuous ideal loop (a sufficient condition); with u*,
+//                   c_max = min_i (U_max,i - |u*_i|)^2 / (2 (K_P,i + K_I,i)) (V convex, so that
+//                   V(q) - u*^T e >= V(q*); skipped for a chain). c is H_d at
 //                   the start (a clamp only lowers it); at a set-point change by delta, c grows
 //                   to (sqrt(c) + sqrt(1/2 sum (K_P + K_I) delta^2))^2. PID: the peak commanded
 //                   |u| / U_max of the scenario simulated (every sample recorded) without limits
@@ -53,7 +69,7 @@
 //                   that reaches neither u nor another state (a PID's integral, G_I = 0) is left
 //                   out.
 //   equilibrium     PID, per target: the static balance without dry friction (links at rest,
-//                   e_i = 0 where G_I,i > 0, else grad_{q_a,i} V_f = -G_P,i e_i) is q*.
+//                   e_i = 0 where G_I,i > 0, else grad_{q_a,i} V_f - u*_i = -G_P,i e_i) is q*.
 //   energy_decrease a falsification test, not a proof: on the ideal model (continuous RK4, no
 //                   dry friction, no clamp), a step to each target and seeded random initial
 //                   states; H_d never rises above its running minimum by more than
