@@ -19,8 +19,12 @@
 // For the closed loop:
 //   C1              lambda_min([[D, G], [G^T, R_c]]) > 0 (Theorem 1) for the plant's whole D
 //                   (any symmetric D, off-diagonal couplings and unactuated rows included; the
-//                   Cholesky factorisation decides): Corollary 1's per-joint form is its special
-//                   case for a diagonal D. u* does not enter (the linear term dissipates nothing).
+//                   Cholesky factorisation decides): equivalently (Schur complement in x_c)
+//                   D - G diag(1/R_c) G^T > 0, i.e. D_uu > 0, and the actuated block D_aa -
+//                   diag(1/R_c) larger than the couplings D_au D_uu^{-1} D_ua; Corollary 1's
+//                   per-joint form is its special case for a diagonal D. A link without damping
+//                   (D_uu singular) fails it whatever R_c. u* does not enter (the linear term
+//                   dissipates nothing).
 //   assignable      per target: |grad_{q_u} V_f(q*)| <= 1e-9 (force unit): q* is in the set (5).
 //                   A target given in full (q*, n entries) is checked as given; one given as
 //                   q_a* (m entries) gets q_u* from the family's solution of (5) (2DSFJ:
