@@ -647,6 +647,8 @@ TEST_F(ExportCli, Ros2AndMatlabCarryUStarOfACompensatedLaw) {
   };
   int files = 0;
   for (const auto& entry : fs::directory_iterator(dir_)) {
+    const std::string ext = entry.path().extension().string();
+    if (ext != ".m" && ext != ".yaml") continue;  // the command's captured stdout and stderr
     const std::string text = Read(entry.path());
     const std::string key = entry.path().extension() == ".m" ? ".u_star = " : "u_star:";
     const std::string line = line_of(text, key);
