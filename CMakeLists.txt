@@ -61,6 +61,7 @@ pbtune_add_layer(pbtune_core core
   src/model/plant.cpp
   src/model/equilibrium.cpp
   src/control/controller.cpp
+  src/control/compensation.cpp
   src/sim/simulator.cpp
   src/sim/metrics.cpp
   src/verify/verify.cpp
@@ -234,6 +235,7 @@ if(PBTUNE_BUILD_TESTS)
   pbtune_test(controller LABEL control LIBS pbtune_core)
   target_include_directories(controller_test PRIVATE src)  # control/law_math.h
   pbtune_test(simulator LABEL sim LIBS pbtune_core pbtune_io)
+  pbtune_test(compensation LABEL control LIBS pbtune_core pbtune_io)
   pbtune_test(metrics LABEL sim LIBS pbtune_core)
   pbtune_test(config LABEL io LIBS pbtune_io)
   pbtune_test(verify LABEL verify LIBS pbtune_core pbtune_io tinyxml2::tinyxml2
@@ -279,7 +281,7 @@ if(PBTUNE_BUILD_TESTS)
     configs/gains/tuned_pid configs/gains/tuned_pid_antiwindup configs/gains/tuned_satlag
     configs/paper/exp1_blue configs/paper/exp1_red configs/paper/exp2_pid configs/paper/exp2_satlag
     configs/identify/quanser_2dsfj_excitation configs/identify/rotary_axis_excitation
-    tests/data/export_pid_clamping tests/data/export_substeps)
+    tests/data/export_pid_clamping tests/data/export_substeps tests/data/export_compensated)
   file(GLOB PBTUNE_EXPORT_INPUTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/configs/*/*.yaml
        ${CMAKE_CURRENT_SOURCE_DIR}/tests/data/*.yaml)
   set(PBTUNE_EXPORT_DIR ${CMAKE_CURRENT_BINARY_DIR}/export)

@@ -7,6 +7,7 @@
 #include <limits>
 #include <sstream>
 
+#include "pbtune/control/compensation.hpp"
 #include "pbtune/error.hpp"
 
 namespace pbtune {
@@ -488,7 +489,7 @@ Analysis Analyze(const Plant& plant, const Controller& c, const Vec& qa_star,
   out.sample_rate = options.sample_rate;
   for (int i = 0; i < m; ++i) AppendBode(c, i, plant.coordinates[plant.l() + i], options, out.bode);
   const double h = 1.0 / options.sample_rate;
-  const StateSpace p = LinearisePlant(plant, out.q_star);
+  const StateSpace p = LinearisePlant(plant, out.q_star, CompensationAt(c, plant, qa_star));
   const StateSpace k = LineariseController(c, false, 0.0);
   const StateSpace pd = DiscretiseZoh(p, h);
   const StateSpace kd = LineariseController(c, true, h);

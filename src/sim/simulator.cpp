@@ -8,6 +8,7 @@
 #include <optional>
 #include <sstream>
 
+#include "pbtune/control/compensation.hpp"
 #include "pbtune/control/rk4.hpp"
 #include "pbtune/error.hpp"
 
@@ -160,6 +161,7 @@ class ClosedLoop : LoopSizes<kN> {
         nc_(ctrl.StateSize()), kernel_(KernelFor(plant.params)) {
     qa_star_ = sc.type == ScenarioType::kSetPoints ? sc.set_points.front().second : sc.target;
     q_star_ = plant.Equilibrium(sc.target);
+    SetCompensation();
     for (int i = 0; i < N; ++i) {
       const DryFriction<double>& f = p_.friction[i];
       has_friction_[i] = f.active();
@@ -191,12 +193,26 @@ class ClosedLoop : LoopSizes<kN> {
 
   void ClampedOutput(const double* xc, const double* e, double* u) const {
     ctrl_.Output(xc, e, u);
+    Compensate(u);
     Clamp(u);
   }
   // The same through the sampled law (per sample in sampled mode).
   void SampledOutput(const double* xc, const double* e, double* u) {
     sampled_->Output(xc, e, u);
+    Compensate(u);
     Clamp(u);
+  }
+  // u* of the target in force (compensation.hpp); without compensation nothing is added, so the
+  // arithmetic is the plain law's.
+  void SetCompensation() {
+    compensated_ = ctrl_.gravity_compensation;
+    if (!compensated_) return;
+    const Vec u_star = CompensationAt(ctrl_, plant_, qa_star_);
+    for (int i = 0; i < kM; ++i) u_star_[i] = u_star[i];
+  }
+  void Compensate(double* u) const {
+    if (!compensated_) return;
+    for (int i = 0; i < kM; ++i) u[i] += u_star_[i];
   }
   void Clamp(double* u) const {
     for (int i = 0; i < kM; ++i) u[i] = std::clamp(u[i], -limit_[i], limit_[i]);
@@ -349,6 +365,7 @@ class ClosedLoop : LoopSizes<kN> {
       while (next_set_point_ < sc_.set_points.size() &&
              t >= sc_.set_points[next_set_point_].first - 1e-12) {
         qa_star_ = sc_.set_points[next_set_point_++].second;
+        SetCompensation();
       }
     }
     if (kSampled) {
@@ -387,7 +404,11 @@ class ClosedLoop : LoopSizes<kN> {
     }
     if (tr.has_energy) {
       for (int i = 0; i < kM; ++i) e[i] = q[kL + i] - qa_star_[i];
-      tr.Hd[k] = PlantEnergy(q, v) + ctrl_.Storage(xc, e);
+      double shaped = ctrl_.Storage(xc, e);  // Hbar' = Hbar - u*^T e with compensation
+      if (compensated_) {
+        for (int i = 0; i < kM; ++i) shaped -= u_star_[i] * e[i];
+      }
+      tr.Hd[k] = PlantEnergy(q, v) + shaped;
     }
   }
 
@@ -442,6 +463,8 @@ class ClosedLoop : LoopSizes<kN> {
   bool clamped_{false};
   double e_hold_[kCapM] = {};
   double u_hold_[kCapM] = {};
+  bool compensated_{false};
+  double u_star_[kCapM] = {};  // N m (N), u* of the target in force
   double tau_ext_[kCap] = {};
   long steps_{0};
   long events_{0};
