@@ -224,6 +224,7 @@ if(PBTUNE_BUILD_TESTS)
   pbtune_test(controller LABEL control LIBS pbtune_core)
   target_include_directories(controller_test PRIVATE src)  # control/law_math.h
   pbtune_test(simulator LABEL sim LIBS pbtune_core pbtune_io)
+  pbtune_test(sim_reference LABEL sim LIBS pbtune_core pbtune_io)
   pbtune_test(metrics LABEL sim LIBS pbtune_core)
   pbtune_test(config LABEL io LIBS pbtune_io)
   pbtune_test(verify LABEL verify LIBS pbtune_core pbtune_io tinyxml2::tinyxml2

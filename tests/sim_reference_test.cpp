@@ -1,0 +1,133 @@
+// The simulator's trajectories against a stored reference (tests/data/sim_reference.txt),
+// written by the simulator before its hot loop was rewritten for speed (docs/performance.md):
+// every 250th recorded sample of the positions, velocities, inputs and controller states of
+// the shipped paper configs, rig-like (sampled, friction, quantisation) and ideal (continuous),
+// 17 significant digits, and each run's RK4 step and friction event counts. The rewrite keeps the
+// integrator and the arithmetic, so positions must agree to 1e-9 rad and the counts exactly.
+//
+// To rewrite the reference after a change of the physics (not of speed):
+//   PBTUNE_WRITE_SIM_REFERENCE=tests/data/sim_reference.txt ./build/tests/sim_reference_test
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "pbtune/io/config.hpp"
+#include "pbtune/sim/simulator.hpp"
+#include "test_util.hpp"
+
+namespace pbtune {
+namespace {
+
+constexpr std::size_t kEvery = 250;  // recorded samples between stored rows
+
+struct RefRun {
+  const char* config;
+  const char* scenario;
+};
+constexpr RefRun kRuns[] = {{"exp1_red", "step"},          {"exp1_red_ideal", "step"},
+                         {"exp1_blue", "step"},         {"exp2_satlag", "step"},
+                         {"exp2_satlag", "clamp"},      {"exp2_pid", "clamp"},
+                         {"exp2_satlag_ideal", "clamp"}};
+
+// One line per stored row: "config scenario k t q... v... u... xc...", and one
+// "config scenario steps events" line per run.
+std::vector<std::string> Lines(const RefRun& run, const SimResult& r) {
+  std::vector<std::string> lines;
+  const Trajectory& tr = r.trajectory;
+  char buf[64];
+  auto put = [&](std::ostringstream& s, double x) {
+    std::snprintf(buf, sizeof buf, " %.17g", x);
+    s << buf;
+  };
+  {
+    std::ostringstream s;
+    s << run.config << ' ' << run.scenario << " counts " << r.summary.steps << ' '
+      << r.summary.friction_events << ' ' << tr.size();
+    lines.push_back(s.str());
+  }
+  for (std::size_t k = 0; k < tr.size(); k += kEvery) {
+    std::ostringstream s;
+    s << run.config << ' ' << run.scenario << ' ' << k;
+    put(s, tr.t[k]);
+    for (int i = 0; i < tr.n; ++i) put(s, tr.Q(k, i));
+    for (int i = 0; i < tr.n; ++i) put(s, tr.V(k, i));
+    for (int j = 0; j < tr.m; ++j) put(s, tr.U(k, j));
+    for (int j = 0; j < tr.nc; ++j) put(s, tr.xc[k * tr.nc + j]);
+    lines.push_back(s.str());
+  }
+  return lines;
+}
+
+SimResult RunOf(const RefRun& run) {
+  const SimulateConfig cfg =
+      LoadSimulateConfig(test::SourcePath(std::string("configs/paper/") + run.config + ".yaml"));
+  return Simulate(cfg.plant, cfg.controller, cfg.FindScenario(run.scenario), cfg.options);
+}
+
+std::vector<double> Numbers(std::istringstream& s) {
+  std::vector<double> out;
+  double x;
+  while (s >> x) out.push_back(x);
+  return out;
+}
+
+TEST(SimReference, TrajectoriesMatchTheStoredReference) {
+  if (const char* path = std::getenv("PBTUNE_WRITE_SIM_REFERENCE")) {
+    std::ofstream out(path);
+    out << "# config scenario counts steps friction_events samples | config scenario k t q(n) "
+           "v(n) u(m) xc(nc); SI units (s, rad, rad/s, N m, x_c in rad, a PID's integral in rad s)\n";
+    for (const RefRun& run : kRuns) {
+      for (const std::string& line : Lines(run, RunOf(run))) out << line << '\n';
+    }
+    GTEST_SKIP() << "wrote " << path;
+  }
+  std::ifstream in(test::SourcePath("tests/data/sim_reference.txt"));
+  ASSERT_TRUE(in.good());
+  std::map<std::string, std::string> stored;  // "config scenario k" -> the numbers
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream s(line);
+    std::string config, scenario, k;
+    s >> config >> scenario >> k;
+    std::string rest;
+    std::getline(s, rest);
+    stored[config + ' ' + scenario + ' ' + k] = rest;
+  }
+  std::size_t compared = 0;
+  for (const RefRun& run : kRuns) {
+    const SimResult r = RunOf(run);
+    for (const std::string& now : Lines(run, r)) {
+      std::istringstream s(now);
+      std::string config, scenario, k;
+      s >> config >> scenario >> k;
+      const std::string key = config + ' ' + scenario + ' ' + k;
+      const auto it = stored.find(key);
+      ASSERT_NE(it, stored.end()) << key << " is not in the reference";
+      std::istringstream ref(it->second);
+      const std::vector<double> want = Numbers(ref), got = Numbers(s);
+      ASSERT_EQ(want.size(), got.size()) << key;
+      if (k == "counts") {
+        EXPECT_EQ(want, got) << key << ": RK4 steps, friction events, samples";
+        continue;
+      }
+      const int n = r.trajectory.n;
+      for (std::size_t i = 0; i < got.size(); ++i) {
+        // t, then q (rad): 1e-9; v, u, x_c: 1e-7 of their unit (rad/s, N m, rad).
+        const double tol = i <= static_cast<std::size_t>(n) ? 1e-9 : 1e-7;
+        EXPECT_NEAR(got[i], want[i], tol) << key << " entry " << i;
+      }
+      ++compared;
+    }
+  }
+  EXPECT_EQ(compared + std::size(kRuns), stored.size()) << "the reference has rows no run made";
+}
+
+}  // namespace
+}  // namespace pbtune
