@@ -333,7 +333,8 @@ if(PBTUNE_BUILD_BENCHMARKS)
   target_link_libraries(pbtune_synth_c PUBLIC m)
 
   add_executable(pbtune_bench bench/main.cpp bench/simulate_bench.cpp bench/tune_bench.cpp
-               bench/identify_bench.cpp bench/export_bench.cpp bench/analyze_bench.cpp)
+               bench/identify_bench.cpp bench/export_bench.cpp bench/analyze_bench.cpp
+               bench/reference_loop_bench.cpp)
   target_link_libraries(pbtune_bench PRIVATE pbtune pbtune_synth_c benchmark::benchmark
                         pbtune_warnings)
   target_compile_definitions(pbtune_bench PRIVATE PBTUNE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"

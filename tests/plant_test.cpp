@@ -6,6 +6,7 @@
 #include <ceres/jet.h>
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <random>
 
 #include "test_util.hpp"
@@ -279,6 +280,36 @@ TEST(Plant, StandardDeviationsMustBeNonNegative) {
     EXPECT_NE(test::ErrorOf([&] { p.Validate(); }).find("a standard deviation must be >= 0"),
               std::string::npos);
   }
+}
+
+// The simulator's table of the sliding force (SlidingForceTable) is SlidingForce bit for bit, for
+// symmetric and asymmetric friction, delta = 2 and other exponents, with and without a Stribeck
+// velocity or a viscous term, across the dip, beyond its cut (v / v_s)^2 > 40 and at v = 0.
+TEST(Friction, SlidingForceTableIsSlidingForceBitForBit) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> level(0.0, 0.01), speed(-2.0, 2.0);
+  int compared = 0;
+  for (int variant = 0; variant < 16; ++variant) {
+    DryFriction<double> f(level(rng), level(rng), variant % 4 == 0 ? 0.0 : 0.05,
+                          level(rng) - 0.005);
+    f.stribeck_exponent = variant % 3 == 0 ? 1.3 : 2.0;
+    f.viscous = variant % 5 == 0 ? 0.02 : 0.0;
+    f.asymmetric = variant % 2 == 1;
+    f.negative = {level(rng), level(rng), variant % 4 == 1 ? 0.0 : 0.08,
+                  variant % 3 == 1 ? 2.7 : 2.0, variant % 5 == 1 ? 0.03 : 0.0};
+    const SlidingForceTable<double> table(f);
+    for (int k = 0; k < 200; ++k) {
+      const double v = k == 0 ? 0.0 : (k % 7 == 0 ? 1e-4 : speed(rng));
+      for (int dir : {1, -1}) {
+        const double want = f.SlidingForce(dir, v), got = table.Force(dir, v);
+        ASSERT_EQ(std::memcmp(&want, &got, sizeof want), 0)
+            << "variant " << variant << " dir " << dir << " v " << v << ": " << want << " vs "
+            << got;
+        ++compared;
+      }
+    }
+  }
+  EXPECT_EQ(compared, 16 * 200 * 2);
 }
 
 }  // namespace

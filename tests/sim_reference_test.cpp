@@ -31,9 +31,9 @@ struct RefRun {
   const char* scenario;
 };
 constexpr RefRun kRuns[] = {{"exp1_red", "step"},          {"exp1_red_ideal", "step"},
-                         {"exp1_blue", "step"},         {"exp2_satlag", "step"},
-                         {"exp2_satlag", "clamp"},      {"exp2_pid", "clamp"},
-                         {"exp2_satlag_ideal", "clamp"}};
+                            {"exp1_blue", "step"},         {"exp2_satlag", "step"},
+                            {"exp2_satlag", "clamp"},      {"exp2_pid", "clamp"},
+                            {"exp2_satlag_ideal", "clamp"}};
 
 // One line per stored row: "config scenario k t q... v... u... xc...", and one
 // "config scenario steps events" line per run.
@@ -81,7 +81,8 @@ TEST(SimReference, TrajectoriesMatchTheStoredReference) {
   if (const char* path = std::getenv("PBTUNE_WRITE_SIM_REFERENCE")) {
     std::ofstream out(path);
     out << "# config scenario counts steps friction_events samples | config scenario k t q(n) "
-           "v(n) u(m) xc(nc); SI units (s, rad, rad/s, N m, x_c in rad, a PID's integral in rad s)\n";
+           "v(n) u(m) xc(nc); SI units (s, rad, rad/s, N m, x_c in rad, a PID's integral in rad "
+           "s)\n";
     for (const RefRun& run : kRuns) {
       for (const std::string& line : Lines(run, RunOf(run))) out << line << '\n';
     }

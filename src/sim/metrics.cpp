@@ -37,20 +37,28 @@ void StepMetrics(const Trajectory& tr, int i, std::size_t k0, double t_window,
   std::size_t last_outside = k0;
   bool ever_outside = false;
   const double band = options.settling_band * c.step_size;
+  const double window_start = t_window - 1e-12;
+  const double* q = tr.q.data() + i;
+  const double* t = tr.t.data();
+  const std::size_t n = static_cast<std::size_t>(tr.n);
+  double prev_abs_err = 0.0;                      // |error| of sample k - 1
+  double iae = c.iae, peak_error = c.peak_error;  // locals: no store per sample
   for (std::size_t k = 0; k < ns; ++k) {
-    const double err = tr.Q(k, i) - c.target;
+    const double err = q[k * n] - c.target;
     const double abs_err = std::abs(err);
     if (k > 0) {
-      const double dt = tr.t[k] - tr.t[k - 1];
-      const double mid = 0.5 * (abs_err + std::abs(tr.Q(k - 1, i) - c.target));
-      if (k > k0) c.iae += mid * dt;
-      if (tr.t[k - 1] >= t_window - 1e-12) window_sum += mid * dt, window_time += dt;
+      const double dt = t[k] - t[k - 1];
+      const double mid = 0.5 * (abs_err + prev_abs_err);
+      if (k > k0) iae += mid * dt;
+      if (t[k - 1] >= window_start) window_sum += mid * dt, window_time += dt;
     }
+    prev_abs_err = abs_err;
     if (k < k0) continue;
-    c.peak_error = std::max(c.peak_error, abs_err);
+    peak_error = std::max(peak_error, abs_err);
     peak_over = std::max(peak_over, err * sgn);
     if (abs_err > band) last_outside = k, ever_outside = true;
   }
+  c.iae = iae, c.peak_error = peak_error;
   c.steady_state_error =
       window_time > 0.0 ? window_sum / window_time : std::abs(tr.Q(ns - 1, i) - c.target);
   if (c.step_size > 1e-9) {

@@ -143,6 +143,7 @@ class ClosedLoop {
     q_star_ = plant.Equilibrium(sc.target);
     for (int i = 0; i < N; ++i) {
       const DryFriction<double>& f = p_.friction[i];
+      sliding_[i] = SlidingForceTable<double>(f);
       has_friction_[i] = f.active();
       any_friction_ = any_friction_ || has_friction_[i];
     }
@@ -214,10 +215,7 @@ class ClosedLoop {
     double tau[N];
     for (int i = 0; i < N; ++i) {
       tau[i] = tau_ext_[i];
-      if (mode.dir[i] != 0) {
-        const DryFriction<double>& f = p_.friction[i];
-        tau[i] -= f.SlidingForce(mode.dir[i], v[i]);
-      }
+      if (mode.dir[i] != 0) tau[i] -= sliding_[i].Force(mode.dir[i], v[i]);
     }
     for (int i = 0; i < kM; ++i) tau[kL + i] += u[i];
     if constexpr (N == 4) {
@@ -382,6 +380,13 @@ class ClosedLoop {
 
   // -1 when finite and bounded; otherwise the index of the first offending state entry.
   int FirstBad(const State& x) const {
+    // The common case in one pass without branches: every |q|, |qdot| within the runaway
+    // limit and finite (false for NaN and inf), every x_c finite (x - x is 0 only for finite x).
+    const double limit = std::min(opt_.runaway, std::numeric_limits<double>::max());
+    bool ok = true;
+    for (int i = 0; i < 2 * N; ++i) ok &= std::abs(x[i]) <= limit;
+    for (int i = 2 * N; i < kS; ++i) ok &= x[i] - x[i] == 0.0;
+    if (ok) return -1;
     const int ns = 2 * N + nc_;
     for (int i = 0; i < ns; ++i) {
       if (!std::isfinite(x[i]) || (i < 2 * N && std::abs(x[i]) > opt_.runaway)) return i;
@@ -412,6 +417,7 @@ class ClosedLoop {
   std::optional<SampledController> sampled_;  // sampled mode: the law at the sample period
   Vec qa_star_, q_star_;
   std::array<bool, N> has_friction_{};
+  std::array<SlidingForceTable<double>, N> sliding_;  // SlidingForce per coordinate
   bool any_friction_{false};
   double limit_[kM];       // actuator limits, N m (N)
   double resolution_[kM];  // encoder resolution of the actuated coordinates (0 = exact)

@@ -128,4 +128,54 @@ struct DryFriction {
   }
 };
 
+// DryFriction<double>::SlidingForce with the choices that depend on the parameters alone
+// (asymmetric, delta = 2, a Stribeck term, a viscous term) made once, for the simulator's hot
+// loop: Force(dir, v) performs the same floating-point operations in the same order as
+// SlidingForce(dir, v), so it returns the same value bit for bit (tested).
+template <typename T>
+class SlidingForceTable {
+ public:
+  SlidingForceTable() = default;
+  explicit SlidingForceTable(const DryFriction<T>& f) {
+    for (int s = 0; s < 2; ++s) {
+      const int dir = s == 0 ? 1 : -1;
+      const FrictionSide<T> side = f.Side(dir);
+      Side& o = side_[s];
+      o.offset = f.offset;
+      o.sign = T(dir);
+      o.fc = side.coulomb;
+      o.fs_minus_fc = side.breakaway - side.coulomb;
+      o.vs = side.stribeck_velocity;
+      o.delta = side.stribeck_exponent;
+      o.viscous = side.viscous;
+      o.stribeck = side.stribeck_velocity > T(0.0);
+      o.square = side.stribeck_exponent == T(2.0);
+      o.has_viscous = side.viscous != T(0.0);
+    }
+  }
+
+  // offset + dir (level at |v|) + d_f v, as DryFriction::SlidingForce(dir, v).
+  T Force(int dir, const T& v) const {
+    using std::abs;
+    using std::exp;
+    using std::pow;
+    const Side& o = side_[dir < 0 ? 1 : 0];
+    T level = o.fc;
+    if (o.stribeck) {
+      const T r = o.square ? (v / o.vs) * (v / o.vs) : pow(abs(v / o.vs), o.delta);
+      if (!(r > T(40.0))) level = o.fc + o.fs_minus_fc * exp(-r);
+    }
+    T f = o.offset + o.sign * level;
+    if (o.has_viscous) f += o.viscous * v;
+    return f;
+  }
+
+ private:
+  struct Side {
+    T offset{0.0}, sign{1.0}, fc{0.0}, fs_minus_fc{0.0}, vs{0.0}, delta{2.0}, viscous{0.0};
+    bool stribeck{false}, square{true}, has_viscous{false};
+  };
+  Side side_[2];
+};
+
 }  // namespace pbtune
