@@ -54,8 +54,8 @@ inline void Rhs(const Physics& p, const double* x, const double* u, const int* d
 }
 
 void PlainReferenceLoop(benchmark::State& state) {
-  const pbtune::SimulateConfig cfg = pbtune::LoadSimulateConfig(
-      std::string(PBTUNE_SOURCE_DIR) + "/configs/paper/exp1_red.yaml");
+  const pbtune::SimulateConfig cfg =
+      pbtune::LoadSimulateConfig(std::string(PBTUNE_SOURCE_DIR) + "/configs/paper/exp1_red.yaml");
   const pbtune::PlantParams<double>& pp = cfg.plant.params;
   Physics p{};
   p.a12 = pp.a1 + pp.a2, p.a2 = pp.a2, p.b = pp.b;
@@ -106,8 +106,10 @@ void PlainReferenceLoop(benchmark::State& state) {
       int dir[2] = {};
       bool stuck[2] = {};
       for (int j = 0; j < 2; ++j) {
-        if (x[6 + j] == 0.0) stuck[j] = true;
-        else dir[j] = x[6 + j] > 0.0 ? 1 : -1;
+        if (x[6 + j] == 0.0)
+          stuck[j] = true;
+        else
+          dir[j] = x[6 + j] > 0.0 ? 1 : -1;
       }
       double k1[8], k2[8], k3[8], k4[8], y[8], hold[2];
       Rhs(p, x, u, dir, stuck, k1, hold);
