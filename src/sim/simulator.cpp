@@ -164,6 +164,7 @@ class ClosedLoop : LoopSizes<kN> {
     SetCompensation();
     for (int i = 0; i < N; ++i) {
       const DryFriction<double>& f = p_.friction[i];
+      sliding_[i] = SlidingForceTable<double>(f);
       has_friction_[i] = f.active();
       any_friction_ = any_friction_ || has_friction_[i];
     }
@@ -250,10 +251,7 @@ class ClosedLoop : LoopSizes<kN> {
     if constexpr (kN == 0) std::fill(tau, tau + kCap, 0.0);  // sizes at run time: GCC cannot tell
     for (int i = 0; i < N; ++i) {
       tau[i] = tau_ext_[i];
-      if (mode.dir[i] != 0) {
-        const DryFriction<double>& f = p_.friction[i];
-        tau[i] -= f.SlidingForce(mode.dir[i], v[i]);
-      }
+      if (mode.dir[i] != 0) tau[i] -= sliding_[i].Force(mode.dir[i], v[i]);
     }
     for (int i = 0; i < kM; ++i) tau[kL + i] += u[i];
     if constexpr (kN == 4) {
@@ -423,6 +421,13 @@ class ClosedLoop : LoopSizes<kN> {
 
   // -1 when finite and bounded; otherwise the index of the first offending state entry.
   int FirstBad(const State& x) const {
+    // The common case in one pass without branches: every |q|, |qdot| within the runaway
+    // limit and finite (false for NaN and inf), every x_c finite (x - x is 0 only for finite x).
+    const double limit = std::min(opt_.runaway, std::numeric_limits<double>::max());
+    bool ok = true;
+    for (int i = 0; i < 2 * N; ++i) ok &= std::abs(x[i]) <= limit;
+    for (int i = 2 * N; i < kS; ++i) ok &= x[i] - x[i] == 0.0;
+    if (ok) return -1;
     const int ns = 2 * N + nc_;
     for (int i = 0; i < ns; ++i) {
       if (!std::isfinite(x[i]) || (i < 2 * N && std::abs(x[i]) > opt_.runaway)) return i;
@@ -453,6 +458,7 @@ class ClosedLoop : LoopSizes<kN> {
   std::optional<SampledController> sampled_;  // sampled mode: the law at the sample period
   Vec qa_star_, q_star_;
   std::array<bool, kCap> has_friction_{};
+  std::array<SlidingForceTable<double>, kCap> sliding_;  // SlidingForce per coordinate
   bool any_friction_{false};
   double limit_[kCapM];       // actuator limits, N m (N)
   double resolution_[kCapM];  // encoder resolution of the actuated coordinates (0 = exact)
