@@ -13,6 +13,7 @@
 #include "format_internal.hpp"
 #include "pbtune/control/rk4.hpp"
 #include "pbtune/error.hpp"
+#include "pbtune/identify/filter.hpp"
 
 namespace pbtune {
 
@@ -473,12 +474,58 @@ std::vector<Segment> Segments(const std::vector<LogData>& logs, double duration)
   return segs;
 }
 
-// Initial state of a segment from the filtered data.
-std::vector<double> SegmentStart(const PreparedLog& prep, std::size_t k) {
-  std::vector<double> x(static_cast<std::size_t>(2 * prep.n));
-  for (int i = 0; i < prep.n; ++i)
-    x[i] = prep.q[k * prep.n + i], x[prep.n + i] = prep.v[k * prep.n + i];
-  return x;
+
+// A segment's autodiff cost function (theta: p values, its state: w). The Jet is as wide as both
+// blocks together (rounded up to an even width, at most 16), so that one pass of the segment's
+// simulation gives every derivative: DynamicAutoDiffCostFunction runs the whole simulation once
+// per `Stride` parameters, and the fixed width of 8 took two passes on the 2DSFJ (6 + 8 values).
+template <int Stride>
+ceres::CostFunction* SegmentCostOfWidth(SegmentResidual* functor, int p, int w) {
+  auto* cost = new ceres::DynamicAutoDiffCostFunction<SegmentResidual, Stride>(functor);
+  cost->AddParameterBlock(p);
+  cost->AddParameterBlock(w);
+  cost->SetNumResiduals(static_cast<int>(functor->size()));
+  return cost;
+}
+
+ceres::CostFunction* SegmentCost(SegmentResidual* functor, int p, int w) {
+  const int width = p + w;
+  if (width <= 4) return SegmentCostOfWidth<4>(functor, p, w);
+  if (width <= 6) return SegmentCostOfWidth<6>(functor, p, w);
+  if (width <= 8) return SegmentCostOfWidth<8>(functor, p, w);
+  if (width <= 10) return SegmentCostOfWidth<10>(functor, p, w);
+  if (width <= 12) return SegmentCostOfWidth<12>(functor, p, w);
+  if (width <= 14) return SegmentCostOfWidth<14>(functor, p, w);
+  return SegmentCostOfWidth<16>(functor, p, w);
+}
+
+// The first states of output error's segments, each log filtered in turn (positions, then
+// velocities by central differences: PrepareLog's q and v without decimation, to the bit) and
+// only the segments' starts kept: output error needs nothing else of the filtered log, whose
+// full preparation held 1 + 5n + m doubles per sample.
+SegmentStates SegmentStarts(const std::vector<LogData>& logs, const std::vector<Segment>& segs,
+                            const InverseDynamicsOptions& prep) {
+  SegmentStates states;
+  std::vector<std::vector<double>> x0(segs.size());
+  for (std::size_t j = 0; j < logs.size(); ++j) {
+    const LogData& log = logs[j];
+    const double fs = 1.0 / log.dt;
+    const LowPass filter(prep.order, prep.CutoffFor(fs), fs);
+    const int n = log.n;
+    std::vector<double> x(log.size());
+    for (int i = 0; i < n; ++i) {
+      for (std::size_t k = 0; k < log.size(); ++k) x[k] = log.q[k * n + i];
+      const std::vector<double> qf = filter.FiltFilt(x);
+      const std::vector<double> vf = FirstDerivative(qf, log.dt);
+      for (std::size_t s = 0; s < segs.size(); ++s) {
+        if (segs[s].log != j) continue;
+        x0[s].resize(static_cast<std::size_t>(2 * n));
+        x0[s][i] = qf[segs[s].k0], x0[s][n + i] = vf[segs[s].k0];
+      }
+    }
+  }
+  for (const std::vector<double>& x : x0) states.Add(x);
+  return states;
 }
 
 // theta: the free parameters, then (delay_index >= 0) the input delay.
@@ -495,10 +542,7 @@ Built BuildOutputError(const IdentifyConfig& cfg, const std::vector<LogData>& lo
     auto* functor =
         new SegmentResidual(cfg.plant.params, cfg.free, logs[g.log], g.k0, g.k1, cfg.output_error,
                             weight, Substeps(cfg, logs[g.log].dt), delay_index);
-    auto* cost = new ceres::DynamicAutoDiffCostFunction<SegmentResidual, kStride>(functor);
-    cost->AddParameterBlock(p);
-    cost->AddParameterBlock(2 * n);
-    cost->SetNumResiduals(static_cast<int>(functor->size()));
+    ceres::CostFunction* cost = SegmentCost(functor, p, 2 * n);
     b.problem->AddResidualBlock(cost, nullptr, theta.data(), states[s]);
     for (std::size_t k = g.k0; k <= g.k1; ++k) {
       for (int i = 0; i < n; ++i) b.group.push_back(i);
@@ -551,16 +595,13 @@ ceres::Solver::Summary Solve(Built& b, const IdentifyConfig& cfg, const Identify
   return summary;
 }
 
-// Residuals (weighted, without the robust loss) and, when asked, their Jacobian at the current
-// parameters.
-void Evaluate(Built& b, std::vector<double>& residuals, ceres::CRSMatrix* jacobian,
-              bool loss = false) {
+// Residuals (weighted, without the robust loss) at the current parameters.
+void Evaluate(Built& b, std::vector<double>& residuals) {
   ceres::Problem::EvaluateOptions o;
   o.parameter_blocks = b.blocks;
-  o.apply_loss_function = loss;
   o.num_threads = 2;
   double cost = 0.0;
-  b.problem->Evaluate(o, &cost, &residuals, nullptr, jacobian);
+  b.problem->Evaluate(o, &cost, &residuals, nullptr, nullptr);
 }
 
 // RMS per group (coordinate) of the unweighted residuals.
@@ -610,13 +651,16 @@ double CorrelationTime(const Built& b, const std::vector<double>& r, int groups)
   return worst;
 }
 
-// J^T J of theta with the other blocks (each touching its own residual rows) eliminated. With
-// `residuals` and `meat` given, also the sum over the other blocks (output error's segments) of
-// g_k g_k^T, g_k = J_t,k^T r_k - A_tx,k A_xx,k^+ J_x,k^T r_k the reduced gradient of segment k
-// (the theta score of its residuals with its own state eliminated); all in the scaled theta.
-Eigen::MatrixXd ThetaInformation(const Built& b, const ceres::CRSMatrix& J,
-                                 const std::vector<double>& scale,
-                                 const std::vector<double>* residuals = nullptr,
+// J^T J of theta with the other blocks (each touching its own residual rows) eliminated, the
+// Jacobian evaluated residual block by residual block (with the robust loss's corrections when
+// `loss`): only one block's Jacobian exists at a time, never the whole problem's (which Ceres'
+// compressed-row form held twice over, values and column indices, 6 values per sample on the
+// rotary axis). With `residuals` and `meat` given, also the residuals (weighted, in Evaluate's
+// order) and the sum over the other blocks (output error's segments) of g_k g_k^T,
+// g_k = J_t,k^T r_k - A_tx,k A_xx,k^+ J_x,k^T r_k the reduced gradient of segment k (the theta
+// score of its residuals with its own state eliminated); all in the scaled theta.
+Eigen::MatrixXd ThetaInformation(const Built& b, const std::vector<double>& scale, bool loss,
+                                 std::vector<double>* residuals = nullptr,
                                  Eigen::MatrixXd* meat = nullptr) {
   const int p = b.block_sizes[0];
   const std::size_t nb = b.blocks.size() - 1;
@@ -627,25 +671,37 @@ Eigen::MatrixXd ThetaInformation(const Built& b, const ceres::CRSMatrix& J,
   const bool scores = residuals != nullptr && meat != nullptr;
   std::vector<Eigen::VectorXd> gt(scores ? nb : 0, Eigen::VectorXd::Zero(p)),
       gx(scores ? nb : 0, Eigen::VectorXd::Zero(w));
+  if (residuals != nullptr) residuals->clear();
+  std::vector<ceres::ResidualBlockId> ids;
+  b.problem->GetResidualBlocks(&ids);
+  std::vector<double> r, jt, jx;
+  std::vector<double*> params;
   Eigen::VectorXd rt(p), rx(w);
-  for (int r = 0; r < J.num_rows; ++r) {
-    rt.setZero(), rx.setZero();
+  for (const ceres::ResidualBlockId id : ids) {
+    b.problem->GetParameterBlocksForResidualBlock(id, &params);
+    const int rows = b.problem->GetCostFunctionForResidualBlock(id)->num_residuals();
+    r.resize(static_cast<std::size_t>(rows));
+    jt.resize(static_cast<std::size_t>(rows) * p);
     long block = -1;
-    for (int e = J.rows[r]; e < J.rows[r + 1]; ++e) {
-      const int c = J.cols[e];
-      if (c < p) {
-        rt[c] = J.values[e] * scale[c];
-      } else {
-        block = (c - p) / w;
-        rx[(c - p) % w] = J.values[e];
-      }
+    if (params.size() > 1) {
+      block = (params[1] - b.blocks[1]) / w;  // the states are one buffer (SegmentStates)
+      jx.resize(static_cast<std::size_t>(rows) * w);
     }
-    Att.noalias() += rt * rt.transpose();
-    if (block >= 0) {
+    double* jacobians[2] = {jt.data(), block >= 0 ? jx.data() : nullptr};
+    double cost = 0.0;
+    if (!b.problem->EvaluateResidualBlock(id, loss, &cost, r.data(), jacobians)) {
+      throw NumericalError("identify: the model could not be evaluated at the estimate");
+    }
+    if (residuals != nullptr) residuals->insert(residuals->end(), r.begin(), r.end());
+    for (int i = 0; i < rows; ++i) {
+      for (int c = 0; c < p; ++c) rt[c] = jt[static_cast<std::size_t>(i) * p + c] * scale[c];
+      Att.noalias() += rt * rt.transpose();
+      if (block < 0) continue;
+      for (int c = 0; c < w; ++c) rx[c] = jx[static_cast<std::size_t>(i) * w + c];
       Axx[block].noalias() += rx * rx.transpose();
       Atx[block].noalias() += rt * rx.transpose();
       if (scores) {
-        const double e = (*residuals)[static_cast<std::size_t>(r)];
+        const double e = r[static_cast<std::size_t>(i)];
         gt[block] += e * rt, gx[block] += e * rx;
       }
     }
@@ -778,10 +834,14 @@ InverseDynamicsOptions PreparationOf(const IdentifyConfig& cfg) {
   return prep;
 }
 
-std::vector<PreparedLog> PrepareLogs(const std::vector<LogData>& logs,
-                                     const InverseDynamicsOptions& prep, const Plant& plant) {
-  std::vector<PreparedLog> out;
-  for (const LogData& log : logs) out.push_back(PrepareLog(log, prep, plant));
+// The logs prepared for inverse dynamics; for output error, which takes only its segments' first
+// states from the filtered data (SegmentStarts), empty ones.
+std::vector<PreparedLog> PrepareLogs(const IdentifyConfig& cfg, const std::vector<LogData>& logs,
+                                     const InverseDynamicsOptions& prep) {
+  std::vector<PreparedLog> out(cfg.method == IdMethod::kInverseDynamics ? 0 : logs.size());
+  if (cfg.method == IdMethod::kInverseDynamics) {
+    for (const LogData& log : logs) out.push_back(PrepareLog(log, prep, cfg.plant));
+  }
   return out;
 }
 
@@ -862,8 +922,7 @@ std::vector<LogFit> Fits(const IdentifyConfig& cfg, const std::vector<double>& t
       fits.push_back(OeFit(cfg, estimation[j], segs, j, theta, states, false));
     // Validation: every segment started from the filtered data, not fitted.
     const std::vector<Segment> vsegs = Segments(validation, cfg.output_error.segment_duration);
-    SegmentStates vstates;
-    for (const Segment& s : vsegs) vstates.Add(SegmentStart(prepared_val[s.log], s.k0));
+    const SegmentStates vstates = SegmentStarts(validation, vsegs, PreparationOf(cfg));
     for (std::size_t j = 0; j < validation.size(); ++j)
       fits.push_back(OeFit(cfg, validation[j], vsegs, j, theta, vstates, true));
   }
@@ -881,10 +940,14 @@ LogData DelayInputs(const LogData& log, double delay) {
 }
 
 namespace {
-std::vector<LogData> Delayed(const std::vector<LogData>& logs, double delay) {
-  std::vector<LogData> out;
-  for (const LogData& l : logs) out.push_back(DelayInputs(l, delay));
-  return out;
+// The logs with their inputs delayed (DelayInputs), in `storage`; without a delay the logs
+// themselves (no copy: a log is the largest thing identify holds).
+const std::vector<LogData>& Delayed(const std::vector<LogData>& logs, double delay,
+                                    std::vector<LogData>& storage) {
+  if (!(delay > 0.0)) return logs;
+  storage.clear();
+  for (const LogData& l : logs) storage.push_back(DelayInputs(l, delay));
+  return storage;
 }
 
 // ---- The steps of Identify ---------------------------------------------------------------------
@@ -978,7 +1041,7 @@ std::string SolveTwoPasses(Built& b, const IdentifyConfig& cfg, const IdentifyPr
                          summary.message);
   }
   std::vector<double> r;
-  Evaluate(b, r, nullptr);
+  Evaluate(b, r);
   const std::vector<double> rms = GroupRms(b, r, weight);
   double floor = 0.0;
   for (double x : rms) floor = std::max(floor, x);
@@ -1022,20 +1085,17 @@ struct AtEstimate {
 AtEstimate EvaluateAtEstimate(Built& b, const IdentifyConfig& cfg, std::size_t nuisance) {
   const int p = b.block_sizes[0];  // the free parameters, and a free input delay
   AtEstimate at;
-  ceres::CRSMatrix J;
-  Evaluate(b, at.r, &J);
-  double ssr = 0.0;
-  for (double x : at.r) ssr += x * x;
-  const double dof = static_cast<double>(b.residuals) - static_cast<double>(p + nuisance);
-  at.s2 = ssr / dof;
   at.scale.resize(static_cast<std::size_t>(p));
   for (int j = 0; j < p; ++j) {
     at.scale[j] =
         j < static_cast<int>(cfg.free.size()) ? cfg.free[j].Scale() : DelayParameter(cfg).Scale();
   }
   const bool segments = b.blocks.size() > 1;
-  at.A =
-      ThetaInformation(b, J, at.scale, segments ? &at.r : nullptr, segments ? &at.meat : nullptr);
+  at.A = ThetaInformation(b, at.scale, false, &at.r, segments ? &at.meat : nullptr);
+  double ssr = 0.0;
+  for (double x : at.r) ssr += x * x;
+  const double dof = static_cast<double>(b.residuals) - static_cast<double>(p + nuisance);
+  at.s2 = ssr / dof;
   return at;
 }
 
@@ -1068,12 +1128,7 @@ void Covariance(Built& b, const Eigen::MatrixXd& A, const Eigen::MatrixXd& meat,
                 IdentifyResult& res) {
   const int p = static_cast<int>(scale.size());
   Eigen::MatrixXd Acov = A;
-  if (b.loss) {
-    std::vector<double> rl;
-    ceres::CRSMatrix JL;
-    Evaluate(b, rl, &JL, true);
-    Acov = ThetaInformation(b, JL, scale);
-  }
+  if (b.loss) Acov = ThetaInformation(b, scale, true);
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(Acov);
   const Eigen::VectorXd& lambda = eig.eigenvalues();
   if (!(lambda.minCoeff() > 1e-14 * lambda.maxCoeff())) {
@@ -1180,10 +1235,9 @@ std::vector<double> InitialTheta(const IdentifyConfig& cfg) {
 // Output error's segments of the estimation logs, each started from the filtered data; returns
 // the number of their states (the nuisance parameters).
 std::size_t StartSegments(const IdentifyConfig& cfg, const std::vector<LogData>& estimation,
-                          const std::vector<PreparedLog>& prepared, std::vector<Segment>& segs,
-                          SegmentStates& states) {
+                          std::vector<Segment>& segs, SegmentStates& states) {
   segs = Segments(estimation, cfg.output_error.segment_duration);
-  for (const Segment& s : segs) states.Add(SegmentStart(prepared[s.log], s.k0));
+  states = SegmentStarts(estimation, segs, PreparationOf(cfg));
   return segs.size() * static_cast<std::size_t>(2 * cfg.plant.n());
 }
 
@@ -1211,8 +1265,11 @@ void TakeFittedDelay(const IdentifyConfig& config, const std::vector<double>& th
 IdentifyResult Validate(const IdentifyConfig& config, const Plant& plant,
                         const std::vector<LogData>& estimation_logs,
                         const std::vector<LogData>& validation_logs) {
-  const std::vector<LogData> estimation = Delayed(estimation_logs, config.input_delay);
-  const std::vector<LogData> validation = Delayed(validation_logs, config.input_delay);
+  std::vector<LogData> delayed_estimation, delayed_validation;
+  const std::vector<LogData>& estimation =
+      Delayed(estimation_logs, config.input_delay, delayed_estimation);
+  const std::vector<LogData>& validation =
+      Delayed(validation_logs, config.input_delay, delayed_validation);
   if (plant.params.family != config.plant.params.family ||
       plant.coordinates != config.plant.coordinates) {
     throw InputError(plant.name +
@@ -1228,14 +1285,13 @@ IdentifyResult Validate(const IdentifyConfig& config, const Plant& plant,
   for (std::size_t j = 0; j < p; ++j) theta[j] = ParameterOf(params, cfg.free[j].id);
   const bool id_method = cfg.method == IdMethod::kInverseDynamics;
   const InverseDynamicsOptions prep = PreparationOf(cfg);
-  const std::vector<PreparedLog> prepared = PrepareLogs(estimation, prep, cfg.plant);
-  const std::vector<PreparedLog> prepared_val = PrepareLogs(validation, prep, cfg.plant);
+  const std::vector<PreparedLog> prepared = PrepareLogs(cfg, estimation, prep);
+  const std::vector<PreparedLog> prepared_val = PrepareLogs(cfg, validation, prep);
   // Output error: the estimation logs' segments start from the filtered data too (nothing is
   // fitted).
   const std::vector<Segment> segs =
       id_method ? std::vector<Segment>{} : Segments(estimation, cfg.output_error.segment_duration);
-  SegmentStates states;
-  for (const Segment& s : segs) states.Add(SegmentStart(prepared[s.log], s.k0));
+  const SegmentStates states = SegmentStarts(estimation, segs, prep);
   IdentifyResult res;
   res.method = cfg.method;
   res.fitted = false;
@@ -1272,8 +1328,9 @@ IdentifyResult Identify(const IdentifyConfig& config, const std::vector<LogData>
   const bool delay_free = config.input_delay_free;
   RequireDelayMethod(config);
   const double applied = delay_free ? 0.0 : config.input_delay;
-  const std::vector<LogData> estimation = Delayed(estimation_logs, applied);
-  const std::vector<LogData> validation = Delayed(validation_logs, applied);
+  std::vector<LogData> delayed_estimation, delayed_validation;
+  const std::vector<LogData>& estimation = Delayed(estimation_logs, applied, delayed_estimation);
+  const std::vector<LogData>& validation = Delayed(validation_logs, applied, delayed_validation);
   const int p = static_cast<int>(cfg.free.size());
   const int n = cfg.plant.n();
   if (p == 0) throw InputError(cfg.label + ": free: no free parameters");
@@ -1284,8 +1341,9 @@ IdentifyResult Identify(const IdentifyConfig& config, const std::vector<LogData>
   std::vector<std::string> notes;
   std::vector<SolveRecord> solves;
   if (cfg.method == IdMethod::kOutputError && cfg.output_error.start_from_inverse_dynamics) {
-    StartFromInverseDynamics(cfg,
-                             delay_free ? Delayed(estimation_logs, config.input_delay) : estimation,
+    std::vector<LogData> delayed;
+    StartFromInverseDynamics(cfg, delay_free ? Delayed(estimation_logs, config.input_delay, delayed)
+                                             : estimation,
                              progress, theta, solves, notes);
   }
   // The delay is the last entry of theta (SegmentResidual's delay_index).
@@ -1296,14 +1354,14 @@ IdentifyResult Identify(const IdentifyConfig& config, const std::vector<LogData>
 
   const bool id_method = cfg.method == IdMethod::kInverseDynamics;
   const InverseDynamicsOptions prep = PreparationOf(cfg);
-  const std::vector<PreparedLog> prepared = PrepareLogs(estimation, prep, cfg.plant);
-  const std::vector<PreparedLog> prepared_val = PrepareLogs(validation, prep, cfg.plant);
+  const std::vector<PreparedLog> prepared = PrepareLogs(cfg, estimation, prep);
+  const std::vector<PreparedLog> prepared_val = PrepareLogs(cfg, validation, prep);
 
   std::vector<double> weight(static_cast<std::size_t>(n), 1.0);
   std::vector<Segment> segs;
   SegmentStates states;
   const std::size_t nuisance =
-      id_method ? 0 : StartSegments(cfg, estimation, prepared, segs, states);
+      id_method ? 0 : StartSegments(cfg, estimation, segs, states);
   Built b = id_method ? BuildInverseDynamics(cfg, prepared, theta, weight)
                       : BuildOutputError(cfg, estimation, segs, theta, states, weight, delay_index);
   std::vector<LogSettings> settings;
