@@ -474,7 +474,6 @@ std::vector<Segment> Segments(const std::vector<LogData>& logs, double duration)
   return segs;
 }
 
-
 // A segment's autodiff cost function (theta: p values, its state: w). The Jet is as wide as both
 // blocks together (rounded up to an even width, at most 16), so that one pass of the segment's
 // simulation gives every derivative: DynamicAutoDiffCostFunction runs the whole simulation once
@@ -1342,9 +1341,9 @@ IdentifyResult Identify(const IdentifyConfig& config, const std::vector<LogData>
   std::vector<SolveRecord> solves;
   if (cfg.method == IdMethod::kOutputError && cfg.output_error.start_from_inverse_dynamics) {
     std::vector<LogData> delayed;
-    StartFromInverseDynamics(cfg, delay_free ? Delayed(estimation_logs, config.input_delay, delayed)
-                                             : estimation,
-                             progress, theta, solves, notes);
+    StartFromInverseDynamics(
+        cfg, delay_free ? Delayed(estimation_logs, config.input_delay, delayed) : estimation,
+        progress, theta, solves, notes);
   }
   // The delay is the last entry of theta (SegmentResidual's delay_index).
   const int delay_index = delay_free ? p : -1;
@@ -1360,8 +1359,7 @@ IdentifyResult Identify(const IdentifyConfig& config, const std::vector<LogData>
   std::vector<double> weight(static_cast<std::size_t>(n), 1.0);
   std::vector<Segment> segs;
   SegmentStates states;
-  const std::size_t nuisance =
-      id_method ? 0 : StartSegments(cfg, estimation, segs, states);
+  const std::size_t nuisance = id_method ? 0 : StartSegments(cfg, estimation, segs, states);
   Built b = id_method ? BuildInverseDynamics(cfg, prepared, theta, weight)
                       : BuildOutputError(cfg, estimation, segs, theta, states, weight, delay_index);
   std::vector<LogSettings> settings;
