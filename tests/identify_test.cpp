@@ -641,13 +641,52 @@ TEST(OutputError, FitsAnInputDelayOfOneSampleAndOfAFraction) {
     EXPECT_LE(std::abs(r.input_delay - delay), 1e-4);
     EXPECT_LE(WorstSigmas(truth, r), 3.0);
     ASSERT_EQ(r.estimate.size(), cfg.free.size());
+    // Inverse dynamics with the same free delay: the truth within 3 of its standard deviations,
+    // and output error's estimate within 3 of their combined standard deviation.
+    cfg.method = IdMethod::kInverseDynamics;
+    const IdentifyResult id = Identify(cfg, {lab}, {});
+    SCOPED_TRACE(Estimates(truth, id) + "; input_delay " + std::to_string(id.input_delay) + " +- " +
+                 std::to_string(id.input_delay_std) + " s");
+    ASSERT_TRUE(id.input_delay_fitted);
+    EXPECT_GT(id.input_delay_std, 0.0);
+    EXPECT_LE(std::abs(id.input_delay - delay), 3.0 * id.input_delay_std);
+    EXPECT_LE(std::abs(id.input_delay - r.input_delay),
+              3.0 * std::hypot(id.input_delay_std, r.input_delay_std));
+    EXPECT_LE(WorstSigmas(truth, id), 3.0);
+    EXPECT_LE(WorstDisagreement(id, r), 3.0);
+    ASSERT_EQ(id.estimate.size(), cfg.free.size());
   }
-  // Inverse dynamics takes a fixed delay only: a free one is an input error naming the key.
+}
+
+TEST(InverseDynamics, FitsAFreeInputDelayOfTwoSamples) {
+  // The logged u_k acts from sample k + 2 on. Fitted from a start of half a sample (the fit
+  // crosses whole samples, where the delay's derivative jumps), the delay comes out within 3 of
+  // its standard deviations of 2 ms, and the plant parameters too. The joint optimum is the fit
+  // with the delay fixed at its estimate (which delays the logged inputs before the filter, not
+  // the filtered ones): the same parameters within a hundredth of their standard deviations.
+  const Plant truth = AxisTruth();
+  const LogData log = AxisLog(truth, "axis_free_delay_id", 0.005, 4);
+  LogData two = log;
+  for (std::size_t k = 0; k + 2 < log.size(); ++k) two.u[k] = log.u[k + 2];
   IdentifyConfig cfg = AxisConfig(truth);
-  cfg.input_delay_free = true, cfg.input_delay_upper = 0.003;
-  const std::string msg = test::ErrorOf([&] { Identify(cfg, {one}, {}); });
-  EXPECT_NE(msg.find("input_delay"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("output_error"), std::string::npos) << msg;
+  cfg.input_delay_free = true;
+  cfg.input_delay = 0.0005, cfg.input_delay_lower = 0.0, cfg.input_delay_upper = 0.005;  // s
+  const IdentifyResult r = Identify(cfg, {two}, {});
+  SCOPED_TRACE(Estimates(truth, r) + "; input_delay " + std::to_string(r.input_delay) + " +- " +
+               std::to_string(r.input_delay_std) + " s");
+  ASSERT_TRUE(r.input_delay_fitted);
+  EXPECT_GT(r.input_delay_std, 0.0);
+  EXPECT_LE(std::abs(r.input_delay - 2.0 * log.dt), 3.0 * r.input_delay_std);
+  EXPECT_LE(WorstSigmas(truth, r), 3.0);
+  IdentifyConfig fixed = cfg;
+  fixed.input_delay_free = false, fixed.input_delay = r.input_delay;
+  const IdentifyResult f = Identify(fixed, {two}, {});
+  EXPECT_FALSE(f.input_delay_fitted);
+  for (std::size_t j = 0; j < cfg.free.size(); ++j)
+    EXPECT_LE(std::abs(r.estimate[j] - f.estimate[j]), 0.01 * r.std_dev[j]) << j;
+  // The delay's uncertainty widens the others' standard deviations (never narrows them).
+  for (std::size_t j = 0; j < cfg.free.size(); ++j)
+    EXPECT_GE(r.std_dev[j], f.std_dev[j] * (1.0 - 1e-9)) << j;
 }
 
 TEST(Identify, ASolveStoppedAtTheIterationLimitIsAWarningOrAnError) {

@@ -85,6 +85,37 @@ std::vector<int> FreeRows(const Plant& plant, const std::vector<FreeParameter>& 
   return rows;
 }
 
+inline double ValueOf(double x) { return x; }
+template <int N>
+double ValueOf(const ceres::Jet<double, N>& x) {
+  return x.a;
+}
+
+// The m inputs at the fractional sample x = k0 + w of a series of `size` samples (m values each):
+// (1 - w) u_k0 + w u_k0+1, the first sample's for x <= 0 (u_k0+1 is the last sample at the end).
+template <typename T>
+void InterpolatedInput(const std::vector<double>& series, std::size_t size, int m, const T& x,
+                       T* u) {
+  if (!(ValueOf(x) > 0.0)) {
+    for (int i = 0; i < m; ++i) u[i] = T(series[static_cast<std::size_t>(i)]);
+    return;
+  }
+  const auto k0 = static_cast<std::size_t>(std::floor(ValueOf(x) + 1e-9));
+  const T w = x - T(static_cast<double>(k0));
+  const std::size_t k1 = std::min(size - 1, k0 + 1);
+  for (int i = 0; i < m; ++i)
+    u[i] = (T(1.0) - w) * T(series[k0 * m + i]) + w * T(series[k1 * m + i]);
+}
+
+// The force acting over [t_k, t_k+1) when the logged inputs (held between samples) act `delay`
+// s late: their mean over that interval, (1 - w) u_k0 + w u_k0+1 with k - delay / dt = k0 + w
+// (DelayInputs' rule; the first logged value before the log starts). Differentiable in the delay
+// between whole samples.
+template <typename T>
+void DelayedInput(const LogData& log, std::size_t k, const T& delay, T* u) {
+  InterpolatedInput(log.u, log.size(), log.m, T(static_cast<double>(k)) - delay / T(log.dt), u);
+}
+
 // ---- Inverse dynamics -------------------------------------------------------------------------
 
 struct IdSample {
@@ -94,11 +125,13 @@ struct IdSample {
 
 class IdResidual {
  public:
+  // delay_index >= 0: theta[delay_index] is the input delay (s), applied to the log's filtered
+  // inputs at every raw sample (PreparedLog::raw_u) here; < 0: the inputs as prepared.
   IdResidual(const PlantParams<double>& nominal, const std::vector<FreeParameter>& free,
              const PreparedLog& log, std::vector<IdSample> samples,
-             const std::vector<double>& weight)
+             const std::vector<double>& weight, int delay_index = -1)
       : nominal_(nominal), free_(free), log_(log), samples_(std::move(samples)), weight_(weight),
-        stribeck_free_(static_cast<std::size_t>(log.n), false) {
+        stribeck_free_(static_cast<std::size_t>(log.n), false), delay_index_(delay_index) {
     for (const auto& f : free) {
       if (f.id.kind == ParamKind::kStribeckVelocity)
         stribeck_free_[static_cast<std::size_t>(f.id.coordinate)] = true;
@@ -109,15 +142,32 @@ class IdResidual {
   bool operator()(T const* const* params, T* residuals) const {
     const PlantParams<T> p = Model<T>(nominal_, free_, params[0]);
     const int n = log_.n, l = log_.n - log_.m;
+    const T* delay = delay_index_ >= 0 ? params[0] + delay_index_ : nullptr;
     for (std::size_t s = 0; s < samples_.size(); ++s) {
-      residuals[s] =
-          Residual(p, samples_[s], n, l) * T(weight_[static_cast<std::size_t>(samples_[s].row)]);
+      residuals[s] = Residual(p, samples_[s], n, l, delay) *
+                     T(weight_[static_cast<std::size_t>(samples_[s].row)]);
     }
     return true;
   }
 
+  // The (filtered) input of actuated coordinate c at sample s: as prepared, or with `delay` s
+  // applied (DelayInputs' rule on the raw samples; filtering and the zero-order hold are linear
+  // and time-invariant, so delaying the filtered inputs is filtering the delayed ones, up to the
+  // filter's edges, which Trim() drops).
   template <typename T>
-  T Residual(const PlantParams<T>& p, const IdSample& s, int n, int l) const {
+  T Input(const IdSample& s, int c, int l, const T* delay) const {
+    const int m = log_.m;
+    if (delay == nullptr) return T(log_.u[s.k * m + (c - l)]);
+    T u[kMaxDof];
+    const double raw = static_cast<double>(s.k * log_.decimation);
+    InterpolatedInput(log_.raw_u, log_.raw_u.size() / static_cast<std::size_t>(m), m,
+                      T(raw) - *delay / T(log_.raw_dt), u);
+    return u[c - l];
+  }
+
+  template <typename T>
+  T Residual(const PlantParams<T>& p, const IdSample& s, int n, int l,
+             const T* delay = nullptr) const {
     T q[kMaxDof], v[kMaxDof], a[kMaxDof], tau[kMaxDof], M[kMaxDof * kMaxDof], F[kMaxDof];
     for (int i = 0; i < n; ++i) {
       q[i] = T(log_.q[s.k * n + i]), v[i] = T(log_.v[s.k * n + i]), a[i] = T(log_.a[s.k * n + i]);
@@ -135,7 +185,7 @@ class IdResidual {
     } else {
       r += f.offset + (vc > 0.0 ? T(1.0) : T(-1.0)) * f.SlidingLevel(T(std::abs(vc)));
     }
-    if (c >= l) r -= T(log_.u[s.k * log_.m + (c - l)]);
+    if (c >= l) r -= Input(s, c, l, delay);
     return r;
   }
 
@@ -148,6 +198,7 @@ class IdResidual {
   std::vector<IdSample> samples_;
   const std::vector<double>& weight_;
   std::vector<bool> stribeck_free_;
+  int delay_index_;
 };
 
 // ---- Output error ----------------------------------------------------------------------------
@@ -158,30 +209,6 @@ T SmoothFriction(const DryFriction<T>& f, const T& v, double eps) {
   using std::abs;
   using std::tanh;
   return f.offset + tanh(v / T(eps)) * f.SlidingLevel(abs(v));
-}
-
-inline double ValueOf(double x) { return x; }
-template <int N>
-double ValueOf(const ceres::Jet<double, N>& x) {
-  return x.a;
-}
-
-// The force acting over [t_k, t_k+1) when the logged inputs (held between samples) act `delay`
-// s late: their mean over that interval, (1 - w) u_k0 + w u_k0+1 with k - delay / dt = k0 + w
-// (DelayInputs' rule; the first logged value before the log starts). Differentiable in the delay
-// between whole samples.
-template <typename T>
-void DelayedInput(const LogData& log, std::size_t k, const T& delay, T* u) {
-  const int m = log.m;
-  const T x = T(static_cast<double>(k)) - delay / T(log.dt);
-  if (!(ValueOf(x) > 0.0)) {
-    for (int i = 0; i < m; ++i) u[i] = T(log.u[static_cast<std::size_t>(i)]);
-    return;
-  }
-  const auto k0 = static_cast<std::size_t>(std::floor(ValueOf(x) + 1e-9));
-  const T w = x - T(static_cast<double>(k0));
-  const std::size_t k1 = std::min(log.size() - 1, k0 + 1);
-  for (int i = 0; i < m; ++i) u[i] = (T(1.0) - w) * T(log.u[k0 * m + i]) + w * T(log.u[k1 * m + i]);
 }
 
 class SegmentResidual {
@@ -426,8 +453,10 @@ std::vector<IdSample> IdSamples(const PreparedLog& log, const std::vector<int>& 
   return samples;
 }
 
+// theta: the free parameters, then (delay_index >= 0) the input delay.
 Built BuildInverseDynamics(const IdentifyConfig& cfg, const std::vector<PreparedLog>& logs,
-                           std::vector<double>& theta, const std::vector<double>& weight) {
+                           std::vector<double>& theta, const std::vector<double>& weight,
+                           int delay_index) {
   Built b;
   b.problem = std::make_unique<ceres::Problem>(ProblemOptions());
   b.loss.reset(MakeLoss(cfg.inverse_dynamics));
@@ -440,7 +469,7 @@ Built BuildInverseDynamics(const IdentifyConfig& cfg, const std::vector<Prepared
       std::vector<IdSample> part(all.begin() + static_cast<long>(s0),
                                  all.begin() + static_cast<long>(std::min(all.size(), s0 + chunk)));
       for (const auto& s : part) b.group.push_back(s.row);
-      auto* functor = new IdResidual(cfg.plant.params, cfg.free, log, part, weight);
+      auto* functor = new IdResidual(cfg.plant.params, cfg.free, log, part, weight, delay_index);
       auto* cost = new ceres::DynamicAutoDiffCostFunction<IdResidual, kStride>(functor);
       cost->AddParameterBlock(p);
       cost->SetNumResiduals(static_cast<int>(part.size()));
@@ -450,7 +479,13 @@ Built BuildInverseDynamics(const IdentifyConfig& cfg, const std::vector<Prepared
   }
   b.blocks = {theta.data()};
   b.block_sizes = {p};
-  if (b.residuals > 0) Bound(*b.problem, theta.data(), cfg.free);
+  if (b.residuals > 0) {
+    Bound(*b.problem, theta.data(), cfg.free);
+    if (delay_index >= 0) {
+      b.problem->SetParameterLowerBound(theta.data(), delay_index, cfg.input_delay_lower);
+      b.problem->SetParameterUpperBound(theta.data(), delay_index, cfg.input_delay_upper);
+    }
+  }
   return b;
 }
 
@@ -767,13 +802,16 @@ LogFit IdFit(const IdentifyConfig& cfg, const PreparedLog& log, const std::vecto
   const std::vector<int> rows = FreeRows(cfg.plant, cfg.free);
   const std::vector<IdSample> samples = IdSamples(log, rows, cfg.inverse_dynamics, cfg.plant);
   const std::vector<double> unit(static_cast<std::size_t>(cfg.plant.n()), 1.0);
-  const IdResidual functor(cfg.plant.params, cfg.free, log, samples, unit);
+  // theta longer than the free parameters: its last entry is the fitted input delay.
+  const int delay_index = theta.size() > cfg.free.size() ? static_cast<int>(cfg.free.size()) : -1;
+  const double* delay = delay_index >= 0 ? theta.data() + delay_index : nullptr;
+  const IdResidual functor(cfg.plant.params, cfg.free, log, samples, unit, delay_index);
   const PlantParams<double> p = Model<double>(cfg.plant.params, cfg.free, theta.data());
   const int l = cfg.plant.l();
   std::vector<double> e, y;
   for (const IdSample& s : samples) {
-    e.push_back(functor.Residual(p, s, log.n, l));
-    y.push_back(s.row >= l ? log.u[s.k * log.m + (s.row - l)] : 0.0);
+    e.push_back(functor.Residual(p, s, log.n, l, delay));
+    y.push_back(s.row >= l ? functor.Input(s, s.row, l, delay) : 0.0);
   }
   LogFit fit;
   fit.file = file, fit.validation = validation, fit.quantity = "force";
@@ -839,7 +877,8 @@ std::vector<PreparedLog> PrepareLogs(const IdentifyConfig& cfg, const std::vecto
                                      const InverseDynamicsOptions& prep) {
   std::vector<PreparedLog> out(cfg.method == IdMethod::kInverseDynamics ? 0 : logs.size());
   if (cfg.method == IdMethod::kInverseDynamics) {
-    for (const LogData& log : logs) out.push_back(PrepareLog(log, prep, cfg.plant));
+    for (const LogData& log : logs)
+      out.push_back(PrepareLog(log, prep, cfg.plant, cfg.input_delay_free));
   }
   return out;
 }
@@ -1203,15 +1242,6 @@ void CheckIdentifiedPlant(const Plant& plant) {
                          " (tighten the bounds of the free parameters)");
   }
 }
-// A free input delay is output error's (inverse dynamics takes a fixed one): InputError else.
-void RequireDelayMethod(const IdentifyConfig& config) {
-  if (config.input_delay_free && config.method != IdMethod::kOutputError) {
-    throw InputError(config.label +
-                     ": input_delay: a free input delay ({initial, bounds}) needs method "
-                     "output_error; inverse dynamics takes a fixed input_delay (s)");
-  }
-}
-
 // The resolved settings of each validation log (output error: its own segments).
 void AppendValidationSettings(const IdentifyConfig& cfg, const InverseDynamicsOptions& prep,
                               const std::vector<LogData>& validation,
@@ -1321,11 +1351,10 @@ IdentifyResult Identify(const IdentifyConfig& config, const std::vector<LogData>
                         const std::vector<LogData>& validation_logs,
                         const IdentifyProgress& progress) {
   // The input delay is applied once, here; the inverse dynamic start below sees delayed logs. A
-  // free delay is applied inside output error's residuals instead (the logs stay as logged).
+  // free delay is applied inside either method's residuals instead (the logs stay as logged).
   IdentifyConfig cfg = config;
   cfg.input_delay = 0.0;
   const bool delay_free = config.input_delay_free;
-  RequireDelayMethod(config);
   const double applied = delay_free ? 0.0 : config.input_delay;
   std::vector<LogData> delayed_estimation, delayed_validation;
   const std::vector<LogData>& estimation = Delayed(estimation_logs, applied, delayed_estimation);
@@ -1345,7 +1374,7 @@ IdentifyResult Identify(const IdentifyConfig& config, const std::vector<LogData>
         cfg, delay_free ? Delayed(estimation_logs, config.input_delay, delayed) : estimation,
         progress, theta, solves, notes);
   }
-  // The delay is the last entry of theta (SegmentResidual's delay_index).
+  // The delay is the last entry of theta (SegmentResidual's and IdResidual's delay_index).
   const int delay_index = delay_free ? p : -1;
   if (delay_free)
     theta.push_back(
@@ -1360,7 +1389,7 @@ IdentifyResult Identify(const IdentifyConfig& config, const std::vector<LogData>
   std::vector<Segment> segs;
   SegmentStates states;
   const std::size_t nuisance = id_method ? 0 : StartSegments(cfg, estimation, segs, states);
-  Built b = id_method ? BuildInverseDynamics(cfg, prepared, theta, weight)
+  Built b = id_method ? BuildInverseDynamics(cfg, prepared, theta, weight, delay_index)
                       : BuildOutputError(cfg, estimation, segs, theta, states, weight, delay_index);
   std::vector<LogSettings> settings;
   for (std::size_t j = 0; j < estimation.size(); ++j) {

@@ -13,7 +13,7 @@ std::size_t Trim(const LogData& log, const InverseDynamicsOptions& options) {
 }
 
 PreparedLog PrepareLog(const LogData& log, const InverseDynamicsOptions& options,
-                       const Plant& plant) {
+                       const Plant& plant, bool keep_raw_inputs) {
   const double fs = 1.0 / log.dt;
   const LowPass filter(options.order, options.CutoffFor(fs), fs);
   const std::size_t N = log.size();
@@ -23,6 +23,8 @@ PreparedLog PrepareLog(const LogData& log, const InverseDynamicsOptions& options
   out.n = n, out.m = m;
   out.dt = log.dt * static_cast<double>(D);
   out.raw_dt = log.dt;
+  out.decimation = D;
+  if (keep_raw_inputs) out.raw_u.resize(N * m);
   const std::size_t kept = (N + D - 1) / D;
   out.t.resize(kept);
   out.q.resize(kept * n), out.v.resize(kept * n), out.a.resize(kept * n), out.u.resize(kept * m);
@@ -59,6 +61,9 @@ PreparedLog PrepareLog(const LogData& log, const InverseDynamicsOptions& options
       for (std::size_t k = N - 1; k >= 1; --k) uf[k] = 0.5 * (uf[k] + uf[k - 1]);
     }
     for (std::size_t k = 0; k < kept; ++k) out.u[k * m + i] = uf[k * D];
+    if (keep_raw_inputs) {
+      for (std::size_t k = 0; k < N; ++k) out.raw_u[k * m + i] = uf[k];
+    }
   }
   const std::size_t trim = (Trim(log, options) + D - 1) / D;
   out.first = std::min(trim, kept);

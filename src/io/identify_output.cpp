@@ -149,9 +149,15 @@ std::string IdentifyReport(const IdentifySetup& setup, const IdentifyResult& res
   s << ")\n";
   s << "settings (resolved): input delay ";
   if (res.input_delay_fitted) {
-    s << G(res.input_delay, 6) << " +- " << G(res.input_delay_std, 3) << " s (fitted, initial "
-      << G(cfg.input_delay, 4) << ", bounds [" << G(cfg.input_delay_lower, 4) << ", "
-      << G(cfg.input_delay_upper, 4) << "] s)\n";
+    s << G(res.input_delay, 6) << " +- " << G(res.input_delay_std, 3) << " s";
+    // In samples of the (first) estimation log too.
+    const double fs = res.settings.empty() ? 0.0 : res.settings.front().sample_rate;
+    if (fs > 0.0) {
+      s << " = " << G(res.input_delay * fs, 4) << " +- " << G(res.input_delay_std * fs, 3)
+        << " samples at " << G(fs, 6) << " Hz";
+    }
+    s << " (fitted, initial " << G(cfg.input_delay, 4) << ", bounds ["
+      << G(cfg.input_delay_lower, 4) << ", " << G(cfg.input_delay_upper, 4) << "] s)\n";
   } else {
     s << G(res.input_delay, 4) << " s\n";
   }
@@ -213,9 +219,13 @@ nlohmann::json OptionsJson(const IdentifyConfig& cfg, const IdentifyResult& res)
   opt["require_convergence"] = cfg.require_convergence;
   opt["input_delay_s"] = res.input_delay;
   if (res.input_delay_fitted) {
+    const double fs = res.settings.empty() ? 0.0 : res.settings.front().sample_rate;  // Hz
     opt["input_delay"] = {{"fitted", true},
                           {"estimate_s", res.input_delay},
                           {"std_dev_s", res.input_delay_std},
+                          {"sample_rate_Hz", fs},
+                          {"estimate_samples", res.input_delay * fs},
+                          {"std_dev_samples", res.input_delay_std * fs},
                           {"initial_s", cfg.input_delay},
                           {"lower_s", cfg.input_delay_lower},
                           {"upper_s", cfg.input_delay_upper}};

@@ -177,10 +177,14 @@ struct IdentifyConfig {
   // computation and transport delay); the logs' inputs are shifted by it before either method
   // (linear interpolation between samples, the first logged value before the log starts).
   double input_delay{0.0};
-  // The delay as a free parameter (output error only): input_delay is its initial value, and the
-  // fit keeps it within [input_delay_lower, input_delay_upper] s. The logs' inputs are then
-  // delayed inside the residuals (the mean force of each sample interval, as DelayInputs), with
-  // the delay's derivative; the estimate and its standard deviation are in IdentifyResult.
+  // The delay as a free parameter (either method): input_delay is its initial value, and the fit
+  // keeps it within [input_delay_lower, input_delay_upper] s. The logs' inputs are then delayed
+  // inside the residuals (the mean force of each sample interval, as DelayInputs), with the
+  // delay's derivative: output error delays the logged inputs, inverse dynamics its filtered
+  // inputs at the raw samples (PreparedLog::raw_u; filtering and the zero-order hold commute
+  // with the delay), so the delay need not be a whole number of decimated samples. The estimate
+  // and its standard deviation (from the parameters' covariance, like theirs) are in
+  // IdentifyResult; the other parameters' standard deviations include its uncertainty.
   bool input_delay_free{false};
   double input_delay_lower{0.0}, input_delay_upper{0.0};  // s
   // Bound on the work of one residual evaluation: output error's RK4 steps over every log
@@ -209,10 +213,14 @@ struct PreparedLog {
   std::vector<double> sgn, dip;       // per sample: n entries (filtered friction regressors)
   bool filtered_friction{false};
   std::size_t first{0}, last{0};
+  std::size_t decimation{1};  // raw samples per kept sample
+  std::vector<double> raw_u;  // with keep_raw_inputs: m per RAW sample, the inputs as u above
+                              // (filtered, zero-order hold), before decimation
   std::size_t size() const { return t.size(); }
 };
+// keep_raw_inputs: also fill raw_u (for a free input delay, which inverse dynamics applies there).
 PreparedLog PrepareLog(const LogData& log, const InverseDynamicsOptions& options,
-                       const Plant& plant);
+                       const Plant& plant, bool keep_raw_inputs = false);
 // Samples dropped at each end: two periods of the cut-off, ceil(2 f_s / f_c).
 std::size_t Trim(const LogData& log, const InverseDynamicsOptions& options);
 // The minimum speed of coordinate c on a prepared log (InverseDynamicsOptions::min_speed resolved).
