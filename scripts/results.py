@@ -541,8 +541,9 @@ def lab():
         LAB["id_text"], LAB["id"] = identify_run(LAB_CFG, "--method", "inverse_dynamics")
         LAB["val_text"], _ = identify_run(LAB_CFG, "--method", "inverse_dynamics", "--validate",
                                           "out/rotary_axis_lab_identified.yaml")
-        _, LAB["free"] = identify_run(LAB_CFG, edits=[("input_delay: 0.001 ",
-                                                       "input_delay: {initial: 0.0005, bounds: [0.0, 0.005]} ")])
+        free = [("input_delay: 0.001 ", "input_delay: {initial: 0.0005, bounds: [0.0, 0.005]} ")]
+        _, LAB["free"] = identify_run(LAB_CFG, edits=free)
+        _, LAB["free_id"] = identify_run(LAB_CFG, "--method", "inverse_dynamics", edits=free)
     return LAB
 
 
@@ -568,16 +569,24 @@ def identify_lab_text():
     worst_pair = max(pairs.values())
     require(max(worst_truth.values()) < 3, "both lab fits lie within three standard deviations of the truth")
     d = r["free"]["options"]["input_delay"]
+    di = r["free_id"]["options"]["input_delay"]
     require(abs(d["estimate_s"] - 0.001) < 3 * d["std_dev_s"], "the fitted delay is within 3 sd of one sample")
+    require(abs(di["estimate_s"] - 0.001) < 3 * di["std_dev_s"], "inverse dynamics' delay is within 3 sd of one sample")
+    agree = abs(d["estimate_s"] - di["estimate_s"]) / math.hypot(d["std_dev_s"], di["std_dev_s"])
     c = estimate(r["free"], "axis.coulomb")
+    ci = estimate(r["free_id"], "axis.coulomb")
     return ("Both fits recover every truth within %.1f (output error) and %.1f (inverse dynamics) of their "
             "standard deviations, and they agree parameter by parameter within %.2f of their combined "
             "standard deviation (Coulomb %.2f, viscous %.2f, inertia %.2f, bias %.2f). With the delay free "
-            "(`input_delay: {initial: 0.0005, bounds: [0.0, 0.005]}`, output error only) the fit gives "
-            "%.4f +- %.4f ms against the 1 ms the log was made with, and Coulomb %s +- %s N m."
+            "(`input_delay: {initial: 0.0005, bounds: [0.0, 0.005]}`) output error gives "
+            "%.4f +- %.4f ms against the 1 ms the log was made with, and Coulomb %s +- %s N m; inverse "
+            "dynamics %.4f +- %.4f ms (%.2f +- %.2f samples), and Coulomb %s +- %s N m: the two delays "
+            "agree within %.2f of their combined standard deviation."
             % (worst_truth["oe"], worst_truth["id"], worst_pair, pairs["axis.coulomb"], pairs["axis.viscous"],
                pairs["axis.inertia"], pairs["axis.offset"], 1e3 * d["estimate_s"], 1e3 * d["std_dev_s"],
-               g(c["estimate"], 5), g(c["std_dev"], 2)))
+               g(c["estimate"], 5), g(c["std_dev"], 2), 1e3 * di["estimate_s"], 1e3 * di["std_dev_s"],
+               di["estimate_samples"], di["std_dev_samples"], g(ci["estimate"], 5), g(ci["std_dev"], 2),
+               agree))
 
 
 QUANSER_ID_RESULT = {}

@@ -658,6 +658,34 @@ TEST(OutputError, FitsAnInputDelayOfOneSampleAndOfAFraction) {
   }
 }
 
+TEST(OutputError, ProblemSizeIsLinearInTheLogLength) {
+  // What output error's solve holds grows with the log at a constant rate per sample: one
+  // residual block and one segment state per second (the default 1 s segments), n residuals per
+  // sample (and segment), p + 2n Jacobian values per residual (here p = 4 parameters and a free
+  // delay, n = 1), and no residual block larger than one segment, for a log of 10 s and one of 20
+  // s.
+  const Plant truth = AxisTruth();
+  IdentifyConfig cfg = AxisConfig(truth);
+  cfg.method = IdMethod::kOutputError;
+  cfg.input_delay_free = true;
+  cfg.input_delay = 0.001, cfg.input_delay_upper = 0.003;  // s
+  const LogData a = AxisLog(truth, "axis_size_10", 0.005, 5, 10.0);
+  const LogData b = AxisLog(truth, "axis_size_20", 0.005, 5, 20.0);
+  const ProblemSize sa = OutputErrorProblemSize(cfg, {a});
+  const ProblemSize sb = OutputErrorProblemSize(cfg, {b});
+  for (const auto& [size, seconds] :
+       {std::pair<const ProblemSize&, std::size_t>{sa, 10}, {sb, std::size_t{20}}}) {
+    EXPECT_EQ(size.samples, seconds * 1000 + 1);
+    EXPECT_EQ(size.residual_blocks, seconds);
+    EXPECT_EQ(size.parameter_blocks, seconds + 1);
+    // One coordinate; each segment's end sample is the next one's first, fitted by both.
+    EXPECT_EQ(size.residuals, size.samples + seconds - 1);
+    EXPECT_EQ(size.jacobian_values, size.residuals * (cfg.free.size() + 1 + 2));
+    EXPECT_LE(size.largest_block, 1001u);  // one segment: 1 s and its end sample
+  }
+  EXPECT_EQ(sa.largest_block, sb.largest_block);
+}
+
 TEST(InverseDynamics, FitsAFreeInputDelayOfTwoSamples) {
   // The logged u_k acts from sample k + 2 on. Fitted from a start of half a sample (the fit
   // crosses whole samples, where the delay's derivative jumps), the delay comes out within 3 of

@@ -219,7 +219,21 @@ class SegmentResidual {
                   const LogData& log, std::size_t k0, std::size_t k1, const OutputErrorOptions& opt,
                   const std::vector<double>& weight, int substeps, int delay_index = -1)
       : nominal_(nominal), free_(free), log_(log), k0_(k0), k1_(k1), opt_(opt), weight_(weight),
-        substeps_(substeps), delay_index_(delay_index) {}
+        substeps_(substeps), delay_index_(delay_index),
+        dry_(static_cast<std::size_t>(log.n), false) {
+    // A coordinate without dry friction (the 2DSFJ's links) whose friction is not free: its
+    // smooth friction is exactly zero (value and derivatives), so it is not evaluated.
+    for (int c = 0; c < log.n; ++c) {
+      const DryFriction<double>& f = nominal.friction[c];
+      bool dry = f.offset != 0.0 || f.coulomb != 0.0 || f.breakaway != 0.0;
+      for (const FreeParameter& x : free) {
+        dry |= x.id.coordinate == c &&
+               (x.id.kind == ParamKind::kCoulomb || x.id.kind == ParamKind::kBreakaway ||
+                x.id.kind == ParamKind::kStribeckVelocity || x.id.kind == ParamKind::kOffset);
+      }
+      dry_[static_cast<std::size_t>(c)] = dry;
+    }
+  }
 
   // params[0] = theta, params[1] = the segment's initial state (q0, qdot0), 2n entries.
   template <typename T>
@@ -239,7 +253,8 @@ class SegmentResidual {
       T tau[kMaxDof], M[kMaxDof * kMaxDof], F[kMaxDof], a[kMaxDof];
       for (int i = 0; i < n; ++i) {
         tau[i] = i >= l ? u[i - l] : T(0.0);
-        tau[i] -= SmoothFriction(p.friction[i], s[n + i], opt_.smoothing_velocity);
+        if (dry_[static_cast<std::size_t>(i)])
+          tau[i] -= SmoothFriction(p.friction[i], s[n + i], opt_.smoothing_velocity);
       }
       DynamicsInto(p, s, s + n, tau, M, F);
       SolveMass<T>(p, M, F, nullptr, a, nullptr);
@@ -283,6 +298,7 @@ class SegmentResidual {
   const std::vector<double>& weight_;
   int substeps_;
   int delay_index_;
+  std::vector<bool> dry_;  // per coordinate: its dry friction is evaluated
 };
 
 // OutputErrorOptions::substeps, resolved (0 = the default rule of identify.hpp).
@@ -1290,6 +1306,36 @@ void TakeFittedDelay(const IdentifyConfig& config, const std::vector<double>& th
   res.correlation = Eigen::MatrixXd(res.correlation.topLeftCorner(pi, pi));
 }
 }  // namespace
+
+ProblemSize OutputErrorProblemSize(const IdentifyConfig& config,
+                                   const std::vector<LogData>& estimation) {
+  IdentifyConfig cfg = config;
+  cfg.method = IdMethod::kOutputError;
+  std::vector<double> theta = InitialTheta(cfg);
+  const int delay_index = cfg.input_delay_free ? static_cast<int>(theta.size()) : -1;
+  if (cfg.input_delay_free) theta.push_back(cfg.input_delay);
+  std::vector<Segment> segs;
+  SegmentStates states;
+  StartSegments(cfg, estimation, segs, states);
+  const std::vector<double> weight(static_cast<std::size_t>(cfg.plant.n()), 1.0);
+  const Built b = BuildOutputError(cfg, estimation, segs, theta, states, weight, delay_index);
+  ProblemSize size;
+  for (const LogData& log : estimation) size.samples += log.size();
+  size.residual_blocks = static_cast<std::size_t>(b.problem->NumResidualBlocks());
+  size.parameter_blocks = static_cast<std::size_t>(b.problem->NumParameterBlocks());
+  size.residuals = static_cast<std::size_t>(b.problem->NumResiduals());
+  std::vector<ceres::ResidualBlockId> ids;
+  b.problem->GetResidualBlocks(&ids);
+  for (const ceres::ResidualBlockId id : ids) {
+    const ceres::CostFunction* cost = b.problem->GetCostFunctionForResidualBlock(id);
+    std::size_t width = 0;
+    for (const int w : cost->parameter_block_sizes()) width += static_cast<std::size_t>(w);
+    const auto rows = static_cast<std::size_t>(cost->num_residuals());
+    size.jacobian_values += rows * width;
+    size.largest_block = std::max(size.largest_block, rows);
+  }
+  return size;
+}
 
 IdentifyResult Validate(const IdentifyConfig& config, const Plant& plant,
                         const std::vector<LogData>& estimation_logs,

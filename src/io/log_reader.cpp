@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include "csv_fields.hpp"
@@ -72,16 +75,51 @@ double UniformInterval(const std::vector<double>& t, const std::vector<long>& ro
   return dt;
 }
 
+LogData ReadLogStream(std::istream& in, std::size_t lines, const LogSpec& spec, const Plant& plant);
+
 }  // namespace
 
+// The file is parsed as a stream, not read into memory first: a long log's text is 3-4 times its
+// values in memory, and it was held twice (the file's text and the stream over it), which set
+// identify's peak memory. A first pass counts the lines so that the series are allocated once.
 LogData ReadLog(const LogSpec& spec, const Plant& plant) {
-  return ReadLogText(ReadInputFile(spec.file), spec, plant);
+  const std::string& path = spec.file;
+  std::error_code ec;
+  if (path.empty()) throw InputError("(empty path): expected the path of a file");
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(path + ": is a folder, expected a file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open file");
+  NoteInputFile(path);
+  const auto lines = static_cast<std::size_t>(
+      std::count(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>(), '\n'));
+  if (in.bad()) throw InputError(path + ": read failed");
+  in.clear();
+  in.seekg(0);
+  char bom[3] = {};
+  in.read(bom, 3);
+  if (!(in.gcount() == 3 && bom[0] == '\xEF' && bom[1] == '\xBB' && bom[2] == '\xBF')) {
+    in.clear();
+    in.seekg(0);
+  }
+  LogData log = ReadLogStream(in, lines + 1, spec, plant);
+  if (in.bad()) throw InputError(path + ": read failed");
+  return log;
 }
 
 LogData ReadLogText(std::string text, const LogSpec& spec, const Plant& plant) {
   StripByteOrderMark(text);
+  std::istringstream in(std::move(text));
+  return ReadLogStream(in, 0, spec, plant);
+}
+
+namespace {
+
+// The log's rows from `in` (after any byte-order mark); `lines`, when known, bounds the number of
+// rows (the series are reserved for it).
+LogData ReadLogStream(std::istream& in, std::size_t lines, const LogSpec& spec,
+                      const Plant& plant) {
   const std::string& file = spec.file;
-  std::istringstream in(text);
   auto fail = [&](long row, const std::string& column, const std::string& what) {
     std::string msg = file + ": row " + std::to_string(row) + ": ";
     if (!column.empty()) msg += "column '" + column + "': ";
@@ -102,6 +140,10 @@ LogData ReadLogText(std::string text, const LogSpec& spec, const Plant& plant) {
   log.n = plant.n(), log.m = plant.m();
   const std::size_t n = spec.positions.size(), m = spec.inputs.size();
   std::vector<long> rows;
+  if (lines > 0) {
+    log.t.reserve(lines), log.q.reserve(lines * n), log.u.reserve(lines * m);
+    rows.reserve(lines);
+  }
   while (std::getline(in, line)) {
     ++row;
     if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -142,5 +184,7 @@ LogData ReadLogText(std::string text, const LogSpec& spec, const Plant& plant) {
   log.dt = UniformInterval(log.t, rows, file, spec.time.name);
   return log;
 }
+
+}  // namespace
 
 }  // namespace pbtune

@@ -344,6 +344,22 @@ IdentifyResult Validate(const IdentifyConfig& config, const Plant& plant,
                         const std::vector<LogData>& estimation,
                         const std::vector<LogData>& validation);
 
+// The size of output error's least-squares problem on `estimation` (what Ceres holds of it: one
+// residual block per segment, the segments' states and theta as parameter blocks, and in its
+// Jacobian p + 2n values per residual, p counting a free input delay). Identify accumulates the
+// covariance one residual block at a time, so no other per-sample storage grows with the log
+// than the log itself, the residuals and this Jacobian. The same segments as Identify's.
+struct ProblemSize {
+  std::size_t samples{0};           // over the logs
+  std::size_t residual_blocks{0};   // one per segment
+  std::size_t parameter_blocks{0};  // theta, and one state per segment
+  std::size_t residuals{0};         // n per sample
+  std::size_t jacobian_values{0};   // sum over the residual blocks of residuals x block width
+  std::size_t largest_block{0};     // residuals of the largest residual block
+};
+ProblemSize OutputErrorProblemSize(const IdentifyConfig& config,
+                                   const std::vector<LogData>& estimation);
+
 // The model with the free parameters set to theta (the plant's values elsewhere).
 template <typename T>
 PlantParams<T> WithParameters(const PlantParams<double>& nominal,
