@@ -649,6 +649,7 @@ ceres::Solver::Summary Solve(Built& b, const IdentifyConfig& cfg, const Identify
 void Evaluate(Built& b, std::vector<double>& residuals) {
   ceres::Problem::EvaluateOptions o;
   o.parameter_blocks = b.blocks;
+  o.apply_loss_function = false;  // Ceres' default applies it
   o.num_threads = 2;
   double cost = 0.0;
   b.problem->Evaluate(o, &cost, &residuals, nullptr, nullptr);
