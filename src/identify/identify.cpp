@@ -13,6 +13,7 @@
 #include "format_internal.hpp"
 #include "pbtune/control/rk4.hpp"
 #include "pbtune/error.hpp"
+#include "pbtune/identify/filter.hpp"
 
 namespace pbtune {
 
@@ -84,6 +85,37 @@ std::vector<int> FreeRows(const Plant& plant, const std::vector<FreeParameter>& 
   return rows;
 }
 
+inline double ValueOf(double x) { return x; }
+template <int N>
+double ValueOf(const ceres::Jet<double, N>& x) {
+  return x.a;
+}
+
+// The m inputs at the fractional sample x = k0 + w of a series of `size` samples (m values each):
+// (1 - w) u_k0 + w u_k0+1, the first sample's for x <= 0 (u_k0+1 is the last sample at the end).
+template <typename T>
+void InterpolatedInput(const std::vector<double>& series, std::size_t size, int m, const T& x,
+                       T* u) {
+  if (!(ValueOf(x) > 0.0)) {
+    for (int i = 0; i < m; ++i) u[i] = T(series[static_cast<std::size_t>(i)]);
+    return;
+  }
+  const auto k0 = static_cast<std::size_t>(std::floor(ValueOf(x) + 1e-9));
+  const T w = x - T(static_cast<double>(k0));
+  const std::size_t k1 = std::min(size - 1, k0 + 1);
+  for (int i = 0; i < m; ++i)
+    u[i] = (T(1.0) - w) * T(series[k0 * m + i]) + w * T(series[k1 * m + i]);
+}
+
+// The force acting over [t_k, t_k+1) when the logged inputs (held between samples) act `delay`
+// s late: their mean over that interval, (1 - w) u_k0 + w u_k0+1 with k - delay / dt = k0 + w
+// (DelayInputs' rule; the first logged value before the log starts). Differentiable in the delay
+// between whole samples.
+template <typename T>
+void DelayedInput(const LogData& log, std::size_t k, const T& delay, T* u) {
+  InterpolatedInput(log.u, log.size(), log.m, T(static_cast<double>(k)) - delay / T(log.dt), u);
+}
+
 // ---- Inverse dynamics -------------------------------------------------------------------------
 
 struct IdSample {
@@ -93,11 +125,13 @@ struct IdSample {
 
 class IdResidual {
  public:
+  // delay_index >= 0: theta[delay_index] is the input delay (s), applied to the log's filtered
+  // inputs at every raw sample (PreparedLog::raw_u) here; < 0: the inputs as prepared.
   IdResidual(const PlantParams<double>& nominal, const std::vector<FreeParameter>& free,
              const PreparedLog& log, std::vector<IdSample> samples,
-             const std::vector<double>& weight)
+             const std::vector<double>& weight, int delay_index = -1)
       : nominal_(nominal), free_(free), log_(log), samples_(std::move(samples)), weight_(weight),
-        stribeck_free_(static_cast<std::size_t>(log.n), false) {
+        stribeck_free_(static_cast<std::size_t>(log.n), false), delay_index_(delay_index) {
     for (const auto& f : free) {
       if (f.id.kind == ParamKind::kStribeckVelocity)
         stribeck_free_[static_cast<std::size_t>(f.id.coordinate)] = true;
@@ -108,15 +142,32 @@ class IdResidual {
   bool operator()(T const* const* params, T* residuals) const {
     const PlantParams<T> p = Model<T>(nominal_, free_, params[0]);
     const int n = log_.n, l = log_.n - log_.m;
+    const T* delay = delay_index_ >= 0 ? params[0] + delay_index_ : nullptr;
     for (std::size_t s = 0; s < samples_.size(); ++s) {
-      residuals[s] =
-          Residual(p, samples_[s], n, l) * T(weight_[static_cast<std::size_t>(samples_[s].row)]);
+      residuals[s] = Residual(p, samples_[s], n, l, delay) *
+                     T(weight_[static_cast<std::size_t>(samples_[s].row)]);
     }
     return true;
   }
 
+  // The (filtered) input of actuated coordinate c at sample s: as prepared, or with `delay` s
+  // applied (DelayInputs' rule on the raw samples; filtering and the zero-order hold are linear
+  // and time-invariant, so delaying the filtered inputs is filtering the delayed ones, up to the
+  // filter's edges, which Trim() drops).
   template <typename T>
-  T Residual(const PlantParams<T>& p, const IdSample& s, int n, int l) const {
+  T Input(const IdSample& s, int c, int l, const T* delay) const {
+    const int m = log_.m;
+    if (delay == nullptr) return T(log_.u[s.k * m + (c - l)]);
+    T u[kMaxDof];
+    const double raw = static_cast<double>(s.k * log_.decimation);
+    InterpolatedInput(log_.raw_u, log_.raw_u.size() / static_cast<std::size_t>(m), m,
+                      T(raw) - *delay / T(log_.raw_dt), u);
+    return u[c - l];
+  }
+
+  template <typename T>
+  T Residual(const PlantParams<T>& p, const IdSample& s, int n, int l,
+             const T* delay = nullptr) const {
     T q[kMaxDof], v[kMaxDof], a[kMaxDof], tau[kMaxDof], M[kMaxDof * kMaxDof], F[kMaxDof];
     for (int i = 0; i < n; ++i) {
       q[i] = T(log_.q[s.k * n + i]), v[i] = T(log_.v[s.k * n + i]), a[i] = T(log_.a[s.k * n + i]);
@@ -134,7 +185,7 @@ class IdResidual {
     } else {
       r += f.offset + (vc > 0.0 ? T(1.0) : T(-1.0)) * f.SlidingLevel(T(std::abs(vc)));
     }
-    if (c >= l) r -= T(log_.u[s.k * log_.m + (c - l)]);
+    if (c >= l) r -= Input(s, c, l, delay);
     return r;
   }
 
@@ -147,6 +198,7 @@ class IdResidual {
   std::vector<IdSample> samples_;
   const std::vector<double>& weight_;
   std::vector<bool> stribeck_free_;
+  int delay_index_;
 };
 
 // ---- Output error ----------------------------------------------------------------------------
@@ -159,30 +211,6 @@ T SmoothFriction(const DryFriction<T>& f, const T& v, double eps) {
   return f.offset + tanh(v / T(eps)) * f.SlidingLevel(abs(v));
 }
 
-inline double ValueOf(double x) { return x; }
-template <int N>
-double ValueOf(const ceres::Jet<double, N>& x) {
-  return x.a;
-}
-
-// The force acting over [t_k, t_k+1) when the logged inputs (held between samples) act `delay`
-// s late: their mean over that interval, (1 - w) u_k0 + w u_k0+1 with k - delay / dt = k0 + w
-// (DelayInputs' rule; the first logged value before the log starts). Differentiable in the delay
-// between whole samples.
-template <typename T>
-void DelayedInput(const LogData& log, std::size_t k, const T& delay, T* u) {
-  const int m = log.m;
-  const T x = T(static_cast<double>(k)) - delay / T(log.dt);
-  if (!(ValueOf(x) > 0.0)) {
-    for (int i = 0; i < m; ++i) u[i] = T(log.u[static_cast<std::size_t>(i)]);
-    return;
-  }
-  const auto k0 = static_cast<std::size_t>(std::floor(ValueOf(x) + 1e-9));
-  const T w = x - T(static_cast<double>(k0));
-  const std::size_t k1 = std::min(log.size() - 1, k0 + 1);
-  for (int i = 0; i < m; ++i) u[i] = (T(1.0) - w) * T(log.u[k0 * m + i]) + w * T(log.u[k1 * m + i]);
-}
-
 class SegmentResidual {
  public:
   // delay_index >= 0: theta[delay_index] is the input delay (s), applied to the log's inputs here
@@ -191,7 +219,21 @@ class SegmentResidual {
                   const LogData& log, std::size_t k0, std::size_t k1, const OutputErrorOptions& opt,
                   const std::vector<double>& weight, int substeps, int delay_index = -1)
       : nominal_(nominal), free_(free), log_(log), k0_(k0), k1_(k1), opt_(opt), weight_(weight),
-        substeps_(substeps), delay_index_(delay_index) {}
+        substeps_(substeps), delay_index_(delay_index),
+        dry_(static_cast<std::size_t>(log.n), false) {
+    // A coordinate without dry friction (the 2DSFJ's links) whose friction is not free: its
+    // smooth friction is exactly zero (value and derivatives), so it is not evaluated.
+    for (int c = 0; c < log.n; ++c) {
+      const DryFriction<double>& f = nominal.friction[c];
+      bool dry = f.offset != 0.0 || f.coulomb != 0.0 || f.breakaway != 0.0;
+      for (const FreeParameter& x : free) {
+        dry |= x.id.coordinate == c &&
+               (x.id.kind == ParamKind::kCoulomb || x.id.kind == ParamKind::kBreakaway ||
+                x.id.kind == ParamKind::kStribeckVelocity || x.id.kind == ParamKind::kOffset);
+      }
+      dry_[static_cast<std::size_t>(c)] = dry;
+    }
+  }
 
   // params[0] = theta, params[1] = the segment's initial state (q0, qdot0), 2n entries.
   template <typename T>
@@ -211,7 +253,8 @@ class SegmentResidual {
       T tau[kMaxDof], M[kMaxDof * kMaxDof], F[kMaxDof], a[kMaxDof];
       for (int i = 0; i < n; ++i) {
         tau[i] = i >= l ? u[i - l] : T(0.0);
-        tau[i] -= SmoothFriction(p.friction[i], s[n + i], opt_.smoothing_velocity);
+        if (dry_[static_cast<std::size_t>(i)])
+          tau[i] -= SmoothFriction(p.friction[i], s[n + i], opt_.smoothing_velocity);
       }
       DynamicsInto(p, s, s + n, tau, M, F);
       SolveMass<T>(p, M, F, nullptr, a, nullptr);
@@ -255,6 +298,7 @@ class SegmentResidual {
   const std::vector<double>& weight_;
   int substeps_;
   int delay_index_;
+  std::vector<bool> dry_;  // per coordinate: its dry friction is evaluated
 };
 
 // OutputErrorOptions::substeps, resolved (0 = the default rule of identify.hpp).
@@ -425,8 +469,10 @@ std::vector<IdSample> IdSamples(const PreparedLog& log, const std::vector<int>& 
   return samples;
 }
 
+// theta: the free parameters, then (delay_index >= 0) the input delay.
 Built BuildInverseDynamics(const IdentifyConfig& cfg, const std::vector<PreparedLog>& logs,
-                           std::vector<double>& theta, const std::vector<double>& weight) {
+                           std::vector<double>& theta, const std::vector<double>& weight,
+                           int delay_index) {
   Built b;
   b.problem = std::make_unique<ceres::Problem>(ProblemOptions());
   b.loss.reset(MakeLoss(cfg.inverse_dynamics));
@@ -439,7 +485,7 @@ Built BuildInverseDynamics(const IdentifyConfig& cfg, const std::vector<Prepared
       std::vector<IdSample> part(all.begin() + static_cast<long>(s0),
                                  all.begin() + static_cast<long>(std::min(all.size(), s0 + chunk)));
       for (const auto& s : part) b.group.push_back(s.row);
-      auto* functor = new IdResidual(cfg.plant.params, cfg.free, log, part, weight);
+      auto* functor = new IdResidual(cfg.plant.params, cfg.free, log, part, weight, delay_index);
       auto* cost = new ceres::DynamicAutoDiffCostFunction<IdResidual, kStride>(functor);
       cost->AddParameterBlock(p);
       cost->SetNumResiduals(static_cast<int>(part.size()));
@@ -449,7 +495,13 @@ Built BuildInverseDynamics(const IdentifyConfig& cfg, const std::vector<Prepared
   }
   b.blocks = {theta.data()};
   b.block_sizes = {p};
-  if (b.residuals > 0) Bound(*b.problem, theta.data(), cfg.free);
+  if (b.residuals > 0) {
+    Bound(*b.problem, theta.data(), cfg.free);
+    if (delay_index >= 0) {
+      b.problem->SetParameterLowerBound(theta.data(), delay_index, cfg.input_delay_lower);
+      b.problem->SetParameterUpperBound(theta.data(), delay_index, cfg.input_delay_upper);
+    }
+  }
   return b;
 }
 
@@ -473,12 +525,57 @@ std::vector<Segment> Segments(const std::vector<LogData>& logs, double duration)
   return segs;
 }
 
-// Initial state of a segment from the filtered data.
-std::vector<double> SegmentStart(const PreparedLog& prep, std::size_t k) {
-  std::vector<double> x(static_cast<std::size_t>(2 * prep.n));
-  for (int i = 0; i < prep.n; ++i)
-    x[i] = prep.q[k * prep.n + i], x[prep.n + i] = prep.v[k * prep.n + i];
-  return x;
+// A segment's autodiff cost function (theta: p values, its state: w). The Jet is as wide as both
+// blocks together (rounded up to an even width, at most 16), so that one pass of the segment's
+// simulation gives every derivative: DynamicAutoDiffCostFunction runs the whole simulation once
+// per `Stride` parameters, and the fixed width of 8 took two passes on the 2DSFJ (6 + 8 values).
+template <int Stride>
+ceres::CostFunction* SegmentCostOfWidth(SegmentResidual* functor, int p, int w) {
+  auto* cost = new ceres::DynamicAutoDiffCostFunction<SegmentResidual, Stride>(functor);
+  cost->AddParameterBlock(p);
+  cost->AddParameterBlock(w);
+  cost->SetNumResiduals(static_cast<int>(functor->size()));
+  return cost;
+}
+
+ceres::CostFunction* SegmentCost(SegmentResidual* functor, int p, int w) {
+  const int width = p + w;
+  if (width <= 4) return SegmentCostOfWidth<4>(functor, p, w);
+  if (width <= 6) return SegmentCostOfWidth<6>(functor, p, w);
+  if (width <= 8) return SegmentCostOfWidth<8>(functor, p, w);
+  if (width <= 10) return SegmentCostOfWidth<10>(functor, p, w);
+  if (width <= 12) return SegmentCostOfWidth<12>(functor, p, w);
+  if (width <= 14) return SegmentCostOfWidth<14>(functor, p, w);
+  return SegmentCostOfWidth<16>(functor, p, w);
+}
+
+// The first states of output error's segments, each log filtered in turn (positions, then
+// velocities by central differences: PrepareLog's q and v without decimation, to the bit) and
+// only the segments' starts kept: output error needs nothing else of the filtered log, whose
+// full preparation held 1 + 5n + m doubles per sample.
+SegmentStates SegmentStarts(const std::vector<LogData>& logs, const std::vector<Segment>& segs,
+                            const InverseDynamicsOptions& prep) {
+  SegmentStates states;
+  std::vector<std::vector<double>> x0(segs.size());
+  for (std::size_t j = 0; j < logs.size(); ++j) {
+    const LogData& log = logs[j];
+    const double fs = 1.0 / log.dt;
+    const LowPass filter(prep.order, prep.CutoffFor(fs), fs);
+    const int n = log.n;
+    std::vector<double> x(log.size());
+    for (int i = 0; i < n; ++i) {
+      for (std::size_t k = 0; k < log.size(); ++k) x[k] = log.q[k * n + i];
+      const std::vector<double> qf = filter.FiltFilt(x);
+      const std::vector<double> vf = FirstDerivative(qf, log.dt);
+      for (std::size_t s = 0; s < segs.size(); ++s) {
+        if (segs[s].log != j) continue;
+        x0[s].resize(static_cast<std::size_t>(2 * n));
+        x0[s][i] = qf[segs[s].k0], x0[s][n + i] = vf[segs[s].k0];
+      }
+    }
+  }
+  for (const std::vector<double>& x : x0) states.Add(x);
+  return states;
 }
 
 // theta: the free parameters, then (delay_index >= 0) the input delay.
@@ -495,10 +592,7 @@ Built BuildOutputError(const IdentifyConfig& cfg, const std::vector<LogData>& lo
     auto* functor =
         new SegmentResidual(cfg.plant.params, cfg.free, logs[g.log], g.k0, g.k1, cfg.output_error,
                             weight, Substeps(cfg, logs[g.log].dt), delay_index);
-    auto* cost = new ceres::DynamicAutoDiffCostFunction<SegmentResidual, kStride>(functor);
-    cost->AddParameterBlock(p);
-    cost->AddParameterBlock(2 * n);
-    cost->SetNumResiduals(static_cast<int>(functor->size()));
+    ceres::CostFunction* cost = SegmentCost(functor, p, 2 * n);
     b.problem->AddResidualBlock(cost, nullptr, theta.data(), states[s]);
     for (std::size_t k = g.k0; k <= g.k1; ++k) {
       for (int i = 0; i < n; ++i) b.group.push_back(i);
@@ -551,16 +645,14 @@ ceres::Solver::Summary Solve(Built& b, const IdentifyConfig& cfg, const Identify
   return summary;
 }
 
-// Residuals (weighted, without the robust loss) and, when asked, their Jacobian at the current
-// parameters.
-void Evaluate(Built& b, std::vector<double>& residuals, ceres::CRSMatrix* jacobian,
-              bool loss = false) {
+// Residuals (weighted, without the robust loss) at the current parameters.
+void Evaluate(Built& b, std::vector<double>& residuals) {
   ceres::Problem::EvaluateOptions o;
   o.parameter_blocks = b.blocks;
-  o.apply_loss_function = loss;
+  o.apply_loss_function = false;  // Ceres' default applies it
   o.num_threads = 2;
   double cost = 0.0;
-  b.problem->Evaluate(o, &cost, &residuals, nullptr, jacobian);
+  b.problem->Evaluate(o, &cost, &residuals, nullptr, nullptr);
 }
 
 // RMS per group (coordinate) of the unweighted residuals.
@@ -610,13 +702,16 @@ double CorrelationTime(const Built& b, const std::vector<double>& r, int groups)
   return worst;
 }
 
-// J^T J of theta with the other blocks (each touching its own residual rows) eliminated. With
-// `residuals` and `meat` given, also the sum over the other blocks (output error's segments) of
-// g_k g_k^T, g_k = J_t,k^T r_k - A_tx,k A_xx,k^+ J_x,k^T r_k the reduced gradient of segment k
-// (the theta score of its residuals with its own state eliminated); all in the scaled theta.
-Eigen::MatrixXd ThetaInformation(const Built& b, const ceres::CRSMatrix& J,
-                                 const std::vector<double>& scale,
-                                 const std::vector<double>* residuals = nullptr,
+// J^T J of theta with the other blocks (each touching its own residual rows) eliminated, the
+// Jacobian evaluated residual block by residual block (with the robust loss's corrections when
+// `loss`): only one block's Jacobian exists at a time, never the whole problem's (which Ceres'
+// compressed-row form held twice over, values and column indices, 6 values per sample on the
+// rotary axis). With `residuals` and `meat` given, also the residuals (weighted, in Evaluate's
+// order) and the sum over the other blocks (output error's segments) of g_k g_k^T,
+// g_k = J_t,k^T r_k - A_tx,k A_xx,k^+ J_x,k^T r_k the reduced gradient of segment k (the theta
+// score of its residuals with its own state eliminated); all in the scaled theta.
+Eigen::MatrixXd ThetaInformation(const Built& b, const std::vector<double>& scale, bool loss,
+                                 std::vector<double>* residuals = nullptr,
                                  Eigen::MatrixXd* meat = nullptr) {
   const int p = b.block_sizes[0];
   const std::size_t nb = b.blocks.size() - 1;
@@ -627,25 +722,37 @@ Eigen::MatrixXd ThetaInformation(const Built& b, const ceres::CRSMatrix& J,
   const bool scores = residuals != nullptr && meat != nullptr;
   std::vector<Eigen::VectorXd> gt(scores ? nb : 0, Eigen::VectorXd::Zero(p)),
       gx(scores ? nb : 0, Eigen::VectorXd::Zero(w));
+  if (residuals != nullptr) residuals->clear();
+  std::vector<ceres::ResidualBlockId> ids;
+  b.problem->GetResidualBlocks(&ids);
+  std::vector<double> r, jt, jx;
+  std::vector<double*> params;
   Eigen::VectorXd rt(p), rx(w);
-  for (int r = 0; r < J.num_rows; ++r) {
-    rt.setZero(), rx.setZero();
+  for (const ceres::ResidualBlockId id : ids) {
+    b.problem->GetParameterBlocksForResidualBlock(id, &params);
+    const int rows = b.problem->GetCostFunctionForResidualBlock(id)->num_residuals();
+    r.resize(static_cast<std::size_t>(rows));
+    jt.resize(static_cast<std::size_t>(rows) * p);
     long block = -1;
-    for (int e = J.rows[r]; e < J.rows[r + 1]; ++e) {
-      const int c = J.cols[e];
-      if (c < p) {
-        rt[c] = J.values[e] * scale[c];
-      } else {
-        block = (c - p) / w;
-        rx[(c - p) % w] = J.values[e];
-      }
+    if (params.size() > 1) {
+      block = (params[1] - b.blocks[1]) / w;  // the states are one buffer (SegmentStates)
+      jx.resize(static_cast<std::size_t>(rows) * w);
     }
-    Att.noalias() += rt * rt.transpose();
-    if (block >= 0) {
+    double* jacobians[2] = {jt.data(), block >= 0 ? jx.data() : nullptr};
+    double cost = 0.0;
+    if (!b.problem->EvaluateResidualBlock(id, loss, &cost, r.data(), jacobians)) {
+      throw NumericalError("identify: the model could not be evaluated at the estimate");
+    }
+    if (residuals != nullptr) residuals->insert(residuals->end(), r.begin(), r.end());
+    for (int i = 0; i < rows; ++i) {
+      for (int c = 0; c < p; ++c) rt[c] = jt[static_cast<std::size_t>(i) * p + c] * scale[c];
+      Att.noalias() += rt * rt.transpose();
+      if (block < 0) continue;
+      for (int c = 0; c < w; ++c) rx[c] = jx[static_cast<std::size_t>(i) * w + c];
       Axx[block].noalias() += rx * rx.transpose();
       Atx[block].noalias() += rt * rx.transpose();
       if (scores) {
-        const double e = (*residuals)[static_cast<std::size_t>(r)];
+        const double e = r[static_cast<std::size_t>(i)];
         gt[block] += e * rt, gx[block] += e * rx;
       }
     }
@@ -712,13 +819,16 @@ LogFit IdFit(const IdentifyConfig& cfg, const PreparedLog& log, const std::vecto
   const std::vector<int> rows = FreeRows(cfg.plant, cfg.free);
   const std::vector<IdSample> samples = IdSamples(log, rows, cfg.inverse_dynamics, cfg.plant);
   const std::vector<double> unit(static_cast<std::size_t>(cfg.plant.n()), 1.0);
-  const IdResidual functor(cfg.plant.params, cfg.free, log, samples, unit);
+  // theta longer than the free parameters: its last entry is the fitted input delay.
+  const int delay_index = theta.size() > cfg.free.size() ? static_cast<int>(cfg.free.size()) : -1;
+  const double* delay = delay_index >= 0 ? theta.data() + delay_index : nullptr;
+  const IdResidual functor(cfg.plant.params, cfg.free, log, samples, unit, delay_index);
   const PlantParams<double> p = Model<double>(cfg.plant.params, cfg.free, theta.data());
   const int l = cfg.plant.l();
   std::vector<double> e, y;
   for (const IdSample& s : samples) {
-    e.push_back(functor.Residual(p, s, log.n, l));
-    y.push_back(s.row >= l ? log.u[s.k * log.m + (s.row - l)] : 0.0);
+    e.push_back(functor.Residual(p, s, log.n, l, delay));
+    y.push_back(s.row >= l ? functor.Input(s, s.row, l, delay) : 0.0);
   }
   LogFit fit;
   fit.file = file, fit.validation = validation, fit.quantity = "force";
@@ -778,10 +888,15 @@ InverseDynamicsOptions PreparationOf(const IdentifyConfig& cfg) {
   return prep;
 }
 
-std::vector<PreparedLog> PrepareLogs(const std::vector<LogData>& logs,
-                                     const InverseDynamicsOptions& prep, const Plant& plant) {
-  std::vector<PreparedLog> out;
-  for (const LogData& log : logs) out.push_back(PrepareLog(log, prep, plant));
+// The logs prepared for inverse dynamics; for output error, which takes only its segments' first
+// states from the filtered data (SegmentStarts), empty ones.
+std::vector<PreparedLog> PrepareLogs(const IdentifyConfig& cfg, const std::vector<LogData>& logs,
+                                     const InverseDynamicsOptions& prep) {
+  std::vector<PreparedLog> out(cfg.method == IdMethod::kInverseDynamics ? 0 : logs.size());
+  if (cfg.method == IdMethod::kInverseDynamics) {
+    for (const LogData& log : logs)
+      out.push_back(PrepareLog(log, prep, cfg.plant, cfg.input_delay_free));
+  }
   return out;
 }
 
@@ -862,8 +977,7 @@ std::vector<LogFit> Fits(const IdentifyConfig& cfg, const std::vector<double>& t
       fits.push_back(OeFit(cfg, estimation[j], segs, j, theta, states, false));
     // Validation: every segment started from the filtered data, not fitted.
     const std::vector<Segment> vsegs = Segments(validation, cfg.output_error.segment_duration);
-    SegmentStates vstates;
-    for (const Segment& s : vsegs) vstates.Add(SegmentStart(prepared_val[s.log], s.k0));
+    const SegmentStates vstates = SegmentStarts(validation, vsegs, PreparationOf(cfg));
     for (std::size_t j = 0; j < validation.size(); ++j)
       fits.push_back(OeFit(cfg, validation[j], vsegs, j, theta, vstates, true));
   }
@@ -881,10 +995,14 @@ LogData DelayInputs(const LogData& log, double delay) {
 }
 
 namespace {
-std::vector<LogData> Delayed(const std::vector<LogData>& logs, double delay) {
-  std::vector<LogData> out;
-  for (const LogData& l : logs) out.push_back(DelayInputs(l, delay));
-  return out;
+// The logs with their inputs delayed (DelayInputs), in `storage`; without a delay the logs
+// themselves (no copy: a log is the largest thing identify holds).
+const std::vector<LogData>& Delayed(const std::vector<LogData>& logs, double delay,
+                                    std::vector<LogData>& storage) {
+  if (!(delay > 0.0)) return logs;
+  storage.clear();
+  for (const LogData& l : logs) storage.push_back(DelayInputs(l, delay));
+  return storage;
 }
 
 // ---- The steps of Identify ---------------------------------------------------------------------
@@ -978,7 +1096,7 @@ std::string SolveTwoPasses(Built& b, const IdentifyConfig& cfg, const IdentifyPr
                          summary.message);
   }
   std::vector<double> r;
-  Evaluate(b, r, nullptr);
+  Evaluate(b, r);
   const std::vector<double> rms = GroupRms(b, r, weight);
   double floor = 0.0;
   for (double x : rms) floor = std::max(floor, x);
@@ -1022,20 +1140,17 @@ struct AtEstimate {
 AtEstimate EvaluateAtEstimate(Built& b, const IdentifyConfig& cfg, std::size_t nuisance) {
   const int p = b.block_sizes[0];  // the free parameters, and a free input delay
   AtEstimate at;
-  ceres::CRSMatrix J;
-  Evaluate(b, at.r, &J);
-  double ssr = 0.0;
-  for (double x : at.r) ssr += x * x;
-  const double dof = static_cast<double>(b.residuals) - static_cast<double>(p + nuisance);
-  at.s2 = ssr / dof;
   at.scale.resize(static_cast<std::size_t>(p));
   for (int j = 0; j < p; ++j) {
     at.scale[j] =
         j < static_cast<int>(cfg.free.size()) ? cfg.free[j].Scale() : DelayParameter(cfg).Scale();
   }
   const bool segments = b.blocks.size() > 1;
-  at.A =
-      ThetaInformation(b, J, at.scale, segments ? &at.r : nullptr, segments ? &at.meat : nullptr);
+  at.A = ThetaInformation(b, at.scale, false, &at.r, segments ? &at.meat : nullptr);
+  double ssr = 0.0;
+  for (double x : at.r) ssr += x * x;
+  const double dof = static_cast<double>(b.residuals) - static_cast<double>(p + nuisance);
+  at.s2 = ssr / dof;
   return at;
 }
 
@@ -1068,12 +1183,7 @@ void Covariance(Built& b, const Eigen::MatrixXd& A, const Eigen::MatrixXd& meat,
                 IdentifyResult& res) {
   const int p = static_cast<int>(scale.size());
   Eigen::MatrixXd Acov = A;
-  if (b.loss) {
-    std::vector<double> rl;
-    ceres::CRSMatrix JL;
-    Evaluate(b, rl, &JL, true);
-    Acov = ThetaInformation(b, JL, scale);
-  }
+  if (b.loss) Acov = ThetaInformation(b, scale, true);
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(Acov);
   const Eigen::VectorXd& lambda = eig.eigenvalues();
   if (!(lambda.minCoeff() > 1e-14 * lambda.maxCoeff())) {
@@ -1149,15 +1259,6 @@ void CheckIdentifiedPlant(const Plant& plant) {
                          " (tighten the bounds of the free parameters)");
   }
 }
-// A free input delay is output error's (inverse dynamics takes a fixed one): InputError else.
-void RequireDelayMethod(const IdentifyConfig& config) {
-  if (config.input_delay_free && config.method != IdMethod::kOutputError) {
-    throw InputError(config.label +
-                     ": input_delay: a free input delay ({initial, bounds}) needs method "
-                     "output_error; inverse dynamics takes a fixed input_delay (s)");
-  }
-}
-
 // The resolved settings of each validation log (output error: its own segments).
 void AppendValidationSettings(const IdentifyConfig& cfg, const InverseDynamicsOptions& prep,
                               const std::vector<LogData>& validation,
@@ -1180,10 +1281,9 @@ std::vector<double> InitialTheta(const IdentifyConfig& cfg) {
 // Output error's segments of the estimation logs, each started from the filtered data; returns
 // the number of their states (the nuisance parameters).
 std::size_t StartSegments(const IdentifyConfig& cfg, const std::vector<LogData>& estimation,
-                          const std::vector<PreparedLog>& prepared, std::vector<Segment>& segs,
-                          SegmentStates& states) {
+                          std::vector<Segment>& segs, SegmentStates& states) {
   segs = Segments(estimation, cfg.output_error.segment_duration);
-  for (const Segment& s : segs) states.Add(SegmentStart(prepared[s.log], s.k0));
+  states = SegmentStarts(estimation, segs, PreparationOf(cfg));
   return segs.size() * static_cast<std::size_t>(2 * cfg.plant.n());
 }
 
@@ -1208,11 +1308,44 @@ void TakeFittedDelay(const IdentifyConfig& config, const std::vector<double>& th
 }
 }  // namespace
 
+ProblemSize OutputErrorProblemSize(const IdentifyConfig& config,
+                                   const std::vector<LogData>& estimation) {
+  IdentifyConfig cfg = config;
+  cfg.method = IdMethod::kOutputError;
+  std::vector<double> theta = InitialTheta(cfg);
+  const int delay_index = cfg.input_delay_free ? static_cast<int>(theta.size()) : -1;
+  if (cfg.input_delay_free) theta.push_back(cfg.input_delay);
+  std::vector<Segment> segs;
+  SegmentStates states;
+  StartSegments(cfg, estimation, segs, states);
+  const std::vector<double> weight(static_cast<std::size_t>(cfg.plant.n()), 1.0);
+  const Built b = BuildOutputError(cfg, estimation, segs, theta, states, weight, delay_index);
+  ProblemSize size;
+  for (const LogData& log : estimation) size.samples += log.size();
+  size.residual_blocks = static_cast<std::size_t>(b.problem->NumResidualBlocks());
+  size.parameter_blocks = static_cast<std::size_t>(b.problem->NumParameterBlocks());
+  size.residuals = static_cast<std::size_t>(b.problem->NumResiduals());
+  std::vector<ceres::ResidualBlockId> ids;
+  b.problem->GetResidualBlocks(&ids);
+  for (const ceres::ResidualBlockId id : ids) {
+    const ceres::CostFunction* cost = b.problem->GetCostFunctionForResidualBlock(id);
+    std::size_t width = 0;
+    for (const int w : cost->parameter_block_sizes()) width += static_cast<std::size_t>(w);
+    const auto rows = static_cast<std::size_t>(cost->num_residuals());
+    size.jacobian_values += rows * width;
+    size.largest_block = std::max(size.largest_block, rows);
+  }
+  return size;
+}
+
 IdentifyResult Validate(const IdentifyConfig& config, const Plant& plant,
                         const std::vector<LogData>& estimation_logs,
                         const std::vector<LogData>& validation_logs) {
-  const std::vector<LogData> estimation = Delayed(estimation_logs, config.input_delay);
-  const std::vector<LogData> validation = Delayed(validation_logs, config.input_delay);
+  std::vector<LogData> delayed_estimation, delayed_validation;
+  const std::vector<LogData>& estimation =
+      Delayed(estimation_logs, config.input_delay, delayed_estimation);
+  const std::vector<LogData>& validation =
+      Delayed(validation_logs, config.input_delay, delayed_validation);
   if (plant.params.family != config.plant.params.family ||
       plant.coordinates != config.plant.coordinates) {
     throw InputError(plant.name +
@@ -1228,14 +1361,13 @@ IdentifyResult Validate(const IdentifyConfig& config, const Plant& plant,
   for (std::size_t j = 0; j < p; ++j) theta[j] = ParameterOf(params, cfg.free[j].id);
   const bool id_method = cfg.method == IdMethod::kInverseDynamics;
   const InverseDynamicsOptions prep = PreparationOf(cfg);
-  const std::vector<PreparedLog> prepared = PrepareLogs(estimation, prep, cfg.plant);
-  const std::vector<PreparedLog> prepared_val = PrepareLogs(validation, prep, cfg.plant);
+  const std::vector<PreparedLog> prepared = PrepareLogs(cfg, estimation, prep);
+  const std::vector<PreparedLog> prepared_val = PrepareLogs(cfg, validation, prep);
   // Output error: the estimation logs' segments start from the filtered data too (nothing is
   // fitted).
   const std::vector<Segment> segs =
       id_method ? std::vector<Segment>{} : Segments(estimation, cfg.output_error.segment_duration);
-  SegmentStates states;
-  for (const Segment& s : segs) states.Add(SegmentStart(prepared[s.log], s.k0));
+  const SegmentStates states = SegmentStarts(estimation, segs, prep);
   IdentifyResult res;
   res.method = cfg.method;
   res.fitted = false;
@@ -1266,14 +1398,14 @@ IdentifyResult Identify(const IdentifyConfig& config, const std::vector<LogData>
                         const std::vector<LogData>& validation_logs,
                         const IdentifyProgress& progress) {
   // The input delay is applied once, here; the inverse dynamic start below sees delayed logs. A
-  // free delay is applied inside output error's residuals instead (the logs stay as logged).
+  // free delay is applied inside either method's residuals instead (the logs stay as logged).
   IdentifyConfig cfg = config;
   cfg.input_delay = 0.0;
   const bool delay_free = config.input_delay_free;
-  RequireDelayMethod(config);
   const double applied = delay_free ? 0.0 : config.input_delay;
-  const std::vector<LogData> estimation = Delayed(estimation_logs, applied);
-  const std::vector<LogData> validation = Delayed(validation_logs, applied);
+  std::vector<LogData> delayed_estimation, delayed_validation;
+  const std::vector<LogData>& estimation = Delayed(estimation_logs, applied, delayed_estimation);
+  const std::vector<LogData>& validation = Delayed(validation_logs, applied, delayed_validation);
   const int p = static_cast<int>(cfg.free.size());
   const int n = cfg.plant.n();
   if (p == 0) throw InputError(cfg.label + ": free: no free parameters");
@@ -1284,11 +1416,12 @@ IdentifyResult Identify(const IdentifyConfig& config, const std::vector<LogData>
   std::vector<std::string> notes;
   std::vector<SolveRecord> solves;
   if (cfg.method == IdMethod::kOutputError && cfg.output_error.start_from_inverse_dynamics) {
-    StartFromInverseDynamics(cfg,
-                             delay_free ? Delayed(estimation_logs, config.input_delay) : estimation,
-                             progress, theta, solves, notes);
+    std::vector<LogData> delayed;
+    StartFromInverseDynamics(
+        cfg, delay_free ? Delayed(estimation_logs, config.input_delay, delayed) : estimation,
+        progress, theta, solves, notes);
   }
-  // The delay is the last entry of theta (SegmentResidual's delay_index).
+  // The delay is the last entry of theta (SegmentResidual's and IdResidual's delay_index).
   const int delay_index = delay_free ? p : -1;
   if (delay_free)
     theta.push_back(
@@ -1296,15 +1429,14 @@ IdentifyResult Identify(const IdentifyConfig& config, const std::vector<LogData>
 
   const bool id_method = cfg.method == IdMethod::kInverseDynamics;
   const InverseDynamicsOptions prep = PreparationOf(cfg);
-  const std::vector<PreparedLog> prepared = PrepareLogs(estimation, prep, cfg.plant);
-  const std::vector<PreparedLog> prepared_val = PrepareLogs(validation, prep, cfg.plant);
+  const std::vector<PreparedLog> prepared = PrepareLogs(cfg, estimation, prep);
+  const std::vector<PreparedLog> prepared_val = PrepareLogs(cfg, validation, prep);
 
   std::vector<double> weight(static_cast<std::size_t>(n), 1.0);
   std::vector<Segment> segs;
   SegmentStates states;
-  const std::size_t nuisance =
-      id_method ? 0 : StartSegments(cfg, estimation, prepared, segs, states);
-  Built b = id_method ? BuildInverseDynamics(cfg, prepared, theta, weight)
+  const std::size_t nuisance = id_method ? 0 : StartSegments(cfg, estimation, segs, states);
+  Built b = id_method ? BuildInverseDynamics(cfg, prepared, theta, weight, delay_index)
                       : BuildOutputError(cfg, estimation, segs, theta, states, weight, delay_index);
   std::vector<LogSettings> settings;
   for (std::size_t j = 0; j < estimation.size(); ++j) {

@@ -177,10 +177,14 @@ struct IdentifyConfig {
   // computation and transport delay); the logs' inputs are shifted by it before either method
   // (linear interpolation between samples, the first logged value before the log starts).
   double input_delay{0.0};
-  // The delay as a free parameter (output error only): input_delay is its initial value, and the
-  // fit keeps it within [input_delay_lower, input_delay_upper] s. The logs' inputs are then
-  // delayed inside the residuals (the mean force of each sample interval, as DelayInputs), with
-  // the delay's derivative; the estimate and its standard deviation are in IdentifyResult.
+  // The delay as a free parameter (either method): input_delay is its initial value, and the fit
+  // keeps it within [input_delay_lower, input_delay_upper] s. The logs' inputs are then delayed
+  // inside the residuals (the mean force of each sample interval, as DelayInputs), with the
+  // delay's derivative: output error delays the logged inputs, inverse dynamics its filtered
+  // inputs at the raw samples (PreparedLog::raw_u; filtering and the zero-order hold commute
+  // with the delay), so the delay need not be a whole number of decimated samples. The estimate
+  // and its standard deviation (from the parameters' covariance, like theirs) are in
+  // IdentifyResult; the other parameters' standard deviations include its uncertainty.
   bool input_delay_free{false};
   double input_delay_lower{0.0}, input_delay_upper{0.0};  // s
   // Bound on the work of one residual evaluation: output error's RK4 steps over every log
@@ -209,10 +213,14 @@ struct PreparedLog {
   std::vector<double> sgn, dip;       // per sample: n entries (filtered friction regressors)
   bool filtered_friction{false};
   std::size_t first{0}, last{0};
+  std::size_t decimation{1};  // raw samples per kept sample
+  std::vector<double> raw_u;  // with keep_raw_inputs: m per RAW sample, the inputs as u above
+                              // (filtered, zero-order hold), before decimation
   std::size_t size() const { return t.size(); }
 };
+// keep_raw_inputs: also fill raw_u (for a free input delay, which inverse dynamics applies there).
 PreparedLog PrepareLog(const LogData& log, const InverseDynamicsOptions& options,
-                       const Plant& plant);
+                       const Plant& plant, bool keep_raw_inputs = false);
 // Samples dropped at each end: two periods of the cut-off, ceil(2 f_s / f_c).
 std::size_t Trim(const LogData& log, const InverseDynamicsOptions& options);
 // The minimum speed of coordinate c on a prepared log (InverseDynamicsOptions::min_speed resolved).
@@ -335,6 +343,22 @@ IdentifyResult Identify(const IdentifyConfig& config, const std::vector<LogData>
 IdentifyResult Validate(const IdentifyConfig& config, const Plant& plant,
                         const std::vector<LogData>& estimation,
                         const std::vector<LogData>& validation);
+
+// The size of output error's least-squares problem on `estimation` (what Ceres holds of it: one
+// residual block per segment, the segments' states and theta as parameter blocks, and in its
+// Jacobian p + 2n values per residual, p counting a free input delay). Identify accumulates the
+// covariance one residual block at a time, so no other per-sample storage grows with the log
+// than the log itself, the residuals and this Jacobian. The same segments as Identify's.
+struct ProblemSize {
+  std::size_t samples{0};           // over the logs
+  std::size_t residual_blocks{0};   // one per segment
+  std::size_t parameter_blocks{0};  // theta, and one state per segment
+  std::size_t residuals{0};         // n per sample
+  std::size_t jacobian_values{0};   // sum over the residual blocks of residuals x block width
+  std::size_t largest_block{0};     // residuals of the largest residual block
+};
+ProblemSize OutputErrorProblemSize(const IdentifyConfig& config,
+                                   const std::vector<LogData>& estimation);
 
 // The model with the free parameters set to theta (the plant's values elsewhere).
 template <typename T>
