@@ -32,6 +32,7 @@
 #include "exp1_red.h"
 #include "exp2_pid.h"
 #include "exp2_satlag.h"
+#include "export_compensated.h"
 #include "export_pid_clamping.h"
 #include "export_substeps.h"
 #include "paper_exp1_red.h"
@@ -102,6 +103,7 @@ PBTUNE_EXPORTED(quanser_2dsfj_excitation)
 PBTUNE_EXPORTED(rotary_axis_excitation)
 PBTUNE_EXPORTED(export_pid_clamping)
 PBTUNE_EXPORTED(export_substeps)
+PBTUNE_EXPORTED(export_compensated)
 
 struct Exported {
   std::string file;  // relative to the source tree
@@ -129,6 +131,7 @@ const std::vector<Exported>& AllExported() {
       PBTUNE_ENTRY("configs/identify", rotary_axis_excitation),
       PBTUNE_ENTRY("tests/data", export_pid_clamping),
       PBTUNE_ENTRY("tests/data", export_substeps),
+      PBTUNE_ENTRY("tests/data", export_compensated),
   };
   return all;
 }
@@ -357,6 +360,23 @@ TEST(ExportC, GravityCompensationHookAddsBeforeTheClamp) {
   ASSERT_EQ(tuned_satlag_step(&b, y, t, big, u1), 0);
   EXPECT_EQ(u1[0], k.limit[0]);
   EXPECT_EQ(u1[1], -k.limit[1]);
+}
+
+TEST(ExportC, ACompensatedLawCarriesUStarOfItsTarget) {
+  // tests/data/export_compensated.yaml: a vertical axis with load_force -0.3 N m, so u* =
+  // grad_{q_a} V = 0.3 N m at every target; the replay of every shipped design above drives this
+  // one through its set-point change with u_star = NULL (the coefficient) against the simulator.
+  export_compensated_coefficients k;
+  export_compensated_default_coefficients(&k);
+  EXPECT_EQ(k.u_star[0], 0.3);
+  export_compensated_controller c;
+  ASSERT_EQ(export_compensated_init(&c, &k, 1000.0), 0);
+  const double t[1] = {1.0}, y[1] = {1.0}, other[1] = {-0.1};
+  double u[1];
+  ASSERT_EQ(export_compensated_step(&c, y, t, nullptr, u), 0);
+  EXPECT_EQ(u[0], 0.3);  // at the target with x = 0 the law's own output is 0: u = u*
+  ASSERT_EQ(export_compensated_step(&c, y, t, other, u), 0);
+  EXPECT_EQ(u[0], -0.1);  // the caller's u* replaces the exported one
 }
 
 // ---- the other formats, through the CLI ----
@@ -608,6 +628,33 @@ std::map<std::string, MatlabValue> ReadMatlab(const std::string& file, const std
     out[m[1]] = v;
   }
   return out;
+}
+
+TEST_F(ExportCli, Ros2AndMatlabCarryUStarOfACompensatedLaw) {
+  const std::string config = test::SourcePath("tests/data/export_compensated.yaml");
+  const CliRun r =
+      Pbtune("export " + config + " --format ros2-control --format matlab -o " + Path("comp"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  // The line that names u_star in each file, which must give 0.3 (N m).
+  auto line_of = [](const std::string& text, const std::string& key) {
+    std::istringstream in(text);
+    std::string line, found;
+    while (std::getline(in, line)) {
+      if (line.find(key) != std::string::npos && line.find('#') != 0 && line.find('%') != 0)
+        found = line;
+    }
+    return found;
+  };
+  int files = 0;
+  for (const auto& entry : fs::directory_iterator(dir_)) {
+    const std::string text = Read(entry.path());
+    const std::string key = entry.path().extension() == ".m" ? ".u_star = " : "u_star:";
+    const std::string line = line_of(text, key);
+    EXPECT_NE(line.find("0.3"), std::string::npos) << entry.path() << ": " << line;
+    EXPECT_EQ(text.find("zeros(1, 1)"), std::string::npos) << entry.path();
+    ++files;
+  }
+  EXPECT_EQ(files, 2);
 }
 
 TEST_F(ExportCli, MatlabScriptParsesBackAndItsMatricesAreTheSimulatorsLaw) {

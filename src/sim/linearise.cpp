@@ -29,7 +29,7 @@ using Derivatives = Eigen::Matrix<double, kSeeds, 1>;
 using Dual = Eigen::AutoDiffScalar<Derivatives>;
 }  // namespace
 
-StateSpace LinearisePlant(const Plant& plant, const Vec& q_star) {
+StateSpace LinearisePlant(const Plant& plant, const Vec& q_star, const Vec& u0) {
   const int n = plant.n(), m = plant.m();
   const PlantParams<Dual> params = plant.Ideal().params.Cast<Dual>();
   VecN<Dual> q(n), v(n), tau(n);
@@ -38,7 +38,9 @@ StateSpace LinearisePlant(const Plant& plant, const Vec& q_star) {
     v[i] = Dual(0.0, kSeeds, n + i);
     tau[i] = Dual(0.0);
   }
-  for (int i = 0; i < m; ++i) tau[n - m + i] = Dual(0.0, kSeeds, 2 * n + i);
+  for (int i = 0; i < m; ++i) {
+    tau[n - m + i] = Dual(u0.size() == m ? u0[i] : 0.0, kSeeds, 2 * n + i);
+  }
   const VecN<Dual> a = ForwardDynamics(params, q, v, tau);
   StateSpace p{Eigen::MatrixXd::Zero(2 * n, 2 * n), Eigen::MatrixXd::Zero(2 * n, m),
                Eigen::MatrixXd::Zero(m, 2 * n), Eigen::MatrixXd::Zero(m, m)};

@@ -26,9 +26,11 @@ struct StateSpace {
   Eigen::MatrixXd A, B, C, D;
 };
 
-// The plant at (q*, 0) (see above). Units: A in 1/s and 1/s^2 blocks, B in rad/(N m s^2)
-// (m/(N s^2)), C dimensionless.
-StateSpace LinearisePlant(const Plant& plant, const Vec& q_star);
+// The plant at (q*, 0) with the input held at u0 (m entries; empty: 0), see above: the operating
+// point is an equilibrium when u0 = u*, the static input of q* (control/compensation.hpp), which
+// matters where M depends on q (d qddot/d q then holds dM^{-1}/dq (G u0 - grad V)). Units: A in
+// 1/s and 1/s^2 blocks, B in rad/(N m s^2) (m/(N s^2)), C dimensionless.
+StateSpace LinearisePlant(const Plant& plant, const Vec& q_star, const Vec& u0 = Vec());
 
 // The controller at (0, 0), sampled with `period` seconds or continuous (period ignored).
 // A state that reaches neither u nor another state (a PID's integral with G_I = 0) is dropped:
