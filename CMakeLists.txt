@@ -382,6 +382,8 @@ if(PBTUNE_BUILD_TESTS)
               ${PBTUNE_URDFDOM_MODEL})
   target_include_directories(urdf_plant_test PRIVATE ${PBTUNE_KDL_PARSER_INCLUDE} ${orocos_kdl_INCLUDE_DIRS})
   pbtune_test(robot_plant LABEL io LIBS pbtune_io Ceres::ceres CLI)
+  # The shipped robots through simulate, verify and analyze (configs/simulate/, configs/gains/).
+  pbtune_test(robots_cli LABEL cli LIBS pbtune_io nlohmann_json::nlohmann_json CLI)
 endif()
 if(PBTUNE_BUILD_BENCHMARKS)
   # Dynamics of a 6-joint chain (M, C qd, g): the target is <= 2 us in total.
@@ -391,4 +393,8 @@ if(PBTUNE_BUILD_BENCHMARKS)
   # Repeated calls for callgrind instruction counts (docs/performance.md, "Chain dynamics").
   add_executable(pbtune_chain_repeat bench/chain_repeat.cpp)
   target_link_libraries(pbtune_chain_repeat PRIVATE pbtune_io_urdf pbtune_warnings)
+  # One 10 s rig-like run of the shipped PUMA 560 (9 coordinates) at 1 kHz: the target is <= 20 ms.
+  add_executable(pbtune_robot_bench bench/robot_bench.cpp)
+  target_link_libraries(pbtune_robot_bench PRIVATE pbtune benchmark::benchmark pbtune_warnings)
+  target_compile_definitions(pbtune_robot_bench PRIVATE PBTUNE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 endif()
