@@ -18,8 +18,8 @@
 # - Input bound (32) with the room u* takes: K_P a1 + K_I a2 + |u*| <= U_max for every target:
 #   shoulder 250*0.4 + 22.7*1.0 + 11.97 = 134.7 <= 150 N m; elbow 60*0.2 + 5.45*0.3 + 0.46 = 14.1
 #   <= 15 N m (K_I = (alpha - 1)/alpha K, (29)).
-# - Corollary 1, R_c = 1/((alpha - 1) T K) > 1/D_a with D_a the link viscous terms (the smaller,
-#   negative-direction values 1.95 and 0.175 N m s/rad): shoulder R_c = 1/(0.1*0.05*250) = 0.80
+# - Corollary 1, R_c = 1/((alpha - 1) T K) > 1/D_a with D_a the overlay's symmetric link viscous
+#   terms in D (1.95 and 0.175 N m s/rad; the direction-dependent excess is friction's): shoulder R_c = 1/(0.1*0.05*250) = 0.80
 #   > 0.51 rad/(N m s); elbow 1/(0.1*0.02*60) = 8.3 > 5.7 rad/(N m s). alpha = 1.1 keeps K_I
 #   small (room in the input bound) and T is the largest value the margin allows with ~1.5x.
 # - beta_2 = beta_1 / 2.5 (shoulder) and = beta_1 (elbow): the lag's saturation sets in at the

@@ -22,11 +22,13 @@
 # - Input bound (32) with the room u* takes, K_P a1 + K_I a2 + max|u*| <= U_max (K_I =
 #   (alpha - 1)/alpha K, (29)): 75 + 13.6 + 0 = 88.6 <= 97.6; 100 + 22.7 + 45.7 = 168.4 <= 186.4;
 #   50 + 9.1 + 8.8 = 67.9 <= 89.4; wrist 12 + 1.8 + 0.03 = 13.9 <= 24.2, 20.1, 21.3 N m.
-# - Corollary 1, R_c = 1/((alpha - 1) T K) > 1/D_a, with D_a only the motor's own viscous term
-#   (5.80, 9.50, 3.98 N m s/rad; the spring's damping, also on the motor's diagonal, is not
-#   counted) and the wrist's link viscous terms (0.41, 0.43, 0.22): R_c = (0.33, 0.20, 0.50, 8.3,
-#   8.3, 8.3) > (0.17, 0.11, 0.25, 2.4, 2.3, 4.6) rad/(N m s). alpha = 1.1 keeps K_I small (room
-#   in the input bound); T is chosen with ~2x margin.
+# - C1 (Theorem 1) rather than Corollary 1: the spring's damping couples each flexible joint's
+#   link and motor, so D is not diagonal and verify tests lambda_min([[D, G], [G^T, R_c]]) > 0
+#   itself (0.093 for these gains). The R_c were chosen by Corollary 1's rule as a proxy, R_c >
+#   1/d with d the motor's own viscous term (5.80, 9.50, 3.98 N m s/rad) and the wrist's link
+#   viscous terms (0.41, 0.43, 0.22): R_c = (0.33, 0.20, 0.50, 8.3, 8.3, 8.3) > (0.17, 0.11,
+#   0.25, 2.4, 2.3, 4.6) rad/(N m s). alpha = 1.1 keeps K_I small (room in the input bound); T
+#   is chosen with ~2x margin.
 # - beta_2 = beta_1: the lag's saturation sets in at the same errors as the proportional part's.
 description: hand-chosen saturated lag with gravity compensation for the PUMA 560 (not tuned)
 plant: ../robots/puma560.yaml

@@ -15,6 +15,11 @@
 #   elbow's negative Coulomb level is 35 % above its positive one, and its breakaway lies BELOW
 #   the Coulomb level in both directions (the level rises from breakaway at rest to Coulomb,
 #   friction.hpp; exponent 1).
+# - viscous: the smaller direction's value (1.95, 0.175 N m s/rad) is the joint's symmetric
+#   viscous term, in the damping matrix D that Corollary 1 needs (R_c > 1/D_a); the excess of the
+#   other direction (0.35 positive on the shoulder, 0.035 negative on the elbow) is friction's
+#   direction-dependent viscous part, acting while sliding. Total viscous per direction: shoulder
+#   2.3 / 1.95, elbow 0.175 / 0.21 N m s/rad.
 # - actuator limits: 150 N m (shoulder) and 15 N m (elbow), the peak torques usually quoted for
 #   the Pelican's direct-drive motors (not verified against the book: ASSUMED); also the URDF's
 #   effort.
@@ -30,7 +35,8 @@ joints:
         coulomb: {positive: 7.2, negative: 5.6}            # N m
         breakaway: {positive: 8.3, negative: 6.4}          # N m (above Coulomb: a dip)
         stribeck_velocity: 0.05                            # rad/s
-        viscous: {positive: 2.3, negative: 1.95}           # N m s/rad, while sliding
+        viscous: {positive: 0.35, negative: 0.0}           # N m s/rad, the excess over D's, while sliding
+      viscous: 1.95                                        # N m s/rad, symmetric: in D (Corollary 1)
       counts_per_rev: 8192                                 # counts/rev
     actuator: {limit: 150.0, unit: N m}                    # N m
   elbow:
@@ -41,6 +47,7 @@ joints:
         breakaway: {positive: 1.0, negative: 1.4}          # N m (below Coulomb: a rise)
         stribeck_velocity: 0.08                            # rad/s
         stribeck_exponent: 1.0                             # -
-        viscous: {positive: 0.175, negative: 0.21}         # N m s/rad, while sliding
+        viscous: {positive: 0.0, negative: 0.035}          # N m s/rad, the excess over D's, while sliding
+      viscous: 0.175                                       # N m s/rad, symmetric: in D (Corollary 1)
       counts_per_rev: 8192                                 # counts/rev
     actuator: {limit: 15.0, unit: N m}                     # N m

@@ -24,4 +24,4 @@ scenarios:
   step:
     type: step
     target: [0.8, 0.6]    # rad, q* (shoulder, elbow)
-    duration: 5.0         # s
+    duration: 15.0        # s (the slowest mode decays at 1.55 1/s, verify's loop_stability)
