@@ -781,6 +781,16 @@ def output_error_studies():
             % ("; ".join(lines), digits, far["iterations"], default["iterations"]))
 
 
+def robot_verify(gains):
+    out = run("verify", gains)
+    return "```\n$ ./build/pbtune verify %s\n%s\n```" % (gains, out.rstrip("\n"))
+
+
+def robot_simulate(config):
+    out = run("simulate", config, "--quiet")
+    return "```\n$ ./build/pbtune simulate %s --quiet\n%s\n```" % (config, out.rstrip("\n"))
+
+
 # Blocks whose text holds wall-clock times or that take minutes: regenerated with --with-tune
 # only, never checked.
 TIMED = {"tune-example", "search-study", "identify-output-error"}
@@ -811,6 +821,10 @@ BLOCKS = {
     "identify-2dsfj": lambda doc: identify_2dsfj(),
     "identify-2dsfj-verify": lambda doc: identify_2dsfj_verify(),
     "analyze-margins": lambda doc: analyze_table(),
+    "robots-pelican-verify": lambda doc: robot_verify("configs/gains/pelican_satlag.yaml"),
+    "robots-pelican-simulate": lambda doc: robot_simulate("configs/simulate/pelican_step.yaml"),
+    "robots-puma560-verify": lambda doc: robot_verify("configs/gains/puma560_satlag.yaml"),
+    "robots-puma560-simulate": lambda doc: robot_simulate("configs/simulate/puma560_step.yaml"),
 }
 
 # Wall-clock times inside a checked block: --check compares the block with them masked, and a

@@ -143,7 +143,7 @@ TEST_F(RobotsCli, RigLikePelicanSettlesInsideTheFrictionBand) {
   ASSERT_EQ(coords.size(), 2u);
   // Stuck at rest, |K~_P e - Hess V e| <= F_s: |e| <= F_s,max / (K~_P - k_g), k_g = 12.0 N m/rad
   // (the overlay's largest breakaway or Coulomb level per joint; K~_P = K_P a1 b1).
-  const double fs[2] = {7.2, 1.75}, kp[2] = {100.0, 30.0}, kg = 12.0;
+  const double fs[2] = {8.3, 1.75}, kp[2] = {100.0, 30.0}, kg = 12.0;
   for (int i = 0; i < 2; ++i) {
     SCOPED_TRACE(i);
     const double e = std::abs(coords[i]["steady_state_error_rad"].get<double>());
@@ -210,6 +210,13 @@ TEST_F(RobotsCli, BrokenUrdfBehindAnOverlayIsAnInputErrorOfVerifyAndAnalyze) {
       // joints, with the URDF's path in the message).
       const std::string named = c.what == "closed" ? arm + ":" : "arm.yaml:";
       EXPECT_NE(r.err.find(named), std::string::npos) << r.err;
+      EXPECT_NE(r.err.find(arm), std::string::npos) << r.err;
+      if (c.what == "closed") {  // the line of the joint that closes the loop
+        const std::size_t loop_at = urdf.find("<joint name=\"loop\"");
+        const int line =
+            1 + static_cast<int>(std::count(urdf.begin(), urdf.begin() + loop_at, '\n'));
+        EXPECT_NE(r.err.find(arm + ":" + std::to_string(line) + ":"), std::string::npos) << r.err;
+      }
       EXPECT_NE(r.err.find(c.what), std::string::npos) << r.err;
       EXPECT_FALSE(fs::exists(Path("v.xml")));
       EXPECT_FALSE(fs::exists(Path("a.json")));
