@@ -280,11 +280,13 @@ if(PBTUNE_BUILD_TESTS)
   set(PBTUNE_EXPORT_DESIGNS
     configs/gains/paper_exp1_red configs/gains/paper_exp2_pid configs/gains/tuned_lag
     configs/gains/tuned_pid configs/gains/tuned_pid_antiwindup configs/gains/tuned_satlag
+    configs/gains/pelican_satlag configs/gains/puma560_satlag
+    configs/simulate/pelican_step configs/simulate/puma560_step
     configs/paper/exp1_blue configs/paper/exp1_red configs/paper/exp2_pid configs/paper/exp2_satlag
     configs/identify/quanser_2dsfj_excitation configs/identify/rotary_axis_excitation
     tests/data/export_pid_clamping tests/data/export_substeps tests/data/export_compensated)
   file(GLOB PBTUNE_EXPORT_INPUTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/configs/*/*.yaml
-       ${CMAKE_CURRENT_SOURCE_DIR}/tests/data/*.yaml)
+       ${CMAKE_CURRENT_SOURCE_DIR}/configs/robots/*.urdf ${CMAKE_CURRENT_SOURCE_DIR}/tests/data/*.yaml)
   set(PBTUNE_EXPORT_DIR ${CMAKE_CURRENT_BINARY_DIR}/export)
   set(PBTUNE_EXPORT_C)
   foreach(design IN LISTS PBTUNE_EXPORT_DESIGNS)

@@ -37,6 +37,10 @@
 #include "export_substeps.h"
 #include "paper_exp1_red.h"
 #include "paper_exp2_pid.h"
+#include "pelican_satlag.h"
+#include "pelican_step.h"
+#include "puma560_satlag.h"
+#include "puma560_step.h"
 #include "quanser_2dsfj_excitation.h"
 #include "rotary_axis_excitation.h"
 #include "tuned_lag.h"
@@ -95,6 +99,10 @@ PBTUNE_EXPORTED(tuned_lag)
 PBTUNE_EXPORTED(tuned_pid)
 PBTUNE_EXPORTED(tuned_pid_antiwindup)
 PBTUNE_EXPORTED(tuned_satlag)
+PBTUNE_EXPORTED(pelican_satlag)
+PBTUNE_EXPORTED(puma560_satlag)
+PBTUNE_EXPORTED(pelican_step)
+PBTUNE_EXPORTED(puma560_step)
 PBTUNE_EXPORTED(exp1_blue)
 PBTUNE_EXPORTED(exp1_red)
 PBTUNE_EXPORTED(exp2_pid)
@@ -123,6 +131,10 @@ const std::vector<Exported>& AllExported() {
       PBTUNE_ENTRY("configs/gains", tuned_pid),
       PBTUNE_ENTRY("configs/gains", tuned_pid_antiwindup),
       PBTUNE_ENTRY("configs/gains", tuned_satlag),
+      PBTUNE_ENTRY("configs/gains", pelican_satlag),
+      PBTUNE_ENTRY("configs/gains", puma560_satlag),
+      PBTUNE_ENTRY("configs/simulate", pelican_step),
+      PBTUNE_ENTRY("configs/simulate", puma560_step),
       PBTUNE_ENTRY("configs/paper", exp1_blue),
       PBTUNE_ENTRY("configs/paper", exp1_red),
       PBTUNE_ENTRY("configs/paper", exp2_pid),
@@ -286,7 +298,8 @@ TEST(ExportC, AgreesWithTheSimulatorsControllerOnEveryShippedDesign) {
 TEST(ExportC, EverySampledShippedDesignIsExportedAndTested) {
   std::set<std::string> tested;
   for (const Exported& e : AllExported()) tested.insert(e.file);
-  for (const char* folder : {"configs/gains", "configs/paper", "configs/identify"}) {
+  for (const char* folder :
+       {"configs/gains", "configs/paper", "configs/identify", "configs/simulate"}) {
     for (const auto& entry : fs::directory_iterator(test::SourcePath(folder))) {
       const std::string name = entry.path().filename().string();
       if (name.find("_friction") != std::string::npos) continue;  // identify configs

@@ -8,6 +8,7 @@
 
 #include <ceres/jet.h>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <Eigen/Cholesky>
 #include <algorithm>
@@ -373,16 +374,31 @@ TEST_F(RobotCli, SimulateAndVerifyAnOverlayPlant) {
   std::string header;
   std::getline(csv, header);
   EXPECT_EQ(header.rfind("t[s],q_joint1[rad],q_joint2[rad],q_joint1_motor[rad],", 0), 0u) << header;
-  // verify gives the family's verdicts (the same checks pass and fail on the same dynamics).
-  r = Pbtune("verify " + cfg + " --junit " + Path("v.xml"));
+  // verify gives the family's verdicts (the same checks pass and fail on the same dynamics),
+  // except that C3 and the lag's input regime, which rest on a convex V, are not established
+  // for a chain (SKIP where the family's convex V lets them pass).
+  r = Pbtune("verify " + cfg + " --json " + Path("v.json"));
   const test::CliRun f = Pbtune("verify " + test::SourcePath("configs/paper/exp1_red.yaml") +
-                                " --junit " + Path("f.xml"));
+                                " --json " + Path("f.json"));
   EXPECT_EQ(r.status, f.status) << r.out << r.err;
   EXPECT_LE(r.status, 1) << r.err;
-  const std::string xml = test::ReadFile(Path("v.xml")), fxml = test::ReadFile(Path("f.xml"));
-  EXPECT_EQ(std::count(xml.begin(), xml.end(), '<'), std::count(fxml.begin(), fxml.end(), '<'));
-  EXPECT_EQ(xml.find("failures=\"") == std::string::npos,
-            fxml.find("failures=\"") == std::string::npos);
+  const nlohmann::json chain = nlohmann::json::parse(test::ReadFile(Path("v.json")));
+  const nlohmann::json family = nlohmann::json::parse(test::ReadFile(Path("f.json")));
+  ASSERT_EQ(chain["checks"].size(), family["checks"].size());
+  int skipped = 0;
+  for (std::size_t i = 0; i < chain["checks"].size(); ++i) {
+    const nlohmann::json &a = chain["checks"][i], &b = family["checks"][i];
+    ASSERT_EQ(a["id"], b["id"]) << i;
+    const std::string id = a["id"];
+    if (a["status"] == "SKIP" && b["status"] == "PASS" && (id == "C3" || id == "input_regime")) {
+      EXPECT_NE(a["note"].get<std::string>().find("not established for a chain"), std::string::npos)
+          << a["note"];
+      ++skipped;
+      continue;
+    }
+    EXPECT_EQ(a["status"], b["status"]) << id << ": " << a["note"];
+  }
+  EXPECT_GE(skipped, 1);
 }
 
 TEST_F(RobotCli, BrokenUrdfExitsTwoNamingTheUrdfAndItsLine) {

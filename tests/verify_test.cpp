@@ -632,7 +632,8 @@ TEST(ShippedFiles, VerifyOutcomeMatchesWhatEachFileStates) {
   const test::TempFolder temp;
   const fs::path out = temp.path() / "verify.json";
   int files = 0;
-  for (const char* folder : {"configs/paper", "configs/gains", "configs/identify"}) {
+  for (const char* folder :
+       {"configs/paper", "configs/gains", "configs/identify", "configs/simulate"}) {
     for (const auto& entry : fs::directory_iterator(test::SourcePath(folder))) {
       // configs/identify holds simulate configs (excitation runs), identify configs and the
       // example friction map (a CSV).
@@ -657,7 +658,8 @@ TEST(ShippedFiles, VerifyOutcomeMatchesWhatEachFileStates) {
       fs::remove(out);
     }
   }
-  EXPECT_EQ(files, 17);  // 8 paper configs, 7 gain files, 2 excitation runs
+  // 8 paper configs, 9 gain files, 2 excitation runs, 3 robot simulate configs
+  EXPECT_EQ(files, 22);
 }
 
 TEST(ShippedFiles, ASimulateConfigCanNameAGainFile) {

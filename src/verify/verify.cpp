@@ -558,8 +558,9 @@ void CheckTarget(const Plant& plant, const Controller& c, const VerifyTarget& t,
   const double curvature = Phi1Curvature(plant, c, joint);
   if (!PotentialConvex(plant)) {
     out.push_back(Skipped("C3", at, "critical point of W",
-                          "V is not convex for this family: W = V_f - u*^T e + phi_1 is strictly "
-                          "convex only under a bound on the potential's stiffness, not checked"));
+                          "not established for a chain plant: pbtune does not prove V convex for "
+                          "a chain, and W = V_f - u*^T e + phi_1 is strictly convex only under a "
+                          "bound on the potential's stiffness, which is not checked"));
     return;
   }
   if (!(curvature > 0.0)) {
@@ -633,8 +634,9 @@ void CheckLagRegime(const Plant& plant, const Controller& c, const std::vector<S
   if (c.gravity_compensation && !PotentialConvex(plant)) {
     out.push_back(
         Skipped("input_regime", "all", quantity,
-                "V is not convex for this family: V(q) - u*^T e >= V(q*), which the bound "
-                "H_d >= Hbar rests on, is not established"));
+                "not established for a chain plant: pbtune does not prove V convex for a "
+                "chain, and V(q) - u*^T e >= V(q*), which the bound H_d >= Hbar rests on, "
+                "needs it"));
     return;
   }
   Vec KPI(m);
