@@ -388,6 +388,8 @@ if(PBTUNE_BUILD_TESTS)
   pbtune_test(robot_plant LABEL io LIBS pbtune_io Ceres::ceres CLI)
   # The shipped robots through simulate, verify and analyze (configs/simulate/, configs/gains/).
   pbtune_test(robots_cli LABEL cli LIBS pbtune_io nlohmann_json::nlohmann_json CLI)
+  # The shipped robots' simulate runs against trajectories stored before the chain's speed work.
+  pbtune_test(chain_reference LABEL sim LIBS pbtune_core pbtune_io)
 endif()
 if(PBTUNE_BUILD_BENCHMARKS)
   # Dynamics of a 6-joint chain (M, C qd, g): the target is <= 2 us in total.
