@@ -60,6 +60,7 @@ endfunction()
 pbtune_add_layer(pbtune_core core
   src/model/plant.cpp
   src/model/equilibrium.cpp
+  src/model/chain_kernel.cpp
   src/control/controller.cpp
   src/control/compensation.cpp
   src/sim/simulator.cpp

@@ -11,6 +11,7 @@
 #include "pbtune/control/compensation.hpp"
 #include "pbtune/control/rk4.hpp"
 #include "pbtune/error.hpp"
+#include "pbtune/model/chain_kernel.hpp"
 
 namespace pbtune {
 
@@ -158,7 +159,8 @@ class ClosedLoop : LoopSizes<kN> {
  public:
   ClosedLoop(const Plant& plant, const Controller& ctrl, const Scenario& sc, const SimOptions& opt)
       : LoopSizes<kN>(plant), plant_(plant), p_(plant.params), ctrl_(ctrl), sc_(sc), opt_(opt),
-        nc_(ctrl.StateSize()), kernel_(KernelFor(plant.params)) {
+        nc_(ctrl.StateSize()), kernel_(KernelFor(plant.params)),
+        chain_kernel_(ChainKernelFor(plant.params)) {
     qa_star_ = sc.type == ScenarioType::kSetPoints ? sc.set_points.front().second : sc.target;
     q_star_ = plant.Equilibrium(sc.target);
     SetCompensation();
@@ -179,6 +181,11 @@ class ClosedLoop : LoopSizes<kN> {
  private:
   static std::optional<Quanser2DsfjKernel> KernelFor(const PlantParams<double>& p) {
     if constexpr (kN == 4) return Quanser2DsfjKernel(p);
+    return std::nullopt;
+  }
+  // The chain's precomputed double kernel (chain_kernel.hpp), for its dynamics and energy.
+  static std::optional<ChainPlantKernel> ChainKernelFor(const PlantParams<double>& p) {
+    if constexpr (kN == 0) return ChainPlantKernel(p);
     return std::nullopt;
   }
 
@@ -257,6 +264,8 @@ class ClosedLoop : LoopSizes<kN> {
     if constexpr (kN == 4) {
       LinkTrig(q[1]);
       kernel_->Accelerations(trig_c_, trig_s_, q, v, tau, mode.stuck.data(), dx + N, stick);
+    } else if constexpr (kN == 0) {
+      chain_kernel_->Accelerations(q, v, tau, mode.stuck.data(), dx + N, stick);
     } else {
       double M[kCap * kCap], F[kCap];
       DynamicsInto(p_, q, v, tau, M, F);
@@ -380,6 +389,7 @@ class ClosedLoop : LoopSizes<kN> {
       LinkTrig(q[1]);
       return kernel_->Energy(trig_c_, q, v);
     }
+    if constexpr (kN == 0) return chain_kernel_->Energy(q, v);
     return EnergyOf(p_, q, v);
   }
 
@@ -455,6 +465,7 @@ class ClosedLoop : LoopSizes<kN> {
   const SimOptions& opt_;
   const int nc_;
   const std::optional<Quanser2DsfjKernel> kernel_;
+  const std::optional<ChainPlantKernel> chain_kernel_;  // the chain (kN = 0)
   std::optional<SampledController> sampled_;  // sampled mode: the law at the sample period
   Vec qa_star_, q_star_;
   std::array<bool, kCap> has_friction_{};

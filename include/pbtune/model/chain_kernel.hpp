@@ -1,0 +1,99 @@
+// The chain family's dynamics for T = double, with what is constant precomputed once per plant:
+// the simulator's hot path for a URDF plant (as Quanser2DsfjKernel in plant.hpp is the 2DSFJ's).
+// The templated functions of serial_chain.hpp and chain_plant.hpp stay the definition (and the
+// path of ceres::Jet, whose inertial parameters are T); this kernel computes the same quantities
+// in another order of floating-point operations, so it agrees with them to rounding (tested to
+// 1e-12 relative, and with orocos-kdl to 1e-10).
+//
+// What is precomputed (RBDA = R. Featherstone, Rigid Body Dynamics Algorithms, Springer 2008):
+// * each joint's frame turned so that its axis is z: body i's joint frame J_i has the axes
+//   Ra_i of the body frame with Ra_i e_z = axis_i (Ra_i = 1 when the axis is z already). Joint i
+//   then moves J_i by Rz(q_i) (revolute) or by q_i e_z (prismatic) after the fixed transform
+//   from J_{i-1}: rotation Rf_i = Ra_{i-1}^T R0_i Ra_i, translation Ra_{i-1}^T p_i (R0_i, p_i:
+//   the URDF origin). So a joint transform is X_i = rot(Rz(q_i)^T Rf_i^T) xlt(r_i): one sine and
+//   cosine and two rows of a 3 x 3 matrix per revolute joint, and S_i = (e_z, 0) or (0, e_z),
+//   so S^T f and I S pick entries instead of multiplying by the axis;
+// * each body's inertia (m, h = m c, Ibar about the frame origin, RBDA eq. 2.63) in J_i;
+// * the plant's coordinates of each joint, its drive, and the nonzero entries of D.
+//
+// Algorithms (as serial_chain.hpp): the RNEA (RBDA table 5.1) for C qd + g, the CRBA (table 6.2)
+// for M, g from the composite inertias, then the free coordinates' block of M solved by LDL^T
+// without pivoting. The motors of flexible joints have a diagonal inertia (Spong's model, no
+// coupling with the links in M), so they are solved one by one and only the links' block
+// (at most 6 x 6 here) is factorised. The articulated-body algorithm was not chosen: for 6
+// joints its operation count is no lower than CRBA + RNEA + LDL^T (RBDA tables 6.1 and 7.x list
+// about 2.2e3 flops for ABA against 1.9e3 for the three), and a stuck coordinate is a row and
+// column left out of the dense solve, while ABA needs another pass structure for a locked joint.
+#pragma once
+
+#include <vector>
+
+#include "pbtune/model/plant.hpp"
+#include "pbtune/model/serial_chain.hpp"
+
+namespace pbtune {
+
+// The rigid-body chain (serial_chain.hpp) for double with its constants precomputed.
+class ChainKernel {
+ public:
+  // chain.dof() <= kMaxChainDof; every axis nonzero (the loaders check both).
+  explicit ChainKernel(const SerialChain<double>& chain);
+
+  int dof() const { return static_cast<int>(bodies_.size()); }
+
+  // M(q) (row-major dof x dof), h = C(q, qd) qd + g(q) and, when g is not null, g(q); N m (N),
+  // kg m^2 (kg): as DynamicsTermsInto of serial_chain.hpp.
+  void TermsInto(const double* q, const double* qd, double* M, double* h, double* g) const;
+  // 1/2 qd^T M(q) qd + V_gravity(q), J: as the kinetic energy plus GravityPotential.
+  double Energy(const double* q, const double* qd) const;
+
+  // Kinematic and inertial constants of one joint and the body it moves, in its joint frame.
+  struct Body {
+    double Ef[3][3];   // Rf^T: J_{i-1} coordinates -> J_i coordinates at q_i = 0
+    double r[3];       // m, J_i's origin at q_i = 0 in J_{i-1} coordinates
+    bool revolute;     // else prismatic
+    double m;          // kg
+    double h[3];       // kg m, m c in J_i
+    double Ibar[3][3]; // kg m^2, about J_i's origin
+  };
+
+ private:
+  friend class ChainPlantKernel;
+  std::vector<Body> bodies_;
+  double gravity_[3];  // m/s^2, base frame
+};
+
+// The chain plant (chain_plant.hpp with the damping of plant.hpp) for double: DynamicsInto
+// followed by SolveMass, fused, and EnergyOf.
+class ChainPlantKernel {
+ public:
+  // p.family == PlantFamily::kChain.
+  explicit ChainPlantKernel(const PlantParams<double>& p);
+
+  // qddot for generalized force tau (input, friction and external forces), holding every
+  // coordinate with stuck[i] (a_i = 0, its holding force in stick[i]); as DynamicsInto followed
+  // by SolveMass. stuck may be null (nothing held).
+  void Accelerations(const double* q, const double* v, const double* tau, const bool* stuck,
+                     double* a, double* stick) const;
+  // H = 1/2 qd^T M qd + V_gravity + V_spring, J: as EnergyOf.
+  double Energy(const double* q, const double* v) const;
+
+ private:
+  struct Drive {
+    int link;      // plant coordinate of the joint's link
+    int actuated;  // plant coordinate of its actuated coordinate (the link when rigid)
+    bool flexible;
+    double motor_inertia, stiffness, spring_damping, link_viscous, motor_viscous;
+  };
+  struct DampingEntry {
+    int i, j;
+    double d;
+  };
+  ChainKernel chain_;
+  std::vector<Drive> drives_;
+  std::vector<int> link_order_;  // joints by increasing plant coordinate of their link
+  std::vector<DampingEntry> damping_;  // nonzero entries of D, row by row
+  int n_;
+};
+
+}  // namespace pbtune
