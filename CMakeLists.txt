@@ -391,6 +391,7 @@ if(PBTUNE_BUILD_TESTS)
   pbtune_test(robots_cli LABEL cli LIBS pbtune_io nlohmann_json::nlohmann_json CLI)
   # The shipped robots' simulate runs against trajectories stored before the chain's speed work.
   pbtune_test(chain_reference LABEL sim LIBS pbtune_core pbtune_io)
+  pbtune_test(chain_kernel LABEL model LIBS pbtune_core pbtune_io)
 endif()
 if(PBTUNE_BUILD_BENCHMARKS)
   # Dynamics of a 6-joint chain (M, C qd, g): the target is <= 2 us in total.

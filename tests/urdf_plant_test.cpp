@@ -1,5 +1,6 @@
 // URDF plants (io/urdf_plant.hpp, model/chain_plant.hpp): the chain dynamics of every shipped URDF
-// against orocos-kdl (KDL::ChainDynParam on the chain kdl_parser builds from the same file), the
+// against orocos-kdl (KDL::ChainDynParam on the chain kdl_parser builds from the same file),
+// through the templated functions and the simulator's double kernel (model/chain_kernel.hpp), the
 // 2DSFJ as URDF + overlay against the quanser_2dsfj family, and every rule of the loader firing
 // with a message that names the file and the element.
 #include "pbtune/io/urdf_plant.hpp"
@@ -15,6 +16,7 @@
 #include <regex>
 
 #include "pbtune/io/config.hpp"
+#include "pbtune/model/chain_kernel.hpp"
 #include "pbtune/model/plant.hpp"
 #include "test_util.hpp"
 
@@ -74,15 +76,22 @@ TEST(UrdfChain, DynamicsAgreeWithOrocosKdlOnEveryShippedUrdf) {
       std::vector<double> M3(n * n);
       VecX h3(n), g3(n);
       DynamicsTermsInto(uc.chain, qx.data(), vx.data(), M3.data(), h3.data(), g3.data());
+      // The simulator's double kernel (model/chain_kernel.hpp).
+      std::vector<double> Mf(n * n);
+      VecX hf(n), gf(n);
+      ChainKernel(uc.chain).TermsInto(qx.data(), vx.data(), Mf.data(), hf.data(), gf.data());
       for (int i = 0; i < n; ++i) {
         for (int j = 0; j < n; ++j) {
           EXPECT_NEAR(M[i * n + j], Mk(i, j), 1e-10 * (1 + std::abs(Mk(i, j)))) << i << "," << j;
           EXPECT_NEAR(M3[i * n + j], Mk(i, j), 1e-10 * (1 + std::abs(Mk(i, j)))) << i << "," << j;
+          EXPECT_NEAR(Mf[i * n + j], Mk(i, j), 1e-10 * (1 + std::abs(Mk(i, j)))) << i << "," << j;
         }
         EXPECT_NEAR(g[i], grav(i), 1e-10 * (1 + std::abs(grav(i)))) << i;
         EXPECT_NEAR(h[i] - g[i], cor(i), 1e-10 * (1 + std::abs(cor(i)))) << i;
         EXPECT_NEAR(g3[i], grav(i), 1e-10 * (1 + std::abs(grav(i)))) << i;
         EXPECT_NEAR(h3[i] - g3[i], cor(i), 1e-10 * (1 + std::abs(cor(i)))) << i;
+        EXPECT_NEAR(gf[i], grav(i), 1e-10 * (1 + std::abs(grav(i)))) << i;
+        EXPECT_NEAR(hf[i] - gf[i], cor(i), 1e-10 * (1 + std::abs(cor(i)))) << i;
       }
     }
   }

@@ -54,10 +54,11 @@ inline Inertia InertiaOf(const ChainKernel::Body& b) {
   return o;
 }
 
-// I (w, v) = (Ibar w + h x v, m v - h x w).
-inline void Apply(const Inertia& I, const V3& w, const V3& v, V3& n, V3& f) {
-  n = Mul(I.I, w) + Cross(I.h, v);
-  f = I.m * v - Cross(I.h, w);
+// I (w, v) = (Ibar w + h x v, m v - h x w), of a body's own inertia.
+inline void Apply(const ChainKernel::Body& b, const V3& w, const V3& v, V3& n, V3& f) {
+  const V3 h = Load(b.h);
+  n = Mul(b.Ibar, w) + Cross(h, v);
+  f = b.m * v - Cross(h, w);
 }
 
 // X^T I X added to `to` (serial_chain.hpp's InertiaToParent): u = E^T h,
@@ -127,9 +128,12 @@ void Bias(const std::vector<ChainKernel::Body>& bodies, const Xform* X, const do
   for (int i = 0; i < nb; ++i) {
     const ChainKernel::Body& b = bodies[i];
     const Xform& x = X[i];
-    // v_i = X v_{i-1} + S qd_i;  a_i = X a_{i-1} + v_i x S qd_i.
-    V3 wi = Mul(x.E, w), vi = Mul(x.E, v - Cross(x.r, w));
-    V3 dwi = Mul(x.E, dw), dvi = Mul(x.E, dv - Cross(x.r, dw));
+    // v_i = X v_{i-1} + S qd_i;  a_i = X a_{i-1} + v_i x S qd_i (the base is at rest).
+    V3 wi{0.0, 0.0, 0.0}, vi{0.0, 0.0, 0.0}, dwi{0.0, 0.0, 0.0}, dvi = Mul(x.E, dv);
+    if (i > 0) {
+      wi = Mul(x.E, w), vi = Mul(x.E, v - Cross(x.r, w));
+      dwi = Mul(x.E, dw), dvi = Mul(x.E, dv - Cross(x.r, dw));
+    }
     const double s = qd[i];
     if (b.revolute) {
       // (w + e_z s) x e_z s = s (w_y, -w_x, 0).
@@ -142,10 +146,9 @@ void Bias(const std::vector<ChainKernel::Body>& bodies, const Xform* X, const do
     }
     w = wi, v = vi, dw = dwi, dv = dvi;
     // f_i = I_i a_i + v_i x* I_i v_i, v x* (n, f) = (w x n + v x f, w x f).
-    const Inertia I = InertiaOf(b);
     V3 n1, f1, n2, f2;
-    Apply(I, dw, dv, n1, f1);
-    Apply(I, w, v, n2, f2);
+    Apply(b, dw, dv, n1, f1);
+    Apply(b, w, v, n2, f2);
     fn[i] = n1 + Cross(w, n2) + Cross(v, f2);
     ff[i] = f1 + Cross(w, f2);
   }
@@ -220,7 +223,7 @@ double ChainEnergy(const std::vector<ChainKernel::Body>& bodies, const Xform* X,
     }
     w = wi, v = vi;
     V3 n, f;
-    Apply(InertiaOf(b), w, v, n, f);
+    Apply(b, w, v, n, f);
     twice_kinetic += Dot(w, n) + Dot(v, f);
     potential -= b.m * s + Dot(gi, Load(b.h));
   }
@@ -292,8 +295,8 @@ ChainPlantKernel::ChainPlantKernel(const PlantParams<double>& p)
   const ChainPlantParams<double>& c = p.chain;
   for (int j = 0; j < c.joints(); ++j) {
     const ChainJointDrive<double>& d = c.drives[j];
-    drives_.push_back({c.LinkIndex(j), c.ActuatedIndex(j), d.flexible, d.motor_inertia,
-                       d.stiffness, d.spring_damping, d.link_viscous, d.motor_viscous});
+    drives_.push_back({c.LinkIndex(j), c.ActuatedIndex(j), d.flexible, d.motor_inertia, d.stiffness,
+                       d.spring_damping, d.link_viscous, d.motor_viscous});
     link_order_.push_back(j);
   }
   std::sort(link_order_.begin(), link_order_.end(),

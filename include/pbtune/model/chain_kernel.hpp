@@ -49,12 +49,12 @@ class ChainKernel {
 
   // Kinematic and inertial constants of one joint and the body it moves, in its joint frame.
   struct Body {
-    double Ef[3][3];   // Rf^T: J_{i-1} coordinates -> J_i coordinates at q_i = 0
-    double r[3];       // m, J_i's origin at q_i = 0 in J_{i-1} coordinates
-    bool revolute;     // else prismatic
-    double m;          // kg
-    double h[3];       // kg m, m c in J_i
-    double Ibar[3][3]; // kg m^2, about J_i's origin
+    double Ef[3][3];    // Rf^T: J_{i-1} coordinates -> J_i coordinates at q_i = 0
+    double r[3];        // m, J_i's origin at q_i = 0 in J_{i-1} coordinates
+    bool revolute;      // else prismatic
+    double m;           // kg
+    double h[3];        // kg m, m c in J_i
+    double Ibar[3][3];  // kg m^2, about J_i's origin
   };
 
  private:
@@ -91,7 +91,7 @@ class ChainPlantKernel {
   };
   ChainKernel chain_;
   std::vector<Drive> drives_;
-  std::vector<int> link_order_;  // joints by increasing plant coordinate of their link
+  std::vector<int> link_order_;        // joints by increasing plant coordinate of their link
   std::vector<DampingEntry> damping_;  // nonzero entries of D, row by row
   int n_;
 };
