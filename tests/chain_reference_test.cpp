@@ -67,8 +67,8 @@ std::vector<std::string> Lines(const RefRun& run, const SimResult& r) {
 }
 
 SimResult RunOf(const RefRun& run) {
-  const SimulateConfig cfg = LoadSimulateConfig(
-      test::SourcePath(std::string("configs/simulate/") + run.config + ".yaml"));
+  const SimulateConfig cfg =
+      LoadSimulateConfig(test::SourcePath(std::string("configs/simulate/") + run.config + ".yaml"));
   return Simulate(cfg.plant, cfg.controller, cfg.FindScenario(run.scenario), cfg.options);
 }
 
