@@ -57,6 +57,21 @@ if command -v valgrind >/dev/null; then
   echo "PlainReferenceLoop (exp1_red.yaml step as one plain loop): $(( (eleven - one) / 10 )) instructions per run"
 fi
 
+echo "== the 6-DoF arm (docs/performance.md, Chain dynamics): one 10 s rig-like run of"
+echo "   configs/simulate/puma560_step.yaml with metrics, target 20 ms, median of 3"
+cmake --build build -j "$(nproc)" --target pbtune_robot_bench >/dev/null
+./build/pbtune_robot_bench --benchmark_filter='puma560_rig_10s$' --benchmark_repetitions=3 \
+  --benchmark_report_aggregates_only=true 2>/dev/null | grep -E "median|Benchmark"
+if command -v valgrind >/dev/null; then
+  robot() {
+    valgrind --tool=callgrind --callgrind-out-file=/dev/null ./build/pbtune_simulate_repeat \
+      configs/simulate/puma560_step.yaml step "$1" 2>&1 | sed -n 's/.*Collected : \([0-9]*\).*/\1/p'
+  }
+  one=$(robot 1)
+  two=$(robot 2)
+  echo "configs/simulate/puma560_step.yaml step: $(( two - one )) instructions per run (2 runs - 1 run)"
+fi
+
 if [ "$mode" != quick ]; then
   echo "== whole shipped tunes (one run each)"
   ./build/pbtune_bench --benchmark_filter='TuneShippedSpec' 2>/dev/null | grep -E "Tune|Benchmark"
