@@ -78,12 +78,13 @@ TEST(ChainKernel, TurnedJointFramesKeepTheDynamics) {
   chain.gravity = Eigen::Vector3d(0.3, 0.2, -9.81);
   for (int i = 0; i < 3; ++i) {
     ChainBody<double> b;
-    b.axis = i == 0 ? Eigen::Vector3d(0.0, 0.0, -1.0)
+    b.axis = i == 0   ? Eigen::Vector3d(0.0, 0.0, -1.0)
              : i == 1 ? Eigen::Vector3d(0.0, 1.0, 0.0)
                       : Eigen::Vector3d(0.6, 0.0, 0.8);
     b.type = i == 2 ? ChainJointType::kPrismatic : ChainJointType::kRevolute;
-    b.origin_rotation = Eigen::AngleAxisd(0.3 * (i + 1), Eigen::Vector3d(1.0, 2.0, 3.0).normalized())
-                            .toRotationMatrix();
+    b.origin_rotation =
+        Eigen::AngleAxisd(0.3 * (i + 1), Eigen::Vector3d(1.0, 2.0, 3.0).normalized())
+            .toRotationMatrix();
     b.origin_translation = Eigen::Vector3d(0.1 * i, -0.2, 0.3);
     b.mass = 1.0 + i;
     b.com = Eigen::Vector3d(0.05, -0.1 * i, 0.2);
