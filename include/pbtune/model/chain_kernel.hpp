@@ -20,10 +20,10 @@
 // for M, g from the composite inertias, then the free coordinates' block of M solved by LDL^T
 // without pivoting. The motors of flexible joints have a diagonal inertia (Spong's model, no
 // coupling with the links in M), so they are solved one by one and only the links' block
-// (at most 6 x 6 here) is factorised. The articulated-body algorithm was not chosen: for 6
-// joints its operation count is no lower than CRBA + RNEA + LDL^T (RBDA tables 6.1 and 7.x list
-// about 2.2e3 flops for ABA against 1.9e3 for the three), and a stuck coordinate is a row and
-// column left out of the dense solve, while ABA needs another pass structure for a locked joint.
+// (at most 6 x 6 here) is factorised. The articulated-body algorithm is not used: a stuck
+// coordinate is a row and column left out of the dense solve, which ABA can only do in its hybrid
+// form, and for 6 joints the solve is the small part of the cost (docs/performance.md, "Chain
+// dynamics").
 #pragma once
 
 #include <vector>
