@@ -60,6 +60,7 @@ endfunction()
 pbtune_add_layer(pbtune_core core
   src/model/plant.cpp
   src/model/equilibrium.cpp
+  src/model/gravity_bound.cpp
   src/control/controller.cpp
   src/control/compensation.cpp
   src/sim/simulator.cpp
@@ -379,6 +380,7 @@ add_library(pbtune_io_urdf INTERFACE)
 target_link_libraries(pbtune_io_urdf INTERFACE pbtune_io)
 if(PBTUNE_BUILD_TESTS)
   pbtune_test(serial_chain LABEL model LIBS pbtune_core Ceres::ceres)
+  pbtune_test(gravity_bound LABEL model LIBS pbtune_core pbtune_io)
   find_package(orocos_kdl REQUIRED)
   find_library(PBTUNE_KDL_PARSER kdl_parser REQUIRED)
   find_path(PBTUNE_KDL_PARSER_INCLUDE kdl_parser/kdl_parser.hpp REQUIRED)
