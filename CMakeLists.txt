@@ -285,7 +285,8 @@ if(PBTUNE_BUILD_TESTS)
     configs/simulate/pelican_step configs/simulate/puma560_step
     configs/paper/exp1_blue configs/paper/exp1_red configs/paper/exp2_pid configs/paper/exp2_satlag
     configs/identify/quanser_2dsfj_excitation configs/identify/rotary_axis_excitation
-    tests/data/export_pid_clamping tests/data/export_substeps tests/data/export_compensated)
+    tests/data/export_pid_clamping tests/data/export_substeps tests/data/export_compensated
+    tests/data/export_pid_compensated_back tests/data/export_pid_compensated_clamp)
   file(GLOB PBTUNE_EXPORT_INPUTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/configs/*/*.yaml
        ${CMAKE_CURRENT_SOURCE_DIR}/configs/robots/*.urdf ${CMAKE_CURRENT_SOURCE_DIR}/tests/data/*.yaml)
   set(PBTUNE_EXPORT_DIR ${CMAKE_CURRENT_BINARY_DIR}/export)

@@ -800,6 +800,24 @@ def robot_simulate(config):
     return "```\n$ ./build/pbtune simulate %s --quiet\n%s\n```" % (config, out.rstrip("\n"))
 
 
+def gravity_bound_table():
+    """verify's bound on gravity's stiffness (C2's Hessian line) for each shipped robot."""
+    runs = [("configs/robots/pelican_2dof.yaml", ["configs/gains/pelican_satlag.yaml"]),
+            ("configs/robots/puma560.yaml", ["configs/gains/puma560_satlag.yaml"]),
+            ("configs/robots/quanser_2dsfj.yaml",
+             ["configs/gains/tuned_lag.yaml", "--plant", "configs/robots/quanser_2dsfj.yaml"])]
+    rows = ["| robot | `k_g_bar` (proven) | largest `\\|Hess V_g\\|_2` of 10 000 sampled poses | bound/sampled | printed by |",
+            "| --- | --- | --- | --- | --- |"]
+    for robot, args in runs:
+        out = run("verify", *args, ok=(0, 1))
+        m = re.search(r"k_g_bar = (\S+) N m/rad >= sup_q .*? sampled poses is (\S+) N m/rad"
+                      r"(?: \(bound/sampled ([^\s)]+)\))?", out)
+        require(m is not None, "verify prints k_g_bar for " + robot)
+        rows.append("| `%s` | %s N m/rad | %s N m/rad | %s | `pbtune verify %s` |"
+                    % (robot, m.group(1), m.group(2), m.group(3) or "- (both 0)", " ".join(args)))
+    return "\n".join(rows)
+
+
 # Blocks whose text holds wall-clock times or that take minutes: regenerated with --with-tune
 # only, never checked.
 TIMED = {"tune-example", "search-study", "identify-output-error"}
@@ -830,6 +848,7 @@ BLOCKS = {
     "identify-2dsfj": lambda doc: identify_2dsfj(),
     "identify-2dsfj-verify": lambda doc: identify_2dsfj_verify(),
     "analyze-margins": lambda doc: analyze_table(),
+    "verify-gravity-bound": lambda doc: gravity_bound_table(),
     "robots-pelican-verify": lambda doc: robot_verify("configs/gains/pelican_satlag.yaml"),
     "robots-pelican-simulate": lambda doc: robot_simulate("configs/simulate/pelican_step.yaml"),
     "robots-puma560-verify": lambda doc: robot_verify("configs/gains/puma560_satlag.yaml"),

@@ -12,6 +12,7 @@
 
 #include "pbtune/error.hpp"
 #include "pbtune/io/config.hpp"
+#include "pbtune/io/robot_plant.hpp"
 #include "pbtune/model/equilibrium.hpp"
 #include "pbtune/sim/linearise.hpp"
 #include "pbtune/sim/simulator.hpp"
@@ -138,10 +139,138 @@ TEST(Compensation, APdWithFeedforwardHoldsTheTargetThatItOtherwiseMissesByLoadOv
   pd.gravity_compensation = false;
   EXPECT_NEAR(Find(Verify(VerticalAxis(load), pd, {V1(1.0)}, Quick()), "equilibrium").value,
               load / gp, 1e-12);
-  // Its anti-windup would test the law's output without u* against the limit: refused.
-  Controller aw = MakePid(V1(gp), V1(0.5), V1(1.0), V1(200.0), V1(2.0), AntiWindup::kClamping);
-  aw.gravity_compensation = true;
-  EXPECT_EQ(test::KeyOf([&] { aw.Validate(); }), "gravity_compensation[-1]");
+  // Every anti-windup mode takes the feedforward.
+  for (AntiWindup mode : {AntiWindup::kClamping, AntiWindup::kBackCalculation}) {
+    Controller aw = MakePid(V1(gp), V1(0.5), V1(1.0), V1(200.0), V1(2.0), mode);
+    aw.gravity_compensation = true;
+    aw.Validate();
+  }
+}
+
+TEST(Compensation, ThePidsAntiWindupActsOnTheSaturationOfUStarPlusItsOutput) {
+  // G_P = 2, G_I = 1, no derivative action, limit 1 N m; at e = -0.3 rad with I = 0 the PID's
+  // own output is v = 0.6 N m (inside the limit) but u* + v = 1.3 N m with u* = 0.7 (beyond it).
+  const double e[1] = {-0.3}, u_star[1] = {0.7}, xc[2] = {0.0, -0.3};
+  for (AntiWindup mode : {AntiWindup::kClamping, AntiWindup::kBackCalculation}) {
+    Controller c = MakePid(V1(2.0), V1(0.0), V1(1.0), V1(100.0), V1(1.0), mode);
+    c.gravity_compensation = true;
+    double plain[2], with[2];
+    c.Derivative(xc, e, plain);
+    c.Derivative(xc, e, with, u_star);
+    EXPECT_EQ(plain[0], -0.3);  // v alone is not saturated: the integral runs
+    if (mode == AntiWindup::kClamping) {
+      EXPECT_EQ(with[0], 0.0);  // u* + v beyond the limit and -G_I e > 0 pushes deeper: stop
+    } else {
+      // I' = e - (sat(u* + v) - (u* + v)) / (G_I T_t) = -0.3 + 0.3 / T_t.
+      EXPECT_NEAR(with[0], -0.3 + 0.3 / c.tracking_time[0], 1e-15);
+    }
+    // The sampled law's update uses the u* it was given, bit for bit Controller::Advance's.
+    SampledController s(c, 1e-3);
+    s.SetCompensation(u_star);
+    double a[2] = {xc[0], xc[1]}, b[2] = {xc[0], xc[1]}, n[2] = {xc[0], xc[1]};
+    s.Advance(a, e);
+    c.Advance(b, e, 1e-3, Controller::kAdvanceSubsteps, u_star);
+    c.Advance(n, e, 1e-3);
+    EXPECT_EQ(a[0], b[0]);
+    EXPECT_EQ(a[1], b[1]);
+    EXPECT_NE(a[0], n[0]);
+    EXPECT_NEAR(a[0], xc[0] + 1e-3 * with[0], 1e-6);  // the slope over the period
+  }
+}
+
+// The Pelican (configs/robots/pelican_2dof.yaml) without friction and quantisation, with its
+// torque limits (150, 15) N m or without, and a PID: G_D G_P > M G_I on each joint (the
+// third-order loop's Routh condition with the largest inertias).
+Plant PelicanWithoutFriction(bool limits) {
+  Plant p = LoadRobotPlant(test::SourcePath("configs/robots/pelican_2dof.yaml"));
+  const Vec limit = p.actuator.limit;
+  p = p.Ideal();
+  if (limits) p.actuator.limit = limit;
+  return p;
+}
+
+Controller PelicanPid(AntiWindup mode, bool compensated, const Vec& limit) {
+  Controller c =
+      MakePid(V2(200.0, 20.0), V2(12.0, 0.8), V2(1000.0, 100.0), V2(300.0, 300.0), limit, mode);
+  c.gravity_compensation = compensated;
+  return c;
+}
+
+TEST(Compensation, ACompensatedPidOnThePelicanRestsAtTheTargetWithAnEmptyIntegral) {
+  // At rest e = 0 and u = u* - G_I I must equal g(q*) = u*: the integral holds nothing (I = 0)
+  // when u* is exact; without u* it holds the whole gravity torque, I = -g(q*) / G_I.
+  const Plant p = PelicanWithoutFriction(false);
+  const Vec target = V2(0.8, 0.6);
+  const Vec g = StaticInput(p, p.Equilibrium(target));
+  ASSERT_GT(g.cwiseAbs().minCoeff(), 0.3);  // gravity acts on both joints there
+  Scenario s;
+  s.target = target;
+  s.duration = 15.0;
+  SimOptions o;
+  o.quantise = false;
+  for (SimMode mode : {SimMode::kSampled, SimMode::kContinuous}) {
+    o.mode = mode;
+    for (AntiWindup aw : {AntiWindup::kNone, AntiWindup::kClamping, AntiWindup::kBackCalculation}) {
+      for (bool compensated : {true, false}) {
+        const Controller c = PelicanPid(aw, compensated, p.actuator.limit);
+        const SimResult r = Simulate(p, c, s, o);
+        ASSERT_TRUE(r.summary.usable()) << r.summary.message;
+        const Trajectory& tr = r.trajectory;
+        const std::size_t k = tr.size() - 1;
+        for (int i = 0; i < 2; ++i) {
+          EXPECT_NEAR(tr.Q(k, i), target[i], 1e-7) << ToString(aw) << " joint " << i;
+          const double integral = tr.xc[k * tr.nc + i];
+          EXPECT_NEAR(integral, compensated ? 0.0 : -g[i] / c.G_I[i], 1e-7)
+              << ToString(aw) << (compensated ? " compensated" : " plain") << " joint " << i;
+        }
+      }
+    }
+  }
+  // verify's PID checks on the compensated design: the static balance is q* and the loop is stable.
+  for (AntiWindup aw : {AntiWindup::kClamping, AntiWindup::kBackCalculation}) {
+    const VerifyReport r = Verify(p, PelicanPid(aw, true, p.actuator.limit), {target}, Quick());
+    EXPECT_EQ(Find(r, "equilibrium").status, CheckStatus::kPass) << Find(r, "equilibrium").note;
+    EXPECT_EQ(Find(r, "equilibrium").value, 0.0);
+    EXPECT_EQ(Find(r, "loop_stability").status, CheckStatus::kPass);
+  }
+}
+
+TEST(Compensation, ACompensatedPidWithAntiWindupRecoversFromSaturation) {
+  // From hanging at rest to (0.8, 0.6) rad, the first output (-G_P e) is 160 and 12 N m plus u*:
+  // both joints saturate at (150, 15) N m. With anti-windup on u* + v the loop recovers and
+  // rests at the target with an empty integral; its integral's excursion is smaller than the
+  // plain integrator's.
+  const Plant p = PelicanWithoutFriction(true);
+  const Vec target = V2(0.8, 0.6);
+  Scenario s;
+  s.target = target;
+  s.duration = 15.0;
+  SimOptions o;
+  o.quantise = false;
+  double peak[3] = {};
+  int index = 0;
+  for (AntiWindup aw : {AntiWindup::kNone, AntiWindup::kClamping, AntiWindup::kBackCalculation}) {
+    const Controller c = PelicanPid(aw, true, p.actuator.limit);
+    const SimResult r = Simulate(p, c, s, o);
+    ASSERT_TRUE(r.summary.usable()) << r.summary.message;
+    const Trajectory& tr = r.trajectory;
+    long at_limit = 0;
+    for (std::size_t k = 0; k < tr.size(); ++k) {
+      for (int i = 0; i < 2; ++i) {
+        at_limit += std::abs(tr.U(k, i)) >= p.actuator.limit[i];
+        peak[index] = std::max(peak[index], std::abs(tr.xc[k * tr.nc + i]));
+      }
+    }
+    EXPECT_GT(at_limit, 0) << ToString(aw);
+    const std::size_t k = tr.size() - 1;
+    for (int i = 0; i < 2; ++i) {
+      EXPECT_NEAR(tr.Q(k, i), target[i], 1e-6) << ToString(aw) << " joint " << i;
+      if (aw != AntiWindup::kNone) EXPECT_NEAR(tr.xc[k * tr.nc + i], 0.0, 1e-6) << ToString(aw);
+    }
+    ++index;
+  }
+  EXPECT_LT(peak[1], peak[0]);
+  EXPECT_LT(peak[2], peak[0]);
 }
 
 TEST(Compensation, TheExtendedEnergyDecreasesAlongTheIdealLoopAndIsWhatTheSimulatorRecords) {
@@ -369,9 +498,37 @@ TEST(Pendulum, C2sHessianFailsBelowTheGravityStiffnessWhereXiStarIsASaddle) {
       EXPECT_NE(hess.note.find("negative stiffness 3.46"), std::string::npos) << hess.note;
       EXPECT_NE(hess.note.find("a saddle"), std::string::npos) << hess.note;
     }
-    // W is not convex with gravity: C3 is not claimed for the chain.
-    EXPECT_EQ(Find(r, "C3").status, CheckStatus::kSkipped);
+    // C3: W = V - u* e + K_P e^2 / 2 has W'' = K_P + m g r sin q >= K_P - m g r, and
+    // gravity_bound.hpp's k_g_bar is m g r (attained): strictly convex everywhere iff K_P > m g r.
+    const Check c3 = Find(r, "C3");
+    if (K > kMgr) {
+      EXPECT_EQ(c3.status, CheckStatus::kPass) << c3.note;
+      EXPECT_EQ(c3.value, 0.0);
+      EXPECT_NE(c3.note.find("xi* is the global minimum of H_d"), std::string::npos) << c3.note;
+    } else {
+      EXPECT_EQ(c3.status, CheckStatus::kFail) << c3.note;
+      EXPECT_NEAR(c3.value, K - kMgr, 1e-9);
+      EXPECT_NE(c3.note.find("does not establish (16)"), std::string::npos) << c3.note;
+    }
+    EXPECT_NE(hess.note.find("k_g_bar = 4.905 N m/rad"), std::string::npos) << hess.note;
   }
+  // The saturated lag (30): only the local statement, with the linearised condition's numbers.
+  Controller sat = MakeSaturatedLag(GainsFromShape({V1(8.0), V1(0.125), V1(1.5)}), V1(1.0), V1(1.0),
+                                    V1(1.0), V1(1.0));
+  sat.gravity_compensation = true;
+  const Check c3 = Find(Verify(Pendulum(), sat, {V1(target)}, Quick()), "C3");
+  EXPECT_EQ(c3.status, CheckStatus::kSkipped);
+  EXPECT_NE(c3.note.find("only the local statement (C2)"), std::string::npos) << c3.note;
+  EXPECT_NE(c3.note.find("lambda_min(diag(s) - B) = 3.095 N m/rad"), std::string::npos) << c3.note;
+  // The sampled poses beside k_g_bar: none on request (the bound stays), and the count's rule.
+  VerifyOptions none = Quick();
+  none.gravity_poses = 0;
+  const Check plain = Find(Verify(Pendulum(), sat, {V1(target)}, none), "C2", "lambda_min");
+  EXPECT_NE(plain.note.find("k_g_bar = 4.905 N m/rad"), std::string::npos) << plain.note;
+  EXPECT_EQ(plain.note.find("sampled poses"), std::string::npos) << plain.note;
+  none.gravity_poses = -1;
+  EXPECT_EQ(test::KeyOf([&] { none.Validate(); }), "gravity_poses[-1]");
+  EXPECT_NE(test::ErrorOf([&] { none.Validate(); }).find("gravity_poses is -1"), std::string::npos);
   // Without u* C2 fails on the gradient and names the missing gravity torque.
   const Check bare =
       Find(Verify(Pendulum(), PendulumLag(8.0, false), {V1(0.0)}, Quick()), "C2", "|grad");

@@ -34,6 +34,8 @@
 #include "exp2_satlag.h"
 #include "export_compensated.h"
 #include "export_pid_clamping.h"
+#include "export_pid_compensated_back.h"
+#include "export_pid_compensated_clamp.h"
 #include "export_substeps.h"
 #include "paper_exp1_red.h"
 #include "paper_exp2_pid.h"
@@ -112,6 +114,8 @@ PBTUNE_EXPORTED(rotary_axis_excitation)
 PBTUNE_EXPORTED(export_pid_clamping)
 PBTUNE_EXPORTED(export_substeps)
 PBTUNE_EXPORTED(export_compensated)
+PBTUNE_EXPORTED(export_pid_compensated_back)
+PBTUNE_EXPORTED(export_pid_compensated_clamp)
 
 struct Exported {
   std::string file;  // relative to the source tree
@@ -144,6 +148,8 @@ const std::vector<Exported>& AllExported() {
       PBTUNE_ENTRY("tests/data", export_pid_clamping),
       PBTUNE_ENTRY("tests/data", export_substeps),
       PBTUNE_ENTRY("tests/data", export_compensated),
+      PBTUNE_ENTRY("tests/data", export_pid_compensated_back),
+      PBTUNE_ENTRY("tests/data", export_pid_compensated_clamp),
   };
   return all;
 }

@@ -374,9 +374,10 @@ TEST_F(RobotCli, SimulateAndVerifyAnOverlayPlant) {
   std::string header;
   std::getline(csv, header);
   EXPECT_EQ(header.rfind("t[s],q_joint1[rad],q_joint2[rad],q_joint1_motor[rad],", 0), 0u) << header;
-  // verify gives the family's verdicts (the same checks pass and fail on the same dynamics),
-  // except that C3 and the lag's input regime, which rest on a convex V, are not established
-  // for a chain (SKIP where the family's convex V lets them pass).
+  // verify gives the family's verdicts check by check (the same checks pass and fail on the same
+  // dynamics): both axes turn about gravity, so the chain's bound on gravity's stiffness is 0
+  // (model/gravity_bound.hpp), V is the springs' energy, and C3 and the lag's input regime rest
+  // on a convex V as the family's do.
   r = Pbtune("verify " + cfg + " --json " + Path("v.json"));
   const test::CliRun f = Pbtune("verify " + test::SourcePath("configs/paper/exp1_red.yaml") +
                                 " --json " + Path("f.json"));
@@ -385,20 +386,19 @@ TEST_F(RobotCli, SimulateAndVerifyAnOverlayPlant) {
   const nlohmann::json chain = nlohmann::json::parse(test::ReadFile(Path("v.json")));
   const nlohmann::json family = nlohmann::json::parse(test::ReadFile(Path("f.json")));
   ASSERT_EQ(chain["checks"].size(), family["checks"].size());
-  int skipped = 0;
+  int c3 = 0;
   for (std::size_t i = 0; i < chain["checks"].size(); ++i) {
     const nlohmann::json &a = chain["checks"][i], &b = family["checks"][i];
     ASSERT_EQ(a["id"], b["id"]) << i;
     const std::string id = a["id"];
-    if (a["status"] == "SKIP" && b["status"] == "PASS" && (id == "C3" || id == "input_regime")) {
-      EXPECT_NE(a["note"].get<std::string>().find("not established for a chain"), std::string::npos)
-          << a["note"];
-      ++skipped;
-      continue;
-    }
     EXPECT_EQ(a["status"], b["status"]) << id << ": " << a["note"];
+    if (id == "C3") {
+      ++c3;
+      EXPECT_EQ(a["status"], "PASS") << a["note"];
+    }
   }
-  EXPECT_GE(skipped, 1);
+  EXPECT_GE(c3, 1);
+  EXPECT_NE(r.out.find("gravity stiffness k_g_bar = 0 N m/rad"), std::string::npos) << r.out;
 }
 
 TEST_F(RobotCli, BrokenUrdfExitsTwoNamingTheUrdfAndItsLine) {

@@ -8,11 +8,13 @@
 # b cos(q1 + q2), a = (m1 lc1 + m2 l1) g = 11.51 N m, b = m2 lc2 g = 0.460 N m. So
 #   |u*_1| = |g_1(q*)| <= a + b = 11.97 N m, |u*_2| <= b = 0.46 N m anywhere, and
 #   Hess V = [[a c1 + b c12, b c12], [b c12, b c12]]: its largest norm anywhere (q = 0, hanging)
-#   is k_g = sup ||Hess V||_2 = 12.0 N m/rad.
+#   is sup ||Hess V||_2 = 12.0 N m/rad, which pbtune's proven bound k_g_bar (model/gravity_bound.hpp)
+#   attains: `pbtune verify configs/gains/pelican_satlag.yaml` prints it in the C2 lambda_min line
+#   (k_g_bar = 11.9857 N m/rad, and the largest of 10 000 sampled poses).
 # How each gain was chosen (control/compensation.hpp, verify.md):
 # - C2 at EVERY target (the local minimum of H_d at xi*, h11b's sufficient rigid-joint condition
-#   K~_P,i > k_g): the linearised gains (34) K~_P = K_P alpha_1 beta_1 = (100, 30) N m/rad are
-#   8x and 2.5x above k_g = 12.0 N m/rad. (For the saturated law (30) no global statement is made:
+#   K~_P,i > k_g_bar): the linearised gains (34) K~_P = K_P alpha_1 beta_1 = (100, 30) N m/rad are
+#   8x and 2.5x above k_g_bar = 12.0 N m/rad. (For the saturated law (30) no global statement is made:
 #   phi_1'' -> 0 for large errors, compensation.hpp.) The shoulder's K~_P is also high enough that
 #   its Coulomb level (5.6-7.2 N m) leaves a stuck error of at most F_s/K~_P ~ 0.08 rad.
 # - Input bound (32) with the room u* takes: K_P a1 + K_I a2 + |u*| <= U_max for every target:

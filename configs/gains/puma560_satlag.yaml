@@ -7,17 +7,20 @@
 # Actuated coordinates (the order of every list): joint1_motor, joint2_motor, joint3_motor,
 # joint4, joint5, joint6.
 #
-# The plant's gravity, computed from puma560.urdf (the potential V = -sum m_i g . p_ci, its
-# gradient and Hessian by central differences at 300 random poses plus q = 0, by a throw-away
-# script that is not in the repository; verify checks C2 at the target itself): |u*| = |g| <= (0, 45.7, 8.8, 0.03, 0.03, 0) N m anywhere, and the largest gravity
-# stiffness k_g = sup ||Hess V_g||_2 ~ 48 N m/rad (sampled, not a proven bound).
+# The plant's gravity (puma560.urdf, V_g = -sum m_i g . p_ci): pbtune's proven bound on its
+# stiffness, k_g_bar = 86.0 N m/rad >= sup_q ||Hess V_g(q)||_2 (model/gravity_bound.hpp; joint 1
+# turns about gravity, so its row is 0), and the largest ||Hess V_g|| of 10 000 sampled poses,
+# 47.9 N m/rad: both printed by `pbtune verify configs/gains/puma560_satlag.yaml` (the C2
+# lambda_min line). |u*| at the target is in verify's input_bound lines: (0, 33.4, 0.24, 0, 0.01,
+# 0) N m.
 # How each gain was chosen (control/compensation.hpp, verify.md):
 # - C2 at every target (h11b's sufficient condition): the flexible joints' spring and K~_P in
 #   series, K_i K~_P,i / (K_i + K~_P,i) = (723, 952, 476) N m/rad, and the wrist's K~_P = 120
-#   N m/rad all exceed k_g ~ 48 N m/rad; K~_P = K_P alpha_1 beta_1 (34) = (750, 1000, 500, 120,
-#   120, 120) N m/rad. They are also high enough that the motors' Coulomb levels (24.7-27.2,
+#   N m/rad all exceed k_g_bar = 86.0 N m/rad; K~_P = K_P alpha_1 beta_1 (34) = (750, 1000, 500,
+#   120, 120, 120) N m/rad. They are also high enough that the motors' Coulomb levels (24.7-27.2,
 #   7.7-13.6, 5.6-7.1 N m, wrist 0.3-1.3 N m on the link side) leave stuck errors of at most
-#   F_c/(K~_P - k_g) ~ (0.039, 0.014, 0.016, 0.018, 0.014, 0.011) rad.
+#   about F_c/(K~_P - k_g_bar) = (0.041, 0.015, 0.017, 0.038, 0.030, 0.023) rad ((0.039, 0.014,
+#   0.016, 0.018, 0.014, 0.011) rad with the sampled 47.9 N m/rad in place of k_g_bar).
 #   (For the saturated law no global statement is made: phi_1'' -> 0 for large errors.)
 # - Input bound (32) with the room u* takes, K_P a1 + K_I a2 + max|u*| <= U_max (K_I =
 #   (alpha - 1)/alpha K, (29)): 75 + 13.6 + 0 = 88.6 <= 97.6; 100 + 22.7 + 45.7 = 168.4 <= 186.4;

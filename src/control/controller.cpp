@@ -142,16 +142,17 @@ void Controller::Output(const double* xc, const double* e, double* u) const {
   LawOutput(*this, xc, e, u);
 }
 
-void Controller::Derivative(const double* xc, const double* e, double* xc_dot) const {
-  LawDerivative(*this, xc, e, xc_dot);
+void Controller::Derivative(const double* xc, const double* e, double* xc_dot,
+                            const double* u_star) const {
+  LawDerivative(*this, xc, e, xc_dot, u_star);
 }
 
-// RK4 of the PID with back-calculation, stage by stage as the exported C runs it: with d = sat(v)
-// - v, the integral's slope is e - g d (g = BackGain) and a stage's integral is formed as
-// (I + c e) - (c g) d, c the stage's fraction of h (one multiplication on the path from one
-// stage's integral to the next). The filter's stages are Rk4Step's.
-void Controller::AdvanceBackCalculation(double* xc, const double* e, double dt,
-                                        int substeps) const {
+// RK4 of the PID with back-calculation, stage by stage as the exported C runs it: with d = sat(w)
+// - w, w = u* + v (v without u*), the integral's slope is e - g d (g = BackGain) and a stage's
+// integral is formed as (I + c e) - (c g) d, c the stage's fraction of h (one multiplication on
+// the path from one stage's integral to the next). The filter's stages are Rk4Step's.
+void Controller::AdvanceBackCalculation(double* xc, const double* e, double dt, int substeps,
+                                        const double* u_star) const {
   const int mm = m();
   const double h = dt / substeps, half = 0.5 * h, sixth = h / 6.0;
   for (int i = 0; i < mm; ++i) {
@@ -163,7 +164,8 @@ void Controller::AdvanceBackCalculation(double* xc, const double* e, double dt,
       double yI = I, yw = w, kI[4], kw[4];
       for (int stage = 0; stage < 4; ++stage) {
         const double de = derivative_cutoff[i] * (ei - yw);
-        const double v = pe - G_D[i] * de - G_I[i] * yI;
+        const double v0 = pe - G_D[i] * de - G_I[i] * yI;
+        const double v = u_star ? v0 + u_star[i] : v0;  // the input before the clamp
         double vs = v < -L ? -L : v;
         vs = L < vs ? L : vs;
         const double d = vs - v;
@@ -185,12 +187,13 @@ void Controller::AdvanceBackCalculation(double* xc, const double* e, double dt,
   }
 }
 
-void Controller::Advance(double* xc, const double* e, double dt, int substeps) const {
+void Controller::Advance(double* xc, const double* e, double dt, int substeps,
+                         const double* u_star) const {
   if (type == ControllerType::kPid && anti_windup == AntiWindup::kBackCalculation) {
-    AdvanceBackCalculation(xc, e, dt, substeps);
+    AdvanceBackCalculation(xc, e, dt, substeps, u_star);
     return;
   }
-  LawAdvance(*this, xc, e, dt, substeps);
+  LawAdvance(*this, xc, e, dt, substeps, u_star);
 }
 
 SampledController::SampledController(const Controller& controller, double dt)
@@ -229,10 +232,15 @@ void SampledController::Output(const double* xc, const double* e, double* u) {
   }
 }
 
+void SampledController::SetCompensation(const double* u_star) {
+  compensated_ = u_star != nullptr;
+  for (int i = 0; i < c_.m() && compensated_; ++i) u_star_[i] = u_star[i];
+}
+
 void SampledController::Advance(double* xc, const double* e) const {
   const int mm = c_.m();
   if (!exact_) {
-    c_.Advance(xc, e, dt_);
+    c_.Advance(xc, e, dt_, Controller::kAdvanceSubsteps, compensated_ ? u_star_ : nullptr);
     return;
   }
   switch (c_.type) {
@@ -306,13 +314,6 @@ void Controller::Validate() const {
     }
     if (anti_windup == AntiWindup::kBackCalculation) {
       RequirePositive("tracking_time", tracking_time, mm);
-    }
-    // The anti-windup models sat(v) of the law's own output v; with u* the actuator saturates
-    // u* + v instead, which it does not know.
-    if (gravity_compensation && anti_windup != AntiWindup::kNone) {
-      throw InvalidParameter("gravity_compensation", -1,
-                             "gravity_compensation with a PID needs anti_windup: none (its "
-                             "anti-windup tests the law's output without u* against the limit)");
     }
     return;
   }

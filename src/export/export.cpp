@@ -199,6 +199,9 @@ std::string LawText(const DiscreteLaw& law, const std::string& p) {
             << "  (+inf if G_I = 0: g = 0), sat = clamp to +-law_limit; a stage's integral is\n"
             << p << "  (I + c e) - (c g) (sat(v) - v), c its fraction of the RK4 step\n";
         }
+        if (law.gravity_compensation) {
+          s << p << "  with u*, v in the anti-windup is u*_k + v: the input before the clamp\n";
+        }
         s << p
           << "Discretisation: RK4 (no closed form with the saturation); this is what the simulator "
              "runs.\n";
@@ -578,9 +581,14 @@ std::string CSourceSetup(const DiscreteLaw& law, const CNames& n, const std::str
 std::string CJointDerivative(const DiscreteLaw& law, const CNames& n) {
   const std::string& U = n.U;
   std::ostringstream s;
-  s << "    const double de = k->derivative_cutoff[i] * (e[i] - xin[" << U << "_JOINTS + i]);\n"
-    << "    const double v = pe[i] - k->G_D[i] * de - k->G_I[i] * xin[i];\n"
-    << "    const double kw = de;\n";
+  s << "    const double de = k->derivative_cutoff[i] * (e[i] - xin[" << U << "_JOINTS + i]);\n";
+  if (law.gravity_compensation) {  // the anti-windup tests the input before the clamp, u* + v
+    s << "    const double v = (pe[i] - k->G_D[i] * de - k->G_I[i] * xin[i]) + us[i]; /* u* + v "
+         "*/\n";
+  } else {
+    s << "    const double v = pe[i] - k->G_D[i] * de - k->G_I[i] * xin[i];\n";
+  }
+  s << "    const double kw = de;\n";
   if (law.anti_windup == AntiWindup::kClamping) {
     s << "    /* stop integrating while saturated and integration would push deeper; & and |\n"
       << "     * (no short circuit: the same truth value, no branch, so the loop vectorises) */\n"
@@ -608,6 +616,7 @@ std::string CRk4Stages(const DiscreteLaw& law, const CNames& n) {
   const bool back = law.anti_windup == AntiWindup::kBackCalculation;
   const std::string params = "(const " + id + "_coefficients *restrict k, " +
                              (back ? "const double *restrict g, " : "") +
+                             (law.gravity_compensation ? "const double *restrict us, " : "") +
                              "const double *restrict pe,\n"
                              "    const double *restrict e, const double *restrict xin";
   std::ostringstream s;
@@ -724,7 +733,10 @@ std::string CRk4Update(const DiscreteLaw& law, const CNames& n) {
   } else {
     s << "    for (int i = 0; i < " << J << "; ++i) pe[i] = -k->G_P[i] * e[i];\n";
   }
-  const std::string g = back ? "g, " : "";
+  if (law.gravity_compensation) {
+    s << "    const double *us = u_star ? u_star : k->u_star; /* u*, as the output adds it */\n";
+  }
+  const std::string g = std::string(back ? "g, " : "") + (law.gravity_compensation ? "us, " : "");
   s << "    for (int j = 0; j < " << S << "; ++j) xl[j] = x[j];\n"
     << "    for (int s = 0; s < " << U << "_RK4_SUBSTEPS; ++s) {\n"
     << "      " << id << "_stage(k, " << g << "pe, e, xl, xl, half, " << (back ? "ceh, cgh, " : "")
@@ -991,7 +1003,9 @@ std::string MatlabPidUpdate(const DiscreteLaw& law, const std::string& n) {
     return s.str();
   }
   const std::string w = "x(" + M + "+1:end)";
-  const std::string v = n + ".output(x, e)";
+  // With u* the anti-windup tests the input before the clamp, u* + v.
+  const std::string v = law.gravity_compensation ? "(" + n + ".output(x, e) + " + n + ".u_star)"
+                                                 : n + ".output(x, e)";
   if (law.anti_windup == AntiWindup::kClamping) {
     s << n << ".xdot = @(x, e) [e .* ~((" << v << " > " << n << ".law_limit & -" << n
       << ".G_I .* e > 0) | (" << v << " < -" << n << ".law_limit & -" << n << ".G_I .* e < 0)); "

@@ -210,6 +210,7 @@ class ClosedLoop : LoopSizes<kN> {
     if (!compensated_) return;
     const Vec u_star = CompensationAt(ctrl_, plant_, qa_star_);
     for (int i = 0; i < kM; ++i) u_star_[i] = u_star[i];
+    if (sampled_) sampled_->SetCompensation(u_star_);
   }
   void Compensate(double* u) const {
     if (!compensated_) return;
@@ -242,7 +243,7 @@ class ClosedLoop : LoopSizes<kN> {
       MeasureError(q, e);
       ClampedOutput(xc, e, u);
     }
-    if constexpr (!kSampled) ctrl_.Derivative(xc, e, dx + 2 * N);
+    if constexpr (!kSampled) ctrl_.Derivative(xc, e, dx + 2 * N, compensated_ ? u_star_ : nullptr);
     if (clamped_) {
       for (int i = 0; i < 2 * N; ++i) dx[i] = 0.0;
       return;
@@ -501,7 +502,10 @@ void ClosedLoop<kN, kSampled>::Run(SimResult& result) {
   const long total = std::lround(sc_.duration / h);
   // In sampled mode the controller runs every `substeps` plant steps.
   const long per_sample = kSampled ? opt_.substeps : 1;
-  if (kSampled) sampled_.emplace(ctrl_, h * static_cast<double>(per_sample));
+  if (kSampled) {
+    sampled_.emplace(ctrl_, h * static_cast<double>(per_sample));
+    if (compensated_) sampled_->SetCompensation(u_star_);  // a PID's anti-windup tests u* + v
+  }
   const long record_every = std::max(
       per_sample,
       per_sample * std::lround(opt_.record_interval / (h * static_cast<double>(per_sample))));

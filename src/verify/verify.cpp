@@ -12,6 +12,8 @@
 #include "format_internal.hpp"
 #include "pbtune/control/compensation.hpp"
 #include "pbtune/error.hpp"
+#include "pbtune/model/equilibrium.hpp"
+#include "pbtune/model/gravity_bound.hpp"
 #include "pbtune/sim/linearise.hpp"
 #include "pbtune/sim/simulator.hpp"
 
@@ -54,6 +56,11 @@ void VerifyOptions::Validate() const {
     throw InvalidParameter(
         "energy_rel_tolerance", -1,
         "energy_rel_tolerance is " + Num(energy_rel_tolerance) + "; it must be >= 0");
+  }
+  if (gravity_poses < 0 || gravity_poses > 1000000) {
+    throw InvalidParameter(
+        "gravity_poses", -1,
+        "gravity_poses is " + std::to_string(gravity_poses) + "; it must lie in [0, 1000000]");
   }
   if (mode == SimMode::kSampled && (!(sample_rate > 0.0) || !std::isfinite(sample_rate))) {
     throw InvalidParameter("sample_rate", -1,
@@ -462,6 +469,58 @@ bool PotentialConvex(const Plant& plant) {
   return false;
 }
 
+// A chain plant's bound on gravity's stiffness (model/gravity_bound.hpp), computed once per
+// verify, with the largest ||Hess V_g|| of sampled poses to show its margin.
+struct GravityInfo {
+  bool chain{false};
+  GravityBound bound;
+  int poses{0};
+  double sampled{0.0};
+};
+
+GravityInfo GravityInfoOf(const Plant& plant, int poses) {
+  GravityInfo g;
+  g.chain = plant.params.family == PlantFamily::kChain;
+  if (!g.chain) return g;
+  g.bound = BoundGravityStiffness(plant.params.chain.chain);
+  g.poses = poses;
+  if (poses > 0) g.sampled = SampledGravityStiffness(plant.params.chain.chain, poses, 1);
+  return g;
+}
+
+// "k_g_bar = 12 N m/rad >= sup_q ||Hess V_g(q)||_2 (...)": the bound and what sampling reaches.
+std::string GravityText(const Plant& plant, const GravityInfo& g) {
+  const std::string unit = std::string(plant.ForceUnit()) + "/" + plant.PositionUnit();
+  std::string s = "gravity stiffness k_g_bar = " + Num(g.bound.k_g_bar) + " " + unit +
+                  " >= sup_q ||Hess V_g(q)||_2 (a proven bound, model/gravity_bound.hpp)";
+  if (g.poses == 0) return s;
+  s += "; the largest of " + std::to_string(g.poses) + " sampled poses is " + Num(g.sampled) + " " +
+       unit;
+  if (g.sampled > 0.0) s += " (bound/sampled " + Num(g.bound.k_g_bar / g.sampled, 4) + ")";
+  return s;
+}
+
+// A chain whose gravity has no curvature anywhere (B = 0: every axis turns about gravity, or
+// prismatic joints only): V is its springs' energy plus a linear term, convex as the families'.
+bool ChainPotentialConvex(const GravityInfo& g) { return g.chain && g.bound.k_g_bar == 0.0; }
+
+// lambda_min(diag(s) - B) of gravity_bound.hpp's ConvexityMargin for the stiffness `k` on the
+// actuated coordinates, and "least series stiffness ... at joint" for the line.
+double ChainConvexity(const Plant& plant, const GravityInfo& g, const Vec& k,
+                      const std::string& k_name, std::string& text) {
+  double least = 0.0;
+  int joint = -1;
+  const double margin =
+      ConvexityMargin(plant.params.chain, g.bound, Eigen::VectorXd(k), least, joint);
+  const std::string unit = std::string(plant.ForceUnit()) + "/" + plant.PositionUnit();
+  text = "lambda_min(diag(s) - B) = " + Num(margin) + " " + unit + ", s = " + k_name +
+         " on a rigid joint, K " + k_name + "/(K + " + k_name + ") (spring and " + k_name +
+         " in series) on a flexible one; least s = " + Num(least) + " " + unit + " at " +
+         (joint >= 0 ? plant.coordinates[plant.l() + joint] : std::string("-")) +
+         " vs k_g_bar = " + Num(g.bound.k_g_bar) + " " + unit;
+  return margin;
+}
+
 // lambda_min(Hess V(q)) by central differences of the exact gradient (step 1e-5).
 double PotentialCurvature(const Plant& plant, const Vec& q) {
   const int n = plant.n();
@@ -489,7 +548,7 @@ double Phi1Curvature(const Plant& plant, const Controller& c, std::string& joint
 }
 
 void CheckTarget(const Plant& plant, const Controller& c, const VerifyTarget& t,
-                 std::vector<Check>& out) {
+                 const GravityInfo& gravity, std::vector<Check>& out) {
   const std::string at = "q_a*=" + VecText(t.q_a);
   const Vec q_star = FullTarget(plant, t);
   const int n = plant.n();
@@ -539,6 +598,7 @@ void CheckTarget(const Plant& plant, const Controller& c, const VerifyTarget& t,
   Check hess = Compare("C2", at, "lambda_min(Hess H_d(xi*))", lmin, ">", fd_error, "mixed",
                        "the finite-difference error");
   hess.note = "central differences, step 1e-4";
+  if (gravity.chain) hess.note += "; " + GravityText(plant, gravity);
   if (hess.status == CheckStatus::kFail) {
     std::string joint_least;
     const double stiffness = -PotentialCurvature(plant, q_star);
@@ -556,12 +616,36 @@ void CheckTarget(const Plant& plant, const Controller& c, const VerifyTarget& t,
   // C3 by Corollary 1's argument: W strictly convex, its one critical point must be q*.
   std::string joint;
   const double curvature = Phi1Curvature(plant, c, joint);
-  if (!PotentialConvex(plant)) {
-    out.push_back(Skipped("C3", at, "critical point of W",
-                          "not established for a chain plant: pbtune does not prove V convex for "
-                          "a chain, and W = V_f - u*^T e + phi_1 is strictly convex only under a "
-                          "bound on the potential's stiffness, which is not checked"));
-    return;
+  // A chain with gravity: W is strictly convex on the whole space by gravity_bound.hpp's
+  // sufficient condition for the lag (22); for (30) phi_1'' -> 0 and only C2's local statement
+  // is made (compensation.hpp).
+  std::string global;
+  if (!PotentialConvex(plant) && !ChainPotentialConvex(gravity) && curvature > 0.0) {
+    const bool lag = c.type == ControllerType::kLag;
+    std::string condition;
+    const double margin = ChainConvexity(plant, gravity, lag ? c.lag.K_P : c.Linearised().K_P,
+                                         lag ? "K_P" : "K~_P", condition);
+    if (!lag) {
+      out.push_back(Skipped(
+          "C3", at, "global minimum of H_d",
+          "only the local statement (C2) is made for the saturated lag (30): phi_1'' = K_P a1 b1 "
+          "sech^2(b1 e) -> 0 as |e| -> inf, so W = V_f - u*^T e + phi_1 is not convex for large "
+          "errors where gravity's Hessian is negative, and the argument for (16) does not apply; "
+          "the sufficient condition for the linearised gains K~_P = K_P a1 b1 at e = 0: " +
+              condition + (margin > 0.0 ? " (holds at e = 0)" : " (fails at e = 0)")));
+      return;
+    }
+    if (!(margin > 0.0)) {
+      Check c3 = Compare("C3", at, "lambda_min(diag(s) - B)", margin, ">", 0.0, fu + "/" + pu);
+      c3.note = condition +
+                ": the sufficient condition for W = V_f - u*^T e + phi_1 to be strictly convex "
+                "on the whole space does not hold, so this argument does not establish (16), "
+                "which is not the same as (16) being false";
+      out.push_back(c3);
+      return;
+    }
+    global = "W = V_f - u*^T e + phi_1 strictly convex on the whole space (" + condition +
+             ", model/gravity_bound.hpp), its one critical point by Newton";
   }
   if (!(curvature > 0.0)) {
     Check c3 = Compare("C3", at, "least curvature of phi_1 (" + joint + ")", curvature, ">", 0.0,
@@ -582,6 +666,10 @@ void CheckTarget(const Plant& plant, const Controller& c, const VerifyTarget& t,
                 ? "W = V_f - u*^T e + phi_1 strictly convex (the linear term keeps V's convexity), "
                   "its one critical point by Newton"
                 : "W strictly convex, its one critical point by Newton";
+  if (!global.empty()) {
+    c3.note = global;
+    if (c3.status == CheckStatus::kPass) c3.note += ": xi* is the global minimum of H_d";
+  }
   if (c3.status == CheckStatus::kFail)
     c3.note += ": the largest invariant set with dH_d/dt = 0 is not xi*";
   out.push_back(c3);
@@ -607,7 +695,8 @@ double InitialEnergy(const Plant& plant, const Controller& c, const Scenario& s)
 }
 
 void CheckLagRegime(const Plant& plant, const Controller& c, const std::vector<Scenario>& scenarios,
-                    const std::vector<Check>& so_far, std::vector<Check>& out) {
+                    const GravityInfo& gravity, const std::vector<Check>& so_far,
+                    std::vector<Check>& out) {
   const int m = plant.m();
   const std::string quantity = "bound on H_d along the run";
   if (!plant.actuator.limit.allFinite()) {
@@ -631,13 +720,30 @@ void CheckLagRegime(const Plant& plant, const Controller& c, const std::vector<S
                           "and with it the bound H_d >= Hbar this check rests on (see C2)"));
     return;
   }
-  if (c.gravity_compensation && !PotentialConvex(plant)) {
-    out.push_back(
-        Skipped("input_regime", "all", quantity,
-                "not established for a chain plant: pbtune does not prove V convex for a "
-                "chain, and V(q) - u*^T e >= V(q*), which the bound H_d >= Hbar rests on, "
-                "needs it"));
+  // A chain: with gravity's curvature V is not shown convex (with or without u*); without it V is
+  // its springs' quadratic energy plus a linear term, as the families', and needs u* = 0 or the
+  // compensation.
+  if (gravity.chain && !ChainPotentialConvex(gravity)) {
+    out.push_back(Skipped(
+        "input_regime", "all", quantity,
+        "not established for a chain plant whose gravity has curvature (k_g_bar = " +
+            Num(gravity.bound.k_g_bar) + " " + plant.ForceUnit() + "/" + plant.PositionUnit() +
+            "): V(q) - u*^T e >= V(q*), which the bound H_d >= Hbar rests on, needs V convex, "
+            "which pbtune does not establish for it"));
     return;
+  }
+  if (gravity.chain && !c.gravity_compensation) {
+    for (const Scenario& s : scenarios) {
+      const Vec qa = s.type == ScenarioType::kSetPoints ? s.set_points.front().second : s.target;
+      if (qa.size() != m) continue;
+      if (StaticInput(plant, plant.Equilibrium(qa)).cwiseAbs().maxCoeff() > kGradientTolerance) {
+        out.push_back(Skipped("input_regime", "all", quantity,
+                              "with the plant's uncompensated constant forces V(q) >= V(q*) "
+                              "fails, and with it the bound H_d >= Hbar this check rests on (see "
+                              "C2)"));
+        return;
+      }
+    }
   }
   Vec KPI(m);
   for (int i = 0; i < m; ++i) KPI[i] = c.lag.K_P[i] + c.lag.K_I[i];
@@ -957,12 +1063,13 @@ VerifyReport Verify(const Plant& plant, const Controller& controller,
   }
   CheckGains(plant, controller, targets, out);
   CheckC1(plant, controller, out);
+  const GravityInfo gravity = GravityInfoOf(plant, options.gravity_poses);
   for (const VerifyTarget& t : targets) {
     CheckAssignable(plant, controller, t, "q_a*=" + VecText(t.q_a), out);
-    CheckTarget(plant, controller, t, out);
+    CheckTarget(plant, controller, t, gravity, out);
   }
   if (controller.type == ControllerType::kLag) {
-    CheckLagRegime(plant, controller, scenarios, out, out);
+    CheckLagRegime(plant, controller, scenarios, gravity, out, out);
   } else {
     out.push_back(
         Skipped("input_regime", "all", "|u|", "bounded by construction: (32), see input_bound"));

@@ -43,7 +43,12 @@
 // convex, q* (where grad W = 0 by C2) is its only critical point: xi* is the global minimum of
 // H_d and C3 (16) holds. Sufficient: Hess V(q) + G diag(phi_1''(e)) G^T > 0 for every q, e.g. for
 // the lag (22) on rigid joints min_i K_P,i > sup_q ||Hess V_gravity(q)||_2 (the largest gravity
-// stiffness anywhere; flexible joints: the series form above with the sup). For (30) phi_1'' =
+// stiffness anywhere; flexible joints: the series form above with the sup). What verify checks
+// for the lag on a chain is model/gravity_bound.hpp's ConvexityMargin with k = K_P (proved
+// there): lambda_min(diag(s) - B) > 0, s_i = K_P,i (rigid) or K_i K_P,i / (K_i + K_P,i)
+// (flexible), B the entrywise bound |Hess V_g(q)| <= B for all q; it is implied by min_i s_i >
+// k_g_bar = ||B||_2 >= sup_q ||Hess V_g(q)||_2. Then H_d >= W(q) >= W(q*) = H_d(xi*), with
+// equality only at xi*: the minimum is global (strict). For (30) phi_1'' =
 // K_P a1 b1 sech^2(b1 e) -> 0 as |e| -> inf, so with a non-zero gravity Hessian W is never
 // convex everywhere: only the local statement (C2) is made. For pbtune's families without
 // gravity, V is the quadratic spring energy (2DSFJ, Hess V >= 0) or linear in q (single axis,

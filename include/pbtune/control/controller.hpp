@@ -28,6 +28,11 @@
 // w(0) = e(0) (no derivative kick). Integrator: plain (the paper's), or with anti-windup by
 // clamping (conditional integration) or back-calculation with tracking time T_t:
 //   int' = e - g (sat(u) - u),  g = 1 / (G_I T_t)  (0 when G_I = 0).
+// With gravity_compensation the input is u = sat(u* + v), v the PID's output, and the
+// anti-windup acts on that saturation: back-calculation int' = e - g (sat(u* + v) - (u* + v)),
+// clamping stops while u* + v is beyond the limit and integration pushes deeper. u* is given to
+// Derivative and Advance (and SampledController::SetCompensation) by who knows the target: with
+// u* exact the integral rests at 0 (the feedforward holds the potential, e = 0 needs no v).
 // State layout: [integral (m), filter (m)].
 //
 // Units: e in rad (m), u in N m (N); K, K_P, K_I, G_P in N m/rad; T in s; alpha, a_l
@@ -107,14 +112,18 @@ struct Controller {
   Vec InitialState(const Vec& e0) const;
   // u (before the actuator clamp) for state xc and measured error e. Hot path: no allocation.
   void Output(const double* xc, const double* e, double* u) const;
-  // xdot_c for state xc and measured error e.
-  void Derivative(const double* xc, const double* e, double* xc_dot) const;
+  // xdot_c for state xc and measured error e; u_star (m entries, or null for none) is the
+  // compensation the input adds, which the PID's anti-windup tests with v (see above).
+  void Derivative(const double* xc, const double* e, double* xc_dot,
+                  const double* u_star = nullptr) const;
   // The state after dt seconds with the error held at e (zero-order hold on the measurement):
   // the exact solution where one exists (lag: x_c - e decays as exp(-R_c K_I dt); saturated lag:
   // sinh(b2 (x_c - e)) decays as exp(-R_c K_I a2 b2 dt); PID without anti-windup: integral + e dt,
   // filter toward e as exp(-w_c dt)), otherwise RK4 over `substeps` pieces. This is the
   // discretisation a sampled implementation of the law runs.
-  void Advance(double* xc, const double* e, double dt, int substeps = kAdvanceSubsteps) const;
+  // u_star as Derivative.
+  void Advance(double* xc, const double* e, double dt, int substeps = kAdvanceSubsteps,
+               const double* u_star = nullptr) const;
   // Hbar(e, x_c) of (22) / (30), J. Only for the passive laws.
   double Storage(const double* xc, const double* e) const;
 
@@ -128,7 +137,8 @@ struct Controller {
 
  private:
   // Advance's RK4 for the PID with back-calculation, in the exported C's operation order.
-  void AdvanceBackCalculation(double* xc, const double* e, double dt, int substeps) const;
+  void AdvanceBackCalculation(double* xc, const double* e, double dt, int substeps,
+                              const double* u_star) const;
 };
 
 // The law as a sampled implementation runs it at a fixed period dt (the simulator's sampled
@@ -142,6 +152,9 @@ class SampledController {
   SampledController(const Controller& controller, double dt);
   void Output(const double* xc, const double* e, double* u);
   void Advance(double* xc, const double* e) const;
+  // The compensation u* the input adds (m entries; null: none), which a PID's anti-windup tests
+  // with its output (Controller::Advance's u_star); kept until the next call.
+  void SetCompensation(const double* u_star);
 
  private:
   const Controller& c_;
@@ -153,6 +166,8 @@ class SampledController {
   double e_seen_[kMaxDof] = {};  // the error of the cached tanh(b1 e)
   double tanh_e_[kMaxDof] = {};
   bool cached_[kMaxDof] = {};
+  bool compensated_{false};
+  double u_star_[kMaxDof] = {};
 };
 
 Controller MakeLag(const LagGains& gains);

@@ -72,9 +72,12 @@ inline void LawOutput(const Controller& c, const T* xc, const T* e, T* u) {
   }
 }
 
-// xdot_c for state xc and measured error e (Controller::Derivative).
+// xdot_c for state xc and measured error e (Controller::Derivative). u_star: the static
+// compensation the input adds (m entries) or null; the PID's anti-windup tests w = u* + v
+// against the limit, d = sat(w) - w (null: w = v, the arithmetic of the law without u*).
 template <typename T>
-inline void LawDerivative(const Controller& c, const T* xc, const T* e, T* xc_dot) {
+inline void LawDerivative(const Controller& c, const T* xc, const T* e, T* xc_dot,
+                          const double* u_star = nullptr) {
   const int mm = c.m();
   switch (c.type) {
     case ControllerType::kLag:
@@ -92,7 +95,8 @@ inline void LawDerivative(const Controller& c, const T* xc, const T* e, T* xc_do
         xc_dot[mm + i] = de;
         xc_dot[i] = e[i];
         if (c.anti_windup == AntiWindup::kNone) continue;
-        const T u = -c.G_P[i] * e[i] - c.G_D[i] * de - c.G_I[i] * xc[i];
+        const T v = -c.G_P[i] * e[i] - c.G_D[i] * de - c.G_I[i] * xc[i];
+        const T u = u_star ? T(v + u_star[i]) : v;  // the input before the clamp
         const T lo = T(-c.limit[i]), hi = T(c.limit[i]);
         const T us = u < lo ? lo : (hi < u ? hi : u);  // std::clamp(u, lo, hi)
         if (c.anti_windup == AntiWindup::kClamping) {
@@ -116,9 +120,10 @@ inline void LawDerivative(const Controller& c, const T* xc, const T* e, T* xc_do
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #endif
 // The state after dt seconds with the error held at e (Controller::Advance: the exact update
-// where one exists, else RK4 over `substeps` pieces).
+// where one exists, else RK4 over `substeps` pieces); u_star as LawDerivative.
 template <typename T>
-inline void LawAdvance(const Controller& c, T* xc, const T* e, double dt, int substeps) {
+inline void LawAdvance(const Controller& c, T* xc, const T* e, double dt, int substeps,
+                       const double* u_star = nullptr) {
   const int mm = c.m();
   switch (c.type) {
     case ControllerType::kLag:
@@ -146,10 +151,10 @@ inline void LawAdvance(const Controller& c, T* xc, const T* e, double dt, int su
   // RK4 on the controller alone (the error is held, so it does not couple to the plant).
   const int ns = c.StateSize();
   const double h = dt / substeps;
-  const auto derivative = [&](const T* y, T* ydot) { LawDerivative(c, y, e, ydot); };
+  const auto derivative = [&](const T* y, T* ydot) { LawDerivative(c, y, e, ydot, u_star); };
   T k1[2 * kMaxDof];
   for (int s = 0; s < substeps; ++s) {
-    LawDerivative(c, static_cast<const T*>(xc), e, k1);
+    LawDerivative(c, static_cast<const T*>(xc), e, k1, u_star);
     Rk4Step<2 * kMaxDof>(ns, static_cast<const T*>(xc), static_cast<const T*>(k1), h, derivative,
                          xc);
   }

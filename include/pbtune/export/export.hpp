@@ -25,8 +25,8 @@
 // of the C struct, which the step adds when its caller passes NULL; `u_star` in the ros2 and
 // MATLAB files). u* depends on the target: a caller that moves the target passes the u* of the new
 // one (for a plant whose V is linear in q_a, such as a loaded axis, it is the same for every
-// target). u* is not in the controller state; a PID with anti-windup refuses compensation
-// (Controller::Validate: its anti-windup would test v, not u* + v, against law_limit).
+// target). u* is not in the controller state; a PID's anti-windup (clamping, back-calculation)
+// tests u* + v, the input before the clamp, against law_limit, as Controller::Advance does.
 //
 // Units: SI; positions in the plant's unit (rad or m), efforts N m (N), gains as in the gain
 // file (controller.hpp), times s, rates Hz.

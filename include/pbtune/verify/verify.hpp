@@ -49,15 +49,22 @@
 //                   margin is its distance from q*); it fails when the point is elsewhere (the
 //                   invariant set is not xi*) and is not established when W is not convex. With
 //                   u*, W = V_f - u*^T e + phi_1: the linear term keeps the convexity. A chain
-//                   (gravity: V not convex) is skipped: W is strictly convex only under a bound
-//                   on the gravity stiffness (compensation.hpp), which is not checked.
+//                   with gravity's curvature (model/gravity_bound.hpp's k_g_bar > 0; else V is
+//                   convex as the families'): for the lag (22) W is strictly convex on the whole
+//                   space when ConvexityMargin(K_P) = lambda_min(diag(s) - B) > 0 (s = K_P rigid,
+//                   K K_P/(K + K_P) flexible), then as above and xi* is the global minimum of
+//                   H_d; at margin <= 0 the line fails with it (not established). For the
+//                   saturated lag (30) it is skipped: phi_1'' -> 0, only C2's local statement
+//                   is made; the line gives the same margin for K~_P = K_P a1 b1. C2 (b)'s line
+//                   gives k_g_bar and the largest ||Hess V_g|| of 10 000 sampled poses.
 //   input_regime    per scenario, whether the input stays exactly (11) (no clamp acts), which
 //                   Theorems 1-2 assume. Lag: with C1 and V_f(q) >= V_f(q*), H_d(t) <= c along
 //                   the ideal loop and |u_i| <= sqrt(2 c (K_P,i + K_I,i)), so every state with
 //                   H_d <= c_max = min_i U_max,i^2 / (2 (K_P,i + K_I,i)) keeps u inside the
 //                   limits, on the continuous ideal loop (a sufficient condition); with u*,
 //                   c_max = min_i (U_max,i - |u*_i|)^2 / (2 (K_P,i + K_I,i)) (V convex, so that
-//                   V(q) - u*^T e >= V(q*); skipped for a chain). c is H_d at
+//                   V(q) - u*^T e >= V(q*); skipped for a chain whose gravity has curvature,
+//                   k_g_bar > 0). c is H_d at
 //                   the start (a clamp only lowers it); at a set-point change by delta, c grows
 //                   to (sqrt(c) + sqrt(1/2 sum (K_P + K_I) delta^2))^2. PID: the peak commanded
 //                   |u| / U_max of the scenario simulated (every sample recorded) without limits
@@ -99,8 +106,12 @@ struct VerifyOptions {
   double energy_rel_tolerance{1e-9};  // tolerance on H_d rises, relative to max |H_d| of a run
   SimMode mode{SimMode::kSampled};    // the loop the design runs in (loop_stability, PID runs)
   double sample_rate{1000.0};         // Hz, the controller rate in sampled mode
+  // Chain plants: poses sampled (seed 1) for the largest ||Hess V_g|| C2's line prints beside the
+  // proven bound k_g_bar (0 ... 1000000; 0: none sampled). It decides no check.
+  int gravity_poses{10000};
 
-  // Throws InvalidParameter (keys random_states, duration, energy_rel_tolerance, sample_rate).
+  // Throws InvalidParameter (keys random_states, duration, energy_rel_tolerance, sample_rate,
+  // gravity_poses).
   void Validate() const;
 };
 
