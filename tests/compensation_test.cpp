@@ -265,7 +265,7 @@ TEST(Compensation, ACompensatedPidWithAntiWindupRecoversFromSaturation) {
     const std::size_t k = tr.size() - 1;
     for (int i = 0; i < 2; ++i) {
       EXPECT_NEAR(tr.Q(k, i), target[i], 1e-6) << ToString(aw) << " joint " << i;
-      if (aw != AntiWindup::kNone) EXPECT_NEAR(tr.xc[k * tr.nc + i], 0.0, 1e-6) << ToString(aw);
+      if (aw != AntiWindup::kNone) { EXPECT_NEAR(tr.xc[k * tr.nc + i], 0.0, 1e-6) << ToString(aw); }
     }
     ++index;
   }
