@@ -61,6 +61,7 @@ pbtune_add_layer(pbtune_core core
   src/model/plant.cpp
   src/model/equilibrium.cpp
   src/model/chain_kernel.cpp
+  src/model/gravity_bound.cpp
   src/control/controller.cpp
   src/control/compensation.cpp
   src/sim/simulator.cpp
@@ -285,7 +286,8 @@ if(PBTUNE_BUILD_TESTS)
     configs/simulate/pelican_step configs/simulate/puma560_step
     configs/paper/exp1_blue configs/paper/exp1_red configs/paper/exp2_pid configs/paper/exp2_satlag
     configs/identify/quanser_2dsfj_excitation configs/identify/rotary_axis_excitation
-    tests/data/export_pid_clamping tests/data/export_substeps tests/data/export_compensated)
+    tests/data/export_pid_clamping tests/data/export_substeps tests/data/export_compensated
+    tests/data/export_pid_compensated_back tests/data/export_pid_compensated_clamp)
   file(GLOB PBTUNE_EXPORT_INPUTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/configs/*/*.yaml
        ${CMAKE_CURRENT_SOURCE_DIR}/configs/robots/*.urdf ${CMAKE_CURRENT_SOURCE_DIR}/tests/data/*.yaml)
   set(PBTUNE_EXPORT_DIR ${CMAKE_CURRENT_BINARY_DIR}/export)
@@ -380,6 +382,7 @@ add_library(pbtune_io_urdf INTERFACE)
 target_link_libraries(pbtune_io_urdf INTERFACE pbtune_io)
 if(PBTUNE_BUILD_TESTS)
   pbtune_test(serial_chain LABEL model LIBS pbtune_core Ceres::ceres)
+  pbtune_test(gravity_bound LABEL model LIBS pbtune_core pbtune_io)
   find_package(orocos_kdl REQUIRED)
   find_library(PBTUNE_KDL_PARSER kdl_parser REQUIRED)
   find_path(PBTUNE_KDL_PARSER_INCLUDE kdl_parser/kdl_parser.hpp REQUIRED)
