@@ -237,6 +237,7 @@ if(PBTUNE_BUILD_TESTS)
   pbtune_test(simulator LABEL sim LIBS pbtune_core pbtune_io)
   pbtune_test(compensation LABEL control LIBS pbtune_core pbtune_io)
   pbtune_test(sim_reference LABEL sim LIBS pbtune_core pbtune_io)
+  pbtune_test(ideal_step_study LABEL sim LIBS pbtune_core pbtune_io)
   pbtune_test(metrics LABEL sim LIBS pbtune_core)
   pbtune_test(config LABEL io LIBS pbtune_io)
   pbtune_test(verify LABEL verify LIBS pbtune_core pbtune_io tinyxml2::tinyxml2

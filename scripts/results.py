@@ -343,15 +343,103 @@ def analyze_table():
 
 
 
+IDEAL_CONFIGS = sorted(os.path.join(folder, f) for folder in ("configs/paper", "configs/simulate")
+                       for f in os.listdir(os.path.join(ROOT, folder)) if f.endswith("_ideal.yaml"))
+STEP_LINE = re.compile(r"^(  step: )([0-9.e-]+)", re.M)  # the continuous mode's RK4 step, s
+
+
+def config_step(config):
+    return float(STEP_LINE.search(open(os.path.join(ROOT, config)).read()).group(2))
+
+
+def finer(config, factor=10):
+    """A copy of a shipped ideal config with its RK4 step divided by `factor` (the reference)."""
+    text = open(os.path.join(ROOT, config)).read()
+    step = config_step(config)
+    text = STEP_LINE.sub(lambda m: m.group(1) + repr(step / factor), text, count=1)
+    text = text.replace("file: ../", "file: " + os.path.join(ROOT, "configs") + "/")
+    path = os.path.join(TMP, "finer_" + os.path.basename(config))
+    with open(path, "w") as f:
+        f.write(text)
+    return path
+
+
+def all_metrics(config):
+    """The metrics of every scenario of a simulate config: {scenario: metrics}."""
+    out = os.path.join(TMP, "all.json")
+    run("simulate", config, "--metrics-json", out)
+    j = json.load(open(out))
+    os.remove(out)
+    return j["scenarios"]
+
+
+def same_printed(a, b, digits):
+    """The same number at the digits the simulate table prints (%g), or a rounding tie: equal to
+    1e-12 relative (settling times are sample instants whose sums of steps differ in the last bits)."""
+    if a is None or b is None:
+        return a is None and b is None
+    return "%.*g" % (digits, a) == "%.*g" % (digits, b) or abs(a - b) <= 1e-12 * max(abs(a), abs(b))
+
+
+# (label, key, unit, digits the simulate table prints, scale)
+STUDY_METRICS = [("e_ss", "steady_state_error_rad", "rad", 3, 1.0),
+                 ("overshoot", "overshoot_percent", "%", 3, 1.0),
+                 ("settling", "settling_time_s", "s", 3, 1.0),
+                 ("IAE", "iae_rad_s", "rad s", 3, 1.0)]
+
+
+def ideal_step_rows():
+    """Every shipped ideal config and scenario at its step and at a step ten times finer: the largest
+    difference of each metric and whether every number the simulate table prints is the same."""
+    rows = []
+    for config in IDEAL_CONFIGS:
+        at, ref = all_metrics(config), all_metrics(finer(config))
+        for scenario in sorted(at):
+            a, r = at[scenario], ref[scenario]
+            worst, same = [], True
+            for _, key, _, digits, _ in STUDY_METRICS:
+                d = 0.0
+                for ca, cr in zip(a["coordinates"], r["coordinates"]):
+                    same = same and same_printed(ca.get(key), cr.get(key), digits)
+                    if ca.get(key) is not None and cr.get(key) is not None:
+                        d = max(d, abs(ca[key] - cr[key]))
+                worst.append(d)
+            d = 0.0
+            for ia, ir in zip(a["inputs"], r["inputs"]):
+                same = same and same_printed(100 * ia["saturation_fraction"], 100 * ir["saturation_fraction"], 3)
+                same = same and same_printed(ia["peak_Nm"], ir["peak_Nm"], 4)
+                d = max(d, 100 * abs(ia["saturation_fraction"] - ir["saturation_fraction"]))
+            worst.append(d)
+            for key in ("H_d_initial_J", "H_d_final_J"):
+                if a.get("energy"):
+                    same = same and same_printed(a["energy"][key], r["energy"][key], 4)
+            same = same and same_printed(a["actuator_work_J"], r["actuator_work_J"], 4)
+            rows.append((config, scenario, config_step(config), worst, same))
+    return rows
+
+
+def ideal_step_study():
+    rows = ideal_step_rows()
+    require(all(r[4] for r in rows), "every printed metric is the same at the shipped step and ten times finer")
+    out = ["| config | scenario | step [ms] | reference [ms] | e_ss diff. [rad] | overshoot diff. [%] | settling diff. [s] | IAE diff. [rad s] | at limit diff. [%] | printed the same |",
+           "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+    for config, scenario, step, worst, same in rows:
+        out.append("| `%s` | %s | %s | %s | %s | yes |" % (
+            config, scenario, g(1e3 * step, 3), g(1e2 * step, 3), " | ".join(g(w) for w in worst)))
+    return "\n".join(out)
+
+
 def integration_accuracy():
     """The continuous mode's RK4 step against a step ten times smaller, on the ideal configs."""
-    line = "step: 0.0005         # s, RK4 step"
     cases = [("exp1_red_ideal", "exp1_red_ideal"), ("exp1_blue_ideal", "blue"), ("exp2_satlag_ideal", "Exp. 2 saturated lag")]
+    steps = {config_step("configs/paper/%s.yaml" % name) for name, _ in cases}
+    require(len(steps) == 1, "the ideal configs share one RK4 step")
+    step = steps.pop()
     errors = []
     for name, _ in cases:
         cfg = "configs/paper/%s.yaml" % name
-        at = positions(variant(cfg, [(line, line + "\n  record_interval: 0.001")], name + "_h.yaml"))
-        ref = positions(variant(cfg, [(line, "step: 0.00005\n  record_interval: 0.001")], name + "_ref.yaml"))
+        at = positions(cfg)
+        ref = positions(finer(cfg))
         require(at.keys() == ref.keys() and len(at) > 1000, "both runs record the same instants")
         errors.append(max(abs(a - b) for t in at for a, b in zip(at[t], ref[t])))
     duration = re.search(r"duration: ([0-9.]+)", open(os.path.join(ROOT, "configs/paper/exp1_red_ideal.yaml")).read()).group(1)
@@ -359,14 +447,15 @@ def integration_accuracy():
     # can be rounding alone.
     resolution = 2e-9
     names = ", ".join(c[1] for c in cases)
+    head = ("- **Integration**: fixed-step RK4. The shipped ideal configs use a %s ms step (`step: %s`): over "
+            "their %s s step " % (g(1e3 * step, 3), repr(step), g(float(duration))))
     if max(errors) <= resolution:
-        return ("- **Integration**: fixed-step RK4. Continuous mode uses a 0.5 ms step: over the ideal "
-                "configs' %s s step (%s) its positions differ from a 0.05 ms reference by at most %.1e rad, "
-                "which is the rounding of the trajectory CSV's 9 significant digits: the step's error is "
-                "below what the CSV resolves." % (g(float(duration)), names, max(errors)))
-    return ("- **Integration**: fixed-step RK4. Continuous mode uses a 0.5 ms step: over the ideal "
-            "configs' %s s step its positions differ from a 0.05 ms reference by at most %.1e rad (%s), "
-            "%.1e (%s), %.1e (%s)." % (g(float(duration)), errors[0], cases[0][1], errors[1], cases[1][1], errors[2], cases[2][1]))
+        return head + ("(%s) the positions differ from a %s ms reference by at most %.1e rad, which is the "
+                       "rounding of the trajectory CSV's 9 significant digits: the step's error is below what "
+                       "the CSV resolves." % (names, g(1e2 * step, 3), max(errors)))
+    return head + ("the positions differ from a %s ms reference by at most %.1e rad (%s), %.1e (%s), %.1e (%s); "
+                   "every metric the simulate table prints is the same ([the study](#the-continuous-step))."
+                   % (g(1e2 * step, 3), errors[0], cases[0][1], errors[1], cases[1][1], errors[2], cases[2][1]))
 
 
 # ---- identify ----------------------------------------------------------------------------------
@@ -816,6 +905,7 @@ BLOCKS = {
     "simulate-pid-clamp": lambda doc: clamp_table("configs/paper/exp2_pid.yaml"),
     "verify-example": lambda doc: verify_example(),
     "integration-accuracy": lambda doc: integration_accuracy(),
+    "ideal-step-study": lambda doc: ideal_step_study(),
     "search-study": lambda doc: search_study(),
     "identify-example": lambda doc: identify_example(),
     "identify-output-error": lambda doc: output_error_studies(),

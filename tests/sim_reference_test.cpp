@@ -64,9 +64,15 @@ std::vector<std::string> Lines(const RefRun& run, const SimResult& r) {
   return lines;
 }
 
+// The reference was written with the continuous runs at the 0.5 ms step the ideal configs had
+// then; they ship 1 ms now (tests/ideal_step_study_test.cpp), and this test pins the simulator's
+// arithmetic, not the configs' step.
+constexpr double kReferenceContinuousStep = 5e-4;  // s
+
 SimResult RunOf(const RefRun& run) {
-  const SimulateConfig cfg =
+  SimulateConfig cfg =
       LoadSimulateConfig(test::SourcePath(std::string("configs/paper/") + run.config + ".yaml"));
+  if (cfg.options.mode == SimMode::kContinuous) cfg.options.step = kReferenceContinuousStep;
   return Simulate(cfg.plant, cfg.controller, cfg.FindScenario(run.scenario), cfg.options);
 }
 

@@ -76,7 +76,7 @@ TEST(Theorem1, EnergyNeverIncreasesOnTheIdealModel) {
       ASSERT_EQ(H.size(), r.trajectory.size());
       double worst_rise = 0.0;
       for (std::size_t k = 1; k < H.size(); ++k) worst_rise = std::max(worst_rise, H[k] - H[k - 1]);
-      // RK4 at 0.5 ms: energy drift far below 1e-10 J per sample, with H_d(0) ~ 1 J.
+      // RK4 at the configs' step (1 ms): energy drift below 1e-10 J per sample, with H_d(0) ~ 1 J.
       EXPECT_LT(worst_rise, 1e-10) << name;
       EXPECT_LT(H.back(), 0.05 * H.front()) << name << ": energy is dissipated";
     }

@@ -10,7 +10,7 @@ controller:
   alpha: [1.7, 1.01]   # 1
 simulation:
   mode: continuous
-  step: 0.0005         # s, RK4 step
+  step: 0.001          # s, RK4 step
 scenarios:
   step:
     type: step

@@ -16,7 +16,7 @@ controller:
   anti_windup: none    # as in the paper
 simulation:
   mode: continuous
-  step: 0.0005         # s, RK4 step
+  step: 0.001          # s, RK4 step
 scenarios:
   step:
     type: step

@@ -19,7 +19,7 @@ expected_failures:
   input_bound: "paper's Exp. 2 gains: K_P alpha_1 + K_I alpha_2 = (0.502, 0.356) N m > limits (0.5, 0.35) N m"
 simulation:
   mode: continuous
-  step: 0.0005         # s, RK4 step
+  step: 0.001          # s, RK4 step
 scenarios:
   step:
     type: step

@@ -19,7 +19,7 @@ controller:
   gravity_compensation: true
 simulation:
   mode: continuous
-  step: 0.0005          # s, RK4 step
+  step: 0.001           # s, RK4 step
 scenarios:
   step:
     type: step
