@@ -1,9 +1,15 @@
-// Google Benchmark of tuning. TuneShippedSpec: one whole shipped tune per iteration
-// (target: the saturated-lag tune <= 10 s on 2 threads); counters: designs and simulations per
-// second, and simulations per second per core (per thread used). EvaluateDesign: the cost of one
-// design (the spec's initial one) again and again, for the scaling in the number of scenarios
-// (the spec's scenarios repeated `copies` times) and of threads.
+// Google Benchmark of tuning. TuneShippedSpec: one whole shipped tune per iteration, for every
+// spec of configs/tune/ on 2 and 1 threads (target: the saturated-lag tune <= 10 s on 2 threads);
+// counters: designs and simulations per second, and simulations per second per core (per thread
+// used). EvaluateDesign: the cost of one design (the spec's initial one) again and again, for the
+// scaling in the number of scenarios (the spec's scenarios repeated `copies` times), in the
+// horizon (every scenario's times scaled) and in threads.
 #include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <string>
+#include <vector>
 
 #include "pbtune/io/tune_spec_loader.hpp"
 #include "pbtune/tune/tuner.hpp"
@@ -38,6 +44,11 @@ void TuneShippedSpec(benchmark::State& state, const char* file) {
 void EvaluateDesign(benchmark::State& state, const char* file) {
   pbtune::TuneSpec spec = Spec(file);
   const int threads = static_cast<int>(state.range(0)), copies = static_cast<int>(state.range(1));
+  const double horizon = static_cast<double>(state.range(2)) / 100.0;
+  for (pbtune::TuneScenario& ts : spec.scenarios) {
+    ts.scenario.duration *= horizon;
+    ts.scenario.release_time *= horizon;
+  }
   const std::vector<pbtune::TuneScenario> once = spec.scenarios;
   for (int c = 1; c < copies; ++c) {
     spec.scenarios.insert(spec.scenarios.end(), once.begin(), once.end());
@@ -55,39 +66,47 @@ void EvaluateDesign(benchmark::State& state, const char* file) {
       benchmark::Counter(static_cast<double>(sims), benchmark::Counter::kIsRate);
   state.counters["simulations_per_s_per_core"] =
       benchmark::Counter(static_cast<double>(sims) / threads, benchmark::Counter::kIsRate);
-  state.SetLabel(std::string(file) + ", " + std::to_string(spec.scenarios.size()) + " scenarios");
+  state.SetLabel(std::string(file) + ", " + std::to_string(spec.scenarios.size()) +
+                 " scenarios, horizons x" + std::to_string(state.range(2)) + " %");
 }
 
 }  // namespace
 
-BENCHMARK_CAPTURE(TuneShippedSpec, satlag, "quanser_2dsfj_satlag.yaml")
-    ->Arg(2)
-    ->Arg(1)
-    ->Iterations(1)
-    ->Unit(benchmark::kSecond)
-    ->UseRealTime();
-BENCHMARK_CAPTURE(TuneShippedSpec, lag, "quanser_2dsfj_lag.yaml")
-    ->Arg(2)
-    ->Iterations(1)
-    ->Unit(benchmark::kSecond)
-    ->UseRealTime();
-BENCHMARK_CAPTURE(TuneShippedSpec, pid, "quanser_2dsfj_pid.yaml")
-    ->Arg(2)
-    ->Iterations(1)
-    ->Unit(benchmark::kSecond)
-    ->UseRealTime();
-BENCHMARK_CAPTURE(TuneShippedSpec, pid_antiwindup, "quanser_2dsfj_pid_antiwindup.yaml")
-    ->Arg(2)
-    ->Iterations(1)
-    ->Unit(benchmark::kSecond)
-    ->UseRealTime();
-// {threads, copies of the spec's 2 scenarios}
+// TuneShippedSpec/<spec>/<threads>: every configs/tune/*.yaml (name without the 2DSFJ's
+// "quanser_2dsfj_" prefix), on 2 and 1 threads, one whole tune each.
+const bool kTuneSpecsRegistered = [] {
+  std::vector<std::string> files;
+  for (const auto& e :
+       std::filesystem::directory_iterator(std::string(PBTUNE_SOURCE_DIR) + "/configs/tune")) {
+    if (e.path().extension() == ".yaml") files.push_back(e.path().filename().string());
+  }
+  std::sort(files.begin(), files.end());
+  static std::vector<std::string> kept;  // the file names outlive the registration
+  kept = files;
+  for (const std::string& file : kept) {
+    std::string name = file.substr(0, file.size() - 5);
+    const std::string prefix = "quanser_2dsfj_";
+    if (name.compare(0, prefix.size(), prefix) == 0) name = name.substr(prefix.size());
+    benchmark::RegisterBenchmark(("TuneShippedSpec/" + name).c_str(), TuneShippedSpec, file.c_str())
+        ->Arg(2)
+        ->Arg(1)
+        ->Iterations(1)
+        ->Unit(benchmark::kSecond)
+        ->UseRealTime();
+  }
+  return true;
+}();
+// {threads, copies of the spec's 2 scenarios, horizon in % of the spec's (durations and the
+// clamp's release time scaled)}
 BENCHMARK_CAPTURE(EvaluateDesign, satlag, "quanser_2dsfj_satlag.yaml")
-    ->Args({1, 1})
-    ->Args({2, 1})
-    ->Args({1, 2})
-    ->Args({2, 2})
-    ->Args({1, 4})
-    ->Args({2, 4})
+    ->Args({1, 1, 100})
+    ->Args({2, 1, 100})
+    ->Args({1, 2, 100})
+    ->Args({2, 2, 100})
+    ->Args({1, 4, 100})
+    ->Args({2, 4, 100})
+    ->Args({1, 1, 50})
+    ->Args({1, 1, 200})
+    ->Args({1, 1, 400})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();

@@ -128,14 +128,25 @@ struct Evaluator::Impl {
   std::vector<SimResult> workspace;  // one per task, reused
   std::vector<ScenarioCost> parts;
   std::vector<std::string> failures;
+  // The slots (scenario-major, variants inner) in the order the pool hands them out: the longest
+  // runs (RK4 steps) first, so that the last task to start is a short one and the calling
+  // thread, which always takes the first, starts the longest while a worker wakes up.
+  std::vector<int> order;
 
   Impl(const TuneSpec& s, int threads)
       : spec(s), simulation(s.simulation), pool(std::max(1, threads)),
         workspace(s.scenarios.size() * s.variants.size()), parts(workspace.size()),
-        failures(workspace.size()) {
+        failures(workspace.size()), order(workspace.size()) {
     simulation.record_energy = false;
     selection.coordinates = s.cost_coordinates;
     selection.actuator_work = false;
+    const int nv = static_cast<int>(s.variants.size());
+    std::vector<double> steps(workspace.size());
+    for (std::size_t t = 0; t < workspace.size(); ++t) {
+      order[t] = static_cast<int>(t);
+      steps[t] = EstimateWork(s.scenarios[t / nv].scenario, simulation).steps;
+    }
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return steps[a] > steps[b]; });
   }
 };
 
@@ -149,7 +160,8 @@ Evaluation Evaluator::Evaluate(const Controller& controller) {
   Impl& im = *impl_;
   const TuneSpec& spec = im.spec;
   const int nv = static_cast<int>(spec.variants.size());
-  im.pool.Run(static_cast<int>(im.workspace.size()), [&](int task) {
+  im.pool.Run(static_cast<int>(im.workspace.size()), [&](int next) {
+    const int task = im.order[next];  // the slot this task fills
     const TuneScenario& ts = spec.scenarios[task / nv];
     const PlantVariant& pv = spec.variants[task % nv];
     SimResult& r = im.workspace[task];
