@@ -3,8 +3,8 @@
 // the config ships and at a step ten times finer (the reference). The metrics `pbtune simulate`
 // prints (e_ss, overshoot, settling, IAE, peak |u|, peak/limit, at limit, H_d's first and last
 // value, actuator work) must read the same to the digits its table prints (or sit on a rounding
-// tie, below): the config's step changes no printed result. The largest differences are printed (docs/simulate.md gives them
-// as scripts/results.py computes them with the CLI).
+// tie, below): the config's step changes no printed result. The largest differences are printed
+// (docs/simulate.md gives them as scripts/results.py computes them with the CLI).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -173,7 +173,8 @@ TEST(IdealStepStudy, PrintedMetricsEqualATenTimesFinerReference) {
 // The comparison can fail: at a step 40 times the shipped one, Exp. 1 red's ideal run prints
 // other metrics than the reference.
 TEST(IdealStepStudy, ACoarseStepChangesThePrintedMetrics) {
-  const SimulateConfig cfg = LoadSimulateConfig(test::SourcePath("configs/paper/exp1_red_ideal.yaml"));
+  const SimulateConfig cfg =
+      LoadSimulateConfig(test::SourcePath("configs/paper/exp1_red_ideal.yaml"));
   const Scenario& sc = cfg.FindScenario("step");
   const StudyRun coarse = RunAt(cfg, sc, 0.04), ref = RunAt(cfg, sc, cfg.options.step / 10.0);
   EXPECT_TRUE(AnyPrintedDifference(coarse.metrics, ref.metrics));
