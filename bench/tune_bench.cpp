@@ -1,9 +1,10 @@
 // Google Benchmark of tuning. TuneShippedSpec: one whole shipped tune per iteration, for every
 // spec of configs/tune/ on 2 and 1 threads (target: the saturated-lag tune <= 10 s on 2 threads);
 // counters: designs and simulations per second, and simulations per second per core (per thread
-// used). EvaluateDesign: the cost of one design (the spec's initial one) again and again, for the
-// scaling in the number of scenarios (the spec's scenarios repeated `copies` times), in the
-// horizon (every scenario's times scaled) and in threads.
+// used); CPU time is the process's (every thread). EvaluateDesign: the cost of one design (the
+// spec's initial one) again and again, for the scaling in the number of scenarios (the spec's
+// scenarios repeated `copies` times), in the horizon (every scenario's times scaled) and in
+// threads.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -92,6 +93,7 @@ const bool kTuneSpecsRegistered = [] {
         ->Arg(1)
         ->Iterations(1)
         ->Unit(benchmark::kSecond)
+        ->MeasureProcessCPUTime()
         ->UseRealTime();
   }
   return true;
@@ -109,4 +111,5 @@ BENCHMARK_CAPTURE(EvaluateDesign, satlag, "quanser_2dsfj_satlag.yaml")
     ->Args({1, 1, 200})
     ->Args({1, 1, 400})
     ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
     ->UseRealTime();

@@ -4,17 +4,103 @@
 # shipped tunes), callgrind instruction
 # counts of single runs, and the check that the shipped saturated-lag tune still writes the
 # gains of configs/gains/tuned_satlag.yaml digit for digit.
-# Usage: bash scripts/performance.sh [quick]
+# Usage: bash scripts/performance.sh [quick|scaling]
 #   quick: only what the targets of docs/performance.md need: the simulation benchmarks (and the
 #   plain-loop floor), the instruction counts and the shipped saturated-lag tune on its 2 threads
 #   with its gain check; without quick also the evaluation scaling, identify and every shipped
 #   tune (Google Benchmark, 1 and 2 threads).
+#   scaling: only the scaling tables of docs/performance.md, written into it between the
+#   `<!-- performance:NAME -->` markers (nothing else of the page is touched): the simulation's
+#   time against horizon, one design's cost against scenarios, horizon and threads, and every
+#   shipped tune spec (configs/tune/*.yaml) on 2 and 1 threads with its throughput. Wall-clock
+#   numbers: each table says the machine's load average while it was measured.
 # Needs valgrind for the instruction counts (skipped when it is missing).
 set -euo pipefail
 mode=${1:-}
 cd "$(dirname "$0")/.."
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j "$(nproc)" --target pbtune_cli pbtune_bench pbtune_simulate_repeat >/dev/null
+
+if [ "$mode" = scaling ]; then
+  json=$(mktemp -d)
+  trap 'rm -rf "$json"' EXIT
+  bench() {  # name filter repetitions
+    local load
+    load=$(cut -d' ' -f1 /proc/loadavg)
+    ./build/pbtune_bench --benchmark_filter="$2" --benchmark_repetitions="$3" \
+      --benchmark_out="$json/$1.json" --benchmark_out_format=json >/dev/null 2>&1
+    echo "$load $(cut -d' ' -f1 /proc/loadavg)" > "$json/$1.load"
+  }
+  echo "== time against horizon (exp1_red.yaml, rig-like), median of 5"
+  bench horizon 'SimulateConfigScenario/(exp1_red_rig|horizon_)' 5
+  echo "== one design's cost: scenarios, horizon, threads, median of 3"
+  bench evaluate 'EvaluateDesign' 3
+  echo "== every shipped tune spec on 2 and 1 threads, one run each"
+  bench tunes 'TuneShippedSpec' 1
+  /usr/bin/python3 - "$json" "$(git rev-parse --short HEAD)$(git diff --quiet HEAD -- src include || echo '+changes')" <<'PY'
+import json, os, re, sys
+folder, commit = sys.argv[1], sys.argv[2]
+def load(name):
+    data = json.load(open(os.path.join(folder, name + ".json")))
+    rows = data["benchmarks"]
+    if any(b.get("run_type") == "aggregate" for b in rows):  # repetitions: their medians
+        rows = [b for b in rows if b.get("aggregate_name") == "median"]
+    before, after = open(os.path.join(folder, name + ".load")).read().split()
+    return rows, "commit %s; load average %s before, %s after (2 shared cores: wall clock includes waiting for a core)" % (commit, before, after)
+def ms(b):
+    scale = {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}[b["time_unit"]]
+    return b["real_time"] * scale, b["cpu_time"] * scale
+blocks = {}
+rows, note = load("horizon")
+out = [note + ", median of 5:", "", "| horizon [s] | RK4 steps | wall clock [ms] | CPU [ms] | CPU per step [ns] |", "| --- | --- | --- | --- | --- |"]
+def horizon(b):
+    m = re.search(r"horizon_([0-9_]+)s", b["name"])
+    return float(m.group(1).replace("_", ".")) if m else 10.0
+for b in sorted(rows, key=horizon):
+    if "tuning" in b["name"]:
+        continue
+    wall, cpu = ms(b)
+    out.append("| %g | %d | %.3g | %.3g | %.0f |" % (horizon(b), round(b["rk4_steps"]), wall, cpu, 1e6 * cpu / b["rk4_steps"]))
+blocks["horizon"] = out
+rows, note = load("evaluate")
+out = [note + ", median of 3:", "", "| scenarios | horizon [% of the spec's] | threads | wall clock per design [ms] | CPU per design, all threads [ms] | simulations/s | simulations/s per core |", "| --- | --- | --- | --- | --- | --- | --- |"]
+def args(b):
+    return [int(x) for x in re.findall(r"/(\d+)", b["name"])[:3]]
+for b in sorted(rows, key=lambda b: (args(b)[2], args(b)[1], args(b)[0])):
+    threads, copies, pct = args(b)
+    wall, cpu = ms(b)
+    out.append("| %d | %d | %d | %.3g | %.3g | %.0f | %.0f |" % (2 * copies, pct, threads, wall, cpu, b["simulations_per_s"], b["simulations_per_s_per_core"]))
+blocks["evaluation-scaling"] = out
+rows, note = load("tunes")
+out = [note + ", one run each:", "", "| spec | threads | designs | wall clock [s] | CPU, all threads [s] | simulations/s | simulations/s per core | 2 threads vs 1 | cost |", "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+by = {}
+for b in rows:
+    spec, threads = re.match(r"TuneShippedSpec/(\w+)/(\d+)", b["name"]).groups()
+    by[(spec, int(threads))] = b
+for (spec, threads) in sorted(by, key=lambda k: (k[0], -k[1])):
+    b = by[(spec, threads)]
+    wall, cpu = ms(b)
+    one = by.get((spec, 1))
+    speed = ("%.2fx" % (ms(one)[0] / wall)) if one and threads == 2 else ""
+    designs = b["designs_per_s"] * wall / 1e3
+    out.append("| `configs/tune/%s` | %d | %.0f | %.3g | %.3g | %.0f | %.0f | %s | %.6g |" % (
+        b.get("label", spec), threads, designs, wall / 1e3, cpu / 1e3, b["simulations_per_s"],
+        b["simulations_per_s_per_core"], speed, b["cost"]))
+blocks["tune-specs"] = out
+path = "docs/performance.md"
+text = open(path).read()
+for name, lines in blocks.items():
+    pattern = re.compile(r"(<!-- performance:%s -->\n)(.*?)(<!-- /performance:%s -->)" % (name, name), re.S)
+    if not pattern.search(text):
+        sys.exit("performance.sh: docs/performance.md has no block %s" % name)
+    text = pattern.sub(lambda m: m.group(1) + "\n".join(lines) + "\n" + m.group(3), text)
+    print("\n".join(lines) + "\n")
+open(path + ".tmp", "w").write(text)
+os.replace(path + ".tmp", path)
+print("performance.sh: wrote the scaling tables of docs/performance.md")
+PY
+  exit 0
+fi
 
 echo "== one evaluation (simulation + metrics), median of 5; PlainReferenceLoop: the same physics"
 echo "   as one plain loop (bench/reference_loop_bench.cpp), the floor for exp1_red_rig"
