@@ -8,6 +8,7 @@
 #include "config_internal.hpp"
 #include "pbtune/error.hpp"
 #include "pbtune/io/robot_plant.hpp"
+#include "pbtune/model/equilibrium.hpp"
 #include "pbtune/verify/verify.hpp"
 #include "yaml_reader.hpp"
 
@@ -409,16 +410,39 @@ SimOptions ParseOptions(const YamlNode& node) {
   return o;
 }
 
-// set_points: a non-empty list of {time: s, target: [q_a*]}.
+// A target of `node`: `target` (q_a*, m entries) or `target_links` (the links' q_l*, one per joint,
+// on a chain plant), exactly one of the two; q_a* = the actuated part of EquilibriumFromLinks.
+Vec ParseTarget(const YamlNode& node, const Plant& plant) {
+  const auto links = node.Find("target_links");
+  if (!links) {
+    return node.Child("target", "q_a*, one entry per actuated coordinate, or target_links: q_l*")
+        .Vector(plant.m(), plant.PositionUnit());
+  }
+  if (node.Has("target")) {
+    links->Fail(
+        "give target (q_a*, the actuated coordinates) or target_links (q_l*, the links), "
+        "not both");
+  }
+  if (plant.params.family != PlantFamily::kChain) {
+    links->Fail("target_links needs a chain plant (a URDF and its overlay); " + plant.name +
+                " is of the " + ToString(plant.params.family) + " family: give target (q_a*)");
+  }
+  const Vec q_link = links->Vector(
+      plant.m(), std::string(plant.PositionUnit()) + ", the links' q_l*, one per joint");
+  return WithLocation(*links,
+                      [&] { return Vec(EquilibriumFromLinks(plant, q_link).tail(plant.m())); });
+}
+
+// set_points: a non-empty list of {time: s, target: [q_a*]} (or target_links: [q_l*]).
 std::vector<std::pair<double, Vec>> ParseSetPoints(const YamlNode& list, const Plant& plant) {
   if (!list.IsSequence() || list.size() == 0)
     list.Fail("expected a non-empty list of {time, target}");
   std::vector<std::pair<double, Vec>> points;
   for (std::size_t j = 0; j < list.size(); ++j) {
     const YamlNode point = list.Element(j);
-    point.CheckKeys({"time", "target"});
-    points.emplace_back(point.Child("time", "s").Number(),
-                        point.Child("target", "q_a*").Vector(plant.m(), plant.PositionUnit()));
+    point.CheckKeys({"time", "target", "target_links"});
+    const double time = point.Child("time", "s").Number();
+    points.emplace_back(time, ParseTarget(point, plant));
   }
   return points;
 }
@@ -438,13 +462,16 @@ Scenario ParseScenario(const std::string& name, const YamlNode& node, const Plan
     node.CheckKeys(allowed);
   };
   switch (s.type) {
-    case ScenarioType::kStep: keys({"type", "target", "initial_q", "initial_v", "duration"}); break;
+    case ScenarioType::kStep:
+      keys({"type", "target", "target_links", "initial_q", "initial_v", "duration"});
+      break;
     case ScenarioType::kClamp:
-      keys({"type", "target", "initial_q", "duration", "release_time"});
+      keys({"type", "target", "target_links", "initial_q", "duration", "release_time"});
       s.release_time = node.Child("release_time", "s").Number();
       break;
     case ScenarioType::kForceStep: {
-      keys({"type", "target", "initial_q", "initial_v", "duration", "coordinate", "force", "time"});
+      keys({"type", "target", "target_links", "initial_q", "initial_v", "duration", "coordinate",
+            "force", "time"});
       const YamlNode coord = node.Child("coordinate", "name of a plant coordinate");
       s.force_coordinate = CoordinateIndex(coord, coord.String(), plant);
       s.force = node.Child("force", plant.ForceUnit()).Number();
@@ -460,8 +487,7 @@ Scenario ParseScenario(const std::string& name, const YamlNode& node, const Plan
   if (s.type == ScenarioType::kSetPoints) {
     s.target = s.set_points.back().second;
   } else {
-    s.target = node.Child("target", "q_a*, one entry per actuated coordinate")
-                   .Vector(plant.m(), plant.PositionUnit());
+    s.target = ParseTarget(node, plant);
   }
   if (auto q0 = node.Find("initial_q")) s.initial_q = q0->Vector(plant.n(), plant.PositionUnit());
   if (auto v0 = node.Find("initial_v")) s.initial_v = v0->Vector(plant.n(), plant.VelocityUnit());

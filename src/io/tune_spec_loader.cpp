@@ -172,12 +172,13 @@ void ParseSearch(const YamlNode& node, SearchOptions& s) {
 
 // The controller section: the family and, for pid, its anti-windup.
 void ParseFamily(const YamlNode& ctrl, TuneSpec& spec) {
-  ctrl.CheckKeys({"type", "anti_windup"});
+  ctrl.CheckKeys({"type", "anti_windup", "gravity_compensation"});
   const std::string type = ctrl.Child("type", "lag, saturated_lag or pid").String();
   if (!ParseControllerType(type, spec.family)) {
     ctrl.Child("type").Fail("unknown controller type '" + type + "' (expected " +
                             NamesIn(kControllerTypeNames) + ")");
   }
+  if (auto g = ctrl.Find("gravity_compensation")) spec.gravity_compensation = g->Bool();
   if (auto aw = ctrl.Find("anti_windup")) {
     if (spec.family != ControllerType::kPid) aw->Fail("anti_windup applies to the pid family only");
     const std::string s = aw->String();
@@ -242,7 +243,9 @@ TuneSpecFile LoadTuneSpecFile(const std::string& path) {
   file.path = path;
   TuneSpec& spec = file.spec;
   spec.plant = ParsePlantEntry(root.Child("plant", "a plant file path"), file.plant_path);
-  ParseFamily(root.Child("controller", "the family: {type: lag | saturated_lag | pid}"), spec);
+  ParseFamily(root.Child("controller",
+                         "the family: {type: lag | saturated_lag | pid, gravity_compensation}"),
+              spec);
   ParseDesign(root.Child("design", "bounds of every design variable"), spec);
   if (auto sim = root.Find("simulation")) spec.simulation = ParseOptions(*sim);
   if (auto met = root.Find("metrics")) spec.metrics = ParseMetricOptions(*met);

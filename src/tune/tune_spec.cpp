@@ -6,6 +6,7 @@
 
 #include "format_internal.hpp"
 #include "pbtune/error.hpp"
+#include "pbtune/model/equilibrium.hpp"
 
 namespace pbtune {
 
@@ -178,6 +179,32 @@ void TuneSpec::Validate() const {
                                "; it must be > 0 (Corollary 1 is strict: R_c > 1/D_a)");
   }
   Under("search", [&] { search.Validate(); });
+  if (family != ControllerType::kPid && !gravity_compensation) {
+    // C2's gradient: grad H_d(xi*) = grad V(q*) - G u* vanishes only with u* added.
+    for (const TuneScenario& ts : scenarios) {
+      for (const Vec& qa : TargetsOf(ts.scenario)) {
+        const Vec u_star = StaticInput(plant, plant.Equilibrium(qa));
+        int worst = 0;
+        u_star.cwiseAbs().maxCoeff(&worst);
+        if (std::abs(u_star[worst]) > 1e-9) {
+          throw InvalidParameter(
+              "controller.gravity_compensation", -1,
+              "scenario " + ts.scenario.name +
+                  "'s target needs the static input u* = " + Num(u_star[worst]) + " " +
+                  plant.ForceUnit() + " at " + plant.coordinates[plant.l() + worst] +
+                  " to hold it; without it the loop does not rest at the target (C2 fails "
+                  "for every gain): set gravity_compensation: true");
+        }
+      }
+    }
+  }
+}
+
+std::vector<Vec> TargetsOf(const Scenario& scenario) {
+  std::vector<Vec> out;
+  for (const auto& [time, qa] : scenario.set_points) out.push_back(qa);
+  if (out.empty() || !(out.back() == scenario.target)) out.push_back(scenario.target);
+  return out;
 }
 
 }  // namespace pbtune

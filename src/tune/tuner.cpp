@@ -11,12 +11,48 @@
 #include <optional>
 
 #include "pbtune/error.hpp"
+#include "pbtune/model/equilibrium.hpp"
 
 namespace pbtune {
+
+namespace {
+
+// Hess V(q) by central differences of the analytic gradient (gravity plus springs; the constant
+// forces are linear and have none), symmetrised.
+Mat PotentialHessian(const Plant& plant, const Vec& q) {
+  const int n = plant.n();
+  Mat H(n, n);
+  for (int k = 0; k < n; ++k) {
+    const double h = 1e-6 * (1.0 + std::abs(q[k]));
+    Vec a = q, b = q;
+    a[k] += h, b[k] -= h;
+    H.col(k) = (PotentialGradient(plant.params, a) - PotentialGradient(plant.params, b)) / (2 * h);
+  }
+  return 0.5 * (H + H.transpose());
+}
+
+}  // namespace
 
 DesignSpace::DesignSpace(const TuneSpec& spec) : spec_(spec) {
   for (int i = 0; i < static_cast<int>(spec.variables.size()); ++i) {
     if (!spec.variables[i].fixed) free_.push_back(i);
+  }
+  const Plant& p = spec.plant;
+  room_ = Vec::Zero(p.m());
+  if (spec.family == ControllerType::kPid) return;
+  const bool chain = p.params.family == PlantFamily::kChain;
+  for (const TuneScenario& ts : spec.scenarios) {
+    const std::vector<Vec> targets = TargetsOf(ts.scenario);
+    for (std::size_t k = 0; k < targets.size(); ++k) {
+      const Vec q_star = p.Equilibrium(targets[k]);
+      if (spec.gravity_compensation) { room_ = room_.cwiseMax(StaticInput(p, q_star).cwiseAbs()); }
+      if (chain) {
+        const std::string at =
+            targets.size() > 1 ? " set point " + std::to_string(k + 1) : std::string();
+        curvature_.push_back({"C2 " + ts.scenario.name + at, PotentialHessian(p, q_star),
+                              PotentialEnergy(p.params, q_star)});
+      }
+    }
   }
 }
 
@@ -69,13 +105,18 @@ Controller DesignSpace::ToController(const std::vector<double>& y) const {
     }
     return out;
   };
+  Controller c;
   if (spec_.family == ControllerType::kPid) {
-    return MakePid(get("G_P"), get("G_D"), get("G_I"), get("derivative_cutoff"),
-                   spec_.plant.actuator.limit, spec_.anti_windup);
+    c = MakePid(get("G_P"), get("G_D"), get("G_I"), get("derivative_cutoff"),
+                spec_.plant.actuator.limit, spec_.anti_windup);
+  } else {
+    const LagGains g = GainsFromShape({get("K"), get("T"), get("alpha")});
+    c = spec_.family == ControllerType::kLag
+            ? MakeLag(g)
+            : MakeSaturatedLag(g, get("alpha_1"), get("alpha_2"), get("beta_1"), get("beta_2"));
   }
-  const LagGains g = GainsFromShape({get("K"), get("T"), get("alpha")});
-  if (spec_.family == ControllerType::kLag) return MakeLag(g);
-  return MakeSaturatedLag(g, get("alpha_1"), get("alpha_2"), get("beta_1"), get("beta_2"));
+  c.gravity_compensation = spec_.gravity_compensation;
+  return c;
 }
 
 std::vector<Constraint> DesignSpace::Constraints(const Controller& c) const {
@@ -95,15 +136,13 @@ std::vector<Constraint> DesignSpace::Constraints(const Controller& c) const {
     }
   }
   if (!diagonal) {
-    const int n = p.n(), m = p.m();
-    Eigen::MatrixXd C1 = Eigen::MatrixXd::Zero(n + m, n + m);
-    C1.topLeftCorner(n, n) = D;
-    for (int i = 0; i < m; ++i) {
-      C1(p.l() + i, n + i) = C1(n + i, p.l() + i) = 1.0;
-      C1(n + i, n + i) = c.lag.R_c[i] / margin;
-    }
-    const double lmin = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(C1).eigenvalues().minCoeff();
-    out.push_back({"C1", -lmin, true, lmin, ">", 0.0, "mixed"});
+    // The Schur complement of C1's R_c block (header): the same sign as its lambda_min, in D's
+    // unit, scaled to O(1) for the search.
+    Mat S = D;
+    for (int i = 0; i < p.m(); ++i) S(p.l() + i, p.l() + i) -= margin / c.lag.R_c[i];
+    const double lmin = Eigen::SelfAdjointEigenSolver<Mat>(S).eigenvalues().minCoeff();
+    out.push_back({"C1", -lmin / D.diagonal().maxCoeff(), true, lmin, ">", 0.0,
+                   p.ForceUnit() + std::string(" s/") + p.PositionUnit()});
   }
   if (c.type == ControllerType::kSaturatedLag) {
     const Vec bound = c.SaturationBound();
@@ -111,11 +150,35 @@ std::vector<Constraint> DesignSpace::Constraints(const Controller& c) const {
     for (int i = 0; i < p.m(); ++i) {
       const std::string joint = p.coordinates[p.l() + i];
       if (std::isfinite(p.actuator.limit[i])) {
-        out.push_back({"input_bound " + joint, std::log(bound[i] / p.actuator.limit[i]), false,
-                       bound[i], "<=", p.actuator.limit[i], p.ForceUnit()});
+        // Without compensation the room is 0 and the value the plain (32), bit for bit.
+        const double need = spec_.gravity_compensation ? bound[i] + room_[i] : bound[i];
+        out.push_back({"input_bound " + joint, std::log(need / p.actuator.limit[i]), false, need,
+                       "<=", p.actuator.limit[i], p.ForceUnit()});
       }
       out.push_back({"linearised_lag " + joint, std::log(lin.K_I[i] / lin.K_P[i]), true,
                      lin.K_P[i] - lin.K_I[i], ">", 0.0,
+                     p.ForceUnit() + std::string("/") + p.PositionUnit()});
+    }
+  }
+  if (!curvature_.empty()) {
+    // The law's Hessian at e = 0, x_c = 0 (header), then Hess V(q*) per target.
+    const int n = p.n(), m = p.m();
+    const LagGains lin = c.Linearised();
+    Eigen::MatrixXd law = Eigen::MatrixXd::Zero(n + m, n + m);
+    for (int i = 0; i < m; ++i) {
+      const int a = p.l() + i, x = n + i;
+      law(a, a) = lin.K_P[i] + lin.K_I[i];
+      law(a, x) = law(x, a) = -lin.K_I[i];
+      law(x, x) = lin.K_I[i];
+    }
+    for (const Curvature& k : curvature_) {
+      Eigen::MatrixXd H = law;
+      H.topLeftCorner(n, n) += k.hess_v;
+      const double scale = H.cwiseAbs().maxCoeff();
+      const double floor = 1e-6 * (1.0 + std::abs(k.energy)) + 1e-8 * scale;
+      const double lmin =
+          Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(H).eigenvalues().minCoeff();
+      out.push_back({k.name, (floor - lmin) / scale, true, lmin, ">", floor,
                      p.ForceUnit() + std::string("/") + p.PositionUnit()});
     }
   }

@@ -109,6 +109,11 @@ struct TuneSpec {
   ControllerType family{ControllerType::kSaturatedLag};
   // PID settings that are not design variables.
   AntiWindup anti_windup{AntiWindup::kNone};
+  // The law adds the static compensation u* of each target (control/compensation.hpp;
+  // Controller::gravity_compensation of every design). The lag laws need it wherever a target's
+  // u* = grad_{q_a} V(q*) is not zero (gravity, a load): without it xi* is not an equilibrium
+  // of the loop and C2 fails for every gain.
+  bool gravity_compensation{false};
   std::vector<DesignVariable> variables;  // every variable of the family, joint by joint
   SimOptions simulation;
   MetricOptions metrics;
@@ -123,9 +128,13 @@ struct TuneSpec {
   // Throws InvalidParameter with the key path of the spec file (design.K.min, cost.iae.scale,
   // scenarios.<name>.weight, constraints.corollary1_margin, search.threads, ...): every part's
   // rule above, the plant's, the simulation's and metrics', indices in range, and a nominal plant
-  // and at least one scenario.
+  // and at least one scenario; for the lag laws, controller.gravity_compensation when a
+  // scenario's target (or set point) needs u* != 0 (|u*_i| > 1e-9 N m) and it is off.
   void Validate() const;
 };
+
+// The targets q_a* a scenario holds: its set points in order, then its target (once).
+std::vector<Vec> TargetsOf(const Scenario& scenario);
 
 // The design variables a family has, in file order.
 std::vector<std::string> DesignVariableNames(ControllerType family);

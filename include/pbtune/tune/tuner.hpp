@@ -1,9 +1,25 @@
 // The gain search (NLopt). Design vector y: the free variables on a log scale (alpha as
-// log(alpha - 1)). Constraints, all as g(y) <= 0:
+// log(alpha - 1)). Constraints, all as g(y) <= 0 (verify's checks, verify.hpp, with margins):
 //   corollary1  log((1 + margin) / (R_c,i D_a,i))            per joint, diagonal D (linear in y)
-//   C1          -lambda_min([[D, G], [G^T, R_c / (1 + margin)]])  when D is not diagonal
-//   input_bound log((K_P a1 + K_I a2) / U_max)                per joint, saturated law
+//   C1          -lambda_min(S) / max_i D_ii < 0, S = D - (1 + margin) G diag(1/R_c) G^T, when D
+//               is not diagonal (a flexible joint's spring damping couples link and motor).
+//               S is the Schur complement of the R_c / (1 + margin) block of [[D, G], [G^T,
+//               R_c / (1 + margin)]], so S > 0 iff that matrix is positive definite: C1 (Theorem
+//               1) with R_c shrunk by 1 + margin, and for a diagonal D exactly Corollary 1's
+//               R_c,i >= (1 + margin) / D_a,i. lambda_min(S) is in N m s/rad (N s/m).
+//   input_bound log((K_P a1 + K_I a2 + |u*_i|) / U_max)       per joint, saturated law; |u*_i| the
+//               largest static compensation over the scenarios' targets and set points (0
+//               without gravity_compensation): (32) with the room u* takes
 //   linearised_lag log(K_I a2 b2 / (K_P a1 b1)) < 0           per joint, saturated law
+//   C2 <scenario> (bound - lambda_min(H)) / max|H| < 0         per target of a chain plant (lag
+//               laws): H = Hess_{(q, x_c)} H_d(xi*) = blkdiag(Hess V(q*), 0) + the law's Hessian
+//               [[G (K~_P + K~_I) G^T, -G K~_I], [-K~_I G^T, K~_I]] (K~ = K for (22), (34) for
+//               (30); the linear term of u* has none, control/compensation.hpp). bound = 1e-6 (1 +
+//               |V(q*)|) + 1e-8 max|H| (N m/rad) is ten times the error verify's central
+//               differences allow, so that verify resolves the minimum. Hess V(q*) (gravity plus
+//               springs) by central differences of the analytic grad V, once per target.
+//               The 2DSFJ's and the single axis' V are convex (springs, a linear load): there H
+//               is positive definite for every positive gain and no C2 constraint is added.
 //   requirements   metric / bound - 1                         per requirement
 // Stage 1 (global): NLopt GN_ISRES over the bounds for global_fraction of the evaluations.
 // Stage 2 (local): NLopt LN_COBYLA from the best distinct feasible points of stage 1 in turn
@@ -48,10 +64,20 @@ class DesignSpace {
   // The analytic constraints of a controller (requirements are the evaluator's).
   std::vector<Constraint> Constraints(const Controller& c) const;
   const std::vector<DesignVariable>& variables() const { return spec_.variables; }
+  // The largest |u*_i| over the scenarios' targets (N m or N), zeros without compensation.
+  const Vec& CompensationRoom() const { return room_; }
 
  private:
+  // A target at which C2's Hessian is constrained (chain plants).
+  struct Curvature {
+    std::string name;  // "C2 <scenario>" (with the set point's number when there are several)
+    Mat hess_v;        // Hess V(q*), n x n, N m/rad
+    double energy{0};  // V(q*), J
+  };
   const TuneSpec& spec_;
   std::vector<int> free_;  // indices into spec.variables
+  Vec room_;
+  std::vector<Curvature> curvature_;
 };
 
 struct TuneProgress {
