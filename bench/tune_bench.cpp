@@ -1,6 +1,8 @@
 // Google Benchmark of tuning. TuneShippedSpec: one whole shipped tune per iteration
-// (target: the saturated-lag tune <= 10 s on 2 threads); counters: designs and simulations per
-// second, and simulations per second per core (per thread used). EvaluateDesign: the cost of one
+// (targets: the 2DSFJ's saturated-lag tune <= 10 s on 2 threads; the PUMA 560's, 42 design
+// variables on a 6-joint flexible chain, <= 10 min on 2 cores, its CPU time that of the whole
+// process, every thread); counters: evaluations, designs and simulations per second, and
+// simulations per second per core (per thread used). EvaluateDesign: the cost of one
 // design (the spec's initial one) again and again, for the scaling in the number of scenarios
 // (the spec's scenarios repeated `copies` times) and of threads.
 #include <benchmark/benchmark.h>
@@ -32,6 +34,7 @@ void TuneShippedSpec(benchmark::State& state, const char* file) {
   state.counters["simulations_per_s_per_core"] =
       benchmark::Counter(evaluations * sims / threads, benchmark::Counter::kIsRate);
   state.counters["cost"] = cost;
+  state.counters["evaluations"] = evaluations;
   state.SetLabel(file);
 }
 
@@ -81,6 +84,12 @@ BENCHMARK_CAPTURE(TuneShippedSpec, pid_antiwindup, "quanser_2dsfj_pid_antiwindup
     ->Iterations(1)
     ->Unit(benchmark::kSecond)
     ->UseRealTime();
+BENCHMARK_CAPTURE(TuneShippedSpec, puma560_satlag, "puma560_satlag.yaml")
+    ->Arg(2)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
 // {threads, copies of the spec's 2 scenarios}
 BENCHMARK_CAPTURE(EvaluateDesign, satlag, "quanser_2dsfj_satlag.yaml")
     ->Args({1, 1})

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <regex>
 
+#include "pbtune/model/equilibrium.hpp"
 #include "test_util.hpp"
 
 namespace pbtune {
@@ -313,6 +314,89 @@ TEST(ShippedConfigs, AllLoadAndDescribeTheRig) {
   EXPECT_DOUBLE_EQ(p.params.a1, 0.068);
   EXPECT_DOUBLE_EQ(p.params.damping(3, 3), 0.14);
   EXPECT_NEAR(p.encoder.resolution[0], 2 * M_PI / 4096, 1e-15);
+}
+
+// Scenarios in link space: target_links gives the links' q_l* (one per joint); q_a* is the actuated
+// part of EquilibriumFromLinks, theta* = q_l* + K^-1 g(q_l*) on a flexible joint.
+TEST_F(ConfigFiles, LinkSpaceTargetsBecomeTheMotorsThatHoldTheLinks) {
+  const std::string robot = test::SourcePath("configs/robots/puma560.yaml");
+  const std::string links = "[0.5, -0.5, 0.5, 0.5, 0.5, 0.5]";
+  const std::string base =
+      "plant: " + robot +
+      "\ncontroller:\n  type: saturated_lag\n  K: [300, 500, 200, 40, 40, 40]\n"
+      "  T: [0.1, 0.1, 0.1, 0.03, 0.03, 0.03]\n  alpha: [1.1, 1.1, 1.1, 1.1, "
+      "1.1, 1.1]\n  alpha_1: [1, 1, 1, 1, 1, 1]\n  alpha_2: [1, 1, 1, 1, 1, 1]\n"
+      "  beta_1: [1, 1, 1, 1, 1, 1]\n  beta_2: [1, 1, 1, 1, 1, 1]\n"
+      "  gravity_compensation: true\nscenarios:\n";
+  const SimulateConfig cfg = LoadSimulateConfig(
+      Write("sim.yaml", base + "  reach: {type: step, target_links: " + links +
+                            ", duration: 1.0}\n  tour:\n    type: set_points\n    set_points:\n"
+                            "      - {time: 0, target_links: [0, -1.0, 0.8, 0, 0, 0]}\n"
+                            "      - {time: 0.5, target: [0.1, 0.2, 0.3, 0.4, 0.5, 0.6]}\n"
+                            "    duration: 1.0\n"));
+  const Plant& plant = cfg.plant;
+  Vec q_link(6);
+  q_link << 0.5, -0.5, 0.5, 0.5, 0.5, 0.5;
+  const Vec q_star = EquilibriumFromLinks(plant, q_link);
+  const Scenario& reach = cfg.FindScenario("reach");
+  EXPECT_EQ(reach.target, Vec(q_star.tail(6)));  // bit for bit: the same function
+  // The physics: each flexible joint's spring holds its link's gravity torque, u* = g(q_l*) =
+  // K (theta* - q_l*); the rigid wrist's target is its link's.
+  const Vec u_star = StaticInput(plant, q_star);
+  const double K[3] = {2.0e4, 2.0e4, 1.0e4};  // N m/rad, configs/robots/puma560.yaml
+  for (int j = 0; j < 3; ++j) {
+    EXPECT_NEAR(K[j] * (reach.target[j] - q_link[j]), u_star[j], 1e-9 * (1 + std::abs(u_star[j])));
+  }
+  EXPECT_GT(std::abs(reach.target[1] - q_link[1]), 1e-3);  // joint 2 carries the upper arm
+  for (int j = 3; j < 6; ++j) EXPECT_EQ(reach.target[j], q_link[j]);
+  // And back: the links that hold these motors are q_l* (the simulator's and metrics' q*).
+  const Vec back = plant.Equilibrium(reach.target);
+  for (int j = 0; j < 3; ++j) EXPECT_NEAR(back[j], q_link[j], 1e-12);
+  // A set point may be in link space too, each point on its own.
+  const Scenario& tour = cfg.FindScenario("tour");
+  ASSERT_EQ(tour.set_points.size(), 2u);
+  Vec first(6);
+  first << 0, -1.0, 0.8, 0, 0, 0;
+  EXPECT_EQ(tour.set_points[0].second, Vec(EquilibriumFromLinks(plant, first).tail(6)));
+  EXPECT_EQ(tour.set_points[1].second[2], 0.3);
+  EXPECT_EQ(tour.target, tour.set_points[1].second);
+
+  // Each rule fires at target_links, naming it.
+  const std::vector<Case> cases = {
+      {"both keys", "",
+       "  s: {type: step, target: [0, 0, 0, 0, 0, 0], target_links: " + links + "}\n",
+       "scenarios.s.target_links", "give target (q_a*, the actuated coordinates) or target_links",
+       "target_links"},
+      {"size", "", "  s: {type: step, target_links: [0.5, -0.5, 0.5, 0.5, 0.5]}\n",
+       "scenarios.s.target_links", "expected a list of 6 numbers", "target_links"},
+      {"neither", "", "  s: {type: step, duration: 1.0}\n", "scenarios.s",
+       "missing key 'target' (q_a*, one entry per actuated coordinate, or target_links: q_l*)",
+       "type: step"},
+      {"set point size", "",
+       "  s:\n    type: set_points\n    set_points: [{time: 0, target_links: [1, 2]}]\n",
+       "scenarios.s.set_points[0].target_links", "expected a list of 6 numbers", "target_links"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.what);
+    const std::string text = base + c.to;
+    const std::string path = Write("bad.yaml", text);
+    const std::string msg = test::ErrorOf([&] { LoadSimulateConfig(path); });
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+    const std::regex where("^" + path + ":([0-9]+):([0-9]+): " +
+                           std::regex_replace(c.key, std::regex(R"([\[\]\.\(\)])"), R"(\$&)") +
+                           ": ");
+    std::smatch match;
+    EXPECT_TRUE(std::regex_search(msg, match, where)) << msg;
+    EXPECT_NE(msg.find(c.message), std::string::npos) << msg;
+    if (match.size() > 1) EXPECT_EQ(std::stoi(match[1]), LineOf(text, c.marker)) << msg;
+  }
+  // A family plant has no links to solve for: its target is q_a* itself.
+  Expect({"target_links on a family plant", "target: [1.0, -1.0]\n    duration: 10.0\n  clamp",
+          "target_links: [1.0, -1.0]\n    duration: 10.0\n  clamp", "scenarios.step.target_links",
+          "target_links needs a chain plant (a URDF and its overlay); test plant is of the "
+          "quanser_2dsfj family: give target (q_a*)",
+          "target_links"},
+         true);
 }
 
 }  // namespace

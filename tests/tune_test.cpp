@@ -9,13 +9,17 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <random>
 #include <regex>
+#include <set>
 #include <sstream>
 
 #include "pbtune/io/config.hpp"
+#include "pbtune/io/files.hpp"
 #include "pbtune/io/tune_output.hpp"
 #include "pbtune/io/tune_spec_loader.hpp"
 #include "pbtune/io/verify_output.hpp"
+#include "pbtune/model/equilibrium.hpp"
 #include "pbtune/verify/verify.hpp"
 #include "test_util.hpp"
 
@@ -433,6 +437,183 @@ TEST(ShippedSpecs, TunedDesignsCostLessThanThePapers) {
       ExpectVerifiedButForTheInputRegime(v);
     }
   }
+}
+
+// ---- n joints on chain plants: the shipped robots' specs ------------------------------------
+
+// The Pelican's gravity torque g(q) = (a sin q1 + b sin(q1 + q2), b sin(q1 + q2)) (Kelly et al.'s
+// closed form, V = -a cos q1 - b cos(q1 + q2)): a and b read off the plant at two poses.
+void PelicanGravityConstants(const Plant& plant, double& a, double& b) {
+  b = StaticInput(plant, test::V2(0.0, M_PI / 2))[1];
+  a = StaticInput(plant, test::V2(M_PI / 2, 0.0))[0] - b;
+}
+
+// The shipped Pelican spec on a short budget: the tuned gains carry the compensation into the gain
+// file and pass every check verify makes, at every scenario's target.
+TEST(ChainSpecs, PelicanShortTuneVerifiesAtEveryTarget) {
+  TuneSpecFile file = LoadTuneSpecFile(test::SourcePath("configs/tune/pelican_satlag.yaml"));
+  TuneSpec& spec = file.spec;
+  EXPECT_TRUE(spec.gravity_compensation);
+  ASSERT_EQ(spec.scenarios.size(), 2u);
+  EXPECT_EQ(spec.scenarios[1].scenario.target, test::V2(1.4, -0.9));  // rigid joints: q_a* = q_l*
+  spec.search.max_evaluations = 60;
+  const TuneResult r = Tune(spec);
+  ASSERT_TRUE(r.usable()) << r.message;
+  EXPECT_TRUE(r.controller.gravity_compensation);
+  std::set<std::string> names;
+  for (const Constraint& k : r.constraints) {
+    names.insert(k.name);
+    EXPECT_TRUE(k.holds()) << k.name;
+  }
+  for (const char* name : {"corollary1 shoulder", "corollary1 elbow", "input_bound shoulder",
+                           "input_bound elbow", "C2 up", "C2 out"}) {
+    EXPECT_TRUE(names.count(name)) << name;
+  }
+  std::vector<VerifyTarget> targets;
+  std::vector<Scenario> scenarios;
+  for (const TuneScenario& ts : spec.scenarios) {
+    targets.push_back({ts.scenario.target, Vec()});
+    scenarios.push_back(ts.scenario);
+  }
+  const VerifyReport v = Verify(spec.plant, r.controller, targets, scenarios, VerifyOptions{});
+  EXPECT_TRUE(v.passed()) << VerifyTable(v, {});
+  const test::TempFolder temp;
+  const std::string out = temp.Path("gains.yaml");
+  const std::string text = TunedGainFile(file, r, out);
+  EXPECT_NE(text.find("gravity_compensation: true"), std::string::npos);
+  // The overlay's hash covers its URDF.
+  EXPECT_NE(text.find("plant_sha256: " +
+                      Sha256OfFiles({test::SourcePath("configs/robots/pelican_2dof.yaml"),
+                                     test::SourcePath("configs/robots/pelican_2dof.urdf")})),
+            std::string::npos);
+  std::ofstream(out) << text;
+  const GainFile g = LoadGainFile(out, spec.plant);
+  EXPECT_TRUE(g.controller.gravity_compensation);
+  EXPECT_EQ(g.controller.lag.K_P, r.controller.lag.K_P);
+}
+
+// (32) with the room u* takes: the largest |g_i| over the targets, from the closed form.
+TEST(ChainSpecs, InputBoundLeavesTheRoomOfTheLargestCompensation) {
+  const TuneSpec spec = LoadTuneSpec(test::SourcePath("configs/tune/pelican_satlag.yaml"));
+  double a = 0, b = 0;
+  PelicanGravityConstants(spec.plant, a, b);
+  EXPECT_NEAR(a, 11.51, 0.01);  // N m, the overlay's comment (m1 lc1 + m2 l1) g
+  EXPECT_NEAR(b, 0.460, 0.001);
+  const DesignSpace space(spec);
+  // Targets (0.8, 0.6) and (1.4, -0.9) rad.
+  const double s1 = a * std::sin(1.4) + b * std::sin(0.5), s2 = b * std::sin(1.4);
+  EXPECT_NEAR(space.CompensationRoom()[0], s1, 1e-9);
+  EXPECT_NEAR(space.CompensationRoom()[1], s2, 1e-9);
+  const Controller c = space.ToController(space.Initial());
+  for (const Constraint& k : space.Constraints(c)) {
+    if (k.name == "input_bound shoulder") {
+      EXPECT_NEAR(k.quantity, c.SaturationBound()[0] + s1, 1e-9);
+      EXPECT_DOUBLE_EQ(k.bound, 150.0);
+    }
+  }
+}
+
+// C2's Hessian: with the arm upright, q* = (pi, 0), gravity's stiffness is negative, Hess V =
+// [[-a - b, -b], [-b, -b]], and xi* is a minimum of H_d iff Hess V + diag(K~_P) > 0, i.e. (with
+// K~_P,2 = k2 > b) K~_P,1 > a + b + b^2 / (k2 - b). The constraint and verify agree on both sides.
+TEST(ChainSpecs, C2ConstraintHoldsExactlyAboveTheUprightArmsGravityStiffness) {
+  TuneSpec spec = LoadTuneSpec(test::SourcePath("configs/tune/pelican_satlag.yaml"));
+  spec.scenarios.resize(1);
+  spec.scenarios[0].scenario.target = test::V2(M_PI, 0.0);
+  double a = 0, b = 0;
+  PelicanGravityConstants(spec.plant, a, b);
+  const double k2 = 5.0, k1 = a + b + b * b / (k2 - b);  // N m/rad
+  const DesignSpace space(spec);
+  VerifyOptions vo;
+  vo.random_states = 0;
+  vo.duration = 0.05;
+  for (double f : {0.97, 1.03}) {
+    SCOPED_TRACE(f);
+    // alpha_1 = beta_1 = 1: K~_P = K_P = K.
+    const LagGains g =
+        GainsFromShape({test::V2(f * k1, k2), test::V2(0.05, 0.05), test::V2(1.1, 1.1)});
+    const Vec one = test::V2(1.0, 1.0);
+    Controller c = MakeSaturatedLag(g, one, one, one, one);
+    c.gravity_compensation = true;
+    bool found = false;
+    for (const Constraint& k : space.Constraints(c)) {
+      if (k.name != "C2 up") continue;
+      found = true;
+      EXPECT_EQ(k.holds(), f > 1.0) << k.quantity;
+    }
+    EXPECT_TRUE(found);
+    const VerifyReport v = Verify(spec.plant, c, {VerifyTarget{test::V2(M_PI, 0.0), Vec()}},
+                                  {spec.scenarios[0].scenario}, vo);
+    for (const Check& k : v.checks) {
+      if (k.id == "C2" && k.quantity.rfind("lambda_min", 0) == 0) {
+        EXPECT_EQ(k.status == CheckStatus::kPass, f > 1.0) << k.value;
+      }
+    }
+  }
+}
+
+// C1 for the PUMA's non-diagonal D (the springs' damping couples link and motor): the search's
+// Schur form holds exactly when [[D, G], [G^T, R_c / (1 + margin)]] is positive definite.
+TEST(ChainSpecs, C1ConstraintIsTheBlockMatrixOfTheoremOne) {
+  const TuneSpec spec = LoadTuneSpec(test::SourcePath("configs/tune/puma560_satlag.yaml"));
+  const Plant& p = spec.plant;
+  ASSERT_EQ(p.n(), 9);
+  const Mat& D = p.params.damping;
+  EXPECT_NE(D(0, 3), 0.0);  // joint1's link and motor
+  const DesignSpace space(spec);
+  std::mt19937 rng(3);
+  // R_c: the initial design's scaled by a common factor in [0.05, 20] and a joint's own in
+  // [0.7, 1.4], so that both sides of the boundary are sampled.
+  std::uniform_real_distribution<double> common(std::log(0.05), std::log(20.0)),
+      own(std::log(0.7), std::log(1.4));
+  int holds = 0, fails = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    Controller c = space.ToController(space.Initial());
+    const double scale = std::exp(common(rng));
+    for (int i = 0; i < 6; ++i) c.lag.R_c[i] *= scale * std::exp(own(rng));
+    Eigen::MatrixXd B = Eigen::MatrixXd::Zero(15, 15);
+    B.topLeftCorner(9, 9) = D;
+    for (int i = 0; i < 6; ++i) {
+      B(3 + i, 9 + i) = B(9 + i, 3 + i) = 1.0;
+      B(9 + i, 9 + i) = c.lag.R_c[i] / (1.0 + spec.corollary1_margin);
+    }
+    const bool pd = B.llt().info() == Eigen::Success;
+    for (const Constraint& k : space.Constraints(c)) {
+      if (k.name == "C1") EXPECT_EQ(k.holds(), pd) << trial;
+    }
+    (pd ? holds : fails) += 1;
+  }
+  EXPECT_GT(holds, 20);  // both sides are sampled
+  EXPECT_GT(fails, 20);
+}
+
+// The shipped PUMA spec: link-space targets, the hand-chosen initial design feasible, and the
+// lag laws refuse a gravity-loaded target without compensation, naming the key.
+TEST(ChainSpecs, Puma560SpecTargetsAreTheMotorsThatHoldTheLinks) {
+  const std::string path = test::SourcePath("configs/tune/puma560_satlag.yaml");
+  const TuneSpec spec = LoadTuneSpec(path);
+  EXPECT_TRUE(spec.gravity_compensation);
+  Vec q_link(6);
+  q_link << 0.5, -0.5, 0.5, 0.5, 0.5, 0.5;
+  EXPECT_EQ(spec.scenarios[0].scenario.target,
+            Vec(EquilibriumFromLinks(spec.plant, q_link).tail(6)));
+  EXPECT_EQ(spec.cost_coordinates, (std::vector<int>{0, 1, 2, 6, 7, 8}));  // the links
+  const DesignSpace space(spec);
+  for (const Constraint& k : space.Constraints(space.ToController(space.Initial()))) {
+    EXPECT_TRUE(k.holds()) << k.name << " " << k.value;
+  }
+  const test::TempFolder temp;
+  std::string text = test::ReadFile(path);
+  text.replace(text.find("  gravity_compensation: true"), 28, "");
+  text.replace(text.find("../robots/puma560.yaml"), 22,
+               test::SourcePath("configs/robots/puma560.yaml"));
+  const std::string bad = temp.Write("spec.yaml", text);
+  const std::string msg = test::ErrorOf([&] { LoadTuneSpec(bad); });
+  EXPECT_NE(msg.find(bad + ":"), std::string::npos) << msg;
+  EXPECT_NE(msg.find(": controller: scenario reach's target needs the static input u* = "),
+            std::string::npos)
+      << msg;
+  EXPECT_NE(msg.find("set gravity_compensation: true"), std::string::npos) << msg;
 }
 
 }  // namespace

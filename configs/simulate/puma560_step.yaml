@@ -3,7 +3,8 @@
 # repeated here), rig-like: direction-dependent dry friction on the motors, 1 kHz sampled
 # controller with zero-order hold, quantised encoders (1000 counts per motor revolution).
 # Scenario: from rest at q = 0 (springs unloaded) to the links at q_l* = (0.5, -0.5, 0.5, 0.5,
-# 0.5, 0.5) rad: the target is the motors' q_a* = q_l* + K^-1 g(q_l*) (see the gain file).
+# 0.5, 0.5) rad, given in link space (target_links): pbtune solves for the motors' q_a* = q_l* +
+# K^-1 g(q_l*) that hold them (model/equilibrium.hpp; the gain file states the same q_a*).
 # Units: targets in rad; times in s; rates in Hz; gain units next to each gain.
 description: PUMA 560, saturated lag with gravity compensation, rig-like
 plant: ../robots/puma560.yaml
@@ -24,5 +25,5 @@ simulation:
 scenarios:
   step:
     type: step
-    target: [0.5, -0.49832977, 0.50002370, 0.5, 0.5, 0.5]  # rad, q_a* (motors 1-3, joints 4-6)
+    target_links: [0.5, -0.5, 0.5, 0.5, 0.5, 0.5]  # rad, q_l* (the links of joints 1-6)
     duration: 10.0        # s

@@ -5,7 +5,8 @@
 # Scenarios in link space (target_links: the links' q_l*; q_a* = q_l* + K^-1 g(q_l*) for the
 # flexible joints, model/equilibrium.hpp), each a step from rest at q = 0 (springs unloaded):
 # "reach" to the simulate config's q_l* = (0.5, -0.5, 0.5, 0.5, 0.5, 0.5) rad and "lift" to
-# (-0.8, -1.2, 1.0, -0.6, -0.9, 0.7) rad, where the upper arm (joint 2) holds a larger gravity torque.
+# (-0.8, 0.2, -0.3, -0.6, -0.9, 0.7) rad, where the upper arm (joint 2) holds a larger gravity
+# torque (u*_2 = 37.4 N m against 33.4 N m at reach).
 # Constraints (docs/tune.md): C1 (Theorem 1) with margin 0.1 for the non-diagonal D (the
 # springs' damping couples link and motor), the input bound (32) with the room u* takes at every
 # target, the linearisation's lag, and C2's Hessian at every target.
@@ -54,7 +55,7 @@ metrics:
   final_window: 1.0      # s
 scenarios:
   reach: {type: step, target_links: [0.5, -0.5, 0.5, 0.5, 0.5, 0.5], duration: 4.0, weight: 1.0}     # rad, s
-  lift:  {type: step, target_links: [-0.8, -1.2, 1.0, -0.6, -0.9, 0.7], duration: 4.0, weight: 1.0}  # rad, s
+  lift:  {type: step, target_links: [-0.8, 0.2, -0.3, -0.6, -0.9, 0.7], duration: 4.0, weight: 1.0}   # rad, s
 cost:
   coordinates: [joint1, joint2, joint3, joint4, joint5, joint6]   # the links: what the task needs
   steady_state_error: {weight: 1.0, scale: 0.002}  # rad
