@@ -282,6 +282,8 @@ if(PBTUNE_BUILD_TESTS)
     configs/gains/tuned_pid configs/gains/tuned_pid_antiwindup configs/gains/tuned_satlag
     configs/gains/pelican_satlag configs/gains/puma560_satlag
     configs/simulate/pelican_step configs/simulate/puma560_step
+    configs/gains/pelican_satlag_tuned configs/gains/puma560_satlag_tuned
+    configs/simulate/pelican_tuned configs/simulate/puma560_tuned
     configs/paper/exp1_blue configs/paper/exp1_red configs/paper/exp2_pid configs/paper/exp2_satlag
     configs/identify/quanser_2dsfj_excitation configs/identify/rotary_axis_excitation
     tests/data/export_pid_clamping tests/data/export_substeps tests/data/export_compensated)

@@ -800,9 +800,71 @@ def robot_simulate(config):
     return "```\n$ ./build/pbtune simulate %s --quiet\n%s\n```" % (config, out.rstrip("\n"))
 
 
+# The shipped robots' tune specs, their hand-chosen gain files and the tuned ones.
+ROBOT_TUNES = [
+    ("Pelican", "configs/tune/pelican_satlag.yaml", "configs/gains/pelican_satlag.yaml",
+     "configs/gains/pelican_satlag_tuned.yaml"),
+    ("PUMA 560", "configs/tune/puma560_satlag.yaml", "configs/gains/puma560_satlag.yaml",
+     "configs/gains/puma560_satlag_tuned.yaml"),
+]
+
+
+def robots_tune_table(doc):
+    """The hand-chosen and the tuned gains of each shipped robot priced by `pbtune evaluate` under
+    the robot's tune spec (the nominal plant's scenarios; the Pelican's spec also has a variant)."""
+    rows = ["| robot | design | cost | per scenario, nominal plant: e_ss [mrad], overshoot [%], settling [s] |",
+            "| --- | --- | --- | --- |"]
+    for robot, spec, hand, tuned in ROBOT_TUNES:
+        costs = {}
+        for label, gains in (("hand-chosen", hand), ("tuned", tuned)):
+            out = run("evaluate", spec, "--gains", gains)
+            cells, total = [], None
+            for line in out.splitlines():
+                cols = line.split()
+                if len(cols) == 10 and cols[1] == "nominal":
+                    cells.append("%s: %s, %s, %.2f" % (cols[0], g(1e3 * float(cols[3])), pct(float(cols[4])),
+                                                       float(cols[5])))
+                if line.startswith("total cost"):
+                    total = float(line.split()[2])
+            costs[label] = total
+            rows.append("| %s | [%s](%s) | %.2f | %s |" % (robot, label, link(doc, gains), total, "; ".join(cells)))
+        require(costs["tuned"] < costs["hand-chosen"], "the tuned design of the %s costs less than the hand-chosen" % robot)
+    return "\n".join(rows)
+
+
+def robot_verify_summary(config):
+    """verify of a simulate config (every scenario's target): the checks the tune constrains, the
+    sampled loop's stability and the verdict."""
+    out = run("verify", config)
+    lines = out.rstrip("\n").splitlines()
+    statuses = [l.split()[0] for l in lines[1:-1]]
+    keep = [l for l in lines[1:-1] if l.split()[1] in ("input_bound", "C1", "loop_stability")
+            or (l.split()[1] == "C2" and "lambda_min" in l)]
+    head = "%d checks: %d PASS, %d SKIP, %d FAIL; the tune's constraints and the loop's stability:" % (
+        len(statuses), statuses.count("PASS"), statuses.count("SKIP"), statuses.count("FAIL"))
+    return "```\n$ ./build/pbtune verify %s\n%s\n%s\n%s\n%s\n```" % (
+        config, lines[0], head, "\n".join(keep), lines[-1])
+
+
+def robot_tunes():
+    """Each shipped robot's tune as `pbtune tune --quiet` prints its pace and cost (minutes under
+    load); the search is the one that wrote the shipped tuned gain file (same cost)."""
+    parts = []
+    for robot, spec, hand, tuned in ROBOT_TUNES:
+        out_path = os.path.join(TMP, os.path.basename(tuned))
+        text = run("tune", spec, "-o", out_path, "--quiet")
+        lines = text.splitlines()
+        total = [l for l in lines if l.startswith("total cost")][0]
+        shipped = [l for l in open(os.path.join(ROOT, tuned)).read().splitlines() if l.strip().startswith("total:")][0]
+        require(abs(float(total.split()[2]) - float(shipped.split()[1])) <= 1e-5 * float(shipped.split()[1]),
+                "the shipped %s is what the %s tune writes" % (tuned, robot))
+        parts.append("$ ./build/pbtune tune %s -o %s --quiet\n%s\n%s\n%s" % (spec, tuned, lines[0], lines[1], total))
+    return "```\n%s\n```" % "\n".join(parts)
+
+
 # Blocks whose text holds wall-clock times or that take minutes: regenerated with --with-tune
 # only, never checked.
-TIMED = {"tune-example", "search-study", "identify-output-error"}
+TIMED = {"tune-example", "search-study", "identify-output-error", "robots-tunes"}
 
 # Every block is a function of the document it is written into (the links it holds are relative to
 # that document); a block whose text is the same everywhere ignores the argument.
@@ -834,6 +896,10 @@ BLOCKS = {
     "robots-pelican-simulate": lambda doc: robot_simulate("configs/simulate/pelican_step.yaml"),
     "robots-puma560-verify": lambda doc: robot_verify("configs/gains/puma560_satlag.yaml"),
     "robots-puma560-simulate": lambda doc: robot_simulate("configs/simulate/puma560_step.yaml"),
+    "robots-tune-table": robots_tune_table,
+    "robots-pelican-tuned-verify": lambda doc: robot_verify_summary("configs/simulate/pelican_tuned.yaml"),
+    "robots-puma560-tuned-verify": lambda doc: robot_verify_summary("configs/simulate/puma560_tuned.yaml"),
+    "robots-tunes": lambda doc: robot_tunes(),
 }
 
 # Wall-clock times inside a checked block: --check compares the block with them masked, and a
@@ -842,7 +908,7 @@ MASKS = {"identify-example": re.compile(r"solved in [0-9.e+-]+ s"),
          "identify-lab": re.compile(r"solved in [0-9.e+-]+ s")}
 
 # Blocks whose links depend on the document they are in.
-LINKED = {"table", "designs"}
+LINKED = {"table", "designs", "robots-tune-table"}
 
 # README.md and every page of docs/: each generated block in any of them is rewritten (a block
 # may appear in several), and each is checked for its links.
@@ -919,7 +985,10 @@ def main():
     ap.add_argument("--with-tune", action="store_true",
                     help="also rerun the worked example's tune (about a minute; its times vary) and the "
                          "search study of docs/tune.md (ten tunes, several minutes)")
+    ap.add_argument("--only", default="",
+                    help="regenerate only these blocks (comma-separated names), e.g. --with-tune --only robots-tunes")
     args = ap.parse_args()
+    only = set(filter(None, args.only.split(",")))
     PBTUNE = os.path.abspath(args.pbtune)
     cache = {}
     stale = []
@@ -931,6 +1000,8 @@ def main():
             if name not in BLOCKS:
                 sys.exit("results.py: %s names an unknown block '%s'" % (rel, name))
             if name in TIMED and (args.check or not args.with_tune):
+                continue
+            if only and name not in only:
                 continue
             key = (name, rel) if name in LINKED else name
             if key not in cache:

@@ -38,9 +38,13 @@
 #include "paper_exp1_red.h"
 #include "paper_exp2_pid.h"
 #include "pelican_satlag.h"
+#include "pelican_satlag_tuned.h"
 #include "pelican_step.h"
+#include "pelican_tuned.h"
 #include "puma560_satlag.h"
+#include "puma560_satlag_tuned.h"
 #include "puma560_step.h"
+#include "puma560_tuned.h"
 #include "quanser_2dsfj_excitation.h"
 #include "rotary_axis_excitation.h"
 #include "tuned_lag.h"
@@ -103,6 +107,10 @@ PBTUNE_EXPORTED(pelican_satlag)
 PBTUNE_EXPORTED(puma560_satlag)
 PBTUNE_EXPORTED(pelican_step)
 PBTUNE_EXPORTED(puma560_step)
+PBTUNE_EXPORTED(pelican_satlag_tuned)
+PBTUNE_EXPORTED(puma560_satlag_tuned)
+PBTUNE_EXPORTED(pelican_tuned)
+PBTUNE_EXPORTED(puma560_tuned)
 PBTUNE_EXPORTED(exp1_blue)
 PBTUNE_EXPORTED(exp1_red)
 PBTUNE_EXPORTED(exp2_pid)
@@ -135,6 +143,10 @@ const std::vector<Exported>& AllExported() {
       PBTUNE_ENTRY("configs/gains", puma560_satlag),
       PBTUNE_ENTRY("configs/simulate", pelican_step),
       PBTUNE_ENTRY("configs/simulate", puma560_step),
+      PBTUNE_ENTRY("configs/gains", pelican_satlag_tuned),
+      PBTUNE_ENTRY("configs/gains", puma560_satlag_tuned),
+      PBTUNE_ENTRY("configs/simulate", pelican_tuned),
+      PBTUNE_ENTRY("configs/simulate", puma560_tuned),
       PBTUNE_ENTRY("configs/paper", exp1_blue),
       PBTUNE_ENTRY("configs/paper", exp1_red),
       PBTUNE_ENTRY("configs/paper", exp2_pid),

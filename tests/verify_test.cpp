@@ -658,8 +658,8 @@ TEST(ShippedFiles, VerifyOutcomeMatchesWhatEachFileStates) {
       fs::remove(out);
     }
   }
-  // 8 paper configs, 9 gain files, 2 excitation runs, 3 robot simulate configs
-  EXPECT_EQ(files, 22);
+  // 8 paper configs, 11 gain files, 2 excitation runs, 5 robot simulate configs
+  EXPECT_EQ(files, 26);
 }
 
 TEST(ShippedFiles, ASimulateConfigCanNameAGainFile) {
