@@ -21,6 +21,7 @@
 #include <set>
 #include <sstream>
 
+#include "pbtune/control/compensation.hpp"
 #include "pbtune/export/export.hpp"
 #include "pbtune/io/config.hpp"
 #include "pbtune/io/files.hpp"
@@ -167,6 +168,7 @@ struct Design {
   Controller controller;
   SimOptions options;
   std::vector<Scenario> scenarios;
+  Vec export_target;  // the target whose u* the export carries
 };
 
 Design LoadDesign(const std::string& path) {
@@ -177,6 +179,9 @@ Design LoadDesign(const std::string& path) {
     d.controller = cfg.controller;
     d.options = cfg.options;
     d.scenarios = cfg.scenarios;
+    const Scenario& first = cfg.scenarios.front();
+    d.export_target =
+        first.type == ScenarioType::kSetPoints ? first.set_points.front().second : first.target;
     return d;
   }
   std::string plant_path;
@@ -194,6 +199,7 @@ Design LoadDesign(const std::string& path) {
   clamp.release_time = 2.0;
   clamp.duration = 12.0;
   d.scenarios = {step, clamp};
+  d.export_target = step.target;
   return d;
 }
 
@@ -253,7 +259,13 @@ void Replay(const Design& d, const Scenario& sc, Runner& runner, Agreement& a,
       for (int i = 0; i < m; ++i)
         ASSERT_EQ(from_counts[i], y[i]) << what << " counts, sample " << k;
     }
-    ASSERT_EQ(runner.Step(y, target.data(), nullptr, u), 0) << what;
+    // The export carries u* of its own target (a simulate config's first scenario); at another
+    // target the caller gives that target's u* (docs/export.md), as the simulator recomputes it.
+    const bool own = target.size() == d.export_target.size() && target == d.export_target;
+    const Vec u_star = d.controller.gravity_compensation && !own
+                           ? CompensationAt(d.controller, d.plant, target)
+                           : Vec();
+    ASSERT_EQ(runner.Step(y, target.data(), u_star.size() ? u_star.data() : nullptr, u), 0) << what;
     for (int i = 0; i < m; ++i) {
       const double du = std::abs(u[i] - tr.U(k, i));
       a.max_du = std::max(a.max_du, du);
