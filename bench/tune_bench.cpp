@@ -1,10 +1,11 @@
 // Google Benchmark of tuning. TuneShippedSpec: one whole shipped tune per iteration, for every
-// spec of configs/tune/ on 2 and 1 threads (target: the saturated-lag tune <= 10 s on 2 threads);
-// counters: designs and simulations per second, and simulations per second per core (per thread
-// used); CPU time is the process's (every thread). EvaluateDesign: the cost of one design (the
-// spec's initial one) again and again, for the scaling in the number of scenarios (the spec's
-// scenarios repeated `copies` times), in the horizon (every scenario's times scaled) and in
-// threads.
+// spec of configs/tune/ on 2 and 1 threads (targets: the 2DSFJ's saturated-lag tune <= 10 s on 2
+// threads; the PUMA 560's, 42 design variables on a 6-joint flexible chain, <= 10 min on 2 cores);
+// counters: evaluations, designs and simulations per second, and simulations per second per core
+// (per thread used); CPU time is the process's (every thread). EvaluateDesign: the cost of one
+// design (the spec's initial one) again and again, for the scaling in the number of scenarios
+// (the spec's scenarios repeated `copies` times), in the horizon (every scenario's times scaled)
+// and in threads.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -39,6 +40,7 @@ void TuneShippedSpec(benchmark::State& state, const char* file) {
   state.counters["simulations_per_s_per_core"] =
       benchmark::Counter(evaluations * sims / threads, benchmark::Counter::kIsRate);
   state.counters["cost"] = cost;
+  state.counters["evaluations"] = evaluations;
   state.SetLabel(file);
 }
 

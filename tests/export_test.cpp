@@ -21,6 +21,7 @@
 #include <set>
 #include <sstream>
 
+#include "pbtune/control/compensation.hpp"
 #include "pbtune/export/export.hpp"
 #include "pbtune/io/config.hpp"
 #include "pbtune/io/files.hpp"
@@ -40,9 +41,13 @@
 #include "paper_exp1_red.h"
 #include "paper_exp2_pid.h"
 #include "pelican_satlag.h"
+#include "pelican_satlag_tuned.h"
 #include "pelican_step.h"
+#include "pelican_tuned.h"
 #include "puma560_satlag.h"
+#include "puma560_satlag_tuned.h"
 #include "puma560_step.h"
+#include "puma560_tuned.h"
 #include "quanser_2dsfj_excitation.h"
 #include "rotary_axis_excitation.h"
 #include "tuned_lag.h"
@@ -105,6 +110,10 @@ PBTUNE_EXPORTED(pelican_satlag)
 PBTUNE_EXPORTED(puma560_satlag)
 PBTUNE_EXPORTED(pelican_step)
 PBTUNE_EXPORTED(puma560_step)
+PBTUNE_EXPORTED(pelican_satlag_tuned)
+PBTUNE_EXPORTED(puma560_satlag_tuned)
+PBTUNE_EXPORTED(pelican_tuned)
+PBTUNE_EXPORTED(puma560_tuned)
 PBTUNE_EXPORTED(exp1_blue)
 PBTUNE_EXPORTED(exp1_red)
 PBTUNE_EXPORTED(exp2_pid)
@@ -139,6 +148,10 @@ const std::vector<Exported>& AllExported() {
       PBTUNE_ENTRY("configs/gains", puma560_satlag),
       PBTUNE_ENTRY("configs/simulate", pelican_step),
       PBTUNE_ENTRY("configs/simulate", puma560_step),
+      PBTUNE_ENTRY("configs/gains", pelican_satlag_tuned),
+      PBTUNE_ENTRY("configs/gains", puma560_satlag_tuned),
+      PBTUNE_ENTRY("configs/simulate", pelican_tuned),
+      PBTUNE_ENTRY("configs/simulate", puma560_tuned),
       PBTUNE_ENTRY("configs/paper", exp1_blue),
       PBTUNE_ENTRY("configs/paper", exp1_red),
       PBTUNE_ENTRY("configs/paper", exp2_pid),
@@ -161,6 +174,7 @@ struct Design {
   Controller controller;
   SimOptions options;
   std::vector<Scenario> scenarios;
+  Vec export_target;  // the target whose u* the export carries
 };
 
 Design LoadDesign(const std::string& path) {
@@ -171,6 +185,9 @@ Design LoadDesign(const std::string& path) {
     d.controller = cfg.controller;
     d.options = cfg.options;
     d.scenarios = cfg.scenarios;
+    const Scenario& first = cfg.scenarios.front();
+    d.export_target =
+        first.type == ScenarioType::kSetPoints ? first.set_points.front().second : first.target;
     return d;
   }
   std::string plant_path;
@@ -188,6 +205,7 @@ Design LoadDesign(const std::string& path) {
   clamp.release_time = 2.0;
   clamp.duration = 12.0;
   d.scenarios = {step, clamp};
+  d.export_target = step.target;
   return d;
 }
 
@@ -247,7 +265,13 @@ void Replay(const Design& d, const Scenario& sc, Runner& runner, Agreement& a,
       for (int i = 0; i < m; ++i)
         ASSERT_EQ(from_counts[i], y[i]) << what << " counts, sample " << k;
     }
-    ASSERT_EQ(runner.Step(y, target.data(), nullptr, u), 0) << what;
+    // The export carries u* of its own target (a simulate config's first scenario); at another
+    // target the caller gives that target's u* (docs/export.md), as the simulator recomputes it.
+    const bool own = target.size() == d.export_target.size() && target == d.export_target;
+    const Vec u_star = d.controller.gravity_compensation && !own
+                           ? CompensationAt(d.controller, d.plant, target)
+                           : Vec();
+    ASSERT_EQ(runner.Step(y, target.data(), u_star.size() ? u_star.data() : nullptr, u), 0) << what;
     for (int i = 0; i < m; ++i) {
       const double du = std::abs(u[i] - tr.U(k, i));
       a.max_du = std::max(a.max_du, du);
