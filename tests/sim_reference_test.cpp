@@ -3,12 +3,17 @@
 // every 250th recorded sample of the positions, velocities, inputs and controller states of
 // the shipped paper configs, rig-like (sampled, friction, quantisation) and ideal (continuous),
 // 17 significant digits, and each run's RK4 step and friction event counts. The rewrite keeps the
-// integrator and the arithmetic, so positions must agree to 1e-9 rad and the counts exactly.
+// integrator; its arithmetic differs by a few ulp per operation (inlined sin/cos and exp of
+// fast_math.hpp, v / v_s as a product), so positions must agree to 1e-9 rad and the counts
+// exactly. The reference is the one written before those changes and is kept as it is: it is
+// what the trajectories are compared with, not a record of the latest code.
 //
 // To rewrite the reference after a change of the physics (not of speed):
 //   PBTUNE_WRITE_SIM_REFERENCE=tests/data/sim_reference.txt ./build/tests/sim_reference_test
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -102,6 +107,7 @@ TEST(SimReference, TrajectoriesMatchTheStoredReference) {
     stored[config + ' ' + scenario + ' ' + k] = rest;
   }
   std::size_t compared = 0;
+  double worst_q = 0.0;  // rad, the largest position difference seen
   for (const RefRun& run : kRuns) {
     const SimResult r = RunOf(run);
     for (const std::string& now : Lines(run, r)) {
@@ -123,11 +129,15 @@ TEST(SimReference, TrajectoriesMatchTheStoredReference) {
         // t, then q (rad): 1e-9; v, u, x_c: 1e-7 of their unit (rad/s, N m, rad).
         const double tol = i <= static_cast<std::size_t>(n) ? 1e-9 : 1e-7;
         EXPECT_NEAR(got[i], want[i], tol) << key << " entry " << i;
+        if (i >= 1 && i <= static_cast<std::size_t>(n)) {
+          worst_q = std::max(worst_q, std::abs(got[i] - want[i]));
+        }
       }
       ++compared;
     }
   }
   EXPECT_EQ(compared + std::size(kRuns), stored.size()) << "the reference has rows no run made";
+  std::printf("largest position difference from the reference: %.3g rad\n", worst_q);
 }
 
 }  // namespace
