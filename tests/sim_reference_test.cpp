@@ -107,7 +107,9 @@ TEST(SimReference, TrajectoriesMatchTheStoredReference) {
     stored[config + ' ' + scenario + ' ' + k] = rest;
   }
   std::size_t compared = 0;
-  double worst_q = 0.0;  // rad, the largest position difference seen
+  double worst_q = 0.0;       // rad, the largest position difference seen
+  double worst_other = 0.0;   // the largest difference of v, u, x_c (each in its unit)
+  std::size_t differing = 0;  // rows with any entry not equal to the stored one
   for (const RefRun& run : kRuns) {
     const SimResult r = RunOf(run);
     for (const std::string& now : Lines(run, r)) {
@@ -131,13 +133,19 @@ TEST(SimReference, TrajectoriesMatchTheStoredReference) {
         EXPECT_NEAR(got[i], want[i], tol) << key << " entry " << i;
         if (i >= 1 && i <= static_cast<std::size_t>(n)) {
           worst_q = std::max(worst_q, std::abs(got[i] - want[i]));
+        } else if (i > static_cast<std::size_t>(n)) {
+          worst_other = std::max(worst_other, std::abs(got[i] - want[i]));
         }
       }
+      if (got != want) ++differing;
       ++compared;
     }
   }
   EXPECT_EQ(compared + std::size(kRuns), stored.size()) << "the reference has rows no run made";
-  std::printf("largest position difference from the reference: %.3g rad\n", worst_q);
+  std::printf(
+      "largest position difference from the reference: %.3g rad; of v, u, x_c: %.3g; "
+      "%zu of %zu rows differ\n",
+      worst_q, worst_other, differing, compared);
 }
 
 }  // namespace
