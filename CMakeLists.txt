@@ -232,7 +232,6 @@ if(PBTUNE_BUILD_TESTS)
     gtest_discover_tests(${name}_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABEL}")
   endfunction()
   pbtune_test(plant LABEL model LIBS pbtune_core Ceres::ceres)
-  pbtune_test(fast_math LABEL model LIBS pbtune_core)
   pbtune_test(controller LABEL control LIBS pbtune_core)
   target_include_directories(controller_test PRIVATE src)  # control/law_math.h
   pbtune_test(simulator LABEL sim LIBS pbtune_core pbtune_io)

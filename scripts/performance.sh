@@ -5,9 +5,8 @@
 # counts of single runs, and the check that the shipped saturated-lag tune still writes the
 # gains of configs/gains/tuned_satlag.yaml digit for digit.
 # Usage: bash scripts/performance.sh [quick]
-#   quick: only what the targets of docs/performance.md need: the accuracy of the simulator's
-#   own sin/cos and exp and the paper runs' distance from the stored reference, the simulation
-#   benchmarks (and the
+#   quick: only what the targets of docs/performance.md need: the paper runs' distance from the
+#   stored reference, the simulation benchmarks (and the
 #   plain-loop floor), the instruction counts and the shipped saturated-lag tune on its 2 threads
 #   with its gain check; without quick also the evaluation scaling, identify and every shipped
 #   tune (Google Benchmark, 1 and 2 threads).
@@ -17,11 +16,9 @@ mode=${1:-}
 cd "$(dirname "$0")/.."
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j "$(nproc)" --target pbtune_cli pbtune_bench pbtune_simulate_repeat \
-  fast_math_test sim_reference_test >/dev/null
+  sim_reference_test >/dev/null
 
-echo "== the simulator's own sin/cos and exp (include/pbtune/model/fast_math.hpp) against long double,"
-echo "   1e7 random arguments each, and the paper runs against the stored reference"
-./build/fast_math_test --gtest_filter='*OverTenMillion*' | grep -E "^fast::"
+echo "== the seven paper runs against the stored reference (tests/data/sim_reference.txt)"
 ./build/sim_reference_test | grep -E "^largest position"
 
 echo "== one evaluation (simulation + metrics), median of 5; PlainReferenceLoop: the same physics"

@@ -153,17 +153,14 @@ TEST(Dynamics, FusedQuanserKernelIsTheGenericOneBitForBit) {
         double M[16], F[4], a_ref[4], stick_ref[4] = {}, a[4], stick[4] = {};
         DynamicsInto(p, q.data(), v.data(), tau.data(), M, F);
         SolveMass<double>(p, M, F, stuck, a_ref, stick_ref);
-        double sn, cs;
-        fast::SinCos(q[1], sn, cs);  // as DynamicsInto<double> and the simulator
-        kernel.Accelerations(cs, sn, q.data(), v.data(), tau.data(), stuck, a, stick);
+        kernel.Accelerations(std::cos(q[1]), std::sin(q[1]), q.data(), v.data(), tau.data(), stuck,
+                             a, stick);
         for (int i = 0; i < 4; ++i) {
           EXPECT_EQ(a[i], a_ref[i]) << "trial " << trial << " held " << held << " i " << i;
           if (stuck[i]) { EXPECT_EQ(stick[i], stick_ref[i]) << "trial " << trial << " i " << i; }
         }
       }
-      double sn, cs;
-      fast::SinCos(q[1], sn, cs);
-      EXPECT_EQ(kernel.Energy(cs, q.data(), v.data()), EnergyOf(p, q.data(), v.data()));
+      EXPECT_EQ(kernel.Energy(std::cos(q[1]), q.data(), v.data()), EnergyOf(p, q.data(), v.data()));
     }
   }
 }
@@ -288,16 +285,13 @@ TEST(Plant, StandardDeviationsMustBeNonNegative) {
   }
 }
 
-// The simulator's table of the sliding force (SlidingForceTable) is SlidingForce to within 3 ulp
-// of the force's scale |offset| + max(F_c, F_s) + |d_f v| (it computes v / v_s as v (1 / v_s) and
-// exp as fast::Exp), for symmetric and asymmetric friction, delta = 2 and other exponents, with
-// and without a Stribeck velocity or a viscous term, across the dip, beyond its cut
-// (v / v_s)^2 > 40 and at v = 0 (where both are exact: offset + dir F_s).
-TEST(Friction, SlidingForceTableIsSlidingForceToAFewUlp) {
+// The simulator's table of the sliding force (SlidingForceTable) is SlidingForce bit for bit, for
+// symmetric and asymmetric friction, delta = 2 and other exponents, with and without a Stribeck
+// velocity or a viscous term, across the dip, beyond its cut (v / v_s)^2 > 40 and at v = 0.
+TEST(Friction, SlidingForceTableIsSlidingForceBitForBit) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> level(0.0, 0.01), speed(-2.0, 2.0);
   int compared = 0;
-  double worst = 0.0;  // in ulp of the force's scale
   for (int variant = 0; variant < 16; ++variant) {
     DryFriction<double> f(level(rng), level(rng), variant % 4 == 0 ? 0.0 : 0.05,
                           level(rng) - 0.005);
@@ -307,32 +301,24 @@ TEST(Friction, SlidingForceTableIsSlidingForceToAFewUlp) {
     f.negative = {level(rng), level(rng), variant % 4 == 1 ? 0.0 : 0.08,
                   variant % 3 == 1 ? 2.7 : 2.0, variant % 5 == 1 ? 0.03 : 0.0};
     const SlidingForceTable<double> table(f);
-    for (int k = 0; k < 2000; ++k) {
+    for (int k = 0; k < 200; ++k) {
       const double v = k == 0 ? 0.0 : (k % 7 == 0 ? 1e-4 : speed(rng));
       for (int dir : {1, -1}) {
-        const FrictionSide<double> side = f.Side(dir);
-        const double scale = std::abs(f.offset) + std::max(side.coulomb, side.breakaway) +
-                             std::abs(side.viscous * v);
-        const double ulp = std::nextafter(scale, 1.0) - scale;
         const double want = f.SlidingForce(dir, v), got = table.Force(dir, v);
-        if (v == 0.0) { ASSERT_EQ(want, got) << "variant " << variant << " dir " << dir; }
-        const double err = std::abs(got - want) / ulp;
-        ASSERT_LE(err, 3.0) << "variant " << variant << " dir " << dir << " v " << v << ": " << want
-                            << " vs " << got;
-        worst = std::max(worst, err);
+        ASSERT_EQ(std::memcmp(&want, &got, sizeof want), 0)
+            << "variant " << variant << " dir " << dir << " v " << v << ": " << want << " vs "
+            << got;
         ++compared;
       }
     }
   }
-  EXPECT_EQ(compared, 16 * 2000 * 2);
-  std::printf("SlidingForceTable against SlidingForce: at most %.2f ulp of the force's scale\n",
-              worst);
+  EXPECT_EQ(compared, 16 * 200 * 2);
 }
 
 // The Stribeck term skipped beyond (v / v_s)^2 > 40 (SlidingForce and the table): the dropped
 // term (F_s - F_c) exp(-(v / v_s)^2) is below 1 ulp of the force for F_s - F_c <= F_c, here
-// compared with the full expression (std::exp, no skip) from just beyond the cut to far beyond,
-// for the shipped motors' levels and random ones with F_c <= F_s <= 2 F_c.
+// compared with the full expression (long double, no skip) from just beyond the cut to far
+// beyond, for the shipped motors' levels and random ones with F_c <= F_s <= 2 F_c.
 TEST(Friction, StribeckSkipChangesTheForceByLessThanOneUlp) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> coulomb(1e-4, 1.0), ratio(1.0, 2.0), speed(6.33, 20.0);
@@ -350,7 +336,8 @@ TEST(Friction, StribeckSkipChangesTheForceByLessThanOneUlp) {
         ASSERT_GT(r, 40.0);
         const long double full =
             static_cast<long double>(dir) *
-            (static_cast<long double>(fc) + static_cast<long double>(fs - fc) * std::exp(-r));
+            (static_cast<long double>(fc) +
+             static_cast<long double>(fs - fc) * std::exp(-static_cast<long double>(r)));
         const double ulp = std::nextafter(fc, 1.0) - fc;
         for (const double got : {f.SlidingForce(dir, dir * v), table.Force(dir, dir * v)}) {
           EXPECT_EQ(got, dir * fc);

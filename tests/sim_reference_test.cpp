@@ -3,10 +3,9 @@
 // every 250th recorded sample of the positions, velocities, inputs and controller states of
 // the shipped paper configs, rig-like (sampled, friction, quantisation) and ideal (continuous),
 // 17 significant digits, and each run's RK4 step and friction event counts. The rewrite keeps the
-// integrator; its arithmetic differs by a few ulp per operation (inlined sin/cos and exp of
-// fast_math.hpp, v / v_s as a product), so positions must agree to 1e-9 rad and the counts
-// exactly. The reference is the one written before those changes and is kept as it is: it is
-// what the trajectories are compared with, not a record of the latest code.
+// integrator and the arithmetic, so positions must agree to 1e-9 rad and the counts exactly (a
+// change of arithmetic that is not of the physics keeps this reference and this tolerance). The
+// test prints how far the runs are from the reference.
 //
 // To rewrite the reference after a change of the physics (not of speed):
 //   PBTUNE_WRITE_SIM_REFERENCE=tests/data/sim_reference.txt ./build/tests/sim_reference_test

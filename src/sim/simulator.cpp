@@ -11,7 +11,6 @@
 #include "pbtune/control/compensation.hpp"
 #include "pbtune/control/rk4.hpp"
 #include "pbtune/error.hpp"
-#include "pbtune/model/fast_math.hpp"
 
 namespace pbtune {
 
@@ -112,11 +111,9 @@ namespace {
 // fused kernel (bit for bit the generic dynamics and mass solve) replaces them, and cos/sin of
 // the link angle is computed once per distinct state (the stick test and the recorded H_d reuse
 // the one of the step's first stage). In sampled mode the law runs as a SampledController (bit
-// for bit Controller::Output and Advance). The arithmetic differs from the generic code's only
-// in the inlined sin/cos (fast::SinCos, as DynamicsInto<double>), the Stribeck exponential
-// (fast::Exp, SlidingForceTable) and v / v_s as a product, each within a few ulp; the seven
-// shipped paper runs of tests/sim_reference_test.cpp stay within 1e-9 rad of the reference
-// written before, with the same step and event counts (docs/performance.md, Round 3).
+// for bit Controller::Output and Advance). So a run gives the numbers of the generic code bit
+// for bit. (Inlined polynomial sin/cos/exp were tried and measured slower than glibc's here:
+// docs/performance.md.)
 template <int N>
 struct Sizes {
   static constexpr int kM = N == 4 ? 2 : 1;      // actuated coordinates of the family
@@ -224,7 +221,7 @@ class ClosedLoop : LoopSizes<kN> {
 
   // cos and sin of the 2DSFJ's link angle q_u2, computed once per distinct value.
   void LinkTrig(double q1) const {
-    if (q1 != trig_q_) trig_q_ = q1, fast::SinCos(q1, trig_s_, trig_c_);
+    if (q1 != trig_q_) trig_q_ = q1, trig_c_ = std::cos(q1), trig_s_ = std::sin(q1);
   }
 
   // dx = f(x) with the friction mode frozen; `stick` receives the holding force of every stuck

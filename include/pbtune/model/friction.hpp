@@ -20,9 +20,6 @@
 
 #include <cmath>
 #include <limits>
-#include <type_traits>
-
-#include "pbtune/model/fast_math.hpp"
 
 namespace pbtune {
 
@@ -133,11 +130,8 @@ struct DryFriction {
 
 // DryFriction<double>::SlidingForce with the choices that depend on the parameters alone
 // (asymmetric, delta = 2, a Stribeck term, a viscous term) made once, for the simulator's hot
-// loop. Force(dir, v) is SlidingForce(dir, v) with two changes of arithmetic for T = double:
-// v / v_s is v (1 / v_s), and exp is fast::Exp (within 1 ulp). Both are within a few ulp of
-// SlidingForce's level (tested). It skips the exponential where SlidingForce does, beyond
-// (v / v_s)^delta > 40, where exp < 4.3e-18 and the term it drops is below
-// 4.3e-18 |F_s - F_c|: below 1 ulp of the level F_c whenever |F_s - F_c| <= F_c (tested).
+// loop: Force(dir, v) performs the same floating-point operations in the same order as
+// SlidingForce(dir, v), so it returns the same value bit for bit (tested).
 template <typename T>
 class SlidingForceTable {
  public:
@@ -151,7 +145,7 @@ class SlidingForceTable {
       o.sign = T(dir);
       o.fc = side.coulomb;
       o.fs_minus_fc = side.breakaway - side.coulomb;
-      o.inv_vs = side.stribeck_velocity > T(0.0) ? T(1.0) / side.stribeck_velocity : T(0.0);
+      o.vs = side.stribeck_velocity;
       o.delta = side.stribeck_exponent;
       o.viscous = side.viscous;
       o.stribeck = side.stribeck_velocity > T(0.0);
@@ -168,15 +162,8 @@ class SlidingForceTable {
     const Side& o = side_[dir < 0 ? 1 : 0];
     T level = o.fc;
     if (o.stribeck) {
-      const T w = v * o.inv_vs;
-      const T r = o.square ? w * w : pow(abs(w), o.delta);
-      if (!(r > T(40.0))) {
-        if constexpr (std::is_same_v<T, double>) {
-          level = o.fc + o.fs_minus_fc * fast::Exp(-r);
-        } else {
-          level = o.fc + o.fs_minus_fc * exp(-r);
-        }
-      }
+      const T r = o.square ? (v / o.vs) * (v / o.vs) : pow(abs(v / o.vs), o.delta);
+      if (!(r > T(40.0))) level = o.fc + o.fs_minus_fc * exp(-r);
     }
     T f = o.offset + o.sign * level;
     if (o.has_viscous) f += o.viscous * v;
@@ -185,7 +172,7 @@ class SlidingForceTable {
 
  private:
   struct Side {
-    T offset{0.0}, sign{1.0}, fc{0.0}, fs_minus_fc{0.0}, inv_vs{0.0}, delta{2.0}, viscous{0.0};
+    T offset{0.0}, sign{1.0}, fc{0.0}, fs_minus_fc{0.0}, vs{0.0}, delta{2.0}, viscous{0.0};
     bool stribeck{false}, square{true}, has_viscous{false};
   };
   Side side_[2];

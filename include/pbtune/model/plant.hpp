@@ -34,13 +34,11 @@
 #include <cmath>
 #include <limits>
 #include <string>
-#include <type_traits>
 #include <utility>
 #include <vector>
 
 #include "pbtune/enum_names.hpp"
 #include "pbtune/model/chain_plant.hpp"
-#include "pbtune/model/fast_math.hpp"
 #include "pbtune/model/friction.hpp"
 
 namespace pbtune {
@@ -139,12 +137,7 @@ void DynamicsInto(const PlantParams<T>& p, const T* q, const T* v, const T* tau,
   }
   for (int i = 0; i < n * n; ++i) M[i] = T(0.0);
   if (p.family == PlantFamily::kQuanser2Dsfj) {
-    T c, s;
-    if constexpr (std::is_same_v<T, double>) {
-      fast::SinCos(q[1], s, c);
-    } else {
-      c = cos(q[1]), s = sin(q[1]);
-    }
+    const T c = cos(q[1]), s = sin(q[1]);
     M[0] = p.a1 + p.a2 + T(2.0) * p.b * c;
     M[1] = M[4] = p.a2 + p.b * c;
     M[5] = p.a2;
@@ -329,8 +322,7 @@ void SolveMass(const PlantParams<T>& p, const T* M, const T* F, const bool* stuc
 // simulator's hot path. It performs the same floating-point operations in the same order as
 // the two generic kernels (only the products with the structural zeros of M and of a diagonal
 // D are left out, and x + (+-0) = x), so its results are bit for bit theirs (tested). cos q_u2
-// and sin q_u2 come from the caller, which computes them once per state (with fast::SinCos, as
-// DynamicsInto does for double).
+// and sin q_u2 come from the caller, which computes them once per state.
 class Quanser2DsfjKernel {
  public:
   explicit Quanser2DsfjKernel(const PlantParams<double>& p)
