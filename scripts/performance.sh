@@ -5,7 +5,8 @@
 # counts of single runs, and the check that the shipped saturated-lag tune still writes the
 # gains of configs/gains/tuned_satlag.yaml digit for digit.
 # Usage: bash scripts/performance.sh [quick|scaling]
-#   quick: only what the targets of docs/performance.md need: the simulation benchmarks (and the
+#   quick: only what the targets of docs/performance.md need: the paper runs' distance from the
+#   stored reference, the simulation benchmarks (and the
 #   plain-loop floor), the instruction counts and the shipped saturated-lag tune on its 2 threads
 #   with its gain check; without quick also the evaluation scaling, identify and every shipped
 #   tune (Google Benchmark, 1 and 2 threads).
@@ -19,7 +20,11 @@ set -euo pipefail
 mode=${1:-}
 cd "$(dirname "$0")/.."
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build build -j "$(nproc)" --target pbtune_cli pbtune_bench pbtune_simulate_repeat >/dev/null
+cmake --build build -j "$(nproc)" --target pbtune_cli pbtune_bench pbtune_simulate_repeat \
+  sim_reference_test >/dev/null
+
+echo "== the seven paper runs against the stored reference (tests/data/sim_reference.txt)"
+./build/sim_reference_test | grep -E "^largest position"
 
 if [ "$mode" = scaling ]; then
   json=$(mktemp -d)

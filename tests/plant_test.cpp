@@ -6,6 +6,9 @@
 #include <ceres/jet.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <random>
 
@@ -310,6 +313,43 @@ TEST(Friction, SlidingForceTableIsSlidingForceBitForBit) {
     }
   }
   EXPECT_EQ(compared, 16 * 200 * 2);
+}
+
+// The Stribeck term skipped beyond (v / v_s)^2 > 40 (SlidingForce and the table): the dropped
+// term (F_s - F_c) exp(-(v / v_s)^2) is below 1 ulp of the force for F_s - F_c <= F_c, here
+// compared with the full expression (long double, no skip) from just beyond the cut to far
+// beyond, for the shipped motors' levels and random ones with F_c <= F_s <= 2 F_c.
+TEST(Friction, StribeckSkipChangesTheForceByLessThanOneUlp) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> coulomb(1e-4, 1.0), ratio(1.0, 2.0), speed(6.33, 20.0);
+  double worst = 0.0;
+  for (int variant = 0; variant < 64; ++variant) {
+    const double fc = variant == 0 ? 0.004 : coulomb(rng);
+    const double fs = variant == 0 ? 0.005 : fc * ratio(rng);
+    const double vs = variant == 0 ? 0.05 : 0.01 + 0.1 * coulomb(rng);
+    const DryFriction<double> f(fc, fs, vs, 0.0);
+    const SlidingForceTable<double> table(f);
+    for (int k = 0; k < 500; ++k) {
+      const double v = (k == 0 ? std::sqrt(40.0) * (1.0 + 1e-15) : speed(rng)) * vs;
+      for (int dir : {1, -1}) {
+        const double r = (v / vs) * (v / vs);
+        ASSERT_GT(r, 40.0);
+        const long double full =
+            static_cast<long double>(dir) *
+            (static_cast<long double>(fc) +
+             static_cast<long double>(fs - fc) * std::exp(-static_cast<long double>(r)));
+        const double ulp = std::nextafter(fc, 1.0) - fc;
+        for (const double got : {f.SlidingForce(dir, dir * v), table.Force(dir, dir * v)}) {
+          EXPECT_EQ(got, dir * fc);
+          const double err =
+              static_cast<double>(std::abs(static_cast<long double>(got) - full)) / ulp;
+          EXPECT_LT(err, 1.0) << "F_c " << fc << " F_s " << fs << " v / v_s " << v / vs;
+          worst = std::max(worst, err);
+        }
+      }
+    }
+  }
+  std::printf("Stribeck term skipped beyond (v / v_s)^2 > 40: at most %.3f ulp of F_c\n", worst);
 }
 
 }  // namespace

@@ -3,12 +3,16 @@
 // every 250th recorded sample of the positions, velocities, inputs and controller states of
 // the shipped paper configs, rig-like (sampled, friction, quantisation) and ideal (continuous),
 // 17 significant digits, and each run's RK4 step and friction event counts. The rewrite keeps the
-// integrator and the arithmetic, so positions must agree to 1e-9 rad and the counts exactly.
+// integrator and the arithmetic, so positions must agree to 1e-9 rad and the counts exactly (a
+// change of arithmetic that is not of the physics keeps this reference and this tolerance). The
+// test prints how far the runs are from the reference.
 //
 // To rewrite the reference after a change of the physics (not of speed):
 //   PBTUNE_WRITE_SIM_REFERENCE=tests/data/sim_reference.txt ./build/tests/sim_reference_test
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -108,6 +112,9 @@ TEST(SimReference, TrajectoriesMatchTheStoredReference) {
     stored[config + ' ' + scenario + ' ' + k] = rest;
   }
   std::size_t compared = 0;
+  double worst_q = 0.0;       // rad, the largest position difference seen
+  double worst_other = 0.0;   // the largest difference of v, u, x_c (each in its unit)
+  std::size_t differing = 0;  // rows with any entry not equal to the stored one
   for (const RefRun& run : kRuns) {
     const SimResult r = RunOf(run);
     for (const std::string& now : Lines(run, r)) {
@@ -129,11 +136,21 @@ TEST(SimReference, TrajectoriesMatchTheStoredReference) {
         // t, then q (rad): 1e-9; v, u, x_c: 1e-7 of their unit (rad/s, N m, rad).
         const double tol = i <= static_cast<std::size_t>(n) ? 1e-9 : 1e-7;
         EXPECT_NEAR(got[i], want[i], tol) << key << " entry " << i;
+        if (i >= 1 && i <= static_cast<std::size_t>(n)) {
+          worst_q = std::max(worst_q, std::abs(got[i] - want[i]));
+        } else if (i > static_cast<std::size_t>(n)) {
+          worst_other = std::max(worst_other, std::abs(got[i] - want[i]));
+        }
       }
+      if (got != want) ++differing;
       ++compared;
     }
   }
   EXPECT_EQ(compared + std::size(kRuns), stored.size()) << "the reference has rows no run made";
+  std::printf(
+      "largest position difference from the reference: %.3g rad; of v, u, x_c: %.3g; "
+      "%zu of %zu rows differ\n",
+      worst_q, worst_other, differing, compared);
 }
 
 }  // namespace
