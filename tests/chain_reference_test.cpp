@@ -66,10 +66,25 @@ std::vector<std::string> Lines(const RefRun& run, const SimResult& r) {
   return lines;
 }
 
+// The reference was written with the continuous run at the 0.5 ms step the ideal config had then;
+// it ships 1 ms now (tests/ideal_step_study_test.cpp), and this test pins the dynamics, not the
+// config's step.
+constexpr double kReferenceContinuousStep = 5e-4;  // s
+
 SimResult RunOf(const RefRun& run) {
-  const SimulateConfig cfg =
+  SimulateConfig cfg =
       LoadSimulateConfig(test::SourcePath(std::string("configs/simulate/") + run.config + ".yaml"));
-  return Simulate(cfg.plant, cfg.controller, cfg.FindScenario(run.scenario), cfg.options);
+  if (cfg.options.mode == SimMode::kContinuous) cfg.options.step = kReferenceContinuousStep;
+  Scenario scenario = cfg.FindScenario(run.scenario);
+  if (std::string(run.config) == "puma560_step") {
+    // The reference was written when this config gave the motors' target to 8 digits; it now
+    // gives the links' (target_links), from which pbtune solves q_a* (4e-9 rad away). The
+    // reference's target keeps the comparison one of the dynamics alone.
+    const double motors[] = {0.5, -0.49832977, 0.50002370, 0.5, 0.5, 0.5};  // rad, q_a*
+    EXPECT_NEAR((scenario.target - Vec::Map(motors, 6)).cwiseAbs().maxCoeff(), 0.0, 1e-8);
+    scenario.target = Vec::Map(motors, 6);
+  }
+  return Simulate(cfg.plant, cfg.controller, scenario, cfg.options);
 }
 
 std::vector<double> Numbers(std::istringstream& s) {
