@@ -454,6 +454,130 @@ def identify_truth():
                g(c["estimate"], 3), g(c["std_dev"], 1), g(truth["axis.coulomb"]), g(oe["estimate"], 6), g(oe["std_dev"], 1)))
 
 
+PELICAN = {}
+PELICAN_CFG = "configs/identify/pelican_friction.yaml"
+
+
+def pelican():
+    """The Pelican example: its log (pbtune simulate of pelican_excitation.yaml) and the inverse
+    dynamic fit, the overlay it names (pelican_payload.yaml) and the URDF copied into the
+    temporary folder's configs/ so that the printed paths are a user's."""
+    if not PELICAN:
+        PELICAN["simulate"] = excitation_logs("pelican")
+        for rel in ("configs/identify/pelican_payload.yaml", "configs/robots/pelican_2dof.urdf"):
+            os.makedirs(os.path.join(TMP, os.path.dirname(rel)), exist_ok=True)
+            with open(os.path.join(ROOT, rel)) as src, open(os.path.join(TMP, rel), "w") as dst:
+                dst.write(src.read())
+        PELICAN["text"], PELICAN["id"] = identify_run(PELICAN_CFG, "-o", "out/pelican_identified.yaml")
+    return PELICAN
+
+
+def identify_pelican():
+    r = pelican()
+    wrote = "\n".join(l for l in r["simulate"].splitlines() if l.startswith("wrote"))
+    return ("```\n$ ./build/pbtune simulate configs/identify/pelican_excitation.yaml -o out/pelican.csv\n...\n%s\n"
+            "$ ./build/pbtune identify %s -o out/pelican_identified.yaml\n%s\n```"
+            % (wrote, PELICAN_CFG, r["text"].rstrip("\n")))
+
+
+def overlay_levels(path, payload=True):
+    """joint -> {key: (positive, negative)} of an overlay's levels as the shipped files write them:
+    "friction_coulomb" (a `coulomb: {positive, negative}` on the joint's link), "viscous" (the
+    link's `viscous:`, in D) and "friction_viscous" (friction's `viscous:` one level deeper); and
+    the payload's mass."""
+    text = open(os.path.join(ROOT, path)).read()
+    levels, joint = {}, None
+    pair = r"(?:\{positive: ([0-9.e+-]+), negative: ([0-9.e+-]+)\}|([0-9.e+-]+))"
+    value = lambda m: (float(m.group(1)), float(m.group(2))) if m.group(1) else (float(m.group(3)),) * 2
+    for line in text.split("\n"):
+        m = re.match(r"^  (\w+):\s*(#.*)?$", line)
+        if m:
+            joint = m.group(1)
+            levels[joint] = {}
+            continue
+        if joint is None:
+            continue
+        m = re.search(r"coulomb: " + pair, line)
+        if m:
+            levels[joint]["friction_coulomb"] = value(m)
+        m = re.match(r"^( +)viscous: " + pair, line)
+        if m:
+            indent = len(m.group(1))
+            levels[joint]["friction_viscous" if indent > 6 else "viscous"] = value(
+                re.search(r"viscous: " + pair, line))
+    mass = float(re.search(r"payload: \{mass: ([0-9.e+-]+)", text).group(1)) if payload else 0.0
+    return levels, mass
+
+
+def identify_pelican_truth():
+    """How far the Pelican's estimates lie from the overlay the log was made with."""
+    r = pelican()
+    levels, payload = overlay_levels("configs/identify/pelican_payload.yaml")
+    truth = {"elbow.payload_mass": payload}
+    for joint in ("shoulder", "elbow"):
+        f = levels[joint]
+        for k, side in ((0, "positive"), (1, "negative")):
+            truth["%s.coulomb.%s" % (joint, side)] = f["friction_coulomb"][k]
+            truth["%s.viscous.%s" % (joint, side)] = f["viscous"][k] + f["friction_viscous"][k]
+    sigmas, rel = {}, {}
+    for name, t in truth.items():
+        p = estimate(r["id"], name)
+        sigmas[name] = abs(p["estimate"] - t) / p["std_dev"]
+        rel[name] = 100.0 * (p["estimate"] - t) / t
+    require(max(sigmas.values()) < 3, "every truth of the Pelican example lies within three standard deviations")
+    worst = max(sigmas, key=sigmas.get)
+    coulomb = [n for n in truth if ".coulomb." in n]
+    m = estimate(r["id"], "elbow.payload_mass")
+    return ("Every truth of `configs/identify/pelican_payload.yaml` lies within three standard deviations "
+            "(the farthest, %s, %.1f of them); the four Coulomb levels within %.1f %% (%s), the payload "
+            "%s +- %s kg against %s kg."
+            % (worst, sigmas[worst], max(abs(rel[n]) for n in coulomb),
+               ", ".join("%s %+.1f %%" % (n, rel[n]) for n in coulomb),
+               g(m["estimate"], 4), g(m["std_dev"], 2), g(payload)))
+
+
+PUMA = {}
+PUMA_CFG = "configs/identify/puma560_friction.yaml"
+
+
+def puma():
+    """The PUMA 560 example: its log and the inverse dynamic fit, the overlay and URDF copied into
+    the temporary folder's configs/robots/."""
+    if not PUMA:
+        PUMA["simulate"] = excitation_logs("puma560")
+        for rel in ("configs/robots/puma560.yaml", "configs/robots/puma560.urdf"):
+            os.makedirs(os.path.join(TMP, os.path.dirname(rel)), exist_ok=True)
+            with open(os.path.join(ROOT, rel)) as src, open(os.path.join(TMP, rel), "w") as dst:
+                dst.write(src.read())
+        PUMA["text"], PUMA["id"] = identify_run(PUMA_CFG)
+    return PUMA
+
+
+def identify_puma():
+    r = puma()
+    wrote = "\n".join(l for l in r["simulate"].splitlines() if l.startswith("wrote"))
+    return ("```\n$ ./build/pbtune simulate configs/identify/puma560_excitation.yaml -o out/puma560.csv\n...\n%s\n"
+            "$ ./build/pbtune identify %s\n%s\n```" % (wrote, PUMA_CFG, r["text"].rstrip("\n")))
+
+
+def identify_puma_truth():
+    r = puma()
+    levels, _ = overlay_levels("configs/robots/puma560.yaml", payload=False)
+    truth = {}
+    for joint in ("joint4", "joint5", "joint6"):
+        f = levels[joint]
+        truth["%s.coulomb.positive" % joint] = f["friction_coulomb"][0]
+        truth["%s.coulomb.negative" % joint] = f["friction_coulomb"][1]
+        truth["%s.viscous" % joint] = f["viscous"][0]
+    sigmas = {n: abs(estimate(r["id"], n)["estimate"] - t) / estimate(r["id"], n)["std_dev"] for n, t in truth.items()}
+    rel = {n: 100.0 * abs(estimate(r["id"], n)["estimate"] - t) / t for n, t in truth.items()}
+    require(max(sigmas.values()) < 3, "every truth of the PUMA example lies within three standard deviations")
+    worst = max(sigmas, key=sigmas.get)
+    return ("Every truth of `configs/robots/puma560.yaml` lies within three standard deviations (the farthest, "
+            "%s, %.1f of them), every level within %.2f %% of it."
+            % (worst, sigmas[worst], max(rel.values())))
+
+
 FRICTION_MAP = "configs/identify/rotary_axis_friction_map.yaml"
 
 
@@ -829,6 +953,10 @@ BLOCKS = {
     "identify-lab-text": lambda doc: identify_lab_text(),
     "identify-2dsfj": lambda doc: identify_2dsfj(),
     "identify-2dsfj-verify": lambda doc: identify_2dsfj_verify(),
+    "identify-pelican": lambda doc: identify_pelican(),
+    "identify-pelican-truth": lambda doc: identify_pelican_truth(),
+    "identify-puma560": lambda doc: identify_puma(),
+    "identify-puma560-truth": lambda doc: identify_puma_truth(),
     "analyze-margins": lambda doc: analyze_table(),
     "robots-pelican-verify": lambda doc: robot_verify("configs/gains/pelican_satlag.yaml"),
     "robots-pelican-simulate": lambda doc: robot_simulate("configs/simulate/pelican_step.yaml"),
@@ -839,6 +967,8 @@ BLOCKS = {
 # Wall-clock times inside a checked block: --check compares the block with them masked, and a
 # rewrite keeps the old text when only they changed.
 MASKS = {"identify-example": re.compile(r"solved in [0-9.e+-]+ s"),
+         "identify-pelican": re.compile(r"solved in [0-9.e+-]+ s"),
+         "identify-puma560": re.compile(r"solved in [0-9.e+-]+ s"),
          "identify-lab": re.compile(r"solved in [0-9.e+-]+ s")}
 
 # Blocks whose links depend on the document they are in.

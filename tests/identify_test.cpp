@@ -996,6 +996,337 @@ TEST(PlantFile, IdentifiedPlantReadsBackWithItsStandardDeviations) {
               1e-12);
 }
 
+// ---- friction per direction ------------------------------------------------------------------
+
+// The axis with direction-dependent friction: Coulomb 0.03 / 0.02 N m, breakaway 0.04 / 0.026 N m
+// (positive / negative motion), Stribeck 0.1 rad/s, and a viscous coefficient 0.05 N m s/rad in D
+// plus 0.02 N m s/rad of friction's own in negative motion (totals 0.05 / 0.07).
+Plant AsymmetricAxisTruth() {
+  Plant p = AxisTruth();
+  DryFriction<double>& f = p.params.friction[0];
+  f = {0.03, 0.04, 0.1, 0.0};
+  f.asymmetric = true;
+  f.negative = f.Side(1);
+  f.negative.coulomb = 0.02, f.negative.breakaway = 0.026, f.negative.viscous = 0.02;
+  return p;
+}
+
+FreeParameter FreeSide(const Plant& plant, ParamKind kind, int dir, double initial, double lower,
+                       double upper) {
+  FreeParameter f = Free(plant, "axis", kind, initial, lower, upper);
+  f.id.direction = dir;
+  return f;
+}
+
+// A symmetric nominal model, off on every free parameter, with the true breakaway ratios.
+IdentifyConfig AsymmetricAxisConfig(const Plant& truth) {
+  IdentifyConfig cfg;
+  cfg.label = "axis.yaml";
+  cfg.plant = truth;
+  cfg.plant.params.inertia = 0.03;
+  cfg.plant.params.damping(0, 0) = 0.1;
+  DryFriction<double>& f = cfg.plant.params.friction[0];
+  f.coulomb = 0.01, f.breakaway = 0.01 * 0.04 / 0.03;
+  f.negative.coulomb = 0.01, f.negative.breakaway = 0.01 * 0.026 / 0.02, f.negative.viscous = 0.0;
+  cfg.free = {Free(cfg.plant, "axis", ParamKind::kInertia, 0.03, 1e-3, 1.0),
+              FreeSide(cfg.plant, ParamKind::kViscous, 1, 0.1, 0.0, 2.0),
+              FreeSide(cfg.plant, ParamKind::kViscous, -1, 0.1, 0.0, 2.0),
+              FreeSide(cfg.plant, ParamKind::kCoulomb, 1, 0.01, 0.0, 1.0),
+              FreeSide(cfg.plant, ParamKind::kCoulomb, -1, 0.01, 0.0, 1.0)};
+  return cfg;
+}
+
+TEST(KnownTruth, BothMethodsRecoverFrictionPerDirection) {
+  // Each direction's Coulomb level and total viscous coefficient, and the inertia, within 3 of
+  // their standard deviations; the two Coulomb levels told apart (they differ by 10 mN m, many
+  // standard deviations) and each within 5 % of its truth.
+  const Plant truth = AsymmetricAxisTruth();
+  const LogData log = AxisLog(truth, "axis_directions", 0.005, 3, 12.0);
+  const double totals[] = {0.05, 0.07};
+  for (IdMethod method : {IdMethod::kInverseDynamics, IdMethod::kOutputError}) {
+    SCOPED_TRACE(ToString(method));
+    IdentifyConfig cfg = AsymmetricAxisConfig(truth);
+    cfg.method = method;
+    const IdentifyResult r = Identify(cfg, {log}, {});
+    const double expected[] = {0.02, totals[0], totals[1], 0.03, 0.02};
+    for (std::size_t j = 0; j < r.free.size(); ++j) {
+      SCOPED_TRACE(truth.ParameterName(r.free[j].id) + ": truth " + std::to_string(expected[j]) +
+                   ", estimate " + std::to_string(r.estimate[j]) + " +- " +
+                   std::to_string(r.std_dev[j]));
+      EXPECT_GT(r.std_dev[j], 0.0);
+      EXPECT_LE(std::abs(r.estimate[j] - expected[j]), 3.0 * r.std_dev[j]);
+      if (r.free[j].id.kind == ParamKind::kCoulomb) {
+        EXPECT_LE(std::abs(r.estimate[j] - expected[j]), 0.05 * expected[j]);
+      }
+    }
+    EXPECT_GT(r.estimate[3] - r.estimate[4], 5.0 * std::hypot(r.std_dev[3], r.std_dev[4]));
+    // The identified plant: per-direction levels, each breakaway at its direction's nominal
+    // ratio, D the smaller total and friction's viscous term the excess of the other direction.
+    const DryFriction<double>& f = r.plant.params.friction[0];
+    ASSERT_TRUE(f.asymmetric);
+    EXPECT_EQ(f.coulomb, r.estimate[3]);
+    EXPECT_EQ(f.negative.coulomb, r.estimate[4]);
+    EXPECT_NEAR(f.breakaway / f.coulomb, 0.04 / 0.03, 1e-12);
+    EXPECT_NEAR(f.negative.breakaway / f.negative.coulomb, 0.026 / 0.02, 1e-12);
+    const double d = r.plant.params.damping(0, 0);
+    EXPECT_DOUBLE_EQ(d, std::min(r.estimate[1], r.estimate[2]));
+    EXPECT_DOUBLE_EQ(d + f.viscous, r.estimate[1]);
+    EXPECT_DOUBLE_EQ(d + f.negative.viscous, r.estimate[2]);
+    EXPECT_EQ(std::min(f.viscous, f.negative.viscous), 0.0);
+  }
+}
+
+TEST(KnownTruth, ASymmetricFitOfAnAsymmetricAxisIsBiasedAndFitsWorse) {
+  // The model matters: one Coulomb level for both directions lands between the two true levels
+  // and leaves a larger force error than the per-direction fit.
+  const Plant truth = AsymmetricAxisTruth();
+  const LogData log = AxisLog(truth, "axis_directions_sym", 0.005, 3, 12.0);
+  IdentifyConfig both = AsymmetricAxisConfig(truth);
+  const IdentifyResult per_direction = Identify(both, {log}, {});
+  IdentifyConfig one = both;
+  one.plant.params.friction[0].asymmetric = false;
+  one.free = {Free(one.plant, "axis", ParamKind::kInertia, 0.03, 1e-3, 1.0),
+              Free(one.plant, "axis", ParamKind::kViscous, 0.1, 0.0, 2.0),
+              Free(one.plant, "axis", ParamKind::kCoulomb, 0.01, 0.0, 1.0)};
+  const IdentifyResult symmetric = Identify(one, {log}, {});
+  EXPECT_GT(symmetric.estimate[2], 0.02 + 3.0 * symmetric.std_dev[2]);
+  EXPECT_LT(symmetric.estimate[2], 0.03 - 3.0 * symmetric.std_dev[2]);
+  EXPECT_GT(symmetric.fits[0].rms, 1.5 * per_direction.fits[0].rms);
+}
+
+TEST(Identifiability, AnOffsetWithBothCoulombLevelsIsRefusedNamingThem) {
+  // Sliding one way at a time, offset + F_c+ and -offset + F_c- are all a log shows: the three
+  // are one direction short, and the message names them. (The names are the components of the
+  // weakest direction of the SCALED information, each parameter by its initial value: an offset
+  // started at 0 has the scale of its bounds, 0.5 N m, and its share of that direction, 2 % of the
+  // Coulomb levels', falls below the naming threshold of 5 %; started at 5 mN m it is named.)
+  const Plant truth = AsymmetricAxisTruth();
+  const LogData log = AxisLog(truth, "axis_directions_offset", 0.005, 3, 8.0);
+  IdentifyConfig cfg = AsymmetricAxisConfig(truth);
+  cfg.free.push_back(Free(cfg.plant, "axis", ParamKind::kOffset, 0.005, -0.5, 0.5));
+  const std::string msg = test::ErrorOf<NumericalError>([&] { Identify(cfg, {log}, {}); });
+  EXPECT_NE(msg.find("rank-deficient"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("axis.coulomb.positive"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("axis.coulomb.negative"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("axis.offset"), std::string::npos) << msg;
+  EXPECT_EQ(msg.find("axis.inertia"), std::string::npos) << msg;
+}
+
+TEST(PlantFile, PerDirectionEstimatesReadBackWithTheirStandardDeviations) {
+  const Plant truth = AsymmetricAxisTruth();
+  const LogData log = AxisLog(truth, "axis_directions_file", 0.005, 3, 8.0);
+  IdentifySetup setup;
+  setup.config = AsymmetricAxisConfig(truth);
+  setup.path = setup.config.label;
+  setup.plant_path = SourcePath("configs/plants/rotary_axis.yaml");  // only named in a comment
+  const IdentifyResult r = Identify(setup.config, {log}, {});
+  const fs::path path = TempDir("plant_file_directions") / "identified.yaml";
+  WriteFileAtomic(path.string(), IdentifiedPlantFile(setup, r, path.string()));
+  const Plant back = LoadPlantFile(path.string());
+  for (std::size_t j = 0; j < r.free.size(); ++j) {
+    SCOPED_TRACE(back.ParameterName(r.free[j].id));
+    EXPECT_DOUBLE_EQ(ParameterValue(back.params, r.free[j].id), r.estimate[j]);
+  }
+  ASSERT_EQ(back.uncertainty.size(), r.free.size());
+  for (std::size_t j = 0; j < r.free.size(); ++j) {
+    bool found = false;
+    for (const ParameterUncertainty& u : back.uncertainty) {
+      if (u.id == r.free[j].id) {
+        found = true;
+        EXPECT_EQ(u.std_dev, r.std_dev[j]);
+      }
+    }
+    EXPECT_TRUE(found) << back.ParameterName(r.free[j].id);
+  }
+}
+
+TEST(IdentifyConfig, LevelsPerDirectionAreReadAndTheirRulesFire) {
+  const fs::path dir = TempDir("config_directions");
+  const std::string plant = SourcePath("configs/plants/rotary_axis.yaml");
+  const auto config = [&](const std::string& free) {
+    const fs::path path = dir / "identify.yaml";
+    std::ofstream(path) << "plant: " << plant << "\nmethod: inverse_dynamics\nfree:\n  axis:\n"
+                        << free
+                        << "estimation:\n  - {file: log.csv, time: t, positions: {axis: q}, "
+                           "inputs: {axis: u}}\n";
+    return path.string();
+  };
+  const IdentifySetup ok = LoadIdentifyConfig(
+      config("    coulomb: {positive: {initial: 0.02, bounds: [0, 1]}, negative: [0, 1]}\n"
+             "    viscous: {positive: [0, 2], negative: [0, 2]}\n"));
+  ASSERT_EQ(ok.config.free.size(), 4u);
+  EXPECT_EQ(ok.config.free[0].id.direction, 1);
+  EXPECT_EQ(ok.config.free[0].initial, 0.02);
+  EXPECT_EQ(ok.config.free[1].id.direction, -1);
+  EXPECT_EQ(ok.config.free[1].initial, 0.03);  // the plant's (symmetric) level
+  EXPECT_EQ(ok.config.free[2].initial, 0.05);  // D's, the plant has no viscous friction term
+  EXPECT_EQ(ok.config.plant.ParameterName(ok.config.free[3].id), "axis.viscous.negative");
+  const std::pair<const char*, const char*> bad[] = {
+      {"    coulomb: {positive: [0, 1]}\n", "negative"},
+      {"    offset: {positive: [0, 1], negative: [0, 1]}\n", "no value per direction"},
+      {"    coulomb: {positive: [0, 1], negative: [0, 1], both: [0, 1]}\n", "both"},
+      {"    coulomb: {positive: [0, 1], negative: [-1, 1]}\n", "lower bound"},
+  };
+  for (const auto& [free, fragment] : bad) {
+    SCOPED_TRACE(free);
+    const std::string msg = test::ErrorOf<InputError>([&] { LoadIdentifyConfig(config(free)); });
+    EXPECT_NE(msg.find(fragment), std::string::npos) << msg;
+    EXPECT_NE(msg.find("identify.yaml"), std::string::npos) << msg;
+  }
+}
+
+// ---- chain plants: the shipped Pelican with a payload -----------------------------------------
+
+struct PelicanCase {
+  Plant truth;
+  IdentifySetup setup;
+  std::vector<LogData> logs;
+};
+
+// A shipped example: the log of configs/identify/<robot>_excitation.yaml (simulated here,
+// quantised as `pbtune simulate` writes it), the config <robot>_friction.yaml.
+PelicanCase MakeChainCase(const std::string& robot, const std::string& dir_name) {
+  const SimulateConfig sim =
+      LoadSimulateConfig(SourcePath("configs/identify/" + robot + "_excitation.yaml"));
+  PelicanCase c;
+  c.truth = sim.plant;
+  const SimResult run = Simulate(sim.plant, sim.controller, sim.scenarios.front(), sim.options);
+  EXPECT_TRUE(run.summary.usable());
+  c.setup = LoadIdentifyConfig(SourcePath("configs/identify/" + robot + "_friction.yaml"));
+  const fs::path dir = TempDir(dir_name);
+  const LogSpec spec =
+      WriteRigLog(sim.plant, run.trajectory, (dir / "excite.csv").string(), 0.0, 1);
+  c.logs.push_back(ReadLog(spec, c.setup.config.plant));
+  return c;
+}
+
+PelicanCase MakePelicanCase(const std::string& dir_name) {
+  return MakeChainCase("pelican", dir_name);
+}
+
+TEST(KnownTruth, InverseDynamicsRecoversThePumasWristFrictionPerDirection) {
+  // The shipped PUMA 560 (Coulomb per direction 0.8516 / 1.285, 0.6660 / 1.043, 0.3037 / 0.8052
+  // N m and viscous 0.4116, 0.4273, 0.2158 N m s/rad on joints 4-6; joint 2's motor 13.58 / 7.655
+  // N m and 9.497 + 15 N m s/rad): every estimate within 3 of its standard deviations of the
+  // plant the log was made with, each Coulomb level within 5 %.
+  PelicanCase c = MakeChainCase("puma560", "puma560");
+  const IdentifyResult r = Identify(c.setup.config, c.logs, {});
+  ASSERT_EQ(r.free.size(), 12u);
+  for (std::size_t j = 0; j < r.free.size(); ++j) {
+    const ParameterId& id = r.free[j].id;
+    const double truth = ParameterValue(c.truth.params, id);
+    SCOPED_TRACE(c.truth.ParameterName(id) + ": truth " + std::to_string(truth) + ", estimate " +
+                 std::to_string(r.estimate[j]) + " +- " + std::to_string(r.std_dev[j]));
+    EXPECT_NE(r.free[j].initial, truth);
+    EXPECT_GT(r.std_dev[j], 0.0);
+    EXPECT_LE(std::abs(r.estimate[j] - truth), 3.0 * r.std_dev[j]);
+    if (id.kind == ParamKind::kCoulomb) EXPECT_LE(std::abs(r.estimate[j] - truth), 0.05 * truth);
+  }
+}
+
+TEST(KnownTruth, InverseDynamicsRecoversThePelicansFrictionPerDirectionAndPayload) {
+  // The shipped plant (1.5 kg payload; Coulomb 7.2 / 5.6 and 1.3 / 1.75 N m, total viscous
+  // 2.3 / 1.95 and 0.175 / 0.21 N m s/rad) within 3 standard deviations of every estimate, the
+  // payload within 5 % and the Coulomb levels within 3 %, from a start off on every parameter.
+  PelicanCase c = MakePelicanCase("pelican");
+  const IdentifyConfig& cfg = c.setup.config;
+  const IdentifyResult r = Identify(cfg, c.logs, {});
+  ASSERT_EQ(r.free.size(), 9u);
+  for (std::size_t j = 0; j < r.free.size(); ++j) {
+    const ParameterId& id = r.free[j].id;
+    const double truth = ParameterValue(c.truth.params, id);
+    SCOPED_TRACE(c.truth.ParameterName(id) + ": truth " + std::to_string(truth) + ", estimate " +
+                 std::to_string(r.estimate[j]) + " +- " + std::to_string(r.std_dev[j]));
+    EXPECT_NE(r.free[j].initial, truth);
+    EXPECT_GT(r.std_dev[j], 0.0);
+    EXPECT_LE(std::abs(r.estimate[j] - truth), 3.0 * r.std_dev[j]);
+    if (id.kind == ParamKind::kCoulomb) EXPECT_LE(std::abs(r.estimate[j] - truth), 0.03 * truth);
+    if (id.kind == ParamKind::kPayloadMass) {
+      EXPECT_EQ(truth, 1.5);
+      EXPECT_LE(std::abs(r.estimate[j] - truth), 0.05 * truth);
+    }
+  }
+  // The tip body holds the estimated payload: the URDF's elbow link plus the point mass.
+  const ChainBody<double>& tip = r.plant.params.chain.chain.bodies.back();
+  EXPECT_NEAR(tip.mass, 2.0458 + r.plant.params.chain.payload_mass, 1e-12);
+  // The identified overlay loads as the identified plant: same dynamics, friction and damping.
+  const fs::path out = TempDir("pelican_overlay") / "pelican_identified.yaml";
+  const std::string text = IdentifiedPlantFile(c.setup, r, out.string());
+  EXPECT_NE(text.find("urdf: "), std::string::npos);
+  EXPECT_EQ(text.find("<robot"), std::string::npos);  // the URDF is named, not copied
+  WriteFileAtomic(out.string(), text);
+  const Plant back = LoadPlantFile(out.string());
+  ASSERT_EQ(back.params.family, PlantFamily::kChain);
+  EXPECT_EQ(back.coordinates, c.truth.coordinates);
+  for (std::size_t j = 0; j < r.free.size(); ++j) {
+    SCOPED_TRACE(back.ParameterName(r.free[j].id));
+    EXPECT_NEAR(ParameterValue(back.params, r.free[j].id), r.estimate[j],
+                1e-12 * std::abs(r.estimate[j]));
+  }
+  const Vec q = (Vec(2) << 0.4, -0.7).finished(), v = (Vec(2) << 0.3, -1.1).finished();
+  const Vec a = (Vec(2) << 2.0, 0.5).finished();
+  const Vec tau_back = InverseDynamics(back.params, q, v, a);
+  const Vec tau_fit = InverseDynamics(r.plant.params, q, v, a);
+  EXPECT_LE((tau_back - tau_fit).cwiseAbs().maxCoeff(), 1e-10);
+  EXPECT_LE((back.params.damping - r.plant.params.damping).cwiseAbs().maxCoeff(), 1e-14);
+  EXPECT_EQ(back.actuator.limit, c.truth.actuator.limit);
+  EXPECT_EQ(back.encoder.resolution, c.truth.encoder.resolution);
+}
+
+TEST(Identifiability, AMotorThatDoesNotSlideBothWaysIsRefusedNamingIt) {
+  // The PUMA example's log holds the motors of joints 1-3; joint 1's never slides positively.
+  PelicanCase c = MakeChainCase("puma560", "puma560_motor1");
+  IdentifyConfig cfg = c.setup.config;
+  for (const int dir : {1, -1}) {
+    FreeParameter f;
+    f.id = {3, ParamKind::kCoulomb, dir};  // joint1_motor
+    f.initial = 10.0, f.lower = 0.0, f.upper = 100.0;
+    cfg.free.push_back(f);
+  }
+  const std::string msg = test::ErrorOf<NumericalError>([&] { Identify(cfg, c.logs, {}); });
+  EXPECT_NE(msg.find("rank-deficient"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("joint1_motor.coulomb.positive"), std::string::npos) << msg;
+  EXPECT_EQ(msg.find("joint4"), std::string::npos) << msg;
+}
+
+TEST(Identifiability, APayloadCentreAlongTheJointAxesIsRefusedNamingIt) {
+  // Both Pelican joints turn about y: a point mass moved along y changes neither M nor gravity's
+  // torque, so no log determines payload_com_y.
+  PelicanCase c = MakePelicanCase("pelican_com");
+  IdentifyConfig cfg = c.setup.config;
+  FreeParameter com;
+  com.id = {1, ParamKind::kPayloadComY};
+  com.initial = 0.01, com.lower = -0.5, com.upper = 0.5;
+  cfg.free.push_back(com);
+  const std::string msg = test::ErrorOf<NumericalError>([&] { Identify(cfg, c.logs, {}); });
+  EXPECT_NE(msg.find("rank-deficient"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("elbow.payload_com_y"), std::string::npos) << msg;
+  EXPECT_EQ(msg.find("payload_mass"), std::string::npos) << msg;
+}
+
+TEST(IdentifyConfig, AChainsParametersAreNamedOnTheirCoordinates) {
+  const fs::path dir = TempDir("config_chain");
+  const auto config = [&](const std::string& plant, const std::string& free) {
+    const fs::path path = dir / "identify.yaml";
+    std::ofstream(path) << "plant: " << SourcePath(plant) << "\nmethod: inverse_dynamics\nfree:\n"
+                        << free
+                        << "estimation:\n  - {file: log.csv, time: t, positions: {}, inputs: {}}\n";
+    return path.string();
+  };
+  const std::pair<const char*, const char*> bad[] = {
+      {"  shoulder:\n    payload_mass: [0.1, 5]\n", "payload on the last joint"},
+      {"  elbow:\n    spring_stiffness: [1, 5]\n", "spring_stiffness"},
+      {"  elbow:\n    payload_mass: [-1, 5]\n", "must be positive"},
+  };
+  for (const auto& [free, fragment] : bad) {
+    SCOPED_TRACE(free);
+    const std::string msg = test::ErrorOf<InputError>(
+        [&] { LoadIdentifyConfig(config("configs/identify/pelican_payload.yaml", free)); });
+    EXPECT_NE(msg.find(fragment), std::string::npos) << msg;
+    EXPECT_NE(msg.find("identify.yaml:"), std::string::npos) << msg;
+  }
+}
+
 TEST(PlantFile, EveryFieldOfTheShippedPlantsRoundTrips) {
   // Diagonal damping (written as a list) and coupled damping (a matrix) on the 2DSFJ, and the axis.
   for (const auto& [name, coupled] : {std::pair{"quanser_2dsfj.yaml", false},

@@ -307,19 +307,31 @@ TEST(RobotPlant, ProvenanceHashCoversTheUrdf) {
   EXPECT_EQ(PlantFiles(overlay)[1], copy);
 }
 
-TEST(RobotPlant, IdentifyRefusesAUrdfPlantAtTheConfigsPlantKey) {
+TEST(RobotPlant, IdentifyTakesAUrdfPlantAtTheConfigsPlantKeyWithItsCoordinates) {
+  // The 2DSFJ's identify config with the overlay as plant: its coordinates are the overlay's
+  // (joint1_motor, ...), so the family's names are an error naming the key; renamed, it loads.
   const test::TempFolder dir;
   std::string text =
       test::ReadFile(test::SourcePath("configs/identify/quanser_2dsfj_motor_friction.yaml"));
   const std::string from = "plant: ../plants/quanser_2dsfj.yaml";
-  const std::size_t at = text.find(from);
-  ASSERT_NE(at, std::string::npos);
-  const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
-  text.replace(at, from.size(), "plant: " + Overlay());
+  ASSERT_NE(text.find(from), std::string::npos);
+  text.replace(text.find(from), from.size(), "plant: " + Overlay());
   const std::string config = dir.Write("identify.yaml", text);
   const std::string msg = test::ErrorOf([&] { LoadIdentifyConfig(config); });
-  EXPECT_EQ(msg.rfind(config + ":" + std::to_string(line) + ":", 0), 0u) << msg;
-  EXPECT_NE(msg.find("cannot be identified yet"), std::string::npos) << msg;
+  EXPECT_EQ(msg.rfind(config + ":", 0), 0u) << msg;
+  EXPECT_NE(msg.find("motor1"), std::string::npos) << msg;
+  for (const auto& [family, chain] :
+       {std::pair<std::string, std::string>{"motor1:", "joint1_motor:"},
+        {"motor2:", "joint2_motor:"},
+        {"link1:", "joint1:"},
+        {"link2:", "joint2:"}}) {
+    text = std::regex_replace(text, std::regex(family), chain);
+  }
+  const IdentifySetup setup = LoadIdentifyConfig(dir.Write("identify.yaml", text));
+  ASSERT_EQ(setup.config.plant.params.family, PlantFamily::kChain);
+  ASSERT_EQ(setup.config.free.size(), 6u);
+  EXPECT_EQ(setup.config.plant.ParameterName(setup.config.free[0].id), "joint1_motor.coulomb");
+  EXPECT_EQ(setup.config.free[0].initial, 0.004);  // the overlay's level, N m
 }
 
 // A paper config with the 2DSFJ overlay in place of the family's plant file (the plant entry's

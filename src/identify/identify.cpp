@@ -55,28 +55,80 @@ FreeParameter DelayParameter(const IdentifyConfig& cfg) {
 
 constexpr int kStride = 8;  // Jet width of the dynamic autodiff cost functions
 
-// A breakaway level that is not free keeps its nominal ratio to a free Coulomb level.
+// A breakaway level that is not free keeps its nominal ratio to a free Coulomb level, in each
+// direction the Coulomb parameter sets (both for a symmetric one; the friction's own ratio of
+// that direction).
 template <typename T>
 PlantParams<T> Model(const PlantParams<double>& nominal, const std::vector<FreeParameter>& free,
                      const T* theta) {
   PlantParams<T> p = WithParameters(nominal, free, theta);
   for (std::size_t j = 0; j < free.size(); ++j) {
     if (free[j].id.kind != ParamKind::kCoulomb) continue;
-    const int c = free[j].id.coordinate;
-    bool breakaway_free = false;
-    for (const auto& f : free) breakaway_free |= f.id == ParameterId{c, ParamKind::kBreakaway};
-    if (breakaway_free) continue;
-    p.friction[c].breakaway = nominal.friction[c].BreakawayAt(theta[j]);
+    const int c = free[j].id.coordinate, dir = free[j].id.direction;
+    const auto breakaway_free = [&](int side) {
+      for (const auto& f : free) {
+        if (f.id.coordinate == c && f.id.kind == ParamKind::kBreakaway &&
+            (f.id.direction == 0 || f.id.direction == side))
+          return true;
+      }
+      return false;
+    };
+    if (dir >= 0 && !breakaway_free(1))
+      p.friction[c].breakaway = nominal.friction[c].BreakawayAt(theta[j]);
+    if (dir <= 0 && p.friction[c].asymmetric && !breakaway_free(-1)) {
+      const FrictionSide<double> side = nominal.friction[c].Side(-1);
+      p.friction[c].negative.breakaway =
+          side.coulomb > 0.0 ? theta[j] * T(side.breakaway / side.coulomb) : theta[j];
+    }
   }
   return p;
 }
 
-// Which coordinates carry a free parameter (their equations are the inverse dynamic rows).
+// Whether coordinate c's friction needs the law of both directions (friction.hpp) in the
+// residuals: levels per direction (the plant's or a free parameter's), another Stribeck exponent
+// than 2 or a sliding viscous term. Otherwise the symmetric law of before, to the bit.
+bool Directional(const PlantParams<double>& nominal, const std::vector<FreeParameter>& free,
+                 int c) {
+  const DryFriction<double>& f = nominal.friction[c];
+  if (f.asymmetric || f.stribeck_exponent != 2.0 || f.viscous != 0.0) return true;
+  for (const FreeParameter& x : free) {
+    if (x.id.coordinate == c && x.id.direction != 0) return true;
+  }
+  return false;
+}
+
+std::vector<bool> DirectionalCoordinates(const PlantParams<double>& nominal,
+                                         const std::vector<FreeParameter>& free) {
+  std::vector<bool> d(static_cast<std::size_t>(nominal.n()), false);
+  for (int c = 0; c < nominal.n(); ++c)
+    d[static_cast<std::size_t>(c)] = Directional(nominal, free, c);
+  return d;
+}
+
+// The nominal plant as the fit sees it: a coordinate with a free level of one direction gets an
+// asymmetric friction (both sides the nominal's), so that the regressors of each side exist.
+Plant FittedNominal(const Plant& plant, const std::vector<FreeParameter>& free) {
+  Plant out = plant;
+  for (const FreeParameter& x : free) {
+    DryFriction<double>& f = out.params.friction[x.id.coordinate];
+    if (x.id.direction != 0 && !f.asymmetric) f.negative = f.Side(1), f.asymmetric = true;
+  }
+  return out;
+}
+
+// A parameter of the chain's tip body (the payload) acts on every joint's equation.
+bool ActsOnEveryRow(const FreeParameter& f) {
+  return f.id.kind == ParamKind::kPayloadMass || f.id.kind == ParamKind::kPayloadComX ||
+         f.id.kind == ParamKind::kPayloadComY || f.id.kind == ParamKind::kPayloadComZ;
+}
+
+// Which coordinates carry a free parameter (their equations are the inverse dynamic rows); every
+// coordinate when a payload parameter is free.
 std::vector<int> FreeRows(const Plant& plant, const std::vector<FreeParameter>& free) {
   std::vector<int> rows;
   for (int c = 0; c < plant.n(); ++c) {
     for (const auto& f : free) {
-      if (f.id.coordinate == c) {
+      if (f.id.coordinate == c || ActsOnEveryRow(f)) {
         rows.push_back(c);
         break;
       }
@@ -179,7 +231,23 @@ class IdResidual {
     for (int j = 0; j < n; ++j) r += M[c * n + j] * a[j];
     const DryFriction<T>& f = p.friction[c];
     const double vc = log_.v[s.k * n + c];
-    if (log_.filtered_friction && !stribeck_free_[static_cast<std::size_t>(c)]) {
+    const std::size_t ci = static_cast<std::size_t>(c);
+    const bool directional = !log_.directional.empty() && log_.directional[ci];
+    if (directional) {
+      // Both directions' laws (friction.hpp), each side's regressors filtered like the inputs.
+      const FrictionSide<T> pos = f.Side(1), neg = f.Side(-1);
+      const std::size_t i = s.k * n + ci;
+      if (log_.filtered_friction && !stribeck_free_[ci]) {
+        r += f.offset + pos.coulomb * T(log_.sgn[i]) +
+             (pos.breakaway - pos.coulomb) * T(log_.dip[i]) + neg.coulomb * T(log_.sgn_neg[i]) +
+             (neg.breakaway - neg.coulomb) * T(log_.dip_neg[i]) + pos.viscous * T(log_.vis_pos[i]) +
+             neg.viscous * T(log_.vis_neg[i]);
+      } else {
+        const int dir = vc > 0.0 ? 1 : -1;
+        r += f.offset + T(static_cast<double>(dir)) * f.SlidingLevel(dir, T(std::abs(vc))) +
+             (dir > 0 ? pos.viscous : neg.viscous) * T(vc);
+      }
+    } else if (log_.filtered_friction && !stribeck_free_[ci]) {
       r += f.offset + f.coulomb * T(log_.sgn[s.k * n + c]) +
            (f.breakaway - f.coulomb) * T(log_.dip[s.k * n + c]);
     } else {
@@ -203,11 +271,20 @@ class IdResidual {
 
 // ---- Output error ----------------------------------------------------------------------------
 
-// Smooth dry friction: offset + tanh(v / eps) * sliding level.
+// Smooth dry friction: offset + tanh(v / eps) * sliding level. With directions (Directional):
+// each direction's sliding force blended by the same smooth sign,
+// offset + w+ (L+(|v|) + d_f+ v) - w- (L-(|v|) - d_f- v), w+- = (1 +- tanh(v / eps)) / 2.
 template <typename T>
-T SmoothFriction(const DryFriction<T>& f, const T& v, double eps) {
+T SmoothFriction(const DryFriction<T>& f, const T& v, double eps, bool directional = false) {
   using std::abs;
   using std::tanh;
+  if (directional) {
+    const T th = tanh(v / T(eps)), speed = abs(v);
+    const T wp = T(0.5) * (T(1.0) + th), wn = T(0.5) * (T(1.0) - th);
+    const FrictionSide<T> pos = f.Side(1), neg = f.Side(-1);
+    return f.offset + wp * (f.SlidingLevel(1, speed) + pos.viscous * v) -
+           wn * (f.SlidingLevel(-1, speed) - neg.viscous * v);
+  }
   return f.offset + tanh(v / T(eps)) * f.SlidingLevel(abs(v));
 }
 
@@ -220,16 +297,18 @@ class SegmentResidual {
                   const std::vector<double>& weight, int substeps, int delay_index = -1)
       : nominal_(nominal), free_(free), log_(log), k0_(k0), k1_(k1), opt_(opt), weight_(weight),
         substeps_(substeps), delay_index_(delay_index),
-        dry_(static_cast<std::size_t>(log.n), false) {
+        dry_(static_cast<std::size_t>(log.n), false),
+        directional_(DirectionalCoordinates(nominal, free)) {
     // A coordinate without dry friction (the 2DSFJ's links) whose friction is not free: its
     // smooth friction is exactly zero (value and derivatives), so it is not evaluated.
     for (int c = 0; c < log.n; ++c) {
       const DryFriction<double>& f = nominal.friction[c];
-      bool dry = f.offset != 0.0 || f.coulomb != 0.0 || f.breakaway != 0.0;
+      bool dry = f.offset != 0.0 || f.coulomb != 0.0 || f.breakaway != 0.0 || f.active();
       for (const FreeParameter& x : free) {
         dry |= x.id.coordinate == c &&
                (x.id.kind == ParamKind::kCoulomb || x.id.kind == ParamKind::kBreakaway ||
-                x.id.kind == ParamKind::kStribeckVelocity || x.id.kind == ParamKind::kOffset);
+                x.id.kind == ParamKind::kStribeckVelocity || x.id.kind == ParamKind::kOffset ||
+                (x.id.kind == ParamKind::kViscous && x.id.direction != 0));
       }
       dry_[static_cast<std::size_t>(c)] = dry;
     }
@@ -254,7 +333,8 @@ class SegmentResidual {
       for (int i = 0; i < n; ++i) {
         tau[i] = i >= l ? u[i - l] : T(0.0);
         if (dry_[static_cast<std::size_t>(i)])
-          tau[i] -= SmoothFriction(p.friction[i], s[n + i], opt_.smoothing_velocity);
+          tau[i] -= SmoothFriction(p.friction[i], s[n + i], opt_.smoothing_velocity,
+                                   directional_[static_cast<std::size_t>(i)]);
       }
       DynamicsInto(p, s, s + n, tau, M, F);
       SolveMass<T>(p, M, F, nullptr, a, nullptr);
@@ -298,7 +378,8 @@ class SegmentResidual {
   const std::vector<double>& weight_;
   int substeps_;
   int delay_index_;
-  std::vector<bool> dry_;  // per coordinate: its dry friction is evaluated
+  std::vector<bool> dry_;          // per coordinate: its dry friction is evaluated
+  std::vector<bool> directional_;  // per coordinate: both directions' laws (Directional)
 };
 
 // OutputErrorOptions::substeps, resolved (0 = the default rule of identify.hpp).
@@ -310,6 +391,8 @@ int Substeps(const IdentifyConfig& cfg, double dt) {
   double rate = 0.0;
   for (int c = 0; c < p.n(); ++c) {
     double level = std::max(p.friction[c].breakaway, p.friction[c].coulomb);
+    const FrictionSide<double> neg = p.friction[c].Side(-1);
+    level = std::max(level, std::max(neg.breakaway, neg.coulomb));
     for (const auto& f : cfg.free) {
       if (f.id.coordinate == c &&
           (f.id.kind == ParamKind::kCoulomb || f.id.kind == ParamKind::kBreakaway)) {
@@ -323,23 +406,8 @@ int Substeps(const IdentifyConfig& cfg, double dt) {
 
 // Before any work: the filter must leave samples to fit, and output error's steps must stay
 // within cfg.max_steps (a stiff friction model or a huge substeps makes the work unbounded).
-// identify's residuals model the symmetric friction of friction.hpp with the Gaussian dip and no
-// sliding viscous term; a plant with more would be fitted with a wrong model: refused.
-void CheckFrictionModel(const IdentifyConfig& cfg, const Plant& plant) {
-  for (int c = 0; c < plant.n(); ++c) {
-    const DryFriction<double>& f = plant.params.friction[c];
-    if (f.asymmetric || f.stribeck_exponent != 2.0 || f.viscous != 0.0) {
-      throw InputError(cfg.plant_label + ": friction." + plant.coordinates[c] +
-                       ": identify models symmetric friction with stribeck_exponent 2 and no "
-                       "friction viscous term (D holds the viscous damping); this one is "
-                       "direction-dependent or has another exponent or a viscous term");
-    }
-  }
-}
-
 void CheckWork(const IdentifyConfig& cfg, const std::vector<LogData>& estimation,
                const std::vector<LogData>& validation) {
-  CheckFrictionModel(cfg, cfg.plant);
   double steps = 0.0;
   for (const std::vector<LogData>* logs : {&estimation, &validation}) {
     for (const LogData& log : *logs) {
@@ -895,7 +963,8 @@ std::vector<PreparedLog> PrepareLogs(const IdentifyConfig& cfg, const std::vecto
   std::vector<PreparedLog> out(cfg.method == IdMethod::kInverseDynamics ? 0 : logs.size());
   if (cfg.method == IdMethod::kInverseDynamics) {
     for (const LogData& log : logs)
-      out.push_back(PrepareLog(log, prep, cfg.plant, cfg.input_delay_free));
+      out.push_back(PrepareLog(log, prep, cfg.plant, cfg.input_delay_free,
+                               DirectionalCoordinates(cfg.plant.params, cfg.free)));
   }
   return out;
 }
@@ -985,6 +1054,14 @@ std::vector<LogFit> Fits(const IdentifyConfig& cfg, const std::vector<double>& t
 }
 
 }  // namespace
+
+void SplitViscous(PlantParams<double>& p, int c) {
+  DryFriction<double>& f = p.friction[c];
+  const double common = std::min(f.viscous, f.asymmetric ? f.negative.viscous : f.viscous);
+  p.damping(c, c) += common;
+  f.viscous -= common;
+  if (f.asymmetric) f.negative.viscous -= common;
+}
 
 LogData DelayInputs(const LogData& log, double delay) {
   if (!(delay > 0.0)) return log;
@@ -1159,6 +1236,10 @@ Plant IdentifiedPlant(const IdentifyConfig& cfg, const std::vector<double>& thet
                       const std::vector<double>& std_dev) {
   Plant plant = cfg.plant;
   plant.params = Model<double>(cfg.plant.params, cfg.free, theta.data());
+  for (const FreeParameter& f : cfg.free) {
+    if (f.id.kind == ParamKind::kViscous && f.id.direction != 0)
+      SplitViscous(plant.params, f.id.coordinate);
+  }
   plant.uncertainty.clear();
   for (std::size_t j = 0; j < cfg.free.size(); ++j)
     plant.uncertainty.push_back({cfg.free[j].id, std_dev[j]});
@@ -1353,12 +1434,11 @@ IdentifyResult Validate(const IdentifyConfig& config, const Plant& plant,
                      config.plant_label + " (the config's plant)");
   }
   IdentifyConfig cfg = config;
-  cfg.plant = plant;
-  CheckFrictionModel(cfg, plant);
+  cfg.plant = FittedNominal(plant, cfg.free);
   const std::size_t p = cfg.free.size();
   std::vector<double> theta(p);
   PlantParams<double> params = plant.params;
-  for (std::size_t j = 0; j < p; ++j) theta[j] = ParameterOf(params, cfg.free[j].id);
+  for (std::size_t j = 0; j < p; ++j) theta[j] = ParameterValue(params, cfg.free[j].id);
   const bool id_method = cfg.method == IdMethod::kInverseDynamics;
   const InverseDynamicsOptions prep = PreparationOf(cfg);
   const std::vector<PreparedLog> prepared = PrepareLogs(cfg, estimation, prep);
@@ -1400,6 +1480,7 @@ IdentifyResult Identify(const IdentifyConfig& config, const std::vector<LogData>
   // The input delay is applied once, here; the inverse dynamic start below sees delayed logs. A
   // free delay is applied inside either method's residuals instead (the logs stay as logged).
   IdentifyConfig cfg = config;
+  cfg.plant = FittedNominal(config.plant, cfg.free);
   cfg.input_delay = 0.0;
   const bool delay_free = config.input_delay_free;
   const double applied = delay_free ? 0.0 : config.input_delay;

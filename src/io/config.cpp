@@ -89,6 +89,11 @@ ParameterId ParseParameterId(const YamlNode& node, int coordinate, const std::st
     node.Fail(kind + " is not a parameter of " + plant.coordinates[coordinate] +
               " in this plant family");
   }
+  if (plant.params.family == PlantFamily::kChain && !ChainHasParameter(plant.params, id)) {
+    node.Fail(kind + " is not a parameter of " + plant.coordinates[coordinate] +
+              " (a chain has inertia on an actuated coordinate, spring_stiffness and "
+              "spring_damping on a flexible joint's motor, the payload on the last joint)");
+  }
   return id;
 }
 
@@ -100,8 +105,20 @@ void ParseUncertainty(const YamlNode& node, Plant& plant) {
       // Plant files identified before the one-name rule wrote a prismatic axis' mass as inertia.
       const bool prismatic = plant.params.family == PlantFamily::kSingleAxis &&
                              plant.params.joint == JointKind::kPrismatic;
-      const ParameterId id = ParseParameterId(
-          entry.Locate(kind, -1), c, prismatic && kind == "inertia" ? "mass" : kind, plant);
+      ParameterId id = ParseParameterId(entry.Locate(kind, -1), c,
+                                        prismatic && kind == "inertia" ? "mass" : kind, plant);
+      if (value.IsMap()) {
+        // {positive, negative}: the levels of each direction (an asymmetric friction's).
+        value.CheckKeys({"positive", "negative"});
+        for (const int dir : {1, -1}) {
+          id.direction = dir;
+          if (!ParameterExists(plant.params.family, id))
+            value.Fail(kind + " has no value per direction");
+          const char* key = dir > 0 ? "positive" : "negative";
+          if (value.Has(key)) plant.uncertainty.push_back({id, value.Child(key).Number()});
+        }
+        continue;
+      }
       plant.uncertainty.push_back({id, value.Number()});  // checked by Plant::Validate
     }
   }

@@ -87,40 +87,63 @@ std::vector<FreeParameter> ParseFree(const YamlNode& node, const Plant& plant) {
   for (const auto& [name, entry] : node.Items()) {
     const int c = CoordinateIndex(node.Locate(name, -1), name, plant);
     if (!entry.IsMap()) entry.Fail("expected {parameter: [lower, upper]}");
-    for (const auto& [kind, spec] : entry.Items()) {
-      FreeParameter f;
-      f.id = ParseParameterId(entry.Locate(kind, -1), c, kind, plant);
-      for (const auto& other : free) {
-        if (other.id == f.id) entry.Locate(kind, -1).Fail("parameter given twice");
+    for (const auto& [kind, value] : entry.Items()) {
+      // {positive: ..., negative: ...}: one parameter per direction (both are needed).
+      const bool per_direction = value.IsMap() && (value.Has("positive") || value.Has("negative"));
+      if (per_direction) {
+        value.CheckKeys({"positive", "negative"});
+        value.Child("positive", "[lower, upper] or {initial, bounds} of positive motion");
+        value.Child("negative", "[lower, upper] or {initial, bounds} of negative motion");
       }
-      PlantParams<double> nominal = plant.params;
-      f.initial = ParameterOf(nominal, f.id);
-      YamlNode bounds = spec;
-      if (spec.IsMap()) {
-        spec.CheckKeys({"initial", "bounds"});
-        f.initial = spec.NumberOr("initial", f.initial);
-        bounds = spec.Child("bounds", "[lower, upper] in " + plant.ParameterUnit(f.id));
+      for (const int dir : per_direction ? std::vector<int>{1, -1} : std::vector<int>{0}) {
+        const YamlNode spec = dir == 0 ? value : value.Child(dir > 0 ? "positive" : "negative");
+        FreeParameter f;
+        f.id = ParseParameterId(entry.Locate(kind, -1), c, kind, plant);
+        f.id.direction = dir;
+        if (dir != 0 && !ParameterExists(plant.params.family, f.id)) {
+          value.Fail(kind +
+                     " has no value per direction (coulomb, breakaway, stribeck_velocity and "
+                     "viscous have)");
+        }
+        for (const auto& other : free) {
+          const bool overlaps = other.id.coordinate == f.id.coordinate &&
+                                other.id.kind == f.id.kind &&
+                                (other.id.direction == f.id.direction || other.id.direction == 0 ||
+                                 f.id.direction == 0);
+          if (overlaps) entry.Locate(kind, -1).Fail("parameter given twice");
+        }
+        f.initial = ParameterValue(plant.params, f.id);
+        YamlNode bounds = spec;
+        if (spec.IsMap()) {
+          spec.CheckKeys({"initial", "bounds"});
+          f.initial = spec.NumberOr("initial", f.initial);
+          bounds = spec.Child("bounds", "[lower, upper] in " + plant.ParameterUnit(f.id));
+        }
+        const Vec b = bounds.Vector(2, plant.ParameterUnit(f.id));
+        f.lower = b[0], f.upper = b[1];
+        if (!(f.lower < f.upper)) bounds.Fail("bounds must satisfy lower < upper");
+        // The plant's own sign rules (plant.hpp): a bound may not admit a value the plant rejects.
+        const bool positive = f.id.kind == ParamKind::kInertia ||
+                              f.id.kind == ParamKind::kSpringStiffness ||
+                              f.id.kind == ParamKind::kPayloadMass;
+        const bool any_sign =
+            f.id.kind == ParamKind::kOffset || f.id.kind == ParamKind::kPayloadComX ||
+            f.id.kind == ParamKind::kPayloadComY || f.id.kind == ParamKind::kPayloadComZ;
+        const bool non_negative = !any_sign && !positive;
+        if (positive && !(f.lower > 0.0)) {
+          bounds.Fail(std::string(ToString(f.id.kind)) + " must be positive; the lower bound is " +
+                      std::to_string(f.lower) + " " + plant.ParameterUnit(f.id));
+        }
+        if (non_negative && !(f.lower >= 0.0)) {
+          bounds.Fail(std::string(ToString(f.id.kind)) + " must be >= 0; the lower bound is " +
+                      std::to_string(f.lower) + " " + plant.ParameterUnit(f.id));
+        }
+        if (!(f.initial >= f.lower && f.initial <= f.upper)) {
+          spec.Fail("initial value " + std::to_string(f.initial) + " " + plant.ParameterUnit(f.id) +
+                    " lies outside the bounds");
+        }
+        free.push_back(f);
       }
-      const Vec b = bounds.Vector(2, plant.ParameterUnit(f.id));
-      f.lower = b[0], f.upper = b[1];
-      if (!(f.lower < f.upper)) bounds.Fail("bounds must satisfy lower < upper");
-      // The plant's own sign rules (plant.hpp): a bound may not admit a value the plant rejects.
-      const bool positive =
-          f.id.kind == ParamKind::kInertia || f.id.kind == ParamKind::kSpringStiffness;
-      const bool non_negative = f.id.kind != ParamKind::kOffset && !positive;
-      if (positive && !(f.lower > 0.0)) {
-        bounds.Fail(std::string(ToString(f.id.kind)) + " must be positive; the lower bound is " +
-                    std::to_string(f.lower) + " " + plant.ParameterUnit(f.id));
-      }
-      if (non_negative && !(f.lower >= 0.0)) {
-        bounds.Fail(std::string(ToString(f.id.kind)) + " must be >= 0; the lower bound is " +
-                    std::to_string(f.lower) + " " + plant.ParameterUnit(f.id));
-      }
-      if (!(f.initial >= f.lower && f.initial <= f.upper)) {
-        spec.Fail("initial value " + std::to_string(f.initial) + " " + plant.ParameterUnit(f.id) +
-                  " lies outside the bounds");
-      }
-      free.push_back(f);
     }
   }
   return free;
@@ -203,11 +226,6 @@ void ParseIdentifyPlant(const YamlNode& root, IdentifySetup& setup) {
     setup.plant_sha256 = Sha256OfFile(setup.path);
   } else {
     setup.config.plant = detail::ParsePlantEntry(node, setup.plant_path);
-    if (setup.config.plant.params.family == PlantFamily::kChain) {
-      node.Fail("the URDF plant " + setup.plant_path +
-                " cannot be identified yet: pbtune identify fits and writes plant files of the "
-                "quanser_2dsfj and single_axis families");
-    }
   }
   setup.config.label = setup.path;
   setup.config.plant_label = setup.PlantProvenance();
@@ -329,7 +347,16 @@ void ParseFrictionMapMethod(const YamlNode& root, IdentifySetup& setup) {
   IdentifyConfig& cfg = setup.config;
   cfg.free = ParseFree(root.Child("free", "the free parameters"), cfg.plant);
   for (const FreeParameter& f : cfg.free) {
-    if (f.id.kind == ParamKind::kInertia || f.id.kind == ParamKind::kSpringStiffness) {
+    if (f.id.direction != 0) {
+      root.Locate("free." + cfg.plant.ParameterName(f.id), -1)
+          .Fail(
+              "a friction map fits the levels per direction with friction_map.per_direction: "
+              "true; give each level one bound here");
+    }
+    if (f.id.kind == ParamKind::kInertia || f.id.kind == ParamKind::kSpringStiffness ||
+        f.id.kind == ParamKind::kSpringDamping || f.id.kind == ParamKind::kPayloadMass ||
+        f.id.kind == ParamKind::kPayloadComX || f.id.kind == ParamKind::kPayloadComY ||
+        f.id.kind == ParamKind::kPayloadComZ) {
       root.Locate("free." + cfg.plant.ParameterName(f.id), -1)
           .Fail(
               "a friction map determines coulomb, breakaway, stribeck_velocity, offset and "

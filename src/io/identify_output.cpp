@@ -8,6 +8,7 @@
 #include "format_internal.hpp"
 #include "pbtune/identify/identify.hpp"
 #include "pbtune/io/identify_output.hpp"
+#include "pbtune/io/robot_plant.hpp"
 
 namespace pbtune {
 namespace {
@@ -98,13 +99,16 @@ std::string IdentifyReport(const IdentifySetup& setup, const IdentifyResult& res
   const IdentifyConfig& cfg = setup.config;
   std::ostringstream s;
   const Plant& plant = cfg.plant;
-  s << std::left << std::setw(28) << "parameter" << std::setw(12) << "unit" << std::right
+  int name_width = 28;  // as wide as the longest name (a level per direction is longer)
+  for (const FreeParameter& f : res.free)
+    name_width = std::max(name_width, static_cast<int>(plant.ParameterName(f.id).size()) + 2);
+  s << std::left << std::setw(name_width) << "parameter" << std::setw(12) << "unit" << std::right
     << std::setw(12) << "initial" << std::setw(14) << "estimate" << std::setw(12) << "std dev"
     << std::setw(10) << "rel[%]"
     << "  bounds\n";
   for (std::size_t j = 0; j < res.free.size(); ++j) {
     const FreeParameter& f = res.free[j];
-    s << std::left << std::setw(28) << plant.ParameterName(f.id) << std::setw(12)
+    s << std::left << std::setw(name_width) << plant.ParameterName(f.id) << std::setw(12)
       << plant.ParameterUnit(f.id) << std::right << std::setw(12) << G(f.initial) << std::setw(14)
       << G(res.estimate[j], 6) << std::setw(12) << G(res.std_dev[j], 3) << std::setw(10)
       << G(Relative(res.std_dev[j], res.estimate[j]), 3) << "  [" << G(f.lower) << ", "
@@ -396,10 +400,19 @@ void WriteInstruments(std::ostringstream& s, const Plant& plant) {
     s << "standard_deviation:  # 1 sigma, the unit of each parameter\n";
     for (int i = 0; i < plant.n(); ++i) {
       std::string line;
-      for (const ParameterUncertainty& u : plant.uncertainty) {
-        if (u.id.coordinate != i) continue;
-        line +=
-            (line.empty() ? "" : ", ") + plant.ParameterKey(u.id.kind) + ": " + Exact(u.std_dev);
+      for (std::size_t k = 0; k < plant.uncertainty.size(); ++k) {
+        const ParameterUncertainty& u = plant.uncertainty[k];
+        if (u.id.coordinate != i || u.id.direction < 0) continue;
+        std::string value = Exact(u.std_dev);
+        if (u.id.direction > 0) {
+          // {positive, negative}: the other direction's entry, when there is one.
+          value = "{positive: " + value;
+          for (const ParameterUncertainty& w : plant.uncertainty) {
+            if (w.id == ParameterId{i, u.id.kind, -1}) value += ", negative: " + Exact(w.std_dev);
+          }
+          value += "}";
+        }
+        line += (line.empty() ? "" : ", ") + plant.ParameterKey(u.id.kind) + ": " + value;
       }
       if (!line.empty()) s << "  " << plant.coordinates[i] << ": {" << line << "}\n";
     }
@@ -426,6 +439,85 @@ std::string PlantFile(const Plant& plant, const std::string& header) {
   return s.str();
 }
 
+namespace {
+
+// One side (link or motor) of a chain joint in the overlay's schema: its own viscous term, its
+// friction and its encoder resolution on the coordinate (rad or m per count, gear included).
+void WriteOverlaySide(std::ostringstream& s, const Plant& plant, int c, double viscous,
+                      const std::string& indent) {
+  const std::string pu = plant.PositionUnit(), fu = plant.ForceUnit(), vu = plant.VelocityUnit();
+  s << indent << "viscous: " << Exact(viscous) << "  # " << fu << " s/" << pu << "\n";
+  const DryFriction<double>& f = plant.params.friction[c];
+  if (f.active()) {
+    s << indent << "friction: " << FullFriction(f) << "  # " << fu << ", " << fu << ", " << vu
+      << ", 1, " << fu << " s/" << pu << ", " << fu << "\n";
+  }
+  s << indent << "resolution: " << Exact(plant.encoder.resolution[c]) << "  # " << pu
+    << "/count, 0 = exact\n";
+}
+
+// The identified chain as a URDF overlay (docs/robots.md): the URDF named by its path relative
+// to the output's folder (never rewritten), the drives, viscous terms (D split back into the
+// link's, the motor's and the spring's), friction, actuators, encoders and the payload. Gear
+// ratios are written as 1 with the link-side motor inertia B = N^2 J_m, and encoders as
+// resolutions on the coordinate: the same dynamics and readings (the overlay's gear ratio is not
+// kept in the plant).
+std::string OverlayFile(const Plant& plant, const std::string& urdf, const std::string& header) {
+  const PlantParams<double>& p = plant.params;
+  const ChainPlantParams<double>& c = p.chain;
+  const std::string pu = plant.PositionUnit(), fu = plant.ForceUnit();
+  const bool prismatic = pu == "m";
+  std::ostringstream s;
+  s << header;
+  s << "# Units: SI. Positions " << pu << ", forces " << fu << ", velocities "
+    << plant.VelocityUnit() << ", inertias " << (prismatic ? "kg" : "kg m^2")
+    << ", masses kg, lengths m.\n";
+  s << "name: " << nlohmann::json(plant.name).dump() << "\n";
+  s << "urdf: " << nlohmann::json(urdf).dump() << "  # relative to this file\n";
+  const Eigen::Vector3d& g = c.chain.gravity;
+  s << "gravity: " << List({g[0], g[1], g[2]}) << "  # m/s^2, the URDF's base frame\n";
+  if (c.payload_mass > 0.0) {
+    s << "payload: {mass: " << Exact(c.payload_mass)
+      << ", com: " << List({c.payload_com[0], c.payload_com[1], c.payload_com[2]})
+      << "}  # kg, m in the last link's frame\n";
+  }
+  s << "joints:\n";
+  const std::string inertia_unit = prismatic ? "kg" : "kg m^2";
+  for (int j = 0; j < c.joints(); ++j) {
+    const ChainJointDrive<double>& d = c.drives[j];
+    const int li = c.LinkIndex(j), ai = c.ActuatedIndex(j);
+    s << "  " << c.chain.bodies[j].joint << ":\n";
+    double ds = 0.0;
+    if (d.flexible) {
+      ds = -p.damping(li, ai);
+      s << "    flexible: {motor_inertia: " << Exact(d.motor_inertia) << ", gear_ratio: 1"
+        << ", stiffness: " << Exact(d.stiffness) << ", damping: " << Exact(ds) << "}  # "
+        << inertia_unit << " (link side), 1, " << fu << "/" << pu << ", " << fu << " s/" << pu
+        << "\n";
+    } else {
+      s << "    rigid: {motor_inertia: " << Exact(d.motor_inertia) << ", gear_ratio: 1}  # "
+        << inertia_unit << " (link side), 1\n";
+    }
+    s << "    link:\n";
+    WriteOverlaySide(s, plant, li, p.damping(li, li) - ds, "      ");
+    if (d.flexible) {
+      s << "    motor:\n";
+      WriteOverlaySide(s, plant, ai, p.damping(ai, ai) - ds, "      ");
+    }
+    const int a = ai - plant.l();
+    s << "    actuator: {";
+    if (std::isfinite(plant.actuator.limit[a]))
+      s << "limit: " << Exact(plant.actuator.limit[a]) << ", ";
+    s << "unit: " << fu;
+    if (plant.actuator.force_per_amp_given)
+      s << ", force_per_amp: " << Exact(plant.actuator.force_per_amp[a]);
+    s << "}  # " << fu << (plant.actuator.force_per_amp_given ? ", " + fu + "/A" : "") << "\n";
+  }
+  return s.str();
+}
+
+}  // namespace
+
 std::string IdentifiedPlantFile(const IdentifySetup& setup, const IdentifyResult& res,
                                 const std::string& output_path) {
   const IdentifyConfig& cfg = setup.config;
@@ -446,6 +538,13 @@ std::string IdentifiedPlantFile(const IdentifySetup& setup, const IdentifyResult
     h << "#   " << (f.validation ? "validation " : "estimation ")
       << detail::PathFromFile(f.file, output_path) << ": " << G(f.relative_error, 3) << " %, "
       << G(f.rms, 3) << " " << f.unit << " (" << f.quantity << ")\n";
+  }
+  if (res.plant.params.family == PlantFamily::kChain) {
+    // The standard deviations of a chain's estimates are the header's (1 sigma, above): an
+    // overlay has no standard_deviation section.
+    const std::vector<std::string> files = PlantFiles(setup.plant_path);
+    const std::string urdf = files.size() > 1 ? files[1] : setup.plant_path;
+    return OverlayFile(res.plant, detail::PathFromFile(urdf, output_path), h.str());
   }
   return PlantFile(res.plant, h.str());
 }

@@ -522,7 +522,7 @@ void CheckMovesInertia(const ChainPlantParams<double>& params, const UrdfChain& 
 
 UrdfPlant LoadUrdfPlant(const std::string& overlay_path) {
   const YamlNode root = YamlNode::LoadFile(overlay_path);
-  root.CheckKeys({"name", "urdf", "gravity", "joints"});
+  root.CheckKeys({"name", "urdf", "gravity", "joints", "payload"});
   UrdfPlant plant;
   const YamlNode urdf_node = root.Child("urdf", "path of the URDF file, relative to this file");
   namespace fs = std::filesystem;
@@ -573,6 +573,16 @@ UrdfPlant LoadUrdfPlant(const std::string& overlay_path) {
                          plant.force_per_amp[j]);
     }
     if (!act || !act->Has("force_per_amp")) plant.force_per_amp_given = false;
+  }
+  if (auto payload = root.Find("payload")) {
+    // A point mass on the last moving link (its frame, the URDF's <inertial> frame of that link),
+    // added to that body's inertia; the URDF is not changed.
+    payload->CheckKeys({"mass", "com"});
+    const double mass = Positive(*payload, "mass", "kg");
+    const Vec com = payload->Child("com", "[x, y, z] in m, the last link's frame").Vector(3, "m");
+    params.payload_mass = mass;
+    params.payload_com = Vector3d(com[0], com[1], com[2]);
+    AddPointMass(params.chain.bodies.back(), params.payload_mass, params.payload_com);
   }
   CheckMovesInertia(params, uc, plant.urdf_path);
   return plant;

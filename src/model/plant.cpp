@@ -94,9 +94,16 @@ bool ParseParamKind(const std::string& name, ParamKind& kind) {
 }
 
 bool ParameterExists(PlantFamily family, const ParameterId& id) {
-  if (family == PlantFamily::kChain) {
-    return id.coordinate >= 0 && id.kind != ParamKind::kInertia &&
-           id.kind != ParamKind::kSpringStiffness;
+  if (id.direction != 0 &&
+      (id.kind == ParamKind::kOffset || id.kind == ParamKind::kInertia ||
+       id.kind == ParamKind::kSpringStiffness || (id.direction != 1 && id.direction != -1))) {
+    return false;
+  }
+  if (family == PlantFamily::kChain) return id.coordinate >= 0;
+  if (id.kind == ParamKind::kSpringDamping || id.kind == ParamKind::kPayloadMass ||
+      id.kind == ParamKind::kPayloadComX || id.kind == ParamKind::kPayloadComY ||
+      id.kind == ParamKind::kPayloadComZ) {
+    return false;
   }
   const bool quanser = family == PlantFamily::kQuanser2Dsfj;
   const int n = quanser ? 4 : 1;
@@ -106,6 +113,23 @@ bool ParameterExists(PlantFamily family, const ParameterId& id) {
   return true;
 }
 
+bool ChainHasParameter(const PlantParams<double>& p, const ParameterId& id) {
+  const ChainPlantParams<double>& c = p.chain;
+  const int l = c.l(), n = c.n();
+  if (id.coordinate < 0 || id.coordinate >= n) return false;
+  switch (id.kind) {
+    case ParamKind::kInertia: return id.coordinate >= l;
+    case ParamKind::kSpringStiffness:
+    case ParamKind::kSpringDamping:
+      return id.coordinate >= l && c.drives[id.coordinate - l].flexible;
+    case ParamKind::kPayloadMass:
+    case ParamKind::kPayloadComX:
+    case ParamKind::kPayloadComY:
+    case ParamKind::kPayloadComZ: return id.coordinate == c.LinkIndex(c.joints() - 1);
+    default: return true;
+  }
+}
+
 std::string Plant::ParameterKey(ParamKind kind) const {
   // One name per quantity, the plant file's: a prismatic axis has a mass (parameters.mass).
   if (kind == ParamKind::kInertia && Prismatic(params)) { return "mass"; }
@@ -113,7 +137,8 @@ std::string Plant::ParameterKey(ParamKind kind) const {
 }
 
 std::string Plant::ParameterName(const ParameterId& id) const {
-  return coordinates[id.coordinate] + "." + ParameterKey(id.kind);
+  const char* dir = id.direction > 0 ? ".positive" : id.direction < 0 ? ".negative" : "";
+  return coordinates[id.coordinate] + "." + ParameterKey(id.kind) + dir;
 }
 
 std::string Plant::ParameterUnit(const ParameterId& id) const {
@@ -126,6 +151,11 @@ std::string Plant::ParameterUnit(const ParameterId& id) const {
     case ParamKind::kViscous: return f + " s/" + x;
     case ParamKind::kInertia: return x == "m" ? "kg" : "kg m^2";
     case ParamKind::kSpringStiffness: return f + "/" + x;
+    case ParamKind::kSpringDamping: return f + " s/" + x;
+    case ParamKind::kPayloadMass: return "kg";
+    case ParamKind::kPayloadComX:
+    case ParamKind::kPayloadComY:
+    case ParamKind::kPayloadComZ: return "m";
   }
   return "";
 }

@@ -9,6 +9,9 @@
 //   |qdot_c| >= min_speed (sticking samples obey no sliding law), the residual is
 //     r_c = [M(q) qddot + h(q, qdot) + grad V(q) + D qdot]_c + f_c(qdot_c) - [G u]_c,
 //     f_c = offset_c + sign(qdot_c) (F_c + (F_s - F_c) exp(-(qdot_c / v_s)^2)),
+//   or, for a coordinate whose friction has levels per direction, another Stribeck exponent or a
+//   sliding viscous term, friction.hpp's law of the direction of qdot_c (PreparedLog's
+//   per-direction regressors),
 //   its terms filtered like the inputs (PreparedLog), and u_k taken as held over [t_k, t_k+1)
 //   (InverseDynamicsOptions::zero_order_hold). Samples within Trim() of either end (filter edges)
 //   are left out, and so are samples within sliding_margin of one that does not slide the same
@@ -20,7 +23,8 @@
 //   started from the filtered data. The plant is simulated over each segment (RK4, `substeps`
 //   per sample, the logged input held between samples) and the residual is
 //   q_measured - q_simulated at every sample. Dry friction is made smooth for the gradients:
-//     f = offset + tanh(qdot / smoothing_velocity) (F_c + (F_s - F_c) exp(-(qdot / v_s)^2)).
+//     f = offset + tanh(qdot / smoothing_velocity) (F_c + (F_s - F_c) exp(-(qdot / v_s)^2)),
+//   per direction: the two directions' sliding forces blended by w+- = (1 +- tanh(qdot / eps)) / 2.
 //   Derivatives: ceres::Jet through the templated dynamics (plant.hpp).
 //
 // Both: a first solve gives every residual group (one per coordinate) its RMS; the final solve
@@ -56,6 +60,8 @@ inline constexpr EnumName<IdMethod> kIdMethodNames[] = {
 const char* ToString(IdMethod method);
 bool ParseIdMethod(const std::string& name, IdMethod& method);  // false for an unknown name
 
+// A free parameter: id.direction +-1 for a level of one direction of motion (SetParameter's
+// meaning); on a chain also the drives' and the payload's parameters (ChainHasParameter).
 struct FreeParameter {
   ParameterId id;
   double initial{0.0};  // the parameter's unit (Plant::ParameterUnit)
@@ -211,6 +217,14 @@ struct PreparedLog {
   double raw_dt{0.0};                 // s, the log's
   std::vector<double> t, q, v, a, u;  // per sample: n, n, n, m entries
   std::vector<double> sgn, dip;       // per sample: n entries (filtered friction regressors)
+  // Coordinates with both directions' laws (the `directional` argument of PrepareLog): sgn and dip
+  // are then the positive side's, filter(1[v > 0]) and filter(1[v > 0] exp(-|v / v_s+|^delta+)),
+  // and these hold the negative side's, filter(-1[v < 0]) and filter(-1[v < 0]
+  // exp(-|v / v_s-|^delta-)), and the sliding viscous regressors filter(v 1[v > 0]) and
+  // filter(v 1[v < 0]): f = offset + F_c+ sgn + (F_s+ - F_c+) dip + F_c- sgn_neg + (F_s- - F_c-)
+  // dip_neg + d_f+ vis_pos + d_f- vis_neg. Empty when no coordinate is directional.
+  std::vector<bool> directional;                           // per coordinate
+  std::vector<double> sgn_neg, dip_neg, vis_pos, vis_neg;  // per sample: n entries
   bool filtered_friction{false};
   std::size_t first{0}, last{0};
   std::size_t decimation{1};  // raw samples per kept sample
@@ -219,8 +233,11 @@ struct PreparedLog {
   std::size_t size() const { return t.size(); }
 };
 // keep_raw_inputs: also fill raw_u (for a free input delay, which inverse dynamics applies there).
+// directional (per coordinate, may be empty): the coordinates whose friction is fitted with both
+// directions' laws (the directional regressors above, from the plant's levels of each side).
 PreparedLog PrepareLog(const LogData& log, const InverseDynamicsOptions& options,
-                       const Plant& plant, bool keep_raw_inputs = false);
+                       const Plant& plant, bool keep_raw_inputs = false,
+                       const std::vector<bool>& directional = {});
 // Samples dropped at each end: two periods of the cut-off, ceil(2 f_s / f_c).
 std::size_t Trim(const LogData& log, const InverseDynamicsOptions& options);
 // The minimum speed of coordinate c on a prepared log (InverseDynamicsOptions::min_speed resolved).
@@ -360,13 +377,93 @@ struct ProblemSize {
 ProblemSize OutputErrorProblemSize(const IdentifyConfig& config,
                                    const std::vector<LogData>& estimation);
 
+// The value of a parameter as identify fits it (the parameter's unit): ParameterOf's, but a level
+// of one direction is the friction's level of that direction (Side(dir): the plain one of a
+// symmetric friction), and the viscous coefficient of one direction the total D_cc + d_f there.
+template <typename T>
+T ParameterValue(const PlantParams<T>& p, const ParameterId& id) {
+  if (id.direction != 0) {
+    const FrictionSide<T> side = p.friction[id.coordinate].Side(id.direction);
+    switch (id.kind) {
+      case ParamKind::kCoulomb: return side.coulomb;
+      case ParamKind::kBreakaway: return side.breakaway;
+      case ParamKind::kStribeckVelocity: return side.stribeck_velocity;
+      case ParamKind::kViscous: return p.damping(id.coordinate, id.coordinate) + side.viscous;
+      default: break;
+    }
+  }
+  if (id.kind == ParamKind::kSpringDamping) {
+    const int j = id.coordinate - p.chain.l();
+    return -p.damping(p.chain.LinkIndex(j), id.coordinate);  // D_lm = -d_s
+  }
+  PlantParams<T> copy = p;
+  return ParameterOf(copy, id);
+}
+
+// Sets a parameter to `value` (ParameterValue's meaning). A parameter of both directions sets
+// both of an asymmetric friction; a level of one direction makes the friction asymmetric first
+// (its negative side a copy of the positive one); the viscous coefficient of one direction sets
+// friction's d_f of that direction to value - D_cc (D is left alone: the split between D and d_f
+// is the caller's, see SplitViscous).
+template <typename T>
+void SetParameter(PlantParams<T>& p, const ParameterId& id, const T& value) {
+  if (id.kind == ParamKind::kSpringDamping) {
+    // D_ll = d_l + d_s, D_mm = d_m + d_s, D_lm = D_ml = -d_s (plant.hpp): the spring's part moved.
+    const int m = id.coordinate, l = p.chain.LinkIndex(m - p.chain.l());
+    const T change = value + p.damping(l, m);
+    p.damping(l, l) += change, p.damping(m, m) += change;
+    p.damping(l, m) = p.damping(m, l) = -value;
+    return;
+  }
+  if (id.kind == ParamKind::kPayloadMass || id.kind == ParamKind::kPayloadComX ||
+      id.kind == ParamKind::kPayloadComY || id.kind == ParamKind::kPayloadComZ) {
+    // The tip body holds the payload: take the old point mass out, put the new one in.
+    ChainBody<T>& tip = p.chain.chain.bodies.back();
+    AddPointMass(tip, T(-p.chain.payload_mass), p.chain.payload_com);
+    ParameterOf(p, id) = value;
+    AddPointMass(tip, p.chain.payload_mass, p.chain.payload_com);
+    return;
+  }
+  const bool friction_level = id.kind == ParamKind::kCoulomb || id.kind == ParamKind::kBreakaway ||
+                              id.kind == ParamKind::kStribeckVelocity ||
+                              (id.kind == ParamKind::kViscous && id.direction != 0);
+  if (!friction_level) {
+    ParameterOf(p, id) = value;
+    return;
+  }
+  DryFriction<T>& f = p.friction[id.coordinate];
+  if (id.direction != 0 && !f.asymmetric) {
+    f.negative = f.Side(1);
+    f.asymmetric = true;
+  }
+  if (id.kind == ParamKind::kViscous) {
+    ParameterOf(p, id) = value - p.damping(id.coordinate, id.coordinate);
+    return;
+  }
+  if (id.direction == 0 && f.asymmetric) {
+    ParameterOf(p, ParameterId{id.coordinate, id.kind, -1}) = value;
+  }
+  ParameterOf(p, id) = value;
+}
+
 // The model with the free parameters set to theta (the plant's values elsewhere).
 template <typename T>
 PlantParams<T> WithParameters(const PlantParams<double>& nominal,
                               const std::vector<FreeParameter>& free, const T* theta) {
   PlantParams<T> p = nominal.template Cast<T>();
-  for (std::size_t j = 0; j < free.size(); ++j) ParameterOf(p, free[j].id) = theta[j];
+  // The springs' damping first: it moves D's diagonal, which a free viscous term then sets.
+  for (std::size_t j = 0; j < free.size(); ++j) {
+    if (free[j].id.kind == ParamKind::kSpringDamping) SetParameter(p, free[j].id, theta[j]);
+  }
+  for (std::size_t j = 0; j < free.size(); ++j) {
+    if (free[j].id.kind != ParamKind::kSpringDamping) SetParameter(p, free[j].id, theta[j]);
+  }
   return p;
 }
+
+// A plant whose friction of some coordinate has a viscous term of its own per direction d_f^+-:
+// the smaller direction's total moved into D's diagonal and only the excess left in d_f, so that
+// D holds the symmetric part (what Corollary 1 reads); the totals D_cc + d_f^+- are unchanged.
+void SplitViscous(PlantParams<double>& p, int coordinate);
 
 }  // namespace pbtune

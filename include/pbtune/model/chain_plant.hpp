@@ -48,6 +48,12 @@ struct ChainPlantParams {
   SerialChain<T> chain;
   std::vector<ChainJointDrive<T>> drives;  // one per chain joint
   std::vector<DryFriction<T>> friction;    // one per coordinate (the simulator applies it)
+  // A payload on the last body (the overlay's `payload`): a point mass (kg) at payload_com (m, the
+  // last body's frame). It is ALREADY part of chain's last body (the loader adds it with
+  // AddPointMass); these members say how much of that body it is, so that identification can
+  // move it (remove the old point mass, add the new one).
+  T payload_mass{0.0};
+  Vec3<T> payload_com{Vec3<T>::Zero()};
 
   int joints() const { return chain.dof(); }
   int l() const {
@@ -71,9 +77,28 @@ struct ChainPlantParams {
     o.chain = chain.template Cast<U>();
     for (const auto& d : drives) o.drives.push_back(d.template Cast<U>());
     for (const auto& f : friction) o.friction.push_back(f.template Cast<U>());
+    o.payload_mass = U(payload_mass);
+    o.payload_com = payload_com.template cast<U>();
     return o;
   }
 };
+
+// Adds a point mass `mass` (kg; negative removes one) at `at` (m, the body's frame) to body b:
+// the first moment and the rotational inertia about the body's origin add (RBDA eq. 2.63), and
+// the centre of mass and the inertia about it follow from the sums.
+template <typename T>
+void AddPointMass(ChainBody<T>& b, const T& mass, const Vec3<T>& at) {
+  const Mat3<T> one = Mat3<T>::Identity();
+  const auto about_origin = [&one](const T& m, const Vec3<T>& c) {
+    return Mat3<T>(m * (c.dot(c) * one - c * c.transpose()));
+  };
+  const T total = b.mass + mass;
+  const Vec3<T> h = b.mass * b.com + mass * at;
+  const Mat3<T> Ibar = b.inertia + about_origin(b.mass, b.com) + about_origin(mass, at);
+  b.mass = total;
+  b.com = h / total;
+  b.inertia = Ibar - about_origin(total, b.com);
+}
 
 // M(q) (row-major n x n) and F = tau - C qd - g - grad V_spring - D qd: every force of the
 // Lagrangian form but inertia and dry friction, as DynamicsInto of plant.hpp.

@@ -433,7 +433,12 @@ enum class ParamKind {
   kOffset,
   kViscous,
   kInertia,
-  kSpringStiffness
+  kSpringStiffness,
+  kSpringDamping,
+  kPayloadMass,
+  kPayloadComX,
+  kPayloadComY,
+  kPayloadComZ
 };
 // The parameters' names in files and messages (enum_names.hpp).
 inline constexpr EnumName<ParamKind> kParamKindNames[] = {
@@ -444,37 +449,71 @@ inline constexpr EnumName<ParamKind> kParamKindNames[] = {
     {ParamKind::kViscous, "viscous"},
     {ParamKind::kInertia, "inertia"},
     {ParamKind::kSpringStiffness, "spring_stiffness"},
+    {ParamKind::kSpringDamping, "spring_damping"},
+    {ParamKind::kPayloadMass, "payload_mass"},
+    {ParamKind::kPayloadComX, "payload_com_x"},
+    {ParamKind::kPayloadComY, "payload_com_y"},
+    {ParamKind::kPayloadComZ, "payload_com_z"},
 };
 const char* ToString(ParamKind kind);
 bool ParseParamKind(const std::string& name, ParamKind& kind);  // false for an unknown name
 
+// direction: 0 for a parameter of both directions of motion (symmetric), +1 or -1 for the level
+// of positive or negative motion only (coulomb, breakaway, stribeck_velocity; viscous: the total
+// viscous coefficient of that direction, D_cc plus friction's sliding term d_f of the direction).
 struct ParameterId {
   int coordinate{0};
   ParamKind kind{ParamKind::kCoulomb};
+  int direction{0};
   bool operator==(const ParameterId& o) const {
-    return coordinate == o.coordinate && kind == o.kind;
+    return coordinate == o.coordinate && kind == o.kind && direction == o.direction;
   }
 };
 
 // Whether the family has this parameter on this coordinate (inertia and spring stiffness only
 // on a 2DSFJ motor or the single axis; no spring on a single axis). A chain's coordinates are
-// not known from its family: for the chain this checks the kind only (friction and viscous
-// terms; its inertias and springs are not named parameters yet), the caller the coordinate.
+// not known from its family: for the chain this checks the kind only, ChainHasParameter the
+// coordinate. The chain's named parameters: friction and viscous terms of every coordinate;
+// `inertia` (the drive's motor_inertia B = N^2 J_m, link side) of an actuated coordinate;
+// `spring_stiffness` and `spring_damping` of a flexible joint, on its motor coordinate; the
+// payload (`payload_mass`, `payload_com_x/y/z`) on the last joint's link coordinate. Payload,
+// spring damping: chain only.
 bool ParameterExists(PlantFamily family, const ParameterId& id);
+// The chain's rule of coordinates above (precondition: p.family is kChain, ParameterExists).
+bool ChainHasParameter(const PlantParams<double>& p, const ParameterId& id);
 
-// The parameter inside PlantParams (precondition: ParameterExists).
+// The parameter inside PlantParams (precondition: ParameterExists). A level of negative motion
+// (direction -1) is friction's `negative` member (used when the friction is asymmetric); the
+// viscous term of one direction is friction's sliding d_f of that direction, the part of the
+// direction's total viscous coefficient D_cc + d_f that is its own (moving it moves the total).
 template <typename T>
 T& ParameterOf(PlantParams<T>& p, const ParameterId& id) {
   const int c = id.coordinate;
+  const bool neg = id.direction < 0;
   switch (id.kind) {
-    case ParamKind::kCoulomb: return p.friction[c].coulomb;
-    case ParamKind::kBreakaway: return p.friction[c].breakaway;
-    case ParamKind::kStribeckVelocity: return p.friction[c].stribeck_velocity;
+    case ParamKind::kCoulomb: return neg ? p.friction[c].negative.coulomb : p.friction[c].coulomb;
+    case ParamKind::kBreakaway:
+      return neg ? p.friction[c].negative.breakaway : p.friction[c].breakaway;
+    case ParamKind::kStribeckVelocity:
+      return neg ? p.friction[c].negative.stribeck_velocity : p.friction[c].stribeck_velocity;
     case ParamKind::kOffset: return p.friction[c].offset;
-    case ParamKind::kViscous: return p.damping(c, c);
+    case ParamKind::kViscous:
+      if (id.direction == 0) return p.damping(c, c);
+      return neg ? p.friction[c].negative.viscous : p.friction[c].viscous;
     case ParamKind::kInertia:
+      if (p.family == PlantFamily::kChain) return p.chain.drives[c - p.chain.l()].motor_inertia;
       return p.family == PlantFamily::kQuanser2Dsfj ? p.motor_inertia[c - 2] : p.inertia;
-    case ParamKind::kSpringStiffness: return p.spring[c - 2];
+    case ParamKind::kSpringStiffness:
+      if (p.family == PlantFamily::kChain) return p.chain.drives[c - p.chain.l()].stiffness;
+      return p.spring[c - 2];
+    // A chain's only (a flexible joint's motor coordinate; the tip's link coordinate): the
+    // spring's damping lives in D (D_ll, D_mm, D_lm), so this member (0) is not the value, and the
+    // payload members say what the tip body holds; identify moves both through SetParameter.
+    case ParamKind::kSpringDamping: return p.chain.drives[c - p.chain.l()].spring_damping;
+    case ParamKind::kPayloadMass: return p.chain.payload_mass;
+    case ParamKind::kPayloadComX: return p.chain.payload_com[0];
+    case ParamKind::kPayloadComY: return p.chain.payload_com[1];
+    case ParamKind::kPayloadComZ: return p.chain.payload_com[2];
   }
   return p.inertia;  // unreachable
 }
