@@ -563,7 +563,11 @@ def identify_puma():
 def identify_puma_truth():
     r = puma()
     levels, _ = overlay_levels("configs/robots/puma560.yaml", payload=False)
-    truth = {}
+    text = open(os.path.join(ROOT, "configs", "robots", "puma560.yaml")).read()
+    spring = float(re.search(r"joint2:\n    flexible: \{[^}]*damping: ([0-9.e+-]+)\}", text).group(1))
+    truth = {"joint2_motor.coulomb.positive": levels["joint2"]["friction_coulomb"][0],
+             "joint2_motor.coulomb.negative": levels["joint2"]["friction_coulomb"][1],
+             "joint2_motor.viscous": levels["joint2"]["viscous"][0] + spring}
     for joint in ("joint4", "joint5", "joint6"):
         f = levels[joint]
         truth["%s.coulomb.positive" % joint] = f["friction_coulomb"][0]
@@ -574,8 +578,9 @@ def identify_puma_truth():
     require(max(sigmas.values()) < 3, "every truth of the PUMA example lies within three standard deviations")
     worst = max(sigmas, key=sigmas.get)
     return ("Every truth of `configs/robots/puma560.yaml` lies within three standard deviations (the farthest, "
-            "%s, %.1f of them), every level within %.2f %% of it."
-            % (worst, sigmas[worst], max(rel.values())))
+            "%s, %.1f of them), every level within %.2f %% of it (joint 2's motor from %d sliding residuals)."
+            % (worst, sigmas[worst], max(rel.values()),
+               next(row["residuals"] for row in r["id"]["log_settings"][0]["rows"] if row["coordinate"] == "joint2_motor")))
 
 
 FRICTION_MAP = "configs/identify/rotary_axis_friction_map.yaml"
