@@ -286,6 +286,55 @@ TEST(RobotPlant, ValidateRulesOfTheChain) {
   EXPECT_NE(msg.find("joint slide1 is prismatic"), std::string::npos) << msg;
 }
 
+TEST(RobotPlant, APayloadIsAPointMassOnTheLastLink) {
+  // The Pelican with 1.5 kg at its tip (0.26 m along the elbow link's -z): against the shipped
+  // Pelican, gravity's torques grow by m g (l1 sin q1 + l2 sin(q1 + q2), l2 sin(q1 + q2)) and
+  // M by m times the squared distances of the tip from the joint axes (both axes y).
+  const Plant with = LoadPlantFile(test::SourcePath("configs/identify/pelican_payload.yaml"));
+  const Plant without = LoadPlantFile(test::SourcePath("configs/robots/pelican_2dof.yaml"));
+  EXPECT_EQ(with.params.chain.payload_mass, 1.5);
+  EXPECT_NEAR(with.params.chain.chain.bodies.back().mass, 2.0458 + 1.5, 1e-12);
+  const double m = 1.5, g = 9.81, l1 = 0.26, l2 = 0.26;
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> angle(-3.0, 3.0);
+  for (int k = 0; k < 5; ++k) {
+    const double q1 = angle(rng), q2 = angle(rng);
+    const Vec q = (Vec(2) << q1, q2).finished();
+    const Vec dg = PotentialGradient(with.params, q) - PotentialGradient(without.params, q);
+    EXPECT_NEAR(dg[0], m * g * (l1 * std::sin(q1) + l2 * std::sin(q1 + q2)), 1e-10);
+    EXPECT_NEAR(dg[1], m * g * l2 * std::sin(q1 + q2), 1e-10);
+    const Mat dM = MassMatrix(with.params, q) - MassMatrix(without.params, q);
+    const double d1 = l1 * l1 + l2 * l2 + 2.0 * l1 * l2 * std::cos(q2);  // tip to shoulder axis^2
+    EXPECT_NEAR(dM(0, 0), m * d1, 1e-10);
+    EXPECT_NEAR(dM(1, 1), m * l2 * l2, 1e-10);
+    EXPECT_NEAR(dM(0, 1), m * (l2 * l2 + l1 * l2 * std::cos(q2)), 1e-10);
+  }
+  // Its rules, each naming the key.
+  const test::TempFolder dir;
+  const std::string overlay =
+      test::ReadFile(test::SourcePath("configs/identify/pelican_payload.yaml"));
+  const std::string from = "payload: {mass: 1.5, com: [0.0, 0.0, -0.26]}";
+  ASSERT_NE(overlay.find(from), std::string::npos);
+  dir.Write("pelican_2dof.urdf",
+            test::ReadFile(test::SourcePath("configs/robots/pelican_2dof.urdf")));
+  const std::pair<const char*, const char*> bad[] = {
+      {"payload: {mass: 0.0, com: [0.0, 0.0, -0.26]}", "mass"},
+      {"payload: {mass: 1.5, com: [0.0, -0.26]}", "com"},
+      {"payload: {mass: 1.5, com: [0.0, 0.0, -0.26], inertia: 1.0}", "inertia"},
+  };
+  for (const auto& [entry, key] : bad) {
+    SCOPED_TRACE(entry);
+    std::string text = overlay;
+    text.replace(text.find(from), from.size(), entry);
+    text = std::regex_replace(text, std::regex("urdf: ../robots/pelican_2dof.urdf"),
+                              "urdf: pelican_2dof.urdf");
+    const std::string path = dir.Write("payload.yaml", text);
+    const std::string msg = test::ErrorOf([&] { LoadPlantFile(path); });
+    EXPECT_EQ(msg.rfind(path + ":", 0), 0u) << msg;
+    EXPECT_NE(msg.find(key), std::string::npos) << msg;
+  }
+}
+
 TEST(RobotPlant, ProvenanceHashCoversTheUrdf) {
   const std::string urdf = test::SourcePath("configs/robots/quanser_2dsfj.urdf");
   EXPECT_EQ(PlantFiles(Overlay()), (std::vector<std::string>{Overlay(), urdf}));
