@@ -262,11 +262,13 @@ TEST(EnumNames, FamiliesJointsAndParametersRoundTrip) {
   EXPECT_STREQ(ToString(PlantFamily::kChain), "chain");
   EXPECT_EQ(std::size(kJointKindNames), 2u);
   EXPECT_STREQ(ToString(JointKind::kPrismatic), "prismatic");
-  EXPECT_EQ(std::size(kParamKindNames), 7u);
+  EXPECT_EQ(std::size(kParamKindNames), 12u);
   EXPECT_STREQ(ToString(ParamKind::kSpringStiffness), "spring_stiffness");
+  EXPECT_STREQ(ToString(ParamKind::kPayloadComZ), "payload_com_z");
   EXPECT_EQ(NamesIn(kPlantFamilyNames), "quanser_2dsfj, single_axis or chain");
   EXPECT_EQ(NamesIn(kParamKindNames),
-            "coulomb, breakaway, stribeck_velocity, offset, viscous, inertia or spring_stiffness");
+            "coulomb, breakaway, stribeck_velocity, offset, viscous, inertia, spring_stiffness, "
+            "spring_damping, payload_mass, payload_com_x, payload_com_y or payload_com_z");
 }
 
 // A standard deviation's rule is the plant's (a plant file's loader only reads the number).
