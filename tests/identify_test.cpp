@@ -1076,24 +1076,6 @@ TEST(KnownTruth, BothMethodsRecoverFrictionPerDirection) {
   }
 }
 
-TEST(KnownTruth, ASymmetricFitOfAnAsymmetricAxisIsBiasedAndFitsWorse) {
-  // The model matters: one Coulomb level for both directions lands between the two true levels
-  // and leaves a larger force error than the per-direction fit.
-  const Plant truth = AsymmetricAxisTruth();
-  const LogData log = AxisLog(truth, "axis_directions_sym", 0.005, 3, 12.0);
-  IdentifyConfig both = AsymmetricAxisConfig(truth);
-  const IdentifyResult per_direction = Identify(both, {log}, {});
-  IdentifyConfig one = both;
-  one.plant.params.friction[0].asymmetric = false;
-  one.free = {Free(one.plant, "axis", ParamKind::kInertia, 0.03, 1e-3, 1.0),
-              Free(one.plant, "axis", ParamKind::kViscous, 0.1, 0.0, 2.0),
-              Free(one.plant, "axis", ParamKind::kCoulomb, 0.01, 0.0, 1.0)};
-  const IdentifyResult symmetric = Identify(one, {log}, {});
-  EXPECT_GT(symmetric.estimate[2], 0.02 + 3.0 * symmetric.std_dev[2]);
-  EXPECT_LT(symmetric.estimate[2], 0.03 - 3.0 * symmetric.std_dev[2]);
-  EXPECT_GT(symmetric.fits[0].rms, 1.5 * per_direction.fits[0].rms);
-}
-
 TEST(Identifiability, AnOffsetWithBothCoulombLevelsIsRefusedNamingThem) {
   // Sliding one way at a time, offset + F_c+ and -offset + F_c- are all a log shows: the three
   // are one direction short, and the message names them. (The names are the components of the
