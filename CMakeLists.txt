@@ -284,6 +284,7 @@ if(PBTUNE_BUILD_TESTS)
     configs/simulate/pelican_step configs/simulate/puma560_step
     configs/paper/exp1_blue configs/paper/exp1_red configs/paper/exp2_pid configs/paper/exp2_satlag
     configs/identify/quanser_2dsfj_excitation configs/identify/rotary_axis_excitation
+    configs/identify/pelican_excitation configs/identify/puma560_excitation
     tests/data/export_pid_clamping tests/data/export_substeps tests/data/export_compensated)
   file(GLOB PBTUNE_EXPORT_INPUTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/configs/*/*.yaml
        ${CMAKE_CURRENT_SOURCE_DIR}/configs/robots/*.urdf ${CMAKE_CURRENT_SOURCE_DIR}/tests/data/*.yaml)

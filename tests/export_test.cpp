@@ -37,8 +37,10 @@
 #include "export_substeps.h"
 #include "paper_exp1_red.h"
 #include "paper_exp2_pid.h"
+#include "pelican_excitation.h"
 #include "pelican_satlag.h"
 #include "pelican_step.h"
+#include "puma560_excitation.h"
 #include "puma560_satlag.h"
 #include "puma560_step.h"
 #include "quanser_2dsfj_excitation.h"
@@ -109,6 +111,8 @@ PBTUNE_EXPORTED(exp2_pid)
 PBTUNE_EXPORTED(exp2_satlag)
 PBTUNE_EXPORTED(quanser_2dsfj_excitation)
 PBTUNE_EXPORTED(rotary_axis_excitation)
+PBTUNE_EXPORTED(pelican_excitation)
+PBTUNE_EXPORTED(puma560_excitation)
 PBTUNE_EXPORTED(export_pid_clamping)
 PBTUNE_EXPORTED(export_substeps)
 PBTUNE_EXPORTED(export_compensated)
@@ -141,6 +145,8 @@ const std::vector<Exported>& AllExported() {
       PBTUNE_ENTRY("configs/paper", exp2_satlag),
       PBTUNE_ENTRY("configs/identify", quanser_2dsfj_excitation),
       PBTUNE_ENTRY("configs/identify", rotary_axis_excitation),
+      PBTUNE_ENTRY("configs/identify", pelican_excitation),
+      PBTUNE_ENTRY("configs/identify", puma560_excitation),
       PBTUNE_ENTRY("tests/data", export_pid_clamping),
       PBTUNE_ENTRY("tests/data", export_substeps),
       PBTUNE_ENTRY("tests/data", export_compensated),
