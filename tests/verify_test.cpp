@@ -658,8 +658,8 @@ TEST(ShippedFiles, VerifyOutcomeMatchesWhatEachFileStates) {
       fs::remove(out);
     }
   }
-  // 8 paper configs, 11 gain files, 2 excitation runs, 5 robot simulate configs
-  EXPECT_EQ(files, 26);
+  // 8 paper configs, 11 gain files, 4 excitation runs, 5 robot simulate configs
+  EXPECT_EQ(files, 28);
 }
 
 TEST(ShippedFiles, ASimulateConfigCanNameAGainFile) {

@@ -6,6 +6,8 @@
 # Units: gains as noted; targets rad; times s; rates Hz.
 description: Pelican with payload, excitation under the saturated lag with gravity compensation
 plant: pelican_payload.yaml
+expected_failures:  # checks this file is known to fail, and why (pbtune verify)
+  input_bound: "the payload's u* at the far set points (4.25 N m at the elbow) leaves less room than (32) needs with the hand-chosen gains; the elbow reaches its 15 N m limit in 2.4 % of the run, which the identification does not need to avoid"
 controller:
   type: saturated_lag
   K: [250.0, 60.0]        # N m/rad
