@@ -67,6 +67,10 @@ pbtune_add_layer(pbtune_core core
   src/sim/simulator.cpp
   src/sim/metrics.cpp
   src/verify/verify.cpp
+  src/verify/verify_energy.cpp
+  src/verify/verify_conditions.cpp
+  src/verify/verify_regime.cpp
+  src/verify/verify_loop.cpp
   src/sim/linearise.cpp
 )
 target_compile_definitions(pbtune_core PUBLIC PBTUNE_VERSION="${PROJECT_VERSION}")
@@ -98,6 +102,10 @@ target_link_libraries(pbtune_identify PUBLIC pbtune_core PRIVATE Ceres::ceres)
 
 pbtune_add_layer(pbtune_export export
   src/export/export.cpp
+  src/export/export_text.cpp
+  src/export/export_c.cpp
+  src/export/export_ros2.cpp
+  src/export/export_matlab.cpp
 )
 target_link_libraries(pbtune_export PUBLIC pbtune_core)
 # The saturated law's tanh, sinh and asinh (src/control/law_math.h) are compiled into the

@@ -23,6 +23,7 @@
 
 #include "pbtune/io/config.hpp"
 #include "pbtune/sim/simulator.hpp"
+#include "reference_rows.hpp"
 #include "test_util.hpp"
 
 namespace pbtune {
@@ -39,33 +40,9 @@ constexpr RefRun kRuns[] = {{"exp1_red", "step"},          {"exp1_red_ideal", "s
                             {"exp2_satlag", "clamp"},      {"exp2_pid", "clamp"},
                             {"exp2_satlag_ideal", "clamp"}};
 
-// One line per stored row: "config scenario k t q... v... u... xc...", and one
-// "config scenario steps events" line per run.
+// The run's reference lines (reference_rows.hpp).
 std::vector<std::string> Lines(const RefRun& run, const SimResult& r) {
-  std::vector<std::string> lines;
-  const Trajectory& tr = r.trajectory;
-  char buf[64];
-  auto put = [&](std::ostringstream& s, double x) {
-    std::snprintf(buf, sizeof buf, " %.17g", x);
-    s << buf;
-  };
-  {
-    std::ostringstream s;
-    s << run.config << ' ' << run.scenario << " counts " << r.summary.steps << ' '
-      << r.summary.friction_events << ' ' << tr.size();
-    lines.push_back(s.str());
-  }
-  for (std::size_t k = 0; k < tr.size(); k += kEvery) {
-    std::ostringstream s;
-    s << run.config << ' ' << run.scenario << ' ' << k;
-    put(s, tr.t[k]);
-    for (int i = 0; i < tr.n; ++i) put(s, tr.Q(k, i));
-    for (int i = 0; i < tr.n; ++i) put(s, tr.V(k, i));
-    for (int j = 0; j < tr.m; ++j) put(s, tr.U(k, j));
-    for (int j = 0; j < tr.nc; ++j) put(s, tr.xc[k * tr.nc + j]);
-    lines.push_back(s.str());
-  }
-  return lines;
+  return test::ReferenceLines(run.config, run.scenario, r, kEvery, false);
 }
 
 // The reference was written with the continuous runs at the 0.5 ms step the ideal configs had
@@ -80,13 +57,6 @@ SimResult RunOf(const RefRun& run) {
   return Simulate(cfg.plant, cfg.controller, cfg.FindScenario(run.scenario), cfg.options);
 }
 
-std::vector<double> Numbers(std::istringstream& s) {
-  std::vector<double> out;
-  double x;
-  while (s >> x) out.push_back(x);
-  return out;
-}
-
 TEST(SimReference, TrajectoriesMatchTheStoredReference) {
   if (const char* path = std::getenv("PBTUNE_WRITE_SIM_REFERENCE")) {
     std::ofstream out(path);
@@ -98,19 +68,9 @@ TEST(SimReference, TrajectoriesMatchTheStoredReference) {
     }
     GTEST_SKIP() << "wrote " << path;
   }
-  std::ifstream in(test::SourcePath("tests/data/sim_reference.txt"));
-  ASSERT_TRUE(in.good());
-  std::map<std::string, std::string> stored;  // "config scenario k" -> the numbers
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream s(line);
-    std::string config, scenario, k;
-    s >> config >> scenario >> k;
-    std::string rest;
-    std::getline(s, rest);
-    stored[config + ' ' + scenario + ' ' + k] = rest;
-  }
+  const std::map<std::string, std::vector<double>> stored = test::ReadReference(
+      test::SourcePath("tests/data/sim_reference.txt"));  // "config scenario k" -> numbers
+  ASSERT_FALSE(stored.empty());
   std::size_t compared = 0;
   double worst_q = 0.0;       // rad, the largest position difference seen
   double worst_other = 0.0;   // the largest difference of v, u, x_c (each in its unit)
@@ -118,16 +78,14 @@ TEST(SimReference, TrajectoriesMatchTheStoredReference) {
   for (const RefRun& run : kRuns) {
     const SimResult r = RunOf(run);
     for (const std::string& now : Lines(run, r)) {
-      std::istringstream s(now);
-      std::string config, scenario, k;
-      s >> config >> scenario >> k;
-      const std::string key = config + ' ' + scenario + ' ' + k;
+      const test::ReferenceRow row = test::SplitReferenceLine(now);
+      const std::string& key = row.key;
       const auto it = stored.find(key);
       ASSERT_NE(it, stored.end()) << key << " is not in the reference";
-      std::istringstream ref(it->second);
-      const std::vector<double> want = Numbers(ref), got = Numbers(s);
+      const std::vector<double>& want = it->second;
+      const std::vector<double>& got = row.numbers;
       ASSERT_EQ(want.size(), got.size()) << key;
-      if (k == "counts") {
+      if (row.k == "counts") {
         EXPECT_EQ(want, got) << key << ": RK4 steps, friction events, samples";
         continue;
       }
