@@ -23,8 +23,7 @@ namespace verify_detail {
 using detail::Num;
 
 Check Compare(std::string id, std::string joint, std::string quantity, double value,
-              const std::string& relation, double bound, std::string unit,
-              std::string bound_name = "") {
+              const std::string& relation, double bound, std::string unit, std::string bound_name) {
   Check c;
   c.id = std::move(id), c.joint = std::move(joint), c.quantity = std::move(quantity);
   c.value = value, c.relation = relation, c.bound = bound, c.bound_name = std::move(bound_name);
