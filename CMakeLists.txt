@@ -252,6 +252,7 @@ if(PBTUNE_BUILD_TESTS)
   pbtune_test(config LABEL io LIBS pbtune_io)
   pbtune_test(verify LABEL verify LIBS pbtune_core pbtune_io tinyxml2::tinyxml2
               nlohmann_json::nlohmann_json CLI)
+  pbtune_test(verify_chain LABEL verify LIBS pbtune_core pbtune_io)
   pbtune_test(tune LABEL tune LIBS pbtune_tune pbtune_io nlohmann_json::nlohmann_json CLI)
   pbtune_test(filter LABEL identify LIBS pbtune_identify)
   pbtune_test(identify LABEL identify LIBS pbtune_identify pbtune_io)

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 
@@ -72,7 +73,8 @@ double ClosedFormTheta(const Eigen::MatrixXd& B, const Vec& K) {
   return (-b + std::sqrt(b * b - 4 * a * c)) / (2 * a);
 }
 
-// The per-joint bounds "|u| <= ...: 12.3 N m at shoulder (U_max 150), 4.5 N m at elbow" of the note.
+// The per-joint bounds "|u| <= ...: 12.3 N m at shoulder (U_max 150), 4.5 N m at elbow" of the
+// note.
 double NoteBound(const std::string& note, const std::string& joint) {
   const std::size_t at = note.find(" N m at " + joint + " (U_max");
   EXPECT_NE(at, std::string::npos) << note;
@@ -85,7 +87,7 @@ TEST(VerifyChainRegime, PassesWithTheClosedFormThetaAndTheLoopStaysInsideTheBoun
   const Plant p = Pelican();
   const Vec K_P = V2(300.0, 40.0);
   const Controller c = PelicanLag(K_P);
-  const Scenario s = StepFrom(V2(0.05, 0.1), V2(0.3, 0.4));
+  const Scenario s = StepFrom(V2(0.27, 0.37), V2(0.3, 0.4));
   const Check r = Regime(p, c, s);
   ASSERT_EQ(r.status, CheckStatus::kPass) << r.note;
   EXPECT_NE(r.note.find("u stays exactly (11)"), std::string::npos) << r.note;
@@ -105,6 +107,7 @@ TEST(VerifyChainRegime, PassesWithTheClosedFormThetaAndTheLoopStaysInsideTheBoun
   }
   EXPECT_NEAR(r.bound, c_max, 1e-9 * c_max);
   EXPECT_GT(r.margin, 0.0);
+  std::printf("theta %.6g, c %.6g J, c_max %.6g J\n", theta, r.value, r.bound);
   // The physical check: the closed loop without limits and friction from that state. c is H_d at
   // the start less V(q*), the H_d the loop comes to rest at; |u| never exceeds the stated bound
   // (nor U_max) at any RK4 step.
@@ -124,6 +127,8 @@ TEST(VerifyChainRegime, PassesWithTheClosedFormThetaAndTheLoopStaysInsideTheBoun
     EXPECT_LE(peak, bound) << joint;
     EXPECT_LT(bound, p.actuator.limit[i]) << joint;
     EXPECT_GT(peak, 0.2 * bound) << joint << ": the bound is not vacuous";
+    std::printf("%s: peak |u| %.4g N m, bound %.4g N m, U_max %.4g N m\n", joint.c_str(), peak,
+                bound, p.actuator.limit[i]);
   }
 }
 

@@ -41,6 +41,90 @@ double InitialEnergy(const Plant& plant, const Controller& c, const Scenario& s)
          c.Storage(xc0.data(), e.data()) - u_star.dot(e);
 }
 
+// ---- input_regime on a chain whose gravity has curvature -------------------------------------
+//
+// With C1, H_d never rises along the ideal loop while u is (11), so the loop stays in the
+// sublevel set {H_d - V(q*) <= c} of its start (c = InitialEnergy); the check asks that every
+// state of that set have |u_i| <= U_max,i. For the lag (22), z = x_c - e and u = u* - K_P e -
+// K_I z (25). Split K_P = theta K_P + (1 - theta) K_P, 0 <= theta < 1:
+//   H_d - V(q*) = 1/2 p^T M^{-1} p + W_theta(q) + 1/2 (1 - theta) ||e||^2_{K_P}
+//                 + 1/2 ||z||^2_{K_I},
+//   W_theta(q)  = V(q) - V(q*) - u*^T e + 1/2 theta ||e||^2_{K_P}.
+// W_theta is the C3 function W with the stiffness theta K_P: by gravity_bound.hpp's
+// ConvexityMargin it is convex on all of R^n when lambda_min(diag(s) - B) > 0 for s from
+// theta K_P (Hess V_g >= -B entrywise in |x|; the springs and theta K_P in series on a flexible
+// joint). Its gradient at q* is grad V(q*) - G u* = 0: q* is assignable (grad_{q_u} V(q*) = 0,
+// the solution of (5)) and u* = grad_{q_a} V(q*) with compensation (without it, the check
+// above asks grad_{q_a} V(q*) = 0), so convexity gives W_theta(q) >= W_theta(q*) = 0 for every
+// q. The kinetic energy is >= 0, so every state of the set has
+//   1/2 (1 - theta) ||e||^2_{K_P} + 1/2 ||z||^2_{K_I} <= c,
+// and per joint, by Cauchy-Schwarz with the weights (1 - theta) K_P,i and K_I,i,
+//   (K_P,i e_i + K_I,i z_i)^2 <= (K_P,i / (1 - theta) + K_I,i) ((1 - theta) K_P,i e_i^2 +
+//                                K_I,i z_i^2) <= 2 c (K_P,i / (1 - theta) + K_I,i),
+// so |u_i| <= |u*_i| + sqrt(2 c w_i), w_i = K_P,i / (1 - theta) + K_I,i, and u stays within the
+// limits if c <= c_max = min_i (U_max,i - |u*_i|)^2 / (2 w_i). c_max is largest for the least
+// theta: ConvexityMargin grows with each s_j and s_j with theta, so the least theta is found by
+// bisection (50 halvings of [0, 1], the upper end kept, where the margin is above 1e-12 k_g_bar,
+// which covers the eigensolver's rounding and that of B's entries). theta = 0 is V convex (the
+// families' bound); where even theta = 1 (C3's condition) fails, W is not shown convex and the
+// check is skipped. The argument fixes q*: a set-point change moves W's minimum and is skipped.
+
+// The least fraction theta of K_P found as above, and the line's text; 1 (with the reason in
+// `text`) when C3's condition lambda_min(diag(s) - B) > 0 fails at K_P itself.
+double ChainRegimeShape(const Plant& plant, const Controller& c, const GravityInfo& g,
+                        std::string& text) {
+  const double tol = 1e-12 * g.bound.k_g_bar;
+  double least = 0.0;
+  int joint = -1;
+  auto margin = [&](double theta) {
+    return ConvexityMargin(plant.params.chain, g.bound, Eigen::VectorXd(theta * c.lag.K_P), least,
+                           joint);
+  };
+  const std::string unit = std::string(plant.ForceUnit()) + "/" + plant.PositionUnit();
+  const double at_one = margin(1.0);
+  if (!(at_one > tol)) {
+    text = "not established for a chain plant whose gravity has curvature (k_g_bar = " +
+           Num(g.bound.k_g_bar) + " " + unit + "): lambda_min(diag(s) - B) = " + Num(at_one) + " " +
+           unit +
+           " <= 0 for s from K_P (C3's condition), so W = V - u*^T e + phi_1 is not shown convex "
+           "and H_d - V(q*) is not shown to bound Hbar";
+    return 1.0;
+  }
+  double lo = 0.0, hi = 1.0;
+  for (int k = 0; k < 50; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (margin(mid) > tol ? hi : lo) = mid;
+  }
+  text = "H_d - V(q*) >= 1/2 (1 - theta) ||e||^2_{K_P} + 1/2 ||x_c - e||^2_{K_I} with theta = " +
+         Num(hi) +
+         ", the least fraction of K_P that keeps V - u*^T e + theta/2 ||e||^2_{K_P} convex " +
+         "(lambda_min(diag(s) - B) = " + Num(margin(hi)) + " " + unit +
+         " > 0 for s from theta K_P, k_g_bar = " + Num(g.bound.k_g_bar) + " " + unit +
+         ", model/gravity_bound.hpp)";
+  return hi;
+}
+
+// The largest |u*_i| over the targets `qa`, per joint.
+Vec LargestCompensationOf(const Plant& plant, const Controller& c, const std::vector<Vec>& qa) {
+  Vec room = Vec::Zero(plant.m());
+  for (const Vec& t : qa) room = room.cwiseMax(CompensationAt(c, plant, t).cwiseAbs());
+  return room;
+}
+
+// "|u| <= |u*| + sqrt(2 c w) along the run: 12 N m at shoulder, ..." for the scenario's targets.
+std::string InputBoundText(const Plant& plant, const Controller& c, const std::vector<Vec>& qa,
+                           double level, const Vec& w) {
+  std::string s = "|u| <= |u*| + sqrt(2 c (K_P/(1 - theta) + K_I)) along the run:";
+  const Vec room = LargestCompensationOf(plant, c, qa);
+  for (int i = 0; i < plant.m(); ++i) {
+    s += std::string(i ? "," : "") + " " +
+         Num(room[i] + std::sqrt(2.0 * std::max(level, 0.0) * w[i])) + " " + plant.ForceUnit() +
+         " at " + plant.coordinates[plant.l() + i] + " (U_max " + Num(plant.actuator.limit[i]) +
+         ")";
+  }
+  return s;
+}
+
 void CheckLagRegime(const Plant& plant, const Controller& c, const std::vector<Scenario>& scenarios,
                     const GravityInfo& gravity, const std::vector<Check>& so_far,
                     std::vector<Check>& out) {
@@ -67,18 +151,7 @@ void CheckLagRegime(const Plant& plant, const Controller& c, const std::vector<S
                           "and with it the bound H_d >= Hbar this check rests on (see C2)"));
     return;
   }
-  // A chain: with gravity's curvature V is not shown convex (with or without u*); without it V is
-  // its springs' quadratic energy plus a linear term, as the families', and needs u* = 0 or the
-  // compensation.
-  if (gravity.chain && !ChainPotentialConvex(gravity)) {
-    out.push_back(Skipped(
-        "input_regime", "all", quantity,
-        "not established for a chain plant whose gravity has curvature (k_g_bar = " +
-            Num(gravity.bound.k_g_bar) + " " + plant.ForceUnit() + "/" + plant.PositionUnit() +
-            "): V(q) - u*^T e >= V(q*), which the bound H_d >= Hbar rests on, needs V convex, "
-            "which pbtune does not establish for it"));
-    return;
-  }
+  // A chain without u* needs grad_{q_a} V(q*) = 0 (else a constant force is left, as above).
   if (gravity.chain && !c.gravity_compensation) {
     for (const Scenario& s : scenarios) {
       const Vec qa = s.type == ScenarioType::kSetPoints ? s.set_points.front().second : s.target;
@@ -92,15 +165,28 @@ void CheckLagRegime(const Plant& plant, const Controller& c, const std::vector<S
       }
     }
   }
+  // A chain whose gravity has curvature: V is not convex, and the bound below takes the fraction
+  // theta of K_P that ChainRegimeShape finds (theta = 0 otherwise: V convex as the families').
+  const bool curved = gravity.chain && !ChainPotentialConvex(gravity);
+  double theta = 0.0;
+  std::string shape;
+  if (curved) {
+    theta = ChainRegimeShape(plant, c, gravity, shape);
+    if (!(theta < 1.0)) {
+      out.push_back(Skipped("input_regime", "all", quantity, shape));
+      return;
+    }
+  }
+  // w_i = K_P,i / (1 - theta) + K_I,i: |u_i - u*_i| <= sqrt(2 c w_i) where H_d - V(q*) <= c
+  // (theta = 0: K_P + K_I, bit for bit).
   Vec KPI(m);
-  for (int i = 0; i < m; ++i) KPI[i] = c.lag.K_P[i] + c.lag.K_I[i];
-  // c_max = min_i (U_max,i - |u*_i|)^2 / (2 (K_P,i + K_I,i)) for the largest |u*_i| of `qa`s.
+  for (int i = 0; i < m; ++i) KPI[i] = c.lag.K_P[i] / (1.0 - theta) + c.lag.K_I[i];
+  // c_max = min_i (U_max,i - |u*_i|)^2 / (2 w_i) for the largest |u*_i| of `qa`s.
   auto level = [&](const std::vector<Vec>& qa, std::string& short_joint) {
     double c_max = kInf;
+    const Vec room = LargestCompensationOf(plant, c, qa);
     for (int i = 0; i < m; ++i) {
-      double room = 0.0;
-      for (const Vec& t : qa) room = std::max(room, std::abs(CompensationAt(c, plant, t)[i]));
-      const double U = plant.actuator.limit[i] - room;
+      const double U = plant.actuator.limit[i] - room[i];
       if (!(U > 0.0)) short_joint = plant.coordinates[plant.l() + i];
       c_max = std::min(c_max, U > 0.0 ? U * U / (2.0 * KPI[i]) : 0.0);
     }
@@ -133,6 +219,14 @@ void CheckLagRegime(const Plant& plant, const Controller& c, const std::vector<S
     } else {
       qa.push_back(s.target);
     }
+    if (curved && s.type == ScenarioType::kSetPoints && s.set_points.size() > 1) {
+      out.push_back(Skipped(
+          "input_regime", s.name, quantity,
+          "not established for a set-point change on a chain whose gravity has curvature: the "
+          "shaped potential W = V - V(q*) - u*^T e + phi_1 changes with q* in a way this bound "
+          "does not control (on the families it does not: only Hbar jumps)"));
+      continue;
+    }
     std::string short_joint;
     const double c_max = level(qa, short_joint);
     double bound = InitialEnergy(plant, c, s);
@@ -145,12 +239,15 @@ void CheckLagRegime(const Plant& plant, const Controller& c, const std::vector<S
       }
     }
     Check r = Compare("input_regime", s.name, quantity, bound, "<=", c_max, "J",
-                      c.gravity_compensation ? "c_max = min (U_max - |u*|)^2/(2 (K_P + K_I))"
-                                             : "c_max = min U_max^2/(2 (K_P + K_I))");
+                      curved ? "c_max = min (U_max - |u*|)^2/(2 (K_P/(1 - theta) + K_I))"
+                      : c.gravity_compensation ? "c_max = min (U_max - |u*|)^2/(2 (K_P + K_I))"
+                                               : "c_max = min U_max^2/(2 (K_P + K_I))");
     if (!short_joint.empty()) r.status = CheckStatus::kFail;
+    const std::string why =
+        curved ? shape + "; " + InputBoundText(plant, c, qa, bound, KPI) : largest;
     r.note = r.status == CheckStatus::kPass
-                 ? "u stays exactly (11) on the continuous ideal loop; " + largest
-                 : "the theorem's input (11) is not established: the clamp may act; " + largest;
+                 ? "u stays exactly (11) on the continuous ideal loop; " + why
+                 : "the theorem's input (11) is not established: the clamp may act; " + why;
     if (!short_joint.empty())
       r.note += "; |u*| at " + short_joint + " reaches U_max: no room is left for the law";
     out.push_back(r);

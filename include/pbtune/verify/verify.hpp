@@ -63,8 +63,11 @@
 //                   H_d <= c_max = min_i U_max,i^2 / (2 (K_P,i + K_I,i)) keeps u inside the
 //                   limits, on the continuous ideal loop (a sufficient condition); with u*,
 //                   c_max = min_i (U_max,i - |u*_i|)^2 / (2 (K_P,i + K_I,i)) (V convex, so that
-//                   V(q) - u*^T e >= V(q*); skipped for a chain whose gravity has curvature,
-//                   k_g_bar > 0). c is H_d at
+//                   V(q) - u*^T e >= V(q*)). A chain whose gravity has curvature (k_g_bar > 0):
+//                   K_P,i / (1 - theta) + K_I,i for K_P,i + K_I,i, theta the least fraction of
+//                   K_P with lambda_min(diag(s) - B) > 0 for s from theta K_P (then V - u*^T e +
+//                   theta/2 ||e||^2_{K_P} >= V(q*), src/verify/verify_regime.cpp); skipped where
+//                   theta = 1 fails (C3's condition) and for a set-point change. c is H_d at
 //                   the start (a clamp only lowers it); at a set-point change by delta, c grows
 //                   to (sqrt(c) + sqrt(1/2 sum (K_P + K_I) delta^2))^2. PID: the peak commanded
 //                   |u| / U_max of the scenario simulated (every sample recorded) without limits
