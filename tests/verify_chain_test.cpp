@@ -164,5 +164,54 @@ TEST(VerifyChainRegime, StaysSkippedWhereTheShapedPotentialIsNotShownConvex) {
   EXPECT_NE(changed.note.find("set-point change"), std::string::npos) << changed.note;
 }
 
+TEST(VerifyChainRegime, OnThePumasFlexibleJointsThetaIsTheLeastConvexFractionAndTheBoundHolds) {
+  // The PUMA 560 (joints 1-3 flexible: the springs K and theta K_P in series), without friction,
+  // with its limits; the lag with the K~_P of configs/gains/puma560_satlag.yaml and its R_c (C1).
+  Plant p = LoadRobotPlant(test::SourcePath("configs/robots/puma560.yaml"));
+  const Vec limit = p.actuator.limit;
+  p = p.Ideal();
+  p.actuator.limit = limit;
+  Vec K_P(6), R_c(6);
+  K_P << 750.0, 1000.0, 500.0, 120.0, 120.0, 120.0;        // N m/rad
+  R_c << 1 / 3.0, 0.2, 0.5, 1 / 0.12, 1 / 0.12, 1 / 0.12;  // rad/(N m s)
+  Controller c = MakeLag({K_P, K_P / 11.0, R_c});
+  c.gravity_compensation = true;
+  Vec target(6), q0;
+  target << 0.5, -0.5, 0.5, 0.5, 0.5, 0.5;  // rad, q_a*
+  q0 = p.Equilibrium(target - Vec::Constant(6, 0.01));
+  Scenario s = StepFrom(q0, target);
+  s.initial_v = Vec::Zero(p.n());
+  s.duration = 5.0;
+  const Check r = Regime(p, c, s);
+  ASSERT_EQ(r.status, CheckStatus::kPass) << r.note;
+  const std::size_t at = r.note.find("theta = ");
+  ASSERT_NE(at, std::string::npos) << r.note;
+  const double theta = std::atof(r.note.c_str() + at + 8);
+  // The least convex fraction, by gravity_bound.hpp's margin itself: positive at theta (to the
+  // note's 6 digits), not positive 0.1 % below.
+  const GravityBound g = BoundGravityStiffness(p.params.chain.chain);
+  double least = 0.0;
+  int joint = -1;
+  EXPECT_GT(ConvexityMargin(p.params.chain, g, (theta * 1.00001) * K_P, least, joint), 0.0);
+  EXPECT_LE(ConvexityMargin(p.params.chain, g, (theta * 0.999) * K_P, least, joint), 0.0);
+  SimOptions o;
+  o.mode = SimMode::kContinuous;
+  o.record_interval = o.Step();
+  const SimResult run = Simulate(p.Ideal(), c, s, o);
+  ASSERT_TRUE(run.summary.usable()) << run.summary.message;
+  for (int i = 0; i < 6; ++i) {
+    const std::string joint_name = p.coordinates[p.l() + i];
+    const double bound = NoteBound(r.note, joint_name);
+    double peak = 0.0;
+    for (std::size_t k = 0; k < run.trajectory.size(); ++k)
+      peak = std::max(peak, std::abs(run.trajectory.U(k, i)));
+    EXPECT_LE(peak, bound) << joint_name;
+    EXPECT_LT(bound, p.actuator.limit[i]) << joint_name;
+    std::printf("%s: peak |u| %.4g N m, bound %.4g N m, U_max %.4g N m\n", joint_name.c_str(), peak,
+                bound, p.actuator.limit[i]);
+  }
+  std::printf("theta %.6g, c %.6g J, c_max %.6g J\n", theta, r.value, r.bound);
+}
+
 }  // namespace
 }  // namespace pbtune
