@@ -101,7 +101,8 @@ DiscreteLaw MakeDiscreteLaw(const Controller& controller, const Plant& plant,
                             const SimOptions& options, const ExportProvenance& provenance,
                             const Vec& qa_star = Vec());
 
-// ---- formats (src/export/export.cpp); all throw InputError for a name they cannot use ----
+// ---- formats (src/export/export_c.cpp, export_ros2.cpp, export_matlab.cpp) ----
+// All throw InputError for a name they cannot use.
 
 // C99: a header (struct of coefficients, init / reset / step) and a source. `identifier` is
 // the prefix of every symbol (a C identifier); `header_name` is what the source #includes.
