@@ -68,6 +68,7 @@ pbtune_add_layer(pbtune_core core
   src/sim/metrics.cpp
   src/verify/verify.cpp
   src/sim/linearise.cpp
+  src/sim/loop_stability.cpp
 )
 target_compile_definitions(pbtune_core PUBLIC PBTUNE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(pbtune_core PUBLIC Eigen3::Eigen)
@@ -245,6 +246,7 @@ if(PBTUNE_BUILD_TESTS)
   pbtune_test(verify LABEL verify LIBS pbtune_core pbtune_io tinyxml2::tinyxml2
               nlohmann_json::nlohmann_json CLI)
   pbtune_test(tune LABEL tune LIBS pbtune_tune pbtune_io nlohmann_json::nlohmann_json CLI)
+  pbtune_test(tune_chain LABEL tune LIBS pbtune_tune pbtune_io)
   pbtune_test(filter LABEL identify LIBS pbtune_identify)
   pbtune_test(identify LABEL identify LIBS pbtune_identify pbtune_io)
   pbtune_test(friction_map LABEL identify LIBS pbtune_identify pbtune_io CLI)

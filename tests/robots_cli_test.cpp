@@ -170,6 +170,26 @@ TEST_F(RobotsCli, VerifyPassesTheShippedGainsAndFailsC2WithoutCompensation) {
   EXPECT_NE(c2_fail.find("u*"), std::string::npos) << r.out;
 }
 
+// The Pelican's tune on a short budget, as a user runs it: the constraints it prints include the
+// sampled loop's stability at both targets, it says that no C3 constraint applies to the
+// saturated lag and why, and the gains it writes pass verify (loop_stability included).
+TEST_F(RobotsCli, TuneConstrainsTheSampledLoopAndSaysWhyNoC3) {
+  const std::string spec = Variant("tune/pelican_satlag.yaml", "max_evaluations: 3000",
+                                   "max_evaluations: 30", "spec.yaml");
+  const test::CliRun r = Pbtune("tune " + spec + " -o " + Path("gains.yaml") + " --quiet");
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find(" loop_stability up -"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(" loop_stability out -"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find(" C3 "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("note: no C3 constraint: for the saturated lag (30) verify makes only C2's "
+                       "local statement"),
+            std::string::npos)
+      << r.out;
+  const test::CliRun v = Pbtune("verify " + Path("gains.yaml"));
+  EXPECT_EQ(v.status, 0) << v.out << v.err;
+  EXPECT_NE(v.out.find("PASS  loop_stability"), std::string::npos) << v.out;
+}
+
 // An overlay whose URDF is broken, as verify and analyze read it: exit 2, one line naming the
 // URDF's file and line, nothing written.
 TEST_F(RobotsCli, BrokenUrdfBehindAnOverlayIsAnInputErrorOfVerifyAndAnalyze) {

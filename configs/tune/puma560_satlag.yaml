@@ -9,7 +9,16 @@
 # torque (u*_2 = 37.4 N m against 33.4 N m at reach).
 # Constraints (docs/tune.md): C1 (Theorem 1) with margin 0.1 for the non-diagonal D (the
 # springs' damping couples link and motor), the input bound (32) with the room u* takes at every
-# target, the linearisation's lag, and C2's Hessian at every target.
+# target, the linearisation's lag, C2's Hessian and the sampled loop's stability at every
+# target (no C3: verify makes only C2's local statement for the saturated lag), and each
+# scenario's requirements: overshoot <= 40 % and steady-state error <= 5 mrad on every link.
+# Why the requirements: on cost alone the search traded overshoot for speed and ended at about
+# 72 % (docs/robots.md). The law has no derivative action and C1 bounds the damping the lag adds
+# by the plant's own (1/R_c < D_a), so a 0.5 rad step is damped mostly by dry friction: the
+# torque that drives a joint, K_P alpha_1 (with beta_1 large the law acts as a bounded push),
+# must stay near the joint's Coulomb level, and large beta_1 keeps the push near the target so
+# that the error at rest stays small. Hence beta_1 up to 500 1/rad and the initial alpha_1 by
+# that rule: K_P alpha_1 = 1.3 x the larger Coulomb level on joints 1-5 (joint 6: 1.04 x).
 # Units: bounds in the unit beside each variable; targets in rad; times in s; rates in Hz.
 # Actuated coordinates (the order of every list): joint1_motor, joint2_motor, joint3_motor,
 # joint4, joint5, joint6.
@@ -18,7 +27,7 @@ plant: ../robots/puma560.yaml
 controller:
   type: saturated_lag
   gravity_compensation: true   # u = u* + law, u* = grad_{q_a} V(q*) of each target
-design:  # initial: the hand-chosen design of configs/gains/puma560_satlag.yaml
+design:  # initial: K, T, alpha, alpha_2, beta_2 of configs/gains/puma560_satlag.yaml (hand-chosen); alpha_1, beta_1 by the rule above
   K:
     min: [20.0, 20.0, 20.0, 2.0, 2.0, 2.0]
     max: [3000.0, 3000.0, 3000.0, 400.0, 400.0, 400.0]
@@ -34,15 +43,15 @@ design:  # initial: the hand-chosen design of configs/gains/puma560_satlag.yaml
   alpha_1:
     min: [0.01, 0.01, 0.01, 0.01, 0.01, 0.01]
     max: [2.0, 2.0, 2.0, 2.0, 2.0, 2.0]
-    initial: [0.25, 0.2, 0.25, 0.3, 0.3, 0.3]                                 # 1
+    initial: [0.118, 0.035, 0.046, 0.042, 0.034, 0.021]                       # 1
   alpha_2:
     min: [0.01, 0.01, 0.01, 0.01, 0.01, 0.01]
     max: [2.0, 2.0, 2.0, 2.0, 2.0, 2.0]
     initial: [0.5, 0.5, 0.5, 0.5, 0.5, 0.5]                                   # 1
   beta_1:
     min: [0.5, 0.5, 0.5, 0.5, 0.5, 0.5]
-    max: [50.0, 50.0, 50.0, 50.0, 50.0, 50.0]
-    initial: [10.0, 10.0, 10.0, 10.0, 10.0, 10.0]                             # 1/rad
+    max: [500.0, 500.0, 500.0, 500.0, 500.0, 500.0]
+    initial: [300.0, 300.0, 300.0, 300.0, 300.0, 300.0]                       # 1/rad
   beta_2:
     min: [0.5, 0.5, 0.5, 0.5, 0.5, 0.5]
     max: [50.0, 50.0, 50.0, 50.0, 50.0, 50.0]
@@ -54,8 +63,10 @@ simulation:
 metrics:
   final_window: 1.0      # s
 scenarios:
-  reach: {type: step, target_links: [0.5, -0.5, 0.5, 0.5, 0.5, 0.5], duration: 4.0, weight: 1.0}     # rad, s
-  lift:  {type: step, target_links: [-0.8, 0.2, -0.3, -0.6, -0.9, 0.7], duration: 4.0, weight: 1.0}   # rad, s
+  reach: {type: step, target_links: [0.5, -0.5, 0.5, 0.5, 0.5, 0.5], duration: 4.0, weight: 1.0,
+          requirements: {overshoot: 40.0, steady_state_error: 0.005}}     # rad, s; %, rad
+  lift:  {type: step, target_links: [-0.8, 0.2, -0.3, -0.6, -0.9, 0.7], duration: 4.0, weight: 1.0,
+          requirements: {overshoot: 40.0, steady_state_error: 0.005}}     # rad, s; %, rad
 cost:
   coordinates: [joint1, joint2, joint3, joint4, joint5, joint6]   # the links: what the task needs
   steady_state_error: {weight: 1.0, scale: 0.002}  # rad

@@ -283,7 +283,9 @@ int RunTune(const TuneArgs& args) {
   std::cout << ControllerSummary(spec.plant, r.controller) << "constraints (g <= 0 holds):";
   for (const Constraint& k : r.constraints)
     std::cout << " " << k.name << " " << Fmt(k.value, 3) << ";";
-  std::cout << "\n" << CostTable(r.evaluation);
+  std::cout << "\n";
+  for (const std::string& note : r.notes) std::cout << "note: " << note << "\n";
+  std::cout << CostTable(r.evaluation);
   WriteFileAtomic(output, TunedGainFile(file, r, output));
   std::cout << "wrote " << output << "\n";
   if (!args.plot.empty()) {

@@ -12,6 +12,7 @@
 
 #include "pbtune/error.hpp"
 #include "pbtune/model/equilibrium.hpp"
+#include "pbtune/sim/loop_stability.hpp"
 
 namespace pbtune {
 
@@ -39,20 +40,44 @@ DesignSpace::DesignSpace(const TuneSpec& spec) : spec_(spec) {
   }
   const Plant& p = spec.plant;
   room_ = Vec::Zero(p.m());
-  if (spec.family == ControllerType::kPid) return;
+  const bool lag_laws = spec.family != ControllerType::kPid;
   const bool chain = p.params.family == PlantFamily::kChain;
+  const bool sampled = spec.simulation.mode == SimMode::kSampled;
+  // Only gravity_compensation of the controller enters the loop's plant part (u*).
+  Controller compensation;
+  compensation.gravity_compensation = spec.gravity_compensation;
   for (const TuneScenario& ts : spec.scenarios) {
     const std::vector<Vec> targets = TargetsOf(ts.scenario);
     for (std::size_t k = 0; k < targets.size(); ++k) {
+      const std::string at =
+          ts.scenario.name +
+          (targets.size() > 1 ? " set point " + std::to_string(k + 1) : std::string());
+      if (sampled) {
+        loops_.push_back({"loop_stability " + at, LoopPlantAt(p, compensation, targets[k], true,
+                                                              1.0 / spec.simulation.sample_rate)});
+      }
+      if (!lag_laws) continue;
       const Vec q_star = p.Equilibrium(targets[k]);
       if (spec.gravity_compensation) { room_ = room_.cwiseMax(StaticInput(p, q_star).cwiseAbs()); }
       if (chain) {
-        const std::string at =
-            targets.size() > 1 ? " set point " + std::to_string(k + 1) : std::string();
-        curvature_.push_back({"C2 " + ts.scenario.name + at, PotentialHessian(p, q_star),
-                              PotentialEnergy(p.params, q_star)});
+        curvature_.push_back(
+            {"C2 " + at, PotentialHessian(p, q_star), PotentialEnergy(p.params, q_star)});
       }
     }
+  }
+  if (!lag_laws || !chain) return;
+  // C3 where verify decides it (verify.cpp): gravity with curvature (k_g_bar > 0; else V is
+  // convex and C3 holds for every positive gain).
+  GravityBound bound = BoundGravityStiffness(p.params.chain.chain);
+  if (!(bound.k_g_bar > 0.0)) return;
+  if (spec.family == ControllerType::kLag) {
+    c3_ = std::move(bound);
+  } else {
+    notes_.push_back(
+        "no C3 constraint: for the saturated lag (30) verify makes only C2's local statement "
+        "(C3 SKIP), since phi_1'' = K_P a1 b1 sech^2(b1 e) -> 0 for large errors leaves W not "
+        "convex where gravity's Hessian is negative; the design's minimum at xi* is strict "
+        "(C2), not shown global");
   }
 }
 
@@ -121,7 +146,10 @@ Controller DesignSpace::ToController(const std::vector<double>& y) const {
 
 std::vector<Constraint> DesignSpace::Constraints(const Controller& c) const {
   std::vector<Constraint> out;
-  if (c.type == ControllerType::kPid) return out;
+  if (c.type == ControllerType::kPid) {
+    AppendLoopStability(c, out);
+    return out;
+  }
   const Plant& p = spec_.plant;
   const Mat& D = p.params.damping;
   const double margin = 1.0 + spec_.corollary1_margin;
@@ -160,6 +188,15 @@ std::vector<Constraint> DesignSpace::Constraints(const Controller& c) const {
                      p.ForceUnit() + std::string("/") + p.PositionUnit()});
     }
   }
+  if (c3_) {
+    // verify's C3 for the lag (22): the same function, quantity and bound.
+    double least = 0.0;
+    int joint = -1;
+    const double convexity =
+        ConvexityMargin(p.params.chain, *c3_, Eigen::VectorXd(c.lag.K_P), least, joint);
+    out.push_back({"C3", std::isfinite(convexity) ? -convexity / c3_->k_g_bar : 1e6, true,
+                   convexity, ">", 0.0, p.ForceUnit() + std::string("/") + p.PositionUnit()});
+  }
   if (!curvature_.empty()) {
     // The law's Hessian at e = 0, x_c = 0 (header), then Hess V(q*) per target.
     const int n = p.n(), m = p.m();
@@ -182,7 +219,19 @@ std::vector<Constraint> DesignSpace::Constraints(const Controller& c) const {
                      p.ForceUnit() + std::string("/") + p.PositionUnit()});
     }
   }
+  AppendLoopStability(c, out);
   return out;
+}
+
+void DesignSpace::AppendLoopStability(const Controller& c, std::vector<Constraint>& out) const {
+  const double rate = spec_.simulation.sample_rate;
+  for (const SampledLoop& k : loops_) {
+    // verify's loop_stability (sim/loop_stability.hpp); the value is about minus the slowest
+    // mode's decay rate in 1/s, finite (a non-finite loop counts as far outside).
+    const double rho = LoopGrowth(LoopMatrix(k.plant, c, true, 1.0 / rate), true);
+    const double g = std::isfinite(rho) ? (rho - 1.0 + kLoopMarginal) * rate : 1e6;
+    out.push_back({k.name, g, true, 1.0 - rho, ">", kLoopMarginal, "1"});
+  }
 }
 
 namespace {
@@ -384,6 +433,7 @@ TuneResult Tune(const TuneSpec& spec, const TuneCallbacks& callbacks) {
   Search search(spec, callbacks);
   const SearchOptions& o = spec.search;
   TuneResult result;
+  result.notes = search.space_.Notes();
   int major = 0, minor = 0, bugfix = 0;
   nlopt::version(major, minor, bugfix);
   result.algorithm = "NLopt " + std::to_string(major) + "." + std::to_string(minor) + "." +

@@ -15,6 +15,7 @@
 #include "pbtune/model/equilibrium.hpp"
 #include "pbtune/model/gravity_bound.hpp"
 #include "pbtune/sim/linearise.hpp"
+#include "pbtune/sim/loop_stability.hpp"
 #include "pbtune/sim/simulator.hpp"
 
 namespace pbtune {
@@ -81,7 +82,7 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kGradientTolerance = 1e-9;  // force unit: |grad| below this is zero
 constexpr double kOffsetTolerance = 1e-9;    // position unit
-constexpr double kMarginal = 1e-10;          // loop_stability: closer to the boundary is marginal
+constexpr double kMarginal = kLoopMarginal;  // loop_stability: closer to the boundary is marginal
 
 // A comparison check; non-finite values fail. Strict relations stay strict at margin 0.
 Check Compare(std::string id, std::string joint, std::string quantity, double value,
@@ -854,11 +855,9 @@ Check LoopStability(const Plant& plant, const Controller& c, const Vec& qa_star,
   const std::string at = "q_a*=" + VecText(qa_star);
   const bool sampled = opt.mode == SimMode::kSampled;
   const double period = sampled ? 1.0 / opt.sample_rate : 0.0;
-  StateSpace p =
-      LinearisePlant(plant, plant.Equilibrium(qa_star), CompensationAt(c, plant, qa_star));
-  if (sampled) p = DiscretiseZoh(p, period);  // exact; the simulator's RK4 approximates it
-  const StateSpace k = LineariseController(c, sampled, period);
-  const Eigen::MatrixXd L = ClosedLoopMatrix(p, k);
+  // Shared with the tuner's constraint (sim/loop_stability.hpp).
+  const Eigen::MatrixXd L =
+      LoopMatrix(LoopPlantAt(plant, c, qa_star, sampled, period), c, sampled, period);
   const std::string quantity = sampled ? "1 - spectral radius" : "-max Re(eigenvalue)";
   if (!L.allFinite()) {
     Check f = Compare("loop_stability", at, quantity, -kInf, ">", kMarginal, sampled ? "1" : "1/s");
@@ -868,9 +867,8 @@ Check LoopStability(const Plant& plant, const Controller& c, const Vec& qa_star,
   // The controller's Jacobians are central differences with errors of about 1e-10 (the plant's
   // are automatic derivatives, linearise.hpp): a mode closer than that to the stability
   // boundary (a PD without position gain, G_P = 0) is marginal, not stable.
-  const Eigen::VectorXcd ev = Eigen::EigenSolver<Eigen::MatrixXd>(L).eigenvalues();
   if (sampled) {
-    const double rho = ev.cwiseAbs().maxCoeff(), rate = -std::log(rho) * opt.sample_rate;
+    const double rho = LoopGrowth(L, true), rate = -std::log(rho) * opt.sample_rate;
     Check s = Compare("loop_stability", at, "1 - spectral radius", 1.0 - rho, ">", kMarginal, "1");
     s.note =
         "spectral radius " + Num(rho, 10) + ", sampled at " + Num(opt.sample_rate) +
@@ -881,7 +879,7 @@ Check LoopStability(const Plant& plant, const Controller& c, const Vec& qa_star,
       s.note += "; marginal within numerical precision";
     return s;
   }
-  const double re = ev.real().maxCoeff();
+  const double re = LoopGrowth(L, false);
   Check s = Compare("loop_stability", at, "-max Re(eigenvalue)", -re, ">", kMarginal, "1/s");
   s.note = "continuous controller, linearised at xi*";
   if (s.status == CheckStatus::kFail && re < 0.0) s.note += "; marginal within numerical precision";

@@ -20,6 +20,20 @@
 //               springs) by central differences of the analytic grad V, once per target.
 //               The 2DSFJ's and the single axis' V are convex (springs, a linear load): there H
 //               is positive definite for every positive gain and no C2 constraint is added.
+//   C3          -lambda_min(diag(s) - B) / k_g_bar < 0      lag (22) on a chain whose gravity has
+//               curvature (k_g_bar > 0): verify's C3 condition, ConvexityMargin of
+//               model/gravity_bound.hpp with k = K_P (s = K_P on a rigid joint, K K_P/(K + K_P) on
+//               a flexible one, B the proven bound on gravity's Hessian), the same quantity and
+//               margin (> 0) verify prints; it makes H_d's minimum at xi* global for every target.
+//               No C3 constraint for the saturated lag (30): verify makes only C2's local
+//               statement there (phi_1'' -> 0 for large errors, so W is not convex where
+//               gravity's Hessian is negative) and reports C3 as SKIP; Notes() says so.
+//   loop_stability <scenario>  (rho - 1 + 1e-10) f_s < 0       per target, when the scenarios run
+//               the sampled controller: verify's loop_stability (sim/loop_stability.hpp), rho the
+//               spectral radius of the loop linearised at xi* with the zero-order hold at the
+//               spec's sample rate f_s (Hz) on the nominal plant; quantity 1 - rho > 1e-10. The
+//               value is about minus the slowest mode's decay rate (1/s). The plant's part is
+//               linearised once per target (it does not depend on the gains).
 //   requirements   metric / bound - 1                         per requirement
 // Stage 1 (global): NLopt GN_ISRES over the bounds for global_fraction of the evaluations.
 // Stage 2 (local): NLopt LN_COBYLA from the best distinct feasible points of stage 1 in turn
@@ -30,9 +44,12 @@
 
 #include <atomic>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "pbtune/model/gravity_bound.hpp"
+#include "pbtune/sim/linearise.hpp"
 #include "pbtune/tune/cost.hpp"
 #include "pbtune/tune/tune_spec.hpp"
 
@@ -66,6 +83,8 @@ class DesignSpace {
   const std::vector<DesignVariable>& variables() const { return spec_.variables; }
   // The largest |u*_i| over the scenarios' targets (N m or N), zeros without compensation.
   const Vec& CompensationRoom() const { return room_; }
+  // What the constraints leave out and why (the saturated lag's C3), one sentence each.
+  const std::vector<std::string>& Notes() const { return notes_; }
 
  private:
   // A target at which C2's Hessian is constrained (chain plants).
@@ -74,10 +93,20 @@ class DesignSpace {
     Mat hess_v;        // Hess V(q*), n x n, N m/rad
     double energy{0};  // V(q*), J
   };
+  // A target at which the sampled loop's stability is constrained.
+  struct SampledLoop {
+    std::string name;  // "loop_stability <scenario>" (with the set point's number)
+    StateSpace plant;  // LoopPlantAt: linearised at xi*, zero-order hold
+  };
+  // The loop_stability constraints (last in Constraints()).
+  void AppendLoopStability(const Controller& c, std::vector<Constraint>& out) const;
   const TuneSpec& spec_;
   std::vector<int> free_;  // indices into spec.variables
   Vec room_;
   std::vector<Curvature> curvature_;
+  std::vector<SampledLoop> loops_;
+  std::optional<GravityBound> c3_;  // the lag (22) on a chain with k_g_bar > 0
+  std::vector<std::string> notes_;
 };
 
 struct TuneProgress {
@@ -121,9 +150,10 @@ struct TuneResult {
   std::vector<Constraint> constraints;
   int evaluations{0};
   int global_evaluations{0};
-  double elapsed{0.0};         // s
-  std::string algorithm;       // "GN_ISRES + LN_COBYLA"
-  bool feasible_found{false};  // controller ... constraints hold a feasible design
+  double elapsed{0.0};             // s
+  std::string algorithm;           // "GN_ISRES + LN_COBYLA"
+  bool feasible_found{false};      // controller ... constraints hold a feasible design
+  std::vector<std::string> notes;  // DesignSpace::Notes(): constraints that do not apply, why
   bool usable() const { return status == TuneStatus::kOk; }
 };
 
