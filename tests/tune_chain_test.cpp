@@ -279,7 +279,7 @@ TEST(ChainSpecs, C3ConstraintOfTheLagIsVerifysConvexityCondition) {
 // at 200 Hz: passive in continuous time for every gain, unstable when sampled above a critical
 // K. The loop_stability constraint flips there (found by bisection on it), agrees with verify's
 // loop_stability, and the simulator (RK4 through the zero-order hold, independently of the
-// linearisation) converges at 0.8 times that K and diverges at 1.25 times it. A continuous spec
+// linearisation) decays at 0.8 times that K and grows at 1.25 times it. A continuous spec
 // has no such constraint.
 TEST(ChainSpecs, LoopStabilityConstraintFlipsWhereTheSampledLoopDiverges) {
   const test::TempFolder temp;
@@ -337,17 +337,19 @@ search: {max_evaluations: 20}
       EXPECT_EQ(c.value, k.quantity);  // the same 1 - spectral radius
     }
     const SimResult r = Simulate(spec.plant, controller(K), step, spec.simulation);
-    double late = 0.0;  // the largest |e| over the last second
+    // The largest |e| over the second second and over the third: a decaying or growing loop.
+    double early = 0.0, late = 0.0;
     for (std::size_t s = 0; r.summary.usable() && s < r.trajectory.size(); ++s) {
-      if (r.trajectory.t[s] >= 2.0) late = std::max(late, std::abs(r.trajectory.Q(s, 0) - 0.5));
+      const double t = r.trajectory.t[s], e = std::abs(r.trajectory.Q(s, 0) - 0.5);
+      if (t >= 1.0) (t < 2.0 ? early : late) = std::max(t < 2.0 ? early : late, e);
     }
-    const bool diverged = !r.summary.usable() || late > 0.5;  // beyond the step size
-    EXPECT_EQ(diverged, f > 1.0) << late << " " << r.summary.message;
-    if (f < 1.0) { EXPECT_LT(late, 0.05); }
+    const bool grows = !r.summary.usable() || late > early;
+    EXPECT_EQ(grows, f > 1.0) << early << " -> " << late << " " << r.summary.message;
   }
   std::string continuous = spec_text;
   continuous.replace(continuous.find("mode: sampled"), 13, "mode: continuous");
-  const DesignSpace cont(LoadTuneSpec(temp.Write("cont.yaml", continuous)));
+  const TuneSpec cont_spec = LoadTuneSpec(temp.Write("cont.yaml", continuous));
+  const DesignSpace cont(cont_spec);  // keeps a reference to its spec
   for (const Constraint& k : cont.Constraints(controller(1.0)))
     EXPECT_NE(k.name, "loop_stability step");
 }

@@ -18,7 +18,9 @@
 # torque that drives a joint, K_P alpha_1 (with beta_1 large the law acts as a bounded push),
 # must stay near the joint's Coulomb level, and large beta_1 keeps the push near the target so
 # that the error at rest stays small. Hence beta_1 up to 500 1/rad and the initial alpha_1 by
-# that rule: K_P alpha_1 = 1.3 x the larger Coulomb level on joints 1-5 (joint 6: 1.04 x).
+# that rule: K_P alpha_1 = 1.3 x the larger Coulomb level on joints 1-5 (joint 6: 1.04 x); the
+# initial beta_1 is 300 1/rad (joint 6: 120, where 300 leaves the sampled loop linearised at the
+# target unstable, a mode growing at 0.08 1/s). That start meets every constraint.
 # Units: bounds in the unit beside each variable; targets in rad; times in s; rates in Hz.
 # Actuated coordinates (the order of every list): joint1_motor, joint2_motor, joint3_motor,
 # joint4, joint5, joint6.
@@ -51,7 +53,7 @@ design:  # initial: K, T, alpha, alpha_2, beta_2 of configs/gains/puma560_satlag
   beta_1:
     min: [0.5, 0.5, 0.5, 0.5, 0.5, 0.5]
     max: [500.0, 500.0, 500.0, 500.0, 500.0, 500.0]
-    initial: [300.0, 300.0, 300.0, 300.0, 300.0, 300.0]                       # 1/rad
+    initial: [300.0, 300.0, 300.0, 300.0, 300.0, 120.0]                       # 1/rad
   beta_2:
     min: [0.5, 0.5, 0.5, 0.5, 0.5, 0.5]
     max: [50.0, 50.0, 50.0, 50.0, 50.0, 50.0]
