@@ -180,7 +180,10 @@ TEST_F(RobotsCli, TuneConstrainsTheSampledLoopAndSaysWhyNoC3) {
   ASSERT_EQ(r.status, 0) << r.out << r.err;
   EXPECT_NE(r.out.find(" loop_stability up -"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find(" loop_stability out -"), std::string::npos) << r.out;
-  EXPECT_EQ(r.out.find(" C3 "), std::string::npos) << r.out;
+  const std::size_t from = r.out.find("constraints (g <= 0 holds):");
+  ASSERT_NE(from, std::string::npos) << r.out;
+  const std::string constraints = r.out.substr(from, r.out.find('\n', from) - from);
+  EXPECT_EQ(constraints.find(" C3 "), std::string::npos) << constraints;
   EXPECT_NE(r.out.find("note: no C3 constraint: for the saturated lag (30) verify makes only C2's "
                        "local statement"),
             std::string::npos)
