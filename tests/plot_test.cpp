@@ -290,11 +290,12 @@ TEST_F(Plot, TunePlotShowsConvergenceMarginsAndBothResponses) {
   const auto strokes = StrokesOf(Read(Path("tune.svg")));
   // The initial (colour 0) and the tuned design (1): 7 panels (2 links, 2 motors, 2 inputs,
   // H_d) and a legend sample each; the cost curve (4) and its sample; one bar per constraint
-  // (2 holds, 3 does not: the tuned design is feasible).
+  // (2 holds, 3 does not: the tuned design is feasible): corollary1 per motor, loop_stability
+  // per scenario (the spec's loop is sampled).
   EXPECT_EQ(Count(strokes, 0), 7 + 1);
   EXPECT_EQ(Count(strokes, 1), 7 + 1);
   EXPECT_EQ(Count(strokes, 4), 1 + 1);
-  EXPECT_EQ(Count(strokes, 2), 2) << "the lag's constraints: corollary1 per motor";
+  EXPECT_EQ(Count(strokes, 2), 2 + 2) << "corollary1 per motor, loop_stability per scenario";
   EXPECT_EQ(Count(strokes, 3), 0);
 }
 
