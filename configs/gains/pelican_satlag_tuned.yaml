@@ -7,74 +7,76 @@ sample_rate: 1000  # Hz, the controller rate the gains were tuned at
 controller:
   type: saturated_lag
   gravity_compensation: true  # u = u* + law, u* = grad_{q_a} V(q*) in N m
-  K: [85.91680796217173, 15.200760647143602]  # N m/rad
-  T: [0.09455527483397189, 0.03359222756993097]  # s
-  alpha: [1.0500304532532552, 1.0063793372990524]  # 1, > 1
-  alpha_1: [0.21337160261813184, 0.3416147729291995]  # 1
-  alpha_2: [0.3373365818857396, 0.25535778076894183]  # 1
-  beta_1: [42.29365585653519, 15.650791267400624]  # 1/rad
-  beta_2: [17.033291824828137, 2.2817572600858362]  # 1/rad
+  K: [72.11715117693512, 9.672456047316185]  # N m/rad
+  T: [0.018683571620935726, 0.49925985346778123]  # s
+  alpha: [1.018690535914023, 1.0086550376958692]  # 1, > 1
+  alpha_1: [0.2522168244564214, 0.4639344946338465]  # 1
+  alpha_2: [0.3288568441771682, 0.03126480059643399]  # 1
+  beta_1: [49.19084765784071, 30.953616323854824]  # 1/rad
+  beta_2: [0.5286227105694883, 0.22773837013697834]  # 1/rad
 derived:
-  K_P: [85.91680796217173, 15.200760647143602]  # N m/rad, (29)
-  K_I: [4.093649694732802, 0.09635609136266997]  # N m/rad
-  R_c: [2.4603770528229933, 306.98722997903883]  # rad/(N m s)
+  K_P: [72.11715117693512, 9.672456047316185]  # N m/rad, (29)
+  K_I: [1.323177311036977, 0.08299712842598353]  # N m/rad
+  R_c: [39.70816173701956, 23.925863815365737]  # rad/(N m s)
   linearised:
-    K: [775.3360542330994, 81.27149770714942]  # N m/rad, (34): K_P alpha_1 beta_1
-    T: [0.01675506579029863, 0.05798048708867542]  # s
-    alpha: [1.0312868770088826, 1.000691288874044]  # 1
-  input_bound: [19.713144802181617, 5.217409674479014]  # N m, (32): K_P alpha_1 + K_I alpha_2
+    K: [894.740142442096, 138.90082479422975]  # N m/rad, (34): K_P alpha_1 beta_1
+    T: [0.10945555470808466, 70.7254285715183]  # s
+    alpha: [1.0002571493845347, 1.0000042545336327]  # 1
+  input_bound: [18.624294773484703, 4.489980896850042]  # N m, (32): K_P alpha_1 + K_I alpha_2
 margins:  # every constraint of the search: value, relation, bound, margin (positive holds), unit; corollary1 includes the spec's margin 0.1
-  corollary1 shoulder: {value: 2.4603770528229933, relation: ">=", bound: 0.5641025641025642, margin: 1.896274488720429}  # rad/(N m s)
-  corollary1 elbow: {value: 306.98722997903883, relation: ">=", bound: 6.2857142857142865, margin: 300.70151569332455}  # rad/(N m s)
-  input_bound shoulder: {value: 31.273854953807877, relation: "<=", bound: 150, margin: 118.72614504619213}  # N m
-  linearised_lag shoulder: {value: 751.8141377711154, relation: ">", bound: 0, margin: 751.8141377711154}  # N m/rad
-  input_bound elbow: {value: 5.670309484838131, relation: "<=", bound: 15, margin: 9.329690515161868}  # N m
-  linearised_lag elbow: {value: 81.21535443622612, relation: ">", bound: 0, margin: 81.21535443622612}  # N m/rad
-  C2 up: {value: 0.05610452377285251, relation: ">", bound: 1.7165222640256792e-05, margin: 0.05608735855021225}  # N m/rad
-  C2 out: {value: 0.056104677959997074, relation: ">", bound: 1.1371448243771395e-05, margin: 0.0560933065117533}  # N m/rad
+  corollary1 shoulder: {value: 39.70816173701956, relation: ">=", bound: 0.5641025641025642, margin: 39.144059172917}  # rad/(N m s)
+  corollary1 elbow: {value: 23.925863815365737, relation: ">=", bound: 6.2857142857142865, margin: 17.640149529651453}  # rad/(N m s)
+  input_bound shoulder: {value: 30.185004925110967, relation: "<=", bound: 150, margin: 119.81499507488903}  # N m
+  linearised_lag shoulder: {value: 894.5101197153513, relation: ">", bound: 0, margin: 894.5101197153513}  # N m/rad
+  input_bound elbow: {value: 4.942880707209159, relation: "<=", bound: 15, margin: 10.05711929279084}  # N m
+  linearised_lag elbow: {value: 138.9002338385133, relation: ">", bound: 0, margin: 138.9002338385133}  # N m/rad
+  C2 up: {value: 0.0005909532036472036, relation: ">", bound: 1.8126344584994367e-05, margin: 0.0005728268590622092}  # N m/rad
+  C2 out: {value: 0.0005909532095103288, relation: ">", bound: 1.2332570188508969e-05, margin: 0.0005786206393218198}  # N m/rad
+  loop_stability up: {value: 1.4139086158437841e-05, relation: ">", bound: 1e-10, margin: 1.4138986158437841e-05}  # 1
+  loop_stability out: {value: 1.4139086017772584e-05, relation: ">", bound: 1e-10, margin: 1.4138986017772584e-05}  # 1
 cost:
-  total: 20.331087546857603  # 1
+  total: 16.88936598252637  # 1
   parts:
     - scenario: up
       variant: nominal
       weight: 1
-      cost: 6.290838917311076
-      steady_state_error: {value: 0.0010108806930047042, term: 0.5054403465023521}  # rad
-      overshoot: {value: 19.422796199149126, term: 3.884559239829825}  # %
-      settling_time: {value: 0.489, term: 0.0489}  # s
-      iae: {value: 0.18519393309788995, term: 1.8519393309788994}  # rad s
+      cost: 5.640272857524251
+      steady_state_error: {value: 0.0006309065569961562, term: 0.3154532784980781}  # rad
+      overshoot: {value: 17.58119342557909, term: 3.5162386851158183}  # %
+      settling_time: {value: 0.467, term: 0.046700000000000005}  # s
+      iae: {value: 0.17618808931091173, term: 1.7618808931091172}  # rad s
       saturation: {value: 0, term: 0}  # 1
-      input_variation: {value: 0, term: 0}  # N m/s
+      input_variation: {value: 8.012368990506502e-09, term: 8.012368990506503e-10}  # N m/s
     - scenario: up
       variant: sticky
       weight: 0.5
-      cost: 3.7538167329497205
-      steady_state_error: {value: 0.004234381776681308, term: 2.1171908883406543}  # rad
-      overshoot: {value: 16.811011928283417, term: 3.3622023856566834}  # %
-      settling_time: {value: 0.482, term: 0.0482}  # s
-      iae: {value: 0.1980040191902104, term: 1.980040191902104}  # rad s
+      cost: 2.42276718195242
+      steady_state_error: {value: 0.0007876991746924439, term: 0.39384958734622194}  # rad
+      overshoot: {value: 12.993365989590083, term: 2.598673197918017}  # %
+      settling_time: {value: 0.456, term: 0.0456}  # s
+      iae: {value: 0.18074115782409797, term: 1.8074115782409796}  # rad s
       saturation: {value: 0, term: 0}  # 1
-      input_variation: {value: 0, term: 0}  # N m/s
+      input_variation: {value: 3.996226682900783e-09, term: 3.996226682900783e-10}  # N m/s
     - scenario: out
       variant: nominal
       weight: 1
-      cost: 6.981153458510041
-      steady_state_error: {value: 0.000616305735294253, term: 0.3081528676471265}  # rad
-      overshoot: {value: 15.944573994010934, term: 3.1889147988021866}  # %
-      settling_time: {value: 0.582, term: 0.0582}  # s
-      iae: {value: 0.34258857920607294, term: 3.425885792060729}  # rad s
+      cost: 5.972750421878337
+      steady_state_error: {value: 0.00012711689560829112, term: 0.06355844780414556}  # rad
+      overshoot: {value: 12.735247680378432, term: 2.5470495360756864}  # %
+      settling_time: {value: 0.552, term: 0.055200000000000006}  # s
+      iae: {value: 0.33069424376663004, term: 3.3069424376663004}  # rad s
       saturation: {value: 0, term: 0}  # 1
-      input_variation: {value: 0, term: 0}  # N m/s
+      input_variation: {value: 3.3220491357788262e-09, term: 3.3220491357788263e-10}  # N m/s
     - scenario: out
       variant: sticky
       weight: 0.5
-      cost: 3.3052784380867672
-      steady_state_error: {value: 0.0011773866425297474, term: 0.5886933212648737}  # rad
-      overshoot: {value: 11.47371534233922, term: 2.2947430684678443}  # %
-      settling_time: {value: 0.5690000000000001, term: 0.056900000000000006}  # s
-      iae: {value: 0.3670220486440816, term: 3.670220486440816}  # rad s
+      cost: 2.853575521171363
+      steady_state_error: {value: 0.0009205474301132588, term: 0.4602737150566294}  # rad
+      overshoot: {value: 8.27026621718875, term: 1.65405324343775}  # %
+      settling_time: {value: 0.532, term: 0.053200000000000004}  # s
+      iae: {value: 0.3539624082764799, term: 3.539624082764799}  # rad s
       saturation: {value: 0, term: 0}  # 1
-      input_variation: {value: 0, term: 0}  # N m/s
+      input_variation: {value: 1.0835486341509437e-08, term: 1.0835486341509438e-09}  # N m/s
 provenance:
   pbtune_version: 0.1.0
   spec: configs/tune/pelican_satlag.yaml
@@ -85,4 +87,4 @@ provenance:
   algorithm: NLopt 2.7.1 GN_ISRES + LN_COBYLA
   evaluations: 3000
   global_evaluations: 1499
-  date: 2026-12-15  # UTC
+  date: 2026-12-22  # UTC
