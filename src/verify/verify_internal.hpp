@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "pbtune/model/gravity_bound.hpp"
+#include "pbtune/sim/loop_stability.hpp"
 #include "pbtune/verify/verify.hpp"
 
 namespace pbtune {
@@ -23,7 +24,7 @@ namespace verify_detail {
 inline constexpr double kInf = std::numeric_limits<double>::infinity();
 inline constexpr double kGradientTolerance = 1e-9;  // force unit: |grad| below this is zero
 inline constexpr double kOffsetTolerance = 1e-9;    // position unit
-inline constexpr double kMarginal = 1e-10;  // loop_stability: closer to the boundary is marginal
+inline constexpr double kMarginal = kLoopMarginal;  // loop_stability: closer is marginal
 
 // A comparison check; non-finite values fail. Strict relations stay strict at margin 0.
 Check Compare(std::string id, std::string joint, std::string quantity, double value,
