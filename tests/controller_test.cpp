@@ -10,6 +10,7 @@
 #include <iostream>
 #include <random>
 
+#include "control/continuous_law.hpp"
 #include "control/law_math.h"
 #include "pbtune/control/rk4.hpp"
 #include "test_util.hpp"
@@ -225,6 +226,54 @@ TEST(SampledController, IsOutputAndAdvanceBitForBit) {
       sampled.Advance(y.data(), e);
       for (int i = 0; i < c.StateSize(); ++i)
         ASSERT_EQ(y[i], x[i]) << ToString(c.type) << " k " << k;
+    }
+  }
+}
+
+// The continuous mode's law (one inline evaluation per RK4 stage, the saturated law's tanh(b2 z)
+// shared by u and xdot_c) is Output and Derivative bit for bit, for every family, with and
+// without u*, on random states and errors that reach the saturations (|b z| beyond 20 and 709,
+// PID inputs beyond the limit), with the number of joints known at compile time (2) and not (3).
+TEST(ContinuousLaw, IsOutputAndDerivativeBitForBit) {
+  const Vec three = Vec::Constant(3, 1.0);
+  const LagGains g2 = GainsFromShape({V2(0.4, 0.6), V2(0.4, 0.2), V2(1.7, 1.01)});
+  const LagGains g3 = GainsFromShape(
+      {Vec::LinSpaced(3, 0.3, 2.0), Vec::LinSpaced(3, 0.1, 0.5), Vec::LinSpaced(3, 1.2, 3.0)});
+  const Vec cut = Vec::Constant(3, 100.0), lim = Vec::LinSpaced(3, 0.3, 0.9);
+  const std::vector<Controller> laws = {
+      MakeLag(g2),
+      MakeSaturatedLag(g2, V2(1.7, 0.29), V2(4.0, 0.7), V2(0.8, 2.8), V2(0.8, 2.8)),
+      MakePid(V2(1.5, 4), V2(1, 2), V2(0.4, 1), V2(100, 100), V2(0.5, 0.35)),
+      MakePid(V2(1.5, 4), V2(1, 2), V2(0.4, 1), V2(100, 100), V2(0.5, 0.35), AntiWindup::kClamping),
+      MakePid(V2(1.5, 4), V2(1, 2), V2(0.4, 1), V2(100, 100), V2(0.5, 0.35),
+              AntiWindup::kBackCalculation),
+      MakeLag(g3),
+      MakeSaturatedLag(g3, 1.5 * three, 0.5 * three, 30.0 * three, 400.0 * three),
+      MakePid(three, 0.1 * three, 0.5 * three, cut, lim, AntiWindup::kBackCalculation)};
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> value(-3.0, 3.0);
+  const auto same = [](double a, double b) {
+    return a == b && std::signbit(a) == std::signbit(b) && std::isfinite(a);
+  };
+  for (const Controller& c : laws) {
+    const ContinuousLaw law(c);
+    const int m = c.m(), nc = c.StateSize();
+    const double u_star[3] = {0.2, -0.3, 0.1};
+    for (int k = 0; k < 2000; ++k) {
+      double xc[6], e[3], u_ref[3], d_ref[6], u[3], d[6];
+      for (int i = 0; i < nc; ++i) xc[i] = value(rng);
+      for (int i = 0; i < m; ++i) e[i] = k % 7 == 0 ? xc[i] : value(rng);  // z = 0 too
+      const double* us = k % 2 ? u_star : nullptr;
+      c.Output(xc, e, u_ref);
+      c.Derivative(xc, e, d_ref, us);
+      if (m == 2) {
+        law.Evaluate<2>(xc, e, us, u, d);
+      } else {
+        law.Evaluate<0>(xc, e, us, u, d);
+      }
+      for (int i = 0; i < m; ++i) ASSERT_TRUE(same(u[i], u_ref[i])) << ToString(c.type) << " " << k;
+      for (int i = 0; i < nc; ++i)
+        ASSERT_TRUE(same(d[i], d_ref[i])) << ToString(c.type) << " " << k;
     }
   }
 }

@@ -134,6 +134,33 @@ TEST(Metrics, ClampCountsFromRelease) {
   EXPECT_NEAR(m.coordinates[0].iae, tau * (1 - std::exp(-8.0 / tau)), 1e-6);
 }
 
+// A final window that reaches back before the motion start (release at 9.5 s, window [9, 10] s)
+// takes the hold's error too; the IAE does not. The input's variation and the actuator work:
+// u = 0.5 t + 1 (so 0.5 N m/s), qdot = 2 (t - 9.5) after the release: work = int |u qdot| dt,
+// exact for the trapezoid up to the kink's sample and the quadratic's O(dt^2).
+TEST(Metrics, WindowBeforeTheReleaseVariationAndWorkHaveClosedForms) {
+  const double tau = 0.2, tr = 9.5, dt = 1e-4;
+  SimResult r = Synthetic([&](double t) { return t < tr ? 0.0 : 1 - std::exp(-(t - tr) / tau); },
+                          [](double t) { return 0.5 * t + 1.0; }, 10, dt, 1.0);
+  for (std::size_t k = 0; k < r.trajectory.size(); ++k) {  // qdot_a = 2 (t - 9.5) after 9.5 s
+    const double t = r.trajectory.t[k];
+    r.trajectory.v[k] = t < tr ? 0.0 : 2.0 * (t - tr);
+  }
+  Scenario sc;
+  sc.type = ScenarioType::kClamp;
+  sc.release_time = tr;
+  sc.target = test::V1(1.0);
+  const Metrics m = ComputeMetrics(Axis(10.0), sc, r, MetricOptions{});
+  const double decay = tau * (1 - std::exp(-0.5 / tau));
+  EXPECT_NEAR(m.coordinates[0].steady_state_error, 0.5 + decay, 2e-8);
+  EXPECT_NEAR(m.coordinates[0].iae, decay, 2e-8);
+  EXPECT_NEAR(m.inputs[0].final_variation, 0.5, 1e-9);
+  EXPECT_DOUBLE_EQ(m.inputs[0].peak, 6.0);
+  // int_9.5^10 (0.5 t + 1) 2 (t - 9.5) dt = [t^3/3 + (1 - 4.75) t^2 - 19 t]_9.5^10
+  const auto F = [](double t) { return t * t * t / 3.0 - 3.75 * t * t - 19.0 * t; };
+  EXPECT_NEAR(m.actuator_work, F(10.0) - F(9.5), 1e-6);
+}
+
 TEST(Metrics, NeverSettledHasNoSettlingTime) {
   const SimResult r =
       Synthetic([](double t) { return 0.1 * t; }, [](double) { return 0.0; }, 5, 1e-3, 1.0);

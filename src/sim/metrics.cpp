@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "pbtune/error.hpp"
 
@@ -26,8 +27,11 @@ namespace {
 
 // One coordinate's step metrics from the motion start k0: IAE, peak error, overshoot, settling
 // time (within the band around the target) and the steady-state error (mean |error| over the
-// final window, from t_window).
-void StepMetrics(const Trajectory& tr, int i, std::size_t k0, double t_window,
+// final window: the pieces [t_{k-1}, t_k] of the samples k >= kw, kw = WindowStart). The samples
+// are passed in ranges that each need the same work (before or after the motion start, in the
+// window or not), so no test of k is left in the loops; every sum adds the same terms in the same
+// order as one loop over k would.
+void StepMetrics(const Trajectory& tr, int i, std::size_t k0, std::size_t kw,
                  const MetricOptions& options, CoordinateMetrics& c) {
   const std::size_t ns = tr.size();
   const double y0 = tr.Q(k0, i);
@@ -37,27 +41,46 @@ void StepMetrics(const Trajectory& tr, int i, std::size_t k0, double t_window,
   std::size_t last_outside = k0;
   bool ever_outside = false;
   const double band = options.settling_band * c.step_size;
-  const double window_start = t_window - 1e-12;
   const double* q = tr.q.data() + i;
   const double* t = tr.t.data();
   const std::size_t n = static_cast<std::size_t>(tr.n);
-  double prev_abs_err = 0.0;                      // |error| of sample k - 1
   double iae = c.iae, peak_error = c.peak_error;  // locals: no store per sample
-  for (std::size_t k = 0; k < ns; ++k) {
-    const double err = q[k * n] - c.target;
-    const double abs_err = std::abs(err);
-    if (k > 0) {
-      const double dt = t[k] - t[k - 1];
-      const double mid = 0.5 * (abs_err + prev_abs_err);
-      if (k > k0) iae += mid * dt;
-      if (t[k - 1] >= window_start) window_sum += mid * dt, window_time += dt;
-    }
-    prev_abs_err = abs_err;
-    if (k < k0) continue;
+  const auto peaks = [&](std::size_t k, double err, double abs_err) {
     peak_error = std::max(peak_error, abs_err);
     peak_over = std::max(peak_over, err * sgn);
     if (abs_err > band) last_outside = k, ever_outside = true;
+  };
+  double prev_abs_err = std::abs(q[0] - c.target);  // |error| of sample k - 1
+  if (k0 == 0) peaks(0, q[0] - c.target, prev_abs_err);
+  // Samples [from, to): the trapezoid of |error| into the IAE and the window's sums, the peaks.
+  const auto pass = [&](std::size_t from, std::size_t to, auto with_iae, auto with_window,
+                        auto with_peaks) {
+    for (std::size_t k = from; k < to; ++k) {
+      const double err = q[k * n] - c.target;
+      const double abs_err = std::abs(err);
+      const double dt = t[k] - t[k - 1];
+      const double mid = 0.5 * (abs_err + prev_abs_err);
+      if constexpr (decltype(with_iae)::value) iae += mid * dt;
+      if constexpr (decltype(with_window)::value) window_sum += mid * dt, window_time += dt;
+      prev_abs_err = abs_err;
+      if constexpr (decltype(with_peaks)::value) peaks(k, err, abs_err);
+    }
+  };
+  const std::true_type yes;
+  const std::false_type no;
+  // Before the motion start: the window's sums only (the window may reach back before t_0).
+  pass(1, std::min(k0, kw), no, no, no);
+  pass(kw, k0, no, yes, no);
+  if (k0 > 0) {  // the motion start: its piece is not in the IAE
+    if (k0 >= kw) {
+      pass(k0, k0 + 1, no, yes, yes);
+    } else {
+      pass(k0, k0 + 1, no, no, yes);
+    }
   }
+  const std::size_t split = std::max(k0 + 1, std::min(kw, ns));
+  pass(k0 + 1, split, yes, no, yes);
+  pass(split, ns, yes, yes, yes);
   c.iae = iae, c.peak_error = peak_error;
   c.steady_state_error =
       window_time > 0.0 ? window_sum / window_time : std::abs(tr.Q(ns - 1, i) - c.target);
@@ -68,23 +91,35 @@ void StepMetrics(const Trajectory& tr, int i, std::size_t k0, double t_window,
   }
 }
 
+// The first sample whose piece [t_{k-1}, t_k] is in the final window (t_{k-1} >= t_window, to
+// 1e-12 s; the sample times increase), at least 1; ns when none is.
+std::size_t WindowStart(const Trajectory& tr, double t_window) {
+  const double start = t_window - 1e-12;
+  const auto first = std::partition_point(tr.t.begin(), tr.t.end() - 1,
+                                          [start](double t) { return !(t >= start); });
+  return static_cast<std::size_t>(first - tr.t.begin()) + 1;
+}
+
 // Input j: peak, fraction of samples at the limit, mean |du/dt| over the final window.
-InputMetrics InputMetricsOf(const Plant& plant, const Trajectory& tr, int j, double t_window) {
+InputMetrics InputMetricsOf(const Plant& plant, const Trajectory& tr, int j, std::size_t kw) {
   const std::size_t ns = tr.size();
   InputMetrics in;
   in.name = plant.coordinates[plant.l() + j];
   const double limit = plant.actuator.limit[j];
+  const double* u = tr.u.data() + j;
+  const std::size_t m = static_cast<std::size_t>(tr.m);
   std::size_t at_limit = 0;
-  for (std::size_t k = 0; k < ns; ++k) {
-    const double a = std::abs(tr.U(k, j));
-    in.peak = std::max(in.peak, a);
-    if (std::isfinite(limit) && a >= limit * (1.0 - 1e-9)) ++at_limit;
+  double peak = in.peak;  // a local: no store per sample
+  for (std::size_t k = 0; k < ns; ++k) peak = std::max(peak, std::abs(u[k * m]));
+  if (std::isfinite(limit)) {
+    const double at = limit * (1.0 - 1e-9);
+    for (std::size_t k = 0; k < ns; ++k) at_limit += std::abs(u[k * m]) >= at;
   }
+  in.peak = peak;
   in.saturation_fraction = static_cast<double>(at_limit) / static_cast<double>(ns);
   double variation = 0.0, window = 0.0;
-  for (std::size_t k = 1; k < ns; ++k) {
-    if (tr.t[k - 1] < t_window - 1e-12) continue;
-    variation += std::abs(tr.U(k, j) - tr.U(k - 1, j));
+  for (std::size_t k = kw; k < ns; ++k) {  // the final window's samples (WindowStart)
+    variation += std::abs(u[k * m] - u[(k - 1) * m]);
     window += tr.t[k] - tr.t[k - 1];
   }
   in.final_variation = window > 0.0 ? variation / window : 0.0;
@@ -92,16 +127,20 @@ InputMetrics InputMetricsOf(const Plant& plant, const Trajectory& tr, int j, dou
   return in;
 }
 
-// Work of the actuators on the motors, trapezoidal in |u . qdot_a|.
+// Work of the actuators on the motors, trapezoidal in |u . qdot_a| (each sample's power formed
+// once, in the same order for both pieces it ends).
 double ActuatorWork(const Plant& plant, const Trajectory& tr) {
-  double work = 0.0;
+  const int l = plant.l();
+  const auto power = [&](std::size_t k) {
+    double p = 0.0;
+    for (int j = 0; j < tr.m; ++j) p += tr.U(k, j) * tr.V(k, l + j);
+    return p;
+  };
+  double work = 0.0, p0 = power(0);
   for (std::size_t k = 1; k < tr.size(); ++k) {
-    double p0 = 0.0, p1 = 0.0;
-    for (int j = 0; j < tr.m; ++j) {
-      p0 += tr.U(k - 1, j) * tr.V(k - 1, plant.l() + j);
-      p1 += tr.U(k, j) * tr.V(k, plant.l() + j);
-    }
+    const double p1 = power(k);
     work += 0.5 * (std::abs(p0) + std::abs(p1)) * (tr.t[k] - tr.t[k - 1]);
+    p0 = p1;
   }
   return work;
 }
@@ -132,6 +171,7 @@ Metrics ComputeMetrics(const Plant& plant, const Scenario& scenario, const SimRe
   const double t0 = scenario.MotionStart();
   std::size_t k0 = 0;
   while (k0 + 1 < ns && tr.t[k0] < t0 - 1e-12) ++k0;
+  const std::size_t kw = WindowStart(tr, t_window);
 
   for (int i = 0; i < tr.n; ++i) {
     CoordinateMetrics c;
@@ -140,10 +180,10 @@ Metrics ComputeMetrics(const Plant& plant, const Scenario& scenario, const SimRe
     const bool selected = selection.coordinates.empty() ||
                           std::find(selection.coordinates.begin(), selection.coordinates.end(),
                                     i) != selection.coordinates.end();
-    if (selected) StepMetrics(tr, i, k0, t_window, options, c);
+    if (selected) StepMetrics(tr, i, k0, kw, options, c);
     out.coordinates.push_back(c);
   }
-  for (int j = 0; j < tr.m; ++j) out.inputs.push_back(InputMetricsOf(plant, tr, j, t_window));
+  for (int j = 0; j < tr.m; ++j) out.inputs.push_back(InputMetricsOf(plant, tr, j, kw));
   if (selection.actuator_work) out.actuator_work = ActuatorWork(plant, tr);
   EnergyMetrics(tr, out);
   return out;

@@ -8,6 +8,7 @@
 #include <optional>
 #include <sstream>
 
+#include "control/continuous_law.hpp"
 #include "pbtune/control/compensation.hpp"
 #include "pbtune/control/rk4.hpp"
 #include "pbtune/error.hpp"
@@ -107,6 +108,13 @@ double SimOptions::Step() const {
 
 namespace {
 
+// For the small helpers of the RK4 stage that GCC otherwise keeps out of line (callgrind).
+#if defined(__GNUC__)
+#define PBTUNE_INLINE_STAGE __attribute__((always_inline)) inline
+#else
+#define PBTUNE_INLINE_STAGE inline
+#endif
+
 // Why the loop is a template: with the number of coordinates N and the mode known at compile
 // time every per-coordinate loop unrolls and the mode tests leave the step; for the 2DSFJ the
 // fused kernel (bit for bit the generic dynamics and mass solve) replaces them, and cos/sin of
@@ -158,8 +166,8 @@ class ClosedLoop : LoopSizes<kN> {
 
  public:
   ClosedLoop(const Plant& plant, const Controller& ctrl, const Scenario& sc, const SimOptions& opt)
-      : LoopSizes<kN>(plant), plant_(plant), p_(plant.params), ctrl_(ctrl), sc_(sc), opt_(opt),
-        nc_(ctrl.StateSize()), kernel_(KernelFor(plant.params)),
+      : LoopSizes<kN>(plant), plant_(plant), p_(plant.params), ctrl_(ctrl), law_(ctrl), sc_(sc),
+        opt_(opt), nc_(ctrl.StateSize()), kernel_(KernelFor(plant.params)),
         chain_kernel_(ChainKernelFor(plant.params)) {
     qa_star_ = sc.type == ScenarioType::kSetPoints ? sc.set_points.front().second : sc.target;
     q_star_ = plant.Equilibrium(sc.target);
@@ -190,7 +198,7 @@ class ClosedLoop : LoopSizes<kN> {
   }
 
   // Measured actuated error e = quantise(q_a) - q_a*.
-  void MeasureError(const double* q, double* e) const {
+  PBTUNE_INLINE_STAGE void MeasureError(const double* q, double* e) const {
     for (int i = 0; i < kM; ++i) {
       double y = q[kL + i];
       const double r = resolution_[i];
@@ -199,10 +207,17 @@ class ClosedLoop : LoopSizes<kN> {
     }
   }
 
-  void ClampedOutput(const double* xc, const double* e, double* u) const {
-    ctrl_.Output(xc, e, u);
+  // Continuous mode: the input u (law, u*, clamp) and xc_dot at state xc and error e, in one
+  // evaluation of the law (ContinuousLaw: Controller::Output and Derivative bit for bit).
+  PBTUNE_INLINE_STAGE void LawAt(const double* xc, const double* e, double* u,
+                                 double* xc_dot) const {
+    law_.Evaluate<(kN > 0 ? Sizes<kN>::kM : 0)>(xc, e, compensated_ ? u_star_ : nullptr, u, xc_dot);
     Compensate(u);
     Clamp(u);
+  }
+  void ClampedOutput(const double* xc, const double* e, double* u) const {
+    double xc_dot[2 * kCapM];
+    LawAt(xc, e, u, xc_dot);
   }
   // The same through the sampled law (per sample in sampled mode).
   void SampledOutput(const double* xc, const double* e, double* u) {
@@ -248,9 +263,14 @@ class ClosedLoop : LoopSizes<kN> {
       for (int i = 0; i < kM; ++i) e[i] = e_hold_[i], u[i] = u_hold_[i];
     } else {
       MeasureError(q, e);
-      ClampedOutput(xc, e, u);
     }
-    if constexpr (!kSampled) ctrl_.Derivative(xc, e, dx + 2 * N, compensated_ ? u_star_ : nullptr);
+    if constexpr (!kSampled) {
+      // While clamped the input is the held one; the controller's state evolves all the same.
+      // The entries past x_c stay 0 (see Integrated()).
+      if constexpr (kN > 0) std::fill(dx + 2 * N, dx + kS, 0.0);
+      double u_law[kCapM];
+      LawAt(xc, e, clamped_ ? u_law : u, dx + 2 * N);
+    }
     if (clamped_) {
       for (int i = 0; i < 2 * N; ++i) dx[i] = 0.0;
       return;
@@ -313,8 +333,14 @@ class ClosedLoop : LoopSizes<kN> {
     return mode;
   }
 
-  // The entries RK4 integrates: the plant's, plus the controller's in continuous mode.
-  int Integrated() const { return kSampled ? 2 * N : 2 * N + nc_; }
+  // The entries RK4 integrates: the plant's, plus the controller's in continuous mode. For a
+  // plant of fixed size in continuous mode that is all kS (a loop of known length): the entries
+  // past the controller's state start at 0 and have slope 0 (Evaluate), so they stay 0.
+  int Integrated() const {
+    if constexpr (kSampled) return 2 * N;
+    if constexpr (kN > 0) return kS;
+    return 2 * N + nc_;
+  }
 
   void Rk4(const State& x, const double* k1, const Mode& mode, double h, State& out) const {
     const int ns = Integrated();
@@ -400,9 +426,11 @@ class ClosedLoop : LoopSizes<kN> {
     const double* v = x.data() + N;
     const double* xc = x.data() + 2 * N;
     tr.t[k] = t;
-    std::copy(q, q + N, tr.q.begin() + static_cast<long>(k * N));
-    std::copy(v, v + N, tr.v.begin() + static_cast<long>(k * N));
-    std::copy(xc, xc + nc_, tr.xc.begin() + static_cast<long>(k * nc_));
+    double* row_q = tr.q.data() + k * N;
+    double* row_v = tr.v.data() + k * N;
+    double* row_xc = tr.xc.data() + k * nc_;
+    for (int i = 0; i < N; ++i) row_q[i] = q[i], row_v[i] = v[i];
+    for (int i = 0; i < nc_; ++i) row_xc[i] = xc[i];
     double* u = tr.u.data() + k * kM;
     double e[kCapM];
     if (kSampled || clamped_) {
@@ -462,6 +490,7 @@ class ClosedLoop : LoopSizes<kN> {
   const Plant& plant_;
   const PlantParams<double>& p_;
   const Controller& ctrl_;
+  const ContinuousLaw law_;  // continuous mode: the law at every RK4 stage
   const Scenario& sc_;
   const SimOptions& opt_;
   const int nc_;
