@@ -231,9 +231,10 @@ TEST(SampledController, IsOutputAndAdvanceBitForBit) {
 }
 
 // The continuous mode's law (one inline evaluation per RK4 stage, the saturated law's tanh(b2 z)
-// shared by u and xdot_c) is Output and Derivative bit for bit, for every family, with and
-// without u*, on random states and errors that reach the saturations (|b z| beyond 20 and 709,
-// PID inputs beyond the limit), with the number of joints known at compile time (2) and not (3).
+// shared by u and xdot_c) is Output and Derivative bit for bit (and its Storage, Hbar), for every
+// family, with and without u*, on random states and errors that reach the saturations (|b z| beyond
+// 20 and 709, PID inputs beyond the limit), with the number of joints known at compile time (2) and
+// not (3).
 TEST(ContinuousLaw, IsOutputAndDerivativeBitForBit) {
   const Vec three = Vec::Constant(3, 1.0);
   const LagGains g2 = GainsFromShape({V2(0.4, 0.6), V2(0.4, 0.2), V2(1.7, 1.01)});
@@ -274,6 +275,9 @@ TEST(ContinuousLaw, IsOutputAndDerivativeBitForBit) {
       for (int i = 0; i < m; ++i) ASSERT_TRUE(same(u[i], u_ref[i])) << ToString(c.type) << " " << k;
       for (int i = 0; i < nc; ++i)
         ASSERT_TRUE(same(d[i], d_ref[i])) << ToString(c.type) << " " << k;
+      if (!c.IsPassive()) continue;
+      const double h = m == 2 ? law.Storage<2>(xc, e) : law.Storage<0>(xc, e);
+      ASSERT_TRUE(same(h, c.Storage(xc, e))) << ToString(c.type) << " " << k;
     }
   }
 }

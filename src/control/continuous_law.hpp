@@ -8,7 +8,8 @@
 // out-of-line calls and their switches on the family, the gains' loads through Eigen vectors, and
 // for the saturated law the second tanh(b2 z) (Output and Derivative need the same one). The
 // saturated law's tanh is law_math.h's, inline (Controller's LawTanh and LawStateTanh call the
-// same functions). The PID runs LawOutput and LawDerivative of controller_law.hpp, inline.
+// same functions). The PID runs LawOutput and LawDerivative of controller_law.hpp, inline. Also
+// Hbar for the recorded H_d (either mode), the lag's inline.
 // Internal to pbtune_core (it includes src/control/law_math.h).
 #pragma once
 
@@ -26,13 +27,14 @@ class ContinuousLaw {
     for (int i = 0; i < m_; ++i) {
       const double K_P = c.lag.K_P[i], K_I = c.lag.K_I[i], R_c = c.lag.R_c[i];
       if (type_ == ControllerType::kLag) {
-        gain_p_[i] = -K_P;  // N m/rad
-        gain_i_[i] = K_I;   // N m/rad
+        k_p_[i] = K_P;          // N m/rad
+        gain_p_[i] = -K_P;      // N m/rad
+        gain_i_[i] = K_I;       // N m/rad
         rate_[i] = -R_c * K_I;  // 1/s
       } else {
-        gain_p_[i] = -K_P * c.alpha_1[i];      // N m/rad times a1
-        gain_i_[i] = K_I * c.alpha_2[i];       // N m/rad times a2
-        rate_[i] = -R_c * K_I * c.alpha_2[i];  // 1/s times a2
+        gain_p_[i] = -K_P * c.alpha_1[i];                    // N m/rad times a1
+        gain_i_[i] = K_I * c.alpha_2[i];                     // N m/rad times a2
+        rate_[i] = -R_c * K_I * c.alpha_2[i];                // 1/s times a2
         beta_1_[i] = c.beta_1[i], beta_2_[i] = c.beta_2[i];  // 1/rad
       }
     }
@@ -45,8 +47,9 @@ class ContinuousLaw {
 #if defined(__GNUC__)
   __attribute__((always_inline))  // a few multiplications per joint: no call per RK4 stage
 #endif
-  void Evaluate(const double* xc, const double* e, const double* u_star, double* u,
-                double* xc_dot) const {
+  void
+  Evaluate(const double* xc, const double* e, const double* u_star, double* u,
+           double* xc_dot) const {
     const int m = kM > 0 ? kM : m_;
     switch (type_) {
       case ControllerType::kLag:
@@ -71,11 +74,25 @@ class ContinuousLaw {
     }
   }
 
+  // Hbar(e, x_c), J: Controller::Storage bit for bit (the lag's sum inline, the others its call).
+  template <int kM>
+  double Storage(const double* xc, const double* e) const {
+    if (type_ != ControllerType::kLag) return c_.Storage(xc, e);
+    const int m = kM > 0 ? kM : m_;
+    double h = 0.0;
+    for (int i = 0; i < m; ++i) {
+      const double z = xc[i] - e[i];
+      h += 0.5 * (k_p_[i] * e[i] * e[i] + gain_i_[i] * z * z);
+    }
+    return h;
+  }
+
  private:
   const Controller& c_;
   const ControllerType type_;
   const int m_;
   // The lag laws' gain products (see above); unused for the PID.
+  double k_p_[kMaxDof] = {};  // the lag's K_P
   double gain_p_[kMaxDof] = {};
   double gain_i_[kMaxDof] = {};
   double rate_[kMaxDof] = {};

@@ -115,6 +115,15 @@ namespace {
 #define PBTUNE_INLINE_STAGE inline
 #endif
 
+// Runs f with every call inside it inlined, recursively (GCC's flatten).
+template <class F>
+#if defined(__GNUC__)
+__attribute__((flatten))
+#endif
+void Flattened(const F& f) {
+  f();
+}
+
 // Why the loop is a template: with the number of coordinates N and the mode known at compile
 // time every per-coordinate loop unrolls and the mode tests leave the step; for the 2DSFJ the
 // fused kernel (bit for bit the generic dynamics and mass solve) replaces them, and cos/sin of
@@ -162,6 +171,7 @@ class ClosedLoop : LoopSizes<kN> {
   static constexpr int kCapM = kN > 0 ? Sizes<kN>::kM : kMaxDof / 2;
   static constexpr int kS = 2 * kCap + 2 * kCapM;  // q, qdot, x_c (x_c of a PID is 2 m)
   using State = std::array<double, kS>;
+  static constexpr int kLawM = kN > 0 ? Sizes<kN>::kM : 0;  // ContinuousLaw's joints (0: run time)
   using Mode = StepMode<kCap>;
 
  public:
@@ -211,7 +221,7 @@ class ClosedLoop : LoopSizes<kN> {
   // evaluation of the law (ContinuousLaw: Controller::Output and Derivative bit for bit).
   PBTUNE_INLINE_STAGE void LawAt(const double* xc, const double* e, double* u,
                                  double* xc_dot) const {
-    law_.Evaluate<(kN > 0 ? Sizes<kN>::kM : 0)>(xc, e, compensated_ ? u_star_ : nullptr, u, xc_dot);
+    law_.Evaluate<kLawM>(xc, e, compensated_ ? u_star_ : nullptr, u, xc_dot);
     Compensate(u);
     Clamp(u);
   }
@@ -342,7 +352,21 @@ class ClosedLoop : LoopSizes<kN> {
     return 2 * N + nc_;
   }
 
+  // Runs f; for the continuous 2DSFJ with every call inside inlined (GCC keeps the fused kernel
+  // out of line otherwise: -1.9 M instructions per exp1_red_ideal run, callgrind).
+  template <class F>
+  void Inlined(const F& f) const {
+    if constexpr (kN == 4 && !kSampled) {
+      Flattened(f);
+    } else {
+      f();
+    }
+  }
+
   void Rk4(const State& x, const double* k1, const Mode& mode, double h, State& out) const {
+    Inlined([&] { Rk4Stages(x, k1, mode, h, out); });
+  }
+  void Rk4Stages(const State& x, const double* k1, const Mode& mode, double h, State& out) const {
     const int ns = Integrated();
     double stick[kCap];
     const auto derivative = [&](const double* y, double* ydot) { Evaluate(y, mode, ydot, stick); };
@@ -441,7 +465,8 @@ class ClosedLoop : LoopSizes<kN> {
     }
     if (tr.has_energy) {
       for (int i = 0; i < kM; ++i) e[i] = q[kL + i] - qa_star_[i];
-      double shaped = ctrl_.Storage(xc, e);  // Hbar' = Hbar - u*^T e with compensation
+      // Hbar' = Hbar - u*^T e with compensation
+      double shaped = law_.Storage<kLawM>(xc, e);
       if (compensated_) {
         for (int i = 0; i < kM; ++i) shaped -= u_star_[i] * e[i];
       }
@@ -490,7 +515,7 @@ class ClosedLoop : LoopSizes<kN> {
   const Plant& plant_;
   const PlantParams<double>& p_;
   const Controller& ctrl_;
-  const ContinuousLaw law_;  // continuous mode: the law at every RK4 stage
+  const ContinuousLaw law_;  // continuous mode: the law at every RK4 stage; H_d's Hbar
   const Scenario& sc_;
   const SimOptions& opt_;
   const int nc_;
