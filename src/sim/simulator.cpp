@@ -157,6 +157,7 @@ template <int N>
 struct StepMode {
   std::array<bool, N> stuck{};
   std::array<int, N> dir{};  // +1 / -1 sliding with friction, 0 frictionless or stuck
+  bool any_stuck{false};     // some stuck[i]
 };
 
 // The closed loop of one scenario: the immutable descriptions plus the run's workspace.
@@ -302,7 +303,11 @@ class ClosedLoop : LoopSizes<kN> {
       DynamicsInto(p_, q, v, tau, M, F);
       SolveMass<double>(p_, M, F, mode.stuck.data(), dx + N, stick);
     }
-    for (int i = 0; i < N; ++i) dx[i] = mode.stuck[i] ? 0.0 : v[i];
+    if (mode.any_stuck) {
+      for (int i = 0; i < N; ++i) dx[i] = mode.stuck[i] ? 0.0 : v[i];
+    } else {  // the common case without the selects (-8 % time of an ideal run, measured)
+      for (int i = 0; i < N; ++i) dx[i] = v[i];
+    }
   }
 
   // Decides which coordinates at rest stick at state x and fills k1 = f(x) for that mode.
@@ -314,7 +319,7 @@ class ClosedLoop : LoopSizes<kN> {
         if (!has_friction_[i]) continue;
         if (x[N + i] == 0.0) {
           mode.stuck[i] = true;
-          any_rest = true;
+          any_rest = mode.any_stuck = true;
         } else {
           mode.dir[i] = x[N + i] > 0.0 ? 1 : -1;
         }
@@ -336,6 +341,8 @@ class ClosedLoop : LoopSizes<kN> {
       }
       if (worst < 0) break;
       mode.stuck[worst] = false;
+      mode.any_stuck =
+          std::find(mode.stuck.begin(), mode.stuck.begin() + N, true) != mode.stuck.begin() + N;
       mode.dir[worst] = stick[worst] - p_.friction[worst].offset > 0.0 ? 1 : -1;
       ++events_;
       Evaluate(x.data(), mode, k1, stick);
