@@ -387,6 +387,7 @@ class ClosedLoop : LoopSizes<kN> {
     for (int cuts = 0; remaining > 0.0; ++cuts) {
       State k1, next;
       const Mode mode = DecideMode(x, k1.data());
+      if (energy_due_ != nullptr) *energy_due_ = EnergyAt(x), energy_due_ = nullptr;
       Rk4(x, k1.data(), mode, remaining, next);
       ++steps_;
       // Earliest velocity reversal among the sliding coordinates with friction.
@@ -451,8 +452,24 @@ class ClosedLoop : LoopSizes<kN> {
     return EnergyOf(p_, q, v);
   }
 
-  // Writes sample k (the trajectory is sized in advance).
-  void Record(Trajectory& tr, std::size_t k, double t, const State& x) const {
+  // H_d = H + Hbar' at state x, J.
+  double EnergyAt(const State& x) const {
+    const double* q = x.data();
+    double e[kCapM];
+    for (int i = 0; i < kM; ++i) e[i] = q[kL + i] - qa_star_[i];
+    // Hbar' = Hbar - u*^T e with compensation
+    double shaped = law_.Storage<kLawM>(x.data() + 2 * N, e);
+    if (compensated_) {
+      for (int i = 0; i < kM; ++i) shaped -= u_star_[i] * e[i];
+    }
+    return PlantEnergy(q, x.data() + N) + shaped;
+  }
+
+  // Writes sample k (the trajectory is sized in advance). With `more` (a step follows), H_d is
+  // left to that step, which computes it after its first stage: there the link angle's cos and
+  // sin at x are computed already (computing them here costs 0.08 ms per exp1_red_ideal run of
+  // 1.7 ms, measured: the call's place in the loop, not its count).
+  void Record(Trajectory& tr, std::size_t k, double t, const State& x, bool more) {
     const double* q = x.data();
     const double* v = x.data() + N;
     const double* xc = x.data() + 2 * N;
@@ -471,13 +488,11 @@ class ClosedLoop : LoopSizes<kN> {
       ClampedOutput(xc, e, u);
     }
     if (tr.has_energy) {
-      for (int i = 0; i < kM; ++i) e[i] = q[kL + i] - qa_star_[i];
-      // Hbar' = Hbar - u*^T e with compensation
-      double shaped = law_.Storage<kLawM>(xc, e);
-      if (compensated_) {
-        for (int i = 0; i < kM; ++i) shaped -= u_star_[i] * e[i];
+      if (more) {
+        energy_due_ = tr.Hd.data() + k;
+      } else {
+        tr.Hd[k] = EnergyAt(x);
       }
-      tr.Hd[k] = PlantEnergy(q, v) + shaped;
     }
   }
 
@@ -545,6 +560,7 @@ class ClosedLoop : LoopSizes<kN> {
   bool compensated_{false};
   double u_star_[kCapM] = {};  // N m (N), u* of the target in force
   double tau_ext_[kCap] = {};
+  double* energy_due_{nullptr};  // the recorded H_d the next step writes (Record)
   long steps_{0};
   long events_{0};
   std::size_t next_set_point_{0};
@@ -591,7 +607,7 @@ void ClosedLoop<kN, kSampled>::Run(SimResult& result) {
   for (long k = 0; k <= total; ++k) {
     const double t = static_cast<double>(k) * h;
     if (k % per_sample == 0) SetSample(t, x);
-    if (k % record_every == 0 || k == total) Record(tr, recorded++, t, x);
+    if (k % record_every == 0 || k == total) Record(tr, recorded++, t, x, k < total);
     if (report && k % SimOptions::kProgressSteps == 0) opt_.progress(t);
     if (k == total) break;
     Step(x, h);
