@@ -8,6 +8,7 @@
 #include <optional>
 #include <sstream>
 
+#include "control/continuous_law.hpp"
 #include "pbtune/control/compensation.hpp"
 #include "pbtune/control/rk4.hpp"
 #include "pbtune/error.hpp"
@@ -107,6 +108,22 @@ double SimOptions::Step() const {
 
 namespace {
 
+// For the small helpers of the RK4 stage that GCC otherwise keeps out of line (callgrind).
+#if defined(__GNUC__)
+#define PBTUNE_INLINE_STAGE __attribute__((always_inline)) inline
+#else
+#define PBTUNE_INLINE_STAGE inline
+#endif
+
+// Runs f with every call inside it inlined, recursively (GCC's flatten).
+template <class F>
+#if defined(__GNUC__)
+__attribute__((flatten))
+#endif
+void Flattened(const F& f) {
+  f();
+}
+
 // Why the loop is a template: with the number of coordinates N and the mode known at compile
 // time every per-coordinate loop unrolls and the mode tests leave the step; for the 2DSFJ the
 // fused kernel (bit for bit the generic dynamics and mass solve) replaces them, and cos/sin of
@@ -140,6 +157,7 @@ template <int N>
 struct StepMode {
   std::array<bool, N> stuck{};
   std::array<int, N> dir{};  // +1 / -1 sliding with friction, 0 frictionless or stuck
+  bool any_stuck{false};     // some stuck[i]
 };
 
 // The closed loop of one scenario: the immutable descriptions plus the run's workspace.
@@ -154,12 +172,13 @@ class ClosedLoop : LoopSizes<kN> {
   static constexpr int kCapM = kN > 0 ? Sizes<kN>::kM : kMaxDof / 2;
   static constexpr int kS = 2 * kCap + 2 * kCapM;  // q, qdot, x_c (x_c of a PID is 2 m)
   using State = std::array<double, kS>;
+  static constexpr int kLawM = kN > 0 ? Sizes<kN>::kM : 0;  // ContinuousLaw's joints (0: run time)
   using Mode = StepMode<kCap>;
 
  public:
   ClosedLoop(const Plant& plant, const Controller& ctrl, const Scenario& sc, const SimOptions& opt)
-      : LoopSizes<kN>(plant), plant_(plant), p_(plant.params), ctrl_(ctrl), sc_(sc), opt_(opt),
-        nc_(ctrl.StateSize()), kernel_(KernelFor(plant.params)),
+      : LoopSizes<kN>(plant), plant_(plant), p_(plant.params), ctrl_(ctrl), law_(ctrl), sc_(sc),
+        opt_(opt), nc_(ctrl.StateSize()), kernel_(KernelFor(plant.params)),
         chain_kernel_(ChainKernelFor(plant.params)) {
     qa_star_ = sc.type == ScenarioType::kSetPoints ? sc.set_points.front().second : sc.target;
     q_star_ = plant.Equilibrium(sc.target);
@@ -190,7 +209,7 @@ class ClosedLoop : LoopSizes<kN> {
   }
 
   // Measured actuated error e = quantise(q_a) - q_a*.
-  void MeasureError(const double* q, double* e) const {
+  PBTUNE_INLINE_STAGE void MeasureError(const double* q, double* e) const {
     for (int i = 0; i < kM; ++i) {
       double y = q[kL + i];
       const double r = resolution_[i];
@@ -199,10 +218,17 @@ class ClosedLoop : LoopSizes<kN> {
     }
   }
 
-  void ClampedOutput(const double* xc, const double* e, double* u) const {
-    ctrl_.Output(xc, e, u);
+  // Continuous mode: the input u (law, u*, clamp) and xc_dot at state xc and error e, in one
+  // evaluation of the law (ContinuousLaw: Controller::Output and Derivative bit for bit).
+  PBTUNE_INLINE_STAGE void LawAt(const double* xc, const double* e, double* u,
+                                 double* xc_dot) const {
+    law_.Evaluate<kLawM>(xc, e, compensated_ ? u_star_ : nullptr, u, xc_dot);
     Compensate(u);
     Clamp(u);
+  }
+  void ClampedOutput(const double* xc, const double* e, double* u) const {
+    double xc_dot[2 * kCapM];
+    LawAt(xc, e, u, xc_dot);
   }
   // The same through the sampled law (per sample in sampled mode).
   void SampledOutput(const double* xc, const double* e, double* u) {
@@ -248,9 +274,14 @@ class ClosedLoop : LoopSizes<kN> {
       for (int i = 0; i < kM; ++i) e[i] = e_hold_[i], u[i] = u_hold_[i];
     } else {
       MeasureError(q, e);
-      ClampedOutput(xc, e, u);
     }
-    if constexpr (!kSampled) ctrl_.Derivative(xc, e, dx + 2 * N, compensated_ ? u_star_ : nullptr);
+    if constexpr (!kSampled) {
+      // While clamped the input is the held one; the controller's state evolves all the same.
+      // The entries past x_c stay 0 (see Integrated()).
+      if constexpr (kN > 0) std::fill(dx + 2 * N, dx + kS, 0.0);
+      double u_law[kCapM];
+      LawAt(xc, e, clamped_ ? u_law : u, dx + 2 * N);
+    }
     if (clamped_) {
       for (int i = 0; i < 2 * N; ++i) dx[i] = 0.0;
       return;
@@ -272,7 +303,11 @@ class ClosedLoop : LoopSizes<kN> {
       DynamicsInto(p_, q, v, tau, M, F);
       SolveMass<double>(p_, M, F, mode.stuck.data(), dx + N, stick);
     }
-    for (int i = 0; i < N; ++i) dx[i] = mode.stuck[i] ? 0.0 : v[i];
+    if (mode.any_stuck) {
+      for (int i = 0; i < N; ++i) dx[i] = mode.stuck[i] ? 0.0 : v[i];
+    } else {  // the common case without the selects (-8 % time of an ideal run, measured)
+      for (int i = 0; i < N; ++i) dx[i] = v[i];
+    }
   }
 
   // Decides which coordinates at rest stick at state x and fills k1 = f(x) for that mode.
@@ -284,7 +319,7 @@ class ClosedLoop : LoopSizes<kN> {
         if (!has_friction_[i]) continue;
         if (x[N + i] == 0.0) {
           mode.stuck[i] = true;
-          any_rest = true;
+          any_rest = mode.any_stuck = true;
         } else {
           mode.dir[i] = x[N + i] > 0.0 ? 1 : -1;
         }
@@ -306,6 +341,8 @@ class ClosedLoop : LoopSizes<kN> {
       }
       if (worst < 0) break;
       mode.stuck[worst] = false;
+      mode.any_stuck =
+          std::find(mode.stuck.begin(), mode.stuck.begin() + N, true) != mode.stuck.begin() + N;
       mode.dir[worst] = stick[worst] - p_.friction[worst].offset > 0.0 ? 1 : -1;
       ++events_;
       Evaluate(x.data(), mode, k1, stick);
@@ -313,10 +350,30 @@ class ClosedLoop : LoopSizes<kN> {
     return mode;
   }
 
-  // The entries RK4 integrates: the plant's, plus the controller's in continuous mode.
-  int Integrated() const { return kSampled ? 2 * N : 2 * N + nc_; }
+  // The entries RK4 integrates: the plant's, plus the controller's in continuous mode. For a
+  // plant of fixed size in continuous mode that is all kS (a loop of known length): the entries
+  // past the controller's state start at 0 and have slope 0 (Evaluate), so they stay 0.
+  int Integrated() const {
+    if constexpr (kSampled) return 2 * N;
+    if constexpr (kN > 0) return kS;
+    return 2 * N + nc_;
+  }
+
+  // Runs f; for the continuous 2DSFJ with every call inside inlined (GCC keeps the fused kernel
+  // out of line otherwise: -1.9 M instructions per exp1_red_ideal run, callgrind).
+  template <class F>
+  void Inlined(const F& f) const {
+    if constexpr (kN == 4 && !kSampled) {
+      Flattened(f);
+    } else {
+      f();
+    }
+  }
 
   void Rk4(const State& x, const double* k1, const Mode& mode, double h, State& out) const {
+    Inlined([&] { Rk4Stages(x, k1, mode, h, out); });
+  }
+  void Rk4Stages(const State& x, const double* k1, const Mode& mode, double h, State& out) const {
     const int ns = Integrated();
     double stick[kCap];
     const auto derivative = [&](const double* y, double* ydot) { Evaluate(y, mode, ydot, stick); };
@@ -330,6 +387,7 @@ class ClosedLoop : LoopSizes<kN> {
     for (int cuts = 0; remaining > 0.0; ++cuts) {
       State k1, next;
       const Mode mode = DecideMode(x, k1.data());
+      if (energy_due_ != nullptr) *energy_due_ = EnergyAt(x), energy_due_ = nullptr;
       Rk4(x, k1.data(), mode, remaining, next);
       ++steps_;
       // Earliest velocity reversal among the sliding coordinates with friction.
@@ -394,15 +452,33 @@ class ClosedLoop : LoopSizes<kN> {
     return EnergyOf(p_, q, v);
   }
 
-  // Writes sample k (the trajectory is sized in advance).
-  void Record(Trajectory& tr, std::size_t k, double t, const State& x) const {
+  // H_d = H + Hbar' at state x, J.
+  double EnergyAt(const State& x) const {
+    const double* q = x.data();
+    double e[kCapM];
+    for (int i = 0; i < kM; ++i) e[i] = q[kL + i] - qa_star_[i];
+    // Hbar' = Hbar - u*^T e with compensation
+    double shaped = law_.Storage<kLawM>(x.data() + 2 * N, e);
+    if (compensated_) {
+      for (int i = 0; i < kM; ++i) shaped -= u_star_[i] * e[i];
+    }
+    return PlantEnergy(q, x.data() + N) + shaped;
+  }
+
+  // Writes sample k (the trajectory is sized in advance). With `more` (a step follows), H_d is
+  // left to that step, which computes it after its first stage: there the link angle's cos and
+  // sin at x are computed already (computing them here costs 0.08 ms per exp1_red_ideal run of
+  // 1.7 ms, measured: the call's place in the loop, not its count).
+  void Record(Trajectory& tr, std::size_t k, double t, const State& x, bool more) {
     const double* q = x.data();
     const double* v = x.data() + N;
     const double* xc = x.data() + 2 * N;
     tr.t[k] = t;
-    std::copy(q, q + N, tr.q.begin() + static_cast<long>(k * N));
-    std::copy(v, v + N, tr.v.begin() + static_cast<long>(k * N));
-    std::copy(xc, xc + nc_, tr.xc.begin() + static_cast<long>(k * nc_));
+    double* row_q = tr.q.data() + k * N;
+    double* row_v = tr.v.data() + k * N;
+    double* row_xc = tr.xc.data() + k * nc_;
+    for (int i = 0; i < N; ++i) row_q[i] = q[i], row_v[i] = v[i];
+    for (int i = 0; i < nc_; ++i) row_xc[i] = xc[i];
     double* u = tr.u.data() + k * kM;
     double e[kCapM];
     if (kSampled || clamped_) {
@@ -412,12 +488,11 @@ class ClosedLoop : LoopSizes<kN> {
       ClampedOutput(xc, e, u);
     }
     if (tr.has_energy) {
-      for (int i = 0; i < kM; ++i) e[i] = q[kL + i] - qa_star_[i];
-      double shaped = ctrl_.Storage(xc, e);  // Hbar' = Hbar - u*^T e with compensation
-      if (compensated_) {
-        for (int i = 0; i < kM; ++i) shaped -= u_star_[i] * e[i];
+      if (more) {
+        energy_due_ = tr.Hd.data() + k;
+      } else {
+        tr.Hd[k] = EnergyAt(x);
       }
-      tr.Hd[k] = PlantEnergy(q, v) + shaped;
     }
   }
 
@@ -462,6 +537,7 @@ class ClosedLoop : LoopSizes<kN> {
   const Plant& plant_;
   const PlantParams<double>& p_;
   const Controller& ctrl_;
+  const ContinuousLaw law_;  // continuous mode: the law at every RK4 stage; H_d's Hbar
   const Scenario& sc_;
   const SimOptions& opt_;
   const int nc_;
@@ -484,6 +560,7 @@ class ClosedLoop : LoopSizes<kN> {
   bool compensated_{false};
   double u_star_[kCapM] = {};  // N m (N), u* of the target in force
   double tau_ext_[kCap] = {};
+  double* energy_due_{nullptr};  // the recorded H_d the next step writes (Record)
   long steps_{0};
   long events_{0};
   std::size_t next_set_point_{0};
@@ -530,7 +607,7 @@ void ClosedLoop<kN, kSampled>::Run(SimResult& result) {
   for (long k = 0; k <= total; ++k) {
     const double t = static_cast<double>(k) * h;
     if (k % per_sample == 0) SetSample(t, x);
-    if (k % record_every == 0 || k == total) Record(tr, recorded++, t, x);
+    if (k % record_every == 0 || k == total) Record(tr, recorded++, t, x, k < total);
     if (report && k % SimOptions::kProgressSteps == 0) opt_.progress(t);
     if (k == total) break;
     Step(x, h);
