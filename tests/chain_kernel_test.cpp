@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <random>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -100,6 +101,81 @@ TEST(ChainKernel, TurnedJointFramesKeepTheDynamics) {
     for (int j = 0; j < 3; ++j) EXPECT_NEAR(Mk[i * 3 + j], M[i * 3 + j], Tol(M[i * 3 + j]));
     EXPECT_NEAR(hk[i], h[i], Tol(h[i]));
     EXPECT_NEAR(gk[i], g[i], Tol(g[i]));
+  }
+}
+
+// The 24 rotations that are signed permutations, each as the fixed rotation of a joint between
+// two others: the kernel takes each with its own arithmetic (ChainKernel::FixedRotationKinds),
+// and M, C qd + g, g and the energy stay those of the templated path. The same rotation 1e-16
+// away (as a URDF's rpy of pi/2 gives) takes the same arithmetic; 1e-12 away, the general one.
+TEST(ChainKernel, EverySignedPermutationKeepsTheDynamics) {
+  std::vector<Eigen::Matrix3d> rotations;
+  const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+  for (const auto& p : perms) {
+    for (int signs = 0; signs < 8; ++signs) {
+      Eigen::Matrix3d P = Eigen::Matrix3d::Zero();
+      for (int j = 0; j < 3; ++j) P(j, p[j]) = (signs >> j) & 1 ? -1.0 : 1.0;
+      if (P.determinant() > 0.0) rotations.push_back(P);
+    }
+  }
+  ASSERT_EQ(rotations.size(), 24u);
+  std::set<int> kinds;
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (const Eigen::Matrix3d& P : rotations) {
+    for (const double offset : {0.0, 1e-16, 1e-12}) {
+      SerialChain<double> chain;
+      chain.gravity = Eigen::Vector3d(0.3, -0.2, -9.81);
+      for (int i = 0; i < 3; ++i) {
+        ChainBody<double> b;
+        b.type = i == 2 ? ChainJointType::kPrismatic : ChainJointType::kRevolute;
+        // Joint 1's frame is P^T in joint 0's, so its fixed rotation Rf^T (axes z) is P.
+        b.origin_rotation = i == 1 ? Eigen::Matrix3d(P.transpose()) : Eigen::Matrix3d::Identity();
+        if (i == 1) b.origin_rotation(0, 1) += offset;
+        b.origin_translation = Eigen::Vector3d(0.1 + 0.05 * i, -0.2, 0.3 * i);
+        b.mass = 1.0 + i;
+        b.com = Eigen::Vector3d(0.05, -0.1 * i, 0.2);
+        b.inertia << 0.3, 0.01, -0.02, 0.01, 0.25, 0.03, -0.02, 0.03, 0.2;
+        chain.bodies.push_back(b);
+      }
+      const ChainKernel kernel(chain);
+      const int kind = kernel.FixedRotationKinds()[1];
+      if (offset > 1e-14) {
+        EXPECT_EQ(kind, ChainKernel::kGeneral);
+      } else {
+        EXPECT_NE(kind, ChainKernel::kGeneral);
+        kinds.insert(kind);
+      }
+      for (int trial = 0; trial < 5; ++trial) {
+        const double q[3] = {3.0 * u(rng), 3.0 * u(rng), 0.2 * u(rng)};
+        const double v[3] = {2.0 * u(rng), 2.0 * u(rng), 2.0 * u(rng)};
+        double M[9], h[3], g[3], Mk[9], hk[3], gk[3];
+        DynamicsTermsInto(chain, q, v, M, h, g);
+        kernel.TermsInto(q, v, Mk, hk, gk);
+        double kinetic = 0.0;
+        for (int i = 0; i < 3; ++i) {
+          for (int j = 0; j < 3; ++j) {
+            EXPECT_NEAR(Mk[i * 3 + j], M[i * 3 + j], Tol(M[i * 3 + j])) << "M " << i << "," << j;
+            kinetic += 0.5 * v[i] * M[i * 3 + j] * v[j];
+          }
+          EXPECT_NEAR(hk[i], h[i], Tol(h[i])) << "h " << i;
+          EXPECT_NEAR(gk[i], g[i], Tol(g[i])) << "g " << i;
+        }
+        const double H = kinetic + GravityPotential(chain, q);
+        EXPECT_NEAR(kernel.Energy(q, v), H, Tol(H));
+      }
+    }
+  }
+  EXPECT_EQ(kinds.size(), 24u);  // every kind's arithmetic was exercised
+}
+
+// The shipped arms' fixed rotations are DH twists (0 and +-90 degrees) and the Pelican's turned
+// axis frames: every joint takes a signed permutation's arithmetic, none the general one.
+TEST(ChainKernel, ShippedArmsTakeTheSignedPermutations) {
+  for (const char* urdf : {"configs/robots/puma560.urdf", "configs/robots/pelican_2dof.urdf"}) {
+    SCOPED_TRACE(urdf);
+    const ChainKernel kernel(LoadUrdfChain(test::SourcePath(urdf)).chain);
+    for (const int kind : kernel.FixedRotationKinds()) EXPECT_NE(kind, ChainKernel::kGeneral);
   }
 }
 

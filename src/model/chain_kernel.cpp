@@ -1,7 +1,9 @@
 #include "pbtune/model/chain_kernel.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <utility>
 
 namespace pbtune {
 namespace {
@@ -20,23 +22,155 @@ inline V3 Cross(const V3& a, const V3& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 inline V3 Load(const double* p) { return {p[0], p[1], p[2]}; }
-
-// A joint transform X = (E, r): E parent -> child coordinates, r the child's origin in the
-// parent's coordinates (serial_chain.hpp's Transform).
-struct Xform {
-  double E[3][3];
-  V3 r;
-};
-inline V3 Mul(const double (&E)[3][3], const V3& w) {
-  return {E[0][0] * w.x + E[0][1] * w.y + E[0][2] * w.z,
-          E[1][0] * w.x + E[1][1] * w.y + E[1][2] * w.z,
-          E[2][0] * w.x + E[2][1] * w.y + E[2][2] * w.z};
+// Component k of a (k a constant where it matters, so that the choice folds away).
+inline double Get(const V3& a, int k) { return k == 0 ? a.x : k == 1 ? a.y : a.z; }
+inline double& At(V3& a, int k) { return k == 0 ? a.x : k == 1 ? a.y : a.z; }
+inline V3 Mul(const double (&A)[3][3], const V3& w) {
+  return {A[0][0] * w.x + A[0][1] * w.y + A[0][2] * w.z,
+          A[1][0] * w.x + A[1][1] * w.y + A[1][2] * w.z,
+          A[2][0] * w.x + A[2][1] * w.y + A[2][2] * w.z};
 }
-inline V3 MulT(const double (&E)[3][3], const V3& f) {
+
+// The 24 rotations that are signed permutations, (P w)_j = s_j w_{p_j}: the fixed rotations of
+// DH-like frames (twists of 0, +-90 and 180 degrees). The identity is the first.
+struct SignedPermutation {
+  int p[3];
+  double s[3];
+};
+constexpr std::array<SignedPermutation, ChainKernel::kFixedRotations> MakeSignedPermutations() {
+  constexpr int kPerm[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+  constexpr int kParity[6] = {1, -1, -1, 1, 1, -1};
+  std::array<SignedPermutation, ChainKernel::kFixedRotations> out{};
+  int n = 0;
+  for (int k = 0; k < 6; ++k) {
+    for (int signs = 0; signs < 8; ++signs) {
+      const double s0 = (signs & 1) ? -1.0 : 1.0, s1 = (signs & 2) ? -1.0 : 1.0,
+                   s2 = (signs & 4) ? -1.0 : 1.0;
+      if (kParity[k] * s0 * s1 * s2 < 0.0) continue;  // a reflection (determinant -1)
+      out[n] = {{kPerm[k][0], kPerm[k][1], kPerm[k][2]}, {s0, s1, s2}};
+      ++n;
+    }
+  }
+  return out;
+}
+constexpr std::array<SignedPermutation, ChainKernel::kFixedRotations> kSignedPermutations =
+    MakeSignedPermutations();
+
+// A joint transform X = (E, r), E = Rz(q)^T Rf^T parent -> child coordinates, r the child's
+// origin in parent coordinates (serial_chain.hpp's Transform). (c, s) = (cos q, sin q) for a
+// revolute joint, (1, 0) for a prismatic one; E itself is formed only for a general Rf.
+struct Xform {
+  double c, s;
+  V3 r;
+  int kind;
+  double E[3][3];
+};
+
+// How E is applied, chosen per joint at compile time: Rf^T one of the signed permutations (only
+// the turn by (c, s) is arithmetic) or a general rotation (E formed, 3 x 3 products).
+template <int K>
+struct Fixed {
+  static constexpr SignedPermutation P = kSignedPermutations[K];
+};
+struct General {};
+
+// E w.
+template <int K>
+inline V3 Rot(Fixed<K>, const Xform& X, const V3& w) {
+  constexpr SignedPermutation P = Fixed<K>::P;
+  const double u0 = P.s[0] * Get(w, P.p[0]), u1 = P.s[1] * Get(w, P.p[1]),
+               u2 = P.s[2] * Get(w, P.p[2]);
+  return {X.c * u0 + X.s * u1, X.c * u1 - X.s * u0, u2};
+}
+inline V3 Rot(General, const Xform& X, const V3& w) { return Mul(X.E, w); }
+
+// E^T f.
+template <int K>
+inline V3 RotT(Fixed<K>, const Xform& X, const V3& f) {
+  constexpr SignedPermutation P = Fixed<K>::P;
+  const double g[3] = {X.c * f.x - X.s * f.y, X.s * f.x + X.c * f.y, f.z};
+  V3 o;
+  for (int j = 0; j < 3; ++j) At(o, P.p[j]) = P.s[j] * g[j];
+  return o;
+}
+inline V3 RotT(General, const Xform& X, const V3& f) {
+  const auto& E = X.E;
   return {E[0][0] * f.x + E[1][0] * f.y + E[2][0] * f.z,
           E[0][1] * f.x + E[1][1] * f.y + E[2][1] * f.z,
           E[0][2] * f.x + E[1][2] * f.y + E[2][2] * f.z};
 }
+
+// E^T I E of a symmetric I into B.
+template <int K>
+inline void Congruence(Fixed<K>, const Xform& X, const double (&I)[3][3], double (&B)[3][3]) {
+  constexpr SignedPermutation P = Fixed<K>::P;
+  // Rz I Rz^T (E = Rz^T P, so E^T I E = P^T (Rz I Rz^T) P), symmetric.
+  const double c = X.c, s = X.s, cc = c * c, ss = s * s, cs = c * s;
+  const double a = I[0][0], b = I[0][1], d = I[0][2], e = I[1][1], f = I[1][2];
+  const double tb = 2.0 * cs * b;
+  const double R[3][3] = {{cc * a - tb + ss * e, cs * (a - e) + (cc - ss) * b, c * d - s * f},
+                          {0.0, ss * a + tb + cc * e, s * d + c * f},
+                          {0.0, 0.0, I[2][2]}};
+  // (P^T R P)_{p_j p_k} = s_j s_k R_jk.
+  for (int j = 0; j < 3; ++j) {
+    for (int k = j; k < 3; ++k) {
+      const double x = P.s[j] * P.s[k] * R[j][k];
+      B[P.p[j]][P.p[k]] = x;
+      B[P.p[k]][P.p[j]] = x;
+    }
+  }
+}
+inline void Congruence(General, const Xform& X, const double (&I)[3][3], double (&B)[3][3]) {
+  const auto& E = X.E;
+  double A[3][3];  // I E
+  for (int j = 0; j < 3; ++j)
+    for (int k = 0; k < 3; ++k) A[j][k] = I[j][0] * E[0][k] + I[j][1] * E[1][k] + I[j][2] * E[2][k];
+  for (int j = 0; j < 3; ++j) {
+    for (int k = j; k < 3; ++k) {
+      B[j][k] = E[0][j] * A[0][k] + E[1][j] * A[1][k] + E[2][j] * A[2][k];
+      B[k][j] = B[j][k];
+    }
+  }
+}
+
+// Calls f(Fixed<K>{}) for the joint's kind K, f(General{}) for kind ChainKernel::kGeneral: a
+// jump table, so that the passes below (flattened: everything inlined) pay one indirect jump per
+// joint for the arithmetic of its kind.
+template <class F>
+inline void Dispatch(int kind, F&& f) {
+  static_assert(ChainKernel::kFixedRotations == 24, "one case per signed permutation");
+  switch (kind) {
+    case 0: return f(Fixed<0>{});
+    case 1: return f(Fixed<1>{});
+    case 2: return f(Fixed<2>{});
+    case 3: return f(Fixed<3>{});
+    case 4: return f(Fixed<4>{});
+    case 5: return f(Fixed<5>{});
+    case 6: return f(Fixed<6>{});
+    case 7: return f(Fixed<7>{});
+    case 8: return f(Fixed<8>{});
+    case 9: return f(Fixed<9>{});
+    case 10: return f(Fixed<10>{});
+    case 11: return f(Fixed<11>{});
+    case 12: return f(Fixed<12>{});
+    case 13: return f(Fixed<13>{});
+    case 14: return f(Fixed<14>{});
+    case 15: return f(Fixed<15>{});
+    case 16: return f(Fixed<16>{});
+    case 17: return f(Fixed<17>{});
+    case 18: return f(Fixed<18>{});
+    case 19: return f(Fixed<19>{});
+    case 20: return f(Fixed<20>{});
+    case 21: return f(Fixed<21>{});
+    case 22: return f(Fixed<22>{});
+    case 23: return f(Fixed<23>{});
+    default: return f(General{});
+  }
+}
+
+// The passes are flattened (GCC's flatten: every call inside inlined), so that Rot, RotT and
+// Congruence of each kind become straight-line code in the pass.
+#define PBTUNE_FLATTEN __attribute__((flatten))
 
 // A rigid-body inertia (m, h, Ibar), Ibar symmetric.
 struct Inertia {
@@ -45,54 +179,47 @@ struct Inertia {
   double I[3][3];
 };
 
-inline Inertia InertiaOf(const ChainKernel::Body& b) {
-  Inertia o;
-  o.m = b.m;
-  o.h = Load(b.h);
-  for (int j = 0; j < 3; ++j)
-    for (int k = 0; k < 3; ++k) o.I[j][k] = b.Ibar[j][k];
-  return o;
-}
-
-// I (w, v) = (Ibar w + h x v, m v - h x w), of a body's own inertia.
-inline void Apply(const ChainKernel::Body& b, const V3& w, const V3& v, V3& n, V3& f) {
-  const V3 h = Load(b.h);
-  n = Mul(b.Ibar, w) + Cross(h, v);
-  f = b.m * v - Cross(h, w);
-}
-
-// X^T I X added to `to` (serial_chain.hpp's InertiaToParent): u = E^T h,
+// X^T I X + own into `to` (serial_chain.hpp's InertiaToParent): u = E^T h,
 //   h' = u + m r,  Ibar' = E^T Ibar E + d 1 - (u r^T + r u^T + m r r^T),  d = 2 r.u + m r.r.
-inline void AddToParent(const Xform& X, const Inertia& I, Inertia& to) {
+template <class R>
+inline void ToParent(R rot, const Xform& X, const Inertia& I, const ChainKernel::Body& own,
+                     Inertia& to) {
   const V3& r = X.r;
-  const V3 u = MulT(X.E, I.h);
-  to.m += I.m;
-  to.h += u + I.m * r;
-  double A[3][3];  // Ibar E
-  for (int j = 0; j < 3; ++j)
-    for (int k = 0; k < 3; ++k)
-      A[j][k] = I.I[j][0] * X.E[0][k] + I.I[j][1] * X.E[1][k] + I.I[j][2] * X.E[2][k];
+  const V3 u = RotT(rot, X, I.h);
+  to.m = own.m + I.m;
+  to.h = Load(own.h) + u + I.m * r;
+  double B[3][3];
+  Congruence(rot, X, I.I, B);
   const double d = 2.0 * Dot(r, u) + I.m * Dot(r, r);
   const double rv[3] = {r.x, r.y, r.z}, uv[3] = {u.x, u.y, u.z};
   for (int j = 0; j < 3; ++j) {
     for (int k = j; k < 3; ++k) {
-      double x = X.E[0][j] * A[0][k] + X.E[1][j] * A[1][k] + X.E[2][j] * A[2][k] -
-                 (uv[j] * rv[k] + rv[j] * uv[k] + I.m * rv[j] * rv[k]);
+      double x = own.Ibar[j][k] + B[j][k] - (uv[j] * rv[k] + rv[j] * uv[k] + I.m * rv[j] * rv[k]);
       if (j == k) x += d;
-      to.I[j][k] += x;
-      if (k != j) to.I[k][j] += x;
+      to.I[j][k] = x;
+      to.I[k][j] = x;
     }
   }
 }
 
 // X^T (n, f): a force from child to parent coordinates (E^T n + r x E^T f, E^T f).
-inline void ForceToParent(const Xform& X, V3& n, V3& f) {
-  f = MulT(X.E, f);
-  n = MulT(X.E, n) + Cross(X.r, f);
+template <class R>
+inline void ForceToParent(R rot, const Xform& X, V3& n, V3& f) {
+  f = RotT(rot, X, f);
+  n = RotT(rot, X, n) + Cross(X.r, f);
 }
 
 // S^T (n, f) with S = (e_z, 0) or (0, e_z).
 inline double Project(bool revolute, const V3& n, const V3& f) { return revolute ? n.z : f.z; }
+
+// S_parent^T X^T (n, f) alone: the z component of E^T f or of E^T n + r x E^T f.
+template <class R>
+inline double ProjectedToParent(R rot, const Xform& X, bool revolute_parent, const V3& n,
+                                const V3& f) {
+  const V3 fp = RotT(rot, X, f);
+  if (!revolute_parent) return fp.z;
+  return RotT(rot, X, n).z + (X.r.x * fp.y - X.r.y * fp.x);
+}
 
 void Transforms(const std::vector<ChainKernel::Body>& bodies, const double* q, Xform* X) {
   const int nb = static_cast<int>(bodies.size());
@@ -100,80 +227,119 @@ void Transforms(const std::vector<ChainKernel::Body>& bodies, const double* q, X
     const ChainKernel::Body& b = bodies[i];
     Xform& x = X[i];
     x.r = Load(b.r);
+    x.kind = b.kind;
     if (b.revolute) {
+      // glibc's sincos: the same values as std::sin and std::cos (the same code; no argument of
+      // 2e7 random ones differed), in one call.
+      sincos(q[i], &x.s, &x.c);
+    } else {
+      // The origin moves by q along Rf e_z (row 2 of Rf^T), in parent coordinates.
+      x.c = 1.0, x.s = 0.0;
+      x.r += q[i] * Load(b.Ef[2]);
+    }
+    if (b.kind == ChainKernel::kGeneral) {
       // E = Rz(q)^T Rf^T: rows 0 and 1 of Rf^T turn by q, row 2 stays.
-      const double c = std::cos(q[i]), s = std::sin(q[i]);
       for (int k = 0; k < 3; ++k) {
-        x.E[0][k] = c * b.Ef[0][k] + s * b.Ef[1][k];
-        x.E[1][k] = c * b.Ef[1][k] - s * b.Ef[0][k];
+        x.E[0][k] = x.c * b.Ef[0][k] + x.s * b.Ef[1][k];
+        x.E[1][k] = x.c * b.Ef[1][k] - x.s * b.Ef[0][k];
         x.E[2][k] = b.Ef[2][k];
       }
-    } else {
-      // E = Rf^T; the origin moves by q along Rf e_z (row 2 of Rf^T), in parent coordinates.
-      for (int j = 0; j < 3; ++j)
-        for (int k = 0; k < 3; ++k) x.E[j][k] = b.Ef[j][k];
-      x.r += q[i] * Load(b.Ef[2]);
     }
   }
 }
 
-// RNEA with qdd = 0 (RBDA table 5.1): h = C(q, qd) qd + g(q), gravity as the base's fictitious
-// acceleration a0 = -gravity.
-void Bias(const std::vector<ChainKernel::Body>& bodies, const Xform* X, const double* qd,
-          const double* gravity, double* h) {
+// The body velocities of the first pass: v_i = X_i v_{i-1} + S_i qd_i.
+struct Velocity {
+  V3 w, v;
+};
+inline Velocity Propagate(const ChainKernel::Body& b, const Xform& x, bool first, const V3& w,
+                          const V3& v, double qd) {
+  Velocity o{{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
+  if (!first) {
+    const V3 t = v - Cross(x.r, w);
+    Dispatch(x.kind, [&](auto rot) { o.w = Rot(rot, x, w), o.v = Rot(rot, x, t); });
+  }
+  if (b.revolute) {
+    o.w.z += qd;
+  } else {
+    o.v.z += qd;
+  }
+  return o;
+}
+
+// RNEA with qdd = 0 (RBDA table 5.1), its forward pass: the force f_i = I_i a_i + v_i x* I_i v_i
+// on each body, gravity as the base's fictitious acceleration -gravity. The recursion carries
+// the angular velocity w, the angular acceleration dw and the classical acceleration ac of each
+// frame's origin (Luh, Walker and Paul's form; ac = dv + w x v of RBDA's spatial dv):
+//   w_i = E w + e_z s,  dw_i = E dw + (E w) x e_z s (revolute; prismatic: w_i = E w, dw_i = E dw),
+//   ac_i = E (ac + dw x r + w x (w x r)) (+ 2 (E w) x e_z s prismatic, the Coriolis term).
+// With v x v = 0 and Jacobi's identity (w x (h x v) - v x (h x w) = h x (w x v)) the force is
+//   f_n = Ibar dw + w x (Ibar w) + h x ac,  f_f = m ac - h x dw - w x (h x w).
+PBTUNE_FLATTEN void BodyForces(const std::vector<ChainKernel::Body>& bodies, const Xform* X,
+                               const double* qd, const double* gravity, V3* fn, V3* ff) {
   const int nb = static_cast<int>(bodies.size());
-  V3 fn[kMaxChainDof], ff[kMaxChainDof];
-  V3 w{0.0, 0.0, 0.0}, v{0.0, 0.0, 0.0}, dw{0.0, 0.0, 0.0};
-  V3 dv{-gravity[0], -gravity[1], -gravity[2]};
+  V3 w{0.0, 0.0, 0.0}, dw{0.0, 0.0, 0.0};
+  V3 ac{-gravity[0], -gravity[1], -gravity[2]};
   for (int i = 0; i < nb; ++i) {
     const ChainKernel::Body& b = bodies[i];
     const Xform& x = X[i];
-    // v_i = X v_{i-1} + S qd_i;  a_i = X a_{i-1} + v_i x S qd_i (the base is at rest).
-    V3 wi{0.0, 0.0, 0.0}, vi{0.0, 0.0, 0.0}, dwi{0.0, 0.0, 0.0}, dvi = Mul(x.E, dv);
+    V3 wi{0.0, 0.0, 0.0}, dwi{0.0, 0.0, 0.0}, aci;
     if (i > 0) {
-      wi = Mul(x.E, w), vi = Mul(x.E, v - Cross(x.r, w));
-      dwi = Mul(x.E, dw), dvi = Mul(x.E, dv - Cross(x.r, dw));
+      const V3 t = ac + Cross(dw, x.r) + Cross(w, Cross(w, x.r));
+      Dispatch(x.kind,
+               [&](auto rot) { wi = Rot(rot, x, w), dwi = Rot(rot, x, dw), aci = Rot(rot, x, t); });
+    } else {  // the base at rest
+      Dispatch(x.kind, [&](auto rot) { aci = Rot(rot, x, ac); });
     }
     const double s = qd[i];
+    const V3 wxs{s * wi.y, -s * wi.x, 0.0};  // (E w) x e_z s
     if (b.revolute) {
-      // (w + e_z s) x e_z s = s (w_y, -w_x, 0).
-      dwi += V3{s * wi.y, -s * wi.x, 0.0};
-      dvi += V3{s * vi.y, -s * vi.x, 0.0};
+      dwi += wxs;
       wi.z += s;
     } else {
-      dvi += V3{s * wi.y, -s * wi.x, 0.0};
-      vi.z += s;
+      aci += 2.0 * wxs;
     }
-    w = wi, v = vi, dw = dwi, dv = dvi;
-    // f_i = I_i a_i + v_i x* I_i v_i, v x* (n, f) = (w x n + v x f, w x f).
-    V3 n1, f1, n2, f2;
-    Apply(b, dw, dv, n1, f1);
-    Apply(b, w, v, n2, f2);
-    fn[i] = n1 + Cross(w, n2) + Cross(v, f2);
-    ff[i] = f1 + Cross(w, f2);
+    w = wi, dw = dwi, ac = aci;
+    const V3 h = Load(b.h);
+    fn[i] = Mul(b.Ibar, dw) + Cross(w, Mul(b.Ibar, w)) + Cross(h, ac);
+    ff[i] = b.m * ac - Cross(h, dw) - Cross(w, Cross(h, w));
   }
-  for (int i = nb - 1; i >= 0; --i) {
+}
+
+// The backward passes, fused: the RNEA's h_i = S_i^T f_i with f_{i-1} += X_i^T f_i, and the
+// composite inertias (RBDA table 6.2) I^c_{i-1} = I_{i-1} + X_i^T I^c_i X_i, each in its body's
+// joint frame. Of the force across joint 1 only S_0^T X_1^T f_1 is needed.
+PBTUNE_FLATTEN void Backward(const std::vector<ChainKernel::Body>& bodies, const Xform* X, V3* fn,
+                             V3* ff, double* h, Inertia* Ic) {
+  const int nb = static_cast<int>(bodies.size());
+  const ChainKernel::Body& last = bodies[nb - 1];
+  Ic[nb - 1].m = last.m;
+  Ic[nb - 1].h = Load(last.h);
+  for (int j = 0; j < 3; ++j)
+    for (int k = 0; k < 3; ++k) Ic[nb - 1].I[j][k] = last.Ibar[j][k];
+  double h0 = 0.0;
+  for (int i = nb - 1; i > 0; --i) {
     h[i] = Project(bodies[i].revolute, fn[i], ff[i]);
-    if (i > 0) {
-      ForceToParent(X[i], fn[i], ff[i]);
-      fn[i - 1] += fn[i], ff[i - 1] += ff[i];
-    }
+    Dispatch(X[i].kind, [&](auto rot) {
+      if (i > 1) {
+        ForceToParent(rot, X[i], fn[i], ff[i]);
+      } else {
+        h0 = ProjectedToParent(rot, X[1], bodies[0].revolute, fn[1], ff[1]);
+      }
+      ToParent(rot, X[i], Ic[i], bodies[i - 1], Ic[i - 1]);
+    });
+    if (i > 1) fn[i - 1] += fn[i], ff[i - 1] += ff[i];
   }
+  h[0] = Project(bodies[0].revolute, fn[0], ff[0]) + h0;
 }
 
-// Composite inertias (RBDA table 6.2), each in its body's joint frame.
-void Composites(const std::vector<ChainKernel::Body>& bodies, const Xform* X, Inertia* Ic) {
-  const int nb = static_cast<int>(bodies.size());
-  for (int i = 0; i < nb; ++i) Ic[i] = InertiaOf(bodies[i]);
-  for (int i = nb - 1; i > 0; --i) AddToParent(X[i], Ic[i], Ic[i - 1]);
-}
-
-// The CRBA's M from the composite inertias, row-major with leading dimension ld.
-void Mass(const std::vector<ChainKernel::Body>& bodies, const Xform* X, const Inertia* Ic, int ld,
-          double* M) {
+// The CRBA's M from the composite inertias, row-major with leading dimension ld: column i is
+// F = I^c_i S_i ((Ibar e_z, e_z x h) revolute, (h x e_z, m e_z) prismatic) taken to each
+// parent j - 1 by X_j^T, M_{i, j-1} = S_{j-1}^T F; at joint 1 only the projection is needed.
+PBTUNE_FLATTEN void Mass(const std::vector<ChainKernel::Body>& bodies, const Xform* X,
+                         const Inertia* Ic, int ld, double* M) {
   const int nb = static_cast<int>(bodies.size());
   for (int i = nb - 1; i >= 0; --i) {
-    // F = I^c_i S_i: (Ibar e_z, e_z x h) revolute, (h x e_z, m e_z) prismatic.
     const Inertia& I = Ic[i];
     V3 fn, ff;
     if (bodies[i].revolute) {
@@ -185,19 +351,25 @@ void Mass(const std::vector<ChainKernel::Body>& bodies, const Xform* X, const In
       ff = {0.0, 0.0, I.m};
       M[i * ld + i] = I.m;
     }
-    for (int j = i; j > 0; --j) {
-      ForceToParent(X[j], fn, ff);
+    for (int j = i; j > 1; --j) {
+      Dispatch(X[j].kind, [&](auto rot) { ForceToParent(rot, X[j], fn, ff); });
       M[i * ld + (j - 1)] = M[(j - 1) * ld + i] = Project(bodies[j - 1].revolute, fn, ff);
+    }
+    if (i > 0) {
+      double m0 = 0.0;
+      Dispatch(X[1].kind,
+               [&](auto rot) { m0 = ProjectedToParent(rot, X[1], bodies[0].revolute, fn, ff); });
+      M[i * ld] = M[i] = m0;
     }
   }
 }
 
 // g from the composite inertias: g_i = S_i^T I^c_i (0, -gravity in J_i).
-void GravityTerms(const std::vector<ChainKernel::Body>& bodies, const Xform* X, const Inertia* Ic,
-                  const double* gravity, double* g) {
+PBTUNE_FLATTEN void GravityTerms(const std::vector<ChainKernel::Body>& bodies, const Xform* X,
+                                 const Inertia* Ic, const double* gravity, double* g) {
   V3 a{-gravity[0], -gravity[1], -gravity[2]};
   for (int i = 0; i < static_cast<int>(bodies.size()); ++i) {
-    a = Mul(X[i].E, a);
+    Dispatch(X[i].kind, [&](auto rot) { a = Rot(rot, X[i], a); });
     g[i] = bodies[i].revolute ? Ic[i].h.x * a.y - Ic[i].h.y * a.x : Ic[i].m * a.z;
   }
 }
@@ -205,8 +377,8 @@ void GravityTerms(const std::vector<ChainKernel::Body>& bodies, const Xform* X, 
 // 1/2 qd^T M qd + V_gravity by one pass of body velocities: the kinetic energy is
 // 1/2 sum_i v_i^T I_i v_i, and V = -sum_i m_i gravity . p_ci with gravity . p_ci = s_i + g_i . c_i
 // (s_i = gravity . (origin of J_i), g_i = gravity in J_i): s_i = s_{i-1} + g_{i-1} . r_i.
-double ChainEnergy(const std::vector<ChainKernel::Body>& bodies, const Xform* X, const double* qd,
-                   const double* gravity) {
+PBTUNE_FLATTEN double ChainEnergy(const std::vector<ChainKernel::Body>& bodies, const Xform* X,
+                                  const double* qd, const double* gravity) {
   V3 w{0.0, 0.0, 0.0}, v{0.0, 0.0, 0.0};
   V3 gi{gravity[0], gravity[1], gravity[2]};
   double s = 0.0, twice_kinetic = 0.0, potential = 0.0;
@@ -214,18 +386,13 @@ double ChainEnergy(const std::vector<ChainKernel::Body>& bodies, const Xform* X,
     const ChainKernel::Body& b = bodies[i];
     const Xform& x = X[i];
     s += Dot(gi, x.r);
-    gi = Mul(x.E, gi);
-    V3 wi = Mul(x.E, w), vi = Mul(x.E, v - Cross(x.r, w));
-    if (b.revolute) {
-      wi.z += qd[i];
-    } else {
-      vi.z += qd[i];
-    }
-    w = wi, v = vi;
-    V3 n, f;
-    Apply(b, w, v, n, f);
-    twice_kinetic += Dot(w, n) + Dot(v, f);
-    potential -= b.m * s + Dot(gi, Load(b.h));
+    Dispatch(x.kind, [&](auto rot) { gi = Rot(rot, x, gi); });
+    const Velocity vel = Propagate(b, x, i == 0, w, v, qd[i]);
+    w = vel.w, v = vel.v;
+    const V3 h = Load(b.h);
+    // v^T I v = w . (Ibar w + h x v) + v . (m v - h x w).
+    twice_kinetic += Dot(w, Mul(b.Ibar, w) + Cross(h, v)) + Dot(v, b.m * v - Cross(h, w));
+    potential -= b.m * s + Dot(gi, h);
   }
   return 0.5 * twice_kinetic + potential;
 }
@@ -244,6 +411,52 @@ Eigen::Matrix3d AxisFrame(const Eigen::Vector3d& a) {
   R.col(1) = a.cross(x);
   R.col(2) = a;
   return R;
+}
+
+// The signed permutation Ef is within kFixedRotationTolerance of (its index), or kGeneral.
+int FixedRotationKind(const double (&Ef)[3][3]) {
+  for (int K = 0; K < ChainKernel::kFixedRotations; ++K) {
+    const SignedPermutation& P = kSignedPermutations[K];
+    bool near = true;
+    for (int j = 0; j < 3; ++j)
+      for (int k = 0; k < 3; ++k)
+        near = near && std::abs(Ef[j][k] - (k == P.p[j] ? P.s[j] : 0.0)) <=
+                           ChainKernel::kFixedRotationTolerance;
+    if (near) return K;
+  }
+  return ChainKernel::kGeneral;
+}
+
+// M_ff x = rhs for the rows and columns `free` of M (row-major, nj x nj) by LDL^T without
+// pivoting (M is positive definite), with W_ik = L_ik d_k kept so that each term of the
+// factorisation is one product. NF > 0: nf == NF, known at compile time (the loops unroll).
+template <int NF>
+inline void SolveFree(int nf_at_run_time, const double* M, int nj, const int* free,
+                      const double* rhs, double* x) {
+  const int nf = NF > 0 ? NF : nf_at_run_time;
+  double L[kMaxChainDof][kMaxChainDof], W[kMaxChainDof][kMaxChainDof], dinv[kMaxChainDof];
+  double y[kMaxChainDof];
+  for (int i = 0; i < nf; ++i) {
+    const double* row = M + free[i] * nj;
+    for (int j = 0; j < i; ++j) {
+      double s = row[free[j]];
+      for (int k = 0; k < j; ++k) s -= W[i][k] * L[j][k];
+      W[i][j] = s, L[i][j] = s * dinv[j];
+    }
+    double d = row[free[i]];
+    for (int k = 0; k < i; ++k) d -= W[i][k] * L[i][k];
+    dinv[i] = 1.0 / d;
+  }
+  for (int i = 0; i < nf; ++i) {
+    double s = rhs[i];
+    for (int k = 0; k < i; ++k) s -= L[i][k] * y[k];
+    y[i] = s;
+  }
+  for (int i = nf - 1; i >= 0; --i) {
+    double s = y[i] * dinv[i];
+    for (int k = i + 1; k < nf; ++k) s -= L[k][i] * x[k];
+    x[i] = s;
+  }
 }
 
 }  // namespace
@@ -266,6 +479,12 @@ ChainKernel::ChainKernel(const SerialChain<double>& chain) {
       b.h[j] = cb.mass * c[j];
       for (int k = 0; k < 3; ++k) b.Ef[j][k] = Ef(j, k), b.Ibar[j][k] = Ibar(j, k);
     }
+    b.kind = FixedRotationKind(b.Ef);
+    if (b.kind != kGeneral) {  // Ef taken as the signed permutation itself
+      const SignedPermutation& P = kSignedPermutations[b.kind];
+      for (int j = 0; j < 3; ++j)
+        for (int k = 0; k < 3; ++k) b.Ef[j][k] = k == P.p[j] ? P.s[j] : 0.0;
+    }
     b.revolute = cb.type == ChainJointType::kRevolute;
     b.m = cb.mass;
     bodies_.push_back(b);
@@ -277,10 +496,11 @@ void ChainKernel::TermsInto(const double* q, const double* qd, double* M, double
                             double* g) const {
   Xform X[kMaxChainDof];
   Inertia Ic[kMaxChainDof];
+  V3 fn[kMaxChainDof], ff[kMaxChainDof];
   Transforms(bodies_, q, X);
-  Composites(bodies_, X, Ic);
+  BodyForces(bodies_, X, qd, gravity_, fn, ff);
+  Backward(bodies_, X, fn, ff, h, Ic);
   Mass(bodies_, X, Ic, dof(), M);
-  Bias(bodies_, X, qd, gravity_, h);
   if (g != nullptr) GravityTerms(bodies_, X, Ic, gravity_, g);
 }
 
@@ -288,6 +508,12 @@ double ChainKernel::Energy(const double* q, const double* qd) const {
   Xform X[kMaxChainDof];
   Transforms(bodies_, q, X);
   return ChainEnergy(bodies_, X, qd, gravity_);
+}
+
+std::vector<int> ChainKernel::FixedRotationKinds() const {
+  std::vector<int> out;
+  for (const Body& b : bodies_) out.push_back(b.kind);
+  return out;
 }
 
 ChainPlantKernel::ChainPlantKernel(const PlantParams<double>& p)
@@ -314,10 +540,11 @@ void ChainPlantKernel::Accelerations(const double* q, const double* v, const dou
   for (int j = 0; j < nj; ++j) ql[j] = q[drives_[j].link], vl[j] = v[drives_[j].link];
   Xform X[kMaxChainDof];
   Inertia Ic[kMaxChainDof];
+  V3 fn[kMaxChainDof], ff[kMaxChainDof];
   Transforms(chain_.bodies_, ql, X);
-  Composites(chain_.bodies_, X, Ic);
+  BodyForces(chain_.bodies_, X, vl, chain_.gravity_, fn, ff);
+  Backward(chain_.bodies_, X, fn, ff, h, Ic);
   Mass(chain_.bodies_, X, Ic, nj, Mc);
-  Bias(chain_.bodies_, X, vl, chain_.gravity_, h);
 
   // F = tau - D qd - h - spring (DynamicsInto, ChainPlantDynamicsInto).
   double F[kMaxDof];
@@ -349,38 +576,23 @@ void ChainPlantKernel::Accelerations(const double* q, const double* v, const dou
 
   // The links' free block by LDL^T without pivoting (SolveChainMass), in plant order.
   int free[kMaxChainDof];
+  double rhs[kMaxChainDof], x[kMaxChainDof];
   int nf = 0;
   for (int j : link_order_) {
-    if (stuck != nullptr && stuck[drives_[j].link]) {
-      a[drives_[j].link] = 0.0;
+    const int li = drives_[j].link;
+    if (stuck != nullptr && stuck[li]) {
+      a[li] = 0.0;
     } else {
-      free[nf++] = j;
+      free[nf] = j, rhs[nf] = F[li];
+      ++nf;
     }
   }
-  double L[kMaxChainDof][kMaxChainDof], d[kMaxChainDof], dinv[kMaxChainDof];
-  double y[kMaxChainDof], x[kMaxChainDof];
-  for (int i = 0; i < nf; ++i) {
-    for (int j = 0; j <= i; ++j) {
-      double s = Mc[free[i] * nj + free[j]];
-      for (int k = 0; k < j; ++k) s -= L[i][k] * L[j][k] * d[k];
-      if (i == j) {
-        d[i] = s, dinv[i] = 1.0 / s;
-      } else {
-        L[i][j] = s * dinv[j];
-      }
-    }
+  switch (nf) {  // the sizes of the shipped arms unrolled
+    case 6: SolveFree<6>(6, Mc, nj, free, rhs, x); break;
+    case 2: SolveFree<2>(2, Mc, nj, free, rhs, x); break;
+    default: SolveFree<0>(nf, Mc, nj, free, rhs, x);
   }
-  for (int i = 0; i < nf; ++i) {
-    double s = F[drives_[free[i]].link];
-    for (int k = 0; k < i; ++k) s -= L[i][k] * y[k];
-    y[i] = s;
-  }
-  for (int i = nf - 1; i >= 0; --i) {
-    double s = y[i] * dinv[i];
-    for (int k = i + 1; k < nf; ++k) s -= L[k][i] * x[k];
-    x[i] = s;
-    a[drives_[free[i]].link] = s;
-  }
+  for (int i = 0; i < nf; ++i) a[drives_[free[i]].link] = x[i];
   if (stuck == nullptr) return;
   for (int j = 0; j < nj; ++j) {
     const int li = drives_[j].link;

@@ -13,17 +13,30 @@
 //   the URDF origin). So a joint transform is X_i = rot(Rz(q_i)^T Rf_i^T) xlt(r_i): one sine and
 //   cosine and two rows of a 3 x 3 matrix per revolute joint, and S_i = (e_z, 0) or (0, e_z),
 //   so S^T f and I S pick entries instead of multiplying by the axis;
+// * the kind of each fixed rotation Rf_i^T: one of the 24 signed permutations (DH-like frames:
+//   twists of 0, +-90, 180 degrees; every joint of the shipped PUMA 560 and Pelican) or general.
+//   For a signed permutation P, E = Rz(q)^T P is applied as the permutation with signs (no
+//   arithmetic) and the turn by (cos q, sin q) (4 products), E^T I E as P^T (Rz I Rz^T) P, each
+//   compiled per kind and chosen by one jump per joint; a general Rf keeps E formed (3 x 3
+//   products). A rotation within kFixedRotationTolerance = 1e-14 of a signed permutation, entry
+//   by entry, is taken as it (an rpy of 1.5707963267948966 leaves entries of about 1e-16 where
+//   the twist has 0): a change of the model far below the 1e-12 to which the kernel agrees
+//   with the templated path;
 // * each body's inertia (m, h = m c, Ibar about the frame origin, RBDA eq. 2.63) in J_i;
 // * the plant's coordinates of each joint, its drive, and the nonzero entries of D.
 //
 // Algorithms (as serial_chain.hpp): the RNEA (RBDA table 5.1) for C qd + g, the CRBA (table 6.2)
 // for M, g from the composite inertias, then the free coordinates' block of M solved by LDL^T
-// without pivoting. The motors of flexible joints have a diagonal inertia (Spong's model, no
-// coupling with the links in M), so they are solved one by one and only the links' block
-// (at most 6 x 6 here) is factorised. The articulated-body algorithm is not used: a stuck
-// coordinate is a row and column left out of the dense solve, which ABA can only do in its hybrid
-// form, and for 6 joints the solve is the small part of the cost (docs/performance.md, "Chain
-// dynamics").
+// without pivoting. The RNEA's body force is written with Jacobi's identity as
+// (Ibar dw + w x Ibar w + h x ac, m ac - h x dw - w x (h x w)), ac = dv + w x v the classical
+// acceleration of the frame's origin (six cross products where I a + v x* I v takes seven); the
+// RNEA's backward pass and the composite inertias go in one pass, and of what crosses joint 1
+// only its projection on joint 0 is computed. The motors of flexible joints have a diagonal inertia
+// (Spong's model, no coupling with the links in M), so they are solved one by one and only the
+// links' block (at most 6 x 6 here) is factorised. The articulated-body algorithm is not used: a
+// stuck coordinate is a row and column left out of the dense solve, which ABA can only do in its
+// hybrid form, and for 6 joints the solve is the small part of the cost (docs/performance.md,
+// "Chain dynamics").
 #pragma once
 
 #include <vector>
@@ -47,8 +60,19 @@ class ChainKernel {
   // 1/2 qd^T M(q) qd + V_gravity(q), J: as the kinetic energy plus GravityPotential.
   double Energy(const double* q, const double* qd) const;
 
+  // The fixed rotations with their own arithmetic: the 24 signed permutations (kinds 0..23,
+  // 0 the identity); any other is kGeneral. A rotation within kFixedRotationTolerance of one,
+  // entry by entry, is taken as that one (a URDF's rpy of 1.5707963267948966 gives entries of
+  // 1e-16 where the DH twist has 0).
+  static constexpr int kFixedRotations = 24;
+  static constexpr int kGeneral = -1;
+  static constexpr double kFixedRotationTolerance = 1e-14;
+  // Per joint, the kind of its fixed rotation Rf^T (for tests and benchmarks).
+  std::vector<int> FixedRotationKinds() const;
+
   // Kinematic and inertial constants of one joint and the body it moves, in its joint frame.
   struct Body {
+    int kind;           // of Ef: 0..kFixedRotations - 1 or kGeneral
     double Ef[3][3];    // Rf^T: J_{i-1} coordinates -> J_i coordinates at q_i = 0
     double r[3];        // m, J_i's origin at q_i = 0 in J_{i-1} coordinates
     bool revolute;      // else prismatic
