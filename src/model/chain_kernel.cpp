@@ -31,6 +31,16 @@ inline V3 Mul(const double (&A)[3][3], const V3& w) {
           A[2][0] * w.x + A[2][1] * w.y + A[2][2] * w.z};
 }
 
+// sin x and cos x in one call: glibc's sincos, which gives the values of std::sin and std::cos
+// (the same code; no argument of 2e7 random ones in [-20, 20] rad differed). It is called by
+// another name because GCC turns a call of sincos into separate calls of sin and cos.
+#if defined(__GLIBC__)
+extern "C" void pbtune_glibc_sincos(double x, double* s, double* c) __asm__("sincos");
+inline void SinCos(double x, double& s, double& c) { pbtune_glibc_sincos(x, &s, &c); }
+#else
+inline void SinCos(double x, double& s, double& c) { s = std::sin(x), c = std::cos(x); }
+#endif
+
 // The 24 rotations that are signed permutations, (P w)_j = s_j w_{p_j}: the fixed rotations of
 // DH-like frames (twists of 0, +-90 and 180 degrees). The identity is the first.
 struct SignedPermutation {
@@ -229,9 +239,7 @@ void Transforms(const std::vector<ChainKernel::Body>& bodies, const double* q, X
     x.r = Load(b.r);
     x.kind = b.kind;
     if (b.revolute) {
-      // glibc's sincos: the same values as std::sin and std::cos (the same code; no argument of
-      // 2e7 random ones differed), in one call.
-      sincos(q[i], &x.s, &x.c);
+      SinCos(q[i], x.s, x.c);
     } else {
       // The origin moves by q along Rf e_z (row 2 of Rf^T), in parent coordinates.
       x.c = 1.0, x.s = 0.0;
@@ -519,17 +527,28 @@ std::vector<int> ChainKernel::FixedRotationKinds() const {
 ChainPlantKernel::ChainPlantKernel(const PlantParams<double>& p)
     : chain_(p.chain.chain), n_(p.n()) {
   const ChainPlantParams<double>& c = p.chain;
+  Eigen::MatrixXd D = p.damping;  // with the drives' dampings (as PlantFromUrdf moves them)
   for (int j = 0; j < c.joints(); ++j) {
     const ChainJointDrive<double>& d = c.drives[j];
-    drives_.push_back({c.LinkIndex(j), c.ActuatedIndex(j), d.flexible, d.motor_inertia, d.stiffness,
-                       d.spring_damping, d.link_viscous, d.motor_viscous});
+    const int li = c.LinkIndex(j), mi = c.ActuatedIndex(j);
+    drives_.push_back({li, mi, d.flexible, d.motor_inertia, d.stiffness});
     link_order_.push_back(j);
+    D(li, li) += d.link_viscous;
+    if (d.flexible) {
+      D(li, li) += d.spring_damping;
+      D(mi, mi) += d.motor_viscous + d.spring_damping;
+      D(li, mi) -= d.spring_damping;
+      D(mi, li) -= d.spring_damping;
+    }
   }
   std::sort(link_order_.begin(), link_order_.end(),
             [&](int a, int b) { return drives_[a].link < drives_[b].link; });
-  for (int i = 0; i < n_; ++i)
+  damping_row_.push_back(0);
+  for (int i = 0; i < n_; ++i) {
     for (int j = 0; j < n_; ++j)
-      if (p.damping(i, j) != 0.0) damping_.push_back({i, j, p.damping(i, j)});
+      if (D(i, j) != 0.0) damping_.push_back({j, D(i, j)});
+    damping_row_.push_back(static_cast<int>(damping_.size()));
+  }
 }
 
 void ChainPlantKernel::Accelerations(const double* q, const double* v, const double* tau,
@@ -537,7 +556,10 @@ void ChainPlantKernel::Accelerations(const double* q, const double* v, const dou
   const int nj = chain_.dof();
   double ql[kMaxChainDof], vl[kMaxChainDof], h[kMaxChainDof];
   double Mc[kMaxChainDof * kMaxChainDof];
-  for (int j = 0; j < nj; ++j) ql[j] = q[drives_[j].link], vl[j] = v[drives_[j].link];
+  int g = 0;
+  do {  // a chain has a joint (ChainKernel's precondition); GCC cannot tell with a for loop
+    ql[g] = q[drives_[g].link], vl[g] = v[drives_[g].link];
+  } while (++g < nj);
   Xform X[kMaxChainDof];
   Inertia Ic[kMaxChainDof];
   V3 fn[kMaxChainDof], ff[kMaxChainDof];
@@ -548,21 +570,21 @@ void ChainPlantKernel::Accelerations(const double* q, const double* v, const dou
 
   // F = tau - D qd - h - spring (DynamicsInto, ChainPlantDynamicsInto).
   double F[kMaxDof];
-  for (int i = 0; i < n_; ++i) F[i] = tau[i];
-  {
-    double dv[kMaxDof] = {};
-    for (const DampingEntry& e : damping_) dv[e.i] += e.d * v[e.j];
-    for (int i = 0; i < n_; ++i) F[i] -= dv[i];
+  for (int i = 0; i < n_; ++i) {
+    double dv = 0.0;
+    for (int e = damping_row_[i]; e < damping_row_[i + 1]; ++e)
+      dv += damping_[e].d * v[damping_[e].j];
+    F[i] = tau[i] - dv;
   }
   for (int j = 0; j < nj; ++j) {
     const Drive& d = drives_[j];
     const int li = d.link;
-    F[li] -= h[j] + d.link_viscous * v[li];
+    F[li] -= h[j];
     if (d.flexible) {
       const int mi = d.actuated;
-      const double spring = d.stiffness * (q[li] - q[mi]) + d.spring_damping * (v[li] - v[mi]);
+      const double spring = d.stiffness * (q[li] - q[mi]);
       F[li] -= spring;
-      F[mi] += spring - d.motor_viscous * v[mi];
+      F[mi] += spring;
       // The motor: B thetadd = F (no coupling in M).
       if (stuck != nullptr && stuck[mi]) {
         a[mi] = 0.0, stick[mi] = F[mi];
@@ -587,8 +609,11 @@ void ChainPlantKernel::Accelerations(const double* q, const double* v, const dou
       ++nf;
     }
   }
-  switch (nf) {  // the sizes of the shipped arms unrolled
+  switch (nf) {  // the sizes of the shipped arms (and the PUMA's with wrist joints held) unrolled
     case 6: SolveFree<6>(6, Mc, nj, free, rhs, x); break;
+    case 5: SolveFree<5>(5, Mc, nj, free, rhs, x); break;
+    case 4: SolveFree<4>(4, Mc, nj, free, rhs, x); break;
+    case 3: SolveFree<3>(3, Mc, nj, free, rhs, x); break;
     case 2: SolveFree<2>(2, Mc, nj, free, rhs, x); break;
     default: SolveFree<0>(nf, Mc, nj, free, rhs, x);
   }

@@ -103,20 +103,22 @@ class ChainPlantKernel {
   double Energy(const double* q, const double* v) const;
 
  private:
+  // A joint's drive; its viscous and spring dampings are entries of damping_.
   struct Drive {
     int link;      // plant coordinate of the joint's link
     int actuated;  // plant coordinate of its actuated coordinate (the link when rigid)
     bool flexible;
-    double motor_inertia, stiffness, spring_damping, link_viscous, motor_viscous;
+    double motor_inertia, stiffness;
   };
   struct DampingEntry {
-    int i, j;
+    int j;  // column
     double d;
   };
   ChainKernel chain_;
   std::vector<Drive> drives_;
   std::vector<int> link_order_;        // joints by increasing plant coordinate of their link
-  std::vector<DampingEntry> damping_;  // nonzero entries of D, row by row
+  std::vector<DampingEntry> damping_;  // nonzero entries of D with the drives' dampings, by row
+  std::vector<int> damping_row_;       // row i's entries: damping_row_[i] .. damping_row_[i + 1]
   int n_;
 };
 
