@@ -106,8 +106,10 @@ TEST(ChainKernel, TurnedJointFramesKeepTheDynamics) {
 
 // The 24 rotations that are signed permutations, each as the fixed rotation of a joint between
 // two others: the kernel takes each with its own arithmetic (ChainKernel::FixedRotationKinds),
-// and M, C qd + g, g and the energy stay those of the templated path. The same rotation 1e-16
-// away (as a URDF's rpy of pi/2 gives) takes the same arithmetic; 1e-12 away, the general one.
+// and M, C qd + g, g and the energy stay those of the templated path. The same rotation turned
+// by 1e-16 rad (as a URDF's rpy of pi/2 leaves it) takes the same arithmetic; turned by 1e-12
+// rad, the general one.
+// Each with joint 1's origin away from joint 0's and on it (a rotation alone, its own code).
 TEST(ChainKernel, EverySignedPermutationKeepsTheDynamics) {
   std::vector<Eigen::Matrix3d> rotations;
   const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
@@ -123,16 +125,24 @@ TEST(ChainKernel, EverySignedPermutationKeepsTheDynamics) {
   std::mt19937 rng(17);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (const Eigen::Matrix3d& P : rotations) {
-    for (const double offset : {0.0, 1e-16, 1e-12}) {
+    for (int variant = 0; variant < 6; ++variant) {
+      const double offset = variant % 3 == 0 ? 0.0 : variant % 3 == 1 ? 1e-16 : 1e-12;
+      const bool on_parent_origin = variant >= 3;
       SerialChain<double> chain;
       chain.gravity = Eigen::Vector3d(0.3, -0.2, -9.81);
       for (int i = 0; i < 3; ++i) {
         ChainBody<double> b;
         b.type = i == 2 ? ChainJointType::kPrismatic : ChainJointType::kRevolute;
         // Joint 1's frame is P^T in joint 0's, so its fixed rotation Rf^T (axes z) is P.
-        b.origin_rotation = i == 1 ? Eigen::Matrix3d(P.transpose()) : Eigen::Matrix3d::Identity();
-        if (i == 1) b.origin_rotation(0, 1) += offset;
-        b.origin_translation = Eigen::Vector3d(0.1 + 0.05 * i, -0.2, 0.3 * i);
+        // `offset`: turned by that angle (rad) about an axis along none of the frame's.
+        const Eigen::Matrix3d turn =
+            Eigen::AngleAxisd(offset, Eigen::Vector3d(1.0, 2.0, 2.0).normalized())
+                .toRotationMatrix();
+        b.origin_rotation =
+            i == 1 ? Eigen::Matrix3d(turn * P.transpose()) : Eigen::Matrix3d::Identity();
+        b.origin_translation = i == 1 && on_parent_origin
+                                   ? Eigen::Vector3d::Zero()
+                                   : Eigen::Vector3d(0.1 + 0.05 * i, -0.2, 0.3 * i);
         b.mass = 1.0 + i;
         b.com = Eigen::Vector3d(0.05, -0.1 * i, 0.2);
         b.inertia << 0.3, 0.01, -0.02, 0.01, 0.25, 0.03, -0.02, 0.03, 0.2;

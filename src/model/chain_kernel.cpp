@@ -73,37 +73,47 @@ struct Xform {
   double c, s;
   V3 r;
   int kind;
+  bool shift;  // r != 0 (or prismatic); else X is a rotation alone
   double E[3][3];
 };
 
 // How E is applied, chosen per joint at compile time: Rf^T one of the signed permutations (only
 // the turn by (c, s) is arithmetic) or a general rotation (E formed, 3 x 3 products).
-template <int K>
+// Shift: whether X has a translation (false: r = 0, the translation's terms left out).
+template <int K, bool Shift>
 struct Fixed {
   static constexpr SignedPermutation P = kSignedPermutations[K];
+  static constexpr bool kShift = Shift;
 };
-struct General {};
+template <bool Shift>
+struct General {
+  static constexpr bool kShift = Shift;
+};
 
 // E w.
-template <int K>
-inline V3 Rot(Fixed<K>, const Xform& X, const V3& w) {
-  constexpr SignedPermutation P = Fixed<K>::P;
+template <int K, bool S>
+inline V3 Rot(Fixed<K, S>, const Xform& X, const V3& w) {
+  constexpr SignedPermutation P = Fixed<K, S>::P;
   const double u0 = P.s[0] * Get(w, P.p[0]), u1 = P.s[1] * Get(w, P.p[1]),
                u2 = P.s[2] * Get(w, P.p[2]);
   return {X.c * u0 + X.s * u1, X.c * u1 - X.s * u0, u2};
 }
-inline V3 Rot(General, const Xform& X, const V3& w) { return Mul(X.E, w); }
+template <bool S>
+inline V3 Rot(General<S>, const Xform& X, const V3& w) {
+  return Mul(X.E, w);
+}
 
 // E^T f.
-template <int K>
-inline V3 RotT(Fixed<K>, const Xform& X, const V3& f) {
-  constexpr SignedPermutation P = Fixed<K>::P;
+template <int K, bool S>
+inline V3 RotT(Fixed<K, S>, const Xform& X, const V3& f) {
+  constexpr SignedPermutation P = Fixed<K, S>::P;
   const double g[3] = {X.c * f.x - X.s * f.y, X.s * f.x + X.c * f.y, f.z};
   V3 o;
   for (int j = 0; j < 3; ++j) At(o, P.p[j]) = P.s[j] * g[j];
   return o;
 }
-inline V3 RotT(General, const Xform& X, const V3& f) {
+template <bool S>
+inline V3 RotT(General<S>, const Xform& X, const V3& f) {
   const auto& E = X.E;
   return {E[0][0] * f.x + E[1][0] * f.y + E[2][0] * f.z,
           E[0][1] * f.x + E[1][1] * f.y + E[2][1] * f.z,
@@ -111,9 +121,9 @@ inline V3 RotT(General, const Xform& X, const V3& f) {
 }
 
 // E^T I E of a symmetric I into B.
-template <int K>
-inline void Congruence(Fixed<K>, const Xform& X, const double (&I)[3][3], double (&B)[3][3]) {
-  constexpr SignedPermutation P = Fixed<K>::P;
+template <int K, bool S>
+inline void Congruence(Fixed<K, S>, const Xform& X, const double (&I)[3][3], double (&B)[3][3]) {
+  constexpr SignedPermutation P = Fixed<K, S>::P;
   // Rz I Rz^T (E = Rz^T P, so E^T I E = P^T (Rz I Rz^T) P), symmetric.
   const double c = X.c, s = X.s, cc = c * c, ss = s * s, cs = c * s;
   const double a = I[0][0], b = I[0][1], d = I[0][2], e = I[1][1], f = I[1][2];
@@ -130,7 +140,8 @@ inline void Congruence(Fixed<K>, const Xform& X, const double (&I)[3][3], double
     }
   }
 }
-inline void Congruence(General, const Xform& X, const double (&I)[3][3], double (&B)[3][3]) {
+template <bool S>
+inline void Congruence(General<S>, const Xform& X, const double (&I)[3][3], double (&B)[3][3]) {
   const auto& E = X.E;
   double A[3][3];  // I E
   for (int j = 0; j < 3; ++j)
@@ -143,38 +154,38 @@ inline void Congruence(General, const Xform& X, const double (&I)[3][3], double 
   }
 }
 
-// Calls f(Fixed<K>{}) for the joint's kind K, f(General{}) for kind ChainKernel::kGeneral: a
-// jump table, so that the passes below (flattened: everything inlined) pay one indirect jump per
-// joint for the arithmetic of its kind.
+// Calls f(Fixed<K, shift>{}) for the joint's kind K, f(General<shift>{}) for kind
+// ChainKernel::kGeneral: a jump table, so that the passes below (flattened: everything inlined)
+// pay one indirect jump per joint for the arithmetic of its kind.
 template <class F>
-inline void Dispatch(int kind, F&& f) {
+inline void Dispatch(const Xform& x, F&& f) {
   static_assert(ChainKernel::kFixedRotations == 24, "one case per signed permutation");
-  switch (kind) {
-    case 0: return f(Fixed<0>{});
-    case 1: return f(Fixed<1>{});
-    case 2: return f(Fixed<2>{});
-    case 3: return f(Fixed<3>{});
-    case 4: return f(Fixed<4>{});
-    case 5: return f(Fixed<5>{});
-    case 6: return f(Fixed<6>{});
-    case 7: return f(Fixed<7>{});
-    case 8: return f(Fixed<8>{});
-    case 9: return f(Fixed<9>{});
-    case 10: return f(Fixed<10>{});
-    case 11: return f(Fixed<11>{});
-    case 12: return f(Fixed<12>{});
-    case 13: return f(Fixed<13>{});
-    case 14: return f(Fixed<14>{});
-    case 15: return f(Fixed<15>{});
-    case 16: return f(Fixed<16>{});
-    case 17: return f(Fixed<17>{});
-    case 18: return f(Fixed<18>{});
-    case 19: return f(Fixed<19>{});
-    case 20: return f(Fixed<20>{});
-    case 21: return f(Fixed<21>{});
-    case 22: return f(Fixed<22>{});
-    case 23: return f(Fixed<23>{});
-    default: return f(General{});
+  switch (x.kind) {
+    case 0: return x.shift ? f(Fixed<0, true>{}) : f(Fixed<0, false>{});
+    case 1: return x.shift ? f(Fixed<1, true>{}) : f(Fixed<1, false>{});
+    case 2: return x.shift ? f(Fixed<2, true>{}) : f(Fixed<2, false>{});
+    case 3: return x.shift ? f(Fixed<3, true>{}) : f(Fixed<3, false>{});
+    case 4: return x.shift ? f(Fixed<4, true>{}) : f(Fixed<4, false>{});
+    case 5: return x.shift ? f(Fixed<5, true>{}) : f(Fixed<5, false>{});
+    case 6: return x.shift ? f(Fixed<6, true>{}) : f(Fixed<6, false>{});
+    case 7: return x.shift ? f(Fixed<7, true>{}) : f(Fixed<7, false>{});
+    case 8: return x.shift ? f(Fixed<8, true>{}) : f(Fixed<8, false>{});
+    case 9: return x.shift ? f(Fixed<9, true>{}) : f(Fixed<9, false>{});
+    case 10: return x.shift ? f(Fixed<10, true>{}) : f(Fixed<10, false>{});
+    case 11: return x.shift ? f(Fixed<11, true>{}) : f(Fixed<11, false>{});
+    case 12: return x.shift ? f(Fixed<12, true>{}) : f(Fixed<12, false>{});
+    case 13: return x.shift ? f(Fixed<13, true>{}) : f(Fixed<13, false>{});
+    case 14: return x.shift ? f(Fixed<14, true>{}) : f(Fixed<14, false>{});
+    case 15: return x.shift ? f(Fixed<15, true>{}) : f(Fixed<15, false>{});
+    case 16: return x.shift ? f(Fixed<16, true>{}) : f(Fixed<16, false>{});
+    case 17: return x.shift ? f(Fixed<17, true>{}) : f(Fixed<17, false>{});
+    case 18: return x.shift ? f(Fixed<18, true>{}) : f(Fixed<18, false>{});
+    case 19: return x.shift ? f(Fixed<19, true>{}) : f(Fixed<19, false>{});
+    case 20: return x.shift ? f(Fixed<20, true>{}) : f(Fixed<20, false>{});
+    case 21: return x.shift ? f(Fixed<21, true>{}) : f(Fixed<21, false>{});
+    case 22: return x.shift ? f(Fixed<22, true>{}) : f(Fixed<22, false>{});
+    case 23: return x.shift ? f(Fixed<23, true>{}) : f(Fixed<23, false>{});
+    default: return x.shift ? f(General<true>{}) : f(General<false>{});
   }
 }
 
@@ -197,9 +208,15 @@ inline void ToParent(R rot, const Xform& X, const Inertia& I, const ChainKernel:
   const V3& r = X.r;
   const V3 u = RotT(rot, X, I.h);
   to.m = own.m + I.m;
-  to.h = Load(own.h) + u + I.m * r;
   double B[3][3];
   Congruence(rot, X, I.I, B);
+  if constexpr (!R::kShift) {
+    to.h = Load(own.h) + u;
+    for (int j = 0; j < 3; ++j)
+      for (int k = 0; k < 3; ++k) to.I[j][k] = own.Ibar[j][k] + B[j][k];
+    return;
+  }
+  to.h = Load(own.h) + u + I.m * r;
   const double d = 2.0 * Dot(r, u) + I.m * Dot(r, r);
   const double rv[3] = {r.x, r.y, r.z}, uv[3] = {u.x, u.y, u.z};
   for (int j = 0; j < 3; ++j) {
@@ -216,7 +233,8 @@ inline void ToParent(R rot, const Xform& X, const Inertia& I, const ChainKernel:
 template <class R>
 inline void ForceToParent(R rot, const Xform& X, V3& n, V3& f) {
   f = RotT(rot, X, f);
-  n = RotT(rot, X, n) + Cross(X.r, f);
+  n = RotT(rot, X, n);
+  if constexpr (R::kShift) n += Cross(X.r, f);
 }
 
 // S^T (n, f) with S = (e_z, 0) or (0, e_z).
@@ -228,6 +246,7 @@ inline double ProjectedToParent(R rot, const Xform& X, bool revolute_parent, con
                                 const V3& f) {
   const V3 fp = RotT(rot, X, f);
   if (!revolute_parent) return fp.z;
+  if constexpr (!R::kShift) return RotT(rot, X, n).z;
   return RotT(rot, X, n).z + (X.r.x * fp.y - X.r.y * fp.x);
 }
 
@@ -238,6 +257,7 @@ void Transforms(const std::vector<ChainKernel::Body>& bodies, const double* q, X
     Xform& x = X[i];
     x.r = Load(b.r);
     x.kind = b.kind;
+    x.shift = !b.revolute || x.r.x != 0.0 || x.r.y != 0.0 || x.r.z != 0.0;
     if (b.revolute) {
       SinCos(q[i], x.s, x.c);
     } else {
@@ -264,8 +284,10 @@ inline Velocity Propagate(const ChainKernel::Body& b, const Xform& x, bool first
                           const V3& v, double qd) {
   Velocity o{{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
   if (!first) {
-    const V3 t = v - Cross(x.r, w);
-    Dispatch(x.kind, [&](auto rot) { o.w = Rot(rot, x, w), o.v = Rot(rot, x, t); });
+    Dispatch(x, [&](auto rot) {
+      o.w = Rot(rot, x, w);
+      o.v = Rot(rot, x, decltype(rot)::kShift ? v - Cross(x.r, w) : v);
+    });
   }
   if (b.revolute) {
     o.w.z += qd;
@@ -293,11 +315,16 @@ PBTUNE_FLATTEN void BodyForces(const std::vector<ChainKernel::Body>& bodies, con
     const Xform& x = X[i];
     V3 wi{0.0, 0.0, 0.0}, dwi{0.0, 0.0, 0.0}, aci;
     if (i > 0) {
-      const V3 t = ac + Cross(dw, x.r) + Cross(w, Cross(w, x.r));
-      Dispatch(x.kind,
-               [&](auto rot) { wi = Rot(rot, x, w), dwi = Rot(rot, x, dw), aci = Rot(rot, x, t); });
+      Dispatch(x, [&](auto rot) {
+        wi = Rot(rot, x, w), dwi = Rot(rot, x, dw);
+        if constexpr (decltype(rot)::kShift) {
+          aci = Rot(rot, x, ac + Cross(dw, x.r) + Cross(w, Cross(w, x.r)));
+        } else {
+          aci = Rot(rot, x, ac);
+        }
+      });
     } else {  // the base at rest
-      Dispatch(x.kind, [&](auto rot) { aci = Rot(rot, x, ac); });
+      Dispatch(x, [&](auto rot) { aci = Rot(rot, x, ac); });
     }
     const double s = qd[i];
     const V3 wxs{s * wi.y, -s * wi.x, 0.0};  // (E w) x e_z s
@@ -328,7 +355,7 @@ PBTUNE_FLATTEN void Backward(const std::vector<ChainKernel::Body>& bodies, const
   double h0 = 0.0;
   for (int i = nb - 1; i > 0; --i) {
     h[i] = Project(bodies[i].revolute, fn[i], ff[i]);
-    Dispatch(X[i].kind, [&](auto rot) {
+    Dispatch(X[i], [&](auto rot) {
       if (i > 1) {
         ForceToParent(rot, X[i], fn[i], ff[i]);
       } else {
@@ -360,12 +387,12 @@ PBTUNE_FLATTEN void Mass(const std::vector<ChainKernel::Body>& bodies, const Xfo
       M[i * ld + i] = I.m;
     }
     for (int j = i; j > 1; --j) {
-      Dispatch(X[j].kind, [&](auto rot) { ForceToParent(rot, X[j], fn, ff); });
+      Dispatch(X[j], [&](auto rot) { ForceToParent(rot, X[j], fn, ff); });
       M[i * ld + (j - 1)] = M[(j - 1) * ld + i] = Project(bodies[j - 1].revolute, fn, ff);
     }
     if (i > 0) {
       double m0 = 0.0;
-      Dispatch(X[1].kind,
+      Dispatch(X[1],
                [&](auto rot) { m0 = ProjectedToParent(rot, X[1], bodies[0].revolute, fn, ff); });
       M[i * ld] = M[i] = m0;
     }
@@ -377,7 +404,7 @@ PBTUNE_FLATTEN void GravityTerms(const std::vector<ChainKernel::Body>& bodies, c
                                  const Inertia* Ic, const double* gravity, double* g) {
   V3 a{-gravity[0], -gravity[1], -gravity[2]};
   for (int i = 0; i < static_cast<int>(bodies.size()); ++i) {
-    Dispatch(X[i].kind, [&](auto rot) { a = Rot(rot, X[i], a); });
+    Dispatch(X[i], [&](auto rot) { a = Rot(rot, X[i], a); });
     g[i] = bodies[i].revolute ? Ic[i].h.x * a.y - Ic[i].h.y * a.x : Ic[i].m * a.z;
   }
 }
@@ -394,7 +421,7 @@ PBTUNE_FLATTEN double ChainEnergy(const std::vector<ChainKernel::Body>& bodies, 
     const ChainKernel::Body& b = bodies[i];
     const Xform& x = X[i];
     s += Dot(gi, x.r);
-    Dispatch(x.kind, [&](auto rot) { gi = Rot(rot, x, gi); });
+    Dispatch(x, [&](auto rot) { gi = Rot(rot, x, gi); });
     const Velocity vel = Propagate(b, x, i == 0, w, v, qd[i]);
     w = vel.w, v = vel.v;
     const V3 h = Load(b.h);
