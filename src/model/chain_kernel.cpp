@@ -257,7 +257,7 @@ void Transforms(const std::vector<ChainKernel::Body>& bodies, const double* q, X
     Xform& x = X[i];
     x.r = Load(b.r);
     x.kind = b.kind;
-    x.shift = !b.revolute || x.r.x != 0.0 || x.r.y != 0.0 || x.r.z != 0.0;
+    x.shift = b.shift;
     if (b.revolute) {
       SinCos(q[i], x.s, x.c);
     } else {
@@ -521,6 +521,7 @@ ChainKernel::ChainKernel(const SerialChain<double>& chain) {
         for (int k = 0; k < 3; ++k) b.Ef[j][k] = k == P.p[j] ? P.s[j] : 0.0;
     }
     b.revolute = cb.type == ChainJointType::kRevolute;
+    b.shift = !b.revolute || r != Eigen::Vector3d::Zero();
     b.m = cb.mass;
     bodies_.push_back(b);
     Ra_parent = Ra;
@@ -570,12 +571,9 @@ ChainPlantKernel::ChainPlantKernel(const PlantParams<double>& p)
   }
   std::sort(link_order_.begin(), link_order_.end(),
             [&](int a, int b) { return drives_[a].link < drives_[b].link; });
-  damping_row_.push_back(0);
-  for (int i = 0; i < n_; ++i) {
+  for (int i = 0; i < n_; ++i)
     for (int j = 0; j < n_; ++j)
-      if (D(i, j) != 0.0) damping_.push_back({j, D(i, j)});
-    damping_row_.push_back(static_cast<int>(damping_.size()));
-  }
+      if (D(i, j) != 0.0) damping_.push_back({i, j, D(i, j)});
 }
 
 void ChainPlantKernel::Accelerations(const double* q, const double* v, const double* tau,
@@ -596,13 +594,9 @@ void ChainPlantKernel::Accelerations(const double* q, const double* v, const dou
   Mass(chain_.bodies_, X, Ic, nj, Mc);
 
   // F = tau - D qd - h - spring (DynamicsInto, ChainPlantDynamicsInto).
-  double F[kMaxDof];
-  for (int i = 0; i < n_; ++i) {
-    double dv = 0.0;
-    for (int e = damping_row_[i]; e < damping_row_[i + 1]; ++e)
-      dv += damping_[e].d * v[damping_[e].j];
-    F[i] = tau[i] - dv;
-  }
+  double F[kMaxDof], dv[kMaxDof] = {};
+  for (const DampingEntry& e : damping_) dv[e.i] += e.d * v[e.j];
+  for (int i = 0; i < n_; ++i) F[i] = tau[i] - dv[i];
   for (int j = 0; j < nj; ++j) {
     const Drive& d = drives_[j];
     const int li = d.link;

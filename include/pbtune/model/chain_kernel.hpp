@@ -76,6 +76,7 @@ class ChainKernel {
     double Ef[3][3];    // Rf^T: J_{i-1} coordinates -> J_i coordinates at q_i = 0
     double r[3];        // m, J_i's origin at q_i = 0 in J_{i-1} coordinates
     bool revolute;      // else prismatic
+    bool shift;         // r != 0 or prismatic (else X_i is a rotation alone)
     double m;           // kg
     double h[3];        // kg m, m c in J_i
     double Ibar[3][3];  // kg m^2, about J_i's origin
@@ -111,14 +112,13 @@ class ChainPlantKernel {
     double motor_inertia, stiffness;
   };
   struct DampingEntry {
-    int j;  // column
+    int i, j;
     double d;
   };
   ChainKernel chain_;
   std::vector<Drive> drives_;
   std::vector<int> link_order_;        // joints by increasing plant coordinate of their link
   std::vector<DampingEntry> damping_;  // nonzero entries of D with the drives' dampings, by row
-  std::vector<int> damping_row_;       // row i's entries: damping_row_[i] .. damping_row_[i + 1]
   int n_;
 };
 
