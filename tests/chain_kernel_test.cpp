@@ -239,5 +239,29 @@ TEST(ChainPlantKernel, AccelerationsAndEnergyEqualDynamicsAndSolveMass) {
   }
 }
 
+// The kernel keeps the sines and cosines of the last angles (ChainTrigCache): its results after
+// a call at other angles, with some joints' angles kept (as friction holds them), equal those of
+// a new kernel bit for bit.
+TEST(ChainPlantKernel, KeptSinesAndCosinesChangeNoBit) {
+  const Plant plant = PlantFromUrdf(LoadUrdfPlant(test::SourcePath("configs/robots/puma560.yaml")));
+  const int n = plant.n();
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const ChainPlantKernel warm(plant.params);
+  double q[kMaxDof], v[kMaxDof], tau[kMaxDof], a[kMaxDof], stick[kMaxDof];
+  for (int i = 0; i < n; ++i) q[i] = 2.0 * u(rng), v[i] = u(rng), tau[i] = 5.0 * u(rng);
+  for (int trial = 0; trial < 20; ++trial) {
+    warm.Accelerations(q, v, tau, nullptr, a, stick);
+    for (int i = 0; i < n; ++i)
+      if (u(rng) > 0.0) q[i] = 2.0 * u(rng);  // the others kept
+    const ChainPlantKernel fresh(plant.params);
+    double aw[kMaxDof], af[kMaxDof];
+    warm.Accelerations(q, v, tau, nullptr, aw, stick);
+    fresh.Accelerations(q, v, tau, nullptr, af, stick);
+    for (int i = 0; i < n; ++i) EXPECT_EQ(aw[i], af[i]) << "qddot " << i;
+    EXPECT_EQ(warm.Energy(q, v), ChainPlantKernel(plant.params).Energy(q, v));
+  }
+}
+
 }  // namespace
 }  // namespace pbtune

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <utility>
 
 namespace pbtune {
@@ -250,7 +252,10 @@ inline double ProjectedToParent(R rot, const Xform& X, bool revolute_parent, con
   return RotT(rot, X, n).z + (X.r.x * fp.y - X.r.y * fp.x);
 }
 
-void Transforms(const std::vector<ChainKernel::Body>& bodies, const double* q, Xform* X) {
+// The joint transforms at q; with `trig`, the sine and cosine of an angle equal bit for bit to
+// the one of the call before are taken from it, and the new ones stored.
+void Transforms(const std::vector<ChainKernel::Body>& bodies, const double* q, Xform* X,
+                ChainTrigCache* trig = nullptr) {
   const int nb = static_cast<int>(bodies.size());
   for (int i = 0; i < nb; ++i) {
     const ChainKernel::Body& b = bodies[i];
@@ -259,7 +264,17 @@ void Transforms(const std::vector<ChainKernel::Body>& bodies, const double* q, X
     x.kind = b.kind;
     x.shift = b.shift;
     if (b.revolute) {
-      SinCos(q[i], x.s, x.c);
+      if (trig == nullptr) {
+        SinCos(q[i], x.s, x.c);
+      } else {
+        std::uint64_t bits;
+        std::memcpy(&bits, &q[i], sizeof bits);
+        if (bits != trig->bits[i]) {
+          trig->bits[i] = bits;
+          SinCos(q[i], trig->s[i], trig->c[i]);
+        }
+        x.s = trig->s[i], x.c = trig->c[i];
+      }
     } else {
       // The origin moves by q along Rf e_z (row 2 of Rf^T), in parent coordinates.
       x.c = 1.0, x.s = 0.0;
@@ -588,7 +603,7 @@ void ChainPlantKernel::Accelerations(const double* q, const double* v, const dou
   Xform X[kMaxChainDof];
   Inertia Ic[kMaxChainDof];
   V3 fn[kMaxChainDof], ff[kMaxChainDof];
-  Transforms(chain_.bodies_, ql, X);
+  Transforms(chain_.bodies_, ql, X, &trig_);
   BodyForces(chain_.bodies_, X, vl, chain_.gravity_, fn, ff);
   Backward(chain_.bodies_, X, fn, ff, h, Ic);
   Mass(chain_.bodies_, X, Ic, nj, Mc);
@@ -653,7 +668,9 @@ double ChainPlantKernel::Energy(const double* q, const double* v) const {
   const int nj = chain_.dof();
   double ql[kMaxChainDof], vl[kMaxChainDof];
   for (int j = 0; j < nj; ++j) ql[j] = q[drives_[j].link], vl[j] = v[drives_[j].link];
-  double H = chain_.Energy(ql, vl);
+  Xform X[kMaxChainDof];
+  Transforms(chain_.bodies_, ql, X, &trig_);
+  double H = ChainEnergy(chain_.bodies_, X, vl, chain_.gravity_);
   for (const Drive& d : drives_) {
     const double w = v[d.actuated];  // the rotor (a rigid joint's armature spins with the link)
     H += 0.5 * d.motor_inertia * w * w;

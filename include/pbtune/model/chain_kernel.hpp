@@ -39,6 +39,8 @@
 // "Chain dynamics").
 #pragma once
 
+#include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "pbtune/model/plant.hpp"
@@ -88,8 +90,24 @@ class ChainKernel {
   double gravity_[3];  // m/s^2, base frame
 };
 
+// The sines and cosines of the last joint angles, by the angles' bits: a joint held by friction
+// keeps its angle through the RK4 stages and steps, and a recorded sample's energy is taken at
+// the state of the next step's first stage.
+struct ChainTrigCache {
+  std::uint64_t bits[kMaxChainDof];
+  double s[kMaxChainDof], c[kMaxChainDof];
+  ChainTrigCache() {
+    for (int i = 0; i < kMaxChainDof; ++i) {
+      bits[i] = 0x7ff8000000000001u;  // a NaN's, whose sine and cosine are NaN
+      s[i] = c[i] = std::numeric_limits<double>::quiet_NaN();
+    }
+  }
+};
+
 // The chain plant (chain_plant.hpp with the damping of plant.hpp) for double: DynamicsInto
-// followed by SolveMass, fused, and EnergyOf.
+// followed by SolveMass, fused, and EnergyOf. One kernel is one simulation's: it keeps the sines
+// and cosines of the last angles it saw (ChainTrigCache, changed by its const functions), so it
+// is not to be shared between threads; its results are those without the cache, bit for bit.
 class ChainPlantKernel {
  public:
   // p.family == PlantFamily::kChain.
@@ -116,6 +134,7 @@ class ChainPlantKernel {
     double d;
   };
   ChainKernel chain_;
+  mutable ChainTrigCache trig_;
   std::vector<Drive> drives_;
   std::vector<int> link_order_;        // joints by increasing plant coordinate of their link
   std::vector<DampingEntry> damping_;  // nonzero entries of D with the drives' dampings, by row
