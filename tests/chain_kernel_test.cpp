@@ -132,7 +132,9 @@ TEST(ChainKernel, EverySignedPermutationKeepsTheDynamics) {
       chain.gravity = Eigen::Vector3d(0.3, -0.2, -9.81);
       for (int i = 0; i < 3; ++i) {
         ChainBody<double> b;
-        b.type = i == 2 ? ChainJointType::kPrismatic : ChainJointType::kRevolute;
+        // Joint 0 prismatic in every other variant (the base's body has its own code).
+        b.type = i == 2 || (i == 0 && variant % 2 == 1) ? ChainJointType::kPrismatic
+                                                        : ChainJointType::kRevolute;
         // Joint 1's frame is P^T in joint 0's, so its fixed rotation Rf^T (axes z) is P.
         // `offset`: turned by that angle (rad) about an axis along none of the frame's.
         const Eigen::Matrix3d turn =
@@ -157,7 +159,7 @@ TEST(ChainKernel, EverySignedPermutationKeepsTheDynamics) {
         kinds.insert(kind);
       }
       for (int trial = 0; trial < 5; ++trial) {
-        const double q[3] = {3.0 * u(rng), 3.0 * u(rng), 0.2 * u(rng)};
+        const double q[3] = {(variant % 2 == 1 ? 0.2 : 3.0) * u(rng), 3.0 * u(rng), 0.2 * u(rng)};
         const double v[3] = {2.0 * u(rng), 2.0 * u(rng), 2.0 * u(rng)};
         double M[9], h[3], g[3], Mk[9], hk[3], gk[3];
         DynamicsTermsInto(chain, q, v, M, h, g);

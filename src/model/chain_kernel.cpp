@@ -323,24 +323,35 @@ inline Velocity Propagate(const ChainKernel::Body& b, const Xform& x, bool first
 PBTUNE_FLATTEN void BodyForces(const std::vector<ChainKernel::Body>& bodies, const Xform* X,
                                const double* qd, const double* gravity, V3* fn, V3* ff) {
   const int nb = static_cast<int>(bodies.size());
+  // Body 0, moved from the base at rest: w = e_z s (revolute) or 0, dw = 0, ac = E (-gravity),
+  // so w x (Ibar w) = s^2 (-Ibar_yz, Ibar_xz, 0) and w x (h x w) = s^2 (h_x, h_y, 0).
   V3 w{0.0, 0.0, 0.0}, dw{0.0, 0.0, 0.0};
   V3 ac{-gravity[0], -gravity[1], -gravity[2]};
-  for (int i = 0; i < nb; ++i) {
+  {
+    const ChainKernel::Body& b = bodies[0];
+    Dispatch(X[0], [&](auto rot) { ac = Rot(rot, X[0], ac); });
+    const V3 h = Load(b.h);
+    fn[0] = Cross(h, ac);
+    ff[0] = b.m * ac;
+    if (b.revolute) {
+      const double s = qd[0], ss = s * s;
+      w.z = s;
+      fn[0] += V3{-ss * b.Ibar[1][2], ss * b.Ibar[0][2], 0.0};
+      ff[0] = ff[0] - V3{ss * h.x, ss * h.y, 0.0};
+    }
+  }
+  for (int i = 1; i < nb; ++i) {
     const ChainKernel::Body& b = bodies[i];
     const Xform& x = X[i];
-    V3 wi{0.0, 0.0, 0.0}, dwi{0.0, 0.0, 0.0}, aci;
-    if (i > 0) {
-      Dispatch(x, [&](auto rot) {
-        wi = Rot(rot, x, w), dwi = Rot(rot, x, dw);
-        if constexpr (decltype(rot)::kShift) {
-          aci = Rot(rot, x, ac + Cross(dw, x.r) + Cross(w, Cross(w, x.r)));
-        } else {
-          aci = Rot(rot, x, ac);
-        }
-      });
-    } else {  // the base at rest
-      Dispatch(x, [&](auto rot) { aci = Rot(rot, x, ac); });
-    }
+    V3 wi, dwi, aci;
+    Dispatch(x, [&](auto rot) {
+      wi = Rot(rot, x, w), dwi = Rot(rot, x, dw);
+      if constexpr (decltype(rot)::kShift) {
+        aci = Rot(rot, x, ac + Cross(dw, x.r) + Cross(w, Cross(w, x.r)));
+      } else {
+        aci = Rot(rot, x, ac);
+      }
+    });
     const double s = qd[i];
     const V3 wxs{s * wi.y, -s * wi.x, 0.0};  // (E w) x e_z s
     if (b.revolute) {
