@@ -291,27 +291,6 @@ void Transforms(const std::vector<ChainKernel::Body>& bodies, const double* q, X
   }
 }
 
-// The body velocities of the first pass: v_i = X_i v_{i-1} + S_i qd_i.
-struct Velocity {
-  V3 w, v;
-};
-inline Velocity Propagate(const ChainKernel::Body& b, const Xform& x, bool first, const V3& w,
-                          const V3& v, double qd) {
-  Velocity o{{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
-  if (!first) {
-    Dispatch(x, [&](auto rot) {
-      o.w = Rot(rot, x, w);
-      o.v = Rot(rot, x, decltype(rot)::kShift ? v - Cross(x.r, w) : v);
-    });
-  }
-  if (b.revolute) {
-    o.w.z += qd;
-  } else {
-    o.v.z += qd;
-  }
-  return o;
-}
-
 // RNEA with qdd = 0 (RBDA table 5.1), its forward pass: the force f_i = I_i a_i + v_i x* I_i v_i
 // on each body, gravity as the base's fictitious acceleration -gravity. The recursion carries
 // the angular velocity w, the angular acceleration dw and the classical acceleration ac of each
@@ -447,9 +426,20 @@ PBTUNE_FLATTEN double ChainEnergy(const std::vector<ChainKernel::Body>& bodies, 
     const ChainKernel::Body& b = bodies[i];
     const Xform& x = X[i];
     s += Dot(gi, x.r);
-    Dispatch(x, [&](auto rot) { gi = Rot(rot, x, gi); });
-    const Velocity vel = Propagate(b, x, i == 0, w, v, qd[i]);
-    w = vel.w, v = vel.v;
+    // v_i = X_i v_{i-1} + S_i qd_i (the base at rest).
+    V3 wi{0.0, 0.0, 0.0}, vi{0.0, 0.0, 0.0};
+    Dispatch(x, [&](auto rot) {
+      gi = Rot(rot, x, gi);
+      if (i == 0) return;
+      wi = Rot(rot, x, w);
+      vi = Rot(rot, x, decltype(rot)::kShift ? v - Cross(x.r, w) : v);
+    });
+    if (b.revolute) {
+      wi.z += qd[i];
+    } else {
+      vi.z += qd[i];
+    }
+    w = wi, v = vi;
     const V3 h = Load(b.h);
     // v^T I v = w . (Ibar w + h x v) + v . (m v - h x w).
     twice_kinetic += Dot(w, Mul(b.Ibar, w) + Cross(h, v)) + Dot(v, b.m * v - Cross(h, w));
