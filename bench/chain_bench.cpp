@@ -6,7 +6,8 @@
 // plant's M and F with its three flexible joints, 9 coordinates (BM_Puma560PlantDynamics).
 // The *Kernel benchmarks: the same three by the simulator's double kernel with its constants
 // precomputed (model/chain_kernel.hpp), and the PUMA plant's accelerations by it
-// (BM_Puma560PlantAccelerationsKernel: M, every force and the solve, what one RK4 stage needs).
+// (BM_Puma560PlantAccelerationsKernel: M, every force and the solve, what one RK4 stage needs;
+// every angle changes per iteration, as in an RK4 stage where no joint is held).
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -151,7 +152,7 @@ void BM_Puma560PlantAccelerationsKernel(benchmark::State& state) {
   for (auto _ : state) {
     k.Accelerations(q, v, tau, stuck, a, stick);
     benchmark::DoNotOptimize(a);
-    q[0] += 1e-6;
+    for (double& x : q) x += 1e-6;  // every angle: the kernel keeps the last sines and cosines
   }
 }
 BENCHMARK(BM_Puma560PlantAccelerationsKernel);

@@ -27,11 +27,13 @@
 //
 // Algorithms (as serial_chain.hpp): the RNEA (RBDA table 5.1) for C qd + g, the CRBA (table 6.2)
 // for M, g from the composite inertias, then the free coordinates' block of M solved by LDL^T
-// without pivoting. The RNEA's body force is written with Jacobi's identity as
-// (Ibar dw + w x Ibar w + h x ac, m ac - h x dw - w x (h x w)), ac = dv + w x v the classical
-// acceleration of the frame's origin (six cross products where I a + v x* I v takes seven); the
-// RNEA's backward pass and the composite inertias go in one pass, and of what crosses joint 1
-// only its projection on joint 0 is computed. The motors of flexible joints have a diagonal inertia
+// without pivoting. The RNEA's forward pass carries w, dw and the classical acceleration ac of
+// each frame's origin (Luh, Walker and Paul's form), and the body force is written with
+// Jacobi's identity as (Ibar dw + w x Ibar w + h x ac, m ac - h x dw - w x (h x w)): one
+// transform and one cross product per body fewer than the spatial I a + v x* I v. The RNEA's
+// backward pass and the composite inertias go in one pass, and of what crosses joint 1 only
+// its projection on joint 0 is computed. A joint on its parent's origin (r = 0) is compiled
+// without the translation's terms. The motors of flexible joints have a diagonal inertia
 // (Spong's model, no coupling with the links in M), so they are solved one by one and only the
 // links' block (at most 6 x 6 here) is factorised. The articulated-body algorithm is not used: a
 // stuck coordinate is a row and column left out of the dense solve, which ABA can only do in its
