@@ -199,8 +199,10 @@ TEST(Advance, ExactUpdateMatchesFineIntegration) {
   }
 }
 
-// The sampled law (decay factors once per run, tanh(b1 e) reused) is Output and Advance bit for
-// bit, over a random sequence of quantised errors in which a joint's reading often repeats.
+// The sampled law (decay factors once per run, tanh(b1 e) reused, the saturated output's expm1
+// reused by the update of the same state) is Output and Advance bit for bit, over a random
+// sequence of quantised errors in which a joint's reading often repeats; every third sample
+// advances without an output first, so the update cannot lean on a stale expm1.
 TEST(SampledController, IsOutputAndAdvanceBitForBit) {
   const LagGains g = GainsFromShape({V2(0.4, 0.6), V2(0.4, 0.2), V2(1.7, 1.01)});
   const std::vector<Controller> laws = {
@@ -218,9 +220,11 @@ TEST(SampledController, IsOutputAndAdvanceBitForBit) {
     for (int k = 0; k < 500; ++k) {
       const double e[2] = {r * counts(rng), r * counts(rng) - 0.5};
       double u_ref[2], u[2];
-      c.Output(x.data(), e, u_ref);
-      sampled.Output(y.data(), e, u);
-      for (int i = 0; i < 2; ++i) ASSERT_EQ(u[i], u_ref[i]) << ToString(c.type) << " k " << k;
+      if (k % 3 != 1) {
+        c.Output(x.data(), e, u_ref);
+        sampled.Output(y.data(), e, u);
+        for (int i = 0; i < 2; ++i) ASSERT_EQ(u[i], u_ref[i]) << ToString(c.type) << " k " << k;
+      }
       c.Advance(x.data(), e, dt);
       sampled.Advance(y.data(), e);
       for (int i = 0; i < c.StateSize(); ++i)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "control/law_math.h"
@@ -53,6 +54,14 @@ void ValidateLagGains(const LagGains& g) {
   RequirePositive("R_c", g.R_c, m);
 }
 
+// The saturated update e + asinh(sinh(z) decay) / b of z = b (x - e) from t = expm1(|z|), the
+// piece the output's tanh(z) shares (SampledController computes t once for both).
+inline double SaturatedUpdateFrom(double z, double t, double e, double b, double decay) {
+  const double s = pbtune_sinh_from(t) * decay;
+  const double l = pbtune_log1p(pbtune_asinh_arg(s));
+  return e + (z < 0.0 ? -l : l) / b;
+}
+
 }  // namespace
 
 // The saturated law's functions for double (controller_law.hpp), from control/law_math.h.
@@ -66,9 +75,7 @@ double LawStateTanh(double z) { return pbtune_tanh_of(z, pbtune_expm1(pbtune_sin
 // |sinh| decay.
 double LawSaturatedUpdate(double x, double e, double b, double decay) {
   const double z = b * (x - e);
-  const double s = pbtune_sinh_from(pbtune_expm1(pbtune_sinh_arg(z))) * decay;
-  const double l = pbtune_log1p(pbtune_asinh_arg(s));
-  return e + (z < 0.0 ? -l : l) / b;
+  return SaturatedUpdateFrom(z, pbtune_expm1(pbtune_sinh_arg(z)), e, b, decay);
 }
 
 const char* ToString(ControllerType type) { return NameIn(kControllerTypeNames, type); }
@@ -197,19 +204,27 @@ void Controller::Advance(double* xc, const double* e, double dt, int substeps,
 }
 
 SampledController::SampledController(const Controller& controller, double dt)
-    : c_(controller), dt_(dt) {
+    : c_(controller), dt_(dt), m_(controller.m()) {
   const Controller& c = controller;
-  const int mm = c.m();
-  // The same expressions as in Controller::Advance, so the same factors bit for bit.
+  const int mm = m_;
+  std::fill(z_seen_, z_seen_ + kMaxDof, std::numeric_limits<double>::quiet_NaN());
+  // The same expressions as in Controller::Output and Advance, so the same numbers bit for bit:
+  // -K_P e - K_I (x_c - e) reads -K_P as (-K_P) e, and the saturated gains are (-K_P) a1, K_I a2.
   switch (c.type) {
     case ControllerType::kLag:
-      for (int i = 0; i < mm; ++i) decay_[i] = std::exp(-c.lag.R_c[i] * c.lag.K_I[i] * dt);
+      for (int i = 0; i < mm; ++i) {
+        decay_[i] = std::exp(-c.lag.R_c[i] * c.lag.K_I[i] * dt);
+        gain_[i] = -c.lag.K_P[i];
+        gain_i_[i] = c.lag.K_I[i];
+      }
       break;
     case ControllerType::kSaturatedLag:
       for (int i = 0; i < mm; ++i) {
         decay_[i] = std::exp(-c.lag.R_c[i] * c.lag.K_I[i] * c.alpha_2[i] * c.beta_2[i] * dt);
         gain_[i] = -c.lag.K_P[i] * c.alpha_1[i];
         gain_i_[i] = c.lag.K_I[i] * c.alpha_2[i];
+        beta_1_[i] = c.beta_1[i];
+        beta_2_[i] = c.beta_2[i];
       }
       break;
     case ControllerType::kPid:
@@ -220,25 +235,33 @@ SampledController::SampledController(const Controller& controller, double dt)
 }
 
 void SampledController::Output(const double* xc, const double* e, double* u) {
-  if (c_.type != ControllerType::kSaturatedLag) {
-    c_.Output(xc, e, u);
-    return;
-  }
-  for (int i = 0; i < c_.m(); ++i) {
-    if (!cached_[i] || e[i] != e_seen_[i] || std::signbit(e[i]) != std::signbit(e_seen_[i])) {
-      cached_[i] = true, e_seen_[i] = e[i], tanh_e_[i] = LawTanh(c_.beta_1[i] * e[i]);
-    }
-    u[i] = gain_[i] * tanh_e_[i] - gain_i_[i] * LawStateTanh(c_.beta_2[i] * (xc[i] - e[i]));
+  switch (c_.type) {
+    case ControllerType::kLag:
+      for (int i = 0; i < m_; ++i) u[i] = gain_[i] * e[i] - gain_i_[i] * (xc[i] - e[i]);
+      return;
+    case ControllerType::kSaturatedLag:
+      for (int i = 0; i < m_; ++i) {
+        if (!cached_[i] || e[i] != e_seen_[i] || std::signbit(e[i]) != std::signbit(e_seen_[i])) {
+          cached_[i] = true, e_seen_[i] = e[i], tanh_e_[i] = LawTanh(beta_1_[i] * e[i]);
+        }
+        // LawStateTanh(z), its expm1 kept for the update of the same x_c and e (Advance).
+        const double z = beta_2_[i] * (xc[i] - e[i]);
+        const double t = pbtune_expm1(pbtune_sinh_arg(z));
+        z_seen_[i] = z, expm1_z_[i] = t;
+        u[i] = gain_[i] * tanh_e_[i] - gain_i_[i] * pbtune_tanh_of(z, t);
+      }
+      return;
+    case ControllerType::kPid: c_.Output(xc, e, u); return;
   }
 }
 
 void SampledController::SetCompensation(const double* u_star) {
   compensated_ = u_star != nullptr;
-  for (int i = 0; i < c_.m() && compensated_; ++i) u_star_[i] = u_star[i];
+  for (int i = 0; i < m_ && compensated_; ++i) u_star_[i] = u_star[i];
 }
 
-void SampledController::Advance(double* xc, const double* e) const {
-  const int mm = c_.m();
+void SampledController::Advance(double* xc, const double* e) {
+  const int mm = m_;
   if (!exact_) {
     c_.Advance(xc, e, dt_, Controller::kAdvanceSubsteps, compensated_ ? u_star_ : nullptr);
     return;
@@ -248,7 +271,12 @@ void SampledController::Advance(double* xc, const double* e) const {
       for (int i = 0; i < mm; ++i) xc[i] = e[i] + (xc[i] - e[i]) * decay_[i];
       return;
     case ControllerType::kSaturatedLag:
-      for (int i = 0; i < mm; ++i) xc[i] = LawSaturatedUpdate(xc[i], e[i], c_.beta_2[i], decay_[i]);
+      for (int i = 0; i < mm; ++i) {
+        // expm1(|z|) of the last Output when z is the same number (+0 and -0 give the same t).
+        const double b = beta_2_[i], z = b * (xc[i] - e[i]);
+        const double t = z == z_seen_[i] ? expm1_z_[i] : pbtune_expm1(pbtune_sinh_arg(z));
+        xc[i] = SaturatedUpdateFrom(z, t, e[i], b, decay_[i]);
+      }
       return;
     case ControllerType::kPid:
       for (int i = 0; i < mm; ++i) {

@@ -326,6 +326,17 @@ class ClosedLoop : LoopSizes<kN> {
 
   // Advances x by h, cutting the step where a sliding coordinate comes to rest.
   void Step(State& x, double h) {
+    if constexpr (kSampled) {
+      // Held plant (a clamp): every slope of the plant is +0 (Evaluate) and no coordinate has a
+      // friction direction (DecideMode), so RK4 gives x + h/6 (0 + 2 (0 + 0) + 0) = x + 0 and
+      // nothing else happens. The same sum without the four evaluations (x + 0 turns -0 into +0,
+      // as RK4 does).
+      if (clamped_) {
+        for (int i = 0; i < 2 * N; ++i) x[i] += 0.0;
+        ++steps_;
+        return;
+      }
+    }
     double remaining = h;
     for (int cuts = 0; remaining > 0.0; ++cuts) {
       State k1, next;
@@ -527,14 +538,18 @@ void ClosedLoop<kN, kSampled>::Run(SimResult& result) {
   std::size_t recorded = 0;
 
   const bool report = static_cast<bool>(opt_.progress);
+  // k % per_sample and k % record_every, counted instead of divided.
+  long sample_phase = 0, record_phase = 0;
   for (long k = 0; k <= total; ++k) {
     const double t = static_cast<double>(k) * h;
-    if (k % per_sample == 0) SetSample(t, x);
-    if (k % record_every == 0 || k == total) Record(tr, recorded++, t, x);
+    if (sample_phase == 0) SetSample(t, x);
+    if (record_phase == 0 || k == total) Record(tr, recorded++, t, x);
     if (report && k % SimOptions::kProgressSteps == 0) opt_.progress(t);
     if (k == total) break;
     Step(x, h);
-    if (kSampled && (k + 1) % per_sample == 0) { sampled_->Advance(x.data() + 2 * N, e_hold_); }
+    if (++sample_phase == per_sample) sample_phase = 0;
+    if (++record_phase == record_every) record_phase = 0;
+    if (kSampled && sample_phase == 0) sampled_->Advance(x.data() + 2 * N, e_hold_);
     const int bad = FirstBad(x);
     if (bad >= 0) {
       std::ostringstream s;

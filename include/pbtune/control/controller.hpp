@@ -144,14 +144,16 @@ struct Controller {
 // The law as a sampled implementation runs it at a fixed period dt (the simulator's sampled
 // mode, once per sample): Controller::Output and Controller::Advance(xc, e, dt), with what depends
 // on dt alone (the decay factors of the exact update) computed once, and the saturated law's
-// tanh(b1 e) reused while the quantised error of a joint is unchanged. The results are bit for
-// bit the Controller's (tested). Keeps a reference to the controller; not thread-safe (one per
-// run).
+// tanh(b1 e) reused while the quantised error of a joint is unchanged, and the expm1 of
+// z = b2 (x_c - e) that Output computes for tanh(z) reused by the update of the same x_c and e
+// (Advance, its sinh(z)). The gains are read from the object's arrays, not the Controller's
+// vectors. The results are bit for bit the Controller's (tested). Keeps a reference to the
+// controller; not thread-safe (one per run).
 class SampledController {
  public:
   SampledController(const Controller& controller, double dt);
   void Output(const double* xc, const double* e, double* u);
-  void Advance(double* xc, const double* e) const;
+  void Advance(double* xc, const double* e);
   // The compensation u* the input adds (m entries; null: none), which a PID's anti-windup tests
   // with its output (Controller::Advance's u_star); kept until the next call.
   void SetCompensation(const double* u_star);
@@ -159,10 +161,15 @@ class SampledController {
  private:
   const Controller& c_;
   double dt_;
+  int m_;
   bool exact_{true};  // a closed-form update exists (all but the PID with anti-windup)
   double decay_[2 * kMaxDof] = {};
-  double gain_[kMaxDof] = {};  // saturated law: -K_P a1, K_I a2
+  double gain_[kMaxDof] = {};  // lag: -K_P, K_I; saturated law: -K_P a1, K_I a2
   double gain_i_[kMaxDof] = {};
+  double beta_1_[kMaxDof] = {}, beta_2_[kMaxDof] = {};  // saturated law, 1/rad
+  // The z = b2 (x_c - e) of the last Output and its expm1(|z|) (NaN: none yet).
+  double z_seen_[kMaxDof];
+  double expm1_z_[kMaxDof] = {};
   double e_seen_[kMaxDof] = {};  // the error of the cached tanh(b1 e)
   double tanh_e_[kMaxDof] = {};
   bool cached_[kMaxDof] = {};
