@@ -326,17 +326,6 @@ class ClosedLoop : LoopSizes<kN> {
 
   // Advances x by h, cutting the step where a sliding coordinate comes to rest.
   void Step(State& x, double h) {
-    if constexpr (kSampled) {
-      // Held plant (a clamp): every slope of the plant is +0 (Evaluate) and no coordinate has a
-      // friction direction (DecideMode), so RK4 gives x + h/6 (0 + 2 (0 + 0) + 0) = x + 0 and
-      // nothing else happens. The same sum without the four evaluations (x + 0 turns -0 into +0,
-      // as RK4 does).
-      if (clamped_) {
-        for (int i = 0; i < 2 * N; ++i) x[i] += 0.0;
-        ++steps_;
-        return;
-      }
-    }
     double remaining = h;
     for (int cuts = 0; remaining > 0.0; ++cuts) {
       State k1, next;
