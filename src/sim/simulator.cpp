@@ -604,14 +604,18 @@ void ClosedLoop<kN, kSampled>::Run(SimResult& result) {
   std::size_t recorded = 0;
 
   const bool report = static_cast<bool>(opt_.progress);
+  // k % per_sample and k % record_every, counted instead of divided.
+  long sample_phase = 0, record_phase = 0;
   for (long k = 0; k <= total; ++k) {
     const double t = static_cast<double>(k) * h;
-    if (k % per_sample == 0) SetSample(t, x);
-    if (k % record_every == 0 || k == total) Record(tr, recorded++, t, x, k < total);
+    if (sample_phase == 0) SetSample(t, x);
+    if (record_phase == 0 || k == total) Record(tr, recorded++, t, x, k < total);
     if (report && k % SimOptions::kProgressSteps == 0) opt_.progress(t);
     if (k == total) break;
     Step(x, h);
-    if (kSampled && (k + 1) % per_sample == 0) { sampled_->Advance(x.data() + 2 * N, e_hold_); }
+    if (++sample_phase == per_sample) sample_phase = 0;
+    if (++record_phase == record_every) record_phase = 0;
+    if (kSampled && sample_phase == 0) sampled_->Advance(x.data() + 2 * N, e_hold_);
     const int bad = FirstBad(x);
     if (bad >= 0) {
       std::ostringstream s;
