@@ -93,6 +93,7 @@ pbtune_add_layer(pbtune_identify identify
   src/identify/identify.cpp
   src/identify/options.cpp
   src/identify/friction_map.cpp
+  src/identify/chain_parameters.cpp
 )
 target_link_libraries(pbtune_identify PUBLIC pbtune_core PRIVATE Ceres::ceres)
 
@@ -249,6 +250,7 @@ if(PBTUNE_BUILD_TESTS)
   pbtune_test(identify LABEL identify LIBS pbtune_identify pbtune_io)
   pbtune_test(friction_map LABEL identify LIBS pbtune_identify pbtune_io CLI)
   pbtune_test(identify_setup LABEL identify LIBS pbtune_identify pbtune_io)
+  pbtune_test(identify_chain LABEL identify LIBS pbtune_identify pbtune_io Ceres::ceres)
   pbtune_test(cli LABEL cli LIBS pbtune_io nlohmann_json::nlohmann_json CLI)
   pbtune_test(reliability LABEL cli LIBS pbtune_io pbtune_tune pbtune_identify CLI)
   pbtune_test(analyze LABEL analyze LIBS pbtune_analyze pbtune_io nlohmann_json::nlohmann_json CLI)

@@ -625,6 +625,73 @@ def identify_pelican_truth():
                g(m["estimate"], 4), g(m["std_dev"], 2), g(payload)))
 
 
+PELICAN_LINKS = {}
+PELICAN_LINKS_CFG = "configs/identify/pelican_links.yaml"
+
+
+def pelican_links():
+    """The Pelican's links example: the log of the Pelican example (its robot carries the 1.5 kg
+    tip mass) against the plain Pelican overlay, copied into the temporary folder's configs/."""
+    if not PELICAN_LINKS:
+        pelican()
+        rel = "configs/robots/pelican_2dof.yaml"
+        with open(os.path.join(ROOT, rel)) as src, open(os.path.join(TMP, rel), "w") as dst:
+            dst.write(src.read())
+        PELICAN_LINKS["text"], PELICAN_LINKS["id"] = identify_run(
+            PELICAN_LINKS_CFG, "-o", "out/pelican_links_identified.yaml")
+    return PELICAN_LINKS
+
+
+def identify_pelican_links():
+    r = pelican_links()
+    return ("```\n$ ./build/pbtune identify %s -o out/pelican_links_identified.yaml\n%s\n```"
+            % (PELICAN_LINKS_CFG, r["text"].rstrip("\n")))
+
+
+def urdf_link(text, link):
+    """(mass, com z, iyy) of a link's <inertial> in a URDF's text."""
+    body = re.search(r'<link name="%s">(.*?)</link>' % link, text, re.S).group(1)
+    z = float(re.search(r'<origin xyz="[^ ]+ [^ ]+ ([0-9.e+-]+)"', body).group(1))
+    mass = float(re.search(r'<mass value="([0-9.e+-]+)"', body).group(1))
+    iyy = float(re.search(r'iyy="([0-9.e+-]+)"', body).group(1))
+    return mass, z, iyy
+
+
+def identify_pelican_links_truth():
+    """The elbow link the log's robot has (the URDF's link2 with the payload lumped in, in closed
+    form) and the friction and shoulder iyy it was made with, against the estimates."""
+    r = pelican_links()
+    urdf = open(os.path.join(ROOT, "configs", "robots", "pelican_2dof.urdf")).read()
+    m2, c2, i2 = urdf_link(urdf, "link2")
+    _, _, i1 = urdf_link(urdf, "link1")
+    levels, payload = overlay_levels("configs/identify/pelican_payload.yaml")
+    tip = float(re.search(r"payload: \{mass: [0-9.e+-]+, com: \[[0-9.e+-]+, [0-9.e+-]+, ([0-9.e+-]+)\]",
+                          open(os.path.join(ROOT, "configs", "identify", "pelican_payload.yaml")).read()).group(1))
+    m = m2 + payload
+    c = (m2 * c2 + payload * tip) / m
+    iyy = i2 + m2 * (c2 - c) ** 2 + payload * (tip - c) ** 2
+    truth = {"elbow.link_mass": m, "elbow.link_com_z": c, "elbow.link_iyy": iyy, "shoulder.link_iyy": i1}
+    for joint in ("shoulder", "elbow"):
+        f = levels[joint]
+        for k, side in ((0, "positive"), (1, "negative")):
+            truth["%s.coulomb.%s" % (joint, side)] = f["friction_coulomb"][k]
+            truth["%s.viscous.%s" % (joint, side)] = f["viscous"][k] + f["friction_viscous"][k]
+    sigmas = {n: abs(estimate(r["id"], n)["estimate"] - t) / estimate(r["id"], n)["std_dev"] for n, t in truth.items()}
+    require(max(sigmas.values()) < 3, "every truth of the Pelican links example lies within three standard deviations")
+    worst = max(sigmas, key=sigmas.get)
+    links = ["elbow.link_mass", "elbow.link_com_z", "elbow.link_iyy", "shoulder.link_iyy"]
+    units = {"elbow.link_mass": "kg", "elbow.link_com_z": "m", "elbow.link_iyy": "kg m^2", "shoulder.link_iyy": "kg m^2"}
+    return ("The elbow link of the log's robot, in closed form (the URDF's %s kg at %s m with %s kg at %s m "
+            "lumped in): %s. Every truth lies within three standard deviations (the farthest, %s, %.1f of "
+            "them; %s)."
+            % (g(m2, 5), g(c2, 3), g(payload), g(tip),
+               ", ".join("%s %s %s (estimate %s +- %s)" % (n, g(truth[n], 4), units[n],
+                                                           g(estimate(r["id"], n)["estimate"], 4),
+                                                           g(estimate(r["id"], n)["std_dev"], 2)) for n in links),
+               worst, sigmas[worst],
+               ", ".join("%s %.1f" % (n, sigmas[n]) for n in links)))
+
+
 PUMA = {}
 PUMA_CFG = "configs/identify/puma560_friction.yaml"
 
@@ -1130,6 +1197,8 @@ BLOCKS = {
     "identify-2dsfj-verify": lambda doc: identify_2dsfj_verify(),
     "identify-pelican": lambda doc: identify_pelican(),
     "identify-pelican-truth": lambda doc: identify_pelican_truth(),
+    "identify-pelican-links": lambda doc: identify_pelican_links(),
+    "identify-pelican-links-truth": lambda doc: identify_pelican_links_truth(),
     "identify-puma560": lambda doc: identify_puma(),
     "identify-puma560-truth": lambda doc: identify_puma_truth(),
     "analyze-margins": lambda doc: analyze_table(),
@@ -1149,6 +1218,7 @@ BLOCKS = {
 MASKS = {"identify-example": re.compile(r"solved in [0-9.e+-]+ s"),
          "identify-pelican": re.compile(r"solved in [0-9.e+-]+ s"),
          "identify-puma560": re.compile(r"solved in [0-9.e+-]+ s"),
+         "identify-pelican-links": re.compile(r"solved in [0-9.e+-]+ s"),
          "identify-lab": re.compile(r"solved in [0-9.e+-]+ s")}
 
 # Blocks whose links depend on the document they are in.

@@ -543,6 +543,57 @@ TEST_F(LoaderRules, FrictionActuatorAndEncoder) {
               ">= 0");
 }
 
+TEST_F(LoaderRules, InertialOverrideReplacesTheLinksValuesUnderThePayload) {
+  // joints.b.inertial replaces l2's mass, centre and inertia (the URDF: 1 kg at the origin,
+  // 0.1 kg m^2 on the diagonal); the payload adds on top: the body is their sum.
+  Write("robot.urdf", kGoodUrdf);
+  const std::string overlay =
+      Replace(kGoodOverlay, "    flexible: {motor_inertia: 0.01, stiffness: 100}",
+              "    flexible: {motor_inertia: 0.01, stiffness: 100}\n"
+              "    inertial: {mass: 2.5, com: [0.1, 0.0, 0.0], inertia: {ixx: 0.02, iyy: 0.03, "
+              "izz: 0.04, ixy: 0.001}}") +
+      "payload: {mass: 0.5, com: [0.3, 0.0, 0.0]}\n";
+  const UrdfPlant p = LoadUrdfPlant(Write("robot.yaml", overlay));
+  const ChainBody<double>& b = p.params.chain.bodies[1];
+  EXPECT_DOUBLE_EQ(b.mass, 3.0);
+  EXPECT_NEAR(b.com[0], (2.5 * 0.1 + 0.5 * 0.3) / 3.0, 1e-15);
+  // iyy about the joint's frame: 0.03 + 2.5 * 0.1^2 + 0.5 * 0.3^2 (parallel axes).
+  const double iyy_origin = b.inertia(1, 1) + b.mass * b.com[0] * b.com[0];
+  EXPECT_NEAR(iyy_origin, 0.03 + 2.5 * 0.01 + 0.5 * 0.09, 1e-15);
+  EXPECT_NEAR(b.inertia(0, 1), 0.001, 1e-15);
+  EXPECT_NEAR(b.inertia(1, 0), 0.001, 1e-15);
+  EXPECT_DOUBLE_EQ(p.params.chain.bodies[0].mass, 1.0);  // joint a's link: the URDF's
+  // Only the mass: the URDF's centre and inertia stay.
+  const UrdfPlant m =
+      LoadUrdfPlant(Write("robot.yaml", Replace(kGoodOverlay, "a: {rigid: {}}",
+                                                "a: {rigid: {}, inertial: {mass: 4}}")));
+  EXPECT_EQ(m.params.chain.bodies[0].mass, 4.0);
+  EXPECT_EQ(m.params.chain.bodies[0].inertia, Eigen::Matrix3d::Identity() * 0.1);
+}
+
+TEST_F(LoaderRules, InertialOverrideRules) {
+  auto with = [&](const std::string& inertial) {
+    return Error(kGoodUrdf, Replace(kGoodOverlay, "a: {rigid: {}}",
+                                    "a: {rigid: {}, inertial: " + inertial + "}"));
+  };
+  ExpectNames(with("{mass: 0}"), "robot.yaml:4:", "joints.a.inertial.mass",
+              "expected a value > 0 (kg)");
+  ExpectNames(with("{mass: -2}"), "robot.yaml:4:", "joints.a.inertial.mass", "got -2");
+  ExpectNames(with("{com: [0, 0]}"), "robot.yaml:4:", "joints.a.inertial.com", "3");
+  ExpectNames(with("{volume: 1}"), "robot.yaml:4:", "joints.a.inertial", "volume");
+  ExpectNames(with("{}"), "robot.yaml:4:", "joints.a.inertial", "at least one");
+  ExpectNames(with("{inertia: {ixx: 0.1, iyy: 0.1}}"), "robot.yaml:4:", "joints.a.inertial.inertia",
+              "izz");
+  // Positive definite, and each principal moment at most the sum of the other two.
+  ExpectNames(with("{inertia: {ixx: 0.1, iyy: 0.1, izz: 0}}"),
+              "robot.yaml:4:", "joints.a.inertial.inertia", "each must be > 0");
+  ExpectNames(with("{inertia: {ixx: 0.1, iyy: 0.1, izz: 0.3}}"),
+              "robot.yaml:4:", "joints.a.inertial.inertia", "at most the sum of the other two");
+  ExpectNames(with("{inertia: {ixx: 0.1, iyy: 0.1, izz: 0.1, ixy: 0.2}}"),
+              "robot.yaml:4:", "joints.a.inertial.inertia", "principal moments (-0.1");
+  ExpectNothingWritten();
+}
+
 TEST_F(LoaderRules, MissingUrdfFile) {
   const std::string path = Write("robot.yaml", Replace(kGoodOverlay, "robot.urdf", "nowhere.urdf"));
   ExpectNames(test::ErrorOf([&] { LoadUrdfPlant(path); }), "robot.yaml:1:", "urdf", "no such file");

@@ -116,14 +116,16 @@ Plant FittedNominal(const Plant& plant, const std::vector<FreeParameter>& free) 
   return out;
 }
 
-// A parameter of the chain's tip body (the payload) acts on every joint's equation.
+// A parameter of a chain's body (the payload, a link's inertial parameter) acts on the
+// equations of its joint and every joint before it: every row is fitted.
 bool ActsOnEveryRow(const FreeParameter& f) {
   return f.id.kind == ParamKind::kPayloadMass || f.id.kind == ParamKind::kPayloadComX ||
-         f.id.kind == ParamKind::kPayloadComY || f.id.kind == ParamKind::kPayloadComZ;
+         f.id.kind == ParamKind::kPayloadComY || f.id.kind == ParamKind::kPayloadComZ ||
+         IsLinkInertial(f.id.kind);
 }
 
 // Which coordinates carry a free parameter (their equations are the inverse dynamic rows); every
-// coordinate when a payload parameter is free.
+// coordinate when a payload or link parameter is free.
 std::vector<int> FreeRows(const Plant& plant, const std::vector<FreeParameter>& free) {
   std::vector<int> rows;
   for (int c = 0; c < plant.n(); ++c) {
@@ -1331,7 +1333,8 @@ void AddPoorFitNotes(const std::vector<LogFit>& fits, std::vector<std::string>& 
   }
 }
 
-// The identified plant must satisfy the plant's own rules (bounds too loose otherwise).
+// The identified plant must satisfy the plant's own rules (bounds too loose otherwise), and every
+// link with a free inertial parameter be a body (chain_parameters.hpp).
 void CheckIdentifiedPlant(const Plant& plant) {
   try {
     plant.Validate();
@@ -1339,6 +1342,9 @@ void CheckIdentifiedPlant(const Plant& plant) {
     throw NumericalError(std::string("identify: the estimates make an invalid plant: ") + e.what() +
                          " (tighten the bounds of the free parameters)");
   }
+  std::vector<ParameterId> fitted;  // the free parameters (IdentifiedPlant's uncertainty)
+  for (const ParameterUncertainty& u : plant.uncertainty) fitted.push_back(u.id);
+  CheckLinkInertials(plant, fitted);
 }
 // The resolved settings of each validation log (output error: its own segments).
 void AppendValidationSettings(const IdentifyConfig& cfg, const InverseDynamicsOptions& prep,

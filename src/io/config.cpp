@@ -93,7 +93,8 @@ ParameterId ParseParameterId(const YamlNode& node, int coordinate, const std::st
   if (plant.params.family == PlantFamily::kChain && !ChainHasParameter(plant.params, id)) {
     node.Fail(kind + " is not a parameter of " + plant.coordinates[coordinate] +
               " (a chain has inertia on an actuated coordinate, spring_stiffness and "
-              "spring_damping on a flexible joint's motor, the payload on the last joint)");
+              "spring_damping on a flexible joint's motor, the payload on the last joint, "
+              "link_mass, link_com_x/y/z and link_ixx .. link_izz on a joint's link)");
   }
   return id;
 }

@@ -123,12 +123,16 @@ std::vector<FreeParameter> ParseFree(const YamlNode& node, const Plant& plant) {
         f.lower = b[0], f.upper = b[1];
         if (!(f.lower < f.upper)) bounds.Fail("bounds must satisfy lower < upper");
         // The plant's own sign rules (plant.hpp): a bound may not admit a value the plant rejects.
-        const bool positive = f.id.kind == ParamKind::kInertia ||
-                              f.id.kind == ParamKind::kSpringStiffness ||
-                              f.id.kind == ParamKind::kPayloadMass;
-        const bool any_sign =
-            f.id.kind == ParamKind::kOffset || f.id.kind == ParamKind::kPayloadComX ||
-            f.id.kind == ParamKind::kPayloadComY || f.id.kind == ParamKind::kPayloadComZ;
+        // A link's mass and principal-axis moments are positive, its centre of mass and products
+        // of inertia of any sign (chain_parameters.hpp; the tensor's rule is checked at the end).
+        const ParamKind k = f.id.kind;
+        const bool positive = k == ParamKind::kInertia || k == ParamKind::kSpringStiffness ||
+                              k == ParamKind::kPayloadMass || k == ParamKind::kLinkMass ||
+                              k == ParamKind::kLinkIxx || k == ParamKind::kLinkIyy ||
+                              k == ParamKind::kLinkIzz;
+        const bool any_sign = k == ParamKind::kOffset || k == ParamKind::kPayloadComX ||
+                              k == ParamKind::kPayloadComY || k == ParamKind::kPayloadComZ ||
+                              (IsLinkInertial(k) && !positive);
         const bool non_negative = !any_sign && !positive;
         if (positive && !(f.lower > 0.0)) {
           bounds.Fail(std::string(ToString(f.id.kind)) + " must be positive; the lower bound is " +
@@ -356,7 +360,7 @@ void ParseFrictionMapMethod(const YamlNode& root, IdentifySetup& setup) {
     if (f.id.kind == ParamKind::kInertia || f.id.kind == ParamKind::kSpringStiffness ||
         f.id.kind == ParamKind::kSpringDamping || f.id.kind == ParamKind::kPayloadMass ||
         f.id.kind == ParamKind::kPayloadComX || f.id.kind == ParamKind::kPayloadComY ||
-        f.id.kind == ParamKind::kPayloadComZ) {
+        f.id.kind == ParamKind::kPayloadComZ || IsLinkInertial(f.id.kind)) {
       root.Locate("free." + cfg.plant.ParameterName(f.id), -1)
           .Fail(
               "a friction map determines coulomb, breakaway, stribeck_velocity, offset and "

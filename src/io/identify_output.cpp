@@ -456,13 +456,44 @@ void WriteOverlaySide(std::ostringstream& s, const Plant& plant, int c, double v
     << "/count, 0 = exact\n";
 }
 
+// A joint's `inertial` override (urdf_plant.cpp's schema) when the link's own body (without the
+// payload) differs from the URDF's, by more than a relative 1e-12 (AddPointMass' rounding):
+// mass, centre of mass and the inertia about it, all written so that the overlay loads as the
+// plant.
+void WriteInertialOverride(std::ostringstream& s, const ChainPlantParams<double>& c, int j,
+                           const ChainBody<double>& urdf) {
+  const ChainBody<double> b = OwnBody(c, j);
+  const auto differs = [](double x, double y, double scale) {
+    return std::abs(x - y) > 1e-12 * std::max({std::abs(x), std::abs(y), scale});
+  };
+  bool changed = differs(b.mass, urdf.mass, 0.0);
+  const double length = std::max(1e-300, urdf.com.norm());
+  const double moment = std::max(1e-300, urdf.inertia.cwiseAbs().maxCoeff());
+  for (int r = 0; r < 3; ++r) {
+    changed = changed || differs(b.com[r], urdf.com[r], length);
+    for (int k = 0; k < 3; ++k)
+      changed = changed || differs(b.inertia(r, k), urdf.inertia(r, k), moment);
+  }
+  if (!changed) return;
+  const Eigen::Matrix3d& I = b.inertia;
+  s << "    inertial: {mass: " << Exact(b.mass) << ", com: " << List({b.com[0], b.com[1], b.com[2]})
+    << ", inertia: {ixx: " << Exact(I(0, 0)) << ", ixy: " << Exact(I(0, 1))
+    << ", ixz: " << Exact(I(0, 2)) << ", iyy: " << Exact(I(1, 1)) << ", iyz: " << Exact(I(1, 2))
+    << ", izz: " << Exact(I(2, 2))
+    << "}}  # kg, m (the link's frame), kg m^2 (about the centre "
+       "of mass); the URDF's mass "
+    << Exact(urdf.mass) << " kg\n";
+}
+
 // The identified chain as a URDF overlay (docs/robots.md): the URDF named by its path relative
 // to the output's folder (never rewritten), the drives, viscous terms (D split back into the
-// link's, the motor's and the spring's), friction, actuators, encoders and the payload. Gear
+// link's, the motor's and the spring's), friction, actuators, encoders, the payload and the links'
+// inertial overrides (WriteInertialOverride). Gear
 // ratios are written as 1 with the link-side motor inertia B = N^2 J_m, and encoders as
 // resolutions on the coordinate: the same dynamics and readings (the overlay's gear ratio is not
 // kept in the plant).
-std::string OverlayFile(const Plant& plant, const std::string& urdf, const std::string& header) {
+std::string OverlayFile(const Plant& plant, const std::string& urdf, const UrdfChain& urdf_chain,
+                        const std::string& header) {
   const PlantParams<double>& p = plant.params;
   const ChainPlantParams<double>& c = p.chain;
   const std::string pu = plant.PositionUnit(), fu = plant.ForceUnit();
@@ -498,6 +529,7 @@ std::string OverlayFile(const Plant& plant, const std::string& urdf, const std::
       s << "    rigid: {motor_inertia: " << Exact(d.motor_inertia) << ", gear_ratio: 1}  # "
         << inertia_unit << " (link side), 1\n";
     }
+    WriteInertialOverride(s, c, j, urdf_chain.chain.bodies[static_cast<std::size_t>(j)]);
     s << "    link:\n";
     WriteOverlaySide(s, plant, li, p.damping(li, li) - ds, "      ");
     if (d.flexible) {
@@ -544,7 +576,8 @@ std::string IdentifiedPlantFile(const IdentifySetup& setup, const IdentifyResult
     // overlay has no standard_deviation section.
     const std::vector<std::string> files = PlantFiles(setup.plant_path);
     const std::string urdf = files.size() > 1 ? files[1] : setup.plant_path;
-    return OverlayFile(res.plant, detail::PathFromFile(urdf, output_path), h.str());
+    return OverlayFile(res.plant, detail::PathFromFile(urdf, output_path), LoadUrdfChain(urdf),
+                       h.str());
   }
   return PlantFile(res.plant, h.str());
 }

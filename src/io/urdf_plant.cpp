@@ -14,6 +14,7 @@
 
 #include "config_internal.hpp"
 #include "pbtune/error.hpp"
+#include "pbtune/identify/chain_parameters.hpp"
 #include "yaml_reader.hpp"
 
 namespace pbtune {
@@ -422,7 +423,7 @@ std::vector<YamlNode> DriveEntries(const YamlNode& joints, const UrdfChain& uc,
     }
     entries.push_back(*entry);
     const YamlNode& e = *entry;
-    e.CheckKeys({"rigid", "flexible", "link", "motor", "actuator"});
+    e.CheckKeys({"rigid", "flexible", "link", "motor", "actuator", "inertial"});
     if (e.Has("rigid") == e.Has("flexible")) {
       e.Fail("give exactly one of rigid: {...} or flexible: {...}");
     }
@@ -481,6 +482,38 @@ void ParseJointActuator(const YamlNode& act, const std::string& force_unit, doub
       limit *= force_per_amp;
     }
     limit_out = limit;
+  }
+}
+
+// A joint's `inertial` override: {mass: kg, com: [x, y, z] m, inertia: {ixx, ixy, ixz, iyy, iyz,
+// izz} kg m^2}, each optional (at least one), replacing that part of the body the joint moves
+// (its link with every link fixed to it lumped in), in the link's frame, the inertia about the
+// centre of mass along the frame's axes; the products of inertia default to 0. A tensor given
+// must be a body's (InertialProblem: positive definite, the triangle inequalities).
+void ParseInertialOverride(const YamlNode& node, ChainBody<double>& b) {
+  if (!node.IsMap() || node.size() == 0) {
+    node.Fail(
+        "expected a map {mass, com, inertia} (kg, m in the link's frame, kg m^2 about the "
+        "centre of mass), at least one of them");
+  }
+  node.CheckKeys({"mass", "com", "inertia"});
+  if (node.Has("mass")) b.mass = Positive(node, "mass", "kg");
+  if (auto com = node.Find("com")) {
+    const Vec c = com->Vector(3, "m");
+    b.com = Vector3d(c[0], c[1], c[2]);
+  }
+  if (auto in = node.Find("inertia")) {
+    if (!in->IsMap())
+      in->Fail("expected a map {ixx, ixy, ixz, iyy, iyz, izz} in kg m^2 (products default to 0)");
+    in->CheckKeys({"ixx", "ixy", "ixz", "iyy", "iyz", "izz"});
+    const auto moment = [&](const char* key) { return in->Child(key, "kg m^2").Number(); };
+    const double ixy = in->NumberOr("ixy", 0.0), ixz = in->NumberOr("ixz", 0.0),
+                 iyz = in->NumberOr("iyz", 0.0);
+    Matrix3d I;
+    I << moment("ixx"), ixy, ixz, ixy, moment("iyy"), iyz, ixz, iyz, moment("izz");
+    const std::string problem = InertialProblem(b.mass, I);
+    if (!problem.empty()) in->Fail(problem);
+    b.inertia = I;
   }
 }
 
@@ -566,6 +599,8 @@ UrdfPlant LoadUrdfPlant(const std::string& overlay_path) {
                   plant.encoder_resolution[ai]);
       }
     }
+    if (auto inertial = e.Find("inertial"))
+      ParseInertialOverride(*inertial, params.chain.bodies[j]);
     if (uc.effort[j] > 0.0) plant.actuator_limit[j] = uc.effort[j];
     const auto act = e.Find("actuator");
     if (act) {

@@ -94,15 +94,17 @@ bool ParseParamKind(const std::string& name, ParamKind& kind) {
 }
 
 bool ParameterExists(PlantFamily family, const ParameterId& id) {
-  if (id.direction != 0 &&
-      (id.kind == ParamKind::kOffset || id.kind == ParamKind::kInertia ||
-       id.kind == ParamKind::kSpringStiffness || (id.direction != 1 && id.direction != -1))) {
+  // Levels per direction: the friction's (coulomb, breakaway, stribeck_velocity, viscous) only.
+  const bool per_direction = id.kind == ParamKind::kCoulomb || id.kind == ParamKind::kBreakaway ||
+                             id.kind == ParamKind::kStribeckVelocity ||
+                             id.kind == ParamKind::kViscous;
+  if (id.direction != 0 && (!per_direction || (id.direction != 1 && id.direction != -1))) {
     return false;
   }
   if (family == PlantFamily::kChain) return id.coordinate >= 0;
   if (id.kind == ParamKind::kSpringDamping || id.kind == ParamKind::kPayloadMass ||
       id.kind == ParamKind::kPayloadComX || id.kind == ParamKind::kPayloadComY ||
-      id.kind == ParamKind::kPayloadComZ) {
+      id.kind == ParamKind::kPayloadComZ || IsLinkInertial(id.kind)) {
     return false;
   }
   const bool quanser = family == PlantFamily::kQuanser2Dsfj;
@@ -126,7 +128,14 @@ bool ChainHasParameter(const PlantParams<double>& p, const ParameterId& id) {
     case ParamKind::kPayloadComX:
     case ParamKind::kPayloadComY:
     case ParamKind::kPayloadComZ: return id.coordinate == c.LinkIndex(c.joints() - 1);
-    default: return true;
+    default:
+      if (IsLinkInertial(id.kind)) {
+        for (int j = 0; j < c.joints(); ++j) {
+          if (c.LinkIndex(j) == id.coordinate) return true;
+        }
+        return false;
+      }
+      return true;
   }
 }
 
@@ -156,6 +165,16 @@ std::string Plant::ParameterUnit(const ParameterId& id) const {
     case ParamKind::kPayloadComX:
     case ParamKind::kPayloadComY:
     case ParamKind::kPayloadComZ: return "m";
+    case ParamKind::kLinkMass: return "kg";
+    case ParamKind::kLinkComX:
+    case ParamKind::kLinkComY:
+    case ParamKind::kLinkComZ: return "m";
+    case ParamKind::kLinkIxx:
+    case ParamKind::kLinkIxy:
+    case ParamKind::kLinkIxz:
+    case ParamKind::kLinkIyy:
+    case ParamKind::kLinkIyz:
+    case ParamKind::kLinkIzz: return "kg m^2";
   }
   return "";
 }

@@ -50,6 +50,7 @@
 #include <vector>
 
 #include "pbtune/enum_names.hpp"
+#include "pbtune/identify/chain_parameters.hpp"
 #include "pbtune/model/plant.hpp"
 
 namespace pbtune {
@@ -61,7 +62,8 @@ const char* ToString(IdMethod method);
 bool ParseIdMethod(const std::string& name, IdMethod& method);  // false for an unknown name
 
 // A free parameter: id.direction +-1 for a level of one direction of motion (SetParameter's
-// meaning); on a chain also the drives' and the payload's parameters (ChainHasParameter).
+// meaning); on a chain also the drives', the payload's and the links' inertial parameters
+// (ChainHasParameter; chain_parameters.hpp).
 struct FreeParameter {
   ParameterId id;
   double initial{0.0};  // the parameter's unit (Plant::ParameterUnit)
@@ -396,6 +398,7 @@ T ParameterValue(const PlantParams<T>& p, const ParameterId& id) {
     const int j = id.coordinate - p.chain.l();
     return -p.damping(p.chain.LinkIndex(j), id.coordinate);  // D_lm = -d_s
   }
+  if (IsLinkInertial(id.kind)) return LinkParameterValue(p.chain, id);  // without the payload
   PlantParams<T> copy = p;
   return ParameterOf(copy, id);
 }
@@ -413,6 +416,10 @@ void SetParameter(PlantParams<T>& p, const ParameterId& id, const T& value) {
     const T change = value + p.damping(l, m);
     p.damping(l, l) += change, p.damping(m, m) += change;
     p.damping(l, m) = p.damping(m, l) = -value;
+    return;
+  }
+  if (IsLinkInertial(id.kind)) {
+    SetLinkParameter(p.chain, id, value);  // chain_parameters.hpp
     return;
   }
   if (id.kind == ParamKind::kPayloadMass || id.kind == ParamKind::kPayloadComX ||

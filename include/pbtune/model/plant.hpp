@@ -438,7 +438,21 @@ enum class ParamKind {
   kPayloadMass,
   kPayloadComX,
   kPayloadComY,
-  kPayloadComZ
+  kPayloadComZ,
+  // A chain link's own inertial parameters (the body its joint moves, every link fixed to it
+  // lumped in; without the payload): mass (kg), centre of mass (m, the link's frame), rotational
+  // inertia about the centre of mass (kg m^2, the link frame's axes). Named on the joint's link
+  // coordinate; chain only.
+  kLinkMass,
+  kLinkComX,
+  kLinkComY,
+  kLinkComZ,
+  kLinkIxx,
+  kLinkIxy,
+  kLinkIxz,
+  kLinkIyy,
+  kLinkIyz,
+  kLinkIzz
 };
 // The parameters' names in files and messages (enum_names.hpp).
 inline constexpr EnumName<ParamKind> kParamKindNames[] = {
@@ -454,7 +468,41 @@ inline constexpr EnumName<ParamKind> kParamKindNames[] = {
     {ParamKind::kPayloadComX, "payload_com_x"},
     {ParamKind::kPayloadComY, "payload_com_y"},
     {ParamKind::kPayloadComZ, "payload_com_z"},
+    {ParamKind::kLinkMass, "link_mass"},
+    {ParamKind::kLinkComX, "link_com_x"},
+    {ParamKind::kLinkComY, "link_com_y"},
+    {ParamKind::kLinkComZ, "link_com_z"},
+    {ParamKind::kLinkIxx, "link_ixx"},
+    {ParamKind::kLinkIxy, "link_ixy"},
+    {ParamKind::kLinkIxz, "link_ixz"},
+    {ParamKind::kLinkIyy, "link_iyy"},
+    {ParamKind::kLinkIyz, "link_iyz"},
+    {ParamKind::kLinkIzz, "link_izz"},
 };
+// Whether the kind is a link's inertial parameter (kLinkMass .. kLinkIzz).
+constexpr bool IsLinkInertial(ParamKind kind) {
+  return static_cast<int>(kind) >= static_cast<int>(ParamKind::kLinkMass) &&
+         static_cast<int>(kind) <= static_cast<int>(ParamKind::kLinkIzz);
+}
+// The (row, column) of a link inertia kind in the 3 x 3 tensor (kLinkIxx .. kLinkIzz, the upper
+// triangle), and the axis (0, 1, 2) of a centre-of-mass kind in `row`.
+struct LinkEntry {
+  int row{0}, col{0};
+};
+constexpr LinkEntry LinkEntryOf(ParamKind kind) {
+  switch (kind) {
+    case ParamKind::kLinkComX: return {0, 0};
+    case ParamKind::kLinkComY: return {1, 0};
+    case ParamKind::kLinkComZ: return {2, 0};
+    case ParamKind::kLinkIxx: return {0, 0};
+    case ParamKind::kLinkIxy: return {0, 1};
+    case ParamKind::kLinkIxz: return {0, 2};
+    case ParamKind::kLinkIyy: return {1, 1};
+    case ParamKind::kLinkIyz: return {1, 2};
+    case ParamKind::kLinkIzz: return {2, 2};
+    default: return {0, 0};
+  }
+}
 const char* ToString(ParamKind kind);
 bool ParseParamKind(const std::string& name, ParamKind& kind);  // false for an unknown name
 
@@ -476,8 +524,9 @@ struct ParameterId {
 // coordinate. The chain's named parameters: friction and viscous terms of every coordinate;
 // `inertia` (the drive's motor_inertia B = N^2 J_m, link side) of an actuated coordinate;
 // `spring_stiffness` and `spring_damping` of a flexible joint, on its motor coordinate; the
-// payload (`payload_mass`, `payload_com_x/y/z`) on the last joint's link coordinate. Payload,
-// spring damping: chain only.
+// payload (`payload_mass`, `payload_com_x/y/z`) on the last joint's link coordinate; a link's
+// inertial parameters (`link_mass`, `link_com_x/y/z`, `link_ixx` .. `link_izz`) on its joint's
+// link coordinate. Payload, spring damping, link parameters: chain only.
 bool ParameterExists(PlantFamily family, const ParameterId& id);
 // The chain's rule of coordinates above (precondition: p.family is kChain, ParameterExists).
 bool ChainHasParameter(const PlantParams<double>& p, const ParameterId& id);
@@ -514,6 +563,28 @@ T& ParameterOf(PlantParams<T>& p, const ParameterId& id) {
     case ParamKind::kPayloadComX: return p.chain.payload_com[0];
     case ParamKind::kPayloadComY: return p.chain.payload_com[1];
     case ParamKind::kPayloadComZ: return p.chain.payload_com[2];
+    // The body's member (the payload included on the tip; the upper triangle's entry of a
+    // product of inertia): identify's SetParameter sets a link's own value (identify.hpp).
+    case ParamKind::kLinkMass:
+    case ParamKind::kLinkComX:
+    case ParamKind::kLinkComY:
+    case ParamKind::kLinkComZ:
+    case ParamKind::kLinkIxx:
+    case ParamKind::kLinkIxy:
+    case ParamKind::kLinkIxz:
+    case ParamKind::kLinkIyy:
+    case ParamKind::kLinkIyz:
+    case ParamKind::kLinkIzz: {
+      int j = 0;
+      while (j + 1 < p.chain.joints() && p.chain.LinkIndex(j) != c) ++j;
+      ChainBody<T>& b = p.chain.chain.bodies[static_cast<std::size_t>(j)];
+      const LinkEntry e = LinkEntryOf(id.kind);
+      if (id.kind == ParamKind::kLinkMass) return b.mass;
+      if (id.kind == ParamKind::kLinkComX || id.kind == ParamKind::kLinkComY ||
+          id.kind == ParamKind::kLinkComZ)
+        return b.com[e.row];
+      return b.inertia(e.row, e.col);
+    }
   }
   return p.inertia;  // unreachable
 }
