@@ -630,13 +630,9 @@ PELICAN_LINKS_CFG = "configs/identify/pelican_links.yaml"
 
 
 def pelican_links():
-    """The Pelican's links example: the log of the Pelican example (its robot carries the 1.5 kg
-    tip mass) against the plain Pelican overlay, copied into the temporary folder's configs/."""
+    """The Pelican's links example: the log and overlay of the Pelican example (pelican())."""
     if not PELICAN_LINKS:
         pelican()
-        rel = "configs/robots/pelican_2dof.yaml"
-        with open(os.path.join(ROOT, rel)) as src, open(os.path.join(TMP, rel), "w") as dst:
-            dst.write(src.read())
         PELICAN_LINKS["text"], PELICAN_LINKS["id"] = identify_run(
             PELICAN_LINKS_CFG, "-o", "out/pelican_links_identified.yaml")
     return PELICAN_LINKS
@@ -658,19 +654,13 @@ def urdf_link(text, link):
 
 
 def identify_pelican_links_truth():
-    """The elbow link the log's robot has (the URDF's link2 with the payload lumped in, in closed
-    form) and the friction and shoulder iyy it was made with, against the estimates."""
+    """The links' URDF values and the friction the log was made with, against the estimates."""
     r = pelican_links()
     urdf = open(os.path.join(ROOT, "configs", "robots", "pelican_2dof.urdf")).read()
     m2, c2, i2 = urdf_link(urdf, "link2")
     _, _, i1 = urdf_link(urdf, "link1")
-    levels, payload = overlay_levels("configs/identify/pelican_payload.yaml")
-    tip = float(re.search(r"payload: \{mass: [0-9.e+-]+, com: \[[0-9.e+-]+, [0-9.e+-]+, ([0-9.e+-]+)\]",
-                          open(os.path.join(ROOT, "configs", "identify", "pelican_payload.yaml")).read()).group(1))
-    m = m2 + payload
-    c = (m2 * c2 + payload * tip) / m
-    iyy = i2 + m2 * (c2 - c) ** 2 + payload * (tip - c) ** 2
-    truth = {"elbow.link_mass": m, "elbow.link_com_z": c, "elbow.link_iyy": iyy, "shoulder.link_iyy": i1}
+    levels, _ = overlay_levels("configs/identify/pelican_payload.yaml")
+    truth = {"elbow.link_mass": m2, "elbow.link_com_z": c2, "elbow.link_iyy": i2, "shoulder.link_iyy": i1}
     for joint in ("shoulder", "elbow"):
         f = levels[joint]
         for k, side in ((0, "positive"), (1, "negative")):
@@ -681,15 +671,12 @@ def identify_pelican_links_truth():
     worst = max(sigmas, key=sigmas.get)
     links = ["elbow.link_mass", "elbow.link_com_z", "elbow.link_iyy", "shoulder.link_iyy"]
     units = {"elbow.link_mass": "kg", "elbow.link_com_z": "m", "elbow.link_iyy": "kg m^2", "shoulder.link_iyy": "kg m^2"}
-    return ("The elbow link of the log's robot, in closed form (the URDF's %s kg at %s m with %s kg at %s m "
-            "lumped in): %s. Every truth lies within three standard deviations (the farthest, %s, %.1f of "
-            "them; %s)."
-            % (g(m2, 5), g(c2, 3), g(payload), g(tip),
-               ", ".join("%s %s %s (estimate %s +- %s)" % (n, g(truth[n], 4), units[n],
-                                                           g(estimate(r["id"], n)["estimate"], 4),
-                                                           g(estimate(r["id"], n)["std_dev"], 2)) for n in links),
-               worst, sigmas[worst],
-               ", ".join("%s %.1f" % (n, sigmas[n]) for n in links)))
+    return ("Every truth (the URDF's links, the overlay's friction) lies within three standard deviations "
+            "(the farthest, %s, %.1f of them). The links: %s."
+            % (worst, sigmas[worst],
+               "; ".join("%s %s +- %s against %s %s (%.1f standard deviations)"
+                         % (n, g(estimate(r["id"], n)["estimate"], 5), g(estimate(r["id"], n)["std_dev"], 2),
+                            g(truth[n], 5), units[n], sigmas[n]) for n in links)))
 
 
 PUMA = {}
