@@ -170,8 +170,10 @@ TEST_F(ConfigFiles, PlantRulesFireWithFileKeyAndLine) {
       {"standard deviation of an unknown parameter", "",
        "standard_deviation:\n  motor1: {grip: 0.1}\n", "standard_deviation.motor1.grip",
        "unknown parameter 'grip' (expected coulomb, breakaway, stribeck_velocity, offset, viscous, "
-       "inertia, spring_stiffness, spring_damping, payload_mass, payload_com_x, payload_com_y or "
-       "payload_com_z)",
+       "inertia, spring_stiffness, spring_damping, payload_mass, payload_com_x, payload_com_y, "
+       "payload_com_z, link_mass, link_com_x, link_com_y, link_com_z, link_ixx, link_ixy, "
+       "link_ixz, "
+       "link_iyy, link_iyz or link_izz)",
        "grip"},
       {"inertia of a link", "", "standard_deviation:\n  link1: {inertia: 0.1}\n",
        "standard_deviation.link1.inertia",

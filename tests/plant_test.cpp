@@ -265,13 +265,17 @@ TEST(EnumNames, FamiliesJointsAndParametersRoundTrip) {
   EXPECT_STREQ(ToString(PlantFamily::kChain), "chain");
   EXPECT_EQ(std::size(kJointKindNames), 2u);
   EXPECT_STREQ(ToString(JointKind::kPrismatic), "prismatic");
-  EXPECT_EQ(std::size(kParamKindNames), 12u);
+  EXPECT_EQ(std::size(kParamKindNames), 22u);
   EXPECT_STREQ(ToString(ParamKind::kSpringStiffness), "spring_stiffness");
   EXPECT_STREQ(ToString(ParamKind::kPayloadComZ), "payload_com_z");
+  EXPECT_STREQ(ToString(ParamKind::kLinkIzz), "link_izz");
   EXPECT_EQ(NamesIn(kPlantFamilyNames), "quanser_2dsfj, single_axis or chain");
-  EXPECT_EQ(NamesIn(kParamKindNames),
-            "coulomb, breakaway, stribeck_velocity, offset, viscous, inertia, spring_stiffness, "
-            "spring_damping, payload_mass, payload_com_x, payload_com_y or payload_com_z");
+  EXPECT_EQ(
+      NamesIn(kParamKindNames),
+      "coulomb, breakaway, stribeck_velocity, offset, viscous, inertia, spring_stiffness, "
+      "spring_damping, payload_mass, payload_com_x, payload_com_y, payload_com_z, link_mass, "
+      "link_com_x, link_com_y, link_com_z, link_ixx, link_ixy, link_ixz, link_iyy, link_iyz or "
+      "link_izz");
 }
 
 // A standard deviation's rule is the plant's (a plant file's loader only reads the number).
