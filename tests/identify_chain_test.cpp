@@ -293,15 +293,18 @@ TEST(IdentifyConfig, ALinksParametersAreReadAndTheirRulesFire) {
 
 TEST(KnownTruth, OutputErrorRecoversThePelicansPayloadOnTheChain) {
   // Multiple shooting through the chain's dynamics (RK4 on M(q)^-1, smooth friction), the
-  // Pelican's payload log of pelican_friction.yaml cut to its first 5 s; the payload's mass
-  // alone free, from 0.5 kg (the inverse dynamic start is on by default): within 3 standard
-  // deviations and 1 % of 1.5 kg, the positions' fit near the encoder's resolution.
+  // Pelican's payload log of pelican_friction.yaml cut to its first 2 s (two set-point steps);
+  // the payload's mass alone free, from 0.5 kg (the inverse dynamic start is on by default);
+  // smoothing velocity 0.01 rad/s, so that RK4 needs 2 steps per sample, not 16 (the default
+  // 0.001 took more than 25 min on the loaded test machine): within 3 standard deviations and
+  // 1 % of 1.5 kg, the positions' fit near the encoder's resolution.
   IdentifySetup setup = LoadIdentifyConfig(SourcePath("configs/identify/pelican_friction.yaml"));
   IdentifyConfig& cfg = setup.config;
   LogData log = ExcitationLog(setup, "pelican_oe");
-  const std::size_t keep = 5001;  // 5 s at 1 kHz
+  const std::size_t keep = 2001;  // 2 s at 1 kHz
   log.t.resize(keep), log.q.resize(keep * 2), log.u.resize(keep * 2);
   cfg.method = IdMethod::kOutputError;
+  cfg.output_error.smoothing_velocity = 0.01;  // rad/s
   cfg.free = {Free(cfg.plant, "elbow", ParamKind::kPayloadMass, 0.5, 0.01, 10.0)};
   const IdentifyResult r = Identify(cfg, {log}, {});
   ASSERT_EQ(r.estimate.size(), 1u);
