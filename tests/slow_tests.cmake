@@ -5,3 +5,4 @@ set_tests_properties(KnownTruth.OutputErrorRecoversQuanserMotorFriction PROPERTI
 set_tests_properties(ShippedSpecs.TunedDesignsCostLessThanThePapers PROPERTIES LABELS "tune;slow")
 set_tests_properties(TuneFiles.WithinTwoPercentOfADenseGrid PROPERTIES LABELS "tune;slow")
 set_tests_properties(ShippedFiles.VerifyOutcomeMatchesWhatEachFileStates PROPERTIES LABELS "verify;slow")
+set_tests_properties(KnownTruth.OutputErrorRecoversThePelicansPayloadOnTheChain PROPERTIES LABELS "identify;slow")
