@@ -626,7 +626,7 @@ def identify_pelican_truth():
 
 
 PELICAN_LINKS = {}
-PELICAN_LINKS_CFG = "configs/identify/pelican_links.yaml"
+PELICAN_LINKS_CFG = "configs/identify/pelican_links_friction.yaml"
 
 
 def pelican_links():

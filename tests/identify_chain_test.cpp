@@ -1,9 +1,9 @@
 // Identification of a chain's links (identify/chain_parameters.hpp, the overlay's `inertial` key)
 // and output error on a chain: the links' own values beside the payload, a derivative of M by a
 // link's mass in closed form, known-truth recovery of link masses, centres and inertias from logs
-// the simulator made (the shipped configs/identify/pelican_links.yaml, and a Pelican whose links
-// the overlay's `inertial` changes), the identifiability check naming what never acts, and output
-// error recovering the Pelican's payload.
+// the simulator made (the shipped configs/identify/pelican_links_friction.yaml, and a Pelican whose
+// links the overlay's `inertial` changes), the identifiability check naming what never acts, and
+// output error recovering the Pelican's payload.
 #include <ceres/jet.h>
 #include <gtest/gtest.h>
 
@@ -81,7 +81,7 @@ struct LinksCase {
 const LinksCase& Links() {
   static const LinksCase c = [] {
     LinksCase o;
-    o.setup = LoadIdentifyConfig(SourcePath("configs/identify/pelican_links.yaml"));
+    o.setup = LoadIdentifyConfig(SourcePath("configs/identify/pelican_links_friction.yaml"));
     o.logs.push_back(ExcitationLog(o.setup, "pelican_links"));
     return o;
   }();
