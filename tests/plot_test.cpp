@@ -124,6 +124,18 @@ plot::Figure Sample() {
   return f;
 }
 
+TEST(PlotMargins, RelativeMarginIsTheMarginOverTheLargerOfBoundAndValue) {
+  // loop_stability: 1 - rho = 1.2e-7 > 1e-10 holds by almost all of its value (not by 1200x).
+  EXPECT_NEAR(plot::RelativeMargin(1.2e-7, ">", 1e-10), (1.2e-7 - 1e-10) / 1.2e-7, 1e-15);
+  // input_bound: 0.3 <= 0.35 holds by 1/7 of the bound; 0.4 <= 0.35 fails by 1/8 of the value.
+  EXPECT_NEAR(plot::RelativeMargin(0.3, "<=", 0.35), 0.05 / 0.35, 1e-15);
+  EXPECT_NEAR(plot::RelativeMargin(0.4, "<=", 0.35), -0.05 / 0.4, 1e-15);
+  // A negative value against a positive bound: the largest that holds is 2.
+  EXPECT_DOUBLE_EQ(plot::RelativeMargin(-1.0, "<", 1.0), 2.0);
+  EXPECT_DOUBLE_EQ(plot::RelativeMargin(2.0, ">", 0.0), 1.0);  // bound 0: the sign, scaled 1
+  EXPECT_DOUBLE_EQ(plot::RelativeMargin(0.0, ">=", 0.0), 0.0);
+}
+
 TEST_F(Plot, PngHasItsSignatureAndSizeAndIsDeterministic) {
   plot::WritePlot(Sample(), Path("a.png"));
   plot::WritePlot(Sample(), Path("b.png"));

@@ -149,8 +149,7 @@ void WriteTunePlot(const TuneSpecFile& file, const TuneResult& r,
   for (const auto& [k, c] : best) curve.x.push_back(k), curve.y.push_back(c);
   std::vector<plot::ConstraintMargin> margins;
   for (const Constraint& k : r.constraints) {
-    const double m = k.relation[0] == '<' ? k.bound - k.quantity : k.quantity - k.bound;
-    margins.push_back({k.name, k.bound != 0.0 ? m / std::abs(k.bound) : m});
+    margins.push_back({k.name, plot::RelativeMargin(k.quantity, k.relation, k.bound)});
   }
   const DesignSpace space(spec);
   const Controller initial = space.ToController(space.Initial());

@@ -192,6 +192,12 @@ Figure SimulateFigure(const Plant& plant, const Scenario& scenario,
   return f;
 }
 
+double RelativeMargin(double value, const std::string& relation, double bound) {
+  const double m = !relation.empty() && relation[0] == '<' ? bound - value : value - bound;
+  const double scale = std::max(std::abs(bound), std::abs(value));
+  return scale > 0.0 ? m / scale : m;
+}
+
 Figure TuneFigure(const Plant& plant, const Scenario& scenario, const Series& best,
                   const std::vector<ConstraintMargin>& margins,
                   const std::vector<SimulatedRun>& runs) {
@@ -201,7 +207,7 @@ Figure TuneFigure(const Plant& plant, const Scenario& scenario, const Series& be
   cost.series.push_back(best);
   cost.series.back().colour = 4;  // not a run's colour
   cost.series.back().label = "best feasible";
-  Axes margin{"tuned design's constraint margins", "constraint [1]", "margin / |bound| [1]", false,
+  Axes margin{"tuned design's constraint margins", "constraint [1]", "relative margin [1]", false,
               false};
   margin.lines.push_back({"", 0.0, false, kReference, LineStyle::kSolid});
   for (std::size_t k = 0; k < margins.size(); ++k) {

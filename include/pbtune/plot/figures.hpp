@@ -41,8 +41,13 @@ Figure SimulateFigure(const Plant& plant, const Scenario& scenario,
 // One constraint of a tuned design, as the tuner reports it (tuner.hpp Constraint).
 struct ConstraintMargin {
   std::string name;      // "corollary1 motor1"
-  double relative{0.0};  // (margin) / |bound| (the margin itself when the bound is 0), 1; > 0 holds
+  double relative{0.0};  // RelativeMargin of its value and bound, 1; > 0 holds
 };
+
+// The margin of `value` `relation` `bound` ("<", "<=", ">", ">="; positive holds) over the larger
+// of |bound| and |value| (the margin itself when both are 0): in (0, 2] when it holds, so a bound
+// near 0 (loop_stability's 1e-10) reads beside the others instead of at 1e7.
+double RelativeMargin(double value, const std::string& relation, double bound);
 
 // tune --plot: the best feasible cost against the evaluation count (`best`: x evaluation index,
 // y cost; NaN while no design is feasible), the tuned design's constraint margins, and the step
